@@ -78,17 +78,13 @@ def parse_log(log: str) -> list[CompilerMessage]:
             text = match["text"].strip()
             if match["sev"].lower().startswith("preprocessor"):
                 text = f"preprocessor: {text}"
-            messages.append(
-                CompilerMessage(severity, text, int(match["line"]), int(match["col"]))
-            )
+            messages.append(CompilerMessage(severity, text, int(match["line"]), int(match["col"])))
             continue
         match = _NVIDIA.match(raw_line)
         if match:
             code = f"{match['code']}: " if match["code"] else ""
             messages.append(
-                CompilerMessage(
-                    _severity(match["sev"]), code + match["text"].strip(), int(match["line"])
-                )
+                CompilerMessage(_severity(match["sev"]), code + match["text"].strip(), int(match["line"]))
             )
             continue
         match = _GLSLANG.match(raw_line)

@@ -79,8 +79,7 @@ def parse_obj(text: str, name: str = "mesh") -> Mesh:
     else:
         vertex_normals = np.array(normals, dtype=np.float64)[corner_arr[:, 1]]
     lengths = np.linalg.norm(vertex_normals, axis=1, keepdims=True)
-    vertex_normals = np.divide(vertex_normals, lengths, out=np.zeros_like(vertex_normals),
-                               where=lengths > 0)
+    vertex_normals = np.divide(vertex_normals, lengths, out=np.zeros_like(vertex_normals), where=lengths > 0)
     return Mesh(name, vertex_pos.astype(np.float32), vertex_normals.astype(np.float32), tri)
 
 
@@ -120,7 +119,7 @@ def icosphere(subdivisions: int = 4, radius: float = 0.5) -> Mesh:
     for _ in range(subdivisions):
         midpoint: dict[tuple[int, int], int] = {}
 
-        def middle(i: int, j: int) -> int:
+        def middle(i: int, j: int, midpoint: dict[tuple[int, int], int] = midpoint) -> int:
             key = (min(i, j), max(i, j))
             if key not in midpoint:
                 m = points[i] + points[j]

@@ -87,8 +87,7 @@ def decode_shader(data: bytes, *, max_bytes: int) -> ShaderSource:
             Message(
                 f"Line {line} contains the control character U+{ord(char):04X}: "
                 "this does not look like a text file.",
-                f"{line} 行目に制御文字 U+{ord(char):04X} があります。"
-                "テキストファイルではないようです。",
+                f"{line} 行目に制御文字 U+{ord(char):04X} があります。テキストファイルではないようです。",
                 line=line,
             )
         )
@@ -111,8 +110,7 @@ def _decode_text(data: bytes) -> tuple[str, str]:
     raise RejectedSource(
         Message(
             "The file is neither UTF-8 nor Shift_JIS text. Save it as UTF-8 and upload again.",
-            "ファイルが UTF-8 でも Shift_JIS でもありません。UTF-8 で保存して"
-            "アップロードし直してください。",
+            "ファイルが UTF-8 でも Shift_JIS でもありません。UTF-8 で保存してアップロードし直してください。",
         )
     )
 

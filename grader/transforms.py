@@ -46,11 +46,8 @@ def cofactor_normal_matrix(model_view: Matrix) -> Matrix:
     rotation part.
     """
     a = model_view[:3, :3]
-    cof = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            minor = np.delete(np.delete(a, i, axis=0), j, axis=1)
-            cof[i, j] = (-1.0) ** (i + j) * np.linalg.det(minor)
+    c0, c1, c2 = a[:, 0], a[:, 1], a[:, 2]
     m = np.eye(4)
-    m[:3, :3] = cof
+    # The cofactor matrix's columns are cross products of the other two columns.
+    m[:3, 0], m[:3, 1], m[:3, 2] = np.cross(c1, c2), np.cross(c2, c0), np.cross(c0, c1)
     return m

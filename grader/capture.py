@@ -1,0 +1,202 @@
+"""Draw the scene with a program and read back what it computed.
+
+Per-vertex values come from transform feedback (one point per vertex, rasterizer
+off); images come from drawing the mesh's triangles into a float colour buffer, so
+values above 1 survive for scoring.  The reference image is drawn through the same
+rasterizer from reference per-vertex colours, so image differences come only from
+the shader.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import moderngl
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.frames import Frame
+from grader.mesh import Mesh
+from grader.scene import Scene
+
+_PASS_THROUGH = """#version 410 core
+layout (location = 0) in vec4 clip;
+layout (location = 1) in vec3 colour;
+out vec3 {output};
+void main(void) {{ {output} = colour; gl_Position = clip; }}
+"""
+_ATLAS_COLUMNS = 4
+
+
+def _column_major(matrix: NDArray[np.float64]) -> bytes:
+    return np.ascontiguousarray(matrix.T, dtype="f4").tobytes()
+
+
+@dataclass
+class Captured:
+    outputs: NDArray[np.float32]  # (frames, vertices, 3)
+    positions: NDArray[np.float32]  # (frames, vertices, 4)
+
+
+@dataclass
+class ProgramArrays:
+    """A program's vertex arrays: unindexed for transform feedback, indexed for images."""
+
+    points: moderngl.VertexArray
+    triangles: moderngl.VertexArray
+
+    def release(self) -> None:
+        self.points.release()
+        self.triangles.release()
+
+
+class UniformError(Exception):
+    """A uniform's type does not match what the scene feeds (e.g. `vec4 sh[10]`)."""
+
+
+@dataclass
+class _ReferenceSlot:
+    clip: moderngl.Buffer
+    colour: moderngl.Buffer
+    vao: moderngl.VertexArray
+
+
+class SceneRenderer:
+    """GL resources for drawing one mesh of one scene; reused across submissions."""
+
+    def __init__(self, ctx: moderngl.Context, scene: Scene, mesh: Mesh, size: tuple[int, int]):
+        self.ctx, self.scene, self.mesh, self.size = ctx, scene, mesh, size
+        self.positions = ctx.buffer(mesh.positions.astype("f4").tobytes())
+        self.normals = ctx.buffer(mesh.normals.astype("f4").tobytes())
+        self.indices = ctx.buffer(mesh.triangles.astype("u4").tobytes())
+        self.feedback = ctx.buffer(reserve=mesh.vertex_count * 7 * 4 * 32)
+        fragment = scene.read_shader(scene.fixed_shaders["fragment"])
+        self.pass_through = ctx.program(
+            vertex_shader=_PASS_THROUGH.format(output=scene.output), fragment_shader=fragment
+        )
+        self._slots: list[_ReferenceSlot] = []
+        self._atlas_fbo: moderngl.Framebuffer | None = None
+
+    def vertex_arrays(self, program: moderngl.Program) -> ProgramArrays:
+        content = [(self.positions, "3f", "pv")]
+        if "nv" in program:  # a shader that ignores normals has no such attribute
+            content.append((self.normals, "3f", "nv"))
+        return ProgramArrays(
+            points=self.ctx.vertex_array(program, content),
+            triangles=self.ctx.vertex_array(program, content, index_buffer=self.indices),
+        )
+
+    def set_uniforms(self, program: moderngl.Program, frame: Frame) -> None:
+        """Write each uniform the scene feeds, if the linked program still has it."""
+        values = {
+            "model_view": lambda: _column_major(frame.model_view),
+            "model_view_projection": lambda: _column_major(frame.mvp),
+            "normal_matrix": lambda: _column_major(frame.normal_matrix),
+        }
+        for name, role in self.scene.uniforms.items():
+            if name not in program:
+                continue  # removed by the optimizer: not an error
+            uniform = program[name]
+            if not isinstance(uniform, moderngl.Uniform):
+                continue
+            try:
+                if role == "sh":
+                    # The optimizer shortens an array to its last used element.
+                    active = min(max(uniform.array_length, 1), len(frame.sh))
+                    uniform.write(np.ascontiguousarray(frame.sh[:active], dtype="f4").tobytes())
+                else:
+                    uniform.write(values[role]())
+            except (moderngl.Error, KeyError) as exc:
+                raise UniformError(f"uniform {name}: {exc}") from exc
+
+    def capture(self, program: moderngl.Program, frames: list[Frame], arrays: ProgramArrays) -> Captured:
+        n = self.mesh.vertex_count
+        stride = n * 7 * 4
+        if self.feedback.size < stride * len(frames):
+            self.feedback.orphan(stride * len(frames))
+        self._atlas(1).use()  # Mesa fails transform feedback with no framebuffer bound
+        for i, frame in enumerate(frames):
+            self.set_uniforms(program, frame)
+            arrays.points.transform(self.feedback, mode=moderngl.POINTS, vertices=n, buffer_offset=i * stride)
+        # One read-back for all frames: each read waits for the GPU, so fewer is faster.
+        data = np.frombuffer(self.feedback.read(size=stride * len(frames)), dtype=np.float32)
+        data = data.reshape(len(frames), n, 7)
+        return Captured(data[:, :, :3], data[:, :, 3:])
+
+    def _atlas(self, tiles: int) -> moderngl.Framebuffer:
+        """A framebuffer of `tiles` image-sized tiles, four to a row.
+
+        Drawing every image of a grade into one framebuffer and reading it back once
+        costs one wait for the rasterizer instead of one per image.
+        """
+        rows = -(-tiles // _ATLAS_COLUMNS)
+        size = (self.size[0] * _ATLAS_COLUMNS, self.size[1] * rows)
+        if self._atlas_fbo is None or self._atlas_fbo.size[1] < size[1]:
+            if self._atlas_fbo is not None:
+                self._atlas_fbo.release()
+            self._atlas_fbo = self.ctx.framebuffer(
+                color_attachments=[self.ctx.renderbuffer(size, components=4, dtype="f4")],
+                depth_attachment=self.ctx.depth_renderbuffer(size),
+            )
+        return self._atlas_fbo
+
+    def _reference_slot(self, k: int) -> _ReferenceSlot:
+        while len(self._slots) <= k:
+            n = self.mesh.vertex_count
+            clip = self.ctx.buffer(reserve=n * 16)
+            colour = self.ctx.buffer(reserve=n * 12)
+            vao = self.ctx.vertex_array(
+                self.pass_through,
+                [(clip, "4f", "clip"), (colour, "3f", "colour")],
+                index_buffer=self.indices,
+            )
+            self._slots.append(_ReferenceSlot(clip, colour, vao))
+        return self._slots[k]
+
+    def draw_images(
+        self,
+        program: moderngl.Program | None,
+        arrays: ProgramArrays | None,
+        frames: list[Frame],
+        clips: NDArray[np.float64],
+        colours: NDArray[np.float64],
+    ) -> tuple[list[NDArray[np.float32]], list[NDArray[np.float32]]]:
+        """The student's and the reference image of each frame: (h, w, 3) views.
+
+        With no program, only the reference images are drawn (the first list is empty).
+        """
+        count = len(frames)
+        student_tiles = count if program is not None else 0
+        fbo = self._atlas(student_tiles + count)
+        fbo.use()
+        r, g, b, a = self.scene.clear_color
+        fbo.clear(r, g, b, a, depth=1.0)
+        flags = moderngl.DEPTH_TEST if self.scene.depth_test else 0
+        if self.scene.cull_face != "none":
+            flags |= moderngl.CULL_FACE
+            self.ctx.cull_face = self.scene.cull_face
+        self.ctx.enable_only(flags)
+        if program is not None and arrays is not None:
+            for k, frame in enumerate(frames):
+                self.ctx.viewport = self._tile(k)
+                self.set_uniforms(program, frame)
+                arrays.triangles.render(moderngl.TRIANGLES)
+        for k in range(count):
+            slot = self._reference_slot(k)
+            slot.clip.write(np.ascontiguousarray(clips[k], dtype="f4").tobytes())
+            slot.colour.write(np.ascontiguousarray(colours[k], dtype="f4").tobytes())
+            self.ctx.viewport = self._tile(student_tiles + k)
+            slot.vao.render(moderngl.TRIANGLES)
+        w, h = fbo.size
+        atlas = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
+        atlas = atlas.reshape(h, w, 4)
+        tiles = [self._cut(atlas, t) for t in range(student_tiles + count)]
+        return tiles[:student_tiles], tiles[student_tiles:]
+
+    def _tile(self, index: int) -> tuple[int, int, int, int]:
+        w, h = self.size
+        return ((index % _ATLAS_COLUMNS) * w, (index // _ATLAS_COLUMNS) * h, w, h)
+
+    def _cut(self, atlas: NDArray[np.float32], index: int) -> NDArray[np.float32]:
+        x, y, w, h = self._tile(index)
+        return atlas[y : y + h, x : x + w, :3][::-1]  # GL rows start at the bottom

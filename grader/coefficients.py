@@ -1,0 +1,95 @@
+"""SH coefficient sets: the course's ten light probes, instructor sets and hidden sets.
+
+Hidden sets are generated from a seed the instructor keeps, so a shader with one
+probe's coefficients pasted in as constants fails them.  They are physically
+plausible: each comes from a positive radiance distribution (a sky term plus a few
+lights), and its order-2 irradiance is non-negative over the whole sphere.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.errors import SceneError
+from grader.reference import sh_basis_order2, slide_irradiance
+
+COEFFICIENT_NAMES = ("L00", "L1-1", "L10", "L11", "L2-2", "L2-1", "L20", "L21", "L22")
+
+
+@dataclass(frozen=True, eq=False)
+class CoefficientSet:
+    name: str
+    coefficients: NDArray[np.float64]  # (9, 3): sh[0..8], RGB
+    hidden: bool = False
+
+    def public_name(self, index: int) -> str:
+        return f"hidden #{index + 1}" if self.hidden else self.name
+
+
+@lru_cache(maxsize=8)
+def load_coefficient_sets(path: Path) -> tuple[CoefficientSet, ...]:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+        sets = tuple(
+            CoefficientSet(entry["name"], np.array(entry["coefficients"], dtype=np.float64))
+            for entry in data["sets"]
+        )
+    except (OSError, KeyError, TypeError, ValueError) as exc:
+        raise SceneError(f"coefficient file {path.name} is invalid: {exc}") from exc
+    for s in sets:
+        if s.coefficients.shape != (9, 3) or not np.isfinite(s.coefficients).all():
+            raise SceneError(f"set {s.name!r} in {path.name} needs nine finite RGB triples")
+    return sets
+
+
+def _fibonacci_sphere(count: int) -> NDArray[np.float64]:
+    i = np.arange(count) + 0.5
+    z = 1.0 - 2.0 * i / count
+    r = np.sqrt(1.0 - z * z)
+    phi = np.pi * (1.0 + 5.0**0.5) * i
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
+
+
+_CHECK_NORMALS = _fibonacci_sphere(4096)
+
+
+def min_irradiance(coefficients: NDArray[np.float64]) -> float:
+    """The smallest order-2 irradiance over the sphere (dense sampling), any channel."""
+    return float(slide_irradiance(_CHECK_NORMALS, coefficients).min())
+
+
+def hidden_sets(count: int, seed: int) -> tuple[CoefficientSet, ...]:
+    """`count` plausible sets, the same for the same seed on every machine."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for index in range(count):
+        sky = rng.uniform(0.05, 0.6, size=3)
+        coefficients = np.zeros((9, 3))
+        coefficients[0] = sky * 2.0 * np.sqrt(np.pi)  # a constant radiance `sky`
+        for _ in range(rng.integers(2, 5)):
+            direction = rng.normal(size=3)
+            direction /= np.linalg.norm(direction)
+            power = rng.uniform(0.2, 2.0) * rng.dirichlet([2.0, 2.0, 2.0]) * 3.0
+            coefficients += np.outer(sh_basis_order2(direction[None, :])[0], power)
+        # Truncated to order 2, a light's irradiance rings slightly negative opposite
+        # it; lift the constant term until the whole sphere is lit.
+        floor = min_irradiance(coefficients)
+        if floor < 0.02:
+            coefficients[0] += (0.02 - floor) / slide_irradiance(np.array([[0.0, 0.0, 1.0]]), _unit_l00())[0]
+        # Bring the brightest direction into the course probes' range (about 0.6 to 2.3).
+        peak = float(slide_irradiance(_CHECK_NORMALS, coefficients).max())
+        coefficients *= rng.uniform(0.8, 2.2) / peak
+        out.append(CoefficientSet(f"hidden-{seed}-{index}", coefficients, hidden=True))
+    return tuple(out)
+
+
+def _unit_l00() -> NDArray[np.float64]:
+    c = np.zeros((9, 3))
+    c[0] = 1.0
+    return c

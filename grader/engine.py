@@ -1,0 +1,301 @@
+"""Grade one submission: decode, compile, capture, compare, diagnose, draw.
+
+An `Engine` owns one OpenGL context and the GL resources of each scene and mesh it
+has seen, so a warm engine grades the next submission without setting anything up
+again.  Whatever goes wrong inside, `grade` returns a report.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import time
+import traceback
+from collections import Counter
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import moderngl
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.capture import Captured, ProgramArrays, SceneRenderer, UniformError
+from grader.coefficients import CoefficientSet, hidden_sets, load_coefficient_sets
+from grader.compile import StrictCheck, compile_shader
+from grader.config import GradeConfig
+from grader.diagnosis import Evidence, diagnose
+from grader.effects import VertexInputs, lambert_point, reference_colours
+from grader.errors import GraderError
+from grader.frames import Frame, graded_frames, make_frame
+from grader.gl import create_gl_context, gl_info
+from grader.images import channel_max, difference_map, encode_png, to_display
+from grader.mesh import Mesh, icosphere, load_obj
+from grader.reference import slide_irradiance
+from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
+from grader.scene import Effect, Scene, load_scene
+from grader.scoring import rubric_score, score_frame
+from grader.source import RejectedSource, decode_shader
+
+Array = NDArray[np.float64]
+
+
+@dataclass
+class _Timer:
+    timings: dict[str, float]
+    start: float = 0.0
+
+    def __call__(self, stage: str) -> None:
+        now = time.perf_counter()
+        self.timings[stage] = self.timings.get(stage, 0.0) + (now - self.start) * 1000.0
+        self.start = now
+
+
+def scene_mesh(scene: Scene, override: Path | None = None) -> Mesh:
+    if override is not None:
+        return load_obj(override)
+    spec = scene.mesh
+    if spec.kind == "sphere":
+        return icosphere(spec.subdivisions, spec.radius)
+    if spec.path is None:
+        raise GraderError(f"scene {scene.name}: an obj mesh needs a path")
+    return load_obj(scene.folder / spec.path)
+
+
+def coefficient_sets(scene: Scene, config: GradeConfig) -> tuple[CoefficientSet, ...]:
+    """The sets a grade uses: the course's, the instructor's extra ones, then hidden ones."""
+    course = load_coefficient_sets(scene.folder / scene.coefficients)
+    extra = tuple(
+        CoefficientSet(name, np.array(values, dtype=np.float64)) for name, values in config.extra_sets
+    )
+    return course + extra + hidden_sets(config.hidden_sets, config.hidden_seed)
+
+
+class Engine:
+    def __init__(self, ctx: moderngl.Context | None = None) -> None:
+        self.ctx = ctx or create_gl_context()
+        self._renderers: dict[tuple[str, str, tuple[int, int]], SceneRenderer] = {}
+        self._meshes: dict[tuple[str, str], Mesh] = {}
+        self.touched: Counter[str] = Counter()  # which reference inputs were computed
+
+    @property
+    def info(self) -> dict[str, str]:
+        return gl_info(self.ctx)
+
+    def renderer(self, scene: Scene, config: GradeConfig) -> SceneRenderer:
+        mesh_key = (scene.name, str(config.mesh or ""))
+        if mesh_key not in self._meshes:
+            self._meshes[mesh_key] = scene_mesh(scene, config.mesh)
+        key = (*mesh_key, config.image_size)
+        if key not in self._renderers:
+            self._renderers[key] = SceneRenderer(self.ctx, scene, self._meshes[mesh_key], config.image_size)
+        return self._renderers[key]
+
+    def grade(self, data: bytes, filename: str, config: GradeConfig) -> GradeOutcome:
+        report = GradeReport(file=filename, status="internal_error", scene=config.scene)
+        report.source_sha256 = hashlib.sha256(data).hexdigest()
+        report.engine = {**self.info, "config": config.to_dict()}
+        timer = _Timer(report.timings_ms, time.perf_counter())
+        total_start = timer.start
+        try:
+            outcome = self._grade(data, report, config, timer)
+        except Exception as exc:
+            report.status = "internal_error"
+            report.diagnoses.append(
+                Diagnosis(
+                    "internal_error", "error",
+                    "The grader failed on this submission. This is not your mistake: tell "
+                    f"your instructor. ({type(exc).__name__}: {exc})",
+                    "採点プログラムがこの提出で失敗しました。あなたの誤りではありません。"
+                    f"教員に知らせてください。({type(exc).__name__}: {exc})",
+                    detail={"traceback": traceback.format_exc(limit=8)},
+                )
+            )  # fmt: skip
+            outcome = GradeOutcome(report)
+        report.timings_ms["total"] = (time.perf_counter() - total_start) * 1000.0
+        return outcome
+
+    def _grade(self, data: bytes, report: GradeReport, config: GradeConfig, timer: _Timer) -> GradeOutcome:
+        try:
+            source = decode_shader(data, max_bytes=config.max_source_bytes)
+        except RejectedSource as rejected:
+            report.status = "rejected"
+            m = rejected.message
+            report.diagnoses.append(Diagnosis("rejected", "error", m.en, m.ja, line=m.line))
+            return GradeOutcome(report)
+        report.diagnoses += [
+            Diagnosis("source_warning", "warning", w.en, w.ja, line=w.line) for w in source.warnings
+        ]
+        scene = load_scene(config.scene)
+        timer("decode")
+        strict = StrictCheck(source, scene.student_stage) if config.strict_compiler else None
+        compiled = compile_shader(self.ctx, source, scene)
+        report.compiler_log = compiled.log
+        report.diagnoses += compiled.diagnoses
+        timer("compile")
+        if compiled.status != "ok" or compiled.program is None:
+            if strict:
+                strict.cancel()
+            report.status = "compile_error" if compiled.status == "compile_error" else "link_error"
+            return GradeOutcome(report)
+        program = compiled.program
+        renderer = self.renderer(scene, config)
+        arrays = renderer.vertex_arrays(program)
+        try:
+            outcome = self._run(program, arrays, renderer, scene, report, config, timer)
+            if strict:
+                report.diagnoses += strict.warnings()
+                timer("strict_compiler")
+            return outcome
+        except UniformError as exc:
+            report.status = "link_error"
+            report.diagnoses.append(
+                Diagnosis(
+                    "link_error", "error",
+                    f"A uniform does not have the type the program feeds ({exc}). Keep the "
+                    "template's declarations: mat4 mw, mc, mg and vec3 sh[10].",
+                    f"uniform の型がプログラムの与えるものと違います ({exc})。テンプレートの宣言 "
+                    "(mat4 mw, mc, mg と vec3 sh[10]) のままにしてください。",
+                )
+            )  # fmt: skip
+            return GradeOutcome(report)
+        finally:
+            if strict:
+                strict.cancel()
+            arrays.release()
+            program.release()
+
+    def _run(
+        self,
+        program: moderngl.Program,
+        arrays: ProgramArrays,
+        renderer: SceneRenderer,
+        scene: Scene,
+        report: GradeReport,
+        config: GradeConfig,
+        timer: _Timer,
+    ) -> GradeOutcome:
+        sets = coefficient_sets(scene, config)
+        frames = graded_frames(scene, sets, config.extra_angles, config.image_size)
+        probes = _probe_frames(scene, sets, config, program)
+        captured = renderer.capture(program, frames + probes, arrays)
+        timer("capture")
+        mesh = renderer.mesh
+        inputs = [VertexInputs(mesh, f, self.touched) for f in frames]
+        reference = np.stack([reference_colours(scene, i) for i in inputs])
+        clip = np.stack([i.clip_positions for i in inputs])
+        timer("reference")
+        results = [
+            score_frame(f, captured.outputs[k], captured.positions[k], reference[k], clip[k], config)
+            for k, f in enumerate(frames)
+        ]
+        report.frames = results
+        report.passed = all(r.passed for r in results)
+        report.score = rubric_score(results, config.rubric, config.position_tolerance)
+        report.status = "graded"
+        timer("scoring")
+        if config.diagnose:
+            evidence = self._evidence(scene, sets, frames, probes, captured, reference, inputs)
+            evidence.results = results
+            evidence.position_tolerance = config.position_tolerance
+            report.diagnoses += diagnose(evidence)
+            timer("diagnosis")
+        images: dict[str, bytes] = {}
+        if config.images:
+            images = self._images(program, arrays, renderer, frames, reference, clip, report, config)
+            timer("images")
+        return GradeOutcome(report, images)
+
+    def _evidence(
+        self,
+        scene: Scene,
+        sets: tuple[CoefficientSet, ...],
+        frames: list[Frame],
+        probes: list[Frame],
+        captured: Captured,
+        reference: Array,
+        inputs: list[VertexInputs],
+    ) -> Evidence:
+        graded = len(frames)
+        outputs = captured.outputs[:graded].astype(np.float64)
+        probe_out = captured.outputs[graded:].astype(np.float64)
+        kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
+        alternatives: dict[str, Array] = {}
+        if any(e.kind == "sh_irradiance" for e in scene.effects):
+            template = Effect(kind="lambert_point")
+            cosine = [lambert_point(scene, template, i) / kdiff for i in inputs]
+            alternatives["template_unchanged"] = np.stack(cosine) * kdiff
+            alternatives["point_light_term"] = reference * np.stack(cosine)
+            alternatives["normal_space"] = np.stack(
+                [
+                    kdiff * slide_irradiance(i.model_normals, f.coefficients)
+                    for i, f in zip(inputs, frames, strict=True)
+                ]
+            )
+        probe_inputs = VertexInputs(inputs[0].mesh, probes[0], self.touched)
+        pasted = {
+            s.name: kdiff * slide_irradiance(probe_inputs.eye_normals, s.coefficients)
+            for s in sets
+            if not s.hidden
+        }
+        return Evidence(
+            results=[],
+            outputs=outputs,
+            reference=reference,
+            alternatives=alternatives,
+            probe_normals=probe_inputs.eye_normals,
+            probe_zero=probe_out[0],
+            probe_units=probe_out[1:10],
+            probe_sh9=probe_out[10] if len(probes) > 10 else None,
+            kdiff=kdiff,
+            position_tolerance=0.0,
+            pasted_candidates=pasted,
+        )
+
+    def _images(
+        self,
+        program: moderngl.Program,
+        arrays: ProgramArrays,
+        renderer: SceneRenderer,
+        frames: list[Frame],
+        reference: Array,
+        clip: Array,
+        report: GradeReport,
+        config: GradeConfig,
+    ) -> dict[str, bytes]:
+        """Images of every frame, scored; only the course frames' images are shown."""
+        students, references = renderer.draw_images(program, arrays, frames, clip, reference)
+        images: dict[str, bytes] = {}
+        for k, frame in enumerate(frames):
+            error = channel_max(np.abs(students[k] - references[k]))
+            report.frames[k] = _with_image_error(report.frames[k], error)
+            if frame.hidden:
+                continue
+            images[f"student-{k}"] = encode_png(to_display(students[k]))
+            images[f"reference-{k}"] = encode_png(to_display(references[k]))
+            images[f"difference-{k}"] = encode_png(difference_map(error, config.tolerance))
+        report.images = sorted(images)
+        return images
+
+
+def _with_image_error(result: FrameResult, error: NDArray[np.float32]) -> FrameResult:
+    finite = error[np.isfinite(error)]
+    return replace(result, image_max_abs_error=float(finite.max()) if finite.size else None)
+
+
+def _probe_frames(
+    scene: Scene, sets: tuple[CoefficientSet, ...], config: GradeConfig, program: moderngl.Program
+) -> list[Frame]:
+    """Frames for the diagnosis: all coefficients 0, each sh[j] = 1 alone, then sh[9] alone."""
+    angle = graded_frames(scene, sets[:1])[0].angle
+    length = max(scene.sh_uniform_length, 9)
+    shs = [np.zeros((length, 3))]
+    for j in range(9):
+        sh = np.zeros((length, 3))
+        sh[j] = 1.0
+        shs.append(sh)
+    uniform = program.get("sh", None)
+    active = uniform.array_length if isinstance(uniform, moderngl.Uniform) else 0
+    if length > 9 and active > 9:
+        sh = np.zeros((length, 3))
+        sh[9] = (0.7, -0.4, 0.9)
+        shs.append(sh)
+    return [make_frame(scene, sets, 0, angle, config.image_size, sh_override=sh) for sh in shs]

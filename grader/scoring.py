@@ -1,0 +1,72 @@
+"""Per-frame error measures, the pass rule and the rubric's score."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.config import GradeConfig, Rubric
+from grader.frames import Frame
+from grader.report import FrameResult
+
+
+def _rgb(values: NDArray[np.float64]) -> tuple[float, float, float]:
+    return (float(values[0]), float(values[1]), float(values[2]))
+
+
+def score_frame(
+    frame: Frame,
+    output: NDArray[np.float32],
+    position: NDArray[np.float32],
+    reference: NDArray[np.float64],
+    reference_clip: NDArray[np.float64],
+    config: GradeConfig,
+) -> FrameResult:
+    """Errors on unclamped values: what the shader computed, before the display clamps it."""
+    out = output.astype(np.float64)
+    finite = np.isfinite(out).all(axis=1) & np.isfinite(position).all(axis=1)
+    non_finite = int((~finite).sum())
+    error = np.abs(out[finite] - reference[finite])
+    if error.size:
+        max_rgb, rms_rgb = error.max(axis=0), np.sqrt((error**2).mean(axis=0))
+    else:
+        max_rgb = rms_rgb = np.full(3, np.inf)
+    w = np.maximum(np.abs(reference_clip[:, 3:4]), 1e-12)
+    pos_error = np.abs(position.astype(np.float64) - reference_clip)[finite] / w[finite]
+    position_error = float(pos_error.max()) if pos_error.size else float("inf")
+    max_error = float(max_rgb.max())
+    passed = non_finite == 0 and max_error <= config.tolerance and position_error <= config.position_tolerance
+    return FrameResult(
+        set=frame.label,
+        set_index=frame.set_index,
+        hidden=frame.hidden,
+        angle=frame.angle,
+        max_abs_error=max_error,
+        max_abs_error_rgb=_rgb(max_rgb),
+        rms_error=float(np.sqrt((rms_rgb**2).mean())),
+        rms_error_rgb=_rgb(rms_rgb),
+        non_finite=non_finite,
+        position_error=position_error,
+        passed=passed,
+    )
+
+
+def rubric_score(frames: list[FrameResult], rubric: Rubric, position_tolerance: float) -> float:
+    """Each part's weight times the fraction of its frames that pass, scaled to 100.
+
+    Parts: the course sets, the hidden sets, and gl_Position left as `mc * pv` (all or
+    nothing).  A part with no frames (no hidden sets asked for) drops out of the total.
+    """
+    course = [f.passed for f in frames if not f.hidden]
+    hidden = [f.passed for f in frames if f.hidden]
+    positions = [all(f.position_error <= position_tolerance for f in frames)] if frames else []
+    earned = possible = 0.0
+    for weight, outcomes in (
+        (rubric.course_sets, course),
+        (rubric.hidden_sets, hidden),
+        (rubric.positions, positions),
+    ):
+        if outcomes and weight > 0:
+            earned += weight * sum(outcomes) / len(outcomes)
+            possible += weight
+    return round(100.0 * earned / possible, 2) if possible else 0.0
