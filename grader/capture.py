@@ -158,16 +158,14 @@ class SceneRenderer:
         program: moderngl.Program | None,
         arrays: ProgramArrays | None,
         frames: list[Frame],
-        clips: NDArray[np.float64],
-        colours: NDArray[np.float64],
+        reference: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None,
     ) -> tuple[list[NDArray[np.float32]], list[NDArray[np.float32]]]:
-        """The student's and the reference image of each frame: (h, w, 3) views.
-
-        With no program, only the reference images are drawn (the first list is empty).
-        """
+        """Images of each frame, (h, w, 3) each: the program's, and the reference's drawn
+        from per-vertex (clip positions, colours) when given.  Either list may be empty."""
         count = len(frames)
-        student_tiles = count if program is not None else 0
-        fbo = self._atlas(student_tiles + count)
+        student_tiles = count if program is not None and arrays is not None else 0
+        reference_tiles = count if reference is not None else 0
+        fbo = self._atlas(student_tiles + reference_tiles)
         fbo.use()
         r, g, b, a = self.scene.clear_color
         fbo.clear(r, g, b, a, depth=1.0)
@@ -181,16 +179,18 @@ class SceneRenderer:
                 self.ctx.viewport = self._tile(k)
                 self.set_uniforms(program, frame)
                 arrays.triangles.render(moderngl.TRIANGLES)
-        for k in range(count):
-            slot = self._reference_slot(k)
-            slot.clip.write(np.ascontiguousarray(clips[k], dtype="f4").tobytes())
-            slot.colour.write(np.ascontiguousarray(colours[k], dtype="f4").tobytes())
-            self.ctx.viewport = self._tile(student_tiles + k)
-            slot.vao.render(moderngl.TRIANGLES)
+        if reference is not None:
+            clips, colours = reference
+            for k in range(count):
+                slot = self._reference_slot(k)
+                slot.clip.write(np.ascontiguousarray(clips[k], dtype="f4").tobytes())
+                slot.colour.write(np.ascontiguousarray(colours[k], dtype="f4").tobytes())
+                self.ctx.viewport = self._tile(student_tiles + k)
+                slot.vao.render(moderngl.TRIANGLES)
         w, h = fbo.size
         atlas = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
         atlas = atlas.reshape(h, w, 4)
-        tiles = [self._cut(atlas, t) for t in range(student_tiles + count)]
+        tiles = [self._cut(atlas, t) for t in range(student_tiles + reference_tiles)]
         return tiles[:student_tiles], tiles[student_tiles:]
 
     def _tile(self, index: int) -> tuple[int, int, int, int]:

@@ -25,9 +25,9 @@ from grader.config import GradeConfig
 from grader.diagnosis import Evidence, diagnose
 from grader.effects import VertexInputs, lambert_point, reference_colours
 from grader.errors import GraderError
-from grader.frames import Frame, graded_frames, make_frame
+from grader.frames import Frame, frame_at, graded_frames, make_frame
 from grader.gl import create_gl_context, gl_info
-from grader.images import channel_max, difference_map, encode_png, to_display
+from grader.images import channel_max, difference_map, encode_animation, encode_png, to_display
 from grader.mesh import Mesh, icosphere, load_obj
 from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
@@ -36,6 +36,13 @@ from grader.scoring import rubric_score, score_frame
 from grader.source import RejectedSource, decode_shader
 
 Array = NDArray[np.float64]
+_PREVIEW_CHUNK = 20  # preview frames drawn per atlas
+
+
+def template_source(scene_name: str) -> bytes:
+    """The scene's starting-point shader (or its reference, if it has no template)."""
+    scene = load_scene(scene_name)
+    return scene.read_shader(scene.template_shader or scene.reference_shader).encode("utf-8")
 
 
 @dataclass
@@ -112,6 +119,35 @@ class Engine:
             outcome = GradeOutcome(report)
         report.timings_ms["total"] = (time.perf_counter() - total_start) * 1000.0
         return outcome
+
+    def preview(self, data: bytes, config: GradeConfig, fps: float = 10.0) -> tuple[bytes, str] | None:
+        """The course program's animation of this shader over one period, or None when the
+        shader does not compile or link.  Only the course sets are shown, never hidden ones."""
+        try:
+            source = decode_shader(data, max_bytes=config.max_source_bytes)
+        except RejectedSource:
+            return None
+        scene = load_scene(config.scene)
+        compiled = compile_shader(self.ctx, source, scene)
+        if compiled.program is None:
+            return None
+        program = compiled.program
+        renderer = self.renderer(scene, config)
+        arrays = renderer.vertex_arrays(program)
+        try:
+            sets = load_coefficient_sets(scene.folder / scene.coefficients)
+            count = round(scene.animation.period_s * fps)
+            frames = [frame_at(scene, i / fps, sets, config.image_size) for i in range(count)]
+            pictures: list[NDArray[np.uint8]] = []
+            for start in range(0, count, _PREVIEW_CHUNK):
+                images, _ = renderer.draw_images(program, arrays, frames[start : start + _PREVIEW_CHUNK])
+                pictures += [to_display(image) for image in images]
+            return encode_animation(pictures, round(1000 / fps))
+        except UniformError:
+            return None
+        finally:
+            arrays.release()
+            program.release()
 
     def _grade(self, data: bytes, report: GradeReport, config: GradeConfig, timer: _Timer) -> GradeOutcome:
         try:
@@ -262,7 +298,7 @@ class Engine:
         config: GradeConfig,
     ) -> dict[str, bytes]:
         """Images of every frame, scored; only the course frames' images are shown."""
-        students, references = renderer.draw_images(program, arrays, frames, clip, reference)
+        students, references = renderer.draw_images(program, arrays, frames, (clip, reference))
         images: dict[str, bytes] = {}
         for k, frame in enumerate(frames):
             error = channel_max(np.abs(students[k] - references[k]))

@@ -1,0 +1,183 @@
+"""`python -m grader`: grade, render, list scenes, benchmark.
+
+Exit status of `grade`: 0 when every file passed, 1 when any did not, 2 for a usage
+or internal error.  Other tools depend on this shape; keep it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from collections.abc import Sequence
+from dataclasses import replace
+from pathlib import Path
+
+from grader.config import GradeConfig
+from grader.errors import GraderError
+from grader.report import GradeReport
+from grader.scene import load_scene, scene_files
+
+EXIT_PASSED, EXIT_FAILED, EXIT_ERROR = 0, 1, 2
+
+
+def _config(args: argparse.Namespace) -> GradeConfig:
+    config = GradeConfig(scene=args.scene, timeout_s=args.timeout, images=False)
+    if args.mesh:
+        config = replace(config, mesh=Path(args.mesh).resolve())
+    return config
+
+
+def format_report(report: GradeReport) -> str:
+    verdict = "PASSED" if report.passed else "FAILED"
+    total = report.timings_ms.get("total", 0.0)
+    lines = [
+        f"{report.file}: {verdict}  score {report.score:g}/{report.max_score:g}  "
+        f"(status {report.status}, {len(report.frames)} frames, {total:.0f} ms)"
+    ]
+    for frame in report.frames:
+        mark = "ok  " if frame.passed else "FAIL"
+        lines.append(
+            f"  {mark} {frame.set:<24} max error {frame.max_abs_error:9.3g}  "
+            f"rms {frame.rms_error:9.3g}  non-finite {frame.non_finite}"
+        )
+    for d in report.diagnoses:
+        where = f" (line {d.line})" if d.line else ""
+        lines.append(f"  [{d.severity}] {d.code}{where}: {d.message}")
+        excerpt = d.detail.get("excerpt")
+        if isinstance(excerpt, str) and "\n" in excerpt:
+            lines += ["      " + row for row in excerpt.split("\n")[1:]]
+    return "\n".join(lines)
+
+
+def _grade(args: argparse.Namespace) -> int:
+    from grader.worker import PoolConfig, WorkerPool
+
+    config = _config(args)
+    load_scene(config.scene)
+    inputs = []
+    for name in args.files:
+        try:
+            inputs.append((name, Path(name).read_bytes()))
+        except OSError as exc:
+            print(f"grader: cannot read {name}: {exc.strerror}", file=sys.stderr)
+            return EXIT_ERROR
+    workers = max(1, min(len(inputs), os.cpu_count() or 1))
+    pool_config = PoolConfig(workers=workers, warm_up=None)
+    with WorkerPool(pool_config) as pool:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(max_workers=workers) as threads:
+            reports = list(
+                threads.map(lambda item: pool.grade(item[1], item[0], config).report, inputs)
+            )
+    if args.json:
+        dicts = [r.to_dict() for r in reports]
+        print(json.dumps(dicts[0] if len(dicts) == 1 else dicts, ensure_ascii=False, indent=2))
+    else:
+        print("\n\n".join(format_report(r) for r in reports))
+    if any(r.status == "internal_error" for r in reports):
+        return EXIT_ERROR
+    return EXIT_PASSED if all(r.passed for r in reports) else EXIT_FAILED
+
+
+def _render(args: argparse.Namespace) -> int:
+    from grader.engine import Engine
+
+    config = replace(_config(args), images=True, image_size=tuple(args.size))
+    data = Path(args.file).read_bytes()
+    engine = Engine()
+    outcome = engine.grade(data, args.file, config)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for name, png in outcome.images.items():
+        _write_atomic(out / f"{name}.png", png)
+    preview = engine.preview(data, config)
+    if preview is not None:
+        _write_atomic(out / "preview.webp", preview[0])
+    print(format_report(outcome.report))
+    print(f"wrote {len(outcome.images) + (preview is not None)} files to {out}")
+    return EXIT_PASSED if outcome.report.passed else EXIT_FAILED
+
+
+def _write_atomic(path: Path, data: bytes) -> None:
+    temporary = path.with_name(f".{path.name}.tmp")
+    temporary.write_bytes(data)
+    temporary.replace(path)
+
+
+def _scenes(args: argparse.Namespace) -> int:
+    rows = []
+    for name in scene_files():
+        scene = load_scene(name)
+        rows.append(
+            {
+                "name": scene.name,
+                "title": scene.title,
+                "student_stage": scene.student_stage,
+                "student_file": scene.student_file,
+                "effects": [e.model_dump() for e in scene.effects],
+            }
+        )
+    if args.json:
+        print(json.dumps(rows, ensure_ascii=False, indent=2))
+    else:
+        for row in rows:
+            effects = ", ".join(e["kind"] for e in row["effects"])
+            print(f"{row['name']:<24} {row['student_stage']:<8} {effects:<32} {row['title']}")
+    return EXIT_PASSED
+
+
+def _bench(args: argparse.Namespace) -> int:
+    from grader.bench import run_bench
+
+    return run_bench(args)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m grader", description=__doc__)
+    commands = parser.add_subparsers(dest="command", required=True)
+
+    def common(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--scene", default="ggsample10", help="scene to grade against")
+        p.add_argument("--mesh", help="Wavefront OBJ to grade on instead of the scene's mesh")
+        p.add_argument("--timeout", type=float, default=10.0, help="seconds per submission")
+
+    grade = commands.add_parser("grade", help="grade shader files")
+    grade.add_argument("files", nargs="+", metavar="FILE")
+    grade.add_argument("--json", action="store_true", help="print JSON reports")
+    common(grade)
+    grade.set_defaults(run=_grade)
+
+    render = commands.add_parser("render", help="write the PNGs and the animated preview")
+    render.add_argument("file", metavar="FILE")
+    render.add_argument("--out", required=True, metavar="DIR")
+    render.add_argument("--size", type=int, nargs=2, default=(640, 480), metavar=("W", "H"))
+    common(render)
+    render.set_defaults(run=_render)
+
+    scenes = commands.add_parser("scenes", help="list the scenes and their effects")
+    scenes.add_argument("--json", action="store_true")
+    scenes.set_defaults(run=_scenes)
+
+    bench = commands.add_parser("bench", help="grading latency benchmark")
+    bench.add_argument("--runs", type=int, default=40)
+    bench.add_argument("--mesh", help="OBJ to benchmark on as well (e.g. the course's bunny)")
+    bench.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
+    bench.set_defaults(run=_bench)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse exits 2 on usage errors, 0 on --help
+        return int(exc.code or 0)
+    try:
+        result: int = args.run(args)
+        return result
+    except GraderError as exc:
+        print(f"grader: {exc}", file=sys.stderr)
+        return EXIT_ERROR
