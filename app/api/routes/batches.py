@@ -1,0 +1,226 @@
+"""Instructors' batches: a Moodle zip (or any zip, or several files) in; progress, results,
+the filled Moodle worksheet out; regrade without uploading again."""
+
+from __future__ import annotations
+
+import asyncio
+import csv
+import io
+import json
+from collections.abc import AsyncIterator
+from typing import Annotated, Any
+from urllib.parse import quote
+
+import anyio.to_thread
+from fastapi import APIRouter, File, Query, Request, UploadFile
+from fastapi.responses import JSONResponse, Response, StreamingResponse
+
+from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
+from app.core.errors import APIError, not_found, too_large
+from app.services import moodle
+from app.services.archive import ArchiveError, ArchiveLimits, read_zip
+from app.services.reports import feedback_line
+from app.storage.models import Batch, Submission
+from app.storage.repository import BatchCounts, NewItem, Repository
+
+router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instructor])
+
+
+def _progress(batch: Batch, counts: BatchCounts) -> dict[str, Any]:
+    return {
+        "id": batch.id, "status": counts.status, "total": counts.total, "done": counts.done,
+        "passed": counts.passed, "failed": counts.failed, "queued": counts.queued, "running": counts.running,
+        "kind": batch.kind, "regrades": batch.regrades,
+    }  # fmt: skip
+
+
+async def _batch(repository: Repository, batch_id: str) -> Batch:
+    batch = await anyio.to_thread.run_sync(repository.get_batch, batch_id) if len(batch_id) <= 40 else None
+    if batch is None:
+        raise not_found("batch")
+    return batch
+
+
+async def _read_limited(upload: UploadFile, limit: int) -> bytes:
+    data = await upload.read(limit + 1)
+    if len(data) > limit:
+        raise too_large(limit, "upload")
+    return data
+
+
+@router.post("", status_code=202, summary="Grade a Moodle zip, any zip of .vert files, or several files")
+async def create_batch(
+    request: Request,
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    runner: RunnerDep,
+    archive: Annotated[UploadFile | None, File(description="one zip (Moodle's 'Download all submissions')")] = None,
+    files: Annotated[list[UploadFile] | None, File(description="several shader files")] = None,
+) -> JSONResponse:
+    if archive is None and not files:
+        raise APIError(
+            422, "invalid_request", "Missing field: send multipart field 'archive' (a zip) or 'files'.",
+            "項目がありません。マルチパートの 'archive'（zip）または 'files' を送ってください。",
+        )  # fmt: skip
+    items: list[NewItem] = []
+    kind = "files"
+    name = None
+    if archive is not None:
+        data = await _read_limited(archive, settings.max_archive_bytes)
+        limits = ArchiveLimits(settings.max_zip_members, settings.max_zip_bytes, settings.max_file_bytes)
+        try:
+            members = await anyio.to_thread.run_sync(read_zip, data, limits, (".vert",))
+        except ArchiveError as exc:
+            raise APIError(400, exc.code, exc.message, exc.message_ja) from exc
+        kind, entries = moodle.entries(members)
+        name = archive.filename
+        items += [NewItem(e.filename, e.data, None, e.participant_id, e.participant_name) for e in entries]
+    total = 0
+    for upload in files or []:
+        data = await upload.read(settings.max_file_bytes + 1)
+        total += len(data)
+        if total > settings.max_archive_bytes:
+            raise too_large(settings.max_archive_bytes, "upload")
+        items.append(NewItem(upload.filename or f"file-{len(items)}.vert", data[: settings.max_file_bytes + 1]))
+    if not items:
+        raise APIError(
+            400, "empty_batch", "The upload contains no .vert file to grade.",
+            "採点する .vert ファイルがアップロードに含まれていません。",
+        )  # fmt: skip
+    batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
+    for submission_id in ids:
+        runner.submit(submission_id, 1)
+    base = str(request.base_url).rstrip("/")
+    return JSONResponse(
+        {"id": batch.id, "status": "queued", "total": len(ids), "kind": kind,
+         "links": {"self": f"{base}/api/batches/{batch.id}", "events": f"{base}/api/batches/{batch.id}/events",
+                   "results_csv": f"{base}/api/batches/{batch.id}/results.csv",
+                   "results_json": f"{base}/api/batches/{batch.id}/results.json"}},
+        status_code=202,
+    )  # fmt: skip
+
+
+@router.get("/{batch_id}", summary="Progress: status, total, done, passed, failed")
+async def get_batch(repository: RepositoryDep, batch_id: str) -> dict[str, Any]:
+    batch = await _batch(repository, batch_id)
+    return _progress(batch, await anyio.to_thread.run_sync(repository.batch_counts, batch_id))
+
+
+@router.get("/{batch_id}/events", summary="The same progress as server-sent events",
+            response_class=StreamingResponse)  # fmt: skip
+async def batch_events(
+    request: Request, repository: RepositoryDep, batch_id: str,
+    interval: Annotated[float, Query(ge=0.05, le=10.0)] = 0.5,
+) -> StreamingResponse:  # fmt: skip
+    batch = await _batch(repository, batch_id)
+
+    async def stream() -> AsyncIterator[str]:
+        last: dict[str, Any] | None = None
+        idle = 0.0
+        yield "retry: 2000\n\n"
+        while not await request.is_disconnected():
+            counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
+            progress = _progress(batch, counts)
+            if progress != last:
+                last, idle = progress, 0.0
+                yield f"event: progress\ndata: {json.dumps(progress)}\n\n"
+                if counts.status == "done":
+                    yield f"event: done\ndata: {json.dumps(progress)}\n\n"
+                    return
+            elif idle > 15.0:
+                idle = 0.0
+                yield ": keep-alive\n\n"
+            await asyncio.sleep(interval)
+            idle += interval
+
+    return StreamingResponse(stream(), media_type="text/event-stream",
+                             headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})  # fmt: skip
+
+
+def _rows(request: Request, items: list[Submission], lang: str) -> list[dict[str, Any]]:
+    base = str(request.base_url).rstrip("/")
+    rows = []
+    for item in items:
+        report = json.loads(item.report) if item.report and item.state == "done" else None
+        rows.append(
+            {
+                "participant_id": item.participant_id or "",
+                "name": item.participant_name or "",
+                "file": item.filename,
+                "submission_id": item.id,
+                "state": item.state,
+                "status": item.status if report else item.state,
+                "passed": bool(item.passed) if report else None,
+                "score": item.score if report else None,
+                "feedback": feedback_line(report, lang),
+                "url": f"{base}/s/{item.id}",
+            }
+        )
+    return rows
+
+
+Lang = Annotated[str, Query(pattern="^(ja|en|both)$", description="language of the feedback text")]
+
+
+@router.get("/{batch_id}/results.json", summary="One row per submission")
+async def results_json(request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both") -> JSONResponse:
+    batch = await _batch(repository, batch_id)
+    counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
+    items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
+    return JSONResponse({**_progress(batch, counts), "results": _rows(request, items, lang)})
+
+
+@router.get("/{batch_id}/results.csv", summary="One row per submission, as CSV (UTF-8 with BOM, for Excel)",
+            response_class=Response)  # fmt: skip
+async def results_csv(request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both") -> Response:
+    await _batch(repository, batch_id)
+    items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
+    out = io.StringIO()
+    columns = ["participant_id", "name", "file", "status", "passed", "score", "feedback", "url"]
+    writer = csv.DictWriter(out, fieldnames=columns, extrasaction="ignore", lineterminator="\r\n")
+    writer.writeheader()
+    for row in _rows(request, items, lang):
+        writer.writerow({**row, "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
+                         "score": "" if row["score"] is None else f"{row['score']:g}"})  # fmt: skip
+    return Response(
+        ("\ufeff" + out.getvalue()).encode("utf-8"),
+        media_type="text/csv; charset=utf-8",
+        headers={"Content-Disposition": f'attachment; filename="results-{batch_id}.csv"'},
+    )
+
+
+@router.post("/{batch_id}/moodle-worksheet", summary="Moodle's grading worksheet with Grade and Feedback filled",
+             response_class=Response)  # fmt: skip
+async def moodle_worksheet(
+    settings: SettingsDep, repository: RepositoryDep, batch_id: str,
+    worksheet: Annotated[UploadFile, File(description="the CSV from Moodle's 'Download grading worksheet'")],
+    lang: Lang = "both",
+) -> Response:  # fmt: skip
+    await _batch(repository, batch_id)
+    data = await _read_limited(worksheet, settings.max_archive_bytes)
+    items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
+    grades: dict[str, tuple[float, str]] = {}
+    for item in items:
+        if item.participant_id is None or item.state != "done" or not item.report:
+            continue
+        score = float(item.score or 0.0)
+        previous = grades.get(item.participant_id)
+        if previous is None or score > previous[0]:  # several files: the best one counts
+            grades[item.participant_id] = (score, feedback_line(json.loads(item.report), lang))
+    try:
+        filled, _changed = moodle.fill_worksheet(data, grades)
+    except moodle.WorksheetError as exc:
+        raise APIError(400, "bad_worksheet", exc.message, exc.message_ja) from exc
+    name = (worksheet.filename or "grades.csv").replace("/", "_").replace("\\", "_")
+    disposition = f"attachment; filename=\"grades.csv\"; filename*=UTF-8''{quote(name)}"
+    return Response(filled, media_type="text/csv", headers={"Content-Disposition": disposition})
+
+
+@router.post("/{batch_id}/regrade", status_code=202, summary="Grade every item again with the current settings")
+async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -> dict[str, Any]:
+    batch = await _batch(repository, batch_id)
+    ids = await anyio.to_thread.run_sync(repository.requeue_batch, batch_id)
+    for submission_id in ids:
+        runner.submit(submission_id, 1)
+    counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
+    return _progress(batch, counts)

@@ -1,0 +1,16 @@
+"""`/healthz`: answered on the event loop from memory, so it stays fast under load."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi import APIRouter
+
+from app.api.deps import RunnerDep
+
+router = APIRouter(tags=["health"])
+
+
+@router.get("/healthz", summary="Liveness and the renderer the workers use")
+async def healthz(runner: RunnerDep) -> dict[str, Any]:
+    return {"status": "ok", **runner.health()}

@@ -1,0 +1,202 @@
+"""Students' submissions: upload, report, images, preview, source, Gradescope's shape."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+from dataclasses import replace
+from typing import Annotated, Any
+
+import anyio.to_thread
+from fastapi import APIRouter, File, Form, Query, Request, UploadFile
+from fastapi.responses import FileResponse, JSONResponse, PlainTextResponse, Response
+
+from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
+from app.core.errors import APIError, not_found, too_large
+from app.services.reports import gradescope_results, image_names, public_report
+from app.storage.files import FileStore, write_atomic
+from app.storage.models import STATE_DONE, Submission
+from app.storage.repository import NewItem, Repository
+from grader.source import RejectedSource, decode_shader
+
+router = APIRouter(prefix="/api/submissions", tags=["submissions"])
+_locks: dict[str, asyncio.Lock] = {}
+
+
+def _lock(key: str) -> asyncio.Lock:
+    if len(_locks) > 1000:
+        for name in [k for k, v in _locks.items() if not v.locked()]:
+            del _locks[name]
+    return _locks.setdefault(key, asyncio.Lock())
+
+
+def links(request: Request, row: Submission, report: dict[str, Any] | None) -> dict[str, Any]:
+    base = str(request.base_url).rstrip("/")
+    api = f"{base}/api/submissions/{row.id}"
+    out: dict[str, Any] = {
+        "self": api,
+        "page": f"{base}/s/{row.id}",
+        "preview": f"{api}/preview",
+        "source": f"{api}/source",
+        "gradescope": f"{api}/gradescope.json",
+        "images": {},
+    }
+    if report is not None:
+        out["images"] = {name: f"{api}/images/{name}.png" for name in image_names(report)}
+    return out
+
+
+def submission_body(request: Request, row: Submission) -> dict[str, Any]:
+    """A graded submission: the engine's report plus id, state and links; else the state."""
+    if row.state == STATE_DONE and row.report:
+        report = public_report(json.loads(row.report))
+        return {
+            "id": row.id, "state": row.state, **report, "student": row.student,
+            "created_at": row.created_at.isoformat(), "links": links(request, row, report),
+        }  # fmt: skip
+    return {
+        "id": row.id, "state": row.state, "status": row.state, "file": row.filename,
+        "student": row.student, "created_at": row.created_at.isoformat(), "links": links(request, row, None),
+    }  # fmt: skip
+
+
+async def _get(repository: Repository, submission_id: str) -> Submission:
+    if len(submission_id) > 40:
+        raise not_found()
+    row = await anyio.to_thread.run_sync(repository.get_submission, submission_id)
+    if row is None:
+        raise not_found()
+    return row
+
+
+@router.post(
+    "",
+    status_code=201,
+    summary="Upload a vertex shader",
+    responses={413: {"description": "file too large"}, 422: {"description": "missing field, or not passed"},
+               429: {"description": "too many uploads"}},  # fmt: skip
+)
+async def create_submission(
+    request: Request,
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    runner: RunnerDep,
+    limiter: LimiterDep,
+    file: Annotated[UploadFile, File(description="the vertex shader, e.g. ggsample10.vert")],
+    student: Annotated[str | None, Form(max_length=200, description="name or student number")] = None,
+    wait: Annotated[bool, Query(description="answer when graded, with the report")] = False,
+    fail_on_error: Annotated[bool, Query(description="with wait: 422 unless it passes (for curl -f)")] = False,
+) -> JSONResponse:
+    client = request.client.host if request.client else "unknown"
+    retry = limiter.acquire(client)
+    if retry > 0:
+        raise APIError(
+            429, "rate_limited",
+            f"Too many uploads from your address; try again in {retry:.0f} s.",
+            f"アップロードが多すぎます。{retry:.0f} 秒後にもう一度試してください。",
+            headers={"Retry-After": str(max(1, round(retry)))},
+        )  # fmt: skip
+    data = await file.read(settings.max_file_bytes + 1)
+    if len(data) > settings.max_file_bytes:
+        raise too_large(settings.max_file_bytes)
+    item = NewItem(filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None)
+    row = await anyio.to_thread.run_sync(repository.create_submission, item)
+    runner.submit(row.id, 0)
+    if not wait:
+        return JSONResponse({"id": row.id, "state": row.state, "status": row.state,
+                             "links": links(request, row, None)}, status_code=201)  # fmt: skip
+    graded = await runner.wait(row.id, settings.timeout_s + 60.0)
+    row = await _get(repository, row.id)
+    body = submission_body(request, row)
+    if not graded:
+        return JSONResponse(body, status_code=503 if fail_on_error else 202, headers={"Retry-After": "5"})
+    if fail_on_error and not body.get("passed"):
+        return JSONResponse(body, status_code=422)
+    return JSONResponse(body, status_code=201)
+
+
+@router.get("/{submission_id}", summary="The report (or the state while grading)")
+async def get_submission(request: Request, repository: RepositoryDep, submission_id: str) -> dict[str, Any]:
+    return submission_body(request, await _get(repository, submission_id))
+
+
+@router.get("/{submission_id}/gradescope.json", summary="The result in Gradescope's results.json shape")
+async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONResponse:
+    row = await _get(repository, submission_id)
+    if row.state != STATE_DONE or not row.report:
+        raise APIError(409, "not_graded", "Not graded yet.", "まだ採点されていません。")
+    return JSONResponse(gradescope_results(public_report(json.loads(row.report))))
+
+
+@router.get("/{submission_id}/source", summary="The student's own source, as text", response_class=PlainTextResponse)
+async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResponse:
+    row = await _get(repository, submission_id)
+    try:
+        text = decode_shader(row.source, max_bytes=max(len(row.source), 1)).text
+    except RejectedSource:
+        text = row.source.decode("utf-8", errors="replace").replace("\r\n", "\n")
+    return PlainTextResponse(text, headers={"Cache-Control": "private, max-age=3600"})
+
+
+async def _ensure_images(row: Submission, settings: SettingsDep, runner: RunnerDep, files: FileStore,
+                         repository: Repository) -> None:  # fmt: skip
+    """Draw a batch item's images the first time someone looks at them."""
+    if row.images_ready or row.config_key is None:
+        return
+    async with _lock(f"images-{row.id}"):
+        fresh = await anyio.to_thread.run_sync(repository.get_submission, row.id)
+        if fresh is None or fresh.images_ready or fresh.config_key is None:
+            return
+        config = settings.grade_config(images=True)
+        images = await runner.render_images(fresh.source, fresh.filename, config)
+        if not images:
+            return
+        await anyio.to_thread.run_sync(files.write_images, row.id, fresh.config_key, images)
+        await anyio.to_thread.run_sync(repository.set_images_ready, row.id, fresh.config_key)
+
+
+@router.get("/{submission_id}/images/{name}.png", summary="One of the report's images",
+            response_class=FileResponse)  # fmt: skip
+async def image(
+    settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep,
+    submission_id: str, name: str,
+) -> FileResponse:  # fmt: skip
+    row = await _get(repository, submission_id)
+    if row.state != STATE_DONE or not row.report or row.config_key is None:
+        raise not_found("image")
+    if name not in image_names(json.loads(row.report)):
+        raise not_found("image")
+    path = files.image_path(row.id, row.config_key, name)
+    if path is None:
+        raise not_found("image")
+    if not path.exists():
+        await _ensure_images(row, settings, runner, files, repository)
+    if not path.exists():
+        raise not_found("image")
+    return FileResponse(path, media_type="image/png", headers={"Cache-Control": "private, max-age=86400"})
+
+
+@router.get("/{submission_id}/preview", summary="The animated preview (WebP), drawn on first request",
+            response_class=Response)  # fmt: skip
+async def preview(
+    settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep, submission_id: str
+) -> Response:
+    row = await _get(repository, submission_id)
+    config = settings.grade_config(images=False)
+    from app.services.reports import config_key
+
+    key = row.config_key or config_key(config)
+    path = files.preview_path(row.id, key)
+    missing = path.with_suffix(".none")
+    if not path.exists() and not missing.exists():
+        async with _lock(f"preview-{row.id}"):
+            if not path.exists() and not missing.exists():
+                result = await runner.preview(row.source, replace(config, images=True))
+                if result is None:
+                    await anyio.to_thread.run_sync(write_atomic, missing, b"")
+                else:
+                    await anyio.to_thread.run_sync(write_atomic, path, result[0])
+    if path.exists():
+        return FileResponse(path, media_type="image/webp", headers={"Cache-Control": "private, max-age=86400"})
+    raise APIError(404, "no_preview", "No preview: the shader does not compile.",
+                   "シェーダがコンパイルできないためプレビューはありません。")  # fmt: skip

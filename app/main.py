@@ -1,0 +1,117 @@
+"""`create_app`: the FastAPI application, its storage and its job runner.
+
+The runner's worker pool starts with the app and stops with it.  Tests may hand in a
+pool of their own (shared between apps, so it starts once per test session).
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import AsyncIterator, Awaitable, Callable
+from contextlib import asynccontextmanager
+from pathlib import Path
+
+import anyio.to_thread
+from fastapi import FastAPI
+from fastapi.staticfiles import StaticFiles
+from starlette.types import ASGIApp, Receive, Scope, Send
+
+from app.api.routes import batches, health, pages, submissions
+from app.core.config import Settings, get_settings
+from app.core.errors import install_error_handlers, too_large
+from app.core.ratelimit import RateLimiter
+from app.core.security import ensure_instructor_token
+from app.services.runner import JobRunner, LocalJobRunner
+from app.storage.database import init_database
+from app.storage.files import FileStore
+from app.storage.repository import Repository
+from grader.worker import PoolConfig, WorkerPool
+
+log = logging.getLogger("app")
+STATIC = Path(__file__).resolve().parent / "static"
+
+
+class BodyLimit:
+    """Refuse a request whose declared body exceeds the limit, before it is read (413)."""
+
+    def __init__(self, app: ASGIApp, limit_for: Callable[[str], int]) -> None:
+        self.app = app
+        self.limit_for = limit_for
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] == "http" and scope["method"] in ("POST", "PUT"):
+            limit = self.limit_for(scope["path"])
+            for name, value in scope["headers"]:
+                if name == b"content-length" and value.isdigit() and int(value) > limit:
+                    response = too_large(limit, "upload").response()
+                    await response(scope, receive, send)
+                    return
+        await self.app(scope, receive, send)
+
+
+def create_app(
+    settings: Settings | None = None,
+    pool: WorkerPool | None = None,
+    runner_factory: Callable[[Settings, Repository, FileStore], Awaitable[JobRunner]] | None = None,
+) -> FastAPI:
+    settings = settings or get_settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        settings.data_dir.mkdir(parents=True, exist_ok=True)
+        token, generated = ensure_instructor_token(settings.instructor_token, settings.data_dir)
+        if generated:
+            print(
+                f"grader: generated an instructor token (kept in {settings.data_dir / 'instructor-token'}):\n"
+                f"  GRADER_INSTRUCTOR_TOKEN={token}",
+                flush=True,
+            )
+        engine, sessions = init_database(settings.sqlalchemy_url)
+        repository = Repository(sessions)
+        files = FileStore(settings.data_dir)
+        own_pool: WorkerPool | None = None
+        if runner_factory is not None:
+            runner = await runner_factory(settings, repository, files)
+        else:
+            worker_pool = pool
+            if worker_pool is None:
+                pool_config = PoolConfig(workers=settings.workers, memory_limit_mb=settings.memory_limit_mb,
+                                         warm_up=settings.grade_config(images=True))  # fmt: skip
+                own_pool = worker_pool = await anyio.to_thread.run_sync(WorkerPool, pool_config)
+            runner = LocalJobRunner(worker_pool, repository, files, lambda images: settings.grade_config(images=images),
+                                    batch_images=settings.batch_images)  # fmt: skip
+        app.state.settings = settings
+        app.state.instructor_token = token
+        app.state.repository = repository
+        app.state.files = files
+        app.state.runner = runner
+        app.state.limiter = RateLimiter(settings.rate_limit_per_minute, settings.rate_limit_burst)
+        await anyio.to_thread.run_sync(runner.start)
+        try:
+            yield
+        finally:
+            await anyio.to_thread.run_sync(runner.stop)
+            if own_pool is not None:
+                await anyio.to_thread.run_sync(own_pool.close)
+            engine.dispose()
+
+    app = FastAPI(
+        title="ggsample10 shader grader",
+        summary="Grades GLSL vertex shaders of the SH-irradiance homework.",
+        version="0.1.0",
+        lifespan=lifespan,
+    )
+    install_error_handlers(app)
+
+    def limit_for(path: str) -> int:
+        if path.startswith("/api/batches"):
+            return settings.max_archive_bytes + 1024 * 1024
+        return settings.max_file_bytes + 64 * 1024
+
+    app.add_middleware(BodyLimit, limit_for=limit_for)
+    app.include_router(health.router)
+    app.include_router(submissions.router)
+    app.include_router(batches.router)
+    app.include_router(pages.router)
+    app.mount("/static", StaticFiles(directory=STATIC), name="static")
+    return app

@@ -1,0 +1,122 @@
+"""Read an uploaded zip without trusting it.
+
+Every limit is checked while reading: the number of entries, and the bytes actually
+decompressed (counted as they come out, never taken from the headers, which a zip
+bomb lies in).  Absolute paths, `..`, drive letters and symbolic links are refused.
+"""
+
+from __future__ import annotations
+
+import io
+import stat
+import zipfile
+from dataclasses import dataclass
+from pathlib import PurePosixPath
+
+_CHUNK = 64 * 1024
+
+
+@dataclass(frozen=True)
+class ArchiveLimits:
+    max_members: int
+    max_total_bytes: int
+    max_file_bytes: int
+
+
+@dataclass(frozen=True)
+class ArchiveFile:
+    path: str  # normalised, '/'-separated, relative
+    data: bytes
+    oversized: bool = False  # longer than max_file_bytes: kept truncated, graded as rejected
+
+
+class ArchiveError(ValueError):
+    def __init__(self, code: str, message: str, message_ja: str) -> None:
+        super().__init__(message)
+        self.code = code
+        self.message = message
+        self.message_ja = message_ja
+
+
+def _decode_name(info: zipfile.ZipInfo) -> str:
+    name = info.filename
+    if not info.flag_bits & 0x800:  # not flagged UTF-8: Python decoded it as cp437
+        raw = name.encode("cp437", errors="replace")
+        for encoding in ("utf-8", "cp932"):
+            try:
+                return raw.decode(encoding)
+            except UnicodeDecodeError:
+                continue
+    return name
+
+
+def _safe_path(name: str) -> str:
+    if "\x00" in name:
+        raise ArchiveError("bad_path", f"A zip entry name contains a NUL byte: {name!r}.",
+                           f"zip の項目名に NUL 文字があります: {name!r}。")  # fmt: skip
+    cleaned = name.replace("\\", "/")
+    parts = PurePosixPath(cleaned).parts
+    if cleaned.startswith("/") or (parts and len(parts[0]) == 2 and parts[0][1] == ":"):
+        raise ArchiveError("path_traversal", f"The zip has an absolute path: {name!r}.",
+                           f"zip に絶対パスがあります: {name!r}。")  # fmt: skip
+    if any(part == ".." for part in parts):
+        raise ArchiveError("path_traversal", f"The zip has a path leaving its folder: {name!r}.",
+                           f"zip にフォルダの外を指すパスがあります: {name!r}。")  # fmt: skip
+    return "/".join(p for p in parts if p not in ("", "."))
+
+
+def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None = None) -> list[ArchiveFile]:
+    """The files of a zip (those whose name ends with one of `wanted`, if given)."""
+    try:
+        archive = zipfile.ZipFile(io.BytesIO(data))
+    except (zipfile.BadZipFile, OSError, ValueError) as exc:
+        raise ArchiveError("bad_zip", f"The upload is not a readable zip file ({exc}).",
+                           f"アップロードされたファイルは読める zip ではありません ({exc})。") from exc  # fmt: skip
+    with archive:
+        members = archive.infolist()
+        if len(members) > limits.max_members:
+            raise ArchiveError(
+                "too_many_members",
+                f"The zip has {len(members)} entries; at most {limits.max_members} are accepted.",
+                f"zip の項目が {len(members)} 個あります。受け付けるのは {limits.max_members} 個までです。",
+            )
+        total = 0
+        files: list[ArchiveFile] = []
+        for info in members:
+            name = _decode_name(info)
+            path = _safe_path(name)
+            mode = info.external_attr >> 16
+            if stat.S_ISLNK(mode):
+                raise ArchiveError("link", f"The zip contains a symbolic link: {name!r}.",
+                                   f"zip にシンボリックリンクがあります: {name!r}。")  # fmt: skip
+            if info.is_dir() or not path:
+                continue
+            if wanted is not None and not path.lower().endswith(wanted):
+                continue
+            chunks: list[bytes] = []
+            kept = 0
+            try:
+                with archive.open(info) as member:
+                    while True:
+                        chunk = member.read(_CHUNK)
+                        if not chunk:
+                            break
+                        total += len(chunk)
+                        if total > limits.max_total_bytes:
+                            raise ArchiveError(
+                                "too_large_uncompressed",
+                                f"The zip unpacks to more than {limits.max_total_bytes} bytes.",
+                                f"zip を展開すると {limits.max_total_bytes} バイトを超えます。",
+                            )
+                        if kept <= limits.max_file_bytes:
+                            chunks.append(chunk)
+                            kept += len(chunk)
+            except (zipfile.BadZipFile, OSError, EOFError, ValueError, NotImplementedError) as exc:
+                if isinstance(exc, ArchiveError):
+                    raise
+                raise ArchiveError("bad_zip", f"The zip entry {name!r} is damaged ({exc}).",
+                                   f"zip の項目 {name!r} が壊れています ({exc})。") from exc  # fmt: skip
+            body = b"".join(chunks)
+            oversized = len(body) > limits.max_file_bytes
+            files.append(ArchiveFile(path, body[: limits.max_file_bytes + 1], oversized))
+        return files

@@ -1,0 +1,198 @@
+"""Who grades: the `JobRunner` protocol and its local implementation over the engine's pool.
+
+Routes only store a submission and `submit` its id; a runner claims the row, grades,
+stores the result and wakes whoever waits.  A second implementation (a distributed
+task queue, issue 6) implements the same protocol; routes do not change.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import itertools
+import logging
+import queue
+import threading
+from collections.abc import Callable
+from dataclasses import replace
+from typing import Any, Protocol
+
+import anyio.to_thread
+
+from app.services.reports import config_key
+from app.storage.files import FileStore
+from app.storage.models import STATE_DONE
+from app.storage.repository import Repository
+from grader.config import GradeConfig
+from grader.report import Diagnosis
+from grader.worker import WorkerPool, failure_report
+
+log = logging.getLogger("app.runner")
+
+
+class JobRunner(Protocol):
+    def start(self) -> None:
+        """Begin taking jobs; jobs a previous process left pending are queued again."""
+
+    def stop(self) -> None:
+        """Stop taking jobs; pending ones stay in the database for the next start."""
+
+    def submit(self, submission_id: str, priority: int) -> None:
+        """Grade a stored submission (0: a student is waiting; 1: a batch item)."""
+
+    async def wait(self, submission_id: str, timeout: float) -> bool:
+        """True once the submission is graded, False after `timeout` seconds."""
+
+    async def render_images(self, data: bytes, filename: str, config: GradeConfig) -> dict[str, bytes]:
+        """The images of one grade, drawn now (for grades stored without them)."""
+
+    async def preview(self, data: bytes, config: GradeConfig) -> tuple[bytes, str] | None:
+        """The animated preview, or None when the shader does not compile."""
+
+    def health(self) -> dict[str, Any]:
+        """Cheap facts for /healthz: the renderer and the workers' state."""
+
+
+class LocalJobRunner:
+    """Threads that feed the engine's `WorkerPool`, one per worker, highest priority first."""
+
+    def __init__(
+        self,
+        pool: WorkerPool,
+        repository: Repository,
+        files: FileStore,
+        config_for: Callable[[bool], GradeConfig],
+        batch_images: bool = False,
+    ) -> None:
+        self.pool = pool
+        self.repository = repository
+        self.files = files
+        self.config_for = config_for
+        self.batch_images = batch_images
+        self._queue: queue.PriorityQueue[tuple[int, int, str | None]] = queue.PriorityQueue()
+        self._order = itertools.count()
+        self._threads: list[threading.Thread] = []
+        self._stopping = threading.Event()
+        self._lock = threading.Lock()
+        self._waiters: dict[str, list[asyncio.Future[None]]] = {}
+        self._queued: set[str] = set()
+
+    # -- lifecycle -------------------------------------------------------------------
+    def start(self) -> None:
+        self._stopping.clear()
+        for k in range(self.pool.config.workers):
+            thread = threading.Thread(target=self._loop, name=f"grader-job-{k}", daemon=True)
+            thread.start()
+            self._threads.append(thread)
+        for submission_id, priority in self.repository.pending():
+            self.submit(submission_id, priority)
+
+    def stop(self) -> None:
+        self._stopping.set()
+        for _ in self._threads:
+            self._queue.put((-1, -1, None))
+        for thread in self._threads:
+            thread.join(timeout=0.5)
+        self._threads.clear()
+
+    # -- jobs ------------------------------------------------------------------------
+    def submit(self, submission_id: str, priority: int) -> None:
+        with self._lock:
+            if submission_id in self._queued:
+                return  # already waiting for a thread; grading it twice gives the same result anyway
+            self._queued.add(submission_id)
+        self._queue.put((priority, next(self._order), submission_id))
+
+    def queue_length(self) -> int:
+        return self._queue.qsize()
+
+    def _loop(self) -> None:
+        while not self._stopping.is_set():
+            _priority, _order, submission_id = self._queue.get()
+            if submission_id is None or self._stopping.is_set():
+                return
+            with self._lock:
+                self._queued.discard(submission_id)
+            try:
+                self._grade(submission_id)
+            except Exception:
+                log.exception("grading %s failed", submission_id)
+                if not self._stopping.is_set():
+                    self._store_failure(submission_id)
+            finally:
+                self._notify(submission_id)
+
+    def _grade(self, submission_id: str) -> None:
+        row = self.repository.claim(submission_id)
+        if row is None:
+            return
+        images = row.batch_id is None or self.batch_images
+        config = self.config_for(images)
+        outcome = self.pool.grade(row.source, row.filename, config)
+        key = config_key(config)
+        if outcome.images:
+            self.files.write_images(submission_id, key, outcome.images)
+        self.repository.store_result(submission_id, outcome.report.to_dict(), key, bool(outcome.images))
+
+    def _store_failure(self, submission_id: str) -> None:
+        row = self.repository.get_submission(submission_id)
+        if row is None or row.state == STATE_DONE:
+            return
+        config = self.config_for(False)
+        diagnosis = Diagnosis(
+            "internal_error", "error",
+            "The service could not grade this submission. This is not your mistake: tell your instructor.",
+            "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
+        )  # fmt: skip
+        report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
+        self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
+
+    # -- waiting ---------------------------------------------------------------------
+    def _notify(self, submission_id: str) -> None:
+        with self._lock:
+            futures = self._waiters.pop(submission_id, [])
+        for future in futures:
+            future.get_loop().call_soon_threadsafe(_resolve, future)
+
+    async def wait(self, submission_id: str, timeout: float) -> bool:
+        future: asyncio.Future[None] = asyncio.get_running_loop().create_future()
+        with self._lock:
+            self._waiters.setdefault(submission_id, []).append(future)
+        try:
+            row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
+            if row is None or row.state == STATE_DONE:
+                return row is not None
+            try:
+                await asyncio.wait_for(future, timeout)
+            except TimeoutError:
+                pass
+            row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
+            return row is not None and row.state == STATE_DONE
+        finally:
+            with self._lock:
+                waiting = self._waiters.get(submission_id, [])
+                if future in waiting:
+                    waiting.remove(future)
+                if not waiting:
+                    self._waiters.pop(submission_id, None)
+
+    # -- on demand -------------------------------------------------------------------
+    async def render_images(self, data: bytes, filename: str, config: GradeConfig) -> dict[str, bytes]:
+        config = replace(config, images=True, diagnose=False, strict_compiler=False)
+        outcome = await anyio.to_thread.run_sync(self.pool.grade, data, filename, config)
+        return outcome.images
+
+    async def preview(self, data: bytes, config: GradeConfig) -> tuple[bytes, str] | None:
+        return await anyio.to_thread.run_sync(self.pool.preview, data, config)
+
+    def health(self) -> dict[str, Any]:
+        info = self.pool.info
+        return {
+            "gl_renderer": info.get("gl_renderer"),
+            "gl_version": info.get("gl_version"),
+            "workers": {**self.pool.stats(), "queued_jobs": self.queue_length()},
+        }
+
+
+def _resolve(future: asyncio.Future[None]) -> None:
+    if not future.done():
+        future.set_result(None)

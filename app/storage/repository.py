@@ -1,0 +1,203 @@
+"""All reads and writes of the service's state, one short transaction each.
+
+Synchronous on purpose: routes call it through a thread, workers call it from theirs.
+Only portable SQL (no SQLite-only statements), so PostgreSQL runs the same code.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import secrets
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from sqlalchemy import case, func, select, update
+from sqlalchemy.orm import Session, defer, sessionmaker
+
+from app.storage.models import (
+    PENDING_STATES,
+    STATE_DONE,
+    STATE_QUEUED,
+    STATE_RUNNING,
+    Batch,
+    Submission,
+    utcnow,
+)
+
+
+def new_id() -> str:
+    """Unguessable: 128 random bits."""
+    return secrets.token_urlsafe(16)
+
+
+@dataclass(frozen=True)
+class NewItem:
+    filename: str
+    source: bytes
+    student: str | None = None
+    participant_id: str | None = None
+    participant_name: str | None = None
+
+
+@dataclass(frozen=True)
+class BatchCounts:
+    total: int
+    queued: int
+    running: int
+    done: int
+    passed: int
+    failed: int
+
+    @property
+    def status(self) -> str:
+        if self.done >= self.total:
+            return STATE_DONE
+        if self.running or self.done:
+            return STATE_RUNNING
+        return STATE_QUEUED
+
+
+class Repository:
+    def __init__(self, sessions: sessionmaker[Session]) -> None:
+        self.sessions = sessions
+
+    @staticmethod
+    def _submission(item: NewItem, priority: int, batch_id: str | None = None, position: int = 0) -> Submission:
+        return Submission(
+            id=new_id(),
+            filename=item.filename[:512],
+            sha256=hashlib.sha256(item.source).hexdigest(),
+            source=item.source,
+            student=(item.student or None) and item.student[:200],
+            state=STATE_QUEUED,
+            priority=priority,
+            attempts=0,
+            images_ready=False,
+            batch_id=batch_id,
+            position=position,
+            participant_id=item.participant_id,
+            participant_name=item.participant_name,
+            created_at=utcnow(),
+            updated_at=utcnow(),
+        )
+
+    def create_submission(self, item: NewItem) -> Submission:
+        row = self._submission(item, priority=0)
+        with self.sessions.begin() as session:
+            session.add(row)
+        return row
+
+    def create_batch(self, kind: str, archive_name: str | None, items: Sequence[NewItem]) -> tuple[Batch, list[str]]:
+        batch = Batch(id=new_id(), kind=kind, archive_name=archive_name, total=len(items), regrades=0,
+                      created_at=utcnow())  # fmt: skip
+        rows = [self._submission(item, 1, batch.id, k) for k, item in enumerate(items)]
+        with self.sessions.begin() as session:
+            session.add(batch)
+            session.flush()
+            session.add_all(rows)
+        return batch, [r.id for r in rows]
+
+    def get_submission(self, submission_id: str) -> Submission | None:
+        with self.sessions() as session:
+            return session.get(Submission, submission_id)
+
+    def get_batch(self, batch_id: str) -> Batch | None:
+        with self.sessions() as session:
+            return session.get(Batch, batch_id)
+
+    def claim(self, submission_id: str) -> Submission | None:
+        """Mark a queued (or interrupted) job running; None when it is done or gone."""
+        with self.sessions.begin() as session:
+            result = session.execute(
+                update(Submission)
+                .where(Submission.id == submission_id, Submission.state.in_(PENDING_STATES))
+                .values(state=STATE_RUNNING, attempts=Submission.attempts + 1, updated_at=utcnow())
+            )
+            if result.rowcount != 1:  # type: ignore[attr-defined]
+                return None
+            return session.get(Submission, submission_id)
+
+    def store_result(
+        self, submission_id: str, report: dict[str, Any], config_key: str, images_ready: bool
+    ) -> None:
+        """Write a grade: the same job run twice overwrites the same row."""
+        with self.sessions.begin() as session:
+            session.execute(
+                update(Submission)
+                .where(Submission.id == submission_id)
+                .values(
+                    state=STATE_DONE,
+                    status=str(report.get("status")),
+                    passed=bool(report.get("passed")),
+                    score=float(report.get("score") or 0.0),
+                    report=json.dumps(report, ensure_ascii=False),
+                    config_key=config_key,
+                    images_ready=images_ready,
+                    updated_at=utcnow(),
+                )
+            )
+
+    def set_images_ready(self, submission_id: str, config_key: str) -> None:
+        with self.sessions.begin() as session:
+            session.execute(
+                update(Submission)
+                .where(Submission.id == submission_id, Submission.config_key == config_key)
+                .values(images_ready=True)
+            )
+
+    def pending(self) -> list[tuple[str, int]]:
+        """Jobs a previous process left queued or running, oldest first."""
+        with self.sessions() as session:
+            rows = session.execute(
+                select(Submission.id, Submission.priority)
+                .where(Submission.state.in_(PENDING_STATES))
+                .order_by(Submission.created_at, Submission.position)
+            ).all()
+            return [(r[0], r[1]) for r in rows]
+
+    def batch_counts(self, batch_id: str) -> BatchCounts:
+        with self.sessions() as session:
+            row = session.execute(
+                select(
+                    func.count(),
+                    func.sum(case((Submission.state == STATE_QUEUED, 1), else_=0)),
+                    func.sum(case((Submission.state == STATE_RUNNING, 1), else_=0)),
+                    func.sum(case((Submission.state == STATE_DONE, 1), else_=0)),
+                    func.sum(case(((Submission.state == STATE_DONE) & Submission.passed.is_(True), 1), else_=0)),
+                ).where(Submission.batch_id == batch_id)
+            ).one()
+        total, queued, running, done, passed = (int(v or 0) for v in row)
+        return BatchCounts(total, queued, running, done, passed, done - passed)
+
+    def batch_items(self, batch_id: str) -> list[Submission]:
+        with self.sessions() as session:
+            return list(
+                session.scalars(
+                    select(Submission)
+                    .options(defer(Submission.source))
+                    .where(Submission.batch_id == batch_id)
+                    .order_by(Submission.position)
+                )
+            )
+
+    def requeue_batch(self, batch_id: str) -> list[str]:
+        """Regrade: every item back to queued (its old result stays until the new one lands)."""
+        with self.sessions.begin() as session:
+            session.execute(
+                update(Submission)
+                .where(Submission.batch_id == batch_id)
+                .values(state=STATE_QUEUED, updated_at=utcnow())
+            )
+            batch = session.get(Batch, batch_id)
+            if batch is not None:
+                batch.regrades += 1
+            ids = session.scalars(
+                select(Submission.id).where(Submission.batch_id == batch_id).order_by(Submission.position)
+            )
+            return list(ids)
+
+    def ping(self) -> bool:
+        with self.sessions() as session:
+            return session.execute(select(1)).scalar() == 1
