@@ -75,11 +75,19 @@ def create_app(
         else:
             worker_pool = pool
             if worker_pool is None:
-                pool_config = PoolConfig(workers=settings.workers, memory_limit_mb=settings.memory_limit_mb,
-                                         warm_up=settings.grade_config(images=True))  # fmt: skip
+                pool_config = PoolConfig(
+                    workers=settings.workers,
+                    memory_limit_mb=settings.memory_limit_mb,
+                    warm_up=settings.grade_config(images=True),
+                )
                 own_pool = worker_pool = await anyio.to_thread.run_sync(WorkerPool, pool_config)
-            runner = LocalJobRunner(worker_pool, repository, files, lambda images: settings.grade_config(images=images),
-                                    batch_images=settings.batch_images)  # fmt: skip
+            runner = LocalJobRunner(
+                worker_pool,
+                repository,
+                files,
+                lambda images: settings.grade_config(images=images),
+                batch_images=settings.batch_images,
+            )
         app.state.settings = settings
         app.state.instructor_token = token
         app.state.repository = repository

@@ -50,11 +50,13 @@ def _instructor(
 ) -> None:
     if credentials is None or credentials.scheme.lower() != "bearer":
         raise APIError(
-            401, "unauthorized",
+            401,
+            "unauthorized",
             "This endpoint is for instructors: send 'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>'.",
-            "教員用のエンドポイントです。'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>' を付けてください。",
+            "教員用のエンドポイントです。"
+            "'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>' を付けてください。",
             headers={"WWW-Authenticate": "Bearer"},
-        )  # fmt: skip
+        )
     if not token_matches(credentials.credentials, request.app.state.instructor_token):
         raise APIError(403, "forbidden", "The instructor token is wrong.", "教員用トークンが違います。")
 

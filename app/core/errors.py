@@ -45,9 +45,7 @@ class APIError(Exception):
 
 def not_found(what: str = "submission") -> APIError:
     names = {"submission": "提出", "batch": "バッチ", "image": "画像", "preview": "プレビュー"}
-    return APIError(
-        404, "not_found", f"No such {what}.", f"その{names.get(what, what)}は見つかりません。"
-    )
+    return APIError(404, "not_found", f"No such {what}.", f"その{names.get(what, what)}は見つかりません。")
 
 
 def too_large(limit: int, what: str = "file") -> APIError:

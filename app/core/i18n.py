@@ -38,17 +38,23 @@ UI: dict[str, dict[str, str]] = {
         "irradiance. The coefficients are in the uniform array sh: sh[0] = L00, sh[1] = L1-1, "
         "sh[2] = L10, sh[3] = L11, sh[4] = L2-2, sh[5] = L2-1, sh[6] = L20, sh[7] = L21, sh[8] = L22. "
         "Upload ggsample10.vert.",
-        "ja": "点光源 1 個のランバートの余弦則で陰影を付けているサンプルの頂点シェーダを、環境の放射照度マップの"
+        "ja": "点光源 1 個のランバートの余弦則で陰影を付けているサンプルの頂点シェーダを、"
+        "環境の放射照度マップの"
         "球面調和関数による近似で陰影を付けるように変更してください。係数は uniform 配列 sh に入っています: "
         "sh[0] = L00, sh[1] = L1-1, sh[2] = L10, sh[3] = L11, sh[4] = L2-2, sh[5] = L2-1, sh[6] = L20, "
         "sh[7] = L21, sh[8] = L22。ggsample10.vert をアップロードしてください。",
     },
     "formula_note": {
-        "en": "with the unit eye-space normal n = (x, y, z) = normalize((mg * nv).xyz); the answer is idiff = kdiff * E.",
-        "ja": "n = (x, y, z) は視点座標系の単位法線 normalize((mg * nv).xyz)。答えは idiff = kdiff * E です。",
+        "en": "with the unit eye-space normal n = (x, y, z) = normalize((mg * nv).xyz); "
+        "the answer is idiff = kdiff * E.",
+        "ja": "n = (x, y, z) は視点座標系の単位法線 normalize((mg * nv).xyz)。"
+        "答えは idiff = kdiff * E です。",
     },
     "upload_heading": {"en": "Upload your shader", "ja": "シェーダを提出"},
-    "drop": {"en": "Drop ggsample10.vert here, or choose the file", "ja": "ggsample10.vert をここにドロップするか、ファイルを選んでください"},
+    "drop": {
+        "en": "Drop ggsample10.vert here, or choose the file",
+        "ja": "ggsample10.vert をここにドロップするか、ファイルを選んでください",
+    },
     "choose": {"en": "Choose file", "ja": "ファイルを選択"},
     "student": {"en": "Name or student number (optional)", "ja": "名前または学籍番号（任意）"},
     "submit": {"en": "Grade", "ja": "採点する"},
@@ -61,7 +67,10 @@ UI: dict[str, dict[str, str]] = {
     "failed": {"en": "NOT PASSED", "ja": "不合格"},
     "score": {"en": "Score", "ja": "得点"},
     "diagnoses": {"en": "What the grader found", "ja": "採点結果の説明"},
-    "no_diagnoses": {"en": "Nothing to report: the shader matches the reference.", "ja": "指摘はありません。正解と一致しています。"},
+    "no_diagnoses": {
+        "en": "Nothing to report: the shader matches the reference.",
+        "ja": "指摘はありません。正解と一致しています。",
+    },
     "source": {"en": "Your shader", "ja": "あなたのシェーダ"},
     "frames": {"en": "Graded frames", "ja": "採点したフレーム"},
     "set": {"en": "Coefficient set", "ja": "係数セット"},
@@ -75,8 +84,14 @@ UI: dict[str, dict[str, str]] = {
         "en": "Hidden sets are graded too; their coefficients are not shown.",
         "ja": "非公開の係数セットでも採点しています。その係数は表示しません。",
     },
-    "preview": {"en": "Animation (as the course program shows it)", "ja": "アニメーション（授業のプログラムと同じ表示）"},
-    "preview_none": {"en": "No animation: the shader does not compile.", "ja": "シェーダがコンパイルできないためアニメーションはありません。"},
+    "preview": {
+        "en": "Animation (as the course program shows it)",
+        "ja": "アニメーション（授業のプログラムと同じ表示）",
+    },
+    "preview_none": {
+        "en": "No animation: the shader does not compile.",
+        "ja": "シェーダがコンパイルできないためアニメーションはありません。",
+    },
     "json": {"en": "JSON report", "ja": "JSON レポート"},
     "again": {"en": "Upload another", "ja": "もう一度提出"},
     "line": {"en": "line", "ja": "行"},
@@ -84,10 +99,16 @@ UI: dict[str, dict[str, str]] = {
     "no": {"en": "no", "ja": "×"},
     "close": {"en": "Click to close", "ja": "クリックで閉じる"},
     "status_compile_error": {"en": "The shader does not compile.", "ja": "シェーダがコンパイルできません。"},
-    "status_link_error": {"en": "The shader does not link with the program.", "ja": "シェーダがプログラムとリンクできません。"},
+    "status_link_error": {
+        "en": "The shader does not link with the program.",
+        "ja": "シェーダがプログラムとリンクできません。",
+    },
     "status_rejected": {"en": "The file was not accepted.", "ja": "ファイルを受け付けられませんでした。"},
     "status_timeout": {"en": "The shader ran too long.", "ja": "シェーダの実行が長すぎました。"},
-    "status_internal_error": {"en": "The grader failed (not your mistake).", "ja": "採点プログラムが失敗しました（あなたの誤りではありません）。"},
+    "status_internal_error": {
+        "en": "The grader failed (not your mistake).",
+        "ja": "採点プログラムが失敗しました（あなたの誤りではありません）。",
+    },
 }
 
 

@@ -52,16 +52,25 @@ def _decode_name(info: zipfile.ZipInfo) -> str:
 
 def _safe_path(name: str) -> str:
     if "\x00" in name:
-        raise ArchiveError("bad_path", f"A zip entry name contains a NUL byte: {name!r}.",
-                           f"zip の項目名に NUL 文字があります: {name!r}。")  # fmt: skip
+        raise ArchiveError(
+            "bad_path",
+            f"A zip entry name contains a NUL byte: {name!r}.",
+            f"zip の項目名に NUL 文字があります: {name!r}。",
+        )
     cleaned = name.replace("\\", "/")
     parts = PurePosixPath(cleaned).parts
     if cleaned.startswith("/") or (parts and len(parts[0]) == 2 and parts[0][1] == ":"):
-        raise ArchiveError("path_traversal", f"The zip has an absolute path: {name!r}.",
-                           f"zip に絶対パスがあります: {name!r}。")  # fmt: skip
+        raise ArchiveError(
+            "path_traversal",
+            f"The zip has an absolute path: {name!r}.",
+            f"zip に絶対パスがあります: {name!r}。",
+        )
     if any(part == ".." for part in parts):
-        raise ArchiveError("path_traversal", f"The zip has a path leaving its folder: {name!r}.",
-                           f"zip にフォルダの外を指すパスがあります: {name!r}。")  # fmt: skip
+        raise ArchiveError(
+            "path_traversal",
+            f"The zip has a path leaving its folder: {name!r}.",
+            f"zip にフォルダの外を指すパスがあります: {name!r}。",
+        )
     return "/".join(p for p in parts if p not in ("", "."))
 
 
@@ -70,8 +79,11 @@ def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None 
     try:
         archive = zipfile.ZipFile(io.BytesIO(data))
     except (zipfile.BadZipFile, OSError, ValueError) as exc:
-        raise ArchiveError("bad_zip", f"The upload is not a readable zip file ({exc}).",
-                           f"アップロードされたファイルは読める zip ではありません ({exc})。") from exc  # fmt: skip
+        raise ArchiveError(
+            "bad_zip",
+            f"The upload is not a readable zip file ({exc}).",
+            f"アップロードされたファイルは読める zip ではありません ({exc})。",
+        ) from exc
     with archive:
         members = archive.infolist()
         if len(members) > limits.max_members:
@@ -87,8 +99,11 @@ def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None 
             path = _safe_path(name)
             mode = info.external_attr >> 16
             if stat.S_ISLNK(mode):
-                raise ArchiveError("link", f"The zip contains a symbolic link: {name!r}.",
-                                   f"zip にシンボリックリンクがあります: {name!r}。")  # fmt: skip
+                raise ArchiveError(
+                    "link",
+                    f"The zip contains a symbolic link: {name!r}.",
+                    f"zip にシンボリックリンクがあります: {name!r}。",
+                )
             if info.is_dir() or not path:
                 continue
             if wanted is not None and not path.lower().endswith(wanted):
@@ -114,8 +129,11 @@ def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None 
             except (zipfile.BadZipFile, OSError, EOFError, ValueError, NotImplementedError) as exc:
                 if isinstance(exc, ArchiveError):
                     raise
-                raise ArchiveError("bad_zip", f"The zip entry {name!r} is damaged ({exc}).",
-                                   f"zip の項目 {name!r} が壊れています ({exc})。") from exc  # fmt: skip
+                raise ArchiveError(
+                    "bad_zip",
+                    f"The zip entry {name!r} is damaged ({exc}).",
+                    f"zip の項目 {name!r} が壊れています ({exc})。",
+                ) from exc
             body = b"".join(chunks)
             oversized = len(body) > limits.max_file_bytes
             files.append(ArchiveFile(path, body[: limits.max_file_bytes + 1], oversized))

@@ -16,7 +16,9 @@ from dataclasses import dataclass
 
 from app.services.archive import ArchiveFile
 
-_MOODLE = re.compile(r"^(?P<name>.+?)_(?P<id>\d+)_assign(?:submission|feedback)_(?P<plugin>[a-z]+)_(?P<rest>.*)$")
+_MOODLE = re.compile(
+    r"^(?P<name>.+?)_(?P<id>\d+)_assign(?:submission|feedback)_(?P<plugin>[a-z]+)_(?P<rest>.*)$"
+)
 _BOM = b"\xef\xbb\xbf"
 
 
@@ -133,7 +135,9 @@ def _decode(data: bytes) -> tuple[str, str, bool]:
             return body.decode(encoding), encoding, bom
         except UnicodeDecodeError:
             continue
-    raise WorksheetError("The worksheet's text encoding is not recognised.", "成績ワークシートの文字コードを判別できません。")
+    raise WorksheetError(
+        "The worksheet's text encoding is not recognised.", "成績ワークシートの文字コードを判別できません。"
+    )
 
 
 def _column(header: list[str], *names: str) -> int | None:
@@ -166,7 +170,8 @@ def fill_worksheet(
             "In Moodle: assignment > View all submissions > Grading action > Download grading worksheet "
             "(with 'Offline grading worksheet' and 'Feedback comments' enabled).",
             "Moodle の成績ワークシートではありません。'Identifier' と 'Grade' の列が必要です。"
-            "Moodle の課題 > すべての提出を表示 > 評定操作 > 評定ワークシートをダウンロード で取得してください。",
+            "Moodle の課題 > すべての提出を表示 > 評定操作 > "
+            "評定ワークシートをダウンロード で取得してください。",
         )
     fmt = fmt_grade or (lambda score, top: f"{score * top / 100.0:.2f}")
     changed = 0
@@ -192,7 +197,9 @@ def fill_worksheet(
             row.fields[index] = _Field(_quote(value, delimiter), value)
         changed += 1
     out = "".join(
-        "".join(f.raw + (row.separators[k] if k < len(row.separators) else "") for k, f in enumerate(row.fields))
+        "".join(
+            f.raw + (row.separators[k] if k < len(row.separators) else "") for k, f in enumerate(row.fields)
+        )
         + row.end
         for row in rows
     )

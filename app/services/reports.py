@@ -80,9 +80,15 @@ def feedback_line(report: dict[str, Any] | None, lang: str = "both") -> str:
 
 def gradescope_results(report: dict[str, Any], rubric: dict[str, float] | None = None) -> dict[str, Any]:
     """Gradescope's results.json: the score and one test per rubric part and per frame."""
-    rubric = rubric or report.get("engine", {}).get("config", {}).get("rubric") or {
-        "course_sets": 60.0, "hidden_sets": 30.0, "positions": 10.0,
-    }  # fmt: skip
+    rubric = (
+        rubric
+        or report.get("engine", {}).get("config", {}).get("rubric")
+        or {
+            "course_sets": 60.0,
+            "hidden_sets": 30.0,
+            "positions": 10.0,
+        }
+    )
     frames = report.get("frames", [])
     course = [f for f in frames if not f.get("hidden")]
     hidden = [f for f in frames if f.get("hidden")]
@@ -95,14 +101,14 @@ def gradescope_results(report: dict[str, Any], rubric: dict[str, float] | None =
             "score": 0.0,
             "max_score": 0.0,
             "status": "passed" if report.get("status") == "graded" else "failed",
-            "output": "\n".join(
-                f"{d['message']}\n{d['message_ja']}" for d in compile_problem
-            ) or "OK",
+            "output": "\n".join(f"{d['message']}\n{d['message_ja']}" for d in compile_problem) or "OK",
             "visibility": "visible",
         }
     )
-    parts = [("Course coefficient sets / 授業の係数セット", rubric.get("course_sets", 0.0), course),
-             ("Hidden coefficient sets / 非公開の係数セット", rubric.get("hidden_sets", 0.0), hidden)]  # fmt: skip
+    parts = [
+        ("Course coefficient sets / 授業の係数セット", rubric.get("course_sets", 0.0), course),
+        ("Hidden coefficient sets / 非公開の係数セット", rubric.get("hidden_sets", 0.0), hidden),
+    ]
     weights = sum(w for _n, w, fs in parts if fs) + (rubric.get("positions", 0.0) if frames else 0.0)
     scale = 100.0 / weights if weights else 0.0
     for name, weight, part in parts:
@@ -116,7 +122,8 @@ def gradescope_results(report: dict[str, Any], rubric: dict[str, float] | None =
                     "score": round(each if f.get("passed") else 0.0, 4),
                     "max_score": round(each, 4),
                     "status": "passed" if f.get("passed") else "failed",
-                    "output": f"max |error| {f.get('max_abs_error', 0.0):.3g}, rms {f.get('rms_error', 0.0):.3g}",
+                    "output": f"max |error| {f.get('max_abs_error', 0.0):.3g}, "
+                    f"rms {f.get('rms_error', 0.0):.3g}",
                     "visibility": "visible",
                 }
             )

@@ -8,6 +8,7 @@ task queue, issue 6) implements the same protocol; routes do not change.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import itertools
 import logging
 import queue
@@ -139,10 +140,11 @@ class LocalJobRunner:
             return
         config = self.config_for(False)
         diagnosis = Diagnosis(
-            "internal_error", "error",
+            "internal_error",
+            "error",
             "The service could not grade this submission. This is not your mistake: tell your instructor.",
             "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
-        )  # fmt: skip
+        )
         report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
         self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
 
@@ -161,10 +163,8 @@ class LocalJobRunner:
             row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
             if row is None or row.state == STATE_DONE:
                 return row is not None
-            try:
+            with contextlib.suppress(TimeoutError):
                 await asyncio.wait_for(future, timeout)
-            except TimeoutError:
-                pass
             row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
             return row is not None and row.state == STATE_DONE
         finally:

@@ -64,7 +64,9 @@ class Repository:
         self.sessions = sessions
 
     @staticmethod
-    def _submission(item: NewItem, priority: int, batch_id: str | None = None, position: int = 0) -> Submission:
+    def _submission(
+        item: NewItem, priority: int, batch_id: str | None = None, position: int = 0
+    ) -> Submission:
         return Submission(
             id=new_id(),
             filename=item.filename[:512],
@@ -89,9 +91,17 @@ class Repository:
             session.add(row)
         return row
 
-    def create_batch(self, kind: str, archive_name: str | None, items: Sequence[NewItem]) -> tuple[Batch, list[str]]:
-        batch = Batch(id=new_id(), kind=kind, archive_name=archive_name, total=len(items), regrades=0,
-                      created_at=utcnow())  # fmt: skip
+    def create_batch(
+        self, kind: str, archive_name: str | None, items: Sequence[NewItem]
+    ) -> tuple[Batch, list[str]]:
+        batch = Batch(
+            id=new_id(),
+            kind=kind,
+            archive_name=archive_name,
+            total=len(items),
+            regrades=0,
+            created_at=utcnow(),
+        )
         rows = [self._submission(item, 1, batch.id, k) for k, item in enumerate(items)]
         with self.sessions.begin() as session:
             session.add(batch)
@@ -165,7 +175,9 @@ class Repository:
                     func.sum(case((Submission.state == STATE_QUEUED, 1), else_=0)),
                     func.sum(case((Submission.state == STATE_RUNNING, 1), else_=0)),
                     func.sum(case((Submission.state == STATE_DONE, 1), else_=0)),
-                    func.sum(case(((Submission.state == STATE_DONE) & Submission.passed.is_(True), 1), else_=0)),
+                    func.sum(
+                        case(((Submission.state == STATE_DONE) & Submission.passed.is_(True), 1), else_=0)
+                    ),
                 ).where(Submission.batch_id == batch_id)
             ).one()
         total, queued, running, done, passed = (int(v or 0) for v in row)

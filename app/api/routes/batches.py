@@ -28,10 +28,17 @@ router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instru
 
 def _progress(batch: Batch, counts: BatchCounts) -> dict[str, Any]:
     return {
-        "id": batch.id, "status": counts.status, "total": counts.total, "done": counts.done,
-        "passed": counts.passed, "failed": counts.failed, "queued": counts.queued, "running": counts.running,
-        "kind": batch.kind, "regrades": batch.regrades,
-    }  # fmt: skip
+        "id": batch.id,
+        "status": counts.status,
+        "total": counts.total,
+        "done": counts.done,
+        "passed": counts.passed,
+        "failed": counts.failed,
+        "queued": counts.queued,
+        "running": counts.running,
+        "kind": batch.kind,
+        "regrades": batch.regrades,
+    }
 
 
 async def _batch(repository: Repository, batch_id: str) -> Batch:
@@ -54,14 +61,18 @@ async def create_batch(
     settings: SettingsDep,
     repository: RepositoryDep,
     runner: RunnerDep,
-    archive: Annotated[UploadFile | None, File(description="one zip (Moodle's 'Download all submissions')")] = None,
+    archive: Annotated[
+        UploadFile | None, File(description="one zip (Moodle's 'Download all submissions')")
+    ] = None,
     files: Annotated[list[UploadFile] | None, File(description="several shader files")] = None,
 ) -> JSONResponse:
     if archive is None and not files:
         raise APIError(
-            422, "invalid_request", "Missing field: send multipart field 'archive' (a zip) or 'files'.",
+            422,
+            "invalid_request",
+            "Missing field: send multipart field 'archive' (a zip) or 'files'.",
             "項目がありません。マルチパートの 'archive'（zip）または 'files' を送ってください。",
-        )  # fmt: skip
+        )
     items: list[NewItem] = []
     kind = "files"
     name = None
@@ -81,23 +92,35 @@ async def create_batch(
         total += len(data)
         if total > settings.max_archive_bytes:
             raise too_large(settings.max_archive_bytes, "upload")
-        items.append(NewItem(upload.filename or f"file-{len(items)}.vert", data[: settings.max_file_bytes + 1]))
+        items.append(
+            NewItem(upload.filename or f"file-{len(items)}.vert", data[: settings.max_file_bytes + 1])
+        )
     if not items:
         raise APIError(
-            400, "empty_batch", "The upload contains no .vert file to grade.",
+            400,
+            "empty_batch",
+            "The upload contains no .vert file to grade.",
             "採点する .vert ファイルがアップロードに含まれていません。",
-        )  # fmt: skip
+        )
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
     for submission_id in ids:
         runner.submit(submission_id, 1)
     base = str(request.base_url).rstrip("/")
     return JSONResponse(
-        {"id": batch.id, "status": "queued", "total": len(ids), "kind": kind,
-         "links": {"self": f"{base}/api/batches/{batch.id}", "events": f"{base}/api/batches/{batch.id}/events",
-                   "results_csv": f"{base}/api/batches/{batch.id}/results.csv",
-                   "results_json": f"{base}/api/batches/{batch.id}/results.json"}},
+        {
+            "id": batch.id,
+            "status": "queued",
+            "total": len(ids),
+            "kind": kind,
+            "links": {
+                "self": f"{base}/api/batches/{batch.id}",
+                "events": f"{base}/api/batches/{batch.id}/events",
+                "results_csv": f"{base}/api/batches/{batch.id}/results.csv",
+                "results_json": f"{base}/api/batches/{batch.id}/results.json",
+            },
+        },
         status_code=202,
-    )  # fmt: skip
+    )
 
 
 @router.get("/{batch_id}", summary="Progress: status, total, done, passed, failed")
@@ -106,12 +129,15 @@ async def get_batch(repository: RepositoryDep, batch_id: str) -> dict[str, Any]:
     return _progress(batch, await anyio.to_thread.run_sync(repository.batch_counts, batch_id))
 
 
-@router.get("/{batch_id}/events", summary="The same progress as server-sent events",
-            response_class=StreamingResponse)  # fmt: skip
+@router.get(
+    "/{batch_id}/events", summary="The same progress as server-sent events", response_class=StreamingResponse
+)
 async def batch_events(
-    request: Request, repository: RepositoryDep, batch_id: str,
+    request: Request,
+    repository: RepositoryDep,
+    batch_id: str,
     interval: Annotated[float, Query(ge=0.05, le=10.0)] = 0.5,
-) -> StreamingResponse:  # fmt: skip
+) -> StreamingResponse:
     batch = await _batch(repository, batch_id)
 
     async def stream() -> AsyncIterator[str]:
@@ -133,8 +159,11 @@ async def batch_events(
             await asyncio.sleep(interval)
             idle += interval
 
-    return StreamingResponse(stream(), media_type="text/event-stream",
-                             headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})  # fmt: skip
+    return StreamingResponse(
+        stream(),
+        media_type="text/event-stream",
+        headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"},
+    )
 
 
 def _rows(request: Request, items: list[Submission], lang: str) -> list[dict[str, Any]]:
@@ -163,16 +192,23 @@ Lang = Annotated[str, Query(pattern="^(ja|en|both)$", description="language of t
 
 
 @router.get("/{batch_id}/results.json", summary="One row per submission")
-async def results_json(request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both") -> JSONResponse:
+async def results_json(
+    request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both"
+) -> JSONResponse:
     batch = await _batch(repository, batch_id)
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
     return JSONResponse({**_progress(batch, counts), "results": _rows(request, items, lang)})
 
 
-@router.get("/{batch_id}/results.csv", summary="One row per submission, as CSV (UTF-8 with BOM, for Excel)",
-            response_class=Response)  # fmt: skip
-async def results_csv(request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both") -> Response:
+@router.get(
+    "/{batch_id}/results.csv",
+    summary="One row per submission, as CSV (UTF-8 with BOM, for Excel)",
+    response_class=Response,
+)
+async def results_csv(
+    request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both"
+) -> Response:
     await _batch(repository, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
     out = io.StringIO()
@@ -180,8 +216,13 @@ async def results_csv(request: Request, repository: RepositoryDep, batch_id: str
     writer = csv.DictWriter(out, fieldnames=columns, extrasaction="ignore", lineterminator="\r\n")
     writer.writeheader()
     for row in _rows(request, items, lang):
-        writer.writerow({**row, "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
-                         "score": "" if row["score"] is None else f"{row['score']:g}"})  # fmt: skip
+        writer.writerow(
+            {
+                **row,
+                "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
+                "score": "" if row["score"] is None else f"{row['score']:g}",
+            }
+        )
     return Response(
         ("\ufeff" + out.getvalue()).encode("utf-8"),
         media_type="text/csv; charset=utf-8",
@@ -189,13 +230,18 @@ async def results_csv(request: Request, repository: RepositoryDep, batch_id: str
     )
 
 
-@router.post("/{batch_id}/moodle-worksheet", summary="Moodle's grading worksheet with Grade and Feedback filled",
-             response_class=Response)  # fmt: skip
+@router.post(
+    "/{batch_id}/moodle-worksheet",
+    summary="Moodle's grading worksheet with Grade and Feedback filled",
+    response_class=Response,
+)
 async def moodle_worksheet(
-    settings: SettingsDep, repository: RepositoryDep, batch_id: str,
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    batch_id: str,
     worksheet: Annotated[UploadFile, File(description="the CSV from Moodle's 'Download grading worksheet'")],
     lang: Lang = "both",
-) -> Response:  # fmt: skip
+) -> Response:
     await _batch(repository, batch_id)
     data = await _read_limited(worksheet, settings.max_archive_bytes)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
@@ -216,7 +262,9 @@ async def moodle_worksheet(
     return Response(filled, media_type="text/csv", headers={"Content-Disposition": disposition})
 
 
-@router.post("/{batch_id}/regrade", status_code=202, summary="Grade every item again with the current settings")
+@router.post(
+    "/{batch_id}/regrade", status_code=202, summary="Grade every item again with the current settings"
+)
 async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -> dict[str, Any]:
     batch = await _batch(repository, batch_id)
     ids = await anyio.to_thread.run_sync(repository.requeue_batch, batch_id)

@@ -4,15 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import anyio.to_thread
 from fastapi import APIRouter, Request
 from fastapi.responses import HTMLResponse
 from fastapi.templating import Jinja2Templates
 
 from app.api.deps import LanguageDep, RepositoryDep
-from app.core.i18n import UI, strings
 from app.core.errors import not_found
-
-import anyio.to_thread
+from app.core.i18n import UI, strings
 
 router = APIRouter(include_in_schema=False)
 templates = Jinja2Templates(directory=str(Path(__file__).resolve().parent.parent.parent / "templates"))
@@ -33,8 +32,14 @@ async def upload_page(request: Request, lang: LanguageDep) -> HTMLResponse:
 
 
 @router.get("/s/{submission_id}", response_class=HTMLResponse)
-async def result_page(request: Request, lang: LanguageDep, repository: RepositoryDep, submission_id: str) -> HTMLResponse:
-    row = await anyio.to_thread.run_sync(repository.get_submission, submission_id) if len(submission_id) <= 40 else None
+async def result_page(
+    request: Request, lang: LanguageDep, repository: RepositoryDep, submission_id: str
+) -> HTMLResponse:
+    row = (
+        await anyio.to_thread.run_sync(repository.get_submission, submission_id)
+        if len(submission_id) <= 40
+        else None
+    )
     if row is None:
         raise not_found()
     return _page(request, "result.html", lang, submission_id=row.id, filename=row.filename)

@@ -51,13 +51,22 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
     if row.state == STATE_DONE and row.report:
         report = public_report(json.loads(row.report))
         return {
-            "id": row.id, "state": row.state, **report, "student": row.student,
-            "created_at": row.created_at.isoformat(), "links": links(request, row, report),
-        }  # fmt: skip
+            "id": row.id,
+            "state": row.state,
+            **report,
+            "student": row.student,
+            "created_at": row.created_at.isoformat(),
+            "links": links(request, row, report),
+        }
     return {
-        "id": row.id, "state": row.state, "status": row.state, "file": row.filename,
-        "student": row.student, "created_at": row.created_at.isoformat(), "links": links(request, row, None),
-    }  # fmt: skip
+        "id": row.id,
+        "state": row.state,
+        "status": row.state,
+        "file": row.filename,
+        "student": row.student,
+        "created_at": row.created_at.isoformat(),
+        "links": links(request, row, None),
+    }
 
 
 async def _get(repository: Repository, submission_id: str) -> Submission:
@@ -73,8 +82,11 @@ async def _get(repository: Repository, submission_id: str) -> Submission:
     "",
     status_code=201,
     summary="Upload a vertex shader",
-    responses={413: {"description": "file too large"}, 422: {"description": "missing field, or not passed"},
-               429: {"description": "too many uploads"}},  # fmt: skip
+    responses={
+        413: {"description": "file too large"},
+        422: {"description": "missing field, or not passed"},
+        429: {"description": "too many uploads"},
+    },
 )
 async def create_submission(
     request: Request,
@@ -85,26 +97,33 @@ async def create_submission(
     file: Annotated[UploadFile, File(description="the vertex shader, e.g. ggsample10.vert")],
     student: Annotated[str | None, Form(max_length=200, description="name or student number")] = None,
     wait: Annotated[bool, Query(description="answer when graded, with the report")] = False,
-    fail_on_error: Annotated[bool, Query(description="with wait: 422 unless it passes (for curl -f)")] = False,
+    fail_on_error: Annotated[
+        bool, Query(description="with wait: 422 unless it passes (for curl -f)")
+    ] = False,
 ) -> JSONResponse:
     client = request.client.host if request.client else "unknown"
     retry = limiter.acquire(client)
     if retry > 0:
         raise APIError(
-            429, "rate_limited",
+            429,
+            "rate_limited",
             f"Too many uploads from your address; try again in {retry:.0f} s.",
             f"アップロードが多すぎます。{retry:.0f} 秒後にもう一度試してください。",
             headers={"Retry-After": str(max(1, round(retry)))},
-        )  # fmt: skip
+        )
     data = await file.read(settings.max_file_bytes + 1)
     if len(data) > settings.max_file_bytes:
         raise too_large(settings.max_file_bytes)
-    item = NewItem(filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None)
+    item = NewItem(
+        filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None
+    )
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
     runner.submit(row.id, 0)
     if not wait:
-        return JSONResponse({"id": row.id, "state": row.state, "status": row.state,
-                             "links": links(request, row, None)}, status_code=201)  # fmt: skip
+        return JSONResponse(
+            {"id": row.id, "state": row.state, "status": row.state, "links": links(request, row, None)},
+            status_code=201,
+        )
     graded = await runner.wait(row.id, settings.timeout_s + 60.0)
     row = await _get(repository, row.id)
     body = submission_body(request, row)
@@ -128,7 +147,9 @@ async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONRespo
     return JSONResponse(gradescope_results(public_report(json.loads(row.report))))
 
 
-@router.get("/{submission_id}/source", summary="The student's own source, as text", response_class=PlainTextResponse)
+@router.get(
+    "/{submission_id}/source", summary="The student's own source, as text", response_class=PlainTextResponse
+)
 async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResponse:
     row = await _get(repository, submission_id)
     try:
@@ -138,8 +159,9 @@ async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResp
     return PlainTextResponse(text, headers={"Cache-Control": "private, max-age=3600"})
 
 
-async def _ensure_images(row: Submission, settings: SettingsDep, runner: RunnerDep, files: FileStore,
-                         repository: Repository) -> None:  # fmt: skip
+async def _ensure_images(
+    row: Submission, settings: SettingsDep, runner: RunnerDep, files: FileStore, repository: Repository
+) -> None:
     """Draw a batch item's images the first time someone looks at them."""
     if row.images_ready or row.config_key is None:
         return
@@ -155,12 +177,17 @@ async def _ensure_images(row: Submission, settings: SettingsDep, runner: RunnerD
         await anyio.to_thread.run_sync(repository.set_images_ready, row.id, fresh.config_key)
 
 
-@router.get("/{submission_id}/images/{name}.png", summary="One of the report's images",
-            response_class=FileResponse)  # fmt: skip
+@router.get(
+    "/{submission_id}/images/{name}.png", summary="One of the report's images", response_class=FileResponse
+)
 async def image(
-    settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep,
-    submission_id: str, name: str,
-) -> FileResponse:  # fmt: skip
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    runner: RunnerDep,
+    files: FilesDep,
+    submission_id: str,
+    name: str,
+) -> FileResponse:
     row = await _get(repository, submission_id)
     if row.state != STATE_DONE or not row.report or row.config_key is None:
         raise not_found("image")
@@ -176,8 +203,11 @@ async def image(
     return FileResponse(path, media_type="image/png", headers={"Cache-Control": "private, max-age=86400"})
 
 
-@router.get("/{submission_id}/preview", summary="The animated preview (WebP), drawn on first request",
-            response_class=Response)  # fmt: skip
+@router.get(
+    "/{submission_id}/preview",
+    summary="The animated preview (WebP), drawn on first request",
+    response_class=Response,
+)
 async def preview(
     settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep, submission_id: str
 ) -> Response:
@@ -197,6 +227,12 @@ async def preview(
                 else:
                     await anyio.to_thread.run_sync(write_atomic, path, result[0])
     if path.exists():
-        return FileResponse(path, media_type="image/webp", headers={"Cache-Control": "private, max-age=86400"})
-    raise APIError(404, "no_preview", "No preview: the shader does not compile.",
-                   "シェーダがコンパイルできないためプレビューはありません。")  # fmt: skip
+        return FileResponse(
+            path, media_type="image/webp", headers={"Cache-Control": "private, max-age=86400"}
+        )
+    raise APIError(
+        404,
+        "no_preview",
+        "No preview: the shader does not compile.",
+        "シェーダがコンパイルできないためプレビューはありません。",
+    )
