@@ -7,46 +7,17 @@ uvicorn process for the tests that go over the network.
 
 from __future__ import annotations
 
-import os
-import signal
-import socket
-import subprocess
-import sys
-import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
-import httpx
 import pytest
+from apphelpers import EXAMPLES, LiveServer, settings_for
 from fastapi.testclient import TestClient
 
-from app.core.config import Settings
 from app.main import create_app
 from grader.config import GradeConfig
 from grader.worker import PoolConfig, WorkerPool
-
-ROOT = Path(__file__).resolve().parents[2]
-EXAMPLES = ROOT / "examples"
-TOKEN = "instructor-test-token"
-AUTH = {"Authorization": f"Bearer {TOKEN}"}
-
-
-def settings_for(data_dir: Path, **overrides: Any) -> Settings:
-    values: dict[str, Any] = {
-        "data_dir": data_dir,
-        "instructor_token": TOKEN,
-        "database_url": None,
-        "workers": 2,
-        "timeout_s": 10.0,
-        "rate_limit_per_minute": 100000,
-        "rate_limit_burst": 100000,
-        "max_zip_bytes": 4 * 1024 * 1024,
-        "max_zip_members": 300,
-        "max_archive_bytes": 2 * 1024 * 1024,
-    }
-    values.update(overrides)
-    return Settings(**values)
 
 
 @pytest.fixture(scope="session")
@@ -93,77 +64,6 @@ def xor_source() -> bytes:
 @pytest.fixture(scope="session")
 def cosine_source() -> bytes:
     return (EXAMPLES / "wrong-cosine.vert").read_bytes()
-
-
-def wait_batch(client: TestClient | httpx.Client, batch_id: str, timeout: float = 120.0) -> dict[str, Any]:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        body: dict[str, Any] = client.get(f"/api/batches/{batch_id}", headers=AUTH).json()
-        if body["status"] == "done":
-            return body
-        time.sleep(0.1)
-    raise AssertionError(f"batch {batch_id} not done after {timeout} s")
-
-
-# -- a real server --------------------------------------------------------------------
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-class LiveServer:
-    def __init__(self, data_dir: Path, **env: str) -> None:
-        self.data_dir = data_dir
-        self.port = free_port()
-        self.url = f"http://127.0.0.1:{self.port}"
-        self.env = {
-            **os.environ,
-            "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
-            "GRADER_DATA_DIR": str(data_dir),
-            "GRADER_INSTRUCTOR_TOKEN": TOKEN,
-            "GRADER_RATE_LIMIT_PER_MINUTE": "100000",
-            "GRADER_RATE_LIMIT_BURST": "100000",
-            **env,
-        }
-        self.env.pop("DATABASE_URL", None)
-        self.process: subprocess.Popen[bytes] | None = None
-        self.log = data_dir / f"server-{self.port}.log"
-
-    def start(self, timeout: float = 60.0) -> LiveServer:
-        self.data_dir.mkdir(parents=True, exist_ok=True)
-        with self.log.open("ab") as log:
-            self.process = subprocess.Popen(
-                [sys.executable, "-m", "app", "--port", str(self.port), "--log-level", "warning"],
-                cwd=ROOT, env=self.env, stdout=log, stderr=subprocess.STDOUT,
-            )  # fmt: skip
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.process.poll() is not None:
-                raise AssertionError(f"the server exited: {self.log.read_text(errors='replace')}")
-            try:
-                if httpx.get(f"{self.url}/healthz", timeout=1.0).status_code == 200:
-                    return self
-            except httpx.HTTPError:
-                pass
-            time.sleep(0.1)
-        raise AssertionError(f"the server did not start: {self.log.read_text(errors='replace')}")
-
-    def kill(self) -> None:
-        """SIGKILL: no shutdown handler runs, as in a crash."""
-        if self.process is not None and self.process.poll() is None:
-            self.process.send_signal(signal.SIGKILL)
-            self.process.wait(timeout=10)
-
-    def stop(self) -> None:
-        if self.process is not None and self.process.poll() is None:
-            self.process.send_signal(signal.SIGINT)
-            try:
-                self.process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                self.kill()
 
 
 @pytest.fixture()

@@ -77,14 +77,20 @@ def test_the_reference_shader_is_never_served(client: TestClient, graded: dict[s
     scene = load_scene("ggsample10")
     reference = scene.read_shader(scene.reference_shader)
     body_line = next(line for line in reference.splitlines() if "sh[" in line and "=" in line)
-    for path in ("/static/../shaders/ggsample10/reference.vert", "/static/%2e%2e/shaders/ggsample10/reference.vert",
-                 "/shaders/ggsample10/reference.vert", f"/api/submissions/{graded['id']}"):  # fmt: skip
+    paths = (
+        "/static/../shaders/ggsample10/reference.vert",
+        "/static/%2e%2e/shaders/ggsample10/reference.vert",
+        "/shaders/ggsample10/reference.vert",
+        f"/api/submissions/{graded['id']}",
+    )
+    for path in paths:
         response = client.get(path)
         assert body_line not in response.text
 
 
-def test_source_endpoint_returns_the_students_text(client: TestClient, graded: dict[str, Any],
-                                                   correct_source: bytes) -> None:  # fmt: skip
+def test_source_endpoint_returns_the_students_text(
+    client: TestClient, graded: dict[str, Any], correct_source: bytes
+) -> None:
     response = client.get(f"/api/submissions/{graded['id']}/source")
     assert response.status_code == 200
     assert response.text == correct_source.decode()
@@ -221,8 +227,13 @@ def test_healthz(client: TestClient) -> None:
 
 def test_openapi_lists_the_routes(client: TestClient) -> None:
     paths = client.get("/openapi.json").json()["paths"]
-    for path in ("/api/submissions", "/api/submissions/{submission_id}", "/api/batches",
-                 "/api/batches/{batch_id}/moodle-worksheet", "/healthz"):  # fmt: skip
+    for path in (
+        "/api/submissions",
+        "/api/submissions/{submission_id}",
+        "/api/batches",
+        "/api/batches/{batch_id}/moodle-worksheet",
+        "/healthz",
+    ):
         assert path in paths
     assert client.get("/docs").status_code == 200
 
