@@ -76,6 +76,8 @@ class LocalJobRunner:
         self._lock = threading.Lock()
         self._waiters: dict[str, list[asyncio.Future[None]]] = {}
         self._queued: set[str] = set()
+        self._running: set[str] = set()
+        self._finished: dict[str, None] = {}  # recently graded ids, oldest first
 
     # -- lifecycle -------------------------------------------------------------------
     def start(self) -> None:
@@ -98,6 +100,7 @@ class LocalJobRunner:
     # -- jobs ------------------------------------------------------------------------
     def submit(self, submission_id: str, priority: int) -> None:
         with self._lock:
+            self._finished.pop(submission_id, None)
             if submission_id in self._queued:
                 return  # already waiting for a thread; grading it twice gives the same result anyway
             self._queued.add(submission_id)
@@ -113,6 +116,7 @@ class LocalJobRunner:
                 return
             with self._lock:
                 self._queued.discard(submission_id)
+                self._running.add(submission_id)
             try:
                 self._grade(submission_id)
             except Exception:
@@ -152,19 +156,29 @@ class LocalJobRunner:
     def _notify(self, submission_id: str) -> None:
         with self._lock:
             futures = self._waiters.pop(submission_id, [])
+            self._running.discard(submission_id)
+            self._finished[submission_id] = None
+            if len(self._finished) > 4096:
+                del self._finished[next(iter(self._finished))]
         for future in futures:
             future.get_loop().call_soon_threadsafe(_resolve, future)
 
     async def wait(self, submission_id: str, timeout: float) -> bool:
         future: asyncio.Future[None] = asyncio.get_running_loop().create_future()
         with self._lock:
+            if submission_id in self._finished and submission_id not in self._queued:
+                return True
+            ours = submission_id in self._queued or submission_id in self._running
             self._waiters.setdefault(submission_id, []).append(future)
         try:
-            row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
-            if row is None or row.state == STATE_DONE:
-                return row is not None
+            if not ours:  # not a job of this process: ask the database first
+                row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
+                if row is None or row.state == STATE_DONE:
+                    return row is not None
             with contextlib.suppress(TimeoutError):
                 await asyncio.wait_for(future, timeout)
+            if future.done():
+                return True
             row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
             return row is not None and row.state == STATE_DONE
         finally:

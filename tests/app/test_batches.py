@@ -18,22 +18,25 @@ BOM = b"\xef\xbb\xbf"
 # worksheet and feedback comments enabled): UTF-8 with a byte-order mark, commas,
 # fields quoted as PHP's fputcsv quotes them (when they hold a space, comma or quote),
 # "\n" line ends.  Participant 106 handed nothing in; 108 has a comma in the name.
-WORKSHEET = BOM + (
-    'Identifier,"Full name","Email address",Status,Grade,"Maximum Grade","Grade can be changed",'
-    '"Last modified (submission)","Last modified (grade)","Feedback comments"\n'
-    '"Participant 101","Aiko Tanaka",aiko@example.jp,"Submitted for grading",,100.00,Yes,'
-    '"Monday, 10 June 2024, 9:00 AM",-,\n'
-    '"Participant 102","Ben Carter",ben@example.jp,"Submitted for grading",,100.00,Yes,'
-    '"Monday, 10 June 2024, 9:05 AM",-,\n'
-    '"Participant 103","Chen Wei",chen@example.jp,"Submitted for grading",,20.00,Yes,'
-    '"Monday, 10 June 2024, 9:10 AM",-,\n'
-    '"Participant 104","Daichi Sato",daichi@example.jp,"Submitted for grading",,20.00,Yes,'
-    '"Monday, 10 June 2024, 9:15 AM",-,\n'
-    '"Participant 106","Fumi Kato",fumi@example.jp,"No submission",,100.00,Yes,-,-,\n'
-    '"Participant 107","山田 花子",hanako@example.jp,"Submitted for grading",,100.00,Yes,'
-    '"Monday, 10 June 2024, 9:20 AM",-,\n'
-    '"Participant 108","Smith, John ""JJ""",john@example.jp,"No submission",,100.00,Yes,-,-,\n'
-).encode()
+WORKSHEET = (
+    BOM
+    + (
+        'Identifier,"Full name","Email address",Status,Grade,"Maximum Grade","Grade can be changed",'
+        '"Last modified (submission)","Last modified (grade)","Feedback comments"\n'
+        '"Participant 101","Aiko Tanaka",aiko@example.jp,"Submitted for grading",,100.00,Yes,'
+        '"Monday, 10 June 2024, 9:00 AM",-,\n'
+        '"Participant 102","Ben Carter",ben@example.jp,"Submitted for grading",,100.00,Yes,'
+        '"Monday, 10 June 2024, 9:05 AM",-,\n'
+        '"Participant 103","Chen Wei",chen@example.jp,"Submitted for grading",,20.00,Yes,'
+        '"Monday, 10 June 2024, 9:10 AM",-,\n'
+        '"Participant 104","Daichi Sato",daichi@example.jp,"Submitted for grading",,20.00,Yes,'
+        '"Monday, 10 June 2024, 9:15 AM",-,\n'
+        '"Participant 106","Fumi Kato",fumi@example.jp,"No submission",,100.00,Yes,-,-,\n'
+        '"Participant 107","山田 花子",hanako@example.jp,"Submitted for grading",,100.00,Yes,'
+        '"Monday, 10 June 2024, 9:20 AM",-,\n'
+        '"Participant 108","Smith, John ""JJ""",john@example.jp,"No submission",,100.00,Yes,-,-,\n'
+    ).encode()
+)
 
 
 def moodle_zip(correct: bytes, xor: bytes, cosine: bytes) -> bytes:
