@@ -24,7 +24,7 @@
     report.diagnoses.forEach((d) => {
       const where = d.line ? " (" + t.line + " " + d.line + (d.column ? ":" + d.column : "") + ")" : "";
       const item = el("li", {class: "diagnosis " + d.severity, "data-code": d.code}, [
-        el("span", {class: "severity", text: d.severity}),
+        el("span", {class: "severity", text: t["sev_" + d.severity] || d.severity}),
         el("span", {class: "message", text: message(d) + where}),
       ]);
       if (d.detail && typeof d.detail.excerpt === "string") {
@@ -79,7 +79,7 @@
     const body = document.querySelector("#frames tbody");
     body.textContent = "";
     report.frames.forEach((f, k) => {
-      const angle = (f.angle * 180 / Math.PI).toFixed(0) + "°";
+      const angle = (((f.angle * 180 / Math.PI) % 360 + 360) % 360).toFixed(0) + "°";
       body.appendChild(el("tr", {class: f.passed ? "pass" : "fail", "data-hidden": String(f.hidden)}, [
         el("td", {text: String(k)}),
         el("td", {text: f.set}),

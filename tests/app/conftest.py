@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from apphelpers import EXAMPLES, LiveServer, settings_for
+from apphelpers import EXAMPLES, live_server_factory, settings_for
 from fastapi.testclient import TestClient
 
 from app.main import create_app
@@ -66,15 +66,4 @@ def cosine_source() -> bytes:
     return (EXAMPLES / "wrong-cosine.vert").read_bytes()
 
 
-@pytest.fixture()
-def live_server_factory(tmp_path: Path) -> Iterator[Callable[..., LiveServer]]:
-    servers: list[LiveServer] = []
-
-    def make(data_dir: Path | None = None, **env: str) -> LiveServer:
-        server = LiveServer(data_dir or tmp_path / "data", **env)
-        servers.append(server)
-        return server.start()
-
-    yield make
-    for server in servers:
-        server.stop()
+__all__ = ["live_server_factory"]

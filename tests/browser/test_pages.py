@@ -1,0 +1,97 @@
+"""A real chromium (Debian's, headless) on the pages: upload, images, diagnosis, language."""
+
+from __future__ import annotations
+
+import os
+import shutil
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+CHROMIUM = os.environ.get("GRADER_TEST_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+@pytest.fixture()
+def browser() -> Iterator[Any]:
+    if not Path(CHROMIUM).exists():
+        pytest.skip(f"chromium is not installed ({CHROMIUM}); apt-get install chromium")
+    playwright_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
+    with playwright_api.sync_playwright() as p:
+        chromium = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
+        yield chromium
+        chromium.close()
+
+
+def test_upload_see_images_diagnosis_and_switch_language(
+    browser: Any, live_server_factory: Callable[..., Any], tmp_path: Path
+) -> None:
+    server = live_server_factory()
+    context = browser.new_context(
+        locale="ja-JP",
+        extra_http_headers={"Accept-Language": "ja,en;q=0.5"},
+        viewport={"width": 1100, "height": 900},
+    )
+    page = context.new_page()
+    page.goto(server.url + "/")
+    assert page.locator("html").get_attribute("lang") == "ja"
+    assert "課題" in page.inner_text("h1")
+    assert "k1 L22" in page.inner_text(".formula")
+
+    # a wrong shader: compile error marked on the student's own source
+    page.set_input_files("#file-input", str(EXAMPLES / "wrong-xor.vert"))
+    page.fill("#student-input", "s0001")
+    page.click("#submit-button")
+    page.wait_for_url("**/s/*")
+    page.wait_for_selector("#verdict:not([hidden])", timeout=30000)
+    assert page.inner_text("#verdict-text") == "不合格"
+    diagnosis = page.locator(".diagnosis.error").first.inner_text()
+    assert "30" in diagnosis and "排他的論理和" in diagnosis
+    page.wait_for_selector("#source .line.bad")
+    assert page.locator("#source .line.bad").first.get_attribute("data-line") == "30"
+    assert "x^2" in page.locator("#source .line.bad").first.inner_text()
+
+    # switch to English on the same result
+    page.click("#lang-en")
+    page.wait_for_selector("#verdict:not([hidden])", timeout=30000)
+    assert page.locator("html").get_attribute("lang") == "en"
+    assert page.inner_text("#verdict-text") == "NOT PASSED"
+    assert "bitwise XOR" in page.locator(".diagnosis.error").first.inner_text()
+
+    # a correct shader: thumbnails of each frame, enlarged on click, and the animation
+    page.goto(server.url + "/")
+    assert page.inner_text("#submit-button") == "Grade"  # the cookie keeps English
+    page.set_input_files("#file-input", str(EXAMPLES / "ggsample10.vert"))
+    page.click("#submit-button")
+    page.wait_for_url("**/s/*")
+    page.wait_for_selector("#verdict.passed", timeout=30000)
+    assert page.inner_text("#verdict-text") == "PASSED"
+    assert "100" in page.inner_text("#score")
+    rows = page.locator("#frames tbody tr")
+    assert rows.count() == 14
+    assert page.locator("#frames tbody tr[data-hidden='true'] img").count() == 0  # hidden sets: no images
+    first = page.locator("#frames img.thumb").first
+    first.scroll_into_view_if_needed()
+    page.wait_for_function(
+        "() => { const i = document.querySelector('#frames img.thumb'); "
+        "return i && i.complete && i.naturalWidth > 0; }"
+    )
+    first.click()
+    page.wait_for_selector("#lightbox:not([hidden])")
+    assert page.locator("#lightbox-image").evaluate("i => i.getBoundingClientRect().width") > 300
+    page.click("#lightbox")
+    page.wait_for_function(
+        "() => { const i = document.getElementById('preview'); "
+        "return i && i.complete && i.naturalWidth === 320; }",
+        timeout=30000,
+    )
+    page.evaluate("window.scrollTo(0, 0)")
+    page.screenshot(path=str(tmp_path / "result-page.png"), full_page=True)
+    shot = os.environ.get("GRADER_SCREENSHOT")
+    if shot:
+        page.screenshot(path=shot, full_page=False)
+    context.close()
