@@ -161,7 +161,7 @@ def main() -> int:
             with httpx.Client(base_url=server.url, timeout=60) as http:
                 for _ in range(3):  # warm the connection and the workers' caches
                     http.post("/api/submissions?wait=true", files={"file": ("w.vert", correct)})
-                times = []
+                times, inside = [], []
                 for k in range(args.runs):
                     source = correct + f"\n// run {k}\n".encode()
                     started = time.perf_counter()
@@ -171,8 +171,12 @@ def main() -> int:
                     )
                     times.append((time.perf_counter() - started) * 1000.0)
                     response.raise_for_status()
+                    inside.append(times[-1] - float(response.json()["timings_ms"]["total"]))
                 figures["single_wait_p50_ms"] = round(statistics.median(times), 2)
                 figures["single_wait_p90_ms"] = round(percentile(times, 90), 2)
+                # the same request's own engine time, measured inside the worker: not disturbed
+                # by what else runs on the machine between the two measurements
+                figures["single_overhead_vs_own_engine_time_p50_ms"] = round(statistics.median(inside), 2)
                 figures["single_overhead_p50_ms"] = round(
                     figures["single_wait_p50_ms"] - figures["engine_in_process_p50_ms"], 2
                 )
