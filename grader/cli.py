@@ -69,9 +69,7 @@ def _grade(args: argparse.Namespace) -> int:
         from concurrent.futures import ThreadPoolExecutor
 
         with ThreadPoolExecutor(max_workers=workers) as threads:
-            reports = list(
-                threads.map(lambda item: pool.grade(item[1], item[0], config).report, inputs)
-            )
+            reports = list(threads.map(lambda item: pool.grade(item[1], item[0], config).report, inputs))
     if args.json:
         dicts = [r.to_dict() for r in reports]
         print(json.dumps(dicts[0] if len(dicts) == 1 else dicts, ensure_ascii=False, indent=2))

@@ -53,8 +53,14 @@ def _hint(text: str) -> tuple[str, str]:
     return ("", "")
 
 
-def _compile_diagnosis(message: CompilerMessage, source: ShaderSource) -> Diagnosis:
+def _compile_diagnosis(
+    message: CompilerMessage, source: ShaderSource, also_on: list[int] | None = None
+) -> Diagnosis:
     hint_en, hint_ja = _hint(message.text)
+    if also_on:
+        listed = ", ".join(str(line) for line in also_on)
+        hint_en += f" (The same error is on line{'s' if len(also_on) > 1 else ''} {listed}.)"
+        hint_ja += f"（同じエラーが {listed} 行目にもあります。）"
     where = f"Line {message.line}" if message.line else "Shader"
     where_ja = f"{message.line} 行目" if message.line else "シェーダ"
     if message.column:
@@ -87,13 +93,43 @@ def _non_ascii_diagnoses(source: ShaderSource) -> list[Diagnosis]:
     return found
 
 
+# Mesa repeats the consequences of one mistake on every enclosing expression.
+_CASCADE = ("operands to arithmetic operators must be numeric", "type mismatch")
+_MAX_ERRORS = 8
+
+
+def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage, list[int]]]:
+    """Each distinct error once, with the other lines it recurs on, without the
+    follow-on errors Mesa adds for every expression enclosing the first."""
+    errors = [m for m in messages if m.severity == "error"]
+    roots: dict[str, tuple[CompilerMessage, list[int]]] = {}
+    for message in errors:
+        if any(message.text.startswith(c) for c in _CASCADE):
+            continue
+        if message.text in roots:
+            first, others = roots[message.text]
+            if message.line and message.line != first.line and message.line not in others:
+                others.append(message.line)
+        else:
+            roots[message.text] = (message, [])
+    covered = {m.line for m, others in roots.values()} | {
+        line for _, others in roots.values() for line in others
+    }
+    for message in errors:  # a follow-on error alone on its line is the only clue there
+        if message.line not in covered:
+            covered.add(message.line)
+            roots[f"{message.line}:{message.text}"] = (message, [])
+    ordered = sorted(roots.values(), key=lambda item: (item[0].line or 0, item[0].column or 0))
+    return ordered[:_MAX_ERRORS]
+
+
 def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) -> CompileResult:
     text = source.compiler_text()
     stage = compile_stage(scene.student_stage, text)
     messages = parse_log(stage.log)
     warnings = [_compile_diagnosis(m, source) for m in messages if m.severity != "error" and m.line]
     if not stage.ok:
-        errors = [_compile_diagnosis(m, source) for m in messages if m.severity == "error"]
+        errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages)]
         if not errors:
             errors = [_compile_diagnosis(CompilerMessage("error", stage.log.strip()), source)]
         return CompileResult(

@@ -41,6 +41,7 @@ class Evidence:
     probe_units: Array  # (9, vertices, 3): output with sh[j] = (1, 1, 1)
     probe_sh9: Array | None  # output with only sh[9] set; None if sh[9] is not active
     kdiff: Array  # (3,)
+    tolerance: float
     position_tolerance: float
     pasted_candidates: dict[str, Array]  # course set name -> reference at the probe angle
 
@@ -56,7 +57,8 @@ def _explains(outputs: Array, model: Array, reference: Array) -> bool:
 
 def diagnose(ev: Evidence) -> list[Diagnosis]:
     found: list[Diagnosis] = []
-    failing = [r for r in ev.results if not r.passed]
+    # Frames that fail on their colours, not only on gl_Position.
+    failing = [r for r in ev.results if not r.passed and r.max_abs_error > ev.tolerance]
     found += _non_finite(ev)
     found += _position(ev)
     found += _uses_sh9(ev)
@@ -72,6 +74,11 @@ def diagnose(ev: Evidence) -> list[Diagnosis]:
         model = ev.alternatives.get(code)
         if model is not None and _explains(ev.outputs, model, ev.reference):
             return [*found, _MODEL_MESSAGES[code]()]
+    clamped = ev.alternatives.get("clamped")
+    # Clamping changes only the few vertices where the irradiance is negative, so it is
+    # judged by the largest error, as frames are, not by the RMS.
+    if clamped is not None and np.nanmax(np.abs(ev.outputs - clamped)) <= ev.tolerance:
+        return [*found, _MODEL_MESSAGES["clamped"]()]
     scale = _scale(ev)
     if scale:
         return found + scale
@@ -101,10 +108,10 @@ def _non_finite(ev: Evidence) -> list[Diagnosis]:
     return [
         Diagnosis(
             "non_finite", "error",
-            f"{count} output values are NaN or infinite (first: vertex {vertex} in set "
+            f"{count} vertex outputs are NaN or infinite (first: vertex {vertex} in set "
             f"{ev.results[frame].set}). Look for a division by zero, normalize() of a zero "
             "vector, or sqrt/pow of a negative number.",
-            f"{count} 個の出力が NaN または無限大です（最初は {ev.results[frame].set} の頂点 "
+            f"{count} 個の頂点の出力が NaN または無限大です（最初は {ev.results[frame].set} の頂点 "
             f"{vertex}）。0 による除算、零ベクトルの normalize()、負の数の sqrt/pow を"
             "確認してください。",
             detail={"count": count, "frame": frame, "vertex": vertex},
@@ -281,6 +288,15 @@ _MODEL_MESSAGES = {
         "The irradiance already contains all incoming light: drop the point-light term.",
         "出力が SH 放射照度に点光源の余弦 max(dot(n, l), 0) を掛けたものになっています。"
         "放射照度はすべての入射光を含んでいるので、点光源の項は取り除いてください。",
+    ),
+    "clamped": lambda: Diagnosis(
+        "clamped", "error",
+        "The output is the expected irradiance clamped at zero. The assignment grades the "
+        "formula itself, which is slightly negative for some environments and normals "
+        "(the order-2 approximation rings): remove the max(..., 0).",
+        "出力が期待される放射照度を 0 で打ち切ったものになっています。課題は式そのものを"
+        "採点します。2 次までの近似は環境と法線によってはわずかに負になります。"
+        "max(..., 0) を取り除いてください。",
     ),
     "normal_space": lambda: Diagnosis(
         "normal_space", "error",

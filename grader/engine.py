@@ -229,9 +229,7 @@ class Engine:
         report.status = "graded"
         timer("scoring")
         if config.diagnose:
-            evidence = self._evidence(scene, sets, frames, probes, captured, reference, inputs)
-            evidence.results = results
-            evidence.position_tolerance = config.position_tolerance
+            evidence = self._evidence(scene, sets, probes, captured, reference, inputs, results, config)
             report.diagnoses += diagnose(evidence)
             timer("diagnosis")
         images: dict[str, bytes] = {}
@@ -244,13 +242,14 @@ class Engine:
         self,
         scene: Scene,
         sets: tuple[CoefficientSet, ...],
-        frames: list[Frame],
         probes: list[Frame],
         captured: Captured,
         reference: Array,
         inputs: list[VertexInputs],
+        results: list[FrameResult],
+        config: GradeConfig,
     ) -> Evidence:
-        graded = len(frames)
+        graded = len(inputs)
         outputs = captured.outputs[:graded].astype(np.float64)
         probe_out = captured.outputs[graded:].astype(np.float64)
         kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
@@ -260,11 +259,9 @@ class Engine:
             cosine = [lambert_point(scene, template, i) / kdiff for i in inputs]
             alternatives["template_unchanged"] = np.stack(cosine) * kdiff
             alternatives["point_light_term"] = reference * np.stack(cosine)
+            alternatives["clamped"] = np.maximum(reference, 0.0)
             alternatives["normal_space"] = np.stack(
-                [
-                    kdiff * slide_irradiance(i.model_normals, f.coefficients)
-                    for i, f in zip(inputs, frames, strict=True)
-                ]
+                [kdiff * slide_irradiance(i.model_normals, i.frame.coefficients) for i in inputs]
             )
         probe_inputs = VertexInputs(inputs[0].mesh, probes[0], self.touched)
         pasted = {
@@ -273,7 +270,7 @@ class Engine:
             if not s.hidden
         }
         return Evidence(
-            results=[],
+            results=results,
             outputs=outputs,
             reference=reference,
             alternatives=alternatives,
@@ -282,7 +279,8 @@ class Engine:
             probe_units=probe_out[1:10],
             probe_sh9=probe_out[10] if len(probes) > 10 else None,
             kdiff=kdiff,
-            position_tolerance=0.0,
+            tolerance=config.tolerance,
+            position_tolerance=config.position_tolerance,
             pasted_candidates=pasted,
         )
 

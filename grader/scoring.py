@@ -32,7 +32,8 @@ def score_frame(
     else:
         max_rgb = rms_rgb = np.full(3, np.inf)
     w = np.maximum(np.abs(reference_clip[:, 3:4]), 1e-12)
-    pos_error = np.abs(position.astype(np.float64) - reference_clip)[finite] / w[finite]
+    placed = np.isfinite(position).all(axis=1)
+    pos_error = np.abs(position.astype(np.float64) - reference_clip)[placed] / w[placed]
     position_error = float(pos_error.max()) if pos_error.size else float("inf")
     max_error = float(max_rgb.max())
     passed = non_finite == 0 and max_error <= config.tolerance and position_error <= config.position_tolerance

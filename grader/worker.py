@@ -53,19 +53,19 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) 
     except Exception as exc:
         conn.send(("failed", f"{type(exc).__name__}: {exc}"))
         return
-    conn.send(("ready", {**engine.info, "pid": os.getpid()}))
-    while True:
-        try:
+    try:
+        conn.send(("ready", {**engine.info, "pid": os.getpid()}))
+        while True:
             job = conn.recv()
-        except (EOFError, OSError):
-            return
-        if job is None:
-            return
-        kind, data, filename, config = job
-        if kind == "grade":
-            conn.send(("done", engine.grade(data, filename, config)))
-        else:
-            conn.send(("done", engine.preview(data, config)))
+            if job is None:
+                return
+            kind, data, filename, config = job
+            if kind == "grade":
+                conn.send(("done", engine.grade(data, filename, config)))
+            else:
+                conn.send(("done", engine.preview(data, config)))
+    except (EOFError, OSError):
+        return  # the pool closed or gave up on this worker
 
 
 class _Worker:
@@ -146,6 +146,7 @@ class WorkerPool:
         self.completed = 0
         self.busy = 0
         self.replacement_errors: list[str] = []
+        self._starting: list[threading.Thread] = []
         workers = [_Worker(self._mp, self.config) for _ in range(self.config.workers)]
         for worker in workers:
             worker.wait_ready()
@@ -190,7 +191,9 @@ class WorkerPool:
                 self._idle.put(fresh)
                 return
 
-        threading.Thread(target=start, name="grader-worker-restart", daemon=True).start()
+        thread = threading.Thread(target=start, name="grader-worker-restart", daemon=True)
+        self._starting.append(thread)
+        thread.start()
 
     def _run(
         self, kind: str, data: bytes, filename: str, config: GradeConfig
@@ -241,6 +244,8 @@ class WorkerPool:
 
     def close(self) -> None:
         self._closed = True
+        for thread in self._starting:
+            thread.join(timeout=_READY_TIMEOUT_S)
         while True:
             try:
                 worker = self._idle.get_nowait()
