@@ -9,6 +9,7 @@ the shader.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import moderngl
@@ -153,19 +154,9 @@ class SceneRenderer:
             self._slots.append(_ReferenceSlot(clip, colour, vao))
         return self._slots[k]
 
-    def draw_images(
-        self,
-        program: moderngl.Program | None,
-        arrays: ProgramArrays | None,
-        frames: list[Frame],
-        reference: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None,
-    ) -> tuple[list[NDArray[np.float32]], list[NDArray[np.float32]]]:
-        """Images of each frame, (h, w, 3) each: the program's, and the reference's drawn
-        from per-vertex (clip positions, colours) when given.  Either list may be empty."""
-        count = len(frames)
-        student_tiles = count if program is not None and arrays is not None else 0
-        reference_tiles = count if reference is not None else 0
-        fbo = self._atlas(student_tiles + reference_tiles)
+    def _draw_tiles(self, count: int, draw: Callable[[int], None]) -> list[NDArray[np.float32]]:
+        """Clear an atlas, call draw(k) with tile k's viewport set, read it all back once."""
+        fbo = self._atlas(count)
         fbo.use()
         r, g, b, a = self.scene.clear_color
         fbo.clear(r, g, b, a, depth=1.0)
@@ -174,24 +165,42 @@ class SceneRenderer:
             flags |= moderngl.CULL_FACE
             self.ctx.cull_face = self.scene.cull_face
         self.ctx.enable_only(flags)
-        if program is not None and arrays is not None:
-            for k, frame in enumerate(frames):
-                self.ctx.viewport = self._tile(k)
-                self.set_uniforms(program, frame)
-                arrays.triangles.render(moderngl.TRIANGLES)
-        if reference is not None:
-            clips, colours = reference
-            for k in range(count):
-                slot = self._reference_slot(k)
-                slot.clip.write(np.ascontiguousarray(clips[k], dtype="f4").tobytes())
-                slot.colour.write(np.ascontiguousarray(colours[k], dtype="f4").tobytes())
-                self.ctx.viewport = self._tile(student_tiles + k)
-                slot.vao.render(moderngl.TRIANGLES)
+        for k in range(count):
+            self.ctx.viewport = self._tile(k)
+            draw(k)
         w, h = fbo.size
-        atlas = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
-        atlas = atlas.reshape(h, w, 4)
-        tiles = [self._cut(atlas, t) for t in range(student_tiles + reference_tiles)]
-        return tiles[:student_tiles], tiles[student_tiles:]
+        atlas = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32).reshape(h, w, 4)
+        return [self._cut(atlas, k) for k in range(count)]
+
+    def draw_images(
+        self, program: moderngl.Program, arrays: ProgramArrays, frames: list[Frame]
+    ) -> list[NDArray[np.float32]]:
+        """What the course program's window shows for each frame: (h, w, 3) each."""
+
+        def draw(k: int) -> None:
+            self.set_uniforms(program, frames[k])
+            arrays.triangles.render(moderngl.TRIANGLES)
+
+        return self._draw_tiles(len(frames), draw)
+
+    def draw_vertex_colours(
+        self, clips: NDArray[np.floating], colours: NDArray[np.floating]
+    ) -> list[NDArray[np.float32]]:
+        """Images of per-vertex clip positions and colours, (frames, vertices, 4 | 3), drawn
+        through a pass-through vertex shader and the scene's own fragment shader.
+
+        For a vertex-stage assignment the student's image is this, drawn from the values
+        transform feedback captured: the fixed fragment shader sees exactly what the
+        student's vertex shader produced, and the reference goes the same way.
+        """
+
+        def draw(k: int) -> None:
+            slot = self._reference_slot(k)
+            slot.clip.write(np.ascontiguousarray(clips[k], dtype="f4").tobytes())
+            slot.colour.write(np.ascontiguousarray(colours[k], dtype="f4").tobytes())
+            slot.vao.render(moderngl.TRIANGLES)
+
+        return self._draw_tiles(len(clips), draw)
 
     def _tile(self, index: int) -> tuple[int, int, int, int]:
         w, h = self.size

@@ -57,6 +57,7 @@ def _fibonacci_sphere(count: int) -> NDArray[np.float64]:
 
 
 _CHECK_NORMALS = _fibonacci_sphere(4096)
+_L00_IRRADIANCE = 0.886227  # k4: the irradiance of L00 = 1, the same in every direction
 
 
 def min_irradiance(coefficients: NDArray[np.float64]) -> float:
@@ -78,18 +79,13 @@ def hidden_sets(count: int, seed: int) -> tuple[CoefficientSet, ...]:
             power = rng.uniform(0.2, 2.0) * rng.dirichlet([2.0, 2.0, 2.0]) * 3.0
             coefficients += np.outer(sh_basis_order2(direction[None, :])[0], power)
         # Truncated to order 2, a light's irradiance rings slightly negative opposite
-        # it; lift the constant term until the whole sphere is lit.
-        floor = min_irradiance(coefficients)
-        if floor < 0.02:
-            coefficients[0] += (0.02 - floor) / slide_irradiance(np.array([[0.0, 0.0, 1.0]]), _unit_l00())[0]
+        # it; lift the constant term until the darkest direction gets 2 % of the peak.
+        irradiance = slide_irradiance(_CHECK_NORMALS, coefficients)
+        shortfall = 0.02 * float(irradiance.max()) - float(irradiance.min())
+        if shortfall > 0:
+            coefficients[0] += shortfall / _L00_IRRADIANCE
         # Bring the brightest direction into the course probes' range (about 0.6 to 2.3).
         peak = float(slide_irradiance(_CHECK_NORMALS, coefficients).max())
         coefficients *= rng.uniform(0.8, 2.2) / peak
         out.append(CoefficientSet(f"hidden-{seed}-{index}", coefficients, hidden=True))
     return tuple(out)
-
-
-def _unit_l00() -> NDArray[np.float64]:
-    c = np.zeros((9, 3))
-    c[0] = 1.0
-    return c

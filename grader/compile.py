@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import moderngl
 
-from grader.gl import LinkFailed, compile_stage, link_program
+from grader.gl import LinkFailed, compile_stage, link_program, uncached
 from grader.glsl_log import CompilerMessage, parse_log
 from grader.report import Diagnosis
 from grader.scene import Scene
@@ -124,7 +124,7 @@ def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage,
 
 
 def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) -> CompileResult:
-    text = source.compiler_text()
+    text = uncached(source.compiler_text())
     stage = compile_stage(scene.student_stage, text)
     messages = parse_log(stage.log)
     warnings = [_compile_diagnosis(m, source) for m in messages if m.severity != "error" and m.line]

@@ -32,7 +32,7 @@ from grader.mesh import Mesh, icosphere, load_obj
 from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
 from grader.scene import Effect, Scene, load_scene
-from grader.scoring import rubric_score, score_frame
+from grader.scoring import rubric_score, score_frame, submission_passed
 from grader.source import RejectedSource, decode_shader
 
 Array = NDArray[np.float64]
@@ -140,7 +140,7 @@ class Engine:
             frames = [frame_at(scene, i / fps, sets, config.image_size) for i in range(count)]
             pictures: list[NDArray[np.uint8]] = []
             for start in range(0, count, _PREVIEW_CHUNK):
-                images, _ = renderer.draw_images(program, arrays, frames[start : start + _PREVIEW_CHUNK])
+                images = renderer.draw_images(program, arrays, frames[start : start + _PREVIEW_CHUNK])
                 pictures += [to_display(image) for image in images]
             return encode_animation(pictures, round(1000 / fps))
         except UniformError:
@@ -224,7 +224,7 @@ class Engine:
             for k, f in enumerate(frames)
         ]
         report.frames = results
-        report.passed = all(r.passed for r in results)
+        report.passed = submission_passed(results, config.position_tolerance)
         report.score = rubric_score(results, config.rubric, config.position_tolerance)
         report.status = "graded"
         timer("scoring")
@@ -234,7 +234,7 @@ class Engine:
             timer("diagnosis")
         images: dict[str, bytes] = {}
         if config.images:
-            images = self._images(program, arrays, renderer, frames, reference, clip, report, config)
+            images = self._images(renderer, frames, captured, reference, clip, report, config)
             timer("images")
         return GradeOutcome(report, images)
 
@@ -286,17 +286,21 @@ class Engine:
 
     def _images(
         self,
-        program: moderngl.Program,
-        arrays: ProgramArrays,
         renderer: SceneRenderer,
         frames: list[Frame],
+        captured: Captured,
         reference: Array,
         clip: Array,
         report: GradeReport,
         config: GradeConfig,
     ) -> dict[str, bytes]:
         """Images of every frame, scored; only the course frames' images are shown."""
-        students, references = renderer.draw_images(program, arrays, frames, (clip, reference))
+        count = len(frames)
+        tiles = renderer.draw_vertex_colours(
+            np.concatenate([captured.positions[:count], clip]),
+            np.concatenate([captured.outputs[:count], reference]),
+        )
+        students, references = tiles[:count], tiles[count:]
         images: dict[str, bytes] = {}
         for k, frame in enumerate(frames):
             error = channel_max(np.abs(students[k] - references[k]))

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+import itertools
+import os
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -61,6 +63,21 @@ def _gl_library() -> ctypes.CDLL:
 class StageLog:
     ok: bool
     log: str
+
+
+_NONCE = itertools.count()
+
+
+def uncached(source: str) -> str:
+    """The source with a unique comment after its last line.
+
+    Mesa's shader cache skips the compiler for a source it has seen and returns an
+    empty info log, which would hide the warnings of a shader graded before.  A
+    unique trailing comment defeats that cache only: the compiled code is the same,
+    so the driver's cache of generated machine code still serves resubmissions, and
+    no line number of the student's file moves.
+    """
+    return f"{source}\n// grader {os.getpid()}-{next(_NONCE)}\n"
 
 
 def compile_stage(stage: str, source: str) -> StageLog:

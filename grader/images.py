@@ -29,8 +29,11 @@ def channel_max(image: NDArray[np.float32]) -> NDArray[np.float32]:
 
 
 def to_display(image: NDArray[np.float32]) -> NDArray[np.uint8]:
-    finite = np.nan_to_num(image, nan=1.0, posinf=1.0, neginf=0.0)
-    return np.clip(np.rint(finite * 255.0), 0, 255).astype(np.uint8)
+    """Clamp to [0, 1] and quantize as an 8-bit window would; NaN shows as white."""
+    clamped = np.clip(image, 0.0, 1.0)
+    if not np.isfinite(clamped).all():
+        clamped = np.nan_to_num(clamped, nan=1.0)
+    return (clamped * 255.0 + 0.5).astype(np.uint8)
 
 
 def _png_chunk(kind: bytes, data: bytes) -> bytes:

@@ -36,7 +36,9 @@ def score_frame(
     pos_error = np.abs(position.astype(np.float64) - reference_clip)[placed] / w[placed]
     position_error = float(pos_error.max()) if pos_error.size else float("inf")
     max_error = float(max_rgb.max())
-    passed = non_finite == 0 and max_error <= config.tolerance and position_error <= config.position_tolerance
+    # A frame passes on its colours; gl_Position is judged apart (the rubric's
+    # "positions" part), so a shader that only moves vertices is told exactly that.
+    passed = non_finite == 0 and max_error <= config.tolerance
     return FrameResult(
         set=frame.label,
         set_index=frame.set_index,
@@ -50,6 +52,11 @@ def score_frame(
         position_error=position_error,
         passed=passed,
     )
+
+
+def submission_passed(frames: list[FrameResult], position_tolerance: float) -> bool:
+    """Every frame's colours right and gl_Position left as mc * pv everywhere."""
+    return bool(frames) and all(f.passed and f.position_error <= position_tolerance for f in frames)
 
 
 def rubric_score(frames: list[FrameResult], rubric: Rubric, position_tolerance: float) -> float:

@@ -1,0 +1,66 @@
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from grader.coefficients import hidden_sets, load_coefficient_sets, min_irradiance
+from grader.frames import angle_at, frame_at, graded_frames, set_shown_at
+from grader.scene import load_scene, scene_files
+from grader.transforms import cofactor_normal_matrix, look_at, perspective, rotate_y
+
+SCENE = load_scene("ggsample10")
+SETS = load_coefficient_sets(SCENE.folder / SCENE.coefficients)
+
+
+def test_scene_file_describes_the_course_program() -> None:
+    assert SCENE.viewport == (640, 480)
+    assert SCENE.clear_color == (0.1, 0.2, 0.3, 0.0)
+    assert SCENE.camera.eye == (0.0, 1.0, 2.3)
+    assert SCENE.projection.fovy == 0.5 and SCENE.projection.near == 1.0
+    assert [e.kind for e in SCENE.effects] == ["sh_irradiance"]
+    assert "ggsample10" in scene_files()
+
+
+def test_timeline_two_turns_and_one_set_per_second() -> None:
+    assert set_shown_at(SCENE, 0.99) == 0 and set_shown_at(SCENE, 1.0) == 1
+    assert set_shown_at(SCENE, 19.5) == 9
+    assert angle_at(SCENE, 5.0) == pytest.approx(2 * np.pi)  # one turn in 5 s
+    frames = graded_frames(SCENE, SETS)
+    assert [f.set_index for f in frames] == list(range(10))
+    assert frames[3].angle == pytest.approx(4 * np.pi * 0.35)  # mid-second of set 3
+    assert frame_at(SCENE, 3.5, SETS).angle == pytest.approx(frames[3].angle)
+
+
+def test_sh9_is_what_follows_in_memory() -> None:
+    frames = graded_frames(SCENE, SETS)
+    assert frames[0].sh.shape == (10, 3)
+    assert np.array_equal(frames[0].sh[9], SETS[1].coefficients[0])
+    assert np.array_equal(frames[9].sh[9], SETS[0].coefficients[0])
+
+
+def test_matrices() -> None:
+    view = look_at([0, 1, 2.3], [0, 0, 0], [0, 1, 0])
+    eye_origin = view @ np.array([0, 1, 2.3, 1.0])
+    assert np.allclose(eye_origin, [0, 0, 0, 1])
+    target = view @ np.array([0, 0, 0, 1.0])
+    assert target[0] == pytest.approx(0) and target[1] == pytest.approx(0) and target[2] < 0
+    p = perspective(0.5, 4 / 3, 1, 15)
+    near_point = p @ np.array([0, 0, -1, 1.0])
+    assert near_point[2] / near_point[3] == pytest.approx(-1.0)
+    mw = view @ rotate_y(0.7)
+    assert np.allclose(cofactor_normal_matrix(mw)[:3, :3], mw[:3, :3])  # rigid: the rotation
+    scaled = mw @ np.diag([2.0, 2.0, 2.0, 1.0])
+    cof = cofactor_normal_matrix(scaled)[:3, :3]
+    assert np.allclose(cof, np.linalg.det(scaled[:3, :3]) * np.linalg.inv(scaled[:3, :3]).T)
+
+
+def test_hidden_sets_are_seeded_plausible_and_unlike_the_course() -> None:
+    a, b = hidden_sets(4, 123), hidden_sets(4, 123)
+    assert all(np.array_equal(x.coefficients, y.coefficients) for x, y in zip(a, b, strict=True))
+    c = hidden_sets(4, 124)
+    assert not np.allclose(a[0].coefficients, c[0].coefficients)
+    for s in hidden_sets(50, 9):
+        floor = min_irradiance(s.coefficients)
+        assert floor >= 0.0  # physically plausible: lit from every direction
+        assert s.hidden and np.isfinite(s.coefficients).all()
+        assert min(np.abs(s.coefficients - course.coefficients).max() for course in SETS) > 0.05
