@@ -11,6 +11,7 @@ import hashlib
 import time
 import traceback
 from collections import Counter
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -82,6 +83,7 @@ class Engine:
         self._renderers: dict[tuple[str, str, tuple[int, int]], SceneRenderer] = {}
         self._meshes: dict[tuple[str, str], Mesh] = {}
         self.touched: Counter[str] = Counter()  # which reference inputs were computed
+        self._threads = ThreadPoolExecutor(max_workers=2, thread_name_prefix="grader-images")
 
     @property
     def info(self) -> dict[str, str]:
@@ -301,22 +303,26 @@ class Engine:
             np.concatenate([captured.outputs[:count], reference]),
         )
         students, references = tiles[:count], tiles[count:]
-        images: dict[str, bytes] = {}
-        for k, frame in enumerate(frames):
+
+        def pictures(k: int) -> tuple[float | None, dict[str, bytes]]:
             error = channel_max(np.abs(students[k] - references[k]))
-            report.frames[k] = _with_image_error(report.frames[k], error)
-            if frame.hidden:
-                continue
-            images[f"student-{k}"] = encode_png(to_display(students[k]))
-            images[f"reference-{k}"] = encode_png(to_display(references[k]))
-            images[f"difference-{k}"] = encode_png(difference_map(error, config.tolerance))
+            finite = error[np.isfinite(error)]
+            largest = float(finite.max()) if finite.size else None
+            if frames[k].hidden:
+                return largest, {}
+            return largest, {
+                f"student-{k}": encode_png(to_display(students[k])),
+                f"reference-{k}": encode_png(to_display(references[k])),
+                f"difference-{k}": encode_png(difference_map(error, config.tolerance)),
+            }
+
+        # numpy and zlib release the GIL: the frames' pictures are made on two threads.
+        images: dict[str, bytes] = {}
+        for k, (largest, made) in enumerate(self._threads.map(pictures, range(count))):
+            report.frames[k] = replace(report.frames[k], image_max_abs_error=largest)
+            images.update(made)
         report.images = sorted(images)
         return images
-
-
-def _with_image_error(result: FrameResult, error: NDArray[np.float32]) -> FrameResult:
-    finite = error[np.isfinite(error)]
-    return replace(result, image_max_abs_error=float(finite.max()) if finite.size else None)
 
 
 def _probe_frames(

@@ -147,9 +147,11 @@ class WorkerPool:
         self.busy = 0
         self.replacement_errors: list[str] = []
         self._starting: list[threading.Thread] = []
+        self._live: set[_Worker] = set()
         workers = [_Worker(self._mp, self.config) for _ in range(self.config.workers)]
         for worker in workers:
             worker.wait_ready()
+            self._live.add(worker)
             self._idle.put(worker)
         self.info: dict[str, Any] = dict(workers[0].info) if workers else {}
 
@@ -158,6 +160,11 @@ class WorkerPool:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+    def worker_pids(self) -> list[int]:
+        """The process ids of the live workers, idle or busy."""
+        with self._lock:
+            return sorted(w.process.pid for w in self._live if w.process.pid is not None)
 
     def stats(self) -> dict[str, Any]:
         return {
@@ -177,6 +184,7 @@ class WorkerPool:
         worker.kill()
         with self._lock:
             self.restarts += 1
+            self._live.discard(worker)
 
         def start() -> None:
             for _attempt in range(3):
@@ -188,6 +196,8 @@ class WorkerPool:
                 except WorkerError as exc:
                     self.replacement_errors.append(str(exc))
                     continue
+                with self._lock:
+                    self._live.add(fresh)
                 self._idle.put(fresh)
                 return
 

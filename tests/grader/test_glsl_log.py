@@ -56,8 +56,7 @@ def test_nvidia_form() -> None:
 
 def test_glslang_and_apple_forms() -> None:
     log = (
-        "ERROR: 0:12: 'x' : undeclared identifier\n"
-        "WARNING: ggsample10.vert:3: '' : extension not supported\n"
+        "ERROR: 0:12: 'x' : undeclared identifier\nWARNING: ggsample10.vert:3: '' : extension not supported\n"
     )
     first, second = parse_log(log)
     assert (first.severity, first.line, first.text) == ("error", 12, "'x' : undeclared identifier")

@@ -1,0 +1,100 @@
+"""`python -m grader`, run as the tools that depend on it run it: a real subprocess."""
+
+from __future__ import annotations
+
+import io
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+from PIL import Image
+
+ROOT = Path(__file__).resolve().parents[2]
+CORPUS = Path(__file__).parent / "corpus"
+GOOD = CORPUS / "correct_helper_function.vert"
+BAD = CORPUS / "scale_no_kdiff.vert"
+
+
+def run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "grader", *args], cwd=ROOT, capture_output=True, text=True, timeout=120
+    )
+
+
+def test_grade_json_one_file_is_an_object_with_the_contract_fields() -> None:
+    done = run("grade", str(GOOD), "--json")
+    assert done.returncode == 0, done.stderr
+    report = json.loads(done.stdout)
+    assert isinstance(report, dict)
+    for key in ("file", "status", "passed", "score", "diagnoses", "frames", "timings_ms"):
+        assert key in report
+    assert report["status"] == "graded" and report["passed"] is True and report["score"] == 100
+    frame = report["frames"][0]
+    for key in ("set", "hidden", "angle", "max_abs_error", "rms_error", "non_finite", "passed"):
+        assert key in frame
+    assert sum(f["hidden"] for f in report["frames"]) == 4
+
+
+def test_grade_json_several_files_is_an_array_in_input_order_and_exit_1() -> None:
+    done = run("grade", str(BAD), str(GOOD), "--json")
+    assert done.returncode == 1
+    reports = json.loads(done.stdout)
+    assert [Path(r["file"]).name for r in reports] == [BAD.name, GOOD.name]
+    assert [r["passed"] for r in reports] == [False, True]
+    diagnosis = reports[0]["diagnoses"][0]
+    assert set(diagnosis) >= {"code", "severity", "message", "message_ja", "line"}
+    assert diagnosis["code"] == "scale"
+
+
+def test_readable_report_by_default() -> None:
+    done = run("grade", str(BAD))
+    assert done.returncode == 1
+    assert "FAILED" in done.stdout and "scale" in done.stdout and "1.25" in done.stdout
+
+
+def test_usage_and_missing_file_exit_2() -> None:
+    assert run("grade").returncode == 2
+    assert run("nonsense").returncode == 2
+    missing = run("grade", "does-not-exist.vert")
+    assert missing.returncode == 2 and "cannot read" in missing.stderr
+    assert run("grade", str(GOOD), "--scene", "no-such-scene").returncode == 2
+
+
+def test_timeout_option(tmp_path: Path) -> None:
+    done = run("grade", str(CORPUS / "slow_loop.vert"), "--timeout", "1", "--json")
+    assert done.returncode == 1
+    assert json.loads(done.stdout)["status"] == "timeout"
+
+
+def test_mesh_option_grades_on_the_course_bunny(bunny_path: Path) -> None:
+    done = run("grade", str(GOOD), "--mesh", str(bunny_path), "--json")
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["passed"] is True
+
+
+def test_render_writes_pngs_and_an_animated_preview(tmp_path: Path) -> None:
+    done = run("render", str(GOOD), "--out", str(tmp_path), "--size", "160", "120")
+    assert done.returncode == 0, done.stderr
+    names = {p.name for p in tmp_path.iterdir()}
+    assert {"student-0.png", "reference-0.png", "difference-0.png", "preview.webp"} <= names
+    assert not any(name.startswith(".") for name in names)  # no temporary files left
+    student = Image.open(tmp_path / "student-0.png")
+    assert student.size == (160, 120)
+    difference = Image.open(tmp_path / "difference-0.png")
+    assert difference.size[0] == 160 and difference.size[1] > 120  # with its legend strip
+    preview = Image.open(io.BytesIO((tmp_path / "preview.webp").read_bytes()))
+    # 10 s at 10 frames per second; the encoder merges identical neighbours, and a
+    # sphere turning under eye-space light looks the same until the set changes.
+    durations = []
+    for index in range(preview.n_frames):
+        preview.seek(index)
+        durations.append(preview.info["duration"])
+    assert preview.n_frames >= 10 and sum(durations) == 10_000
+
+
+def test_scenes_lists_effects() -> None:
+    done = run("scenes", "--json")
+    assert done.returncode == 0
+    scenes = {s["name"]: s for s in json.loads(done.stdout)}
+    assert [e["kind"] for e in scenes["ggsample10"]["effects"]] == ["sh_irradiance"]
