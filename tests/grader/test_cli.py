@@ -84,13 +84,14 @@ def test_render_writes_pngs_and_an_animated_preview(tmp_path: Path) -> None:
     difference = Image.open(tmp_path / "difference-0.png")
     assert difference.size[0] == 160 and difference.size[1] > 120  # with its legend strip
     preview = Image.open(io.BytesIO((tmp_path / "preview.webp").read_bytes()))
-    # 10 s at 10 frames per second; the encoder merges identical neighbours, and a
-    # sphere turning under eye-space light looks the same until the set changes.
-    durations = []
+    # 100 frames (10 s at 10 per second); the encoder merges identical neighbours, and a
+    # sphere turning under eye-space light looks the same until the set changes, so
+    # at least the ten sets must show as distinct pictures.
+    pictures = set()
     for index in range(preview.n_frames):
         preview.seek(index)
-        durations.append(preview.info["duration"])
-    assert preview.n_frames >= 10 and sum(durations) == 10_000
+        pictures.add(preview.convert("RGB").tobytes())
+    assert 10 <= preview.n_frames <= 100 and len(pictures) >= 10
 
 
 def test_scenes_lists_effects() -> None:
