@@ -13,8 +13,9 @@ import sys
 from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
-from grader.config import GradeConfig
+from grader.config import GradeConfig, Rubric
 from grader.errors import GraderError
 from grader.report import GradeReport
 from grader.scene import load_scene, scene_files
@@ -22,8 +23,33 @@ from grader.scene import load_scene, scene_files
 EXIT_PASSED, EXIT_FAILED, EXIT_ERROR = 0, 1, 2
 
 
+def parse_rubric(text: str) -> Rubric:
+    """`course=60,hidden=30,positions=10` (any subset; the rest keep their defaults)."""
+    names = {"course": "course_sets", "hidden": "hidden_sets", "positions": "positions"}
+    weights: dict[str, float] = {}
+    for part in filter(None, (p.strip() for p in text.split(","))):
+        key, _, value = part.partition("=")
+        if key not in names:
+            raise argparse.ArgumentTypeError(f"unknown rubric part {key!r}; use {', '.join(names)}")
+        try:
+            weights[names[key]] = float(value)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(f"rubric weight {value!r} is not a number") from exc
+        if weights[names[key]] < 0:
+            raise argparse.ArgumentTypeError("rubric weights cannot be negative")
+    return Rubric(**weights)
+
+
 def _config(args: argparse.Namespace) -> GradeConfig:
-    config = GradeConfig(scene=args.scene, timeout_s=args.timeout, images=False)
+    config = GradeConfig(
+        scene=args.scene,
+        timeout_s=args.timeout,
+        images=False,
+        hidden_sets=args.hidden,
+        hidden_seed=args.seed,
+        extra_angles=tuple(args.angles),
+        rubric=args.rubric,
+    )
     if args.mesh:
         config = replace(config, mesh=Path(args.mesh).resolve())
     return config
@@ -106,7 +132,7 @@ def _write_atomic(path: Path, data: bytes) -> None:
 
 
 def _scenes(args: argparse.Namespace) -> int:
-    rows = []
+    rows: list[dict[str, Any]] = []
     for name in scene_files():
         scene = load_scene(name)
         rows.append(
@@ -141,6 +167,16 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--scene", default="ggsample10", help="scene to grade against")
         p.add_argument("--mesh", help="Wavefront OBJ to grade on instead of the scene's mesh")
         p.add_argument("--timeout", type=float, default=10.0, help="seconds per submission")
+        p.add_argument("--hidden", type=int, default=GradeConfig.hidden_sets, help="hidden sets")
+        p.add_argument("--seed", type=int, default=GradeConfig.hidden_seed, help="seed of the hidden sets")
+        p.add_argument(
+            "--angles", type=float, nargs="*", default=[], metavar="RAD",
+            help="extra model angles (radians) at which every course set is graded too",
+        )  # fmt: skip
+        p.add_argument(
+            "--rubric", type=parse_rubric, default=Rubric(),
+            help="weights, e.g. course=60,hidden=30,positions=10",
+        )  # fmt: skip
 
     grade = commands.add_parser("grade", help="grade shader files")
     grade.add_argument("files", nargs="+", metavar="FILE")

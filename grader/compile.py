@@ -123,6 +123,29 @@ def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage,
     return ordered[:_MAX_ERRORS]
 
 
+_VERSION = re.compile(r"^\s*#\s*version\s+(\d+)", re.MULTILINE)
+MACOS_MAX_VERSION = 410  # Apple's OpenGL stops at 4.1
+
+
+def version_warnings(source: ShaderSource) -> list[Diagnosis]:
+    """A #version above 4.1 compiles here (Mesa offers 4.5) but not on macOS."""
+    match = _VERSION.search(source.text)
+    if match is None or int(match.group(1)) <= MACOS_MAX_VERSION:
+        return []
+    line = source.text[: match.start(1)].count("\n") + 1
+    return [
+        Diagnosis(
+            "portability", "warning",
+            f"Line {line}: #version {match.group(1)} is accepted here, but macOS supports at "
+            "most #version 410: the course program would not run there. Keep '#version 410 core'.",
+            f"{line} 行目: #version {match.group(1)} はここでは通りますが、macOS は "
+            "#version 410 までです。授業のプログラムが動きません。'#version 410 core' のままに"
+            "してください。",
+            line=line,
+        )
+    ]  # fmt: skip
+
+
 def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) -> CompileResult:
     text = uncached(source.compiler_text())
     stage = compile_stage(scene.student_stage, text)
@@ -145,7 +168,7 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
         return CompileResult(
             "link_error", None, exc.log, messages, [_link_diagnosis(exc.log, scene), *warnings]
         )
-    return CompileResult("ok", program, stage.log, messages, warnings)
+    return CompileResult("ok", program, stage.log, messages, warnings + version_warnings(source))
 
 
 def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:

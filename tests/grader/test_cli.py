@@ -99,3 +99,18 @@ def test_scenes_lists_effects() -> None:
     assert done.returncode == 0
     scenes = {s["name"]: s for s in json.loads(done.stdout)}
     assert [e["kind"] for e in scenes["ggsample10"]["effects"]] == ["sh_irradiance"]
+
+
+def test_seed_hidden_count_angles_and_rubric_options() -> None:
+    done = run(
+        "grade", str(BAD), "--json", "--hidden", "2", "--seed", "5", "--angles", "0.3", "1.1",
+        "--rubric", "course=50,hidden=50,positions=0",
+    )  # fmt: skip
+    report = json.loads(done.stdout)
+    assert sum(f["hidden"] for f in report["frames"]) == 2
+    assert len(report["frames"]) == 10 + 2 + 2 * 10  # course, hidden, course again per angle
+    assert {round(f["angle"], 6) for f in report["frames"]} >= {0.3, 1.1}
+    assert report["score"] == 0.0
+    other_seed = json.loads(run("grade", str(BAD), "--json", "--hidden", "2", "--seed", "6").stdout)
+    assert other_seed["frames"][10]["max_abs_error"] != report["frames"][10]["max_abs_error"]
+    assert run("grade", str(BAD), "--rubric", "bogus=3").returncode == 2

@@ -95,3 +95,20 @@ void main(void) { idiff = 0.8 * 0.886227 * sh[0]; gl_Position = mc * pv; }
     assert report.status == "graded"
     assert not report.passed
     assert "term_mismatch" in report.codes  # it is wrong, but graded, not an error
+
+
+def test_strict_compiler_warns_where_mesa_is_lenient(engine) -> None:  # type: ignore[no-untyped-def]
+    # A stray ';' after a function body: Mesa accepts it, glslang (and stricter drivers) do not.
+    text = CORRECT.rstrip() + ";\n"
+    report = engine.grade(text.encode(), "semi.vert", GradeConfig(images=False)).report
+    assert report.passed  # graded as Mesa runs it...
+    warning = next(d for d in report.diagnoses if d.code == "portability")
+    assert warning.severity == "warning" and warning.line == len(text.rstrip("\n").split("\n"))
+
+
+def test_version_above_macos_limit_is_a_portability_warning(engine) -> None:  # type: ignore[no-untyped-def]
+    text = CORRECT.replace("#version 410 core", "#version 450 core")
+    report = engine.grade(text.encode(), "v450.vert", CONFIG).report
+    assert report.passed
+    (warning,) = [d for d in report.diagnoses if d.code == "portability"]
+    assert warning.line == 1 and "410" in warning.message and "macOS" in warning.message_ja
