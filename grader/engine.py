@@ -29,7 +29,7 @@ from grader.errors import GraderError
 from grader.frames import Frame, frame_at, graded_frames, make_frame
 from grader.gl import create_gl_context, gl_info
 from grader.images import channel_max, difference_map, encode_animation, encode_png, to_display
-from grader.mesh import Mesh, icosphere, load_obj
+from grader.mesh import Mesh, blob, icosphere, load_obj
 from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
 from grader.scene import Effect, Scene, load_scene
@@ -63,6 +63,8 @@ def scene_mesh(scene: Scene, override: Path | None = None) -> Mesh:
     spec = scene.mesh
     if spec.kind == "sphere":
         return icosphere(spec.subdivisions, spec.radius)
+    if spec.kind == "blob":
+        return blob(spec.subdivisions, spec.radius, spec.bumpiness)
     if spec.path is None:
         raise GraderError(f"scene {scene.name}: an obj mesh needs a path")
     return load_obj(scene.folder / spec.path)

@@ -90,7 +90,7 @@ def difference_map(error: NDArray[np.float32], tolerance: float) -> NDArray[np.u
 def _legend(width: int, tolerance: float) -> NDArray[np.uint8]:
     height = 28
     strip = Image.new("RGB", (width, height), (255, 255, 255))
-    margin = 8
+    margin = 18  # room for the end labels
     ramp_values = np.logspace(np.log10(HEAT_RANGE[0]), np.log10(HEAT_RANGE[1]), width - 2 * margin)
     ramp = heat_colours(ramp_values)[None, :, :].repeat(10, axis=0)
     strip.paste(Image.fromarray(ramp), (margin, 2))

@@ -139,3 +139,22 @@ def icosphere(subdivisions: int = 4, radius: float = 0.5) -> Mesh:
         unit.astype(np.float32),
         np.array(faces, dtype=np.uint32),
     )
+
+
+@lru_cache(maxsize=8)
+def blob(subdivisions: int = 4, radius: float = 0.5, bumpiness: float = 0.12) -> Mesh:
+    """A sphere with smooth bumps: its normals still cover every direction, and unlike a
+    sphere it visibly turns in the animated preview, as the course's bunny does."""
+    sphere = icosphere(subdivisions, 1.0)
+    unit = sphere.normals.astype(np.float64)
+    x, y, z = unit[:, 0], unit[:, 1], unit[:, 2]
+    bumps = np.sin(3.0 * x + 1.0) * np.cos(2.0 * y - 0.5) * np.sin(4.0 * z + 0.3)
+    positions = unit * (radius * (1.0 + bumpiness * bumps))[:, None]
+    normals = _smooth_normals(positions, sphere.triangles)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    return Mesh(
+        f"blob{subdivisions}",
+        positions.astype(np.float32),
+        normals.astype(np.float32),
+        sphere.triangles,
+    )

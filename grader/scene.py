@@ -25,9 +25,10 @@ class _Frozen(BaseModel):
 
 
 class MeshSpec(_Frozen):
-    kind: Literal["sphere", "obj"]
+    kind: Literal["sphere", "blob", "obj"]
     subdivisions: int = 4
     radius: float = 0.5
+    bumpiness: float = 0.12  # for "blob"
     path: str | None = None  # for "obj", relative to the scene's folder
 
 

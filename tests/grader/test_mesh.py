@@ -44,3 +44,16 @@ def test_icosphere_spreads_normals_evenly() -> None:
     probes /= np.linalg.norm(probes, axis=1, keepdims=True)
     best = (probes @ sphere.normals.T.astype(np.float64)).max(axis=1)
     assert np.degrees(np.arccos(best.min())) < 3.0
+
+
+def test_default_blob_covers_every_direction_and_is_not_round() -> None:
+    from grader.mesh import blob
+
+    mesh = blob(4, 0.5, 0.12)
+    radii = np.linalg.norm(mesh.positions, axis=1)
+    assert radii.max() / radii.min() > 1.15  # it visibly turns, unlike a sphere
+    rng = np.random.default_rng(3)
+    probes = rng.normal(size=(500, 3))
+    probes /= np.linalg.norm(probes, axis=1, keepdims=True)
+    best = (probes @ mesh.normals.T.astype(np.float64)).max(axis=1)
+    assert np.degrees(np.arccos(best.min())) < 6.0
