@@ -57,6 +57,9 @@ class GradeConfig:
     rubric: Rubric = field(default_factory=Rubric)
 
     def to_dict(self) -> dict[str, Any]:
+        """The settings a report may show a student: no seed, no coefficients, no paths."""
         data = asdict(self)
-        data["mesh"] = str(self.mesh) if self.mesh else None
+        del data["hidden_seed"]  # with the seed, anyone could regenerate the hidden sets
+        data["extra_sets"] = [name for name, _ in self.extra_sets]
+        data["mesh"] = self.mesh.name if self.mesh else None
         return data

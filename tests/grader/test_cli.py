@@ -114,3 +114,12 @@ def test_seed_hidden_count_angles_and_rubric_options() -> None:
     other_seed = json.loads(run("grade", str(BAD), "--json", "--hidden", "2", "--seed", "6").stdout)
     assert other_seed["frames"][10]["max_abs_error"] != report["frames"][10]["max_abs_error"]
     assert run("grade", str(BAD), "--rubric", "bogus=3").returncode == 2
+
+
+def test_report_never_reveals_the_hidden_seed_or_coefficients() -> None:
+    done = run("grade", str(GOOD), "--json", "--seed", "987654321")
+    assert "987654321" not in done.stdout
+    report = json.loads(done.stdout)
+    assert "hidden_seed" not in report["engine"]["config"]
+    hidden = [f for f in report["frames"] if f["hidden"]]
+    assert [f["set"] for f in hidden] == ["hidden #1", "hidden #2", "hidden #3", "hidden #4"]
