@@ -87,6 +87,7 @@ def normalize_directions(directions: ArrayLike) -> tuple[FloatArray, NDArray[np.
     scale[degenerate] = 1.0
     scaled = v / scale
     norm = np.sqrt(np.einsum("...i,...i->...", scaled, scaled))[..., None]
+    norm[degenerate] = 1.0  # scaled is (0, 0, 0) there and stays so
     return scaled / norm, degenerate
 
 

@@ -15,6 +15,7 @@ from grader.sh.basis import (
     clamped_cosine_coefficients,
     coefficient_name,
     kernel_energy_fraction,
+    normalize_directions,
     real_sh,
     real_sh_angles,
     sh_count,
@@ -213,6 +214,9 @@ def test_slide_constants() -> None:
 
 
 def test_zero_direction_gets_the_spherical_mean() -> None:
+    unit, degenerate = normalize_directions(np.array([[0.0, 0.0, 0.0], [0.0, -0.0, 2.0]]))
+    assert unit.tolist() == [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+    assert degenerate.tolist() == [True, False]
     y = real_sh(np.zeros((2, 3)), 4)
     assert np.isfinite(y).all()
     assert np.all(y[:, 0] == Y00)
