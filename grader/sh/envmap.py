@@ -109,21 +109,28 @@ class EnvMap:
 
 
 def inspect_pixels(pixels: NDArray[np.floating]) -> PixelReport:
-    """Counts of NaN, ±inf and negative values, and the first non-finite one."""
-    nan = np.isnan(pixels)
-    posinf = np.isposinf(pixels)
-    neginf = np.isneginf(pixels)
-    bad = nan | posinf | neginf
+    """Counts of NaN, ±inf and negative values, and the first non-finite one.
+
+    Works through (H, W, C) pixels a block of rows at a time, so checking a 4096×2048
+    map needs a few MiB of masks rather than four full-size ones.
+    """
+    height = pixels.shape[0]
+    step = max(1, (1 << 20) // max(1, pixels[0].size))
+    nan = posinf = neginf = negative = 0
     first: tuple[int, int, int] | None = None
-    if bad.any():
-        flat = int(np.argmax(bad.reshape(-1)))
-        r, c, ch = np.unravel_index(flat, pixels.shape)
-        first = (int(r), int(c), int(ch))
-    with np.errstate(invalid="ignore"):
-        negative = int(np.count_nonzero(pixels < 0))
-    return PixelReport(
-        int(pixels.size), int(nan.sum()), int(posinf.sum()), int(neginf.sum()), negative, first
-    )
+    for r0 in range(0, height, step):
+        block = pixels[r0 : r0 + step]
+        block_nan = int(np.count_nonzero(np.isnan(block)))
+        block_pos = int(np.count_nonzero(np.isposinf(block)))
+        block_neg = int(np.count_nonzero(np.isneginf(block)))
+        nan, posinf, neginf = nan + block_nan, posinf + block_pos, neginf + block_neg
+        with np.errstate(invalid="ignore"):
+            negative += int(np.count_nonzero(block < 0))
+        if first is None and block_nan + block_pos + block_neg:
+            flat = int(np.argmax(~np.isfinite(block).reshape(-1)))
+            r, c, ch = np.unravel_index(flat, block.shape)
+            first = (int(r) + r0, int(c), int(ch))
+    return PixelReport(int(pixels.size), nan, posinf, neginf, negative, first)
 
 
 def require_finite(envmap: EnvMap) -> PixelReport:
