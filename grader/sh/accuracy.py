@@ -212,7 +212,7 @@ def large_map_cost(height: int, order: int) -> tuple[float, float, float]:
 def plot_error_vs_order(results: Sequence[EnvResult], path: Path) -> None:
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(9.0, 4.0), dpi=100, layout="constrained")
+    fig = Figure(figsize=(11.0, 4.2), dpi=100, layout="constrained")
     ax_mean, ax_max = fig.subplots(1, 2, sharey=True)
     for r in results:
         orders = [o.order for o in r.orders]
@@ -224,7 +224,7 @@ def plot_error_vs_order(results: Sequence[EnvResult], path: Path) -> None:
         ax.set_xlabel("SH order L")
         ax.set_title(title)
         ax.grid(True, which="major", alpha=0.3)
-    ax_max.legend(fontsize=6, loc="upper right")
+    ax_max.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
     fig.savefig(path)
 
 
@@ -258,8 +258,8 @@ def plot_sun_share(rows: Sequence[tuple[float, float, float, float]], path: Path
     fig = Figure(figsize=(6.4, 4.0), dpi=100, layout="constrained")
     ax = fig.subplots()
     share = [100 * r[0] for r in rows]
-    ax.plot(share, [100 * r[1] for r in rows], "o-", label="mean relative error")
-    ax.plot(share, [100 * r[2] for r in rows], "s-", label="max relative error")
+    ax.semilogy(share, [100 * r[1] for r in rows], "o-", label="mean relative error")
+    ax.semilogy(share, [100 * r[2] for r in rows], "s-", label="max relative error")
     ax.axhline(1.0, color="grey", lw=0.8, ls=":")
     ax.set_xlabel("share of the sun in the total radiant power (%)")
     ax.set_ylabel("error at L = 2 (%)")
@@ -345,7 +345,7 @@ def write_report(
         "Relative error: |E_L − E| / E per normal and channel, where E ≥ 1% of its "
         "maximum, which leaves out only dark regions ("
         + ", ".join(
-            f"{r.label}: {100 * r.relative_share:.0f}% covered"
+            f"{r.label}: {100 * r.relative_share:.1f}% covered"
             for r in results
             if r.relative_share < 1.0
         )
@@ -353,23 +353,7 @@ def write_report(
         "",
         "## What holds and what breaks",
         "",
-        "* **The classic claim holds for soft light.**  The clamped cosine keeps 99.22% "
-        "(127/128) of its energy in degrees 0..2, so the order-2 irradiance of a smooth "
-        "environment is within about 1% on average.  There are no natural HDR light "
-        "probes in this repository, so the stand-ins for natural light are (a) a "
-        "procedural sky gradient over a ground plane with a soft glow and (b) the course's "
-        "ten coefficient sets (Debevec's probes as Ramamoorthi & Hanrahan projected them) "
-        "turned back into maps.  The latter are band-limited to order 2 by construction: "
-        "for them L ≥ 2 is exact up to quadrature (the table shows ~1e-5 %), and L = 0, 1 "
-        "show what dropping those bands costs on real probes' low frequencies.",
-        "* **It breaks for a small bright sun.**  A sun's irradiance has a kink at the "
-        "terminator that no finite order represents: at L = 2 the band-limited irradiance "
-        "of a delta light is 3/32 (9.4%) of the peak too high at the terminator, 1/16 "
-        "(6.25%) too high at the peak, and dips to −19/480 (−3.96%) of the peak at "
-        "cos γ = −8/15; the maximum error falls only slowly with L (the kink), and the "
-        "relative error on the dark side is unbounded.  Adding a sun to a sky raises the "
-        "order-2 error with its share of the power (table below: past about 10% of the "
-        "power the mean error is over 1%, past about 60% E₂ goes negative).",
+        *_findings(results, share_rows),
         "",
         "## Mean relative error (%)",
         "",
@@ -455,6 +439,76 @@ def write_report(
     path = out / "accuracy.md"
     path.write_text("\n".join(lines), encoding="utf-8")
     return path
+
+
+def _order(r: EnvResult, order: int) -> OrderResult | None:
+    return next((o for o in r.orders if o.order == order), None)
+
+
+def _findings(
+    results: Sequence[EnvResult], share_rows: Sequence[tuple[float, float, float, float]]
+) -> list[str]:
+    """The two bullets of the report's summary, with this run's own numbers."""
+    soft = [r for r in results if r.source.startswith("sky:") and "sun_power" not in r.source]
+    course = [r for r in results if r.source.startswith("course:")]
+    measured = ""
+    if soft:
+        o2, o1 = _order(soft[0], 2), _order(soft[0], 1)
+        if o2 and o1:
+            measured = (
+                f"  Measured here for the soft sky: mean {_pct(o2.mean_rel)}%, max "
+                f"{_pct(o2.max_rel)}% at L = 2 (L = 1: mean {_pct(o1.mean_rel)}%)."
+            )
+    course_text = ""
+    if course:
+        high = [o for r in course for o in r.orders if o.order >= 2]
+        low1 = [o.mean_rel for r in course for o in r.orders if o.order == 1]
+        negative = [
+            f"{r.label} ({_pct(o.min_over_peak)}%)"
+            for r in course
+            if (o := _order(r, 2)) and o.min_over_peak < 0
+        ]
+        course_text = (
+            "  The course's sets are band-limited to order 2 by construction, so for them "
+            "L ≥ 2 leaves only the quadrature floor (mean ≤ "
+            f"{_pct(max(o.mean_rel for o in high))}%, "
+            f"max ≤ {_pct(max(o.max_rel for o in high))}%), "
+            f"and L = 1 shows what dropping band 2 costs on real probes' low frequencies "
+            f"(mean {_pct(min(low1))}–{_pct(max(low1))}%)."
+            if high and low1
+            else ""
+        )
+        if negative:
+            course_text += (
+                "  Even so, the order-2 irradiance of some course sets dips below zero "
+                "somewhere on the sphere (minimum over the peak): " + ", ".join(negative) + "."
+            )
+    share_text = ""
+    if share_rows:
+        over = next((100 * r[0] for r in share_rows if r[1] > 0.01), None)
+        below = next((100 * r[0] for r in share_rows if r[3] < 0), None)
+        parts = []
+        if over is not None:
+            parts.append(f"from a {over:.0f}% share the mean error is over 1%")
+        if below is not None:
+            parts.append(f"from {below:.0f}% the order-2 irradiance goes negative")
+        share_text = "  Adding a sun to a sky raises the order-2 error with its share of the "
+        share_text += "power (table below" + (": " + ", ".join(parts) if parts else "") + ")."
+    return [
+        "* **The classic claim holds for soft light.**  The clamped cosine keeps 99.22% "
+        "(127/128) of its energy in degrees 0..2, so the order-2 irradiance of a smooth "
+        "environment is within about 1% on average.  There are no natural HDR light "
+        "probes in this repository, so the stand-ins for natural light are (a) a "
+        "procedural sky gradient over a ground plane with a soft glow and (b) the course's "
+        "ten coefficient sets (Debevec's probes as Ramamoorthi & Hanrahan projected them) "
+        "turned back into maps." + measured + course_text,
+        "* **It breaks for a small bright sun.**  A sun's irradiance has a kink at the "
+        "terminator that no finite order represents: at L = 2 the band-limited irradiance "
+        "of a delta light is 3/32 (9.4%) of the peak too high at the terminator, 1/16 "
+        "(6.25%) too high at the peak, and dips to −19/480 (−3.96%) of the peak at "
+        "cos γ = −8/15; the maximum error falls only slowly with L (the kink), and the "
+        "relative error on the dark side is unbounded." + share_text,
+    ]
 
 
 def _floor(results: Sequence[EnvResult]) -> str:
