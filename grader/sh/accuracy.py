@@ -220,6 +220,7 @@ def plot_error_vs_order(results: Sequence[EnvResult], path: Path) -> None:
         ax_mean.semilogy(orders, [max(o.mean_rel, 1e-9) for o in r.orders], style, label=r.label)
         ax_max.semilogy(orders, [max(o.max_rel, 1e-9) for o in r.orders], style, label=r.label)
     for ax, title in ((ax_mean, "mean relative error"), (ax_max, "max relative error")):
+        title += " (fraction; dotted: 1%)"
         ax.axhline(0.01, color="grey", lw=0.8, ls=":")
         ax.set_xlabel("SH order L")
         ax.set_title(title)
@@ -368,7 +369,7 @@ def write_report(
         "## Lowest order-L irradiance over the sphere, over the peak (%)",
         "",
         "Negative: the band-limited irradiance rings below zero "
-        "(`irradiance.irradiance_minimum`, located to about 1e-7 rad).",
+        "(`irradiance.irradiance_minimum`, located to about 1e-6 rad).",
         "",
     ]
     lines += _table(results, lambda o: _pct(o.min_over_peak))

@@ -172,7 +172,7 @@ def irradiance_minimum(
     """Lowest E over the sphere: a Fibonacci lattice, then shrinking caps around the best.
 
     Each refining round samples 400 directions in a cap around the best so far and
-    shrinks the cap fourfold, so the located minimum is good to about 1e-7 rad
+    shrinks the cap fourfold, so the located minimum is good to about 1e-6 rad
     after the default rounds; the value can only decrease from the lattice's.
     """
     c, _ = _coefficient_matrix(coefficients)

@@ -78,7 +78,12 @@ def test_project_env_reads_files_and_reports_bad_ones(
 
 
 def test_accuracy_quick_writes_report_and_plots(tmp_path: Path) -> None:
-    args = parse(["accuracy", "--quick", "--out", str(tmp_path)])
+    sky = np.ones((16, 32, 3), dtype=np.float32)
+    sky[:8] = 2.0  # brighter above the horizon
+    write_envmap(tmp_path / "sky.exr", EnvMap(sky))
+    args = parse(
+        ["accuracy", "--quick", "--out", str(tmp_path), "--env", str(tmp_path / "sky.exr")]
+    )
     assert args.handler is run_accuracy
     assert run_accuracy(args) == 0
     report = (tmp_path / "accuracy.md").read_text(encoding="utf-8")
@@ -90,7 +95,8 @@ def test_accuracy_quick_writes_report_and_plots(tmp_path: Path) -> None:
     # One row per environment in each table, nine orders per row.
     table = report.split("## Mean relative error (%)")[1].split("##")[0]
     rows = [line for line in table.splitlines() if line.startswith("| ") and "L=0" not in line]
-    assert len(rows) == 5 and all(line.count("|") == 11 for line in rows)
+    assert len(rows) == 6 and all(line.count("|") == 11 for line in rows)
+    assert any(line.startswith("| sky.exr |") for line in rows)
     constant = next(line for line in rows if line.startswith("| constant"))
     # Constant light: every order is exact up to the quadrature floor (16-row maps).
     assert all(float(v) < 1.0 for v in constant.split("|")[2:-1])
