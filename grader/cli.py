@@ -15,8 +15,9 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from grader.coefficients import read_coefficient_file
 from grader.config import GradeConfig, Rubric
-from grader.errors import GraderError
+from grader.errors import GraderError, SceneError
 from grader.report import GradeReport
 from grader.scene import load_scene, scene_files
 
@@ -40,6 +41,18 @@ def parse_rubric(text: str) -> Rubric:
     return Rubric(**weights)
 
 
+def instructor_sets(files: list[str]) -> tuple[tuple[str, tuple[tuple[float, float, float], ...]], ...]:
+    """Named extra sets (their order-2 part) from JSON files, for GradeConfig.extra_sets."""
+    found = []
+    for name in files:
+        for set_name, coefficients in read_coefficient_file(Path(name)):
+            if coefficients.shape[0] < 9:
+                raise SceneError(f"set {set_name!r} in {name} has fewer than nine coefficients")
+            rows = tuple((float(r), float(g), float(b)) for r, g, b in coefficients[:9])
+            found.append((set_name, rows))
+    return tuple(found)
+
+
 def _config(args: argparse.Namespace) -> GradeConfig:
     config = GradeConfig(
         scene=args.scene,
@@ -49,6 +62,7 @@ def _config(args: argparse.Namespace) -> GradeConfig:
         hidden_seed=args.seed,
         extra_angles=tuple(args.angles),
         rubric=args.rubric,
+        extra_sets=instructor_sets(args.sets),
     )
     if args.mesh:
         config = replace(config, mesh=Path(args.mesh).resolve())
@@ -174,6 +188,11 @@ def build_parser() -> argparse.ArgumentParser:
             help="extra model angles (radians) at which every course set is graded too",
         )  # fmt: skip
         p.add_argument(
+            "--sets", action="append", default=[], metavar="FILE",
+            help="extra coefficient sets to grade with, as JSON (project-env --json or the "
+            "course's shcoeff.json layout); may be given several times",
+        )  # fmt: skip
+        p.add_argument(
             "--rubric", type=parse_rubric, default=Rubric(),
             help="weights, e.g. course=60,hidden=30,positions=10",
         )  # fmt: skip
@@ -182,24 +201,30 @@ def build_parser() -> argparse.ArgumentParser:
     grade.add_argument("files", nargs="+", metavar="FILE")
     grade.add_argument("--json", action="store_true", help="print JSON reports")
     common(grade)
-    grade.set_defaults(run=_grade)
+    grade.set_defaults(handler=_grade)
 
     render = commands.add_parser("render", help="write the PNGs and the animated preview")
     render.add_argument("file", metavar="FILE")
     render.add_argument("--out", required=True, metavar="DIR")
     render.add_argument("--size", type=int, nargs=2, default=(640, 480), metavar=("W", "H"))
     common(render)
-    render.set_defaults(run=_render)
+    render.set_defaults(handler=_render)
 
     scenes = commands.add_parser("scenes", help="list the scenes and their effects")
     scenes.add_argument("--json", action="store_true")
-    scenes.set_defaults(run=_scenes)
+    scenes.set_defaults(handler=_scenes)
 
     bench = commands.add_parser("bench", help="grading latency benchmark")
     bench.add_argument("--runs", type=int, default=40)
     bench.add_argument("--mesh", help="OBJ to benchmark on as well (e.g. the course's bunny)")
     bench.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
-    bench.set_defaults(run=_bench)
+    bench.set_defaults(handler=_bench)
+
+    from grader.sh.accuracy import add_accuracy_parser
+    from grader.sh.project_env import add_project_env_parser
+
+    add_accuracy_parser(commands)
+    add_project_env_parser(commands)
     return parser
 
 
@@ -210,7 +235,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SystemExit as exc:  # argparse exits 2 on usage errors, 0 on --help
         return int(exc.code or 0)
     try:
-        result: int = args.run(args)
+        result: int = args.handler(args)
         return result
     except GraderError as exc:
         print(f"grader: {exc}", file=sys.stderr)

@@ -9,6 +9,7 @@ lights), and its order-2 irradiance is non-negative over the whole sphere.
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -32,20 +33,35 @@ class CoefficientSet:
         return f"hidden #{index + 1}" if self.hidden else self.name
 
 
-@lru_cache(maxsize=8)
-def load_coefficient_sets(path: Path) -> tuple[CoefficientSet, ...]:
+def read_coefficient_file(path: Path) -> list[tuple[str, NDArray[np.float64]]]:
+    """(name, ((L+1)², 3) coefficients) of every set in a JSON file of either layout:
+    the course's `{"sets": [{"name", "coefficients"}, ...]}`, or one set as
+    `python -m grader project-env --json` prints it, `{"order": L, "coefficients"}`."""
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
-        sets = tuple(
-            CoefficientSet(entry["name"], np.array(entry["coefficients"], dtype=np.float64))
-            for entry in data["sets"]
-        )
-    except (OSError, KeyError, TypeError, ValueError) as exc:
+        raw = data["sets"] if "sets" in data else [{"name": data.get("name", path.stem), **data}]
+        sets = [(str(entry["name"]), np.array(entry["coefficients"], dtype=np.float64)) for entry in raw]
+    except (OSError, KeyError, TypeError, ValueError, AttributeError) as exc:
         raise SceneError(f"coefficient file {path.name} is invalid: {exc}") from exc
-    for s in sets:
-        if s.coefficients.shape != (9, 3) or not np.isfinite(s.coefficients).all():
-            raise SceneError(f"set {s.name!r} in {path.name} needs nine finite RGB triples")
+    for name, c in sets:
+        order = math.isqrt(c.shape[0]) - 1 if c.ndim == 2 and c.shape[0] else -1
+        if c.ndim != 2 or c.shape[1] != 3 or (order + 1) ** 2 != c.shape[0]:
+            raise SceneError(f"set {name!r} in {path.name}: need ((L+1)², 3) coefficients, got {c.shape}")
+        if not np.isfinite(c).all():
+            raise SceneError(f"set {name!r} in {path.name}: coefficients must be finite")
     return sets
+
+
+@lru_cache(maxsize=8)
+def load_coefficient_sets(path: Path) -> tuple[CoefficientSet, ...]:
+    """The sets of a file, for grading: each one's order-2 part (sh[0..8])."""
+    sets = read_coefficient_file(path)
+    for name, c in sets:
+        if c.shape[0] < 9:
+            raise SceneError(
+                f"set {name!r} in {path.name} has order {math.isqrt(c.shape[0]) - 1}; grading needs 2"
+            )
+    return tuple(CoefficientSet(name, c[:9].copy()) for name, c in sets)
 
 
 def _fibonacci_sphere(count: int) -> NDArray[np.float64]:

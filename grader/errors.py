@@ -1,7 +1,9 @@
 """Errors the engine raises.
 
     GraderError                  everything below; never a student's mistake
-    ├── SceneError               a scene file or mesh that cannot be loaded
+    ├── SceneError               a scene, coefficient file or mesh that cannot be loaded
+    ├── EnvMapError              an environment map file or spec that cannot be used
+    │   └── NonFiniteMapError    a map with NaN or infinite pixels (grader.sh.envmap)
     ├── GLUnavailable            no headless OpenGL context could be created
     └── WorkerError              the worker pool failed, not the shader
         └── WorkerTimeout        a job ran past its wall-clock limit
@@ -19,6 +21,10 @@ class GraderError(Exception):
 
 class SceneError(GraderError):
     """A scene description, coefficient file or mesh is missing or malformed."""
+
+
+class EnvMapError(GraderError):
+    """An environment map file or spec that cannot be read or is not equirectangular."""
 
 
 class GLUnavailable(GraderError):

@@ -327,8 +327,7 @@ def write_report(
         "",
         f"    {command}",
         "",
-        "(`python -m grader accuracy` with the same options once grader/cli.py has the "
-        "subcommand).",
+        "(`python -m grader accuracy` with the same options once grader/cli.py has the subcommand).",
         "",
         f"Machine: {platform.machine()}, {_cores()} cores, no GPU; Python "
         f"{platform.python_version()}, numpy {np.__version__}.  The whole run took "
@@ -346,9 +345,7 @@ def write_report(
         "Relative error: |E_L − E| / E per normal and channel, where E ≥ 1% of its "
         "maximum, which leaves out only dark regions ("
         + ", ".join(
-            f"{r.label}: {100 * r.relative_share:.1f}% covered"
-            for r in results
-            if r.relative_share < 1.0
+            f"{r.label}: {100 * r.relative_share:.1f}% covered" for r in results if r.relative_share < 1.0
         )
         + ").  Relative to the peak: |E_L − E| / max E over all normals.",
         "",
@@ -554,9 +551,7 @@ def _configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", default="docs", help="folder for accuracy.md and accuracy/")
     parser.add_argument("--height", type=int, default=256, help="rows of procedural maps")
     parser.add_argument("--normals", type=int, default=3000, help="test normals")
-    parser.add_argument(
-        "--large", type=int, default=2048, help="rows of the big-map timing (0: skip)"
-    )
+    parser.add_argument("--large", type=int, default=2048, help="rows of the big-map timing (0: skip)")
     parser.add_argument(
         "--quick", action="store_true", help="small maps, few normals, no studies (for tests)"
     )

@@ -36,14 +36,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from grader.errors import GraderError
+from grader.errors import EnvMapError as EnvMapError  # re-exported: the toolkit's callers catch it here
 from grader.sh.basis import FloatArray, normalize_directions, real_sh
 
 RGB = ArrayLike  # a scalar or an RGB triple
-
-
-class EnvMapError(GraderError):
-    """An environment map file or spec that cannot be read or is not equirectangular."""
 
 
 @dataclass(frozen=True)
@@ -267,9 +263,7 @@ def read_envmap(path: str | Path, *, require_latlong: bool = True) -> EnvMap:
         raise EnvMapError(f"{p.name}: expected an RGB image, got shape {pixels.shape}")
     pixels = pixels[..., :3]
     if require_latlong and pixels.shape[1] != 2 * pixels.shape[0]:
-        raise EnvMapError(
-            f"{p.name}: {pixels.shape[1]}x{pixels.shape[0]} is not a 2:1 lat-long map"
-        )
+        raise EnvMapError(f"{p.name}: {pixels.shape[1]}x{pixels.shape[0]} is not a 2:1 lat-long map")
     return EnvMap(np.ascontiguousarray(pixels), p.name, {"path": p.name, "format": suffix})
 
 

@@ -100,9 +100,7 @@ def direct_irradiance(
         for r0 in range(0, height, row_step):
             rows = slice(r0, min(height, r0 + row_step))
             d = pixel_directions(height, width, rows).reshape(-1, 3)
-            weighted = (envmap.pixels[rows].astype(np.float64) * omega[rows, None, None]).reshape(
-                -1, 3
-            )
+            weighted = (envmap.pixels[rows].astype(np.float64) * omega[rows, None, None]).reshape(-1, 3)
             cosine = np.maximum(block @ d.T, 0.0)  # (normals, pixels)
             total.add(cosine @ weighted)
         out[i : i + normal_step] = total.value
@@ -195,9 +193,7 @@ def irradiance_minimum(
     return IrradianceMinimum(best_val, int(channel), d, negative_fraction, samples)
 
 
-def find_negative_irradiance(
-    coefficients: ArrayLike, *, samples: int = 20000
-) -> IrradianceMinimum | None:
+def find_negative_irradiance(coefficients: ArrayLike, *, samples: int = 20000) -> IrradianceMinimum | None:
     """The minimum report if the band-limited irradiance goes below zero, else None."""
     minimum = irradiance_minimum(coefficients, samples=samples)
     return minimum if minimum.negative else None

@@ -140,9 +140,7 @@ def environment_from_spec(spec: str, height: int = 256) -> EnvMap:
             zenith=_colour(p, "zenith", (0.25, 0.45, 0.9)),
             horizon=_colour(p, "horizon", (0.8, 0.85, 0.9)),
             ground=_colour(p, "ground", (0.25, 0.2, 0.15)),
-            glow_direction=sun_direction(
-                _number(p, "glow_theta", 0.9), _number(p, "glow_phi", 0.8)
-            ),
+            glow_direction=sun_direction(_number(p, "glow_theta", 0.9), _number(p, "glow_phi", 0.8)),
             glow_power=_colour(p, "glow", (0.0,)),
             glow_exponent=_number(p, "glow_exponent", 8.0),
             sun_direction=sun_direction(_number(p, "sun_theta", 0.9), _number(p, "sun_phi", 0.8)),

@@ -123,3 +123,24 @@ def test_report_never_reveals_the_hidden_seed_or_coefficients() -> None:
     assert "hidden_seed" not in report["engine"]["config"]
     hidden = [f for f in report["frames"] if f["hidden"]]
     assert [f["set"] for f in hidden] == ["hidden #1", "hidden #2", "hidden #3", "hidden #4"]
+
+
+def test_instructor_set_from_project_env_is_graded(tmp_path: Path) -> None:
+    projected = run("project-env", "sun:theta=0.3,phi=1.0,radius=0.05,power=10", "--json")
+    assert projected.returncode == 0, projected.stderr
+    sets = tmp_path / "sun.json"
+    sets.write_text(projected.stdout)
+    assert json.loads(projected.stdout)["order"] == 2
+    done = run("grade", str(GOOD), "--json", "--sets", str(sets))
+    report = json.loads(done.stdout)
+    names = [f["set"] for f in report["frames"] if not f["hidden"]]
+    assert len(names) == 11 and names[-1].startswith("sun:")
+    assert report["passed"] is True
+    wrong = json.loads(run("grade", str(BAD), "--json", "--sets", str(sets)).stdout)
+    assert not wrong["frames"][10]["passed"]
+
+
+def test_accuracy_and_project_env_are_subcommands() -> None:
+    assert "accuracy" in run("--help").stdout and "project-env" in run("--help").stdout
+    table = run("project-env", "constant:value=1")
+    assert table.returncode == 0 and "shcoeff" in table.stdout.lower()

@@ -173,9 +173,7 @@ def test_clamped_cosine_coefficients_by_quadrature() -> None:
     lmax = 40
     t, w = np.polynomial.legendre.leggauss(40)
     t, w = 0.5 * (t + 1.0), 0.5 * w  # onto [0, 1]
-    numeric = [
-        2 * math.pi * float(np.sum(w * t * eval_legendre(deg, t))) for deg in range(lmax + 1)
-    ]
+    numeric = [2 * math.pi * float(np.sum(w * t * eval_legendre(deg, t))) for deg in range(lmax + 1)]
     np.testing.assert_allclose(clamped_cosine_coefficients(lmax), numeric, rtol=0, atol=1e-13)
 
 

@@ -81,9 +81,7 @@ def test_accuracy_quick_writes_report_and_plots(tmp_path: Path) -> None:
     sky = np.ones((16, 32, 3), dtype=np.float32)
     sky[:8] = 2.0  # brighter above the horizon
     write_envmap(tmp_path / "sky.exr", EnvMap(sky))
-    args = parse(
-        ["accuracy", "--quick", "--out", str(tmp_path), "--env", str(tmp_path / "sky.exr")]
-    )
+    args = parse(["accuracy", "--quick", "--out", str(tmp_path), "--env", str(tmp_path / "sky.exr")])
     assert args.handler is run_accuracy
     assert run_accuracy(args) == 0
     report = (tmp_path / "accuracy.md").read_text(encoding="utf-8")

@@ -72,9 +72,7 @@ def test_direction_to_pixel_inverts_pixel_directions() -> None:
         (math.pi / 2, math.pi / 2, 0, sh_index(1, 1)),  # three quarters → +x, L11
     ],
 )
-def test_sun_lights_the_axis_of_its_map_position(
-    theta: float, phi: float, axis: int, index: int
-) -> None:
+def test_sun_lights_the_axis_of_its_map_position(theta: float, phi: float, axis: int, index: int) -> None:
     """A sun of power P at a map position has L1m = P·0.488603 on exactly one axis."""
     env = sun_map(sun_direction(theta, phi), 0.05, 1.0, 128)
     c = project(env, 1)[:, 0]

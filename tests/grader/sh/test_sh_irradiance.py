@@ -23,9 +23,7 @@ from grader.sh.project import project
 SLIDE = {"k1": 0.429043, "k2": 0.511664, "k3": 0.743125, "k4": 0.886227, "k5": 0.247708}
 
 
-def slide_formula(
-    n: NDArray[np.float64], c: NDArray[np.float64], k: dict[str, float]
-) -> NDArray[np.float64]:
+def slide_formula(n: NDArray[np.float64], c: NDArray[np.float64], k: dict[str, float]) -> NDArray[np.float64]:
     """The lecture slide's E(n), written exactly as the assignment prints it."""
     x, y, z = (n[:, i : i + 1] for i in range(3))
     k1, k2, k3, k4, k5 = (k[name] for name in ("k1", "k2", "k3", "k4", "k5"))
@@ -51,16 +49,11 @@ def test_constant_radiance_gives_pi_times_radiance() -> None:
     n = np.vstack([fibonacci_directions(200), np.eye(3), -np.eye(3)])
     c = np.zeros((sh_count(4), 3))
     c[0] = 2 * math.sqrt(math.pi) * np.array([1.0, 0.5, 2.0])  # L00 of radiance L
-    np.testing.assert_allclose(
-        sh_irradiance(c, n), math.pi * np.array([1.0, 0.5, 2.0]) + 0 * n, rtol=1e-15
-    )
+    np.testing.assert_allclose(sh_irradiance(c, n), math.pi * np.array([1.0, 0.5, 2.0]) + 0 * n, rtol=1e-15)
     # Directly over a map the midpoint sum converges at second order; measured
     # max |E/π - 1| = 0.12 (π/H)² (largest for n = ±y, where rows meet the terminator
     # edge-on).
-    errors = [
-        np.abs(direct_irradiance(constant_map(1.0, h), n)[:, 0] / math.pi - 1).max()
-        for h in (64, 128)
-    ]
+    errors = [np.abs(direct_irradiance(constant_map(1.0, h), n)[:, 0] / math.pi - 1).max() for h in (64, 128)]
     assert errors[0] < 0.2 * (math.pi / 64) ** 2
     assert errors[1] < 0.2 * (math.pi / 128) ** 2
     assert 3.5 < errors[0] / errors[1] < 4.5
@@ -92,9 +85,7 @@ def test_sh_irradiance_of_a_sun_approaches_the_truth_with_order() -> None:
     assert 0.06 < worst[0] < 3 / 32 + 0.005
 
 
-def delta_light(
-    direction: NDArray[np.float64], power: float, order: int = 2
-) -> NDArray[np.float64]:
+def delta_light(direction: NDArray[np.float64], power: float, order: int = 2) -> NDArray[np.float64]:
     """Coefficients of a delta light of ∫L dω = power: L_lm = power · Y_lm(direction)."""
     return power * real_sh(direction, order)[:, None]
 

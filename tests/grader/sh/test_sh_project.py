@@ -27,9 +27,7 @@ def test_constant_map_projects_to_l00_exactly() -> None:
     for h in (32, 64):
         c = project(constant_map((1.0, 2.0, 0.5), h), 4)
         # The row solid angles add up to 4π to rounding, so L00 = 2√π·L exactly.
-        np.testing.assert_allclose(
-            c[0], 2 * math.sqrt(math.pi) * np.array([1.0, 2.0, 0.5]), rtol=1e-14
-        )
+        np.testing.assert_allclose(c[0], 2 * math.sqrt(math.pi) * np.array([1.0, 2.0, 0.5]), rtol=1e-14)
 
 
 def test_constant_map_higher_bands_vanish_at_second_order() -> None:
@@ -99,9 +97,7 @@ def test_bright_sun_next_to_dim_sky_loses_nothing() -> None:
     # Linearity: taking the sun away leaves the sky's coefficients.
     sky = EnvMap(np.where(sun_pixels[..., None], 0.1, env.pixels), "sky")
     sun_only = EnvMap(np.where(sun_pixels[..., None], env.pixels - 0.1, 0.0), "sun")
-    np.testing.assert_allclose(
-        project(sky, order) + project(sun_only, order), c, rtol=0, atol=1e-12
-    )
+    np.testing.assert_allclose(project(sky, order) + project(sun_only, order), c, rtol=0, atol=1e-12)
 
 
 def test_delta_sun_at_degree_64_is_finite_and_exact() -> None:

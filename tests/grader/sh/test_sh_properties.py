@@ -107,9 +107,7 @@ def test_x_squared_minus_y_squared_keeps_relative_accuracy(
         return
     c22 = math.sqrt(15 / (16 * math.pi))
     value = real_sh(v, 2)[sh_index(2, 2)]
-    relative = abs(Fraction(float(value)) - Fraction(c22) * exact_poly) / abs(
-        Fraction(c22) * exact_poly
-    )
+    relative = abs(Fraction(float(value)) - Fraction(c22) * exact_poly) / abs(Fraction(c22) * exact_poly)
     # (x - y) is exact (Sterbenz), (x + y) and the products round once each, and the
     # constant c22 carries a few roundings of its own: well under 1e-14.  x*x - y*y would
     # be off by up to ulp(x²)/(x² - y²), i.e. ~1e-16 / rel (1e-1 at rel = 1e-15).
