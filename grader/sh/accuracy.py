@@ -555,6 +555,10 @@ def _configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--quick", action="store_true", help="small maps, few normals, no studies (for tests)"
     )
+    parser.add_argument("--mesh", help="also time the grading side on this OBJ (e.g. the bunny)")
+    parser.add_argument(
+        "--no-grading", action="store_true", help="skip the grading-side study (needs OpenGL)"
+    )
     parser.set_defaults(handler=run_accuracy)
 
 
@@ -594,16 +598,26 @@ def run_accuracy(args: argparse.Namespace) -> int:
         if args.large > 0:
             made, proj_s, mib = large_map_cost(args.large, 8)
             large = (args.large, 8, made, proj_s, mib)
-    command = "python -m grader.sh.accuracy " + " ".join(
+    command = "python -m grader accuracy " + " ".join(
         [f"--env {e}" for e in args.env]
         + [f"--out {args.out}"]
         + ([] if args.height == 256 else [f"--height {args.height}"])
         + ([] if args.normals == 3000 else [f"--normals {args.normals}"])
         + ([] if args.large == 2048 else [f"--large {args.large}"])
         + (["--quick"] if args.quick else [])
+        + ([f"--mesh {args.mesh}"] if args.mesh else [])
+        + (["--no-grading"] if args.no_grading else [])
     )
+    grading_side = ""
+    if not args.quick and not args.no_grading:
+        from grader.grading_cost import timed_study
+
+        grading_side, _seconds = timed_study(Path(args.mesh).resolve() if args.mesh else None)
     elapsed = time.perf_counter() - start
     path = write_report(out, command, results, share_rows, radius_rows, large, elapsed, plots)
+    if grading_side:
+        with path.open("a", encoding="utf-8") as report:
+            report.write("\n" + grading_side)
     print(f"accuracy: wrote {path} in {elapsed:.0f} s", file=sys.stderr)
     return 0
 
