@@ -1,23 +1,39 @@
 #!/usr/bin/env bash
-# Run every test: make a venv with the package and its test tools if needed, install
-# Debian's chromium and Mesa's EGL when missing (root only), then pytest on tests/.
+# Runs the whole test suite on a fresh machine: installs what it needs first.
+#   ./test.sh            all tests
+#   ./test.sh -k corpus  extra arguments go to pytest
 set -euo pipefail
 cd "$(dirname "$0")"
-PYTHON=${PYTHON:-python3}
-missing=()
-command -v chromium >/dev/null || missing+=(chromium)
-[ -e /usr/lib/x86_64-linux-gnu/libEGL.so.1 ] || [ -e /usr/lib/aarch64-linux-gnu/libEGL.so.1 ] || missing+=(libegl1 libgl1-mesa-dri)
-command -v curl >/dev/null || missing+=(curl)
-if [ ${#missing[@]} -gt 0 ]; then
+
+# System packages: Mesa's EGL and llvmpipe (headless OpenGL), glslangValidator, Chromium.
+need=()
+ldconfig -p | grep -q 'libEGL.so.1' || need+=(libegl1)
+ldconfig -p | grep -q 'libEGL_mesa' || need+=(libegl-mesa0 libgl1-mesa-dri)
+command -v glslangValidator >/dev/null || need+=(glslang-tools)
+command -v chromium >/dev/null || need+=(chromium)
+if [ ${#need[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
-    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+    echo "installing ${need[*]} with apt-get"
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
   else
-    echo "test.sh: missing ${missing[*]}; install them (sudo apt-get install ${missing[*]})" >&2
+    echo "missing system packages: ${need[*]} (Debian: sudo apt-get install ${need[*]})" >&2
+    exit 2
   fi
 fi
+
+# Python packages, in a virtual environment of the project's own.
+python=${PYTHON:-python3}
 if [ ! -x .venv/bin/python ]; then
-  "$PYTHON" -m venv .venv
-  .venv/bin/python -m pip install --quiet --upgrade pip
+  "$python" -m venv .venv
 fi
-.venv/bin/python -m pip install --quiet -e '.[test]'
-exec .venv/bin/python -m pytest tests "$@"
+.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+
+set +e
+.venv/bin/python -m pytest "$@"
+status=$?
+set -e
+if [ "$status" = 5 ]; then
+  echo "pytest collected no tests: that is a failure here" >&2
+  exit 1
+fi
+exit "$status"

@@ -9,6 +9,7 @@ lights), and its order-2 irradiance is non-negative over the whole sphere.
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -32,20 +33,35 @@ class CoefficientSet:
         return f"hidden #{index + 1}" if self.hidden else self.name
 
 
-@lru_cache(maxsize=8)
-def load_coefficient_sets(path: Path) -> tuple[CoefficientSet, ...]:
+def read_coefficient_file(path: Path) -> list[tuple[str, NDArray[np.float64]]]:
+    """(name, ((L+1)², 3) coefficients) of every set in a JSON file of either layout:
+    the course's `{"sets": [{"name", "coefficients"}, ...]}`, or one set as
+    `python -m grader project-env --json` prints it, `{"order": L, "coefficients"}`."""
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
-        sets = tuple(
-            CoefficientSet(entry["name"], np.array(entry["coefficients"], dtype=np.float64))
-            for entry in data["sets"]
-        )
-    except (OSError, KeyError, TypeError, ValueError) as exc:
+        raw = data["sets"] if "sets" in data else [{"name": data.get("name", path.stem), **data}]
+        sets = [(str(entry["name"]), np.array(entry["coefficients"], dtype=np.float64)) for entry in raw]
+    except (OSError, KeyError, TypeError, ValueError, AttributeError) as exc:
         raise SceneError(f"coefficient file {path.name} is invalid: {exc}") from exc
-    for s in sets:
-        if s.coefficients.shape != (9, 3) or not np.isfinite(s.coefficients).all():
-            raise SceneError(f"set {s.name!r} in {path.name} needs nine finite RGB triples")
+    for name, c in sets:
+        order = math.isqrt(c.shape[0]) - 1 if c.ndim == 2 and c.shape[0] else -1
+        if c.ndim != 2 or c.shape[1] != 3 or (order + 1) ** 2 != c.shape[0]:
+            raise SceneError(f"set {name!r} in {path.name}: need ((L+1)², 3) coefficients, got {c.shape}")
+        if not np.isfinite(c).all():
+            raise SceneError(f"set {name!r} in {path.name}: coefficients must be finite")
     return sets
+
+
+@lru_cache(maxsize=8)
+def load_coefficient_sets(path: Path) -> tuple[CoefficientSet, ...]:
+    """The sets of a file, for grading: each one's order-2 part (sh[0..8])."""
+    sets = read_coefficient_file(path)
+    for name, c in sets:
+        if c.shape[0] < 9:
+            raise SceneError(
+                f"set {name!r} in {path.name} has order {math.isqrt(c.shape[0]) - 1}; grading needs 2"
+            )
+    return tuple(CoefficientSet(name, c[:9].copy()) for name, c in sets)
 
 
 def _fibonacci_sphere(count: int) -> NDArray[np.float64]:
@@ -57,6 +73,7 @@ def _fibonacci_sphere(count: int) -> NDArray[np.float64]:
 
 
 _CHECK_NORMALS = _fibonacci_sphere(4096)
+_L00_IRRADIANCE = 0.886227  # k4: the irradiance of L00 = 1, the same in every direction
 
 
 def min_irradiance(coefficients: NDArray[np.float64]) -> float:
@@ -78,18 +95,13 @@ def hidden_sets(count: int, seed: int) -> tuple[CoefficientSet, ...]:
             power = rng.uniform(0.2, 2.0) * rng.dirichlet([2.0, 2.0, 2.0]) * 3.0
             coefficients += np.outer(sh_basis_order2(direction[None, :])[0], power)
         # Truncated to order 2, a light's irradiance rings slightly negative opposite
-        # it; lift the constant term until the whole sphere is lit.
-        floor = min_irradiance(coefficients)
-        if floor < 0.02:
-            coefficients[0] += (0.02 - floor) / slide_irradiance(np.array([[0.0, 0.0, 1.0]]), _unit_l00())[0]
+        # it; lift the constant term until the darkest direction gets 2 % of the peak.
+        irradiance = slide_irradiance(_CHECK_NORMALS, coefficients)
+        shortfall = 0.02 * float(irradiance.max()) - float(irradiance.min())
+        if shortfall > 0:
+            coefficients[0] += shortfall / _L00_IRRADIANCE
         # Bring the brightest direction into the course probes' range (about 0.6 to 2.3).
         peak = float(slide_irradiance(_CHECK_NORMALS, coefficients).max())
         coefficients *= rng.uniform(0.8, 2.2) / peak
         out.append(CoefficientSet(f"hidden-{seed}-{index}", coefficients, hidden=True))
     return tuple(out)
-
-
-def _unit_l00() -> NDArray[np.float64]:
-    c = np.zeros((9, 3))
-    c[0] = 1.0
-    return c

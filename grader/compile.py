@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import moderngl
 
-from grader.gl import LinkFailed, compile_stage, link_program
+from grader.gl import LinkFailed, compile_stage, link_program, uncached
 from grader.glsl_log import CompilerMessage, parse_log
 from grader.report import Diagnosis
 from grader.scene import Scene
@@ -53,8 +53,14 @@ def _hint(text: str) -> tuple[str, str]:
     return ("", "")
 
 
-def _compile_diagnosis(message: CompilerMessage, source: ShaderSource) -> Diagnosis:
+def _compile_diagnosis(
+    message: CompilerMessage, source: ShaderSource, also_on: list[int] | None = None
+) -> Diagnosis:
     hint_en, hint_ja = _hint(message.text)
+    if also_on:
+        listed = ", ".join(str(line) for line in also_on)
+        hint_en += f" (The same error is on line{'s' if len(also_on) > 1 else ''} {listed}.)"
+        hint_ja += f"（同じエラーが {listed} 行目にもあります。）"
     where = f"Line {message.line}" if message.line else "Shader"
     where_ja = f"{message.line} 行目" if message.line else "シェーダ"
     if message.column:
@@ -87,13 +93,66 @@ def _non_ascii_diagnoses(source: ShaderSource) -> list[Diagnosis]:
     return found
 
 
+# Mesa repeats the consequences of one mistake on every enclosing expression.
+_CASCADE = ("operands to arithmetic operators must be numeric", "type mismatch")
+_MAX_ERRORS = 8
+
+
+def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage, list[int]]]:
+    """Each distinct error once, with the other lines it recurs on, without the
+    follow-on errors Mesa adds for every expression enclosing the first."""
+    errors = [m for m in messages if m.severity == "error"]
+    roots: dict[str, tuple[CompilerMessage, list[int]]] = {}
+    for message in errors:
+        if any(message.text.startswith(c) for c in _CASCADE):
+            continue
+        if message.text in roots:
+            first, others = roots[message.text]
+            if message.line and message.line != first.line and message.line not in others:
+                others.append(message.line)
+        else:
+            roots[message.text] = (message, [])
+    covered = {m.line for m, others in roots.values()} | {
+        line for _, others in roots.values() for line in others
+    }
+    for message in errors:  # a follow-on error alone on its line is the only clue there
+        if message.line not in covered:
+            covered.add(message.line)
+            roots[f"{message.line}:{message.text}"] = (message, [])
+    ordered = sorted(roots.values(), key=lambda item: (item[0].line or 0, item[0].column or 0))
+    return ordered[:_MAX_ERRORS]
+
+
+_VERSION = re.compile(r"^\s*#\s*version\s+(\d+)", re.MULTILINE)
+MACOS_MAX_VERSION = 410  # Apple's OpenGL stops at 4.1
+
+
+def version_warnings(source: ShaderSource) -> list[Diagnosis]:
+    """A #version above 4.1 compiles here (Mesa offers 4.5) but not on macOS."""
+    match = _VERSION.search(source.text)
+    if match is None or int(match.group(1)) <= MACOS_MAX_VERSION:
+        return []
+    line = source.text[: match.start(1)].count("\n") + 1
+    return [
+        Diagnosis(
+            "portability", "warning",
+            f"Line {line}: #version {match.group(1)} is accepted here, but macOS supports at "
+            "most #version 410: the course program would not run there. Keep '#version 410 core'.",
+            f"{line} 行目: #version {match.group(1)} はここでは通りますが、macOS は "
+            "#version 410 までです。授業のプログラムが動きません。'#version 410 core' のままに"
+            "してください。",
+            line=line,
+        )
+    ]  # fmt: skip
+
+
 def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) -> CompileResult:
-    text = source.compiler_text()
+    text = uncached(source.compiler_text())
     stage = compile_stage(scene.student_stage, text)
     messages = parse_log(stage.log)
     warnings = [_compile_diagnosis(m, source) for m in messages if m.severity != "error" and m.line]
     if not stage.ok:
-        errors = [_compile_diagnosis(m, source) for m in messages if m.severity == "error"]
+        errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages)]
         if not errors:
             errors = [_compile_diagnosis(CompilerMessage("error", stage.log.strip()), source)]
         return CompileResult(
@@ -109,7 +168,7 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
         return CompileResult(
             "link_error", None, exc.log, messages, [_link_diagnosis(exc.log, scene), *warnings]
         )
-    return CompileResult("ok", program, stage.log, messages, warnings)
+    return CompileResult("ok", program, stage.log, messages, warnings + version_warnings(source))
 
 
 def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:

@@ -11,6 +11,7 @@ import hashlib
 import time
 import traceback
 from collections import Counter
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -28,11 +29,11 @@ from grader.errors import GraderError
 from grader.frames import Frame, frame_at, graded_frames, make_frame
 from grader.gl import create_gl_context, gl_info
 from grader.images import channel_max, difference_map, encode_animation, encode_png, to_display
-from grader.mesh import Mesh, icosphere, load_obj
+from grader.mesh import Mesh, blob, icosphere, load_obj
 from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
 from grader.scene import Effect, Scene, load_scene
-from grader.scoring import rubric_score, score_frame
+from grader.scoring import rubric_score, score_frame, submission_passed
 from grader.source import RejectedSource, decode_shader
 
 Array = NDArray[np.float64]
@@ -62,6 +63,8 @@ def scene_mesh(scene: Scene, override: Path | None = None) -> Mesh:
     spec = scene.mesh
     if spec.kind == "sphere":
         return icosphere(spec.subdivisions, spec.radius)
+    if spec.kind == "blob":
+        return blob(spec.subdivisions, spec.radius, spec.bumpiness)
     if spec.path is None:
         raise GraderError(f"scene {scene.name}: an obj mesh needs a path")
     return load_obj(scene.folder / spec.path)
@@ -82,6 +85,7 @@ class Engine:
         self._renderers: dict[tuple[str, str, tuple[int, int]], SceneRenderer] = {}
         self._meshes: dict[tuple[str, str], Mesh] = {}
         self.touched: Counter[str] = Counter()  # which reference inputs were computed
+        self._threads = ThreadPoolExecutor(max_workers=2, thread_name_prefix="grader-images")
 
     @property
     def info(self) -> dict[str, str]:
@@ -140,7 +144,7 @@ class Engine:
             frames = [frame_at(scene, i / fps, sets, config.image_size) for i in range(count)]
             pictures: list[NDArray[np.uint8]] = []
             for start in range(0, count, _PREVIEW_CHUNK):
-                images, _ = renderer.draw_images(program, arrays, frames[start : start + _PREVIEW_CHUNK])
+                images = renderer.draw_images(program, arrays, frames[start : start + _PREVIEW_CHUNK])
                 pictures += [to_display(image) for image in images]
             return encode_animation(pictures, round(1000 / fps))
         except UniformError:
@@ -224,19 +228,17 @@ class Engine:
             for k, f in enumerate(frames)
         ]
         report.frames = results
-        report.passed = all(r.passed for r in results)
+        report.passed = submission_passed(results, config.position_tolerance)
         report.score = rubric_score(results, config.rubric, config.position_tolerance)
         report.status = "graded"
         timer("scoring")
         if config.diagnose:
-            evidence = self._evidence(scene, sets, frames, probes, captured, reference, inputs)
-            evidence.results = results
-            evidence.position_tolerance = config.position_tolerance
+            evidence = self._evidence(scene, sets, probes, captured, reference, inputs, results, config)
             report.diagnoses += diagnose(evidence)
             timer("diagnosis")
         images: dict[str, bytes] = {}
         if config.images:
-            images = self._images(program, arrays, renderer, frames, reference, clip, report, config)
+            images = self._images(renderer, frames, captured, reference, clip, report, config)
             timer("images")
         return GradeOutcome(report, images)
 
@@ -244,13 +246,14 @@ class Engine:
         self,
         scene: Scene,
         sets: tuple[CoefficientSet, ...],
-        frames: list[Frame],
         probes: list[Frame],
         captured: Captured,
         reference: Array,
         inputs: list[VertexInputs],
+        results: list[FrameResult],
+        config: GradeConfig,
     ) -> Evidence:
-        graded = len(frames)
+        graded = len(inputs)
         outputs = captured.outputs[:graded].astype(np.float64)
         probe_out = captured.outputs[graded:].astype(np.float64)
         kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
@@ -260,11 +263,9 @@ class Engine:
             cosine = [lambert_point(scene, template, i) / kdiff for i in inputs]
             alternatives["template_unchanged"] = np.stack(cosine) * kdiff
             alternatives["point_light_term"] = reference * np.stack(cosine)
+            alternatives["clamped"] = np.maximum(reference, 0.0)
             alternatives["normal_space"] = np.stack(
-                [
-                    kdiff * slide_irradiance(i.model_normals, f.coefficients)
-                    for i, f in zip(inputs, frames, strict=True)
-                ]
+                [kdiff * slide_irradiance(i.model_normals, i.frame.coefficients) for i in inputs]
             )
         probe_inputs = VertexInputs(inputs[0].mesh, probes[0], self.touched)
         pasted = {
@@ -273,7 +274,7 @@ class Engine:
             if not s.hidden
         }
         return Evidence(
-            results=[],
+            results=results,
             outputs=outputs,
             reference=reference,
             alternatives=alternatives,
@@ -282,39 +283,48 @@ class Engine:
             probe_units=probe_out[1:10],
             probe_sh9=probe_out[10] if len(probes) > 10 else None,
             kdiff=kdiff,
-            position_tolerance=0.0,
+            tolerance=config.tolerance,
+            position_tolerance=config.position_tolerance,
             pasted_candidates=pasted,
         )
 
     def _images(
         self,
-        program: moderngl.Program,
-        arrays: ProgramArrays,
         renderer: SceneRenderer,
         frames: list[Frame],
+        captured: Captured,
         reference: Array,
         clip: Array,
         report: GradeReport,
         config: GradeConfig,
     ) -> dict[str, bytes]:
         """Images of every frame, scored; only the course frames' images are shown."""
-        students, references = renderer.draw_images(program, arrays, frames, (clip, reference))
-        images: dict[str, bytes] = {}
-        for k, frame in enumerate(frames):
+        count = len(frames)
+        tiles = renderer.draw_vertex_colours(
+            np.concatenate([captured.positions[:count], clip]),
+            np.concatenate([captured.outputs[:count], reference]),
+        )
+        students, references = tiles[:count], tiles[count:]
+
+        def pictures(k: int) -> tuple[float | None, dict[str, bytes]]:
             error = channel_max(np.abs(students[k] - references[k]))
-            report.frames[k] = _with_image_error(report.frames[k], error)
-            if frame.hidden:
-                continue
-            images[f"student-{k}"] = encode_png(to_display(students[k]))
-            images[f"reference-{k}"] = encode_png(to_display(references[k]))
-            images[f"difference-{k}"] = encode_png(difference_map(error, config.tolerance))
+            finite = error[np.isfinite(error)]
+            largest = float(finite.max()) if finite.size else None
+            if frames[k].hidden:
+                return largest, {}
+            return largest, {
+                f"student-{k}": encode_png(to_display(students[k])),
+                f"reference-{k}": encode_png(to_display(references[k])),
+                f"difference-{k}": encode_png(difference_map(error, config.tolerance)),
+            }
+
+        # numpy and zlib release the GIL: the frames' pictures are made on two threads.
+        images: dict[str, bytes] = {}
+        for k, (largest, made) in enumerate(self._threads.map(pictures, range(count))):
+            report.frames[k] = replace(report.frames[k], image_max_abs_error=largest)
+            images.update(made)
         report.images = sorted(images)
         return images
-
-
-def _with_image_error(result: FrameResult, error: NDArray[np.float32]) -> FrameResult:
-    finite = error[np.isfinite(error)]
-    return replace(result, image_max_abs_error=float(finite.max()) if finite.size else None)
 
 
 def _probe_frames(

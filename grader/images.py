@@ -29,8 +29,11 @@ def channel_max(image: NDArray[np.float32]) -> NDArray[np.float32]:
 
 
 def to_display(image: NDArray[np.float32]) -> NDArray[np.uint8]:
-    finite = np.nan_to_num(image, nan=1.0, posinf=1.0, neginf=0.0)
-    return np.clip(np.rint(finite * 255.0), 0, 255).astype(np.uint8)
+    """Clamp to [0, 1] and quantize as an 8-bit window would; NaN shows as white."""
+    clamped = np.clip(image, 0.0, 1.0)
+    if not np.isfinite(clamped).all():
+        clamped = np.nan_to_num(clamped, nan=1.0)
+    return (clamped * 255.0 + 0.5).astype(np.uint8)
 
 
 def _png_chunk(kind: bytes, data: bytes) -> bytes:
@@ -87,7 +90,7 @@ def difference_map(error: NDArray[np.float32], tolerance: float) -> NDArray[np.u
 def _legend(width: int, tolerance: float) -> NDArray[np.uint8]:
     height = 28
     strip = Image.new("RGB", (width, height), (255, 255, 255))
-    margin = 8
+    margin = 18  # room for the end labels
     ramp_values = np.logspace(np.log10(HEAT_RANGE[0]), np.log10(HEAT_RANGE[1]), width - 2 * margin)
     ramp = heat_colours(ramp_values)[None, :, :].repeat(10, axis=0)
     strip.paste(Image.fromarray(ramp), (margin, 2))

@@ -53,19 +53,19 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) 
     except Exception as exc:
         conn.send(("failed", f"{type(exc).__name__}: {exc}"))
         return
-    conn.send(("ready", {**engine.info, "pid": os.getpid()}))
-    while True:
-        try:
+    try:
+        conn.send(("ready", {**engine.info, "pid": os.getpid()}))
+        while True:
             job = conn.recv()
-        except (EOFError, OSError):
-            return
-        if job is None:
-            return
-        kind, data, filename, config = job
-        if kind == "grade":
-            conn.send(("done", engine.grade(data, filename, config)))
-        else:
-            conn.send(("done", engine.preview(data, config)))
+            if job is None:
+                return
+            kind, data, filename, config = job
+            if kind == "grade":
+                conn.send(("done", engine.grade(data, filename, config)))
+            else:
+                conn.send(("done", engine.preview(data, config)))
+    except (EOFError, OSError):
+        return  # the pool closed or gave up on this worker
 
 
 class _Worker:
@@ -146,9 +146,12 @@ class WorkerPool:
         self.completed = 0
         self.busy = 0
         self.replacement_errors: list[str] = []
+        self._starting: list[threading.Thread] = []
+        self._live: set[_Worker] = set()
         workers = [_Worker(self._mp, self.config) for _ in range(self.config.workers)]
         for worker in workers:
             worker.wait_ready()
+            self._live.add(worker)
             self._idle.put(worker)
         self.info: dict[str, Any] = dict(workers[0].info) if workers else {}
 
@@ -157,6 +160,11 @@ class WorkerPool:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+    def worker_pids(self) -> list[int]:
+        """The process ids of the live workers, idle or busy."""
+        with self._lock:
+            return sorted(w.process.pid for w in self._live if w.process.pid is not None)
 
     def stats(self) -> dict[str, Any]:
         return {
@@ -176,6 +184,7 @@ class WorkerPool:
         worker.kill()
         with self._lock:
             self.restarts += 1
+            self._live.discard(worker)
 
         def start() -> None:
             for _attempt in range(3):
@@ -187,10 +196,14 @@ class WorkerPool:
                 except WorkerError as exc:
                     self.replacement_errors.append(str(exc))
                     continue
+                with self._lock:
+                    self._live.add(fresh)
                 self._idle.put(fresh)
                 return
 
-        threading.Thread(target=start, name="grader-worker-restart", daemon=True).start()
+        thread = threading.Thread(target=start, name="grader-worker-restart", daemon=True)
+        self._starting.append(thread)
+        thread.start()
 
     def _run(
         self, kind: str, data: bytes, filename: str, config: GradeConfig
@@ -241,6 +254,8 @@ class WorkerPool:
 
     def close(self) -> None:
         self._closed = True
+        for thread in self._starting:
+            thread.join(timeout=_READY_TIMEOUT_S)
         while True:
             try:
                 worker = self._idle.get_nowait()
