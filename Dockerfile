@@ -2,7 +2,7 @@
 FROM python:3.11-slim
 
 RUN apt-get update \
- && apt-get install -y --no-install-recommends libegl1 libgl1-mesa-dri libgles2 curl \
+ && apt-get install -y --no-install-recommends libegl1 libegl-mesa0 libgl1-mesa-dri glslang-tools curl \
  && rm -rf /var/lib/apt/lists/*
 
 WORKDIR /srv/grader
