@@ -85,7 +85,7 @@ def test_accuracy_quick_writes_report_and_plots(tmp_path: Path) -> None:
     assert args.handler is run_accuracy
     assert run_accuracy(args) == 0
     report = (tmp_path / "accuracy.md").read_text(encoding="utf-8")
-    assert "python -m grader.sh.accuracy" in report
+    assert "python -m grader accuracy" in report
     for name in ("error_vs_order.png", "ringing.png", "kernel_energy.png"):
         data = (tmp_path / "accuracy" / name).read_bytes()
         assert data.startswith(b"\x89PNG") and len(data) > 5000
