@@ -1,7 +1,9 @@
 """`create_app`: the FastAPI application, its storage and its job runner.
 
 The runner's worker pool starts with the app and stops with it.  Tests may hand in a
-pool of their own (shared between apps, so it starts once per test session).
+pool of their own (shared between apps, so it starts once per test session).  With
+`GRADER_BROKER_URL` set, the runner is the queue backend's instead: this process then
+publishes jobs and never grades (docs/scale-out.md).
 """
 
 from __future__ import annotations
@@ -19,11 +21,11 @@ from starlette.types import ASGIApp, Receive, Scope, Send
 from app.api.routes import batches, health, pages, submissions
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers, too_large
-from app.core.ratelimit import RateLimiter
+from app.core.ratelimit import Limiter, RateLimiter, RedisRateLimiter
 from app.core.security import ensure_instructor_token
 from app.services.runner import JobRunner, LocalJobRunner
 from app.storage.database import init_database
-from app.storage.files import FileStore
+from app.storage.files import ImageStore, make_store
 from app.storage.repository import Repository
 from grader.worker import PoolConfig, WorkerPool
 
@@ -49,10 +51,20 @@ class BodyLimit:
         await self.app(scope, receive, send)
 
 
+def _limiter(settings: Settings) -> Limiter:
+    """Shared by every web process through Redis when there is one, else this process's own."""
+    url = settings.shared_redis_url
+    if url:
+        return RedisRateLimiter(
+            url, settings.rate_limit_per_minute, settings.rate_limit_burst, settings.queue_name
+        )
+    return RateLimiter(settings.rate_limit_per_minute, settings.rate_limit_burst)
+
+
 def create_app(
     settings: Settings | None = None,
     pool: WorkerPool | None = None,
-    runner_factory: Callable[[Settings, Repository, FileStore], Awaitable[JobRunner]] | None = None,
+    runner_factory: Callable[[Settings, Repository, ImageStore], Awaitable[JobRunner]] | None = None,
 ) -> FastAPI:
     settings = settings or get_settings()
 
@@ -68,10 +80,14 @@ def create_app(
             )
         engine, sessions = init_database(settings.sqlalchemy_url)
         repository = Repository(sessions)
-        files = FileStore(settings.data_dir)
+        files = make_store(settings.images_in_database, settings.data_dir, sessions)
         own_pool: WorkerPool | None = None
         if runner_factory is not None:
             runner = await runner_factory(settings, repository, files)
+        elif settings.queued:
+            from app.services.queue import CeleryJobRunner  # needs the `scale` extra
+
+            runner = CeleryJobRunner(settings, repository, files)
         else:
             worker_pool = pool
             if worker_pool is None:
@@ -93,12 +109,13 @@ def create_app(
         app.state.repository = repository
         app.state.files = files
         app.state.runner = runner
-        app.state.limiter = RateLimiter(settings.rate_limit_per_minute, settings.rate_limit_burst)
+        app.state.limiter = limiter = _limiter(settings)
         await anyio.to_thread.run_sync(runner.start)
         try:
             yield
         finally:
             await anyio.to_thread.run_sync(runner.stop)
+            await limiter.close()
             if own_pool is not None:
                 await anyio.to_thread.run_sync(own_pool.close)
             engine.dispose()

@@ -10,10 +10,10 @@ from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from app.core.config import Settings
 from app.core.errors import APIError
 from app.core.i18n import choose_language
-from app.core.ratelimit import RateLimiter
+from app.core.ratelimit import Limiter
 from app.core.security import token_matches
 from app.services.runner import JobRunner
-from app.storage.files import FileStore
+from app.storage.files import ImageStore
 from app.storage.repository import Repository
 
 
@@ -32,13 +32,13 @@ def _runner(request: Request) -> JobRunner:
     return runner
 
 
-def _files(request: Request) -> FileStore:
-    files: FileStore = request.app.state.files
+def _files(request: Request) -> ImageStore:
+    files: ImageStore = request.app.state.files
     return files
 
 
-def _limiter(request: Request) -> RateLimiter:
-    limiter: RateLimiter = request.app.state.limiter
+def _limiter(request: Request) -> Limiter:
+    limiter: Limiter = request.app.state.limiter
     return limiter
 
 
@@ -70,7 +70,7 @@ def _language(request: Request) -> str:
 SettingsDep = Annotated[Settings, Depends(_settings)]
 RepositoryDep = Annotated[Repository, Depends(_repository)]
 RunnerDep = Annotated[JobRunner, Depends(_runner)]
-FilesDep = Annotated[FileStore, Depends(_files)]
-LimiterDep = Annotated[RateLimiter, Depends(_limiter)]
+FilesDep = Annotated[ImageStore, Depends(_files)]
+LimiterDep = Annotated[Limiter, Depends(_limiter)]
 Instructor = Depends(_instructor)
 LanguageDep = Annotated[str, Depends(_language)]

@@ -1,6 +1,9 @@
 """Every setting of the service, read from the environment once and injected.
 
 Names are `GRADER_*` except `DATABASE_URL`, the name every hosting platform uses.
+Scaled out (docs/scale-out.md): `DATABASE_URL=postgresql+psycopg://...` puts the state
+in PostgreSQL and `GRADER_BROKER_URL=redis://...` or `amqp://...` sends grading to
+Celery workers (`python -m app.worker`), which read these same settings.
 """
 
 from __future__ import annotations
@@ -8,8 +11,10 @@ from __future__ import annotations
 from dataclasses import replace
 from functools import lru_cache
 from pathlib import Path
+from typing import Literal
+from urllib.parse import urlsplit, urlunsplit
 
-from pydantic import AliasChoices, Field
+from pydantic import AliasChoices, Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from grader.config import GradeConfig
@@ -48,14 +53,91 @@ class Settings(BaseSettings):
         False, description="draw images while batch-grading (else drawn when a result page asks)"
     )
 
+    broker_url: str | None = Field(
+        None,
+        description="Celery broker (redis://host:6379/0 or amqp://user:pass@host//); "
+        "set, the web process never grades and `python -m app.worker` does",
+    )
+    queue_name: str = Field(
+        "shgrader", pattern=r"^[A-Za-z0-9_.-]{1,64}$", description="the broker's queue (one per installation)"
+    )
+    redis_url: str | None = Field(
+        None,
+        description="Redis shared by the web processes (the rate limiter); "
+        "default the broker when it is Redis",
+    )
+    image_store: Literal["auto", "files", "database"] = Field(
+        "auto",
+        description="where images and previews live; auto: the database when a broker is set, else files",
+    )
+    visibility_timeout_s: float = Field(
+        120.0,
+        gt=0,
+        description="Redis broker: an unacknowledged job goes to another worker after this long",
+    )
+    wait_poll_s: float = Field(
+        0.05, gt=0, le=5.0, description="queue backend: how often a waiting request looks at the database"
+    )
+
+    @model_validator(mode="after")
+    def _visibility_covers_a_job(self) -> Settings:
+        if (
+            self.broker_url
+            and self.broker_url.startswith("redis")
+            and self.visibility_timeout_s <= self.lease_s
+        ):
+            raise ValueError(
+                f"GRADER_VISIBILITY_TIMEOUT_S ({self.visibility_timeout_s:g}) must exceed a job's lease "
+                f"({self.lease_s:g} s = 2 x GRADER_TIMEOUT_S + 5), or Redis hands running jobs out twice"
+            )
+        return self
+
+    @property
+    def queued(self) -> bool:
+        """True when grading goes through the task queue instead of the local pool."""
+        return bool(self.broker_url)
+
+    @property
+    def images_in_database(self) -> bool:
+        return self.image_store == "database" or (self.image_store == "auto" and self.queued)
+
+    @property
+    def shared_redis_url(self) -> str | None:
+        if self.redis_url:
+            return self.redis_url
+        if self.broker_url and self.broker_url.startswith(("redis://", "rediss://")):
+            return self.broker_url
+        return None
+
+    @property
+    def lease_s(self) -> float:
+        """How long a claimed job belongs to its worker before another may take it over."""
+        return 2.0 * self.timeout_s + 5.0
+
     @property
     def sqlalchemy_url(self) -> str:
         if self.database_url:
             url = self.database_url
-            if url.startswith("postgres://"):  # the Heroku-style spelling
-                url = "postgresql://" + url[len("postgres://") :]
+            # The Heroku-style spelling, and the plain one: both mean psycopg 3 (the `scale` extra).
+            for plain in ("postgres://", "postgresql://"):
+                if url.startswith(plain):
+                    url = "postgresql+psycopg://" + url[len(plain) :]
             return url
         return f"sqlite:///{(self.data_dir / 'grader.db').resolve()}"
+
+    @staticmethod
+    def redact(url: str | None) -> str | None:
+        """A URL without its password, for logs and /healthz."""
+        if not url:
+            return url
+        parts = urlsplit(url)
+        if parts.password is None:
+            return url
+        host = parts.hostname or ""
+        if parts.port:
+            host = f"{host}:{parts.port}"
+        user = f"{parts.username}:***@" if parts.username else ":***@"
+        return urlunsplit((parts.scheme, user + host, parts.path, parts.query, parts.fragment))
 
     def grade_config(self, *, images: bool = True) -> GradeConfig:
         config = GradeConfig(

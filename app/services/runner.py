@@ -1,8 +1,9 @@
 """Who grades: the `JobRunner` protocol and its local implementation over the engine's pool.
 
 Routes only store a submission and `submit` its id; a runner claims the row, grades,
-stores the result and wakes whoever waits.  A second implementation (a distributed
-task queue, issue 6) implements the same protocol; routes do not change.
+stores the result and wakes whoever waits.  The other implementation,
+`app.services.queue.CeleryJobRunner`, sends the jobs to Celery workers on other
+processes or machines (docs/scale-out.md); routes do not know which one runs.
 """
 
 from __future__ import annotations
@@ -13,14 +14,14 @@ import itertools
 import logging
 import queue
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import replace
 from typing import Any, Protocol
 
 import anyio.to_thread
 
 from app.services.reports import config_key
-from app.storage.files import FileStore
+from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE
 from app.storage.repository import Repository
 from grader.config import GradeConfig
@@ -40,17 +41,20 @@ class JobRunner(Protocol):
     def submit(self, submission_id: str, priority: int) -> None:
         """Grade a stored submission (0: a student is waiting; 1: a batch item)."""
 
+    def submit_many(self, submission_ids: Sequence[str], priority: int) -> None:
+        """`submit` for each, in order (a batch); may block, so routes call it from a thread."""
+
     async def wait(self, submission_id: str, timeout: float) -> bool:
         """True once the submission is graded, False after `timeout` seconds."""
 
-    async def render_images(self, data: bytes, filename: str, config: GradeConfig) -> dict[str, bytes]:
-        """The images of one grade, drawn now (for grades stored without them)."""
+    async def render_images(self, submission_id: str, config_key: str, timeout: float) -> bool:
+        """Draw and store the images of a grade stored without them; True once they are stored."""
 
-    async def preview(self, data: bytes, config: GradeConfig) -> tuple[bytes, str] | None:
-        """The animated preview, or None when the shader does not compile."""
+    async def render_preview(self, submission_id: str, config_key: str, timeout: float) -> bool:
+        """Draw and store the animated preview (or the marker that there is none); True when done."""
 
     def health(self) -> dict[str, Any]:
-        """Cheap facts for /healthz: the renderer and the workers' state."""
+        """Cheap facts for /healthz: the renderer and the workers' state (answered from memory)."""
 
 
 class LocalJobRunner:
@@ -60,7 +64,7 @@ class LocalJobRunner:
         self,
         pool: WorkerPool,
         repository: Repository,
-        files: FileStore,
+        files: ImageStore,
         config_for: Callable[[bool], GradeConfig],
         batch_images: bool = False,
     ) -> None:
@@ -106,6 +110,10 @@ class LocalJobRunner:
             self._queued.add(submission_id)
         self._queue.put((priority, next(self._order), submission_id))
 
+    def submit_many(self, submission_ids: Sequence[str], priority: int) -> None:
+        for submission_id in submission_ids:
+            self.submit(submission_id, priority)
+
     def queue_length(self) -> int:
         return self._queue.qsize()
 
@@ -135,7 +143,7 @@ class LocalJobRunner:
         outcome = self.pool.grade(row.source, row.filename, config)
         key = config_key(config)
         if outcome.images:
-            self.files.write_images(submission_id, key, outcome.images)
+            self.files.write(submission_id, key, {image_item(n): png for n, png in outcome.images.items()})
         self.repository.store_result(submission_id, outcome.report.to_dict(), key, bool(outcome.images))
 
     def _store_failure(self, submission_id: str) -> None:
@@ -190,13 +198,33 @@ class LocalJobRunner:
                     self._waiters.pop(submission_id, None)
 
     # -- on demand -------------------------------------------------------------------
-    async def render_images(self, data: bytes, filename: str, config: GradeConfig) -> dict[str, bytes]:
-        config = replace(config, images=True, diagnose=False, strict_compiler=False)
-        outcome = await anyio.to_thread.run_sync(self.pool.grade, data, filename, config)
-        return outcome.images
+    async def render_images(self, submission_id: str, config_key: str, timeout: float) -> bool:
+        return await anyio.to_thread.run_sync(self._render_images, submission_id, config_key)
 
-    async def preview(self, data: bytes, config: GradeConfig) -> tuple[bytes, str] | None:
-        return await anyio.to_thread.run_sync(self.pool.preview, data, config)
+    def _render_images(self, submission_id: str, key: str) -> bool:
+        row = self.repository.get_submission(submission_id)
+        if row is None or row.config_key != key:
+            return False
+        if row.images_ready:
+            return True
+        config = replace(self.config_for(True), images=True, diagnose=False, strict_compiler=False)
+        outcome = self.pool.grade(row.source, row.filename, config)
+        if not outcome.images:
+            return False
+        self.files.write(submission_id, key, {image_item(n): png for n, png in outcome.images.items()})
+        self.repository.set_images_ready(submission_id, key)
+        return True
+
+    async def render_preview(self, submission_id: str, config_key: str, timeout: float) -> bool:
+        return await anyio.to_thread.run_sync(self._render_preview, submission_id, config_key)
+
+    def _render_preview(self, submission_id: str, key: str) -> bool:
+        row = self.repository.get_submission(submission_id)
+        if row is None:
+            return False
+        result = self.pool.preview(row.source, replace(self.config_for(True), images=True))
+        self.files.write(submission_id, key, {PREVIEW: result[0]} if result else {NO_PREVIEW: b""})
+        return True
 
     def health(self) -> dict[str, Any]:
         info = self.pool.info

@@ -1,13 +1,20 @@
-"""The SQLAlchemy engine: SQLite in WAL mode by default, any URL SQLAlchemy knows otherwise."""
+"""The SQLAlchemy engine (SQLite in WAL mode by default, any URL SQLAlchemy knows otherwise)
+and the schema, built and upgraded by the Alembic migrations beside this file."""
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
-from sqlalchemy import Engine, create_engine, event
+from alembic import command
+from alembic.config import Config
+from sqlalchemy import Connection, Engine, create_engine, event, inspect, text
 from sqlalchemy.orm import Session, sessionmaker
 
-from app.storage.models import Base
+MIGRATIONS = Path(__file__).resolve().parent / "migrations"
+# The revision whose schema installations from before migrations have (built by create_all).
+FIRST_REVISION = "0001"
+_PG_LOCK = 0x5348_4752  # pg_advisory lock id: one migrating process at a time ("SHGR")
 
 
 def make_engine(url: str) -> Engine:
@@ -29,7 +36,41 @@ def make_engine(url: str) -> Engine:
     return create_engine(url, pool_pre_ping=True, pool_size=10, max_overflow=20)
 
 
+def alembic_config(connection: Connection | None = None) -> Config:
+    config = Config()
+    config.set_main_option("script_location", str(MIGRATIONS))
+    if connection is not None:
+        config.attributes["connection"] = connection
+    return config
+
+
+def upgrade(connection: Connection, revision: str = "head") -> None:
+    """Bring the schema to `revision` inside the caller's transaction."""
+    command.upgrade(alembic_config(connection), revision)
+
+
+def current_revision(connection: Connection) -> str | None:
+    if not inspect(connection).has_table("alembic_version"):
+        return None
+    return connection.execute(text("SELECT version_num FROM alembic_version")).scalar()
+
+
+def migrate(engine: Engine) -> None:
+    """`upgrade head`, safe with several processes starting at once on PostgreSQL.
+
+    A database that `create_all` built before migrations existed (tables, no version)
+    is stamped at the first revision first, so its rows are kept.
+    """
+    with engine.begin() as connection:
+        if connection.dialect.name == "postgresql":
+            connection.execute(text("SELECT pg_advisory_xact_lock(:key)"), {"key": _PG_LOCK})
+        tables = inspect(connection)
+        if tables.has_table("submissions") and not tables.has_table("alembic_version"):
+            command.stamp(alembic_config(connection), FIRST_REVISION)
+        upgrade(connection)
+
+
 def init_database(url: str) -> tuple[Engine, sessionmaker[Session]]:
     engine = make_engine(url)
-    Base.metadata.create_all(engine)
+    migrate(engine)
     return engine, sessionmaker(engine, expire_on_commit=False)

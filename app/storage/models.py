@@ -1,6 +1,9 @@
-"""The tables: submissions (a batch's items are its submissions) and batches.
+"""The tables: submissions (a batch's items are its submissions), batches, the images of
+grades when they live in the database, and the queue workers' heartbeats.
 
-Portable SQLAlchemy 2 types only, so the same models run on SQLite and PostgreSQL.
+Portable SQLAlchemy 2 types only, so the same models run on SQLite and PostgreSQL.  The
+schema is built and upgraded by the Alembic migrations in `app/storage/migrations`; a
+change here needs a new revision there (a test compares the two).
 """
 
 from __future__ import annotations
@@ -60,3 +63,36 @@ class Submission(Base):
     position: Mapped[int] = mapped_column(Integer, default=0)
     participant_id: Mapped[str | None] = mapped_column(String(64), nullable=True)
     participant_name: Mapped[str | None] = mapped_column(String(255), nullable=True)
+    # Queue backend: who graded it last, and until when a claim keeps other workers off.
+    claimed_by: Mapped[str | None] = mapped_column(String(200), nullable=True)
+    lease_until: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
+
+
+class Blob(Base):
+    """An image or preview of one grade, when they are kept in the database (workers elsewhere)."""
+
+    __tablename__ = "blobs"
+
+    submission_id: Mapped[str] = mapped_column(String(40), primary_key=True)
+    config_key: Mapped[str] = mapped_column(String(64), primary_key=True)
+    name: Mapped[str] = mapped_column(String(80), primary_key=True)
+    data: Mapped[bytes] = mapped_column(LargeBinary)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class WorkerBeat(Base):
+    """A queue worker's last heartbeat: what /healthz reports when the web process does not grade."""
+
+    __tablename__ = "workers"
+
+    id: Mapped[str] = mapped_column(String(200), primary_key=True)  # celery's hostname
+    started_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    seen_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    pid: Mapped[int] = mapped_column(Integer, default=0)
+    gl_renderer: Mapped[str | None] = mapped_column(String(200), nullable=True)
+    gl_version: Mapped[str | None] = mapped_column(String(200), nullable=True)
+    config_key: Mapped[str | None] = mapped_column(String(64), nullable=True)
+    size: Mapped[int] = mapped_column(Integer, default=0)
+    busy: Mapped[int] = mapped_column(Integer, default=0)
+    completed: Mapped[int] = mapped_column(Integer, default=0)
+    restarts: Mapped[int] = mapped_column(Integer, default=0)

@@ -11,9 +11,10 @@ import json
 import secrets
 from collections.abc import Sequence
 from dataclasses import dataclass
+from datetime import datetime, timedelta
 from typing import Any
 
-from sqlalchemy import case, func, select, update
+from sqlalchemy import case, delete, func, or_, select, update
 from sqlalchemy.orm import Session, defer, sessionmaker
 
 from app.storage.models import (
@@ -23,6 +24,7 @@ from app.storage.models import (
     STATE_RUNNING,
     Batch,
     Submission,
+    WorkerBeat,
     utcnow,
 )
 
@@ -129,6 +131,54 @@ class Repository:
                 return None
             return session.get(Submission, submission_id)
 
+    def claim_leased(
+        self, submission_id: str, worker: str, lease_s: float
+    ) -> tuple[Submission | None, float]:
+        """The queue backend's claim: a job another worker holds is left to it while its lease runs.
+
+        Returns (row, 0) when claimed; (None, seconds) when another worker's lease still
+        runs (ask again then: if that worker died, the job is ours after its lease); (None,
+        0) when the job is done or gone, so a redelivered or duplicate message is harmless.
+        """
+        now = utcnow()
+        with self.sessions.begin() as session:
+            result = session.execute(
+                update(Submission)
+                .where(
+                    Submission.id == submission_id,
+                    or_(
+                        Submission.state == STATE_QUEUED,
+                        (Submission.state == STATE_RUNNING)
+                        & or_(Submission.lease_until.is_(None), Submission.lease_until < now),
+                    ),
+                )
+                .values(
+                    state=STATE_RUNNING,
+                    attempts=Submission.attempts + 1,
+                    claimed_by=worker[:200],
+                    lease_until=now + timedelta(seconds=lease_s),
+                    updated_at=now,
+                )
+            )
+            if result.rowcount == 1:  # type: ignore[attr-defined]
+                return session.get(Submission, submission_id), 0.0
+            row = session.execute(
+                select(Submission.state, Submission.lease_until).where(Submission.id == submission_id)
+            ).one_or_none()
+        if row is None or row[0] != STATE_RUNNING or row[1] is None:
+            return None, 0.0
+        return None, max(0.5, (_aware(row[1]) - now).total_seconds() + 0.5)
+
+    def done_among(self, ids: Sequence[str]) -> set[str]:
+        """Which of these submissions are graded (one query for every request that waits)."""
+        if not ids:
+            return set()
+        with self.sessions() as session:
+            found = session.scalars(
+                select(Submission.id).where(Submission.id.in_(list(ids)), Submission.state == STATE_DONE)
+            )
+            return set(found)
+
     def store_result(
         self, submission_id: str, report: dict[str, Any], config_key: str, images_ready: bool
     ) -> None:
@@ -167,6 +217,31 @@ class Repository:
             ).all()
             return [(r[0], r[1]) for r in rows]
 
+    def stale_pending(self, older_than_s: float) -> list[str]:
+        """Pending jobs untouched for long (their message may be lost); marked as looked at."""
+        before = utcnow() - timedelta(seconds=older_than_s)
+        with self.sessions.begin() as session:
+            ids = list(
+                session.scalars(
+                    select(Submission.id)
+                    .where(Submission.state.in_(PENDING_STATES), Submission.updated_at < before)
+                    .order_by(Submission.created_at, Submission.position)
+                    .limit(5000)
+                )
+            )
+            if ids:
+                session.execute(update(Submission).where(Submission.id.in_(ids)).values(updated_at=utcnow()))
+            return ids
+
+    def release(self, submission_id: str) -> None:
+        """Give a claimed job back (its worker failed), so the next delivery may take it at once."""
+        with self.sessions.begin() as session:
+            session.execute(
+                update(Submission)
+                .where(Submission.id == submission_id, Submission.state == STATE_RUNNING)
+                .values(state=STATE_QUEUED, lease_until=None, updated_at=utcnow())
+            )
+
     def batch_counts(self, batch_id: str) -> BatchCounts:
         with self.sessions() as session:
             row = session.execute(
@@ -200,7 +275,7 @@ class Repository:
             session.execute(
                 update(Submission)
                 .where(Submission.batch_id == batch_id)
-                .values(state=STATE_QUEUED, updated_at=utcnow())
+                .values(state=STATE_QUEUED, lease_until=None, updated_at=utcnow())
             )
             batch = session.get(Batch, batch_id)
             if batch is not None:
@@ -210,6 +285,37 @@ class Repository:
             )
             return list(ids)
 
+    # -- the queue workers' heartbeats ------------------------------------------------
+    def beat(self, worker: str, facts: dict[str, Any]) -> None:
+        """Record that a queue worker is alive, with what /healthz shows of it."""
+        values = {k: facts[k] for k in _BEAT_FIELDS if k in facts}
+        with self.sessions.begin() as session:
+            row = session.get(WorkerBeat, worker[:200])
+            if row is None:
+                session.add(WorkerBeat(id=worker[:200], started_at=utcnow(), seen_at=utcnow(), **values))
+            else:
+                for key, value in values.items():
+                    setattr(row, key, value)
+                row.seen_at = utcnow()
+
+    def forget_worker(self, worker: str) -> None:
+        with self.sessions.begin() as session:
+            session.execute(delete(WorkerBeat).where(WorkerBeat.id == worker[:200]))
+
+    def workers_seen(self, within_s: float) -> list[WorkerBeat]:
+        """Workers whose last heartbeat is at most `within_s` seconds old."""
+        since = utcnow() - timedelta(seconds=within_s)
+        with self.sessions() as session:
+            return list(session.scalars(select(WorkerBeat).where(WorkerBeat.seen_at >= since)))
+
     def ping(self) -> bool:
         with self.sessions() as session:
             return session.execute(select(1)).scalar() == 1
+
+
+_BEAT_FIELDS = ("pid", "gl_renderer", "gl_version", "config_key", "size", "busy", "completed", "restarts")
+
+
+def _aware(moment: datetime) -> datetime:
+    """SQLite hands back naive datetimes; they were written in UTC."""
+    return moment if moment.tzinfo is not None else moment.replace(tzinfo=utcnow().tzinfo)

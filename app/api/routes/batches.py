@@ -103,8 +103,7 @@ async def create_batch(
             "採点する .vert ファイルがアップロードに含まれていません。",
         )
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
-    for submission_id in ids:
-        runner.submit(submission_id, 1)
+    await anyio.to_thread.run_sync(runner.submit_many, ids, 1)
     base = str(request.base_url).rstrip("/")
     return JSONResponse(
         {
@@ -268,7 +267,6 @@ async def moodle_worksheet(
 async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -> dict[str, Any]:
     batch = await _batch(repository, batch_id)
     ids = await anyio.to_thread.run_sync(repository.requeue_batch, batch_id)
-    for submission_id in ids:
-        runner.submit(submission_id, 1)
+    await anyio.to_thread.run_sync(runner.submit_many, ids, 1)
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     return _progress(batch, counts)

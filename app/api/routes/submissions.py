@@ -4,17 +4,16 @@ from __future__ import annotations
 
 import asyncio
 import json
-from dataclasses import replace
 from typing import Annotated, Any
 
 import anyio.to_thread
 from fastapi import APIRouter, File, Form, Query, Request, UploadFile
-from fastapi.responses import FileResponse, JSONResponse, PlainTextResponse, Response
+from fastapi.responses import JSONResponse, PlainTextResponse, Response
 
 from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import APIError, not_found, too_large
-from app.services.reports import gradescope_results, image_names, public_report
-from app.storage.files import FileStore, write_atomic
+from app.services.reports import config_key, gradescope_results, image_names, public_report
+from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
 from grader.source import RejectedSource, decode_shader
@@ -102,7 +101,7 @@ async def create_submission(
     ] = False,
 ) -> JSONResponse:
     client = request.client.host if request.client else "unknown"
-    retry = limiter.acquire(client)
+    retry = await limiter.acquire(client)
     if retry > 0:
         raise APIError(
             429,
@@ -118,7 +117,7 @@ async def create_submission(
         filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None
     )
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
-    runner.submit(row.id, 0)
+    await anyio.to_thread.run_sync(runner.submit, row.id, 0)
     if not wait:
         return JSONResponse(
             {"id": row.id, "state": row.state, "status": row.state, "links": links(request, row, None)},
@@ -159,26 +158,19 @@ async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResp
     return PlainTextResponse(text, headers={"Cache-Control": "private, max-age=3600"})
 
 
-async def _ensure_images(
-    row: Submission, settings: SettingsDep, runner: RunnerDep, files: FileStore, repository: Repository
-) -> None:
+async def _ensure_images(row: Submission, settings: SettingsDep, runner: RunnerDep) -> None:
     """Draw a batch item's images the first time someone looks at them."""
     if row.images_ready or row.config_key is None:
         return
     async with _lock(f"images-{row.id}"):
-        fresh = await anyio.to_thread.run_sync(repository.get_submission, row.id)
-        if fresh is None or fresh.images_ready or fresh.config_key is None:
-            return
-        config = settings.grade_config(images=True)
-        images = await runner.render_images(fresh.source, fresh.filename, config)
-        if not images:
-            return
-        await anyio.to_thread.run_sync(files.write_images, row.id, fresh.config_key, images)
-        await anyio.to_thread.run_sync(repository.set_images_ready, row.id, fresh.config_key)
+        await runner.render_images(row.id, row.config_key, settings.timeout_s + 30.0)
+
+
+_CACHED = {"Cache-Control": "private, max-age=86400"}
 
 
 @router.get(
-    "/{submission_id}/images/{name}.png", summary="One of the report's images", response_class=FileResponse
+    "/{submission_id}/images/{name}.png", summary="One of the report's images", response_class=Response
 )
 async def image(
     settings: SettingsDep,
@@ -187,20 +179,28 @@ async def image(
     files: FilesDep,
     submission_id: str,
     name: str,
-) -> FileResponse:
+) -> Response:
     row = await _get(repository, submission_id)
     if row.state != STATE_DONE or not row.report or row.config_key is None:
         raise not_found("image")
     if name not in image_names(json.loads(row.report)):
         raise not_found("image")
-    path = files.image_path(row.id, row.config_key, name)
-    if path is None:
+    key = row.config_key
+    data = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
+    if data is None:
+        await _ensure_images(row, settings, runner)
+        data = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
+    if data is None:
         raise not_found("image")
-    if not path.exists():
-        await _ensure_images(row, settings, runner, files, repository)
-    if not path.exists():
-        raise not_found("image")
-    return FileResponse(path, media_type="image/png", headers={"Cache-Control": "private, max-age=86400"})
+    return Response(data, media_type="image/png", headers=_CACHED)
+
+
+async def _read_preview(files: ImageStore, submission_id: str, key: str) -> tuple[bytes | None, bool]:
+    """(the preview, whether it is known that there is none)."""
+    data = await anyio.to_thread.run_sync(files.read, submission_id, key, PREVIEW)
+    if data is not None:
+        return data, False
+    return None, await anyio.to_thread.run_sync(files.read, submission_id, key, NO_PREVIEW) is not None
 
 
 @router.get(
@@ -212,23 +212,23 @@ async def preview(
     settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep, submission_id: str
 ) -> Response:
     row = await _get(repository, submission_id)
-    config = settings.grade_config(images=False)
-    from app.services.reports import config_key
-
-    key = row.config_key or config_key(config)
-    path = files.preview_path(row.id, key)
-    missing = path.with_suffix(".none")
-    if not path.exists() and not missing.exists():
+    key = row.config_key or config_key(settings.grade_config(images=False))
+    data, none = await _read_preview(files, row.id, key)
+    if data is None and not none:
         async with _lock(f"preview-{row.id}"):
-            if not path.exists() and not missing.exists():
-                result = await runner.preview(row.source, replace(config, images=True))
-                if result is None:
-                    await anyio.to_thread.run_sync(write_atomic, missing, b"")
-                else:
-                    await anyio.to_thread.run_sync(write_atomic, path, result[0])
-    if path.exists():
-        return FileResponse(
-            path, media_type="image/webp", headers={"Cache-Control": "private, max-age=86400"}
+            data, none = await _read_preview(files, row.id, key)
+            if data is None and not none:
+                await runner.render_preview(row.id, key, settings.timeout_s + 30.0)
+                data, none = await _read_preview(files, row.id, key)
+    if data is not None:
+        return Response(data, media_type="image/webp", headers=_CACHED)
+    if not none:
+        raise APIError(
+            503,
+            "preview_pending",
+            "The preview is not drawn yet; try again in a moment.",
+            "プレビューはまだ描かれていません。少し待ってからもう一度試してください。",
+            headers={"Retry-After": "5"},
         )
     raise APIError(
         404,

@@ -1,0 +1,309 @@
+"""The queue backend: Celery over Redis or RabbitMQ (`GRADER_BROKER_URL`).
+
+The web process's `CeleryJobRunner` only publishes job ids and reads the database; the
+workers (`python -m app.worker`, `app/worker.py`) grade.  A message carries nothing but
+a submission id, so it can be delivered twice without harm: the worker claims the row
+with a lease (`Repository.claim_leased`), a job already done is skipped, and one held by
+a live worker is left to it.  The settings that make a message survive a worker's death
+are here, in `make_celery`, for both sides.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import logging
+import threading
+import time
+from collections.abc import Sequence
+from typing import Any
+
+import anyio.to_thread
+from celery import Celery
+from kombu import Exchange, Queue
+
+from app.core.config import Settings
+from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore
+from app.storage.repository import Repository
+
+log = logging.getLogger("app.queue")
+
+GRADE, RENDER_IMAGES, RENDER_PREVIEW = "shgrader.grade", "shgrader.render_images", "shgrader.render_preview"
+INTERACTIVE, BATCH = 0, 1  # the runner's priorities: someone is waiting; a batch item
+HEARTBEAT_S = 5.0  # workers write a heartbeat this often ...
+LIVE_S = 20.0  # ... and count as alive while the last one is at most this old
+
+
+def is_redis(url: str) -> bool:
+    return url.startswith(("redis://", "rediss://", "redis+socket://"))
+
+
+def message_priority(broker_url: str, priority: int) -> int:
+    """Redis's transport pops priority 0 first; RabbitMQ delivers the highest number first."""
+    interactive = priority == INTERACTIVE
+    if is_redis(broker_url):
+        return 0 if interactive else 9
+    return 9 if interactive else 0
+
+
+def make_celery(settings: Settings) -> Celery:
+    """The Celery app both sides use: at-least-once delivery, one message per thread."""
+    broker = settings.broker_url
+    if not broker:
+        raise ValueError("the queue backend needs GRADER_BROKER_URL")
+    name = settings.queue_name
+    redis = is_redis(broker)
+    celery = Celery("shgrader", broker=broker, set_as_current=False)
+    transport: dict[str, Any] = {}
+    arguments: dict[str, Any] | None = None
+    if redis:
+        restore_every = max(1.0, min(10.0, settings.visibility_timeout_s / 10.0))
+        transport = {
+            # A message a worker took but did not acknowledge goes back to the queue after
+            # this long (a worker killed mid-job): longer than any job may run.
+            "visibility_timeout": settings.visibility_timeout_s,
+            "unacked_restore_interval": restore_every,
+            "unacked_restore_throttle": 1,
+            # This installation's own bookkeeping keys, so several can share one Redis.
+            "unacked_key": f"{name}.unacked",
+            "unacked_index_key": f"{name}.unacked_index",
+            "unacked_mutex_key": f"{name}.unacked_mutex",
+            "socket_timeout": 30.0,
+            "socket_connect_timeout": 10.0,
+        }
+    else:
+        arguments = {"x-max-priority": 9}
+    celery.conf.update(
+        broker_transport_options=transport,
+        broker_connection_retry_on_startup=True,
+        task_queues=[
+            Queue(
+                name, Exchange(name, type="direct"), routing_key=name, queue_arguments=arguments, durable=True
+            )
+        ],
+        task_default_queue=name,
+        task_default_exchange=name,
+        task_default_routing_key=name,
+        task_create_missing_queues=False,
+        # Acknowledge after the task returned, that is after its result is stored; a
+        # worker that dies first leaves the message to be delivered again.
+        task_acks_late=True,
+        task_reject_on_worker_lost=True,
+        worker_prefetch_multiplier=1,
+        task_default_delivery_mode="persistent",
+        task_ignore_result=True,  # results live in the database, not in Celery
+        task_serializer="json",
+        accept_content=["json"],
+        worker_send_task_events=False,
+        task_send_sent_event=False,
+        worker_hijack_root_logger=False,
+        worker_redirect_stdouts=False,
+    )
+    return celery
+
+
+class CeleryJobRunner:
+    """The web side of the queue backend: publish ids, wait by reading the database."""
+
+    def __init__(self, settings: Settings, repository: Repository, files: ImageStore) -> None:
+        self.settings = settings
+        self.repository = repository
+        self.files = files
+        self.celery = make_celery(settings)
+        assert settings.broker_url
+        self.broker_url = settings.broker_url
+        self._waiters: dict[str, list[asyncio.Future[None]]] = {}
+        self._poller: asyncio.Task[None] | None = None
+        self._stopping = threading.Event()
+        self._monitor: threading.Thread | None = None
+        self._health: dict[str, Any] = self._no_workers()
+        self._last_sweep = time.monotonic()
+        self.stale_after_s = max(600.0, 4.0 * settings.visibility_timeout_s)
+
+    # -- lifecycle -------------------------------------------------------------------
+    def start(self) -> None:
+        """Publish again what is pending (a crash between storing and publishing loses nothing)."""
+        self._stopping.clear()
+        pending = self.repository.pending()
+        for priority in (INTERACTIVE, BATCH):
+            ids = [i for i, p in pending if (INTERACTIVE if p == INTERACTIVE else BATCH) == priority]
+            with contextlib.suppress(Exception):
+                self.submit_many(ids, priority)
+        self._refresh()
+        self._monitor = threading.Thread(target=self._watch, name="grader-queue-monitor", daemon=True)
+        self._monitor.start()
+
+    def stop(self) -> None:
+        self._stopping.set()
+        if self._monitor is not None:
+            self._monitor.join(timeout=5)
+        self._monitor = None
+        self.celery.close()
+
+    # -- jobs ------------------------------------------------------------------------
+    def _send(self, name: str, args: list[Any], priority: int, producer: Any = None) -> None:
+        self.celery.send_task(
+            name,
+            args=args,
+            queue=self.settings.queue_name,
+            priority=message_priority(self.broker_url, priority),
+            producer=producer,
+        )
+
+    def submit(self, submission_id: str, priority: int) -> None:
+        self.submit_many([submission_id], priority)
+
+    def submit_many(self, submission_ids: Sequence[str], priority: int) -> None:
+        """One connection for the lot.  If the broker is down the rows stay pending in the
+        database and the monitor publishes them again later (`stale_after_s`)."""
+        if not submission_ids:
+            return
+        try:
+            with self.celery.producer_or_acquire() as producer:
+                for submission_id in submission_ids:
+                    self._send(GRADE, [submission_id], priority, producer)
+        except Exception:
+            log.exception(
+                "could not publish %d job(s); they stay pending in the database", len(submission_ids)
+            )
+
+    # -- waiting ---------------------------------------------------------------------
+    async def wait(self, submission_id: str, timeout: float) -> bool:
+        loop = asyncio.get_running_loop()
+        future: asyncio.Future[None] = loop.create_future()
+        self._waiters.setdefault(submission_id, []).append(future)
+        if self._poller is None or self._poller.done():
+            self._poller = loop.create_task(self._poll())
+        try:
+            with contextlib.suppress(TimeoutError):
+                await asyncio.wait_for(asyncio.shield(future), timeout)
+            if future.done():
+                return True
+            row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
+            return row is not None and row.state == "done"
+        finally:
+            waiting = self._waiters.get(submission_id, [])
+            if future in waiting:
+                waiting.remove(future)
+            if not waiting:
+                self._waiters.pop(submission_id, None)
+
+    async def _poll(self) -> None:
+        """One query every `wait_poll_s` for all the requests that wait, while any does."""
+        while self._waiters:
+            ids = list(self._waiters)
+            done: set[str] = set()
+            try:
+                for k in range(0, len(ids), 500):
+                    done |= await anyio.to_thread.run_sync(self.repository.done_among, ids[k : k + 500])
+            except Exception:
+                log.exception("polling for graded submissions failed")
+            for submission_id in done:
+                for future in self._waiters.pop(submission_id, []):
+                    if not future.done():
+                        future.set_result(None)
+            await asyncio.sleep(self.settings.wait_poll_s)
+
+    async def _until(self, check: Any, timeout: float) -> bool:
+        deadline = time.monotonic() + timeout
+        delay = 0.02
+        while time.monotonic() < deadline:
+            if await anyio.to_thread.run_sync(check):
+                return True
+            await asyncio.sleep(delay)
+            delay = min(0.25, delay * 1.5)
+        return bool(await anyio.to_thread.run_sync(check))
+
+    # -- on demand -------------------------------------------------------------------
+    async def render_images(self, submission_id: str, config_key: str, timeout: float) -> bool:
+        def ready() -> bool:
+            row = self.repository.get_submission(submission_id)
+            return row is not None and row.images_ready and row.config_key == config_key
+
+        if ready():
+            return True
+        await anyio.to_thread.run_sync(self._send, RENDER_IMAGES, [submission_id, config_key], INTERACTIVE)
+        return await self._until(ready, timeout)
+
+    async def render_preview(self, submission_id: str, config_key: str, timeout: float) -> bool:
+        def ready() -> bool:
+            return any(
+                self.files.read(submission_id, config_key, n) is not None for n in (PREVIEW, NO_PREVIEW)
+            )
+
+        await anyio.to_thread.run_sync(self._send, RENDER_PREVIEW, [submission_id, config_key], INTERACTIVE)
+        return await self._until(ready, timeout)
+
+    # -- health ----------------------------------------------------------------------
+    def health(self) -> dict[str, Any]:
+        return self._health
+
+    def _no_workers(self) -> dict[str, Any]:
+        return {
+            "status": "no_workers",
+            "backend": "celery",
+            "broker": Settings.redact(self.broker_url),
+            "queue": self.settings.queue_name,
+            "gl_renderer": None,
+            "gl_version": None,
+            "workers": {"size": 0, "idle": 0, "busy": 0, "completed": 0, "restarts": 0, "processes": 0,
+                        "queued_jobs": None},
+        }  # fmt: skip
+
+    def queue_length(self) -> int | None:
+        """Messages waiting in the broker (not those a worker holds), or None if unreachable."""
+        try:
+            with self.celery.connection_for_read() as connection:
+                channel: Any = connection.default_channel
+                declared = channel.queue_declare(self.settings.queue_name, passive=True)
+                return int(declared.message_count)
+        except Exception as exc:
+            log.debug("queue length unavailable: %s", exc)
+            return None
+
+    def _refresh(self) -> None:
+        health = self._no_workers()
+        try:
+            beats = self.repository.workers_seen(LIVE_S)
+        except Exception:
+            log.exception("reading the workers' heartbeats failed")
+            beats = []
+        workers = health["workers"]
+        for beat in sorted(beats, key=lambda b: b.id):
+            health["gl_renderer"] = health["gl_renderer"] or beat.gl_renderer
+            health["gl_version"] = health["gl_version"] or beat.gl_version
+            workers["size"] += beat.size
+            workers["busy"] += beat.busy
+            workers["completed"] += beat.completed
+            workers["restarts"] += beat.restarts
+            workers["processes"] += 1
+        workers["idle"] = max(0, workers["size"] - workers["busy"])
+        workers["hosts"] = [
+            {"id": b.id, "size": b.size, "busy": b.busy, "restarts": b.restarts, "config_key": b.config_key,
+             "gl_renderer": b.gl_renderer, "seen_at": b.seen_at.isoformat()}
+            for b in beats
+        ]  # fmt: skip
+        workers["queued_jobs"] = self.queue_length()
+        if beats:
+            health["status"] = "ok" if workers["queued_jobs"] is not None else "broker_unreachable"
+        self._health = health
+
+    def _watch(self) -> None:
+        while not self._stopping.wait(2.0):
+            self._refresh()
+            if time.monotonic() - self._last_sweep > min(60.0, self.stale_after_s):
+                self._last_sweep = time.monotonic()
+                self._sweep()
+
+    def _sweep(self) -> None:
+        """Publish again jobs pending for long (a broker that lost its messages, a failed publish)."""
+        try:
+            stale = self.repository.stale_pending(self.stale_after_s)
+        except Exception:
+            log.exception("looking for stale jobs failed")
+            return
+        if stale:
+            log.warning(
+                "publishing %d job(s) again that were pending for over %.0f s", len(stale), self.stale_after_s
+            )
+            self.submit_many(stale, BATCH)

@@ -1,0 +1,222 @@
+"""`python -m app.worker`: a queue worker (Celery) that grades in the engine's warm pool.
+
+One process holds one `grader.worker.WorkerPool` of `GRADER_WORKERS` grading processes
+(one EGL context each) and runs Celery's `threads` pool with as many threads: each job
+still runs in a grading process under the engine's time and memory limits, so a
+runaway shader kills only that process, which the engine replaces.  The worker reads
+the same settings as the web process (`DATABASE_URL`, `GRADER_BROKER_URL`, the grading
+settings); on a machine with a GPU, the engine's EGL context picks it.
+
+Delivery is at least once (late acknowledgement): a message is acknowledged when its
+task has returned, after the result is stored; a worker killed before leaves the
+message to the broker, which hands it to another worker.  See docs/scale-out.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import socket
+import threading
+from dataclasses import replace
+from typing import Any
+
+from celery import Celery, Task
+
+from app.core.config import Settings, get_settings
+from app.services.queue import GRADE, HEARTBEAT_S, RENDER_IMAGES, RENDER_PREVIEW, make_celery
+from app.services.reports import config_key
+from app.storage.database import init_database
+from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item, make_store
+from app.storage.models import STATE_DONE
+from app.storage.repository import Repository
+from grader.report import Diagnosis
+from grader.worker import PoolConfig, WorkerPool, failure_report
+
+log = logging.getLogger("app.worker")
+MAX_FAILURES = 5  # a job that fails this often (not the shader: the service) gets an error report
+
+
+class Grading:
+    """What a task needs: the pool, the database, the image store and the settings."""
+
+    def __init__(
+        self, settings: Settings, pool: WorkerPool, repository: Repository, files: ImageStore, name: str
+    ) -> None:
+        self.settings = settings
+        self.pool = pool
+        self.repository = repository
+        self.files = files
+        self.name = name
+        self.config_key = config_key(settings.grade_config(images=False))
+
+    def grade(self, submission_id: str) -> float:
+        """Grade and store one job; 0 when finished (or nothing to do), else seconds to wait."""
+        row, wait = self.repository.claim_leased(submission_id, self.name, self.settings.lease_s)
+        if row is None:
+            return wait
+        config = self.settings.grade_config(images=row.batch_id is None or self.settings.batch_images)
+        outcome = self.pool.grade(row.source, row.filename, config)
+        key = config_key(config)
+        if outcome.images:
+            self.files.write(submission_id, key, {image_item(n): png for n, png in outcome.images.items()})
+        self.repository.store_result(submission_id, outcome.report.to_dict(), key, bool(outcome.images))
+        return 0.0
+
+    def store_failure(self, submission_id: str) -> None:
+        row = self.repository.get_submission(submission_id)
+        if row is None or row.state == STATE_DONE:
+            return
+        config = self.settings.grade_config(images=False)
+        diagnosis = Diagnosis(
+            "internal_error",
+            "error",
+            "The service could not grade this submission. This is not your mistake: tell your instructor.",
+            "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
+        )
+        report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
+        self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
+
+    def render_images(self, submission_id: str, key: str) -> None:
+        row = self.repository.get_submission(submission_id)
+        if row is None or row.config_key != key or row.images_ready:
+            return
+        if key != self.config_key:
+            log.warning("images of %s asked for configuration %s; this worker grades %s", submission_id,
+                        key, self.config_key)  # fmt: skip
+            return
+        config = replace(self.settings.grade_config(images=True), diagnose=False, strict_compiler=False)
+        outcome = self.pool.grade(row.source, row.filename, config)
+        if outcome.images:
+            self.files.write(submission_id, key, {image_item(n): png for n, png in outcome.images.items()})
+            self.repository.set_images_ready(submission_id, key)
+
+    def render_preview(self, submission_id: str, key: str) -> None:
+        row = self.repository.get_submission(submission_id)
+        if row is None or self.files.read(submission_id, key, PREVIEW) is not None:
+            return
+        result = self.pool.preview(row.source, self.settings.grade_config(images=True))
+        self.files.write(submission_id, key, {PREVIEW: result[0]} if result else {NO_PREVIEW: b""})
+
+    def facts(self) -> dict[str, Any]:
+        stats = self.pool.stats()
+        return {
+            "pid": os.getpid(),
+            "gl_renderer": self.pool.info.get("gl_renderer"),
+            "gl_version": self.pool.info.get("gl_version"),
+            "config_key": self.config_key,
+            **{k: int(stats[k]) for k in ("size", "busy", "completed", "restarts")},
+        }
+
+
+def register_tasks(celery: Celery, grading: Grading) -> None:
+    """The three tasks, bound to this process's pool."""
+
+    def failed(task: Task[Any, Any], submission_id: str, exc: Exception) -> None:
+        log.exception("job %s failed (attempt %d)", submission_id, task.request.retries + 1, exc_info=exc)
+        if task.request.retries + 1 >= MAX_FAILURES:
+            grading.store_failure(submission_id)
+            return
+        try:
+            grading.repository.release(submission_id)
+        except Exception:
+            log.exception("could not give job %s back; its lease will run out", submission_id)
+        raise task.retry(countdown=min(30, 2**task.request.retries), exc=exc)
+
+    @celery.task(name=GRADE, bind=True, max_retries=None)
+    def grade(task: Task[Any, Any], submission_id: str) -> None:
+        try:
+            wait = grading.grade(submission_id)
+        except Exception as exc:
+            failed(task, submission_id, exc)
+            return
+        if wait > 0:  # a live worker holds it: look again when its lease runs out
+            raise task.retry(countdown=wait)
+
+    @celery.task(name=RENDER_IMAGES, max_retries=0)
+    def render_images(submission_id: str, key: str) -> None:
+        grading.render_images(submission_id, key)
+
+    @celery.task(name=RENDER_PREVIEW, max_retries=0)
+    def render_preview(submission_id: str, key: str) -> None:
+        grading.render_preview(submission_id, key)
+
+
+def _heartbeat(grading: Grading, stop: threading.Event) -> None:
+    while True:
+        try:
+            grading.repository.beat(grading.name, grading.facts())
+        except Exception:
+            log.exception("heartbeat failed")
+        if stop.wait(HEARTBEAT_S):
+            return
+
+
+def main(argv: list[str] | None = None) -> None:
+    settings = get_settings()
+    parser = argparse.ArgumentParser(
+        prog="python -m app.worker", description="Grade jobs from the queue (GRADER_BROKER_URL)."
+    )
+    parser.add_argument(
+        "--concurrency",
+        type=int,
+        default=settings.workers,
+        help="grading processes and threads (GRADER_WORKERS)",
+    )
+    parser.add_argument("--hostname", default=None, help="Celery's node name (default shgrader-PID@HOST)")
+    parser.add_argument("--loglevel", default="info")
+    args = parser.parse_args(argv)
+    if not settings.broker_url:
+        parser.error("GRADER_BROKER_URL is not set: without a queue the web process grades by itself")
+    logging.basicConfig(level=args.loglevel.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    settings = settings.model_copy(update={"workers": args.concurrency})
+    name = args.hostname or f"shgrader-{os.getpid()}@{socket.gethostname()}"
+
+    engine, sessions = init_database(settings.sqlalchemy_url)
+    repository = Repository(sessions)
+    files = make_store(settings.images_in_database, settings.data_dir, sessions)
+    pool_config = PoolConfig(
+        workers=args.concurrency,
+        memory_limit_mb=settings.memory_limit_mb,
+        warm_up=settings.grade_config(images=True),
+    )
+    pool = WorkerPool(pool_config)
+    grading = Grading(settings, pool, repository, files, name)
+    log.info(
+        "worker %s: %d grading processes on %s, configuration %s, queue %s on %s",
+        name, args.concurrency, pool.info.get("gl_renderer"), grading.config_key, settings.queue_name,
+        Settings.redact(settings.broker_url),
+    )  # fmt: skip
+    celery = make_celery(settings)
+    register_tasks(celery, grading)
+    stop = threading.Event()
+    beats = threading.Thread(target=_heartbeat, args=(grading, stop), name="grader-heartbeat", daemon=True)
+    beats.start()
+    try:
+        celery.worker_main(
+            [
+                "worker",
+                "--pool=threads",
+                f"--concurrency={args.concurrency}",
+                f"--hostname={name}",
+                f"--queues={settings.queue_name}",
+                f"--loglevel={args.loglevel.upper()}",
+                "--without-gossip",
+                "--without-mingle",
+                "--without-heartbeat",
+            ]
+        )
+    finally:
+        stop.set()
+        beats.join(timeout=5)
+        try:
+            repository.forget_worker(name)
+        except Exception:
+            log.exception("could not remove this worker's heartbeat")
+        pool.close()
+        engine.dispose()
+
+
+if __name__ == "__main__":
+    main()
