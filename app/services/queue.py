@@ -19,6 +19,7 @@ from collections.abc import Sequence
 from typing import Any
 
 import anyio.to_thread
+from amqp.exceptions import ChannelError
 from celery import Celery
 from kombu import Exchange, Queue
 
@@ -255,7 +256,10 @@ class CeleryJobRunner:
         try:
             with self.celery.connection_for_read() as connection:
                 channel: Any = connection.default_channel
-                declared = channel.queue_declare(self.settings.queue_name, passive=True)
+                try:
+                    declared = channel.queue_declare(self.settings.queue_name, passive=True)
+                except ChannelError:  # not declared yet, or (Redis) an empty list, which does not exist
+                    return 0
                 return int(declared.message_count)
         except Exception as exc:
             log.debug("queue length unavailable: %s", exc)

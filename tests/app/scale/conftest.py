@@ -1,0 +1,82 @@
+"""Fixtures of the scaled-out tests: PostgreSQL, a broker and real queue workers.
+
+`client` and `make_client` are overridden here, so the API and batch tests imported
+into `test_scaled_api.py` run unchanged against PostgreSQL + Celery over Redis, graded
+by a `python -m app.worker` process.  Every test here is marked `services`; each skips
+with its reason when a server is unreachable.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+from apphelpers import settings_for
+from fastapi.testclient import TestClient
+from scalehelpers import (
+    REDIS,
+    QueueWorker,
+    need_broker,
+    need_postgres,
+    postgres_database,
+    queue_name,
+    service_env,
+)
+
+from app.main import create_app
+
+HERE = Path(__file__).resolve().parent
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    for item in items:
+        if HERE in Path(str(item.path)).resolve().parents:
+            item.add_marker(pytest.mark.services)
+
+
+@pytest.fixture(scope="module")
+def scaled(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
+    """A PostgreSQL database, a Redis queue and one worker (2 grading processes) for a module."""
+    need_postgres()
+    broker = need_broker(REDIS)
+    data_dir = tmp_path_factory.mktemp("scaled")
+    with postgres_database("api") as database_url:
+        queue = queue_name("api")
+        env = service_env(database_url, broker, queue, data_dir)
+        worker = QueueWorker(env, data_dir / "worker.log", concurrency=2).start()
+        try:
+            worker.wait_ready()
+            yield {"database_url": database_url, "broker_url": broker, "queue": queue, "worker": worker}
+        finally:
+            worker.stop()
+
+
+@pytest.fixture(scope="module")
+def make_client(
+    scaled: dict[str, Any], tmp_path_factory: pytest.TempPathFactory
+) -> Iterator[Callable[..., TestClient]]:
+    clients: list[TestClient] = []
+
+    def make(data_dir: Path | None = None, **overrides: Any) -> TestClient:
+        folder = data_dir or tmp_path_factory.mktemp("web")
+        values = {
+            "DATABASE_URL": scaled["database_url"],  # the field reads only its environment names
+            "broker_url": scaled["broker_url"],
+            "queue_name": scaled["queue"],
+            **overrides,
+        }
+        client = TestClient(create_app(settings_for(folder, **values)))
+        client.__enter__()
+        clients.append(client)
+        return client
+
+    yield make
+    for client in clients:
+        client.__exit__(None, None, None)
+
+
+@pytest.fixture(scope="module")
+def client(make_client: Callable[..., TestClient]) -> TestClient:
+    return make_client()

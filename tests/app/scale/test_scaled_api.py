@@ -1,0 +1,98 @@
+"""The API and batch tests, unchanged, on PostgreSQL + Celery over Redis with a real worker.
+
+The test functions are the ones of `tests/app/test_api.py` and `test_batches.py`;
+imported here they get this folder's `client` (conftest.py): an app whose state is in
+a PostgreSQL database of its own and whose jobs go to a `python -m app.worker` process.
+The tests below them check what only this backend has.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from fastapi.testclient import TestClient
+from sqlalchemy import create_engine, text
+from test_api import (  # noqa: F401  (imported to run here, on this backend)
+    graded,
+    test_bom_and_crlf_are_graded,
+    test_compile_error_fails_with_422_and_a_located_diagnosis,
+    test_get_returns_the_same_report,
+    test_gradescope_shape,
+    test_healthz,
+    test_hidden_sets_are_graded_but_never_revealed,
+    test_images_listed_in_the_report_are_served_as_png,
+    test_instructor_endpoints_need_the_token,
+    test_missing_file_field_is_422_in_both_languages,
+    test_openapi_lists_the_routes,
+    test_oversized_file_is_413,
+    test_preview_is_an_animated_webp_and_cached,
+    test_rate_limit_answers_429,
+    test_source_endpoint_returns_the_students_text,
+    test_student_mistakes_are_never_5xx,
+    test_the_reference_shader_is_never_served,
+    test_unknown_submission_is_404_json,
+    test_wait_returns_the_engine_report_with_id_and_links,
+    test_without_wait_answers_201_then_the_report_arrives,
+    test_wrong_formula_is_diagnosed_and_scored_below_full,
+    upload,
+)
+from test_batches import (  # noqa: F401
+    moodle_batch,
+    test_batch_item_images_are_drawn_on_demand,
+    test_batch_progress,
+    test_batch_without_archive_or_files_is_422,
+    test_events_stream_progress_until_done,
+    test_moodle_worksheet_round_trip,
+    test_plain_zip_and_several_files,
+    test_regrade_gives_the_same_results,
+    test_results_csv,
+    test_results_json_has_one_row_per_submission,
+    test_worksheet_that_is_not_moodles_is_400,
+)
+
+
+def test_healthz_describes_the_queue_and_its_workers(client: TestClient, scaled: dict[str, Any]) -> None:
+    body = client.get("/healthz").json()
+    assert body["status"] == "ok"
+    assert body["backend"] == "celery" and body["queue"] == scaled["queue"]
+    assert "llvmpipe" in body["gl_renderer"] or body["gl_renderer"]
+    workers = body["workers"]
+    assert workers["processes"] == 1 and workers["size"] == 2
+    assert workers["queued_jobs"] == 0
+    assert [h["id"] for h in workers["hosts"]] == [scaled["worker"].name]
+
+
+def test_the_worker_graded_and_the_images_are_in_the_database(
+    client: TestClient,
+    graded: dict[str, Any],  # noqa: F811  (the fixture imported above)
+    scaled: dict[str, Any],
+) -> None:
+    engine = create_engine(scaled["database_url"])
+    with engine.connect() as connection:
+        claimed_by, attempts, config_key = connection.execute(
+            text("SELECT claimed_by, attempts, config_key FROM submissions WHERE id = :i"),
+            {"i": graded["id"]},
+        ).one()
+        names = set(
+            connection.execute(
+                text("SELECT name FROM blobs WHERE submission_id = :i AND config_key = :k"),
+                {"i": graded["id"], "k": config_key},
+            ).scalars()
+        )
+    engine.dispose()
+    assert claimed_by == scaled["worker"].name and attempts == 1
+    assert {f"{n}.png" for n in graded["images"]} <= names
+    web_dir = client.app.state.settings.data_dir  # type: ignore[attr-defined]
+    assert not (web_dir / "images").exists()  # nothing on the web machine's disk
+
+
+def test_the_rate_limit_is_shared_by_web_processes(
+    make_client: Callable[..., TestClient], scaled: dict[str, Any], xor_source: bytes
+) -> None:
+    """Two web processes (apps), one bucket in Redis for the address they both see."""
+    queue = f"{scaled['queue']}-ratelimit"  # a queue of their own: nothing of theirs is graded
+    first = make_client(rate_limit_per_minute=1, rate_limit_burst=3, queue_name=queue)
+    second = make_client(rate_limit_per_minute=1, rate_limit_burst=3, queue_name=queue)
+    codes = [upload(app, xor_source).status_code for app in (first, second, first, second)]
+    assert codes == [201, 201, 201, 429]
