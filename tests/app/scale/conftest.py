@@ -2,8 +2,8 @@
 
 `client` and `make_client` are overridden here, so the API and batch tests imported
 into `test_scaled_api.py` run unchanged against PostgreSQL + Celery over Redis, graded
-by a `python -m app.worker` process.  Every test here is marked `services`; each skips
-with its reason when a server is unreachable.
+by a `python -m app.worker` process.  Tests that need the servers are marked `services`
+(`pytest -m services` selects them) and skip with their reason when one is unreachable.
 """
 
 from __future__ import annotations
@@ -26,14 +26,6 @@ from scalehelpers import (
 )
 
 from app.main import create_app
-
-HERE = Path(__file__).resolve().parent
-
-
-def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    for item in items:
-        if HERE in Path(str(item.path)).resolve().parents:
-            item.add_marker(pytest.mark.services)
 
 
 @pytest.fixture(scope="module")

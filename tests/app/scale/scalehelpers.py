@@ -159,6 +159,15 @@ class QueueWorker:
                 self.kill()
 
 
+def stop_all(workers: list[QueueWorker]) -> None:
+    """SIGTERM to all first, then wait: a warm shutdown over RabbitMQ can take seconds each."""
+    for worker in workers:
+        if worker.process is not None and worker.process.poll() is None:
+            worker.process.send_signal(signal.SIGTERM)
+    for worker in workers:
+        worker.stop()
+
+
 def slow_correct(k: int, iterations: int = 2000) -> bytes:
     """A correct shader that takes a while to grade (about 0.2 s per 1000 iterations on llvmpipe)."""
     source = (EXAMPLES / "ggsample10.vert").read_text()

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+import pytest
 from fastapi.testclient import TestClient
 from sqlalchemy import create_engine, text
 from test_api import (  # noqa: F401  (imported to run here, on this backend)
@@ -50,6 +51,8 @@ from test_batches import (  # noqa: F401
     test_results_json_has_one_row_per_submission,
     test_worksheet_that_is_not_moodles_is_400,
 )
+
+pytestmark = pytest.mark.services
 
 
 def test_healthz_describes_the_queue_and_its_workers(client: TestClient, scaled: dict[str, Any]) -> None:

@@ -1,0 +1,208 @@
+"""No job lost, none graded twice: real workers killed, a web process restarted, two
+workers on one batch, over Redis and RabbitMQ, state in PostgreSQL."""
+
+from __future__ import annotations
+
+import io
+import json
+import time
+import zipfile
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+from apphelpers import AUTH, EXAMPLES, LiveServer, settings_for, wait_batch
+from fastapi.testclient import TestClient
+from scalehelpers import (
+    AMQP,
+    REDIS,
+    QueueWorker,
+    need_broker,
+    need_postgres,
+    postgres_database,
+    queue_name,
+    rows,
+    service_env,
+    slow_correct,
+    stop_all,
+)
+
+from app.main import create_app
+
+pytestmark = pytest.mark.services
+
+WRONG = (EXAMPLES / "wrong-cosine.vert").read_bytes()
+# A 3 s limit gives a lease of 11 s (2 x limit + 5): how long a dead worker's job waits
+# before another takes it over.  Redis hands an unacknowledged message out again after
+# the visibility timeout, which must be longer than the lease.
+FAST = {"GRADER_TIMEOUT_S": "3", "GRADER_VISIBILITY_TIMEOUT_S": "15"}
+
+
+def batch_zip(count: int, iterations: int) -> bytes:
+    """Even items: correct and slow to grade; odd items: wrong and quick."""
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w") as z:
+        for k in range(count):
+            z.writestr(
+                f"s{k:02d}.vert", slow_correct(k, iterations) if k % 2 == 0 else WRONG + f"// {k}\n".encode()
+            )
+    return out.getvalue()
+
+
+def check_results(results: list[dict[str, Any]], count: int) -> None:
+    assert len(results) == count
+    assert len({r["submission_id"] for r in results}) == count
+    for row in results:
+        k = int(row["file"][1:3])
+        assert row["state"] == "done"
+        assert row["passed"] is (k % 2 == 0), row
+        assert row["score"] == 100.0 if k % 2 == 0 else row["score"] < 100.0
+
+
+@pytest.fixture()
+def database(tmp_path: Path) -> Iterator[str]:
+    need_postgres()
+    with postgres_database("delivery") as url:
+        yield url
+
+
+def start_workers(env: dict[str, str], folder: Path, count: int, concurrency: int) -> list[QueueWorker]:
+    workers = [
+        QueueWorker(
+            env, folder / f"worker-{k}.log", concurrency=concurrency, name=f"w{k}-{folder.name}@test"
+        ).start()
+        for k in range(count)
+    ]
+    for worker in workers:
+        worker.wait_ready()
+    return workers
+
+
+@pytest.mark.parametrize("broker", [REDIS, AMQP], ids=["redis", "rabbitmq"])
+def test_a_worker_killed_mid_job_leaves_it_to_another(database: str, broker: str, tmp_path: Path) -> None:
+    need_broker(broker)
+    queue = queue_name("kill")
+    env = service_env(database, broker, queue, tmp_path, **FAST)
+    workers = start_workers(env, tmp_path, 2, concurrency=1)
+    settings = settings_for(
+        tmp_path / "web", DATABASE_URL=database, broker_url=broker, queue_name=queue, timeout_s=3.0,
+        visibility_timeout_s=15.0,
+    )  # fmt: skip
+    try:
+        with TestClient(create_app(settings)) as client:
+            response = client.post(
+                "/api/batches", files={"archive": ("b.zip", batch_zip(12, 3000))}, headers=AUTH
+            )
+            assert response.status_code == 202
+            batch_id = response.json()["id"]
+            victim, survivor = workers
+            deadline = time.monotonic() + 60
+            in_flight: list[str] = []
+            while time.monotonic() < deadline and not in_flight:
+                in_flight = [
+                    r["id"] for r in rows(database, batch_id)
+                    if r["state"] == "running" and r["claimed_by"] == victim.name
+                    and r["filename"][1:3] != "00"
+                ]  # fmt: skip
+                if not in_flight:
+                    time.sleep(0.01)
+            victim.kill()  # in the middle of grading `in_flight`: no acknowledgement was sent
+            assert in_flight, "the victim never held a job"
+            stored = {r["id"]: r for r in rows(database, batch_id)}
+            assert [
+                i for i, r in stored.items() if r["state"] == "running" and r["claimed_by"] == victim.name
+            ] == (in_flight)  # still its own: the kill came before the result was stored
+            assert sum(r["state"] == "done" for r in stored.values()) < 12
+
+            done = wait_batch(client, batch_id, timeout=90)
+            assert done["done"] == 12 and done["passed"] == 6 and done["failed"] == 6
+            results = client.get(f"/api/batches/{batch_id}/results.json", headers=AUTH).json()["results"]
+        check_results(results, 12)
+        final = {r["id"]: r for r in rows(database, batch_id)}
+        for submission_id in in_flight:  # graded again, by the other worker, and stored once
+            assert final[submission_id]["claimed_by"] == survivor.name
+            assert final[submission_id]["attempts"] == 2
+        assert all(r["attempts"] == 1 for i, r in final.items() if i not in in_flight)
+    finally:
+        stop_all(workers)
+
+
+def test_the_web_process_restarted_mid_batch(database: str, tmp_path: Path) -> None:
+    broker = need_broker(REDIS)
+    queue = queue_name("restart")
+    env = service_env(database, broker, queue, tmp_path, **FAST)
+    workers = start_workers(env, tmp_path, 1, concurrency=2)
+    web_env = {k: v for k, v in env.items() if k != "DATABASE_URL"}
+    web_env["GRADER_DATABASE_URL"] = database  # LiveServer drops DATABASE_URL from its environment
+    first = LiveServer(tmp_path / "web", **web_env).start()
+    second: LiveServer | None = None
+    try:
+        response = httpx.post(
+            f"{first.url}/api/batches",
+            files={"archive": ("b.zip", batch_zip(30, 2000))},
+            headers=AUTH,
+            timeout=30,
+        )
+        assert response.status_code == 202
+        batch_id = response.json()["id"]
+        deadline = time.monotonic() + 60
+        progress: dict[str, Any] = {}
+        while time.monotonic() < deadline:
+            progress = httpx.get(f"{first.url}/api/batches/{batch_id}", headers=AUTH).json()
+            if progress["done"] >= 3:
+                break
+            time.sleep(0.05)
+        first.kill()
+        assert 3 <= progress["done"] < 30, "the restart must come in the middle of the batch"
+
+        second = LiveServer(tmp_path / "web", **web_env).start()  # publishes every pending job again
+        with httpx.Client(base_url=second.url, timeout=30) as http:
+            done = wait_batch(http, batch_id, timeout=120)
+            assert done["total"] == 30 and done["passed"] == 15 and done["failed"] == 15
+            results = http.get(f"/api/batches/{batch_id}/results.json", headers=AUTH).json()["results"]
+            csv_lines = (
+                http.get(f"/api/batches/{batch_id}/results.csv", headers=AUTH).text.strip().splitlines()
+            )
+        check_results(results, 30)
+        assert len(csv_lines) == 31
+        # The duplicate messages found their jobs done or held: none was graded twice.
+        assert [r["attempts"] for r in rows(database, batch_id)] == [1] * 30
+    finally:
+        for server in (first, second):
+            if server is not None:
+                server.stop()
+        stop_all(workers)
+
+
+def test_two_workers_share_one_batch(database: str, tmp_path: Path) -> None:
+    broker = need_broker(AMQP)
+    queue = queue_name("share")
+    env = service_env(database, broker, queue, tmp_path, **FAST)
+    workers = start_workers(env, tmp_path, 2, concurrency=1)
+    settings = settings_for(tmp_path / "web", DATABASE_URL=database, broker_url=broker, queue_name=queue)
+    try:
+        with TestClient(create_app(settings)) as client:
+            response = client.post(
+                "/api/batches", files={"archive": ("b.zip", batch_zip(16, 2000))}, headers=AUTH
+            )
+            batch_id = response.json()["id"]
+            events = []
+            with client.stream("GET", f"/api/batches/{batch_id}/events?interval=0.1", headers=AUTH) as stream:
+                for line in stream.iter_lines():
+                    if line.startswith("data: "):
+                        events.append(json.loads(line[6:]))
+            results = client.get(f"/api/batches/{batch_id}/results.json", headers=AUTH).json()["results"]
+            health = client.get("/healthz").json()
+        assert events[-1]["status"] == "done" and events[-1]["done"] == 16
+        assert [e["done"] for e in events] == sorted(e["done"] for e in events)
+        check_results(results, 16)
+        stored = rows(database, batch_id)
+        by_worker = {w.name: sum(r["claimed_by"] == w.name for r in stored) for w in workers}
+        assert all(n >= 3 for n in by_worker.values()), by_worker  # both took a fair share
+        assert sum(by_worker.values()) == 16
+        assert [r["attempts"] for r in stored] == [1] * 16
+        assert health["workers"]["processes"] == 2 and health["workers"]["size"] == 2
+    finally:
+        stop_all(workers)
