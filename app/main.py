@@ -20,7 +20,7 @@ from app.api.routes import batches, health, pages, submissions
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers, too_large
 from app.core.ratelimit import RateLimiter
-from app.core.security import ensure_instructor_token
+from app.core.security import ensure_hidden_seed, ensure_instructor_token
 from app.services.runner import JobRunner, LocalJobRunner
 from app.storage.database import init_database
 from app.storage.files import FileStore
@@ -54,46 +54,49 @@ def create_app(
     pool: WorkerPool | None = None,
     runner_factory: Callable[[Settings, Repository, FileStore], Awaitable[JobRunner]] | None = None,
 ) -> FastAPI:
-    settings = settings or get_settings()
+    resolved: Settings = settings or get_settings()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        settings.data_dir.mkdir(parents=True, exist_ok=True)
-        token, generated = ensure_instructor_token(settings.instructor_token, settings.data_dir)
+        nonlocal resolved
+        resolved.data_dir.mkdir(parents=True, exist_ok=True)
+        seed = ensure_hidden_seed(resolved.hidden_seed, resolved.data_dir)
+        resolved = resolved.model_copy(update={"hidden_seed": seed})
+        token, generated = ensure_instructor_token(resolved.instructor_token, resolved.data_dir)
         if generated:
             print(
-                f"grader: generated an instructor token (kept in {settings.data_dir / 'instructor-token'}):\n"
+                f"grader: generated an instructor token (kept in {resolved.data_dir / 'instructor-token'}):\n"
                 f"  GRADER_INSTRUCTOR_TOKEN={token}",
                 flush=True,
             )
-        engine, sessions = init_database(settings.sqlalchemy_url)
+        engine, sessions = init_database(resolved.sqlalchemy_url)
         repository = Repository(sessions)
-        files = FileStore(settings.data_dir)
+        files = FileStore(resolved.data_dir)
         own_pool: WorkerPool | None = None
         if runner_factory is not None:
-            runner = await runner_factory(settings, repository, files)
+            runner = await runner_factory(resolved, repository, files)
         else:
             worker_pool = pool
             if worker_pool is None:
                 pool_config = PoolConfig(
-                    workers=settings.workers,
-                    memory_limit_mb=settings.memory_limit_mb,
-                    warm_up=settings.grade_config(images=True),
+                    workers=resolved.workers,
+                    memory_limit_mb=resolved.memory_limit_mb,
+                    warm_up=resolved.grade_config(images=True),
                 )
                 own_pool = worker_pool = await anyio.to_thread.run_sync(WorkerPool, pool_config)
             runner = LocalJobRunner(
                 worker_pool,
                 repository,
                 files,
-                lambda images: settings.grade_config(images=images),
-                batch_images=settings.batch_images,
+                lambda images: resolved.grade_config(images=images),
+                batch_images=resolved.batch_images,
             )
-        app.state.settings = settings
+        app.state.settings = resolved
         app.state.instructor_token = token
         app.state.repository = repository
         app.state.files = files
         app.state.runner = runner
-        app.state.limiter = RateLimiter(settings.rate_limit_per_minute, settings.rate_limit_burst)
+        app.state.limiter = RateLimiter(resolved.rate_limit_per_minute, resolved.rate_limit_burst)
         await anyio.to_thread.run_sync(runner.start)
         try:
             yield
@@ -113,8 +116,8 @@ def create_app(
 
     def limit_for(path: str) -> int:
         if path.startswith("/api/batches"):
-            return settings.max_archive_bytes + 1024 * 1024
-        return settings.max_file_bytes + 64 * 1024
+            return resolved.max_archive_bytes + 1024 * 1024
+        return resolved.max_file_bytes + 64 * 1024
 
     app.add_middleware(BodyLimit, limit_for=limit_for)
     app.include_router(health.router)

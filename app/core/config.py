@@ -33,7 +33,10 @@ class Settings(BaseSettings):
     scene: str = Field("ggsample10", description="the scene graded against")
     mesh: Path | None = Field(None, description="Wavefront OBJ to grade on (e.g. the course's bunny.obj)")
     hidden_sets: int = Field(4, ge=0, le=32, description="hidden coefficient sets graded per submission")
-    hidden_seed: int = Field(20240610, description="seed of the hidden sets; keep it secret")
+    hidden_seed: int | None = Field(
+        None,
+        description="seed of the hidden sets; generated at first start and kept in the data dir if unset",
+    )
     max_file_bytes: int = Field(64 * 1024, ge=1, description="largest shader file accepted (413 above)")
     max_archive_bytes: int = Field(50 * 1024 * 1024, ge=1, description="largest batch upload (413 above)")
     max_zip_members: int = Field(2000, ge=1, description="most entries a zip may have (400 above)")
@@ -63,7 +66,9 @@ class Settings(BaseSettings):
             max_source_bytes=self.max_file_bytes,
             timeout_s=self.timeout_s,
             hidden_sets=self.hidden_sets,
-            hidden_seed=self.hidden_seed,
+            # The app resolves an unset seed at start (ensure_hidden_seed); only tools that
+            # build a config outside the app see the engine's public default.
+            hidden_seed=self.hidden_seed if self.hidden_seed is not None else GradeConfig.hidden_seed,
             images=images,
         )
         if self.mesh is not None:

@@ -248,3 +248,13 @@ def test_generated_token_is_private_and_stable(tmp_path: Path) -> None:
     assert again == token and not generated_again
     assert ensure_instructor_token("given", tmp_path) == ("given", False)
     assert json.dumps(token)
+
+
+def test_hidden_seed_is_generated_per_installation_and_kept(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from app.core.security import SEED_FILE, ensure_hidden_seed
+
+    first = ensure_hidden_seed(None, tmp_path)
+    assert ensure_hidden_seed(None, tmp_path) == first  # kept across restarts
+    assert (tmp_path / SEED_FILE).stat().st_mode & 0o777 == 0o600
+    assert ensure_hidden_seed(None, tmp_path / "other") != first  # another installation
+    assert ensure_hidden_seed(42, tmp_path) == 42  # a configured seed wins
