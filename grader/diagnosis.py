@@ -262,10 +262,10 @@ def _term_message(j: int, measured: Array, expected: Array) -> Diagnosis:
         hint_ja = f"{POLYNOMIAL_NAMES[main]} の項ではなく {POLYNOMIAL_NAMES[other]} の項に掛かっています。"
     return Diagnosis(
         "term_mismatch", "error",
-        f"{name}: the shader gives it the terms {_describe(measured)}; the formula gives "
-        f"{_describe(expected)}.{hint_en}",
-        f"{name}: シェーダでは {_describe(measured)} ですが、式では {_describe(expected)} です。"
-        f"{hint_ja}",
+        f"{name}: in your shader it adds {_describe(measured)} to the irradiance E(n) "
+        f"(before kdiff); the formula adds {_describe(expected)}.{hint_en}",
+        f"{name}: あなたのシェーダでは放射照度 E(n) に {_describe(measured)} を加えていますが"
+        f"（kdiff を掛ける前）、式では {_describe(expected)} です。{hint_ja}",
         detail={
             "coefficient": j,
             "measured": [float(v) for v in measured],
