@@ -36,9 +36,10 @@ class Evidence:
     outputs: Array  # (frames, vertices, 3) from the shader
     reference: Array  # (frames, vertices, 3)
     alternatives: dict[str, Array]  # mistake models, each (frames, vertices, 3)
-    probe_normals: Array  # (vertices, 3) eye-space normals at the probe angle
-    probe_zero: Array  # (vertices, 3): output with every coefficient 0
-    probe_units: Array  # (9, vertices, 3): output with sh[j] = (1, 1, 1)
+    # The coefficient probes; None where the scene grades no SH term.
+    probe_normals: Array | None  # (vertices, 3) eye-space normals at the probe angle
+    probe_zero: Array | None  # (vertices, 3): output with every coefficient 0
+    probe_units: Array | None  # (9, vertices, 3): output with sh[j] = (1, 1, 1)
     probe_sh9: Array | None  # output with only sh[9] set; None if sh[9] is not active
     kdiff: Array  # (3,)
     tolerance: float
@@ -85,18 +86,22 @@ def diagnose(ev: Evidence) -> list[Diagnosis]:
     terms = _terms(ev)
     if terms:
         return found + terms
+    return [*found, wrong_output(failing, irradiance=ev.probe_zero is not None)]
+
+
+def wrong_output(failing: list[FrameResult], irradiance: bool = True) -> Diagnosis:
+    """The verdict when no mistake model explains the difference (any scene)."""
     worst = max(failing, key=lambda r: r.max_abs_error)
-    return [
-        *found,
-        Diagnosis(
-            "wrong_output", "error",
-            f"The output differs from the expected irradiance by up to {worst.max_abs_error:.3g} "
-            f"(set {worst.set}), and no single known mistake explains it. Check the formula "
-            "against the slide term by term.",
-            f"出力が期待される放射照度と最大 {worst.max_abs_error:.3g} 異なります（{worst.set}）。"
-            "既知の誤りのどれにも当てはまりません。スライドの式と項ごとに見比べてください。",
-        ),
-    ]  # fmt: skip
+    what, what_ja = ("irradiance", "放射照度") if irradiance else ("colour", "色")
+    return Diagnosis(
+        "wrong_output", "error",
+        f"The output differs from the expected {what} by up to {worst.max_abs_error:.3g} "
+        f"(set {worst.set}), and no single known mistake explains it. Check the formula "
+        "against the slide term by term.",
+        f"出力が期待される{what_ja}と最大 {worst.max_abs_error:.3g} 異なります（{worst.set}）。"
+        "既知の誤りのどれにも当てはまりません。スライドの式と項ごとに見比べてください。",
+        detail={"max_abs_error": worst.max_abs_error, "set": worst.set},
+    )  # fmt: skip
 
 
 def _non_finite(ev: Evidence) -> list[Diagnosis]:
@@ -136,7 +141,7 @@ def _position(ev: Evidence) -> list[Diagnosis]:
 
 
 def _uses_sh9(ev: Evidence) -> list[Diagnosis]:
-    if ev.probe_sh9 is None:
+    if ev.probe_sh9 is None or ev.probe_zero is None:
         return []
     change = float(np.nanmax(np.abs(ev.probe_sh9 - ev.probe_zero)))
     if not change > 1e-6:
@@ -155,11 +160,12 @@ def _uses_sh9(ev: Evidence) -> list[Diagnosis]:
 
 def _response(ev: Evidence) -> Array:
     """(9, vertices, 3): how the output moves when each coefficient goes from 0 to 1."""
+    assert ev.probe_units is not None and ev.probe_zero is not None
     return ev.probe_units - ev.probe_zero[None]
 
 
 def _ignores_sh(ev: Evidence) -> list[Diagnosis]:
-    if float(np.nanmax(np.abs(_response(ev)))) > 1e-6:
+    if ev.probe_zero is None or float(np.nanmax(np.abs(_response(ev)))) > 1e-6:
         return []
     detail: dict[str, object] = {}
     pasted = ""
@@ -209,6 +215,7 @@ def _scale(ev: Evidence) -> list[Diagnosis]:
 def fit_term_weights(ev: Evidence) -> tuple[Array, float]:
     """Measured weights (9 polynomials × 9 coefficients), divided by kdiff, and the fit's
     relative residual (large when the shader is not linear in the coefficients)."""
+    assert ev.probe_normals is not None
     basis = basis_polynomials(ev.probe_normals)
     response = _response(ev) / ev.kdiff[None, None, :]  # (9, n, 3)
     stacked = response.transpose(1, 0, 2).reshape(len(basis), -1)  # (n, 9*3)
@@ -219,6 +226,8 @@ def fit_term_weights(ev: Evidence) -> tuple[Array, float]:
 
 
 def _terms(ev: Evidence) -> list[Diagnosis]:
+    if ev.probe_zero is None or ev.probe_normals is None:
+        return []
     weights, residual = fit_term_weights(ev)
     expected = expected_term_weights()
     if residual > 0.05:

@@ -24,7 +24,7 @@ from grader.coefficients import CoefficientSet, hidden_sets, load_coefficient_se
 from grader.compile import StrictCheck, compile_shader
 from grader.config import GradeConfig
 from grader.diagnosis import Evidence, diagnose
-from grader.effects import VertexInputs, lambert_point, reference_colours
+from grader.effects import VertexInputs, lambert_point, reference_colours, scene_needs
 from grader.errors import GraderError
 from grader.frames import Frame, frame_at, graded_frames, make_frame
 from grader.gl import create_gl_context, gl_info
@@ -68,13 +68,20 @@ def scene_mesh(scene: Scene, override: Path | None = None) -> Mesh:
     return load_obj(scene.folder / spec.path)
 
 
+def grades_sh(scene: Scene) -> bool:
+    """Whether any effect reads the SH coefficients: only then do hidden sets and the
+    coefficient probes tell anything, so only then are they drawn."""
+    return "sh_coefficients" in scene_needs(scene)
+
+
 def coefficient_sets(scene: Scene, config: GradeConfig) -> tuple[CoefficientSet, ...]:
     """The sets a grade uses: the course's, the instructor's extra ones, then hidden ones."""
     course = load_coefficient_sets(scene.folder / scene.coefficients)
     extra = tuple(
         CoefficientSet(name, np.array(values, dtype=np.float64)) for name, values in config.extra_sets
     )
-    return course + extra + hidden_sets(config.hidden_sets, config.hidden_seed)
+    hidden = hidden_sets(config.hidden_sets, config.hidden_seed) if grades_sh(scene) else ()
+    return course + extra + hidden
 
 
 class Engine:
@@ -82,7 +89,9 @@ class Engine:
         self.ctx = ctx or create_gl_context()
         self._renderers: dict[tuple[str, str, tuple[int, int]], SceneRenderer] = {}
         self._meshes: dict[tuple[str, str], Mesh] = {}
-        self.touched: Counter[str] = Counter()  # which reference inputs were computed
+        # What the last grade or preview computed, loaded, sampled and drawn: the proof
+        # that a scene pays only for the effects it lists.
+        self.touched: Counter[str] = Counter()
         self._threads = ThreadPoolExecutor(max_workers=2, thread_name_prefix="grader-images")
 
     @property
@@ -99,6 +108,7 @@ class Engine:
         return self._renderers[key]
 
     def grade(self, data: bytes, filename: str, config: GradeConfig) -> GradeOutcome:
+        self.touched.clear()
         report = GradeReport(file=filename, status="internal_error", scene=config.scene)
         report.source_sha256 = hashlib.sha256(data).hexdigest()
         report.engine = {**self.info, "config": config.to_dict()}
@@ -125,6 +135,7 @@ class Engine:
     def preview(self, data: bytes, config: GradeConfig, fps: float = 10.0) -> tuple[bytes, str] | None:
         """The course program's animation of this shader over one period, or None when the
         shader does not compile or link.  Only the course sets are shown, never hidden ones."""
+        self.touched.clear()
         try:
             source = decode_shader(data, max_bytes=config.max_source_bytes)
         except RejectedSource:
@@ -213,8 +224,9 @@ class Engine:
     ) -> GradeOutcome:
         sets = coefficient_sets(scene, config)
         frames = graded_frames(scene, sets, config.extra_angles, config.image_size)
-        probes = _probe_frames(scene, sets, config, program)
+        probes = _probe_frames(scene, sets, config, program) if config.diagnose and grades_sh(scene) else []
         captured = renderer.capture(program, frames + probes, arrays)
+        self.touched["capture:vertex_frames"] += len(frames) + len(probes)
         timer("capture")
         mesh = renderer.mesh
         inputs = [VertexInputs(mesh, f, self.touched) for f in frames]
@@ -237,6 +249,7 @@ class Engine:
         images: dict[str, bytes] = {}
         if config.images:
             images = self._images(renderer, frames, captured, reference, clip, report, config)
+            self.touched["images:frames"] += len(frames)
             timer("images")
         return GradeOutcome(report, images)
 
@@ -256,7 +269,9 @@ class Engine:
         probe_out = captured.outputs[graded:].astype(np.float64)
         kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
         alternatives: dict[str, Array] = {}
-        if any(e.kind == "sh_irradiance" for e in scene.effects):
+        # Mistake models cost inputs no listed effect reads: only a failing shader pays.
+        failing = any(not r.passed and r.max_abs_error > config.tolerance for r in results)
+        if failing and any(e.kind == "sh_irradiance" for e in scene.effects):
             template = Effect(kind="lambert_point")
             cosine = [lambert_point(scene, template, i) / kdiff for i in inputs]
             alternatives["template_unchanged"] = np.stack(cosine) * kdiff
@@ -265,20 +280,22 @@ class Engine:
             alternatives["normal_space"] = np.stack(
                 [kdiff * slide_irradiance(i.model_normals, i.frame.coefficients) for i in inputs]
             )
-        probe_inputs = VertexInputs(inputs[0].mesh, probes[0], self.touched)
-        pasted = {
-            s.name: kdiff * slide_irradiance(probe_inputs.eye_normals, s.coefficients)
-            for s in sets
-            if not s.hidden
-        }
+        probe_normals = None
+        if failing and probes:
+            probe_normals = VertexInputs(inputs[0].mesh, probes[0], self.touched).eye_normals
+        pasted = {}
+        if probe_normals is not None:
+            pasted = {
+                s.name: kdiff * slide_irradiance(probe_normals, s.coefficients) for s in sets if not s.hidden
+            }
         return Evidence(
             results=results,
             outputs=outputs,
             reference=reference,
             alternatives=alternatives,
-            probe_normals=probe_inputs.eye_normals,
-            probe_zero=probe_out[0],
-            probe_units=probe_out[1:10],
+            probe_normals=probe_normals,
+            probe_zero=probe_out[0] if probes else None,
+            probe_units=probe_out[1:10] if probes else None,
             probe_sh9=probe_out[10] if len(probes) > 10 else None,
             kdiff=kdiff,
             tolerance=config.tolerance,

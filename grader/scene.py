@@ -13,7 +13,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from grader.errors import SceneError
 
@@ -49,15 +49,55 @@ class Animation(_Frozen):
     sets_per_period: int
 
 
+Vec3 = tuple[float, float, float]
+
+
 class Material(_Frozen):
-    kdiff: tuple[float, float, float]
-    ldiff: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    """Material constants an effect refers to by name (e.g. `"albedo": "kdiff"`)."""
+
+    kdiff: Vec3
+    ldiff: Vec3 = (1.0, 1.0, 1.0)
     light_position: tuple[float, float, float, float] = (3.0, 4.0, 5.0, 1.0)
+    kamb: Vec3 | None = None  # ambient reflectance c_amb
+    kspec: Vec3 | None = None  # mirror reflectance R_spec of the blend
+
+    def colour(self, name: str) -> Vec3:
+        value = getattr(self, name, None)
+        if not (isinstance(value, tuple) and len(value) == 3):
+            raise SceneError(f"material has no colour constant {name!r}")
+        return value
 
 
 class Effect(_Frozen):
+    """One entry of a scene's effect list: its kind and that kind's parameters."""
+
     model_config = ConfigDict(frozen=True, extra="allow")
     kind: str
+
+
+class Environment(_Frozen):
+    """A procedural environment: a sky gradient and a soft sun, in eye space.
+
+    It is generated when a scene that needs it is loaded, never read from a data file;
+    `layout` and `size` say how the student's shader receives it as a texture.
+    """
+
+    layout: Literal["equirect", "cube"]
+    size: int = Field(gt=0)  # equirect: width (height is half); cube: a face's side
+    zenith: Vec3
+    horizon: Vec3
+    ground: Vec3
+    horizon_width: float = Field(gt=0)  # how soft the sky-to-ground edge is (in y)
+    sun_direction: Vec3
+    sun_colour: Vec3
+    sun_sharpness: float = Field(gt=0)  # lobe exp(sharpness · (cos γ − 1))
+
+
+class GBuffer(_Frozen):
+    """The fixed vertex shader's outputs a per-pixel reference reads back."""
+
+    normal: str  # vec3, eye space, not necessarily unit after interpolation
+    position: str  # vec4, eye space
 
 
 class Scene(_Frozen):
@@ -65,6 +105,9 @@ class Scene(_Frozen):
     title: str
     title_ja: str
     student_stage: Literal["vertex", "fragment"]
+    # Where the student's output is compared: at each vertex (transform feedback) or at
+    # each covered pixel (the rendered image against a G-buffer reference).
+    grading: Literal["per_vertex", "per_pixel"] = "per_vertex"
     student_file: str
     fixed_shaders: dict[str, str]
     reference_shader: str
@@ -84,7 +127,20 @@ class Scene(_Frozen):
     sh_uniform_length: int = 10
     uniforms: dict[str, str]
     effects: tuple[Effect, ...] = Field(min_length=1)
+    environment: Environment | None = None
+    gbuffer: GBuffer | None = None
+    # A scene's own colour tolerance where its measurement asks for one (see docs/scenes.md);
+    # None: the grade's configured tolerance.
+    tolerance: float | None = Field(default=None, gt=0)
     folder: Path = Path(".")
+
+    @model_validator(mode="after")
+    def _stage_fits_grading(self) -> Scene:
+        if self.grading == "per_pixel" and self.gbuffer is None:
+            raise ValueError("a per_pixel scene needs a gbuffer (the fixed vertex shader's outputs)")
+        if self.grading == "per_vertex" and self.student_stage != "vertex":
+            raise ValueError("per_vertex grading captures a student's vertex shader")
+        return self
 
     def shader_path(self, name: str) -> Path:
         return self.folder / name
@@ -110,6 +166,11 @@ def load_scene(name: str, scenes_dir: Path = SHADERS_DIR) -> Scene:
     path = files[name]
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
-        return Scene.model_validate({**data, "folder": path.parent})
+        scene = Scene.model_validate({**data, "folder": path.parent})
     except (OSError, json.JSONDecodeError, ValidationError) as exc:
         raise SceneError(f"scene file {path.name} of {name!r} is invalid: {exc}") from exc
+    # Imported here: the effects need the Scene type, the scene needs their parameter checks.
+    from grader.effects import check_effects
+
+    check_effects(scene)
+    return scene
