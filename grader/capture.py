@@ -9,8 +9,10 @@ the shader.
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 
 import moderngl
 import numpy as np
@@ -19,6 +21,7 @@ from numpy.typing import NDArray
 from grader.frames import Frame
 from grader.mesh import Mesh
 from grader.scene import Scene
+from grader.textures import TEXTURE_ROLES, SceneTextures
 
 _PASS_THROUGH = """#version 410 core
 layout (location = 0) in vec4 clip;
@@ -65,18 +68,35 @@ class _ReferenceSlot:
 class SceneRenderer:
     """GL resources for drawing one mesh of one scene; reused across submissions."""
 
-    def __init__(self, ctx: moderngl.Context, scene: Scene, mesh: Mesh, size: tuple[int, int]):
+    def __init__(
+        self,
+        ctx: moderngl.Context,
+        scene: Scene,
+        mesh: Mesh,
+        size: tuple[int, int],
+        touched: Counter[str] | None = None,
+    ):
         self.ctx, self.scene, self.mesh, self.size = ctx, scene, mesh, size
         self.positions = ctx.buffer(mesh.positions.astype("f4").tobytes())
         self.normals = ctx.buffer(mesh.normals.astype("f4").tobytes())
         self.indices = ctx.buffer(mesh.triangles.astype("u4").tobytes())
-        self.feedback = ctx.buffer(reserve=mesh.vertex_count * 7 * 4 * 32)
-        fragment = scene.read_shader(scene.fixed_shaders["fragment"])
-        self.pass_through = ctx.program(
-            vertex_shader=_PASS_THROUGH.format(output=scene.output), fragment_shader=fragment
-        )
+        # Maps are made the first time a sampler asks for one, and counted.
+        self.textures = SceneTextures(ctx, scene, touched if touched is not None else Counter())
         self._slots: list[_ReferenceSlot] = []
         self._atlas_fbo: moderngl.Framebuffer | None = None
+
+    # Made on first use: a per-pixel scene never captures per vertex, and a vertex
+    # scene graded without images never draws captured colours.
+    @cached_property
+    def feedback(self) -> moderngl.Buffer:
+        return self.ctx.buffer(reserve=self.mesh.vertex_count * 7 * 4 * 32)
+
+    @cached_property
+    def pass_through(self) -> moderngl.Program:
+        fragment = self.scene.read_shader(self.scene.fixed_shaders["fragment"])
+        return self.ctx.program(
+            vertex_shader=_PASS_THROUGH.format(output=self.scene.output), fragment_shader=fragment
+        )
 
     def vertex_arrays(self, program: moderngl.Program) -> ProgramArrays:
         content = [(self.positions, "3f", "pv")]
@@ -94,6 +114,7 @@ class SceneRenderer:
             "model_view_projection": lambda: _column_major(frame.mvp),
             "normal_matrix": lambda: _column_major(frame.normal_matrix),
         }
+        unit = 0
         for name, role in self.scene.uniforms.items():
             if name not in program:
                 continue  # removed by the optimizer: not an error
@@ -101,7 +122,11 @@ class SceneRenderer:
             if not isinstance(uniform, moderngl.Uniform):
                 continue
             try:
-                if role == "sh":
+                if role in TEXTURE_ROLES:
+                    self.textures.bind(role, unit)
+                    uniform.value = unit
+                    unit += 1
+                elif role == "sh":
                     # The optimizer shortens an array to its last used element.
                     active = min(max(uniform.array_length, 1), len(frame.sh))
                     uniform.write(np.ascontiguousarray(frame.sh[:active], dtype="f4").tobytes())
@@ -157,8 +182,19 @@ class SceneRenderer:
     def _draw_tiles(self, count: int, draw: Callable[[int], None]) -> list[NDArray[np.float32]]:
         """Clear an atlas, call draw(k) with tile k's viewport set, read it all back once."""
         fbo = self._atlas(count)
+        self.render_tiles(fbo, count, draw)
+        return self.read_tiles(fbo, count)
+
+    def render_tiles(
+        self,
+        fbo: moderngl.Framebuffer,
+        count: int,
+        draw: Callable[[int], None],
+        clear: tuple[float, float, float, float] | None = None,
+    ) -> None:
+        """Clear `fbo` and call draw(k) with tile k's viewport and the scene's GL state set."""
         fbo.use()
-        r, g, b, a = self.scene.clear_color
+        r, g, b, a = clear or self.scene.clear_color
         fbo.clear(r, g, b, a, depth=1.0)
         flags = moderngl.DEPTH_TEST if self.scene.depth_test else 0
         if self.scene.cull_face != "none":
@@ -168,9 +204,14 @@ class SceneRenderer:
         for k in range(count):
             self.ctx.viewport = self._tile(k)
             draw(k)
+
+    def read_tiles(
+        self, fbo: moderngl.Framebuffer, count: int, attachment: int = 0, channels: int = 3
+    ) -> list[NDArray[np.float32]]:
         w, h = fbo.size
-        atlas = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32).reshape(h, w, 4)
-        return [self._cut(atlas, k) for k in range(count)]
+        data = fbo.read(components=4, dtype="f4", attachment=attachment)
+        atlas = np.frombuffer(data, dtype=np.float32).reshape(h, w, 4)
+        return [self._cut(atlas, k, channels) for k in range(count)]
 
     def draw_images(
         self, program: moderngl.Program, arrays: ProgramArrays, frames: list[Frame]
@@ -206,6 +247,6 @@ class SceneRenderer:
         w, h = self.size
         return ((index % _ATLAS_COLUMNS) * w, (index // _ATLAS_COLUMNS) * h, w, h)
 
-    def _cut(self, atlas: NDArray[np.float32], index: int) -> NDArray[np.float32]:
+    def _cut(self, atlas: NDArray[np.float32], index: int, channels: int = 3) -> NDArray[np.float32]:
         x, y, w, h = self._tile(index)
-        return atlas[y : y + h, x : x + w, :3][::-1]  # GL rows start at the bottom
+        return atlas[y : y + h, x : x + w, :channels][::-1]  # GL rows start at the bottom

@@ -182,11 +182,14 @@ def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:
             f"シェーダは '{scene.output}' を読みます。テンプレートの名前と型のままにしてください。",
             detail={"log": log},
         )  # fmt: skip
+    fixed, fixed_ja = (
+        ("vertex", "頂点") if scene.student_stage == "fragment" else ("fragment", "フラグメント")
+    )
     return Diagnosis(
         "link_error", "error",
-        f"Linking with the fixed fragment shader failed: {body}. Keep the template's "
+        f"Linking with the fixed {fixed} shader failed: {body}. Keep the template's "
         "inputs and outputs (names and types).",
-        f"固定のフラグメントシェーダとのリンクに失敗しました: {body}。テンプレートの"
+        f"固定の{fixed_ja}シェーダとのリンクに失敗しました: {body}。テンプレートの"
         "入出力（名前と型）を変えないでください。",
         detail={"log": log},
     )  # fmt: skip

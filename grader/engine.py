@@ -30,6 +30,8 @@ from grader.frames import Frame, frame_at, graded_frames, make_frame
 from grader.gl import create_gl_context, gl_info
 from grader.images import channel_max, difference_map, encode_animation, encode_png, to_display
 from grader.mesh import Mesh, blob, icosphere, load_obj
+from grader.pixel_capture import PixelRenderer
+from grader.pixel_grading import grade_pixels
 from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
 from grader.scene import Effect, Scene, load_scene
@@ -106,7 +108,10 @@ class Engine:
             self._meshes[mesh_key] = scene_mesh(scene, config.mesh)
         key = (*mesh_key, config.image_size)
         if key not in self._renderers:
-            self._renderers[key] = SceneRenderer(self.ctx, scene, self._meshes[mesh_key], config.image_size)
+            kind = PixelRenderer if scene.grading == "per_pixel" else SceneRenderer
+            self._renderers[key] = kind(
+                self.ctx, scene, self._meshes[mesh_key], config.image_size, self.touched
+            )
         return self._renderers[key]
 
     def grade(self, data: bytes, filename: str, config: GradeConfig) -> GradeOutcome:
@@ -225,6 +230,8 @@ class Engine:
         timer: _Timer,
     ) -> GradeOutcome:
         sets = coefficient_sets(scene, config)
+        if isinstance(renderer, PixelRenderer):
+            return grade_pixels(program, arrays, renderer, scene, sets, report, config, timer, self.touched)
         frames = graded_frames(scene, sets, config.extra_angles, config.image_size)
         probes = _probe_frames(scene, sets, config, program) if config.diagnose and grades_sh(scene) else []
         captured = renderer.capture(program, frames + probes, arrays)

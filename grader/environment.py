@@ -8,8 +8,9 @@ function errs by about h²/8 times its second derivative, and docs/scenes.md mea
 what that leaves at the chosen sizes.
 
 Directions are eye-space unit vectors.  Texture layouts follow OpenGL:
-- equirect: u = atan(d.x, −d.z) / 2π + 0.5, v = acos(d.y) / π (v = 0 is the
-  first row uploaded, the zenith);
+- equirect: u = atan(d.x, d.z) / 2π + 0.5, v = acos(d.y) / π (v = 0 is the
+  first row uploaded, the zenith): the orientation of `grader.sh.envmap`, centre
+  column along +z;
 - cube: the specification's major-axis table (faces +X, −X, +Y, −Y, +Z, −Z).
 """
 
@@ -70,7 +71,7 @@ class ProceduralEnvironment:
         phi = (u - 0.5) * 2.0 * np.pi
         theta = v * np.pi
         st, ct = np.sin(theta)[:, None], np.cos(theta)[:, None]
-        return np.stack(np.broadcast_arrays(st * np.sin(phi), ct, -st * np.cos(phi)), axis=-1).astype(
+        return np.stack(np.broadcast_arrays(st * np.sin(phi), ct, st * np.cos(phi)), axis=-1).astype(
             np.float64
         )
 

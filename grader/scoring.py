@@ -14,31 +14,24 @@ def _rgb(values: NDArray[np.float64]) -> tuple[float, float, float]:
     return (float(values[0]), float(values[1]), float(values[2]))
 
 
-def score_frame(
+def _frame_result(
     frame: Frame,
-    output: NDArray[np.float32],
-    position: NDArray[np.float32],
+    out: NDArray[np.float64],
     reference: NDArray[np.float64],
-    reference_clip: NDArray[np.float64],
-    config: GradeConfig,
+    finite: NDArray[np.bool_] | np.bool_,
+    position_error: float,
+    tolerance: float,
 ) -> FrameResult:
     """Errors on unclamped values: what the shader computed, before the display clamps it."""
-    out = output.astype(np.float64)
-    finite = np.isfinite(out).all(axis=1) & np.isfinite(position).all(axis=1)
     non_finite = int((~finite).sum())
     error = np.abs(out[finite] - reference[finite])
     if error.size:
         max_rgb, rms_rgb = error.max(axis=0), np.sqrt((error**2).mean(axis=0))
     else:
         max_rgb = rms_rgb = np.full(3, np.inf)
-    w = np.maximum(np.abs(reference_clip[:, 3:4]), 1e-12)
-    placed = np.isfinite(position).all(axis=1)
-    pos_error = np.abs(position.astype(np.float64) - reference_clip)[placed] / w[placed]
-    position_error = float(pos_error.max()) if pos_error.size else float("inf")
     max_error = float(max_rgb.max())
     # A frame passes on its colours; gl_Position is judged apart (the rubric's
     # "positions" part), so a shader that only moves vertices is told exactly that.
-    passed = non_finite == 0 and max_error <= config.tolerance
     return FrameResult(
         set=frame.label,
         set_index=frame.set_index,
@@ -50,8 +43,35 @@ def score_frame(
         rms_error_rgb=_rgb(rms_rgb),
         non_finite=non_finite,
         position_error=position_error,
-        passed=passed,
+        passed=non_finite == 0 and max_error <= tolerance,
     )
+
+
+def score_frame(
+    frame: Frame,
+    output: NDArray[np.float32],
+    position: NDArray[np.float32],
+    reference: NDArray[np.float64],
+    reference_clip: NDArray[np.float64],
+    config: GradeConfig,
+) -> FrameResult:
+    """A per-vertex frame: colours and gl_Position at every vertex."""
+    out = output.astype(np.float64)
+    placed = np.isfinite(position).all(axis=1)
+    finite = np.isfinite(out).all(axis=1) & placed
+    w = np.maximum(np.abs(reference_clip[:, 3:4]), 1e-12)
+    pos_error = np.abs(position.astype(np.float64) - reference_clip)[placed] / w[placed]
+    position_error = float(pos_error.max()) if pos_error.size else float("inf")
+    return _frame_result(frame, out, reference, finite, position_error, config.tolerance)
+
+
+def score_pixels(
+    frame: Frame, output: NDArray[np.float32], reference: NDArray[np.float64], tolerance: float
+) -> FrameResult:
+    """A per-pixel frame: colours at every covered pixel.  The fixed vertex shader places
+    the vertices, so there is no position to judge (position_error 0)."""
+    out = output.astype(np.float64)
+    return _frame_result(frame, out, reference, np.isfinite(out).all(axis=1), 0.0, tolerance)
 
 
 def submission_passed(frames: list[FrameResult], position_tolerance: float) -> bool:
@@ -59,15 +79,20 @@ def submission_passed(frames: list[FrameResult], position_tolerance: float) -> b
     return bool(frames) and all(f.passed and f.position_error <= position_tolerance for f in frames)
 
 
-def rubric_score(frames: list[FrameResult], rubric: Rubric, position_tolerance: float) -> float:
+def rubric_score(
+    frames: list[FrameResult], rubric: Rubric, position_tolerance: float, positions_graded: bool = True
+) -> float:
     """Each part's weight times the fraction of its frames that pass, scaled to 100.
 
     Parts: the course sets, the hidden sets, and gl_Position left as `mc * pv` (all or
-    nothing).  A part with no frames (no hidden sets asked for) drops out of the total.
+    nothing).  A part with no frames (no hidden sets asked for) drops out of the total,
+    and so do the positions where the student's shader does not place the vertices.
     """
     course = [f.passed for f in frames if not f.hidden]
     hidden = [f.passed for f in frames if f.hidden]
     positions = [all(f.position_error <= position_tolerance for f in frames)] if frames else []
+    if not positions_graded:
+        positions = []
     earned = possible = 0.0
     for weight, outcomes in (
         (rubric.course_sets, course),

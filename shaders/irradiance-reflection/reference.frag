@@ -1,0 +1,43 @@
+#version 410 core
+//
+// The expected answer: the diffuse SH irradiance kdiff * E(n) blended with a mirror
+// reflection of the environment, per pixel.  Never served to students.
+//
+
+// material
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);  // albedo
+const vec3 kspec = vec3(0.3, 0.3, 0.3);  // mirror reflectance R_spec
+
+uniform vec3 sh[10];
+uniform sampler2D env;  // equirectangular: u = atan(d.x, d.z) / 2pi + 0.5, v = acos(d.y) / pi
+
+in vec3 n;  // eye-space normal (interpolated)
+in vec4 p;  // eye-space position
+
+layout (location = 0) out vec4 fc;
+
+const float k1 = 0.429043;
+const float k2 = 0.511664;
+const float k3 = 0.743125;
+const float k4 = 0.886227;
+const float k5 = 0.247708;
+const float PI = 3.14159265358979;
+
+// The map's texture coordinates of an eye-space direction d (unit length).
+vec2 equirect(vec3 d)
+{
+  return vec2(atan(d.x, d.z) * (0.5 / PI) + 0.5, acos(clamp(d.y, -1.0, 1.0)) / PI);
+}
+
+void main(void)
+{
+  vec3 nn = normalize(n);
+  vec3 v = normalize(-p.xyz / p.w);  // towards the eye, at the origin
+  vec3 r = 2.0 * dot(nn, v) * nn - v;
+  float x = nn.x, y = nn.y, z = nn.z;
+  vec3 e = k1 * sh[8] * (x * x - y * y) + k3 * sh[6] * z * z + k4 * sh[0] - k5 * sh[6]
+         + 2.0 * k1 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z)
+         + 2.0 * k2 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  vec3 s = texture(env, equirect(r)).rgb;
+  fc = vec4(kdiff * (1.0 - kspec) * e + kspec * s, 1.0);
+}
