@@ -132,6 +132,8 @@ def _write_atomic(path: Path, data: bytes) -> None:
 
 
 def _scenes(args: argparse.Namespace) -> int:
+    from grader.effects import scene_needs
+
     rows: list[dict[str, Any]] = []
     for name in scene_files():
         scene = load_scene(name)
@@ -141,7 +143,9 @@ def _scenes(args: argparse.Namespace) -> int:
                 "title": scene.title,
                 "student_stage": scene.student_stage,
                 "student_file": scene.student_file,
+                "grading": scene.grading,
                 "effects": [e.model_dump() for e in scene.effects],
+                "inputs": sorted(scene_needs(scene)),  # what the reference computes, nothing more
             }
         )
     if args.json:
@@ -149,7 +153,7 @@ def _scenes(args: argparse.Namespace) -> int:
     else:
         for row in rows:
             effects = ", ".join(e["kind"] for e in row["effects"])
-            print(f"{row['name']:<24} {row['student_stage']:<8} {effects:<32} {row['title']}")
+            print(f"{row["name"]:<27} {row['student_stage']:<8} {effects:<32} {row['title']}")
     return EXIT_PASSED
 
 

@@ -16,8 +16,6 @@ from grader.diagnosis import wrong_output
 from grader.report import Diagnosis, FrameResult
 
 Array = NDArray[np.float64]
-# An input the shader reads moves the output by far more than float32 noise (1e-6).
-_UNMOVED = 1e-5
 
 
 @dataclass
@@ -30,11 +28,18 @@ class PixelEvidence:
     dark_maps: NDArray[np.float32] | None  # frame 0 redrawn with black maps
 
 
-def _unmoved(probe: NDArray[np.float32] | None, output: NDArray[np.float32]) -> bool:
+def _unmoved(probe: NDArray[np.float32] | None, output: NDArray[np.float32], tolerance: float) -> bool:
+    """Whether a probe left the output where it was, to within the grading tolerance.
+
+    Not to float32 noise: the probe is drawn in another tile of the atlas, and the
+    rasterizer's fixed-point window coordinates shift the interpolated normal a little
+    with the tile's offset (up to 1e-4 in colour near the sun, measured), while an
+    input the shader really reads moves the output by 0.1 and more.
+    """
     if probe is None:
         return False
     change = np.abs(probe.astype(np.float64) - output)
-    return bool(np.isfinite(change).all() and float(change.max(initial=0.0)) <= _UNMOVED)
+    return bool(np.isfinite(change).all() and float(change.max(initial=0.0)) <= tolerance)
 
 
 def diagnose_pixels(ev: PixelEvidence) -> list[Diagnosis]:
@@ -42,9 +47,9 @@ def diagnose_pixels(ev: PixelEvidence) -> list[Diagnosis]:
     failing = [r for r in ev.results if not r.passed]
     if not failing or found:
         return found
-    if _unmoved(ev.sh_zero, ev.outputs[0]):
+    if _unmoved(ev.sh_zero, ev.outputs[0], ev.tolerance):
         found.append(_IGNORES_SH)
-    if _unmoved(ev.dark_maps, ev.outputs[0]):
+    if _unmoved(ev.dark_maps, ev.outputs[0], ev.tolerance):
         found.append(_IGNORES_REFLECTION)
     return found or [wrong_output(failing, irradiance=False)]
 
