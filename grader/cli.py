@@ -153,7 +153,7 @@ def _scenes(args: argparse.Namespace) -> int:
     else:
         for row in rows:
             effects = ", ".join(e["kind"] for e in row["effects"])
-            print(f"{row["name"]:<27} {row['student_stage']:<8} {effects:<32} {row['title']}")
+            print(f"{row['name']:<27} {row['student_stage']:<8} {effects:<32} {row['title']}")
     return EXIT_PASSED
 
 
