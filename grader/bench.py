@@ -8,7 +8,9 @@ grading the same text twice would measure the driver's caches instead.
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -32,6 +34,16 @@ def variant(source: str, index: int) -> bytes:
     """The reference shader made unique: a term of 1e-9 that no tolerance sees."""
     unique = f"  idiff = kdiff * e + vec3({index + 1}.0e-12);"
     return source.replace("  idiff = kdiff * e;", unique).encode("utf-8")
+
+
+_JIT_SERIAL = itertools.count()
+
+
+def variant_passthrough(index: int) -> str:
+    return (
+        "#version 410 core\nlayout(location=0) in vec3 pv;\nout vec3 idiff;\n"
+        f"void main(){{ idiff = pv * {index + 1}.0; gl_Position = vec4(pv, 1.0); }}"
+    )
 
 
 def percentile(values: list[float], q: float) -> float:
@@ -78,17 +90,30 @@ def _floors(engine: Engine, config: GradeConfig) -> dict[str, float]:
             vao.transform(out, mode=moderngl.POINTS, vertices=n, buffer_offset=i * n * 28)
         out.read()
 
+    def first_draw() -> None:  # a new shader's first draw: the driver compiles (JITs) it
+        program = ctx.program(
+            vertex_shader=variant_passthrough(next(_JIT_SERIAL)),
+            fragment_shader=scene.read_shader(scene.fixed_shaders["fragment"]),
+            varyings=("idiff", "gl_Position"),
+        )
+        array = ctx.vertex_array(program, [(renderer.positions, "3f", "pv")])
+        array.transform(out, mode=moderngl.POINTS, vertices=n)
+        out.read(size=16)
+        array.release()
+        program.release()
+
     rng = np.random.default_rng(0)
     normals = rng.normal(size=(n * 14, 3))
     image = np.full((config.image_size[1], config.image_size[0], 3), 0.5, dtype=np.float32)
-    clips = np.zeros((28, n, 4))
-    colours = np.zeros((28, n, 3))
+    clips = np.zeros((14, n, 4))  # the student's tiles; the reference's are cached
+    colours = np.zeros((14, n, 3))
     floors = {
         "transform feedback, pass-through shader, all frames (capture floor)": timed(feedback),
+        "compile, link and first draw of a new two-line shader (the driver's JIT floor)": timed(first_draw),
         "float64 formula over all graded vertices (reference floor)": timed(
             lambda: (normals @ np.ones((3, 9))) @ np.ones((9, 3))
         ),
-        "clear and read back an empty atlas of 28 tiles (images floor, GPU part)": timed(
+        "clear and read back an atlas of 14 empty tiles (images floor, GPU part)": timed(
             lambda: renderer.draw_vertex_colours(clips, colours)
         ),
         "one PNG encode of a flat tile (images floor, per picture)": timed(
@@ -119,8 +144,11 @@ def run_bench(args: argparse.Namespace) -> int:
     vertex_only = replace(full, images=False, diagnose=False, strict_compiler=False)
     engine.grade(variant(source, 10_000), "warm.vert", full)  # contexts, buffers, JIT warm
     results: dict[str, Any] = {
-        "machine": engine.info,
-        "mesh": {"name": "sphere (default)", "vertices": engine.renderer(scene, full).mesh.vertex_count},
+        "machine": {**engine.info, "cpus": os.cpu_count(), "load_average": os.getloadavg()},
+        "mesh": {
+            "name": f"{engine.renderer(scene, full).mesh.name} (the scene's default)",
+            "vertices": engine.renderer(scene, full).mesh.vertex_count,
+        },
         "full": _measure(engine, source, full, args.runs, 0),
         "vertex_only": _measure(engine, source, vertex_only, args.runs, 100_000),
         "floors_ms": _floors(engine, full),
@@ -139,8 +167,10 @@ def run_bench(args: argparse.Namespace) -> int:
 
 
 def format_bench(results: dict[str, Any]) -> str:
+    machine = results["machine"]
     lines = [
-        f"renderer: {results['machine']['gl_renderer']}  ({results['machine']['gl_version']})",
+        f"renderer: {machine['gl_renderer']}  ({machine['gl_version']}), {machine['cpus']} CPUs, "
+        f"load average at start {machine['load_average'][0]:.2f}",
         f"mesh: {results['mesh']['name']}, {results['mesh']['vertices']} vertices",
         "",
         f"{'stage':<12} {'full p50':>9} {'full p95':>9} {'vertex-only p50':>16} {'p95':>7}",

@@ -61,7 +61,12 @@ def load_coefficient_sets(path: Path) -> tuple[CoefficientSet, ...]:
             raise SceneError(
                 f"set {name!r} in {path.name} has order {math.isqrt(c.shape[0]) - 1}; grading needs 2"
             )
-    return tuple(CoefficientSet(name, c[:9].copy()) for name, c in sets)
+    frozen = []
+    for name, c in sets:
+        order2 = c[:9].copy()
+        order2.setflags(write=False)  # cached and shared: nobody may change them
+        frozen.append(CoefficientSet(name, order2))
+    return tuple(frozen)
 
 
 def _fibonacci_sphere(count: int) -> NDArray[np.float64]:
@@ -81,6 +86,7 @@ def min_irradiance(coefficients: NDArray[np.float64]) -> float:
     return float(slide_irradiance(_CHECK_NORMALS, coefficients).min())
 
 
+@lru_cache(maxsize=32)
 def hidden_sets(count: int, seed: int) -> tuple[CoefficientSet, ...]:
     """`count` plausible sets, the same for the same seed on every machine."""
     rng = np.random.default_rng(seed)
@@ -103,5 +109,6 @@ def hidden_sets(count: int, seed: int) -> tuple[CoefficientSet, ...]:
         # Bring the brightest direction into the course probes' range (about 0.6 to 2.3).
         peak = float(slide_irradiance(_CHECK_NORMALS, coefficients).max())
         coefficients *= rng.uniform(0.8, 2.2) / peak
+        coefficients.setflags(write=False)  # cached and shared: nobody may change them
         out.append(CoefficientSet(f"hidden-{seed}-{index}", coefficients, hidden=True))
     return tuple(out)

@@ -10,9 +10,9 @@ from __future__ import annotations
 import hashlib
 import time
 import traceback
-from collections import Counter
+from collections import Counter, OrderedDict
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import moderngl
@@ -46,6 +46,21 @@ def template_source(scene_name: str) -> bytes:
     """The scene's starting-point shader (or its reference, if it has no template)."""
     scene = load_scene(scene_name)
     return scene.read_shader(scene.template_shader or scene.reference_shader).encode("utf-8")
+
+
+_EXPECTED_CACHE = 8  # reference entries kept per engine (about 15 MB each with images)
+
+
+@dataclass(eq=False)
+class ExpectedFrames:
+    """What a correct shader produces for one scene, mesh and list of sets."""
+
+    frames: list[Frame]
+    inputs: list[VertexInputs]
+    colours: Array  # (frames, vertices, 3)
+    clip: Array  # (frames, vertices, 4)
+    images: list[NDArray[np.float32]] | None = None  # drawn on first use
+    pngs: dict[int, bytes] = field(default_factory=dict)
 
 
 @dataclass
@@ -96,6 +111,7 @@ class Engine:
         # What the last grade or preview computed, loaded, sampled and drawn: the proof
         # that a scene pays only for the effects it lists.
         self.touched: Counter[str] = Counter()
+        self._expected: OrderedDict[tuple[object, ...], ExpectedFrames] = OrderedDict()
         self._threads = ThreadPoolExecutor(max_workers=2, thread_name_prefix="grader-images")
 
     @property
@@ -232,16 +248,13 @@ class Engine:
         sets = coefficient_sets(scene, config)
         if isinstance(renderer, PixelRenderer):
             return grade_pixels(program, arrays, renderer, scene, sets, report, config, timer, self.touched)
-        frames = graded_frames(scene, sets, config.extra_angles, config.image_size)
+        expected = self._reference(renderer, scene, sets, config)
+        frames, inputs, reference, clip = expected.frames, expected.inputs, expected.colours, expected.clip
         probes = _probe_frames(scene, sets, config, program) if config.diagnose and grades_sh(scene) else []
+        timer("reference")
         captured = renderer.capture(program, frames + probes, arrays)
         self.touched["capture:vertex_frames"] += len(frames) + len(probes)
         timer("capture")
-        mesh = renderer.mesh
-        inputs = [VertexInputs(mesh, f, self.touched) for f in frames]
-        reference = np.stack([reference_colours(scene, i) for i in inputs])
-        clip = np.stack([i.clip_positions for i in inputs])
-        timer("reference")
         results = [
             score_frame(f, captured.outputs[k], captured.positions[k], reference[k], clip[k], config)
             for k, f in enumerate(frames)
@@ -257,10 +270,48 @@ class Engine:
             timer("diagnosis")
         images: dict[str, bytes] = {}
         if config.images:
-            images = self._images(renderer, frames, captured, reference, clip, report, config)
+            images = self._images(renderer, expected, captured, report, config)
             self.touched["images:frames"] += len(frames)
             timer("images")
         return GradeOutcome(report, images)
+
+    def _reference(
+        self, renderer: SceneRenderer, scene: Scene, sets: tuple[CoefficientSet, ...], config: GradeConfig
+    ) -> ExpectedFrames:
+        """The graded frames and their reference, computed once per scene, mesh and sets.
+
+        None of it depends on the student: each later grade with the same settings
+        reuses the frames, the float64 reference, and (once drawn) its images.
+        """
+        key = (
+            scene.name,
+            renderer.mesh.name,
+            renderer.mesh.vertex_count,
+            config.image_size,
+            config.extra_angles,
+            tuple((s.name, s.coefficients.tobytes()) for s in sets),
+        )
+        cached = self._expected.get(key)
+        if cached is not None:
+            self._expected.move_to_end(key)
+            self.touched["reference:cached"] += 1
+            return cached
+        frames = graded_frames(scene, sets, config.extra_angles, config.image_size)
+        inputs = [VertexInputs(renderer.mesh, f, self.touched) for f in frames]
+        made = ExpectedFrames(
+            frames=frames,
+            inputs=inputs,
+            colours=np.stack([reference_colours(scene, i) for i in inputs]),
+            clip=np.stack([i.clip_positions for i in inputs]),
+        )
+        self._expected[key] = made
+        while len(self._expected) > _EXPECTED_CACHE:
+            self._expected.popitem(last=False)
+        return made
+
+    def forget_references(self) -> None:
+        """Drop every cached reference (the next grade computes and counts them anew)."""
+        self._expected.clear()
 
     def _evidence(
         self,
@@ -315,20 +366,24 @@ class Engine:
     def _images(
         self,
         renderer: SceneRenderer,
-        frames: list[Frame],
+        expected: ExpectedFrames,
         captured: Captured,
-        reference: Array,
-        clip: Array,
         report: GradeReport,
         config: GradeConfig,
     ) -> dict[str, bytes]:
         """Images of every frame, scored; only the course frames' images are shown."""
+        frames = expected.frames
         count = len(frames)
-        tiles = renderer.draw_vertex_colours(
-            np.concatenate([captured.positions[:count], clip]),
-            np.concatenate([captured.outputs[:count], reference]),
-        )
-        students, references = tiles[:count], tiles[count:]
+        if expected.images is None:
+            tiles = renderer.draw_vertex_colours(
+                np.concatenate([captured.positions[:count], expected.clip]),
+                np.concatenate([captured.outputs[:count], expected.colours]),
+            )
+            expected.images = [np.ascontiguousarray(t) for t in tiles[count:]]
+            students = tiles[:count]
+        else:
+            students = renderer.draw_vertex_colours(captured.positions[:count], captured.outputs[:count])
+        references = expected.images
 
         def pictures(k: int) -> tuple[float | None, dict[str, bytes]]:
             error = channel_max(np.abs(students[k] - references[k]))
@@ -336,9 +391,11 @@ class Engine:
             largest = float(finite.max()) if finite.size else None
             if frames[k].hidden:
                 return largest, {}
+            if k not in expected.pngs:
+                expected.pngs[k] = encode_png(to_display(references[k]))
             return largest, {
                 f"student-{k}": encode_png(to_display(students[k])),
-                f"reference-{k}": encode_png(to_display(references[k])),
+                f"reference-{k}": expected.pngs[k],
                 f"difference-{k}": encode_png(difference_map(error, config.tolerance)),
             }
 

@@ -59,6 +59,7 @@ def test_template_shaders_fail_where_the_template_is_not_the_answer(engine: Engi
 
 
 def test_homework_scene_pays_only_for_sh_irradiance(engine: Engine) -> None:
+    engine.forget_references()  # count the reference's own work, not a cache hit
     engine.grade(source("ggsample10"), "answer.vert", FAST)
     touched = dict(engine.touched)
     assert touched["effect:sh_irradiance"] == 14  # ten course sets and four hidden ones
@@ -71,6 +72,18 @@ def test_homework_scene_pays_only_for_sh_irradiance(engine: Engine) -> None:
     assert touched["capture:vertex_frames"] == 14 + 10  # graded frames, the SH probes (no sh[9]: unused)
 
 
+def test_reference_is_computed_once_per_scene_mesh_and_sets(engine: Engine) -> None:
+    engine.forget_references()
+    first = engine.grade(source("ggsample10"), "a.vert", replace(FAST, images=True))
+    assert engine.touched["effect:sh_irradiance"] == 14 and "reference:cached" not in engine.touched
+    again = engine.grade(source("ggsample10"), "b.vert", replace(FAST, images=True))
+    assert "effect:sh_irradiance" not in engine.touched and engine.touched["reference:cached"] == 1
+    assert again.report.passed and again.images["reference-3"] == first.images["reference-3"]
+    other_seed = engine.grade(source("ggsample10"), "c.vert", replace(FAST, hidden_seed=FAST.hidden_seed + 1))
+    assert engine.touched["effect:sh_irradiance"] == 14  # other hidden sets: a new reference
+    assert other_seed.report.passed
+
+
 def test_images_and_extra_angles_only_when_asked(engine: Engine) -> None:
     config = replace(FAST, images=True, extra_angles=(0.3,))
     outcome = engine.grade(source("ggsample10"), "answer.vert", config)
@@ -80,6 +93,7 @@ def test_images_and_extra_angles_only_when_asked(engine: Engine) -> None:
 
 
 def test_lambert_scenes_draw_no_hidden_sets_and_no_sh_probes(engine: Engine) -> None:
+    engine.forget_references()
     report = engine.grade(source("ambient-point"), "a.vert", replace(FAST, scene="ambient-point")).report
     assert len(report.frames) == 10 and not any(f.hidden for f in report.frames)
     assert engine.touched["capture:vertex_frames"] == 10
