@@ -283,14 +283,8 @@ class Engine:
         None of it depends on the student: each later grade with the same settings
         reuses the frames, the float64 reference, and (once drawn) its images.
         """
-        key = (
-            scene.name,
-            renderer.mesh.name,
-            renderer.mesh.vertex_count,
-            config.image_size,
-            config.extra_angles,
-            tuple((s.name, s.coefficients.tobytes()) for s in sets),
-        )
+        # A renderer is one scene, mesh and image size, and lives as long as the engine.
+        key = (id(renderer), config.extra_angles, tuple((s.name, s.coefficients.tobytes()) for s in sets))
         cached = self._expected.get(key)
         if cached is not None:
             self._expected.move_to_end(key)
