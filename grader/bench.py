@@ -39,13 +39,6 @@ def variant(source: str, index: int) -> bytes:
 _JIT_SERIAL = itertools.count()
 
 
-def variant_passthrough(index: int) -> str:
-    return (
-        "#version 410 core\nlayout(location=0) in vec3 pv;\nout vec3 idiff;\n"
-        f"void main(){{ idiff = pv * {index + 1}.0; gl_Position = vec4(pv, 1.0); }}"
-    )
-
-
 def percentile(values: list[float], q: float) -> float:
     return float(np.percentile(np.asarray(values), q))
 
@@ -90,17 +83,26 @@ def _floors(engine: Engine, config: GradeConfig) -> dict[str, float]:
             vao.transform(out, mode=moderngl.POINTS, vertices=n, buffer_offset=i * n * 28)
         out.read()
 
-    def first_draw() -> None:  # a new shader's first draw: the driver compiles (JITs) it
+    homework = scene.read_shader(scene.reference_shader)
+    fragment = scene.read_shader(scene.fixed_shaders["fragment"])
+
+    def jit() -> float:
+        """The driver's compile of a new homework shader: its first draw minus a repeat."""
         program = ctx.program(
-            vertex_shader=variant_passthrough(next(_JIT_SERIAL)),
-            fragment_shader=scene.read_shader(scene.fixed_shaders["fragment"]),
+            vertex_shader=variant(homework, 900_000 + next(_JIT_SERIAL)).decode(),
+            fragment_shader=fragment,
             varyings=("idiff", "gl_Position"),
         )
-        array = ctx.vertex_array(program, [(renderer.positions, "3f", "pv")])
-        array.transform(out, mode=moderngl.POINTS, vertices=n)
-        out.read(size=16)
+        array = renderer.vertex_arrays(program)
+        durations = []
+        for _ in range(2):
+            start = time.perf_counter()
+            array.points.transform(out, mode=moderngl.POINTS, vertices=n)
+            out.read(size=16)
+            durations.append((time.perf_counter() - start) * 1000.0)
         array.release()
         program.release()
+        return durations[0] - durations[1]
 
     rng = np.random.default_rng(0)
     normals = rng.normal(size=(n * 14, 3))
@@ -109,7 +111,9 @@ def _floors(engine: Engine, config: GradeConfig) -> dict[str, float]:
     colours = np.zeros((14, n, 3))
     floors = {
         "transform feedback, pass-through shader, all frames (capture floor)": timed(feedback),
-        "compile, link and first draw of a new two-line shader (the driver's JIT floor)": timed(first_draw),
+        "the driver's JIT of a new homework shader (first draw minus a repeat; inside capture)": (
+            statistics.median(jit() for _ in range(10))
+        ),
         "float64 formula over all graded vertices (reference floor)": timed(
             lambda: (normals @ np.ones((3, 9))) @ np.ones((9, 3))
         ),
