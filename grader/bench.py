@@ -24,6 +24,7 @@ import numpy as np
 
 from grader.config import GradeConfig
 from grader.engine import Engine
+from grader.gl import uncached
 from grader.images import encode_png, to_display
 from grader.scene import load_scene
 
@@ -89,7 +90,8 @@ def _floors(engine: Engine, config: GradeConfig) -> dict[str, float]:
     def jit() -> float:
         """The driver's compile of a new homework shader: its first draw minus a repeat."""
         program = ctx.program(
-            vertex_shader=variant(homework, 900_000 + next(_JIT_SERIAL)).decode(),
+            # A source Mesa's shader cache has never seen, in this process or a past one.
+            vertex_shader=uncached(variant(homework, next(_JIT_SERIAL)).decode()),
             fragment_shader=fragment,
             varyings=("idiff", "gl_Position"),
         )

@@ -11,7 +11,7 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import itertools
-import os
+import secrets
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -66,6 +66,7 @@ class StageLog:
 
 
 _NONCE = itertools.count()
+_RUN = secrets.token_hex(6)  # process ids repeat across runs; the cache outlives them
 
 
 def uncached(source: str) -> str:
@@ -77,7 +78,7 @@ def uncached(source: str) -> str:
     so the driver's cache of generated machine code still serves resubmissions, and
     no line number of the student's file moves.
     """
-    return f"{source}\n// grader {os.getpid()}-{next(_NONCE)}\n"
+    return f"{source}\n// grader {_RUN}-{next(_NONCE)}\n"
 
 
 def compile_stage(stage: str, source: str) -> StageLog:
