@@ -327,8 +327,6 @@ def write_report(
         "",
         f"    {command}",
         "",
-        "(`python -m grader accuracy` with the same options once grader/cli.py has the subcommand).",
-        "",
         f"Machine: {platform.machine()}, {_cores()} cores, no GPU; Python "
         f"{platform.python_version()}, numpy {np.__version__}.  The whole run took "
         f"{elapsed_s:.0f} s.  Maps are {w}×{h} lat-long (procedural, float64); "
