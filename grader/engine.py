@@ -10,9 +10,9 @@ from __future__ import annotations
 import hashlib
 import time
 import traceback
-from collections import Counter
+from collections import Counter, OrderedDict
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import moderngl
@@ -24,12 +24,14 @@ from grader.coefficients import CoefficientSet, hidden_sets, load_coefficient_se
 from grader.compile import StrictCheck, compile_shader
 from grader.config import GradeConfig
 from grader.diagnosis import Evidence, diagnose
-from grader.effects import VertexInputs, lambert_point, reference_colours
+from grader.effects import VertexInputs, lambert_point, reference_colours, scene_needs
 from grader.errors import GraderError
 from grader.frames import Frame, frame_at, graded_frames, make_frame
 from grader.gl import create_gl_context, gl_info
 from grader.images import channel_max, difference_map, encode_animation, encode_png, to_display
 from grader.mesh import Mesh, blob, icosphere, load_obj
+from grader.pixel_capture import PixelRenderer
+from grader.pixel_grading import grade_pixels
 from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
 from grader.scene import Effect, Scene, load_scene
@@ -44,6 +46,21 @@ def template_source(scene_name: str) -> bytes:
     """The scene's starting-point shader (or its reference, if it has no template)."""
     scene = load_scene(scene_name)
     return scene.read_shader(scene.template_shader or scene.reference_shader).encode("utf-8")
+
+
+_EXPECTED_CACHE = 8  # reference entries kept per engine (about 15 MB each with images)
+
+
+@dataclass(eq=False)
+class ExpectedFrames:
+    """What a correct shader produces for one scene, mesh and list of sets."""
+
+    frames: list[Frame]
+    inputs: list[VertexInputs]
+    colours: Array  # (frames, vertices, 3)
+    clip: Array  # (frames, vertices, 4)
+    images: list[NDArray[np.float32]] | None = None  # drawn on first use
+    pngs: dict[int, bytes] = field(default_factory=dict)
 
 
 @dataclass
@@ -70,13 +87,20 @@ def scene_mesh(scene: Scene, override: Path | None = None) -> Mesh:
     return load_obj(scene.folder / spec.path)
 
 
+def grades_sh(scene: Scene) -> bool:
+    """Whether any effect reads the SH coefficients: only then do hidden sets and the
+    coefficient probes tell anything, so only then are they drawn."""
+    return "sh_coefficients" in scene_needs(scene)
+
+
 def coefficient_sets(scene: Scene, config: GradeConfig) -> tuple[CoefficientSet, ...]:
     """The sets a grade uses: the course's, the instructor's extra ones, then hidden ones."""
     course = load_coefficient_sets(scene.folder / scene.coefficients)
     extra = tuple(
         CoefficientSet(name, np.array(values, dtype=np.float64)) for name, values in config.extra_sets
     )
-    return course + extra + hidden_sets(config.hidden_sets, config.hidden_seed)
+    hidden = hidden_sets(config.hidden_sets, config.hidden_seed) if grades_sh(scene) else ()
+    return course + extra + hidden
 
 
 class Engine:
@@ -84,7 +108,10 @@ class Engine:
         self.ctx = ctx or create_gl_context()
         self._renderers: dict[tuple[str, str, tuple[int, int]], SceneRenderer] = {}
         self._meshes: dict[tuple[str, str], Mesh] = {}
-        self.touched: Counter[str] = Counter()  # which reference inputs were computed
+        # What the last grade or preview computed, loaded, sampled and drawn: the proof
+        # that a scene pays only for the effects it lists.
+        self.touched: Counter[str] = Counter()
+        self._expected: OrderedDict[tuple[object, ...], ExpectedFrames] = OrderedDict()
         self._threads = ThreadPoolExecutor(max_workers=2, thread_name_prefix="grader-images")
 
     @property
@@ -97,10 +124,14 @@ class Engine:
             self._meshes[mesh_key] = scene_mesh(scene, config.mesh)
         key = (*mesh_key, config.image_size)
         if key not in self._renderers:
-            self._renderers[key] = SceneRenderer(self.ctx, scene, self._meshes[mesh_key], config.image_size)
+            kind = PixelRenderer if scene.grading == "per_pixel" else SceneRenderer
+            self._renderers[key] = kind(
+                self.ctx, scene, self._meshes[mesh_key], config.image_size, self.touched
+            )
         return self._renderers[key]
 
     def grade(self, data: bytes, filename: str, config: GradeConfig) -> GradeOutcome:
+        self.touched.clear()
         report = GradeReport(file=filename, status="internal_error", scene=config.scene)
         report.source_sha256 = hashlib.sha256(data).hexdigest()
         report.engine = {**self.info, "config": config.to_dict()}
@@ -127,6 +158,7 @@ class Engine:
     def preview(self, data: bytes, config: GradeConfig, fps: float = 10.0) -> tuple[bytes, str] | None:
         """The course program's animation of this shader over one period, or None when the
         shader does not compile or link.  Only the course sets are shown, never hidden ones."""
+        self.touched.clear()
         try:
             source = decode_shader(data, max_bytes=config.max_source_bytes)
         except RejectedSource:
@@ -214,15 +246,15 @@ class Engine:
         timer: _Timer,
     ) -> GradeOutcome:
         sets = coefficient_sets(scene, config)
-        frames = graded_frames(scene, sets, config.extra_angles, config.image_size)
-        probes = _probe_frames(scene, sets, config, program)
-        captured = renderer.capture(program, frames + probes, arrays)
-        timer("capture")
-        mesh = renderer.mesh
-        inputs = [VertexInputs(mesh, f, self.touched) for f in frames]
-        reference = np.stack([reference_colours(scene, i) for i in inputs])
-        clip = np.stack([i.clip_positions for i in inputs])
+        if isinstance(renderer, PixelRenderer):
+            return grade_pixels(program, arrays, renderer, scene, sets, report, config, timer, self.touched)
+        expected = self._reference(renderer, scene, sets, config)
+        frames, inputs, reference, clip = expected.frames, expected.inputs, expected.colours, expected.clip
+        probes = _probe_frames(scene, sets, config, program) if config.diagnose and grades_sh(scene) else []
         timer("reference")
+        captured = renderer.capture(program, frames + probes, arrays)
+        self.touched["capture:vertex_frames"] += len(frames) + len(probes)
+        timer("capture")
         results = [
             score_frame(f, captured.outputs[k], captured.positions[k], reference[k], clip[k], config)
             for k, f in enumerate(frames)
@@ -238,9 +270,42 @@ class Engine:
             timer("diagnosis")
         images: dict[str, bytes] = {}
         if config.images:
-            images = self._images(renderer, frames, captured, reference, clip, report, config)
+            images = self._images(renderer, expected, captured, report, config)
+            self.touched["images:frames"] += len(frames)
             timer("images")
         return GradeOutcome(report, images)
+
+    def _reference(
+        self, renderer: SceneRenderer, scene: Scene, sets: tuple[CoefficientSet, ...], config: GradeConfig
+    ) -> ExpectedFrames:
+        """The graded frames and their reference, computed once per scene, mesh and sets.
+
+        None of it depends on the student: each later grade with the same settings
+        reuses the frames, the float64 reference, and (once drawn) its images.
+        """
+        # A renderer is one scene, mesh and image size, and lives as long as the engine.
+        key = (id(renderer), config.extra_angles, tuple((s.name, s.coefficients.tobytes()) for s in sets))
+        cached = self._expected.get(key)
+        if cached is not None:
+            self._expected.move_to_end(key)
+            self.touched["reference:cached"] += 1
+            return cached
+        frames = graded_frames(scene, sets, config.extra_angles, config.image_size)
+        inputs = [VertexInputs(renderer.mesh, f, self.touched) for f in frames]
+        made = ExpectedFrames(
+            frames=frames,
+            inputs=inputs,
+            colours=np.stack([reference_colours(scene, i) for i in inputs]),
+            clip=np.stack([i.clip_positions for i in inputs]),
+        )
+        self._expected[key] = made
+        while len(self._expected) > _EXPECTED_CACHE:
+            self._expected.popitem(last=False)
+        return made
+
+    def forget_references(self) -> None:
+        """Drop every cached reference (the next grade computes and counts them anew)."""
+        self._expected.clear()
 
     def _evidence(
         self,
@@ -258,7 +323,9 @@ class Engine:
         probe_out = captured.outputs[graded:].astype(np.float64)
         kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
         alternatives: dict[str, Array] = {}
-        if any(e.kind == "sh_irradiance" for e in scene.effects):
+        # Mistake models cost inputs no listed effect reads: only a failing shader pays.
+        failing = any(not r.passed and r.max_abs_error > config.tolerance for r in results)
+        if failing and any(e.kind == "sh_irradiance" for e in scene.effects):
             template = Effect(kind="lambert_point")
             cosine = [lambert_point(scene, template, i) / kdiff for i in inputs]
             alternatives["template_unchanged"] = np.stack(cosine) * kdiff
@@ -267,20 +334,22 @@ class Engine:
             alternatives["normal_space"] = np.stack(
                 [kdiff * slide_irradiance(i.model_normals, i.frame.coefficients) for i in inputs]
             )
-        probe_inputs = VertexInputs(inputs[0].mesh, probes[0], self.touched)
-        pasted = {
-            s.name: kdiff * slide_irradiance(probe_inputs.eye_normals, s.coefficients)
-            for s in sets
-            if not s.hidden
-        }
+        probe_normals = None
+        if failing and probes:
+            probe_normals = VertexInputs(inputs[0].mesh, probes[0], self.touched).eye_normals
+        pasted = {}
+        if probe_normals is not None:
+            pasted = {
+                s.name: kdiff * slide_irradiance(probe_normals, s.coefficients) for s in sets if not s.hidden
+            }
         return Evidence(
             results=results,
             outputs=outputs,
             reference=reference,
             alternatives=alternatives,
-            probe_normals=probe_inputs.eye_normals,
-            probe_zero=probe_out[0],
-            probe_units=probe_out[1:10],
+            probe_normals=probe_normals,
+            probe_zero=probe_out[0] if probes else None,
+            probe_units=probe_out[1:10] if probes else None,
             probe_sh9=probe_out[10] if len(probes) > 10 else None,
             kdiff=kdiff,
             tolerance=config.tolerance,
@@ -291,20 +360,24 @@ class Engine:
     def _images(
         self,
         renderer: SceneRenderer,
-        frames: list[Frame],
+        expected: ExpectedFrames,
         captured: Captured,
-        reference: Array,
-        clip: Array,
         report: GradeReport,
         config: GradeConfig,
     ) -> dict[str, bytes]:
         """Images of every frame, scored; only the course frames' images are shown."""
+        frames = expected.frames
         count = len(frames)
-        tiles = renderer.draw_vertex_colours(
-            np.concatenate([captured.positions[:count], clip]),
-            np.concatenate([captured.outputs[:count], reference]),
-        )
-        students, references = tiles[:count], tiles[count:]
+        if expected.images is None:
+            tiles = renderer.draw_vertex_colours(
+                np.concatenate([captured.positions[:count], expected.clip]),
+                np.concatenate([captured.outputs[:count], expected.colours]),
+            )
+            expected.images = [np.ascontiguousarray(t) for t in tiles[count:]]
+            students = tiles[:count]
+        else:
+            students = renderer.draw_vertex_colours(captured.positions[:count], captured.outputs[:count])
+        references = expected.images
 
         def pictures(k: int) -> tuple[float | None, dict[str, bytes]]:
             error = channel_max(np.abs(students[k] - references[k]))
@@ -312,9 +385,11 @@ class Engine:
             largest = float(finite.max()) if finite.size else None
             if frames[k].hidden:
                 return largest, {}
+            if k not in expected.pngs:
+                expected.pngs[k] = encode_png(to_display(references[k]))
             return largest, {
                 f"student-{k}": encode_png(to_display(students[k])),
-                f"reference-{k}": encode_png(to_display(references[k])),
+                f"reference-{k}": expected.pngs[k],
                 f"difference-{k}": encode_png(difference_map(error, config.tolerance)),
             }
 

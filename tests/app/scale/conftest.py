@@ -17,6 +17,7 @@ from apphelpers import settings_for
 from fastapi.testclient import TestClient
 from scalehelpers import (
     REDIS,
+    SEED,
     QueueWorker,
     need_broker,
     need_postgres,
@@ -57,6 +58,7 @@ def make_client(
             "DATABASE_URL": scaled["database_url"],  # the field reads only its environment names
             "broker_url": scaled["broker_url"],
             "queue_name": scaled["queue"],
+            "hidden_seed": SEED,
             **overrides,
         }
         client = TestClient(create_app(settings_for(folder, **values)))

@@ -24,6 +24,7 @@ POSTGRES = os.environ.get("GRADER_TEST_POSTGRES", "postgresql+psycopg://postgres
 REDIS = os.environ.get("GRADER_TEST_REDIS", "redis://127.0.0.1:6379/0")
 AMQP = os.environ.get("GRADER_TEST_AMQP", "amqp://guest:guest@127.0.0.1:5672//")
 
+SEED = 7_340_029  # the web process and its workers must share one (GRADER_HIDDEN_SEED)
 RUN = secrets.token_hex(4)  # this test run's names: parallel runs never share a queue or a database
 
 
@@ -97,6 +98,7 @@ def service_env(
         "GRADER_INSTRUCTOR_TOKEN": TOKEN,
         "GRADER_RATE_LIMIT_PER_MINUTE": "100000",
         "GRADER_RATE_LIMIT_BURST": "100000",
+        "GRADER_HIDDEN_SEED": str(SEED),
         **extra,
     }
     return env

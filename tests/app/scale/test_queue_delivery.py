@@ -18,6 +18,7 @@ from fastapi.testclient import TestClient
 from scalehelpers import (
     AMQP,
     REDIS,
+    SEED,
     QueueWorker,
     need_broker,
     need_postgres,
@@ -87,8 +88,8 @@ def test_a_worker_killed_mid_job_leaves_it_to_another(database: str, broker: str
     env = service_env(database, broker, queue, tmp_path, **FAST)
     workers = start_workers(env, tmp_path, 2, concurrency=1)
     settings = settings_for(
-        tmp_path / "web", DATABASE_URL=database, broker_url=broker, queue_name=queue, timeout_s=3.0,
-        visibility_timeout_s=15.0,
+        tmp_path / "web", DATABASE_URL=database, broker_url=broker, queue_name=queue, hidden_seed=SEED,
+        timeout_s=3.0, visibility_timeout_s=15.0,
     )  # fmt: skip
     try:
         with TestClient(create_app(settings)) as client:
@@ -181,7 +182,9 @@ def test_two_workers_share_one_batch(database: str, tmp_path: Path) -> None:
     queue = queue_name("share")
     env = service_env(database, broker, queue, tmp_path, **FAST)
     workers = start_workers(env, tmp_path, 2, concurrency=1)
-    settings = settings_for(tmp_path / "web", DATABASE_URL=database, broker_url=broker, queue_name=queue)
+    settings = settings_for(
+        tmp_path / "web", DATABASE_URL=database, broker_url=broker, queue_name=queue, hidden_seed=SEED
+    )
     try:
         with TestClient(create_app(settings)) as client:
             response = client.post(
