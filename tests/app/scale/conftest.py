@@ -28,6 +28,8 @@ from scalehelpers import (
 
 from app.main import create_app
 
+TIMEOUT_S = 4.0  # the module's grading limit, web and worker alike
+
 
 @pytest.fixture(scope="module")
 def scaled(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
@@ -37,7 +39,7 @@ def scaled(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]
     data_dir = tmp_path_factory.mktemp("scaled")
     with postgres_database("api") as database_url:
         queue = queue_name("api")
-        env = service_env(database_url, broker, queue, data_dir)
+        env = service_env(database_url, broker, queue, data_dir, GRADER_TIMEOUT_S=str(TIMEOUT_S))
         worker = QueueWorker(env, data_dir / "worker.log", concurrency=2).start()
         try:
             worker.wait_ready()
@@ -59,6 +61,7 @@ def make_client(
             "broker_url": scaled["broker_url"],
             "queue_name": scaled["queue"],
             "hidden_seed": SEED,
+            "timeout_s": TIMEOUT_S,
             **overrides,
         }
         client = TestClient(create_app(settings_for(folder, **values)))

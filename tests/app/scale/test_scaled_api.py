@@ -8,10 +8,13 @@ The tests below them check what only this backend has.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from typing import Any
 
 import pytest
+from apphelpers import EXAMPLES
+from conftest import TIMEOUT_S
 from fastapi.testclient import TestClient
 from sqlalchemy import create_engine, text
 from test_api import (  # noqa: F401  (imported to run here, on this backend)
@@ -99,3 +102,33 @@ def test_the_rate_limit_is_shared_by_web_processes(
     second = make_client(rate_limit_per_minute=1, rate_limit_burst=3, queue_name=queue)
     codes = [upload(app, xor_source).status_code for app in (first, second, first, second)]
     assert codes == [201, 201, 201, 429]
+
+
+def test_a_runaway_shader_stops_at_the_limit_in_the_worker(client: TestClient) -> None:
+    """The engine's time limit holds inside the queue worker: the grading process is
+    replaced and the next job is graded."""
+    before = client.get("/healthz").json()["workers"]["restarts"]
+    # llvmpipe stops a loop after 65535 iterations; two nested ones run for hours.
+    slow = (
+        (EXAMPLES / "ggsample10.vert")
+        .read_bytes()
+        .replace(
+            b"  idiff = kdiff * e;",
+            b"  float w = 0.0;\n  for (int i = 0; i < 60000; ++i)\n"
+            b"    for (int j = 0; j < 60000; ++j) w += sin(w + n.x);\n"
+            b"  idiff = kdiff * e + vec3(w * 1e-30);",
+        )
+    )
+    started = time.monotonic()
+    response = upload(client, slow, name="slow.vert", wait=True)
+    assert response.status_code == 201
+    body = response.json()
+    assert body["status"] == "timeout" and body["passed"] is False
+    assert time.monotonic() - started < TIMEOUT_S + 5.0
+    assert upload(client, (EXAMPLES / "ggsample10.vert").read_bytes(), wait=True).json()["passed"] is True
+    deadline = time.monotonic() + 15  # the heartbeat (every 5 s) brings the restart to /healthz
+    while time.monotonic() < deadline:
+        if client.get("/healthz").json()["workers"]["restarts"] > before:
+            break
+        time.sleep(0.5)
+    assert client.get("/healthz").json()["workers"]["restarts"] == before + 1
