@@ -11,7 +11,9 @@ COPY grader ./grader
 COPY app ./app
 COPY shaders ./shaders
 COPY examples ./examples
-RUN pip install --no-cache-dir .
+# EXTRAS=scale adds PostgreSQL, Celery and Redis clients (deploy/compose.yaml builds it so).
+ARG EXTRAS=""
+RUN pip install --no-cache-dir ".${EXTRAS:+[$EXTRAS]}"
 
 RUN useradd --create-home --uid 10001 grader && mkdir -p /data && chown grader /data
 USER grader
