@@ -26,7 +26,8 @@ python=${PYTHON:-python3}
 if [ ! -x .venv/bin/python ]; then
   "$python" -m venv .venv
 fi
-.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+# `scale`: PostgreSQL, Celery and Redis clients for tests/app/scale (they skip without the servers).
+.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,scale]'
 
 set +e
 .venv/bin/python -m pytest "$@"
