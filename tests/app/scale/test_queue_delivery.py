@@ -178,6 +178,7 @@ def test_the_web_process_restarted_mid_batch(database: str, tmp_path: Path) -> N
 
 
 def test_two_workers_share_one_batch(database: str, tmp_path: Path) -> None:
+    COUNT = 24
     broker = need_broker(AMQP)
     queue = queue_name("share")
     env = service_env(database, broker, queue, tmp_path, **FAST)
@@ -188,9 +189,16 @@ def test_two_workers_share_one_batch(database: str, tmp_path: Path) -> None:
     try:
         with TestClient(create_app(settings)) as client:
             response = client.post(
-                "/api/batches", files={"archive": ("b.zip", batch_zip(16, 2000))}, headers=AUTH
+                "/api/batches", files={"archive": ("b.zip", batch_zip(COUNT, 2000))}, headers=AUTH
             )
             batch_id = response.json()["id"]
+            # A student's upload meanwhile goes before the queued items (RabbitMQ priorities).
+            student = client.post(
+                "/api/submissions?wait=true",
+                files={"file": ("s.vert", (EXAMPLES / "ggsample10.vert").read_bytes())},
+            )
+            assert student.status_code == 201 and student.json()["passed"] is True
+            assert client.get(f"/api/batches/{batch_id}", headers=AUTH).json()["done"] < COUNT - 6
             events = []
             with client.stream("GET", f"/api/batches/{batch_id}/events?interval=0.1", headers=AUTH) as stream:
                 for line in stream.iter_lines():
@@ -198,14 +206,14 @@ def test_two_workers_share_one_batch(database: str, tmp_path: Path) -> None:
                         events.append(json.loads(line[6:]))
             results = client.get(f"/api/batches/{batch_id}/results.json", headers=AUTH).json()["results"]
             health = client.get("/healthz").json()
-        assert events[-1]["status"] == "done" and events[-1]["done"] == 16
+        assert events[-1]["status"] == "done" and events[-1]["done"] == COUNT
         assert [e["done"] for e in events] == sorted(e["done"] for e in events)
-        check_results(results, 16)
+        check_results(results, COUNT)
         stored = rows(database, batch_id)
         by_worker = {w.name: sum(r["claimed_by"] == w.name for r in stored) for w in workers}
         assert all(n >= 3 for n in by_worker.values()), by_worker  # both took a fair share
-        assert sum(by_worker.values()) == 16
-        assert [r["attempts"] for r in stored] == [1] * 16
+        assert sum(by_worker.values()) == COUNT
+        assert [r["attempts"] for r in stored] == [1] * COUNT
         assert health["workers"]["processes"] == 2 and health["workers"]["size"] == 2
     finally:
         stop_all(workers)

@@ -8,14 +8,17 @@ The tests below them check what only this backend has.
 
 from __future__ import annotations
 
+import io
 import time
+import zipfile
 from collections.abc import Callable
 from typing import Any
 
 import pytest
-from apphelpers import EXAMPLES
+from apphelpers import AUTH, EXAMPLES, wait_batch
 from conftest import TIMEOUT_S
 from fastapi.testclient import TestClient
+from scalehelpers import slow_correct
 from sqlalchemy import create_engine, text
 from test_api import (  # noqa: F401  (imported to run here, on this backend)
     graded,
@@ -132,3 +135,21 @@ def test_a_runaway_shader_stops_at_the_limit_in_the_worker(client: TestClient) -
             break
         time.sleep(0.5)
     assert client.get("/healthz").json()["workers"]["restarts"] == before + 1
+
+
+def test_a_student_waiting_goes_before_a_queued_batch(client: TestClient, correct_source: bytes) -> None:
+    """Student uploads and batch items share the queue; the student's message has the
+    higher priority, so it is graded as soon as a grading process is free."""
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w") as z:
+        for k in range(24):
+            z.writestr(f"b{k:02d}.vert", slow_correct(k, 2000))  # about 0.4 s each: 5 s for the lot
+    batch = client.post("/api/batches", files={"archive": ("b.zip", out.getvalue())}, headers=AUTH).json()
+    started = time.monotonic()
+    response = upload(client, correct_source, wait=True, fail_on_error=True)
+    waited = time.monotonic() - started
+    progress = client.get(f"/api/batches/{batch['id']}", headers=AUTH).json()
+    assert response.status_code == 201
+    assert progress["done"] < 20, "graded before most of the batch"
+    assert waited < 3.0
+    wait_batch(client, batch["id"])
