@@ -217,3 +217,31 @@ def test_two_workers_share_one_batch(database: str, tmp_path: Path) -> None:
         assert health["workers"]["processes"] == 2 and health["workers"]["size"] == 2
     finally:
         stop_all(workers)
+
+
+def test_jobs_stored_while_the_broker_was_down_are_published_at_the_next_start(
+    database: str, tmp_path: Path
+) -> None:
+    """The web process stores first and publishes second: with the broker unreachable the
+    upload still succeeds, and the next start publishes what is pending."""
+    broker = need_broker(REDIS)
+    queue = queue_name("down")
+    common = {"DATABASE_URL": database, "queue_name": queue, "hidden_seed": SEED}
+    down = settings_for(tmp_path / "web", broker_url="redis://127.0.0.1:9/0", **common)  # nothing listens
+    with TestClient(create_app(down)) as client:
+        started = time.monotonic()
+        response = client.post("/api/batches", files={"archive": ("b.zip", batch_zip(6, 10))}, headers=AUTH)
+        assert response.status_code == 202 and time.monotonic() - started < 10.0
+        batch_id = response.json()["id"]
+        assert client.get("/healthz").json()["status"] in ("no_workers", "broker_unreachable")
+    assert {r["state"] for r in rows(database, batch_id)} == {"queued"}
+
+    env = service_env(database, broker, queue, tmp_path, **FAST)
+    workers = start_workers(env, tmp_path, 1, concurrency=2)
+    try:
+        with TestClient(create_app(settings_for(tmp_path / "web", broker_url=broker, **common))) as client:
+            done = wait_batch(client, batch_id, timeout=60)
+            assert done["done"] == 6 and done["passed"] == 3
+        assert [r["attempts"] for r in rows(database, batch_id)] == [1] * 6
+    finally:
+        stop_all(workers)
