@@ -3,6 +3,9 @@ and the schema, built and upgraded by the Alembic migrations beside this file.""
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -55,13 +58,29 @@ def current_revision(connection: Connection) -> str | None:
     return connection.execute(text("SELECT version_num FROM alembic_version")).scalar()
 
 
+@contextlib.contextmanager
+def _sqlite_lock(engine: Engine) -> Iterator[None]:
+    """SQLite runs DDL outside transactions: a lock file beside the database serializes
+    processes that start at once (several uvicorn workers, a worker beside the web)."""
+    database = engine.url.database
+    if engine.dialect.name != "sqlite" or not database or database == ":memory:":
+        yield
+        return
+    with open(f"{database}.migrate-lock", "a+b") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
 def migrate(engine: Engine) -> None:
-    """`upgrade head`, safe with several processes starting at once on PostgreSQL.
+    """`upgrade head`, safe with several processes starting at once.
 
     A database that `create_all` built before migrations existed (tables, no version)
     is stamped at the first revision first, so its rows are kept.
     """
-    with engine.begin() as connection:
+    with _sqlite_lock(engine), engine.begin() as connection:
         if connection.dialect.name == "postgresql":
             connection.execute(text("SELECT pg_advisory_xact_lock(:key)"), {"key": _PG_LOCK})
         tables = inspect(connection)

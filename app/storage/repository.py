@@ -297,6 +297,8 @@ class Repository:
                 for key, value in values.items():
                     setattr(row, key, value)
                 row.seen_at = utcnow()
+            # Workers that were killed never said goodbye: forget them after a day.
+            session.execute(delete(WorkerBeat).where(WorkerBeat.seen_at < utcnow() - timedelta(days=1)))
 
     def forget_worker(self, worker: str) -> None:
         with self.sessions.begin() as session:
