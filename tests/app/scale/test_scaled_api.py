@@ -1,6 +1,8 @@
-"""The API and batch tests, unchanged, on PostgreSQL + Celery over Redis with a real worker.
+"""The API, batch and hostile-input tests, unchanged, on PostgreSQL + Celery over Redis with
+a real worker.
 
-The test functions are the ones of `tests/app/test_api.py` and `test_batches.py`;
+The test functions are the ones of `tests/app/test_api.py`, `test_batches.py` and
+`test_hostile.py`;
 imported here they get this folder's `client` (conftest.py): an app whose state is in
 a PostgreSQL database of its own and whose jobs go to a `python -m app.worker` process.
 The tests below them check what only this backend has.
@@ -56,6 +58,17 @@ from test_batches import (  # noqa: F401
     test_results_csv,
     test_results_json_has_one_row_per_submission,
     test_worksheet_that_is_not_moodles_is_400,
+)
+from test_hostile import (  # noqa: F401
+    test_headers_that_lie_about_the_size_are_not_trusted,
+    test_not_a_zip_is_400,
+    test_oversized_archive_is_413,
+    test_oversized_member_is_graded_as_rejected_not_a_crash,
+    test_path_traversal_is_refused,
+    test_symlink_member_is_refused,
+    test_too_many_members_is_refused,
+    test_zip_bomb_is_refused_while_extracting,
+    test_zip_bomb_spread_over_many_members,
 )
 
 pytestmark = pytest.mark.services
