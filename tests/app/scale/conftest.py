@@ -19,6 +19,7 @@ from scalehelpers import (
     REDIS,
     SEED,
     QueueWorker,
+    forget_queue,
     need_broker,
     need_postgres,
     postgres_database,
@@ -46,6 +47,8 @@ def scaled(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]
             yield {"database_url": database_url, "broker_url": broker, "queue": queue, "worker": worker}
         finally:
             worker.stop()
+            forget_queue(broker, queue)
+            forget_queue(broker, f"{queue}-ratelimit")
 
 
 @pytest.fixture(scope="module")

@@ -84,6 +84,30 @@ def queue_name(label: str) -> str:
     return f"shgrader-test-{RUN}-{label}-{secrets.token_hex(2)}"
 
 
+def forget_queue(broker_url: str, queue: str) -> None:
+    """Remove what a test's queue left on the broker (RabbitMQ's durable queue, Redis's keys)."""
+    if broker_url.startswith("redis"):
+        import redis
+
+        client = redis.Redis.from_url(broker_url)
+        try:
+            keys = list(client.scan_iter(match=f"*{queue}*", count=1000))
+            if keys:
+                client.delete(*keys)
+        finally:
+            client.close()
+        return
+    from kombu import Connection
+
+    with Connection(broker_url, connect_timeout=5) as connection:
+        channel = connection.channel()
+        try:
+            channel.queue_delete(queue)
+            channel.exchange_delete(queue)
+        finally:
+            channel.close()
+
+
 def service_env(
     database_url: str, broker_url: str, queue: str, data_dir: Path, **extra: str
 ) -> dict[str, str]:

@@ -20,6 +20,7 @@ from scalehelpers import (
     REDIS,
     SEED,
     QueueWorker,
+    forget_queue,
     need_broker,
     need_postgres,
     postgres_database,
@@ -128,6 +129,7 @@ def test_a_worker_killed_mid_job_leaves_it_to_another(database: str, broker: str
         assert all(r["attempts"] == 1 for i, r in final.items() if i not in in_flight)
     finally:
         stop_all(workers)
+        forget_queue(broker, queue)
 
 
 def test_the_web_process_restarted_mid_batch(database: str, tmp_path: Path) -> None:
@@ -175,6 +177,7 @@ def test_the_web_process_restarted_mid_batch(database: str, tmp_path: Path) -> N
             if server is not None:
                 server.stop()
         stop_all(workers)
+        forget_queue(broker, queue)
 
 
 def test_two_workers_share_one_batch(database: str, tmp_path: Path) -> None:
@@ -217,6 +220,7 @@ def test_two_workers_share_one_batch(database: str, tmp_path: Path) -> None:
         assert health["workers"]["processes"] == 2 and health["workers"]["size"] == 2
     finally:
         stop_all(workers)
+        forget_queue(broker, queue)
 
 
 def test_jobs_stored_while_the_broker_was_down_are_published_at_the_next_start(
@@ -245,3 +249,4 @@ def test_jobs_stored_while_the_broker_was_down_are_published_at_the_next_start(
         assert [r["attempts"] for r in rows(database, batch_id)] == [1] * 6
     finally:
         stop_all(workers)
+        forget_queue(broker, queue)
