@@ -18,11 +18,12 @@ from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from app.api.routes import batches, health, pages, submissions
+from app.api.routes import batches, health, pages, sets, submissions
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers, too_large
 from app.core.ratelimit import Limiter, RateLimiter, RedisRateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
+from app.services.grading import current_config
 from app.services.runner import JobRunner, LocalJobRunner
 from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
@@ -104,7 +105,7 @@ def create_app(
                 worker_pool,
                 repository,
                 files,
-                lambda images: resolved.grade_config(images=images),
+                lambda images: current_config(resolved, repository, images=images),
                 batch_images=resolved.batch_images,
             )
         app.state.settings = resolved
@@ -140,6 +141,7 @@ def create_app(
     app.include_router(health.router)
     app.include_router(submissions.router)
     app.include_router(batches.router)
+    app.include_router(sets.router)
     app.include_router(pages.router)
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
     return app

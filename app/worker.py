@@ -25,12 +25,14 @@ from typing import Any
 from celery import Celery, Task
 
 from app.core.config import Settings, get_settings
+from app.services.grading import current_config
 from app.services.queue import GRADE, HEARTBEAT_S, RENDER_IMAGES, RENDER_PREVIEW, make_celery
 from app.services.reports import config_key
 from app.storage.database import init_database
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item, make_store
 from app.storage.models import STATE_DONE
 from app.storage.repository import Repository
+from grader.config import GradeConfig
 from grader.report import Diagnosis
 from grader.worker import PoolConfig, WorkerPool, failure_report
 
@@ -49,14 +51,21 @@ class Grading:
         self.repository = repository
         self.files = files
         self.name = name
-        self.config_key = config_key(settings.grade_config(images=False))
+
+    def config(self, *, images: bool) -> GradeConfig:
+        return current_config(self.settings, self.repository, images=images)
+
+    @property
+    def config_key(self) -> str:
+        """The key of what this worker grades now (instructor sets can change it)."""
+        return config_key(self.config(images=False))
 
     def grade(self, submission_id: str) -> float:
         """Grade and store one job; 0 when finished (or nothing to do), else seconds to wait."""
         row, wait = self.repository.claim_leased(submission_id, self.name, self.settings.lease_s)
         if row is None:
             return wait
-        config = self.settings.grade_config(images=row.batch_id is None or self.settings.batch_images)
+        config = self.config(images=row.batch_id is None or self.settings.batch_images)
         outcome = self.pool.grade(row.source, row.filename, config)
         key = config_key(config)
         if outcome.images:
@@ -68,7 +77,7 @@ class Grading:
         row = self.repository.get_submission(submission_id)
         if row is None or row.state == STATE_DONE:
             return
-        config = self.settings.grade_config(images=False)
+        config = self.config(images=False)
         diagnosis = Diagnosis(
             "internal_error",
             "error",
@@ -86,7 +95,7 @@ class Grading:
             log.warning("images of %s asked for configuration %s; this worker grades %s", submission_id,
                         key, self.config_key)  # fmt: skip
             return
-        config = replace(self.settings.grade_config(images=True), diagnose=False, strict_compiler=False)
+        config = replace(self.config(images=True), diagnose=False, strict_compiler=False)
         outcome = self.pool.grade(row.source, row.filename, config)
         if outcome.images:
             self.files.write(submission_id, key, {image_item(n): png for n, png in outcome.images.items()})
@@ -96,7 +105,7 @@ class Grading:
         row = self.repository.get_submission(submission_id)
         if row is None or self.files.read(submission_id, key, PREVIEW) is not None:
             return
-        result = self.pool.preview(row.source, self.settings.grade_config(images=True))
+        result = self.pool.preview(row.source, self.config(images=True))
         self.files.write(submission_id, key, {PREVIEW: result[0]} if result else {NO_PREVIEW: b""})
 
     def facts(self) -> dict[str, Any]:

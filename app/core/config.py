@@ -152,8 +152,15 @@ class Settings(BaseSettings):
         user = f"{parts.username}:***@" if parts.username else ":***@"
         return urlunsplit((parts.scheme, user + host, parts.path, parts.query, parts.fragment))
 
-    def grade_config(self, *, images: bool = True) -> GradeConfig:
+    def grade_config(
+        self,
+        *,
+        images: bool = True,
+        extra_sets: tuple[tuple[str, tuple[tuple[float, float, float], ...]], ...] = (),
+    ) -> GradeConfig:
+        """The engine's configuration; `extra_sets` are the instructor's (in the database)."""
         config = GradeConfig(
+            extra_sets=extra_sets,
             scene=self.scene,
             max_source_bytes=self.max_file_bytes,
             timeout_s=self.timeout_s,

@@ -44,7 +44,13 @@ class APIError(Exception):
 
 
 def not_found(what: str = "submission") -> APIError:
-    names = {"submission": "提出", "batch": "バッチ", "image": "画像", "preview": "プレビュー"}
+    names = {
+        "submission": "提出",
+        "batch": "バッチ",
+        "image": "画像",
+        "preview": "プレビュー",
+        "coefficient set": "係数セット",
+    }
     return APIError(404, "not_found", f"No such {what}.", f"その{names.get(what, what)}は見つかりません。")
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+from dataclasses import asdict
 from typing import Any
 
 from grader.config import GradeConfig
@@ -13,8 +14,10 @@ _SECRET_CONFIG_KEYS = ("hidden_seed", "extra_sets")
 
 
 def config_key(config: GradeConfig) -> str:
-    """Identifies what a grade depends on (not whether images were drawn)."""
-    data = config.to_dict()
+    """Identifies what a grade depends on (not whether images were drawn): every setting,
+    the hidden seed and the instructor sets' coefficients included, so a change of any
+    of them is a new key.  Only a hash leaves the process."""
+    data = asdict(config)
     data.pop("images", None)
     return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:32]
 

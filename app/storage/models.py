@@ -96,3 +96,14 @@ class WorkerBeat(Base):
     busy: Mapped[int] = mapped_column(Integer, default=0)
     completed: Mapped[int] = mapped_column(Integer, default=0)
     restarts: Mapped[int] = mapped_column(Integer, default=0)
+
+
+class InstructorSet(Base):
+    """A coefficient set an instructor added (e.g. projected from their own light probe):
+    graded with the course's sets, shown by name."""
+
+    __tablename__ = "coefficient_sets"
+
+    name: Mapped[str] = mapped_column(String(200), primary_key=True)
+    coefficients: Mapped[str] = mapped_column(Text)  # JSON: nine [r, g, b] rows, sh[0..8]
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)

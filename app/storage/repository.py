@@ -23,10 +23,13 @@ from app.storage.models import (
     STATE_QUEUED,
     STATE_RUNNING,
     Batch,
+    InstructorSet,
     Submission,
     WorkerBeat,
     utcnow,
 )
+
+SetRows = tuple[tuple[float, float, float], ...]
 
 
 def new_id() -> str:
@@ -309,6 +312,32 @@ class Repository:
         since = utcnow() - timedelta(seconds=within_s)
         with self.sessions() as session:
             return list(session.scalars(select(WorkerBeat).where(WorkerBeat.seen_at >= since)))
+
+    # -- instructor coefficient sets ------------------------------------------------
+    def instructor_sets(self) -> tuple[tuple[str, SetRows], ...]:
+        """Every instructor set, oldest first, as GradeConfig.extra_sets wants them."""
+        with self.sessions() as session:
+            rows = session.scalars(
+                select(InstructorSet).order_by(InstructorSet.created_at, InstructorSet.name)
+            )
+            return tuple(
+                (row.name, tuple((float(r), float(g), float(b)) for r, g, b in json.loads(row.coefficients)))
+                for row in rows
+            )
+
+    def add_instructor_sets(self, sets: Sequence[tuple[str, SetRows]]) -> None:
+        """Add or replace sets by name, all in one transaction."""
+        with self.sessions.begin() as session:
+            for name, rows in sets:
+                session.merge(InstructorSet(name=name, coefficients=json.dumps([list(r) for r in rows])))
+
+    def delete_instructor_set(self, name: str) -> bool:
+        with self.sessions.begin() as session:
+            found = session.get(InstructorSet, name)
+            if found is None:
+                return False
+            session.delete(found)
+            return True
 
     def ping(self) -> bool:
         with self.sessions() as session:

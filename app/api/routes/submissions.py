@@ -12,6 +12,7 @@ from fastapi.responses import JSONResponse, PlainTextResponse, Response
 
 from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import APIError, not_found, too_large
+from app.services.grading import current_config
 from app.services.reports import config_key, gradescope_results, image_names, public_report
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
@@ -212,7 +213,9 @@ async def preview(
     settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep, submission_id: str
 ) -> Response:
     row = await _get(repository, submission_id)
-    key = row.config_key or config_key(settings.grade_config(images=False))
+    key = row.config_key or config_key(
+        await anyio.to_thread.run_sync(lambda: current_config(settings, repository, images=False))
+    )
     data, none = await _read_preview(files, row.id, key)
     if data is None and not none:
         async with _lock(f"preview-{row.id}"):

@@ -95,10 +95,13 @@ def check_kept(engine: Engine) -> None:
     assert repository.batch_counts("b1").done == 2
 
 
+HEAD = "0003"  # the newest migration: every start upgrades to it
+
+
 def test_the_migrations_build_exactly_the_models_schema(url: str) -> None:
     engine, _sessions = init_database(url)
     with engine.connect() as connection:
-        assert current_revision(connection) == "0002"
+        assert current_revision(connection) == HEAD
         differences = compare_metadata(MigrationContext.configure(connection, opts={"compare_type": True}),
                                        Base.metadata)  # fmt: skip
     engine.dispose()
@@ -113,7 +116,8 @@ def test_an_upgrade_from_the_first_revision_keeps_the_data(url: str) -> None:
     old_rows(engine)
     migrate(engine)
     with engine.connect() as connection:
-        assert current_revision(connection) == "0002"
+        assert current_revision(connection) == HEAD
+    assert inspect(engine).has_table("coefficient_sets")
     check_kept(engine)
     migrate(engine)  # starting again changes nothing
     engine.dispose()
@@ -130,6 +134,6 @@ def test_an_installation_from_before_migrations_is_stamped_then_upgraded(tmp_pat
     engine.dispose()
     engine, _sessions = init_database(url)  # what the app does at start
     with engine.connect() as connection:
-        assert current_revision(connection) == "0002"
+        assert current_revision(connection) == HEAD
     check_kept(engine)
     engine.dispose()

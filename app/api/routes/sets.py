@@ -1,0 +1,106 @@
+"""`/api/sets`: the instructor's own coefficient sets, graded beside the course's ten.
+
+An instructor projects a light probe with `python -m grader project-env probe.hdr
+--json` and uploads the JSON; every grade from then on includes the set, by name.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+from typing import Annotated, Any
+
+import anyio.to_thread
+from fastapi import APIRouter, File, Form, Response, UploadFile
+
+from app.api.deps import Instructor, RepositoryDep, SettingsDep
+from app.core.errors import APIError, not_found
+from grader.coefficients import COEFFICIENT_NAMES, load_coefficient_sets, read_coefficient_file
+from grader.errors import SceneError
+from grader.scene import load_scene
+
+router = APIRouter(prefix="/api/sets", tags=["coefficient sets"], dependencies=[Instructor])
+
+_MAX_SET_FILE = 1024 * 1024
+SetRows = tuple[tuple[float, float, float], ...]
+
+
+def _course_names(scene_name: str) -> list[str]:
+    scene = load_scene(scene_name)
+    return [s.name for s in load_coefficient_sets(scene.folder / scene.coefficients)]
+
+
+def _parse(data: bytes, name: str | None) -> list[tuple[str, SetRows]]:
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "sets.json"
+        path.write_bytes(data)
+        try:
+            sets = read_coefficient_file(path)
+        except SceneError as exc:
+            raise APIError(
+                400, "bad_sets",
+                f"Not a coefficient file: {exc}. Upload the JSON of 'python -m grader project-env FILE "
+                "--json' or a file laid out like the course's shcoeff.json.",
+                f"係数ファイルではありません: {exc}。'python -m grader project-env FILE --json' の JSON か、"
+                "授業の shcoeff.json と同じ形のファイルをアップロードしてください。",
+            ) from exc  # fmt: skip
+    if name and len(sets) == 1:
+        sets = [(name, sets[0][1])]
+    parsed = []
+    for set_name, values in sets:
+        if values.shape[0] < 9:
+            raise APIError(
+                400, "bad_sets", f"Set {set_name!r} has fewer than nine coefficients (order 2 needs nine).",
+                f"セット {set_name!r} の係数が 9 個未満です（2 次には 9 個必要です）。",
+            )  # fmt: skip
+        if not set_name.strip() or len(set_name) > 200:
+            raise APIError(400, "bad_sets", "Every set needs a name of 1 to 200 characters.",
+                           "セット名は 1〜200 文字にしてください。")  # fmt: skip
+        parsed.append((set_name.strip(), tuple((float(r), float(g), float(b)) for r, g, b in values[:9])))
+    return parsed
+
+
+def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
+    out: dict[str, Any] = {"name": name, "origin": origin}
+    if rows is not None:
+        out["coefficients"] = {n: list(v) for n, v in zip(COEFFICIENT_NAMES, rows, strict=True)}
+    return out
+
+
+@router.get("", summary="The sets every grade uses: the course's, then the instructor's")
+async def list_sets(settings: SettingsDep, repository: RepositoryDep) -> dict[str, Any]:
+    mine = await anyio.to_thread.run_sync(repository.instructor_sets)
+    return {
+        "sets": [_describe(n, None, "course") for n in _course_names(settings.scene)]
+        + [_describe(n, rows, "instructor") for n, rows in mine],
+        "hidden_sets": settings.hidden_sets,
+    }
+
+
+@router.post("", status_code=201, summary="Add (or replace, by name) instructor sets")
+async def add_sets(
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    file: Annotated[UploadFile, File(description="JSON of 'python -m grader project-env FILE --json'")],
+    name: Annotated[str | None, Form(description="name for a file holding one set")] = None,
+) -> dict[str, Any]:
+    data = await file.read(_MAX_SET_FILE + 1)
+    if len(data) > _MAX_SET_FILE:
+        raise APIError(413, "too_large", "A coefficient file is at most 1 MiB.",
+                       "係数ファイルは 1 MiB までです。")  # fmt: skip
+    sets = _parse(data, name)
+    taken = set(_course_names(settings.scene)) & {n for n, _ in sets}
+    if taken:
+        raise APIError(
+            409, "name_taken", f"{sorted(taken)} are names of the course's sets: choose another name.",
+            f"{sorted(taken)} は授業の係数セットの名前です。別の名前にしてください。",
+        )  # fmt: skip
+    await anyio.to_thread.run_sync(repository.add_instructor_sets, sets)
+    return {"added": [n for n, _ in sets]}
+
+
+@router.delete("/{name}", status_code=204, summary="Remove an instructor set")
+async def delete_set(repository: RepositoryDep, name: str) -> Response:
+    if not await anyio.to_thread.run_sync(repository.delete_instructor_set, name):
+        raise not_found("coefficient set")
+    return Response(status_code=204)

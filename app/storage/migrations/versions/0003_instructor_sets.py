@@ -1,0 +1,29 @@
+"""Instructor coefficient sets, graded with the course's.
+
+Revision ID: 0003
+Revises: 0002
+Create Date: 2026-12-14
+"""
+
+from __future__ import annotations
+
+import sqlalchemy as sa
+from alembic import op
+
+revision = "0003"
+down_revision = "0002"
+branch_labels = None
+depends_on = None
+
+
+def upgrade() -> None:
+    op.create_table(
+        "coefficient_sets",
+        sa.Column("name", sa.String(200), primary_key=True),
+        sa.Column("coefficients", sa.Text(), nullable=False),
+        sa.Column("created_at", sa.DateTime(timezone=True), nullable=False),
+    )
+
+
+def downgrade() -> None:
+    op.drop_table("coefficient_sets")
