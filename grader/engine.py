@@ -31,7 +31,7 @@ from grader.gl import create_gl_context, gl_info
 from grader.images import channel_max, difference_map, encode_animation, encode_png, to_display
 from grader.mesh import Mesh, blob, icosphere, load_obj
 from grader.pixel_capture import PixelRenderer
-from grader.pixel_grading import grade_pixels
+from grader.pixel_grading import PixelExpected, grade_pixels
 from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
 from grader.scene import Effect, Scene, load_scene
@@ -112,6 +112,7 @@ class Engine:
         # that a scene pays only for the effects it lists.
         self.touched: Counter[str] = Counter()
         self._expected: OrderedDict[tuple[object, ...], ExpectedFrames] = OrderedDict()
+        self._pixels: OrderedDict[tuple[object, ...], PixelExpected] = OrderedDict()
         self._threads = ThreadPoolExecutor(max_workers=2, thread_name_prefix="grader-images")
 
     @property
@@ -247,7 +248,9 @@ class Engine:
     ) -> GradeOutcome:
         sets = coefficient_sets(scene, config)
         if isinstance(renderer, PixelRenderer):
-            return grade_pixels(program, arrays, renderer, scene, sets, report, config, timer, self.touched)
+            return grade_pixels(
+                program, arrays, renderer, scene, sets, report, config, timer, self.touched, self._pixels
+            )
         expected = self._reference(renderer, scene, sets, config)
         frames, inputs, reference, clip = expected.frames, expected.inputs, expected.colours, expected.clip
         probes = _probe_frames(scene, sets, config, program) if config.diagnose and grades_sh(scene) else []
@@ -306,6 +309,7 @@ class Engine:
     def forget_references(self) -> None:
         """Drop every cached reference (the next grade computes and counts them anew)."""
         self._expected.clear()
+        self._pixels.clear()
 
     def _evidence(
         self,

@@ -8,9 +8,9 @@ and position, by the scene's effects alone.
 
 from __future__ import annotations
 
-from collections import Counter
+from collections import Counter, OrderedDict
 from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import moderngl
 import numpy as np
@@ -29,6 +29,16 @@ from grader.scene import Scene
 from grader.scoring import rubric_score, score_pixels, submission_passed
 
 Array = NDArray[np.float64]
+PIXEL_CACHE = 2  # entries kept: each holds a G-buffer (about 30 MB at 320 × 240)
+
+
+@dataclass(eq=False)
+class PixelExpected:
+    """What a correct shader produces, per pixel, for one scene, mesh, size and sets."""
+
+    frames: list[Frame]
+    gbuffer: list[GBufferTile]
+    reference: list[Array]
 
 
 def colour_tolerance(scene: Scene, config: GradeConfig) -> float:
@@ -59,8 +69,13 @@ def grade_pixels(
     config: GradeConfig,
     timer: Callable[[str], None],
     touched: Counter[str],
+    expected: OrderedDict[tuple[object, ...], PixelExpected],
 ) -> GradeOutcome:
-    frames = graded_frames(scene, sets, config.extra_angles, config.image_size)
+    # The G-buffer and the reference do not depend on the student: kept per renderer
+    # (scene, mesh, size), angles and sets, like the per-vertex reference.
+    key = (id(renderer), config.extra_angles, tuple((s.name, s.coefficients.tobytes()) for s in sets))
+    known = expected.get(key)
+    frames = known.frames if known else graded_frames(scene, sets, config.extra_angles, config.image_size)
     probes = _probes(scene, len(frames), config)
     drawn = list(frames)
     if "sh_zero" in probes:
@@ -72,12 +87,20 @@ def grade_pixels(
     images = renderer.draw_frames(program, arrays, drawn, dark=dark)
     touched["capture:pixel_frames"] += len(drawn)
     timer("capture")
-    gbuffer = renderer.gbuffer(frames)
-    touched["gbuffer:frames"] += len(frames)
-    reference = [
-        reference_colours(scene, PixelInputs(f, g.normals, g.positions, touched))
-        for f, g in zip(frames, gbuffer, strict=True)
-    ]
+    if known is None:
+        gbuffer = renderer.gbuffer(frames)
+        touched["gbuffer:frames"] += len(frames)
+        reference = [
+            reference_colours(scene, PixelInputs(f, g.normals, g.positions, touched))
+            for f, g in zip(frames, gbuffer, strict=True)
+        ]
+        expected[key] = PixelExpected(frames, gbuffer, reference)
+        while len(expected) > PIXEL_CACHE:
+            expected.popitem(last=False)
+    else:
+        expected.move_to_end(key)
+        gbuffer, reference = known.gbuffer, known.reference
+        touched["reference:cached"] += 1
     timer("reference")
     tolerance = colour_tolerance(scene, config)
     outputs = [images[k][g.mask] for k, g in enumerate(gbuffer)]

@@ -37,6 +37,10 @@ def settings_for(data_dir: Path, **overrides: Any) -> Settings:
         "max_zip_members": 300,
         "max_archive_bytes": 2 * 1024 * 1024,
     }
+    # One spelling per field: given both a field's name and its alias, pydantic versions
+    # differ in which wins (2.14 takes the name, so DATABASE_URL would be lost).
+    if "DATABASE_URL" in overrides:
+        overrides["database_url"] = overrides.pop("DATABASE_URL")
     values.update(overrides)
     return Settings(**values)
 

@@ -102,6 +102,7 @@ def test_lambert_scenes_draw_no_hidden_sets_and_no_sh_probes(engine: Engine) -> 
 
 
 def test_pixel_scene_captures_pixels_only_and_samples_its_map(engine: Engine) -> None:
+    engine.forget_references()
     config = replace(FAST, scene=PIXEL)
     report = engine.grade(source(PIXEL), "answer.frag", config).report
     touched = engine.touched
@@ -111,6 +112,8 @@ def test_pixel_scene_captures_pixels_only_and_samples_its_map(engine: Engine) ->
     assert "irradiance_map_samples" not in touched and "model_normals" not in touched
     engine.grade(source(PIXEL), "answer.frag", replace(config, diagnose=False))
     assert touched["capture:pixel_frames"] == 14
+    # the G-buffer and the reference are the student's no more than before: kept
+    assert touched["reference:cached"] == 1 and "gbuffer:frames" not in touched
 
 
 @pytest.mark.parametrize(
