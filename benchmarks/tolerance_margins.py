@@ -42,8 +42,10 @@ def main() -> None:
     )
     with_random = replace(base, extra_sets=random_sets, hidden_sets=0)
     print(f"mesh: {args.mesh or 'default sphere'}; tolerance {base.tolerance:g}\n")
-    print("| correct form | worst error, 10 course + 4 hidden sets | worst error, "
-          f"{args.random} random plausible sets |")
+    print(
+        "| correct form | worst error, 10 course + 4 hidden sets | worst error, "
+        f"{args.random} random plausible sets |"
+    )
     print("|---|---|---|")
     for path in sorted(CORPUS.glob("correct_*.vert")):
         course, _ = worst(engine, path, base)
@@ -51,8 +53,17 @@ def main() -> None:
         print(f"| {path.stem} | {course:.2e} | {rand:.2e} |")
     print("\n| mistake | worst error | on set |")
     print("|---|---|---|")
-    for name in ("clamped_output", "term_k5_sign", "term_missing_factor2", "term_swapped_x_y",
-                 "scale_no_kdiff", "normal_space", "point_light_term", "uses_sh9", "pasted_constants"):
+    for name in (
+        "clamped_output",
+        "term_k5_sign",
+        "term_missing_factor2",
+        "term_swapped_x_y",
+        "scale_no_kdiff",
+        "normal_space",
+        "point_light_term",
+        "uses_sh9",
+        "pasted_constants",
+    ):
         error, where = worst(engine, CORPUS / f"{name}.vert", base)
         print(f"| {name} | {error:.3g} | {where} |")
 
