@@ -35,9 +35,8 @@ def main() -> None:
             reports = list(threads.map(lambda data: pool.grade(data, "batch.vert", config).report, items))
         elapsed = time.perf_counter() - started
     assert sum(r.passed for r in reports) == (args.files + 1) // 2
-    print(
-        f"{args.files} files, {args.workers} workers: {elapsed:.1f} s, {args.files / elapsed:.1f} submissions/s"
-    )
+    rate = args.files / elapsed
+    print(f"{args.files} files, {args.workers} workers: {elapsed:.1f} s, {rate:.1f} submissions/s")
 
 
 if __name__ == "__main__":
