@@ -195,7 +195,8 @@ class SceneRenderer:
         """Clear `fbo` and call draw(k) with tile k's viewport and the scene's GL state set."""
         fbo.use()
         r, g, b, a = clear or self.scene.clear_color
-        fbo.clear(r, g, b, a, depth=1.0)
+        # The atlas keeps the size of the largest grade it served: touch only the rows used.
+        fbo.clear(r, g, b, a, depth=1.0, viewport=self._used(fbo, count))
         flags = moderngl.DEPTH_TEST if self.scene.depth_test else 0
         if self.scene.cull_face != "none":
             flags |= moderngl.CULL_FACE
@@ -208,10 +209,15 @@ class SceneRenderer:
     def read_tiles(
         self, fbo: moderngl.Framebuffer, count: int, attachment: int = 0, channels: int = 3
     ) -> list[NDArray[np.float32]]:
-        w, h = fbo.size
-        data = fbo.read(components=4, dtype="f4", attachment=attachment)
-        atlas = np.frombuffer(data, dtype=np.float32).reshape(h, w, 4)
+        used = self._used(fbo, count)
+        data = fbo.read(viewport=used, components=4, dtype="f4", attachment=attachment)
+        atlas = np.frombuffer(data, dtype=np.float32).reshape(used[3], used[2], 4)
         return [self._cut(atlas, k, channels) for k in range(count)]
+
+    def _used(self, fbo: moderngl.Framebuffer, count: int) -> tuple[int, int, int, int]:
+        """The atlas rows that `count` tiles occupy, from the bottom (GL's origin)."""
+        rows = -(-count // _ATLAS_COLUMNS)
+        return (0, 0, fbo.size[0], min(fbo.size[1], rows * self.size[1]))
 
     def draw_images(
         self, program: moderngl.Program, arrays: ProgramArrays, frames: list[Frame]
@@ -235,11 +241,15 @@ class SceneRenderer:
         student's vertex shader produced, and the reference goes the same way.
         """
 
-        def draw(k: int) -> None:
-            slot = self._reference_slot(k)
+        # Upload every tile's vertices before the first draw: a buffer written while a
+        # draw that reads it is pending makes the driver wait for that draw, once a tile.
+        slots = [self._reference_slot(k) for k in range(len(clips))]
+        for k, slot in enumerate(slots):
             slot.clip.write(np.ascontiguousarray(clips[k], dtype="f4").tobytes())
             slot.colour.write(np.ascontiguousarray(colours[k], dtype="f4").tobytes())
-            slot.vao.render(moderngl.TRIANGLES)
+
+        def draw(k: int) -> None:
+            slots[k].vao.render(moderngl.TRIANGLES)
 
         return self._draw_tiles(len(clips), draw)
 
