@@ -35,7 +35,7 @@ from grader.pixel_grading import PixelExpected, grade_pixels
 from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
 from grader.scene import Effect, Scene, load_scene
-from grader.scoring import rubric_score, score_frame, submission_passed
+from grader.scoring import rubric_score, score_frames, submission_passed
 from grader.source import RejectedSource, decode_shader
 
 Array = NDArray[np.float64]
@@ -258,10 +258,7 @@ class Engine:
         captured = renderer.capture(program, frames + probes, arrays)
         self.touched["capture:vertex_frames"] += len(frames) + len(probes)
         timer("capture")
-        results = [
-            score_frame(f, captured.outputs[k], captured.positions[k], reference[k], clip[k], config)
-            for k, f in enumerate(frames)
-        ]
+        results = score_frames(frames, captured.outputs, captured.positions, reference, clip, config)
         report.frames = results
         report.passed = submission_passed(results, config.position_tolerance)
         report.score = rubric_score(results, config.rubric, config.position_tolerance)

@@ -65,6 +65,48 @@ def score_frame(
     return _frame_result(frame, out, reference, finite, position_error, config.tolerance)
 
 
+def score_frames(
+    frames: list[Frame],
+    outputs: NDArray[np.float32],
+    positions: NDArray[np.float32],
+    reference: NDArray[np.float64],
+    reference_clip: NDArray[np.float64],
+    config: GradeConfig,
+) -> list[FrameResult]:
+    """Every per-vertex frame at once, (frames, vertices, channels) arrays: one pass of
+    numpy over all of them costs less than many small per-frame passes."""
+    count = len(frames)
+    out = outputs[:count].astype(np.float64)
+    placed = positions[:count]
+    if not (np.isfinite(out).all() and np.isfinite(placed).all()):
+        # Non-finite values need per-vertex masks: the careful, per-frame path.
+        return [
+            score_frame(f, outputs[k], positions[k], reference[k], reference_clip[k], config)
+            for k, f in enumerate(frames)
+        ]
+    error = np.abs(out - reference)
+    max_rgb = error.max(axis=1)
+    rms_rgb = np.sqrt(np.einsum("fvc,fvc->fc", error, error) / error.shape[1])
+    w = np.maximum(np.abs(reference_clip[:, :, 3:4]), 1e-12)
+    position_error = (np.abs(placed.astype(np.float64) - reference_clip) / w).reshape(count, -1).max(axis=1)
+    return [
+        FrameResult(
+            set=f.label,
+            set_index=f.set_index,
+            hidden=f.hidden,
+            angle=f.angle,
+            max_abs_error=float(max_rgb[k].max()),
+            max_abs_error_rgb=_rgb(max_rgb[k]),
+            rms_error=float(np.sqrt((rms_rgb[k] ** 2).mean())),
+            rms_error_rgb=_rgb(rms_rgb[k]),
+            non_finite=0,
+            position_error=float(position_error[k]),
+            passed=float(max_rgb[k].max()) <= config.tolerance,
+        )
+        for k, f in enumerate(frames)
+    ]
+
+
 def score_pixels(
     frame: Frame, output: NDArray[np.float32], reference: NDArray[np.float64], tolerance: float
 ) -> FrameResult:
