@@ -25,16 +25,14 @@ from typing import Any
 from celery import Celery, Task
 
 from app.core.config import Settings, get_settings
-from app.services.grading import current_config
+from app.services.grading import current_config, store_service_failure
 from app.services.queue import GRADE, HEARTBEAT_S, RENDER_IMAGES, RENDER_PREVIEW, make_celery
 from app.services.reports import config_key
 from app.storage.database import init_database
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item, make_store
-from app.storage.models import STATE_DONE
 from app.storage.repository import Repository
 from grader.config import GradeConfig
-from grader.report import Diagnosis
-from grader.worker import PoolConfig, WorkerPool, failure_report
+from grader.worker import PoolConfig, WorkerPool
 
 log = logging.getLogger("app.worker")
 MAX_FAILURES = 5  # a job that fails this often (not the shader: the service) gets an error report
@@ -74,18 +72,7 @@ class Grading:
         return 0.0
 
     def store_failure(self, submission_id: str) -> None:
-        row = self.repository.get_submission(submission_id)
-        if row is None or row.state == STATE_DONE:
-            return
-        config = self.config(images=False)
-        diagnosis = Diagnosis(
-            "internal_error",
-            "error",
-            "The service could not grade this submission. This is not your mistake: tell your instructor.",
-            "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
-        )
-        report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
-        self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
+        store_service_failure(self.repository, submission_id, self.config(images=False))
 
     def render_images(self, submission_id: str, key: str) -> None:
         row = self.repository.get_submission(submission_id)

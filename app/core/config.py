@@ -21,7 +21,9 @@ from grader.config import GradeConfig
 
 
 class Settings(BaseSettings):
-    model_config = SettingsConfigDict(env_prefix="GRADER_", extra="ignore")
+    # populate_by_name: code (and tests) may pass `database_url=`, the environment says
+    # DATABASE_URL; without it pydantic-settings versions disagree on which one counts.
+    model_config = SettingsConfigDict(env_prefix="GRADER_", extra="ignore", populate_by_name=True)
 
     data_dir: Path = Field(Path("var"), description="all state: the database, images, previews, token")
     instructor_token: str | None = Field(

@@ -20,13 +20,13 @@ from typing import Any, Protocol
 
 import anyio.to_thread
 
+from app.services.grading import store_service_failure
 from app.services.reports import config_key
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE
 from app.storage.repository import Repository
 from grader.config import GradeConfig
-from grader.report import Diagnosis
-from grader.worker import WorkerPool, failure_report
+from grader.worker import WorkerPool
 
 log = logging.getLogger("app.runner")
 
@@ -147,18 +147,7 @@ class LocalJobRunner:
         self.repository.store_result(submission_id, outcome.report.to_dict(), key, bool(outcome.images))
 
     def _store_failure(self, submission_id: str) -> None:
-        row = self.repository.get_submission(submission_id)
-        if row is None or row.state == STATE_DONE:
-            return
-        config = self.config_for(False)
-        diagnosis = Diagnosis(
-            "internal_error",
-            "error",
-            "The service could not grade this submission. This is not your mistake: tell your instructor.",
-            "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
-        )
-        report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
-        self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
+        store_service_failure(self.repository, submission_id, self.config_for(False))
 
     # -- waiting ---------------------------------------------------------------------
     def _notify(self, submission_id: str) -> None:

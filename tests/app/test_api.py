@@ -258,3 +258,13 @@ def test_hidden_seed_is_generated_per_installation_and_kept(tmp_path) -> None:  
     assert (tmp_path / SEED_FILE).stat().st_mode & 0o777 == 0o600
     assert ensure_hidden_seed(None, tmp_path / "other") != first  # another installation
     assert ensure_hidden_seed(42, tmp_path) == 42  # a configured seed wins
+
+
+def test_database_url_setting_by_name_alias_and_environment(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    from app.core.config import Settings
+
+    assert Settings(database_url="postgresql://a/b").database_url == "postgresql://a/b"
+    assert Settings(DATABASE_URL="postgresql://c/d").database_url == "postgresql://c/d"
+    monkeypatch.setenv("DATABASE_URL", "postgresql://env/db")
+    assert Settings().database_url == "postgresql://env/db"
+    assert Settings().sqlalchemy_url.startswith("postgresql+psycopg://")
