@@ -67,13 +67,21 @@ def bench_effects(points: int, runs: int) -> None:
 
 def bench_scenes(runs: int) -> None:
     engine = Engine()
-    print(f"scenes, warm engine, reference shader, median of {runs} grades ({engine.info['gl_renderer']}):")
+    print(
+        f"scenes, warm engine (reference cached), reference shader, median of {runs} grades "
+        f"({engine.info['gl_renderer']}):"
+    )
     print(f"  {'scene':<27} {'per-vertex/pixel':>16} {'with images':>12}  computed")
     for name in scene_files():
         scene = load_scene(name)
         data = scene.read_shader(scene.reference_shader).encode()
         config = GradeConfig(scene=name, images=False, strict_compiler=False)
         engine.grade(data, "warm", replace(config, images=True))
+        # What the scene computes when its reference is not cached yet (the first grade
+        # with these settings); the timings below are later grades, as a service sees them.
+        engine.forget_references()
+        engine.grade(data, "cold", config)
+        computed = ", ".join(f"{k}={v}" for k, v in sorted(engine.touched.items()))
         totals = []
         for images in (False, True):
             runs_config = replace(config, images=images)
@@ -83,8 +91,6 @@ def bench_scenes(runs: int) -> None:
                 assert report.passed, (name, report.codes)
                 samples.append(report.timings_ms["total"])
             totals.append(statistics.median(samples))
-            if not images:
-                computed = ", ".join(f"{k}={v}" for k, v in sorted(engine.touched.items()))
         print(f"  {name:<27} {totals[0]:13.0f} ms {totals[1]:9.0f} ms  {computed}")
 
 
