@@ -64,7 +64,29 @@ def free_port() -> int:
         return int(s.getsockname()[1])
 
 
-class LiveServer:
+class ChildProcess:
+    """A process a test started: stopped politely, or killed as in a crash."""
+
+    process: subprocess.Popen[bytes] | None = None
+    stop_signal = signal.SIGINT
+    stop_wait_s = 10.0
+
+    def kill(self) -> None:
+        """SIGKILL: no shutdown handler runs, no acknowledgement is sent, as in a crash."""
+        if self.process is not None and self.process.poll() is None:
+            self.process.send_signal(signal.SIGKILL)
+            self.process.wait(timeout=10)
+
+    def stop(self) -> None:
+        if self.process is not None and self.process.poll() is None:
+            self.process.send_signal(self.stop_signal)
+            try:
+                self.process.wait(timeout=self.stop_wait_s)
+            except subprocess.TimeoutExpired:
+                self.kill()
+
+
+class LiveServer(ChildProcess):
     def __init__(self, data_dir: Path, **env: str) -> None:
         self.data_dir = data_dir
         self.port = free_port()
@@ -103,20 +125,6 @@ class LiveServer:
                 pass
             time.sleep(0.1)
         raise AssertionError(f"the server did not start: {self.log.read_text(errors='replace')}")
-
-    def kill(self) -> None:
-        """SIGKILL: no shutdown handler runs, as in a crash."""
-        if self.process is not None and self.process.poll() is None:
-            self.process.send_signal(signal.SIGKILL)
-            self.process.wait(timeout=10)
-
-    def stop(self) -> None:
-        if self.process is not None and self.process.poll() is None:
-            self.process.send_signal(signal.SIGINT)
-            try:
-                self.process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                self.kill()
 
 
 @pytest.fixture()

@@ -17,7 +17,7 @@ from typing import Any
 from urllib.parse import urlsplit
 
 import pytest
-from apphelpers import EXAMPLES, ROOT, TOKEN
+from apphelpers import EXAMPLES, ROOT, TOKEN, ChildProcess
 
 # The servers this kind of machine (and CI) runs; override to point elsewhere.
 POSTGRES = os.environ.get("GRADER_TEST_POSTGRES", "postgresql+psycopg://postgres@127.0.0.1:5432/postgres")
@@ -128,8 +128,11 @@ def service_env(
     return env
 
 
-class QueueWorker:
-    """One `python -m app.worker` process."""
+class QueueWorker(ChildProcess):
+    """One `python -m app.worker` process: SIGTERM is Celery's warm shutdown."""
+
+    stop_signal = signal.SIGTERM
+    stop_wait_s = 20.0
 
     def __init__(self, env: dict[str, str], log: Path, concurrency: int = 2, name: str | None = None) -> None:
         self.env = env
@@ -169,20 +172,6 @@ class QueueWorker:
 
     def text(self) -> str:
         return self.log.read_text(errors="replace") if self.log.exists() else ""
-
-    def kill(self) -> None:
-        """SIGKILL: no shutdown, no acknowledgement, as when a machine dies."""
-        if self.process is not None and self.process.poll() is None:
-            self.process.send_signal(signal.SIGKILL)
-            self.process.wait(timeout=10)
-
-    def stop(self) -> None:
-        if self.process is not None and self.process.poll() is None:
-            self.process.send_signal(signal.SIGTERM)
-            try:
-                self.process.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                self.kill()
 
 
 def stop_all(workers: list[QueueWorker]) -> None:
