@@ -328,9 +328,9 @@ class Engine:
         failing = any(not r.passed and r.max_abs_error > config.tolerance for r in results)
         if failing and any(e.kind == "sh_irradiance" for e in scene.effects):
             template = Effect(kind="lambert_point")
-            cosine = [lambert_point(scene, template, i) / kdiff for i in inputs]
-            alternatives["template_unchanged"] = np.stack(cosine) * kdiff
-            alternatives["point_light_term"] = reference * np.stack(cosine)
+            lambert = np.stack([lambert_point(scene, template, i) for i in inputs])
+            alternatives["template_unchanged"] = lambert
+            alternatives["point_light_term"] = reference * (lambert / kdiff)  # times max(n·l, 0)·ldiff
             alternatives["clamped"] = np.maximum(reference, 0.0)
             alternatives["normal_space"] = np.stack(
                 [kdiff * slide_irradiance(i.model_normals, i.frame.coefficients) for i in inputs]
