@@ -253,7 +253,11 @@ class Engine:
             )
         expected = self._reference(renderer, scene, sets, config)
         frames, inputs, reference, clip = expected.frames, expected.inputs, expected.colours, expected.clip
-        probes = _probe_frames(scene, sets, config, program) if config.diagnose and grades_sh(scene) else []
+        probes = (
+            _probe_frames(scene, sets, frames[0].angle, config, program)
+            if config.diagnose and grades_sh(scene)
+            else []
+        )
         timer("reference")
         captured = renderer.capture(program, frames + probes, arrays)
         self.touched["capture:vertex_frames"] += len(frames) + len(probes)
@@ -404,10 +408,14 @@ class Engine:
 
 
 def _probe_frames(
-    scene: Scene, sets: tuple[CoefficientSet, ...], config: GradeConfig, program: moderngl.Program
+    scene: Scene,
+    sets: tuple[CoefficientSet, ...],
+    angle: float,
+    config: GradeConfig,
+    program: moderngl.Program,
 ) -> list[Frame]:
-    """Frames for the diagnosis: all coefficients 0, each sh[j] = 1 alone, then sh[9] alone."""
-    angle = graded_frames(scene, sets[:1])[0].angle
+    """Frames for the diagnosis, at the first graded frame's angle: all coefficients 0,
+    each sh[j] = 1 alone, then sh[9] alone."""
     length = max(scene.sh_uniform_length, 9)
     shs = [np.zeros((length, 3))]
     for j in range(9):
