@@ -1,134 +1,218 @@
-// The result page: poll until graded, then show verdict, diagnoses, source, frames, preview.
+// The result page.  The server draws the graded part; this script receives it while
+// grading (server-sent events: the stage, then the graded part the moment it is
+// stored, then word that the pictures are there), jumps to diagnosed lines, switches
+// the large comparison, runs the lightbox and the pausable animation, and keeps the
+// browser's history of submissions.
 "use strict";
 (function () {
-  const t = window.GRADER.t;
-  const lang = window.GRADER.lang;
-  const root = document.getElementById("result");
-  const id = root.dataset.id;
-  const api = "/api/submissions/" + encodeURIComponent(id);
+  const data = JSON.parse(document.getElementById("page-data").textContent);
+  const t = data.t;
+  const lang = data.lang;
   const $ = (name) => document.getElementById(name);
+  const root = $("result");
+  const id = root.dataset.id;
 
-  function el(tag, attrs, children) {
-    const node = document.createElement(tag);
-    Object.entries(attrs || {}).forEach(([k, v]) => {
-      if (k === "text") node.textContent = v; else node.setAttribute(k, v);
-    });
-    (children || []).forEach((c) => node.appendChild(c));
-    return node;
+  function format(template, values) {
+    return template.replace(/\{(\w+)\}/g, (m, k) => (k in values ? String(values[k]) : m));
   }
-  const message = (d) => (lang === "ja" ? d.message_ja : d.message) || d.message;
 
-  function diagnoses(report) {
-    const list = $("diagnoses");
-    list.textContent = "";
-    report.diagnoses.forEach((d) => {
-      const where = d.line ? " (" + t.line + " " + d.line + (d.column ? ":" + d.column : "") + ")" : "";
-      const item = el("li", {class: "diagnosis " + d.severity, "data-code": d.code}, [
-        el("span", {class: "severity", text: t["sev_" + d.severity] || d.severity}),
-        el("span", {class: "message", text: message(d) + where}),
-      ]);
-      if (d.detail && typeof d.detail.excerpt === "string") {
-        item.appendChild(el("pre", {class: "excerpt", text: d.detail.excerpt}));
+  // -- history --------------------------------------------------------------------
+  function remember() {
+    const verdict = $("verdict");
+    if (!verdict) return;
+    const score = $("score");
+    const numbers = score ? score.textContent.match(/([\d.]+)\s*\/\s*([\d.]+)/) : null;
+    window.GraderHistory.update(id, {
+      file: root.dataset.file, time: root.dataset.created, verdict: verdict.dataset.verdict,
+      score: numbers ? Number(numbers[1]) : null, max_score: numbers ? Number(numbers[2]) : null,
+    });
+  }
+
+  // -- lines ----------------------------------------------------------------------
+  function jumpTo(number) {
+    const line = $("L" + number);
+    if (!line) return;
+    line.scrollIntoView({block: "center", behavior: "smooth"});
+    document.querySelectorAll("#source .line.flash").forEach((l) => l.classList.remove("flash"));
+    line.classList.add("flash");
+    line.setAttribute("tabindex", "-1");
+    line.focus({preventScroll: true});
+    history.replaceState(null, "", "#L" + number);
+  }
+
+  // -- pictures ---------------------------------------------------------------------
+  function loadPending() {
+    document.querySelectorAll("img[data-src]").forEach((img) => {
+      if (img.dataset.srcset) { img.srcset = img.dataset.srcset; delete img.dataset.srcset; }
+      img.src = img.dataset.src;
+      delete img.dataset.src;
+    });
+    const pending = $("pictures-pending");
+    if (pending) pending.hidden = true;
+  }
+
+  function chooseFrame(button) {
+    const k = button.dataset.frame;
+    const values = {set: button.dataset.label, angle: button.dataset.angle};
+    document.querySelectorAll(".set-button").forEach((b) => b.setAttribute("aria-pressed", String(b === button)));
+    $("compare").dataset.frame = k;
+    ["student", "reference", "difference"].forEach((kind) => {
+      const img = $("compare-" + kind);
+      const base = "/api/submissions/" + encodeURIComponent(id) + "/images/" + kind + "-" + k;
+      const alt = format(t[img.dataset.altKey], values);
+      if (img.dataset.src !== undefined) img.dataset.src = base + ".webp?size=320"; else img.src = base + ".webp?size=320";
+      img.alt = alt;
+      const holder = img.closest("button");
+      holder.dataset.full = base + ".png";
+      holder.dataset.caption = alt;
+      holder.dataset.frame = k;
+      holder.setAttribute("aria-label", t.enlarge + ": " + alt);
+    });
+  }
+
+  // -- lightbox -------------------------------------------------------------------
+  const box = $("lightbox");
+  let items = [];
+  let current = 0;
+  let opener = null;
+  function showItem(k) {
+    current = (k + items.length) % items.length;
+    const item = items[current];
+    $("lightbox-image").src = item.dataset.full;
+    $("lightbox-image").alt = item.dataset.caption;
+    $("lightbox-caption").textContent = item.dataset.caption + " (" + (current + 1) + " / " + items.length + ")";
+  }
+  function openBox(button) {
+    items = Array.from(document.querySelectorAll("#result-body button.thumb"))
+      .filter((b) => b.offsetParent !== null || b === button);
+    opener = button;
+    box.showModal();
+    showItem(Math.max(0, items.indexOf(button)));
+    $("lightbox-close").focus();
+  }
+  $("lightbox-close").addEventListener("click", () => box.close());
+  $("lightbox-prev").addEventListener("click", () => showItem(current - 1));
+  $("lightbox-next").addEventListener("click", () => showItem(current + 1));
+  box.addEventListener("click", (e) => { if (e.target === box) box.close(); });
+  box.addEventListener("keydown", (e) => {
+    if (e.key === "ArrowLeft") { e.preventDefault(); showItem(current - 1); }
+    if (e.key === "ArrowRight") { e.preventDefault(); showItem(current + 1); }
+  });
+  box.addEventListener("close", () => { if (opener) opener.focus(); });
+
+  // -- animation: yours beside the reference, with pause --------------------------
+  function player() {
+    const holder = $("preview-player");
+    if (!holder || holder.dataset.ready) return;
+    holder.dataset.ready = "1";
+    const toggle = $("preview-toggle");
+    const canvas = $("preview-canvas");
+    const status = $("preview-status");
+    let frames = null;
+    let playing = false;
+    let k = 0;
+    let timer = null;
+    function label() {
+      toggle.textContent = (playing ? "❚❚ " + t.pause : "▶ " + t.play);
+      toggle.setAttribute("aria-pressed", String(playing));
+    }
+    function step() {
+      if (!playing || !frames) return;
+      const frame = frames[k];
+      canvas.getContext("2d").drawImage(frame.image, 0, 0);
+      k = (k + 1) % frames.length;
+      timer = setTimeout(step, frame.duration);
+    }
+    async function load() {
+      status.textContent = t.preview_loading;
+      const response = await fetch(holder.dataset.src);
+      if (!response.ok) throw new Error(String(response.status));
+      const type = response.headers.get("content-type") || "image/webp";
+      const bytes = await response.arrayBuffer();
+      if (!("ImageDecoder" in window)) {
+        const img = document.createElement("img");  // no frame access: an animated image without pause
+        img.src = URL.createObjectURL(new Blob([bytes], {type: type}));
+        img.alt = t.preview;
+        canvas.replaceWith(img);
+        toggle.hidden = true;
+        return null;
       }
-      list.appendChild(item);
+      const decoder = new ImageDecoder({data: bytes, type: type});
+      await decoder.tracks.ready;
+      const count = decoder.tracks.selectedTrack.frameCount;
+      const out = [];
+      for (let i = 0; i < count; i++) {
+        const result = await decoder.decode({frameIndex: i});
+        const bitmap = await createImageBitmap(result.image);
+        out.push({image: bitmap, duration: Math.max(20, (result.image.duration || 100000) / 1000)});
+        result.image.close();
+      }
+      canvas.hidden = false;
+      canvas.width = out[0].image.width;
+      canvas.height = out[0].image.height;
+      holder.classList.toggle("side-by-side", canvas.width >= 2 * canvas.height);
+      status.textContent = "";
+      return out;
+    }
+    toggle.addEventListener("click", async () => {
+      if (!frames) {
+        toggle.disabled = true;
+        try { frames = await load(); } catch (err) { status.textContent = t.preview_none; }
+        toggle.disabled = false;
+        if (!frames) return;
+      }
+      playing = !playing;
+      clearTimeout(timer);
+      label();
+      step();
     });
-    if (!report.diagnoses.length) list.appendChild(el("li", {class: "diagnosis ok", text: t.no_diagnoses}));
-    $("diagnoses-section").hidden = false;
   }
 
-  async function source(report) {
-    const response = await fetch(api + "/source");
-    if (!response.ok) return;
-    const lines = (await response.text()).split("\n");
-    const marks = {};
-    report.diagnoses.forEach((d) => {
-      if (!d.line) return;
-      const rank = d.severity === "error" ? 2 : 1;
-      if (!marks[d.line] || marks[d.line].rank < rank) marks[d.line] = {rank: rank, text: message(d), column: d.column};
+  // -- wiring ---------------------------------------------------------------------
+  function init() {
+    const body = $("result-body");
+    if (body.dataset.wired) return;
+    body.dataset.wired = "1";
+    body.addEventListener("click", (e) => {
+      const link = e.target.closest("a.line-link");
+      if (link) { e.preventDefault(); jumpTo(link.dataset.line); return; }
+      const thumb = e.target.closest("button.thumb");
+      if (thumb) { openBox(thumb); return; }
+      const set = e.target.closest("button.set-button");
+      if (set) chooseFrame(set);
     });
-    const pre = $("source");
-    pre.textContent = "";
-    lines.forEach((line, k) => {
-      const number = k + 1;
-      const mark = marks[number];
-      const row = el("span", {class: "line" + (mark ? (mark.rank === 2 ? " bad" : " warn") : ""), "data-line": String(number)}, [
-        el("span", {class: "number", text: String(number).padStart(4, " ")}),
-        el("span", {class: "code", text: " " + line}),
-      ]);
-      if (mark) row.setAttribute("title", mark.text);
-      pre.appendChild(row);
-      if (mark) pre.appendChild(el("span", {class: "marker", text: "      ^ " + mark.text}));
+    player();
+    remember();
+    const hash = window.location.hash.match(/^#L(\d+)$/);
+    if (hash) jumpTo(hash[1]);
+  }
+
+  function showGraded(event) {
+    const message = JSON.parse(event.data);
+    const body = $("result-body");
+    if (!$("verdict")) {
+      body.innerHTML = message.html;  // the server's own rendering of the graded part
+      root.dataset.state = "done";
+      $("stage").hidden = true;
+      $("verdict-announcement").textContent = message.headline;
+    }
+    init();
+    if (message.images_ready) loadPending();
+  }
+
+  if (root.dataset.state === "done") init();
+  if (root.dataset.state !== "done" || document.querySelector("img[data-src]")) {
+    const source = new EventSource("/s/" + encodeURIComponent(id) + "/events?lang=" + lang);
+    source.addEventListener("state", (e) => {
+      const message = JSON.parse(e.data);
+      $("stage").dataset.state = message.state;
+      $("stage-text").textContent = message.text;
     });
-    const hasErrorLine = Object.values(marks).some((m) => m.rank === 2);
-    $("source-section").hidden = !(hasErrorLine || report.status === "compile_error" || report.status === "link_error");
-  }
-
-  function thumb(report, name) {
-    const url = report.links.images[name];
-    if (!url) return el("td", {class: "none", text: "—"});
-    const img = el("img", {src: url, alt: name, class: "thumb", loading: "lazy", width: "96", height: "72"});
-    img.addEventListener("click", () => {
-      $("lightbox-image").src = url;
-      $("lightbox-image").alt = name;
-      $("lightbox").hidden = false;
+    source.addEventListener("done", showGraded);
+    source.addEventListener("images", (e) => { source.close(); if (JSON.parse(e.data).ready) loadPending(); });
+    source.addEventListener("lost", (e) => {
+      source.close();
+      $("stage-text").textContent = JSON.parse(e.data).text;
     });
-    return el("td", {}, [img]);
   }
-
-  function frames(report) {
-    const body = document.querySelector("#frames tbody");
-    body.textContent = "";
-    report.frames.forEach((f, k) => {
-      const angle = (((f.angle * 180 / Math.PI) % 360 + 360) % 360).toFixed(0) + "°";
-      body.appendChild(el("tr", {class: f.passed ? "pass" : "fail", "data-hidden": String(f.hidden)}, [
-        el("td", {text: String(k)}),
-        el("td", {text: f.set}),
-        el("td", {text: angle}),
-        el("td", {text: f.max_abs_error.toPrecision(3)}),
-        el("td", {class: "mark", text: f.passed ? t.yes : t.no}),
-        thumb(report, "student-" + k),
-        thumb(report, "reference-" + k),
-        thumb(report, "difference-" + k),
-      ]));
-    });
-    $("frames-section").hidden = report.frames.length === 0;
-  }
-
-  function preview(report) {
-    $("preview-section").hidden = false;
-    if (report.status !== "graded") { $("preview-none").hidden = false; $("preview").hidden = true; return; }
-    const img = $("preview");
-    img.onerror = () => { img.hidden = true; $("preview-none").hidden = false; };
-    img.src = report.links.preview;
-  }
-
-  function show(report) {
-    $("state").textContent = t.done;
-    $("state").dataset.state = "done";
-    $("verdict").hidden = false;
-    $("verdict").className = "verdict " + (report.passed ? "passed" : "failed");
-    $("verdict-text").textContent = report.passed ? t.passed : t.failed;
-    $("score").textContent = t.score + ": " + report.score + " / " + report.max_score;
-    $("status-text").textContent = t["status_" + report.status] || "";
-    diagnoses(report);
-    frames(report);
-    source(report);
-    preview(report);
-  }
-
-  $("lightbox").addEventListener("click", () => { $("lightbox").hidden = true; });
-  document.addEventListener("keydown", (e) => { if (e.key === "Escape") $("lightbox").hidden = true; });
-
-  let delay = 300;
-  async function poll() {
-    try {
-      const response = await fetch(api, {cache: "no-store"});
-      const body = await response.json();
-      if (response.ok && body.state === "done") { show(body); return; }
-      if (response.ok) { $("state").textContent = t[body.state] || body.state; $("state").dataset.state = body.state; }
-    } catch (err) { /* the server restarts: try again */ }
-    delay = Math.min(delay * 1.3, 2000);
-    setTimeout(poll, delay);
-  }
-  poll();
 })();

@@ -1,20 +1,60 @@
-// The upload page: drag and drop or the picker, then on to the result page.
+// The upload page: choose or drop a file, refuse what cannot be a shader right here
+// (empty, binary, too large: no result page for those), upload, then go to the result
+// page, which receives the grade the moment it is stored.  Also lists the history.
 "use strict";
 (function () {
-  const t = window.GRADER.t;
-  const lang = window.GRADER.lang;
-  const form = document.getElementById("upload-form");
-  const input = document.getElementById("file-input");
-  const zone = document.getElementById("drop-zone");
-  const text = document.getElementById("drop-text");
-  const error = document.getElementById("upload-error");
-  const button = document.getElementById("submit-button");
+  const data = JSON.parse(document.getElementById("page-data").textContent);
+  const t = data.t;
+  const lang = data.lang;
+  const $ = (name) => document.getElementById(name);
+  const form = $("upload-form");
+  const input = $("file-input");
+  const zone = $("drop-zone");
+  const text = $("drop-text");
+  const error = $("upload-error");
+  const stage = $("upload-stage");
+  const button = $("submit-button");
+  const maxBytes = Number(form.dataset.maxBytes) || 65536;
   let chosen = null;
 
-  function choose(file) {
+  const MAGIC = [
+    [[0x89, 0x50, 0x4e, 0x47], "PNG"], [[0xff, 0xd8, 0xff], "JPEG"], [[0x47, 0x49, 0x46, 0x38], "GIF"],
+    [[0x25, 0x50, 0x44, 0x46], "PDF"], [[0x50, 0x4b, 0x03, 0x04], "ZIP"], [[0x7f, 0x45, 0x4c, 0x46], "ELF"],
+  ];
+
+  function showError(message) {
+    error.textContent = message;
+    error.hidden = false;
+    stage.textContent = "";
+    button.disabled = false;
+    button.textContent = t.submit;
+  }
+
+  function format(template, values) {
+    return template.replace(/\{(\w+)\}/g, (m, k) => (k in values ? String(values[k]) : m));
+  }
+
+  // What is wrong with the file for an upload, or "" when it may be a shader.
+  async function problem(file) {
+    if (file.size === 0) return t.empty_file;
+    if (file.size > maxBytes) return format(t.too_big, {size: file.size, limit: maxBytes});
+    const head = new Uint8Array(await file.slice(0, 8192).arrayBuffer());
+    for (const [bytes, kind] of MAGIC) {
+      if (bytes.every((b, k) => head[k] === b)) return format(t.binary_file, {kind: kind});
+    }
+    if (head.includes(0)) return format(t.binary_file, {kind: "NUL"});
+    return "";
+  }
+
+  async function choose(file) {
     chosen = file;
+    error.hidden = true;
     text.textContent = file ? file.name + " (" + file.size + " B)" : t.drop;
     zone.classList.toggle("chosen", !!file);
+    if (file) {
+      const wrong = await problem(file);
+      if (wrong) showError(wrong);
+    }
   }
   input.addEventListener("change", () => choose(input.files[0] || null));
   ["dragenter", "dragover"].forEach((name) => zone.addEventListener(name, (e) => {
@@ -27,34 +67,62 @@
     if (e.dataTransfer && e.dataTransfer.files.length) choose(e.dataTransfer.files[0]);
   });
 
-  function showError(message) {
-    error.textContent = message;
-    error.hidden = false;
-    button.disabled = false;
-    button.textContent = t.submit;
-  }
-
   form.addEventListener("submit", async (e) => {
     e.preventDefault();
     error.hidden = true;
     if (!chosen) { showError(t.no_file); return; }
-    const data = new FormData();
-    data.append("file", chosen, chosen.name);
-    const student = document.getElementById("student-input").value.trim();
-    if (student) data.append("student", student);
+    const wrong = await problem(chosen);
+    if (wrong) { showError(wrong); return; }
+    const body = new FormData();
+    body.append("file", chosen, chosen.name);
+    const student = $("student-input").value.trim();
+    if (student) body.append("student", student);
     button.disabled = true;
     button.textContent = t.uploading;
+    stage.textContent = t.stage_uploading;
     try {
-      const response = await fetch("/api/submissions", {method: "POST", body: data});
-      const body = await response.json();
+      const response = await fetch("/api/submissions", {method: "POST", body: body});
+      const answer = await response.json().catch(() => ({}));
       if (!response.ok) {
-        const err = body.error || {};
+        const err = answer.error || {};
         showError((lang === "ja" ? err.message_ja : err.message) || String(response.status));
         return;
       }
-      window.location.href = "/s/" + encodeURIComponent(body.id) + "?lang=" + lang;
+      window.GraderHistory.add({
+        id: answer.id, file: chosen.name, student: student, time: new Date().toISOString(), verdict: "",
+      });
+      window.location.href = "/s/" + encodeURIComponent(answer.id) + "?lang=" + lang;
     } catch (err) {
       showError(String(err));
     }
   });
+
+  // -- history ----------------------------------------------------------------------
+  const verdictWords = {passed: t.passed, failed: t.failed, error: t.verdict_error};
+  function drawHistory() {
+    const items = window.GraderHistory.list();
+    const list = $("history-list");
+    list.textContent = "";
+    items.forEach((item) => {
+      const li = document.createElement("li");
+      li.className = "history-item " + (item.verdict || "pending");
+      li.dataset.id = item.id;
+      const link = document.createElement("a");
+      link.href = "/s/" + encodeURIComponent(item.id) + "?lang=" + lang;
+      link.textContent = item.file || item.id;
+      const when = document.createElement("time");
+      when.dateTime = item.time || "";
+      when.textContent = item.time ? new Date(item.time).toLocaleString(lang === "ja" ? "ja-JP" : "en-GB") : "";
+      const verdict = document.createElement("span");
+      verdict.className = "history-verdict";
+      verdict.textContent = (verdictWords[item.verdict] || t.verdict_pending) +
+        (typeof item.score === "number" && item.verdict !== "error" ? " " + item.score + "/" + (item.max_score || 100) : "");
+      li.append(link, " ", when, " ", verdict);
+      list.appendChild(li);
+    });
+    $("history-empty").hidden = items.length > 0;
+    $("history-clear").hidden = items.length === 0;
+  }
+  $("history-clear").addEventListener("click", () => { window.GraderHistory.clear(); drawHistory(); });
+  drawHistory();
 })();

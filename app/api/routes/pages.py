@@ -1,45 +1,185 @@
-"""The two pages students see: the upload page and the result page (Jinja2, no build step)."""
+"""The pages students see: the upload page and the result page (Jinja2, no build step).
+
+The result page is drawn on the server: verdict, the score's parts, the diagnoses on the
+student's highlighted source.  While a submission is still being graded the page says
+which stage it is in, and `/s/{id}/events` (server-sent events) sends the graded part
+of the page the moment the report is stored, then says when the pictures are there.
+Scripts and styles are files of their own (no inline script or style: strict CSP).
+"""
 
 from __future__ import annotations
 
+import asyncio
+import json
+import time
+from collections.abc import AsyncIterator
+from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 import anyio.to_thread
 from fastapi import APIRouter, Request
-from fastapi.responses import HTMLResponse
+from fastapi.responses import HTMLResponse, Response, StreamingResponse
 from fastapi.templating import Jinja2Templates
 
-from app.api.deps import LanguageDep, RepositoryDep
+from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
+from app.storage.models import STATE_DONE, Submission
+from app.storage.repository import Repository
+from app.views.favicon import favicon_ico
+from app.views.legend import legend_svg
+from app.views.result_view import build_view
+from app.views.source_view import highlight_css
+from grader.source import RejectedSource, decode_shader
 
 router = APIRouter(include_in_schema=False)
-templates = Jinja2Templates(directory=str(Path(__file__).resolve().parent.parent.parent / "templates"))
+templates_dir = Path(__file__).resolve().parent.parent.parent / "templates"
+templates = Jinja2Templates(directory=str(templates_dir))
+templates.env.filters["num"] = lambda value: f"{float(value):g}"
+_IMAGES_WAIT_S = 15.0  # how long the event stream waits for the pictures after the verdict
 
 
-def _page(request: Request, name: str, lang: str, **context: object) -> HTMLResponse:
-    response = templates.TemplateResponse(
-        request, name, {"lang": lang, "t": strings(lang), "ui": UI, **context}
-    )
+def _context(lang: str, **context: object) -> dict[str, Any]:
+    return {"lang": lang, "t": strings(lang), "ui": UI, **context}
+
+
+def _page(request: Request, name: str, lang: str, status_code: int = 200, **context: object) -> HTMLResponse:
+    response = templates.TemplateResponse(request, name, _context(lang, **context), status_code=status_code)
     if request.query_params.get("lang") in ("ja", "en"):
         response.set_cookie("lang", lang, max_age=365 * 86400, samesite="lax")
     return response
 
 
+def student_source(row: Submission) -> str:
+    """The student's file as text, the way the grader read it (BOM and CRLF removed)."""
+    try:
+        return decode_shader(row.source, max_bytes=max(len(row.source), 1)).text
+    except RejectedSource:
+        return row.source.decode("utf-8", errors="replace").replace("\r\n", "\n")
+
+
+def body_context(row: Submission, lang: str) -> dict[str, Any]:
+    """What the graded part of the page needs (empty while the row is not graded)."""
+    if row.state != STATE_DONE or not row.report:
+        return {"view": None, "images_ready": False}
+    report = json.loads(row.report)
+    source = "" if report.get("status") == "rejected" and not row.source.strip() else student_source(row)
+    view = build_view(report, source, lang)
+    t = strings(lang)
+    return {
+        "view": view,
+        "images_ready": bool(row.images_ready) or not view.course_frames,
+        "legend_svg": legend_svg(view.tolerance, t["tolerance"]),
+    }
+
+
+async def _row(repository: Repository, submission_id: str) -> Submission | None:
+    if len(submission_id) > 40:
+        return None
+    return await anyio.to_thread.run_sync(repository.get_submission, submission_id)
+
+
 @router.get("/", response_class=HTMLResponse)
-async def upload_page(request: Request, lang: LanguageDep) -> HTMLResponse:
-    return _page(request, "index.html", lang)
+async def upload_page(request: Request, lang: LanguageDep, settings: SettingsDep) -> HTMLResponse:
+    return _page(request, "index.html", lang, max_file_bytes=settings.max_file_bytes)
 
 
 @router.get("/s/{submission_id}", response_class=HTMLResponse)
 async def result_page(
     request: Request, lang: LanguageDep, repository: RepositoryDep, submission_id: str
 ) -> HTMLResponse:
-    row = (
-        await anyio.to_thread.run_sync(repository.get_submission, submission_id)
-        if len(submission_id) <= 40
-        else None
+    row = await _row(repository, submission_id)
+    if row is None:
+        return _page(request, "not_found.html", lang, status_code=404)
+    created = row.created_at
+    return _page(
+        request,
+        "result.html",
+        lang,
+        submission_id=row.id,
+        filename=row.filename,
+        student=row.student,
+        state=row.state,
+        created_at=created.isoformat(),
+        created_display=created.strftime("%Y-%m-%d %H:%M UTC"),
+        **body_context(row, lang),
     )
+
+
+def _event(name: str, data: dict[str, Any]) -> str:
+    return f"event: {name}\ndata: {json.dumps(data, ensure_ascii=False)}\n\n"
+
+
+@router.get("/s/{submission_id}/events")
+async def result_events(
+    request: Request,
+    lang: LanguageDep,
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    runner: RunnerDep,
+    submission_id: str,
+) -> StreamingResponse:
+    """`state` while grading (queued, running), `done` with the graded part of the page as
+    HTML, then `images` once the pictures are stored."""
+    row = await _row(repository, submission_id)
     if row is None:
         raise not_found()
-    return _page(request, "result.html", lang, submission_id=row.id, filename=row.filename)
+    t = strings(lang)
+
+    async def stream() -> AsyncIterator[str]:
+        current: Submission | None = row
+        last = ""
+        deadline = time.monotonic() + settings.timeout_s + 60.0
+        while current is not None and current.state != STATE_DONE:
+            if current.state != last:
+                last = current.state
+                yield _event("state", {"state": last, "text": t.get(f"stage_{last}", last)})
+            if time.monotonic() > deadline or await request.is_disconnected():
+                yield _event("lost", {"text": t["stage_lost"]})
+                return
+            await runner.wait(submission_id, 0.25)  # returns at once when the grade is stored
+            current = await _row(repository, submission_id)
+        if current is None:
+            return
+        context = body_context(current, lang)
+        html = templates.env.get_template("result_body.html").render(
+            _context(lang, submission_id=current.id, **context)
+        )
+        yield _event("done", {"verdict": context["view"].verdict, "html": html,
+                              "headline": context["view"].headline,
+                              "images_ready": context["images_ready"]})  # fmt: skip
+        ready = context["images_ready"]
+        until = time.monotonic() + _IMAGES_WAIT_S
+        while not ready and time.monotonic() < until and not await request.is_disconnected():
+            await asyncio.sleep(0.1)
+            latest = await _row(repository, submission_id)
+            ready = latest is not None and bool(latest.images_ready)
+        yield _event("images", {"ready": ready})
+
+    headers = {"Cache-Control": "no-store", "X-Accel-Buffering": "no"}
+    return StreamingResponse(stream(), media_type="text/event-stream", headers=headers)
+
+
+@lru_cache(maxsize=1)
+def _highlight_css() -> bytes:
+    rules = [
+        line
+        for line in highlight_css().splitlines()
+        if line.startswith(".source .code ") and not line.startswith(".source .code {")
+    ]
+    return "\n".join(rules).encode()
+
+
+@router.get("/assets/highlight.css")
+async def highlight_stylesheet() -> Response:
+    return Response(
+        _highlight_css(), media_type="text/css", headers={"Cache-Control": "public, max-age=86400"}
+    )
+
+
+@router.get("/favicon.ico")
+async def favicon() -> Response:
+    return Response(
+        favicon_ico(), media_type="image/x-icon", headers={"Cache-Control": "public, max-age=604800"}
+    )

@@ -17,6 +17,7 @@ from app.services.reports import config_key, gradescope_results, image_names, pu
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
+from app.views.thumbnails import resized_webp, snap_size
 from grader.source import RejectedSource, decode_shader
 
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
@@ -194,6 +195,44 @@ async def image(
     if data is None:
         raise not_found("image")
     return Response(data, media_type="image/png", headers=_CACHED)
+
+
+@router.get(
+    "/{submission_id}/images/{name}.webp",
+    summary="One of the report's images as WebP, at a width the page shows (?size=120, 240, 320, 640)",
+    response_class=Response,
+)
+async def image_webp(
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    runner: RunnerDep,
+    files: FilesDep,
+    submission_id: str,
+    name: str,
+    size: Annotated[int | None, Query(ge=16, le=4096, description="width in pixels")] = None,
+) -> Response:
+    width = snap_size(size)
+    row = await _get(repository, submission_id)
+    if row.state != STATE_DONE or not row.report or row.config_key is None:
+        raise not_found("image")
+    report = json.loads(row.report)
+    if name not in image_names(report):
+        raise not_found("image")
+    key, item = row.config_key, f"thumb-{name}-{width}.webp"
+    data = await anyio.to_thread.run_sync(files.read, row.id, key, item)
+    if data is not None:
+        return Response(data, media_type="image/webp", headers=_CACHED)
+    png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
+    if png is None:
+        await _ensure_images(row, settings, runner)
+        png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
+    if png is None:
+        raise not_found("image")
+    size_config = report.get("engine", {}).get("config", {}).get("image_size") or [320, 240]
+    crop = int(size_config[1]) if name.startswith("difference-") else None  # drop the legend strip
+    data = await anyio.to_thread.run_sync(resized_webp, png, width, crop)
+    await anyio.to_thread.run_sync(files.write, row.id, key, {item: data})
+    return Response(data, media_type="image/webp", headers=_CACHED)
 
 
 async def _read_preview(files: ImageStore, submission_id: str, key: str) -> tuple[bytes | None, bool]:

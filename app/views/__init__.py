@@ -1,0 +1,1 @@
+"""What the student's pages show, computed from a stored report: plain data for the templates."""
