@@ -9,10 +9,11 @@ from __future__ import annotations
 import re
 import shutil
 import subprocess
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import moderngl
 
+from grader.compile_hints import explain, header_advice, portability_warnings, version_line
 from grader.gl import LinkFailed, compile_stage, link_program, uncached
 from grader.glsl_log import CompilerMessage, parse_log
 from grader.report import Diagnosis
@@ -57,6 +58,12 @@ def _compile_diagnosis(
     message: CompilerMessage, source: ShaderSource, also_on: list[int] | None = None
 ) -> Diagnosis:
     hint_en, hint_ja = _hint(message.text)
+    explained = explain(message.text)
+    text_ja = message.text
+    if explained is not None:
+        text_ja = f"{explained[1]}（{message.text}）"
+        if not hint_en:
+            hint_en, hint_ja = " " + explained[0], " " + explained[2]
     if also_on:
         listed = ", ".join(str(line) for line in also_on)
         hint_en += f" (The same error is on line{'s' if len(also_on) > 1 else ''} {listed}.)"
@@ -70,7 +77,7 @@ def _compile_diagnosis(
         "compile_error" if message.severity == "error" else "compiler_warning",
         "error" if message.severity == "error" else "warning",
         f"{where}: {message.text}.{hint_en}",
-        f"{where_ja}: {message.text}。{hint_ja}",
+        f"{where_ja}: {text_ja}。{hint_ja}",
         line=message.line,
         column=message.column,
         detail={"excerpt": message.with_source(source.lines)},
@@ -123,27 +130,12 @@ def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage,
     return ordered[:_MAX_ERRORS]
 
 
-_VERSION = re.compile(r"^\s*#\s*version\s+(\d+)", re.MULTILINE)
-MACOS_MAX_VERSION = 410  # Apple's OpenGL stops at 4.1
-
-
 def version_warnings(source: ShaderSource) -> list[Diagnosis]:
-    """A #version above 4.1 compiles here (Mesa offers 4.5) but not on macOS."""
-    match = _VERSION.search(source.text)
-    if match is None or int(match.group(1)) <= MACOS_MAX_VERSION:
-        return []
-    line = source.text[: match.start(1)].count("\n") + 1
+    """What compiles here but not under macOS's OpenGL 4.1 core profile (compile_hints)."""
     return [
-        Diagnosis(
-            "portability", "warning",
-            f"Line {line}: #version {match.group(1)} is accepted here, but macOS supports at "
-            "most #version 410: the course program would not run there. Keep '#version 410 core'.",
-            f"{line} 行目: #version {match.group(1)} はここでは通りますが、macOS は "
-            "#version 410 までです。授業のプログラムが動きません。'#version 410 core' のままに"
-            "してください。",
-            line=line,
-        )
-    ]  # fmt: skip
+        Diagnosis("portability", "warning", m.en, m.ja, line=m.line)
+        for m in portability_warnings(source.text)
+    ]
 
 
 def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) -> CompileResult:
@@ -155,6 +147,7 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
         errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages)]
         if not errors:
             errors = [_compile_diagnosis(CompilerMessage("error", stage.log.strip()), source)]
+        errors[0] = _with_advice(errors[0], source)
         return CompileResult(
             "compile_error", None, stage.log, messages,
             _non_ascii_diagnoses(source) + errors + warnings,
@@ -165,10 +158,24 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     try:
         program = link_program(ctx, shaders, varyings)
     except LinkFailed as exc:
-        return CompileResult(
-            "link_error", None, exc.log, messages, [_link_diagnosis(exc.log, scene), *warnings]
-        )
+        linked = _with_advice(_link_diagnosis(exc.log, scene), source)
+        return CompileResult("link_error", None, exc.log, messages, [linked, *warnings])
     return CompileResult("ok", program, stage.log, messages, warnings + version_warnings(source))
+
+
+def _with_advice(diagnosis: Diagnosis, source: ShaderSource) -> Diagnosis:
+    """The first error, with what its #version line (or its lack) has to do with it."""
+    advice = header_advice(source.text)
+    if advice is None:
+        return diagnosis
+    version = version_line(source.text)
+    kind = "missing_version" if version.number is None else "es_header" if version.es else "version_mismatch"
+    return replace(
+        diagnosis,
+        message=f"{diagnosis.message} {advice.en}",
+        message_ja=f"{diagnosis.message_ja} {advice.ja}",
+        detail={**diagnosis.detail, "advice": kind, "version_line": advice.line},
+    )
 
 
 def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:

@@ -26,6 +26,8 @@ class Diagnosis:
     line: int | None = None
     column: int | None = None
     detail: dict[str, Any] = field(default_factory=dict)
+    # Every line of the student's file the diagnosis points at, `line` first.
+    lines: tuple[int, ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

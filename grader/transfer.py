@@ -1,0 +1,176 @@
+"""The transfer model of a shader: what each coefficient's each channel drives.
+
+Pure numpy on arrays, no GL.  The probes feed one coefficient's one channel at a time
+(`sh[k]` = unit red, green or blue: 27 probes) and a zero probe, all at one angle.  A
+shader that computes any linear formula of the coefficients then answers each probe
+with that coefficient's column of its formula, and those columns are fitted onto the
+nine polynomials of the slide in the true eye-space normal:
+
+    1, y, z, x, xy, yz, z², xz, x²−y²      (term i, the order of sh[0..8])
+
+giving a 27 × 27 map (term, output channel) × (coefficient, input channel), divided
+by kdiff.  The slide fixes its expected form: diagonal in the channels, and per
+coefficient the one term of the formula (L20 two: k3·z² and −k5).  Every linear
+mistake is then one exact statement about this map.
+
+Whether a map can be trusted is measured, not assumed: `superposition` checks on a
+graded frame that the output is affine in the coefficients at all, and
+`fit_transfer` says how far float32 noise could move a fitted weight through the
+normals' conditioning; below `TERM_TOLERANCE / 4` it decides, else it says it cannot.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.reference import K1, K2, K3, K4, K5
+
+Array = NDArray[np.float64]
+
+TERM_NAMES = ("1", "y", "z", "x", "xy", "yz", "z²", "xz", "x²−y²")
+CHANNEL_NAMES = ("red", "green", "blue")
+CHANNEL_LETTERS = "rgb"
+# The slide's constant of each coefficient's term, as it is printed.
+SLIDE_CONSTANTS = ("k4", "2·k2", "2·k2", "2·k2", "2·k1", "2·k1", "k3", "2·k1", "k1")
+
+# Thresholds (docs/grading.md, "Transfer model"): a fitted weight is within
+# TERM_TOLERANCE of the slide's or it is a mistake; correct shaders sit at 1e-6
+# (the constants' rounding), the smallest weight mistake is 0.12 (−k5·L20 missing).
+TERM_TOLERANCE = 0.02
+# The relative RMS residual under which responses are polynomials of the true normal:
+# correct and linear-but-wrong formulas fit to float32 rounding (2e-7 measured), the
+# light vector used as the normal, nearly constant over a small model, leaves 6e-5.
+POLYNOMIAL_MATCH = 1e-5
+# Superposition holds when the graded output equals the zero probe plus the sum of
+# coefficient-weighted responses to this fraction of the coefficients' contribution:
+# linear shaders agree to 1e-6 (float32), clamping or pow miss by 1 % and more.
+LINEAR_MATCH = 1e-4
+# float32 arithmetic error of a shader's evaluation, relative to what it adds up.
+FLOAT_NOISE = 1e-6
+MIN_VERTICES = 18  # twice the nine polynomials: fewer points cannot test a fit
+
+
+def slide_polynomials(normals: Array) -> Array:
+    """The nine polynomials of the slide at (m, 3) unit normals: (m, 9), in sh order."""
+    x, y, z = (normals[:, i] for i in range(3))
+    return np.stack([np.ones_like(x), y, z, x, x * y, y * z, z * z, x * z, x * x - y * y], axis=1)
+
+
+def slide_weights() -> Array:
+    """W[i, k]: the weight the slide's E(n) puts on polynomial i for coefficient k."""
+    w = np.zeros((9, 9))
+    w[0, 0] = K4
+    w[1, 1] = w[2, 2] = w[3, 3] = 2 * K2
+    w[4, 4] = w[5, 5] = w[7, 7] = 2 * K1
+    w[6, 6] = K3
+    w[0, 6] = -K5
+    w[8, 8] = K1
+    return w
+
+
+def probe_sh(length: int) -> Array:
+    """The uniform `sh` of each probe: (28, length, 3); zero first, then sh[k] = unit
+    channel c at index 1 + 3k + c."""
+    probes = np.zeros((28, max(length, 9), 3))
+    for k in range(9):
+        for c in range(3):
+            probes[1 + 3 * k + c, k, c] = 1.0
+    return probes
+
+
+def _rms(a: Array) -> float:
+    return float(np.sqrt(np.mean(np.square(a)))) if a.size else 0.0
+
+
+@dataclass(frozen=True)
+class Superposition:
+    """Whether a graded output equals the zero probe plus the weighted responses."""
+
+    decidable: bool
+    holds: bool
+    residual: float  # RMS of (observed − predicted), relative to the coefficients' part
+    worst_vertex: int
+    worst_error: float  # largest absolute departure, at worst_vertex
+
+
+def superposition(zero: Array, units: Array, coefficients: Array, observed: Array) -> Superposition:
+    """zero (m, 3), units (27, m, 3) at the same angle as observed (m, 3), which was
+    drawn with `coefficients` (9, 3)."""
+    if not (np.isfinite(zero).all() and np.isfinite(units).all()):
+        # A linear formula of finite inputs is finite: NaN in a probe is nonlinearity.
+        return Superposition(True, False, float("inf"), 0, float("inf"))
+    responses = units - zero[None]
+    weights = np.asarray(coefficients, dtype=np.float64).reshape(27)
+    predicted = zero + np.tensordot(weights, responses, axes=1)
+    contribution = float(sum(abs(w) * _rms(r) for w, r in zip(weights, responses, strict=True)))
+    noise = FLOAT_NOISE * (contribution + _rms(zero) + _rms(observed))
+    error = np.abs(observed - predicted)
+    worst = int(np.argmax(error.max(axis=1))) if error.size else 0
+    worst_error = float(error.max()) if error.size else 0.0
+    if not contribution > 1e-30 or not np.isfinite(contribution):
+        return Superposition(False, False, float("nan"), worst, worst_error)
+    residual = _rms(observed - predicted) / contribution
+    decidable = LINEAR_MATCH * contribution > 10 * noise
+    holds = residual <= LINEAR_MATCH or _rms(observed - predicted) <= 10 * noise
+    return Superposition(decidable, bool(holds), residual, worst, worst_error)
+
+
+@dataclass(frozen=True)
+class TransferFit:
+    """The 27 × 27 map and how far it can be trusted."""
+
+    transfer: Array  # (9 terms, 3 output channels, 9 coefficients, 3 input channels), / kdiff
+    residual: float  # relative RMS of the polynomial fit over all responses
+    weight_noise: float  # how far float32 noise can move a fitted weight
+    decidable: bool  # enough well-spread normals to tell weights TERM_TOLERANCE apart
+
+    @property
+    def polynomial(self) -> bool:
+        """Whether every response is a polynomial of the true normal."""
+        return self.residual <= POLYNOMIAL_MATCH
+
+    def channel_weights(self, out: int, inp: int) -> Array:
+        """(9 terms, 9 coefficients): how input channel `inp` of each coefficient drives
+        output channel `out`."""
+        return self.transfer[:, out, :, inp]
+
+
+def fit_transfer(normals: Array, zero: Array, units: Array, kdiff: Array) -> TransferFit:
+    """Fit every probe's response onto the slide's polynomials of the true normals.
+
+    normals (m, 3) unit eye-space normals; zero (m, 3); units (27, m, 3); kdiff (3,).
+    """
+    basis = slide_polynomials(np.asarray(normals, dtype=np.float64))
+    m = len(basis)
+    responses = (units - zero[None]) / np.asarray(kdiff, dtype=np.float64)[None, None, :]
+    targets = responses.transpose(1, 0, 2).reshape(m, 81)  # (vertex, coefficient·channel_in·channel_out)
+    empty = np.zeros((9, 3, 9, 3))
+    if m < MIN_VERTICES or not np.isfinite(targets).all():
+        return TransferFit(empty, float("inf"), float("inf"), False)
+    solution, *_ = np.linalg.lstsq(basis, targets, rcond=None)
+    fitted = basis @ solution
+    scale = _rms(targets)
+    residual = _rms(fitted - targets) / scale if scale > 0 else 0.0
+    # A weight's sensitivity to per-vertex noise is sqrt of the diagonal of (BᵀB)⁻¹.
+    singular = np.linalg.svd(basis, compute_uv=False)
+    if singular[-1] <= singular[0] * 1e-12:
+        sensitivity = float("inf")
+    else:
+        gram_inverse = np.linalg.pinv(basis.T @ basis)
+        sensitivity = float(np.sqrt(np.max(np.diag(gram_inverse))))
+    noise_level = max(FLOAT_NOISE * max(scale, 1.0), _rms(fitted - targets))
+    weight_noise = sensitivity * noise_level
+    transfer = solution.reshape(9, 9, 3, 3).transpose(0, 3, 1, 2)  # (term, out, coefficient, in)
+    decidable = bool(weight_noise <= TERM_TOLERANCE / 4)
+    return TransferFit(np.ascontiguousarray(transfer), float(residual), float(weight_noise), decidable)
+
+
+def expected_transfer() -> Array:
+    """The slide's map: (9, 3, 9, 3), W on the channel diagonal."""
+    out = np.zeros((9, 3, 9, 3))
+    for c in range(3):
+        out[:, c, :, c] = slide_weights()
+    return out

@@ -1,0 +1,104 @@
+"""Compile and portability advice, measured against the real Mesa compiler.
+
+Each case is a mistake a student makes, compiled by the driver; the explanation must
+recognise the driver's own text and say it in Japanese.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from grader.compile_hints import EXPLANATIONS, explain, header_advice, portability_warnings
+from grader.config import GradeConfig
+from grader.gl import compile_stage, uncached
+from grader.scene import load_scene
+
+REFERENCE = load_scene("ggsample10").read_shader("reference.vert")
+LAST = "  idiff = kdiff * e;"
+CONFIG = GradeConfig(images=False, strict_compiler=False)
+
+
+def _before_last(line: str) -> str:
+    return REFERENCE.replace(LAST, line + "\n" + LAST)
+
+
+MISTAKES = {
+    "missing ;": REFERENCE.replace("vec3 n = normalize((mg * nv).xyz);", "vec3 n = normalize((mg * nv).xyz)"),
+    "vec4 into vec3": REFERENCE.replace("vec3 n = normalize((mg * nv).xyz);", "vec3 n = mg * nv;"),
+    "HLSL saturate": _before_last("  vec3 q = saturate(e);"),
+    "dot arguments": _before_last("  float q = dot(n, 1.0);"),
+    "no .w": _before_last("  float q = n.w;"),
+    "write an input": _before_last("  nv = vec4(1.0);"),
+    "sh[10]": _before_last("  vec3 q = sh[10];"),
+    "redeclared": _before_last("  vec3 n = vec3(1.0);"),
+    "few components": _before_last("  vec3 q = vec3(1.0, 2.0);"),
+    "reserved word": _before_last("  float input = 1.0;"),
+    "vec3 + vec4": _before_last("  vec3 q = e + nv;"),
+    "mat4 * vec3": _before_last("  vec3 q = (mg * n).xyz;"),
+    "x^2": _before_last("  float q = x^2;"),
+    "return in main": REFERENCE.replace(LAST, LAST + "\n  return 1.0;"),
+    "vector condition": _before_last("  if (e) e = vec3(0.0);"),
+    "C-style array": _before_last("  float w[3] = {1.0, 2.0, 3.0};"),
+    "const from normal": _before_last("  const float q = x;"),
+    "undeclared": _before_last("  float q = w2;"),
+    "unfinished": REFERENCE[: REFERENCE.index(LAST)],
+    "float3": _before_last("  float3 q = e;"),
+    "version 460": REFERENCE.replace("#version 410 core", "#version 460 core"),
+    "version late": "// c\n" + REFERENCE.replace("#version 410 core", "") + "\n#version 410 core\n",
+}
+
+
+@pytest.mark.parametrize("name", sorted(MISTAKES))
+def test_each_mistakes_mesa_message_is_explained_in_japanese(engine, name: str) -> None:  # type: ignore[no-untyped-def]
+    stage = compile_stage("vertex", uncached(MISTAKES[name]))
+    assert not stage.ok
+    first = next(line for line in stage.log.splitlines() if "error" in line)
+    explained = explain(first)
+    assert explained is not None, first
+    hint_en, text_ja, hint_ja = explained
+    assert hint_en and hint_ja
+    assert any("\u3040" <= c <= "\u30ff" or "\u4e00" <= c <= "\u9fff" for c in text_ja)
+
+
+def test_there_are_at_least_twenty_explanations() -> None:
+    assert len(EXPLANATIONS) >= 20
+
+
+def test_missing_version_explains_the_syntax_error(engine) -> None:  # type: ignore[no-untyped-def]
+    text = REFERENCE.replace("#version 410 core", "")
+    report = engine.grade(text.encode(), "a.vert", CONFIG).report
+    assert report.status == "compile_error"
+    first = report.diagnoses[0]
+    assert first.detail["advice"] == "missing_version"
+    assert "#version 410 core" in first.message and "#version 410 core" in first.message_ja
+    assert "構文エラー" in first.message_ja
+
+
+def test_webgl_header_gets_its_own_advice(engine) -> None:  # type: ignore[no-untyped-def]
+    text = REFERENCE.replace("#version 410 core", "#version 300 es\nprecision highp float;")
+    report = engine.grade(text.encode(), "a.vert", CONFIG).report
+    assert report.status == "link_error"
+    (link,) = [d for d in report.diagnoses if d.code == "link_error"]
+    assert link.detail["advice"] == "es_header" and "WebGL" in link.message and "WebGL" in link.message_ja
+
+
+def test_old_header_compiles_here_with_macos_warnings(engine) -> None:  # type: ignore[no-untyped-def]
+    text = (
+        REFERENCE.replace("#version 410 core", "#version 120")
+        .replace("layout (location = 0) in", "attribute")
+        .replace("layout (location = 1) in", "attribute")
+        .replace("out vec3 idiff", "varying vec3 idiff")
+    )
+    report = engine.grade(text.encode(), "a.vert", CONFIG).report
+    assert report.passed
+    warnings = [d for d in report.diagnoses if d.code == "portability"]
+    lines = text.split("\n")
+    assert [d.line for d in warnings] == [1, 9, 16]
+    assert "attribute" in lines[8] and "varying" in lines[15]
+    assert all("macOS" in d.message and "macOS" in d.message_ja for d in warnings)
+
+
+def test_template_header_has_no_advice_and_no_warning() -> None:
+    assert header_advice(REFERENCE) is None
+    assert portability_warnings(REFERENCE) == []
+    assert portability_warnings(REFERENCE.replace("410 core", "150 core")) == []
