@@ -1,5 +1,7 @@
 """`create_app`: the FastAPI application, its storage and its job runner.
 
+The lifespan runs named steps: prepare the data dir (hidden seed, instructor token),
+open the storage, start the runner, and the limiter; it closes them in reverse.
 The runner's worker pool starts with the app and stops with it.  Tests may hand in a
 pool of their own (shared between apps, so it starts once per test session).  With
 `GRADER_BROKER_URL` set, the runner is the queue backend's instead: this process then
@@ -10,7 +12,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import AsyncIterator, Awaitable, Callable
-from contextlib import asynccontextmanager
+from contextlib import AsyncExitStack, asynccontextmanager
 from pathlib import Path
 
 import anyio.to_thread
@@ -23,12 +25,12 @@ from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers, too_large
 from app.core.ratelimit import Limiter, RateLimiter, RedisRateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
-from app.services.grading import current_config
-from app.services.runner import JobRunner, LocalJobRunner
+from app.grading.runner import JobRunner, LocalJobRunner
+from app.grading.store import StoredGrading
 from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
 from app.storage.repository import Repository
-from grader.worker import PoolConfig, WorkerPool
+from grader import PoolConfig, WorkerPool
 
 log = logging.getLogger("app")
 STATIC = Path(__file__).resolve().parent / "static"
@@ -62,67 +64,87 @@ def _limiter(settings: Settings) -> Limiter:
     return RateLimiter(settings.rate_limit_per_minute, settings.rate_limit_burst)
 
 
+RunnerFactory = Callable[[Settings, Repository, ImageStore], Awaitable[JobRunner]]
+
+
+def _prepare_data_dir(settings: Settings) -> tuple[Settings, str]:
+    """The data dir, the hidden seed kept in it, and the instructor token (made on first start)."""
+    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    seed = ensure_hidden_seed(settings.hidden_seed, settings.data_dir)
+    settings = settings.model_copy(update={"hidden_seed": seed})
+    token, generated = ensure_instructor_token(settings.instructor_token, settings.data_dir)
+    if generated:
+        print(
+            f"grader: generated an instructor token (kept in {settings.data_dir / 'instructor-token'}):\n"
+            f"  GRADER_INSTRUCTOR_TOKEN={token}",
+            flush=True,
+        )
+    return settings, token
+
+
+def _open_storage(settings: Settings, stack: AsyncExitStack) -> tuple[Repository, ImageStore]:
+    """The database (migrated) and the image store; the connections close with `stack`."""
+    engine, sessions = init_database(settings.sqlalchemy_url)
+    stack.callback(engine.dispose)
+    return Repository(sessions), make_store(settings.images_in_database, settings.data_dir, sessions)
+
+
+async def _make_runner(
+    settings: Settings,
+    repository: Repository,
+    files: ImageStore,
+    pool: WorkerPool | None,
+    runner_factory: RunnerFactory | None,
+    stack: AsyncExitStack,
+) -> JobRunner:
+    """The factory's runner, the queue backend's, or threads over a pool (the given one or
+    one of this app's own, which closes with `stack`)."""
+    if runner_factory is not None:
+        return await runner_factory(settings, repository, files)
+    if settings.queued:
+        from app.grading.queue import CeleryJobRunner  # needs the `scale` extra
+
+        return CeleryJobRunner(settings, repository, files)
+    if pool is None:
+        pool_config = PoolConfig(
+            workers=settings.workers,
+            memory_limit_mb=settings.memory_limit_mb,
+            warm_up=settings.grade_config(images=True),
+        )
+        pool = await anyio.to_thread.run_sync(WorkerPool, pool_config)
+        stack.push_async_callback(anyio.to_thread.run_sync, pool.close)
+    return LocalJobRunner(StoredGrading(settings, pool, repository, files))
+
+
+async def _start_runner(runner: JobRunner, stack: AsyncExitStack) -> None:
+    await anyio.to_thread.run_sync(runner.start)
+    stack.push_async_callback(anyio.to_thread.run_sync, runner.stop)
+
+
 def create_app(
     settings: Settings | None = None,
     pool: WorkerPool | None = None,
-    runner_factory: Callable[[Settings, Repository, ImageStore], Awaitable[JobRunner]] | None = None,
+    runner_factory: RunnerFactory | None = None,
 ) -> FastAPI:
     resolved: Settings = settings or get_settings()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         nonlocal resolved
-        resolved.data_dir.mkdir(parents=True, exist_ok=True)
-        seed = ensure_hidden_seed(resolved.hidden_seed, resolved.data_dir)
-        resolved = resolved.model_copy(update={"hidden_seed": seed})
-        token, generated = ensure_instructor_token(resolved.instructor_token, resolved.data_dir)
-        if generated:
-            print(
-                f"grader: generated an instructor token (kept in {resolved.data_dir / 'instructor-token'}):\n"
-                f"  GRADER_INSTRUCTOR_TOKEN={token}",
-                flush=True,
-            )
-        engine, sessions = init_database(resolved.sqlalchemy_url)
-        repository = Repository(sessions)
-        files = make_store(resolved.images_in_database, resolved.data_dir, sessions)
-        own_pool: WorkerPool | None = None
-        if runner_factory is not None:
-            runner = await runner_factory(resolved, repository, files)
-        elif resolved.queued:
-            from app.services.queue import CeleryJobRunner  # needs the `scale` extra
-
-            runner = CeleryJobRunner(resolved, repository, files)
-        else:
-            worker_pool = pool
-            if worker_pool is None:
-                pool_config = PoolConfig(
-                    workers=resolved.workers,
-                    memory_limit_mb=resolved.memory_limit_mb,
-                    warm_up=resolved.grade_config(images=True),
-                )
-                own_pool = worker_pool = await anyio.to_thread.run_sync(WorkerPool, pool_config)
-            runner = LocalJobRunner(
-                worker_pool,
-                repository,
-                files,
-                lambda images: current_config(resolved, repository, images=images),
-                batch_images=resolved.batch_images,
-            )
-        app.state.settings = resolved
-        app.state.instructor_token = token
-        app.state.repository = repository
-        app.state.files = files
-        app.state.runner = runner
-        app.state.limiter = limiter = _limiter(resolved)
-        await anyio.to_thread.run_sync(runner.start)
-        try:
+        async with AsyncExitStack() as stack:
+            resolved, token = _prepare_data_dir(resolved)
+            repository, files = _open_storage(resolved, stack)
+            runner = await _make_runner(resolved, repository, files, pool, runner_factory, stack)
+            limiter = _limiter(resolved)
+            stack.push_async_callback(limiter.close)
+            app.state.settings = resolved
+            app.state.instructor_token = token
+            app.state.repository = repository
+            app.state.files = files
+            app.state.runner = runner
+            app.state.limiter = limiter
+            await _start_runner(runner, stack)
             yield
-        finally:
-            await anyio.to_thread.run_sync(runner.stop)
-            await limiter.close()
-            if own_pool is not None:
-                await anyio.to_thread.run_sync(own_pool.close)
-            engine.dispose()
 
     app = FastAPI(
         title="ggsample10 shader grader",

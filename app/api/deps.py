@@ -12,7 +12,7 @@ from app.core.errors import APIError
 from app.core.i18n import choose_language
 from app.core.ratelimit import Limiter
 from app.core.security import token_matches
-from app.services.runner import JobRunner
+from app.grading.runner import JobRunner
 from app.storage.files import ImageStore
 from app.storage.repository import Repository
 

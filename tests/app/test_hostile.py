@@ -10,7 +10,7 @@ import pytest
 from apphelpers import AUTH
 from fastapi.testclient import TestClient
 
-from app.services.archive import ArchiveError, ArchiveLimits, read_zip
+from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 
 
 def zip_of(*entries: tuple[str, bytes], compression: int = zipfile.ZIP_DEFLATED) -> bytes:

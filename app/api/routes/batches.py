@@ -4,8 +4,6 @@ the filled Moodle worksheet out; regrade without uploading again."""
 from __future__ import annotations
 
 import asyncio
-import csv
-import io
 import json
 from collections.abc import AsyncIterator
 from typing import Annotated, Any
@@ -16,10 +14,9 @@ from fastapi import APIRouter, File, Query, Request, UploadFile
 from fastapi.responses import JSONResponse, Response, StreamingResponse
 
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
+from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.errors import APIError, not_found, too_large
-from app.services import moodle
-from app.services.archive import ArchiveError, ArchiveLimits, read_zip
-from app.services.reports import feedback_line
+from app.exports import moodle, results
 from app.storage.models import Batch, Submission
 from app.storage.repository import BatchCounts, NewItem, Repository
 
@@ -166,25 +163,7 @@ async def batch_events(
 
 
 def _rows(request: Request, items: list[Submission], lang: str) -> list[dict[str, Any]]:
-    base = str(request.base_url).rstrip("/")
-    rows = []
-    for item in items:
-        report = json.loads(item.report) if item.report and item.state == "done" else None
-        rows.append(
-            {
-                "participant_id": item.participant_id or "",
-                "name": item.participant_name or "",
-                "file": item.filename,
-                "submission_id": item.id,
-                "state": item.state,
-                "status": item.status if report else item.state,
-                "passed": bool(item.passed) if report else None,
-                "score": item.score if report else None,
-                "feedback": feedback_line(report, lang),
-                "url": f"{base}/s/{item.id}",
-            }
-        )
-    return rows
+    return results.result_rows(items, str(request.base_url).rstrip("/"), lang)
 
 
 Lang = Annotated[str, Query(pattern="^(ja|en|both)$", description="language of the feedback text")]
@@ -210,20 +189,8 @@ async def results_csv(
 ) -> Response:
     await _batch(repository, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    out = io.StringIO()
-    columns = ["participant_id", "name", "file", "status", "passed", "score", "feedback", "url"]
-    writer = csv.DictWriter(out, fieldnames=columns, extrasaction="ignore", lineterminator="\r\n")
-    writer.writeheader()
-    for row in _rows(request, items, lang):
-        writer.writerow(
-            {
-                **row,
-                "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
-                "score": "" if row["score"] is None else f"{row['score']:g}",
-            }
-        )
     return Response(
-        ("\ufeff" + out.getvalue()).encode("utf-8"),
+        results.results_csv(_rows(request, items, lang)),
         media_type="text/csv; charset=utf-8",
         headers={"Content-Disposition": f'attachment; filename="results-{batch_id}.csv"'},
     )
@@ -244,16 +211,8 @@ async def moodle_worksheet(
     await _batch(repository, batch_id)
     data = await _read_limited(worksheet, settings.max_archive_bytes)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    grades: dict[str, tuple[float, str]] = {}
-    for item in items:
-        if item.participant_id is None or item.state != "done" or not item.report:
-            continue
-        score = float(item.score or 0.0)
-        previous = grades.get(item.participant_id)
-        if previous is None or score > previous[0]:  # several files: the best one counts
-            grades[item.participant_id] = (score, feedback_line(json.loads(item.report), lang))
     try:
-        filled, _changed = moodle.fill_worksheet(data, grades)
+        filled, _changed = moodle.fill_worksheet(data, moodle.worksheet_grades(items, lang))
     except moodle.WorksheetError as exc:
         raise APIError(400, "bad_worksheet", exc.message, exc.message_ja) from exc
     name = (worksheet.filename or "grades.csv").replace("/", "_").replace("\\", "_")

@@ -12,12 +12,13 @@ from fastapi.responses import JSONResponse, PlainTextResponse, Response
 
 from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import APIError, not_found, too_large
-from app.services.grading import current_config
-from app.services.reports import config_key, gradescope_results, image_names, public_report
+from app.exports.gradescope import gradescope_results
+from app.exports.public import image_names, public_report
+from app.grading.store import config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
-from grader.source import RejectedSource, decode_shader
+from grader import RejectedSource, decode_shader
 
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
 _locks: dict[str, asyncio.Lock] = {}

@@ -2,7 +2,7 @@
 
 Routes only store a submission and `submit` its id; a runner claims the row, grades,
 stores the result and wakes whoever waits.  The other implementation,
-`app.services.queue.CeleryJobRunner`, sends the jobs to Celery workers on other
+`app.grading.queue.CeleryJobRunner`, sends the jobs to Celery workers on other
 processes or machines (docs/scale-out.md); routes do not know which one runs.
 """
 
@@ -14,19 +14,13 @@ import itertools
 import logging
 import queue
 import threading
-from collections.abc import Callable, Sequence
-from dataclasses import replace
+from collections.abc import Sequence
 from typing import Any, Protocol
 
 import anyio.to_thread
 
-from app.services.grading import store_service_failure
-from app.services.reports import config_key
-from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
+from app.grading.store import StoredGrading
 from app.storage.models import STATE_DONE
-from app.storage.repository import Repository
-from grader.config import GradeConfig
-from grader.worker import WorkerPool
 
 log = logging.getLogger("app.runner")
 
@@ -60,19 +54,10 @@ class JobRunner(Protocol):
 class LocalJobRunner:
     """Threads that feed the engine's `WorkerPool`, one per worker, highest priority first."""
 
-    def __init__(
-        self,
-        pool: WorkerPool,
-        repository: Repository,
-        files: ImageStore,
-        config_for: Callable[[bool], GradeConfig],
-        batch_images: bool = False,
-    ) -> None:
-        self.pool = pool
-        self.repository = repository
-        self.files = files
-        self.config_for = config_for
-        self.batch_images = batch_images
+    def __init__(self, grading: StoredGrading) -> None:
+        self.grading = grading
+        self.pool = grading.pool
+        self.repository = grading.repository
         self._queue: queue.PriorityQueue[tuple[int, int, str | None]] = queue.PriorityQueue()
         self._order = itertools.count()
         self._threads: list[threading.Thread] = []
@@ -130,24 +115,14 @@ class LocalJobRunner:
             except Exception:
                 log.exception("grading %s failed", submission_id)
                 if not self._stopping.is_set():
-                    self._store_failure(submission_id)
+                    self.grading.store_failure(submission_id)
             finally:
                 self._notify(submission_id)
 
     def _grade(self, submission_id: str) -> None:
         row = self.repository.claim(submission_id)
-        if row is None:
-            return
-        images = row.batch_id is None or self.batch_images
-        config = self.config_for(images)
-        outcome = self.pool.grade(row.source, row.filename, config)
-        key = config_key(config)
-        if outcome.images:
-            self.files.write(submission_id, key, {image_item(n): png for n, png in outcome.images.items()})
-        self.repository.store_result(submission_id, outcome.report.to_dict(), key, bool(outcome.images))
-
-    def _store_failure(self, submission_id: str) -> None:
-        store_service_failure(self.repository, submission_id, self.config_for(False))
+        if row is not None:
+            self.grading.grade_stored(row)
 
     # -- waiting ---------------------------------------------------------------------
     def _notify(self, submission_id: str) -> None:
@@ -188,32 +163,10 @@ class LocalJobRunner:
 
     # -- on demand -------------------------------------------------------------------
     async def render_images(self, submission_id: str, config_key: str, timeout: float) -> bool:
-        return await anyio.to_thread.run_sync(self._render_images, submission_id, config_key)
-
-    def _render_images(self, submission_id: str, key: str) -> bool:
-        row = self.repository.get_submission(submission_id)
-        if row is None or row.config_key != key:
-            return False
-        if row.images_ready:
-            return True
-        config = replace(self.config_for(True), images=True, diagnose=False, strict_compiler=False)
-        outcome = self.pool.grade(row.source, row.filename, config)
-        if not outcome.images:
-            return False
-        self.files.write(submission_id, key, {image_item(n): png for n, png in outcome.images.items()})
-        self.repository.set_images_ready(submission_id, key)
-        return True
+        return await anyio.to_thread.run_sync(self.grading.draw_images, submission_id, config_key)
 
     async def render_preview(self, submission_id: str, config_key: str, timeout: float) -> bool:
-        return await anyio.to_thread.run_sync(self._render_preview, submission_id, config_key)
-
-    def _render_preview(self, submission_id: str, key: str) -> bool:
-        row = self.repository.get_submission(submission_id)
-        if row is None:
-            return False
-        result = self.pool.preview(row.source, replace(self.config_for(True), images=True))
-        self.files.write(submission_id, key, {PREVIEW: result[0]} if result else {NO_PREVIEW: b""})
-        return True
+        return await anyio.to_thread.run_sync(self.grading.draw_preview, submission_id, config_key)
 
     def health(self) -> dict[str, Any]:
         info = self.pool.info

@@ -10,11 +10,14 @@ changed, every other byte of every other field as it came.
 
 from __future__ import annotations
 
+import json
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
-from app.services.archive import ArchiveFile
+from app.core.archive import ArchiveFile
+from app.exports.feedback import feedback_line
+from app.storage.models import STATE_DONE, Submission
 
 _MOODLE = re.compile(
     r"^(?P<name>.+?)_(?P<id>\d+)_assign(?:submission|feedback)_(?P<plugin>[a-z]+)_(?P<rest>.*)$"
@@ -55,6 +58,19 @@ def entries(files: list[ArchiveFile]) -> tuple[str, list[Entry]]:
 
 
 # -- the grading worksheet ----------------------------------------------------------
+
+
+def worksheet_grades(items: Iterable[Submission], lang: str) -> dict[str, tuple[float, str]]:
+    """Score and feedback per participant id; of several files, the best one counts."""
+    grades: dict[str, tuple[float, str]] = {}
+    for item in items:
+        if item.participant_id is None or item.state != STATE_DONE or not item.report:
+            continue
+        score = float(item.score or 0.0)
+        previous = grades.get(item.participant_id)
+        if previous is None or score > previous[0]:
+            grades[item.participant_id] = (score, feedback_line(json.loads(item.report), lang))
+    return grades
 
 
 class WorksheetError(ValueError):

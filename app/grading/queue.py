@@ -1,7 +1,7 @@
 """The queue backend: Celery over Redis or RabbitMQ (`GRADER_BROKER_URL`).
 
 The web process's `CeleryJobRunner` only publishes job ids and reads the database; the
-workers (`python -m app.worker`, `app/worker.py`) grade.  A message carries nothing but
+workers (`python -m app.worker`, `app/grading/queue_worker.py`) grade.  A message carries nothing but
 a submission id, so it can be delivered twice without harm: the worker claims the row
 with a lease (`Repository.claim_leased`), a job already done is skipped, and one held by
 a live worker is left to it.  The settings that make a message survive a worker's death

@@ -1,0 +1,114 @@
+"""The one way a job is graded and stored, shared by both runners.
+
+The local runner (threads in the web process) and the queue worker (a Celery process)
+differ only in how they claim a job and how they are told about it; what happens to a
+claimed row (grade it in the engine's pool, store the images it drew, store the report)
+and how images or a preview are drawn later are here, once.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, replace
+
+from app.core.config import Settings
+from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
+from app.storage.models import STATE_DONE, Submission
+from app.storage.repository import Repository
+from grader import Diagnosis, GradeConfig, WorkerPool, failure_report
+
+log = logging.getLogger("app.grading")
+
+
+def config_key(config: GradeConfig) -> str:
+    """Identifies what a grade depends on (not whether images were drawn): every setting,
+    the hidden seed and the instructor sets' coefficients included, so a change of any
+    of them is a new key.  Only a hash leaves the process."""
+    data = asdict(config)
+    data.pop("images", None)
+    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:32]
+
+
+def current_config(settings: Settings, repository: Repository, *, images: bool) -> GradeConfig:
+    """Read where a job is graded, so web and queue workers see the same sets."""
+    return settings.grade_config(images=images, extra_sets=repository.instructor_sets())
+
+
+@dataclass(frozen=True)
+class StoredGrading:
+    """Grades stored submissions in the engine's pool and stores what comes out."""
+
+    settings: Settings
+    pool: WorkerPool
+    repository: Repository
+    files: ImageStore
+
+    def config(self, *, images: bool) -> GradeConfig:
+        return current_config(self.settings, self.repository, images=images)
+
+    def current_key(self) -> str:
+        """The key of what is graded now (instructor sets can change it)."""
+        return config_key(self.config(images=False))
+
+    def grade_stored(self, row: Submission) -> None:
+        """Grade a claimed row, store the images it drew (a student's upload, or a batch
+        item when batches draw them) and then the report."""
+        config = self.config(images=row.batch_id is None or self.settings.batch_images)
+        outcome = self.pool.grade(row.source, row.filename, config)
+        key = config_key(config)
+        if outcome.images:
+            self._write_images(row.id, key, outcome.images)
+        self.repository.store_result(row.id, outcome.report.to_dict(), key, bool(outcome.images))
+
+    def draw_images(self, submission_id: str, key: str) -> bool:
+        """Draw and store the images of a grade stored without them; True once they are stored.
+
+        Only under the configuration graded now: images drawn under other sets would be
+        stored beside a report they do not belong to."""
+        row = self.repository.get_submission(submission_id)
+        if row is None or row.config_key != key:
+            return False
+        if row.images_ready:
+            return True
+        if key != self.current_key():
+            log.warning("images of %s asked for configuration %s, graded now: another", submission_id, key)
+            return False
+        config = replace(self.config(images=True), diagnose=False, strict_compiler=False)
+        outcome = self.pool.grade(row.source, row.filename, config)
+        if not outcome.images:
+            return False
+        self._write_images(submission_id, key, outcome.images)
+        self.repository.set_images_ready(submission_id, key)
+        return True
+
+    def draw_preview(self, submission_id: str, key: str) -> bool:
+        """Draw and store the animated preview (or the marker that there is none); True when stored."""
+        row = self.repository.get_submission(submission_id)
+        if row is None:
+            return False
+        if self.files.read(submission_id, key, PREVIEW) is not None:
+            return True
+        result = self.pool.preview(row.source, self.config(images=True))
+        self.files.write(submission_id, key, {PREVIEW: result[0]} if result else {NO_PREVIEW: b""})
+        return True
+
+    def store_failure(self, submission_id: str) -> None:
+        """A job the service could not grade (not the shader's fault) gets a report saying so."""
+        row = self.repository.get_submission(submission_id)
+        if row is None or row.state == STATE_DONE:
+            return
+        config = self.config(images=False)
+        diagnosis = Diagnosis(
+            "internal_error",
+            "error",
+            "The service could not grade this submission. This is not your mistake: tell your instructor.",
+            "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
+        )
+        report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
+        self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
+
+    def _write_images(self, submission_id: str, key: str, images: Mapping[str, bytes]) -> None:
+        self.files.write(submission_id, key, {image_item(name): png for name, png in images.items()})
