@@ -31,7 +31,7 @@ from app.views.favicon import favicon_ico
 from app.views.legend import legend_svg
 from app.views.result_view import build_view
 from app.views.source_view import highlight_css
-from grader.source import RejectedSource, decode_shader
+from grader import RejectedSource, decode_shader
 
 router = APIRouter(include_in_schema=False)
 templates_dir = Path(__file__).resolve().parent.parent.parent / "templates"
