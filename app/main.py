@@ -28,7 +28,7 @@ from app.services.runner import JobRunner, LocalJobRunner
 from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
 from app.storage.repository import Repository
-from grader.worker import PoolConfig, WorkerPool
+from grader import PoolConfig, WorkerPool
 
 log = logging.getLogger("app")
 STATIC = Path(__file__).resolve().parent / "static"

@@ -1,6 +1,6 @@
 """`python -m app.worker`: a queue worker (Celery) that grades in the engine's warm pool.
 
-One process holds one `grader.worker.WorkerPool` of `GRADER_WORKERS` grading processes
+One process holds one `grader.WorkerPool` of `GRADER_WORKERS` grading processes
 (one EGL context each) and runs Celery's `threads` pool with as many threads: each job
 still runs in a grading process under the engine's time and memory limits, so a
 runaway shader kills only that process, which the engine replaces.  The worker reads
@@ -31,8 +31,7 @@ from app.services.reports import config_key
 from app.storage.database import init_database
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item, make_store
 from app.storage.repository import Repository
-from grader.config import GradeConfig
-from grader.worker import PoolConfig, WorkerPool
+from grader import GradeConfig, PoolConfig, WorkerPool
 
 log = logging.getLogger("app.worker")
 MAX_FAILURES = 5  # a job that fails this often (not the shader: the service) gets an error report

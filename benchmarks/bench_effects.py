@@ -20,13 +20,18 @@ from typing import Any
 
 import numpy as np
 
-from grader.coefficients import load_coefficient_sets
-from grader.config import GradeConfig
-from grader.effects import PixelInputs, evaluate
-from grader.engine import Engine
-from grader.frames import graded_frames
-from grader.reference import unit_normals
-from grader.scene import Effect, load_scene, scene_files
+from grader import (
+    Effect,
+    Engine,
+    GradeConfig,
+    PixelInputs,
+    evaluate,
+    graded_frames,
+    load_coefficient_sets,
+    load_scene,
+    scene_files,
+)
+from grader.sh.slide import unit_normals
 
 _EFFECTS: list[tuple[str, dict[str, Any]]] = [
     ("ambient", {"kind": "ambient", "light": [0.1, 0.1, 0.15]}),

@@ -15,8 +15,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from grader.config import GradeConfig  # noqa: E402
-from grader.worker import PoolConfig, WorkerPool  # noqa: E402
+from grader import (  # noqa: E402
+    GradeConfig,
+    PoolConfig,
+    WorkerPool,
+)
 
 
 def main() -> None:

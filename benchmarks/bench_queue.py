@@ -196,7 +196,7 @@ def queue_run(archive: bytes, folder: Path, postgres: str, broker: str) -> dict[
 
 
 def machine() -> dict[str, Any]:
-    from grader.gl import create_gl_context, gl_info
+    from grader import create_gl_context, gl_info
 
     ctx = create_gl_context()
     info = gl_info(ctx)

@@ -116,7 +116,7 @@ class HealthProbe(threading.Thread):
 def engine_time(source: bytes, runs: int) -> float:
     """The engine's own grading time in this process, same configuration as the service."""
     from app.core.config import Settings
-    from grader.engine import Engine
+    from grader import Engine
 
     config = Settings(instructor_token="x").grade_config(images=True)
     engine = Engine()

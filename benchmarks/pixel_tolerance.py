@@ -16,14 +16,19 @@ from dataclasses import replace
 
 import numpy as np
 
-from grader.compile import compile_shader
-from grader.config import GradeConfig
-from grader.effects import PixelInputs, reference_colours
-from grader.engine import Engine, coefficient_sets
-from grader.frames import graded_frames
-from grader.pixel_capture import PixelRenderer
-from grader.scene import Scene, load_scene
-from grader.source import decode_shader
+from grader import (
+    Engine,
+    GradeConfig,
+    PixelInputs,
+    PixelRenderer,
+    Scene,
+    coefficient_sets,
+    compile_shader,
+    decode_shader,
+    graded_frames,
+    load_scene,
+    reference_colours,
+)
 
 # Mistakes as edits of the reference shader: (name, old text, new text).
 MISTAKES = [

@@ -14,9 +14,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from grader.coefficients import hidden_sets  # noqa: E402
-from grader.config import GradeConfig  # noqa: E402
-from grader.engine import Engine  # noqa: E402
+from grader import Engine, GradeConfig, hidden_sets  # noqa: E402
 
 CORPUS = ROOT / "tests" / "grader" / "corpus"
 

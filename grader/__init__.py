@@ -4,9 +4,76 @@ The pure library: it compiles a student's shader in a headless EGL context, rend
 the course scene over the SH coefficient sets, scores the result against a float64
 reference and says what is wrong.  It never imports a web framework and never reads
 environment variables: configuration arrives as frozen dataclasses.
+
+This module is its one public face: the app, the benchmarks and other users import
+from `grader` (and the SH toolkit from `grader.sh`), never from the rooms inside.
 """
 
-from grader.config import GradeConfig, Rubric
-from grader.report import Diagnosis, FrameResult, GradeReport
+from grader.config import DEFAULT_POSITION_TOLERANCE, DEFAULT_TOLERANCE, SHADERS_DIR, GradeConfig, Rubric
+from grader.engine import Engine, template_source
+from grader.errors import EnvMapError, GLUnavailable, GraderError, SceneError, WorkerError, WorkerTimeout
+from grader.gpu.context import create_gl_context, gl_info
+from grader.gpu.gbuffer import PixelRenderer
+from grader.isolation.pool import PoolConfig, WorkerPool, failure_report
+from grader.pipelines.sets import coefficient_sets
+from grader.reference.catalog import load_scene
+from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
+from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
+from grader.scenes.catalog import scene_files
+from grader.scenes.coefficients import COEFFICIENT_NAMES, CoefficientSet, hidden_sets, load_coefficient_sets
+from grader.scenes.frames import Frame, graded_frames
+from grader.scenes.model import Effect, Environment, Scene
+from grader.sh.coefficient_files import read_coefficient_file
+from grader.sh.slide import unit_normals
+from grader.source.compile import CompileResult, compile_shader
+from grader.source.decode import RejectedSource, ShaderSource, decode_shader
 
-__all__ = ["Diagnosis", "FrameResult", "GradeConfig", "GradeReport", "Rubric"]
+__all__ = [
+    "COEFFICIENT_NAMES",
+    "DEFAULT_POSITION_TOLERANCE",
+    "DEFAULT_TOLERANCE",
+    "SHADERS_DIR",
+    "CoefficientSet",
+    "CompileResult",
+    "Diagnosis",
+    "Effect",
+    "Engine",
+    "EnvMapError",
+    "Environment",
+    "Frame",
+    "FrameResult",
+    "GLUnavailable",
+    "GradeConfig",
+    "GradeOutcome",
+    "GradeReport",
+    "GraderError",
+    "PixelInputs",
+    "PixelRenderer",
+    "PoolConfig",
+    "RejectedSource",
+    "Rubric",
+    "Scene",
+    "SceneError",
+    "ShaderSource",
+    "VertexInputs",
+    "WorkerError",
+    "WorkerPool",
+    "WorkerTimeout",
+    "coefficient_sets",
+    "compile_shader",
+    "create_gl_context",
+    "decode_shader",
+    "evaluate",
+    "failure_report",
+    "gl_info",
+    "graded_frames",
+    "hidden_sets",
+    "load_coefficient_sets",
+    "load_scene",
+    "read_coefficient_file",
+    "reference_colours",
+    "scene_files",
+    "scene_needs",
+    "template_source",
+    "unit_normals",
+]

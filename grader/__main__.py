@@ -1,6 +1,6 @@
 import sys
 
-from grader.cli import main
+from grader.commands.cli import main
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -6,6 +6,9 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+# The scenes shipped with the package (data files beside the code, not configuration).
+SHADERS_DIR = Path(__file__).resolve().parent.parent / "shaders"
+
 # Tolerances are justified in docs/grading.md from measurements: correct shaders written
 # in different algebraic forms differ by at most a few 1e-6 in float32; the smallest
 # real mistake moves some vertex of some set by 0.05 or more; half an 8-bit display

@@ -17,7 +17,7 @@ COURSE_DATA = ROOT.parent / "shared" / "ggsample10"  # the course's files, never
 
 @pytest.fixture(scope="session")
 def engine():  # type: ignore[no-untyped-def]
-    from grader.engine import Engine
+    from grader import Engine
 
     return Engine()
 
@@ -39,7 +39,7 @@ def bunny_path() -> Path:
 
 def gpu_available() -> bool:
     """True when the engine's context runs on real hardware rather than llvmpipe."""
-    from grader.gl import create_gl_context, gl_info
+    from grader import create_gl_context, gl_info
 
     ctx = create_gl_context()
     try:

@@ -17,7 +17,7 @@ from urllib.parse import urlsplit, urlunsplit
 from pydantic import AliasChoices, Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from grader.config import GradeConfig
+from grader import GradeConfig
 
 
 class Settings(BaseSettings):

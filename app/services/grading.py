@@ -7,9 +7,7 @@ from app.core.config import Settings
 from app.services.reports import config_key
 from app.storage.models import STATE_DONE
 from app.storage.repository import Repository
-from grader.config import GradeConfig
-from grader.report import Diagnosis
-from grader.worker import failure_report
+from grader import Diagnosis, GradeConfig, failure_report
 
 
 def current_config(settings: Settings, repository: Repository, *, images: bool) -> GradeConfig:

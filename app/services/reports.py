@@ -8,7 +8,7 @@ import json
 from dataclasses import asdict
 from typing import Any
 
-from grader.config import GradeConfig
+from grader import GradeConfig
 
 _SECRET_CONFIG_KEYS = ("hidden_seed", "extra_sets")
 

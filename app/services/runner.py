@@ -25,8 +25,7 @@ from app.services.reports import config_key
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE
 from app.storage.repository import Repository
-from grader.config import GradeConfig
-from grader.worker import WorkerPool
+from grader import GradeConfig, WorkerPool
 
 log = logging.getLogger("app.runner")
 

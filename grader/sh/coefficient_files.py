@@ -1,16 +1,39 @@
-"""Coefficient sets for the SH toolkit, of any order, from the engine's one reader."""
+"""Coefficient files: the one reader of both JSON layouts, and the toolkit's view of it."""
 
 from __future__ import annotations
 
+import json
+import math
 from pathlib import Path
 
-from grader.coefficients import read_coefficient_file
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.config import SHADERS_DIR
 from grader.errors import EnvMapError, SceneError
-from grader.scene import SHADERS_DIR
 from grader.sh.basis import FloatArray
 
 # The course's ten sets, shipped with the repository.
 COURSE_COEFFICIENTS = SHADERS_DIR / "ggsample10" / "shcoeff.json"
+
+
+def read_coefficient_file(path: Path) -> list[tuple[str, NDArray[np.float64]]]:
+    """(name, ((L+1)², 3) coefficients) of every set in a JSON file of either layout:
+    the course's `{"sets": [{"name", "coefficients"}, ...]}`, or one set as
+    `python -m grader project-env --json` prints it, `{"order": L, "coefficients"}`."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+        raw = data["sets"] if "sets" in data else [{"name": data.get("name", path.stem), **data}]
+        sets = [(str(entry["name"]), np.array(entry["coefficients"], dtype=np.float64)) for entry in raw]
+    except (OSError, KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise SceneError(f"coefficient file {path.name} is invalid: {exc}") from exc
+    for name, c in sets:
+        order = math.isqrt(c.shape[0]) - 1 if c.ndim == 2 and c.shape[0] else -1
+        if c.ndim != 2 or c.shape[1] != 3 or (order + 1) ** 2 != c.shape[0]:
+            raise SceneError(f"set {name!r} in {path.name}: need ((L+1)², 3) coefficients, got {c.shape}")
+        if not np.isfinite(c).all():
+            raise SceneError(f"set {name!r} in {path.name}: coefficients must be finite")
+    return sets
 
 
 def load_coefficient_sets(path: str | Path = COURSE_COEFFICIENTS) -> list[tuple[str, FloatArray]]:

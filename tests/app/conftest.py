@@ -16,8 +16,7 @@ from apphelpers import EXAMPLES, live_server_factory, settings_for
 from fastapi.testclient import TestClient
 
 from app.main import create_app
-from grader.config import GradeConfig
-from grader.worker import PoolConfig, WorkerPool
+from grader import GradeConfig, PoolConfig, WorkerPool
 
 
 @pytest.fixture(scope="session")

@@ -10,7 +10,7 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-from grader.scene import load_scene
+from grader import load_scene
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

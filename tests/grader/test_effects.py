@@ -11,12 +11,13 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from grader.coefficients import load_coefficient_sets
-from grader.effects import EFFECTS, PixelInputs, evaluate, needs, reference_colours
-from grader.environment import procedural_environment
-from grader.frames import graded_frames, make_frame
-from grader.reference import unit_normals
-from grader.scene import Effect, Environment, Scene, load_scene
+from grader.reference.catalog import load_scene
+from grader.reference.effects import EFFECTS, PixelInputs, evaluate, needs, reference_colours
+from grader.scenes.coefficients import load_coefficient_sets
+from grader.scenes.environment import procedural_environment
+from grader.scenes.frames import graded_frames, make_frame
+from grader.scenes.model import Effect, Environment, Scene
+from grader.sh.slide import unit_normals
 
 SCENE = load_scene("ggsample10")
 SETS = load_coefficient_sets(SCENE.folder / SCENE.coefficients)

@@ -3,10 +3,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from grader.coefficients import hidden_sets, load_coefficient_sets, min_irradiance
-from grader.frames import angle_at, frame_at, graded_frames, set_shown_at
-from grader.scene import load_scene, scene_files
-from grader.transforms import cofactor_normal_matrix, look_at, perspective, rotate_y
+from grader.reference.catalog import load_scene
+from grader.scenes.catalog import scene_files
+from grader.scenes.coefficients import hidden_sets, load_coefficient_sets, min_irradiance
+from grader.scenes.frames import angle_at, frame_at, graded_frames, set_shown_at
+from grader.scenes.transforms import cofactor_normal_matrix, look_at, perspective, rotate_y
 
 SCENE = load_scene("ggsample10")
 SETS = load_coefficient_sets(SCENE.folder / SCENE.coefficients)

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from grader.gl import compile_stage, uncached
-from grader.glsl_log import CompilerMessage, parse_log
+from grader.gpu.context import compile_stage, uncached
+from grader.source.glsl_log import CompilerMessage, parse_log
 
 
 def test_real_mesa_errors_and_warnings(engine) -> None:  # type: ignore[no-untyped-def]

@@ -5,7 +5,7 @@ import io
 import numpy as np
 from PIL import Image
 
-from grader.images import difference_map, encode_png, heat_colours, to_display
+from grader.output.images import difference_map, encode_png, heat_colours, to_display
 
 
 def test_png_round_trip_is_lossless() -> None:

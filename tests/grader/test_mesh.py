@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from grader.errors import SceneError
-from grader.mesh import icosphere, load_obj, parse_obj
+from grader.scenes.mesh import icosphere, load_obj, parse_obj
 
 
 def test_course_bunny_loads_as_the_course_program_does(bunny_path) -> None:  # type: ignore[no-untyped-def]
@@ -47,7 +47,7 @@ def test_icosphere_spreads_normals_evenly() -> None:
 
 
 def test_default_blob_covers_every_direction_and_is_not_round() -> None:
-    from grader.mesh import blob
+    from grader.scenes.mesh import blob
 
     mesh = blob(4, 0.5, 0.12)
     radii = np.linalg.norm(mesh.positions, axis=1)

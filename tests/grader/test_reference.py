@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from grader.coefficients import load_coefficient_sets
-from grader.reference import (
+from grader.config import SHADERS_DIR
+from grader.scenes.coefficients import load_coefficient_sets
+from grader.sh.slide import (
     K1,
     K2,
     K3,
@@ -18,7 +19,6 @@ from grader.reference import (
     slide_irradiance,
     unit_normals,
 )  # fmt: skip
-from grader.scene import SHADERS_DIR
 
 SETS = load_coefficient_sets(SHADERS_DIR / "ggsample10" / "shcoeff.json")
 NORMALS = unit_normals(np.random.default_rng(7).normal(size=(20000, 3)))

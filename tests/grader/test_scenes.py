@@ -13,7 +13,8 @@ import pytest
 
 from grader.config import GradeConfig
 from grader.engine import Engine
-from grader.scene import load_scene, scene_files
+from grader.reference.catalog import load_scene
+from grader.scenes.catalog import scene_files
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = sorted(scene_files())

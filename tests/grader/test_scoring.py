@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from grader.coefficients import load_coefficient_sets
 from grader.config import GradeConfig
-from grader.frames import graded_frames
-from grader.scene import load_scene
-from grader.scoring import score_frame, score_frames
+from grader.pipelines.scoring import score_frame, score_frames
+from grader.reference.catalog import load_scene
+from grader.scenes.coefficients import load_coefficient_sets
+from grader.scenes.frames import graded_frames
 
 SCENE = load_scene("ggsample10")
 FRAMES = graded_frames(SCENE, load_coefficient_sets(SCENE.folder / SCENE.coefficients))

@@ -14,8 +14,8 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from grader.coefficients import hidden_sets
 from grader.config import GradeConfig
+from grader.scenes.coefficients import hidden_sets
 
 CORPUS = Path(__file__).parent / "corpus"
 CORRECT = sorted(CORPUS.glob("correct_*.vert"))

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from grader.config import GradeConfig
-from grader.worker import PoolConfig, WorkerPool
+from grader.isolation.pool import PoolConfig, WorkerPool
 
 CORPUS = Path(__file__).parent / "corpus"
 CORRECT = (CORPUS / "correct_int_literals.vert").read_bytes()

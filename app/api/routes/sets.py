@@ -15,9 +15,7 @@ from fastapi import APIRouter, File, Form, Response, UploadFile
 
 from app.api.deps import Instructor, RepositoryDep, SettingsDep
 from app.core.errors import APIError, not_found
-from grader.coefficients import COEFFICIENT_NAMES, load_coefficient_sets, read_coefficient_file
-from grader.errors import SceneError
-from grader.scene import load_scene
+from grader import COEFFICIENT_NAMES, SceneError, load_coefficient_sets, load_scene, read_coefficient_file
 
 router = APIRouter(prefix="/api/sets", tags=["coefficient sets"], dependencies=[Instructor])
 

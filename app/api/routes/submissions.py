@@ -17,7 +17,7 @@ from app.services.reports import config_key, gradescope_results, image_names, pu
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
-from grader.source import RejectedSource, decode_shader
+from grader import RejectedSource, decode_shader
 
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
 _locks: dict[str, asyncio.Lock] = {}

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader.sh.accuracy import add_accuracy_parser, run_accuracy
+from grader.commands.accuracy import add_accuracy_parser, run_accuracy
 from grader.sh.envmap import EnvMap, write_envmap
 from grader.sh.project_env import add_project_env_parser, main, run_project_env
 

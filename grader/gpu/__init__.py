@@ -1,0 +1,1 @@
+"""OpenGL: the headless context, the transform-feedback and image renderer, the G-buffer, textures."""

@@ -1,0 +1,262 @@
+"""Draw the scene with a program and read back what it computed.
+
+Per-vertex values come from transform feedback (one point per vertex, rasterizer
+off); images come from drawing the mesh's triangles into a float colour buffer, so
+values above 1 survive for scoring.  The reference image is drawn through the same
+rasterizer from reference per-vertex colours, so image differences come only from
+the shader.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import cached_property
+
+import moderngl
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.gpu.textures import TEXTURE_ROLES, SceneTextures
+from grader.scenes.frames import Frame
+from grader.scenes.mesh import Mesh
+from grader.scenes.model import Scene
+
+_PASS_THROUGH = """#version 410 core
+layout (location = 0) in vec4 clip;
+layout (location = 1) in vec3 colour;
+out vec3 {output};
+void main(void) {{ {output} = colour; gl_Position = clip; }}
+"""
+_ATLAS_COLUMNS = 4
+
+
+def _column_major(matrix: NDArray[np.float64]) -> bytes:
+    return np.ascontiguousarray(matrix.T, dtype="f4").tobytes()
+
+
+@dataclass
+class Captured:
+    outputs: NDArray[np.float32]  # (frames, vertices, 3)
+    positions: NDArray[np.float32]  # (frames, vertices, 4)
+
+
+@dataclass
+class ProgramArrays:
+    """A program's vertex arrays: unindexed for transform feedback, indexed for images."""
+
+    points: moderngl.VertexArray
+    triangles: moderngl.VertexArray
+
+    def release(self) -> None:
+        self.points.release()
+        self.triangles.release()
+
+
+class UniformError(Exception):
+    """A uniform's type does not match what the scene feeds (e.g. `vec4 sh[10]`)."""
+
+
+@dataclass
+class _ReferenceSlot:
+    clip: moderngl.Buffer
+    colour: moderngl.Buffer
+    vao: moderngl.VertexArray
+
+
+class SceneRenderer:
+    """GL resources for drawing one mesh of one scene; reused across submissions."""
+
+    def __init__(
+        self,
+        ctx: moderngl.Context,
+        scene: Scene,
+        mesh: Mesh,
+        size: tuple[int, int],
+        touched: Counter[str] | None = None,
+    ):
+        self.ctx, self.scene, self.mesh, self.size = ctx, scene, mesh, size
+        self.positions = ctx.buffer(mesh.positions.astype("f4").tobytes())
+        self.normals = ctx.buffer(mesh.normals.astype("f4").tobytes())
+        self.indices = ctx.buffer(mesh.triangles.astype("u4").tobytes())
+        # Maps are made the first time a sampler asks for one, and counted.
+        self.textures = SceneTextures(ctx, scene, touched if touched is not None else Counter())
+        self._slots: list[_ReferenceSlot] = []
+        self._atlas_fbo: moderngl.Framebuffer | None = None
+
+    # Made on first use: a per-pixel scene never captures per vertex, and a vertex
+    # scene graded without images never draws captured colours.
+    @cached_property
+    def feedback(self) -> moderngl.Buffer:
+        return self.ctx.buffer(reserve=self.mesh.vertex_count * 7 * 4 * 32)
+
+    @cached_property
+    def pass_through(self) -> moderngl.Program:
+        fragment = self.scene.read_shader(self.scene.fixed_shaders["fragment"])
+        return self.ctx.program(
+            vertex_shader=_PASS_THROUGH.format(output=self.scene.output), fragment_shader=fragment
+        )
+
+    def vertex_arrays(self, program: moderngl.Program) -> ProgramArrays:
+        content = [(self.positions, "3f", "pv")]
+        if "nv" in program:  # a shader that ignores normals has no such attribute
+            content.append((self.normals, "3f", "nv"))
+        return ProgramArrays(
+            points=self.ctx.vertex_array(program, content),
+            triangles=self.ctx.vertex_array(program, content, index_buffer=self.indices),
+        )
+
+    def set_uniforms(self, program: moderngl.Program, frame: Frame) -> None:
+        """Write each uniform the scene feeds, if the linked program still has it."""
+        values = {
+            "model_view": lambda: _column_major(frame.model_view),
+            "model_view_projection": lambda: _column_major(frame.mvp),
+            "normal_matrix": lambda: _column_major(frame.normal_matrix),
+        }
+        unit = 0
+        for name, role in self.scene.uniforms.items():
+            if name not in program:
+                continue  # removed by the optimizer: not an error
+            uniform = program[name]
+            if not isinstance(uniform, moderngl.Uniform):
+                continue
+            try:
+                if role in TEXTURE_ROLES:
+                    self.textures.bind(role, unit)
+                    uniform.value = unit
+                    unit += 1
+                elif role == "sh":
+                    # The optimizer shortens an array to its last used element.
+                    active = min(max(uniform.array_length, 1), len(frame.sh))
+                    uniform.write(np.ascontiguousarray(frame.sh[:active], dtype="f4").tobytes())
+                else:
+                    uniform.write(values[role]())
+            except (moderngl.Error, KeyError) as exc:
+                raise UniformError(f"uniform {name}: {exc}") from exc
+
+    def capture(self, program: moderngl.Program, frames: list[Frame], arrays: ProgramArrays) -> Captured:
+        n = self.mesh.vertex_count
+        stride = n * 7 * 4
+        if self.feedback.size < stride * len(frames):
+            self.feedback.orphan(stride * len(frames))
+        self._atlas(1).use()  # Mesa fails transform feedback with no framebuffer bound
+        for i, frame in enumerate(frames):
+            self.set_uniforms(program, frame)
+            arrays.points.transform(self.feedback, mode=moderngl.POINTS, vertices=n, buffer_offset=i * stride)
+        # One read-back for all frames: each read waits for the GPU, so fewer is faster.
+        data = np.frombuffer(self.feedback.read(size=stride * len(frames)), dtype=np.float32)
+        data = data.reshape(len(frames), n, 7)
+        return Captured(data[:, :, :3], data[:, :, 3:])
+
+    def _atlas(self, tiles: int) -> moderngl.Framebuffer:
+        """A framebuffer of `tiles` image-sized tiles, four to a row.
+
+        Drawing every image of a grade into one framebuffer and reading it back once
+        costs one wait for the rasterizer instead of one per image.
+        """
+        rows = -(-tiles // _ATLAS_COLUMNS)
+        size = (self.size[0] * _ATLAS_COLUMNS, self.size[1] * rows)
+        if self._atlas_fbo is None or self._atlas_fbo.size[1] < size[1]:
+            if self._atlas_fbo is not None:
+                self._atlas_fbo.release()
+            self._atlas_fbo = self.ctx.framebuffer(
+                color_attachments=[self.ctx.renderbuffer(size, components=4, dtype="f4")],
+                depth_attachment=self.ctx.depth_renderbuffer(size),
+            )
+        return self._atlas_fbo
+
+    def _reference_slot(self, k: int) -> _ReferenceSlot:
+        while len(self._slots) <= k:
+            n = self.mesh.vertex_count
+            clip = self.ctx.buffer(reserve=n * 16)
+            colour = self.ctx.buffer(reserve=n * 12)
+            vao = self.ctx.vertex_array(
+                self.pass_through,
+                [(clip, "4f", "clip"), (colour, "3f", "colour")],
+                index_buffer=self.indices,
+            )
+            self._slots.append(_ReferenceSlot(clip, colour, vao))
+        return self._slots[k]
+
+    def _draw_tiles(self, count: int, draw: Callable[[int], None]) -> list[NDArray[np.float32]]:
+        """Clear an atlas, call draw(k) with tile k's viewport set, read it all back once."""
+        fbo = self._atlas(count)
+        self.render_tiles(fbo, count, draw)
+        return self.read_tiles(fbo, count)
+
+    def render_tiles(
+        self,
+        fbo: moderngl.Framebuffer,
+        count: int,
+        draw: Callable[[int], None],
+        clear: tuple[float, float, float, float] | None = None,
+    ) -> None:
+        """Clear `fbo` and call draw(k) with tile k's viewport and the scene's GL state set."""
+        fbo.use()
+        r, g, b, a = clear or self.scene.clear_color
+        # The atlas keeps the size of the largest grade it served: touch only the rows used.
+        fbo.clear(r, g, b, a, depth=1.0, viewport=self._used(fbo, count))
+        flags = moderngl.DEPTH_TEST if self.scene.depth_test else 0
+        if self.scene.cull_face != "none":
+            flags |= moderngl.CULL_FACE
+            self.ctx.cull_face = self.scene.cull_face
+        self.ctx.enable_only(flags)
+        for k in range(count):
+            self.ctx.viewport = self._tile(k)
+            draw(k)
+
+    def read_tiles(
+        self, fbo: moderngl.Framebuffer, count: int, attachment: int = 0, channels: int = 3
+    ) -> list[NDArray[np.float32]]:
+        used = self._used(fbo, count)
+        data = fbo.read(viewport=used, components=4, dtype="f4", attachment=attachment)
+        atlas = np.frombuffer(data, dtype=np.float32).reshape(used[3], used[2], 4)
+        return [self._cut(atlas, k, channels) for k in range(count)]
+
+    def _used(self, fbo: moderngl.Framebuffer, count: int) -> tuple[int, int, int, int]:
+        """The atlas rows that `count` tiles occupy, from the bottom (GL's origin)."""
+        rows = -(-count // _ATLAS_COLUMNS)
+        return (0, 0, fbo.size[0], min(fbo.size[1], rows * self.size[1]))
+
+    def draw_images(
+        self, program: moderngl.Program, arrays: ProgramArrays, frames: list[Frame]
+    ) -> list[NDArray[np.float32]]:
+        """What the course program's window shows for each frame: (h, w, 3) each."""
+
+        def draw(k: int) -> None:
+            self.set_uniforms(program, frames[k])
+            arrays.triangles.render(moderngl.TRIANGLES)
+
+        return self._draw_tiles(len(frames), draw)
+
+    def draw_vertex_colours(
+        self, clips: NDArray[np.floating], colours: NDArray[np.floating]
+    ) -> list[NDArray[np.float32]]:
+        """Images of per-vertex clip positions and colours, (frames, vertices, 4 | 3), drawn
+        through a pass-through vertex shader and the scene's own fragment shader.
+
+        For a vertex-stage assignment the student's image is this, drawn from the values
+        transform feedback captured: the fixed fragment shader sees exactly what the
+        student's vertex shader produced, and the reference goes the same way.
+        """
+
+        # Upload every tile's vertices before the first draw: a buffer written while a
+        # draw that reads it is pending makes the driver wait for that draw, once a tile.
+        slots = [self._reference_slot(k) for k in range(len(clips))]
+        for k, slot in enumerate(slots):
+            slot.clip.write(np.ascontiguousarray(clips[k], dtype="f4").tobytes())
+            slot.colour.write(np.ascontiguousarray(colours[k], dtype="f4").tobytes())
+
+        def draw(k: int) -> None:
+            slots[k].vao.render(moderngl.TRIANGLES)
+
+        return self._draw_tiles(len(clips), draw)
+
+    def _tile(self, index: int) -> tuple[int, int, int, int]:
+        w, h = self.size
+        return ((index % _ATLAS_COLUMNS) * w, (index // _ATLAS_COLUMNS) * h, w, h)
+
+    def _cut(self, atlas: NDArray[np.float32], index: int, channels: int = 3) -> NDArray[np.float32]:
+        x, y, w, h = self._tile(index)
+        return atlas[y : y + h, x : x + w, :channels][::-1]  # GL rows start at the bottom

@@ -1,0 +1,1 @@
+"""What a grade shows people: images and the text report."""

@@ -1,0 +1,1 @@
+"""Pipelines: capture a linked program's output, score it against the reference, diagnose, draw."""

@@ -1,0 +1,139 @@
+"""What every pipeline shares: the run it is handed, the reference cache, the verdict
+and the picture step.
+
+A pipeline turns a linked program into a scored report.  The per-vertex and the
+per-pixel pipelines differ in how they capture the student's values and compute the
+reference; they share the cache of references (which never depend on the student),
+the pass rule and the score, and how a frame's three pictures are made.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import Counter, OrderedDict
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Generic, Protocol, TypeVar
+
+import moderngl
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.config import GradeConfig
+from grader.gpu.renderer import ProgramArrays, SceneRenderer
+from grader.output.images import channel_max, difference_map, encode_png, to_display
+from grader.pipelines.scoring import rubric_score, submission_passed
+from grader.report import FrameResult, GradeOutcome, GradeReport
+from grader.scenes.coefficients import CoefficientSet
+from grader.scenes.model import Scene
+
+T = TypeVar("T")
+Image = NDArray[np.float32]
+
+
+@dataclass
+class Timer:
+    """Adds the milliseconds since the last call to the named stage of a report."""
+
+    timings: dict[str, float]
+    start: float = field(default_factory=time.perf_counter)
+
+    def __call__(self, stage: str) -> None:
+        now = time.perf_counter()
+        self.timings[stage] = self.timings.get(stage, 0.0) + (now - self.start) * 1000.0
+        self.start = now
+
+
+@dataclass
+class GradeRun:
+    """One grade of one linked program: everything a pipeline reads and fills in."""
+
+    program: moderngl.Program
+    arrays: ProgramArrays
+    renderer: SceneRenderer
+    scene: Scene
+    sets: tuple[CoefficientSet, ...]
+    report: GradeReport
+    config: GradeConfig
+    timer: Callable[[str], None]
+    touched: Counter[str]
+
+
+class Pipeline(Protocol):
+    """Captures a program's output, scores it against the reference, diagnoses, draws."""
+
+    def run(self, run: GradeRun) -> GradeOutcome: ...
+
+    def forget(self) -> None:
+        """Drop every cached reference."""
+
+
+class ReferenceCache(Generic[T]):
+    """The most recently used references, keyed by renderer (scene, mesh, size), the
+    extra angles and the sets: none of it depends on the student."""
+
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self._entries: OrderedDict[tuple[object, ...], T] = OrderedDict()
+
+    @staticmethod
+    def key(run: GradeRun) -> tuple[object, ...]:
+        # A renderer is one scene, mesh and image size, and lives as long as the engine.
+        sets = tuple((s.name, s.coefficients.tobytes()) for s in run.sets)
+        return (id(run.renderer), run.config.extra_angles, sets)
+
+    def get(self, run: GradeRun) -> T | None:
+        key = self.key(run)
+        found = self._entries.get(key)
+        if found is not None:
+            self._entries.move_to_end(key)
+            run.touched["reference:cached"] += 1
+        return found
+
+    def put(self, run: GradeRun, entry: T) -> None:
+        self._entries[self.key(run)] = entry
+        while len(self._entries) > self.size:
+            self._entries.popitem(last=False)
+
+    def clear(self) -> None:
+        self._entries.clear()
+
+
+def record_verdict(run: GradeRun, results: list[FrameResult], positions_graded: bool = True) -> None:
+    """The frames, the pass rule and the rubric's score, written into the report."""
+    config, report = run.config, run.report
+    report.frames = results
+    report.passed = submission_passed(results, config.position_tolerance)
+    report.score = rubric_score(
+        results, config.rubric, config.position_tolerance, positions_graded=positions_graded
+    )
+    report.status = "graded"
+
+
+def largest_finite(error: NDArray[np.float32]) -> float | None:
+    finite = error[np.isfinite(error)]
+    return float(finite.max()) if finite.size else None
+
+
+def frame_pictures(
+    k: int, student: Image, reference_png: bytes, error: NDArray[np.float32], tolerance: float
+) -> dict[str, bytes]:
+    """Frame k's three pictures, by the names a report lists."""
+    return {
+        f"student-{k}": encode_png(to_display(student)),
+        f"reference-{k}": reference_png,
+        f"difference-{k}": encode_png(difference_map(error, tolerance)),
+    }
+
+
+def image_error(student: Image, reference: Image) -> NDArray[np.float32]:
+    return channel_max(np.abs(student - reference))
+
+
+def reference_png(reference: Image) -> bytes:
+    return encode_png(to_display(reference))
+
+
+def outcome(run: GradeRun, pictures: dict[str, bytes]) -> GradeOutcome:
+    run.report.images = sorted(pictures)
+    return GradeOutcome(run.report, pictures)

@@ -1,0 +1,147 @@
+"""Per-frame error measures, the pass rule and the rubric's score."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.config import GradeConfig, Rubric
+from grader.report import FrameResult
+from grader.scenes.frames import Frame
+
+
+def _rgb(values: NDArray[np.float64]) -> tuple[float, float, float]:
+    return (float(values[0]), float(values[1]), float(values[2]))
+
+
+def _frame_result(
+    frame: Frame,
+    out: NDArray[np.float64],
+    reference: NDArray[np.float64],
+    finite: NDArray[np.bool_] | np.bool_,
+    position_error: float,
+    tolerance: float,
+) -> FrameResult:
+    """Errors on unclamped values: what the shader computed, before the display clamps it."""
+    non_finite = int((~finite).sum())
+    error = np.abs(out[finite] - reference[finite])
+    if error.size:
+        max_rgb, rms_rgb = error.max(axis=0), np.sqrt((error**2).mean(axis=0))
+    else:
+        max_rgb = rms_rgb = np.full(3, np.inf)
+    max_error = float(max_rgb.max())
+    # A frame passes on its colours; gl_Position is judged apart (the rubric's
+    # "positions" part), so a shader that only moves vertices is told exactly that.
+    return FrameResult(
+        set=frame.label,
+        set_index=frame.set_index,
+        hidden=frame.hidden,
+        angle=frame.angle,
+        max_abs_error=max_error,
+        max_abs_error_rgb=_rgb(max_rgb),
+        rms_error=float(np.sqrt((rms_rgb**2).mean())),
+        rms_error_rgb=_rgb(rms_rgb),
+        non_finite=non_finite,
+        position_error=position_error,
+        passed=non_finite == 0 and max_error <= tolerance,
+    )
+
+
+def score_frame(
+    frame: Frame,
+    output: NDArray[np.float32],
+    position: NDArray[np.float32],
+    reference: NDArray[np.float64],
+    reference_clip: NDArray[np.float64],
+    config: GradeConfig,
+) -> FrameResult:
+    """A per-vertex frame: colours and gl_Position at every vertex."""
+    out = output.astype(np.float64)
+    placed = np.isfinite(position).all(axis=1)
+    finite = np.isfinite(out).all(axis=1) & placed
+    w = np.maximum(np.abs(reference_clip[:, 3:4]), 1e-12)
+    pos_error = np.abs(position.astype(np.float64) - reference_clip)[placed] / w[placed]
+    position_error = float(pos_error.max()) if pos_error.size else float("inf")
+    return _frame_result(frame, out, reference, finite, position_error, config.tolerance)
+
+
+def score_frames(
+    frames: list[Frame],
+    outputs: NDArray[np.float32],
+    positions: NDArray[np.float32],
+    reference: NDArray[np.float64],
+    reference_clip: NDArray[np.float64],
+    config: GradeConfig,
+) -> list[FrameResult]:
+    """Every per-vertex frame at once, (frames, vertices, channels) arrays: one pass of
+    numpy over all of them costs less than many small per-frame passes."""
+    count = len(frames)
+    out = outputs[:count].astype(np.float64)
+    placed = positions[:count]
+    if not (np.isfinite(out).all() and np.isfinite(placed).all()):
+        # Non-finite values need per-vertex masks: the careful, per-frame path.
+        return [
+            score_frame(f, outputs[k], positions[k], reference[k], reference_clip[k], config)
+            for k, f in enumerate(frames)
+        ]
+    error = np.abs(out - reference)
+    max_rgb = error.max(axis=1)
+    rms_rgb = np.sqrt(np.einsum("fvc,fvc->fc", error, error) / error.shape[1])
+    w = np.maximum(np.abs(reference_clip[:, :, 3:4]), 1e-12)
+    position_error = (np.abs(placed.astype(np.float64) - reference_clip) / w).reshape(count, -1).max(axis=1)
+    return [
+        FrameResult(
+            set=f.label,
+            set_index=f.set_index,
+            hidden=f.hidden,
+            angle=f.angle,
+            max_abs_error=float(max_rgb[k].max()),
+            max_abs_error_rgb=_rgb(max_rgb[k]),
+            rms_error=float(np.sqrt((rms_rgb[k] ** 2).mean())),
+            rms_error_rgb=_rgb(rms_rgb[k]),
+            non_finite=0,
+            position_error=float(position_error[k]),
+            passed=float(max_rgb[k].max()) <= config.tolerance,
+        )
+        for k, f in enumerate(frames)
+    ]
+
+
+def score_pixels(
+    frame: Frame, output: NDArray[np.float32], reference: NDArray[np.float64], tolerance: float
+) -> FrameResult:
+    """A per-pixel frame: colours at every covered pixel.  The fixed vertex shader places
+    the vertices, so there is no position to judge (position_error 0)."""
+    out = output.astype(np.float64)
+    return _frame_result(frame, out, reference, np.isfinite(out).all(axis=1), 0.0, tolerance)
+
+
+def submission_passed(frames: list[FrameResult], position_tolerance: float) -> bool:
+    """Every frame's colours right and gl_Position left as mc * pv everywhere."""
+    return bool(frames) and all(f.passed and f.position_error <= position_tolerance for f in frames)
+
+
+def rubric_score(
+    frames: list[FrameResult], rubric: Rubric, position_tolerance: float, positions_graded: bool = True
+) -> float:
+    """Each part's weight times the fraction of its frames that pass, scaled to 100.
+
+    Parts: the course sets, the hidden sets, and gl_Position left as `mc * pv` (all or
+    nothing).  A part with no frames (no hidden sets asked for) drops out of the total,
+    and so do the positions where the student's shader does not place the vertices.
+    """
+    course = [f.passed for f in frames if not f.hidden]
+    hidden = [f.passed for f in frames if f.hidden]
+    positions = [all(f.position_error <= position_tolerance for f in frames)] if frames else []
+    if not positions_graded:
+        positions = []
+    earned = possible = 0.0
+    for weight, outcomes in (
+        (rubric.course_sets, course),
+        (rubric.hidden_sets, hidden),
+        (rubric.positions, positions),
+    ):
+        if outcomes and weight > 0:
+            earned += weight * sum(outcomes) / len(outcomes)
+            possible += weight
+    return round(100.0 * earned / possible, 2) if possible else 0.0

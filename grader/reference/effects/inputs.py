@@ -1,0 +1,143 @@
+"""What effects read: per-point shading inputs, each computed on first use and counted.
+
+A "point" is a vertex (per-vertex grading) or a covered pixel (per-pixel grading).
+Every quantity is a cached property that adds to `touched` when it is computed, and
+maps are requested and sampled through methods that count too, so a test can prove
+that a scene never paid for an input none of its effects asked for.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from functools import cached_property
+
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.scenes.environment import ProceduralEnvironment, procedural_environment
+from grader.scenes.frames import Frame
+from grader.scenes.mesh import Mesh
+from grader.scenes.model import Environment
+from grader.sh.slide import unit_normals
+
+Array = NDArray[np.float64]
+
+
+class ShadingInputs:
+    """Eye-space quantities at a set of points of one frame.
+
+    Subclasses say where normals and positions come from; everything derived from
+    them (view and reflection vectors) and every map access is defined once, here.
+    """
+
+    def __init__(self, frame: Frame, touched: Counter[str] | None = None) -> None:
+        self.frame = frame
+        self.touched: Counter[str] = touched if touched is not None else Counter()
+
+    @property
+    def count(self) -> int:
+        raise NotImplementedError
+
+    def _normals(self) -> Array:
+        raise NotImplementedError
+
+    def _positions(self) -> Array:
+        raise NotImplementedError
+
+    @cached_property
+    def eye_normals(self) -> Array:
+        self.touched["eye_normals"] += 1
+        return unit_normals(self._normals())
+
+    @cached_property
+    def eye_positions(self) -> Array:
+        """(n, 4) homogeneous eye-space positions."""
+        self.touched["eye_positions"] += 1
+        return self._positions()
+
+    @cached_property
+    def view_vectors(self) -> Array:
+        """Unit vectors from the point towards the eye, which sits at the eye-space origin."""
+        self.touched["view_vectors"] += 1
+        p = self.eye_positions
+        return unit_normals(-p[:, :3] / p[:, 3:4])
+
+    @cached_property
+    def reflection_vectors(self) -> Array:
+        """r = 2 (n·v) n − v: the direction a mirror sends the view vector to."""
+        self.touched["reflection_vectors"] += 1
+        n, v = self.eye_normals, self.view_vectors
+        return 2.0 * np.einsum("ij,ij->i", n, v)[:, None] * n - v
+
+    @cached_property
+    def sh_coefficients(self) -> Array:
+        self.touched["sh_coefficients"] += 1
+        return self.frame.coefficients
+
+    def environment(self, spec: Environment) -> ProceduralEnvironment:
+        """The scene's environment, made (or fetched from the cache) on first request."""
+        self.touched["map_load"] += 1
+        return procedural_environment(spec)
+
+    def radiance(self, spec: Environment, directions: Array) -> Array:
+        """The environment's radiance in each direction (the reflection map's content)."""
+        self.touched["map_samples"] += len(directions)
+        return self.environment(spec).radiance(directions)
+
+    def irradiance(self, spec: Environment, normals: Array) -> Array:
+        """The environment's irradiance map at each normal."""
+        self.touched["irradiance_map_samples"] += len(normals)
+        return self.environment(spec).irradiance(normals)
+
+
+class VertexInputs(ShadingInputs):
+    """The mesh's vertices under one frame's matrices."""
+
+    def __init__(self, mesh: Mesh, frame: Frame, touched: Counter[str] | None = None) -> None:
+        super().__init__(frame, touched)
+        self.mesh = mesh
+
+    @property
+    def count(self) -> int:
+        return self.mesh.vertex_count
+
+    def _normals(self) -> Array:
+        return self.mesh.normals.astype(np.float64) @ self.frame.normal_matrix[:3, :3].T
+
+    def _positions(self) -> Array:
+        return self._homogeneous() @ self.frame.model_view.T
+
+    def _homogeneous(self) -> Array:
+        return np.hstack([self.mesh.positions.astype(np.float64), np.ones((self.count, 1))])
+
+    @cached_property
+    def model_normals(self) -> Array:
+        self.touched["model_normals"] += 1
+        return unit_normals(self.mesh.normals.astype(np.float64))
+
+    @cached_property
+    def clip_positions(self) -> Array:
+        self.touched["clip_positions"] += 1
+        return self._homogeneous() @ self.frame.mvp.T
+
+
+class PixelInputs(ShadingInputs):
+    """The covered pixels of one frame, as a G-buffer pass through the fixed vertex
+    shader left them: the interpolated eye-space normal (n, 3), not unit, and the
+    eye-space position (n, 4) of each."""
+
+    def __init__(
+        self, frame: Frame, normals: Array, positions: Array, touched: Counter[str] | None = None
+    ) -> None:
+        super().__init__(frame, touched)
+        self.normals, self.positions = normals, positions
+
+    @property
+    def count(self) -> int:
+        return len(self.normals)
+
+    def _normals(self) -> Array:
+        return self.normals
+
+    def _positions(self) -> Array:
+        return self.positions

@@ -1,0 +1,255 @@
+"""Compile and link a student's shader with the scene's fixed shaders.
+
+The outcome is data, not an exception: compile errors and link errors become
+diagnoses on the student's own lines, each with a hint for the common mistakes.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from dataclasses import dataclass, field
+
+import moderngl
+
+from grader.gpu.context import LinkFailed, compile_stage, link_program, uncached
+from grader.report import Diagnosis
+from grader.scenes.model import Scene
+from grader.source.decode import ShaderSource, non_ascii_outside_comments
+from grader.source.glsl_log import CompilerMessage, parse_log
+
+
+@dataclass
+class CompileResult:
+    status: str  # "ok" | "compile_error" | "link_error"
+    program: moderngl.Program | None = None
+    log: str = ""
+    messages: list[CompilerMessage] = field(default_factory=list)
+    diagnoses: list[Diagnosis] = field(default_factory=list)
+
+
+def _hint(text: str) -> tuple[str, str]:
+    lowered = text.lower()
+    if "'^'" in text or "`^'" in text or ("^" in text and "integer" in lowered):
+        return (
+            " In GLSL '^' is the bitwise XOR of integers, not a power: write x * x.",
+            " GLSL の '^' は整数の排他的論理和で、べき乗ではありません。x * x と書いてください。",
+        )
+    match = re.search(r"[`'\"](\w+)'? undeclared|undeclared identifier.*?[`'\"](\w+)", text)
+    name = (match.group(1) or match.group(2)) if match else None
+    if name in {"x", "y", "z"}:
+        return (
+            f" '{name}' is not declared: take it from the normal, e.g. float {name} = n.{name};",
+            f" '{name}' が宣言されていません。法線から取り出してください（例: float {name} = n.{name};）。",
+        )
+    if name:
+        return (f" Declare '{name}' before using it.", f" '{name}' を使う前に宣言してください。")
+    if "unexpected end of file" in lowered:
+        return (
+            " The file ends inside a statement: look for a missing ';' or '}'.",
+            " 文の途中でファイルが終わっています。';' や '}' の抜けを確認してください。",
+        )
+    return ("", "")
+
+
+def _compile_diagnosis(
+    message: CompilerMessage, source: ShaderSource, also_on: list[int] | None = None
+) -> Diagnosis:
+    hint_en, hint_ja = _hint(message.text)
+    if also_on:
+        listed = ", ".join(str(line) for line in also_on)
+        hint_en += f" (The same error is on line{'s' if len(also_on) > 1 else ''} {listed}.)"
+        hint_ja += f"（同じエラーが {listed} 行目にもあります。）"
+    where = f"Line {message.line}" if message.line else "Shader"
+    where_ja = f"{message.line} 行目" if message.line else "シェーダ"
+    if message.column:
+        where += f", column {message.column}"
+        where_ja += f" {message.column} 文字目"
+    return Diagnosis(
+        "compile_error" if message.severity == "error" else "compiler_warning",
+        "error" if message.severity == "error" else "warning",
+        f"{where}: {message.text}.{hint_en}",
+        f"{where_ja}: {message.text}。{hint_ja}",
+        line=message.line,
+        column=message.column,
+        detail={"excerpt": message.with_source(source.lines)},
+    )
+
+
+def _non_ascii_diagnoses(source: ShaderSource) -> list[Diagnosis]:
+    found = []
+    for line, char in non_ascii_outside_comments(source.text)[:5]:
+        found.append(
+            Diagnosis(
+                "non_ascii", "error",
+                f"Line {line} has the character '{char}' (U+{ord(char):04X}) outside a comment. "
+                "GLSL allows only ASCII: a full-width space or symbol must be replaced.",
+                f"{line} 行目のコメント外に文字 '{char}' (U+{ord(char):04X}) があります。"
+                "GLSL は ASCII のみです。全角の空白や記号を半角に直してください。",
+                line=line,
+            )
+        )  # fmt: skip
+    return found
+
+
+# Mesa repeats the consequences of one mistake on every enclosing expression.
+_CASCADE = ("operands to arithmetic operators must be numeric", "type mismatch")
+_MAX_ERRORS = 8
+
+
+def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage, list[int]]]:
+    """Each distinct error once, with the other lines it recurs on, without the
+    follow-on errors Mesa adds for every expression enclosing the first."""
+    errors = [m for m in messages if m.severity == "error"]
+    roots: dict[str, tuple[CompilerMessage, list[int]]] = {}
+    for message in errors:
+        if any(message.text.startswith(c) for c in _CASCADE):
+            continue
+        if message.text in roots:
+            first, others = roots[message.text]
+            if message.line and message.line != first.line and message.line not in others:
+                others.append(message.line)
+        else:
+            roots[message.text] = (message, [])
+    covered = {m.line for m, others in roots.values()} | {
+        line for _, others in roots.values() for line in others
+    }
+    for message in errors:  # a follow-on error alone on its line is the only clue there
+        if message.line not in covered:
+            covered.add(message.line)
+            roots[f"{message.line}:{message.text}"] = (message, [])
+    ordered = sorted(roots.values(), key=lambda item: (item[0].line or 0, item[0].column or 0))
+    return ordered[:_MAX_ERRORS]
+
+
+_VERSION = re.compile(r"^\s*#\s*version\s+(\d+)", re.MULTILINE)
+MACOS_MAX_VERSION = 410  # Apple's OpenGL stops at 4.1
+
+
+def version_warnings(source: ShaderSource) -> list[Diagnosis]:
+    """A #version above 4.1 compiles here (Mesa offers 4.5) but not on macOS."""
+    match = _VERSION.search(source.text)
+    if match is None or int(match.group(1)) <= MACOS_MAX_VERSION:
+        return []
+    line = source.text[: match.start(1)].count("\n") + 1
+    return [
+        Diagnosis(
+            "portability", "warning",
+            f"Line {line}: #version {match.group(1)} is accepted here, but macOS supports at "
+            "most #version 410: the course program would not run there. Keep '#version 410 core'.",
+            f"{line} 行目: #version {match.group(1)} はここでは通りますが、macOS は "
+            "#version 410 までです。授業のプログラムが動きません。'#version 410 core' のままに"
+            "してください。",
+            line=line,
+        )
+    ]  # fmt: skip
+
+
+def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) -> CompileResult:
+    text = uncached(source.compiler_text())
+    stage = compile_stage(scene.student_stage, text)
+    messages = parse_log(stage.log)
+    warnings = [_compile_diagnosis(m, source) for m in messages if m.severity != "error" and m.line]
+    if not stage.ok:
+        errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages)]
+        if not errors:
+            errors = [_compile_diagnosis(CompilerMessage("error", stage.log.strip()), source)]
+        return CompileResult(
+            "compile_error", None, stage.log, messages,
+            _non_ascii_diagnoses(source) + errors + warnings,
+        )  # fmt: skip
+    shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
+    shaders[scene.student_stage] = text
+    varyings = (scene.output, "gl_Position") if scene.student_stage == "vertex" else ()
+    try:
+        program = link_program(ctx, shaders, varyings)
+    except LinkFailed as exc:
+        return CompileResult(
+            "link_error", None, exc.log, messages, [_link_diagnosis(exc.log, scene), *warnings]
+        )
+    return CompileResult("ok", program, stage.log, messages, warnings + version_warnings(source))
+
+
+def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:
+    body = " ".join(m.text for m in parse_log(log)) or log.strip()
+    if f"varying {scene.output} undeclared" in log:
+        return Diagnosis(
+            "link_error", "error",
+            f"The vertex shader has no output 'out vec3 {scene.output};'. The fixed fragment "
+            f"shader reads '{scene.output}': keep its name and type from the template.",
+            f"頂点シェーダに出力 'out vec3 {scene.output};' がありません。固定のフラグメント"
+            f"シェーダは '{scene.output}' を読みます。テンプレートの名前と型のままにしてください。",
+            detail={"log": log},
+        )  # fmt: skip
+    fixed, fixed_ja = (
+        ("vertex", "頂点") if scene.student_stage == "fragment" else ("fragment", "フラグメント")
+    )
+    return Diagnosis(
+        "link_error", "error",
+        f"Linking with the fixed {fixed} shader failed: {body}. Keep the template's "
+        "inputs and outputs (names and types).",
+        f"固定の{fixed_ja}シェーダとのリンクに失敗しました: {body}。テンプレートの"
+        "入出力（名前と型）を変えないでください。",
+        detail={"log": log},
+    )  # fmt: skip
+
+
+class StrictCheck:
+    """glslangValidator (a strict, reference compiler) run beside the driver's compile.
+
+    Students also run the course program on macOS, whose OpenGL stops at 4.1 and whose
+    compiler is stricter than Mesa's; what glslang rejects becomes a warning.  It runs
+    as a subprocess started before the GL work and collected after it, so it costs
+    no wall-clock time of its own.
+    """
+
+    def __init__(self, source: ShaderSource, stage: str) -> None:
+        self._process: subprocess.Popen[bytes] | None = None
+        tool = shutil.which("glslangValidator")
+        if tool is None:
+            return
+        flag = {"vertex": "vert", "fragment": "frag"}[stage]
+        try:
+            self._process = subprocess.Popen(
+                [tool, "--stdin", "-S", flag],
+                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+            )  # fmt: skip
+            assert self._process.stdin is not None
+            self._process.stdin.write(source.compiler_text().encode("utf-8"))
+            self._process.stdin.close()
+            self._process.stdin = None  # so communicate() only collects the output
+        except OSError:
+            self.cancel()
+
+    def cancel(self) -> None:
+        if self._process is not None:
+            self._process.kill()
+            self._process.communicate()
+            self._process = None
+
+    def warnings(self) -> list[Diagnosis]:
+        if self._process is None:
+            return []
+        try:
+            stdout, _ = self._process.communicate(timeout=10)
+        except (OSError, subprocess.TimeoutExpired):
+            self.cancel()
+            return []
+        if self._process.returncode == 0:
+            return []
+        found = []
+        for message in parse_log(stdout.decode("utf-8", errors="replace")):
+            if message.severity != "error" or message.line is None:
+                continue
+            found.append(
+                Diagnosis(
+                    "portability", "warning",
+                    f"Line {message.line}: a strict compiler (glslangValidator) rejects this: "
+                    f"{message.text}. It may fail on other drivers, e.g. macOS.",
+                    f"{message.line} 行目: 厳格なコンパイラ (glslangValidator) はこれを拒否します: "
+                    f"{message.text}。macOS など他のドライバでは失敗するかもしれません。",
+                    line=message.line,
+                )
+            )  # fmt: skip
+        return found
