@@ -30,8 +30,8 @@ from grader import (
     load_coefficient_sets,
     load_scene,
     scene_files,
+    unit_normals,
 )
-from grader.sh.slide import unit_normals
 
 _EFFECTS: list[tuple[str, dict[str, Any]]] = [
     ("ambient", {"kind": "ambient", "light": [0.1, 0.1, 0.15]}),
