@@ -13,10 +13,10 @@ from dataclasses import dataclass, field, replace
 
 import moderngl
 
-from grader.compile_hints import explain, header_advice, portability_warnings, version_line
 from grader.gpu.context import LinkFailed, compile_stage, link_program, uncached
 from grader.report import Diagnosis
 from grader.scenes.model import Scene
+from grader.source.compile_hints import explain, header_advice, portability_warnings, version_line
 from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
 

@@ -10,8 +10,8 @@ import pytest
 from grader.gl import compile_stage, uncached
 from grader.scene import load_scene
 
-from grader.compile_hints import EXPLANATIONS, explain, header_advice, portability_warnings
 from grader.config import GradeConfig
+from grader.source.compile_hints import EXPLANATIONS, explain, header_advice, portability_warnings
 
 REFERENCE = load_scene("ggsample10").read_shader("reference.vert")
 LAST = "  idiff = kdiff * e;"

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from grader.source_lines import (
+from grader.source.lines import (
     alias_lines,
     assignment_lines,
     call_lines,

@@ -14,17 +14,17 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grader.linear_mistakes import analyze_transfer
-from grader.nonlinear import fit_output_function
-from grader.normal_vector import (
+from grader.diagnosis.linear_mistakes import analyze_transfer
+from grader.diagnosis.nonlinear import fit_output_function
+from grader.diagnosis.normal_vector import (
     Candidate,
     classify_vector,
     explains,
     vector_from_weights,
     vector_per_vertex,
 )
+from grader.diagnosis.transfer import fit_transfer, probe_sh, slide_polynomials, slide_weights, superposition
 from grader.reference import K2, K5, slide_irradiance
-from grader.transfer import fit_transfer, probe_sh, slide_polynomials, slide_weights, superposition
 
 KDIFF = np.array([0.8, 0.8, 0.8])
 Shader = Callable[[np.ndarray, np.ndarray], np.ndarray]

@@ -25,8 +25,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from grader.diagnosis.transfer import slide_polynomials, slide_weights
 from grader.sh.slide import K2, K4
-from grader.transfer import slide_polynomials, slide_weights
 
 Array = NDArray[np.float64]
 

@@ -1,6 +1,6 @@
 """Read a fitted transfer map as the slide would: channels, scale, normal, terms.
 
-`analyze_transfer` turns the 27 × 27 map of `grader.transfer` into findings, in the
+`analyze_transfer` turns the 27 × 27 map of `grader.diagnosis.transfer` into findings, in the
 order a careful instructor would look: are the colour channels kept apart, is it the
 slide's formula times a constant, is it the slide's formula at another vector than
 the unit normal, and else which coefficient drives which term with what weight.
@@ -14,9 +14,9 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from grader.normal_vector import vector_from_weights, weights_for_vector
+from grader.diagnosis.normal_vector import vector_from_weights, weights_for_vector
+from grader.diagnosis.transfer import TERM_TOLERANCE, TransferFit, slide_weights
 from grader.sh.slide import K1, K2, K3, K4, K5
-from grader.transfer import TERM_TOLERANCE, TransferFit, slide_weights
 
 Array = NDArray[np.float64]
 
