@@ -7,10 +7,10 @@ recognise the driver's own text and say it in Japanese.
 from __future__ import annotations
 
 import pytest
-from grader.gl import compile_stage, uncached
-from grader.scene import load_scene
 
 from grader.config import GradeConfig
+from grader.gpu.context import compile_stage, uncached
+from grader.reference.catalog import load_scene
 from grader.source.compile_hints import EXPLANATIONS, explain, header_advice, portability_warnings
 
 REFERENCE = load_scene("ggsample10").read_shader("reference.vert")

@@ -24,7 +24,7 @@ from grader.diagnosis.normal_vector import (
     vector_per_vertex,
 )
 from grader.diagnosis.transfer import fit_transfer, probe_sh, slide_polynomials, slide_weights, superposition
-from grader.reference import K2, K5, slide_irradiance
+from grader.sh.slide import K2, K5, slide_irradiance
 
 KDIFF = np.array([0.8, 0.8, 0.8])
 Shader = Callable[[np.ndarray, np.ndarray], np.ndarray]
