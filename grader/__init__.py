@@ -15,6 +15,7 @@ from grader.errors import EnvMapError, GLUnavailable, GraderError, SceneError, W
 from grader.gpu.context import create_gl_context, gl_info
 from grader.gpu.gbuffer import PixelRenderer
 from grader.isolation.pool import PoolConfig, WorkerPool, failure_report
+from grader.output.images import HEAT_RANGE, heat_colours
 from grader.pipelines.sets import coefficient_sets
 from grader.reference.catalog import load_scene
 from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
@@ -32,6 +33,7 @@ __all__ = [
     "COEFFICIENT_NAMES",
     "DEFAULT_POSITION_TOLERANCE",
     "DEFAULT_TOLERANCE",
+    "HEAT_RANGE",
     "SHADERS_DIR",
     "CoefficientSet",
     "CompileResult",
@@ -67,6 +69,7 @@ __all__ = [
     "failure_report",
     "gl_info",
     "graded_frames",
+    "heat_colours",
     "hidden_sets",
     "load_coefficient_sets",
     "load_scene",

@@ -9,7 +9,7 @@ import math
 import numpy as np
 from markupsafe import Markup, escape
 
-from grader.images import HEAT_RANGE, heat_colours
+from grader import HEAT_RANGE, heat_colours
 
 _WIDTH, _LEFT, _RIGHT, _TOP, _BAR = 640, 28, 612, 26, 22
 
