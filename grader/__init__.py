@@ -11,7 +11,17 @@ from `grader` (and the SH toolkit from `grader.sh`), never from the rooms inside
 
 from grader.config import DEFAULT_POSITION_TOLERANCE, DEFAULT_TOLERANCE, SHADERS_DIR, GradeConfig, Rubric
 from grader.engine import Engine, template_source
-from grader.errors import EnvMapError, GLUnavailable, GraderError, SceneError, WorkerError, WorkerTimeout
+from grader.errors import (
+    EnvMapError,
+    GLUnavailable,
+    GraderError,
+    LinkFailed,
+    RejectedSource,
+    SceneError,
+    SubmissionError,
+    UniformError,
+    WorkerError,
+)
 from grader.gpu.context import create_gl_context, gl_info
 from grader.gpu.gbuffer import PixelRenderer
 from grader.isolation.pool import PoolConfig, WorkerPool, failure_report
@@ -25,9 +35,11 @@ from grader.scenes.coefficients import COEFFICIENT_NAMES, CoefficientSet, hidden
 from grader.scenes.frames import Frame, graded_frames
 from grader.scenes.model import Effect, Environment, Scene
 from grader.sh.coefficient_files import read_coefficient_file
+from grader.sh.envmap import NonFiniteMapError
 from grader.sh.slide import unit_normals
 from grader.source.compile import CompileResult, compile_shader
-from grader.source.decode import RejectedSource, ShaderSource, decode_shader
+from grader.source.decode import ShaderSource, decode_shader
+from grader.text import Text
 
 __all__ = [
     "COEFFICIENT_NAMES",
@@ -49,6 +61,8 @@ __all__ = [
     "GradeOutcome",
     "GradeReport",
     "GraderError",
+    "LinkFailed",
+    "NonFiniteMapError",
     "PixelInputs",
     "PixelRenderer",
     "PoolConfig",
@@ -57,10 +71,12 @@ __all__ = [
     "Scene",
     "SceneError",
     "ShaderSource",
+    "SubmissionError",
+    "Text",
+    "UniformError",
     "VertexInputs",
     "WorkerError",
     "WorkerPool",
-    "WorkerTimeout",
     "coefficient_sets",
     "compile_shader",
     "create_gl_context",

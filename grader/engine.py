@@ -17,9 +17,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.config import GradeConfig
+from grader.errors import RejectedSource, UniformError
 from grader.gpu.context import create_gl_context, gl_info
 from grader.gpu.gbuffer import PixelRenderer
-from grader.gpu.renderer import SceneRenderer, UniformError
+from grader.gpu.renderer import SceneRenderer
 from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
 from grader.pipelines.per_pixel import PixelPipeline
@@ -32,7 +33,8 @@ from grader.scenes.frames import frame_at
 from grader.scenes.mesh import Mesh, scene_mesh
 from grader.scenes.model import Scene
 from grader.source.compile import StrictCheck, compile_shader
-from grader.source.decode import RejectedSource, decode_shader
+from grader.source.decode import decode_shader
+from grader.text import Text
 
 _PREVIEW_CHUNK = 20  # preview frames drawn per atlas
 
@@ -125,12 +127,9 @@ class Engine:
             source = decode_shader(data, max_bytes=config.max_source_bytes)
         except RejectedSource as rejected:
             report.status = "rejected"
-            m = rejected.message
-            report.diagnoses.append(Diagnosis("rejected", "error", m.en, m.ja, line=m.line))
+            report.diagnoses.append(Diagnosis.of("rejected", "error", rejected.message))
             return GradeOutcome(report)
-        report.diagnoses += [
-            Diagnosis("source_warning", "warning", w.en, w.ja, line=w.line) for w in source.warnings
-        ]
+        report.diagnoses += [Diagnosis.of("source_warning", "warning", w) for w in source.warnings]
         scene = load_scene(config.scene)
         timer("decode")
         strict = StrictCheck(source, scene.student_stage) if config.strict_compiler else None
@@ -166,21 +165,20 @@ class Engine:
 
 
 def _internal_error(exc: Exception) -> Diagnosis:
-    return Diagnosis(
-        "internal_error", "error",
+    said = Text(
         "The grader failed on this submission. This is not your mistake: tell "
         f"your instructor. ({type(exc).__name__}: {exc})",
         "採点プログラムがこの提出で失敗しました。あなたの誤りではありません。"
         f"教員に知らせてください。({type(exc).__name__}: {exc})",
-        detail={"traceback": traceback.format_exc(limit=8)},
-    )  # fmt: skip
+    )
+    return Diagnosis.of("internal_error", "error", said, detail={"traceback": traceback.format_exc(limit=8)})
 
 
 def _uniform_mismatch(exc: UniformError) -> Diagnosis:
-    return Diagnosis(
-        "link_error", "error",
+    said = Text(
         f"A uniform does not have the type the program feeds ({exc}). Keep the "
         "template's declarations: mat4 mw, mc, mg and vec3 sh[10].",
         f"uniform の型がプログラムの与えるものと違います ({exc})。テンプレートの宣言 "
         "(mat4 mw, mc, mg と vec3 sh[10]) のままにしてください。",
-    )  # fmt: skip
+    )
+    return Diagnosis.of("link_error", "error", said)

@@ -1,20 +1,41 @@
-"""What a grading run returns: plain dataclasses with `to_dict()`.
+"""What a grading run returns: one typed schema for the engine's `--json`, the stored
+report and the service's responses.
 
 Every run ends in a `GradeReport`, whatever went wrong: a compile error, a runaway
 shader and a crash of the engine itself are statuses with messages, never exceptions
-that would take a batch down with them.
+that would take a batch down with them.  The report states what a reader would
+otherwise restate: the tolerances it was judged by, each rubric part's points, and
+the names of the pictures it can show.
+
+The types are dataclasses; `REPORT_SCHEMA` (a pydantic TypeAdapter) validates a stored
+report back into them, dumps them, and gives the JSON schema a web framework shows.
+The JSON field names are those of the first stored reports: add fields, never rename.
 """
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
-from typing import Any, Literal
+from dataclasses import dataclass, field
+from typing import Annotated, Any, Literal
+
+from pydantic import PlainSerializer, TypeAdapter
+
+from grader.text import Text
 
 Status = Literal["graded", "compile_error", "link_error", "rejected", "timeout", "internal_error"]
 Severity = Literal["error", "warning", "info"]
-STATUSES: tuple[Status, ...] = (
-    "graded", "compile_error", "link_error", "rejected", "timeout", "internal_error",
-)  # fmt: skip
+RubricPartName = Literal["course_sets", "hidden_sets", "positions"]
+PictureKind = Literal["student", "reference", "difference"]
+PICTURE_KINDS: tuple[PictureKind, ...] = ("student", "reference", "difference")
+
+# Timings are shown, never computed with: a microsecond is precision enough.
+Milliseconds = Annotated[
+    dict[str, float], PlainSerializer(lambda timings: {k: round(v, 3) for k, v in timings.items()})
+]
+
+
+def picture_name(kind: PictureKind, frame: int) -> str:
+    """The name of frame `frame`'s picture of one kind, e.g. ``difference-3``."""
+    return f"{kind}-{frame}"
 
 
 @dataclass(frozen=True)
@@ -29,8 +50,25 @@ class Diagnosis:
     # Every line of the student's file the diagnosis points at, `line` first.
     lines: tuple[int, ...] = ()
 
+    @classmethod
+    def of(
+        cls,
+        code: str,
+        severity: Severity,
+        text: Text,
+        *,
+        column: int | None = None,
+        detail: dict[str, Any] | None = None,
+    ) -> Diagnosis:
+        """A diagnosis saying `text` (on its line, if it has one)."""
+        return cls(code, severity, text.en, text.ja, line=text.line, column=column, detail=detail or {})
+
+    @property
+    def text(self) -> Text:
+        return Text(self.message, self.message_ja, self.line)
+
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        return DIAGNOSIS_SCHEMA.dump_python(self)
 
 
 @dataclass(frozen=True)
@@ -49,7 +87,19 @@ class FrameResult:
     image_max_abs_error: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        return FRAME_SCHEMA.dump_python(self)
+
+
+@dataclass(frozen=True)
+class RubricPart:
+    """One part of the score: its weight, its frames, and the points it earned of 100."""
+
+    part: RubricPartName
+    weight: float
+    frames: int  # frames the part judges (positions: 1, all frames at once)
+    passed: int
+    points: float  # earned, on the report's 100-point scale
+    max_points: float
 
 
 @dataclass
@@ -65,29 +115,35 @@ class GradeReport:
     compiler_log: str = ""
     source_sha256: str = ""
     images: list[str] = field(default_factory=list)  # names of the PNGs produced
-    timings_ms: dict[str, float] = field(default_factory=dict)
+    timings_ms: Milliseconds = field(default_factory=dict)
     engine: dict[str, Any] = field(default_factory=dict)
+    # The colour tolerance the frames were judged by (a scene may set its own) and the
+    # gl_Position tolerance; None where the report judged nothing.
+    tolerance: float | None = None
+    position_tolerance: float | None = None
+    rubric: list[RubricPart] = field(default_factory=list)
+    # Every picture this grade can show, drawn now (`images`) or on demand: three per
+    # course frame of a graded report, none of a hidden set's frames.
+    pictures: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
-        return {
-            "file": self.file,
-            "status": self.status,
-            "passed": self.passed,
-            "score": self.score,
-            "max_score": self.max_score,
-            "scene": self.scene,
-            "diagnoses": [d.to_dict() for d in self.diagnoses],
-            "frames": [f.to_dict() for f in self.frames],
-            "compiler_log": self.compiler_log,
-            "source_sha256": self.source_sha256,
-            "images": list(self.images),
-            "timings_ms": {k: round(v, 3) for k, v in self.timings_ms.items()},
-            "engine": dict(self.engine),
-        }
+        return REPORT_SCHEMA.dump_python(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> GradeReport:
+        """A stored report (any version since the first) as the typed report."""
+        return REPORT_SCHEMA.validate_python(data)
 
     @property
     def codes(self) -> list[str]:
         return [d.code for d in self.diagnoses]
+
+
+def course_pictures(frames: list[FrameResult]) -> list[str]:
+    """The pictures of a graded report's course frames, sorted as `images` is."""
+    return sorted(
+        picture_name(kind, k) for k, frame in enumerate(frames) if not frame.hidden for kind in PICTURE_KINDS
+    )
 
 
 @dataclass
@@ -96,3 +152,8 @@ class GradeOutcome:
 
     report: GradeReport
     images: dict[str, bytes] = field(default_factory=dict)
+
+
+DIAGNOSIS_SCHEMA: TypeAdapter[Diagnosis] = TypeAdapter(Diagnosis)
+FRAME_SCHEMA: TypeAdapter[FrameResult] = TypeAdapter(FrameResult)
+REPORT_SCHEMA: TypeAdapter[GradeReport] = TypeAdapter(GradeReport)

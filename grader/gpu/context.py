@@ -18,7 +18,7 @@ from typing import Any
 
 import moderngl
 
-from grader.errors import GLUnavailable
+from grader.errors import GLUnavailable, LinkFailed
 
 _STAGES = {"vertex": 0x8B31, "fragment": 0x8B30}
 _COMPILE_STATUS = 0x8B81
@@ -99,12 +99,6 @@ def compile_stage(stage: str, source: str) -> StageLog:
         return StageLog(bool(status.value), buffer.value.decode("utf-8", errors="replace"))
     finally:
         gl.glDeleteShader(shader)
-
-
-class LinkFailed(Exception):
-    def __init__(self, log: str) -> None:
-        super().__init__(log)
-        self.log = log
 
 
 def link_program(

@@ -18,6 +18,7 @@ import moderngl
 import numpy as np
 from numpy.typing import NDArray
 
+from grader.errors import UniformError
 from grader.gpu.textures import TEXTURE_ROLES, SceneTextures
 from grader.scenes.frames import Frame
 from grader.scenes.mesh import Mesh
@@ -52,10 +53,6 @@ class ProgramArrays:
     def release(self) -> None:
         self.points.release()
         self.triangles.release()
-
-
-class UniformError(Exception):
-    """A uniform's type does not match what the scene feeds (e.g. `vec4 sh[10]`)."""
 
 
 @dataclass

@@ -26,6 +26,7 @@ from typing import Any
 from grader.config import GradeConfig
 from grader.errors import WorkerError
 from grader.report import Diagnosis, GradeOutcome, GradeReport
+from grader.text import Text
 
 _READY_TIMEOUT_S = 60.0
 
@@ -108,27 +109,25 @@ def failure_report(
 
 
 def _timeout_diagnosis(limit: float) -> Diagnosis:
-    return Diagnosis(
-        "timeout", "error",
+    said = Text(
         f"Grading stopped after {limit:g} seconds: the shader runs too long. Look for a loop "
         "that never ends or runs far more often than needed; the expected shader needs no loop.",
         f"{limit:g} 秒で採点を打ち切りました。シェーダの実行に時間がかかりすぎます。"
         "終わらないループや必要以上に回るループがないか確認してください。"
         "正解のシェーダにループは要りません。",
-        detail={"limit_s": limit},
-    )  # fmt: skip
+    )
+    return Diagnosis.of("timeout", "error", said, detail={"limit_s": limit})
 
 
 def _crash_diagnosis(exitcode: int | None) -> Diagnosis:
-    return Diagnosis(
-        "internal_error", "error",
+    said = Text(
         "The graphics driver stopped while running this shader (it crashed or ran out of "
         "memory). Simplify the shader; if it is the expected formula, tell your instructor.",
         "このシェーダの実行中にグラフィックスドライバが停止しました（クラッシュまたは"
         "メモリ不足）。シェーダを簡単にしてください。式が正しいのに起きる場合は教員に"
         "知らせてください。",
-        detail={"exitcode": exitcode},
-    )  # fmt: skip
+    )
+    return Diagnosis.of("internal_error", "error", said, detail={"exitcode": exitcode})
 
 
 class WorkerPool:

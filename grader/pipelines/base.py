@@ -22,8 +22,8 @@ from numpy.typing import NDArray
 from grader.config import GradeConfig
 from grader.gpu.renderer import ProgramArrays, SceneRenderer
 from grader.output.images import channel_max, difference_map, encode_png, to_display
-from grader.pipelines.scoring import rubric_score, submission_passed
-from grader.report import FrameResult, GradeOutcome, GradeReport
+from grader.pipelines.scoring import rubric_parts, rubric_score, submission_passed
+from grader.report import FrameResult, GradeOutcome, GradeReport, course_pictures, picture_name
 from grader.scenes.coefficients import CoefficientSet
 from grader.scenes.model import Scene
 
@@ -99,15 +99,20 @@ class ReferenceCache(Generic[T]):
         self._entries.clear()
 
 
-def record_verdict(run: GradeRun, results: list[FrameResult], positions_graded: bool = True) -> None:
-    """The frames, the pass rule and the rubric's score, written into the report."""
+def record_verdict(
+    run: GradeRun, results: list[FrameResult], tolerance: float, positions_graded: bool = True
+) -> None:
+    """The frames, the tolerances they were judged by, the pass rule and the rubric's
+    parts and score, written into the report."""
     config, report = run.config, run.report
     report.frames = results
+    report.tolerance = tolerance
+    report.position_tolerance = config.position_tolerance if positions_graded else None
     report.passed = submission_passed(results, config.position_tolerance)
-    report.score = rubric_score(
-        results, config.rubric, config.position_tolerance, positions_graded=positions_graded
-    )
+    report.rubric = rubric_parts(results, config.rubric, config.position_tolerance, positions_graded)
+    report.score = rubric_score(report.rubric)
     report.status = "graded"
+    report.pictures = course_pictures(results)
 
 
 def largest_finite(error: NDArray[np.float32]) -> float | None:
@@ -120,9 +125,9 @@ def frame_pictures(
 ) -> dict[str, bytes]:
     """Frame k's three pictures, by the names a report lists."""
     return {
-        f"student-{k}": encode_png(to_display(student)),
-        f"reference-{k}": reference_png,
-        f"difference-{k}": encode_png(difference_map(error, tolerance)),
+        picture_name("student", k): encode_png(to_display(student)),
+        picture_name("reference", k): reference_png,
+        picture_name("difference", k): encode_png(difference_map(error, tolerance)),
     }
 
 

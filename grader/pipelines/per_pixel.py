@@ -88,7 +88,7 @@ class PixelPipeline:
         results = [
             score_pixels(f, outputs[k], expected.reference[k], tolerance) for k, f in enumerate(frames)
         ]
-        record_verdict(run, results, positions_graded=False)
+        record_verdict(run, results, tolerance, positions_graded=False)
         run.timer("scoring")
         if config.diagnose:
             first = gbuffer[0].mask

@@ -72,7 +72,7 @@ class VertexPipeline:
         results = score_frames(
             frames, captured.outputs, captured.positions, expected.colours, expected.clip, config
         )
-        record_verdict(run, results)
+        record_verdict(run, results, config.tolerance)
         run.timer("scoring")
         if config.diagnose:
             evidence = vertex_evidence(

@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.config import GradeConfig, Rubric
-from grader.report import FrameResult
+from grader.report import FrameResult, RubricPart, RubricPartName
 from grader.scenes.frames import Frame
 
 
@@ -121,9 +121,9 @@ def submission_passed(frames: list[FrameResult], position_tolerance: float) -> b
     return bool(frames) and all(f.passed and f.position_error <= position_tolerance for f in frames)
 
 
-def rubric_score(
+def rubric_parts(
     frames: list[FrameResult], rubric: Rubric, position_tolerance: float, positions_graded: bool = True
-) -> float:
+) -> list[RubricPart]:
     """Each part's weight times the fraction of its frames that pass, scaled to 100.
 
     Parts: the course sets, the hidden sets, and gl_Position left as `mc * pv` (all or
@@ -135,13 +135,29 @@ def rubric_score(
     positions = [all(f.position_error <= position_tolerance for f in frames)] if frames else []
     if not positions_graded:
         positions = []
-    earned = possible = 0.0
-    for weight, outcomes in (
-        (rubric.course_sets, course),
-        (rubric.hidden_sets, hidden),
-        (rubric.positions, positions),
-    ):
-        if outcomes and weight > 0:
-            earned += weight * sum(outcomes) / len(outcomes)
-            possible += weight
-    return round(100.0 * earned / possible, 2) if possible else 0.0
+    judged: list[tuple[RubricPartName, float, list[bool]]] = [
+        ("course_sets", rubric.course_sets, course),
+        ("hidden_sets", rubric.hidden_sets, hidden),
+        ("positions", rubric.positions, positions),
+    ]
+    counted = [(name, weight, outcomes) for name, weight, outcomes in judged if outcomes and weight > 0]
+    possible = sum(weight for _name, weight, _outcomes in counted)
+    return [
+        RubricPart(
+            part=name,
+            weight=weight,
+            frames=len(outcomes),
+            passed=sum(outcomes),
+            points=100.0 * weight * sum(outcomes) / len(outcomes) / possible,
+            max_points=100.0 * weight / possible,
+        )
+        for name, weight, outcomes in counted
+    ]
+
+
+def rubric_score(parts: list[RubricPart]) -> float:
+    """The parts' points added up, to two decimals (0 when no part counts)."""
+    if not parts:
+        return 0.0
+    earned = sum(p.weight * p.passed / p.frames for p in parts)
+    return round(100.0 * earned / sum(p.weight for p in parts), 2)

@@ -13,7 +13,8 @@ from dataclasses import dataclass, field, replace
 
 import moderngl
 
-from grader.gpu.context import LinkFailed, compile_stage, link_program, uncached
+from grader.errors import LinkFailed
+from grader.gpu.context import compile_stage, link_program, uncached
 from grader.report import Diagnosis
 from grader.scenes.model import Scene
 from grader.source.compile_hints import explain, header_advice, portability_warnings, version_line

@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from grader.messages import Message
+from grader.text import Text
 
 
 @dataclass(frozen=True)
@@ -258,12 +258,12 @@ def version_line(text: str) -> VersionLine:
     return VersionLine(int(match.group(1)), match.group(2) or "", text[: match.start()].count("\n") + 1)
 
 
-def header_advice(text: str, fixed_version: int = 410) -> Message | None:
+def header_advice(text: str, fixed_version: int = 410) -> Text | None:
     """Why a shader with this header fails to compile or link, and what to write."""
     version = version_line(text)
     keep = f"#version {fixed_version} core"
     if version.number is None:
-        return Message(
+        return Text(
             f"The file has no '#version' line, so the compiler reads it as GLSL 1.10, which has no "
             f"'layout', 'in' or 'out': that is what the errors below say. Put '{keep}' on the first line.",
             f"'#version' の行がないため、コンパイラは GLSL 1.10 として読みます。1.10 には 'layout'、"
@@ -271,7 +271,7 @@ def header_advice(text: str, fixed_version: int = 410) -> Message | None:
         )
     if version.es:
         header = f"#version {version.number}{' es' if version.profile == 'es' else ''}"
-        return Message(
+        return Text(
             f"Line {version.line}: '{header}' is OpenGL ES / WebGL GLSL; the course program and its fixed "
             f"fragment shader use desktop OpenGL, and the two kinds cannot be linked together. Write "
             f"'{keep}' (a 'precision' line may stay: desktop GLSL ignores it).",
@@ -281,7 +281,7 @@ def header_advice(text: str, fixed_version: int = 410) -> Message | None:
             line=version.line,
         )
     if version.number != fixed_version and not MACOS_MIN_VERSION <= version.number <= 450:
-        return Message(
+        return Text(
             f"Line {version.line}: your shader declares #version {version.number}, the fixed fragment "
             f"shader #version {fixed_version} core; features of the template (layout, in, out) need the "
             f"template's version. Keep '{keep}'.",
@@ -303,21 +303,21 @@ _REMOVED = re.compile(
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
 
 
-def portability_warnings(text: str) -> list[Message]:
+def portability_warnings(text: str) -> list[Text]:
     """What compiles here but not under macOS's OpenGL 4.1 core profile."""
-    found: list[Message] = []
+    found: list[Text] = []
     version = version_line(text)
     keep = "Keep '#version 410 core'."
     keep_ja = "'#version 410 core' のままにしてください。"
     if version.number is None:
-        found.append(Message(
+        found.append(Text(
             "The file has no '#version' line: it is GLSL 1.10, which macOS's core profile (GLSL 1.50 "
             f"to 4.10) does not compile. {keep}",
             f"'#version' の行がありません。GLSL 1.10 になり、macOS のコアプロファイル (GLSL 1.50〜4.10) "
             f"ではコンパイルできません。{keep_ja}",
         ))  # fmt: skip
     elif not version.es and not MACOS_MIN_VERSION <= version.number <= MACOS_MAX_VERSION:
-        found.append(Message(
+        found.append(Text(
             f"Line {version.line}: #version {version.number} is accepted here, but macOS's core profile "
             f"compiles only #version 150 to 410: the course program would not run there. {keep}",
             f"{version.line} 行目: #version {version.number} はここでは通りますが、"
@@ -336,7 +336,7 @@ def portability_warnings(text: str) -> list[Message]:
     return found
 
 
-def _removed_word(word: str, line: int) -> Message:
+def _removed_word(word: str, line: int) -> Text:
     instead, instead_ja = {
         "attribute": ("'layout (location = N) in'", "'layout (location = N) in'"),
         "varying": ("'out'", "'out'"),
@@ -346,7 +346,7 @@ def _removed_word(word: str, line: int) -> Message:
         "textureCube": ("texture()", "texture()"),
     }.get(word, ("the template's uniforms (mw, mc, mg) and inputs (pv, nv)",
                  "テンプレートの uniform (mw, mc, mg) と入力 (pv, nv)"))  # fmt: skip
-    return Message(
+    return Text(
         f"Line {line}: '{word}' belongs to old or compatibility GLSL; Mesa accepts it here, but macOS's "
         f"core profile rejects it. Use {instead}.",
         f"{line} 行目: '{word}' は古い GLSL（互換プロファイル）のものです。ここでは通りますが、macOS の"

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from grader.messages import Message
+from grader.errors import RejectedSource
+from grader.text import Text
 
 _BOM = b"\xef\xbb\xbf"
 _ALLOWED_CONTROLS = {"\t", "\n", "\r", "\f", "\v"}
@@ -21,7 +22,7 @@ class ShaderSource:
 
     text: str  # as the student wrote it, line ends normalised to "\n"
     encoding: str
-    warnings: tuple[Message, ...] = field(default=())
+    warnings: tuple[Text, ...] = field(default=())
 
     @property
     def lines(self) -> list[str]:
@@ -37,30 +38,22 @@ class ShaderSource:
         return _asciify_comments(self.text)
 
 
-class RejectedSource(ValueError):
-    """The upload is not a shader we can grade; `message` says why, in both languages."""
-
-    def __init__(self, message: Message) -> None:
-        super().__init__(message.en)
-        self.message = message
-
-
 def decode_shader(data: bytes, *, max_bytes: int) -> ShaderSource:
     """Decode uploaded bytes or raise `RejectedSource` with a message for the student."""
     if len(data) > max_bytes:
         raise RejectedSource(
-            Message(
+            Text(
                 f"The file is {len(data)} bytes; the limit is {max_bytes} bytes. "
                 "Upload only your vertex shader source.",
                 f"ファイルが {len(data)} バイトあります。上限は {max_bytes} バイトです。"
                 "頂点シェーダのソースだけをアップロードしてください。",
             )
         )
-    warnings: list[Message] = []
+    warnings: list[Text] = []
     if data.startswith(_BOM):
         data = data[len(_BOM) :]
         warnings.append(
-            Message(
+            Text(
                 "The file starts with a UTF-8 byte-order mark (BOM). Mesa's compiler rejects it "
                 "with 'unexpected HASH_TOKEN' at line 1; it was removed for grading. "
                 "Save the file as UTF-8 without BOM.",
@@ -72,7 +65,7 @@ def decode_shader(data: bytes, *, max_bytes: int) -> ShaderSource:
         )
     if b"\x00" in data:
         raise RejectedSource(
-            Message(
+            Text(
                 "The file contains NUL bytes: it is not a text file. Upload the .vert source file.",
                 "ファイルに NUL バイトが含まれています。テキストファイルではありません。"
                 ".vert のソースファイルをアップロードしてください。",
@@ -84,7 +77,7 @@ def decode_shader(data: bytes, *, max_bytes: int) -> ShaderSource:
     if bad is not None:
         line, char = bad
         raise RejectedSource(
-            Message(
+            Text(
                 f"Line {line} contains the control character U+{ord(char):04X}: "
                 "this does not look like a text file.",
                 f"{line} 行目に制御文字 U+{ord(char):04X} があります。テキストファイルではないようです。",
@@ -93,7 +86,7 @@ def decode_shader(data: bytes, *, max_bytes: int) -> ShaderSource:
         )
     if not text.strip():
         raise RejectedSource(
-            Message(
+            Text(
                 "The file is empty. Upload your ggsample10.vert with its source code.",
                 "ファイルが空です。ソースコードの入った ggsample10.vert をアップロードしてください。",
             )
@@ -108,7 +101,7 @@ def _decode_text(data: bytes) -> tuple[str, str]:
         except UnicodeDecodeError:
             continue
     raise RejectedSource(
-        Message(
+        Text(
             "The file is neither UTF-8 nor Shift_JIS text. Save it as UTF-8 and upload again.",
             "ファイルが UTF-8 でも Shift_JIS でもありません。UTF-8 で保存してアップロードし直してください。",
         )

@@ -7,7 +7,8 @@ from pathlib import Path
 import pytest
 
 from grader.config import GradeConfig
-from grader.source.decode import RejectedSource, decode_shader
+from grader.errors import RejectedSource
+from grader.source.decode import decode_shader
 
 CORPUS = Path(__file__).parent / "corpus"
 CONFIG = GradeConfig(images=False, strict_compiler=False)

@@ -2,7 +2,8 @@ from __future__ import annotations
 
 import pytest
 
-from grader.source.decode import RejectedSource, decode_shader, non_ascii_outside_comments
+from grader.errors import RejectedSource
+from grader.source.decode import decode_shader, non_ascii_outside_comments
 
 
 def test_crlf_and_lone_cr_become_newlines_without_losing_lines() -> None:

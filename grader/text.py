@@ -1,0 +1,23 @@
+"""Bilingual text: every message a student or instructor may read, in English and Japanese.
+
+The two languages travel together as one value and a page picks the one it shows.
+The engine's diagnoses, its rejections and the app's own errors (archives,
+worksheets) all speak through `Text`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Text:
+    """One message in both languages; `line` pins it to a line of the student's file."""
+
+    en: str
+    ja: str
+    line: int | None = None
+
+    def __add__(self, more: Text) -> Text:
+        """Both languages extended (a hint after a message); the first text's line stays."""
+        return Text(self.en + more.en, self.ja + more.ja, self.line)

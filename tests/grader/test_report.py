@@ -1,0 +1,104 @@
+"""The typed report: one schema, the field names of the first stored reports, and what a
+reader would otherwise restate (tolerances, rubric points, picture names)."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+import pytest
+
+from grader import GradeConfig, GradeReport, Rubric
+from grader.engine import Engine
+from grader.report import REPORT_SCHEMA, course_pictures
+
+ROOT_FIELDS = {
+    "file", "status", "passed", "score", "max_score", "scene", "diagnoses", "frames",
+    "compiler_log", "source_sha256", "images", "timings_ms", "engine",
+}  # fmt: skip
+FRAME_FIELDS = {
+    "set", "set_index", "hidden", "angle", "max_abs_error", "max_abs_error_rgb", "rms_error",
+    "rms_error_rgb", "non_finite", "position_error", "passed", "image_max_abs_error",
+}  # fmt: skip
+DIAGNOSIS_FIELDS = {"code", "severity", "message", "message_ja", "line", "column", "detail"}
+
+
+def _reference(engine: Engine, config: GradeConfig) -> GradeReport:
+    from grader import load_scene
+
+    scene = load_scene(config.scene)
+    source = scene.read_shader(scene.reference_shader).encode()
+    return engine.grade(source, "reference.vert", config).report
+
+
+@pytest.fixture(scope="module")
+def graded(engine: Engine) -> GradeReport:
+    return _reference(engine, GradeConfig(images=False, hidden_sets=2))
+
+
+def test_stored_field_names_stay(graded: GradeReport) -> None:
+    data = graded.to_dict()
+    assert set(data) >= ROOT_FIELDS
+    assert set(data["frames"][0]) >= FRAME_FIELDS
+    assert all(set(d) >= DIAGNOSIS_FIELDS for d in data["diagnoses"])
+
+
+def test_a_stored_report_reads_back_as_the_same_report(graded: GradeReport) -> None:
+    stored = json.loads(json.dumps(graded.to_dict()))
+    again = GradeReport.from_dict(stored)
+    assert json.loads(json.dumps(again.to_dict())) == stored
+
+
+def test_a_first_version_report_without_the_new_fields_still_reads() -> None:
+    old = {"file": "a.vert", "status": "compile_error", "diagnoses": [
+        {"code": "compile_error", "severity": "error", "message": "m", "message_ja": "j",
+         "line": 3, "column": None, "detail": {}}]}  # fmt: skip
+    report = GradeReport.from_dict(old)
+    assert report.codes == ["compile_error"] and report.rubric == [] and report.pictures == []
+
+
+def test_the_schema_lists_every_field_for_a_web_framework() -> None:
+    schema = REPORT_SCHEMA.json_schema()
+    assert ROOT_FIELDS | {"tolerance", "position_tolerance", "rubric", "pictures"} <= set(
+        schema["properties"]
+    )
+
+
+def test_the_report_states_its_tolerances_rubric_and_pictures(graded: GradeReport) -> None:
+    assert graded.tolerance == GradeConfig().tolerance
+    assert graded.position_tolerance == GradeConfig().position_tolerance
+    assert [p.part for p in graded.rubric] == ["course_sets", "hidden_sets", "positions"]
+    assert sum(p.points for p in graded.rubric) == pytest.approx(graded.score) == 100.0
+    assert sum(p.max_points for p in graded.rubric) == pytest.approx(100.0)
+    course = [k for k, f in enumerate(graded.frames) if not f.hidden]
+    assert graded.pictures == course_pictures(graded.frames) and len(graded.pictures) == 3 * len(course)
+    assert not any(
+        f"-{k}" in name for name in graded.pictures for k, f in enumerate(graded.frames) if f.hidden
+    )
+
+
+def test_pictures_drawn_are_the_pictures_listed(engine: Engine) -> None:
+    report = _reference(engine, GradeConfig(hidden_sets=1))
+    assert report.images == report.pictures
+
+
+def test_rubric_points_follow_the_weights(engine: Engine) -> None:
+    config = GradeConfig(
+        images=False, hidden_sets=0, rubric=Rubric(course_sets=30, hidden_sets=50, positions=10)
+    )
+    report = _reference(engine, config)
+    assert [p.part for p in report.rubric] == ["course_sets", "positions"]  # no hidden frames: no part
+    assert [round(p.max_points, 6) for p in report.rubric] == [
+        round(100 * 30 / 40, 6),
+        round(100 * 10 / 40, 6),
+    ]
+
+
+def test_a_per_pixel_scene_states_its_own_tolerance_and_no_positions(engine: Engine) -> None:
+    from grader import load_scene
+
+    pixel = next(n for n in ("irradiance-reflection",) if load_scene(n).grading == "per_pixel")
+    report = _reference(engine, replace(GradeConfig(images=False), scene=pixel))
+    assert report.status == "graded" and report.tolerance == load_scene(pixel).tolerance
+    assert report.position_tolerance is None
+    assert "positions" not in [p.part for p in report.rubric]
