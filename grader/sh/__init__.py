@@ -1,12 +1,15 @@
-"""Reference spherical-harmonics toolkit: basis, environment maps, projection, irradiance.
+"""Reference spherical-harmonics toolkit: basis, light probes, projection, irradiance.
 
 Pure numpy, float64.  `basis` holds the real SH of any order in the assignment's
-convention and the clamped-cosine coefficients A_l; `envmap` reads and makes
-equirectangular maps (and fixes their orientation relative to the course's frame);
-`project` turns a map into coefficients; `irradiance` evaluates E(n) from coefficients
-and, as ground truth, by integrating the map directly.  `accuracy` and `project_env`
-are the command-line tools built on them.  File reading needs the optional 'sh' extra
-(imageio with its OpenCV plugin for .hdr, OpenEXR for .exr, matplotlib for plots).
+convention and the clamped-cosine coefficients A_l; `envmap` makes lat-long maps and
+fixes the course's frame; `layouts` (with `angular`, `cubemaps`) says where every pixel
+of a lat-long, angular, cross or strip probe looks and the exact solid angle it covers;
+`mapfiles` (with `rgbe`) reads .hdr/.exr/.pfm probes; `project` turns a map into
+coefficients and `projection_job` does it in a child process under time and memory
+limits; `irradiance` evaluates E(n) from coefficients and, as ground truth, by
+integrating the map directly.  `accuracy` and `project_env` are the command-line tools
+built on them.  File reading needs the optional 'sh' extra (OpenCV for .pfm and for
+writing run-length .hdr, OpenEXR for .exr, matplotlib for plots).
 """
 
 from grader.sh.basis import (
@@ -17,17 +20,23 @@ from grader.sh.basis import (
     sh_count,
     sh_index,
 )
-from grader.sh.envmap import EnvMap, EnvMapError, NonFiniteMapError, read_envmap
+from grader.sh.envmap import EnvMap, EnvMapError, NonFiniteMapError
 from grader.sh.irradiance import direct_irradiance, irradiance_minimum, sh_irradiance
+from grader.sh.layouts import LAYOUT_CHOICES, LAYOUT_HELP
+from grader.sh.mapfiles import MAP_SUFFIXES, map_suffix, read_envmap, write_envmap
 from grader.sh.project import project
 
 __all__ = [
+    "LAYOUT_CHOICES",
+    "LAYOUT_HELP",
+    "MAP_SUFFIXES",
     "EnvMap",
     "EnvMapError",
     "NonFiniteMapError",
     "clamped_cosine_coefficients",
     "direct_irradiance",
     "irradiance_minimum",
+    "map_suffix",
     "normalize_directions",
     "project",
     "read_envmap",
@@ -36,4 +45,5 @@ __all__ = [
     "sh_count",
     "sh_index",
     "sh_irradiance",
+    "write_envmap",
 ]

@@ -1,4 +1,7 @@
-"""Equirectangular (latitude-longitude) environment maps: files, procedural maps, checks.
+"""Environment maps: the lat-long frame, procedural maps, bad-pixel checks.
+
+Files are read and written by mapfiles.py; other layouts (angular, crosses, strips)
+are described in layouts.py, in this same frame.
 
 Orientation, in the frame of the course's coefficients (the frame of the eye-space
 normals the shader uses, right-handed, +y up):
@@ -16,8 +19,9 @@ as projected by Ramamoorthi's prefilter.c, whose angular maps put +z at the cent
 the image, +x to its right and +y at its top.  A lat-long map of the same probe with the
 same centre and the same left and right (what HDRShop's conversion writes) therefore
 projects to coefficients in the course's frame.  OpenEXR's own ENVMAP_LATLONG attribute
-describes the mirror image (its +x is at a quarter of the width); `EnvMap.mirrored()`
-converts a map made for that convention.
+describes the mirror image (its +x is at a quarter of the width): a file that carries
+that tag is read in OpenEXR's frame automatically (layouts.py, `openexr-latlong`), and
+`EnvMap.mirrored()` converts an untagged map made for that convention.
 
 Pixels are linear radiance, three channels.  NaN and infinite pixels are never averaged
 away: `inspect_pixels` counts them and names the first, `require_finite` raises
@@ -30,8 +34,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -77,11 +79,13 @@ class NonFiniteMapError(EnvMapError):
 
 @dataclass(frozen=True, eq=False)
 class EnvMap:
-    """An equirectangular map: `pixels` is (H, W, 3) linear radiance, row 0 at the top."""
+    """A map: `pixels` is (H, W, 3) linear radiance, row 0 at the top, in `layout`
+    (equirectangular unless a reader says otherwise; grader/sh/layouts.py)."""
 
     pixels: NDArray[np.floating]
     name: str = "map"
     meta: dict[str, str] = field(default_factory=dict)
+    layout: str = "latlong"  # one of layouts.LAYOUTS: where each pixel looks
 
     def __post_init__(self) -> None:
         p = self.pixels
@@ -100,7 +104,14 @@ class EnvMap:
 
     def mirrored(self) -> EnvMap:
         """The map flipped left-right: converts between this module's and OpenEXR's
-        lat-long conventions (column j ↔ W-1-j maps λ to -λ, i.e. x to -x)."""
+        lat-long conventions (column j ↔ W-1-j maps λ to -λ, i.e. x to -x).  Only for
+        lat-long maps: other layouts, and EXRs whose envmap tag fixed their frame, are
+        already in the course's frame."""
+        if self.layout != "latlong":
+            raise EnvMapError(
+                f"{self.name}: mirroring is for plain lat-long maps; this map is read as "
+                f"{self.layout}, whose frame is already the course's"
+            )
         return EnvMap(self.pixels[:, ::-1].copy(), f"{self.name} (mirrored)", dict(self.meta))
 
 
@@ -196,93 +207,6 @@ def direction_to_pixel(
     row = np.clip(np.floor(theta / np.pi * height), 0, height - 1).astype(np.int64)
     col = np.floor((lam / (2.0 * np.pi) + 0.5) * width).astype(np.int64) % width
     return row, col
-
-
-# --- files -----------------------------------------------------------------------------
-
-
-def _read_hdr(path: Path) -> NDArray[np.float32]:
-    # imageio has no Radiance reader of its own: its OpenCV plugin decodes RGBE (RLE or
-    # flat) with OpenCV's codec.  IMREAD_UNCHANGED (-1) keeps float32; the default
-    # flags would tone-map to uint8.  The plugin returns RGB order.
-    import imageio.v3 as iio
-
-    data = iio.imread(path, plugin="opencv", flags=-1)
-    return np.asarray(data, dtype=np.float32)
-
-
-def _openexr() -> Any:
-    """The OpenEXR module (imported late: it is an optional dependency without stubs)."""
-    import OpenEXR  # type: ignore[import-not-found]
-
-    return OpenEXR
-
-
-def _read_exr(path: Path) -> NDArray[np.float32]:
-    OpenEXR = _openexr()
-    with OpenEXR.File(str(path), separate_channels=True) as exr:
-        channels = exr.channels()
-        if all(name in channels for name in "RGB"):
-            planes = [channels[name].pixels for name in "RGB"]
-        elif "Y" in channels:
-            planes = [channels["Y"].pixels] * 3
-        else:
-            raise EnvMapError(f"{path.name}: no R, G, B (or Y) channels in {sorted(channels)}")
-        envmap_kind = exr.header().get("envmap")
-    if envmap_kind is not None and "LATLONG" not in str(envmap_kind).upper():
-        raise EnvMapError(f"{path.name}: the file says it is a {envmap_kind} map, not lat-long")
-    return np.stack([np.asarray(p, dtype=np.float32) for p in planes], axis=-1)
-
-
-def read_envmap(path: str | Path, *, require_latlong: bool = True) -> EnvMap:
-    """Read a Radiance .hdr/.pic or OpenEXR .exr equirectangular map as float32 RGB.
-
-    With `require_latlong`, a map that is not twice as wide as high is refused: it is
-    almost certainly an angular (mirror-ball) map or a cube cross, which read as a
-    lat-long map would give wrong coefficients without any error.
-    The Radiance EXPOSURE header is not applied (the values are taken as stored).
-    """
-    p = Path(path)
-    suffix = p.suffix.lower()
-    try:
-        if suffix in (".hdr", ".pic", ".rgbe"):
-            pixels = _read_hdr(p)
-        elif suffix == ".exr":
-            pixels = _read_exr(p)
-        else:
-            raise EnvMapError(f"{p.name}: unknown map format {suffix!r} (use .hdr or .exr)")
-    except EnvMapError:
-        raise
-    except ImportError as exc:
-        raise EnvMapError(f"{p.name}: reading {suffix} needs the 'sh' extra: {exc}") from exc
-    except Exception as exc:  # the libraries raise OSError, RuntimeError, ValueError ...
-        raise EnvMapError(f"{p.name}: cannot read: {exc}") from exc
-    if pixels.ndim == 2:
-        pixels = np.repeat(pixels[..., None], 3, axis=2)
-    if pixels.ndim != 3 or pixels.shape[2] < 3:
-        raise EnvMapError(f"{p.name}: expected an RGB image, got shape {pixels.shape}")
-    pixels = pixels[..., :3]
-    if require_latlong and pixels.shape[1] != 2 * pixels.shape[0]:
-        raise EnvMapError(f"{p.name}: {pixels.shape[1]}x{pixels.shape[0]} is not a 2:1 lat-long map")
-    return EnvMap(np.ascontiguousarray(pixels), p.name, {"path": p.name, "format": suffix})
-
-
-def write_envmap(path: str | Path, envmap: EnvMap) -> None:
-    """Write a map as .hdr (imageio/OpenCV, RGBE) or .exr (OpenEXR, float32, ZIP)."""
-    p = Path(path)
-    pixels = np.ascontiguousarray(envmap.pixels, dtype=np.float32)
-    if p.suffix.lower() == ".hdr":
-        import imageio.v3 as iio
-
-        iio.imwrite(p, pixels, plugin="opencv", extension=".hdr")
-    elif p.suffix.lower() == ".exr":
-        OpenEXR = _openexr()
-        header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
-        planes = {name: np.ascontiguousarray(pixels[..., i]) for i, name in enumerate("RGB")}
-        with OpenEXR.File(header, planes) as exr:
-            exr.write(str(p))
-    else:
-        raise EnvMapError(f"{p.name}: can only write .hdr or .exr")
 
 
 # --- procedural maps -------------------------------------------------------------------

@@ -24,7 +24,8 @@ from grader.sh.basis import (
     real_sh,
     sh_degrees,
 )
-from grader.sh.envmap import EnvMap, pixel_directions, require_finite, row_solid_angles
+from grader.sh.envmap import EnvMap, require_finite
+from grader.sh.layouts import layout_geometry
 from grader.sh.summation import CompensatedSum
 
 DEFAULT_CHUNK_BYTES = 32 << 20
@@ -89,7 +90,6 @@ def direct_irradiance(
     require_finite(envmap)
     unit, degenerate = normalize_directions(np.asarray(normals, dtype=np.float64).reshape(-1, 3))
     height, width = envmap.height, envmap.width
-    omega = row_solid_angles(height, width)
     n_total = unit.shape[0]
     normal_step = max(1, min(n_total, 4096))
     row_step = max(1, max_chunk_bytes // (8 * width * normal_step))
@@ -99,21 +99,22 @@ def direct_irradiance(
         total = CompensatedSum((block.shape[0], 3))
         for r0 in range(0, height, row_step):
             rows = slice(r0, min(height, r0 + row_step))
-            d = pixel_directions(height, width, rows).reshape(-1, 3)
-            weighted = (envmap.pixels[rows].astype(np.float64) * omega[rows, None, None]).reshape(-1, 3)
+            d, omega = layout_geometry(envmap.layout, height, width, rows)
+            weighted = envmap.pixels[rows].reshape(-1, 3).astype(np.float64) * omega[:, None]
             cosine = np.maximum(block @ d.T, 0.0)  # (normals, pixels)
             total.add(cosine @ weighted)
         out[i : i + normal_step] = total.value
     if degenerate.any():
-        out[degenerate] = 0.25 * _power(envmap, omega)
+        out[degenerate] = 0.25 * _power(envmap)
     return out
 
 
-def _power(envmap: EnvMap, omega: FloatArray) -> FloatArray:
+def _power(envmap: EnvMap) -> FloatArray:
     """Σ L dω over the whole map, per channel."""
     total = CompensatedSum((3,))
     for r in range(envmap.height):
-        total.add(envmap.pixels[r].astype(np.float64).sum(axis=0) * omega[r])
+        _, omega = layout_geometry(envmap.layout, envmap.height, envmap.width, slice(r, r + 1))
+        total.add(omega @ envmap.pixels[r].astype(np.float64))
     return total.value
 
 

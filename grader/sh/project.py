@@ -1,9 +1,11 @@
-"""Projection of an equirectangular map onto real SH: L_lm = ∫ L(ω) Y_lm(ω) dω.
+"""Projection of a map onto real SH: L_lm = ∫ L(ω) Y_lm(ω) dω.
 
-The integral is the sum over pixels of radiance × Y_lm(pixel centre) × the pixel's
-exact solid angle (envmap.row_solid_angles), all in float64.  The solid angles add up
-to 4π exactly (to rounding), so a constant map projects to L00 = 2√π·L with no
-discretisation error; smooth maps converge at second order in the row height.
+The integral is the sum over pixels of radiance × Y_lm(pixel direction) × the pixel's
+exact solid angle, all in float64, for whatever layout the map is in (layouts.py gives
+both: envmap.row_solid_angles for lat-long maps, the per-pixel formulas of angular.py
+and cubemaps.py for the others).  The solid angles add up to 4π (to rounding; an angular
+map misses a sliver at its rim), so a constant map projects to L00 = 2√π·L with no
+discretisation error; smooth maps converge at second order in the pixel size.
 
 Rows are processed in chunks that keep the basis values under `max_chunk_bytes`, so a
 4096×2048 map needs the map itself plus a few tens of MiB.  Within a chunk the sum is a
@@ -16,7 +18,8 @@ from __future__ import annotations
 import numpy as np
 
 from grader.sh.basis import FloatArray, real_sh, sh_count
-from grader.sh.envmap import EnvMap, pixel_directions, require_finite, row_solid_angles
+from grader.sh.envmap import EnvMap, require_finite
+from grader.sh.layouts import layout_geometry
 from grader.sh.summation import CompensatedSum
 
 DEFAULT_CHUNK_BYTES = 32 << 20
@@ -35,13 +38,12 @@ def project(envmap: EnvMap, lmax: int, *, max_chunk_bytes: int = DEFAULT_CHUNK_B
     """
     require_finite(envmap)
     height, width = envmap.height, envmap.width
-    omega = row_solid_angles(height, width)
     step = rows_per_chunk(width, lmax, max_chunk_bytes)
     total = CompensatedSum((sh_count(lmax), 3))
     for r0 in range(0, height, step):
         rows = slice(r0, min(height, r0 + step))
-        directions = pixel_directions(height, width, rows).reshape(-1, 3)
-        weighted = envmap.pixels[rows].astype(np.float64) * omega[rows, None, None]
+        directions, omega = layout_geometry(envmap.layout, height, width, rows)
+        weighted = envmap.pixels[rows].reshape(-1, 3).astype(np.float64) * omega[:, None]
         basis = real_sh(directions, lmax)  # (n, K), a view of a (K, n) array
-        total.add(basis.T @ weighted.reshape(-1, 3))
+        total.add(basis.T @ weighted)
     return total.value

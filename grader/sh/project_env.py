@@ -1,6 +1,8 @@
 """`python -m grader project-env FILE [--order L] [--json]`: a map's SH coefficients.
 
-FILE is a .hdr/.exr lat-long map or a procedural spec (see grader/sh/spec.py), e.g.
+FILE is a .hdr/.exr/.pfm light probe (lat-long, angular, cross or strip; the layout is
+read from an EXR's envmap tag, or from the map's aspect and content, or named with
+--layout) or a procedural spec (see grader/sh/spec.py), e.g.
 ``sun:theta=0.3,phi=1.0,radius=0.05,power=10``.  The text output is a C table in the
 style of the course program's coefficient table; --json prints
 ``{"order": L, "coefficients": [[r, g, b], ...]}`` in index order l(l+1)+m, which
@@ -19,6 +21,7 @@ import numpy as np
 
 from grader.sh.basis import FloatArray, coefficient_name, sh_count
 from grader.sh.envmap import EnvMapError, NonFiniteMapError, require_finite
+from grader.sh.layouts import LAYOUT_CHOICES, LAYOUT_HELP
 from grader.sh.project import project
 from grader.sh.spec import load_environment
 
@@ -40,7 +43,13 @@ def add_project_env_parser(
 
 
 def _configure(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("file", help=".hdr/.exr lat-long map, or a spec like sun:theta=0.3,...")
+    parser.add_argument("file", help=".hdr/.exr/.pfm light probe, or a spec like sun:theta=0.3,...")
+    parser.add_argument(
+        "--layout",
+        default=None,
+        metavar="|".join(LAYOUT_CHOICES),
+        help=f"the map's layout when its shape and content do not say it: {LAYOUT_HELP}",
+    )
     parser.add_argument("--order", type=int, default=2, help="SH order L (default 2)")
     parser.add_argument("--json", action="store_true", help="print JSON instead of a C table")
     parser.add_argument(
@@ -49,7 +58,8 @@ def _configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--mirror",
         action="store_true",
-        help="flip the map left-right first (for maps made in OpenEXR's lat-long frame)",
+        help="flip a lat-long map left-right first (for maps made in OpenEXR's lat-long frame "
+        "without its envmap tag; a tagged EXR is converted anyway)",
     )
     parser.add_argument("--name", default=None, help="name written into the output")
     parser.set_defaults(handler=run_project_env)
@@ -80,11 +90,16 @@ def run_project_env(args: argparse.Namespace) -> int:
     if not 0 <= args.order <= 64:
         print(f"project-env: --order must be in 0..64, got {args.order}", file=sys.stderr)
         return EXIT_USAGE
+    if args.layout is not None and args.layout not in LAYOUT_CHOICES:
+        print(
+            f"project-env: unknown --layout {args.layout!r}; the layouts are {LAYOUT_HELP}", file=sys.stderr
+        )
+        return EXIT_USAGE
     if args.height < 1:
         print(f"project-env: --height must be >= 1, got {args.height}", file=sys.stderr)
         return EXIT_USAGE
     try:
-        env = load_environment(args.file, args.height, mirror=args.mirror)
+        env = load_environment(args.file, args.height, mirror=args.mirror, layout=args.layout)
         report = require_finite(env)
         coefficients = project(env, args.order)
     except NonFiniteMapError as exc:

@@ -14,7 +14,7 @@ triple written r/g/b (e.g. ``power=10/8/6``).  Angles are radians, in the map's 
     sh:file=PATH[,set=N]                  the radiance of coefficients in a JSON file
 
 Every kind also takes ``height=H`` (the map is 2H × H; default: the caller's).  Anything
-that does not start with one of these kinds and a colon is read as a .hdr/.exr file,
+that does not start with one of these kinds and a colon is read as a .hdr/.exr/.pfm file,
 so ``C:\\maps\\a.hdr`` stays a path.
 """
 
@@ -30,12 +30,12 @@ from grader.sh.envmap import (
     EnvMap,
     EnvMapError,
     constant_map,
-    read_envmap,
     sh_map,
     sky_map,
     sun_direction,
     sun_map,
 )
+from grader.sh.mapfiles import read_envmap
 
 KINDS = ("constant", "sun", "sky", "course", "sh")
 _ALLOWED: dict[str, set[str]] = {
@@ -156,16 +156,21 @@ def environment_from_spec(spec: str, height: int = 256) -> EnvMap:
     return EnvMap(env.pixels, spec, env.meta)
 
 
-def load_environment(source: str, height: int = 256, *, mirror: bool = False) -> EnvMap:
-    """A spec string or a .hdr/.exr file; `mirror` flips a map made in OpenEXR's frame."""
+def load_environment(
+    source: str, height: int = 256, *, mirror: bool = False, layout: str | None = None
+) -> EnvMap:
+    """A spec string or a .hdr/.exr/.pfm file in `layout` (None: tagged or detected);
+    `mirror` flips a lat-long map made in OpenEXR's frame but not tagged so."""
     if is_spec(source):
+        if layout is not None:
+            raise EnvMapError(f"{source!r}: --layout is for map files; a spec is a lat-long map")
         env = environment_from_spec(source, height)
     elif "=" in source and not Path(source).suffix:
         kind = source.partition(":")[0]
         raise EnvMapError(
             f"{source!r}: unknown environment kind {kind!r} (known: {', '.join(KINDS)}); "
-            "a file needs a .hdr or .exr suffix"
+            "a file needs a .hdr, .exr or .pfm suffix"
         )
     else:
-        env = read_envmap(source)
+        env = read_envmap(source, layout)
     return env.mirrored() if mirror else env

@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from grader.sh.accuracy import add_accuracy_parser, run_accuracy
-from grader.sh.envmap import EnvMap, write_envmap
+from grader.sh.envmap import EnvMap
+from grader.sh.mapfiles import write_envmap
 from grader.sh.project_env import add_project_env_parser, main, run_project_env
 
 

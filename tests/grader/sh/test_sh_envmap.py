@@ -18,14 +18,13 @@ from grader.sh.envmap import (
     direction_to_pixel,
     inspect_pixels,
     pixel_directions,
-    read_envmap,
     require_finite,
     row_solid_angles,
     sun_direction,
     sun_map,
-    write_envmap,
 )
 from grader.sh.irradiance import direct_irradiance
+from grader.sh.mapfiles import read_envmap, write_envmap
 from grader.sh.project import project
 
 
@@ -115,12 +114,13 @@ def test_hdr_reader_keeps_rows_columns_and_channel_order(tmp_path: Path) -> None
     pixels[3, 7] = (0.125, 8.0, 0.0)
     path = tmp_path / "flat.hdr"
     _write_flat_rgbe(path, pixels)
-    env = read_envmap(path, require_latlong=False)
+    env = read_envmap(path)
     assert env.pixels.dtype == np.float32 and env.pixels.shape == (4, 8, 3)
-    # These values are exact in RGBE (powers of two within 8 bits of the largest).
-    assert env.pixels[0, 0].tolist() == [4.0, 0.25, 1.0]
-    assert env.pixels[3, 7].tolist() == [0.125, 8.0, 0.0]
-    assert env.pixels[1, 1].tolist() == [0.5, 0.5, 0.5]
+    # These values are exact mantissas in RGBE; Radiance reads each at the middle of its
+    # step, + half a step of the pixel's exponent (4 and 8 → steps 1/32 and 1/16).
+    assert env.pixels[0, 0].tolist() == [4.0 + 1 / 64, 0.25 + 1 / 64, 1.0 + 1 / 64]
+    assert env.pixels[3, 7].tolist() == [0.125 + 1 / 32, 8.0 + 1 / 32, 0.0 + 1 / 32]
+    assert env.pixels[1, 1].tolist() == [0.5 + 1 / 512] * 3
 
 
 def test_hdr_round_trip_through_the_library_writer(tmp_path: Path) -> None:
@@ -174,7 +174,7 @@ def test_unreadable_and_non_latlong_files_are_refused(tmp_path: Path) -> None:
     with pytest.raises(EnvMapError):
         read_envmap(tmp_path / "map.png")
     write_envmap(tmp_path / "square.exr", EnvMap(np.ones((8, 8, 3))))
-    with pytest.raises(EnvMapError, match="2:1"):
+    with pytest.raises(EnvMapError, match="square, but not dark outside"):
         read_envmap(tmp_path / "square.exr")
 
 
