@@ -157,6 +157,8 @@ def create_app(
     def limit_for(path: str) -> int:
         if path.startswith("/api/batches"):
             return resolved.max_archive_bytes + 1024 * 1024
+        if path.startswith("/api/sets"):  # a light probe; the route checks the file itself
+            return resolved.max_map_bytes + 1024 * 1024
         return resolved.max_file_bytes + 64 * 1024
 
     app.add_middleware(BodyLimit, limit_for=limit_for)

@@ -47,6 +47,12 @@ class Settings(BaseSettings):
     max_file_bytes: int = Field(64 * 1024, ge=1, description="largest shader file accepted (413 above)")
     max_archive_bytes: int = Field(50 * 1024 * 1024, ge=1, description="largest batch upload (413 above)")
     max_zip_members: int = Field(2000, ge=1, description="most entries a zip may have (400 above)")
+    max_map_bytes: int = Field(
+        64 * 1024 * 1024, ge=1, description="largest light-probe file POST /api/sets projects (413 above)"
+    )
+    map_timeout_s: float = Field(
+        120.0, gt=0, description="wall-clock limit of projecting one uploaded light probe"
+    )
     max_zip_bytes: int = Field(
         100 * 1024 * 1024, ge=1, description="most uncompressed bytes read from a zip (400 above)"
     )

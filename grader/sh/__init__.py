@@ -25,6 +25,13 @@ from grader.sh.irradiance import direct_irradiance, irradiance_minimum, sh_irrad
 from grader.sh.layouts import LAYOUT_CHOICES, LAYOUT_HELP
 from grader.sh.mapfiles import MAP_SUFFIXES, map_suffix, read_envmap, write_envmap
 from grader.sh.project import project
+from grader.sh.projection_job import (
+    ProjectedProbe,
+    ProjectionError,
+    ProjectionFailure,
+    ProjectionLimits,
+    project_probe_file,
+)
 
 __all__ = [
     "LAYOUT_CHOICES",
@@ -33,12 +40,17 @@ __all__ = [
     "EnvMap",
     "EnvMapError",
     "NonFiniteMapError",
+    "ProjectedProbe",
+    "ProjectionError",
+    "ProjectionFailure",
+    "ProjectionLimits",
     "clamped_cosine_coefficients",
     "direct_irradiance",
     "irradiance_minimum",
     "map_suffix",
     "normalize_directions",
     "project",
+    "project_probe_file",
     "read_envmap",
     "real_sh",
     "real_sh_angles",

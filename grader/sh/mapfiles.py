@@ -136,8 +136,8 @@ def read_envmap(path: str | Path, layout: str | None = None) -> EnvMap:
     p = Path(path)
     try:
         pixels, meta, tag = _read_pixels(p)
-    except EnvMapError:
-        raise
+    except (EnvMapError, MemoryError):
+        raise  # a MemoryError is the caller's limit, not a broken file
     except ImportError as exc:
         raise EnvMapError(f"{p.name}: reading {p.suffix} needs the 'sh' extra: {exc}") from exc
     except Exception as exc:  # the libraries raise OSError, RuntimeError, ValueError ...

@@ -5,9 +5,11 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
 from apphelpers import AUTH
 from fastapi.testclient import TestClient
 
@@ -65,3 +67,72 @@ def test_bad_set_files_and_course_names_are_refused(client: TestClient) -> None:
     )
     assert clash.status_code == 409
     assert client.get("/api/sets").status_code == 401  # instructors only
+
+
+def angular_hdr(size: int, offset: float) -> bytes:
+    """Grace Cathedral as a prefilter.c angular probe (centre +z, right +x, up +y), .hdr bytes."""
+    from grader.sh.basis import real_sh
+    from grader.sh.coefficient_files import load_coefficient_sets
+    from grader.sh.rgbe import write_rgbe
+
+    course = dict(load_coefficient_sets())["Grace Cathedral"]
+    k = (2 * np.arange(size) + 1) / size - 1
+    u, v = np.meshgrid(k, -k)
+    r = np.hypot(u, v)
+    theta, phi = np.pi * r, np.arctan2(v, u)
+    d = np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], axis=-1)
+    pixels = (real_sh(d.reshape(-1, 3), 2) @ course).reshape(size, size, 3) + offset
+    pixels[r > 1] = 0.0
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "probe.hdr"
+        write_rgbe(path, pixels)
+        return path.read_bytes()
+
+
+def test_an_instructor_uploads_an_angular_hdr_probe(
+    make_client: Callable[..., TestClient], correct_source: bytes
+) -> None:
+    client = make_client()
+    offset = 0.2  # the probe's radiance must be positive for RGBE: + a constant, 2√π·0.2 on L00
+    added = client.post(
+        "/api/sets", files={"file": ("grace_probe.hdr", angular_hdr(64, offset))}, headers=AUTH
+    )
+    assert added.status_code == 201, added.text
+    body = added.json()
+    assert body["added"] == ["grace_probe"]
+    assert body["probe"] == {"layout": "angular", "width": 64, "height": 64, "order": 2}
+    (mine,) = [s for s in client.get("/api/sets", headers=AUTH).json()["sets"] if s["origin"] == "instructor"]
+    got = np.array(list(mine["coefficients"].values()))
+    expected = np.array(
+        json.loads((ROOT / "shaders/ggsample10/shcoeff.json").read_text())["sets"][1]["coefficients"]
+    )
+    expected[0] += 2 * np.sqrt(np.pi) * offset
+    assert np.abs(got - expected).max() < 3e-3
+    report = client.post("/api/submissions?wait=true", files={"file": ("a.vert", correct_source)}).json()
+    frame = next(f for f in report["frames"] if f["set"] == "grace_probe")
+    assert frame["passed"] and report["passed"] is True
+
+
+def test_bad_probe_uploads_get_clear_4xx_errors(make_client: Callable[..., TestClient]) -> None:
+    client = make_client(max_map_bytes=4096)
+    probe = angular_hdr(64, 0.2)  # 16 KiB flat: over this app's limit
+    big = client.post("/api/sets", files={"file": ("p.hdr", probe)}, headers=AUTH)
+    assert big.status_code == 413 and "GRADER_MAX_MAP_BYTES" in big.json()["error"]["message_ja"]
+    junk = client.post(
+        "/api/sets", files={"file": ("j.hdr", b"#?RADIANCE\n\n-Y 4 +X 7\n" + bytes(9))}, headers=AUTH
+    )
+    assert junk.status_code == 400 and junk.json()["error"]["code"] == "bad_map"
+    assert "j.hdr" in junk.json()["error"]["message"] and junk.json()["error"]["message_ja"]
+    small = angular_hdr(16, 0.2)
+    layout = client.post(
+        "/api/sets", files={"file": ("s.hdr", small)}, data={"layout": "mirrorball"}, headers=AUTH
+    )
+    assert layout.status_code == 400
+    assert all(n in layout.json()["error"]["message"] for n in ("latlong", "angular", "cross", "strip"))
+    lit = b"PF\n8 8\n-1.0\n" + np.ones((8, 8, 3), "<f4").tobytes()  # square, lit corners: ambiguous
+    ambiguous = client.post("/api/sets", files={"file": ("lit.pfm", lit)}, headers=AUTH)
+    assert ambiguous.status_code == 400 and "angular" in ambiguous.json()["error"]["message"]
+    named = client.post(
+        "/api/sets", files={"file": ("lit.pfm", lit)}, data={"layout": "angular"}, headers=AUTH
+    )
+    assert named.status_code == 201 and named.json()["probe"]["layout"] == "angular"

@@ -1,21 +1,35 @@
 """`/api/sets`: the instructor's own coefficient sets, graded beside the course's ten.
 
-An instructor projects a light probe with `python -m grader project-env probe.hdr
---json` and uploads the JSON; every grade from then on includes the set, by name.
+An instructor uploads a light probe (.hdr/.exr/.pfm in any layout grader.sh reads) or
+the JSON of `python -m grader project-env probe.hdr --json`; every grade from then on
+includes the set, by name.  A probe is projected in a child process under a time and a
+memory limit (grader.sh.project_probe_file), never in the web process.
 """
 
 from __future__ import annotations
 
 import tempfile
-from pathlib import Path
+from functools import partial
+from pathlib import Path, PurePosixPath
 from typing import Annotated, Any
 
 import anyio.to_thread
 from fastapi import APIRouter, File, Form, Response, UploadFile
 
 from app.api.deps import Instructor, RepositoryDep, SettingsDep
+from app.core.config import Settings
 from app.core.errors import APIError, not_found
 from grader import COEFFICIENT_NAMES, SceneError, load_coefficient_sets, load_scene, read_coefficient_file
+from grader.sh import (
+    LAYOUT_CHOICES,
+    LAYOUT_HELP,
+    MAP_SUFFIXES,
+    ProjectedProbe,
+    ProjectionError,
+    ProjectionLimits,
+    map_suffix,
+    project_probe_file,
+)
 
 router = APIRouter(prefix="/api/sets", tags=["coefficient sets"], dependencies=[Instructor])
 
@@ -51,11 +65,88 @@ def _parse(data: bytes, name: str | None) -> list[tuple[str, SetRows]]:
                 400, "bad_sets", f"Set {set_name!r} has fewer than nine coefficients (order 2 needs nine).",
                 f"セット {set_name!r} の係数が 9 個未満です（2 次には 9 個必要です）。",
             )  # fmt: skip
-        if not set_name.strip() or len(set_name) > 200:
-            raise APIError(400, "bad_sets", "Every set needs a name of 1 to 200 characters.",
-                           "セット名は 1〜200 文字にしてください。")  # fmt: skip
-        parsed.append((set_name.strip(), tuple((float(r), float(g), float(b)) for r, g, b in values[:9])))
+        rows = tuple((float(r), float(g), float(b)) for r, g, b in values[:9])
+        parsed.append((_checked_name(set_name), rows))
     return parsed
+
+
+def _checked_name(name: str) -> str:
+    if not name.strip() or len(name) > 200:
+        raise APIError(400, "bad_sets", "Every set needs a name of 1 to 200 characters.",
+                       "セット名は 1〜200 文字にしてください。")  # fmt: skip
+    return name.strip()
+
+
+_SMALLER = "upload a smaller map"
+_SMALLER_JA = "小さいマップをアップロードしてください"
+_PROJECTION_ERRORS = {
+    "bad_map": (
+        400,
+        "bad_map",
+        "The light probe cannot be used: {detail}",
+        "この光源マップは使えません: {detail}",
+    ),
+    "too_large": (
+        413,
+        "too_large",
+        "Projecting the light probe needs too much memory ({detail}); " + _SMALLER + ".",
+        "光源マップの射影に必要なメモリが多すぎます（{detail}）。" + _SMALLER_JA + "。",
+    ),
+    "timeout": (
+        422,
+        "map_timeout",
+        "Projecting the light probe took too long ({detail}); " + _SMALLER + ".",
+        "光源マップの射影に時間がかかりすぎました（{detail}）。" + _SMALLER_JA + "。",
+    ),
+    "crashed": (
+        422,
+        "bad_map",
+        "The light probe cannot be read: {detail}.",
+        "この光源マップを読めません: {detail}。",
+    ),
+}
+
+
+async def _save_map(file: UploadFile, suffix: str, folder: Path, limit: int) -> Path:
+    """The upload in a file of its own, read in chunks: 413 beyond `limit` bytes."""
+    path = folder / f"probe{suffix}"
+    size = 0
+    with path.open("wb") as out:
+        while chunk := await file.read(1 << 20):
+            size += len(chunk)
+            if size > limit:
+                raise APIError(
+                    413,
+                    "too_large",
+                    f"A light-probe file is at most {limit} bytes (GRADER_MAX_MAP_BYTES); downsample it.",
+                    f"光源マップのファイルは {limit} バイトまでです（GRADER_MAX_MAP_BYTES）。"
+                    "縮小してからアップロードしてください。",
+                    detail={"limit_bytes": limit},
+                )
+            out.write(chunk)
+    return path
+
+
+async def _project_upload(
+    settings: Settings, file: UploadFile, suffix: str, layout: str | None, order: int
+) -> ProjectedProbe:
+    if layout is not None and layout not in LAYOUT_CHOICES:
+        raise APIError(400, "bad_layout", f"Unknown layout {layout!r}; the layouts are {LAYOUT_HELP}.",
+                       f"レイアウト {layout!r} は使えません。使えるレイアウト: {LAYOUT_HELP}。")  # fmt: skip
+    if not 2 <= order <= 8:
+        raise APIError(400, "bad_order", f"order must be 2 to 8, got {order}.",
+                       f"order は 2〜8 にしてください（{order} が指定されました）。")  # fmt: skip
+    limits = ProjectionLimits(timeout_s=settings.map_timeout_s, memory_limit_mb=settings.memory_limit_mb)
+    with tempfile.TemporaryDirectory() as folder:
+        path = await _save_map(file, suffix, Path(folder), settings.max_map_bytes)
+        job = partial(project_probe_file, path, layout=layout, order=order, limits=limits)
+        try:
+            return await anyio.to_thread.run_sync(job)
+        except ProjectionError as exc:
+            status, code, message, message_ja = _PROJECTION_ERRORS[exc.kind]
+            detail = str(exc).replace(path.name, file.filename or path.name)
+            raise APIError(status, code, message.format(detail=detail), message_ja.format(detail=detail),
+                           detail={"kind": exc.kind}) from exc  # fmt: skip
 
 
 def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
@@ -75,18 +166,40 @@ async def list_sets(settings: SettingsDep, repository: RepositoryDep) -> dict[st
     }
 
 
-@router.post("", status_code=201, summary="Add (or replace, by name) instructor sets")
+_FILE_HELP = "a light probe (.hdr, .exr, .pfm), or the JSON of 'python -m grader project-env FILE --json'"
+_LAYOUT_FORM_HELP = f"a probe's layout when its shape does not tell: {LAYOUT_HELP}"
+
+
+def _map_suffix_of(file: UploadFile, head: bytes) -> str | None:
+    """.hdr/.exr/.pfm when the first bytes (or, failing them, the name) say it is a probe."""
+    sniffed = map_suffix(head)
+    named = PurePosixPath(file.filename or "").suffix.lower()
+    return sniffed or (named if named in MAP_SUFFIXES else None)
+
+
+@router.post("", status_code=201, summary="Add (or replace, by name) instructor sets, or project a probe")
 async def add_sets(
     settings: SettingsDep,
     repository: RepositoryDep,
-    file: Annotated[UploadFile, File(description="JSON of 'python -m grader project-env FILE --json'")],
-    name: Annotated[str | None, Form(description="name for a file holding one set")] = None,
+    file: Annotated[UploadFile, File(description=_FILE_HELP)],
+    name: Annotated[str | None, Form(description="name of the set (a probe: default its file name)")] = None,
+    layout: Annotated[str | None, Form(description=_LAYOUT_FORM_HELP)] = None,
+    order: Annotated[int, Form(description="SH order a probe is projected to (the first 9 are kept)")] = 2,
 ) -> dict[str, Any]:
-    data = await file.read(_MAX_SET_FILE + 1)
-    if len(data) > _MAX_SET_FILE:
-        raise APIError(413, "too_large", "A coefficient file is at most 1 MiB.",
-                       "係数ファイルは 1 MiB までです。")  # fmt: skip
-    sets = _parse(data, name)
+    head = await file.read(64)
+    await file.seek(0)
+    suffix = _map_suffix_of(file, head)
+    if suffix is not None:
+        probe = await _project_upload(settings, file, suffix, layout, order)
+        set_name = _checked_name(name or PurePosixPath(file.filename or "probe").stem or "probe")
+        sets = [(set_name, probe.coefficients[:9])]
+        described = {"layout": probe.layout, "width": probe.width, "height": probe.height, "order": order}
+    else:
+        data = await file.read(_MAX_SET_FILE + 1)
+        if len(data) > _MAX_SET_FILE:
+            raise APIError(413, "too_large", "A coefficient file is at most 1 MiB.",
+                           "係数ファイルは 1 MiB までです。")  # fmt: skip
+        sets, described = _parse(data, name), None
     taken = set(_course_names(settings.scene)) & {n for n, _ in sets}
     if taken:
         raise APIError(
@@ -94,7 +207,10 @@ async def add_sets(
             f"{sorted(taken)} は授業の係数セットの名前です。別の名前にしてください。",
         )  # fmt: skip
     await anyio.to_thread.run_sync(repository.add_instructor_sets, sets)
-    return {"added": [n for n, _ in sets]}
+    added: dict[str, Any] = {"added": [n for n, _ in sets]}
+    if described is not None:
+        added["probe"] = described
+    return added
 
 
 @router.delete("/{name}", status_code=204, summary="Remove an instructor set")

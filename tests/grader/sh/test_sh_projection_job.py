@@ -1,0 +1,45 @@
+"""Projection of an uploaded probe in a child process under time and memory limits."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from probe_synth import angular_probe, grace_cathedral, with_offset
+
+from grader.sh import ProjectionError, ProjectionLimits, project_probe_file
+from grader.sh.envmap import EnvMap
+from grader.sh.mapfiles import write_envmap
+
+LIMITS = ProjectionLimits(timeout_s=120, memory_limit_mb=2048)
+
+
+def test_a_probe_is_projected_in_a_child(tmp_path: Path) -> None:
+    path = tmp_path / "grace_probe.hdr"
+    write_envmap(path, EnvMap(angular_probe(grace_cathedral(), 64, 0.2)))
+    probe = project_probe_file(path, limits=LIMITS)
+    assert (probe.layout, probe.width, probe.height, probe.order) == ("angular", 64, 64, 2)
+    assert np.abs(np.array(probe.coefficients) - with_offset(grace_cathedral(), 0.2)).max() < 3e-3
+
+
+def test_bad_maps_memory_and_time_are_reported_by_kind(tmp_path: Path) -> None:
+    junk = tmp_path / "junk.hdr"
+    junk.write_bytes(b"#?RADIANCE\n\n-Y 4 +X 7\n" + bytes(10))
+    with pytest.raises(ProjectionError) as bad:
+        project_probe_file(junk, limits=LIMITS)
+    assert bad.value.kind == "bad_map" and "junk.hdr" in str(bad.value)
+    # A header that claims 30000 × 30000 run-length pixels: 3.6 GB to decode.
+    huge = tmp_path / "huge.hdr"
+    huge.write_bytes(b"#?RADIANCE\n\n-Y 30000 +X 30000\n" + bytes([2, 2, 117, 48]) + bytes(64))
+    with pytest.raises(ProjectionError) as memory:
+        project_probe_file(huge, limits=ProjectionLimits(timeout_s=120, memory_limit_mb=1024))
+    assert memory.value.kind == "too_large"
+    square = tmp_path / "square.pfm"
+    write_envmap(square, EnvMap(np.ones((32, 32, 3))))
+    with pytest.raises(ProjectionError, match="--layout") as unknown:
+        project_probe_file(square, limits=LIMITS)
+    assert unknown.value.kind == "bad_map"
+    with pytest.raises(ProjectionError) as slow:
+        project_probe_file(junk, limits=ProjectionLimits(timeout_s=0.001))
+    assert slow.value.kind == "timeout"
