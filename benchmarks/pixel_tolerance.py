@@ -58,7 +58,8 @@ def errors(engine: Engine, scene: Scene, source: str, config: GradeConfig) -> np
         reference = reference_colours(scene, PixelInputs(frame, tile.normals, tile.positions, Counter()))
         out.append(np.abs(image[tile.mask] - reference).max(axis=1))
     arrays.release()
-    renderer.textures.release()
+    compiled.program.release()
+    renderer.release()
     return np.concatenate(out)
 
 

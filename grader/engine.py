@@ -47,6 +47,7 @@ def template_source(scene_name: str) -> bytes:
 
 class Engine:
     def __init__(self, ctx: moderngl.Context | None = None) -> None:
+        self._owns_context = ctx is None
         self.ctx = ctx or create_gl_context()
         self._renderers: dict[tuple[str, str, tuple[int, int]], SceneRenderer] = {}
         self._meshes: dict[tuple[str, str], Mesh] = {}
@@ -70,6 +71,23 @@ class Engine:
                 self.ctx, scene, self._meshes[mesh_key], config.image_size, self.touched
             )
         return self._renderers[key]
+
+    def close(self) -> None:
+        """Release every GL object the engine made (and its context, if it made that)."""
+        self.forget_references()
+        for renderer in self._renderers.values():
+            renderer.release()
+        self._renderers.clear()
+        for pipeline in self._pipelines.values():
+            pipeline.close()
+        if self._owns_context:
+            self.ctx.release()
+
+    def __enter__(self) -> Engine:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
     def forget_references(self) -> None:
         """Drop every cached reference (the next grade computes and counts them anew)."""

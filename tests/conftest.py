@@ -1,32 +1,72 @@
 """Shared fixtures: the one place that creates GL contexts and engines.
 
-Every GL-using test goes through `engine` (one warm context for the session) and
-the `gl_clean` check, so a test that leaves a GL error behind fails where it happened.
+Modelled on moderngl's own tests/conftest.py: one warm context for the session, and
+every test that asks for `engine` gets it checked and reset around the test, so a
+test that leaves a GL error, a GL object dropped without release, or changed
+context state behind fails (or is cleaned up) where it happened, not three tests on.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+import gc
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
+import moderngl
 import pytest
+
+from grader import Engine, create_gl_context, gl_info
 
 ROOT = Path(__file__).resolve().parent.parent
 COURSE_DATA = ROOT.parent / "shared" / "ggsample10"  # the course's files, never committed
 
 
 @pytest.fixture(scope="session")
-def engine():  # type: ignore[no-untyped-def]
-    from grader import Engine
+def warm_engine() -> Iterator[Engine]:
+    """The session's engine, its context collecting GL objects dropped unreleased.
 
-    return Engine()
+    For module-scoped fixtures; a test asks for `engine`, which checks around it.
+    """
+    ctx = create_gl_context()
+    ctx.gc_mode = "context_gc"  # an object garbage-collected before release() lands in ctx.objects
+    with Engine(ctx) as engine:
+        yield engine
+    ctx.release()
+
+
+def collect_dropped(ctx: moderngl.Context) -> list[str]:
+    """The GL objects garbage-collected without release() since the last call, released now.
+
+    moderngl's "context_gc" mode queues every collected object, released or not; a
+    released one is an InvalidObject by then.
+    """
+    gc.collect()
+    dropped = []
+    while ctx.objects:
+        made = ctx.objects.popleft()
+        if type(made).__name__ != "InvalidObject":
+            dropped.append(type(made).__name__)
+            made.release()
+    return dropped
+
+
+def _reset(ctx: moderngl.Context) -> None:
+    """The state a test may change, back to moderngl's defaults."""
+    ctx.enable_only(moderngl.NOTHING)
+    ctx.cull_face = "back"
+    ctx.detect_framebuffer(0).use()
 
 
 @pytest.fixture()
-def gl_clean(engine) -> Iterator[None]:  # type: ignore[no-untyped-def]
-    assert engine.ctx.error == "GL_NO_ERROR"
-    yield
-    assert engine.ctx.error == "GL_NO_ERROR"
+def engine(warm_engine: Engine) -> Iterator[Engine]:
+    ctx = warm_engine.ctx
+    assert ctx.error == "GL_NO_ERROR", "a GL error was left by an earlier test"
+    yield warm_engine
+    error = ctx.error
+    dropped = collect_dropped(ctx)
+    _reset(ctx)
+    assert error == "GL_NO_ERROR"
+    assert dropped == [], "GL objects were dropped without release()"
 
 
 @pytest.fixture(scope="session")
@@ -39,11 +79,15 @@ def bunny_path() -> Path:
 
 def gpu_available() -> bool:
     """True when the engine's context runs on real hardware rather than llvmpipe."""
-    from grader import create_gl_context, gl_info
-
     ctx = create_gl_context()
     try:
         renderer = gl_info(ctx)["gl_renderer"].lower()
     finally:
         ctx.release()
     return not any(soft in renderer for soft in ("llvmpipe", "softpipe", "swrast", "lavapipe"))
+
+
+@pytest.fixture()
+def gl_dropped() -> Callable[[moderngl.Context], list[str]]:
+    """`collect_dropped`, for tests that run a context of their own in "context_gc" mode."""
+    return collect_dropped

@@ -104,13 +104,13 @@ def _render(args: argparse.Namespace) -> int:
 
     config = replace(_config(args), images=True, image_size=tuple(args.size))
     data = Path(args.file).read_bytes()
-    engine = Engine()
-    outcome = engine.grade(data, args.file, config)
+    with Engine() as engine:
+        outcome = engine.grade(data, args.file, config)
+        preview = engine.preview(data, config)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     for name, png in outcome.images.items():
         _write_atomic(out / f"{name}.png", png)
-    preview = engine.preview(data, config)
     if preview is not None:
         _write_atomic(out / "preview.webp", preview[0])
     print(format_report(outcome.report))

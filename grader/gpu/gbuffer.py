@@ -17,7 +17,7 @@ import moderngl
 import numpy as np
 from numpy.typing import NDArray
 
-from grader.gpu.renderer import ProgramArrays, SceneRenderer
+from grader.gpu.renderer import ProgramArrays, SceneRenderer, release_framebuffer
 from grader.scenes.frames import Frame
 
 _GBUFFER_FRAGMENT = """#version 410 core
@@ -56,12 +56,24 @@ class PixelRenderer(SceneRenderer):
         current = getattr(self, "_gbuffer", None)
         if current is None or current.size != size:
             if current is not None:
-                current.release()
+                release_framebuffer(current)
             self._gbuffer: moderngl.Framebuffer = self.ctx.framebuffer(
                 color_attachments=[self.ctx.renderbuffer(size, components=4, dtype="f4") for _ in range(2)],
                 depth_attachment=self.ctx.depth_renderbuffer(size),
             )
         return self._gbuffer
+
+    def release(self) -> None:
+        arrays = self.__dict__.pop("_gbuffer_arrays", None)
+        if arrays is not None:
+            arrays.release()
+        program = self.__dict__.pop("gbuffer_program", None)
+        if program is not None:
+            program.release()
+        framebuffer = self.__dict__.pop("_gbuffer", None)
+        if framebuffer is not None:
+            release_framebuffer(framebuffer)
+        super().release()
 
     def gbuffer(self, frames: Sequence[Frame]) -> list[GBufferTile]:
         program, arrays = self.gbuffer_program, self._gbuffer_arrays

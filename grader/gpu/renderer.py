@@ -61,6 +61,27 @@ class _ReferenceSlot:
     colour: moderngl.Buffer
     vao: moderngl.VertexArray
 
+    def release(self) -> None:
+        self.vao.release()
+        self.clip.release()
+        self.colour.release()
+
+
+def release_framebuffer(fbo: moderngl.Framebuffer) -> None:
+    """A framebuffer and its attachments (releasing a framebuffer leaves them alive).
+
+    A bound framebuffer is unbound first: moderngl rebinds the current framebuffer
+    after making a new one, and rebinding a deleted name is GL_INVALID_OPERATION.
+    """
+    ctx = fbo.ctx
+    if ctx.fbo is not None and ctx.fbo.glo == fbo.glo:
+        ctx.detect_framebuffer(0).use()
+    attachments = [*fbo.color_attachments, fbo.depth_attachment]
+    fbo.release()
+    for attachment in attachments:
+        if attachment is not None:
+            attachment.release()
+
 
 class SceneRenderer:
     """GL resources for drawing one mesh of one scene; reused across submissions."""
@@ -94,6 +115,22 @@ class SceneRenderer:
         return self.ctx.program(
             vertex_shader=_PASS_THROUGH.format(output=self.scene.output), fragment_shader=fragment
         )
+
+    def release(self) -> None:
+        """Every GL object this renderer made; it cannot draw afterwards."""
+        for slot in self._slots:
+            slot.release()
+        self._slots.clear()
+        if self._atlas_fbo is not None:
+            release_framebuffer(self._atlas_fbo)
+            self._atlas_fbo = None
+        for made in ("pass_through", "feedback"):
+            resource = self.__dict__.pop(made, None)
+            if resource is not None:
+                resource.release()
+        for buffer in (self.positions, self.normals, self.indices):
+            buffer.release()
+        self.textures.release()
 
     def vertex_arrays(self, program: moderngl.Program) -> ProgramArrays:
         content = [(self.positions, "3f", "pv")]
@@ -156,7 +193,7 @@ class SceneRenderer:
         size = (self.size[0] * _ATLAS_COLUMNS, self.size[1] * rows)
         if self._atlas_fbo is None or self._atlas_fbo.size[1] < size[1]:
             if self._atlas_fbo is not None:
-                self._atlas_fbo.release()
+                release_framebuffer(self._atlas_fbo)
             self._atlas_fbo = self.ctx.framebuffer(
                 color_attachments=[self.ctx.renderbuffer(size, components=4, dtype="f4")],
                 depth_attachment=self.ctx.depth_renderbuffer(size),

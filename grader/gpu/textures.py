@@ -76,3 +76,5 @@ class SceneTextures:
     def release(self) -> None:
         for texture in [*self._made.values(), *([self._black] if self._black else [])]:
             texture.release()
+        self._made.clear()
+        self._black = None

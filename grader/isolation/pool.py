@@ -67,6 +67,8 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) 
                 conn.send(("done", engine.preview(data, config)))
     except (EOFError, OSError):
         return  # the pool closed or gave up on this worker
+    finally:
+        engine.close()
 
 
 class _Worker:
@@ -144,7 +146,6 @@ class WorkerPool:
         self.restarts = 0
         self.completed = 0
         self.busy = 0
-        self.replacement_errors: list[str] = []
         self._starting: list[threading.Thread] = []
         self._live: set[_Worker] = set()
         workers = [_Worker(self._mp, self.config) for _ in range(self.config.workers)]
@@ -192,9 +193,8 @@ class WorkerPool:
                 fresh = _Worker(self._mp, self.config)
                 try:
                     fresh.wait_ready()
-                except WorkerError as exc:
-                    self.replacement_errors.append(str(exc))
-                    continue
+                except WorkerError:
+                    continue  # wait_ready killed it; the next attempt starts afresh
                 with self._lock:
                     self._live.add(fresh)
                 self._idle.put(fresh)

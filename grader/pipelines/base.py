@@ -67,6 +67,9 @@ class Pipeline(Protocol):
     def forget(self) -> None:
         """Drop every cached reference."""
 
+    def close(self) -> None:
+        """Stop what the pipeline runs beside the engine (threads)."""
+
 
 class ReferenceCache(Generic[T]):
     """The most recently used references, keyed by renderer (scene, mesh, size), the

@@ -73,6 +73,9 @@ class PixelPipeline:
     def forget(self) -> None:
         self.cache.clear()
 
+    def close(self) -> None:
+        pass  # nothing runs beside it
+
     def run(self, run: GradeRun) -> GradeOutcome:
         assert isinstance(run.renderer, PixelRenderer)
         scene, config, sets = run.scene, run.config, run.sets

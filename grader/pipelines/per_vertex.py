@@ -58,6 +58,9 @@ class VertexPipeline:
     def forget(self) -> None:
         self.cache.clear()
 
+    def close(self) -> None:
+        self._threads.shutdown()
+
     def run(self, run: GradeRun) -> GradeOutcome:
         scene, config = run.scene, run.config
         expected = self._reference(run)

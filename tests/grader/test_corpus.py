@@ -66,7 +66,7 @@ def test_every_corpus_file_has_an_expectation() -> None:
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
-def test_corpus_verdict(engine, gl_clean, name: str) -> None:  # type: ignore[no-untyped-def]
+def test_corpus_verdict(engine, name: str) -> None:  # type: ignore[no-untyped-def]
     expected = CASES[name]
     report = engine.grade((CORPUS / name).read_bytes(), name, CONFIG).report
     codes = set(report.codes)

@@ -32,8 +32,8 @@ def _reference(engine: Engine, config: GradeConfig) -> GradeReport:
 
 
 @pytest.fixture(scope="module")
-def graded(engine: Engine) -> GradeReport:
-    return _reference(engine, GradeConfig(images=False, hidden_sets=2))
+def graded(warm_engine: Engine) -> GradeReport:
+    return _reference(warm_engine, GradeConfig(images=False, hidden_sets=2))
 
 
 def test_stored_field_names_stay(graded: GradeReport) -> None:
