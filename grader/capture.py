@@ -22,6 +22,7 @@ from grader.frames import Frame
 from grader.mesh import Mesh
 from grader.scene import Scene
 from grader.textures import TEXTURE_ROLES, SceneTextures
+from grader.transfer import probe_vertices
 
 _PASS_THROUGH = """#version 410 core
 layout (location = 0) in vec4 clip;
@@ -40,6 +41,8 @@ def _column_major(matrix: NDArray[np.float64]) -> bytes:
 class Captured:
     outputs: NDArray[np.float32]  # (frames, vertices, 3)
     positions: NDArray[np.float32]  # (frames, vertices, 4)
+    # The diagnosis probes, run on the renderer's probe vertices only: (probes, m, 3).
+    probe_outputs: NDArray[np.float32] | None = None
 
 
 @dataclass
@@ -48,10 +51,13 @@ class ProgramArrays:
 
     points: moderngl.VertexArray
     triangles: moderngl.VertexArray
+    probe_points: moderngl.VertexArray | None = None  # indexed: the probe vertices only
 
     def release(self) -> None:
         self.points.release()
         self.triangles.release()
+        if self.probe_points is not None:
+            self.probe_points.release()
 
 
 class UniformError(Exception):
@@ -98,14 +104,28 @@ class SceneRenderer:
             vertex_shader=_PASS_THROUGH.format(output=self.scene.output), fragment_shader=fragment
         )
 
-    def vertex_arrays(self, program: moderngl.Program) -> ProgramArrays:
+    def vertex_arrays(self, program: moderngl.Program, probes: bool = False) -> ProgramArrays:
         content = [(self.positions, "3f", "pv")]
         if "nv" in program:  # a shader that ignores normals has no such attribute
             content.append((self.normals, "3f", "nv"))
         return ProgramArrays(
             points=self.ctx.vertex_array(program, content),
             triangles=self.ctx.vertex_array(program, content, index_buffer=self.indices),
+            probe_points=(
+                self.ctx.vertex_array(program, content, index_buffer=self.probe_index_buffer)
+                if probes
+                else None
+            ),
         )
+
+    @cached_property
+    def probe_indices(self) -> NDArray[np.int64]:
+        """The vertices the diagnosis probes run on (normals spread over the sphere)."""
+        return probe_vertices(self.mesh.normals)
+
+    @cached_property
+    def probe_index_buffer(self) -> moderngl.Buffer:
+        return self.ctx.buffer(self.probe_indices.astype("u4").tobytes())
 
     def set_uniforms(self, program: moderngl.Program, frame: Frame) -> None:
         """Write each uniform the scene feeds, if the linked program still has it."""
@@ -135,19 +155,39 @@ class SceneRenderer:
             except (moderngl.Error, KeyError) as exc:
                 raise UniformError(f"uniform {name}: {exc}") from exc
 
-    def capture(self, program: moderngl.Program, frames: list[Frame], arrays: ProgramArrays) -> Captured:
+    def capture(
+        self,
+        program: moderngl.Program,
+        frames: list[Frame],
+        arrays: ProgramArrays,
+        probes: list[Frame] | None = None,
+    ) -> Captured:
+        """Every frame over all vertices, then every probe over the probe vertices, into
+        one buffer, read back once."""
         n = self.mesh.vertex_count
         stride = n * 7 * 4
-        if self.feedback.size < stride * len(frames):
-            self.feedback.orphan(stride * len(frames))
+        probes = probes or []
+        m = len(self.probe_indices) if probes else 0
+        size = stride * len(frames) + m * 7 * 4 * len(probes)
+        if self.feedback.size < size:
+            self.feedback.orphan(size)
         self._atlas(1).use()  # Mesa fails transform feedback with no framebuffer bound
         for i, frame in enumerate(frames):
             self.set_uniforms(program, frame)
             arrays.points.transform(self.feedback, mode=moderngl.POINTS, vertices=n, buffer_offset=i * stride)
+        if probes:
+            assert arrays.probe_points is not None
+            for j, frame in enumerate(probes):
+                self.set_uniforms(program, frame)
+                offset = stride * len(frames) + j * m * 7 * 4
+                arrays.probe_points.transform(
+                    self.feedback, mode=moderngl.POINTS, vertices=m, buffer_offset=offset
+                )
         # One read-back for all frames: each read waits for the GPU, so fewer is faster.
-        data = np.frombuffer(self.feedback.read(size=stride * len(frames)), dtype=np.float32)
-        data = data.reshape(len(frames), n, 7)
-        return Captured(data[:, :, :3], data[:, :, 3:])
+        data = np.frombuffer(self.feedback.read(size=size), dtype=np.float32)
+        graded = data[: stride * len(frames) // 4].reshape(len(frames), n, 7)
+        probed = data[stride * len(frames) // 4 :].reshape(len(probes), m, 7)[:, :, :3] if probes else None
+        return Captured(graded[:, :, :3], graded[:, :, 3:], probed)
 
     def _atlas(self, tiles: int) -> moderngl.Framebuffer:
         """A framebuffer of `tiles` image-sized tiles, four to a row.

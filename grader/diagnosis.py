@@ -1,21 +1,36 @@
 """Say what is wrong with a shader, not only that it is wrong.
 
-Each check compares what the shader computed with one model of a known mistake.  The
-probe frames feed the coefficients one at a time (sh[j] = 1, the rest 0) at one fixed
-angle, so the shader's response to each coefficient can be fitted onto the nine basis
-polynomials of the eye-space normal and compared term by term with the answer.
+Whole-output checks first (NaN, gl_Position, sh[9], the template handed in, the
+coefficients ignored, the point-light cosine), then the shader is measured (see
+docs/grading.md, "Measured diagnosis"): superposition on the graded frame at the
+probes' angle decides linear or not; a nonlinear output is matched against output
+functions (`grader.nonlinear`); a linear one is fitted into the 27 × 27 transfer map
+(`grader.transfer`) and read as the slide would (`grader.linear_mistakes`), or, when
+its responses are not polynomials of the true normal, the vector it used is
+reconstructed (`grader.normal_vector`).  Every semantic diagnosis points at the
+student's lines (`grader.pointers`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
 
-from grader.coefficients import COEFFICIENT_NAMES
-from grader.reference import basis_polynomials, expected_term_weights
+from grader.linear_messages import channel_diagnosis, located, scale_diagnosis, term_diagnoses
+from grader.linear_mistakes import analyze_transfer
+from grader.nonlinear import fit_output_function
+from grader.normal_vector import Candidate, classify_vector, explains, vector_per_vertex
+from grader.pointers import Pointers
 from grader.report import Diagnosis, FrameResult
+from grader.transfer import TransferFit, fit_transfer, superposition
+from grader.vector_messages import (
+    extra_term_diagnosis,
+    nonlinear_diagnosis,
+    normal_diagnosis,
+    not_linear_diagnosis,
+)
 
 Array = NDArray[np.float64]
 
@@ -23,9 +38,24 @@ Array = NDArray[np.float64]
 # relative to the reference's RMS: far above float32 noise (1e-6), far below the
 # effect of any mistake in the list (10 % and more).
 MODEL_MATCH = 0.01
-# Term weights are near 1 (2·k2 = 1.02); a wrong term is off by 0.2 or more.
-TERM_TOLERANCE = 0.02
-POLYNOMIAL_NAMES = ("1", "y", "z", "x", "xy", "yz", "3z²−1", "xz", "x²−y²")
+# A zero probe (every coefficient 0) must give 0; float32 noise is 1e-7.
+ZERO_TOLERANCE = 1e-4
+
+
+@dataclass
+class Probes:
+    """The coefficient probes, on the probe vertices, at the first graded frame's angle."""
+
+    normals: Array  # (m, 3) true unit eye-space normals
+    zero: Array  # (m, 3): output with every coefficient 0
+    units: Array  # (27, m, 3): sh[k] = unit channel c at 3k + c
+    sh9: Array | None  # (3, m, 3): sh[9] = unit channel c; None if sh[9] is not active
+    graded: Array  # (m, 3): the first graded frame's output at the same vertices
+    coefficients: Array  # (9 or 10, 3): that frame's sh[0..8] (and sh[9] where probed)
+    set_name: str
+    vertices: NDArray[np.int64]  # the probe vertices' indices in the mesh
+    candidates: list[Candidate] = field(default_factory=list)  # vectors used in place of n
+    lambert: Array | None = None  # (m, 3): the point light's max(n·l, 0)·ldiff
 
 
 @dataclass
@@ -35,16 +65,13 @@ class Evidence:
     results: list[FrameResult]
     outputs: Array  # (frames, vertices, 3) from the shader
     reference: Array  # (frames, vertices, 3)
-    alternatives: dict[str, Array]  # mistake models, each (frames, vertices, 3)
-    # The coefficient probes; None where the scene grades no SH term.
-    probe_normals: Array | None  # (vertices, 3) eye-space normals at the probe angle
-    probe_zero: Array | None  # (vertices, 3): output with every coefficient 0
-    probe_units: Array | None  # (9, vertices, 3): output with sh[j] = (1, 1, 1)
-    probe_sh9: Array | None  # output with only sh[9] set; None if sh[9] is not active
+    alternatives: dict[str, Array]  # whole-output mistake models, each (frames, vertices, 3)
+    probes: Probes | None  # None where the scene grades no SH term
     kdiff: Array  # (3,)
     tolerance: float
     position_tolerance: float
-    pasted_candidates: dict[str, Array]  # course set name -> reference at the probe angle
+    pasted_candidates: dict[str, Array]  # course set name -> reference at the probe vertices
+    pointers: Pointers = field(default_factory=lambda: Pointers(""))
 
 
 def _rms(a: Array) -> float:
@@ -67,26 +94,108 @@ def diagnose(ev: Evidence) -> list[Diagnosis]:
         return found
     template = ev.alternatives.get("template_unchanged")
     if template is not None and _explains(ev.outputs, template, ev.reference):
-        return [*found, _MODEL_MESSAGES["template_unchanged"]()]
+        return [*found, _template(ev)]
     ignores = _ignores_sh(ev)
     if ignores:
         return found + ignores
-    for code in ("point_light_term", "normal_space"):
-        model = ev.alternatives.get(code)
-        if model is not None and _explains(ev.outputs, model, ev.reference):
-            return [*found, _MODEL_MESSAGES[code]()]
-    clamped = ev.alternatives.get("clamped")
-    # Clamping changes only the few vertices where the irradiance is negative, so it is
-    # judged by the largest error, as frames are, not by the RMS.
-    if clamped is not None and np.nanmax(np.abs(ev.outputs - clamped)) <= ev.tolerance:
-        return [*found, _MODEL_MESSAGES["clamped"]()]
-    scale = _scale(ev)
-    if scale:
-        return found + scale
-    terms = _terms(ev)
-    if terms:
-        return found + terms
-    return [*found, wrong_output(failing, irradiance=ev.probe_zero is not None)]
+    model = ev.alternatives.get("point_light_term")
+    if model is not None and _explains(ev.outputs, model, ev.reference):
+        return [*found, _point_light(ev)]
+    measured = _measured(ev) if ev.probes is not None else []
+    return found + (measured or [wrong_output(failing, irradiance=ev.probes is not None)])
+
+
+def _measured(ev: Evidence) -> list[Diagnosis]:
+    probes = ev.probes
+    assert probes is not None
+    units = probes.units if probes.sh9 is None else np.concatenate([probes.units, probes.sh9])
+    linear = superposition(probes.zero, units, probes.coefficients, probes.graded)
+    if linear.decidable and not linear.holds:
+        function = fit_output_function(ev.outputs, ev.reference, ev.kdiff, ev.tolerance)
+        if function is not None:
+            return [nonlinear_diagnosis(function, ev.pointers)]
+        vertex = int(probes.vertices[linear.worst_vertex])
+        return [not_linear_diagnosis(probes.set_name, vertex, linear.worst_error, ev.pointers)]
+    fit = fit_transfer(probes.normals, probes.zero, probes.units, ev.kdiff)
+    if not fit.decidable:
+        return [_undecided(ev, fit)]
+    extra = _extra_term(ev)
+    if fit.polynomial:
+        return _linear(ev, fit) + extra
+    return _vector(ev, fit) + extra
+
+
+def _linear(ev: Evidence, fit: TransferFit) -> list[Diagnosis]:
+    analysis = analyze_transfer(fit)
+    if analysis.correct:
+        return []
+    found = []
+    if analysis.channels is not None:
+        found.append(channel_diagnosis(analysis, fit.transfer, ev.pointers))
+    if analysis.scale is not None:
+        found.append(scale_diagnosis(analysis, fit.transfer, ev.pointers, ev.kdiff))
+    if analysis.vector is not None:
+        assert ev.probes is not None
+        a, b = analysis.vector
+        u = ev.probes.normals @ a.T + b
+        finding = classify_vector(u, ev.probes.normals, ev.probes.candidates)
+        if finding is not None:
+            found.append(normal_diagnosis(finding, ev.pointers, {"matrix": a.round(4).tolist()}))
+    return found + term_diagnoses(analysis, fit.transfer, ev.pointers)
+
+
+def _vector(ev: Evidence, fit: TransferFit) -> list[Diagnosis]:
+    """Responses that are not polynomials of n: the vector used, read per vertex."""
+    probes = ev.probes
+    assert probes is not None
+    responses = np.stack(
+        [(probes.units[3 * k + c] - probes.zero)[:, c] / ev.kdiff[c] for k in range(9) for c in range(3)]
+    )
+    per_channel = responses.reshape(9, 3, -1)
+    if np.abs(per_channel - per_channel[:, :1]).max() > 1e-3 * max(np.abs(per_channel).max(), 1e-12):
+        return []
+    mean = per_channel.mean(axis=1)
+    u, g = vector_per_vertex(mean)
+    if not explains(mean, u, g):
+        return []
+    if np.abs(g - 1).max() > 1e-3:
+        return []  # a factor per vertex: the point-light model above, or nothing known
+    finding = classify_vector(u, probes.normals, probes.candidates)
+    return [] if finding is None else [normal_diagnosis(finding, ev.pointers, {})]
+
+
+def _extra_term(ev: Evidence) -> list[Diagnosis]:
+    """A zero probe that is not zero: something added that no coefficient drives."""
+    probes = ev.probes
+    assert probes is not None
+    zero = probes.zero
+    size = float(np.abs(zero).max())
+    if size <= ZERO_TOLERANCE:
+        return []
+    if probes.lambert is not None:
+        lam = probes.lambert / ev.kdiff  # max(n·l, 0)·ldiff
+        denominator = float(np.sum(lam * lam))
+        factor = float(np.sum(zero * lam) / denominator) if denominator > 0 else 0.0
+        if denominator > 0 and _rms(zero - factor * lam) <= MODEL_MATCH * _rms(zero):
+            return [extra_term_diagnosis("lambert", zero, factor, ev.pointers)]
+    if float(np.abs(zero - zero.mean(axis=0)).max()) <= ZERO_TOLERANCE:
+        return [extra_term_diagnosis("constant", zero.mean(axis=0), 1.0, ev.pointers)]
+    return [extra_term_diagnosis("other", zero, 1.0, ev.pointers)]
+
+
+def _undecided(ev: Evidence, fit: TransferFit) -> Diagnosis:
+    failing = [r for r in ev.results if not r.passed and r.max_abs_error > ev.tolerance]
+    base = wrong_output(failing)
+    detail = {**base.detail, "decidable": False, "weight_noise": fit.weight_noise}
+    return Diagnosis(
+        base.code, base.severity,
+        base.message + " (The mesh's normals are too few or too alike to measure the formula term "
+        "by term, so no term is named.)",
+        base.message_ja + "（メッシュの法線が少なすぎるか偏りすぎていて、式を項ごとに測れません。"
+        "そのため項を特定していません。）",
+        detail=detail, lines=tuple(ev.pointers.output_lines()),
+        line=(ev.pointers.output_lines() or [None])[0],
+    )  # fmt: skip
 
 
 def wrong_output(failing: list[FrameResult], irradiance: bool = True) -> Diagnosis:
@@ -111,15 +220,16 @@ def _non_finite(ev: Evidence) -> list[Diagnosis]:
     frame, vertex = (int(i) for i in np.argwhere(bad)[0])
     count = int(bad.sum())
     return [
-        Diagnosis(
-            "non_finite", "error",
+        located(
+            "non_finite",
             f"{count} vertex outputs are NaN or infinite (first: vertex {vertex} in set "
             f"{ev.results[frame].set}). Look for a division by zero, normalize() of a zero "
             "vector, or sqrt/pow of a negative number.",
             f"{count} 個の頂点の出力が NaN または無限大です（最初は {ev.results[frame].set} の頂点 "
             f"{vertex}）。0 による除算、零ベクトルの normalize()、負の数の sqrt/pow を"
             "確認してください。",
-            detail={"count": count, "frame": frame, "vertex": vertex},
+            ev.pointers.calls("sqrt", "pow", "log", "log2", "inversesqrt", "normalize"),
+            {"count": count, "frame": frame, "vertex": vertex},
         )
     ]  # fmt: skip
 
@@ -129,189 +239,80 @@ def _position(ev: Evidence) -> list[Diagnosis]:
     if worst <= ev.position_tolerance:
         return []
     return [
-        Diagnosis(
-            "position_changed", "error",
+        located(
+            "position_changed",
             f"gl_Position differs from mc * pv (relative error {worst:.3g}). Keep "
             "'gl_Position = mc * pv;' from the template.",
             f"gl_Position が mc * pv と異なります（相対誤差 {worst:.3g}）。テンプレートの "
             "'gl_Position = mc * pv;' をそのまま残してください。",
-            detail={"position_error": worst},
+            ev.pointers.writes("gl_Position"), {"position_error": worst},
         )
     ]  # fmt: skip
 
 
 def _uses_sh9(ev: Evidence) -> list[Diagnosis]:
-    if ev.probe_sh9 is None or ev.probe_zero is None:
+    if ev.probes is None or ev.probes.sh9 is None:
         return []
-    change = float(np.nanmax(np.abs(ev.probe_sh9 - ev.probe_zero)))
+    change = float(np.nanmax(np.abs(ev.probes.sh9 - ev.probes.zero[None])))
     if not change > 1e-6:
         return []
     return [
-        Diagnosis(
-            "uses_sh9", "error",
+        located(
+            "uses_sh9",
             "The output changes when only sh[9] changes. sh[9] is not a coefficient: the "
             "program uploads ten vec3, but only sh[0] to sh[8] are L00 to L22.",
             "sh[9] だけを変えても出力が変わります。sh[9] は係数ではありません。"
             "プログラムは vec3 を 10 個送りますが、L00〜L22 は sh[0]〜sh[8] だけです。",
-            detail={"change": change},
+            ev.pointers.coefficient(9), {"change": change},
         )
     ]  # fmt: skip
 
 
-def _response(ev: Evidence) -> Array:
-    """(9, vertices, 3): how the output moves when each coefficient goes from 0 to 1."""
-    assert ev.probe_units is not None and ev.probe_zero is not None
-    return ev.probe_units - ev.probe_zero[None]
-
-
 def _ignores_sh(ev: Evidence) -> list[Diagnosis]:
-    if ev.probe_zero is None or float(np.nanmax(np.abs(_response(ev)))) > 1e-6:
+    probes = ev.probes
+    if probes is None or not (np.isfinite(probes.units).all() and np.isfinite(probes.zero).all()):
+        return []
+    if float(np.max(np.abs(probes.units - probes.zero[None]))) > 1e-6:
         return []
     detail: dict[str, object] = {}
     pasted = ""
     pasted_ja = ""
     for name, reference in ev.pasted_candidates.items():
-        if _explains(ev.probe_zero, reference, reference):
+        if _explains(probes.zero, reference, reference):
             detail["pasted_set"] = name
             pasted = f" It computes the irradiance of '{name}' whatever the coefficients are."
             pasted_ja = f"係数によらず「{name}」の放射照度を計算しています。"
             break
     return [
-        Diagnosis(
-            "ignores_sh", "error",
+        located(
+            "ignores_sh",
             "The output does not follow the coefficients in 'sh': it stays the same when they "
             f"change.{pasted} Read the coefficients from the uniform array sh[0..8] instead of "
             "constants.",
             "出力が 'sh' の係数に従っていません。係数を変えても変化しません。"
             f"{pasted_ja}定数ではなく uniform 配列 sh[0..8] から係数を読んでください。",
-            detail=detail,
+            ev.pointers.output_lines(), detail,
         )
     ]  # fmt: skip
 
 
-def _scale(ev: Evidence) -> list[Diagnosis]:
-    ref = ev.reference.reshape(-1)
-    out = ev.outputs.reshape(-1)
-    denominator = float(ref @ ref)
-    if denominator <= 0:
-        return []
-    factor = float(out @ ref) / denominator
-    if abs(factor - 1.0) < 1e-3 or not _explains(ev.outputs, factor * ev.reference, ev.reference):
-        return []
-    hint_en = hint_ja = ""
-    if abs(factor - 1.0 / float(np.mean(ev.kdiff))) < 1e-3:
-        hint_en = " That is 1/kdiff: multiply the irradiance by kdiff."
-        hint_ja = "これは 1/kdiff です。放射照度に kdiff を掛けてください。"
-    return [
-        Diagnosis(
-            "scale", "error",
-            f"The output is {factor:.4g} times the expected value.{hint_en}",
-            f"出力が期待値の {factor:.4g} 倍になっています。{hint_ja}",
-            detail={"factor": factor},
-        )
-    ]  # fmt: skip
-
-
-def fit_term_weights(ev: Evidence) -> tuple[Array, float]:
-    """Measured weights (9 polynomials × 9 coefficients), divided by kdiff, and the fit's
-    relative residual (large when the shader is not linear in the coefficients)."""
-    assert ev.probe_normals is not None
-    basis = basis_polynomials(ev.probe_normals)
-    response = _response(ev) / ev.kdiff[None, None, :]  # (9, n, 3)
-    stacked = response.transpose(1, 0, 2).reshape(len(basis), -1)  # (n, 9*3)
-    solution, *_ = np.linalg.lstsq(basis, stacked, rcond=None)
-    weights = solution.reshape(9, 9, 3).mean(axis=2)
-    residual = _rms(basis @ solution - stacked) / max(_rms(stacked), 1e-12)
-    return weights, residual
-
-
-def _terms(ev: Evidence) -> list[Diagnosis]:
-    if ev.probe_zero is None or ev.probe_normals is None:
-        return []
-    weights, residual = fit_term_weights(ev)
-    expected = expected_term_weights()
-    if residual > 0.05:
-        return []
-    found = []
-    for j in range(9):
-        off = np.abs(weights[:, j] - expected[:, j])
-        if off.max() <= TERM_TOLERANCE:
-            continue
-        found.append(_term_message(j, weights[:, j], expected[:, j]))
-    return found
-
-
-def _describe(column: Array) -> str:
-    parts = [f"{w:+.4g}·{POLYNOMIAL_NAMES[i]}" for i, w in enumerate(column) if abs(w) > TERM_TOLERANCE]
-    return " ".join(parts) if parts else "0 (no effect)"
-
-
-def _term_message(j: int, measured: Array, expected: Array) -> Diagnosis:
-    name = f"sh[{j}] ({COEFFICIENT_NAMES[j]})"
-    main = int(np.argmax(np.abs(expected)))
-    got_main = measured[main]
-    hint_en = hint_ja = ""
-    if abs(measured).max() <= TERM_TOLERANCE:
-        hint_en = f" It has no effect: {name} is not used."
-        hint_ja = f"{name} が使われていません。"
-    elif abs(got_main - expected[main] / 2) <= TERM_TOLERANCE and j in (1, 2, 3, 4, 5, 7):
-        hint_en = " The factor 2 of this term is missing."
-        hint_ja = "この項の係数 2 が抜けています。"
-    elif abs(got_main + expected[main]) <= TERM_TOLERANCE:
-        hint_en = " Its sign is wrong."
-        hint_ja = "符号が逆です。"
-    elif j == 6 and abs(measured[0] - (expected[0] + 2 * 0.247708)) <= TERM_TOLERANCE:
-        hint_en = " The constant part has the wrong sign: it must be − k5·L20."
-        hint_ja = "定数項の符号が逆です。− k5·L20 でなければなりません。"
-    elif abs(got_main) <= TERM_TOLERANCE:
-        other = int(np.argmax(np.abs(measured)))
-        hint_en = (
-            f" It drives the {POLYNOMIAL_NAMES[other]} term instead of the {POLYNOMIAL_NAMES[main]} term."
-        )
-        hint_ja = f"{POLYNOMIAL_NAMES[main]} の項ではなく {POLYNOMIAL_NAMES[other]} の項に掛かっています。"
-    return Diagnosis(
-        "term_mismatch", "error",
-        f"{name}: in your shader it adds {_describe(measured)} to the irradiance E(n) "
-        f"(before kdiff); the formula adds {_describe(expected)}.{hint_en}",
-        f"{name}: あなたのシェーダでは放射照度 E(n) に {_describe(measured)} を加えていますが"
-        f"（kdiff を掛ける前）、式では {_describe(expected)} です。{hint_ja}",
-        detail={
-            "coefficient": j,
-            "measured": [float(v) for v in measured],
-            "expected": [float(v) for v in expected],
-        },
-    )  # fmt: skip
-
-
-_MODEL_MESSAGES = {
-    "template_unchanged": lambda: Diagnosis(
-        "template_unchanged", "error",
+def _template(ev: Evidence) -> Diagnosis:
+    return located(
+        "template_unchanged",
         "The shader still computes the template's point-light Lambert shading. Replace it "
         "with the SH irradiance E(n) from the coefficients sh[0..8].",
         "テンプレートの点光源によるランバート反射のままです。sh[0..8] の係数による"
         "放射照度 E(n) に置き換えてください。",
-    ),
-    "point_light_term": lambda: Diagnosis(
-        "point_light_term", "error",
+        ev.pointers.output_lines(), {},
+    )  # fmt: skip
+
+
+def _point_light(ev: Evidence) -> Diagnosis:
+    return located(
+        "point_light_term",
         "The output is the SH irradiance times the point light's cosine max(dot(n, l), 0). "
         "The irradiance already contains all incoming light: drop the point-light term.",
         "出力が SH 放射照度に点光源の余弦 max(dot(n, l), 0) を掛けたものになっています。"
         "放射照度はすべての入射光を含んでいるので、点光源の項は取り除いてください。",
-    ),
-    "clamped": lambda: Diagnosis(
-        "clamped", "error",
-        "The output is the expected irradiance clamped at zero. The assignment grades the "
-        "formula itself, which is slightly negative for some environments and normals "
-        "(the order-2 approximation rings): remove the max(..., 0).",
-        "出力が期待される放射照度を 0 で打ち切ったものになっています。課題は式そのものを"
-        "採点します。2 次までの近似は環境と法線によってはわずかに負になります。"
-        "max(..., 0) を取り除いてください。",
-    ),
-    "normal_space": lambda: Diagnosis(
-        "normal_space", "error",
-        "The output matches the irradiance computed with the model-space normal nv. Use the "
-        "eye-space normal n = normalize((mg * nv).xyz).",
-        "出力がモデル座標系の法線 nv で計算した放射照度と一致します。視点座標系の法線 "
-        "n = normalize((mg * nv).xyz) を使ってください。",
-    ),
-}  # fmt: skip
+        ev.pointers.calls("dot"), {},
+    )  # fmt: skip

@@ -23,20 +23,23 @@ from grader.capture import Captured, ProgramArrays, SceneRenderer, UniformError
 from grader.coefficients import CoefficientSet, hidden_sets, load_coefficient_sets
 from grader.compile import StrictCheck, compile_shader
 from grader.config import GradeConfig
-from grader.diagnosis import Evidence, diagnose
+from grader.diagnosis import Evidence, Probes, diagnose
 from grader.effects import VertexInputs, lambert_point, reference_colours, scene_needs
 from grader.errors import GraderError
 from grader.frames import Frame, frame_at, graded_frames, make_frame
 from grader.gl import create_gl_context, gl_info
 from grader.images import channel_max, difference_map, encode_animation, encode_png, to_display
 from grader.mesh import Mesh, blob, icosphere, load_obj
+from grader.normal_vector import Candidate, known_vectors
 from grader.pixel_capture import PixelRenderer
 from grader.pixel_grading import PixelExpected, grade_pixels
+from grader.pointers import Pointers
 from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
 from grader.scene import Effect, Scene, load_scene
 from grader.scoring import rubric_score, score_frames, submission_passed
 from grader.source import RejectedSource, decode_shader
+from grader.transfer import probe_sh
 
 Array = NDArray[np.float64]
 _PREVIEW_CHUNK = 20  # preview frames drawn per atlas
@@ -211,9 +214,10 @@ class Engine:
             return GradeOutcome(report)
         program = compiled.program
         renderer = self.renderer(scene, config)
-        arrays = renderer.vertex_arrays(program)
+        probing = config.diagnose and grades_sh(scene) and scene.grading == "per_vertex"
+        arrays = renderer.vertex_arrays(program, probes=probing)
         try:
-            outcome = self._run(program, arrays, renderer, scene, report, config, timer)
+            outcome = self._run(program, arrays, renderer, scene, report, config, timer, source.text)
             if strict:
                 report.diagnoses += strict.warnings()
                 timer("strict_compiler")
@@ -245,6 +249,7 @@ class Engine:
         report: GradeReport,
         config: GradeConfig,
         timer: _Timer,
+        text: str,
     ) -> GradeOutcome:
         sets = coefficient_sets(scene, config)
         if isinstance(renderer, PixelRenderer):
@@ -259,8 +264,9 @@ class Engine:
             else []
         )
         timer("reference")
-        captured = renderer.capture(program, frames + probes, arrays)
-        self.touched["capture:vertex_frames"] += len(frames) + len(probes)
+        captured = renderer.capture(program, frames, arrays, probes)
+        self.touched["capture:vertex_frames"] += len(frames)
+        self.touched["capture:probe_frames"] += len(probes)
         timer("capture")
         results = score_frames(frames, captured.outputs, captured.positions, reference, clip, config)
         report.frames = results
@@ -269,7 +275,10 @@ class Engine:
         report.status = "graded"
         timer("scoring")
         if config.diagnose:
-            evidence = self._evidence(scene, sets, probes, captured, reference, inputs, results, config)
+            evidence = self._evidence(
+                scene, sets, renderer, probes, captured, reference, inputs, results, config
+            )
+            evidence.pointers = Pointers(text, output=scene.output)
             report.diagnoses += diagnose(evidence)
             timer("diagnosis")
         images: dict[str, bytes] = {}
@@ -316,6 +325,7 @@ class Engine:
         self,
         scene: Scene,
         sets: tuple[CoefficientSet, ...],
+        renderer: SceneRenderer,
         probes: list[Frame],
         captured: Captured,
         reference: Array,
@@ -323,9 +333,7 @@ class Engine:
         results: list[FrameResult],
         config: GradeConfig,
     ) -> Evidence:
-        graded = len(inputs)
-        outputs = captured.outputs[:graded].astype(np.float64)
-        probe_out = captured.outputs[graded:].astype(np.float64)
+        outputs = captured.outputs.astype(np.float64)
         kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
         alternatives: dict[str, Array] = {}
         # Mistake models cost inputs no listed effect reads: only a failing shader pays.
@@ -335,31 +343,65 @@ class Engine:
             lambert = np.stack([lambert_point(scene, template, i) for i in inputs])
             alternatives["template_unchanged"] = lambert
             alternatives["point_light_term"] = reference * (lambert / kdiff)  # times max(n·l, 0)·ldiff
-            alternatives["clamped"] = np.maximum(reference, 0.0)
-            alternatives["normal_space"] = np.stack(
-                [kdiff * slide_irradiance(i.model_normals, i.frame.coefficients) for i in inputs]
-            )
-        probe_normals = None
-        if failing and probes:
-            probe_normals = VertexInputs(inputs[0].mesh, probes[0], self.touched).eye_normals
-        pasted = {}
-        if probe_normals is not None:
-            pasted = {
-                s.name: kdiff * slide_irradiance(probe_normals, s.coefficients) for s in sets if not s.hidden
-            }
+        measured = None
+        pasted: dict[str, Array] = {}
+        if probes and captured.probe_outputs is not None:
+            measured = self._probes(scene, renderer, probes, captured, inputs[0], failing)
+            if failing:
+                pasted = {
+                    s.name: kdiff * slide_irradiance(measured.normals, s.coefficients)
+                    for s in sets
+                    if not s.hidden
+                }
         return Evidence(
             results=results,
             outputs=outputs,
             reference=reference,
             alternatives=alternatives,
-            probe_normals=probe_normals,
-            probe_zero=probe_out[0] if probes else None,
-            probe_units=probe_out[1:10] if probes else None,
-            probe_sh9=probe_out[10] if len(probes) > 10 else None,
+            probes=measured,
             kdiff=kdiff,
             tolerance=config.tolerance,
             position_tolerance=config.position_tolerance,
             pasted_candidates=pasted,
+        )
+
+    def _probes(
+        self,
+        scene: Scene,
+        renderer: SceneRenderer,
+        probes: list[Frame],
+        captured: Captured,
+        first: VertexInputs,
+        failing: bool,
+    ) -> Probes:
+        """The probe outputs, and for a failing shader what the fits compare them with."""
+        assert captured.probe_outputs is not None
+        out = captured.probe_outputs.astype(np.float64)
+        vertices = renderer.probe_indices
+        frame = probes[0]
+        normals = np.zeros((len(vertices), 3))
+        candidates: list[Candidate] = []
+        lambert = None
+        if failing:
+            at_probe = VertexInputs(first.mesh, frame, self.touched)
+            normals = at_probe.eye_normals[vertices]
+            positions = at_probe.eye_positions[vertices]
+            candidates = known_vectors(
+                at_probe.model_normals[vertices], positions, frame.model_view,
+                frame.normal_matrix, frame.mvp, np.asarray(scene.material.light_position),
+            )  # fmt: skip
+            lambert = lambert_point(scene, Effect(kind="lambert_point"), at_probe)[vertices]
+        return Probes(
+            normals=normals,
+            zero=out[0],
+            units=out[1:28],
+            sh9=out[28:31] if len(out) > 28 else None,
+            graded=captured.outputs[0][vertices].astype(np.float64),
+            coefficients=first.frame.sh[: 10 if len(out) > 28 else 9],
+            set_name=first.frame.label,
+            vertices=vertices,
+            candidates=candidates,
+            lambert=lambert,
         )
 
     def _images(
@@ -415,17 +457,15 @@ def _probe_frames(
     program: moderngl.Program,
 ) -> list[Frame]:
     """Frames for the diagnosis, at the first graded frame's angle: all coefficients 0,
-    each sh[j] = 1 alone, then sh[9] alone."""
+    each coefficient's each channel alone (27), then sh[9]'s each channel alone (if the
+    program still has sh[9]: it is no coefficient, but a shader that reads it is wrong)."""
     length = max(scene.sh_uniform_length, 9)
-    shs = [np.zeros((length, 3))]
-    for j in range(9):
-        sh = np.zeros((length, 3))
-        sh[j] = 1.0
-        shs.append(sh)
+    shs = list(probe_sh(length))
     uniform = program.get("sh", None)
     active = uniform.array_length if isinstance(uniform, moderngl.Uniform) else 0
     if length > 9 and active > 9:
-        sh = np.zeros((length, 3))
-        sh[9] = (0.7, -0.4, 0.9)
-        shs.append(sh)
+        for c in range(3):
+            sh = np.zeros((length, 3))
+            sh[9, c] = 1.0
+            shs.append(sh)
     return [make_frame(scene, sets, 0, angle, config.image_size, sh_override=sh) for sh in shs]

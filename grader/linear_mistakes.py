@@ -42,7 +42,8 @@ class ChannelFinding:
 class TermFinding:
     """One statement about the terms.
 
-    kind: missing (a coefficient has no effect), swapped (two coefficients drive each
+    kind: shifted (every coefficient read one index off: sh[k+1] for L_k), missing (a
+    coefficient has no effect), swapped (two coefficients drive each
     other's term), wrong_term (drives another coefficient's term), factor (its term has
     the right polynomial and a wrong weight), constant (every term of one constant
     k1..k5 is off by the same factor, 0 included), k5_missing, k5_sign, k3_missing (the
@@ -99,6 +100,17 @@ def _channels(transfer: Array) -> tuple[ChannelFinding | None, Array]:
     return ChannelFinding(matrix, mixed), weights
 
 
+def _separable(transfer: Array, channels: ChannelFinding) -> bool:
+    """Whether the map is the slide's with the coefficients' channels mixed by the
+    finding's matrix (for the coefficients it names) and kept apart elsewhere."""
+    model = np.zeros_like(transfer)
+    w = slide_weights()
+    for k in range(9):
+        mix = channels.matrix if k in channels.coefficients else np.eye(3)
+        model[:, :, k, :] = w[:, k][:, None, None] * mix[None, :, :]
+    return bool(np.abs(model - transfer).max() <= TERM_TOLERANCE)
+
+
 def _scale(weights: Array) -> Array | None:
     w = slide_weights()
     factors = np.array([float(np.sum(weights[c] * w) / np.sum(w * w)) for c in range(3)])
@@ -122,10 +134,8 @@ def _vector(weights: Array) -> tuple[Array, Array] | None:
 def analyze_transfer(fit: TransferFit) -> LinearAnalysis:
     channels, weights = _channels(fit.transfer)
     analysis = LinearAnalysis(weights=weights, channels=channels)
-    if channels is not None and all(
-        np.abs(weights[c] - slide_weights()).max() <= TERM_TOLERANCE for c in range(3)
-    ):
-        return analysis
+    if channels is not None and _separable(fit.transfer, channels):
+        return analysis  # the slide's formula, its channels mixed by one matrix
     if channels is None:
         analysis.scale = _scale(weights)
         if analysis.scale is None and analysis.uniform:
@@ -159,6 +169,10 @@ def term_findings(measured: Array) -> list[TermFinding]:
     """Each wrong coefficient of one channel's (9, 9) weights, said the slide's way."""
     expected = slide_weights()
     wrong = [k for k in range(9) if not _close(measured[:, k], expected[:, k])]
+    for shift in (1, -1):
+        others = [k for k in range(9) if 0 <= k - shift < 9]
+        if len(wrong) >= 4 and all(_close(measured[:, k], expected[:, k - shift]) for k in others):
+            return [TermFinding("shifted", tuple(wrong), factor=float(shift))]
     found: list[TermFinding] = _constants(measured, expected, wrong)
     explained = {k for f in found for k in f.coefficients}
     for k in wrong:

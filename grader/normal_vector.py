@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.reference import K2, K4
-from grader.transfer import slide_polynomials, slide_weights
+from grader.transfer import least_squares, slide_polynomials, slide_weights
 
 Array = NDArray[np.float64]
 
@@ -69,9 +69,9 @@ def weights_for_vector(a: Array, b: Array) -> Array:
     u = A·n + b (degree 2 in n: exactly representable)."""
     u = _SPHERE @ a.T + b
     values = slide_polynomials(u) @ slide_weights()  # (points, coefficients)
-    basis = slide_polynomials(_SPHERE)
-    solution, *_ = np.linalg.lstsq(basis, values, rcond=None)
-    return np.asarray(solution, dtype=np.float64)
+    solved = least_squares(slide_polynomials(_SPHERE), values)
+    assert solved is not None  # the sphere's points are spread: never singular
+    return solved[0]
 
 
 def vector_per_vertex(responses: Array) -> tuple[Array, Array]:
@@ -172,7 +172,10 @@ def classify_vector(u: Array, normals: Array, candidates: list[Candidate]) -> Ve
 def _linear_map(u: Array, normals: Array, low: float, high: float) -> VectorFinding | None:
     """u = A·n + b for some A, b: another matrix applied to the normal."""
     design = np.hstack([normals, np.ones((len(normals), 1))])
-    solution, *_ = np.linalg.lstsq(design, u, rcond=None)
+    solved = least_squares(design, u)
+    if solved is None:
+        return None
+    solution = solved[0]
     residual = float(np.sqrt(np.mean((design @ solution - u) ** 2)))
     if residual > DIRECTION_MATCH * max(float(np.sqrt(np.mean(u**2))), 1e-12):
         return None
@@ -181,3 +184,35 @@ def _linear_map(u: Array, normals: Array, low: float, high: float) -> VectorFind
         "wrong_transform", "M·n", low, high,
         {"matrix": matrix.round(4).tolist(), "offset": solution[3].round(4).tolist()},
     )  # fmt: skip
+
+
+def known_vectors(
+    model_normals: Array,
+    eye_positions: Array,
+    model_view: Array,
+    normal_matrix: Array,
+    mvp: Array,
+    light_position: Array,
+) -> list[Candidate]:
+    """The vectors students use in place of n, at the probe vertices, as GLSL computes
+    them (nv has w = 1: the program feeds three components)."""
+    nv = np.hstack([model_normals, np.ones((len(model_normals), 1))])
+    p = eye_positions
+    pl = np.asarray(light_position, dtype=np.float64)
+    light = pl[None, :3] * p[:, 3:4] - p[:, :3] * pl[3]
+    return [
+        Candidate("model_space", "nv.xyz (the model-space normal)", model_normals),
+        Candidate("light_vector", "l (the vector towards the point light)", light),
+        Candidate(
+            "wrong_transform",
+            "(mw * nv).xyz with nv.w = 1 (mw's translation added)",
+            (nv @ model_view.T)[:, :3],
+        ),
+        Candidate("wrong_transform", "(nv * mg).xyz (the transpose of mg)", (nv @ normal_matrix)[:, :3]),
+        Candidate("wrong_transform", "(mc * nv).xyz (through the projection)", (nv @ mvp.T)[:, :3]),
+        Candidate(
+            "wrong_transform",
+            "(mc * vec4(nv.xyz, 0)).xyz (through the projection)",
+            (nv[:, :3] @ mvp[:3, :3].T),
+        ),
+    ]

@@ -59,9 +59,16 @@ def _raw(text: str) -> CodeLines:
     return CodeLines(tuple((i, t) for i, t in enumerate(cleaned.split("\n"), start=1) if t.strip()))
 
 
+_MACROS = re.compile(r"^\s*#\s*(define|undef|if|ifdef|ifndef|elif|else|endif)\b", re.MULTILINE)
+
+
 @lru_cache(maxsize=64)
 def code_lines(text: str) -> CodeLines:
     prepared = _BLANKED.sub("", text)
+    if not _MACROS.search(prepared):
+        # Nothing for a preprocessor to do (most submissions): the same lines, 50 times
+        # faster (pcpp takes 1 to 3 ms for a 40-line file on a quiet machine, 80 on a busy one).
+        return _raw(prepared)
     try:
         pre = _Quiet()
         pre.parse(prepared, "student")
