@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import pytest
 
-from grader.compile_hints import EXPLANATIONS, explain, header_advice, portability_warnings
 from grader.config import GradeConfig
-from grader.gl import compile_stage, uncached
-from grader.scene import load_scene
+from grader.gpu.context import compile_stage, uncached
+from grader.reference.catalog import load_scene
+from grader.source.compile_hints import EXPLANATIONS, explain, header_advice, portability_warnings
 
 REFERENCE = load_scene("ggsample10").read_shader("reference.vert")
 LAST = "  idiff = kdiff * e;"
