@@ -16,13 +16,16 @@ from pathlib import Path
 import anyio.to_thread
 from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
+from fastapi_offline import FastAPIOffline
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from app.api.routes import batches, health, pages, sets, submissions
+from app.api.openapi import install_openapi
+from app.api.routes import batch_insights, batches, health, instructor, metrics, pages, sets, submissions
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers, too_large
 from app.core.ratelimit import Limiter, RateLimiter, RedisRateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
+from app.metrics import AppMetrics, MetricsMiddleware
 from app.services.grading import current_config
 from app.services.runner import JobRunner, LocalJobRunner
 from app.storage.database import init_database
@@ -68,6 +71,7 @@ def create_app(
     runner_factory: Callable[[Settings, Repository, ImageStore], Awaitable[JobRunner]] | None = None,
 ) -> FastAPI:
     resolved: Settings = settings or get_settings()
+    app_metrics = AppMetrics(backend="celery" if resolved.queued else "local")
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
@@ -107,6 +111,7 @@ def create_app(
                 files,
                 lambda images: current_config(resolved, repository, images=images),
                 batch_images=resolved.batch_images,
+                on_graded=app_metrics.grades.observe,
             )
         app.state.settings = resolved
         app.state.instructor_token = token
@@ -114,6 +119,7 @@ def create_app(
         app.state.files = files
         app.state.runner = runner
         app.state.limiter = limiter = _limiter(resolved)
+        app_metrics.watch(repository.job_counts, runner.health)
         await anyio.to_thread.run_sync(runner.start)
         try:
             yield
@@ -124,13 +130,18 @@ def create_app(
                 await anyio.to_thread.run_sync(own_pool.close)
             engine.dispose()
 
-    app = FastAPI(
+    # Swagger UI and ReDoc from the files fastapi-offline ships: no CDN (a lab may have no
+    # internet); no validator badge either, which would call swagger.io.
+    app = FastAPIOffline(
         title="ggsample10 shader grader",
         summary="Grades GLSL vertex shaders of the SH-irradiance homework.",
         version="0.1.0",
         lifespan=lifespan,
+        swagger_ui_parameters={"validatorUrl": None},
     )
+    app.state.metrics = app_metrics
     install_error_handlers(app)
+    install_openapi(app)
 
     def limit_for(path: str) -> int:
         if path.startswith("/api/batches"):
@@ -138,10 +149,14 @@ def create_app(
         return resolved.max_file_bytes + 64 * 1024
 
     app.add_middleware(BodyLimit, limit_for=limit_for)
+    app.add_middleware(MetricsMiddleware, metrics=app_metrics)
     app.include_router(health.router)
     app.include_router(submissions.router)
+    app.include_router(batch_insights.router)
     app.include_router(batches.router)
     app.include_router(sets.router)
+    app.include_router(metrics.router)
     app.include_router(pages.router)
+    instructor.install(app)
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
     return app

@@ -12,6 +12,7 @@ from app.core.errors import APIError
 from app.core.i18n import choose_language
 from app.core.ratelimit import Limiter
 from app.core.security import token_matches
+from app.core.session import from_other_site, has_session
 from app.services.runner import JobRunner
 from app.storage.files import ImageStore
 from app.storage.repository import Repository
@@ -48,6 +49,15 @@ _bearer = HTTPBearer(auto_error=False, description="GRADER_INSTRUCTOR_TOKEN")
 def _instructor(
     request: Request, credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)]
 ) -> None:
+    if credentials is None and has_session(request):  # the browser's instructor pages
+        if from_other_site(request):
+            raise APIError(
+                403,
+                "cross_site",
+                "Refused: this request was sent from another site.",
+                "他のサイトから送られたリクエストなので拒否しました。",
+            )
+        return
     if credentials is None or credentials.scheme.lower() != "bearer":
         raise APIError(
             401,

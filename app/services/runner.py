@@ -67,8 +67,10 @@ class LocalJobRunner:
         files: ImageStore,
         config_for: Callable[[bool], GradeConfig],
         batch_images: bool = False,
+        on_graded: Callable[[dict[str, Any]], None] | None = None,
     ) -> None:
         self.pool = pool
+        self.on_graded = on_graded  # sees every stored report (the metrics' grade durations)
         self.repository = repository
         self.files = files
         self.config_for = config_for
@@ -144,7 +146,13 @@ class LocalJobRunner:
         key = config_key(config)
         if outcome.images:
             self.files.write(submission_id, key, {image_item(n): png for n, png in outcome.images.items()})
-        self.repository.store_result(submission_id, outcome.report.to_dict(), key, bool(outcome.images))
+        report = outcome.report.to_dict()
+        self.repository.store_result(submission_id, report, key, bool(outcome.images))
+        if self.on_graded is not None:
+            try:
+                self.on_graded(report)
+            except Exception:  # counting a grade must never turn it into a failure
+                log.exception("on_graded failed for %s", submission_id)
 
     def _store_failure(self, submission_id: str) -> None:
         store_service_failure(self.repository, submission_id, self.config_for(False))

@@ -288,6 +288,53 @@ class Repository:
             )
             return list(ids)
 
+    # -- the instructor's views -------------------------------------------------------
+    def list_batches(self, limit: int = 1000) -> list[tuple[Batch, BatchCounts]]:
+        """Every batch, newest first, with its counts (one grouped query)."""
+        counts = (
+            select(
+                Submission.batch_id.label("batch_id"),
+                func.count().label("total"),
+                func.sum(case((Submission.state == STATE_QUEUED, 1), else_=0)).label("queued"),
+                func.sum(case((Submission.state == STATE_RUNNING, 1), else_=0)).label("running"),
+                func.sum(case((Submission.state == STATE_DONE, 1), else_=0)).label("done"),
+                func.sum(
+                    case(((Submission.state == STATE_DONE) & Submission.passed.is_(True), 1), else_=0)
+                ).label("passed"),
+            )
+            .where(Submission.batch_id.is_not(None))
+            .group_by(Submission.batch_id)
+            .subquery()
+        )
+        with self.sessions() as session:
+            rows = session.execute(
+                select(Batch, counts.c.total, counts.c.queued, counts.c.running, counts.c.done,
+                       counts.c.passed)
+                .outerjoin(counts, counts.c.batch_id == Batch.id)
+                .order_by(Batch.created_at.desc(), Batch.id)
+                .limit(limit)
+            ).all()  # fmt: skip
+        out = []
+        for batch, *values in rows:
+            total, queued, running, done, passed = (int(v or 0) for v in values)
+            out.append((batch, BatchCounts(total, queued, running, done, passed, done - passed)))
+        return out
+
+    def batch_sources(self, batch_id: str) -> list[Submission]:
+        """A batch's items with their sources (for comparing them with each other)."""
+        with self.sessions() as session:
+            return list(
+                session.scalars(
+                    select(Submission).where(Submission.batch_id == batch_id).order_by(Submission.position)
+                )
+            )
+
+    def job_counts(self) -> dict[str, int]:
+        """How many submissions are in each state (what /metrics reports as jobs)."""
+        with self.sessions() as session:
+            rows = session.execute(select(Submission.state, func.count()).group_by(Submission.state)).all()
+        return {str(state): int(count) for state, count in rows}
+
     # -- the queue workers' heartbeats ------------------------------------------------
     def beat(self, worker: str, facts: dict[str, Any]) -> None:
         """Record that a queue worker is alive, with what /healthz shows of it."""

@@ -1,0 +1,213 @@
+"""The instructor's pages: login, the batch list, one batch (progress, table, charts,
+similar pairs with their diff).  Thin: the data comes from the batch API, which the
+pages' script calls with the session cookie.
+
+Every page needs the session (a browser is sent to the login form; anything else gets
+401).  State changes are POSTs only; the cookie is SameSite=Strict (app.core.session).
+"""
+
+from __future__ import annotations
+
+import difflib
+import html
+import json
+from pathlib import Path
+from typing import Annotated, Any
+
+import anyio.to_thread
+from fastapi import APIRouter, Depends, FastAPI, Form, Query, Request
+from fastapi.responses import HTMLResponse, RedirectResponse, Response
+from fastapi.templating import Jinja2Templates
+
+from app.api.deps import LanguageDep, RepositoryDep, SettingsDep
+from app.api.routes.batch_insights import find_batch, main_code, similar_in, summary
+from app.core.errors import APIError, not_found
+from app.core.i18n import strings
+from app.core.instructor_text import instructor_strings
+from app.core.security import token_matches
+from app.core.session import clear_cookie, from_other_site, has_session, set_cookie
+from app.storage.models import STATE_DONE, Submission
+
+router = APIRouter(prefix="/instructor", include_in_schema=False)
+templates = Jinja2Templates(directory=str(Path(__file__).resolve().parent.parent.parent / "templates"))
+HOME = "/instructor/batches"
+
+
+class LoginRequired(Exception):
+    """A page asked for without the session cookie."""
+
+
+async def _login_required(request: Request, _exc: Exception) -> Response:
+    if "text/html" in request.headers.get("accept", ""):
+        target = request.url.path + (f"?{request.url.query}" if request.url.query else "")
+        return RedirectResponse(f"/instructor/login?next={_quote(target)}", status_code=303)
+    return APIError(
+        401,
+        "unauthorized",
+        "Log in at /instructor/login first.",
+        "先に /instructor/login でログインしてください。",
+    ).response()
+
+
+def install(app: FastAPI) -> None:
+    """The pages' router and what turns a missing session into the login page."""
+    app.add_exception_handler(LoginRequired, _login_required)
+    app.include_router(router)
+
+
+def _quote(path: str) -> str:
+    from urllib.parse import quote
+
+    return quote(path, safe="/")
+
+
+def _session(request: Request) -> None:
+    if not has_session(request):
+        raise LoginRequired()
+
+
+Session = Depends(_session)
+
+
+def _safe_next(target: str | None) -> str:
+    """Only a path of the instructor area (no other host: no open redirect)."""
+    if target and target.startswith("/instructor/") and not target.startswith("//") and "\\" not in target:
+        return target
+    return HOME
+
+
+def _page(request: Request, name: str, lang: str, status_code: int = 200, **context: Any) -> HTMLResponse:
+    response = templates.TemplateResponse(
+        request,
+        name,
+        {"lang": lang, "t": strings(lang), "it": instructor_strings(lang), **context},
+        status_code=status_code,
+    )
+    response.headers["Cache-Control"] = "no-store"
+    return response
+
+
+@router.get("", response_class=RedirectResponse)
+async def instructor_home() -> RedirectResponse:
+    return RedirectResponse(HOME, status_code=303)
+
+
+@router.get("/login", response_class=HTMLResponse)
+async def login_form(request: Request, lang: LanguageDep, next: str | None = None) -> Response:
+    if has_session(request):
+        return RedirectResponse(_safe_next(next), status_code=303)
+    return _page(request, "instructor/login.html", lang, next=_safe_next(next), wrong=False)
+
+
+@router.post("/login", response_class=HTMLResponse)
+async def login(
+    request: Request,
+    lang: LanguageDep,
+    token: Annotated[str, Form(max_length=1024)],
+    next: Annotated[str | None, Form(max_length=2048)] = None,
+) -> Response:
+    if from_other_site(request) or not token_matches(token.strip(), request.app.state.instructor_token):
+        return _page(request, "instructor/login.html", lang, 401, next=_safe_next(next), wrong=True)
+    response = RedirectResponse(_safe_next(next), status_code=303)
+    set_cookie(response, request)
+    return response
+
+
+@router.post("/logout", response_class=RedirectResponse)
+async def logout(request: Request) -> RedirectResponse:
+    response = RedirectResponse("/instructor/login", status_code=303)
+    clear_cookie(response, request)
+    return response
+
+
+@router.get("/batches", response_class=HTMLResponse, dependencies=[Session])
+async def batches_page(request: Request, lang: LanguageDep, repository: RepositoryDep) -> HTMLResponse:
+    rows = await anyio.to_thread.run_sync(repository.list_batches)
+    return _page(request, "instructor/batches.html", lang, batches=[summary(request, b, c) for b, c in rows])
+
+
+def table_rows(items: list[Submission], lang: str) -> list[dict[str, Any]]:
+    """What the batch table shows of each item."""
+    out = []
+    for item in items:
+        report = json.loads(item.report) if item.state == STATE_DONE and item.report else None
+        diagnosis = None
+        if report is not None:
+            code = main_code(report)
+            first = next((d for d in report.get("diagnoses", []) if d.get("code") == code), None)
+            if first is not None:
+                message = first.get("message_ja" if lang == "ja" else "message") or ""
+                line = f" (L{first['line']})" if first.get("line") else ""
+                diagnosis = {"code": code, "text": f"{message}{line}"}
+        out.append(
+            {
+                "id": item.id,
+                "student": item.participant_name or item.student or item.participant_id or "",
+                "participant_id": item.participant_id or "",
+                "file": item.filename,
+                "state": item.state,
+                "status": (report or {}).get("status") or item.state,
+                "passed": None if report is None else bool(item.passed),
+                "score": None if report is None else float(item.score or 0.0),
+                "diagnosis": diagnosis,
+            }
+        )
+    return out
+
+
+@router.get("/batches/{batch_id}", response_class=HTMLResponse, dependencies=[Session])
+async def batch_page(
+    request: Request,
+    lang: LanguageDep,
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    batch_id: str,
+    minimum: Annotated[float, Query(alias="min", ge=0.0, le=1.0)] = 0.8,
+) -> HTMLResponse:
+    batch = await find_batch(repository, batch_id)
+    counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
+    items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
+    pairs = await anyio.to_thread.run_sync(similar_in, repository, settings.scene, batch_id, minimum)
+    return _page(
+        request,
+        "instructor/batch.html",
+        lang,
+        batch=summary(request, batch, counts),
+        rows=table_rows(items, lang),
+        pairs=pairs,
+        minimum=minimum,
+    )
+
+
+@router.get("/batches/{batch_id}/rows", response_class=HTMLResponse, dependencies=[Session])
+async def batch_rows(
+    request: Request, lang: LanguageDep, repository: RepositoryDep, batch_id: str
+) -> HTMLResponse:
+    """The table's body alone: the page's script swaps it in while the batch is graded."""
+    await find_batch(repository, batch_id)
+    items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
+    return _page(request, "instructor/_rows.html", lang, rows=table_rows(items, lang))
+
+
+@router.get("/batches/{batch_id}/diff", response_class=HTMLResponse, dependencies=[Session])
+async def pair_diff(
+    request: Request,
+    lang: LanguageDep,
+    repository: RepositoryDep,
+    batch_id: str,
+    a: Annotated[str, Query(max_length=40)],
+    b: Annotated[str, Query(max_length=40)],
+) -> HTMLResponse:
+    """The two files side by side (difflib), the lines that differ marked."""
+    await find_batch(repository, batch_id)
+    first = await anyio.to_thread.run_sync(repository.get_submission, a)
+    second = await anyio.to_thread.run_sync(repository.get_submission, b)
+    if first is None or second is None or first.batch_id != batch_id or second.batch_id != batch_id:
+        raise not_found()
+    table = difflib.HtmlDiff(tabsize=4, wrapcolumn=72).make_table(
+        first.source.decode("utf-8", "replace").splitlines(),
+        second.source.decode("utf-8", "replace").splitlines(),
+        html.escape(first.filename),
+        html.escape(second.filename),
+    )  # HtmlDiff escapes the lines' text itself, but not the two headings
+    return _page(request, "instructor/_diff.html", lang, table=table)

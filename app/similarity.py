@@ -1,0 +1,100 @@
+"""Similar submissions in a batch: the same shader modulo comments, whitespace and names.
+
+Fingerprints are copydetect's: pygments' GLSL lexer drops comments and whitespace and
+turns every identifier into one letter, then winnowing keeps a robust sample of the
+k-grams of what is left (Schleimer, Wilkerson and Aiken 2003).  Only the part a student
+wrote counts: lines that are the template's own (after normalizing whitespace) are cut
+before fingerprinting, and the template's fingerprints are copydetect's boilerplate, so a
+template line with a renamed variable does not count either.
+
+A pair's similarity is the smaller of its two coverages (copydetect's per-file
+similarities: how much of each file's fingerprinted text the other file shares).  The
+smaller one, so that a short submission inside a long one is not called a copy of it.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Sequence
+from dataclasses import dataclass
+from itertools import combinations
+
+import numpy as np
+from copydetect import CodeFingerprint, compare_files
+
+# copydetect's noise threshold is 25 characters of filtered code; GLSL filtered this way is
+# dense ("V=V*V[8]*(V*V-V*V)"), so 25 characters are 12 to 20 tokens, a statement or so.
+NOISE_CHARACTERS = 25
+# Every k-gram is a fingerprint (window 1): shaders are short, so the sample is affordable.
+GUARANTEE_CHARACTERS = 25
+# Under this much fingerprinted text of their own (about three statements) a submission is
+# left out: two students who changed the same one line of the template are not a finding.
+MIN_OWN_CHARACTERS = 60
+LANGUAGE = "glsl"
+
+
+@dataclass(frozen=True)
+class Document:
+    """One submission to compare: its id, file name, who sent it and its text."""
+
+    id: str
+    filename: str
+    owner: str | None
+    text: str
+
+
+@dataclass(frozen=True)
+class SimilarPair:
+    a: str
+    b: str
+    similarity: float
+    file_a: str
+    file_b: str
+
+
+def _normalized(line: str) -> str:
+    return " ".join(line.split())
+
+
+def own_lines(text: str, template: str) -> str:
+    """The text without the lines that are the template's (blank lines dropped too)."""
+    shared = {_normalized(line) for line in template.splitlines()}
+    kept = [line for line in text.splitlines() if _normalized(line) not in shared]
+    return "\n".join(kept) + "\n"
+
+
+def _fingerprint(text: str, boilerplate: np.ndarray | None) -> CodeFingerprint:
+    return CodeFingerprint(
+        "submission.vert",
+        NOISE_CHARACTERS,
+        GUARANTEE_CHARACTERS - NOISE_CHARACTERS + 1,
+        boilerplate=boilerplate,
+        language=LANGUAGE,
+        fp=io.StringIO(text),
+    )
+
+
+def similarity(a: CodeFingerprint, b: CodeFingerprint) -> float:
+    _overlap, (first, second), _slices = compare_files(a, b)
+    return float(min(first, second))
+
+
+def similar_pairs(documents: Sequence[Document], template: str, threshold: float) -> list[SimilarPair]:
+    """Pairs at or above `threshold`, most similar first; two files of one owner are no pair."""
+    boilerplate = np.array(sorted(_fingerprint(template, None).hashes))
+    prints: list[tuple[Document, CodeFingerprint]] = []
+    for document in documents:
+        fingerprint = _fingerprint(own_lines(document.text, template), boilerplate)
+        if fingerprint.token_coverage >= MIN_OWN_CHARACTERS:
+            prints.append((document, fingerprint))
+    pairs = []
+    for (first, a), (second, b) in combinations(prints, 2):
+        if first.owner is not None and first.owner == second.owner:
+            continue
+        if not a.hashes & b.hashes:
+            continue
+        value = similarity(a, b)
+        if value >= threshold:
+            pairs.append(SimilarPair(first.id, second.id, round(value, 4), first.filename, second.filename))
+    pairs.sort(key=lambda p: (-p.similarity, p.file_a, p.file_b))
+    return pairs

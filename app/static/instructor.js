@@ -1,0 +1,178 @@
+// The instructor's pages: upload a batch; follow one batch's progress (server-sent
+// events), sort and filter its table, refresh its charts, open a pair's diff, regrade.
+"use strict";
+(function () {
+  function errorText(body, status, lang) {
+    const err = (body && body.error) || {};
+    return (lang === "ja" ? err.message_ja : err.message) || ("HTTP " + status);
+  }
+
+  // -- the batch list: upload ----------------------------------------------------------
+  const form = document.getElementById("batch-form");
+  if (form) {
+    const input = document.getElementById("batch-files");
+    const button = document.getElementById("batch-submit");
+    const error = document.getElementById("batch-error");
+    const lang = form.dataset.lang;
+    const label = button.textContent;
+    form.addEventListener("submit", async (e) => {
+      e.preventDefault();
+      error.hidden = true;
+      const files = Array.from(input.files || []);
+      if (!files.length) { error.textContent = form.dataset.noFile; error.hidden = false; return; }
+      const data = new FormData();
+      if (files.length === 1 && /\.zip$/i.test(files[0].name)) data.append("archive", files[0], files[0].name);
+      else files.forEach((f) => data.append("files", f, f.name));
+      button.disabled = true;
+      button.textContent = form.dataset.uploading;
+      try {
+        const response = await fetch("/api/batches", {method: "POST", body: data, credentials: "same-origin"});
+        const body = await response.json().catch(() => null);
+        if (!response.ok) throw new Error(errorText(body, response.status, lang));
+        window.location.href = "/instructor/batches/" + encodeURIComponent(body.id);
+      } catch (err) {
+        error.textContent = err.message || String(err);
+        error.hidden = false;
+        button.disabled = false;
+        button.textContent = label;
+      }
+    });
+  }
+
+  // -- one batch -----------------------------------------------------------------------
+  const batch = document.getElementById("batch");
+  if (!batch) return;
+  const id = batch.dataset.id;
+  const lang = batch.dataset.lang;
+  const api = "/api/batches/" + encodeURIComponent(id);
+  const body = document.getElementById("results-body");
+  const statusLabel = document.getElementById("progress-status");
+  const labels = JSON.parse(statusLabel.dataset.labels);
+  let sortKey = null, sortDir = 1, lastDone = -1, refreshing = null, events = null;
+
+  // table: filter by text and verdict, sort by a column
+  const filterInput = document.getElementById("table-filter");
+  const verdictSelect = document.getElementById("verdict-filter");
+  function applyFilter() {
+    const words = filterInput.value.trim().toLowerCase();
+    const verdict = verdictSelect.value;
+    for (const row of body.rows) {
+      const textOk = !words || row.textContent.toLowerCase().includes(words);
+      const verdictOk = !verdict || row.dataset.verdict === verdict;
+      row.hidden = !(textOk && verdictOk);
+    }
+  }
+  function applySort() {
+    if (sortKey === null) return;
+    const th = document.querySelector('#results th[data-key="' + sortKey + '"]');
+    const numeric = th.dataset.type === "number";
+    const rows = Array.from(body.rows);
+    rows.sort((a, b) => {
+      const x = a.cells[sortKey].dataset.sort, y = b.cells[sortKey].dataset.sort;
+      const c = numeric ? (parseFloat(x) - parseFloat(y)) : x.localeCompare(y, lang);
+      return c * sortDir;
+    });
+    rows.forEach((r) => body.appendChild(r));
+    document.querySelectorAll("#results th[data-key]").forEach((h) => h.removeAttribute("aria-sort"));
+    th.setAttribute("aria-sort", sortDir > 0 ? "ascending" : "descending");
+  }
+  document.querySelectorAll("#results th[data-key]").forEach((th) => {
+    th.addEventListener("click", () => {
+      const key = Number(th.dataset.key);
+      sortDir = sortKey === key ? -sortDir : 1;
+      sortKey = key;
+      applySort();
+    });
+  });
+  filterInput.addEventListener("input", applyFilter);
+  verdictSelect.addEventListener("change", applyFilter);
+
+  async function refreshTable() {
+    const response = await fetch("/instructor/batches/" + encodeURIComponent(id) + "/rows?lang=" + lang,
+                                 {credentials: "same-origin"});
+    if (!response.ok) return;
+    body.innerHTML = await response.text();
+    applySort();
+    applyFilter();
+  }
+  function refreshCharts(stamp) {
+    for (const [name, file] of [["scores-chart", "scores.svg"], ["codes-chart", "codes.svg"]]) {
+      document.getElementById(name).src = api + "/" + file + "?lang=" + lang + "&v=" + stamp;
+    }
+  }
+  let again = false;
+  function refresh(done, final) {
+    refreshCharts(done + (final ? "f" : ""));
+    // one table refresh in flight at a time, and one more after it if progress came meanwhile
+    if (refreshing) { again = true; return; }
+    refreshing = refreshTable().finally(() => {
+      refreshing = null;
+      if (again) { again = false; refresh(lastDone, batch.dataset.status === "done"); }
+    });
+  }
+  function show(progress) {
+    document.getElementById("count-done").textContent = progress.done;
+    document.getElementById("count-total").textContent = progress.total;
+    document.getElementById("count-passed").textContent = progress.passed;
+    document.getElementById("count-failed").textContent = progress.failed;
+    const bar = document.getElementById("progress-bar");
+    bar.max = progress.total;
+    bar.value = progress.done;
+    statusLabel.textContent = labels[progress.status] || progress.status;
+    statusLabel.className = "status-" + progress.status;
+    batch.dataset.status = progress.status;
+  }
+  function follow() {
+    if (events) events.close();
+    events = new EventSource(api + "/events");
+    events.addEventListener("progress", (e) => {
+      const progress = JSON.parse(e.data);
+      show(progress);
+      if (progress.done !== lastDone) {
+        lastDone = progress.done;
+        refresh(progress.done, progress.status === "done");
+      }
+    });
+    events.addEventListener("done", () => { events.close(); events = null; });
+  }
+  if (batch.dataset.status !== "done") {
+    lastDone = Number(document.getElementById("count-done").textContent);
+    follow();
+  }
+
+  // regrade
+  const error = document.getElementById("batch-error");
+  document.getElementById("regrade-button").addEventListener("click", async () => {
+    error.hidden = true;
+    const response = await fetch(api + "/regrade", {method: "POST", credentials: "same-origin"});
+    const answer = await response.json().catch(() => null);
+    if (!response.ok) { error.textContent = errorText(answer, response.status, lang); error.hidden = false; return; }
+    show(answer);
+    lastDone = -1;
+    follow();
+  });
+
+  // the worksheet's feedback language goes in the query
+  const worksheet = document.getElementById("worksheet-form");
+  const worksheetLang = worksheet.querySelector('select[name="lang"]');
+  function worksheetAction() { worksheet.action = api + "/moodle-worksheet?lang=" + worksheetLang.value; }
+  worksheetLang.addEventListener("change", worksheetAction);
+  worksheetAction();
+
+  // similar pairs: the side-by-side diff under the pair
+  document.querySelectorAll(".diff-button").forEach((button) => {
+    button.addEventListener("click", async () => {
+      const row = button.closest("tr").nextElementSibling;
+      if (!row.hidden) { row.hidden = true; return; }
+      const cell = row.cells[0];
+      if (!cell.dataset.loaded) {
+        const url = "/instructor/batches/" + encodeURIComponent(id) + "/diff?a=" +
+          encodeURIComponent(button.dataset.a) + "&b=" + encodeURIComponent(button.dataset.b);
+        const response = await fetch(url, {credentials: "same-origin"});
+        cell.innerHTML = await response.text();
+        cell.dataset.loaded = "1";
+      }
+      row.hidden = false;
+    });
+  });
+})();
