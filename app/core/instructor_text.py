@@ -90,6 +90,27 @@ INSTRUCTOR_UI: dict[str, dict[str, str]] = {
     "diff": {"en": "side-by-side diff", "ja": "並べて比較"},
     "api": {"en": "API documentation", "ja": "API ドキュメント"},
     "back": {"en": "All batches", "ja": "バッチ一覧へ"},
+    "for_instructors": {"en": "For instructors and scripts", "ja": "教員・スクリプト向け"},
+    "for_instructors_text": {
+        "en": "Instructors grade a whole class from Moodle in the instructor area (log in with the "
+        "instructor token) or over the REST API; CI checks a file with one curl line.",
+        "ja": "教員は教員用ページ（教員用トークンでログイン）または REST API で Moodle の提出を"
+        "まとめて採点できます。CI では curl 1 行でファイルを検査できます。",
+    },
+    "moodle_step_1": {
+        "en": "Moodle: View all submissions → Download all submissions; upload the zip as a new batch.",
+        "ja": "Moodle:「すべての提出を表示」→「すべての提出をダウンロード」で得た zip を新しいバッチとして"
+        "アップロードします。",
+    },
+    "moodle_step_2": {
+        "en": "Watch the batch page until it is done: scores, common mistakes, similar submissions.",
+        "ja": "バッチのページで採点の完了を待ちます。得点の分布、多い誤り、類似した提出が見られます。",
+    },
+    "moodle_step_3": {
+        "en": "Moodle: Download grading worksheet; fill it on the batch page; upload it back to Moodle.",
+        "ja": "Moodle で評定ワークシートをダウンロードし、バッチのページで記入して Moodle に"
+        "アップロードし直します。",
+    },
 }
 
 

@@ -66,6 +66,10 @@ async def create_batch(
     ] = None,
     files: Annotated[list[UploadFile] | None, File(description="several shader files")] = None,
 ) -> JSONResponse:
+    """Grade a whole class: Moodle's "Download all submissions" zip as `archive` (one
+    folder per participant; participants are read from the names), any zip of .vert files,
+    or several files as `files`.  Answers 202 at once; follow `links.events` or poll
+    `links.self` until `status` is `done`."""
     if archive is None and not files:
         raise APIError(
             422,
@@ -124,6 +128,8 @@ async def create_batch(
 
 @router.get("/{batch_id}", summary="Progress: status, total, done, passed, failed")
 async def get_batch(repository: RepositoryDep, batch_id: str) -> dict[str, Any]:
+    """How far the batch is: total items, how many are queued, running, done, passed and
+    not passed, and how often it was regraded."""
     batch = await _batch(repository, batch_id)
     return _progress(batch, await anyio.to_thread.run_sync(repository.batch_counts, batch_id))
 
@@ -137,6 +143,8 @@ async def batch_events(
     batch_id: str,
     interval: Annotated[float, Query(ge=0.05, le=10.0)] = 0.5,
 ) -> StreamingResponse:
+    """The progress as server-sent events: a `progress` event whenever the counts change
+    and a final `done` event; comments keep the connection alive while nothing changes."""
     batch = await _batch(repository, batch_id)
 
     async def stream() -> AsyncIterator[str]:
@@ -194,6 +202,8 @@ Lang = Annotated[str, Query(pattern="^(ja|en|both)$", description="language of t
 async def results_json(
     request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both"
 ) -> JSONResponse:
+    """One row per item: participant, file, status, passed, score, a one-line feedback in
+    the chosen language and the link to the item's result page."""
     batch = await _batch(repository, batch_id)
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
@@ -208,6 +218,8 @@ async def results_json(
 async def results_csv(
     request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both"
 ) -> Response:
+    """The rows of results.json as CSV, UTF-8 with a byte-order mark so Excel reads the
+    Japanese names."""
     await _batch(repository, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
     out = io.StringIO()
@@ -241,6 +253,10 @@ async def moodle_worksheet(
     worksheet: Annotated[UploadFile, File(description="the CSV from Moodle's 'Download grading worksheet'")],
     lang: Lang = "both",
 ) -> Response:
+    """Upload Moodle's grading worksheet CSV ("Download grading worksheet"); get it back
+    with `Grade` and `Feedback comments` filled for each participant of this batch (the
+    best file when one sent several), every other byte as it came.  Upload the result
+    to Moodle ("Upload grading worksheet")."""
     await _batch(repository, batch_id)
     data = await _read_limited(worksheet, settings.max_archive_bytes)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
@@ -265,6 +281,8 @@ async def moodle_worksheet(
     "/{batch_id}/regrade", status_code=202, summary="Grade every item again with the current settings"
 )
 async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -> dict[str, Any]:
+    """Put every item back in the queue, graded again with the current settings and
+    coefficient sets; old results stay until the new ones land."""
     batch = await _batch(repository, batch_id)
     ids = await anyio.to_thread.run_sync(repository.requeue_batch, batch_id)
     await anyio.to_thread.run_sync(runner.submit_many, ids, 1)

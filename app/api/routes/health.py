@@ -13,4 +13,7 @@ router = APIRouter(tags=["health"])
 
 @router.get("/healthz", summary="Liveness and the renderer the workers use")
 async def healthz(runner: RunnerDep) -> dict[str, Any]:
+    """Liveness, answered from memory: the OpenGL renderer the graders use and the
+    workers' state (size, busy, restarts, queued jobs); for the queue backend, the live
+    workers' heartbeats and the broker."""
     return {"status": "ok", **runner.health()}

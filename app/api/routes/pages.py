@@ -12,6 +12,7 @@ from fastapi.templating import Jinja2Templates
 from app.api.deps import LanguageDep, RepositoryDep
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
+from app.core.instructor_text import instructor_strings
 
 router = APIRouter(include_in_schema=False)
 templates = Jinja2Templates(directory=str(Path(__file__).resolve().parent.parent.parent / "templates"))
@@ -28,7 +29,7 @@ def _page(request: Request, name: str, lang: str, **context: object) -> HTMLResp
 
 @router.get("/", response_class=HTMLResponse)
 async def upload_page(request: Request, lang: LanguageDep) -> HTMLResponse:
-    return _page(request, "index.html", lang)
+    return _page(request, "index.html", lang, it=instructor_strings(lang))
 
 
 @router.get("/s/{submission_id}", response_class=HTMLResponse)

@@ -69,6 +69,8 @@ def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
 
 @router.get("", summary="The sets every grade uses: the course's, then the instructor's")
 async def list_sets(settings: SettingsDep, repository: RepositoryDep) -> dict[str, Any]:
+    """The coefficient sets every grade uses: the course's, then the instructor's own
+    (by name, nine RGB rows sh[0..8] each), and how many hidden sets are added."""
     mine = await anyio.to_thread.run_sync(repository.instructor_sets)
     return {
         "sets": [_describe(n, None, "course") for n in _course_names(settings.scene)]
@@ -84,6 +86,9 @@ async def add_sets(
     file: Annotated[UploadFile, File(description="JSON of 'python -m grader project-env FILE --json'")],
     name: Annotated[str | None, Form(description="name for a file holding one set")] = None,
 ) -> dict[str, Any]:
+    """Add instructor coefficient sets, or replace sets of the same name; graded with the
+    course's from the next submission on (older grades stay as they were; regrade a
+    batch to apply them)."""
     data = await file.read(_MAX_SET_FILE + 1)
     if len(data) > _MAX_SET_FILE:
         raise APIError(413, "too_large", "A coefficient file is at most 1 MiB.",
@@ -101,6 +106,7 @@ async def add_sets(
 
 @router.delete("/{name}", status_code=204, summary="Remove an instructor set")
 async def delete_set(repository: RepositoryDep, name: str) -> Response:
+    """Remove one instructor set by name (404 when there is none)."""
     if not await anyio.to_thread.run_sync(repository.delete_instructor_set, name):
         raise not_found("coefficient set")
     return Response(status_code=204)

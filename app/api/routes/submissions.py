@@ -101,6 +101,11 @@ async def create_submission(
         bool, Query(description="with wait: 422 unless it passes (for curl -f)")
     ] = False,
 ) -> JSONResponse:
+    """Store the shader and grade it.  Without `wait` the answer is 201 at once with the
+    id and links (poll the submission or open its page); with `wait=true` it comes when the
+    grade is stored, with the whole report.  `fail_on_error=true` makes a shader that does
+    not pass a 422, so `curl -f` fails in CI.  Uploads are rate-limited per client address
+    (429 with Retry-After)."""
     client = request.client.host if request.client else "unknown"
     retry = await limiter.acquire(client)
     if retry > 0:
@@ -136,11 +141,16 @@ async def create_submission(
 
 @router.get("/{submission_id}", summary="The report (or the state while grading)")
 async def get_submission(request: Request, repository: RepositoryDep, submission_id: str) -> dict[str, Any]:
+    """The engine's report: status, passed, score, the diagnoses (each with its line and a
+    message in English and Japanese), one row per frame, links to the images; while the
+    submission waits or is graded, only its id, state and links."""
     return submission_body(request, await _get(repository, submission_id))
 
 
 @router.get("/{submission_id}/gradescope.json", summary="The result in Gradescope's results.json shape")
 async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONResponse:
+    """The grade as Gradescope's autograder `results.json`: the score, one test per
+    coefficient set and the position check.  409 until graded."""
     row = await _get(repository, submission_id)
     if row.state != STATE_DONE or not row.report:
         raise APIError(409, "not_graded", "Not graded yet.", "まだ採点されていません。")
@@ -151,6 +161,7 @@ async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONRespo
     "/{submission_id}/source", summary="The student's own source, as text", response_class=PlainTextResponse
 )
 async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResponse:
+    """The student's file as text (UTF-8; a byte-order mark and CRLF line ends removed)."""
     row = await _get(repository, submission_id)
     try:
         text = decode_shader(row.source, max_bytes=max(len(row.source), 1)).text
@@ -181,6 +192,8 @@ async def image(
     submission_id: str,
     name: str,
 ) -> Response:
+    """A PNG of one course frame: `student-K`, `reference-K` or `difference-K`.  Batch
+    items' images are drawn the first time they are asked for."""
     row = await _get(repository, submission_id)
     if row.state != STATE_DONE or not row.report or row.config_key is None:
         raise not_found("image")
@@ -212,6 +225,8 @@ async def _read_preview(files: ImageStore, submission_id: str, key: str) -> tupl
 async def preview(
     settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep, submission_id: str
 ) -> Response:
+    """An animated WebP of the model turning under the cycling coefficient sets, drawn
+    on first request and kept.  404 when the shader cannot be previewed."""
     row = await _get(repository, submission_id)
     key = row.config_key or config_key(
         await anyio.to_thread.run_sync(lambda: current_config(settings, repository, images=False))

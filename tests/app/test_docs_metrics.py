@@ -1,0 +1,116 @@
+"""Offline API docs with the real error shape, the index page's links, and /metrics."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from typing import Any
+
+from apphelpers import AUTH
+from fastapi.testclient import TestClient
+from prometheus_client.parser import text_string_to_metric_families
+
+METHODS = ("get", "post", "put", "patch", "delete")
+
+
+def operations(schema: dict[str, Any]) -> list[tuple[str, str, dict[str, Any]]]:
+    return [
+        (path, method, op)
+        for path, item in schema["paths"].items()
+        for method, op in item.items()
+        if method in METHODS
+    ]
+
+
+def test_every_operation_has_a_summary_and_a_description(client: TestClient) -> None:
+    schema = client.get("/openapi.json").json()
+    missing = [
+        f"{method.upper()} {path}"
+        for path, method, op in operations(schema)
+        if not op.get("summary") or not op.get("description")
+    ]
+    assert missing == []
+    assert "instructor" in schema["info"]["description"].lower()
+
+
+def test_errors_are_documented_with_the_real_shape(client: TestClient) -> None:
+    schema = client.get("/openapi.json").json()
+    components = schema["components"]["schemas"]
+    assert "HTTPValidationError" not in components
+    assert set(components["ErrorBody"]["properties"]) == {"error", "detail"}
+    assert set(components["ErrorDetail"]["required"]) == {"code", "message", "message_ja"}
+    for path, method, op in operations(schema):
+        responses = op["responses"]
+        if op.get("parameters") or op.get("requestBody"):
+            assert "422" in responses, (method, path)
+        if op.get("security"):
+            assert {"401", "403"} <= set(responses), (method, path)
+        for status, response in responses.items():
+            if status.startswith(("4", "5")):
+                body = response["content"]["application/json"]
+                assert body["schema"] == {"$ref": "#/components/schemas/ErrorBody"}
+                assert set(body["example"]["error"]) == {"code", "message", "message_ja"}
+    # and the example is what the service really answers
+    real = client.post("/api/submissions", files={}).json()
+    documented = schema["paths"]["/api/submissions"]["post"]["responses"]["422"]["content"]
+    assert real["error"]["code"] == documented["application/json"]["example"]["error"]["code"]
+
+
+def test_docs_and_redoc_load_their_files_from_this_service(client: TestClient) -> None:
+    for page in ("/docs", "/redoc"):
+        html = client.get(page).text
+        sources = re.findall(r'(?:src|href)="([^"]+)"', html) + re.findall(r"url: '([^']+)'", html)
+        assert sources, page
+        for source in sources:
+            assert source.startswith("/"), (page, source)  # no other host
+            assert client.get(source).status_code == 200, source
+        assert "cdn." not in html and "fonts.googleapis" not in html
+    assert '"validatorUrl": null' in client.get("/docs").text.replace("'", '"')
+
+
+def test_index_links_to_the_instructor_area_and_the_docs(client: TestClient) -> None:
+    html = client.get("/?lang=en").text
+    assert 'href="/instructor"' in html or 'href="/instructor/batches"' in html
+    assert 'href="/docs"' in html
+    client.cookies.clear()
+
+
+def sample(text: str, name: str, **labels: str) -> float | None:
+    for family in text_string_to_metric_families(text):
+        for s in family.samples:
+            if s.name == name and all(s.labels.get(k) == v for k, v in labels.items()):
+                return float(s.value)
+    return None
+
+
+def test_metrics_count_requests_jobs_and_grades(
+    make_client: Callable[..., TestClient], correct_source: bytes, xor_source: bytes
+) -> None:
+    client = make_client()
+    for source in (correct_source, xor_source):
+        response = client.post("/api/submissions?wait=true", files={"file": ("s.vert", source)})
+        assert response.status_code == 201
+    client.get("/api/submissions/no-such-id")
+    client.get("/no/such/page/12345")
+    response = client.get("/metrics")
+    assert response.status_code == 200
+    assert response.headers["content-type"].startswith("text/plain")
+    text = response.text
+    assert sample(text, "grader_http_requests_total", method="POST", route="/api/submissions") == 2
+    assert (
+        sample(text, "grader_http_requests_total", route="/api/submissions/{submission_id}", status="404")
+        == 1
+    )
+    assert sample(text, "grader_http_requests_total", route="unmatched", status="404") == 1
+    assert "12345" not in text and "no-such-id" not in text  # route templates, never raw paths
+    assert (sample(text, "grader_http_request_duration_seconds_count", route="/api/submissions") or 0) >= 2
+    assert sample(text, "grader_jobs", backend="local", state="done") == 2
+    assert sample(text, "grader_jobs", backend="local", state="queued") == 0
+    assert sample(text, "grader_grade_duration_seconds_count", backend="local", status="graded") == 1
+    assert sample(text, "grader_grade_duration_seconds_count", backend="local", status="compile_error") == 1
+    assert sample(text, "grader_worker_restarts_total", backend="local") is not None
+    assert sample(text, "grader_workers", backend="local", state="idle") is not None
+    # the batch list is counted under its own route too
+    client.get("/api/batches", headers=AUTH)
+    again = client.get("/metrics").text
+    assert sample(again, "grader_http_requests_total", method="GET", route="/api/batches") == 1

@@ -1,0 +1,184 @@
+"""A real chromium (Debian's, headless) on the instructor's pages and the API docs, with
+every request to another host aborted: login, upload, live progress, table, charts,
+similar pairs and their diff, /docs and /redoc."""
+
+from __future__ import annotations
+
+import os
+import shutil
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+from urllib.parse import urlsplit
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+CHROMIUM = os.environ.get("GRADER_TEST_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+SIMILAR = ROOT / "tests" / "app" / "similar"
+TOKEN = "instructor-test-token"  # the live server's (tests/app/apphelpers.py)
+LOCAL_HOSTS = {"127.0.0.1", "localhost", "[::1]"}
+
+
+@pytest.fixture()
+def browser() -> Iterator[Any]:
+    if not Path(CHROMIUM).exists():
+        pytest.skip(f"chromium is not installed ({CHROMIUM}); apt-get install chromium")
+    playwright_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
+    with playwright_api.sync_playwright() as p:
+        chromium = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
+        yield chromium
+        chromium.close()
+
+
+def offline_context(browser: Any, blocked: list[str]) -> Any:
+    """A browser context that aborts (and notes) every request to a host not on this machine."""
+    context = browser.new_context(locale="en-US", viewport={"width": 1200, "height": 900})
+
+    def route(request_route: Any) -> None:
+        url = request_route.request.url
+        host = urlsplit(url).hostname or ""
+        if url.startswith(("data:", "blob:")) or host in LOCAL_HOSTS or f"[{host}]" in LOCAL_HOSTS:
+            request_route.continue_()
+        else:
+            blocked.append(url)
+            request_route.abort()
+
+    context.route("**/*", route)
+    return context
+
+
+def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
+    browser: Any, live_server_factory: Callable[..., Any], tmp_path: Path
+) -> None:
+    server = live_server_factory()
+    blocked: list[str] = []
+    context = offline_context(browser, blocked)
+    page = context.new_page()
+
+    # login: the pages send us to the form; a wrong token is said so
+    page.goto(server.url + "/instructor/batches?lang=en")
+    assert "/instructor/login" in page.url
+    page.fill("#token-input", "not the token")
+    page.click("#login-button")
+    page.wait_for_selector("#login-error")
+    page.fill("#token-input", TOKEN)
+    page.click("#login-button")
+    page.wait_for_url("**/instructor/batches?lang=en")
+    assert page.locator("#no-batches").is_visible()
+    cookie = next(c for c in context.cookies() if c["name"] == "grader_instructor")
+    assert cookie["httpOnly"] and cookie["sameSite"] == "Strict"
+    assert page.evaluate("document.cookie").find("grader_instructor") < 0  # not readable by scripts
+
+    # upload four files from the page: on to the batch's page
+    files = [SIMILAR / "polynomial.vert", SIMILAR / "polynomial-renamed.vert",
+             SIMILAR / "matrix-form.vert", EXAMPLES / "wrong-xor.vert"]  # fmt: skip
+    page.set_input_files("#batch-files", [str(f) for f in files])
+    page.click("#batch-submit")
+    page.wait_for_url("**/instructor/batches/*")
+    page.wait_for_function("document.getElementById('count-done').textContent === '4'", timeout=60000)
+    page.wait_for_function("document.getElementById('progress-status').textContent === 'Done'")
+    assert page.locator("#progress-bar").evaluate("b => b.value") == 4
+    body = page.locator("#results-body tr")
+    page.wait_for_function(
+        "document.querySelectorAll('#results-body tr[data-verdict=pending]').length === 0", timeout=30000
+    )
+    assert body.count() == 4
+    assert page.locator("#count-passed").inner_text() == "3"
+
+    # live progress: regrade, and the page follows it over server-sent events without reloading
+    page.evaluate(
+        """() => {
+          window.notReloaded = true; window.seen = [];
+          const node = document.getElementById('count-done');
+          new MutationObserver(() => window.seen.push(node.textContent))
+            .observe(node, {childList: true, characterData: true, subtree: true});
+        }"""
+    )
+    page.click("#regrade-button")
+    page.wait_for_function("window.seen.includes('0') && window.seen[window.seen.length - 1] === '4'",
+                           timeout=60000)  # fmt: skip
+    page.wait_for_function("document.getElementById('progress-status').textContent === 'Done'")
+    assert page.evaluate("window.notReloaded") is True
+
+    # the table: sort by score, filter by text and by verdict
+    page.click("#results th[data-key='2']")
+    assert page.locator("#results-body tr").first.locator("td").nth(1).inner_text() == "wrong-xor.vert"
+    assert "compile_error" in page.locator("#results-body tr").first.inner_text()
+    page.click("#results th[data-key='2']")
+    assert page.locator("#results-body tr").first.locator("td").nth(2).inner_text() == "100"
+    page.fill("#table-filter", "matrix")
+    assert page.locator("#results-body tr:not([hidden])").count() == 1
+    page.fill("#table-filter", "")
+    page.select_option("#verdict-filter", "failed")
+    visible = page.locator("#results-body tr:not([hidden])")
+    assert visible.count() == 1 and "wrong-xor.vert" in visible.inner_text()
+    page.select_option("#verdict-filter", "")
+
+    # the charts: server-drawn SVG, loaded
+    for chart in ("#scores-chart", "#codes-chart"):
+        page.wait_for_function(
+            f"() => {{ const i = document.querySelector('{chart}'); "
+            "return i.complete && i.naturalWidth > 0; }"
+        )
+
+    # similar pairs: the renamed copy, not the matrix form; the diff opens under the pair
+    page.reload()
+    pairs = page.locator("#similar tr.pair")
+    assert pairs.count() == 1
+    text = pairs.inner_text()
+    assert "polynomial.vert" in text and "polynomial-renamed.vert" in text and "matrix" not in text
+    assert float(pairs.locator(".similarity").inner_text()) >= 0.9
+    pairs.locator(".diff-button").click()
+    page.wait_for_selector("#similar .diff table.diff")
+    assert page.locator("#similar .diff table.diff tbody tr").count() > 20
+    page.screenshot(path=str(tmp_path / "batch-page.png"), full_page=True)
+    if os.environ.get("GRADER_SCREENSHOT_INSTRUCTOR"):
+        page.screenshot(path=os.environ["GRADER_SCREENSHOT_INSTRUCTOR"], full_page=True)
+
+    # the list shows the batch, done
+    page.goto(server.url + "/instructor/batches")
+    row = page.locator("#batch-list tbody tr")
+    assert row.count() == 1 and row.get_attribute("data-status") == "done"
+
+    # logout: the pages need the login again
+    page.click("#logout-button")
+    page.wait_for_url("**/instructor/login")
+    page.goto(server.url + "/instructor/batches")
+    assert "/instructor/login" in page.url
+    assert blocked == []
+    context.close()
+
+
+def test_api_docs_render_with_no_outside_host(
+    browser: Any, live_server_factory: Callable[..., Any], tmp_path: Path
+) -> None:
+    server = live_server_factory()
+    blocked: list[str] = []
+    context = offline_context(browser, blocked)
+    page = context.new_page()
+    page.goto(server.url + "/")
+    page.click("#docs-link")
+    page.wait_for_url("**/docs")
+    page.wait_for_selector(".swagger-ui .opblock", timeout=30000)
+    assert page.locator(".swagger-ui .opblock").count() >= 20
+    assert "ggsample10 shader grader" in page.locator(".swagger-ui .title").inner_text()
+    # an operation opened shows the real error shape
+    page.locator(".opblock-summary-path", has_text="/api/batches/{batch_id}/similar").first.click()
+    page.wait_for_selector(".responses-table")
+    assert "401" in page.locator(".responses-table").first.inner_text()
+    page.screenshot(path=str(tmp_path / "docs.png"))
+    assert blocked == []
+
+    page.goto(server.url + "/redoc")
+    page.wait_for_selector("h1", timeout=30000)
+    page.wait_for_function("document.body.innerText.includes('/api/batches/{batch_id}/similar')")
+    assert "ggsample10 shader grader" in page.locator("h1").first.inner_text()
+    # ReDoc's bundle hard-codes one decorative image, its maker's logo beside "API docs by
+    # Redocly", and drops it when it does not load; nothing else may leave the machine.
+    assert set(blocked) <= {"https://cdn.redoc.ly/redoc/logo-mini.svg"}
+    page.wait_for_function("!document.querySelector('img[alt=\"redocly logo\"]')")
+    context.close()
