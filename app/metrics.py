@@ -65,24 +65,30 @@ class _StateCollector(Collector):
     """Numbers read at scrape time: jobs by state, the workers, the broker's queue."""
 
     def __init__(
-        self, backend: str, jobs: Callable[[], Mapping[str, int]], health: Callable[[], Any]
+        self, backend: str, jobs: Callable[[], Mapping[str, int]] | None, health: Callable[[], Any]
     ) -> None:
         self.backend = backend
         self.jobs = jobs
         self.health = health
 
     def collect(self) -> Iterable[Metric]:
+        if self.jobs is not None:
+            yield self._jobs(self.jobs)
+        health = self.health() or {}
+        yield from self._workers(health)
+
+    def _jobs(self, read: Callable[[], Mapping[str, int]]) -> Metric:
         jobs = GaugeMetricFamily("grader_jobs", "Submissions by state.", labels=["backend", "state"])
         try:
-            counts = self.jobs()
+            counts = read()
         except Exception:  # the database is away: say so by leaving the series out
             log.exception("reading job counts for /metrics failed")
-            counts = None
-        if counts is not None:
-            for state in STATES:
-                jobs.add_metric([self.backend, state], float(counts.get(state, 0)))
-        yield jobs
-        health = self.health() or {}
+            return jobs
+        for state in STATES:
+            jobs.add_metric([self.backend, state], float(counts.get(state, 0)))
+        return jobs
+
+    def _workers(self, health: Mapping[str, Any]) -> Iterable[Metric]:
         workers = health.get("workers") or {}
         restarts = CounterMetricFamily(
             "grader_worker_restarts", "Grading processes replaced after a timeout or a crash.",
@@ -124,6 +130,18 @@ class AppMetrics:
     def watch(self, jobs: Callable[[], Mapping[str, int]], health: Callable[[], Any]) -> None:
         """Start reporting the state of this app's storage and runner (at its start)."""
         self.registry.register(_StateCollector(self.backend, jobs, health))
+
+
+def serve_worker_metrics(port: int, host: str, stats: Callable[[], Mapping[str, Any]]) -> GradeMetrics:
+    """A queue worker's own /metrics on `host:port`: its grades' durations, its grading
+    processes busy and idle and their restarts.  Jobs are the web process's to report."""
+    from prometheus_client import start_http_server
+
+    registry = CollectorRegistry()
+    grades = GradeMetrics(registry, "celery")
+    registry.register(_StateCollector("celery", None, lambda: {"workers": stats()}))
+    start_http_server(port, addr=host, registry=registry)
+    return grades
 
 
 def route_name(scope: Scope) -> str:

@@ -22,6 +22,7 @@ from app.core.errors import not_found
 from app.core.instructor_text import instructor_strings
 from app.storage.models import STATE_DONE, Batch, Submission
 from app.storage.repository import BatchCounts, Repository
+from grader import template_source
 
 router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instructor])
 
@@ -109,8 +110,6 @@ _cache_lock = threading.Lock()
 
 
 def _template(scene: str) -> str:
-    from grader.engine import template_source  # not in grader.__all__ yet (structure issue)
-
     return template_source(scene).decode("utf-8", "replace")
 
 
