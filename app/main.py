@@ -18,15 +18,18 @@ from pathlib import Path
 import anyio.to_thread
 from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
+from fastapi_offline import FastAPIOffline
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from app.api.routes import batches, health, pages, sets, submissions
+from app.api.openapi import install_openapi
+from app.api.routes import batch_insights, batches, health, instructor, metrics, pages, sets, submissions
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers, too_large
 from app.core.ratelimit import Limiter, RateLimiter, RedisRateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
 from app.grading.runner import JobRunner, LocalJobRunner
 from app.grading.store import StoredGrading
+from app.metrics import AppMetrics, MetricsMiddleware
 from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
 from app.storage.repository import Repository
@@ -96,6 +99,7 @@ async def _make_runner(
     pool: WorkerPool | None,
     runner_factory: RunnerFactory | None,
     stack: AsyncExitStack,
+    app_metrics: AppMetrics,
 ) -> JobRunner:
     """The factory's runner, the queue backend's, or threads over a pool (the given one or
     one of this app's own, which closes with `stack`)."""
@@ -113,7 +117,9 @@ async def _make_runner(
         )
         pool = await anyio.to_thread.run_sync(WorkerPool, pool_config)
         stack.push_async_callback(anyio.to_thread.run_sync, pool.close)
-    return LocalJobRunner(StoredGrading(settings, pool, repository, files))
+    return LocalJobRunner(
+        StoredGrading(settings, pool, repository, files, on_graded=app_metrics.grades.observe)
+    )
 
 
 async def _start_runner(runner: JobRunner, stack: AsyncExitStack) -> None:
@@ -127,6 +133,7 @@ def create_app(
     runner_factory: RunnerFactory | None = None,
 ) -> FastAPI:
     resolved: Settings = settings or get_settings()
+    app_metrics = AppMetrics(backend="celery" if resolved.queued else "local")
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
@@ -134,7 +141,7 @@ def create_app(
         async with AsyncExitStack() as stack:
             resolved, token = _prepare_data_dir(resolved)
             repository, files = _open_storage(resolved, stack)
-            runner = await _make_runner(resolved, repository, files, pool, runner_factory, stack)
+            runner = await _make_runner(resolved, repository, files, pool, runner_factory, stack, app_metrics)
             limiter = _limiter(resolved)
             stack.push_async_callback(limiter.close)
             app.state.settings = resolved
@@ -143,27 +150,39 @@ def create_app(
             app.state.files = files
             app.state.runner = runner
             app.state.limiter = limiter
+            app_metrics.watch(repository.job_counts, runner.health)
             await _start_runner(runner, stack)
             yield
 
-    app = FastAPI(
+    # Swagger UI and ReDoc from the files fastapi-offline ships: no CDN (a lab may have no
+    # internet); no validator badge either, which would call swagger.io.
+    app = FastAPIOffline(
         title="ggsample10 shader grader",
         summary="Grades GLSL vertex shaders of the SH-irradiance homework.",
         version="0.1.0",
         lifespan=lifespan,
+        swagger_ui_parameters={"validatorUrl": None},
     )
+    app.state.metrics = app_metrics
     install_error_handlers(app)
+    install_openapi(app)
 
     def limit_for(path: str) -> int:
         if path.startswith("/api/batches"):
             return resolved.max_archive_bytes + 1024 * 1024
+        if path.startswith("/api/sets"):  # a light probe; the route checks the file itself
+            return resolved.max_map_bytes + 1024 * 1024
         return resolved.max_file_bytes + 64 * 1024
 
     app.add_middleware(BodyLimit, limit_for=limit_for)
+    app.add_middleware(MetricsMiddleware, metrics=app_metrics)
     app.include_router(health.router)
     app.include_router(submissions.router)
+    app.include_router(batch_insights.router)
     app.include_router(batches.router)
     app.include_router(sets.router)
+    app.include_router(metrics.router)
     app.include_router(pages.router)
+    instructor.install(app)
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
     return app

@@ -11,8 +11,9 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, replace
+from typing import Any
 
 from app.core.config import Settings
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
@@ -45,6 +46,8 @@ class StoredGrading:
     pool: WorkerPool
     repository: Repository
     files: ImageStore
+    # Told of every report stored (the metrics' grade durations); its failure is only logged.
+    on_graded: Callable[[Mapping[str, Any]], None] | None = None
 
     def config(self, *, images: bool) -> GradeConfig:
         return current_config(self.settings, self.repository, images=images)
@@ -61,7 +64,13 @@ class StoredGrading:
         key = config_key(config)
         if outcome.images:
             self._write_images(row.id, key, outcome.images)
-        self.repository.store_result(row.id, outcome.report.to_dict(), key, bool(outcome.images))
+        report = outcome.report.to_dict()
+        self.repository.store_result(row.id, report, key, bool(outcome.images))
+        if self.on_graded is not None:
+            try:
+                self.on_graded(report)
+            except Exception:  # counting a grade must never turn it into a failure
+                log.exception("counting the grade of %s failed", row.id)
 
     def draw_images(self, submission_id: str, key: str) -> bool:
         """Draw and store the images of a grade stored without them; True once they are stored.

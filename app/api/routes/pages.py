@@ -25,6 +25,7 @@ from fastapi.templating import Jinja2Templates
 from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
+from app.core.instructor_text import instructor_strings
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
@@ -82,7 +83,9 @@ async def _row(repository: Repository, submission_id: str) -> Submission | None:
 
 @router.get("/", response_class=HTMLResponse)
 async def upload_page(request: Request, lang: LanguageDep, settings: SettingsDep) -> HTMLResponse:
-    return _page(request, "index.html", lang, max_file_bytes=settings.max_file_bytes)
+    return _page(
+        request, "index.html", lang, max_file_bytes=settings.max_file_bytes, it=instructor_strings(lang)
+    )
 
 
 @router.get("/s/{submission_id}", response_class=HTMLResponse)
