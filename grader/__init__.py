@@ -28,6 +28,7 @@ from grader.sh.coefficient_files import read_coefficient_file
 from grader.sh.slide import unit_normals
 from grader.source.compile import CompileResult, compile_shader
 from grader.source.decode import RejectedSource, ShaderSource, decode_shader
+from grader.source.lines import code_lines
 
 __all__ = [
     "COEFFICIENT_NAMES",
@@ -61,6 +62,7 @@ __all__ = [
     "WorkerError",
     "WorkerPool",
     "WorkerTimeout",
+    "code_lines",
     "coefficient_sets",
     "compile_shader",
     "create_gl_context",

@@ -9,6 +9,7 @@ shader.
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import replace
 
 import moderngl
 import numpy as np
@@ -48,7 +49,9 @@ def probe_frames(
             sh = np.zeros((length, 3))
             sh[9, c] = 1.0
             shs.append(sh)
-    return [make_frame(scene, sets, 0, angle, config.image_size, sh_override=sh) for sh in shs]
+    # One frame's matrices for all: only the coefficients differ.
+    first = make_frame(scene, sets, 0, angle, config.image_size, sh_override=shs[0])
+    return [first] + [replace(first, sh=sh) for sh in shs[1:]]
 
 
 def mistake_models(scene: Scene, reference: Array, inputs: list[VertexInputs]) -> dict[str, Array]:

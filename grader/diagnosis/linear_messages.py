@@ -273,7 +273,9 @@ def _term_words(finding: TermFinding, measured: Array, pointers: Pointers) -> tu
             lines,
         )
     if finding.kind in ("k5_missing", "k5_sign", "k3_missing"):
-        return _l20_words(finding.kind, lines)
+        constant = "k3" if finding.kind == "k3_missing" else "k5"
+        divided = [n for n in pointers.constant(constant, ()) if n not in lines]
+        return _l20_words(finding.kind, divided[:1] + lines if finding.kind == "k3_missing" else lines)
     if finding.kind == "factor" and finding.factor is not None:
         return (*_factor_words(k, finding.factor, term), lines)
     shown = _written(_column(measured, k))

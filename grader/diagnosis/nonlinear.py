@@ -57,21 +57,18 @@ def _fit_gamma(outputs: Array, values: Array, scale: Array) -> tuple[float, floa
         return None
     x = np.log(values[positive])
     y = np.log(outputs[positive] / np.broadcast_to(scale, outputs.shape)[positive])
-    denominator = float(x @ x)
+    # Sums, not BLAS dot products: OpenBLAS's threads cost milliseconds on busy cores.
+    denominator = float(np.sum(x * x))
     if denominator <= 0:
         return None
-    exponent = float(x @ y) / denominator
+    exponent = float(np.sum(x * y)) / denominator
     with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         model = scale * np.power(np.maximum(values, 0.0), exponent)
     return exponent, _max_error(outputs, model, values > 1e-6)
 
 
-def fit_output_function(
-    outputs: Array, reference: Array, kdiff: Array, tolerance: float
-) -> OutputFunction | None:
-    """The function of the reference that reproduces outputs (frames, vertices, 3) within
-    `tolerance`, the closest one if several do; None if none does."""
-    kdiff = np.asarray(kdiff, dtype=np.float64)
+def _candidates(outputs: Array, reference: Array, kdiff: Array, tolerance: float) -> list[OutputFunction]:
+    """Every model that reproduces outputs within `tolerance`, the tightest first."""
     irradiance = reference / kdiff
     found: list[OutputFunction] = []
     for kind, function in _FUNCTIONS.items():
@@ -87,4 +84,44 @@ def fit_output_function(
         if gamma is not None and gamma[1] <= tolerance and abs(gamma[0] - 1.0) > 1e-3:
             found.append(OutputFunction("gamma", applied_to, gamma[1], exponent=gamma[0]))
     # A clamp that never bites is the identity; prefer the model that explains most tightly.
-    return min(found, key=lambda f: f.max_error) if found else None
+    return sorted(found, key=lambda f: f.max_error)
+
+
+def _model(found: OutputFunction, reference: Array, kdiff: Array) -> Array:
+    values = reference if found.applied_to == "output" else reference / kdiff
+    scale = np.ones(3) if found.applied_to == "output" else kdiff
+    if found.kind == "gamma":
+        with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+            return scale * np.power(np.maximum(values, 0.0), found.exponent or 1.0)
+    return scale * _FUNCTIONS[found.kind](values)
+
+
+def fit_output_function(
+    outputs: Array,
+    reference: Array,
+    kdiff: Array,
+    tolerance: float,
+    sample: NDArray[np.int64] | None = None,
+) -> OutputFunction | None:
+    """The function of the reference that reproduces outputs (frames, vertices, 3) within
+    `tolerance`, the closest one if several do; None if none does.
+
+    With `sample` (vertex indices) the models are tried on those vertices of every
+    frame, and the tightest is then confirmed on all vertices: a tenth of the work for
+    the same answer (a model that fails anywhere is rejected at the confirmation).
+    """
+    kdiff = np.asarray(kdiff, dtype=np.float64)
+    if sample is None:
+        found = _candidates(outputs, reference, kdiff, tolerance)
+        return found[0] if found else None
+    for candidate in _candidates(outputs[:, sample], reference[:, sample], kdiff, tolerance):
+        model = _model(candidate, reference, kdiff)
+        mask = (
+            None
+            if candidate.kind != "gamma"
+            else (reference if candidate.applied_to == "output" else reference / kdiff) > 1e-6
+        )
+        error = _max_error(outputs, model, mask)
+        if error <= tolerance:
+            return OutputFunction(candidate.kind, candidate.applied_to, error, candidate.exponent)
+    return None

@@ -111,7 +111,7 @@ def _measured(ev: Evidence) -> list[Diagnosis]:
     units = probes.units if probes.sh9 is None else np.concatenate([probes.units, probes.sh9])
     linear = superposition(probes.zero, units, probes.coefficients, probes.graded)
     if linear.decidable and not linear.holds:
-        function = fit_output_function(ev.outputs, ev.reference, ev.kdiff, ev.tolerance)
+        function = fit_output_function(ev.outputs, ev.reference, ev.kdiff, ev.tolerance, probes.vertices)
         if function is not None:
             return [nonlinear_diagnosis(function, ev.pointers)]
         vertex = int(probes.vertices[linear.worst_vertex])

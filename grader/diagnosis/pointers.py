@@ -54,15 +54,32 @@ class Pointers:
         direct = _merge(*(coefficient_lines(self.code, k, self.uniform) for k in indices))
         aliases = _merge(*(alias_lines(self.code, k, self.uniform) for k in indices))
         declared = self._declared()
-        return [n for n in _merge(direct, aliases) if n not in declared]
+        found = [n for n in _merge(direct, aliases) if n not in declared]
+        literal = any(self.code.matching(rf"(?<![\w.]){self.uniform}\s*\[\s*0*{k}\s*\]") for k in indices)
+        if found and not literal:
+            # Read in a loop: the term is the loop's basis entry (`Y[4] = ...`), if written by index.
+            entries = _merge(*(self.code.matching(rf"\b\w+\s*\[\s*0*{k}\s*\]\s*=(?!=)") for k in indices))
+            return _merge([n for n in entries if n not in declared], found)
+        return found
 
     def any_coefficient(self) -> list[int]:
         declared = self._declared()
         return [n for n in self.code.matching(rf"(?<![\w.]){self.uniform}\s*\[") if n not in declared]
 
     def constant(self, name: str, indices: tuple[int, ...]) -> list[int]:
-        """Where a constant k1..k5 gets its value, then the lines reading its coefficients."""
-        return _merge(definition_lines(self.code, name), self.coefficient(*indices))
+        """Where a constant k1..k5 gets its value (named k1, K1, c1 or C1; an integer
+        division first), then the lines reading its coefficients."""
+        digit = name[-1]
+        defined = _merge(*(definition_lines(self.code, f"{letter}{digit}") for letter in "kKcC"))
+        divided = [
+            n for n in defined if re.search(r"(?<![\w.])\d+\s*/\s*\d+(?![\w.])", dict(self.code.lines)[n])
+        ]
+        return _merge(divided, defined, self.coefficient(*indices))
+
+    def additions(self) -> list[int]:
+        """Lines that add a constant colour: `+ vec3(0.1)`, `+= vec3(...)`, `kamb +`."""
+        pattern = r"(\+=?\s*vec3\s*\(\s*[\d.]+[\d.\s,]*\))|(\b\w*amb\w*\s*\+)|(\+\s*\w*amb\w*\b)"
+        return _merge(self.code.matching(pattern), self.output_lines())
 
     def channels(self, indices: tuple[int, ...]) -> list[int]:
         """Lines picking colour components among the coefficients' and the output's."""

@@ -15,8 +15,9 @@ mistake is then one exact statement about this map.
 
 Whether a map can be trusted is measured, not assumed: `superposition` checks on a
 graded frame that the output is affine in the coefficients at all, and
-`fit_transfer` says how far float32 noise could move a fitted weight through the
-normals' conditioning; below `TERM_TOLERANCE / 4` it decides, else it says it cannot.
+`fit_transfer` says how far float32 noise (1e-6 of the responses) could move a fitted
+weight through the normals' conditioning; below `TERM_TOLERANCE / 4` it decides, else
+it says it cannot.
 """
 
 from __future__ import annotations
@@ -181,8 +182,10 @@ def fit_transfer(normals: Array, zero: Array, units: Array, kdiff: Array) -> Tra
     fitted = basis @ solution
     scale = _rms(targets)
     residual = _rms(fitted - targets) / scale if scale > 0 else 0.0
-    noise_level = max(FLOAT_NOISE * max(scale, 1.0), _rms(fitted - targets))
-    weight_noise = sensitivity * noise_level
+    # Decidability is about the normals' spread against float32 noise, not about the
+    # fit's residual: a residual that is large says the responses are no polynomials
+    # of n (a wrong vector used as the normal), which the vector route reads per vertex.
+    weight_noise = sensitivity * FLOAT_NOISE * max(scale, 1e-30)
     transfer = solution.reshape(9, 9, 3, 3).transpose(0, 3, 1, 2)  # (term, out, coefficient, in)
     decidable = bool(weight_noise <= TERM_TOLERANCE / 4)
     return TransferFit(np.ascontiguousarray(transfer), float(residual), float(weight_noise), decidable)

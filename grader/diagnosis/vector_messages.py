@@ -184,7 +184,7 @@ def extra_term_diagnosis(kind: str, value: np.ndarray, factor: float, pointers: 
             "environment's light, ambient included, is all in the coefficients: remove the constant.",
             f"係数によらず、出力に定数 ({shown}) が足されています。環境の光は環境光も含めてすべて係数に"
             "入っているので、定数を取り除いてください。",
-            pointers.output_lines(), detail,
+            pointers.additions(), detail,
         )  # fmt: skip
     detail["max"] = float(np.max(np.abs(value)))
     return located(

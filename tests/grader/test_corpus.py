@@ -119,6 +119,23 @@ CASES: dict[str, Expected] = {
     "nl_sqrt.vert": mistake("non_finite", "sqrt/pow of a negative", "sqrt("),
     "extra_lambert_added.vert": mistake("extra_term", "Lambert term", "dot(n, l)"),
     "extra_ambient.vert": mistake("extra_term", "adds a constant (0.1, 0.1, 0.1)", "kamb +"),
+    # Held out: written before the diagnosis was finished and graded once as it stood
+    # (docs/grading.md gives that first run's rates); expectations are a careful instructor's.
+    "correct_ho_dot.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "correct_ho_terms.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "ho_ambient_in_e.vert": mistake("extra_term", "adds a constant (0.04, 0.04, 0.04)", "E += vec3(0.05)"),
+    "ho_clamp_before_kdiff.vert": mistake("nonlinear", "clamped to [0, 1] (before kdiff)", "clamp(E"),
+    "ho_green_blue.vert": mistake("channel_mismatch", "green and blue channels are swapped", ".rbg"),
+    "ho_k3_int_div.vert": mistake("term_mismatch", "k3·L20·z² is missing", "3 / 4"),
+    "ho_l10_l11_swapped.vert": mistake("term_mismatch", "L10 and L11 are swapped", "sh[3] * nz"),
+    "ho_lambert_added_white.vert": mistake("extra_term", "Lambert term", "dot(N, L)"),
+    "ho_loop_basis_xy_half.vert": mistake("term_mismatch", "factor 2 of the term 2·k1·L2-2·xy", "Y[4]"),
+    "ho_no_kdiff.vert": mistake("scale", "1/kdiff", "idiff = E"),
+    "ho_normal_mc.vert": mistake("normal_vector", "through the projection", "mc * nv"),
+    "ho_rgb_rotated.vert": mistake("channel_mismatch", "red takes green", ".gbr"),
+    "ho_squared.vert": mistake("nonlinear", "raised to the power 2", "E * E"),
+    "ho_vec4_normal.vert": mistake("normal_vector", "length 0.71", "normalize(mg * nv)"),
+    "ho_x_negated.vert": mistake("normal_vector", "vec3(-n.x, n.y, n.z)", "-N.x"),
     "non_finite.vert": expect("graded", False, "non_finite"),
     "position_changed.vert": expect(
         "graded", False, "position_changed", absent=OUTPUT_CODES, phrase="gl_Position", line_has="gl_Position"
