@@ -22,7 +22,7 @@ from grader.sh.basis import (
 )
 from grader.sh.envmap import EnvMap, EnvMapError, NonFiniteMapError
 from grader.sh.irradiance import direct_irradiance, irradiance_minimum, sh_irradiance
-from grader.sh.layouts import LAYOUT_CHOICES, LAYOUT_HELP
+from grader.sh.layouts import LAYOUT_CHOICES, LAYOUT_HELP, layout_pixels
 from grader.sh.mapfiles import MAP_SUFFIXES, map_suffix, read_envmap, write_envmap
 from grader.sh.project import project
 from grader.sh.projection_job import (
@@ -32,6 +32,7 @@ from grader.sh.projection_job import (
     ProjectionLimits,
     project_probe_file,
 )
+from grader.sh.rgbe import write_rgbe
 
 __all__ = [
     "LAYOUT_CHOICES",
@@ -47,6 +48,7 @@ __all__ = [
     "clamped_cosine_coefficients",
     "direct_irradiance",
     "irradiance_minimum",
+    "layout_pixels",
     "map_suffix",
     "normalize_directions",
     "project",
@@ -58,4 +60,5 @@ __all__ = [
     "sh_index",
     "sh_irradiance",
     "write_envmap",
+    "write_rgbe",
 ]

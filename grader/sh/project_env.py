@@ -109,6 +109,8 @@ def run_project_env(args: argparse.Namespace) -> int:
         print(f"project-env: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     name = args.name or env.name
+    if "layout" in env.meta:  # a file: say how it was read, so a wrong guess cannot hide
+        print(f"project-env: {env.name}: {env.width}x{env.height}, read as {env.layout}", file=sys.stderr)
     if report.negative:
         print(
             f"project-env: note: {report.negative} negative pixel values in {env.name}",

@@ -6,8 +6,8 @@ middle of the step that the encoder's truncation put the value in; OpenCV's deco
 only .hdr reader imageio has) returns m·2^(e−136), the bottom of the step, so every value
 is low by half a step: 0.2–0.4 % for the brightest channel of each pixel and up to 100 %
 for dim channels next to a bright one (measured: Grace Cathedral as an OpenCV-written
-.hdr projects to an L00 0.33 % below the float map's with OpenCV's decoder and within
-0.01 % with this one; tests/grader/sh/test_sh_formats.py).  OpenCV also refuses
+.hdr (64 × 128, + 0.2) projects to an L00 0.31–0.42 % below the float map's with
+OpenCV's decoder and within 0.005 % with this one; tests/grader/sh/test_sh_formats.py).  OpenCV also refuses
 +Y (bottom-up) and column-major headers, ignores EXPOSURE and COLORCORR, and reads an
 XYZE file as if it were RGB.
 
@@ -116,27 +116,39 @@ def _is_rle_start(data: bytes, p: int, length: int) -> bool:
     )
 
 
+_REPEATS = [memoryview(bytes([value]) * 128) for value in range(256)]
+
+
 def _rle_scanline(data: bytes, p: int, length: int, out: bytearray, o: int, index: int) -> int:
-    """Decode one new-style run-length scanline (4 planes) into out[o:]; the next offset."""
+    """Decode one new-style run-length scanline (4 planes) into out[o:]; the next offset.
+
+    The inner loop is the hot path of reading a big .hdr (one pass per run, about 1 µs),
+    so it checks nothing per run: a run that overruns its plane or data that end early
+    show up as a wrong position once the plane is done.
+    """
     p += 4
+    size = len(data)
     for plane in range(4):
         k, end = o + plane * length, o + (plane + 1) * length
-        while k < end:
-            if p >= len(data):
-                raise EnvMapError(f"scanline {index}: the file ends inside its run-length data")
-            count = data[p]
-            if count > 128:
-                count -= 128
-                if k + count > end or p + 1 >= len(data):
-                    raise EnvMapError(f"scanline {index}: a run overruns the scanline")
-                out[k : k + count] = data[p + 1 : p + 2] * count
-                p += 2
-            else:
-                if count == 0 or k + count > end or p + 1 + count > len(data):
-                    raise EnvMapError(f"scanline {index}: corrupt run-length data")
-                out[k : k + count] = data[p + 1 : p + 1 + count]
-                p += 1 + count
-            k += count
+        try:
+            while k < end:
+                count = data[p]
+                if count > 128:
+                    count -= 128
+                    out[k : k + count] = _REPEATS[data[p + 1]][:count]
+                    p += 2
+                elif count:
+                    out[k : k + count] = data[p + 1 : p + 1 + count]
+                    p += 1 + count
+                else:
+                    raise EnvMapError(f"scanline {index}: corrupt run-length data (a run of 0)")
+                k += count
+        except IndexError:
+            p = size + 1
+        if p > size:
+            raise EnvMapError(f"scanline {index}: the file ends inside its run-length data")
+        if k != end:
+            raise EnvMapError(f"scanline {index}: a run overruns the scanline")
     return p
 
 
@@ -167,6 +179,8 @@ def _decode_planes(data: bytes, p: int, count: int, length: int) -> NDArray[np.u
             p = _rle_scanline(data, p, length, out, o, index)
         else:
             p = _flat_scanline(data, p, length, out, o, index)
+    if len(out) != 4 * count * length:  # a slice past the data's end shortened a plane
+        raise EnvMapError("the file ends inside its run-length data")
     return np.frombuffer(out, np.uint8).reshape(count, 4, length)
 
 

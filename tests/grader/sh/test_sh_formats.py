@@ -226,7 +226,9 @@ def test_project_env_reads_an_angular_hdr_and_refuses_an_unknown_layout(
     path = tmp_path / "grace_probe.hdr"
     write_envmap(path, EnvMap(angular_probe(course, 96, OFFSET)))
     assert main([str(path), "--json", "--layout", "angular"]) == 0
-    coefficients = np.array(json.loads(capsys.readouterr().out)["coefficients"])
+    out, err = capsys.readouterr()
+    coefficients = np.array(json.loads(out)["coefficients"])
+    assert "96x96, read as angular" in err
     assert np.abs(coefficients - with_offset(course, OFFSET)).max() < ROUND_TRIP
     assert main([str(path), "--json", "--layout", "mirrorball"]) == 2
     err = capsys.readouterr().err
