@@ -148,6 +148,23 @@ def require_finite(envmap: EnvMap) -> PixelReport:
     return report
 
 
+def replace_posinf(envmap: EnvMap, value: float) -> tuple[EnvMap, int]:
+    """The map with +inf values replaced by `value`, and how many there were.
+
+    For a half-float EXR whose sun overflowed (half floats end at 65504): the sun's
+    true power is lost, and the replacement gives a lower bound that can be projected.
+    NaN and -inf are left as they are (and refused later): they have no such reading.
+    """
+    if not math.isfinite(value):
+        raise EnvMapError(f"the replacement for +inf must be finite, got {value}")
+    infinite = np.isposinf(envmap.pixels)
+    count = int(np.count_nonzero(infinite))
+    if not count:
+        return envmap, 0
+    pixels = np.where(infinite, np.asarray(value, dtype=envmap.pixels.dtype), envmap.pixels)
+    return EnvMap(pixels, envmap.name, dict(envmap.meta), envmap.layout), count
+
+
 # --- geometry --------------------------------------------------------------------------
 
 

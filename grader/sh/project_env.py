@@ -20,7 +20,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from grader.sh.basis import FloatArray, coefficient_name, sh_count
-from grader.sh.envmap import EnvMapError, NonFiniteMapError, require_finite
+from grader.sh.envmap import EnvMapError, NonFiniteMapError, replace_posinf, require_finite
 from grader.sh.layouts import LAYOUT_CHOICES, LAYOUT_HELP
 from grader.sh.project import project
 from grader.sh.spec import load_environment
@@ -61,6 +61,14 @@ def _configure(parser: argparse.ArgumentParser) -> None:
         help="flip a lat-long map left-right first (for maps made in OpenEXR's lat-long frame "
         "without its envmap tag; a tagged EXR is converted anyway)",
     )
+    parser.add_argument(
+        "--inf-as",
+        type=float,
+        default=None,
+        metavar="VALUE",
+        help="replace +inf pixel values by VALUE (e.g. 65504 for a half-float EXR whose sun "
+        "overflowed): the coefficients then give that light a lower bound",
+    )
     parser.add_argument("--name", default=None, help="name written into the output")
     parser.set_defaults(handler=run_project_env)
 
@@ -100,10 +108,17 @@ def run_project_env(args: argparse.Namespace) -> int:
         return EXIT_USAGE
     try:
         env = load_environment(args.file, args.height, mirror=args.mirror, layout=args.layout)
+        if args.inf_as is not None:
+            env, replaced = replace_posinf(env, args.inf_as)
+            if replaced:
+                print(
+                    f"project-env: note: {replaced} +inf values replaced by {args.inf_as:g}", file=sys.stderr
+                )
         report = require_finite(env)
         coefficients = project(env, args.order)
     except NonFiniteMapError as exc:
-        print(f"project-env: {exc}", file=sys.stderr)
+        hint = "; a half-float overflow? --inf-as 65504 projects a lower bound" if exc.report.posinf else ""
+        print(f"project-env: {exc}{hint}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except EnvMapError as exc:
         print(f"project-env: {exc}", file=sys.stderr)

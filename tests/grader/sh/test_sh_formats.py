@@ -238,3 +238,25 @@ def test_project_env_reads_an_angular_hdr_and_refuses_an_unknown_layout(
     assert main([str(square), "--json"]) == 1
     assert "--layout" in capsys.readouterr().err
     assert math.isfinite(float(coefficients[0, 0]))
+
+
+def test_a_half_float_sun_that_overflowed_can_be_projected_as_a_lower_bound(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import json
+
+    import OpenEXR
+
+    sky = np.full((32, 64, 3), 0.5, dtype=np.float32)
+    sky[8, 40] = 1e6  # a sun brighter than half floats hold: stored as +inf
+    header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+    with OpenEXR.File(header, {n: sky[..., i].astype(np.float16) for i, n in enumerate("RGB")}) as f:
+        f.write(str(tmp_path / "sun.exr"))
+    assert main([str(tmp_path / "sun.exr"), "--json"]) == 1
+    assert "3 +inf" in (err := capsys.readouterr().err) and "--inf-as 65504" in err
+    assert main([str(tmp_path / "sun.exr"), "--json", "--inf-as", "65504"]) == 0
+    out, err = capsys.readouterr()
+    assert "3 +inf values replaced by 65504" in err
+    l00 = json.loads(out)["coefficients"][0][0]
+    sky[8, 40] = 65504.0
+    assert l00 == pytest.approx(project(EnvMap(sky), 0)[0, 0], rel=1e-6)
