@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import platform
 import subprocess
 import sys
@@ -127,7 +128,8 @@ def main() -> int:
     width = args.width
     results: dict[str, object] = {
         "command": f"python benchmarks/bench_probes.py --width {width}",
-        "machine": f"{platform.machine()}, {platform.python_version()}",
+        "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
+        "load_average_at_start": os.getloadavg(),
         "maps": {},
     }
     with tempfile.TemporaryDirectory() as folder:
