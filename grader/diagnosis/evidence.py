@@ -15,7 +15,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.config import GradeConfig
-from grader.diagnosis.per_vertex import Evidence
+from grader.diagnosis.normal_vector import Candidate, known_vectors
+from grader.diagnosis.per_vertex import Evidence, Probes
+from grader.diagnosis.transfer import probe_sh
+from grader.gpu.renderer import Captured
 from grader.reference.effects import VertexInputs, lambert_point
 from grader.report import FrameResult
 from grader.scenes.coefficients import CoefficientSet
@@ -34,24 +37,23 @@ def probe_frames(
     program: moderngl.Program,
 ) -> list[Frame]:
     """Frames for the diagnosis, at the first graded frame's angle: all coefficients 0,
-    each sh[j] = 1 alone, then sh[9] alone."""
+    each coefficient's each channel alone (27), then sh[9]'s each channel alone (if the
+    program still has sh[9]: it is no coefficient, but a shader that reads it is wrong)."""
     length = max(scene.sh_uniform_length, 9)
-    shs = [np.zeros((length, 3))]
-    for j in range(9):
-        sh = np.zeros((length, 3))
-        sh[j] = 1.0
-        shs.append(sh)
+    shs = list(probe_sh(length))
     uniform = program.get("sh", None)
     active = uniform.array_length if isinstance(uniform, moderngl.Uniform) else 0
     if length > 9 and active > 9:
-        sh = np.zeros((length, 3))
-        sh[9] = (0.7, -0.4, 0.9)
-        shs.append(sh)
+        for c in range(3):
+            sh = np.zeros((length, 3))
+            sh[9, c] = 1.0
+            shs.append(sh)
     return [make_frame(scene, sets, 0, angle, config.image_size, sh_override=sh) for sh in shs]
 
 
 def mistake_models(scene: Scene, reference: Array, inputs: list[VertexInputs]) -> dict[str, Array]:
-    """What each known mistake would output, (frames, vertices, 3) each."""
+    """What each whole-output mistake would output, (frames, vertices, 3) each; the rest
+    is measured from the probes."""
     if not any(e.kind == "sh_irradiance" for e in scene.effects):
         return {}
     kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
@@ -59,50 +61,84 @@ def mistake_models(scene: Scene, reference: Array, inputs: list[VertexInputs]) -
     return {
         "template_unchanged": lambert,
         "point_light_term": reference * (lambert / kdiff),  # times max(n·l, 0)·ldiff
-        "clamped": np.maximum(reference, 0.0),
-        "normal_space": np.stack(
-            [kdiff * slide_irradiance(i.model_normals, i.frame.coefficients) for i in inputs]
-        ),
     }
 
 
 def vertex_evidence(
     scene: Scene,
     sets: tuple[CoefficientSet, ...],
+    vertices: NDArray[np.int64] | None,
     probes: list[Frame],
-    outputs: NDArray[np.float32],
+    captured: Captured,
     reference: Array,
     inputs: list[VertexInputs],
     results: list[FrameResult],
     config: GradeConfig,
     touched: Counter[str],
 ) -> Evidence:
-    """`outputs` holds the graded frames' captured colours, then the probes'."""
-    graded = len(inputs)
-    probe_out = outputs[graded:].astype(np.float64)
+    """The graded frames' outputs and, where probed, the probes' on `vertices`."""
     kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
-    # Mistake models cost inputs no listed effect reads: only a failing shader pays.
+    # Mistake models and the probes' comparisons cost inputs no listed effect reads:
+    # only a failing shader pays.
     failing = any(not r.passed and r.max_abs_error > config.tolerance for r in results)
     alternatives = mistake_models(scene, reference, inputs) if failing else {}
-    probe_normals = None
-    if failing and probes:
-        probe_normals = VertexInputs(inputs[0].mesh, probes[0], touched).eye_normals
-    pasted = {}
-    if probe_normals is not None:
-        pasted = {
-            s.name: kdiff * slide_irradiance(probe_normals, s.coefficients) for s in sets if not s.hidden
-        }
+    measured = None
+    pasted: dict[str, Array] = {}
+    if probes and vertices is not None and captured.probe_outputs is not None:
+        measured = _probes(scene, vertices, probes, captured, inputs[0], failing, touched)
+        if failing:
+            pasted = {
+                s.name: kdiff * slide_irradiance(measured.normals, s.coefficients)
+                for s in sets
+                if not s.hidden
+            }
     return Evidence(
         results=results,
-        outputs=outputs[:graded].astype(np.float64),
+        outputs=captured.outputs.astype(np.float64),
         reference=reference,
         alternatives=alternatives,
-        probe_normals=probe_normals,
-        probe_zero=probe_out[0] if probes else None,
-        probe_units=probe_out[1:10] if probes else None,
-        probe_sh9=probe_out[10] if len(probes) > 10 else None,
+        probes=measured,
         kdiff=kdiff,
         tolerance=config.tolerance,
         position_tolerance=config.position_tolerance,
         pasted_candidates=pasted,
+    )
+
+
+def _probes(
+    scene: Scene,
+    vertices: NDArray[np.int64],
+    probes: list[Frame],
+    captured: Captured,
+    first: VertexInputs,
+    failing: bool,
+    touched: Counter[str],
+) -> Probes:
+    """The probe outputs, and for a failing shader what the fits compare them with."""
+    assert captured.probe_outputs is not None
+    out = captured.probe_outputs.astype(np.float64)
+    frame = probes[0]
+    normals = np.zeros((len(vertices), 3))
+    candidates: list[Candidate] = []
+    lambert = None
+    if failing:
+        at_probe = VertexInputs(first.mesh, frame, touched)
+        normals = at_probe.eye_normals[vertices]
+        candidates = known_vectors(
+            at_probe.model_normals[vertices], at_probe.eye_positions[vertices], frame.model_view,
+            frame.normal_matrix, frame.mvp, np.asarray(scene.material.light_position),
+        )  # fmt: skip
+        lambert = lambert_point(scene, Effect(kind="lambert_point"), at_probe)[vertices]
+    probed_sh9 = len(out) > 28
+    return Probes(
+        normals=normals,
+        zero=out[0],
+        units=out[1:28],
+        sh9=out[28:31] if probed_sh9 else None,
+        graded=captured.outputs[0][vertices].astype(np.float64),
+        coefficients=first.frame.sh[: 10 if probed_sh9 else 9],
+        set_name=first.frame.label,
+        vertices=vertices,
+        candidates=candidates,
+        lambert=lambert,
     )

@@ -70,7 +70,8 @@ def test_homework_scene_pays_only_for_sh_irradiance(engine: Engine) -> None:
                   "capture:pixel_frames", "images:frames"):  # fmt: skip
         assert never not in touched, never
     assert not any(k.startswith("texture_") for k in touched)
-    assert touched["capture:vertex_frames"] == 14 + 10  # graded frames, the SH probes (no sh[9]: unused)
+    assert touched["capture:vertex_frames"] == 14  # graded frames over every vertex
+    assert touched["capture:probe_frames"] == 28  # zero and 27 per-channel probes (no sh[9]: unused)
 
 
 def test_reference_is_computed_once_per_scene_mesh_and_sets(engine: Engine) -> None:
