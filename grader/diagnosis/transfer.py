@@ -141,25 +141,24 @@ class TransferFit:
 
 
 def least_squares(basis: Array, targets: Array) -> tuple[Array, float] | None:
-    """Least squares by the normal equations of the column-scaled basis, and how far
-    unit per-point noise moves a solution entry (sqrt of the largest diagonal entry of
-    (BᵀB)⁻¹); None when the basis is singular.
+    """Least squares by a QR factorization of the column-scaled basis, and how far unit
+    per-point noise moves a solution entry (sqrt of the largest diagonal entry of
+    (BᵀB)⁻¹ = R⁻¹R⁻ᵀ); None when the basis is singular.
 
-    Measured here: 0.06 ms against 20 to 35 ms for numpy's lstsq (LAPACK's gelsd with
-    OpenBLAS threads on two busy cores); with columns scaled to unit length the Gram
-    matrix of these bases has a condition number under 1e3 wherever the fit can decide.
+    Measured here: 0.15 ms against 20 to 35 ms for numpy's lstsq (LAPACK's gelsd with
+    OpenBLAS threads on two busy cores).  QR keeps the accuracy the normal equations
+    lose on concentrated normals (they square the condition number).
     """
     norms = np.sqrt(np.sum(basis * basis, axis=0))
     if not (norms > 0).all():
         return None
-    scaled = basis / norms
-    gram = scaled.T @ scaled
-    eigenvalues = np.linalg.eigvalsh(gram)
-    if not eigenvalues[0] > eigenvalues[-1] * 1e-12:
+    q, r = np.linalg.qr(basis / norms)
+    diagonal = np.abs(np.diag(r))
+    if not diagonal.min() > diagonal.max() * 1e-12:
         return None
-    inverse = np.linalg.inv(gram)
-    solution = (inverse @ (scaled.T @ targets)) / norms[:, None]
-    sensitivity = float(np.sqrt(np.max(np.diag(inverse) / norms**2)))
+    r_inverse = np.linalg.inv(r)
+    solution = (r_inverse @ (q.T @ targets)) / norms[:, None]
+    sensitivity = float(np.sqrt(np.max(np.sum(r_inverse**2, axis=1) / norms**2)))
     return solution, sensitivity
 
 
