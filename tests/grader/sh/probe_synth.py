@@ -41,17 +41,23 @@ def with_offset(coefficients: Array, offset: float) -> Array:
 
 def angular_probe(coefficients: Array, size: int, offset: float = 0.0) -> Array:
     """prefilter.c's angular map: u right, v up, θ = πr, φ = atan2(v, u); black outside."""
-    out = np.zeros((size, size, 3))
+    directions = np.zeros((size, size, 3))
+    inside = np.zeros((size, size), dtype=bool)
     for i in range(size):
         v = 1.0 - (2 * i + 1) / size
         for j in range(size):
             u = (2 * j + 1) / size - 1.0
             r = math.hypot(u, v)
-            if r > 1.0:
-                continue
             theta, phi = math.pi * r, math.atan2(v, u)
-            d = (math.sin(theta) * math.cos(phi), math.sin(theta) * math.sin(phi), math.cos(theta))
-            out[i, j] = radiance(coefficients, np.array(d), offset)
+            directions[i, j] = (
+                math.sin(theta) * math.cos(phi),
+                math.sin(theta) * math.sin(phi),
+                math.cos(theta),
+            )
+            inside[i, j] = r <= 1.0
+    directions[~inside] = (0.0, 0.0, 1.0)
+    out = radiance(coefficients, directions, offset)  # one batch: the loop is only the convention
+    out[~inside] = 0.0
     return out
 
 
@@ -104,7 +110,7 @@ def openexr_latlong(coefficients: Array, height: int, width: int, offset: float 
 
 def openexr_cube(coefficients: Array, size: int, offset: float = 0.0) -> Array:
     """ImfEnvmap.cpp's CubeMap: faces +X −X +Y −Y +Z −Z stacked; pixelPosition inverted."""
-    out = np.zeros((6 * size, size, 3))
+    directions = np.zeros((6 * size, size, 3))
     p = np.arange(size) / (size - 1) * 2.0 - 1.0
     for face in range(6):
         for row in range(size):
@@ -120,5 +126,5 @@ def openexr_cube(coefficients: Array, size: int, offset: float = 0.0) -> Array:
                 ][face]
                 a, b = p[x], p[y]
                 d = [(1, a, b), (-1, a, b), (a, 1, b), (a, -1, b), (a, b, 1), (a, b, -1)][face]
-                out[face * size + row, col] = radiance(coefficients, np.array(d, float), offset)
-    return out
+                directions[face * size + row, col] = d
+    return radiance(coefficients, directions, offset)
