@@ -208,10 +208,8 @@ def test_a_latlong_tagged_exr_needs_no_mirror_and_a_cube_tag_reads_a_cube(tmp_pa
     with pytest.raises(EnvMapError, match="envmap tag says LATLONG"):
         read_envmap(tmp_path / "tagged.exr", "angular")
 
-    cube = openexr_cube(course, 24).astype(np.float32)
-    planes = {n: np.ascontiguousarray(cube[..., i]) for i, n in enumerate("RGB")}
-    with OpenEXR.File({**header, "envmap": OpenEXR.ENVMAP_CUBE}, planes) as f:
-        f.write(str(tmp_path / "cube.exr"))
+    # The toolkit's writer tags an openexr-* map (the reader above read a library-tagged one).
+    write_envmap(tmp_path / "cube.exr", EnvMap(openexr_cube(course, 24), layout="openexr-cube"))
     env = read_envmap(tmp_path / "cube.exr")
     assert env.layout == "openexr-cube"
     assert np.abs(project(env, 2) - course).max() < ROUND_TRIP
