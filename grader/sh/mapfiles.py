@@ -89,6 +89,13 @@ def _read_pfm(path: Path) -> NDArray[np.float32]:
             f"{path.name}: PFM scale {scale:g}: only ±1 (byte order only) is read, since tools "
             "disagree whether other scales multiply or divide the values"
         )
+    try:
+        width, height = int(head[1]), int(head[2])
+    except ValueError as exc:
+        raise EnvMapError(f"{path.name}: unreadable PFM size {head[1]!r} {head[2]!r}") from exc
+    channels = 3 if head[0] == b"PF" else 1
+    if width < 1 or height < 1 or width * height * channels * 4 > path.stat().st_size:
+        raise EnvMapError(f"{path.name}: a {width}x{height} PFM needs more bytes than the file has")
     import cv2
 
     data = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)

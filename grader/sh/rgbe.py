@@ -165,6 +165,15 @@ def _flat_scanline(data: bytes, p: int, length: int, out: bytearray, o: int, ind
 
 def _decode_planes(data: bytes, p: int, count: int, length: int) -> NDArray[np.uint8]:
     """All scanlines as (count, 4, length) bytes: planes R, G, B (or X, Y, Z) and E."""
+    # The fewest bytes any scanline can take: a run-length one is 4 header bytes and, per
+    # plane, 2 bytes per run of at most 127.  A header claiming more pixels than that is
+    # refused before anything is allocated for them.
+    smallest = 4 + 8 * -(-length // 127) if 8 <= length <= 0x7FFF else 4 * length
+    if count * min(smallest, 4 * length) > len(data) - p:
+        raise EnvMapError(
+            f"the header claims {length}x{count} pixels, more than the file's {len(data) - p} "
+            "bytes of pixel data can hold: it is truncated or not what it says"
+        )
     if not _is_rle_start(data, p, length) and len(data) - p >= 4 * count * length:
         flat = np.frombuffer(data, np.uint8, 4 * count * length, p).reshape(count, length, 4)
         first = flat[:, 0].astype(np.int64)  # a scanline that Radiance would read as run-length

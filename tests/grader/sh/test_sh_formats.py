@@ -132,10 +132,12 @@ def test_broken_radiance_files_get_reasons(tmp_path: Path) -> None:
         b"P6\n": "not a Radiance file",
         b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Z 4 +X 8\n": "bad resolution string",
         b"#?RADIANCE\nFORMAT=48-bit_rgb\n\n-Y 4 +X 8\n": "FORMAT=48-bit_rgb",
-        b"#?RADIANCE\n\n-Y 2 +X 8\n" + bytes([2, 2, 0, 8, 133, 1]): "ends inside its run-length",
-        b"#?RADIANCE\n\n-Y 1 +X 8\n" + bytes([2, 2, 0, 8, 140, 1]): "overruns the scanline",
+        b"#?RADIANCE\n\n-Y 1 +X 8\n"
+        + bytes([2, 2, 0, 8, 8, *range(8), 8, 1, 2]): "ends inside its run-length",
+        b"#?RADIANCE\n\n-Y 1 +X 8\n" + bytes([2, 2, 0, 8, 140, 1, *bytes(6)]): "overruns the scanline",
         b"#?RADIANCE\n\n-Y 1 +X 2\n" + bytes([1, 1, 1, 5, 9, 9, 9, 9]): "old-style run-length",
-        b"#?RADIANCE\n\n-Y 4 +X 8\n" + bytes(20): "ends inside its pixels",
+        b"#?RADIANCE\n\n-Y 4 +X 8\n" + bytes([9] * 60): "ends inside its pixels",
+        b"#?RADIANCE\n\n-Y 30000 +X 30000\n" + bytes([2, 2, 117, 48]) + bytes(64): "claims 30000x30000",
     }
     for index, (data, reason) in enumerate(cases.items()):
         path = tmp_path / f"bad{index}.hdr"
@@ -163,6 +165,9 @@ def test_pfm_colour_and_grey_in_both_byte_orders(tmp_path: Path) -> None:
     (tmp_path / "s.pfm").write_bytes(b"PF\n2 1\n-2.0\n" + bytes(24))
     with pytest.raises(EnvMapError, match="scale -2: only ±1"):
         read_envmap(tmp_path / "s.pfm")
+    (tmp_path / "big.pfm").write_bytes(b"PF\n40000 40000\n-1.0\n" + bytes(24))
+    with pytest.raises(EnvMapError, match="needs more bytes than the file has"):
+        read_envmap(tmp_path / "big.pfm")
 
 
 @pytest.mark.parametrize("suffix", [".hdr", ".exr", ".pfm"])

@@ -29,11 +29,17 @@ def test_bad_maps_memory_and_time_are_reported_by_kind(tmp_path: Path) -> None:
     with pytest.raises(ProjectionError) as bad:
         project_probe_file(junk, limits=LIMITS)
     assert bad.value.kind == "bad_map" and "junk.hdr" in str(bad.value)
-    # A header that claims 30000 × 30000 run-length pixels: 3.6 GB to decode.
+    # A run-length header for 16000 × 16000 pixels in a file just long enough to hold them
+    # (2 bytes per run of 127): 1 GB to decode from 16 MB, over a 768 MiB limit that a
+    # small probe fits.
+    tight = ProjectionLimits(timeout_s=120, memory_limit_mb=768)
+    small = tmp_path / "small_probe.hdr"
+    write_envmap(small, EnvMap(angular_probe(grace_cathedral(), 32, 0.2)))
+    assert project_probe_file(small, limits=tight).layout == "angular"
     huge = tmp_path / "huge.hdr"
-    huge.write_bytes(b"#?RADIANCE\n\n-Y 30000 +X 30000\n" + bytes([2, 2, 117, 48]) + bytes(64))
+    huge.write_bytes(b"#?RADIANCE\n\n-Y 16000 +X 16000\n" + bytes([2, 2, 62, 128]) + bytes(16000 * 1012))
     with pytest.raises(ProjectionError) as memory:
-        project_probe_file(huge, limits=ProjectionLimits(timeout_s=120, memory_limit_mb=1024))
+        project_probe_file(huge, limits=tight)
     assert memory.value.kind == "too_large"
     square = tmp_path / "square.pfm"
     write_envmap(square, EnvMap(np.ones((32, 32, 3))))
