@@ -11,13 +11,9 @@ import pytest
 from fastapi.testclient import TestClient
 
 from grader import load_scene
+from tests.utils.web import upload
 
 PNG = b"\x89PNG\r\n\x1a\n"
-
-
-def upload(client: TestClient, source: bytes, name: str = "ggsample10.vert", **params: Any) -> Any:
-    query = "&".join(f"{k}={str(v).lower()}" for k, v in params.items())
-    return client.post(f"/api/submissions?{query}", files={"file": (name, source)}, data={"student": "s1234"})
 
 
 @pytest.fixture(scope="module")

@@ -9,8 +9,9 @@ import zipfile
 from typing import Any
 
 import pytest
-from apphelpers import AUTH, wait_batch
 from fastapi.testclient import TestClient
+
+from tests.utils.web import AUTH, wait_batch
 
 BOM = b"\xef\xbb\xbf"
 

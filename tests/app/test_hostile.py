@@ -7,10 +7,10 @@ import struct
 import zipfile
 
 import pytest
-from apphelpers import AUTH
 from fastapi.testclient import TestClient
 
 from app.core.archive import ArchiveError, ArchiveLimits, read_zip
+from tests.utils.web import AUTH
 
 
 def zip_of(*entries: tuple[str, bytes], compression: int = zipfile.ZIP_DEFLATED) -> bytes:
@@ -93,7 +93,7 @@ def test_oversized_archive_is_413(client: TestClient) -> None:
 
 
 def test_oversized_member_is_graded_as_rejected_not_a_crash(client: TestClient) -> None:
-    from apphelpers import wait_batch
+    from tests.utils.web import wait_batch
 
     response = client.post(
         "/api/batches",

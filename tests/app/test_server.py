@@ -14,7 +14,8 @@ from pathlib import Path
 
 import httpx
 import pytest
-from apphelpers import AUTH, EXAMPLES, ROOT, LiveServer, wait_batch
+
+from tests.utils.web import AUTH, EXAMPLES, ROOT, LiveServer, wait_batch
 
 CURL = "curl -fsS -F file=@{file} '{url}/api/submissions?wait=true&fail_on_error=true'"
 

@@ -8,8 +8,9 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
-from apphelpers import AUTH
 from fastapi.testclient import TestClient
+
+from tests.utils.web import AUTH
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -23,9 +24,11 @@ def projected_sun() -> bytes:
 
 
 def test_instructor_set_is_added_graded_listed_and_removed(
-    make_client: Callable[..., TestClient], correct_source: bytes, cosine_source: bytes
+    make_local_client: Callable[..., TestClient], correct_source: bytes, cosine_source: bytes
 ) -> None:
-    client = make_client()  # its own database: the shared app's sets stay as they are
+    # Its own database: the shared apps' sets stay as they are (the queue backend's
+    # apps share one database, so this runs on the local backend only).
+    client = make_local_client()
     sun = projected_sun()
     added = client.post(
         "/api/sets", files={"file": ("sun.json", sun)}, data={"name": "lab sun"}, headers=AUTH

@@ -13,13 +13,13 @@ from pathlib import Path
 import pytest
 from alembic.autogenerate import compare_metadata
 from alembic.migration import MigrationContext
-from scalehelpers import need_postgres, postgres_database
 from sqlalchemy import Engine, inspect, text
 from sqlalchemy.orm import sessionmaker
 
 from app.storage.database import current_revision, init_database, make_engine, migrate, upgrade
 from app.storage.models import Base
 from app.storage.repository import Repository
+from tests.utils.scaled import need_postgres, postgres_database
 
 BACKENDS = ["sqlite", pytest.param("postgresql", marks=pytest.mark.services)]
 REPORT = {"status": "graded", "passed": True, "score": 100.0, "frames": [], "diagnoses": []}

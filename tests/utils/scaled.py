@@ -10,20 +10,24 @@ import socket
 import subprocess
 import sys
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 from urllib.parse import urlsplit
 
 import pytest
-from apphelpers import EXAMPLES, ROOT, TOKEN, ChildProcess
+from fastapi.testclient import TestClient
+
+from tests.utils.web import EXAMPLES, ROOT, TOKEN, ChildProcess
 
 # The servers this kind of machine (and CI) runs; override to point elsewhere.
 POSTGRES = os.environ.get("GRADER_TEST_POSTGRES", "postgresql+psycopg://postgres@127.0.0.1:5432/postgres")
 REDIS = os.environ.get("GRADER_TEST_REDIS", "redis://127.0.0.1:6379/0")
 AMQP = os.environ.get("GRADER_TEST_AMQP", "amqp://guest:guest@127.0.0.1:5672//")
 
+QUEUE_TIMEOUT_S = 10.0  # the grading limit of the queue backend's web process and its worker
 SEED = 7_340_029  # the web process and its workers must share one (GRADER_HIDDEN_SEED)
 RUN = secrets.token_hex(4)  # this test run's names: parallel runs never share a queue or a database
 
@@ -172,6 +176,19 @@ class QueueWorker(ChildProcess):
 
     def text(self) -> str:
         return self.log.read_text(errors="replace") if self.log.exists() else ""
+
+
+@dataclass(frozen=True)
+class Scaled:
+    """The queue backend's servers for a test session: a database, a queue, one worker."""
+
+    database_url: str
+    broker_url: str
+    queue: str
+    worker: QueueWorker
+
+
+MakeClient = Callable[..., TestClient]
 
 
 def stop_all(workers: list[QueueWorker]) -> None:

@@ -45,6 +45,12 @@ def settings_for(data_dir: Path, **overrides: Any) -> Settings:
     return Settings(**values)
 
 
+def upload(client: TestClient, source: bytes, name: str = "ggsample10.vert", **params: Any) -> Any:
+    """POST a shader as a student would; `params` go to the query (`wait=True`, ...)."""
+    query = "&".join(f"{k}={str(v).lower()}" for k, v in params.items())
+    return client.post(f"/api/submissions?{query}", files={"file": (name, source)}, data={"student": "s1234"})
+
+
 def wait_batch(client: TestClient | httpx.Client, batch_id: str, timeout: float = 120.0) -> dict[str, Any]:
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:

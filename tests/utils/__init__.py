@@ -1,0 +1,6 @@
+"""Helpers of the tests, importable as `tests.utils.*` (the tests are a package).
+
+`web`: settings of a test app, a live uvicorn server, waiting for a batch; `scaled`: the
+local PostgreSQL/Redis/RabbitMQ servers, queue workers as processes; `waiting`: wait on
+a condition instead of sleeping for a guessed time.
+"""
