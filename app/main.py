@@ -23,7 +23,7 @@ from starlette.types import ASGIApp, Receive, Scope, Send
 from app.api.routes import batches, health, pages, sets, submissions
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers, too_large
-from app.core.ratelimit import Limiter, RateLimiter, RedisRateLimiter
+from app.core.ratelimit import Limiter, RateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
 from app.grading.runner import JobRunner, LocalJobRunner
 from app.grading.store import StoredGrading
@@ -56,12 +56,12 @@ class BodyLimit:
 
 def _limiter(settings: Settings) -> Limiter:
     """Shared by every web process through Redis when there is one, else this process's own."""
-    url = settings.shared_redis_url
-    if url:
-        return RedisRateLimiter(
-            url, settings.rate_limit_per_minute, settings.rate_limit_burst, settings.queue_name
-        )
-    return RateLimiter(settings.rate_limit_per_minute, settings.rate_limit_burst)
+    return RateLimiter(
+        settings.rate_limit_per_minute,
+        settings.rate_limit_burst,
+        redis_url=settings.shared_redis_url,
+        prefix=settings.queue_name,
+    )
 
 
 RunnerFactory = Callable[[Settings, Repository, ImageStore], Awaitable[JobRunner]]

@@ -1,17 +1,25 @@
-"""A token bucket per client address for student uploads (429 when empty).
+"""Student uploads per client address: `burst` at once, `per_minute` on average (429 beyond).
 
-`RateLimiter` keeps the buckets in this process (the default: one web process).
-`RedisRateLimiter` keeps them in Redis, so every web process of a scaled-out
-installation draws from the same bucket; one Lua script per request reads, refills and
-takes a token atomically, on the Redis server's clock.
+The `limits` library counts them in a moving window of `burst` hits per
+`60 * burst / per_minute` seconds: the same burst and the same average rate as the
+token bucket this replaces; what differs is the wait after a burst (a bucket frees one
+upload every `60 / per_minute` s, the window frees each upload when it is that many
+seconds old, and `Retry-After` says when).  Its memory storage serves one web process; its Redis
+storage lets every web process of a scaled-out installation draw from one window,
+atomically, in the library's own Redis script.  The window's size is part of each key,
+so changing the limits starts every client afresh.
 """
 
 from __future__ import annotations
 
 import logging
-import threading
+import math
 import time
 from typing import TYPE_CHECKING, Protocol
+
+from limits import RateLimitItemPerSecond
+from limits.aio.storage import MemoryStorage, RedisStorage, Storage
+from limits.aio.strategies import MovingWindowRateLimiter
 
 if TYPE_CHECKING:
     import redis.asyncio
@@ -27,77 +35,52 @@ class Limiter(Protocol):
         """Let go of connections."""
 
 
+def upload_limit(per_minute: int, burst: int) -> RateLimitItemPerSecond:
+    """`burst` hits per the seconds that `per_minute` takes to refill them (at least one)."""
+    burst = max(burst, 1)
+    seconds = max(1, math.ceil(60.0 * burst / max(per_minute, 1)))
+    return RateLimitItemPerSecond(burst, seconds, namespace="uploads")
+
+
 class RateLimiter:
-    def __init__(self, per_minute: int, burst: int) -> None:
-        self.rate = per_minute / 60.0
-        self.burst = float(max(burst, 1))
-        self._buckets: dict[str, tuple[float, float]] = {}
-        self._lock = threading.Lock()
+    """The window in this process's memory, or in Redis (`redis_url`) for every web process.
 
-    async def acquire(self, key: str) -> float:
-        return self.take(key)
+    If Redis cannot be reached, uploads go ahead: a limiter that is down must not stop
+    students from handing in."""
 
-    def take(self, key: str) -> float:
-        now = time.monotonic()
-        with self._lock:
-            tokens, last = self._buckets.get(key, (self.burst, now))
-            tokens = min(self.burst, tokens + (now - last) * self.rate)
-            if tokens >= 1.0:
-                self._buckets[key] = (tokens - 1.0, now)
-                if len(self._buckets) > 10000:
-                    self._forget(now)
-                return 0.0
-            self._buckets[key] = (tokens, now)
-            return (1.0 - tokens) / self.rate
+    def __init__(self, per_minute: int, burst: int, redis_url: str | None = None, prefix: str = "") -> None:
+        self.item = upload_limit(per_minute, burst)
+        self.storage: Storage
+        self._connections: redis.asyncio.ConnectionPool | None = None
+        if redis_url:
+            import redis.asyncio  # the `scale` extra
 
-    def _forget(self, now: float) -> None:
-        full = self.burst / self.rate
-        for key in [k for k, (_t, last) in self._buckets.items() if now - last > full]:
-            del self._buckets[key]
-
-    async def close(self) -> None:
-        return None
-
-
-# KEYS[1]: the bucket; ARGV: rate (tokens/s), burst.  Returns the wait in seconds as a
-# string (Redis would truncate a Lua number to an integer).
-_TAKE = """
-local now = redis.call('TIME')
-now = tonumber(now[1]) + tonumber(now[2]) / 1000000
-local rate, burst = tonumber(ARGV[1]), tonumber(ARGV[2])
-local state = redis.call('HMGET', KEYS[1], 'tokens', 'at')
-local tokens, at = tonumber(state[1]) or burst, tonumber(state[2]) or now
-tokens = math.min(burst, tokens + math.max(0, now - at) * rate)
-local wait = 0
-if tokens >= 1 then tokens = tokens - 1 else wait = (1 - tokens) / rate end
-redis.call('HSET', KEYS[1], 'tokens', tostring(tokens), 'at', tostring(now))
-redis.call('EXPIRE', KEYS[1], math.ceil(burst / rate) + 60)
-return tostring(wait)
-"""
-
-
-class RedisRateLimiter:
-    """The same bucket for every web process; if Redis cannot be reached, uploads go ahead."""
-
-    def __init__(self, url: str, per_minute: int, burst: int, prefix: str) -> None:
-        import redis.asyncio
-
-        self.rate = per_minute / 60.0
-        self.burst = float(max(burst, 1))
-        # The limits are part of the key: changing them starts every bucket afresh.
-        self.prefix = f"{prefix}:ratelimit:{per_minute}:{burst}:"
-        self.client: redis.asyncio.Redis = redis.asyncio.Redis.from_url(
-            url, socket_timeout=2.0, socket_connect_timeout=2.0
-        )
-        self._script = self.client.register_script(_TAKE)
+            # Our own pool (the library closes none): `close` lets go of it.
+            self._connections = redis.asyncio.ConnectionPool.from_url(
+                redis_url, socket_timeout=2.0, socket_connect_timeout=2.0
+            )
+            self.storage = RedisStorage(
+                "async+" + redis_url,
+                implementation="redispy",
+                key_prefix=f"{prefix}:ratelimit",
+                connection_pool=self._connections,  # type: ignore[arg-type]
+            )
+        else:
+            self.storage = MemoryStorage()
+        self.window = MovingWindowRateLimiter(self.storage)
 
     async def acquire(self, key: str) -> float:
         try:
-            wait = await self._script(keys=[self.prefix + key], args=[self.rate, self.burst])
-        except Exception as exc:  # a limiter that is down must not stop students from handing in
-            log.warning("rate limiter: Redis unavailable (%s); letting the upload through", exc)
+            if await self.window.hit(self.item, key):
+                return 0.0
+            reset_at, _remaining = await self.window.get_window_stats(self.item, key)
+        except Exception as exc:
+            log.warning("rate limiter unavailable (%s); letting the upload through", exc)
             return 0.0
-        return float(wait.decode() if isinstance(wait, bytes) else wait)
+        return max(reset_at - time.time(), 0.001)
 
     async def close(self) -> None:
-        await self.client.aclose()
+        if self._connections is not None:
+            await self._connections.aclose()
+        if isinstance(self.storage, MemoryStorage) and self.storage.timer is not None:
+            self.storage.timer.cancel()  # its expiry task

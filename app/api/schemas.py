@@ -1,0 +1,157 @@
+"""The JSON bodies the API answers, as pydantic models: FastAPI checks each route's answer
+against its `response_model` and `/openapi.json` lists every field.
+
+The report itself is the engine's (`grader.GradeReport`); here are the app's own
+shapes around it: errors, health, batches, results, coefficient sets, Gradescope.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class ErrorText(BaseModel):
+    code: str = Field(description="stable, for programs: not_found, too_large, rate_limited, ...")
+    message: str = Field(description="English, for people")
+    message_ja: str = Field(description="Japanese, for people")
+
+
+class ErrorBody(BaseModel):
+    """Every error the service answers (4xx and 5xx), in English and Japanese."""
+
+    error: ErrorText
+    detail: Any = Field(None, description="more facts where there are any (limits, invalid fields)")
+
+
+ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
+    status: {"model": ErrorBody, "description": text}
+    for status, text in (
+        (400, "bad input (a zip, a worksheet, a set file)"),
+        (401, "instructor token missing"),
+        (403, "instructor token wrong"),
+        (404, "no such thing"),
+        (409, "not in a state for this"),
+        (413, "too large"),
+        (422, "a missing or invalid field; with ?fail_on_error, a report that did not pass"),
+        (429, "too many uploads; see Retry-After"),
+        (503, "not ready yet; see Retry-After"),
+    )
+}
+
+
+class WorkerHost(BaseModel):
+    """One queue worker process, from its last heartbeat."""
+
+    id: str
+    size: int
+    busy: int
+    restarts: int
+    config_key: str | None
+    gl_renderer: str | None
+    seen_at: str
+
+
+class Workers(BaseModel):
+    size: int = Field(description="grading processes in all")
+    idle: int
+    busy: int
+    completed: int = Field(description="jobs graded since the processes started")
+    restarts: int = Field(description="grading processes replaced (time or memory limit, crash)")
+    queued_jobs: int | None = Field(description="jobs waiting (None: the broker is unreachable)")
+    processes: int | None = Field(None, description="queue backend: worker processes alive")
+    hosts: list[WorkerHost] | None = Field(None, description="queue backend: each worker process")
+
+
+class Health(BaseModel):
+    model_config = ConfigDict(extra="allow")
+
+    status: Literal["ok", "no_workers", "broker_unreachable"]
+    gl_renderer: str | None
+    gl_version: str | None
+    workers: Workers
+    backend: Literal["celery"] | None = Field(None, description="set when the queue backend grades")
+    broker: str | None = Field(None, description="queue backend: the broker, password removed")
+    queue: str | None = Field(None, description="queue backend: the queue's name")
+
+
+class BatchProgress(BaseModel):
+    id: str
+    status: Literal["queued", "running", "done"]
+    total: int
+    done: int
+    passed: int
+    failed: int
+    queued: int
+    running: int
+    kind: str = Field(description="moodle (Moodle's download), zip (any zip) or files")
+    regrades: int
+
+
+class BatchLinks(BaseModel):
+    self: str
+    events: str
+    results_csv: str
+    results_json: str
+
+
+class BatchCreated(BaseModel):
+    id: str
+    status: Literal["queued"]
+    total: int
+    kind: str = Field(description="moodle (Moodle's download), zip (any zip) or files")
+    links: BatchLinks
+
+
+class ResultRow(BaseModel):
+    participant_id: str = Field(description="Moodle's participant id, '' outside Moodle")
+    name: str = Field(description="Moodle's full name, '' outside Moodle")
+    file: str
+    submission_id: str
+    state: str = Field(description="queued, running or done")
+    status: str = Field(description="the engine's status once done, else the state")
+    passed: bool | None
+    score: float | None
+    feedback: str = Field(description="one line for a gradebook")
+    url: str = Field(description="the result page")
+
+
+class BatchResults(BatchProgress):
+    results: list[ResultRow]
+
+
+class CoefficientSetInfo(BaseModel):
+    name: str
+    origin: Literal["course", "instructor"]
+    coefficients: dict[str, list[float]] | None = Field(
+        None, description="instructor sets: sh[0..8] by name (L00 ... L22), [r, g, b] each"
+    )
+
+
+class CoefficientSets(BaseModel):
+    sets: list[CoefficientSetInfo]
+    hidden_sets: int = Field(description="hidden sets graded per submission, never listed")
+
+
+class SetsAdded(BaseModel):
+    added: list[str]
+
+
+class GradescopeTest(BaseModel):
+    name: str
+    score: float
+    max_score: float
+    status: Literal["passed", "failed"]
+    output: str
+    visibility: str
+
+
+class GradescopeResults(BaseModel):
+    """Gradescope's results.json."""
+
+    score: float
+    output: str
+    visibility: str
+    stdout_visibility: str
+    tests: list[GradescopeTest]
