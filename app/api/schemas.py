@@ -2,43 +2,15 @@
 against its `response_model` and `/openapi.json` lists every field.
 
 The report itself is the engine's (`grader.GradeReport`); here are the app's own
-shapes around it: errors, health, batches, results, coefficient sets, Gradescope.
+shapes around it: health, batches, results, coefficient sets, Gradescope.  Errors have
+one shape for every route, documented by `app.api.openapi`.
 """
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
-
-
-class ErrorText(BaseModel):
-    code: str = Field(description="stable, for programs: not_found, too_large, rate_limited, ...")
-    message: str = Field(description="English, for people")
-    message_ja: str = Field(description="Japanese, for people")
-
-
-class ErrorBody(BaseModel):
-    """Every error the service answers (4xx and 5xx), in English and Japanese."""
-
-    error: ErrorText
-    detail: Any = Field(None, description="more facts where there are any (limits, invalid fields)")
-
-
-ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
-    status: {"model": ErrorBody, "description": text}
-    for status, text in (
-        (400, "bad input (a zip, a worksheet, a set file)"),
-        (401, "instructor token missing"),
-        (403, "instructor token wrong"),
-        (404, "no such thing"),
-        (409, "not in a state for this"),
-        (413, "too large"),
-        (422, "a missing or invalid field; with ?fail_on_error, a report that did not pass"),
-        (429, "too many uploads; see Retry-After"),
-        (503, "not ready yet; see Retry-After"),
-    )
-}
 
 
 class WorkerHost(BaseModel):
