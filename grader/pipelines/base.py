@@ -57,6 +57,7 @@ class GradeRun:
     config: GradeConfig
     timer: Callable[[str], None]
     touched: Counter[str]
+    source_text: str = ""  # the student's decoded file: the diagnosis points at its lines
 
 
 class Pipeline(Protocol):
