@@ -28,7 +28,7 @@ DESKTOP = {"width": 1280, "height": 800}
 
 @pytest.fixture(scope="module")
 def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Any]:
-    from apphelpers import LiveServer
+    from tests.utils.web import LiveServer
 
     live = LiveServer(tmp_path_factory.mktemp("result-page"), GRADER_TIMEOUT_S="3")
     live.start()
