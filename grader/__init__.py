@@ -39,6 +39,7 @@ from grader.sh.envmap import NonFiniteMapError
 from grader.sh.slide import unit_normals
 from grader.source.compile import CompileResult, compile_shader
 from grader.source.decode import ShaderSource, decode_shader
+from grader.source.lines import code_lines
 from grader.text import Text
 
 __all__ = [
@@ -77,6 +78,7 @@ __all__ = [
     "VertexInputs",
     "WorkerError",
     "WorkerPool",
+    "code_lines",
     "coefficient_sets",
     "compile_shader",
     "create_gl_context",

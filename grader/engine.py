@@ -25,7 +25,7 @@ from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
 from grader.pipelines.per_pixel import PixelPipeline
 from grader.pipelines.per_vertex import VertexPipeline
-from grader.pipelines.sets import coefficient_sets
+from grader.pipelines.sets import coefficient_sets, grades_sh
 from grader.reference.catalog import load_scene
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 from grader.scenes.coefficients import load_coefficient_sets
@@ -75,8 +75,9 @@ class Engine:
     def close(self) -> None:
         """Release every GL object the engine made (and its context, if it made that)."""
         self.forget_references()
-        for renderer in self._renderers.values():
-            renderer.release()
+        with self.ctx:
+            for renderer in self._renderers.values():
+                renderer.release()
         self._renderers.clear()
         for pipeline in self._pipelines.values():
             pipeline.close()
@@ -102,7 +103,10 @@ class Engine:
         timer = Timer(report.timings_ms)
         total_start = timer.start
         try:
-            outcome = self._grade(data, report, config, timer)
+            # Current for this call: another engine or context in this process may have
+            # been made current since (tests, benchmarks); the previous one is restored.
+            with self.ctx:
+                outcome = self._grade(data, report, config, timer)
         except Exception as exc:
             report.status = "internal_error"
             report.diagnoses.append(_internal_error(exc))
@@ -114,6 +118,10 @@ class Engine:
         """The course program's animation of this shader over one period, or None when the
         shader does not compile or link.  Only the course sets are shown, never hidden ones."""
         self.touched.clear()
+        with self.ctx:
+            return self._preview(data, config, fps)
+
+    def _preview(self, data: bytes, config: GradeConfig, fps: float) -> tuple[bytes, str] | None:
         try:
             source = decode_shader(data, max_bytes=config.max_source_bytes)
         except RejectedSource:
@@ -162,10 +170,13 @@ class Engine:
             return GradeOutcome(report)
         program = compiled.program
         renderer = self.renderer(scene, config)
-        arrays = renderer.vertex_arrays(program)
+        probing = config.diagnose and grades_sh(scene) and scene.grading == "per_vertex"
+        arrays = renderer.vertex_arrays(program, probes=probing)
         try:
             sets = coefficient_sets(scene, config)
-            run = GradeRun(program, arrays, renderer, scene, sets, report, config, timer, self.touched)
+            run = GradeRun(
+                program, arrays, renderer, scene, sets, report, config, timer, self.touched, source.text
+            )
             outcome = self._pipelines[scene.grading].run(run)
             if strict:
                 report.diagnoses += strict.warnings()

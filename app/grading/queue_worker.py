@@ -26,6 +26,7 @@ from celery import Celery, Task
 from app.core.config import Settings, get_settings
 from app.grading.queue import GRADE, HEARTBEAT_S, RENDER_IMAGES, RENDER_PREVIEW, make_celery
 from app.grading.store import StoredGrading
+from app.metrics import serve_worker_metrics
 from app.storage.database import init_database
 from app.storage.files import make_store
 from app.storage.repository import Repository
@@ -118,6 +119,10 @@ def _arguments(settings: Settings, argv: list[str] | None) -> argparse.Namespace
     )
     parser.add_argument("--hostname", default=None, help="Celery's node name (default shgrader-PID@HOST)")
     parser.add_argument("--loglevel", default="info")
+    parser.add_argument(
+        "--metrics-port", type=int, default=None, help="serve this worker's Prometheus metrics on this port"
+    )
+    parser.add_argument("--metrics-host", default="127.0.0.1", help="address of the metrics port")
     args = parser.parse_args(argv)
     if not settings.broker_url:
         parser.error("GRADER_BROKER_URL is not set: without a queue the web process grades by itself")
@@ -157,7 +162,10 @@ def main(argv: list[str] | None = None) -> None:
         warm_up=settings.grade_config(images=True),
     )
     pool = WorkerPool(pool_config)
-    grading = Grading(StoredGrading(settings, pool, repository, files), name)
+    on_graded = None
+    if args.metrics_port is not None:
+        on_graded = serve_worker_metrics(args.metrics_port, args.metrics_host, pool.stats).observe
+    grading = Grading(StoredGrading(settings, pool, repository, files, on_graded=on_graded), name)
     log.info(
         "worker %s: %d grading processes on %s, configuration %s, queue %s on %s",
         name, args.concurrency, pool.info.get("gl_renderer"), grading.stored.current_key(),

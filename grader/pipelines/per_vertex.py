@@ -15,6 +15,7 @@ from numpy.typing import NDArray
 
 from grader.diagnosis.evidence import probe_frames, vertex_evidence
 from grader.diagnosis.per_vertex import diagnose
+from grader.diagnosis.pointers import Pointers
 from grader.gpu.renderer import Captured
 from grader.pipelines.base import (
     GradeRun,
@@ -69,8 +70,9 @@ class VertexPipeline:
         if config.diagnose and grades_sh(scene):
             probes = probe_frames(scene, run.sets, frames[0].angle, config, run.program)
         run.timer("reference")
-        captured = run.renderer.capture(run.program, frames + probes, run.arrays)
-        run.touched["capture:vertex_frames"] += len(frames) + len(probes)
+        captured = run.renderer.capture(run.program, frames, run.arrays, probes)
+        run.touched["capture:vertex_frames"] += len(frames)
+        run.touched["capture:probe_frames"] += len(probes)
         run.timer("capture")
         results = score_frames(
             frames, captured.outputs, captured.positions, expected.colours, expected.clip, config
@@ -79,9 +81,10 @@ class VertexPipeline:
         run.timer("scoring")
         if config.diagnose:
             evidence = vertex_evidence(
-                scene, run.sets, probes, captured.outputs, expected.colours, expected.inputs,
-                results, config, run.touched,
+                scene, run.sets, run.renderer.probe_indices if probes else None, probes, captured,
+                expected.colours, expected.inputs, results, config, run.touched,
             )  # fmt: skip
+            evidence.pointers = Pointers(run.source_text, output=scene.output)
             run.report.diagnoses += diagnose(evidence)
             run.timer("diagnosis")
         pictures: dict[str, bytes] = {}

@@ -27,11 +27,12 @@ void main(void) { idiff = sh[0] * 0.5; gl_Position = mc * pv; }
 
 
 @pytest.fixture()
-def ctx() -> Iterator[moderngl.Context]:
-    made = create_gl_context()
+def ctx(warm_engine: Engine) -> Iterator[moderngl.Context]:
+    made = create_gl_context()  # made current: the session's context no longer is
     made.gc_mode = "context_gc"
     yield made
     made.release()
+    warm_engine.ctx.__enter__()  # current again, for the tests that follow
 
 
 def _source(scene: str) -> bytes:

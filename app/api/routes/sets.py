@@ -158,6 +158,8 @@ def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
 
 @router.get("", summary="The sets every grade uses: the course's, then the instructor's")
 async def list_sets(settings: SettingsDep, repository: RepositoryDep) -> dict[str, Any]:
+    """The coefficient sets every grade uses: the course's, then the instructor's own
+    (by name, nine RGB rows sh[0..8] each), and how many hidden sets are added."""
     mine = await anyio.to_thread.run_sync(repository.instructor_sets)
     return {
         "sets": [_describe(n, None, "course") for n in _course_names(settings.scene)]
@@ -186,6 +188,11 @@ async def add_sets(
     layout: Annotated[str | None, Form(description=_LAYOUT_FORM_HELP)] = None,
     order: Annotated[int, Form(description="SH order a probe is projected to (the first 9 are kept)")] = 2,
 ) -> dict[str, Any]:
+    """Add instructor coefficient sets, or replace sets of the same name: a JSON file of
+    coefficients (`python -m grader project-env FILE --json`, or the course's shcoeff.json
+    layout), or a light-probe image (.hdr, .exr, .pfm) projected here.  Graded
+    with the course's from the next submission on (older grades stay as they were; regrade
+    a batch to apply them)."""
     head = await file.read(64)
     await file.seek(0)
     suffix = _map_suffix_of(file, head)
@@ -215,6 +222,7 @@ async def add_sets(
 
 @router.delete("/{name}", status_code=204, summary="Remove an instructor set")
 async def delete_set(repository: RepositoryDep, name: str) -> Response:
+    """Remove one instructor set by name (404 when there is none)."""
     if not await anyio.to_thread.run_sync(repository.delete_instructor_set, name):
         raise not_found("coefficient set")
     return Response(status_code=204)
