@@ -11,6 +11,7 @@ import hashlib
 import time
 import traceback
 from collections import Counter
+from collections.abc import Callable
 
 import moderngl
 import numpy as np
@@ -19,7 +20,7 @@ from numpy.typing import NDArray
 from grader.config import GradeConfig
 from grader.gpu.context import create_gl_context, gl_info
 from grader.gpu.gbuffer import PixelRenderer
-from grader.gpu.renderer import SceneRenderer, UniformError
+from grader.gpu.renderer import ProgramArrays, SceneRenderer, UniformError
 from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
 from grader.pipelines.per_pixel import PixelPipeline
@@ -28,13 +29,14 @@ from grader.pipelines.sets import coefficient_sets
 from grader.reference.catalog import load_scene
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 from grader.scenes.coefficients import load_coefficient_sets
-from grader.scenes.frames import frame_at
+from grader.scenes.frames import Frame, frame_at
 from grader.scenes.mesh import Mesh, scene_mesh
 from grader.scenes.model import Scene
 from grader.source.compile import StrictCheck, compile_shader
 from grader.source.decode import RejectedSource, decode_shader
 
 _PREVIEW_CHUNK = 20  # preview frames drawn per atlas
+PREVIEW_FPS = 5.0  # the sets change every second: five frames each, yours beside the reference
 
 
 def template_source(scene_name: str) -> bytes:
@@ -52,6 +54,9 @@ class Engine:
         # that a scene pays only for the effects it lists.
         self.touched: Counter[str] = Counter()
         self._pipelines: dict[str, Pipeline] = {"per_vertex": VertexPipeline(), "per_pixel": PixelPipeline()}
+        self._staged = False
+        self._pending: Callable[[], dict[str, bytes]] | None = None
+        self._reference_animations: dict[tuple[object, ...], list[NDArray[np.uint8]] | None] = {}
 
     @property
     def info(self) -> dict[str, str]:
@@ -90,9 +95,10 @@ class Engine:
         report.timings_ms["total"] = (time.perf_counter() - total_start) * 1000.0
         return outcome
 
-    def preview(self, data: bytes, config: GradeConfig, fps: float = 10.0) -> tuple[bytes, str] | None:
-        """The course program's animation of this shader over one period, or None when the
-        shader does not compile or link.  Only the course sets are shown, never hidden ones."""
+    def preview(self, data: bytes, config: GradeConfig, fps: float = PREVIEW_FPS) -> tuple[bytes, str] | None:
+        """The course program's animation of this shader over one period, beside the
+        reference's, or None when the shader does not compile or link.  Only the course
+        sets are shown, never hidden ones."""
         self.touched.clear()
         try:
             source = decode_shader(data, max_bytes=config.max_source_bytes)
@@ -106,19 +112,77 @@ class Engine:
         renderer = self.renderer(scene, config)
         arrays = renderer.vertex_arrays(program)
         try:
-            sets = load_coefficient_sets(scene.folder / scene.coefficients)
-            count = round(scene.animation.period_s * fps)
-            frames = [frame_at(scene, i / fps, sets, config.image_size) for i in range(count)]
-            pictures: list[NDArray[np.uint8]] = []
-            for start in range(0, count, _PREVIEW_CHUNK):
-                images = renderer.draw_images(program, arrays, frames[start : start + _PREVIEW_CHUNK])
-                pictures += [to_display(image) for image in images]
-            return encode_animation(pictures, round(1000 / fps))
+            return self._animation(scene, config, renderer, program, arrays, fps)
         except UniformError:
             return None
         finally:
             arrays.release()
             program.release()
+
+    def grade_staged(self, data: bytes, filename: str, config: GradeConfig) -> GradeOutcome:
+        """`grade`, verdict first: with `config.images` the report comes back without its
+        pictures, and the captured values wait here with the cached reference until
+        `draw_pending` draws the frames' pictures from them (no second capture)."""
+        self._pending = None
+        self._staged = True
+        try:
+            return self.grade(data, filename, config)
+        finally:
+            self._staged = False
+
+    def draw_pending(self) -> dict[str, bytes]:
+        """The last staged grade's frame pictures (PNG by name), from the values its
+        capture kept; {} when it kept none (it did not compile, or drew them already)."""
+        draw, self._pending = self._pending, None
+        return draw() if draw is not None else {}
+
+    def _animation(
+        self,
+        scene: Scene,
+        config: GradeConfig,
+        renderer: SceneRenderer,
+        program: moderngl.Program,
+        arrays: ProgramArrays,
+        fps: float,
+    ) -> tuple[bytes, str]:
+        """The student's animation, each frame beside the reference's (one image)."""
+        sets = load_coefficient_sets(scene.folder / scene.coefficients)
+        count = round(scene.animation.period_s * fps)
+        frames = [frame_at(scene, i / fps, sets, config.image_size) for i in range(count)]
+        pictures: list[NDArray[np.uint8]] = []
+        for start in range(0, count, _PREVIEW_CHUNK):
+            images = renderer.draw_images(program, arrays, frames[start : start + _PREVIEW_CHUNK])
+            pictures += [to_display(image) for image in images]
+        reference = self._reference_animation(scene, renderer, frames, fps)
+        if reference is not None:
+            pictures = [np.hstack([own, ref]) for own, ref in zip(pictures, reference, strict=True)]
+        return encode_animation(pictures, round(1000 / fps))
+
+    def _reference_animation(
+        self, scene: Scene, renderer: SceneRenderer, frames: list[Frame], fps: float
+    ) -> list[NDArray[np.uint8]] | None:
+        """The scene's reference shader over the same frames, drawn once per renderer."""
+        key = (id(renderer), fps, len(frames))
+        if key in self._reference_animations:
+            return self._reference_animations[key]
+        made: list[NDArray[np.uint8]] | None = None
+        text = scene.read_shader(scene.reference_shader).encode("utf-8")
+        source = decode_shader(text, max_bytes=len(text) + 1)
+        compiled = compile_shader(self.ctx, source, scene)
+        if compiled.program is not None:
+            arrays = renderer.vertex_arrays(compiled.program)
+            try:
+                made = []
+                for start in range(0, len(frames), _PREVIEW_CHUNK):
+                    chunk = frames[start : start + _PREVIEW_CHUNK]
+                    made += [to_display(i) for i in renderer.draw_images(compiled.program, arrays, chunk)]
+            except UniformError:
+                made = None
+            finally:
+                arrays.release()
+                compiled.program.release()
+        self._reference_animations[key] = made
+        return made
 
     def _grade(self, data: bytes, report: GradeReport, config: GradeConfig, timer: Timer) -> GradeOutcome:
         try:
@@ -148,11 +212,16 @@ class Engine:
         arrays = renderer.vertex_arrays(program)
         try:
             sets = coefficient_sets(scene, config)
-            run = GradeRun(program, arrays, renderer, scene, sets, report, config, timer, self.touched)
+            run = GradeRun(
+                program, arrays, renderer, scene, sets, report, config, timer, self.touched,
+                defer_pictures=self._staged,
+            )  # fmt: skip
             outcome = self._pipelines[scene.grading].run(run)
             if strict:
                 report.diagnoses += strict.warnings()
                 timer("strict_compiler")
+            if self._staged and report.status == "graded":
+                self._pending = run.pending
             return outcome
         except UniformError as exc:
             report.status = "link_error"

@@ -52,6 +52,20 @@ class FrameResult:
         return asdict(self)
 
 
+@dataclass(frozen=True)
+class ScorePart:
+    """One part of the rubric as graded: its points out of its share of max_score."""
+
+    key: str  # course_sets | hidden_sets | positions
+    name: str
+    name_ja: str
+    points: float
+    max_points: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
 @dataclass
 class GradeReport:
     file: str
@@ -62,6 +76,7 @@ class GradeReport:
     scene: str = "ggsample10"
     diagnoses: list[Diagnosis] = field(default_factory=list)
     frames: list[FrameResult] = field(default_factory=list)
+    score_parts: list[ScorePart] = field(default_factory=list)  # add up to score
     compiler_log: str = ""
     source_sha256: str = ""
     images: list[str] = field(default_factory=list)  # names of the PNGs produced
@@ -78,6 +93,7 @@ class GradeReport:
             "scene": self.scene,
             "diagnoses": [d.to_dict() for d in self.diagnoses],
             "frames": [f.to_dict() for f in self.frames],
+            "score_parts": [p.to_dict() for p in self.score_parts],
             "compiler_log": self.compiler_log,
             "source_sha256": self.source_sha256,
             "images": list(self.images),

@@ -121,8 +121,8 @@ class LocalJobRunner:
 
     def _grade(self, submission_id: str) -> None:
         row = self.repository.claim(submission_id)
-        if row is not None:
-            self.grading.grade_stored(row)
+        if row is not None:  # whoever waits is woken with the report, before the pictures
+            self.grading.grade_stored(row, on_stored=lambda: self._notify(submission_id))
 
     # -- waiting ---------------------------------------------------------------------
     def _notify(self, submission_id: str) -> None:

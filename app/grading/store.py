@@ -11,14 +11,14 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, replace
 
 from app.core.config import Settings
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
-from grader import Diagnosis, GradeConfig, WorkerPool, failure_report
+from grader import Diagnosis, GradeConfig, GradeOutcome, WorkerPool, failure_report
 
 log = logging.getLogger("app.grading")
 
@@ -53,15 +53,29 @@ class StoredGrading:
         """The key of what is graded now (instructor sets can change it)."""
         return config_key(self.config(images=False))
 
-    def grade_stored(self, row: Submission) -> None:
-        """Grade a claimed row, store the images it drew (a student's upload, or a batch
-        item when batches draw them) and then the report."""
+    def grade_stored(self, row: Submission, on_stored: Callable[[], None] | None = None) -> None:
+        """Grade a claimed row and store the report; with pictures (a student's upload, or
+        a batch item when batches draw them) verdict first: the report is stored (and
+        `on_stored` called) as soon as it is known, then the same worker draws the frames'
+        pictures from the values its capture kept, and they are stored after.  The
+        preview is drawn when the page asks for it (most students never play it)."""
         config = self.config(images=row.batch_id is None or self.settings.batch_images)
-        outcome = self.pool.grade(row.source, row.filename, config)
         key = config_key(config)
-        if outcome.images:
-            self._write_images(row.id, key, outcome.images)
-        self.repository.store_result(row.id, outcome.report.to_dict(), key, bool(outcome.images))
+
+        def store(outcome: GradeOutcome) -> None:
+            if outcome.images:  # drawn with the report (per-pixel scenes)
+                self._write_images(row.id, key, outcome.images)
+            self.repository.store_result(row.id, outcome.report.to_dict(), key, bool(outcome.images))
+            if on_stored is not None:
+                on_stored()
+
+        if not config.images:
+            store(self.pool.grade(row.source, row.filename, config))
+            return
+        images = self.pool.grade_staged(row.source, row.filename, config, store)
+        if images:  # else drawn when someone asks for them (and the preview always is)
+            self._write_images(row.id, key, images)
+            self.repository.set_images_ready(row.id, key)
 
     def draw_images(self, submission_id: str, key: str) -> bool:
         """Draw and store the images of a grade stored without them; True once they are stored.

@@ -20,6 +20,7 @@ import resource
 import signal
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -62,6 +63,9 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) 
             kind, data, filename, config = job
             if kind == "grade":
                 conn.send(("done", engine.grade(data, filename, config)))
+            elif kind == "grade_staged":  # the report first, then its pictures
+                conn.send(("done", engine.grade_staged(data, filename, config)))
+                conn.send(("images", engine.draw_pending()))
             else:
                 conn.send(("done", engine.preview(data, config)))
     except (EOFError, OSError):
@@ -246,6 +250,56 @@ class WorkerPool:
         report = failure_report(data, filename, config, status, diagnosis)
         report.timings_ms["total"] = (time.perf_counter() - started) * 1000.0
         return GradeOutcome(report)
+
+    def grade_staged(
+        self, data: bytes, filename: str, config: GradeConfig, on_report: Callable[[GradeOutcome], None]
+    ) -> dict[str, bytes] | None:
+        """Grade verdict first: `on_report` gets the report as soon as it is known (from
+        this thread), then the same worker draws the frames' pictures from the values its
+        capture kept, and they are returned: PNGs by name, {} when the grade has none,
+        None when drawing failed (the report stands; they can be drawn on request).
+        Never raises for anything the shader does; an exception of `on_report` is
+        raised once the worker is back."""
+        if self._closed:
+            raise WorkerError("the worker pool is closed")
+        started = time.perf_counter()
+        worker = self._idle.get()
+        with self._lock:
+            self.busy += 1
+        healthy, failure = True, None
+        outcome: GradeOutcome | None = None
+        images: dict[str, bytes] | None = None
+        try:
+            try:
+                worker.conn.send(("grade_staged", data, filename, config))
+                if not worker.conn.poll(config.timeout_s):
+                    healthy, failure = False, (_timeout_diagnosis(config.timeout_s), "timeout")
+                else:
+                    _done, outcome = worker.conn.recv()
+                    try:
+                        on_report(outcome)
+                    finally:
+                        healthy = worker.conn.poll(config.timeout_s)  # else drawing ran past the limit
+                        images = worker.conn.recv()[1] if healthy else None
+                    worker.jobs += 1
+            except (EOFError, OSError):
+                healthy = False
+                worker.process.join(timeout=5)
+                if outcome is None:  # died before its report: the driver crashed on the shader
+                    failure = (_crash_diagnosis(worker.process.exitcode), "internal_error")
+        finally:
+            with self._lock:
+                self.busy -= 1
+                self.completed += 1
+            if healthy:
+                self._idle.put(worker)
+            else:
+                self._replace(worker)
+        if failure is not None:
+            report = failure_report(data, filename, config, failure[1], failure[0])
+            report.timings_ms["total"] = (time.perf_counter() - started) * 1000.0
+            on_report(GradeOutcome(report))
+        return images
 
     def preview(self, data: bytes, config: GradeConfig) -> tuple[bytes, str] | None:
         """The animated preview, or None when the shader does not compile or times out."""

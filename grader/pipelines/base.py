@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 from grader.config import GradeConfig
 from grader.gpu.renderer import ProgramArrays, SceneRenderer
 from grader.output.images import channel_max, difference_map, encode_png, to_display
-from grader.pipelines.scoring import rubric_score, submission_passed
+from grader.pipelines.scoring import rubric_parts, submission_passed
 from grader.report import FrameResult, GradeOutcome, GradeReport
 from grader.scenes.coefficients import CoefficientSet
 from grader.scenes.model import Scene
@@ -57,6 +57,10 @@ class GradeRun:
     config: GradeConfig
     timer: Callable[[str], None]
     touched: Counter[str]
+    # Staged (verdict first): the pipeline leaves its pictures to `pending`, which the
+    # engine calls after the report has been sent.
+    defer_pictures: bool = False
+    pending: Callable[[], dict[str, bytes]] | None = None
 
 
 class Pipeline(Protocol):
@@ -104,9 +108,10 @@ def record_verdict(run: GradeRun, results: list[FrameResult], positions_graded: 
     config, report = run.config, run.report
     report.frames = results
     report.passed = submission_passed(results, config.position_tolerance)
-    report.score = rubric_score(
+    report.score_parts = rubric_parts(
         results, config.rubric, config.position_tolerance, positions_graded=positions_graded
     )
+    report.score = round(sum(p.points for p in report.score_parts), 2)
     report.status = "graded"
 
 

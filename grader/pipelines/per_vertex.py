@@ -82,6 +82,15 @@ class VertexPipeline:
             run.report.diagnoses += diagnose(evidence)
             run.timer("diagnosis")
         pictures: dict[str, bytes] = {}
+        if config.images and run.defer_pictures:
+            # Verdict first: the captured values and the cached reference wait in the
+            # worker, and the pictures are drawn from them once the report is out.
+            run.pending = lambda: self._pictures(run, expected, captured)
+            run.report.images = sorted(
+                f"{kind}-{k}" for k, f in enumerate(frames) if not f.hidden
+                for kind in ("student", "reference", "difference")
+            )  # fmt: skip
+            return GradeOutcome(run.report, {})
         if config.images:
             pictures = self._pictures(run, expected, captured)
             run.touched["images:frames"] += len(frames)

@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.config import GradeConfig, Rubric
-from grader.report import FrameResult
+from grader.report import FrameResult, ScorePart
 from grader.scenes.frames import Frame
 
 
@@ -121,27 +121,48 @@ def submission_passed(frames: list[FrameResult], position_tolerance: float) -> b
     return bool(frames) and all(f.passed and f.position_error <= position_tolerance for f in frames)
 
 
-def rubric_score(
+_PART_NAMES = {
+    "course_sets": ("Course coefficient sets", "授業の係数セット"),
+    "hidden_sets": ("Hidden coefficient sets", "非公開の係数セット"),
+    "positions": ("gl_Position = mc * pv", "gl_Position = mc * pv のまま"),
+}
+
+
+def rubric_parts(
     frames: list[FrameResult], rubric: Rubric, position_tolerance: float, positions_graded: bool = True
-) -> float:
+) -> list[ScorePart]:
     """Each part's weight times the fraction of its frames that pass, scaled to 100.
 
     Parts: the course sets, the hidden sets, and gl_Position left as `mc * pv` (all or
     nothing).  A part with no frames (no hidden sets asked for) drops out of the total,
     and so do the positions where the student's shader does not place the vertices.
     """
-    course = [f.passed for f in frames if not f.hidden]
-    hidden = [f.passed for f in frames if f.hidden]
-    positions = [all(f.position_error <= position_tolerance for f in frames)] if frames else []
-    if not positions_graded:
-        positions = []
-    earned = possible = 0.0
-    for weight, outcomes in (
-        (rubric.course_sets, course),
-        (rubric.hidden_sets, hidden),
-        (rubric.positions, positions),
-    ):
-        if outcomes and weight > 0:
-            earned += weight * sum(outcomes) / len(outcomes)
-            possible += weight
-    return round(100.0 * earned / possible, 2) if possible else 0.0
+    outcomes = {
+        "course_sets": [f.passed for f in frames if not f.hidden],
+        "hidden_sets": [f.passed for f in frames if f.hidden],
+        "positions": [all(f.position_error <= position_tolerance for f in frames)]
+        if frames and positions_graded
+        else [],
+    }
+    weights = {
+        "course_sets": rubric.course_sets,
+        "hidden_sets": rubric.hidden_sets,
+        "positions": rubric.positions,
+    }
+    kept = [key for key in outcomes if outcomes[key] and weights[key] > 0]
+    possible = sum(weights[key] for key in kept)
+    parts = []
+    for key in kept:
+        share = 100.0 * weights[key] / possible
+        points = share * sum(outcomes[key]) / len(outcomes[key])
+        en, ja = _PART_NAMES[key]
+        parts.append(ScorePart(key, en, ja, round(points, 2), round(share, 2)))
+    return parts
+
+
+def rubric_score(
+    frames: list[FrameResult], rubric: Rubric, position_tolerance: float, positions_graded: bool = True
+) -> float:
+    """The sum of the rubric's parts (`rubric_parts`): 0 to 100."""
+    parts = rubric_parts(frames, rubric, position_tolerance, positions_graded)
+    return round(sum(p.points for p in parts), 2)

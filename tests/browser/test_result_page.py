@@ -76,6 +76,11 @@ def open_page(
     return page
 
 
+def pictures_arrived(page: Any) -> None:
+    """The report comes first; the pictures are put in when the worker has drawn them."""
+    page.wait_for_function("() => !document.querySelector('img[data-src]')", timeout=60000)
+
+
 def no_horizontal_scroll(page: Any) -> bool:
     return bool(page.evaluate("document.documentElement.scrollWidth <= window.innerWidth"))
 
@@ -215,6 +220,7 @@ def test_lightbox_has_caption_close_previous_next_and_keys(chromium: Any, server
 def test_the_large_comparison_switches_sets_and_has_a_captioned_legend(chromium: Any, server: Any) -> None:
     report = upload(server, EXAMPLES / "wrong-cosine.vert")
     page = open_page(chromium, server, f"/s/{report['id']}", lang="ja")
+    pictures_arrived(page)
     for kind in ("student", "reference", "difference"):
         img = page.locator(f"#compare-{kind}")
         assert img.evaluate("i => i.getBoundingClientRect().width") >= 300  # large, side by side
@@ -237,6 +243,7 @@ def test_the_large_comparison_switches_sets_and_has_a_captioned_legend(chromium:
 def test_thumbnails_are_small_lazy_focusable_and_described(chromium: Any, server: Any) -> None:
     report = upload(server, EXAMPLES / "wrong-cosine.vert")
     page = open_page(chromium, server, f"/s/{report['id']}", lang="ja")
+    pictures_arrived(page)
     thumbs = page.locator("li.test[data-part='course_sets'] button.thumb img")
     assert thumbs.count() == 30
     for img in thumbs.all()[:3]:
@@ -272,6 +279,7 @@ def test_a_graded_page_weighs_at_most_300_kb_until_something_is_enlarged(chromiu
     sizes: dict[str, int] = {}
     page.on("requestfinished", lambda r: sizes.__setitem__(r.url, r.sizes()["responseBodySize"]))
     page.goto(f"{server.url}/s/{report['id']}?lang=ja")
+    pictures_arrived(page)
     page.wait_for_load_state("networkidle")
     for y in range(0, page.evaluate("document.body.scrollHeight") + 800, 600):  # every lazy picture comes in
         page.evaluate(f"window.scrollTo(0, {y})")
@@ -289,7 +297,7 @@ def test_the_animation_pauses_and_shows_the_reference_beside(chromium: Any, serv
     toggle = page.locator("#preview-toggle")
     assert "Play" in toggle.inner_text()
     toggle.click()
-    page.wait_for_function("() => !document.getElementById('preview-canvas').hidden", timeout=60000)
+    page.wait_for_function("() => !document.getElementById('preview-canvas').hidden", timeout=180000)
     page.wait_for_function(
         "() => document.getElementById('preview-toggle').getAttribute('aria-pressed') === 'true'"
     )

@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
-from grader.config import GradeConfig
-from grader.pipelines.scoring import score_frame, score_frames
+from grader.config import GradeConfig, Rubric
+from grader.pipelines.scoring import rubric_parts, rubric_score, score_frame, score_frames
 from grader.reference.catalog import load_scene
+from grader.report import FrameResult
 from grader.scenes.coefficients import load_coefficient_sets
 from grader.scenes.frames import graded_frames
 
@@ -42,3 +46,43 @@ def test_a_non_finite_vertex_takes_the_per_frame_path() -> None:
     results = score_frames(FRAMES, outputs, clip.astype(np.float32), reference, clip, GradeConfig())
     assert [r.non_finite for r in results] == [0, 0, 0, 1] + [0] * (count - 4)
     assert not results[3].passed and results[2].passed
+
+
+def _result(hidden: bool, passed: bool, position_error: float = 0.0) -> FrameResult:
+    return FrameResult(
+        set="s", set_index=0, hidden=hidden, angle=0.0, max_abs_error=0.0, max_abs_error_rgb=(0.0, 0.0, 0.0),
+        rms_error=0.0, rms_error_rgb=(0.0, 0.0, 0.0), non_finite=0, position_error=position_error,
+        passed=passed,
+    )  # fmt: skip
+
+
+@given(
+    course=st.lists(st.booleans(), min_size=1, max_size=12),
+    hidden=st.lists(st.booleans(), max_size=6),
+    moved=st.booleans(),
+    weights=st.tuples(*[st.sampled_from([0.0, 1.0, 10.0, 30.0, 60.0, 7.5])] * 3),
+    positions_graded=st.booleans(),
+)
+def test_score_parts_add_up_to_the_score_and_their_maxima_to_100(
+    course: list[bool],
+    hidden: list[bool],
+    moved: bool,
+    weights: tuple[float, float, float],
+    positions_graded: bool,
+) -> None:
+    frames = [_result(False, p) for p in course] + [_result(True, p) for p in hidden]
+    if moved:
+        frames[0] = _result(False, course[0], position_error=1.0)
+    rubric = Rubric(*weights)
+    parts = rubric_parts(frames, rubric, 1e-4, positions_graded)
+    score = rubric_score(frames, rubric, 1e-4, positions_graded)
+    assert score == pytest.approx(sum(p.points for p in parts), abs=1e-9)
+    if parts:
+        assert sum(p.max_points for p in parts) == pytest.approx(100.0, abs=0.02)
+    for part in parts:
+        assert 0.0 <= part.points <= part.max_points + 1e-9 and part.name and part.name_ja
+    keys = [p.key for p in parts]
+    assert ("hidden_sets" in keys) == (bool(hidden) and weights[1] > 0)
+    assert ("positions" in keys) == (positions_graded and weights[2] > 0)
+    right = {"course_sets": all(course), "hidden_sets": all(hidden), "positions": not moved}
+    assert (score == 100.0) == (bool(parts) and all(right[k] for k in keys))

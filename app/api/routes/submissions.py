@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import asyncio
 import json
+import time
+from datetime import UTC, datetime
 from typing import Annotated, Any
 
 import anyio.to_thread
@@ -161,9 +163,38 @@ async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResp
     return PlainTextResponse(text, headers={"Cache-Control": "private, max-age=3600"})
 
 
-async def _ensure_images(row: Submission, settings: SettingsDep, runner: RunnerDep) -> None:
-    """Draw a batch item's images the first time someone looks at them."""
+_PICTURES_POLL_S = 0.05
+
+
+def _pictures_coming(row: Submission) -> bool:
+    """A student's graded upload: its worker draws the pictures right after the report."""
+    return row.batch_id is None and row.state == STATE_DONE and row.config_key is not None
+
+
+async def _await_pictures(repository: Repository, row: Submission, settings: SettingsDep) -> bool:
+    """Wait for the pictures the grading worker draws right after a student's report, up
+    to the time limit of that step; False when they did not come."""
+    if not _pictures_coming(row):
+        return False
+    stored = row.updated_at if row.updated_at.tzinfo else row.updated_at.replace(tzinfo=UTC)
+    since = (datetime.now(UTC) - stored).total_seconds()  # a grade of long ago drew them all
+    deadline = time.monotonic() + settings.timeout_s + 5.0 - max(since, 0.0)
+    while time.monotonic() < deadline:
+        latest = await anyio.to_thread.run_sync(repository.get_submission, row.id)
+        if latest is not None and latest.images_ready:
+            return True
+        await asyncio.sleep(_PICTURES_POLL_S)
+    return False
+
+
+async def _ensure_images(
+    row: Submission, settings: SettingsDep, runner: RunnerDep, repository: Repository
+) -> None:
+    """A student's images come from the worker that graded it (wait for them); a batch
+    item's are drawn the first time someone looks at them."""
     if row.images_ready or row.config_key is None:
+        return
+    if await _await_pictures(repository, row, settings):
         return
     async with _lock(f"images-{row.id}"):
         await runner.render_images(row.id, row.config_key, settings.timeout_s + 30.0)
@@ -191,7 +222,7 @@ async def image(
     key = row.config_key
     data = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if data is None:
-        await _ensure_images(row, settings, runner)
+        await _ensure_images(row, settings, runner, repository)
         data = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if data is None:
         raise not_found("image")
@@ -225,7 +256,7 @@ async def image_webp(
         return Response(data, media_type="image/webp", headers=_CACHED)
     png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if png is None:
-        await _ensure_images(row, settings, runner)
+        await _ensure_images(row, settings, runner, repository)
         png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if png is None:
         raise not_found("image")
