@@ -25,7 +25,7 @@ from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
 from grader.pipelines.per_pixel import PixelPipeline
 from grader.pipelines.per_vertex import VertexPipeline
-from grader.pipelines.sets import coefficient_sets
+from grader.pipelines.sets import coefficient_sets, grades_sh
 from grader.reference.catalog import load_scene
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 from grader.scenes.coefficients import load_coefficient_sets
@@ -209,11 +209,12 @@ class Engine:
             return GradeOutcome(report)
         program = compiled.program
         renderer = self.renderer(scene, config)
-        arrays = renderer.vertex_arrays(program)
+        probing = config.diagnose and grades_sh(scene) and scene.grading == "per_vertex"
+        arrays = renderer.vertex_arrays(program, probes=probing)
         try:
             sets = coefficient_sets(scene, config)
             run = GradeRun(
-                program, arrays, renderer, scene, sets, report, config, timer, self.touched,
+                program, arrays, renderer, scene, sets, report, config, timer, self.touched, source.text,
                 defer_pictures=self._staged,
             )  # fmt: skip
             outcome = self._pipelines[scene.grading].run(run)

@@ -13,6 +13,7 @@ import json
 import logging
 from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, replace
+from typing import Any
 
 from app.core.config import Settings
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
@@ -45,6 +46,8 @@ class StoredGrading:
     pool: WorkerPool
     repository: Repository
     files: ImageStore
+    # Told of every report stored (the metrics' grade durations); its failure is only logged.
+    on_graded: Callable[[Mapping[str, Any]], None] | None = None
 
     def config(self, *, images: bool) -> GradeConfig:
         return current_config(self.settings, self.repository, images=images)
@@ -65,15 +68,21 @@ class StoredGrading:
         def store(outcome: GradeOutcome) -> None:
             if outcome.images:  # drawn with the report (per-pixel scenes)
                 self._write_images(row.id, key, outcome.images)
-            self.repository.store_result(row.id, outcome.report.to_dict(), key, bool(outcome.images))
+            report = outcome.report.to_dict()
+            self.repository.store_result(row.id, report, key, bool(outcome.images))
             if on_stored is not None:
                 on_stored()
+            if self.on_graded is not None:
+                try:
+                    self.on_graded(report)
+                except Exception:  # counting a grade must never turn it into a failure
+                    log.exception("counting the grade of %s failed", row.id)
 
         if not config.images:
             store(self.pool.grade(row.source, row.filename, config))
             return
         images = self.pool.grade_staged(row.source, row.filename, config, store)
-        if images:  # else drawn when someone asks for them (and the preview always is)
+        if images:  # else drawn when someone asks for them (the preview always is)
             self._write_images(row.id, key, images)
             self.repository.set_images_ready(row.id, key)
 
