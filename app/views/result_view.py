@@ -120,7 +120,8 @@ def _message(d: dict[str, Any], lang: str) -> str:
     return str((d.get("message_ja") if lang == "ja" else d.get("message")) or d.get("message") or "")
 
 
-def _formula(detail: dict[str, Any]) -> Formula | None:
+def _legacy_formula(detail: dict[str, Any]) -> Formula | None:
+    """One coefficient's measured and expected weights (reports before the transfer model)."""
     measured, expected, j = detail.get("measured"), detail.get("expected"), detail.get("coefficient")
     if not (isinstance(measured, list) and isinstance(expected, list) and isinstance(j, int)):
         return None
@@ -134,6 +135,35 @@ def _formula(detail: dict[str, Any]) -> Formula | None:
         if abs(float(want)) > TERM_TOLERANCE:
             slide.append(Term(name, float(want), differs))
     return Formula(f"sh[{j}] ({COEFFICIENTS[j]})", student, slide)
+
+
+def _term_name(entry: dict[str, Any]) -> str:
+    name, term = str(entry.get("name", "")), str(entry.get("term", ""))
+    channels = ""
+    if entry.get("channel_in", "rgb") != "rgb" or entry.get("channel_out", "rgb") != "rgb":
+        channels = f" [{entry.get('channel_in')}→{entry.get('channel_out')}]"
+    return (name if term in ("", "1") else f"{name}·{term}") + channels
+
+
+def _formula(detail: dict[str, Any]) -> Formula | None:
+    """The student's reconstructed E(n) beside the slide's, term by term (docs/grading.md:
+    `detail.formula.terms`, each `ok`, `wrong`, `missing` or `extra`)."""
+    formula = detail.get("formula")
+    terms = formula.get("terms") if isinstance(formula, dict) else None
+    if not isinstance(terms, list):
+        return _legacy_formula(detail)
+    student, slide = [], []
+    for entry in terms:
+        if not isinstance(entry, dict):
+            continue
+        differs = entry.get("status", "ok") != "ok"
+        name = _term_name(entry)
+        theirs, ours = entry.get("student"), entry.get("slide")
+        if isinstance(theirs, int | float) and abs(theirs) > TERM_TOLERANCE:
+            student.append(Term(name, float(theirs), differs))
+        if isinstance(ours, int | float) and abs(ours) > TERM_TOLERANCE:
+            slide.append(Term(name, float(ours), differs))
+    return Formula("E(n)", student, slide) if student or slide else None
 
 
 def diagnosis_items(report: dict[str, Any], lang: str, line_count: int) -> list[DiagnosisItem]:
@@ -158,10 +188,17 @@ def diagnosis_items(report: dict[str, Any], lang: str, line_count: int) -> list[
                 message=message,
                 lines=lines,
                 excerpt=excerpt if isinstance(excerpt, str) else "",
-                formula=_formula(detail) if d.get("code") == "term_mismatch" else None,
+                formula=_formula(detail),
             )
         )
     items.sort(key=lambda item: -_SEVERITY_RANK.get(item.severity, 0))
+    shown: set[tuple[Term, ...]] = set()
+    for item in items:  # every transfer-model diagnosis carries the whole formula: show it once
+        if item.formula is not None:
+            seen = tuple(item.formula.student + item.formula.slide)
+            if seen in shown:
+                item.formula = None
+            shown.add(seen)
     return items
 
 

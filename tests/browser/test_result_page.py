@@ -117,20 +117,21 @@ def test_compile_error_marks_the_line_and_the_finding_jumps_to_it(chromium: Any,
 
 def test_a_term_mistake_shows_the_students_formula_beside_the_slides(chromium: Any, server: Any) -> None:
     report = upload(server, CORPUS / "term_k5_sign.vert")
-    assert any(d["code"] == "term_mismatch" for d in report["diagnoses"])
+    term = next(d for d in report["diagnoses"] if d["code"] == "term_mismatch")
     page = open_page(chromium, server, f"/s/{report['id']}", lang="en")
     table = page.locator(".diagnosis[data-code='term_mismatch'] table.formula-compare").first
-    assert "sh[6] (L20)" in table.inner_text()
     yours, slide = table.locator("tr").nth(0).inner_text(), table.locator("tr").nth(1).inner_text()
-    assert "your shader" in yours and "+0.4954·1" in yours
-    assert "the slide" in slide and "+0.2477·3z²−1" in slide
+    assert "your shader" in yours and "the slide" in slide
+    differing = {t["name"] for t in term["detail"]["formula"]["terms"] if t["status"] != "ok"}
+    assert differing == {"L20"}  # −k5·L20 has the wrong sign: the constant term differs
     marked = [m.inner_text() for m in table.locator("mark").all()]
-    assert marked == ["+0.4954·1"]  # only the differing term (the constant) is marked
-    term = next(d for d in report["diagnoses"] if d["code"] == "term_mismatch")
+    assert marked and all("L20" in m for m in marked)
+    assert any(m.startswith("+0.2477") for m in marked)  # the student's + k5·L20
+    assert "−0.2477·L20" in slide.replace("-", "−")  # the slide's − k5·L20
+    assert table.locator("td").first.inner_text().count("·") >= 9  # the whole formula, term by term
     for line in {n for n in [term.get("line"), *(term.get("lines") or [])] if n}:
-        assert (
-            page.locator(f"#source [data-diagnosis-line='{line}']").count() == 1
-        )  # once diagnosis gives lines
+        assert page.locator(f"#source [data-diagnosis-line='{line}']").count() == 1
+    assert term.get("line"), "the diagnosis points at the student's line"
     page.context.close()
 
 
