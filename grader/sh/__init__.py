@@ -7,9 +7,9 @@ of a lat-long, angular, cross or strip probe looks and the exact solid angle it 
 `mapfiles` (with `rgbe`) reads .hdr/.exr/.pfm probes; `project` turns a map into
 coefficients and `projection_job` does it in a child process under time and memory
 limits; `irradiance` evaluates E(n) from coefficients and, as ground truth, by
-integrating the map directly.  `accuracy` and `project_env` are the command-line tools
-built on them.  File reading needs the optional 'sh' extra (OpenCV for .pfm and for
-writing run-length .hdr, OpenEXR for .exr, matplotlib for plots).
+integrating the map directly.  `project_env` is the command-line tool built on them.
+Files are read with OpenEXR (.exr) and OpenCV (.pfm; it also writes run-length .hdr);
+plots need the optional 'sh' extra (matplotlib).
 """
 
 from grader.sh.basis import (

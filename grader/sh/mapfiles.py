@@ -146,7 +146,7 @@ def read_envmap(path: str | Path, layout: str | None = None) -> EnvMap:
     except (EnvMapError, MemoryError):
         raise  # a MemoryError is the caller's limit, not a broken file
     except ImportError as exc:
-        raise EnvMapError(f"{p.name}: reading {p.suffix} needs the 'sh' extra: {exc}") from exc
+        raise EnvMapError(f"{p.name}: reading {p.suffix} needs OpenEXR/OpenCV: {exc}") from exc
     except Exception as exc:  # the libraries raise OSError, RuntimeError, ValueError ...
         raise EnvMapError(f"{p.name}: cannot read: {exc}") from exc
     if pixels.ndim != 3 or pixels.shape[2] != 3 or pixels.shape[0] < 1 or pixels.shape[1] < 1:
@@ -165,14 +165,10 @@ def write_envmap(path: str | Path, envmap: EnvMap) -> None:
     p = Path(path)
     pixels = np.ascontiguousarray(envmap.pixels, dtype=np.float32)
     suffix = p.suffix.lower()
-    if suffix == ".hdr":
-        import imageio.v3 as iio
-
-        iio.imwrite(p, pixels, plugin="opencv", extension=".hdr")
-    elif suffix == ".pfm":
+    if suffix in (".hdr", ".pfm"):
         import cv2
 
-        if not cv2.imwrite(str(p), np.ascontiguousarray(pixels[..., ::-1])):
+        if not cv2.imwrite(str(p), np.ascontiguousarray(pixels[..., ::-1])):  # OpenCV is BGR
             raise EnvMapError(f"{p.name}: OpenCV could not write it")
     elif suffix == ".exr":
         OpenEXR = _openexr()

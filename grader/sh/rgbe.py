@@ -1,15 +1,15 @@
 """Radiance RGBE/XYZE (.hdr, .pic) files, decoded the way Radiance decodes them.
 
-Why a reader of our own: every kept library decodes RGBE differently from Radiance.
-Radiance (colr_color) reads a mantissa m with exponent e ≠ 0 as (m + ½)·2^(e−136), the
-middle of the step that the encoder's truncation put the value in; OpenCV's decoder (the
-only .hdr reader imageio has) returns m·2^(e−136), the bottom of the step, so every value
-is low by half a step: 0.2–0.4 % for the brightest channel of each pixel and up to 100 %
-for dim channels next to a bright one (measured: Grace Cathedral as an OpenCV-written
-.hdr (64 × 128, + 0.2) projects to an L00 0.31–0.42 % below the float map's with
-OpenCV's decoder and within 0.005 % with this one; tests/grader/sh/test_sh_formats.py).  OpenCV also refuses
-+Y (bottom-up) and column-major headers, ignores EXPOSURE and COLORCORR, and reads an
-XYZE file as if it were RGB.
+Why a reader of our own: every kept library decodes RGBE differently from Radiance
+(Pillow reads no .hdr, imageio only through OpenCV).  Radiance (colr_color) reads a
+mantissa m with exponent e ≠ 0 as (m + ½)·2^(e−136), the middle of the step that the
+encoder's truncation put the value in; OpenCV's decoder returns m·2^(e−136), the bottom
+of the step, so every value is low by half a step: 0.2–0.4 % for the brightest channel
+of each pixel and up to 100 % for dim channels next to a bright one (measured: Grace
+Cathedral as an OpenCV-written .hdr, 64 × 128, + 0.2, projects to an L00 0.31–0.42 %
+below the float map's with OpenCV's decoder and within 0.005 % with this one;
+tests/grader/sh/test_sh_formats.py).  OpenCV 5.1 also refuses +Y (bottom-up) and
+column-major headers and XYZE files, and ignores EXPOSURE (checked by hand).
 
 What is read: the "#?" header (FORMAT, EXPOSURE and COLORCORR, each cumulative, the
 values are divided by their product as Radiance's header spec says), any of the eight
