@@ -126,6 +126,10 @@ def test_bad_probe_uploads_get_clear_4xx_errors(make_client: Callable[..., TestC
     )
     assert junk.status_code == 400 and junk.json()["error"]["code"] == "bad_map"
     assert "j.hdr" in junk.json()["error"]["message"] and junk.json()["error"]["message_ja"]
+    noise = client.post(
+        "/api/sets", files={"file": ("n.exr", b"\x76\x2f\x31\x01" + bytes(300))}, headers=AUTH
+    )
+    assert noise.status_code == 400 and "/tmp" not in noise.text and tempfile.gettempdir() not in noise.text
     small = angular_hdr(16, 0.2)
     layout = client.post(
         "/api/sets", files={"file": ("s.hdr", small)}, data={"layout": "mirrorball"}, headers=AUTH

@@ -144,7 +144,8 @@ async def _project_upload(
             return await anyio.to_thread.run_sync(job)
         except ProjectionError as exc:
             status, code, message, message_ja = _PROJECTION_ERRORS[exc.kind]
-            detail = str(exc).replace(path.name, file.filename or path.name)
+            shown = file.filename or path.name  # never the server's temporary path
+            detail = str(exc).replace(str(path), shown).replace(path.name, shown)
             raise APIError(status, code, message.format(detail=detail), message_ja.format(detail=detail),
                            detail={"kind": exc.kind}) from exc  # fmt: skip
 
