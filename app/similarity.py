@@ -79,22 +79,63 @@ def similarity(a: CodeFingerprint, b: CodeFingerprint) -> float:
     return float(min(first, second))
 
 
-def similar_pairs(documents: Sequence[Document], template: str, threshold: float) -> list[SimilarPair]:
-    """Pairs at or above `threshold`, most similar first; two files of one owner are no pair."""
+def _cannot_reach(a: CodeFingerprint, b: CodeFingerprint, threshold: float) -> bool:
+    """True when the pair is surely under `threshold`, without comparing it.
+
+    A file's shared text is covered by its shared k-grams, each at most k characters long
+    and each at most as often in the file as its most repeated k-gram, so it is at most
+    k * shared * that.  Comparing costs about 0.2 ms a pair (copydetect's numpy on tiny
+    arrays), 45 000 pairs in a class of 300; pairs that share a few k-grams stop here."""
+    shared = len(a.hashes & b.hashes)
+    if not shared:
+        return True
+    return any(
+        NOISE_CHARACTERS * shared * _most_repeated(mine) < threshold * mine.token_coverage for mine in (a, b)
+    )
+
+
+def _most_repeated(fingerprint: CodeFingerprint) -> int:
+    cached: int | None = getattr(fingerprint, "most_repeated", None)
+    if cached is None:
+        cached = max((len(v) for v in fingerprint.hash_idx.values()), default=1)
+        fingerprint.most_repeated = cached
+    return cached
+
+
+def _grouped(documents: Sequence[Document], template: str) -> list[tuple[list[Document], CodeFingerprint]]:
+    """Files with the same text after filtering (copies modulo comments, spaces and names)
+    share one fingerprint: they are 1.0 to each other and compared with the rest once."""
     boilerplate = np.array(sorted(_fingerprint(template, None).hashes))
-    prints: list[tuple[Document, CodeFingerprint]] = []
+    groups: dict[str, tuple[list[Document], CodeFingerprint]] = {}
     for document in documents:
         fingerprint = _fingerprint(own_lines(document.text, template), boilerplate)
-        if fingerprint.token_coverage >= MIN_OWN_CHARACTERS:
-            prints.append((document, fingerprint))
-    pairs = []
-    for (first, a), (second, b) in combinations(prints, 2):
-        if first.owner is not None and first.owner == second.owner:
+        if fingerprint.token_coverage < MIN_OWN_CHARACTERS:
             continue
-        if not a.hashes & b.hashes:
+        found = groups.setdefault(fingerprint.filtered_code, ([], fingerprint))
+        found[0].append(document)
+    return list(groups.values())
+
+
+def _pairs_of(
+    first: Sequence[Document], second: Sequence[Document] | None, value: float
+) -> list[SimilarPair]:
+    matches = combinations(first, 2) if second is None else ((a, b) for a in first for b in second)
+    return [
+        SimilarPair(a.id, b.id, round(value, 4), a.filename, b.filename)
+        for a, b in matches
+        if a.owner is None or a.owner != b.owner
+    ]
+
+
+def similar_pairs(documents: Sequence[Document], template: str, threshold: float) -> list[SimilarPair]:
+    """Pairs at or above `threshold`, most similar first; two files of one owner are no pair."""
+    groups = _grouped(documents, template)
+    pairs = [pair for members, _print in groups for pair in _pairs_of(members, None, 1.0)]
+    for (members_a, a), (members_b, b) in combinations(groups, 2):
+        if _cannot_reach(a, b, threshold):
             continue
         value = similarity(a, b)
         if value >= threshold:
-            pairs.append(SimilarPair(first.id, second.id, round(value, 4), first.filename, second.filename))
+            pairs += _pairs_of(members_a, members_b, value)
     pairs.sort(key=lambda p: (-p.similarity, p.file_a, p.file_b))
     return pairs

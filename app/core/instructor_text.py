@@ -86,6 +86,11 @@ INSTRUCTOR_UI: dict[str, dict[str, str]] = {
     "threshold": {"en": "At least", "ja": "類似度の下限"},
     "show": {"en": "Show", "ja": "表示"},
     "similarity": {"en": "Similarity", "ja": "類似度"},
+    "similar_more": {
+        "en": "%d more pairs: raise the threshold, or read them all from the API (similar).",
+        "ja": "ほかに %d 組あります。下限を上げるか、API（similar）ですべて読んでください。",
+    },
+    "similar_wait": {"en": "Comparing the submissions…", "ja": "提出を比較しています…"},
     "no_similar": {"en": "No pair above the threshold.", "ja": "下限を超える組はありません。"},
     "diff": {"en": "side-by-side diff", "ja": "並べて比較"},
     "api": {"en": "API documentation", "ja": "API ドキュメント"},

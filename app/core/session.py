@@ -28,7 +28,7 @@ _SAFE_METHODS = ("GET", "HEAD", "OPTIONS")
 def _serializer(instructor_token: str) -> URLSafeTimedSerializer:
     # A key of its own, so the HMAC key is not the token that the API accepts.
     key = hashlib.sha256(b"grader-session-key\0" + instructor_token.encode("utf-8")).digest()
-    return URLSafeTimedSerializer(key, salt=_SALT)
+    return URLSafeTimedSerializer(key, salt=_SALT, signer_kwargs={"digest_method": hashlib.sha256})
 
 
 def issue(instructor_token: str) -> str:

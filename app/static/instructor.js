@@ -100,15 +100,24 @@
       document.getElementById(name).src = api + "/" + file + "?lang=" + lang + "&v=" + stamp;
     }
   }
-  let again = false;
-  function refresh(done, final) {
-    refreshCharts(done + (final ? "f" : ""));
-    // one table refresh in flight at a time, and one more after it if progress came meanwhile
+  // While a batch is graded: the table at most every 2 s and the charts every 6 s (each is
+  // drawn on the server, which is grading too), both at once when the batch is done.
+  const TABLE_MS = 2000, CHARTS_MS = 6000;
+  let again = false, timer = null, lastTable = 0, lastCharts = 0;
+  function run(final) {
+    timer = null;
+    const now = Date.now();
+    if (final || now - lastCharts >= CHARTS_MS) { lastCharts = now; refreshCharts(lastDone + (final ? "f" : "")); }
     if (refreshing) { again = true; return; }
+    lastTable = now;
     refreshing = refreshTable().finally(() => {
       refreshing = null;
-      if (again) { again = false; refresh(lastDone, batch.dataset.status === "done"); }
+      if (again) { again = false; refresh(batch.dataset.status === "done"); }
     });
+  }
+  function refresh(final) {
+    if (final) { if (timer) clearTimeout(timer); run(true); return; }
+    if (!timer) timer = setTimeout(() => run(false), Math.max(0, TABLE_MS - (Date.now() - lastTable)));
   }
   function show(progress) {
     document.getElementById("count-done").textContent = progress.done;
@@ -130,7 +139,7 @@
       show(progress);
       if (progress.done !== lastDone) {
         lastDone = progress.done;
-        refresh(progress.done, progress.status === "done");
+        refresh(progress.status === "done");
       }
     });
     events.addEventListener("done", () => { events.close(); events = null; });
@@ -159,20 +168,26 @@
   worksheetLang.addEventListener("change", worksheetAction);
   worksheetAction();
 
-  // similar pairs: the side-by-side diff under the pair
-  document.querySelectorAll(".diff-button").forEach((button) => {
-    button.addEventListener("click", async () => {
-      const row = button.closest("tr").nextElementSibling;
-      if (!row.hidden) { row.hidden = true; return; }
-      const cell = row.cells[0];
-      if (!cell.dataset.loaded) {
-        const url = "/instructor/batches/" + encodeURIComponent(id) + "/diff?a=" +
-          encodeURIComponent(button.dataset.a) + "&b=" + encodeURIComponent(button.dataset.b);
-        const response = await fetch(url, {credentials: "same-origin"});
-        cell.innerHTML = await response.text();
-        cell.dataset.loaded = "1";
-      }
-      row.hidden = false;
-    });
+  // similar pairs: fetched after the page (comparing takes a while), each pair's
+  // side-by-side diff opened under it
+  const similar = document.getElementById("similar-section");
+  fetch(similar.dataset.src, {credentials: "same-origin"})
+    .then((response) => response.ok ? response.text() : Promise.reject(new Error("HTTP " + response.status)))
+    .then((html) => { similar.innerHTML = html; })
+    .catch((err) => { similar.textContent = String(err); });
+  similar.addEventListener("click", async (e) => {
+    const button = e.target.closest(".diff-button");
+    if (!button) return;
+    const row = button.closest("tr").nextElementSibling;
+    if (!row.hidden) { row.hidden = true; return; }
+    const cell = row.cells[0];
+    if (!cell.dataset.loaded) {
+      const url = "/instructor/batches/" + encodeURIComponent(id) + "/diff?a=" +
+        encodeURIComponent(button.dataset.a) + "&b=" + encodeURIComponent(button.dataset.b);
+      const response = await fetch(url, {credentials: "same-origin"});
+      cell.innerHTML = await response.text();
+      cell.dataset.loaded = "1";
+    }
+    row.hidden = false;
   });
 })();

@@ -200,7 +200,10 @@ def test_batch_page_shows_rows_diagnosis_and_pairs(own: TestClient, graded_batch
     for name in ("polynomial.vert", "polynomial-renamed.vert", "matrix-form.vert", "xor.vert"):
         assert name in page
     assert "<code>compile_error</code>" in page  # the main diagnosis of the XOR file
-    assert page.count('class="pair"') == 1
+    similar = own.get(f"/instructor/batches/{graded_batch}/similar?lang=en").text
+    assert similar.count('class="pair"') == 1 and "polynomial-renamed.vert" in similar
+    everything = own.get(f"/instructor/batches/{graded_batch}/similar?min=0&lang=en").text
+    assert everything.count('class="pair"') > 1
     rows = own.get(f"/instructor/batches/{graded_batch}/rows?lang=en").text
     assert rows.count("<tr") == 4 and 'data-verdict="failed"' in rows
     own.cookies.clear()

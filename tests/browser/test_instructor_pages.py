@@ -127,6 +127,7 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
 
     # similar pairs: the renamed copy, not the matrix form; the diff opens under the pair
     page.reload()
+    page.wait_for_selector("#similar tr.pair")
     pairs = page.locator("#similar tr.pair")
     assert pairs.count() == 1
     text = pairs.inner_text()

@@ -31,6 +31,7 @@ from app.storage.models import STATE_DONE, Submission
 router = APIRouter(prefix="/instructor", include_in_schema=False)
 templates = Jinja2Templates(directory=str(Path(__file__).resolve().parent.parent.parent / "templates"))
 HOME = "/instructor/batches"
+SHOWN_PAIRS = 200  # the most similar; the API lists them all
 
 
 class LoginRequired(Exception):
@@ -159,7 +160,6 @@ def table_rows(items: list[Submission], lang: str) -> list[dict[str, Any]]:
 async def batch_page(
     request: Request,
     lang: LanguageDep,
-    settings: SettingsDep,
     repository: RepositoryDep,
     batch_id: str,
     minimum: Annotated[float, Query(alias="min", ge=0.0, le=1.0)] = 0.8,
@@ -167,16 +167,31 @@ async def batch_page(
     batch = await find_batch(repository, batch_id)
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    pairs = await anyio.to_thread.run_sync(similar_in, repository, settings.scene, batch_id, minimum)
     return _page(
         request,
         "instructor/batch.html",
         lang,
         batch=summary(request, batch, counts),
         rows=table_rows(items, lang),
-        pairs=pairs,
         minimum=minimum,
     )
+
+
+@router.get("/batches/{batch_id}/similar", response_class=HTMLResponse, dependencies=[Session])
+async def similar_fragment(
+    request: Request,
+    lang: LanguageDep,
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    batch_id: str,
+    minimum: Annotated[float, Query(alias="min", ge=0.0, le=1.0)] = 0.8,
+) -> HTMLResponse:
+    """The similar pairs' table alone, fetched after the page: comparing a large class takes
+    seconds (benchmarks/bench_instructor.py), and the page should not wait for it."""
+    await find_batch(repository, batch_id)
+    pairs = await anyio.to_thread.run_sync(similar_in, repository, settings.scene, batch_id, minimum)
+    shown = pairs[:SHOWN_PAIRS]
+    return _page(request, "instructor/_similar.html", lang, pairs=shown, more=len(pairs) - len(shown))
 
 
 @router.get("/batches/{batch_id}/rows", response_class=HTMLResponse, dependencies=[Session])
