@@ -11,11 +11,11 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from apphelpers import AUTH, EXAMPLES, TOKEN, wait_batch
 from fastapi.testclient import TestClient
 from itsdangerous import TimestampSigner
 
 from app.core import session
+from tests.utils.web import AUTH, EXAMPLES, TOKEN, wait_batch
 
 SIMILAR = Path(__file__).resolve().parent / "similar"
 HTML = {"Accept": "text/html,application/xhtml+xml"}
@@ -35,10 +35,10 @@ def upload(client: TestClient, names: dict[str, bytes], headers: dict[str, str] 
 
 
 @pytest.fixture(scope="module")
-def own(make_client: Callable[..., TestClient]) -> TestClient:
+def own(make_local_client: Callable[..., TestClient]) -> TestClient:
     """An app of this module's own, with one graded batch: three correct shaders (two of them
     one text with renamed names) and a compile error."""
-    return make_client()
+    return make_local_client()
 
 
 @pytest.fixture(scope="module")
@@ -172,8 +172,8 @@ def test_bearer_token_still_works_without_a_cookie(own: TestClient) -> None:
 # -- batches --------------------------------------------------------------------------
 
 
-def test_batch_list_is_newest_first_with_counts(make_client: Callable[..., TestClient]) -> None:
-    client = make_client()
+def test_batch_list_is_newest_first_with_counts(make_local_client: Callable[..., TestClient]) -> None:
+    client = make_local_client()
     assert client.get("/api/batches", headers=AUTH).json() == []
     correct = (EXAMPLES / "ggsample10.vert").read_bytes()
     xor = (EXAMPLES / "wrong-xor.vert").read_bytes()
@@ -252,8 +252,8 @@ def test_similar_threshold_is_validated(own: TestClient, graded_batch: str) -> N
         assert response.json()["error"]["code"] == "invalid_request"
 
 
-def test_diff_of_a_pair_is_side_by_side_and_escaped(make_client: Callable[..., TestClient]) -> None:
-    client = make_client()
+def test_diff_of_a_pair_is_side_by_side_and_escaped(make_local_client: Callable[..., TestClient]) -> None:
+    client = make_local_client()
     text = (SIMILAR / "polynomial.vert").read_bytes()
     batch_id = upload(client, {"<b>a</b>.vert": text, "b.vert": text.replace(b"irradiance", b"e")})
     pair = _pairs(client, batch_id)[0]

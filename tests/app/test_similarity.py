@@ -5,9 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from apphelpers import EXAMPLES, ROOT
-
 from app.similarity import Document, own_lines, similar_pairs
+from tests.utils.web import EXAMPLES, ROOT
 
 SIMILAR = Path(__file__).resolve().parent / "similar"
 TEMPLATE = (ROOT / "shaders" / "ggsample10" / "template.vert").read_text()

@@ -19,7 +19,7 @@ CHROMIUM = os.environ.get("GRADER_TEST_CHROMIUM") or shutil.which("chromium") or
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 SIMILAR = ROOT / "tests" / "app" / "similar"
-TOKEN = "instructor-test-token"  # the live server's (tests/app/apphelpers.py)
+TOKEN = "instructor-test-token"  # the live server's (tests/utils/web.py)
 LOCAL_HOSTS = {"127.0.0.1", "localhost", "[::1]"}
 
 
