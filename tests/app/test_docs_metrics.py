@@ -6,9 +6,11 @@ import re
 from collections.abc import Callable
 from typing import Any
 
+import pytest
 from fastapi.testclient import TestClient
 from prometheus_client.parser import text_string_to_metric_families
 
+from tests.utils.waiting import wait_until
 from tests.utils.web import AUTH
 
 METHODS = ("get", "post", "put", "patch", "delete")
@@ -115,3 +117,20 @@ def test_metrics_count_requests_jobs_and_grades(
     client.get("/api/batches", headers=AUTH)
     again = client.get("/metrics").text
     assert sample(again, "grader_http_requests_total", method="GET", route="/api/batches") == 1
+
+
+@pytest.mark.services
+def test_metrics_of_the_queue_backend_read_the_database_and_the_heartbeats(
+    queue_client: TestClient, correct_source: bytes
+) -> None:
+    response = queue_client.post("/api/submissions?wait=true", files={"file": ("s.vert", correct_source)})
+    assert response.status_code == 201 and response.json()["passed"]
+
+    def scraped_with_a_live_worker() -> str | None:  # heartbeats are read every 2 s
+        text = queue_client.get("/metrics").text
+        return text if (sample(text, "grader_workers", backend="celery", state="idle") or 0) > 0 else None
+
+    text = wait_until(scraped_with_a_live_worker, timeout=60, what="a worker's heartbeat on /metrics")
+    assert (sample(text, "grader_jobs", backend="celery", state="done") or 0) >= 1
+    assert sample(text, "grader_worker_restarts_total", backend="celery") is not None
+    assert sample(text, "grader_jobs", backend="local", state="done") is None
