@@ -15,8 +15,9 @@ mistake is then one exact statement about this map.
 
 Whether a map can be trusted is measured, not assumed: `superposition` checks on a
 graded frame that the output is affine in the coefficients at all, and
-`fit_transfer` says how far float32 noise could move a fitted weight through the
-normals' conditioning; below `TERM_TOLERANCE / 4` it decides, else it says it cannot.
+`fit_transfer` says how far float32 noise (1e-6 of the responses) could move a fitted
+weight through the normals' conditioning; below `TERM_TOLERANCE / 4` it decides, else
+it says it cannot.
 """
 
 from __future__ import annotations
@@ -140,25 +141,24 @@ class TransferFit:
 
 
 def least_squares(basis: Array, targets: Array) -> tuple[Array, float] | None:
-    """Least squares by the normal equations of the column-scaled basis, and how far
-    unit per-point noise moves a solution entry (sqrt of the largest diagonal entry of
-    (BᵀB)⁻¹); None when the basis is singular.
+    """Least squares by a QR factorization of the column-scaled basis, and how far unit
+    per-point noise moves a solution entry (sqrt of the largest diagonal entry of
+    (BᵀB)⁻¹ = R⁻¹R⁻ᵀ); None when the basis is singular.
 
-    Measured here: 0.06 ms against 20 to 35 ms for numpy's lstsq (LAPACK's gelsd with
-    OpenBLAS threads on two busy cores); with columns scaled to unit length the Gram
-    matrix of these bases has a condition number under 1e3 wherever the fit can decide.
+    Measured here: 0.15 ms against 20 to 35 ms for numpy's lstsq (LAPACK's gelsd with
+    OpenBLAS threads on two busy cores).  QR keeps the accuracy the normal equations
+    lose on concentrated normals (they square the condition number).
     """
     norms = np.sqrt(np.sum(basis * basis, axis=0))
     if not (norms > 0).all():
         return None
-    scaled = basis / norms
-    gram = scaled.T @ scaled
-    eigenvalues = np.linalg.eigvalsh(gram)
-    if not eigenvalues[0] > eigenvalues[-1] * 1e-12:
+    q, r = np.linalg.qr(basis / norms)
+    diagonal = np.abs(np.diag(r))
+    if not diagonal.min() > diagonal.max() * 1e-12:
         return None
-    inverse = np.linalg.inv(gram)
-    solution = (inverse @ (scaled.T @ targets)) / norms[:, None]
-    sensitivity = float(np.sqrt(np.max(np.diag(inverse) / norms**2)))
+    r_inverse = np.linalg.inv(r)
+    solution = (r_inverse @ (q.T @ targets)) / norms[:, None]
+    sensitivity = float(np.sqrt(np.max(np.sum(r_inverse**2, axis=1) / norms**2)))
     return solution, sensitivity
 
 
@@ -181,8 +181,10 @@ def fit_transfer(normals: Array, zero: Array, units: Array, kdiff: Array) -> Tra
     fitted = basis @ solution
     scale = _rms(targets)
     residual = _rms(fitted - targets) / scale if scale > 0 else 0.0
-    noise_level = max(FLOAT_NOISE * max(scale, 1.0), _rms(fitted - targets))
-    weight_noise = sensitivity * noise_level
+    # Decidability is about the normals' spread against float32 noise, not about the
+    # fit's residual: a residual that is large says the responses are no polynomials
+    # of n (a wrong vector used as the normal), which the vector route reads per vertex.
+    weight_noise = sensitivity * FLOAT_NOISE * max(scale, 1e-30)
     transfer = solution.reshape(9, 9, 3, 3).transpose(0, 3, 1, 2)  # (term, out, coefficient, in)
     decidable = bool(weight_noise <= TERM_TOLERANCE / 4)
     return TransferFit(np.ascontiguousarray(transfer), float(residual), float(weight_noise), decidable)
