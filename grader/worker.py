@@ -3,14 +3,26 @@
 A shader can loop for minutes or crash the driver; neither may take the caller with
 it.  Each job runs in a worker process under a wall-clock limit (and a memory limit);
 a worker past its limit is killed and replaced, and the caller gets a report with
-status `timeout` or `internal_error` in words a student understands.  Workers start
-from a fork server that has already imported the engine, so a replacement is ready
-in tens of milliseconds.
+status `timeout` in words a student understands.  Workers start from a fork server
+that has already imported the engine, so a replacement is ready in tens of
+milliseconds.
+
+A worker that dies mid-job (a signal, a segfault in the driver, the memory limit) may
+have died of something else than the shader: the job is retried once on another
+worker.  Only a second death is the shader's doing, graded as a failure with the code
+`driver_crash`.
+
+Each worker leads a process group of its own (its glslangValidator children belong to
+it) and asks the kernel to kill it when its parent, the fork server, goes: closing the
+pool kills every group, busy workers included, and a service killed outright leaves
+nothing spinning either (the fork server ends when its parent does).
 """
 
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import ctypes.util
 import hashlib
 import multiprocessing
 import multiprocessing.connection
@@ -28,6 +40,7 @@ from grader.errors import WorkerError
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 
 _READY_TIMEOUT_S = 60.0
+_PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
 @dataclass(frozen=True)
@@ -38,9 +51,20 @@ class PoolConfig:
     warm_up: GradeConfig | None = field(default_factory=GradeConfig)  # graded once at start
 
 
+def _die_with_parent() -> None:
+    """Linux: SIGKILL this process when its parent (the fork server) exits."""
+    name = ctypes.util.find_library("c")
+    if name is None:
+        return
+    with contextlib.suppress(OSError, AttributeError):
+        ctypes.CDLL(name, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+
+
 def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) -> None:
     """The worker loop: one Engine (one GL context) for every job it is sent."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when workers stop
+    os.setpgid(0, 0)  # a group of its own: closing the pool kills it with its children
+    _die_with_parent()
     if pool.memory_limit_mb:
         limit = pool.memory_limit_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
@@ -92,8 +116,13 @@ class _Worker:
         self.info = payload
 
     def kill(self) -> None:
-        if self.process.is_alive():
-            self.process.kill()
+        """Kill the worker's process group (it and what it started), then reap it."""
+        pid = self.process.pid
+        if pid is not None and self.process.is_alive():
+            try:
+                os.killpg(pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):  # not yet its own group
+                self.process.kill()
         self.process.join(timeout=5)
         self.conn.close()
 
@@ -119,16 +148,25 @@ def _timeout_diagnosis(limit: float) -> Diagnosis:
     )  # fmt: skip
 
 
-def _crash_diagnosis(exitcode: int | None) -> Diagnosis:
+def _crash_diagnosis(exitcodes: list[int | None]) -> Diagnosis:
     return Diagnosis(
-        "internal_error", "error",
-        "The graphics driver stopped while running this shader (it crashed or ran out of "
-        "memory). Simplify the shader; if it is the expected formula, tell your instructor.",
-        "このシェーダの実行中にグラフィックスドライバが停止しました（クラッシュまたは"
-        "メモリ不足）。シェーダを簡単にしてください。式が正しいのに起きる場合は教員に"
-        "知らせてください。",
-        detail={"exitcode": exitcode},
+        "driver_crash", "error",
+        "The graphics driver crashed (or ran out of memory) while running this shader, twice, "
+        "on two fresh workers. Look for what a driver cannot run: recursion, very large "
+        "arrays or loops indexing past an array's end. The expected shader needs none of them.",
+        "このシェーダの実行中にグラフィックスドライバが 2 回（別々のワーカーで）停止しました"
+        "（クラッシュまたはメモリ不足）。ドライバが実行できないもの（再帰、非常に大きな配列、"
+        "配列の範囲外を読むループ）がないか確認してください。正解のシェーダにはどれも要りません。",
+        detail={"exitcodes": exitcodes},
     )  # fmt: skip
+
+
+class _WorkerDied(Exception):
+    """The worker running a job died; `exitcode` is its exit status (negative: signal)."""
+
+    def __init__(self, exitcode: int | None) -> None:
+        super().__init__(f"grading worker died (exit code {exitcode})")
+        self.exitcode = exitcode
 
 
 class WorkerPool:
@@ -139,10 +177,11 @@ class WorkerPool:
         self._mp = multiprocessing.get_context(self.config.start_method)
         if self.config.start_method == "forkserver":
             self._mp.set_forkserver_preload(["grader.engine"])
-        self._idle: queue.Queue[_Worker] = queue.Queue()
+        self._idle: queue.Queue[_Worker | None] = queue.Queue()  # None: closed
         self._lock = threading.Lock()
         self._closed = False
         self.restarts = 0
+        self.deaths = 0  # workers that died mid-job (each such job is retried once)
         self.completed = 0
         self.busy = 0
         self.replacement_errors: list[str] = []
@@ -173,6 +212,7 @@ class WorkerPool:
             "busy": self.busy,
             "completed": self.completed,
             "restarts": self.restarts,
+            "deaths": self.deaths,
         }
 
     def _replace(self, worker: _Worker) -> None:
@@ -208,9 +248,29 @@ class WorkerPool:
     def _run(
         self, kind: str, data: bytes, filename: str, config: GradeConfig
     ) -> tuple[Any, Diagnosis | None, str]:
+        """Run a job; a worker death is retried once, and a second is the shader's doing."""
+        exitcodes: list[int | None] = []
+        while True:
+            try:
+                return self._run_once(kind, data, filename, config)
+            except _WorkerDied as died:
+                exitcodes.append(died.exitcode)
+                self.deaths += 1
+                if len(exitcodes) >= 2:
+                    return None, _crash_diagnosis(exitcodes), "driver_crash"
+
+    def _run_once(
+        self, kind: str, data: bytes, filename: str, config: GradeConfig
+    ) -> tuple[Any, Diagnosis | None, str]:
         if self._closed:
             raise WorkerError("the worker pool is closed")
         worker = self._idle.get()
+        if worker is None:
+            self._idle.put(worker)  # wake the next caller waiting too
+            raise WorkerError("the worker pool is closed")
+        if not worker.process.is_alive():  # died while idle: not this job's doing
+            self._replace(worker)
+            return self._run_once(kind, data, filename, config)
         with self._lock:
             self.busy += 1
         healthy = True
@@ -223,10 +283,12 @@ class WorkerPool:
                     return result, None, ""
                 healthy = False
                 return None, _timeout_diagnosis(config.timeout_s), "timeout"
-            except (EOFError, OSError):
+            except (EOFError, OSError) as exc:
                 healthy = False
                 worker.process.join(timeout=5)
-                return None, _crash_diagnosis(worker.process.exitcode), "internal_error"
+                if self._closed:
+                    raise WorkerError("the worker pool closed during the job") from exc
+                raise _WorkerDied(worker.process.exitcode) from exc
         finally:
             with self._lock:
                 self.busy -= 1
@@ -243,7 +305,10 @@ class WorkerPool:
         if diagnosis is None:
             assert isinstance(result, GradeOutcome)
             return result
-        report = failure_report(data, filename, config, status, diagnosis)
+        if status == "driver_crash":  # the shader's doing: a graded failure, not ours
+            report = failure_report(data, filename, config, "graded", diagnosis)
+        else:
+            report = failure_report(data, filename, config, status, diagnosis)
         report.timings_ms["total"] = (time.perf_counter() - started) * 1000.0
         return GradeOutcome(report)
 
@@ -253,6 +318,8 @@ class WorkerPool:
         return result if diagnosis is None else None
 
     def close(self) -> None:
+        """Stop every worker, busy ones included, by process group; callers waiting for a
+        worker, or whose job was running, get `WorkerError` (the job was not graded)."""
         self._closed = True
         for thread in self._starting:
             thread.join(timeout=_READY_TIMEOUT_S)
@@ -261,7 +328,15 @@ class WorkerPool:
                 worker = self._idle.get_nowait()
             except queue.Empty:
                 break
+            if worker is None:
+                continue
             with contextlib.suppress(OSError):
                 worker.conn.send(None)
             worker.process.join(timeout=2)
             worker.kill()
+        with self._lock:
+            busy = list(self._live)
+            self._live.clear()
+        for worker in busy:
+            worker.kill()
+        self._idle.put(None)  # wakes a caller waiting for a worker

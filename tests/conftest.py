@@ -6,6 +6,8 @@ the `gl_clean` check, so a test that leaves a GL error behind fails where it hap
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -47,3 +49,25 @@ def gpu_available() -> bool:
     finally:
         ctx.release()
     return not any(soft in renderer for soft in ("llvmpipe", "softpipe", "swrast", "lavapipe"))
+
+
+def _spin() -> None:
+    while True:
+        pass
+
+
+@pytest.fixture()
+def cpu_hogs() -> Iterator[int]:
+    """One busy process per core for the test's duration: crash and fairness tests must
+    hold with every core taken.  Yields how many run."""
+    count = os.cpu_count() or 1
+    hogs = [multiprocessing.get_context("fork").Process(target=_spin, daemon=True) for _ in range(count)]
+    for hog in hogs:
+        hog.start()
+    try:
+        yield count
+    finally:
+        for hog in hogs:
+            hog.kill()
+        for hog in hogs:
+            hog.join(timeout=5)

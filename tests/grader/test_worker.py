@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import concurrent.futures
+import contextlib
 import os
 import signal
 import threading
@@ -10,13 +12,16 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from waiting import wait_until
 
 from grader.config import GradeConfig
+from grader.errors import WorkerError
 from grader.worker import PoolConfig, WorkerPool
 
 CORPUS = Path(__file__).parent / "corpus"
 CORRECT = (CORPUS / "correct_int_literals.vert").read_bytes()
 SLOW = (CORPUS / "slow_loop.vert").read_bytes()
+CORRECT_SLOW = (CORPUS / "correct_slow.vert").read_bytes()  # about a second a grade
 FAST = GradeConfig(images=False, strict_compiler=False)
 
 
@@ -44,24 +49,88 @@ def test_slow_shader_times_out_and_the_next_job_is_graded(pool: WorkerPool) -> N
     assert pool.grade(CORRECT, "next.vert", FAST).report.passed
 
 
-def test_worker_killed_mid_job_becomes_internal_error(pool: WorkerPool) -> None:
-    result: dict[str, object] = {}
+def _kill_busy_workers(pool: WorkerPool, times: int, stop: threading.Event) -> list[int]:
+    """SIGKILL a worker that is running a job (a driver crash seen from outside), `times`
+    times, each time only once every worker is busy, so the kill lands mid-job."""
+    killed: list[int] = []
+    while len(killed) < times and not stop.is_set():
+        if pool.stats()["busy"] < pool.config.workers:
+            time.sleep(0.01)
+            continue
+        pids = [pid for pid in pool.worker_pids() if pid not in killed]
+        if not pids:
+            time.sleep(0.01)
+            continue
+        victim = pids[0]
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(victim, signal.SIGKILL)
+            killed.append(victim)
+        wait_until(lambda v=victim: v not in pool.worker_pids(), what="the killed worker to be dropped")
+    return killed
+
+
+def test_worker_killed_mid_job_is_retried_and_the_correct_shader_passes(pool: WorkerPool) -> None:
+    deaths = pool.stats()["deaths"]
+    stop = threading.Event()
+    killer = concurrent.futures.ThreadPoolExecutor(1).submit(_kill_busy_workers, pool, 1, stop)
+    report = pool.grade(CORRECT_SLOW, "slow-but-right.vert", FAST).report
+    stop.set()
+    (killed,) = killer.result(timeout=60)
+    assert pool.stats()["deaths"] == deaths + 1  # the kill hit the job, which ran again
+    assert report.status == "graded" and report.passed and report.score == 100
+    assert "internal_error" not in report.codes and "driver_crash" not in report.codes
+    assert killed not in pool.worker_pids()
+
+
+def test_two_deaths_are_the_shaders_doing_a_graded_driver_crash(pool: WorkerPool) -> None:
+    stop = threading.Event()
+    killer = concurrent.futures.ThreadPoolExecutor(1).submit(_kill_busy_workers, pool, 2, stop)
+    report = pool.grade(CORRECT_SLOW, "crashes.vert", FAST).report
+    stop.set()
+    assert len(killer.result(timeout=60)) == 2
+    assert report.status == "graded" and not report.passed and report.score == 0
+    assert report.codes == ["driver_crash"]
+    crash = report.diagnoses[0]
+    assert "recursion" in crash.message and "再帰" in crash.message_ja
+    assert crash.detail["exitcodes"] == [-signal.SIGKILL, -signal.SIGKILL]
+    assert pool.grade(CORRECT, "after.vert", FAST).report.passed
+
+
+def test_killed_worker_mid_batch_every_correct_shader_passes(cpu_hogs: int) -> None:
+    """Issue 11, item 3 as found: a batch graded on two workers, one SIGKILLed mid-job,
+    with a busy process on every core."""
+    with WorkerPool(PoolConfig(workers=2, warm_up=None)) as two:
+        stop = threading.Event()
+        killer = concurrent.futures.ThreadPoolExecutor(1).submit(_kill_busy_workers, two, 1, stop)
+        with concurrent.futures.ThreadPoolExecutor(2) as batch:
+            reports = list(batch.map(lambda k: two.grade(CORRECT_SLOW, f"s{k}.vert", FAST).report, range(6)))
+        stop.set()
+        assert len(killer.result(timeout=60)) == 1
+        assert two.stats()["deaths"] == 1
+    assert [r.file for r in reports] == [f"s{k}.vert" for k in range(6)]
+    assert all(r.status == "graded" and r.passed and r.score == 100 for r in reports)
+
+
+def test_closing_the_pool_kills_busy_workers_and_their_process_groups() -> None:
+    two = WorkerPool(PoolConfig(workers=1, warm_up=None))
+    (pid,) = two.worker_pids()
+    assert os.getpgid(pid) == pid  # each worker leads its own group
+    errors: list[BaseException] = []
 
     def grade_slow() -> None:
-        result["report"] = pool.grade(SLOW, "slow.vert", GradeConfig(timeout_s=30, images=False)).report
+        try:
+            two.grade(SLOW, "slow.vert", GradeConfig(timeout_s=60, images=False))
+        except WorkerError as exc:
+            errors.append(exc)
 
-    (pid,) = pool.worker_pids()
     thread = threading.Thread(target=grade_slow)
     thread.start()
-    time.sleep(1.0)
-    os.kill(pid, signal.SIGKILL)  # what a driver crash looks like from outside
-    thread.join(timeout=20)
-    assert not thread.is_alive()
-    report = result["report"]
-    assert report.status == "internal_error"  # type: ignore[attr-defined]
-    assert "driver" in report.diagnoses[0].message  # type: ignore[attr-defined]
-    assert pool.grade(CORRECT, "after.vert", FAST).report.passed
-    assert pool.worker_pids() != [pid]
+    wait_until(lambda: two.stats()["busy"] == 1, what="the slow job to start")
+    two.close()
+    thread.join(timeout=30)
+    assert not thread.is_alive() and len(errors) == 1  # not graded, not a report
+    with pytest.raises(ProcessLookupError):
+        os.killpg(pid, 0)  # nothing of that group is left
 
 
 def test_memory_limit_is_applied_to_workers() -> None:
