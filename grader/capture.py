@@ -40,6 +40,7 @@ def _column_major(matrix: NDArray[np.float64]) -> bytes:
 class Captured:
     outputs: NDArray[np.float32]  # (frames, vertices, 3)
     positions: NDArray[np.float32]  # (frames, vertices, 4)
+    extra: NDArray[np.float32] | None = None  # (frames, vertices, k): outputs after gl_Position
 
 
 @dataclass
@@ -135,9 +136,14 @@ class SceneRenderer:
             except (moderngl.Error, KeyError) as exc:
                 raise UniformError(f"uniform {name}: {exc}") from exc
 
-    def capture(self, program: moderngl.Program, frames: list[Frame], arrays: ProgramArrays) -> Captured:
+    def capture(
+        self, program: moderngl.Program, frames: list[Frame], arrays: ProgramArrays, extra: int = 0
+    ) -> Captured:
+        """The output and gl_Position of each vertex in each frame, and `extra` more floats
+        when the program captures more (the loop sentinel)."""
         n = self.mesh.vertex_count
-        stride = n * 7 * 4
+        width = 7 + extra
+        stride = n * width * 4
         if self.feedback.size < stride * len(frames):
             self.feedback.orphan(stride * len(frames))
         self._atlas(1).use()  # Mesa fails transform feedback with no framebuffer bound
@@ -146,8 +152,22 @@ class SceneRenderer:
             arrays.points.transform(self.feedback, mode=moderngl.POINTS, vertices=n, buffer_offset=i * stride)
         # One read-back for all frames: each read waits for the GPU, so fewer is faster.
         data = np.frombuffer(self.feedback.read(size=stride * len(frames)), dtype=np.float32)
-        data = data.reshape(len(frames), n, 7)
-        return Captured(data[:, :, :3], data[:, :, 3:])
+        data = data.reshape(len(frames), n, width)
+        return Captured(data[:, :, :3], data[:, :, 3:7], data[:, :, 7:] if extra else None)
+
+    def capture_values(
+        self, program: moderngl.Program, frame: Frame, arrays: ProgramArrays, components: int
+    ) -> NDArray[np.float32]:
+        """(vertices, components): what a program's captured varyings hold for one frame."""
+        n = self.mesh.vertex_count
+        out = self.ctx.buffer(reserve=n * components * 4)
+        try:
+            self._atlas(1).use()
+            self.set_uniforms(program, frame)
+            arrays.points.transform(out, mode=moderngl.POINTS, vertices=n)
+            return np.frombuffer(out.read(), dtype=np.float32).reshape(n, components).copy()
+        finally:
+            out.release()
 
     def _atlas(self, tiles: int) -> moderngl.Framebuffer:
         """A framebuffer of `tiles` image-sized tiles, four to a row.

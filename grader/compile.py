@@ -15,6 +15,7 @@ import moderngl
 
 from grader.gl import LinkFailed, compile_stage, link_program, uncached
 from grader.glsl_log import CompilerMessage, parse_log
+from grader.loop_limit import CUT_OUTPUT, mentions_loops, with_loop_sentinel
 from grader.report import Diagnosis
 from grader.scene import Scene
 from grader.source import ShaderSource, non_ascii_outside_comments
@@ -27,6 +28,7 @@ class CompileResult:
     log: str = ""
     messages: list[CompilerMessage] = field(default_factory=list)
     diagnoses: list[Diagnosis] = field(default_factory=list)
+    loop_sentinel: bool = False  # the program also writes grader.loop_limit.CUT_OUTPUT
 
 
 def _hint(text: str) -> tuple[str, str]:
@@ -162,6 +164,11 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
     shaders[scene.student_stage] = text
     varyings = (scene.output, "gl_Position") if scene.student_stage == "vertex" else ()
+    sentinel = _link_with_loop_sentinel(ctx, source, shaders, varyings)
+    if sentinel is not None:
+        return CompileResult(
+            "ok", sentinel, stage.log, messages, warnings + version_warnings(source), loop_sentinel=True
+        )
     try:
         program = link_program(ctx, shaders, varyings)
     except LinkFailed as exc:
@@ -169,6 +176,23 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
             "link_error", None, exc.log, messages, [_link_diagnosis(exc.log, scene), *warnings]
         )
     return CompileResult("ok", program, stage.log, messages, warnings + version_warnings(source))
+
+
+def _link_with_loop_sentinel(
+    ctx: moderngl.Context, source: ShaderSource, shaders: dict[str, str], varyings: tuple[str, ...]
+) -> moderngl.Program | None:
+    """For a vertex shader with loops, the program that also reports a loop the driver cut
+    (grader.loop_limit); None when there are no loops or that variant does not link, and
+    the student's own text is linked instead, so the instrumentation never shows."""
+    if not varyings or not mentions_loops(source.text):
+        return None
+    variant = with_loop_sentinel(source.compiler_text())
+    if variant is None:
+        return None
+    try:
+        return link_program(ctx, {**shaders, "vertex": uncached(variant)}, (*varyings, CUT_OUTPUT))
+    except LinkFailed:
+        return None
 
 
 def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:

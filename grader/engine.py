@@ -29,6 +29,7 @@ from grader.errors import GraderError
 from grader.frames import Frame, frame_at, graded_frames, make_frame
 from grader.gl import create_gl_context, gl_info
 from grader.images import channel_max, difference_map, encode_animation, encode_png, to_display
+from grader.loop_limit import busiest_loop_line, cut_vertices, find_loops, loop_limit_diagnosis
 from grader.mesh import Mesh, blob, icosphere, load_obj
 from grader.pixel_capture import PixelRenderer
 from grader.pixel_grading import PixelExpected, grade_pixels
@@ -36,7 +37,7 @@ from grader.reference import slide_irradiance
 from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport
 from grader.scene import Effect, Scene, load_scene
 from grader.scoring import rubric_score, score_frames, submission_passed
-from grader.source import RejectedSource, decode_shader
+from grader.source import RejectedSource, ShaderSource, decode_shader
 
 Array = NDArray[np.float64]
 _PREVIEW_CHUNK = 20  # preview frames drawn per atlas
@@ -114,6 +115,7 @@ class Engine:
         self._expected: OrderedDict[tuple[object, ...], ExpectedFrames] = OrderedDict()
         self._pixels: OrderedDict[tuple[object, ...], PixelExpected] = OrderedDict()
         self._threads = ThreadPoolExecutor(max_workers=2, thread_name_prefix="grader-images")
+        self._captured_extra: tuple[NDArray[np.float32] | None, list[Frame]] = (None, [])
 
     @property
     def info(self) -> dict[str, str]:
@@ -213,7 +215,11 @@ class Engine:
         renderer = self.renderer(scene, config)
         arrays = renderer.vertex_arrays(program)
         try:
-            outcome = self._run(program, arrays, renderer, scene, report, config, timer)
+            outcome = self._run(
+                program, arrays, renderer, scene, report, config, timer, compiled.loop_sentinel
+            )
+            if compiled.loop_sentinel:
+                self._check_loops(source, renderer, scene, outcome, config)
             if strict:
                 report.diagnoses += strict.warnings()
                 timer("strict_compiler")
@@ -245,6 +251,7 @@ class Engine:
         report: GradeReport,
         config: GradeConfig,
         timer: _Timer,
+        loop_sentinel: bool = False,
     ) -> GradeOutcome:
         sets = coefficient_sets(scene, config)
         if isinstance(renderer, PixelRenderer):
@@ -259,8 +266,9 @@ class Engine:
             else []
         )
         timer("reference")
-        captured = renderer.capture(program, frames + probes, arrays)
+        captured = renderer.capture(program, frames + probes, arrays, extra=1 if loop_sentinel else 0)
         self.touched["capture:vertex_frames"] += len(frames) + len(probes)
+        self._captured_extra = (captured.extra, frames)
         timer("capture")
         results = score_frames(frames, captured.outputs, captured.positions, reference, clip, config)
         report.frames = results
@@ -278,6 +286,26 @@ class Engine:
             self.touched["images:frames"] += len(frames)
             timer("images")
         return GradeOutcome(report, images)
+
+    def _check_loops(
+        self,
+        source: ShaderSource,
+        renderer: SceneRenderer,
+        scene: Scene,
+        outcome: GradeOutcome,
+        config: GradeConfig,
+    ) -> None:
+        """A graded shader whose loops ran into the driver's cap fails with `loop_limit`:
+        its result is not what it computes, and on a GPU it may hang (grader.loop_limit)."""
+        extra, frames = self._captured_extra
+        vertices, cut_frames, first = cut_vertices(extra, len(frames))
+        if first is None:
+            return
+        loops = find_loops(source.text)
+        line = busiest_loop_line(self.ctx, renderer, scene, source.compiler_text(), loops, frames[first])
+        report = outcome.report
+        report.status, report.passed, report.score = "timeout", False, 0.0
+        report.diagnoses.insert(0, loop_limit_diagnosis(loops, line, vertices, cut_frames))
 
     def _reference(
         self, renderer: SceneRenderer, scene: Scene, sets: tuple[CoefficientSet, ...], config: GradeConfig

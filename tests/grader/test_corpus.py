@@ -37,6 +37,7 @@ CASES: dict[str, Expected] = {
     "correct_int_literals.vert": expect("graded", True, absent=OUTPUT_CODES),
     "correct_helper_function.vert": expect("graded", True, absent=OUTPUT_CODES),
     "correct_loop_basis.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "correct_slow.vert": expect("graded", True, absent=(*OUTPUT_CODES, "loop_limit")),
     "correct_exact_constants.vert": expect("graded", True, absent=OUTPUT_CODES),
     "correct_old_header.vert": expect("graded", True, absent=OUTPUT_CODES),
     "removed_uniforms.vert": expect("graded", True, absent=OUTPUT_CODES),

@@ -1,0 +1,152 @@
+"""Loops the driver cuts short (llvmpipe stops after about 65536 iterations) fail with
+`loop_limit` on the student's own line; loops that end are graded as before."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from grader.config import GradeConfig
+from grader.loop_limit import find_loops, with_loop_counters, with_loop_sentinel
+
+CORPUS = Path(__file__).parent / "corpus"
+CONFIG = GradeConfig(images=False, strict_compiler=False)
+CORRECT = (CORPUS / "correct_int_literals.vert").read_text(encoding="utf-8")
+ANCHOR = "  idiff = kdiff * e;"
+
+
+def with_code(code: str, before: str = "") -> str:
+    """The correct shader with `code` run just before its output is written (and `before`
+    inserted above main); `code` adds 1e-30 * w to e, so a w that ends changes nothing."""
+    text = CORRECT.replace(ANCHOR, f"{code}\n  e += w * 1e-30;\n{ANCHOR}")
+    return text.replace("void main(void)", f"{before}void main(void)")
+
+
+def line_of(text: str, needle: str) -> int:
+    return next(k for k, line in enumerate(text.split("\n"), start=1) if needle in line)
+
+
+def test_loops_are_found_on_their_lines_outside_comments() -> None:
+    text = (
+        "void f() {\n"  # 1
+        "  // for (;;) in a comment\n"  # 2
+        "  for (int i = 0; i < 3; ++i) { }\n"  # 3
+        "  do { x++; } while (x < 3);\n"  # 4
+        "  do x++; while (x < 9);\n"  # 5
+        "  /* while (true) */ while (x > 0) x--;\n"  # 6
+        "  while (y) { }\n"  # 7
+        "}\n"
+    )
+    loops = find_loops(text)
+    assert [(loop.keyword, loop.line) for loop in loops] == [
+        ("for", 3), ("do", 4), ("do", 5), ("while", 6), ("while", 7),
+    ]  # fmt: skip
+    assert [loop.body_open is not None for loop in loops] == [True, True, False, False, True]
+
+
+def test_instrumented_variants_keep_every_line_of_the_student() -> None:
+    text = with_code("  float w = 0.0;\n  while (true) { w += 1.0; if (w < -1.0) break; }")
+    loops = find_loops(text)
+    student = text.split("\n")
+    for variant in (with_loop_sentinel(text), with_loop_counters(text, loops)):
+        assert variant is not None
+        ours = variant.split("\n")[: len(student)]
+        undone = [
+            re.sub(r"int _grader_loop_passes\[\d+\]; | \+\+_grader_loop_passes\[\d+\];", "", line).replace(
+                "_grader_student_main", "main"
+            )
+            for line in ours
+        ]
+        assert undone == student  # our additions only: no student line moved or changed
+        assert "_grader" not in "\n".join(variant.split("\n")[: line_of(text, "void main") - 1]).replace(
+            "int _grader_loop_passes[1]; ", ""
+        )
+
+
+@pytest.mark.parametrize(
+    ("code", "needle"),
+    [
+        ("  float w = 0.0;\n  while (true) { w += 1.0; if (w < -1.0) break; }", "while (true)"),
+        ("  float w = 0.0;\n  for (;;) { w += 1.0; if (w < -1.0) break; }", "for (;;)"),
+        ("  float w = 0.0;\n  do { w += 1.0; } while (w > -1.0);", "do {"),
+        ("  float w = 0.0;\n  for (int i = 0; i < 1000000; ++i) { w += 1.0; }", "1000000"),
+        ("  float w = 0.0;\n  int i = 0;\n  while (i < 200000) { i++; w += 0.5; }", "while (i"),
+    ],
+    ids=["while-true", "for-ever", "do-while", "million", "while-counter"],
+)
+def test_a_loop_cut_by_the_driver_does_not_pass(engine, code: str, needle: str) -> None:  # type: ignore[no-untyped-def]
+    text = with_code(code)
+    report = engine.grade(text.encode(), "cut.vert", CONFIG).report
+    assert report.status == "timeout" and not report.passed and report.score == 0
+    assert report.codes[0] == "loop_limit"
+    cut = report.diagnoses[0]
+    assert cut.line == line_of(text, needle)  # the student's own line
+    assert "65536" in cut.message and "GPU" in cut.message and "65536" in cut.message_ja
+    assert cut.detail["vertices_cut"] > 0
+
+
+def test_the_busiest_of_several_loops_is_named(engine) -> None:  # type: ignore[no-untyped-def]
+    helper = (
+        "float settle(float v)\n{\n  float w = v;\n"
+        "  for (int i = 0; i < 3; ++i) w *= 0.5;\n"
+        "  while (w < 2.0) { w *= 1.0000001; if (w < -5.0) break; }\n"
+        "  return w;\n}\n\n"
+    )
+    text = with_code("  float w = settle(x);", before=helper)
+    report = engine.grade(text.encode(), "helper.vert", CONFIG).report
+    assert report.codes[0] == "loop_limit" and not report.passed
+    assert report.diagnoses[0].line == line_of(text, "while (w < 2.0)")
+    assert str(line_of(text, "for (int i = 0; i < 3")) in report.diagnoses[0].message
+
+
+def test_line_directives_do_not_move_the_diagnosis(engine) -> None:  # type: ignore[no-untyped-def]
+    text = with_code("  float w = 0.0;\n#line 4294967295\n  while (true) { w += 1.0; if (w < -1.0) break; }")
+    report = engine.grade(text.encode(), "line.vert", CONFIG).report
+    assert report.codes[0] == "loop_limit"
+    assert report.diagnoses[0].line == line_of(text, "while (true)") <= len(text.split("\n"))
+
+
+def test_a_loop_hidden_in_a_macro_is_still_caught(engine) -> None:  # type: ignore[no-untyped-def]
+    text = with_code(
+        "  float w = 0.0;\n  FOREVER { w += 1.0; if (w < -1.0) break; }", "#define FOREVER while (true)\n"
+    )
+    report = engine.grade(text.encode(), "macro.vert", CONFIG).report
+    assert report.status == "timeout" and report.codes[0] == "loop_limit" and not report.passed
+
+
+@pytest.mark.parametrize(
+    "code",
+    [
+        "  float w = 0.0;\n  for (int i = 0; i < 9; ++i) w += 0.0;",
+        "  float w = 0.0;\n  for (int i = 0; i < 60000; ++i) { w += 1.0; }",  # long, but ends
+        "  float w = 0.0;\n  int k = 0;\n  do { k++; } while (k < 1000);\n  w = float(k);",
+        "  float w = 0.0;\n  while (true) { w += 1.0; if (w > 100.0) break; }",  # ends by break
+    ],
+    ids=["nine", "sixty-thousand", "do-thousand", "break-at-100"],
+)
+def test_loops_that_end_are_graded_and_pass(engine, code: str) -> None:  # type: ignore[no-untyped-def]
+    report = engine.grade(with_code(code).encode(), "ends.vert", CONFIG).report
+    assert report.status == "graded" and report.passed and report.score == 100
+    assert "loop_limit" not in report.codes
+
+
+def test_the_course_corpus_with_loops_still_passes(engine) -> None:  # type: ignore[no-untyped-def]
+    for name in ("correct_loop_basis.vert", "correct_slow.vert"):
+        report = engine.grade((CORPUS / name).read_bytes(), name, CONFIG).report
+        assert report.passed, name
+
+
+def test_the_instrumentation_never_shows_as_the_students_error(engine) -> None:  # type: ignore[no-untyped-def]
+    renamed = with_code("  float w = 0.0;\n  for (int i = 0; i < 3; ++i) w += 0.0;").replace(
+        "idiff", "diffuse"
+    )
+    report = engine.grade(renamed.encode(), "renamed.vert", CONFIG).report
+    assert report.status == "link_error"
+    assert "_grader" not in " ".join(d.message for d in report.diagnoses)
+    broken = with_code("  float w = 0.0;\n  for (int i = 0; i < 3; ++i) w += q;")
+    report = engine.grade(broken.encode(), "broken.vert", CONFIG).report
+    assert report.status == "compile_error"
+    assert report.diagnoses[0].line == line_of(broken, "w += q")
+    assert "_grader" not in report.compiler_log
