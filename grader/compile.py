@@ -19,11 +19,12 @@ from grader.loop_limit import CUT_OUTPUT, mentions_loops, with_loop_sentinel
 from grader.report import Diagnosis
 from grader.scene import Scene
 from grader.source import ShaderSource, non_ascii_outside_comments
+from grader.unwritten_outputs import missing_feedback_outputs, output_not_written_diagnosis
 
 
 @dataclass
 class CompileResult:
-    status: str  # "ok" | "compile_error" | "link_error"
+    status: str  # "ok" | "compile_error" | "link_error" | "output_not_written"
     program: moderngl.Program | None = None
     log: str = ""
     messages: list[CompilerMessage] = field(default_factory=list)
@@ -172,10 +173,36 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     try:
         program = link_program(ctx, shaders, varyings)
     except LinkFailed as exc:
+        failure = _feedback_failure(ctx, exc, source, shaders)
+        if isinstance(failure, list):
+            return CompileResult("output_not_written", None, exc.log, messages, [*failure, *warnings])
         return CompileResult(
-            "link_error", None, exc.log, messages, [_link_diagnosis(exc.log, scene), *warnings]
+            "link_error", None, failure.log, messages, [_link_diagnosis(failure.log, scene), *warnings]
         )
     return CompileResult("ok", program, stage.log, messages, warnings + version_warnings(source))
+
+
+def _feedback_failure(
+    ctx: moderngl.Context, failed: LinkFailed, source: ShaderSource, shaders: dict[str, str]
+) -> LinkFailed | list[Diagnosis]:
+    """What a link that failed with transform feedback means for the student.
+
+    The grader's capture must never be the student's error: if the program links
+    without it, an output it could not find was declared but never written (a graded
+    failure, grader.unwritten_outputs), or was not declared (the link error says so);
+    if it does not link at all, that link error is the student's.
+    """
+    names = missing_feedback_outputs(failed.log)
+    if not names:
+        return failed
+    try:
+        link_program(ctx, shaders).release()
+    except LinkFailed as plain:
+        return plain
+    found = [output_not_written_diagnosis(source.text, name) for name in names]
+    if any(diagnosis is None for diagnosis in found):
+        return failed  # not declared: "the vertex shader has no output ..."
+    return [diagnosis for diagnosis in found if diagnosis is not None]
 
 
 def _link_with_loop_sentinel(

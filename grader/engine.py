@@ -210,6 +210,8 @@ class Engine:
             if strict:
                 strict.cancel()
             report.status = "compile_error" if compiled.status == "compile_error" else "link_error"
+            if compiled.status == "output_not_written":  # the program runs: a graded failure
+                report.status = "graded"
             return GradeOutcome(report)
         program = compiled.program
         renderer = self.renderer(scene, config)

@@ -78,7 +78,7 @@ def blank_comments(text: str) -> str:
     return "".join(out)
 
 
-def _tokens(code: str) -> list[tuple[str, int]]:
+def code_tokens(code: str) -> list[tuple[str, int]]:
     """(token, offset) of the code outside preprocessor lines."""
     found: list[tuple[str, int]] = []
     offset = 0
@@ -102,7 +102,7 @@ def _closing(tokens: list[tuple[str, int]], start: int) -> int:
 def find_loops(text: str) -> list[Loop]:
     """Every for, while and do loop of the code, with the line it starts on."""
     code = blank_comments(text)
-    tokens = _tokens(code)
+    tokens = code_tokens(code)
     loops: list[Loop] = []
     for k, (token, offset) in enumerate(tokens):
         if token not in ("for", "while", "do"):
@@ -142,7 +142,7 @@ def _ends_do_body(tokens: list[tuple[str, int]], k: int) -> bool:
 
 def _rename_main(text: str) -> str | None:
     code = blank_comments(text)
-    spots = [offset for token, offset in _tokens(code) if token == "main"]
+    spots = [offset for token, offset in code_tokens(code) if token == "main"]
     if not spots:
         return None
     out, last = [], 0
@@ -179,7 +179,7 @@ def with_loop_counters(text: str, loops: list[Loop]) -> str | None:
     """A variant that counts the passes through each loop with a block body and writes
     the index of the busiest (+1; 0: none counted) to `_grader_busiest_loop`."""
     counted = [k for k, loop in enumerate(loops) if loop.body_open is not None]
-    tokens = _tokens(blank_comments(text))
+    tokens = code_tokens(blank_comments(text))
     if not counted or not tokens:
         return None
     size = len(loops)

@@ -46,6 +46,7 @@ CASES: dict[str, Expected] = {
     "compile_unfinished.vert": expect("compile_error", False, "compile_error"),
     "link_renamed_output.vert": expect("link_error", False, "link_error"),
     "link_wrong_output_type.vert": expect("link_error", False, "link_error"),
+    "shadowed_output.vert": expect("graded", False, "output_not_written", absent=("link_error",)),
     "template_unchanged.vert": expect("graded", False, "template_unchanged"),
     "point_light_term.vert": expect("graded", False, "point_light_term"),
     "pasted_constants.vert": expect("graded", False, "ignores_sh"),
