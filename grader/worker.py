@@ -15,7 +15,8 @@ worker.  Only a second death is the shader's doing, graded as a failure with the
 Each worker leads a process group of its own (its glslangValidator children belong to
 it) and asks the kernel to kill it when its parent, the fork server, goes: closing the
 pool kills every group, busy workers included, and a service killed outright leaves
-nothing spinning either (the fork server ends when its parent does).
+nothing spinning either: the fork server ends when its parent does (workers give up
+their copy of the pipe that tells it so), and the workers die with the fork server.
 """
 
 from __future__ import annotations
@@ -60,11 +61,28 @@ def _die_with_parent() -> None:
         ctypes.CDLL(name, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
 
 
+def _let_the_fork_server_go() -> None:
+    """Close this worker's copy of the pipe by which the fork server learns that the
+    service has gone.  Every forked worker inherits its write end, and the fork server
+    waits for EOF on it: a worker holding it keeps the fork server alive after the
+    service was killed, and so itself, since it dies with the fork server."""
+    from multiprocessing import forkserver
+
+    server = getattr(forkserver, "_forkserver", None)
+    fd = getattr(server, "_forkserver_alive_fd", None)
+    if isinstance(fd, int):
+        with contextlib.suppress(OSError):
+            os.close(fd)
+        server._forkserver_alive_fd = None  # type: ignore[union-attr]
+
+
 def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) -> None:
     """The worker loop: one Engine (one GL context) for every job it is sent."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when workers stop
     os.setpgid(0, 0)  # a group of its own: closing the pool kills it with its children
     _die_with_parent()
+    if pool.start_method == "forkserver":
+        _let_the_fork_server_go()
     if pool.memory_limit_mb:
         limit = pool.memory_limit_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))

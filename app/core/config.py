@@ -37,6 +37,9 @@ class Settings(BaseSettings):
     workers: int = Field(2, ge=1, le=64, description="grading worker processes (one EGL context each)")
     timeout_s: float = Field(10.0, gt=0, description="wall-clock limit of one grading job")
     memory_limit_mb: int = Field(4096, ge=256, description="address-space limit of a worker")
+    max_active_per_client: int = Field(
+        1, ge=1, le=64, description="jobs of one client (address) graded at once; the rest wait their turn"
+    )
     scene: str = Field("ggsample10", description="the scene graded against")
     mesh: Path | None = Field(None, description="Wavefront OBJ to grade on (e.g. the course's bunny.obj)")
     hidden_sets: int = Field(4, ge=0, le=32, description="hidden coefficient sets graded per submission")

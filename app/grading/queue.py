@@ -151,10 +151,10 @@ class CeleryJobRunner:
             producer=producer,
         )
 
-    def submit(self, submission_id: str, priority: int) -> None:
-        self.submit_many([submission_id], priority)
+    def submit(self, submission_id: str, priority: int, client: str | None = None) -> None:
+        self.submit_many([submission_id], priority, client)
 
-    def submit_many(self, submission_ids: Sequence[str], priority: int) -> None:
+    def submit_many(self, submission_ids: Sequence[str], priority: int, client: str | None = None) -> None:
         """One connection for the lot.  If the broker is down the rows stay pending in the
         database and the monitor publishes them again later (`stale_after_s`)."""
         if not submission_ids:

@@ -10,15 +10,14 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-import itertools
 import logging
-import queue
 import threading
 from collections.abc import Sequence
 from typing import Any, Protocol
 
 import anyio.to_thread
 
+from app.grading.fair_queue import FairQueue, Job
 from app.grading.store import StoredGrading
 from app.storage.models import STATE_DONE
 
@@ -32,10 +31,11 @@ class JobRunner(Protocol):
     def stop(self) -> None:
         """Stop taking jobs; pending ones stay in the database for the next start."""
 
-    def submit(self, submission_id: str, priority: int) -> None:
-        """Grade a stored submission (0: a student is waiting; 1: a batch item)."""
+    def submit(self, submission_id: str, priority: int, client: str | None = None) -> None:
+        """Grade a stored submission (0: a student is waiting; 1: a batch item).  Jobs of one
+        `client` (an address; "batch:ID" for a batch) take turns with other clients'."""
 
-    def submit_many(self, submission_ids: Sequence[str], priority: int) -> None:
+    def submit_many(self, submission_ids: Sequence[str], priority: int, client: str | None = None) -> None:
         """`submit` for each, in order (a batch); may block, so routes call it from a thread."""
 
     async def wait(self, submission_id: str, timeout: float) -> bool:
@@ -52,14 +52,14 @@ class JobRunner(Protocol):
 
 
 class LocalJobRunner:
-    """Threads that feed the engine's `WorkerPool`, one per worker, highest priority first."""
+    """Threads that feed the engine's `WorkerPool`, one per worker: students before batch
+    items, and round-robin across clients with a cap on each (app.grading.fair_queue)."""
 
     def __init__(self, grading: StoredGrading) -> None:
         self.grading = grading
         self.pool = grading.pool
         self.repository = grading.repository
-        self._queue: queue.PriorityQueue[tuple[int, int, str | None]] = queue.PriorityQueue()
-        self._order = itertools.count()
+        self._queue = FairQueue(grading.settings.max_active_per_client)
         self._threads: list[threading.Thread] = []
         self._stopping = threading.Event()
         self._lock = threading.Lock()
@@ -71,6 +71,7 @@ class LocalJobRunner:
     # -- lifecycle -------------------------------------------------------------------
     def start(self) -> None:
         self._stopping.clear()
+        self._queue.reopen()
         for k in range(self.pool.config.workers):
             thread = threading.Thread(target=self._loop, name=f"grader-job-{k}", daemon=True)
             thread.start()
@@ -80,44 +81,50 @@ class LocalJobRunner:
 
     def stop(self) -> None:
         self._stopping.set()
-        for _ in self._threads:
-            self._queue.put((-1, -1, None))
+        self._queue.close()
         for thread in self._threads:
             thread.join(timeout=0.5)
         self._threads.clear()
 
     # -- jobs ------------------------------------------------------------------------
-    def submit(self, submission_id: str, priority: int) -> None:
+    def submit(self, submission_id: str, priority: int, client: str | None = None) -> None:
         with self._lock:
             self._finished.pop(submission_id, None)
             if submission_id in self._queued:
                 return  # already waiting for a thread; grading it twice gives the same result anyway
             self._queued.add(submission_id)
-        self._queue.put((priority, next(self._order), submission_id))
+        # A job restored at start has no known client: it is its own.
+        self._queue.put(Job(submission_id, priority, client or f"job:{submission_id}"))
 
-    def submit_many(self, submission_ids: Sequence[str], priority: int) -> None:
+    def submit_many(self, submission_ids: Sequence[str], priority: int, client: str | None = None) -> None:
         for submission_id in submission_ids:
-            self.submit(submission_id, priority)
+            self.submit(submission_id, priority, client)
 
     def queue_length(self) -> int:
-        return self._queue.qsize()
+        return len(self._queue)
 
     def _loop(self) -> None:
         while not self._stopping.is_set():
-            _priority, _order, submission_id = self._queue.get()
-            if submission_id is None or self._stopping.is_set():
+            job = self._queue.take()
+            if job is None or self._stopping.is_set():
                 return
-            with self._lock:
-                self._queued.discard(submission_id)
-                self._running.add(submission_id)
             try:
-                self._grade(submission_id)
-            except Exception:
-                log.exception("grading %s failed", submission_id)
-                if not self._stopping.is_set():
-                    self.grading.store_failure(submission_id)
+                self._run(job.submission_id)
             finally:
-                self._notify(submission_id)
+                self._queue.finish(job)
+
+    def _run(self, submission_id: str) -> None:
+        with self._lock:
+            self._queued.discard(submission_id)
+            self._running.add(submission_id)
+        try:
+            self._grade(submission_id)
+        except Exception:
+            log.exception("grading %s failed", submission_id)
+            if not self._stopping.is_set():
+                self.grading.store_failure(submission_id)
+        finally:
+            self._notify(submission_id)
 
     def _grade(self, submission_id: str) -> None:
         row = self.repository.claim(submission_id)

@@ -12,6 +12,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from processes import group_members
 from waiting import wait_until
 
 from grader.config import GradeConfig
@@ -129,8 +130,7 @@ def test_closing_the_pool_kills_busy_workers_and_their_process_groups() -> None:
     two.close()
     thread.join(timeout=30)
     assert not thread.is_alive() and len(errors) == 1  # not graded, not a report
-    with pytest.raises(ProcessLookupError):
-        os.killpg(pid, 0)  # nothing of that group is left
+    wait_until(lambda: not group_members(pid), what="the worker's group to be gone")
 
 
 def test_memory_limit_is_applied_to_workers() -> None:

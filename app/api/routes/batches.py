@@ -100,7 +100,7 @@ async def create_batch(
             "採点する .vert ファイルがアップロードに含まれていません。",
         )
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
-    await anyio.to_thread.run_sync(runner.submit_many, ids, 1)
+    await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch.id}")
     base = str(request.base_url).rstrip("/")
     return JSONResponse(
         {
@@ -226,6 +226,6 @@ async def moodle_worksheet(
 async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -> dict[str, Any]:
     batch = await _batch(repository, batch_id)
     ids = await anyio.to_thread.run_sync(repository.requeue_batch, batch_id)
-    await anyio.to_thread.run_sync(runner.submit_many, ids, 1)
+    await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch_id}")
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     return _progress(batch, counts)

@@ -119,7 +119,7 @@ async def create_submission(
         filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None
     )
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
-    await anyio.to_thread.run_sync(runner.submit, row.id, 0)
+    await anyio.to_thread.run_sync(runner.submit, row.id, 0, client)
     if not wait:
         return JSONResponse(
             {"id": row.id, "state": row.state, "status": row.state, "links": links(request, row, None)},

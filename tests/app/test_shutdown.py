@@ -1,0 +1,50 @@
+"""Stopping the service mid-grade leaves no process behind (issue 11, item 10): the fork
+server and every grading worker (their process groups) end with the web process."""
+
+from __future__ import annotations
+
+import os
+import signal
+from collections.abc import Callable
+
+import httpx
+import pytest
+from apphelpers import EXAMPLES, LiveServer
+from processes import descendants, group_members, running
+from waiting import wait_until
+
+
+def runaway() -> bytes:
+    """A shader whose grading would run for many minutes: the driver caps the outer loop's
+    iterations, but each is 32 unrolled sines."""
+    source = (EXAMPLES / "ggsample10.vert").read_text()
+    spin = (
+        "  float w = 0.0;\n"
+        "  for (int i = 0; i < 1000000; ++i) { for (int j = 0; j < 32; ++j) w += sin(float(i * j) * n.x); }\n"
+        "  idiff = kdiff * e + vec3(w * 1e-30);"
+    )
+    return source.replace("  idiff = kdiff * e;", spin).encode()
+
+
+@pytest.mark.parametrize(
+    "stop", [signal.SIGTERM, signal.SIGINT, signal.SIGKILL], ids=["SIGTERM", "SIGINT", "SIGKILL"]
+)
+def test_stopping_the_web_process_mid_grade_ends_every_child(
+    live_server_factory: Callable[..., LiveServer], stop: signal.Signals
+) -> None:
+    server = live_server_factory(GRADER_TIMEOUT_S="600")
+    assert server.process is not None
+    created = httpx.post(
+        f"{server.url}/api/submissions", files={"file": ("spin.vert", runaway())}, timeout=30
+    )
+    assert created.status_code == 201
+    state = f"{server.url}/api/submissions/{created.json()['id']}"
+    wait_until(lambda: httpx.get(state, timeout=10).json()["state"] == "running", what="grading to start")
+    children = descendants(server.process.pid)
+    workers = [pid for pid in children if os.getpgid(pid) == pid]  # each worker leads a group
+    assert len(workers) >= 2, children  # the pool's workers (and the fork server above them)
+    server.process.send_signal(stop)
+    server.process.wait(timeout=60)
+    # A worker left spinning would run for minutes; everything ends within the deadline.
+    wait_until(lambda: not any(running(pid) for pid in children), 30, "every child of the service to end")
+    assert [group for group in workers if group_members(group)] == []
