@@ -17,7 +17,7 @@ from waiting import wait_until
 
 from grader.config import GradeConfig
 from grader.errors import WorkerError
-from grader.worker import PoolConfig, WorkerPool
+from grader.isolation.pool import PoolConfig, WorkerPool
 
 CORPUS = Path(__file__).parent / "corpus"
 CORRECT = (CORPUS / "correct_int_literals.vert").read_bytes()

@@ -18,6 +18,7 @@ from app.grading.store import config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
+from app.views.thumbnails import resized_webp, snap_size
 from grader import RejectedSource, decode_shader
 
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
@@ -102,6 +103,11 @@ async def create_submission(
         bool, Query(description="with wait: 422 unless it passes (for curl -f)")
     ] = False,
 ) -> JSONResponse:
+    """Store the shader and grade it.  Without `wait` the answer is 201 at once with the
+    id and links (poll the submission or open its page); with `wait=true` it comes when the
+    grade is stored, with the whole report.  `fail_on_error=true` makes a shader that does
+    not pass a 422, so `curl -f` fails in CI.  Uploads are rate-limited per client address
+    (429 with Retry-After)."""
     client = request.client.host if request.client else "unknown"
     retry = await limiter.acquire(client)
     if retry > 0:
@@ -137,11 +143,16 @@ async def create_submission(
 
 @router.get("/{submission_id}", summary="The report (or the state while grading)")
 async def get_submission(request: Request, repository: RepositoryDep, submission_id: str) -> dict[str, Any]:
+    """The engine's report: status, passed, score, the diagnoses (each with its line and a
+    message in English and Japanese), one row per frame, links to the images; while the
+    submission waits or is graded, only its id, state and links."""
     return submission_body(request, await _get(repository, submission_id))
 
 
 @router.get("/{submission_id}/gradescope.json", summary="The result in Gradescope's results.json shape")
 async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONResponse:
+    """The grade as Gradescope's autograder `results.json`: the score, one test per
+    coefficient set and the position check.  409 until graded."""
     row = await _get(repository, submission_id)
     if row.state != STATE_DONE or not row.report:
         raise APIError(409, "not_graded", "Not graded yet.", "まだ採点されていません。")
@@ -152,6 +163,7 @@ async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONRespo
     "/{submission_id}/source", summary="The student's own source, as text", response_class=PlainTextResponse
 )
 async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResponse:
+    """The student's file as text (UTF-8; a byte-order mark and CRLF line ends removed)."""
     row = await _get(repository, submission_id)
     try:
         text = decode_shader(row.source, max_bytes=max(len(row.source), 1)).text
@@ -182,6 +194,8 @@ async def image(
     submission_id: str,
     name: str,
 ) -> Response:
+    """A PNG of one course frame: `student-K`, `reference-K` or `difference-K`.  Batch
+    items' images are drawn the first time they are asked for."""
     row = await _get(repository, submission_id)
     if row.state != STATE_DONE or not row.report or row.config_key is None:
         raise not_found("image")
@@ -195,6 +209,46 @@ async def image(
     if data is None:
         raise not_found("image")
     return Response(data, media_type="image/png", headers=_CACHED)
+
+
+@router.get(
+    "/{submission_id}/images/{name}.webp",
+    summary="One of the report's images as WebP, at a width the page shows (?size=120, 240, 320, 640)",
+    response_class=Response,
+)
+async def image_webp(
+    settings: SettingsDep,
+    repository: RepositoryDep,
+    runner: RunnerDep,
+    files: FilesDep,
+    submission_id: str,
+    name: str,
+    size: Annotated[int | None, Query(ge=16, le=4096, description="width in pixels")] = None,
+) -> Response:
+    """The same image as the PNG, as WebP scaled to one of the widths the pages use (a size
+    asked for snaps up to the next one, so each image has a few cached sizes at most)."""
+    width = snap_size(size)
+    row = await _get(repository, submission_id)
+    if row.state != STATE_DONE or not row.report or row.config_key is None:
+        raise not_found("image")
+    report = json.loads(row.report)
+    if name not in image_names(report):
+        raise not_found("image")
+    key, item = row.config_key, f"thumb-{name}-{width}.webp"
+    data = await anyio.to_thread.run_sync(files.read, row.id, key, item)
+    if data is not None:
+        return Response(data, media_type="image/webp", headers=_CACHED)
+    png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
+    if png is None:
+        await _ensure_images(row, settings, runner)
+        png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
+    if png is None:
+        raise not_found("image")
+    size_config = report.get("engine", {}).get("config", {}).get("image_size") or [320, 240]
+    crop = int(size_config[1]) if name.startswith("difference-") else None  # drop the legend strip
+    data = await anyio.to_thread.run_sync(resized_webp, png, width, crop)
+    await anyio.to_thread.run_sync(files.write, row.id, key, {item: data})
+    return Response(data, media_type="image/webp", headers=_CACHED)
 
 
 async def _read_preview(files: ImageStore, submission_id: str, key: str) -> tuple[bytes | None, bool]:
@@ -213,6 +267,8 @@ async def _read_preview(files: ImageStore, submission_id: str, key: str) -> tupl
 async def preview(
     settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep, submission_id: str
 ) -> Response:
+    """An animated WebP of the model turning under the cycling coefficient sets, drawn
+    on first request and kept.  404 when the shader cannot be previewed."""
     row = await _get(repository, submission_id)
     key = row.config_key or config_key(
         await anyio.to_thread.run_sync(lambda: current_config(settings, repository, images=False))
