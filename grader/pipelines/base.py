@@ -58,6 +58,7 @@ class GradeRun:
     config: GradeConfig
     timer: Callable[[str], None]
     touched: Counter[str]
+    source_text: str = ""  # the student's decoded file: the diagnosis points at its lines
     loop_check: LoopCheck | None = None  # the program carries the loop sentinel
 
 
