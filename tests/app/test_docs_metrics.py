@@ -6,9 +6,10 @@ import re
 from collections.abc import Callable
 from typing import Any
 
-from apphelpers import AUTH
 from fastapi.testclient import TestClient
 from prometheus_client.parser import text_string_to_metric_families
+
+from tests.utils.web import AUTH
 
 METHODS = ("get", "post", "put", "patch", "delete")
 
@@ -84,9 +85,9 @@ def sample(text: str, name: str, **labels: str) -> float | None:
 
 
 def test_metrics_count_requests_jobs_and_grades(
-    make_client: Callable[..., TestClient], correct_source: bytes, xor_source: bytes
+    make_local_client: Callable[..., TestClient], correct_source: bytes, xor_source: bytes
 ) -> None:
-    client = make_client()
+    client = make_local_client()
     for source in (correct_source, xor_source):
         response = client.post("/api/submissions?wait=true", files={"file": ("s.vert", source)})
         assert response.status_code == 201
