@@ -7,8 +7,9 @@ from collections.abc import Callable
 from typing import Any
 
 import httpx
-from apphelpers import EXAMPLES, ROOT, LiveServer
-from waiting import wait_until
+
+from tests.utils.waiting import wait_until
+from tests.utils.web import EXAMPLES, ROOT, LiveServer
 
 SLOW = (ROOT / "tests" / "grader" / "corpus" / "slow_loop.vert").read_bytes()  # runs past the limit
 CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()

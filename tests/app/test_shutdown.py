@@ -9,9 +9,10 @@ from collections.abc import Callable
 
 import httpx
 import pytest
-from apphelpers import EXAMPLES, LiveServer
-from processes import descendants, group_members, running
-from waiting import wait_until
+
+from tests.utils.processes import descendants, group_members, running
+from tests.utils.waiting import wait_until
+from tests.utils.web import EXAMPLES, LiveServer
 
 
 def runaway() -> bytes:
@@ -46,5 +47,7 @@ def test_stopping_the_web_process_mid_grade_ends_every_child(
     server.process.send_signal(stop)
     server.process.wait(timeout=60)
     # A worker left spinning would run for minutes; everything ends within the deadline.
-    wait_until(lambda: not any(running(pid) for pid in children), 30, "every child of the service to end")
+    wait_until(
+        lambda: not any(running(pid) for pid in children), 30, what="every child of the service to end"
+    )
     assert [group for group in workers if group_members(group)] == []

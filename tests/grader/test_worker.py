@@ -12,12 +12,12 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from processes import group_members
-from waiting import wait_until
 
 from grader.config import GradeConfig
 from grader.errors import WorkerError
 from grader.isolation.pool import PoolConfig, WorkerPool
+from tests.utils.processes import group_members
+from tests.utils.waiting import wait_until
 
 CORPUS = Path(__file__).parent / "corpus"
 CORRECT = (CORPUS / "correct_int_literals.vert").read_bytes()
