@@ -23,6 +23,7 @@ from grader.gpu.gbuffer import PixelRenderer
 from grader.gpu.renderer import ProgramArrays, SceneRenderer, UniformError
 from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
+from grader.pipelines.loop_limit import LoopCheck
 from grader.pipelines.per_pixel import PixelPipeline
 from grader.pipelines.per_vertex import VertexPipeline
 from grader.pipelines.sets import coefficient_sets, grades_sh
@@ -34,6 +35,7 @@ from grader.scenes.mesh import Mesh, scene_mesh
 from grader.scenes.model import Scene
 from grader.source.compile import StrictCheck, compile_shader
 from grader.source.decode import RejectedSource, decode_shader
+from grader.source.loops import find_loops
 
 _PREVIEW_CHUNK = 20  # preview frames drawn per atlas
 PREVIEW_FPS = 5.0  # the sets change every second: five frames each, yours beside the reference
@@ -206,6 +208,8 @@ class Engine:
             if strict:
                 strict.cancel()
             report.status = "compile_error" if compiled.status == "compile_error" else "link_error"
+            if compiled.status == "output_not_written":  # the program runs: a graded failure
+                report.status = "graded"
             return GradeOutcome(report)
         program = compiled.program
         renderer = self.renderer(scene, config)
@@ -213,9 +217,12 @@ class Engine:
         arrays = renderer.vertex_arrays(program, probes=probing)
         try:
             sets = coefficient_sets(scene, config)
+            loops = (
+                LoopCheck(source.compiler_text(), find_loops(source.text)) if compiled.loop_sentinel else None
+            )
             run = GradeRun(
                 program, arrays, renderer, scene, sets, report, config, timer, self.touched, source.text,
-                defer_pictures=self._staged,
+                loops, defer_pictures=self._staged,
             )  # fmt: skip
             outcome = self._pipelines[scene.grading].run(run)
             if strict:

@@ -151,12 +151,14 @@ def rubric_parts(
     }
     kept = [key for key in outcomes if outcomes[key] and weights[key] > 0]
     possible = sum(weights[key] for key in kept)
+    shares = [round(100.0 * weights[key] / possible, 2) for key in kept]
+    if shares:  # rounded shares that still add up to 100, so a full pass is 100 exactly
+        shares[-1] = round(100.0 - sum(shares[:-1]), 2)
     parts = []
-    for key in kept:
-        share = 100.0 * weights[key] / possible
-        points = share * sum(outcomes[key]) / len(outcomes[key])
+    for key, share in zip(kept, shares, strict=True):
+        points = round(share * sum(outcomes[key]) / len(outcomes[key]), 2)
         en, ja = _PART_NAMES[key]
-        parts.append(ScorePart(key, en, ja, round(points, 2), round(share, 2)))
+        parts.append(ScorePart(key, en, ja, points, share))
     return parts
 
 
