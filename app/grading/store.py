@@ -22,6 +22,7 @@ from app.storage.repository import Repository
 from grader import Diagnosis, GradeConfig, GradeOutcome, WorkerPool, failure_report
 
 log = logging.getLogger("app.grading")
+PREVIEW_LIMITS = 3.0
 
 
 def config_key(config: GradeConfig) -> str:
@@ -114,7 +115,10 @@ class StoredGrading:
             return False
         if self.files.read(submission_id, key, PREVIEW) is not None:
             return True
-        result = self.pool.preview(row.source, self.config(images=True))
+        # The animation draws many more frames than a grade (and the reference beside
+        # them): it gets three grading limits, so a busy machine does not cut it short.
+        config = self.config(images=True)
+        result = self.pool.preview(row.source, replace(config, timeout_s=PREVIEW_LIMITS * config.timeout_s))
         self.files.write(submission_id, key, {PREVIEW: result[0]} if result else {NO_PREVIEW: b""})
         return True
 
