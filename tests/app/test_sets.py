@@ -12,6 +12,8 @@ from pathlib import Path
 import numpy as np
 from fastapi.testclient import TestClient
 
+from grader.sh import write_rgbe
+from tests.utils.probes import angular_probe, grace_cathedral, with_offset
 from tests.utils.web import AUTH
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -73,22 +75,10 @@ def test_bad_set_files_and_course_names_are_refused(client: TestClient) -> None:
 
 
 def angular_hdr(size: int, offset: float) -> bytes:
-    """Grace Cathedral as a prefilter.c angular probe (centre +z, right +x, up +y), .hdr bytes."""
-    from grader.sh.basis import real_sh
-    from grader.sh.coefficient_files import load_coefficient_sets
-    from grader.sh.rgbe import write_rgbe
-
-    course = dict(load_coefficient_sets())["Grace Cathedral"]
-    k = (2 * np.arange(size) + 1) / size - 1
-    u, v = np.meshgrid(k, -k)
-    r = np.hypot(u, v)
-    theta, phi = np.pi * r, np.arctan2(v, u)
-    d = np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], axis=-1)
-    pixels = (real_sh(d.reshape(-1, 3), 2) @ course).reshape(size, size, 3) + offset
-    pixels[r > 1] = 0.0
+    """Grace Cathedral as a prefilter.c angular probe, flat .hdr bytes."""
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "probe.hdr"
-        write_rgbe(path, pixels)
+        write_rgbe(path, angular_probe(grace_cathedral(), size, offset))
         return path.read_bytes()
 
 
@@ -106,11 +96,7 @@ def test_an_instructor_uploads_an_angular_hdr_probe(
     assert body["probe"] == {"layout": "angular", "width": 64, "height": 64, "order": 2}
     (mine,) = [s for s in client.get("/api/sets", headers=AUTH).json()["sets"] if s["origin"] == "instructor"]
     got = np.array(list(mine["coefficients"].values()))
-    expected = np.array(
-        json.loads((ROOT / "shaders/ggsample10/shcoeff.json").read_text())["sets"][1]["coefficients"]
-    )
-    expected[0] += 2 * np.sqrt(np.pi) * offset
-    assert np.abs(got - expected).max() < 3e-3
+    assert np.abs(got - with_offset(grace_cathedral(), offset)).max() < 3e-3
     report = client.post("/api/submissions?wait=true", files={"file": ("a.vert", correct_source)}).json()
     frame = next(f for f in report["frames"] if f["set"] == "grace_probe")
     assert frame["passed"] and report["passed"] is True

@@ -2,5 +2,6 @@
 
 `web`: settings of a test app, a live uvicorn server, waiting for a batch; `scaled`: the
 local PostgreSQL/Redis/RabbitMQ servers, queue workers as processes; `waiting`: wait on
-a condition instead of sleeping for a guessed time.
+a condition instead of sleeping for a guessed time; `probes`: light probes synthesized
+from coefficients in every layout, from the written conventions.
 """

@@ -8,7 +8,13 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
-from probe_synth import (
+
+from grader.sh.envmap import EnvMap, EnvMapError, sh_map
+from grader.sh.mapfiles import read_envmap, write_envmap
+from grader.sh.project import project
+from grader.sh.project_env import main
+from grader.sh.rgbe import XYZ_TO_RGB, encode_rgbe, read_rgbe, write_rgbe
+from tests.utils.probes import (
     angular_probe,
     cross_probe,
     grace_cathedral,
@@ -17,12 +23,6 @@ from probe_synth import (
     strip_probe,
     with_offset,
 )
-
-from grader.sh.envmap import EnvMap, EnvMapError, sh_map
-from grader.sh.mapfiles import read_envmap, write_envmap
-from grader.sh.project import project
-from grader.sh.project_env import main
-from grader.sh.rgbe import XYZ_TO_RGB, encode_rgbe, read_rgbe, write_rgbe
 
 OFFSET = 0.2  # Grace Cathedral's order-2 radiance dips to -0.163; RGBE stores no negatives
 ROUND_TRIP = 3e-3

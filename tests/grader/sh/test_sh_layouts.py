@@ -6,7 +6,12 @@ import math
 
 import numpy as np
 import pytest
-from probe_synth import (
+
+from grader.sh.basis import sh_index
+from grader.sh.envmap import EnvMap, EnvMapError, sh_map
+from grader.sh.layouts import LAYOUT_CHOICES, detect_layout, layout_pixels, resolve_layout
+from grader.sh.project import project
+from tests.utils.probes import (
     angular_probe,
     cross_probe,
     grace_cathedral,
@@ -14,11 +19,6 @@ from probe_synth import (
     openexr_latlong,
     strip_probe,
 )
-
-from grader.sh.basis import sh_index
-from grader.sh.envmap import EnvMap, EnvMapError, sh_map
-from grader.sh.layouts import LAYOUT_CHOICES, detect_layout, layout_pixels, resolve_layout
-from grader.sh.project import project
 
 # Midpoint sampling of an order-2 radiance on these small maps errs by a few 1e-4.
 ROUND_TRIP = 3e-3

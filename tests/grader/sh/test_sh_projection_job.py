@@ -6,11 +6,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from probe_synth import angular_probe, grace_cathedral, with_offset
 
 from grader.sh import ProjectionError, ProjectionLimits, project_probe_file
 from grader.sh.envmap import EnvMap
 from grader.sh.mapfiles import write_envmap
+from tests.utils.probes import angular_probe, grace_cathedral, with_offset
 
 LIMITS = ProjectionLimits(timeout_s=120, memory_limit_mb=2048)
 
