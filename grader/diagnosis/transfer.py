@@ -42,12 +42,13 @@ SLIDE_CONSTANTS = ("k4", "2·k2", "2·k2", "2·k2", "2·k1", "2·k1", "k3", "2·
 # (the constants' rounding), the smallest weight mistake is 0.12 (−k5·L20 missing).
 TERM_TOLERANCE = 0.02
 # The relative RMS residual under which responses are polynomials of the true normal:
-# correct and linear-but-wrong formulas fit to float32 rounding (2e-7 measured), the
-# light vector used as the normal, nearly constant over a small model, leaves 6e-5.
+# every polynomial formula of the corpus, right or wrong, fits to 7.7e-8 (float32); the
+# light vector used as the normal leaves 6.1e-3 on the course scene (6e-5 on a small
+# synthetic model), (mw * nv) with w = 1 2.1e-2 (docs/grading.md).
 POLYNOMIAL_MATCH = 1e-5
 # Superposition holds when the graded output equals the zero probe plus the sum of
 # coefficient-weighted responses to this fraction of the coefficients' contribution:
-# linear shaders agree to 1e-6 (float32), clamping or pow miss by 1 % and more.
+# the corpus's linear shaders agree to 5.5e-8, clamping, pow or abs miss by 4.6e-2 and more.
 LINEAR_MATCH = 1e-4
 # float32 arithmetic error of a shader's evaluation, relative to what it adds up.
 FLOAT_NOISE = 1e-6

@@ -126,8 +126,9 @@ class SceneRenderer:
     def probe_index_buffer(self) -> moderngl.Buffer:
         return self.ctx.buffer(self.probe_indices.astype("u4").tobytes())
 
-    def set_uniforms(self, program: moderngl.Program, frame: Frame) -> None:
-        """Write each uniform the scene feeds, if the linked program still has it."""
+    def set_uniforms(self, program: moderngl.Program, frame: Frame, only_sh: bool = False) -> None:
+        """Write each uniform the scene feeds, if the linked program still has it (with
+        `only_sh`, only the coefficients: the probes share one frame's matrices)."""
         values = {
             "model_view": lambda: _column_major(frame.model_view),
             "model_view_projection": lambda: _column_major(frame.mvp),
@@ -135,7 +136,7 @@ class SceneRenderer:
         }
         unit = 0
         for name, role in self.scene.uniforms.items():
-            if name not in program:
+            if (only_sh and role != "sh") or name not in program:
                 continue  # removed by the optimizer: not an error
             uniform = program[name]
             if not isinstance(uniform, moderngl.Uniform):
@@ -177,7 +178,9 @@ class SceneRenderer:
         if probes:
             assert arrays.probe_points is not None
             for j, frame in enumerate(probes):
-                self.set_uniforms(program, frame)
+                # Probes differ from the first only in `sh` (one frame's matrices, replaced).
+                same = j > 0 and frame.model_view is probes[0].model_view
+                self.set_uniforms(program, frame, only_sh=same)
                 offset = stride * len(frames) + j * m * 7 * 4
                 arrays.probe_points.transform(
                     self.feedback, mode=moderngl.POINTS, vertices=m, buffer_offset=offset

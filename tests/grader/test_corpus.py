@@ -7,7 +7,7 @@ diagnosis codes the student must see (and codes that must not appear).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import pytest
@@ -183,6 +183,11 @@ def test_corpus_verdict(engine, gl_clean, name: str) -> None:  # type: ignore[no
     for d in report.diagnoses:
         if d.code in SEMANTIC_CODES and d.code != "wrong_output":
             assert d.line is not None, f"{d.code} points at no line"
+        if d.code in ("nonlinear", "clamped") and "max_error" in d.detail:
+            # a fitted output function reproduces the shader within the grading tolerance
+            assert d.detail["max_error"] <= CONFIG.tolerance
+        if "formula" in d.detail:
+            assert d.detail["formula"]["slide"].startswith("E(n) = ") and d.detail["formula"]["terms"]
 
 
 def _report(engine, name: str):  # type: ignore[no-untyped-def]
@@ -278,3 +283,31 @@ def test_position_changed_fails_only_on_positions(engine) -> None:  # type: igno
     assert all(f.max_abs_error <= CONFIG.tolerance for f in report.frames)
     assert all(f.position_error > CONFIG.position_tolerance for f in report.frames)
     assert report.score == pytest.approx(90.0)  # everything but the positions part
+
+
+def _grid_obj(path: Path, bend: float) -> Path:
+    """A 12 × 12 grid whose normals tilt at most `bend` radians from +z (0: flat)."""
+    rows = []
+    for i in range(12):
+        for j in range(12):
+            u, v = i / 11 - 0.5, j / 11 - 0.5
+            rows.append(f"v {u:.6f} {v:.6f} 0\nvn {bend * u:.6f} {bend * v:.6f} 1")
+    faces = [
+        f"f {a}//{a} {a + 1}//{a + 1} {a + 13}//{a + 13}\nf {a}//{a} {a + 13}//{a + 13} {a + 12}//{a + 12}"
+        for i in range(11)
+        for j in range(11)
+        for a in [i * 12 + j + 1]
+    ]
+    path.write_text("\n".join(rows + faces) + "\n", encoding="utf-8")
+    return path
+
+
+def test_a_flat_mesh_cannot_decide_and_blames_no_term(engine, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    config = replace(CONFIG, mesh=_grid_obj(tmp_path / "flat.obj", 0.0))
+    wrong = engine.grade((CORPUS / "term_k5_sign.vert").read_bytes(), "k5.vert", config).report
+    assert not wrong.passed
+    (only,) = [d for d in wrong.diagnoses if d.code in SEMANTIC_CODES]
+    assert only.code == "wrong_output" and only.detail["decidable"] is False
+    assert "too few or too alike" in only.message
+    right = engine.grade((CORPUS / "correct_int_literals.vert").read_bytes(), "ok.vert", config).report
+    assert right.passed and not (set(right.codes) & set(SEMANTIC_CODES))
