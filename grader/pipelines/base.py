@@ -22,6 +22,7 @@ from numpy.typing import NDArray
 from grader.config import GradeConfig
 from grader.gpu.renderer import ProgramArrays, SceneRenderer
 from grader.output.images import channel_max, difference_map, encode_png, to_display
+from grader.pipelines.loop_limit import LoopCheck
 from grader.pipelines.scoring import rubric_score, submission_passed
 from grader.report import FrameResult, GradeOutcome, GradeReport
 from grader.scenes.coefficients import CoefficientSet
@@ -58,6 +59,7 @@ class GradeRun:
     timer: Callable[[str], None]
     touched: Counter[str]
     source_text: str = ""  # the student's decoded file: the diagnosis points at its lines
+    loop_check: LoopCheck | None = None  # the program carries the loop sentinel
 
 
 class Pipeline(Protocol):
