@@ -7,19 +7,17 @@ batch can reach on this machine.
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-from grader import (  # noqa: E402
+from grader import (
     GradeConfig,
     PoolConfig,
     WorkerPool,
 )
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def main() -> None:

@@ -7,14 +7,12 @@ and the error of real mistakes.  Writes a markdown table to stdout.
 from __future__ import annotations
 
 import argparse
-import sys
 from dataclasses import replace
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+from grader import Engine, GradeConfig, hidden_sets
 
-from grader import Engine, GradeConfig, hidden_sets  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 CORPUS = ROOT / "tests" / "grader" / "corpus"
 

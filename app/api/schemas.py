@@ -26,6 +26,8 @@ class WorkerHost(BaseModel):
 
 
 class Workers(BaseModel):
+    model_config = ConfigDict(extra="allow")  # a pool's further counters pass through
+
     size: int = Field(description="grading processes in all")
     idle: int
     busy: int
@@ -61,7 +63,7 @@ class BatchProgress(BaseModel):
     regrades: int
 
 
-class BatchLinks(BaseModel):
+class NewBatchLinks(BaseModel):
     self: str
     events: str
     results_csv: str
@@ -73,7 +75,7 @@ class BatchCreated(BaseModel):
     status: Literal["queued"]
     total: int
     kind: str = Field(description="moodle (Moodle's download), zip (any zip) or files")
-    links: BatchLinks
+    links: NewBatchLinks
 
 
 class ResultRow(BaseModel):
@@ -106,8 +108,16 @@ class CoefficientSets(BaseModel):
     hidden_sets: int = Field(description="hidden sets graded per submission, never listed")
 
 
+class ProjectedProbeInfo(BaseModel):
+    layout: str
+    width: int
+    height: int
+    order: int
+
+
 class SetsAdded(BaseModel):
     added: list[str]
+    probe: ProjectedProbeInfo | None = Field(None, description="a light probe: how it was read")
 
 
 class GradescopeTest(BaseModel):

@@ -14,6 +14,7 @@ from fastapi import APIRouter, File, Query, Request, UploadFile
 from fastapi.responses import JSONResponse, Response, StreamingResponse
 
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
+from app.api.schemas import BatchCreated, BatchProgress, BatchResults
 from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.errors import APIError, not_found, too_large
 from app.exports import moodle, results
@@ -52,7 +53,12 @@ async def _read_limited(upload: UploadFile, limit: int) -> bytes:
     return data
 
 
-@router.post("", status_code=202, summary="Grade a Moodle zip, any zip of .vert files, or several files")
+@router.post(
+    "",
+    status_code=202,
+    response_model=BatchCreated,
+    summary="Grade a Moodle zip, any zip of .vert files, or several files",
+)
 async def create_batch(
     request: Request,
     settings: SettingsDep,
@@ -123,7 +129,9 @@ async def create_batch(
     )
 
 
-@router.get("/{batch_id}", summary="Progress: status, total, done, passed, failed")
+@router.get(
+    "/{batch_id}", response_model=BatchProgress, summary="Progress: status, total, done, passed, failed"
+)
 async def get_batch(repository: RepositoryDep, batch_id: str) -> dict[str, Any]:
     """How far the batch is: total items, how many are queued, running, done, passed and
     not passed, and how often it was regraded."""
@@ -177,7 +185,7 @@ def _rows(request: Request, items: list[Submission], lang: str) -> list[dict[str
 Lang = Annotated[str, Query(pattern="^(ja|en|both)$", description="language of the feedback text")]
 
 
-@router.get("/{batch_id}/results.json", summary="One row per submission")
+@router.get("/{batch_id}/results.json", response_model=BatchResults, summary="One row per submission")
 async def results_json(
     request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both"
 ) -> JSONResponse:
@@ -237,7 +245,10 @@ async def moodle_worksheet(
 
 
 @router.post(
-    "/{batch_id}/regrade", status_code=202, summary="Grade every item again with the current settings"
+    "/{batch_id}/regrade",
+    status_code=202,
+    response_model=BatchProgress,
+    summary="Grade every item again with the current settings",
 )
 async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -> dict[str, Any]:
     """Put every item back in the queue, graded again with the current settings and

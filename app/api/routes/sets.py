@@ -17,6 +17,7 @@ import anyio.to_thread
 from fastapi import APIRouter, File, Form, Response, UploadFile
 
 from app.api.deps import Instructor, RepositoryDep, SettingsDep
+from app.api.schemas import CoefficientSets, SetsAdded
 from app.core.config import Settings
 from app.core.errors import APIError, not_found
 from grader import COEFFICIENT_NAMES, SceneError, load_coefficient_sets, load_scene, read_coefficient_file
@@ -156,7 +157,11 @@ def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
     return out
 
 
-@router.get("", summary="The sets every grade uses: the course's, then the instructor's")
+@router.get(
+    "",
+    response_model=CoefficientSets,
+    summary="The sets every grade uses: the course's, then the instructor's",
+)
 async def list_sets(settings: SettingsDep, repository: RepositoryDep) -> dict[str, Any]:
     """The coefficient sets every grade uses: the course's, then the instructor's own
     (by name, nine RGB rows sh[0..8] each), and how many hidden sets are added."""
@@ -179,7 +184,12 @@ def _map_suffix_of(file: UploadFile, head: bytes) -> str | None:
     return sniffed or (named if named in MAP_SUFFIXES else None)
 
 
-@router.post("", status_code=201, summary="Add (or replace, by name) instructor sets, or project a probe")
+@router.post(
+    "",
+    status_code=201,
+    response_model=SetsAdded,
+    summary="Add (or replace, by name) instructor sets, or project a probe",
+)
 async def add_sets(
     settings: SettingsDep,
     repository: RepositoryDep,

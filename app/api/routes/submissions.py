@@ -11,6 +11,7 @@ from fastapi import APIRouter, File, Form, Query, Request, UploadFile
 from fastapi.responses import JSONResponse, PlainTextResponse, Response
 
 from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
+from app.api.schemas import GradescopeResults
 from app.core.errors import APIError, not_found, too_large
 from app.exports.gradescope import gradescope_results
 from app.exports.public import image_names, public_report
@@ -149,7 +150,11 @@ async def get_submission(request: Request, repository: RepositoryDep, submission
     return submission_body(request, await _get(repository, submission_id))
 
 
-@router.get("/{submission_id}/gradescope.json", summary="The result in Gradescope's results.json shape")
+@router.get(
+    "/{submission_id}/gradescope.json",
+    response_model=GradescopeResults,
+    summary="The result in Gradescope's results.json shape",
+)
 async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONResponse:
     """The grade as Gradescope's autograder `results.json`: the score, one test per
     coefficient set and the position check.  409 until graded."""
