@@ -188,6 +188,7 @@ def _map_suffix_of(file: UploadFile, head: bytes) -> str | None:
     "",
     status_code=201,
     response_model=SetsAdded,
+    response_model_exclude_none=True,
     summary="Add (or replace, by name) instructor sets, or project a probe",
 )
 async def add_sets(
