@@ -18,10 +18,9 @@ from pathlib import Path
 import anyio.to_thread
 from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
-from fastapi_offline import FastAPIOffline
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from app.api.openapi import install_openapi
+from app.api.openapi import install_docs, install_openapi
 from app.api.routes import batch_insights, batches, health, instructor, metrics, pages, sets, submissions
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers, too_large
@@ -154,18 +153,18 @@ def create_app(
             await _start_runner(runner, stack)
             yield
 
-    # Swagger UI and ReDoc from the files fastapi-offline ships: no CDN (a lab may have no
-    # internet); no validator badge either, which would call swagger.io.
-    app = FastAPIOffline(
+    app = FastAPI(
         title="ggsample10 shader grader",
         summary="Grades GLSL vertex shaders of the SH-irradiance homework.",
         version="0.1.0",
         lifespan=lifespan,
-        swagger_ui_parameters={"validatorUrl": None},
+        docs_url=None,  # served by install_docs, from this machine
+        redoc_url=None,
     )
     app.state.metrics = app_metrics
     install_error_handlers(app)
     install_openapi(app)
+    install_docs(app)
 
     def limit_for(path: str) -> int:
         if path.startswith("/api/batches"):

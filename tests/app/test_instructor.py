@@ -277,6 +277,7 @@ def test_charts_are_svg_with_the_batchs_codes(own: TestClient, graded_batch: str
     assert root.tag.endswith("svg")
     text = scores.content.decode()
     assert "得点" in text and "合格" in text  # labels stay text, in the page's language
+    assert "script-src" not in scores.headers["content-security-policy"]  # no script may run in it
     codes = own.get(f"/api/batches/{graded_batch}/codes.svg?lang=en", headers=AUTH).content.decode()
     ET.fromstring(codes)
     assert "compile_error" in codes and "point_light_term" not in codes

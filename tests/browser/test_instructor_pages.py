@@ -118,12 +118,31 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
     assert visible.count() == 1 and "wrong-xor.vert" in visible.inner_text()
     page.select_option("#verdict-filter", "")
 
-    # the charts: server-drawn SVG, loaded
-    for chart in ("#scores-chart", "#codes-chart"):
+    # the charts: server-drawn SVG, loaded and painted (the bars in their colours)
+    for chart, colour in (("#scores-chart", (0x13, 0x73, 0x33)), ("#codes-chart", (0x1F, 0x5F, 0x99))):
         page.wait_for_function(
             f"() => {{ const i = document.querySelector('{chart}'); "
             "return i.complete && i.naturalWidth > 0; }"
         )
+        painted = page.evaluate(
+            """([selector, rgb]) => {
+              const image = document.querySelector(selector);
+              const canvas = document.createElement('canvas');
+              canvas.width = image.naturalWidth; canvas.height = image.naturalHeight;
+              const context = canvas.getContext('2d');
+              context.drawImage(image, 0, 0);
+              const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
+              let count = 0;
+              for (let k = 0; k < data.length; k += 4) {
+                const off = Math.abs(data[k] - rgb[0]) + Math.abs(data[k + 1] - rgb[1])
+                  + Math.abs(data[k + 2] - rgb[2]);
+                if (off < 30) count++;
+              }
+              return count;
+            }""",
+            [chart, list(colour)],
+        )
+        assert painted > 200, chart  # pixels of the bars' colour
 
     # similar pairs: the renamed copy, not the matrix form; the diff opens under the pair
     page.reload()

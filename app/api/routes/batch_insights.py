@@ -161,6 +161,12 @@ async def similar(
 # -- charts ---------------------------------------------------------------------------
 
 SVG = "image/svg+xml"
+# The charts are ours and drawn as images (no script runs in an <img>), but matplotlib
+# styles every shape inline: a page's strict policy would leave them unpainted.
+SVG_HEADERS = {
+    "Cache-Control": "no-store",
+    "Content-Security-Policy": "default-src 'none'; style-src 'unsafe-inline'",
+}
 
 
 def main_code(report: dict[str, Any]) -> str | None:
@@ -194,7 +200,7 @@ async def scores_chart(repository: RepositoryDep, batch_id: str, lang: LanguageD
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
     scores = [(float(i.score or 0.0), bool(i.passed)) for i, _ in _graded(items)]
     svg = await anyio.to_thread.run_sync(score_histogram, scores, _chart_labels(lang))
-    return Response(svg, media_type=SVG, headers={"Cache-Control": "no-store"})
+    return Response(svg, media_type=SVG, headers=SVG_HEADERS)
 
 
 @router.get(
@@ -214,4 +220,4 @@ async def codes_chart(repository: RepositoryDep, batch_id: str, lang: LanguageDe
     for _item, report in _graded(items):
         codes.update({str(d.get("code")) for d in report.get("diagnoses", []) if isinstance(d, dict)})
     svg = await anyio.to_thread.run_sync(code_chart, codes, _chart_labels(lang))
-    return Response(svg, media_type=SVG, headers={"Cache-Control": "no-store"})
+    return Response(svg, media_type=SVG, headers=SVG_HEADERS)
