@@ -4,14 +4,29 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
+import httpx
 import pytest
 from fastapi.testclient import TestClient
 from prometheus_client.parser import text_string_to_metric_families
 
+from app.main import create_app
+from tests.utils.scaled import (
+    QUEUE_TIMEOUT_S,
+    REDIS,
+    SEED,
+    QueueWorker,
+    forget_queue,
+    need_broker,
+    need_postgres,
+    postgres_database,
+    queue_name,
+    service_env,
+)
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH
+from tests.utils.web import AUTH, free_port, settings_for
 
 METHODS = ("get", "post", "put", "patch", "delete")
 
@@ -134,3 +149,35 @@ def test_metrics_of_the_queue_backend_read_the_database_and_the_heartbeats(
     assert (sample(text, "grader_jobs", backend="celery", state="done") or 0) >= 1
     assert sample(text, "grader_worker_restarts_total", backend="celery") is not None
     assert sample(text, "grader_jobs", backend="local", state="done") is None
+
+
+@pytest.mark.services
+def test_a_queue_worker_serves_its_own_grade_durations(tmp_path: Path, correct_source: bytes) -> None:
+    """Grades happen in the worker: its --metrics-port has their histogram."""
+    need_postgres()
+    broker = need_broker(REDIS)
+    with postgres_database("metrics") as database_url:
+        queue = queue_name("metrics")
+        env = service_env(database_url, broker, queue, tmp_path, GRADER_TIMEOUT_S=str(QUEUE_TIMEOUT_S))
+        port = free_port()
+        worker = QueueWorker(env, tmp_path / "worker.log", concurrency=1, options=(f"--metrics-port={port}",))
+        try:
+            worker.start().wait_ready()
+            settings = settings_for(
+                tmp_path / "web", DATABASE_URL=database_url, broker_url=broker, queue_name=queue,
+                hidden_seed=SEED, timeout_s=QUEUE_TIMEOUT_S,
+            )  # fmt: skip
+            with TestClient(create_app(settings)) as client:
+                response = client.post(
+                    "/api/submissions?wait=true", files={"file": ("s.vert", correct_source)}
+                )
+                assert response.status_code == 201 and response.json()["passed"]
+            text = httpx.get(f"http://127.0.0.1:{port}/metrics", timeout=10).text
+            assert sample(text, "grader_grade_duration_seconds_count", backend="celery", status="graded") == 1
+            assert sample(text, "grader_workers", backend="celery", state="idle") == 1
+            assert sample(text, "grader_worker_restarts_total", backend="celery") == 0
+            assert sample(text, "grader_jobs", backend="celery", state="done") is None  # the web's to say
+        finally:
+            worker.stop()
+            forget_queue(broker, queue)
+            forget_queue(broker, f"{queue}-ratelimit")

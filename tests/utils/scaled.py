@@ -138,8 +138,16 @@ class QueueWorker(ChildProcess):
     stop_signal = signal.SIGTERM
     stop_wait_s = 20.0
 
-    def __init__(self, env: dict[str, str], log: Path, concurrency: int = 2, name: str | None = None) -> None:
+    def __init__(
+        self,
+        env: dict[str, str],
+        log: Path,
+        concurrency: int = 2,
+        name: str | None = None,
+        options: tuple[str, ...] = (),
+    ) -> None:
         self.env = env
+        self.options = options  # more of `python -m app.worker`'s options
         self.log = log
         self.concurrency = concurrency
         self.name = name or f"w{secrets.token_hex(3)}@test"
@@ -155,6 +163,7 @@ class QueueWorker(ChildProcess):
                     "app.worker",
                     f"--concurrency={self.concurrency}",
                     f"--hostname={self.name}",
+                    *self.options,
                 ],
                 cwd=ROOT,
                 env=self.env,
