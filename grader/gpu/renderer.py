@@ -42,6 +42,7 @@ class Captured:
     positions: NDArray[np.float32]  # (frames, vertices, 4)
     # The diagnosis probes, run on the renderer's probe vertices only: (probes, m, 3).
     probe_outputs: NDArray[np.float32] | None = None
+    extra: NDArray[np.float32] | None = None  # (frames, vertices, k): outputs after gl_Position
 
 
 @dataclass
@@ -160,14 +161,17 @@ class SceneRenderer:
         frames: list[Frame],
         arrays: ProgramArrays,
         probes: list[Frame] | None = None,
+        extra: int = 0,
     ) -> Captured:
         """Every frame over all vertices, then every probe over the probe vertices, into
-        one buffer, read back once."""
+        one buffer, read back once; `extra` more floats a vertex when the program captures
+        more than its output and gl_Position (the loop sentinel)."""
         n = self.mesh.vertex_count
-        stride = n * 7 * 4
+        width = 7 + extra
+        stride = n * width * 4
         probes = probes or []
         m = len(self.probe_indices) if probes else 0
-        size = stride * len(frames) + m * 7 * 4 * len(probes)
+        size = stride * len(frames) + m * width * 4 * len(probes)
         if self.feedback.size < size:
             self.feedback.orphan(size)
         self._atlas(1).use()  # Mesa fails transform feedback with no framebuffer bound
@@ -178,15 +182,32 @@ class SceneRenderer:
             assert arrays.probe_points is not None
             for j, frame in enumerate(probes):
                 self.set_uniforms(program, frame)
-                offset = stride * len(frames) + j * m * 7 * 4
+                offset = stride * len(frames) + j * m * width * 4
                 arrays.probe_points.transform(
                     self.feedback, mode=moderngl.POINTS, vertices=m, buffer_offset=offset
                 )
         # One read-back for all frames: each read waits for the GPU, so fewer is faster.
         data = np.frombuffer(self.feedback.read(size=size), dtype=np.float32)
-        graded = data[: stride * len(frames) // 4].reshape(len(frames), n, 7)
-        probed = data[stride * len(frames) // 4 :].reshape(len(probes), m, 7)[:, :, :3] if probes else None
-        return Captured(graded[:, :, :3], graded[:, :, 3:], probed)
+        graded = data[: stride * len(frames) // 4].reshape(len(frames), n, width)
+        probed = (
+            data[stride * len(frames) // 4 :].reshape(len(probes), m, width)[:, :, :3] if probes else None
+        )
+        more = graded[:, :, 7:] if extra else None
+        return Captured(graded[:, :, :3], graded[:, :, 3:7], probed, more)
+
+    def capture_values(
+        self, program: moderngl.Program, frame: Frame, arrays: ProgramArrays, components: int
+    ) -> NDArray[np.float32]:
+        """(vertices, components): what a program's captured varyings hold for one frame."""
+        n = self.mesh.vertex_count
+        out = self.ctx.buffer(reserve=n * components * 4)
+        try:
+            self._atlas(1).use()
+            self.set_uniforms(program, frame)
+            arrays.points.transform(out, mode=moderngl.POINTS, vertices=n)
+            return np.frombuffer(out.read(), dtype=np.float32).reshape(n, components).copy()
+        finally:
+            out.release()
 
     def _atlas(self, tiles: int) -> moderngl.Framebuffer:
         """A framebuffer of `tiles` image-sized tiles, four to a row.

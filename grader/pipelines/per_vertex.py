@@ -28,6 +28,7 @@ from grader.pipelines.base import (
     record_verdict,
     reference_png,
 )
+from grader.pipelines.loop_limit import fail_cut_loops
 from grader.pipelines.scoring import score_frames
 from grader.pipelines.sets import grades_sh
 from grader.reference.effects import VertexInputs, reference_colours
@@ -67,7 +68,8 @@ class VertexPipeline:
         if config.diagnose and grades_sh(scene):
             probes = probe_frames(scene, run.sets, frames[0].angle, config, run.program)
         run.timer("reference")
-        captured = run.renderer.capture(run.program, frames, run.arrays, probes)
+        extra = 1 if run.loop_check else 0  # the loop sentinel's output (grader.source.loops)
+        captured = run.renderer.capture(run.program, frames, run.arrays, probes, extra)
         run.touched["capture:vertex_frames"] += len(frames)
         run.touched["capture:probe_frames"] += len(probes)
         run.timer("capture")
@@ -89,6 +91,9 @@ class VertexPipeline:
             pictures = self._pictures(run, expected, captured)
             run.touched["images:frames"] += len(frames)
             run.timer("images")
+        if run.loop_check:
+            fail_cut_loops(run.renderer, scene, run.loop_check, captured.extra, frames, run.report)
+            run.timer("loop_check")
         return outcome(run, pictures)
 
     def _reference(self, run: GradeRun) -> ExpectedFrames:

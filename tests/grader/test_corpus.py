@@ -62,6 +62,7 @@ CASES: dict[str, Expected] = {
     "correct_int_literals.vert": expect("graded", True, absent=OUTPUT_CODES),
     "correct_helper_function.vert": expect("graded", True, absent=OUTPUT_CODES),
     "correct_loop_basis.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "correct_slow.vert": expect("graded", True, absent=(*OUTPUT_CODES, "loop_limit")),
     "correct_exact_constants.vert": expect("graded", True, absent=OUTPUT_CODES),
     "correct_old_header.vert": expect("graded", True, absent=OUTPUT_CODES),
     "correct_macros.vert": expect("graded", True, absent=OUTPUT_CODES),
@@ -75,6 +76,9 @@ CASES: dict[str, Expected] = {
     "compile_unfinished.vert": expect("compile_error", False, "compile_error"),
     "link_renamed_output.vert": expect("link_error", False, "link_error"),
     "link_wrong_output_type.vert": expect("link_error", False, "link_error"),
+    "shadowed_output.vert": expect(
+        "graded", False, "output_not_written", absent=("link_error",), line_has="vec3 idiff ="
+    ),
     "template_unchanged.vert": mistake("template_unchanged", "template", "idiff ="),
     "point_light_term.vert": mistake("point_light_term", "cosine", "dot(n, l)"),
     "pasted_constants.vert": mistake("ignores_sh", "Grace Cathedral", "idiff ="),
