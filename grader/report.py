@@ -91,15 +91,17 @@ class FrameResult:
 
 
 @dataclass(frozen=True)
-class RubricPart:
-    """One part of the score: its weight, its frames, and the points it earned of 100."""
+class ScorePart:
+    """One part of the rubric as graded: its points out of its share of max_score."""
 
-    part: RubricPartName
-    weight: float
-    frames: int  # frames the part judges (positions: 1, all frames at once)
-    passed: int
-    points: float  # earned, on the report's 100-point scale
+    key: str  # course_sets | hidden_sets | positions
+    name: str
+    name_ja: str
+    points: float
     max_points: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return SCORE_PART_SCHEMA.dump_python(self)
 
 
 @dataclass
@@ -112,6 +114,7 @@ class GradeReport:
     scene: str = "ggsample10"
     diagnoses: list[Diagnosis] = field(default_factory=list)
     frames: list[FrameResult] = field(default_factory=list)
+    score_parts: list[ScorePart] = field(default_factory=list)  # add up to score
     compiler_log: str = ""
     source_sha256: str = ""
     images: list[str] = field(default_factory=list)  # names of the PNGs produced
@@ -121,7 +124,6 @@ class GradeReport:
     # gl_Position tolerance; None where the report judged nothing.
     tolerance: float | None = None
     position_tolerance: float | None = None
-    rubric: list[RubricPart] = field(default_factory=list)
     # Every picture this grade can show, drawn now (`images`) or on demand: three per
     # course frame of a graded report, none of a hidden set's frames.
     pictures: list[str] = field(default_factory=list)
@@ -156,4 +158,5 @@ class GradeOutcome:
 
 DIAGNOSIS_SCHEMA: TypeAdapter[Diagnosis] = TypeAdapter(Diagnosis)
 FRAME_SCHEMA: TypeAdapter[FrameResult] = TypeAdapter(FrameResult)
+SCORE_PART_SCHEMA: TypeAdapter[ScorePart] = TypeAdapter(ScorePart)
 REPORT_SCHEMA: TypeAdapter[GradeReport] = TypeAdapter(GradeReport)

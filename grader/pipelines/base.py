@@ -22,7 +22,8 @@ from numpy.typing import NDArray
 from grader.config import GradeConfig
 from grader.gpu.renderer import ProgramArrays, SceneRenderer
 from grader.output.images import channel_max, difference_map, encode_png, to_display
-from grader.pipelines.scoring import rubric_parts, rubric_score, submission_passed
+from grader.pipelines.loop_limit import LoopCheck
+from grader.pipelines.scoring import rubric_parts, submission_passed
 from grader.report import FrameResult, GradeOutcome, GradeReport, course_pictures, picture_name
 from grader.scenes.coefficients import CoefficientSet
 from grader.scenes.model import Scene
@@ -58,6 +59,11 @@ class GradeRun:
     timer: Callable[[str], None]
     touched: Counter[str]
     source_text: str = ""  # the student's decoded file: the diagnosis points at its lines
+    loop_check: LoopCheck | None = None  # the program carries the loop sentinel
+    # Staged (verdict first): the pipeline leaves its pictures to `pending`, which the
+    # engine calls after the report has been sent.
+    defer_pictures: bool = False
+    pending: Callable[[], dict[str, bytes]] | None = None
 
 
 class Pipeline(Protocol):
@@ -113,8 +119,10 @@ def record_verdict(
     report.tolerance = tolerance
     report.position_tolerance = config.position_tolerance if positions_graded else None
     report.passed = submission_passed(results, config.position_tolerance)
-    report.rubric = rubric_parts(results, config.rubric, config.position_tolerance, positions_graded)
-    report.score = rubric_score(report.rubric)
+    report.score_parts = rubric_parts(
+        results, config.rubric, config.position_tolerance, positions_graded=positions_graded
+    )
+    report.score = round(sum(p.points for p in report.score_parts), 2)
     report.status = "graded"
     report.pictures = course_pictures(results)
 

@@ -20,15 +20,18 @@ from grader.scenes.model import Scene
 from grader.source.compile_hints import explain, header_advice, portability_warnings, version_line
 from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
+from grader.source.loops import CUT_OUTPUT, mentions_loops, with_loop_sentinel
+from grader.source.outputs import missing_feedback_outputs, output_not_written_diagnosis
 
 
 @dataclass
 class CompileResult:
-    status: str  # "ok" | "compile_error" | "link_error"
+    status: str  # "ok" | "compile_error" | "link_error" | "output_not_written"
     program: moderngl.Program | None = None
     log: str = ""
     messages: list[CompilerMessage] = field(default_factory=list)
     diagnoses: list[Diagnosis] = field(default_factory=list)
+    loop_sentinel: bool = False  # the program also writes grader.source.loops.CUT_OUTPUT
 
 
 def _hint(text: str) -> tuple[str, str]:
@@ -156,12 +159,60 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
     shaders[scene.student_stage] = text
     varyings = (scene.output, "gl_Position") if scene.student_stage == "vertex" else ()
+    sentinel = _link_with_loop_sentinel(ctx, source, shaders, varyings)
+    if sentinel is not None:
+        return CompileResult(
+            "ok", sentinel, stage.log, messages, warnings + version_warnings(source), loop_sentinel=True
+        )
     try:
         program = link_program(ctx, shaders, varyings)
     except LinkFailed as exc:
-        linked = _with_advice(_link_diagnosis(exc.log, scene), source)
-        return CompileResult("link_error", None, exc.log, messages, [linked, *warnings])
+        failure = _feedback_failure(ctx, exc, source, shaders)
+        if isinstance(failure, list):
+            return CompileResult("output_not_written", None, exc.log, messages, [*failure, *warnings])
+        linked = _with_advice(_link_diagnosis(failure.log, scene), source)
+        return CompileResult("link_error", None, failure.log, messages, [linked, *warnings])
     return CompileResult("ok", program, stage.log, messages, warnings + version_warnings(source))
+
+
+def _feedback_failure(
+    ctx: moderngl.Context, failed: LinkFailed, source: ShaderSource, shaders: dict[str, str]
+) -> LinkFailed | list[Diagnosis]:
+    """What a link that failed with transform feedback means for the student.
+
+    The grader's capture must never be the student's error: if the program links
+    without it, an output it could not find was declared but never written (a graded
+    failure, grader.source.outputs), or was not declared (the link error says so);
+    if it does not link at all, that link error is the student's.
+    """
+    names = missing_feedback_outputs(failed.log)
+    if not names:
+        return failed
+    try:
+        link_program(ctx, shaders).release()
+    except LinkFailed as plain:
+        return plain
+    found = [output_not_written_diagnosis(source.text, name) for name in names]
+    if any(diagnosis is None for diagnosis in found):
+        return failed  # not declared: "the vertex shader has no output ..."
+    return [diagnosis for diagnosis in found if diagnosis is not None]
+
+
+def _link_with_loop_sentinel(
+    ctx: moderngl.Context, source: ShaderSource, shaders: dict[str, str], varyings: tuple[str, ...]
+) -> moderngl.Program | None:
+    """For a vertex shader with loops, the program that also reports a loop the driver cut
+    (grader.source.loops); None when there are no loops or that variant does not link, and
+    the student's own text is linked instead, so the instrumentation never shows."""
+    if not varyings or not mentions_loops(source.text):
+        return None
+    variant = with_loop_sentinel(source.compiler_text())
+    if variant is None:
+        return None
+    try:
+        return link_program(ctx, {**shaders, "vertex": uncached(variant)}, (*varyings, CUT_OUTPUT))
+    except LinkFailed:
+        return None
 
 
 def _with_advice(diagnosis: Diagnosis, source: ShaderSource) -> Diagnosis:

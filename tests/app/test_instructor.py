@@ -200,7 +200,10 @@ def test_batch_page_shows_rows_diagnosis_and_pairs(own: TestClient, graded_batch
     for name in ("polynomial.vert", "polynomial-renamed.vert", "matrix-form.vert", "xor.vert"):
         assert name in page
     assert "<code>compile_error</code>" in page  # the main diagnosis of the XOR file
-    assert page.count('class="pair"') == 1
+    similar = own.get(f"/instructor/batches/{graded_batch}/similar?lang=en").text
+    assert similar.count('class="pair"') == 1 and "polynomial-renamed.vert" in similar
+    everything = own.get(f"/instructor/batches/{graded_batch}/similar?min=0&lang=en").text
+    assert everything.count('class="pair"') > 1
     rows = own.get(f"/instructor/batches/{graded_batch}/rows?lang=en").text
     assert rows.count("<tr") == 4 and 'data-verdict="failed"' in rows
     own.cookies.clear()
@@ -274,6 +277,7 @@ def test_charts_are_svg_with_the_batchs_codes(own: TestClient, graded_batch: str
     assert root.tag.endswith("svg")
     text = scores.content.decode()
     assert "得点" in text and "合格" in text  # labels stay text, in the page's language
+    assert "script-src" not in scores.headers["content-security-policy"]  # no script may run in it
     codes = own.get(f"/api/batches/{graded_batch}/codes.svg?lang=en", headers=AUTH).content.decode()
     ET.fromstring(codes)
     assert "compile_error" in codes and "point_light_term" not in codes

@@ -54,12 +54,12 @@ def test_a_first_version_report_without_the_new_fields_still_reads() -> None:
         {"code": "compile_error", "severity": "error", "message": "m", "message_ja": "j",
          "line": 3, "column": None, "detail": {}}]}  # fmt: skip
     report = GradeReport.from_dict(old)
-    assert report.codes == ["compile_error"] and report.rubric == [] and report.pictures == []
+    assert report.codes == ["compile_error"] and report.score_parts == [] and report.pictures == []
 
 
 def test_the_schema_lists_every_field_for_a_web_framework() -> None:
     schema = REPORT_SCHEMA.json_schema()
-    assert ROOT_FIELDS | {"tolerance", "position_tolerance", "rubric", "pictures"} <= set(
+    assert ROOT_FIELDS | {"tolerance", "position_tolerance", "score_parts", "pictures"} <= set(
         schema["properties"]
     )
 
@@ -67,9 +67,9 @@ def test_the_schema_lists_every_field_for_a_web_framework() -> None:
 def test_the_report_states_its_tolerances_rubric_and_pictures(graded: GradeReport) -> None:
     assert graded.tolerance == GradeConfig().tolerance
     assert graded.position_tolerance == GradeConfig().position_tolerance
-    assert [p.part for p in graded.rubric] == ["course_sets", "hidden_sets", "positions"]
-    assert sum(p.points for p in graded.rubric) == pytest.approx(graded.score) == 100.0
-    assert sum(p.max_points for p in graded.rubric) == pytest.approx(100.0)
+    assert [p.key for p in graded.score_parts] == ["course_sets", "hidden_sets", "positions"]
+    assert sum(p.points for p in graded.score_parts) == pytest.approx(graded.score) == 100.0
+    assert sum(p.max_points for p in graded.score_parts) == pytest.approx(100.0)
     course = [k for k, f in enumerate(graded.frames) if not f.hidden]
     assert graded.pictures == course_pictures(graded.frames) and len(graded.pictures) == 3 * len(course)
     assert not any(
@@ -87,8 +87,8 @@ def test_rubric_points_follow_the_weights(engine: Engine) -> None:
         images=False, hidden_sets=0, rubric=Rubric(course_sets=30, hidden_sets=50, positions=10)
     )
     report = _reference(engine, config)
-    assert [p.part for p in report.rubric] == ["course_sets", "positions"]  # no hidden frames: no part
-    assert [round(p.max_points, 6) for p in report.rubric] == [
+    assert [p.key for p in report.score_parts] == ["course_sets", "positions"]  # no hidden frames: no part
+    assert [round(p.max_points, 6) for p in report.score_parts] == [
         round(100 * 30 / 40, 6),
         round(100 * 10 / 40, 6),
     ]
@@ -101,4 +101,4 @@ def test_a_per_pixel_scene_states_its_own_tolerance_and_no_positions(engine: Eng
     report = _reference(engine, replace(GradeConfig(images=False), scene=pixel))
     assert report.status == "graded" and report.tolerance == load_scene(pixel).tolerance
     assert report.position_tolerance is None
-    assert "positions" not in [p.part for p in report.rubric]
+    assert "positions" not in [p.key for p in report.score_parts]

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import asyncio
 import json
+import time
+from datetime import UTC, datetime
 from typing import Annotated, Any
 
 import anyio.to_thread
@@ -11,6 +13,7 @@ from fastapi import APIRouter, File, Form, Query, Request, UploadFile
 from fastapi.responses import JSONResponse, PlainTextResponse, Response
 
 from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
+from app.api.schemas import GradescopeResults
 from app.core.errors import APIError, not_found, too_large
 from app.exports.gradescope import gradescope_results
 from app.exports.public import image_names, public_report
@@ -125,7 +128,7 @@ async def create_submission(
         filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None
     )
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
-    await anyio.to_thread.run_sync(runner.submit, row.id, 0)
+    await anyio.to_thread.run_sync(runner.submit, row.id, 0, client)
     if not wait:
         return JSONResponse(
             {"id": row.id, "state": row.state, "status": row.state, "links": links(request, row, None)},
@@ -149,7 +152,11 @@ async def get_submission(request: Request, repository: RepositoryDep, submission
     return submission_body(request, await _get(repository, submission_id))
 
 
-@router.get("/{submission_id}/gradescope.json", summary="The result in Gradescope's results.json shape")
+@router.get(
+    "/{submission_id}/gradescope.json",
+    response_model=GradescopeResults,
+    summary="The result in Gradescope's results.json shape",
+)
 async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONResponse:
     """The grade as Gradescope's autograder `results.json`: the score, one test per
     coefficient set and the position check.  409 until graded."""
@@ -172,9 +179,38 @@ async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResp
     return PlainTextResponse(text, headers={"Cache-Control": "private, max-age=3600"})
 
 
-async def _ensure_images(row: Submission, settings: SettingsDep, runner: RunnerDep) -> None:
-    """Draw a batch item's images the first time someone looks at them."""
+_PICTURES_POLL_S = 0.05
+
+
+def _pictures_coming(row: Submission) -> bool:
+    """A student's graded upload: its worker draws the pictures right after the report."""
+    return row.batch_id is None and row.state == STATE_DONE and row.config_key is not None
+
+
+async def _await_pictures(repository: Repository, row: Submission, settings: SettingsDep) -> bool:
+    """Wait for the pictures the grading worker draws right after a student's report, up
+    to the time limit of that step; False when they did not come."""
+    if not _pictures_coming(row):
+        return False
+    stored = row.updated_at if row.updated_at.tzinfo else row.updated_at.replace(tzinfo=UTC)
+    since = (datetime.now(UTC) - stored).total_seconds()  # a grade of long ago drew them all
+    deadline = time.monotonic() + settings.timeout_s + 5.0 - max(since, 0.0)
+    while time.monotonic() < deadline:
+        latest = await anyio.to_thread.run_sync(repository.get_submission, row.id)
+        if latest is not None and latest.images_ready:
+            return True
+        await asyncio.sleep(_PICTURES_POLL_S)
+    return False
+
+
+async def _ensure_images(
+    row: Submission, settings: SettingsDep, runner: RunnerDep, repository: Repository
+) -> None:
+    """A student's images come from the worker that graded it (wait for them); a batch
+    item's are drawn the first time someone looks at them."""
     if row.images_ready or row.config_key is None:
+        return
+    if await _await_pictures(repository, row, settings):
         return
     async with _lock(f"images-{row.id}"):
         await runner.render_images(row.id, row.config_key, settings.timeout_s + 30.0)
@@ -204,7 +240,7 @@ async def image(
     key = row.config_key
     data = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if data is None:
-        await _ensure_images(row, settings, runner)
+        await _ensure_images(row, settings, runner, repository)
         data = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if data is None:
         raise not_found("image")
@@ -240,7 +276,7 @@ async def image_webp(
         return Response(data, media_type="image/webp", headers=_CACHED)
     png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if png is None:
-        await _ensure_images(row, settings, runner)
+        await _ensure_images(row, settings, runner, repository)
         png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if png is None:
         raise not_found("image")
