@@ -18,7 +18,9 @@ from markupsafe import Markup
 from app.core.i18n import UI
 from app.views.source_view import highlighted_lines
 
-POLYNOMIALS = ("1", "y", "z", "x", "xy", "yz", "3z²−1", "xz", "x²−y²")  # the slide's nine terms
+# The slide's nine polynomials, in the order of a term diagnosis's detail.measured and
+# detail.expected (docs/grading.md, "What a diagnosis carries"): L20 is k3·z² − k5·1.
+POLYNOMIALS = ("1", "y", "z", "x", "xy", "yz", "z²", "xz", "x²−y²")
 COEFFICIENTS = ("L00", "L1-1", "L10", "L11", "L2-2", "L2-1", "L20", "L21", "L22")
 TERM_TOLERANCE = 0.02  # the diagnosis' own threshold for a term weight that differs
 _SEVERITY_RANK = {"error": 3, "warning": 2, "info": 1}

@@ -117,10 +117,11 @@ def test_a_term_mistake_shows_the_students_formula_beside_the_slides(chromium: A
     table = page.locator(".diagnosis[data-code='term_mismatch'] table.formula-compare").first
     assert "sh[6] (L20)" in table.inner_text()
     yours, slide = table.locator("tr").nth(0).inner_text(), table.locator("tr").nth(1).inner_text()
-    assert "your shader" in yours and "+0.4954·1" in yours
-    assert "the slide" in slide and "+0.2477·3z²−1" in slide
+    # L20 on the slide is k3·z² − k5; this shader adds + k5 instead.
+    assert "your shader" in yours and "+0.2477·1" in yours and "+0.7431·z²" in yours
+    assert "the slide" in slide and "-0.2477·1" in slide and "+0.7431·z²" in slide
     marked = [m.inner_text() for m in table.locator("mark").all()]
-    assert marked == ["+0.4954·1"]  # only the differing term (the constant) is marked
+    assert marked == ["+0.2477·1", "-0.2477·1"]  # only the differing term (the constant) is marked
     term = next(d for d in report["diagnoses"] if d["code"] == "term_mismatch")
     for line in {n for n in [term.get("line"), *(term.get("lines") or [])] if n}:
         assert (
