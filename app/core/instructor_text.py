@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 INSTRUCTOR_UI: dict[str, dict[str, str]] = {
-    "area": {"en": "Instructor", "ja": "教員用"},
+    "area": {"en": "Instructor area", "ja": "教員用ページ"},
     "login_heading": {"en": "Instructor login", "ja": "教員ログイン"},
     "login_help": {
         "en": "Enter the instructor token (GRADER_INSTRUCTOR_TOKEN; printed by the service at its "

@@ -22,7 +22,7 @@ from fastapi.templating import Jinja2Templates
 from app.api.deps import LanguageDep, RepositoryDep, SettingsDep
 from app.api.routes.batch_insights import find_batch, main_code, similar_in, summary
 from app.core.errors import APIError, not_found
-from app.core.i18n import strings
+from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
 from app.core.security import token_matches
 from app.core.session import clear_cookie, from_other_site, has_session, set_cookie
@@ -81,10 +81,12 @@ def _page(request: Request, name: str, lang: str, status_code: int = 200, **cont
     response = templates.TemplateResponse(
         request,
         name,
-        {"lang": lang, "t": strings(lang), "it": instructor_strings(lang), **context},
+        {"lang": lang, "t": strings(lang), "ui": UI, "it": instructor_strings(lang), **context},
         status_code=status_code,
     )
     response.headers["Cache-Control"] = "no-store"
+    if request.query_params.get("lang") in ("ja", "en"):  # as the students' pages keep it
+        response.set_cookie("lang", lang, max_age=365 * 86400, samesite="lax")
     return response
 
 
