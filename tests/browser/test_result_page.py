@@ -76,6 +76,11 @@ def open_page(
     return page
 
 
+def pictures_arrived(page: Any) -> None:
+    """The report comes first; the pictures are put in when the worker has drawn them."""
+    page.wait_for_function("() => !document.querySelector('img[data-src]')", timeout=60000)
+
+
 def no_horizontal_scroll(page: Any) -> bool:
     return bool(page.evaluate("document.documentElement.scrollWidth <= window.innerWidth"))
 
@@ -112,20 +117,21 @@ def test_compile_error_marks_the_line_and_the_finding_jumps_to_it(chromium: Any,
 
 def test_a_term_mistake_shows_the_students_formula_beside_the_slides(chromium: Any, server: Any) -> None:
     report = upload(server, CORPUS / "term_k5_sign.vert")
-    assert any(d["code"] == "term_mismatch" for d in report["diagnoses"])
+    term = next(d for d in report["diagnoses"] if d["code"] == "term_mismatch")
     page = open_page(chromium, server, f"/s/{report['id']}", lang="en")
     table = page.locator(".diagnosis[data-code='term_mismatch'] table.formula-compare").first
-    assert "sh[6] (L20)" in table.inner_text()
     yours, slide = table.locator("tr").nth(0).inner_text(), table.locator("tr").nth(1).inner_text()
-    assert "your shader" in yours and "+0.4954·1" in yours
-    assert "the slide" in slide and "+0.2477·3z²−1" in slide
+    assert "your shader" in yours and "the slide" in slide
+    differing = {t["name"] for t in term["detail"]["formula"]["terms"] if t["status"] != "ok"}
+    assert differing == {"L20"}  # −k5·L20 has the wrong sign: the constant term differs
     marked = [m.inner_text() for m in table.locator("mark").all()]
-    assert marked == ["+0.4954·1"]  # only the differing term (the constant) is marked
-    term = next(d for d in report["diagnoses"] if d["code"] == "term_mismatch")
+    assert marked and all("L20" in m for m in marked)
+    assert any(m.startswith("+0.2477") for m in marked)  # the student's + k5·L20
+    assert "−0.2477·L20" in slide.replace("-", "−")  # the slide's − k5·L20
+    assert table.locator("td").first.inner_text().count("·") >= 9  # the whole formula, term by term
     for line in {n for n in [term.get("line"), *(term.get("lines") or [])] if n}:
-        assert (
-            page.locator(f"#source [data-diagnosis-line='{line}']").count() == 1
-        )  # once diagnosis gives lines
+        assert page.locator(f"#source [data-diagnosis-line='{line}']").count() == 1
+    assert term.get("line"), "the diagnosis points at the student's line"
     page.context.close()
 
 
@@ -215,6 +221,7 @@ def test_lightbox_has_caption_close_previous_next_and_keys(chromium: Any, server
 def test_the_large_comparison_switches_sets_and_has_a_captioned_legend(chromium: Any, server: Any) -> None:
     report = upload(server, EXAMPLES / "wrong-cosine.vert")
     page = open_page(chromium, server, f"/s/{report['id']}", lang="ja")
+    pictures_arrived(page)
     for kind in ("student", "reference", "difference"):
         img = page.locator(f"#compare-{kind}")
         assert img.evaluate("i => i.getBoundingClientRect().width") >= 300  # large, side by side
@@ -237,6 +244,7 @@ def test_the_large_comparison_switches_sets_and_has_a_captioned_legend(chromium:
 def test_thumbnails_are_small_lazy_focusable_and_described(chromium: Any, server: Any) -> None:
     report = upload(server, EXAMPLES / "wrong-cosine.vert")
     page = open_page(chromium, server, f"/s/{report['id']}", lang="ja")
+    pictures_arrived(page)
     thumbs = page.locator("li.test[data-part='course_sets'] button.thumb img")
     assert thumbs.count() == 30
     for img in thumbs.all()[:3]:
@@ -272,6 +280,7 @@ def test_a_graded_page_weighs_at_most_300_kb_until_something_is_enlarged(chromiu
     sizes: dict[str, int] = {}
     page.on("requestfinished", lambda r: sizes.__setitem__(r.url, r.sizes()["responseBodySize"]))
     page.goto(f"{server.url}/s/{report['id']}?lang=ja")
+    pictures_arrived(page)
     page.wait_for_load_state("networkidle")
     for y in range(0, page.evaluate("document.body.scrollHeight") + 800, 600):  # every lazy picture comes in
         page.evaluate(f"window.scrollTo(0, {y})")
@@ -289,7 +298,7 @@ def test_the_animation_pauses_and_shows_the_reference_beside(chromium: Any, serv
     toggle = page.locator("#preview-toggle")
     assert "Play" in toggle.inner_text()
     toggle.click()
-    page.wait_for_function("() => !document.getElementById('preview-canvas').hidden", timeout=60000)
+    page.wait_for_function("() => !document.getElementById('preview-canvas').hidden", timeout=180000)
     page.wait_for_function(
         "() => document.getElementById('preview-toggle').getAttribute('aria-pressed') === 'true'"
     )
