@@ -19,9 +19,10 @@ from app.core.config import Settings
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
-from grader import Diagnosis, GradeConfig, WorkerPool, failure_report
+from grader import Diagnosis, GradeConfig, GradeOutcome, WorkerPool, failure_report
 
 log = logging.getLogger("app.grading")
+PREVIEW_LIMITS = 3.0
 
 
 def config_key(config: GradeConfig) -> str:
@@ -56,21 +57,35 @@ class StoredGrading:
         """The key of what is graded now (instructor sets can change it)."""
         return config_key(self.config(images=False))
 
-    def grade_stored(self, row: Submission) -> None:
-        """Grade a claimed row, store the images it drew (a student's upload, or a batch
-        item when batches draw them) and then the report."""
+    def grade_stored(self, row: Submission, on_stored: Callable[[], None] | None = None) -> None:
+        """Grade a claimed row and store the report; with pictures (a student's upload, or
+        a batch item when batches draw them) verdict first: the report is stored (and
+        `on_stored` called) as soon as it is known, then the same worker draws the frames'
+        pictures from the values its capture kept, and they are stored after.  The
+        preview is drawn when the page asks for it (most students never play it)."""
         config = self.config(images=row.batch_id is None or self.settings.batch_images)
-        outcome = self.pool.grade(row.source, row.filename, config)
         key = config_key(config)
-        if outcome.images:
-            self._write_images(row.id, key, outcome.images)
-        report = outcome.report.to_dict()
-        self.repository.store_result(row.id, report, key, bool(outcome.images))
-        if self.on_graded is not None:
-            try:
-                self.on_graded(report)
-            except Exception:  # counting a grade must never turn it into a failure
-                log.exception("counting the grade of %s failed", row.id)
+
+        def store(outcome: GradeOutcome) -> None:
+            if outcome.images:  # drawn with the report (per-pixel scenes)
+                self._write_images(row.id, key, outcome.images)
+            report = outcome.report.to_dict()
+            self.repository.store_result(row.id, report, key, bool(outcome.images))
+            if on_stored is not None:
+                on_stored()
+            if self.on_graded is not None:
+                try:
+                    self.on_graded(report)
+                except Exception:  # counting a grade must never turn it into a failure
+                    log.exception("counting the grade of %s failed", row.id)
+
+        if not config.images:
+            store(self.pool.grade(row.source, row.filename, config))
+            return
+        images = self.pool.grade_staged(row.source, row.filename, config, store)
+        if images:  # else drawn when someone asks for them (the preview always is)
+            self._write_images(row.id, key, images)
+            self.repository.set_images_ready(row.id, key)
 
     def draw_images(self, submission_id: str, key: str) -> bool:
         """Draw and store the images of a grade stored without them; True once they are stored.
@@ -100,7 +115,10 @@ class StoredGrading:
             return False
         if self.files.read(submission_id, key, PREVIEW) is not None:
             return True
-        result = self.pool.preview(row.source, self.config(images=True))
+        # The animation draws many more frames than a grade (and the reference beside
+        # them): it gets three grading limits, so a busy machine does not cut it short.
+        config = self.config(images=True)
+        result = self.pool.preview(row.source, replace(config, timeout_s=PREVIEW_LIMITS * config.timeout_s))
         self.files.write(submission_id, key, {PREVIEW: result[0]} if result else {NO_PREVIEW: b""})
         return True
 
