@@ -60,6 +60,8 @@ def _hint(text: str) -> tuple[str, str]:
 def _compile_diagnosis(
     message: CompilerMessage, source: ShaderSource, also_on: list[int] | None = None
 ) -> Diagnosis:
+    if message.line is not None and not 1 <= message.line <= len(source.lines):
+        message = replace(message, line=None, column=None)  # never a line outside the file
     hint_en, hint_ja = _hint(message.text)
     explained = explain(message.text)
     text_ja = message.text

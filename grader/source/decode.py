@@ -7,6 +7,7 @@ every message refer to the student's own file, so nothing here adds or removes a
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from grader.messages import Message
@@ -33,8 +34,10 @@ class ShaderSource:
         GLSL's character set is ASCII.  Mesa tolerates UTF-8 inside comments but not
         every driver does, so non-ASCII characters inside comments become spaces.
         Outside comments they stay, and the compiler reports them on their own line.
+        `#line` directives are blanked (the line stays, empty): they renumber the
+        compiler's messages, and every message must name the student's own line.
         """
-        return _asciify_comments(self.text)
+        return _LINE_DIRECTIVE.sub("", _asciify_comments(self.text))
 
 
 class RejectedSource(ValueError):
@@ -98,7 +101,28 @@ def decode_shader(data: bytes, *, max_bytes: int) -> ShaderSource:
                 "ファイルが空です。ソースコードの入った ggsample10.vert をアップロードしてください。",
             )
         )
+    warnings += _line_directive_warnings(text)
     return ShaderSource(text=text, encoding=encoding, warnings=tuple(warnings))
+
+
+_LINE_DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*line\b[^\n]*$", re.MULTILINE)
+
+
+def _line_directive_warnings(text: str) -> list[Message]:
+    """A `#line` directive is ignored when grading; the first one is pointed out."""
+    match = _LINE_DIRECTIVE.search(text)
+    if match is None:
+        return []
+    line = text.count("\n", 0, match.start()) + 1
+    return [
+        Message(
+            f"Line {line}: '#line' renumbers the compiler's messages; the grader ignores it, so "
+            "that every message names a line of your file. Remove it.",
+            f"{line} 行目: '#line' はコンパイラのメッセージの行番号を変えます。採点では無視し、"
+            "メッセージがファイルの行を指すようにしています。削除してください。",
+            line=line,
+        )
+    ]
 
 
 def _decode_text(data: bytes) -> tuple[str, str]:
