@@ -11,6 +11,7 @@ import hashlib
 import time
 import traceback
 from collections import Counter
+from collections.abc import Callable
 
 import moderngl
 import numpy as np
@@ -48,6 +49,9 @@ def template_source(scene_name: str) -> bytes:
 class Engine:
     def __init__(self, ctx: moderngl.Context | None = None) -> None:
         self.ctx = ctx or create_gl_context()
+        # Told the name of each stage that ends ("decode", "compile", ...): a worker shares
+        # it with the pool, so a timeout can say where the time went.
+        self.stage_listener: Callable[[str], None] | None = None
         self._renderers: dict[tuple[str, str, tuple[int, int]], SceneRenderer] = {}
         self._meshes: dict[tuple[str, str], Mesh] = {}
         # What the last grade or preview computed, loaded, sampled and drawn: the proof
@@ -81,7 +85,7 @@ class Engine:
         report = GradeReport(file=filename, status="internal_error", scene=config.scene)
         report.source_sha256 = hashlib.sha256(data).hexdigest()
         report.engine = {**self.info, "config": config.to_dict()}
-        timer = Timer(report.timings_ms)
+        timer = Timer(report.timings_ms, listener=self.stage_listener)
         total_start = timer.start
         try:
             outcome = self._grade(data, report, config, timer)
@@ -101,9 +105,11 @@ class Engine:
         except RejectedSource:
             return None
         scene = load_scene(config.scene)
+        self._stage("decode")
         compiled = compile_shader(self.ctx, source, scene)
         if compiled.program is None:
             return None
+        self._stage("compile")
         program = compiled.program
         renderer = self.renderer(scene, config)
         arrays = renderer.vertex_arrays(program)
@@ -121,6 +127,10 @@ class Engine:
         finally:
             arrays.release()
             program.release()
+
+    def _stage(self, name: str) -> None:
+        if self.stage_listener is not None:
+            self.stage_listener(name)
 
     def _grade(self, data: bytes, report: GradeReport, config: GradeConfig, timer: Timer) -> GradeOutcome:
         try:

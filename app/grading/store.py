@@ -100,8 +100,11 @@ class StoredGrading:
             return False
         if self.files.read(submission_id, key, PREVIEW) is not None:
             return True
-        result = self.pool.preview(row.source, self.config(images=True))
-        self.files.write(submission_id, key, {PREVIEW: result[0]} if result else {NO_PREVIEW: b""})
+        made = self.pool.preview_outcome(row.source, self.config(images=True))
+        if made.animation is not None:
+            self.files.write(submission_id, key, {PREVIEW: made.animation[0]})
+        else:  # the marker says why: a slow shader is not one that does not compile
+            self.files.write(submission_id, key, {NO_PREVIEW: made.reason.encode()})
         return True
 
     def store_failure(self, submission_id: str) -> None:

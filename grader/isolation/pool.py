@@ -38,6 +38,7 @@ from typing import Any
 
 from grader.config import GradeConfig
 from grader.errors import WorkerError
+from grader.isolation.faults import STARTED, crash_diagnosis, stage_code, timeout_diagnosis
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 
 _READY_TIMEOUT_S = 60.0
@@ -76,7 +77,7 @@ def _let_the_fork_server_go() -> None:
         server._forkserver_alive_fd = None  # type: ignore[union-attr]
 
 
-def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) -> None:
+def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig, stage: Any) -> None:
     """The worker loop: one Engine (one GL context) for every job it is sent."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when workers stop
     os.setpgid(0, 0)  # a group of its own: closing the pool kills it with its children
@@ -95,12 +96,18 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) 
     except Exception as exc:
         conn.send(("failed", f"{type(exc).__name__}: {exc}"))
         return
+
+    def tell(ended: str) -> None:
+        stage.value = stage_code(ended)
+
+    engine.stage_listener = tell
     try:
         conn.send(("ready", {**engine.info, "pid": os.getpid()}))
         while True:
             job = conn.recv()
             if job is None:
                 return
+            stage.value = STARTED
             kind, data, filename, config = job
             if kind == "grade":
                 conn.send(("done", engine.grade(data, filename, config)))
@@ -113,7 +120,8 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) 
 class _Worker:
     def __init__(self, mp: Any, pool: PoolConfig) -> None:
         self.conn, child = mp.Pipe()
-        self.process = mp.Process(target=_worker_main, args=(child, pool), daemon=True)
+        self.stage = mp.Value("i", STARTED, lock=False)  # grader.isolation.faults' stages
+        self.process = mp.Process(target=_worker_main, args=(child, pool, self.stage), daemon=True)
         self.process.start()
         child.close()
         self.info: dict[str, Any] = {}
@@ -154,29 +162,10 @@ def failure_report(
     return report
 
 
-def _timeout_diagnosis(limit: float) -> Diagnosis:
-    return Diagnosis(
-        "timeout", "error",
-        f"Grading stopped after {limit:g} seconds: the shader runs too long. Look for a loop "
-        "that never ends or runs far more often than needed; the expected shader needs no loop.",
-        f"{limit:g} 秒で採点を打ち切りました。シェーダの実行に時間がかかりすぎます。"
-        "終わらないループや必要以上に回るループがないか確認してください。"
-        "正解のシェーダにループは要りません。",
-        detail={"limit_s": limit},
-    )  # fmt: skip
-
-
-def _crash_diagnosis(exitcodes: list[int | None]) -> Diagnosis:
-    return Diagnosis(
-        "driver_crash", "error",
-        "The graphics driver crashed (or ran out of memory) while running this shader, twice, "
-        "on two fresh workers. Look for what a driver cannot run: recursion, very large "
-        "arrays or loops indexing past an array's end. The expected shader needs none of them.",
-        "このシェーダの実行中にグラフィックスドライバが 2 回（別々のワーカーで）停止しました"
-        "（クラッシュまたはメモリ不足）。ドライバが実行できないもの（再帰、非常に大きな配列、"
-        "配列の範囲外を読むループ）がないか確認してください。正解のシェーダにはどれも要りません。",
-        detail={"exitcodes": exitcodes},
-    )  # fmt: skip
+@dataclass(frozen=True)
+class PreviewOutcome:
+    animation: tuple[bytes, str] | None  # (WebP bytes, media type)
+    reason: str  # "" | "compile_error" (or link/rejected) | "timeout" | "driver_crash"
 
 
 class _WorkerDied(Exception):
@@ -275,7 +264,7 @@ class WorkerPool:
                 exitcodes.append(died.exitcode)
                 self.deaths += 1
                 if len(exitcodes) >= 2:
-                    return None, _crash_diagnosis(exitcodes), "driver_crash"
+                    return None, crash_diagnosis(exitcodes), "driver_crash"
 
     def _run_once(
         self, kind: str, data: bytes, filename: str, config: GradeConfig
@@ -300,7 +289,12 @@ class WorkerPool:
                     worker.jobs += 1
                     return result, None, ""
                 healthy = False
-                return None, _timeout_diagnosis(config.timeout_s), "timeout"
+                stage = worker.stage.value
+                return (
+                    None,
+                    timeout_diagnosis(config.timeout_s, stage, data, config.max_source_bytes),
+                    "timeout",
+                )
             except (EOFError, OSError) as exc:
                 healthy = False
                 worker.process.join(timeout=5)
@@ -332,8 +326,15 @@ class WorkerPool:
 
     def preview(self, data: bytes, config: GradeConfig) -> tuple[bytes, str] | None:
         """The animated preview, or None when the shader does not compile or times out."""
-        result, diagnosis, _status = self._run("preview", data, "preview", config)
-        return result if diagnosis is None else None
+        return self.preview_outcome(data, config).animation
+
+    def preview_outcome(self, data: bytes, config: GradeConfig) -> PreviewOutcome:
+        """The animated preview, or why there is none: a slow shader is not one that
+        does not compile."""
+        result, diagnosis, status = self._run("preview", data, "preview", config)
+        if diagnosis is not None:
+            return PreviewOutcome(None, status)
+        return PreviewOutcome(result, "" if result is not None else "compile_error")
 
     def close(self) -> None:
         """Stop every worker, busy ones included, by process group; callers waiting for a

@@ -38,11 +38,14 @@ class Timer:
 
     timings: dict[str, float]
     start: float = field(default_factory=time.perf_counter)
+    listener: Callable[[str], None] | None = None  # told each stage that ended (the pool's watch)
 
     def __call__(self, stage: str) -> None:
         now = time.perf_counter()
         self.timings[stage] = self.timings.get(stage, 0.0) + (now - self.start) * 1000.0
         self.start = now
+        if self.listener is not None:
+            self.listener(stage)
 
 
 @dataclass

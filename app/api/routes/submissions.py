@@ -290,6 +290,16 @@ async def preview(
             "プレビューはまだ描かれていません。少し待ってからもう一度試してください。",
             headers={"Retry-After": "5"},
         )
+    why = await anyio.to_thread.run_sync(files.read, row.id, key, NO_PREVIEW)
+    if why in (b"timeout", b"driver_crash"):
+        raise APIError(
+            404,
+            "no_preview",
+            f"No preview: drawing the animation took longer than {settings.timeout_s:g} s (the shader "
+            "is slow); the grade is not affected.",
+            f"プレビューはありません: アニメーションの描画に {settings.timeout_s:g} 秒以上かかりました"
+            "（シェーダが遅いため）。採点には影響しません。",
+        )
     raise APIError(
         404,
         "no_preview",
