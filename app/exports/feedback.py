@@ -9,6 +9,10 @@ def feedback_line(report: dict[str, Any] | None, lang: str = "both") -> str:
     """One line for a gradebook: the verdict, the score and the first problem."""
     if report is None:
         return "Not graded yet / 未採点"
+    if report.get("status") == "internal_error":
+        en = "Not graded: the service failed on this submission (not the student's mistake)."
+        ja = "未採点: サービスがこの提出で失敗しました（学生の誤りではありません）。"
+        return en if lang == "en" else ja if lang == "ja" else f"{ja} / {en}"
     score = float(report.get("score") or 0.0)
     maximum = float(report.get("max_score") or 100.0)
     frames = report.get("frames", [])

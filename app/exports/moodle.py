@@ -66,6 +66,8 @@ def worksheet_grades(items: Iterable[Submission], lang: str) -> dict[str, tuple[
     for item in items:
         if item.participant_id is None or item.state != STATE_DONE or not item.report:
             continue
+        if item.status == "internal_error":  # not a grade: the row keeps what it had
+            continue
         score = float(item.score or 0.0)
         previous = grades.get(item.participant_id)
         if previous is None or score > previous[0]:

@@ -19,6 +19,7 @@ def result_rows(items: Iterable[Submission], base_url: str, lang: str) -> list[d
     rows = []
     for item in items:
         report = json.loads(item.report) if item.report and item.state == STATE_DONE else None
+        graded = report is not None and item.status != "internal_error"  # an error is not a grade
         rows.append(
             {
                 "participant_id": item.participant_id or "",
@@ -27,8 +28,8 @@ def result_rows(items: Iterable[Submission], base_url: str, lang: str) -> list[d
                 "submission_id": item.id,
                 "state": item.state,
                 "status": item.status if report else item.state,
-                "passed": bool(item.passed) if report else None,
-                "score": item.score if report else None,
+                "passed": bool(item.passed) if graded else None,
+                "score": item.score if graded else None,
                 "feedback": feedback_line(report, lang),
                 "url": f"{base_url}/s/{item.id}",
             }

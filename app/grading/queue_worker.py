@@ -36,6 +36,10 @@ log = logging.getLogger("app.worker")
 MAX_FAILURES = 5  # a job that fails this often (not the shader: the service) gets an error report
 
 
+class NotGraded(Exception):
+    """The engine failed on a job (an internal error, not a grade): Celery retries it."""
+
+
 class Grading:
     """What a task needs: the stored grading of this process's pool, and the worker's name."""
 
@@ -49,7 +53,8 @@ class Grading:
         row, wait = self.repository.claim_leased(submission_id, self.name, self.stored.settings.lease_s)
         if row is None:
             return wait
-        self.stored.grade_stored(row)
+        if not self.stored.grade_stored(row):
+            raise NotGraded(f"the engine failed on {submission_id}; it is retried")
         return 0.0
 
     def facts(self) -> dict[str, Any]:

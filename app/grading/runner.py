@@ -22,6 +22,7 @@ from app.grading.store import StoredGrading
 from app.storage.models import STATE_DONE
 
 log = logging.getLogger("app.runner")
+RETRY_AFTER_S = 1.0  # pause before a job the engine failed on is graded again
 
 
 class JobRunner(Protocol):
@@ -109,27 +110,39 @@ class LocalJobRunner:
             if job is None or self._stopping.is_set():
                 return
             try:
-                self._run(job.submission_id)
+                self._run(job)
             finally:
                 self._queue.finish(job)
 
-    def _run(self, submission_id: str) -> None:
+    def _run(self, job: Job) -> None:
+        submission_id = job.submission_id
         with self._lock:
             self._queued.discard(submission_id)
             self._running.add(submission_id)
+        retried = False
         try:
-            self._grade(submission_id)
+            retried = not self._grade(submission_id)
         except Exception:
             log.exception("grading %s failed", submission_id)
             if not self._stopping.is_set():
-                self.grading.store_failure(submission_id)
+                retried = self.grading.store_failure(submission_id, retry=True)
         finally:
-            self._notify(submission_id)
+            if retried and not self._stopping.is_set():
+                self._retry(job)  # whoever waits keeps waiting: it is not graded yet
+            else:
+                self._notify(submission_id)
 
-    def _grade(self, submission_id: str) -> None:
+    def _grade(self, submission_id: str) -> bool:
         row = self.repository.claim(submission_id)
-        if row is not None:
-            self.grading.grade_stored(row)
+        return row is None or self.grading.grade_stored(row)
+
+    def _retry(self, job: Job) -> None:
+        """An internal error is not a grade: grade the job again after a pause."""
+        with self._lock:
+            self._running.discard(job.submission_id)
+        timer = threading.Timer(RETRY_AFTER_S, self.submit, (job.submission_id, job.priority, job.client))
+        timer.daemon = True
+        timer.start()
 
     # -- waiting ---------------------------------------------------------------------
     def _notify(self, submission_id: str) -> None:

@@ -22,6 +22,7 @@ from app.storage.repository import Repository
 from grader import Diagnosis, GradeConfig, WorkerPool, failure_report
 
 log = logging.getLogger("app.grading")
+SERVICE_ATTEMPTS = 3  # tries of a job the service fails on before it is stored, not graded
 
 
 def config_key(config: GradeConfig) -> str:
@@ -56,11 +57,17 @@ class StoredGrading:
         """The key of what is graded now (instructor sets can change it)."""
         return config_key(self.config(images=False))
 
-    def grade_stored(self, row: Submission) -> None:
+    def grade_stored(self, row: Submission) -> bool:
         """Grade a claimed row, store the images it drew (a student's upload, or a batch
-        item when batches draw them) and then the report."""
+        item when batches draw them) and then the report.  False when the engine failed
+        on it (an internal error is not a grade): the row went back to the queue, not
+        graded, to be retried, unless it has had its `SERVICE_ATTEMPTS`."""
         config = self.config(images=row.batch_id is None or self.settings.batch_images)
         outcome = self.pool.grade(row.source, row.filename, config)
+        if outcome.report.status == "internal_error" and row.attempts < SERVICE_ATTEMPTS:
+            log.warning("the engine failed on %s (attempt %d): retried", row.id, row.attempts)
+            self.repository.retry_later(row.id, outcome.report.to_dict())
+            return False
         key = config_key(config)
         if outcome.images:
             self._write_images(row.id, key, outcome.images)
@@ -71,6 +78,7 @@ class StoredGrading:
                 self.on_graded(report)
             except Exception:  # counting a grade must never turn it into a failure
                 log.exception("counting the grade of %s failed", row.id)
+        return True
 
     def draw_images(self, submission_id: str, key: str) -> bool:
         """Draw and store the images of a grade stored without them; True once they are stored.
@@ -107,11 +115,12 @@ class StoredGrading:
             self.files.write(submission_id, key, {NO_PREVIEW: made.reason.encode()})
         return True
 
-    def store_failure(self, submission_id: str) -> None:
-        """A job the service could not grade (not the shader's fault) gets a report saying so."""
+    def store_failure(self, submission_id: str, retry: bool = False) -> bool:
+        """A job the service could not grade (not the shader's fault) gets a report saying so;
+        with `retry` (and attempts left) it goes back to the queue instead: True then."""
         row = self.repository.get_submission(submission_id)
         if row is None or row.state == STATE_DONE:
-            return
+            return False
         config = self.config(images=False)
         diagnosis = Diagnosis(
             "internal_error",
@@ -120,7 +129,11 @@ class StoredGrading:
             "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
         )
         report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
+        if retry and row.attempts < SERVICE_ATTEMPTS:
+            self.repository.retry_later(submission_id, report.to_dict())
+            return True
         self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
+        return False
 
     def _write_images(self, submission_id: str, key: str, images: Mapping[str, bytes]) -> None:
         self.files.write(submission_id, key, {image_item(name): png for name, png in images.items()})

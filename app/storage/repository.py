@@ -32,6 +32,11 @@ from app.storage.models import (
 SetRows = tuple[tuple[float, float, float], ...]
 
 
+def is_grade(report: dict[str, Any]) -> bool:
+    """Whether a report grades the shader: an internal error says nothing about it."""
+    return report.get("status") != "internal_error"
+
+
 def new_id() -> str:
     """Unguessable: 128 random bits."""
     return secrets.token_urlsafe(16)
@@ -54,6 +59,7 @@ class BatchCounts:
     done: int
     passed: int
     failed: int
+    not_graded: int = 0  # done, but the service failed on them: neither passed nor failed
 
     @property
     def status(self) -> str:
@@ -193,11 +199,30 @@ class Repository:
                 .values(
                     state=STATE_DONE,
                     status=str(report.get("status")),
-                    passed=bool(report.get("passed")),
-                    score=float(report.get("score") or 0.0),
+                    # An internal error is not a grade: neither passed nor failed, no score.
+                    passed=bool(report.get("passed")) if is_grade(report) else None,
+                    score=float(report.get("score") or 0.0) if is_grade(report) else None,
                     report=json.dumps(report, ensure_ascii=False),
                     config_key=config_key,
                     images_ready=images_ready,
+                    updated_at=utcnow(),
+                )
+            )
+
+    def retry_later(self, submission_id: str, report: dict[str, Any]) -> None:
+        """The service failed on a job: back to the queue, not graded, with the failure kept
+        (the page says "not graded, will be retried") until a retry stores a grade."""
+        with self.sessions.begin() as session:
+            session.execute(
+                update(Submission)
+                .where(Submission.id == submission_id, Submission.state != STATE_DONE)
+                .values(
+                    state=STATE_QUEUED,
+                    status=str(report.get("status")),
+                    passed=None,
+                    score=None,
+                    report=json.dumps(report, ensure_ascii=False),
+                    lease_until=None,
                     updated_at=utcnow(),
                 )
             )
@@ -256,10 +281,13 @@ class Repository:
                     func.sum(
                         case(((Submission.state == STATE_DONE) & Submission.passed.is_(True), 1), else_=0)
                     ),
+                    func.sum(
+                        case(((Submission.state == STATE_DONE) & Submission.passed.is_(False), 1), else_=0)
+                    ),
                 ).where(Submission.batch_id == batch_id)
             ).one()
-        total, queued, running, done, passed = (int(v or 0) for v in row)
-        return BatchCounts(total, queued, running, done, passed, done - passed)
+        total, queued, running, done, passed, failed = (int(v or 0) for v in row)
+        return BatchCounts(total, queued, running, done, passed, failed, done - passed - failed)
 
     def batch_items(self, batch_id: str) -> list[Submission]:
         with self.sessions() as session:

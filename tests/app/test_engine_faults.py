@@ -3,12 +3,20 @@ preview is not "does not compile"; an internal error is not a grade."""
 
 from __future__ import annotations
 
+import io
+import zipfile
+from pathlib import Path
+from typing import Any
+
 from fastapi.testclient import TestClient
 
+from grader.scenes.mesh import icosphere
 from tests.utils.scaled import MakeClient
-from tests.utils.web import ROOT
+from tests.utils.waiting import wait_until
+from tests.utils.web import AUTH, EXAMPLES, ROOT, wait_batch
 
 SLOW = (ROOT / "tests" / "grader" / "corpus" / "slow_loop.vert").read_bytes()
+CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 
 
 def test_the_preview_of_a_slow_shader_says_slow_not_does_not_compile(make_client: MakeClient) -> None:
@@ -21,3 +29,59 @@ def test_the_preview_of_a_slow_shader_says_slow_not_does_not_compile(make_client
     text = str(error)
     assert "does not compile" not in text and "コンパイルできない" not in text
     assert "slow" in text and "2 s" in text
+
+
+def write_sphere_obj(path: Path) -> None:
+    mesh = icosphere(2, 0.5)
+    lines = [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in mesh.positions]
+    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in mesh.triangles]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def body(client: TestClient, submission_id: str) -> dict[str, Any]:
+    answer: dict[str, Any] = client.get(f"/api/submissions/{submission_id}").json()
+    return answer
+
+
+def test_an_internal_error_is_retried_and_then_graded(make_local_client: MakeClient, tmp_path: Path) -> None:
+    """A real transient fault of ours: the mesh to grade on is missing, then appears."""
+    mesh = tmp_path / "late.obj"
+    client = make_local_client(mesh=mesh)
+    made = client.post("/api/submissions", files={"file": ("ok.vert", CORRECT)})
+    submission_id = made.json()["id"]
+    retrying = wait_until(lambda: body(client, submission_id).get("note"), what="the retry note")
+    assert "retry" in retrying["en"] and "やり直します" in retrying["ja"]
+    assert body(client, submission_id)["state"] != "done"  # not a grade, not stored as one
+    write_sphere_obj(mesh)
+    wait_until(lambda: body(client, submission_id)["state"] == "done", what="the retry to grade")
+    graded = body(client, submission_id)
+    assert graded["status"] == "graded" and graded["passed"] is True and "note" not in graded
+
+
+def test_a_batch_with_internal_errors_counts_them_neither_passed_nor_failed(
+    make_local_client: MakeClient, tmp_path: Path
+) -> None:
+    client = make_local_client(mesh=tmp_path / "never.obj")
+    archive = io.BytesIO()
+    with zipfile.ZipFile(archive, "w") as z:
+        z.writestr("a.vert", CORRECT)
+        z.writestr("b.vert", CORRECT)
+    made = client.post("/api/batches", files={"archive": ("b.zip", archive.getvalue())}, headers=AUTH)
+    assert made.status_code == 202
+    done = wait_batch(client, made.json()["id"])
+    assert done["total"] == 2 and done["done"] == 2
+    assert done["passed"] == 0 and done["failed"] == 0 and done["not_graded"] == 2
+    rows = client.get(f"/api/batches/{made.json()['id']}/results.json", headers=AUTH).json()["results"]
+    assert [(r["status"], r["passed"], r["score"]) for r in rows] == [("internal_error", None, None)] * 2
+    assert all("Not graded" in r["feedback"] for r in rows)
+    csv_text = client.get(f"/api/batches/{made.json()['id']}/results.csv", headers=AUTH).content.decode(
+        "utf-8-sig"
+    )
+    for line in csv_text.splitlines()[1:]:
+        assert ",internal_error,,," in line  # passed and score empty: no grade
+    report = body(client, rows[0]["submission_id"])
+    assert (
+        report["passed"] is None
+        and report["score"] is None
+        and "Tell your instructor" in report["note"]["en"]
+    )

@@ -31,6 +31,7 @@ def _progress(batch: Batch, counts: BatchCounts) -> dict[str, Any]:
         "done": counts.done,
         "passed": counts.passed,
         "failed": counts.failed,
+        "not_graded": counts.not_graded,
         "queued": counts.queued,
         "running": counts.running,
         "kind": batch.kind,

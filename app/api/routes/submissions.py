@@ -52,6 +52,8 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
     """A graded submission: the engine's report plus id, state and links; else the state."""
     if row.state == STATE_DONE and row.report:
         report = public_report(json.loads(row.report))
+        if report.get("status") == "internal_error":  # not a grade: neither passed nor failed
+            report = {**report, "passed": None, "score": None, "note": _NOT_GRADED}
         return {
             "id": row.id,
             "state": row.state,
@@ -60,7 +62,7 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
             "created_at": row.created_at.isoformat(),
             "links": links(request, row, report),
         }
-    return {
+    pending = {
         "id": row.id,
         "state": row.state,
         "status": row.state,
@@ -69,6 +71,22 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
         "created_at": row.created_at.isoformat(),
         "links": links(request, row, None),
     }
+    if row.status == "internal_error":  # the service failed on it once: it is retried
+        pending["note"] = _RETRYING
+    return pending
+
+
+_RETRYING = {
+    "en": "Not graded yet: the service failed on this submission (not your mistake) and will retry it.",
+    "ja": "まだ採点されていません: サービスがこの提出で失敗しました（あなたの誤りではありません）。"
+    "自動的にやり直します。",
+}
+_NOT_GRADED = {
+    "en": "Not graded: the service failed on this submission several times (not your mistake). "
+    "Tell your instructor.",
+    "ja": "未採点: サービスがこの提出で何度か失敗しました（あなたの誤りではありません）。"
+    "教員に知らせてください。",
+}
 
 
 async def _get(repository: Repository, submission_id: str) -> Submission:
