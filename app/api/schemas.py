@@ -57,6 +57,7 @@ class BatchProgress(BaseModel):
     done: int
     passed: int
     failed: int
+    not_graded: int = Field(0, description="done, but the service failed on them: neither passed nor failed")
     queued: int
     running: int
     kind: str = Field(description="moodle (Moodle's download), zip (any zip) or files")
