@@ -134,7 +134,10 @@ class LocalJobRunner:
 
     def _grade(self, submission_id: str) -> bool:
         row = self.repository.claim(submission_id)
-        return row is None or self.grading.grade_stored(row)
+        if row is None:
+            return True
+        # whoever waits is woken with the report, before the pictures
+        return self.grading.grade_stored(row, on_stored=lambda: self._notify(submission_id))
 
     def _retry(self, job: Job) -> None:
         """An internal error is not a grade: grade the job again after a pause."""

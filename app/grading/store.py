@@ -19,9 +19,10 @@ from app.core.config import Settings
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
-from grader import Diagnosis, GradeConfig, WorkerPool, failure_report
+from grader import Diagnosis, GradeConfig, GradeOutcome, WorkerPool, failure_report
 
 log = logging.getLogger("app.grading")
+PREVIEW_LIMITS = 3.0
 SERVICE_ATTEMPTS = 3  # tries of a job the service fails on before it is stored, not graded
 
 
@@ -57,28 +58,46 @@ class StoredGrading:
         """The key of what is graded now (instructor sets can change it)."""
         return config_key(self.config(images=False))
 
-    def grade_stored(self, row: Submission) -> bool:
-        """Grade a claimed row, store the images it drew (a student's upload, or a batch
-        item when batches draw them) and then the report.  False when the engine failed
-        on it (an internal error is not a grade): the row went back to the queue, not
-        graded, to be retried, unless it has had its `SERVICE_ATTEMPTS`."""
+    def grade_stored(self, row: Submission, on_stored: Callable[[], None] | None = None) -> bool:
+        """Grade a claimed row and store the report; with pictures (a student's upload, or
+        a batch item when batches draw them) verdict first: the report is stored (and
+        `on_stored` called) as soon as it is known, then the same worker draws the frames'
+        pictures from the values its capture kept, and they are stored after.  The
+        preview is drawn when the page asks for it (most students never play it).
+
+        False when the engine failed on it (an internal error is not a grade): the row
+        went back to the queue, not graded, to be retried, unless it has had its
+        `SERVICE_ATTEMPTS`; `on_stored` is not called then."""
         config = self.config(images=row.batch_id is None or self.settings.batch_images)
-        outcome = self.pool.grade(row.source, row.filename, config)
-        if outcome.report.status == "internal_error" and row.attempts < SERVICE_ATTEMPTS:
-            log.warning("the engine failed on %s (attempt %d): retried", row.id, row.attempts)
-            self.repository.retry_later(row.id, outcome.report.to_dict())
-            return False
         key = config_key(config)
-        if outcome.images:
-            self._write_images(row.id, key, outcome.images)
-        report = outcome.report.to_dict()
-        self.repository.store_result(row.id, report, key, bool(outcome.images))
-        if self.on_graded is not None:
-            try:
-                self.on_graded(report)
-            except Exception:  # counting a grade must never turn it into a failure
-                log.exception("counting the grade of %s failed", row.id)
-        return True
+        retried: list[bool] = []
+
+        def store(outcome: GradeOutcome) -> None:
+            if outcome.report.status == "internal_error" and row.attempts < SERVICE_ATTEMPTS:
+                log.warning("the engine failed on %s (attempt %d): retried", row.id, row.attempts)
+                self.repository.retry_later(row.id, outcome.report.to_dict())
+                retried.append(True)
+                return
+            if outcome.images:  # drawn with the report (per-pixel scenes)
+                self._write_images(row.id, key, outcome.images)
+            report = outcome.report.to_dict()
+            self.repository.store_result(row.id, report, key, bool(outcome.images))
+            if on_stored is not None:
+                on_stored()
+            if self.on_graded is not None:
+                try:
+                    self.on_graded(report)
+                except Exception:  # counting a grade must never turn it into a failure
+                    log.exception("counting the grade of %s failed", row.id)
+
+        if not config.images:
+            store(self.pool.grade(row.source, row.filename, config))
+            return not retried
+        images = self.pool.grade_staged(row.source, row.filename, config, store)
+        if images and not retried:  # else drawn when someone asks for them (the preview always is)
+            self._write_images(row.id, key, images)
+            self.repository.set_images_ready(row.id, key)
+        return not retried
 
     def draw_images(self, submission_id: str, key: str) -> bool:
         """Draw and store the images of a grade stored without them; True once they are stored.
@@ -108,7 +127,11 @@ class StoredGrading:
             return False
         if self.files.read(submission_id, key, PREVIEW) is not None:
             return True
-        made = self.pool.preview_outcome(row.source, self.config(images=True))
+        # The animation draws many more frames than a grade (and the reference beside
+        # them): it gets three grading limits, so a busy machine does not cut it short.
+        config = self.config(images=True)
+        limits = replace(config, timeout_s=PREVIEW_LIMITS * config.timeout_s)
+        made = self.pool.preview_outcome(row.source, limits)
         if made.animation is not None:
             self.files.write(submission_id, key, {PREVIEW: made.animation[0]})
         else:  # the marker says why: a slow shader is not one that does not compile

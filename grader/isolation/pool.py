@@ -33,6 +33,7 @@ import resource
 import signal
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -111,10 +112,18 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig, 
             kind, data, filename, config = job
             if kind == "grade":
                 conn.send(("done", engine.grade(data, filename, config)))
+            elif kind == "grade_staged":  # the report first, then its pictures
+                conn.send(("done", engine.grade_staged(data, filename, config)))
+                conn.send(("images", engine.draw_pending()))
             else:
                 conn.send(("done", engine.preview(data, config)))
     except (EOFError, OSError):
         return  # the pool closed or gave up on this worker
+
+
+# After a job's first answer, while the worker is still held: reads what else it sends
+# and says whether the worker may take the next job.
+_Then = Callable[[Any, multiprocessing.connection.Connection, GradeConfig], bool]
 
 
 class _Worker:
@@ -253,13 +262,13 @@ class WorkerPool:
         thread.start()
 
     def _run(
-        self, kind: str, data: bytes, filename: str, config: GradeConfig
+        self, kind: str, data: bytes, filename: str, config: GradeConfig, then: _Then | None = None
     ) -> tuple[Any, Diagnosis | None, str]:
         """Run a job; a worker death is retried once, and a second is the shader's doing."""
         exitcodes: list[int | None] = []
         while True:
             try:
-                return self._run_once(kind, data, filename, config)
+                return self._run_once(kind, data, filename, config, then)
             except _WorkerDied as died:
                 exitcodes.append(died.exitcode)
                 self.deaths += 1
@@ -267,7 +276,7 @@ class WorkerPool:
                     return None, crash_diagnosis(exitcodes), "driver_crash"
 
     def _run_once(
-        self, kind: str, data: bytes, filename: str, config: GradeConfig
+        self, kind: str, data: bytes, filename: str, config: GradeConfig, then: _Then | None = None
     ) -> tuple[Any, Diagnosis | None, str]:
         if self._closed:
             raise WorkerError("the worker pool is closed")
@@ -277,7 +286,7 @@ class WorkerPool:
             raise WorkerError("the worker pool is closed")
         if not worker.process.is_alive():  # died while idle: not this job's doing
             self._replace(worker)
-            return self._run_once(kind, data, filename, config)
+            return self._run_once(kind, data, filename, config, then)
         with self._lock:
             self.busy += 1
         healthy = True
@@ -287,6 +296,8 @@ class WorkerPool:
                 if worker.conn.poll(config.timeout_s):
                     _done, result = worker.conn.recv()
                     worker.jobs += 1
+                    if then is not None:  # more answers follow on the same worker
+                        healthy = then(result, worker.conn, config)
                     return result, None, ""
                 healthy = False
                 stage = worker.stage.value
@@ -323,6 +334,42 @@ class WorkerPool:
             report = failure_report(data, filename, config, status, diagnosis)
         report.timings_ms["total"] = (time.perf_counter() - started) * 1000.0
         return GradeOutcome(report)
+
+    def grade_staged(
+        self, data: bytes, filename: str, config: GradeConfig, on_report: Callable[[GradeOutcome], None]
+    ) -> dict[str, bytes] | None:
+        """Grade verdict first: `on_report` gets the report as soon as it is known (from
+        this thread), then the same worker draws the frames' pictures from the values its
+        capture kept, and they are returned: PNGs by name, {} when the grade has none,
+        None when drawing failed (the report stands; they can be drawn on request).
+        Never raises for anything the shader does; an exception of `on_report` is
+        raised once the worker is back."""
+        started = time.perf_counter()
+        drawn: list[dict[str, bytes] | None] = [None]
+        errors: list[Exception] = []
+
+        def then(outcome: Any, conn: multiprocessing.connection.Connection, limit: GradeConfig) -> bool:
+            try:
+                on_report(outcome)
+            except Exception as exc:
+                errors.append(exc)
+            try:  # a death or overrun while drawing is no grade's: the report stands
+                if not conn.poll(limit.timeout_s):
+                    return False
+                drawn[0] = conn.recv()[1]
+                return True
+            except (EOFError, OSError):
+                return False
+
+        _result, diagnosis, status = self._run("grade_staged", data, filename, config, then)
+        if errors:
+            raise errors[0]
+        if diagnosis is not None:  # no report came: the same words as `grade`
+            graded = "graded" if status == "driver_crash" else status
+            report = failure_report(data, filename, config, graded, diagnosis)
+            report.timings_ms["total"] = (time.perf_counter() - started) * 1000.0
+            on_report(GradeOutcome(report))
+        return drawn[0]
 
     def preview(self, data: bytes, config: GradeConfig) -> tuple[bytes, str] | None:
         """The animated preview, or None when the shader does not compile or times out."""
