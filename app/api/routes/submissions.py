@@ -17,7 +17,7 @@ from app.api.schemas import GradescopeResults
 from app.core.errors import APIError, not_found, too_large
 from app.exports.gradescope import gradescope_results
 from app.exports.public import image_names, public_report
-from app.grading.store import config_key, current_config
+from app.grading.store import PREVIEW_LIMITS, config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
@@ -346,12 +346,13 @@ async def preview(
         )
     why = await anyio.to_thread.run_sync(files.read, row.id, key, NO_PREVIEW)
     if why in (b"timeout", b"driver_crash"):
+        limit = PREVIEW_LIMITS * settings.timeout_s
         raise APIError(
             404,
             "no_preview",
-            f"No preview: drawing the animation took longer than {settings.timeout_s:g} s (the shader "
+            f"No preview: drawing the animation took longer than {limit:g} s (the shader "
             "is slow); the grade is not affected.",
-            f"プレビューはありません: アニメーションの描画に {settings.timeout_s:g} 秒以上かかりました"
+            f"プレビューはありません: アニメーションの描画に {limit:g} 秒以上かかりました"
             "（シェーダが遅いため）。採点には影響しません。",
         )
     raise APIError(
