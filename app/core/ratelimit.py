@@ -8,6 +8,10 @@ seconds old, and `Retry-After` says when).  Its memory storage serves one web pr
 storage lets every web process of a scaled-out installation draw from one window,
 atomically, in the library's own Redis script.  The window's size is part of each key,
 so changing the limits starts every client afresh.
+
+Cost, measured against the hand-written bucket this replaces (3000 acquires over 50
+addresses, 2 shared cores at load ~20): memory 17-30 us against 1-4 us, Redis 1.2-1.7 ms
+against 0.9 ms per upload; beside a grade of 100 ms and more, no reason to keep our own.
 """
 
 from __future__ import annotations
