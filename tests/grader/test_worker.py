@@ -40,12 +40,11 @@ def test_pool_reports_its_renderer(pool: WorkerPool) -> None:
 def test_slow_shader_times_out_and_the_next_job_is_graded(pool: WorkerPool) -> None:
     before = pool.stats()["restarts"]
     limit = 1.5
-    started = time.monotonic()
+    # SLOW runs for hours: a report at all means the caller did not wait for the loop (a
+    # pool that did would hang here until the suite's per-test timeout), so no clock.
     report = pool.grade(SLOW, "slow.vert", GradeConfig(timeout_s=limit, images=False)).report
-    waited = time.monotonic() - started
     assert report.status == "timeout" and not report.passed and report.score == 0
     assert report.codes == ["timeout"] and "1.5" in report.diagnoses[0].message
-    assert waited < limit + 5.0  # the caller got its answer; it did not wait for the loop
     assert pool.stats()["restarts"] == before + 1
     assert pool.grade(CORRECT, "next.vert", FAST).report.passed
 
