@@ -50,6 +50,9 @@ def template_source(scene_name: str) -> bytes:
 class Engine:
     def __init__(self, ctx: moderngl.Context | None = None) -> None:
         self.ctx = ctx or create_gl_context()
+        # Told the name of each stage that ends ("decode", "compile", ...): a worker shares
+        # it with the pool, so a timeout can say where the time went.
+        self.stage_listener: Callable[[str], None] | None = None
         self._renderers: dict[tuple[str, str, tuple[int, int]], SceneRenderer] = {}
         self._meshes: dict[tuple[str, str], Mesh] = {}
         # What the last grade or preview computed, loaded, sampled and drawn: the proof
@@ -86,7 +89,7 @@ class Engine:
         report = GradeReport(file=filename, status="internal_error", scene=config.scene)
         report.source_sha256 = hashlib.sha256(data).hexdigest()
         report.engine = {**self.info, "config": config.to_dict()}
-        timer = Timer(report.timings_ms)
+        timer = Timer(report.timings_ms, listener=self.stage_listener)
         total_start = timer.start
         try:
             outcome = self._grade(data, report, config, timer)
@@ -107,9 +110,11 @@ class Engine:
         except RejectedSource:
             return None
         scene = load_scene(config.scene)
+        self._stage("decode")
         compiled = compile_shader(self.ctx, source, scene)
         if compiled.program is None:
             return None
+        self._stage("compile")
         program = compiled.program
         renderer = self.renderer(scene, config)
         arrays = renderer.vertex_arrays(program)
@@ -120,6 +125,10 @@ class Engine:
         finally:
             arrays.release()
             program.release()
+
+    def _stage(self, name: str) -> None:
+        if self.stage_listener is not None:
+            self.stage_listener(name)
 
     def grade_staged(self, data: bytes, filename: str, config: GradeConfig) -> GradeOutcome:
         """`grade`, verdict first: with `config.images` the report comes back without its
