@@ -23,6 +23,7 @@ from grader import Diagnosis, GradeConfig, GradeOutcome, WorkerPool, failure_rep
 
 log = logging.getLogger("app.grading")
 PREVIEW_LIMITS = 3.0
+SERVICE_ATTEMPTS = 3  # tries of a job the service fails on before it is stored, not graded
 
 
 def config_key(config: GradeConfig) -> str:
@@ -57,16 +58,26 @@ class StoredGrading:
         """The key of what is graded now (instructor sets can change it)."""
         return config_key(self.config(images=False))
 
-    def grade_stored(self, row: Submission, on_stored: Callable[[], None] | None = None) -> None:
+    def grade_stored(self, row: Submission, on_stored: Callable[[], None] | None = None) -> bool:
         """Grade a claimed row and store the report; with pictures (a student's upload, or
         a batch item when batches draw them) verdict first: the report is stored (and
         `on_stored` called) as soon as it is known, then the same worker draws the frames'
         pictures from the values its capture kept, and they are stored after.  The
-        preview is drawn when the page asks for it (most students never play it)."""
+        preview is drawn when the page asks for it (most students never play it).
+
+        False when the engine failed on it (an internal error is not a grade): the row
+        went back to the queue, not graded, to be retried, unless it has had its
+        `SERVICE_ATTEMPTS`; `on_stored` is not called then."""
         config = self.config(images=row.batch_id is None or self.settings.batch_images)
         key = config_key(config)
+        retried: list[bool] = []
 
         def store(outcome: GradeOutcome) -> None:
+            if outcome.report.status == "internal_error" and row.attempts < SERVICE_ATTEMPTS:
+                log.warning("the engine failed on %s (attempt %d): retried", row.id, row.attempts)
+                self.repository.retry_later(row.id, outcome.report.to_dict())
+                retried.append(True)
+                return
             if outcome.images:  # drawn with the report (per-pixel scenes)
                 self._write_images(row.id, key, outcome.images)
             report = outcome.report.to_dict()
@@ -81,11 +92,12 @@ class StoredGrading:
 
         if not config.images:
             store(self.pool.grade(row.source, row.filename, config))
-            return
+            return not retried
         images = self.pool.grade_staged(row.source, row.filename, config, store)
-        if images:  # else drawn when someone asks for them (the preview always is)
+        if images and not retried:  # else drawn when someone asks for them (the preview always is)
             self._write_images(row.id, key, images)
             self.repository.set_images_ready(row.id, key)
+        return not retried
 
     def draw_images(self, submission_id: str, key: str) -> bool:
         """Draw and store the images of a grade stored without them; True once they are stored.
@@ -118,15 +130,20 @@ class StoredGrading:
         # The animation draws many more frames than a grade (and the reference beside
         # them): it gets three grading limits, so a busy machine does not cut it short.
         config = self.config(images=True)
-        result = self.pool.preview(row.source, replace(config, timeout_s=PREVIEW_LIMITS * config.timeout_s))
-        self.files.write(submission_id, key, {PREVIEW: result[0]} if result else {NO_PREVIEW: b""})
+        limits = replace(config, timeout_s=PREVIEW_LIMITS * config.timeout_s)
+        made = self.pool.preview_outcome(row.source, limits)
+        if made.animation is not None:
+            self.files.write(submission_id, key, {PREVIEW: made.animation[0]})
+        else:  # the marker says why: a slow shader is not one that does not compile
+            self.files.write(submission_id, key, {NO_PREVIEW: made.reason.encode()})
         return True
 
-    def store_failure(self, submission_id: str) -> None:
-        """A job the service could not grade (not the shader's fault) gets a report saying so."""
+    def store_failure(self, submission_id: str, retry: bool = False) -> bool:
+        """A job the service could not grade (not the shader's fault) gets a report saying so;
+        with `retry` (and attempts left) it goes back to the queue instead: True then."""
         row = self.repository.get_submission(submission_id)
         if row is None or row.state == STATE_DONE:
-            return
+            return False
         config = self.config(images=False)
         diagnosis = Diagnosis(
             "internal_error",
@@ -135,7 +152,11 @@ class StoredGrading:
             "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
         )
         report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
+        if retry and row.attempts < SERVICE_ATTEMPTS:
+            self.repository.retry_later(submission_id, report.to_dict())
+            return True
         self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
+        return False
 
     def _write_images(self, submission_id: str, key: str, images: Mapping[str, bytes]) -> None:
         self.files.write(submission_id, key, {image_item(name): png for name, png in images.items()})

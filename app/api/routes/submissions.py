@@ -17,7 +17,7 @@ from app.api.schemas import GradescopeResults
 from app.core.errors import APIError, not_found, too_large
 from app.exports.gradescope import gradescope_results
 from app.exports.public import image_names, public_report
-from app.grading.store import config_key, current_config
+from app.grading.store import PREVIEW_LIMITS, config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
@@ -55,6 +55,8 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
     """A graded submission: the engine's report plus id, state and links; else the state."""
     if row.state == STATE_DONE and row.report:
         report = public_report(json.loads(row.report))
+        if report.get("status") == "internal_error":  # not a grade: neither passed nor failed
+            report = {**report, "passed": None, "score": None, "note": _NOT_GRADED}
         return {
             "id": row.id,
             "state": row.state,
@@ -63,7 +65,7 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
             "created_at": row.created_at.isoformat(),
             "links": links(request, row, report),
         }
-    return {
+    pending = {
         "id": row.id,
         "state": row.state,
         "status": row.state,
@@ -72,6 +74,22 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
         "created_at": row.created_at.isoformat(),
         "links": links(request, row, None),
     }
+    if row.status == "internal_error":  # the service failed on it once: it is retried
+        pending["note"] = _RETRYING
+    return pending
+
+
+_RETRYING = {
+    "en": "Not graded yet: the service failed on this submission (not your mistake) and will retry it.",
+    "ja": "まだ採点されていません: サービスがこの提出で失敗しました（あなたの誤りではありません）。"
+    "自動的にやり直します。",
+}
+_NOT_GRADED = {
+    "en": "Not graded: the service failed on this submission several times (not your mistake). "
+    "Tell your instructor.",
+    "ja": "未採点: サービスがこの提出で何度か失敗しました（あなたの誤りではありません）。"
+    "教員に知らせてください。",
+}
 
 
 async def _get(repository: Repository, submission_id: str) -> Submission:
@@ -325,6 +343,17 @@ async def preview(
             "The preview is not drawn yet; try again in a moment.",
             "プレビューはまだ描かれていません。少し待ってからもう一度試してください。",
             headers={"Retry-After": "5"},
+        )
+    why = await anyio.to_thread.run_sync(files.read, row.id, key, NO_PREVIEW)
+    if why in (b"timeout", b"driver_crash"):
+        limit = PREVIEW_LIMITS * settings.timeout_s
+        raise APIError(
+            404,
+            "no_preview",
+            f"No preview: drawing the animation took longer than {limit:g} s (the shader "
+            "is slow); the grade is not affected.",
+            f"プレビューはありません: アニメーションの描画に {limit:g} 秒以上かかりました"
+            "（シェーダが遅いため）。採点には影響しません。",
         )
     raise APIError(
         404,
