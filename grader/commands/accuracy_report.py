@@ -183,6 +183,30 @@ def write_report(
         "",
     ]
     lines += _table(results, lambda o: _pct(o.min_over_peak))
+    lines += _time_section(results, large)
+    lines += _study_sections(share_rows, radius_rows)
+    lines += ["", "## Plots", ""]
+    lines += [f"![{name}](accuracy/{name})" for name in plots]
+    lines += [
+        "",
+        "## Environments",
+        "",
+        "| label | spec |",
+        "|---|---|",
+    ]
+    lines += [f"| {r.label} | `{r.source}` |" for r in results]
+    lines.append("")
+    path = out / "accuracy.md"
+    path.write_text("\n".join(lines), encoding="utf-8")
+    return path
+
+
+def _time_section(
+    results: Sequence[EnvResult], large: tuple[int, int, float, float, float] | None
+) -> list[str]:
+    first = results[0]
+    h, w = first.shape
+    lines: list[str] = []
     lines += [
         "",
         "## Time",
@@ -213,6 +237,14 @@ def write_report(
             f"of float64 pixels) projects to order {lo} in {proj_s:.1f} s; the projection's "
             f"own allocations peak at {mib:.0f} MiB (rows are processed in chunks).",
         ]
+    return lines
+
+
+def _study_sections(
+    share_rows: Sequence[tuple[float, float, float, float]],
+    radius_rows: Sequence[tuple[float, float, float]],
+) -> list[str]:
+    lines: list[str] = []
     lines += [
         "",
         "## Order 2 against the sun's share of the power",
@@ -236,20 +268,7 @@ def write_report(
     ]
     for radius, max_peak, low in radius_rows:
         lines.append(f"| {radius:g} | {_pct(max_peak)} | {_pct(low)} |")
-    lines += ["", "## Plots", ""]
-    lines += [f"![{name}](accuracy/{name})" for name in plots]
-    lines += [
-        "",
-        "## Environments",
-        "",
-        "| label | spec |",
-        "|---|---|",
-    ]
-    lines += [f"| {r.label} | `{r.source}` |" for r in results]
-    lines.append("")
-    path = out / "accuracy.md"
-    path.write_text("\n".join(lines), encoding="utf-8")
-    return path
+    return lines
 
 
 def _order(r: EnvResult, order: int) -> OrderResult | None:

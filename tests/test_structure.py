@@ -1,0 +1,177 @@
+"""The layout holds: imports flow one way, the app and benchmarks use the engine's public
+face only, and no function or module grows past what a reader takes in at once.
+
+Imports are read with `ast`, lazy ones (inside functions) included: a circle broken only
+by a lazy import is still a circle.
+"""
+
+from __future__ import annotations
+
+import ast
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+import grader
+import grader.sh
+
+ROOT = Path(__file__).resolve().parent.parent
+MAX_FUNCTION_LINES = 80
+MAX_MODULE_LINES = 500
+
+
+def _modules(package: str) -> dict[str, Path]:
+    found = {}
+    for path in sorted((ROOT / package).rglob("*.py")):
+        if "migrations" in path.parts:
+            continue
+        parts = path.relative_to(ROOT).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        found[name] = path
+    return found
+
+
+def _imports(path: Path, module: str) -> Iterator[tuple[str, list[str], int]]:
+    """(imported module, names, line) of every import in a file, at any depth."""
+    is_package = path.name == "__init__.py"
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield alias.name, [], node.lineno
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = module.split(".") if is_package else module.split(".")[:-1]
+                anchor = anchor[: len(anchor) - node.level + 1]
+                base = ".".join([*anchor, base] if base else anchor)
+            yield base, [a.name for a in node.names], node.lineno
+
+
+def _graph(package: str) -> dict[str, set[str]]:
+    modules = _modules(package)
+    graph: dict[str, set[str]] = {name: set() for name in modules}
+    for name, path in modules.items():
+        for target, names, _line in _imports(path, name):
+            candidates = [f"{target}.{n}" for n in names] or [target]
+            for candidate in candidates:
+                while candidate and candidate not in modules:
+                    candidate = candidate.rpartition(".")[0]
+                # The package's face imports its rooms; nothing inside imports the face.
+                if candidate and candidate != name and candidate != package:
+                    graph[name].add(candidate)
+    return graph
+
+
+def _circles(graph: dict[str, set[str]]) -> list[list[str]]:
+    circles: list[list[str]] = []
+    state: dict[str, int] = {}
+
+    def visit(node: str, path: list[str]) -> None:
+        state[node] = 1
+        path.append(node)
+        for nxt in sorted(graph.get(node, ())):
+            if state.get(nxt) == 1:
+                circles.append([*path[path.index(nxt) :], nxt])
+            elif nxt not in state:
+                visit(nxt, path)
+        path.pop()
+        state[node] = 2
+
+    for node in sorted(graph):
+        if node not in state:
+            visit(node, [])
+    return circles
+
+
+def _rooms(graph: dict[str, set[str]], package: str) -> dict[str, set[str]]:
+    """The graph between rooms (grader.scenes, grader.engine, ...), the face left out."""
+
+    def room(module: str) -> str:
+        return ".".join(module.split(".")[:2])
+
+    rooms: dict[str, set[str]] = {}
+    for source, targets in graph.items():
+        if source == package:
+            continue
+        rooms.setdefault(room(source), set()).update(room(t) for t in targets if room(t) != room(source))
+    return rooms
+
+
+def test_the_structure_check_sees_a_circle() -> None:
+    assert _circles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c", "a"]]
+
+
+def test_no_import_circle_in_the_engine() -> None:
+    assert _circles(_graph("grader")) == []
+
+
+def test_no_import_circle_between_the_engines_rooms() -> None:
+    assert _circles(_rooms(_graph("grader"), "grader")) == []
+
+
+def test_nothing_inside_the_engine_imports_its_face() -> None:
+    offenders = [
+        f"{name}:{line}"
+        for name, path in _modules("grader").items()
+        if name != "grader"
+        for target, _names, line in _imports(path, name)
+        if target == "grader"
+    ]
+    assert offenders == []
+
+
+def test_no_import_circle_in_the_app() -> None:
+    assert _circles(_graph("app")) == []
+
+
+def _engine_imports(package: str) -> list[str]:
+    """`module:line name` for every engine name the package takes from beyond the face."""
+    public = {"grader": set(grader.__all__), "grader.sh": set(grader.sh.__all__)}
+    found = []
+    for path in sorted((ROOT / package).rglob("*.py")):
+        for target, names, line in _imports(path, package):
+            if not (target == "grader" or target.startswith("grader.")):
+                continue
+            where = f"{path.relative_to(ROOT)}:{line}"
+            if target not in public:
+                found.append(f"{where} {target}")
+            else:
+                found += [f"{where} {target}.{n}" for n in names if n not in public[target]]
+    return found
+
+
+def test_the_app_uses_only_the_engines_public_names() -> None:
+    assert _engine_imports("app") == []
+
+
+def test_the_benchmarks_use_only_the_engines_public_names() -> None:
+    assert _engine_imports("benchmarks") == []
+
+
+def _too_long(package: str) -> list[str]:
+    found = []
+    for name, path in _modules(package).items():
+        text = path.read_text(encoding="utf-8")
+        lines = len(text.splitlines())
+        if lines > MAX_MODULE_LINES:
+            found.append(f"{name}: {lines} lines")
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                length = (node.end_lineno or node.lineno) - node.lineno + 1
+                if length > MAX_FUNCTION_LINES:
+                    found.append(f"{name}.{node.name}: {length} lines")
+    return found
+
+
+def test_no_function_or_module_of_the_engine_is_too_long() -> None:
+    assert _too_long("grader") == []
+
+
+def test_no_function_or_module_of_the_app_is_too_long() -> None:
+    assert _too_long("app") == []
+
+
+@pytest.mark.parametrize("package", ["grader", "app"])
+def test_the_sizes_check_reads_every_module(package: str) -> None:
+    assert len(_modules(package)) > 10 and all(p.suffix == ".py" for p in _modules(package).values())
