@@ -14,7 +14,6 @@ import argparse
 import platform
 import statistics
 import time
-from collections import Counter
 from dataclasses import replace
 from typing import Any
 
@@ -63,10 +62,8 @@ def bench_effects(points: int, runs: int) -> None:
     print(f"effects, per {points / 1e6:g} million points (median of {runs}):")
     for label, params in _EFFECTS:
         effect = Effect.model_validate(params)
-        evaluate(scene, effect, PixelInputs(frame, normals, positions, Counter()))  # map cache warm
-        ms = _median_ms(
-            lambda e=effect: evaluate(scene, e, PixelInputs(frame, normals, positions, Counter())), runs
-        )
+        evaluate(scene, effect, PixelInputs(frame, normals, positions))  # map cache warm
+        ms = _median_ms(lambda e=effect: evaluate(scene, e, PixelInputs(frame, normals, positions)), runs)
         print(f"  {label:<40} {ms * 1e6 / points:8.1f} ms")
 
 

@@ -11,7 +11,6 @@ pixel of every graded frame; then the smallest error of each plausible mistake.
 from __future__ import annotations
 
 import argparse
-from collections import Counter
 from dataclasses import replace
 
 import numpy as np
@@ -55,7 +54,7 @@ def errors(engine: Engine, scene: Scene, source: str, config: GradeConfig) -> np
     images = renderer.draw_frames(compiled.program, arrays, frames)
     out = []
     for frame, tile, image in zip(frames, renderer.gbuffer(frames), images, strict=True):
-        reference = reference_colours(scene, PixelInputs(frame, tile.normals, tile.positions, Counter()))
+        reference = reference_colours(scene, PixelInputs(frame, tile.normals, tile.positions))
         out.append(np.abs(image[tile.mask] - reference).max(axis=1))
     arrays.release()
     compiled.program.release()

@@ -25,7 +25,7 @@ from grader.errors import (
 from grader.gpu.context import create_gl_context, gl_info
 from grader.gpu.gbuffer import PixelRenderer
 from grader.isolation.pool import PoolConfig, WorkerPool, failure_report
-from grader.output.images import HEAT_RANGE, heat_colours
+from grader.output.images import HEAT_RANGE, encode_png, heat_colours
 from grader.pipelines.sets import coefficient_sets
 from grader.reference.catalog import load_scene
 from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
@@ -84,6 +84,7 @@ __all__ = [
     "compile_shader",
     "create_gl_context",
     "decode_shader",
+    "encode_png",
     "evaluate",
     "failure_report",
     "gl_info",

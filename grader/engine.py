@@ -22,6 +22,7 @@ from grader.errors import RejectedSource, UniformError
 from grader.gpu.context import create_gl_context, gl_info
 from grader.gpu.gbuffer import PixelRenderer
 from grader.gpu.renderer import ProgramArrays, SceneRenderer
+from grader.meter import metering
 from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
 from grader.pipelines.loop_limit import LoopCheck
@@ -77,9 +78,7 @@ class Engine:
         key = (*mesh_key, config.image_size)
         if key not in self._renderers:
             kind = PixelRenderer if scene.grading == "per_pixel" else SceneRenderer
-            self._renderers[key] = kind(
-                self.ctx, scene, self._meshes[mesh_key], config.image_size, self.touched
-            )
+            self._renderers[key] = kind(self.ctx, scene, self._meshes[mesh_key], config.image_size)
         return self._renderers[key]
 
     def close(self) -> None:
@@ -115,7 +114,7 @@ class Engine:
         try:
             # Current for this call: another engine or context in this process may have
             # been made current since (tests, benchmarks); the previous one is restored.
-            with self.ctx:
+            with self.ctx, metering(self.touched):
                 outcome = self._grade(data, report, config, timer)
         except Exception as exc:
             report.status = "internal_error"
@@ -129,7 +128,7 @@ class Engine:
         reference's, or None when the shader does not compile or link.  Only the course
         sets are shown, never hidden ones."""
         self.touched.clear()
-        with self.ctx:
+        with self.ctx, metering(self.touched):
             return self._preview(data, config, fps)
 
     def _preview(self, data: bytes, config: GradeConfig, fps: float) -> tuple[bytes, str] | None:
@@ -173,7 +172,10 @@ class Engine:
         """The last staged grade's frame pictures (PNG by name), from the values its
         capture kept; {} when it kept none (it did not compile, or drew them already)."""
         draw, self._pending = self._pending, None
-        return draw() if draw is not None else {}
+        if draw is None:
+            return {}
+        with self.ctx, metering(self.touched):
+            return draw()
 
     def _animation(
         self,
@@ -255,7 +257,7 @@ class Engine:
                 LoopCheck(source.compiler_text(), find_loops(source.text)) if compiled.loop_sentinel else None
             )
             run = GradeRun(
-                program, arrays, renderer, scene, sets, report, config, timer, self.touched, source.text,
+                program, arrays, renderer, scene, sets, report, config, timer, source.text,
                 loops, defer_pictures=self._staged,
             )  # fmt: skip
             outcome = self._pipelines[scene.grading].run(run)

@@ -8,7 +8,6 @@ shader.
 
 from __future__ import annotations
 
-from collections import Counter
 from dataclasses import replace
 
 import moderngl
@@ -77,7 +76,6 @@ def vertex_evidence(
     inputs: list[VertexInputs],
     results: list[FrameResult],
     config: GradeConfig,
-    touched: Counter[str],
 ) -> Evidence:
     """The graded frames' outputs and, where probed, the probes' on `vertices`."""
     kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
@@ -88,7 +86,7 @@ def vertex_evidence(
     measured = None
     pasted: dict[str, Array] = {}
     if probes and vertices is not None and captured.probe_outputs is not None:
-        measured = _probes(scene, vertices, probes, captured, inputs[0], failing, touched)
+        measured = _probes(scene, vertices, probes, captured, inputs[0], failing)
         if failing:
             pasted = {
                 s.name: kdiff * slide_irradiance(measured.normals, s.coefficients)
@@ -115,7 +113,6 @@ def _probes(
     captured: Captured,
     first: VertexInputs,
     failing: bool,
-    touched: Counter[str],
 ) -> Probes:
     """The probe outputs, and for a failing shader what the fits compare them with."""
     assert captured.probe_outputs is not None
@@ -125,7 +122,7 @@ def _probes(
     candidates: list[Candidate] = []
     lambert = None
     if failing:
-        at_probe = VertexInputs(first.mesh, frame, touched)
+        at_probe = VertexInputs(first.mesh, frame)
         normals = at_probe.eye_normals[vertices]
         candidates = known_vectors(
             at_probe.model_normals[vertices], at_probe.eye_positions[vertices], frame.model_view,

@@ -9,7 +9,6 @@ the shader.
 
 from __future__ import annotations
 
-from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
@@ -98,14 +97,13 @@ class SceneRenderer:
         scene: Scene,
         mesh: Mesh,
         size: tuple[int, int],
-        touched: Counter[str] | None = None,
     ):
         self.ctx, self.scene, self.mesh, self.size = ctx, scene, mesh, size
         self.positions = ctx.buffer(mesh.positions.astype("f4").tobytes())
         self.normals = ctx.buffer(mesh.normals.astype("f4").tobytes())
         self.indices = ctx.buffer(mesh.triangles.astype("u4").tobytes())
         # Maps are made the first time a sampler asks for one, and counted.
-        self.textures = SceneTextures(ctx, scene, touched if touched is not None else Counter())
+        self.textures = SceneTextures(ctx, scene)
         self._slots: list[_ReferenceSlot] = []
         self._atlas_fbo: moderngl.Framebuffer | None = None
 

@@ -10,12 +10,11 @@ only difference left is the texture's discretisation (measured in docs/scenes.md
 
 from __future__ import annotations
 
-from collections import Counter
-
 import moderngl
 import numpy as np
 
 from grader.errors import SceneError
+from grader.meter import count
 from grader.scenes.environment import procedural_environment
 from grader.scenes.model import Scene
 
@@ -30,8 +29,8 @@ class SceneTextures:
     """The textures of one scene on one context; `dark` roles bind an all-black map
     instead (the diagnosis's probe for a shader that ignores the map)."""
 
-    def __init__(self, ctx: moderngl.Context, scene: Scene, touched: Counter[str]) -> None:
-        self.ctx, self.scene, self.touched = ctx, scene, touched
+    def __init__(self, ctx: moderngl.Context, scene: Scene) -> None:
+        self.ctx, self.scene = ctx, scene
         self._made: dict[str, Texture] = {}
         self._black: Texture | None = None
         self.dark: set[str] = set()
@@ -39,19 +38,19 @@ class SceneTextures:
     def bind(self, role: str, unit: int) -> None:
         texture = self._black_texture() if role in self.dark else self._texture(role)
         texture.use(unit)
-        self.touched[f"texture_binds:{role}"] += 1
+        count(f"texture_binds:{role}")
 
     def _texture(self, role: str) -> Texture:
         if role not in self._made:
             self._made[role] = self._make(self._texels(role))
-            self.touched[f"texture_uploads:{role}"] += 1
+            count(f"texture_uploads:{role}")
         return self._made[role]
 
     def _texels(self, role: str) -> np.ndarray:
         spec = self.scene.environment
         if spec is None or role not in TEXTURE_ROLES:
             raise SceneError(f"scene {self.scene.name}: no texture for the uniform role {role!r}")
-        self.touched["map_load"] += 1
+        count("map_load")
         return procedural_environment(spec).texels(TEXTURE_ROLES[role])
 
     def _black_texture(self) -> Texture:

@@ -43,8 +43,12 @@ def _png_chunk(kind: bytes, data: bytes) -> bytes:
 def encode_png(pixels: NDArray[np.uint8]) -> bytes:
     """An 8-bit RGB PNG, every row with the 'Sub' filter and fast deflate.
 
-    A grade writes 30 images; this is twice as fast as Pillow's adaptive filtering
-    on renders (mostly flat background and smooth shading) at the same size.
+    Kept hand-written against Pillow for a measured reason: a grade writes 30 pictures,
+    and `python benchmarks/bench_png.py` (interleaved A/B, 2 cores shared with other
+    work, load average about 20) encodes one grade's in 496 ms this way, 790 ms with
+    Pillow at compress_level=1 (and 3 % larger files), 2093 ms at Pillow's default;
+    Pillow chooses its row filters adaptively, which costs more than it saves on renders
+    (flat background, smooth shading).  Pillow still decodes these files in the tests.
     """
     height, width, channels = pixels.shape
     sub = pixels.astype(np.int16)

@@ -10,7 +10,7 @@ the pass rule and the score, and how a frame's three pictures are made.
 from __future__ import annotations
 
 import time
-from collections import Counter, OrderedDict
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Generic, Protocol, TypeVar
@@ -21,6 +21,7 @@ from numpy.typing import NDArray
 
 from grader.config import GradeConfig
 from grader.gpu.renderer import ProgramArrays, SceneRenderer
+from grader.meter import count
 from grader.output.images import channel_max, difference_map, encode_png, to_display
 from grader.pipelines.loop_limit import LoopCheck
 from grader.pipelines.scoring import rubric_parts, submission_passed
@@ -60,7 +61,6 @@ class GradeRun:
     report: GradeReport
     config: GradeConfig
     timer: Callable[[str], None]
-    touched: Counter[str]
     source_text: str = ""  # the student's decoded file: the diagnosis points at its lines
     loop_check: LoopCheck | None = None  # the program carries the loop sentinel
     # Staged (verdict first): the pipeline leaves its pictures to `pending`, which the
@@ -100,7 +100,7 @@ class ReferenceCache(Generic[T]):
         found = self._entries.get(key)
         if found is not None:
             self._entries.move_to_end(key)
-            run.touched["reference:cached"] += 1
+            count("reference:cached")
         return found
 
     def put(self, run: GradeRun, entry: T) -> None:

@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 from grader.config import DEFAULT_TOLERANCE, GradeConfig
 from grader.diagnosis.per_pixel import PixelEvidence, diagnose_pixels
 from grader.gpu.gbuffer import GBufferTile, PixelRenderer
+from grader.meter import count
 from grader.pipelines.base import (
     GradeRun,
     Image,
@@ -108,7 +109,7 @@ class PixelPipeline:
         pictures: dict[str, bytes] = {}
         if config.images:
             pictures = _pictures(run, frames, images, expected, tolerance)
-            run.touched["images:frames"] += len(frames)
+            count("images:frames", len(frames))
             run.timer("images")
         return outcome(run, pictures)
 
@@ -125,16 +126,16 @@ class PixelPipeline:
             drawn.append(frames[0])
         dark = frozenset({probes["dark_maps"]}) if "dark_maps" in probes else frozenset()
         images = run.renderer.draw_frames(run.program, run.arrays, drawn, dark=dark)
-        run.touched["capture:pixel_frames"] += len(drawn)
+        count("capture:pixel_frames", len(drawn))
         run.timer("capture")
         return images
 
     def _reference(self, run: GradeRun, frames: list[Frame]) -> PixelExpected:
         assert isinstance(run.renderer, PixelRenderer)
         gbuffer = run.renderer.gbuffer(frames)
-        run.touched["gbuffer:frames"] += len(frames)
+        count("gbuffer:frames", len(frames))
         reference = [
-            reference_colours(run.scene, PixelInputs(f, g.normals, g.positions, run.touched))
+            reference_colours(run.scene, PixelInputs(f, g.normals, g.positions))
             for f, g in zip(frames, gbuffer, strict=True)
         ]
         made = PixelExpected(frames, gbuffer, reference)

@@ -17,6 +17,7 @@ from grader.diagnosis.evidence import probe_frames, vertex_evidence
 from grader.diagnosis.per_vertex import diagnose
 from grader.diagnosis.pointers import Pointers
 from grader.gpu.renderer import Captured
+from grader.meter import count
 from grader.pipelines.base import (
     GradeRun,
     Image,
@@ -73,8 +74,8 @@ class VertexPipeline:
         run.timer("reference")
         extra = 1 if run.loop_check else 0  # the loop sentinel's output (grader.source.loops)
         captured = run.renderer.capture(run.program, frames, run.arrays, probes, extra)
-        run.touched["capture:vertex_frames"] += len(frames)
-        run.touched["capture:probe_frames"] += len(probes)
+        count("capture:vertex_frames", len(frames))
+        count("capture:probe_frames", len(probes))
         run.timer("capture")
         results = score_frames(
             frames, captured.outputs, captured.positions, expected.colours, expected.clip, config
@@ -84,7 +85,7 @@ class VertexPipeline:
         if config.diagnose:
             evidence = vertex_evidence(
                 scene, run.sets, run.renderer.probe_indices if probes else None, probes, captured,
-                expected.colours, expected.inputs, results, config, run.touched,
+                expected.colours, expected.inputs, results, config,
             )  # fmt: skip
             evidence.pointers = Pointers(run.source_text, output=scene.output)
             run.report.diagnoses += diagnose(evidence)
@@ -101,7 +102,7 @@ class VertexPipeline:
             return GradeOutcome(run.report, {})
         if config.images:
             pictures = self._pictures(run, expected, captured)
-            run.touched["images:frames"] += len(frames)
+            count("images:frames", len(frames))
             run.timer("images")
         if run.loop_check:
             fail_cut_loops(run.renderer, scene, run.loop_check, captured.extra, frames, run.report)
@@ -119,7 +120,7 @@ class VertexPipeline:
             return cached
         config = run.config
         frames = graded_frames(run.scene, run.sets, config.extra_angles, config.image_size)
-        inputs = [VertexInputs(run.renderer.mesh, f, run.touched) for f in frames]
+        inputs = [VertexInputs(run.renderer.mesh, f) for f in frames]
         made = ExpectedFrames(
             frames=frames,
             inputs=inputs,

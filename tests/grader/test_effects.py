@@ -6,11 +6,10 @@ and positions, so every expected value is written down by hand.
 
 from __future__ import annotations
 
-from collections import Counter
-
 import numpy as np
 import pytest
 
+from grader.meter import metering
 from grader.reference.catalog import load_scene
 from grader.reference.effects import EFFECTS, PixelInputs, evaluate, needs, reference_colours
 from grader.scenes.coefficients import load_coefficient_sets
@@ -49,7 +48,7 @@ def scene_with(*effects: dict[str, object], environment: Environment | None = No
 def inputs(normals: list[list[float]], positions: list[list[float]] | None = None) -> PixelInputs:
     n = np.asarray(normals, dtype=np.float64)
     p = np.asarray(positions or [[0.0, 0.0, -2.0, 1.0]] * len(n), dtype=np.float64)
-    return PixelInputs(FRAME, n, p, Counter())
+    return PixelInputs(FRAME, n, p)
 
 
 def test_ambient_is_c_amb_times_l_a_everywhere() -> None:
@@ -91,7 +90,7 @@ def test_sh_irradiance_of_a_constant_environment_is_pi_l() -> None:
     frame = make_frame(SCENE, SETS, 0, 0.0, sh_override=np.vstack([coefficients, np.zeros((1, 3))]))
     scene = scene_with({"kind": "sh_irradiance", "albedo": "kdiff"})
     normals = unit_normals(np.random.default_rng(3).normal(size=(50, 3)))
-    got = reference_colours(scene, PixelInputs(frame, normals, np.tile([0, 0, -2.0, 1], (50, 1)), Counter()))
+    got = reference_colours(scene, PixelInputs(frame, normals, np.tile([0, 0, -2.0, 1], (50, 1))))
     assert np.allclose(got, 0.8 * np.pi * radiance, atol=1e-5)  # k4 is rounded to 6 digits
 
 
@@ -160,8 +159,9 @@ def test_each_effect_reads_only_the_inputs_it_declares(kind: str) -> None:
     effect = Effect.model_validate(params)
     scene = scene_with(params, environment=sky())
     point = inputs([[0.0, 0.3, 1.0], [0.2, -0.5, 0.7]])
-    evaluate(scene, effect, point)
-    read = {k for k in point.touched if not k.startswith("effect:")}
+    with metering() as counted:
+        evaluate(scene, effect, point)
+    read = {k for k in counted if not k.startswith("effect:")}
     # Map accesses are counted as loads and samples of the one "environment" input.
     maps = {"map_load", "map_samples", "irradiance_map_samples"}
     declared = needs(effect)

@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from grader.errors import SceneError
+from grader.meter import count
 from grader.reference.effects.inputs import ShadingInputs
 from grader.scenes.model import Effect, Environment, Scene, Vec3
 
@@ -73,7 +74,7 @@ def needs(effect: Effect) -> frozenset[str]:
 
 
 def evaluate(scene: Scene, effect: Effect, inputs: ShadingInputs) -> Array:
-    inputs.touched[f"effect:{effect.kind}"] += 1
+    count(f"effect:{effect.kind}")
     return part_of(effect).compute(scene, parameters(effect), inputs)
 
 

@@ -1,19 +1,19 @@
 """What effects read: per-point shading inputs, each computed on first use and counted.
 
 A "point" is a vertex (per-vertex grading) or a covered pixel (per-pixel grading).
-Every quantity is a cached property that adds to `touched` when it is computed, and
+Every quantity is a cached property that is counted (`grader.meter`) when computed, and
 maps are requested and sampled through methods that count too, so a test can prove
 that a scene never paid for an input none of its effects asked for.
 """
 
 from __future__ import annotations
 
-from collections import Counter
 from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
 
+from grader.meter import count
 from grader.scenes.environment import ProceduralEnvironment, procedural_environment
 from grader.scenes.frames import Frame
 from grader.scenes.mesh import Mesh
@@ -30,9 +30,8 @@ class ShadingInputs:
     them (view and reflection vectors) and every map access is defined once, here.
     """
 
-    def __init__(self, frame: Frame, touched: Counter[str] | None = None) -> None:
+    def __init__(self, frame: Frame) -> None:
         self.frame = frame
-        self.touched: Counter[str] = touched if touched is not None else Counter()
 
     @property
     def count(self) -> int:
@@ -46,55 +45,55 @@ class ShadingInputs:
 
     @cached_property
     def eye_normals(self) -> Array:
-        self.touched["eye_normals"] += 1
+        count("eye_normals")
         return unit_normals(self._normals())
 
     @cached_property
     def eye_positions(self) -> Array:
         """(n, 4) homogeneous eye-space positions."""
-        self.touched["eye_positions"] += 1
+        count("eye_positions")
         return self._positions()
 
     @cached_property
     def view_vectors(self) -> Array:
         """Unit vectors from the point towards the eye, which sits at the eye-space origin."""
-        self.touched["view_vectors"] += 1
+        count("view_vectors")
         p = self.eye_positions
         return unit_normals(-p[:, :3] / p[:, 3:4])
 
     @cached_property
     def reflection_vectors(self) -> Array:
         """r = 2 (n·v) n − v: the direction a mirror sends the view vector to."""
-        self.touched["reflection_vectors"] += 1
+        count("reflection_vectors")
         n, v = self.eye_normals, self.view_vectors
         return 2.0 * np.einsum("ij,ij->i", n, v)[:, None] * n - v
 
     @cached_property
     def sh_coefficients(self) -> Array:
-        self.touched["sh_coefficients"] += 1
+        count("sh_coefficients")
         return self.frame.coefficients
 
     def environment(self, spec: Environment) -> ProceduralEnvironment:
         """The scene's environment, made (or fetched from the cache) on first request."""
-        self.touched["map_load"] += 1
+        count("map_load")
         return procedural_environment(spec)
 
     def radiance(self, spec: Environment, directions: Array) -> Array:
         """The environment's radiance in each direction (the reflection map's content)."""
-        self.touched["map_samples"] += len(directions)
+        count("map_samples", len(directions))
         return self.environment(spec).radiance(directions)
 
     def irradiance(self, spec: Environment, normals: Array) -> Array:
         """The environment's irradiance map at each normal."""
-        self.touched["irradiance_map_samples"] += len(normals)
+        count("irradiance_map_samples", len(normals))
         return self.environment(spec).irradiance(normals)
 
 
 class VertexInputs(ShadingInputs):
     """The mesh's vertices under one frame's matrices."""
 
-    def __init__(self, mesh: Mesh, frame: Frame, touched: Counter[str] | None = None) -> None:
-        super().__init__(frame, touched)
+    def __init__(self, mesh: Mesh, frame: Frame) -> None:
+        super().__init__(frame)
         self.mesh = mesh
 
     @property
@@ -112,12 +111,12 @@ class VertexInputs(ShadingInputs):
 
     @cached_property
     def model_normals(self) -> Array:
-        self.touched["model_normals"] += 1
+        count("model_normals")
         return unit_normals(self.mesh.normals.astype(np.float64))
 
     @cached_property
     def clip_positions(self) -> Array:
-        self.touched["clip_positions"] += 1
+        count("clip_positions")
         return self._homogeneous() @ self.frame.mvp.T
 
 
@@ -126,10 +125,8 @@ class PixelInputs(ShadingInputs):
     shader left them: the interpolated eye-space normal (n, 3), not unit, and the
     eye-space position (n, 4) of each."""
 
-    def __init__(
-        self, frame: Frame, normals: Array, positions: Array, touched: Counter[str] | None = None
-    ) -> None:
-        super().__init__(frame, touched)
+    def __init__(self, frame: Frame, normals: Array, positions: Array) -> None:
+        super().__init__(frame)
         self.normals, self.positions = normals, positions
 
     @property
