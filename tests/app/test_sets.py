@@ -125,7 +125,8 @@ def test_bad_probe_uploads_get_clear_4xx_errors(make_client: Callable[..., TestC
     lit = b"PF\n8 8\n-1.0\n" + np.ones((8, 8, 3), "<f4").tobytes()  # square, lit corners: ambiguous
     ambiguous = client.post("/api/sets", files={"file": ("lit.pfm", lit)}, headers=AUTH)
     assert ambiguous.status_code == 400 and "angular" in ambiguous.json()["error"]["message"]
-    named = client.post(
-        "/api/sets", files={"file": ("lit.pfm", lit)}, data={"layout": "angular"}, headers=AUTH
+    named = client.post(  # a browser on Windows may send the whole path: the set is named "lit"
+        "/api/sets", files={"file": ("C:\\probes\\lit.pfm", lit)}, data={"layout": "angular"}, headers=AUTH
     )
     assert named.status_code == 201 and named.json()["probe"]["layout"] == "angular"
+    assert named.json()["added"] == ["lit"]

@@ -178,10 +178,15 @@ _FILE_HELP = "a light probe (.hdr, .exr, .pfm), or the JSON of 'python -m grader
 _LAYOUT_FORM_HELP = f"a probe's layout when its shape does not tell: {LAYOUT_HELP}"
 
 
+def _base_name(filename: str | None) -> PurePosixPath:
+    """The file's own name, whichever separator the client's system used."""
+    return PurePosixPath((filename or "").replace("\\", "/").rsplit("/", 1)[-1])
+
+
 def _map_suffix_of(file: UploadFile, head: bytes) -> str | None:
     """.hdr/.exr/.pfm when the first bytes (or, failing them, the name) say it is a probe."""
     sniffed = map_suffix(head)
-    named = PurePosixPath(file.filename or "").suffix.lower()
+    named = _base_name(file.filename).suffix.lower()
     return sniffed or (named if named in MAP_SUFFIXES else None)
 
 
@@ -210,7 +215,7 @@ async def add_sets(
     suffix = _map_suffix_of(file, head)
     if suffix is not None:
         probe = await _project_upload(settings, file, suffix, layout, order)
-        set_name = _checked_name(name or PurePosixPath(file.filename or "probe").stem or "probe")
+        set_name = _checked_name(name or _base_name(file.filename).stem or "probe")
         sets = [(set_name, probe.coefficients[:9])]
         described = {"layout": probe.layout, "width": probe.width, "height": probe.height, "order": order}
     else:
