@@ -33,11 +33,13 @@ import resource
 import signal
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 from grader.config import GradeConfig
 from grader.errors import WorkerError
+from grader.isolation.faults import STARTED, crash_diagnosis, stage_code, timeout_diagnosis
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 
 _READY_TIMEOUT_S = 60.0
@@ -76,7 +78,7 @@ def _let_the_fork_server_go() -> None:
         server._forkserver_alive_fd = None  # type: ignore[union-attr]
 
 
-def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) -> None:
+def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig, stage: Any) -> None:
     """The worker loop: one Engine (one GL context) for every job it is sent."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when workers stop
     os.setpgid(0, 0)  # a group of its own: closing the pool kills it with its children
@@ -95,25 +97,42 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig) 
     except Exception as exc:
         conn.send(("failed", f"{type(exc).__name__}: {exc}"))
         return
+
+    def tell(ended: str) -> None:
+        stage.value = stage_code(ended)
+
+    engine.stage_listener = tell
     try:
         conn.send(("ready", {**engine.info, "pid": os.getpid()}))
         while True:
             job = conn.recv()
             if job is None:
                 return
+            stage.value = STARTED
             kind, data, filename, config = job
             if kind == "grade":
                 conn.send(("done", engine.grade(data, filename, config)))
+            elif kind == "grade_staged":  # the report first, then its pictures
+                conn.send(("done", engine.grade_staged(data, filename, config)))
+                conn.send(("images", engine.draw_pending()))
             else:
                 conn.send(("done", engine.preview(data, config)))
     except (EOFError, OSError):
         return  # the pool closed or gave up on this worker
+    finally:
+        engine.close()
+
+
+# After a job's first answer, while the worker is still held: reads what else it sends
+# and says whether the worker may take the next job.
+_Then = Callable[[Any, multiprocessing.connection.Connection, GradeConfig], bool]
 
 
 class _Worker:
     def __init__(self, mp: Any, pool: PoolConfig) -> None:
         self.conn, child = mp.Pipe()
-        self.process = mp.Process(target=_worker_main, args=(child, pool), daemon=True)
+        self.stage = mp.Value("i", STARTED, lock=False)  # grader.isolation.faults' stages
+        self.process = mp.Process(target=_worker_main, args=(child, pool, self.stage), daemon=True)
         self.process.start()
         child.close()
         self.info: dict[str, Any] = {}
@@ -154,29 +173,10 @@ def failure_report(
     return report
 
 
-def _timeout_diagnosis(limit: float) -> Diagnosis:
-    return Diagnosis(
-        "timeout", "error",
-        f"Grading stopped after {limit:g} seconds: the shader runs too long. Look for a loop "
-        "that never ends or runs far more often than needed; the expected shader needs no loop.",
-        f"{limit:g} 秒で採点を打ち切りました。シェーダの実行に時間がかかりすぎます。"
-        "終わらないループや必要以上に回るループがないか確認してください。"
-        "正解のシェーダにループは要りません。",
-        detail={"limit_s": limit},
-    )  # fmt: skip
-
-
-def _crash_diagnosis(exitcodes: list[int | None]) -> Diagnosis:
-    return Diagnosis(
-        "driver_crash", "error",
-        "The graphics driver crashed (or ran out of memory) while running this shader, twice, "
-        "on two fresh workers. Look for what a driver cannot run: recursion, very large "
-        "arrays or loops indexing past an array's end. The expected shader needs none of them.",
-        "このシェーダの実行中にグラフィックスドライバが 2 回（別々のワーカーで）停止しました"
-        "（クラッシュまたはメモリ不足）。ドライバが実行できないもの（再帰、非常に大きな配列、"
-        "配列の範囲外を読むループ）がないか確認してください。正解のシェーダにはどれも要りません。",
-        detail={"exitcodes": exitcodes},
-    )  # fmt: skip
+@dataclass(frozen=True)
+class PreviewOutcome:
+    animation: tuple[bytes, str] | None  # (WebP bytes, media type)
+    reason: str  # "" | "compile_error" (or link/rejected) | "timeout" | "driver_crash"
 
 
 class _WorkerDied(Exception):
@@ -202,7 +202,6 @@ class WorkerPool:
         self.deaths = 0  # workers that died mid-job (each such job is retried once)
         self.completed = 0
         self.busy = 0
-        self.replacement_errors: list[str] = []
         self._starting: list[threading.Thread] = []
         self._live: set[_Worker] = set()
         workers = [_Worker(self._mp, self.config) for _ in range(self.config.workers)]
@@ -251,9 +250,8 @@ class WorkerPool:
                 fresh = _Worker(self._mp, self.config)
                 try:
                     fresh.wait_ready()
-                except WorkerError as exc:
-                    self.replacement_errors.append(str(exc))
-                    continue
+                except WorkerError:
+                    continue  # wait_ready killed it; the next attempt starts afresh
                 with self._lock:
                     self._live.add(fresh)
                 self._idle.put(fresh)
@@ -264,21 +262,21 @@ class WorkerPool:
         thread.start()
 
     def _run(
-        self, kind: str, data: bytes, filename: str, config: GradeConfig
+        self, kind: str, data: bytes, filename: str, config: GradeConfig, then: _Then | None = None
     ) -> tuple[Any, Diagnosis | None, str]:
         """Run a job; a worker death is retried once, and a second is the shader's doing."""
         exitcodes: list[int | None] = []
         while True:
             try:
-                return self._run_once(kind, data, filename, config)
+                return self._run_once(kind, data, filename, config, then)
             except _WorkerDied as died:
                 exitcodes.append(died.exitcode)
                 self.deaths += 1
                 if len(exitcodes) >= 2:
-                    return None, _crash_diagnosis(exitcodes), "driver_crash"
+                    return None, crash_diagnosis(exitcodes), "driver_crash"
 
     def _run_once(
-        self, kind: str, data: bytes, filename: str, config: GradeConfig
+        self, kind: str, data: bytes, filename: str, config: GradeConfig, then: _Then | None = None
     ) -> tuple[Any, Diagnosis | None, str]:
         if self._closed:
             raise WorkerError("the worker pool is closed")
@@ -288,7 +286,7 @@ class WorkerPool:
             raise WorkerError("the worker pool is closed")
         if not worker.process.is_alive():  # died while idle: not this job's doing
             self._replace(worker)
-            return self._run_once(kind, data, filename, config)
+            return self._run_once(kind, data, filename, config, then)
         with self._lock:
             self.busy += 1
         healthy = True
@@ -298,9 +296,16 @@ class WorkerPool:
                 if worker.conn.poll(config.timeout_s):
                     _done, result = worker.conn.recv()
                     worker.jobs += 1
+                    if then is not None:  # more answers follow on the same worker
+                        healthy = then(result, worker.conn, config)
                     return result, None, ""
                 healthy = False
-                return None, _timeout_diagnosis(config.timeout_s), "timeout"
+                stage = worker.stage.value
+                return (
+                    None,
+                    timeout_diagnosis(config.timeout_s, stage, data, config.max_source_bytes),
+                    "timeout",
+                )
             except (EOFError, OSError) as exc:
                 healthy = False
                 worker.process.join(timeout=5)
@@ -330,10 +335,53 @@ class WorkerPool:
         report.timings_ms["total"] = (time.perf_counter() - started) * 1000.0
         return GradeOutcome(report)
 
+    def grade_staged(
+        self, data: bytes, filename: str, config: GradeConfig, on_report: Callable[[GradeOutcome], None]
+    ) -> dict[str, bytes] | None:
+        """Grade verdict first: `on_report` gets the report as soon as it is known (from
+        this thread), then the same worker draws the frames' pictures from the values its
+        capture kept, and they are returned: PNGs by name, {} when the grade has none,
+        None when drawing failed (the report stands; they can be drawn on request).
+        Never raises for anything the shader does; an exception of `on_report` is
+        raised once the worker is back."""
+        started = time.perf_counter()
+        drawn: list[dict[str, bytes] | None] = [None]
+        errors: list[Exception] = []
+
+        def then(outcome: Any, conn: multiprocessing.connection.Connection, limit: GradeConfig) -> bool:
+            try:
+                on_report(outcome)
+            except Exception as exc:
+                errors.append(exc)
+            try:  # a death or overrun while drawing is no grade's: the report stands
+                if not conn.poll(limit.timeout_s):
+                    return False
+                drawn[0] = conn.recv()[1]
+                return True
+            except (EOFError, OSError):
+                return False
+
+        _result, diagnosis, status = self._run("grade_staged", data, filename, config, then)
+        if errors:
+            raise errors[0]
+        if diagnosis is not None:  # no report came: the same words as `grade`
+            graded = "graded" if status == "driver_crash" else status
+            report = failure_report(data, filename, config, graded, diagnosis)
+            report.timings_ms["total"] = (time.perf_counter() - started) * 1000.0
+            on_report(GradeOutcome(report))
+        return drawn[0]
+
     def preview(self, data: bytes, config: GradeConfig) -> tuple[bytes, str] | None:
         """The animated preview, or None when the shader does not compile or times out."""
-        result, diagnosis, _status = self._run("preview", data, "preview", config)
-        return result if diagnosis is None else None
+        return self.preview_outcome(data, config).animation
+
+    def preview_outcome(self, data: bytes, config: GradeConfig) -> PreviewOutcome:
+        """The animated preview, or why there is none: a slow shader is not one that
+        does not compile."""
+        result, diagnosis, status = self._run("preview", data, "preview", config)
+        if diagnosis is not None:
+            return PreviewOutcome(None, status)
+        return PreviewOutcome(result, "" if result is not None else "compile_error")
 
     def close(self) -> None:
         """Stop every worker, busy ones included, by process group; callers waiting for a

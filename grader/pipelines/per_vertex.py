@@ -60,6 +60,9 @@ class VertexPipeline:
     def forget(self) -> None:
         self.cache.clear()
 
+    def close(self) -> None:
+        self._threads.shutdown()
+
     def run(self, run: GradeRun) -> GradeOutcome:
         scene, config = run.scene, run.config
         expected = self._reference(run)
@@ -76,7 +79,7 @@ class VertexPipeline:
         results = score_frames(
             frames, captured.outputs, captured.positions, expected.colours, expected.clip, config
         )
-        record_verdict(run, results)
+        record_verdict(run, results, config.tolerance)
         run.timer("scoring")
         if config.diagnose:
             evidence = vertex_evidence(
@@ -87,6 +90,15 @@ class VertexPipeline:
             run.report.diagnoses += diagnose(evidence)
             run.timer("diagnosis")
         pictures: dict[str, bytes] = {}
+        if config.images and run.defer_pictures:
+            # Verdict first: the captured values and the cached reference wait in the
+            # worker, and the pictures are drawn from them once the report is out.
+            run.pending = lambda: self._pictures(run, expected, captured)
+            run.report.images = sorted(
+                f"{kind}-{k}" for k, f in enumerate(frames) if not f.hidden
+                for kind in ("student", "reference", "difference")
+            )  # fmt: skip
+            return GradeOutcome(run.report, {})
         if config.images:
             pictures = self._pictures(run, expected, captured)
             run.touched["images:frames"] += len(frames)

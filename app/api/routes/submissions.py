@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import asyncio
 import json
+import time
+from datetime import UTC, datetime
 from typing import Annotated, Any
 
 import anyio.to_thread
@@ -15,7 +17,7 @@ from app.api.schemas import GradescopeResults
 from app.core.errors import APIError, not_found, too_large
 from app.exports.gradescope import gradescope_results
 from app.exports.public import image_names, public_report
-from app.grading.store import config_key, current_config
+from app.grading.store import PREVIEW_LIMITS, config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
@@ -53,6 +55,8 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
     """A graded submission: the engine's report plus id, state and links; else the state."""
     if row.state == STATE_DONE and row.report:
         report = public_report(json.loads(row.report))
+        if report.get("status") == "internal_error":  # not a grade: neither passed nor failed
+            report = {**report, "passed": None, "score": None, "note": _NOT_GRADED}
         return {
             "id": row.id,
             "state": row.state,
@@ -61,7 +65,7 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
             "created_at": row.created_at.isoformat(),
             "links": links(request, row, report),
         }
-    return {
+    pending = {
         "id": row.id,
         "state": row.state,
         "status": row.state,
@@ -70,6 +74,22 @@ def submission_body(request: Request, row: Submission) -> dict[str, Any]:
         "created_at": row.created_at.isoformat(),
         "links": links(request, row, None),
     }
+    if row.status == "internal_error":  # the service failed on it once: it is retried
+        pending["note"] = _RETRYING
+    return pending
+
+
+_RETRYING = {
+    "en": "Not graded yet: the service failed on this submission (not your mistake) and will retry it.",
+    "ja": "まだ採点されていません: サービスがこの提出で失敗しました（あなたの誤りではありません）。"
+    "自動的にやり直します。",
+}
+_NOT_GRADED = {
+    "en": "Not graded: the service failed on this submission several times (not your mistake). "
+    "Tell your instructor.",
+    "ja": "未採点: サービスがこの提出で何度か失敗しました（あなたの誤りではありません）。"
+    "教員に知らせてください。",
+}
 
 
 async def _get(repository: Repository, submission_id: str) -> Submission:
@@ -177,9 +197,38 @@ async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResp
     return PlainTextResponse(text, headers={"Cache-Control": "private, max-age=3600"})
 
 
-async def _ensure_images(row: Submission, settings: SettingsDep, runner: RunnerDep) -> None:
-    """Draw a batch item's images the first time someone looks at them."""
+_PICTURES_POLL_S = 0.05
+
+
+def _pictures_coming(row: Submission) -> bool:
+    """A student's graded upload: its worker draws the pictures right after the report."""
+    return row.batch_id is None and row.state == STATE_DONE and row.config_key is not None
+
+
+async def _await_pictures(repository: Repository, row: Submission, settings: SettingsDep) -> bool:
+    """Wait for the pictures the grading worker draws right after a student's report, up
+    to the time limit of that step; False when they did not come."""
+    if not _pictures_coming(row):
+        return False
+    stored = row.updated_at if row.updated_at.tzinfo else row.updated_at.replace(tzinfo=UTC)
+    since = (datetime.now(UTC) - stored).total_seconds()  # a grade of long ago drew them all
+    deadline = time.monotonic() + settings.timeout_s + 5.0 - max(since, 0.0)
+    while time.monotonic() < deadline:
+        latest = await anyio.to_thread.run_sync(repository.get_submission, row.id)
+        if latest is not None and latest.images_ready:
+            return True
+        await asyncio.sleep(_PICTURES_POLL_S)
+    return False
+
+
+async def _ensure_images(
+    row: Submission, settings: SettingsDep, runner: RunnerDep, repository: Repository
+) -> None:
+    """A student's images come from the worker that graded it (wait for them); a batch
+    item's are drawn the first time someone looks at them."""
     if row.images_ready or row.config_key is None:
+        return
+    if await _await_pictures(repository, row, settings):
         return
     async with _lock(f"images-{row.id}"):
         await runner.render_images(row.id, row.config_key, settings.timeout_s + 30.0)
@@ -209,7 +258,7 @@ async def image(
     key = row.config_key
     data = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if data is None:
-        await _ensure_images(row, settings, runner)
+        await _ensure_images(row, settings, runner, repository)
         data = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if data is None:
         raise not_found("image")
@@ -245,7 +294,7 @@ async def image_webp(
         return Response(data, media_type="image/webp", headers=_CACHED)
     png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if png is None:
-        await _ensure_images(row, settings, runner)
+        await _ensure_images(row, settings, runner, repository)
         png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if png is None:
         raise not_found("image")
@@ -294,6 +343,17 @@ async def preview(
             "The preview is not drawn yet; try again in a moment.",
             "プレビューはまだ描かれていません。少し待ってからもう一度試してください。",
             headers={"Retry-After": "5"},
+        )
+    why = await anyio.to_thread.run_sync(files.read, row.id, key, NO_PREVIEW)
+    if why in (b"timeout", b"driver_crash"):
+        limit = PREVIEW_LIMITS * settings.timeout_s
+        raise APIError(
+            404,
+            "no_preview",
+            f"No preview: drawing the animation took longer than {limit:g} s (the shader "
+            "is slow); the grade is not affected.",
+            f"プレビューはありません: アニメーションの描画に {limit:g} 秒以上かかりました"
+            "（シェーダが遅いため）。採点には影響しません。",
         )
     raise APIError(
         404,
