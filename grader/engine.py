@@ -84,14 +84,21 @@ class Engine:
     def close(self) -> None:
         """Release every GL object the engine made (and its context, if it made that)."""
         self.forget_references()
-        with self.ctx:
-            for renderer in self._renderers.values():
-                renderer.release()
+        self._make_current()
+        for renderer in self._renderers.values():
+            renderer.release()
         self._renderers.clear()
         for pipeline in self._pipelines.values():
             pipeline.close()
         if self._owns_context:
             self.ctx.release()
+
+    def _make_current(self) -> None:
+        """Make the engine's context current on this thread: another engine or context in
+        the process (tests, benchmarks) may have been made current since.  Only entered,
+        never left: leaving moderngl's `with ctx` makes no context current at all (EGL),
+        and the caller may go on using `engine.ctx`."""
+        self.ctx.__enter__()  # type: ignore[no-untyped-call]
 
     def __enter__(self) -> Engine:
         return self
@@ -112,9 +119,8 @@ class Engine:
         timer = Timer(report.timings_ms, listener=self.stage_listener)
         total_start = timer.start
         try:
-            # Current for this call: another engine or context in this process may have
-            # been made current since (tests, benchmarks); the previous one is restored.
-            with self.ctx, metering(self.touched):
+            self._make_current()
+            with metering(self.touched):
                 outcome = self._grade(data, report, config, timer)
         except Exception as exc:
             report.status = "internal_error"
@@ -128,7 +134,8 @@ class Engine:
         reference's, or None when the shader does not compile or link.  Only the course
         sets are shown, never hidden ones."""
         self.touched.clear()
-        with self.ctx, metering(self.touched):
+        self._make_current()
+        with metering(self.touched):
             return self._preview(data, config, fps)
 
     def _preview(self, data: bytes, config: GradeConfig, fps: float) -> tuple[bytes, str] | None:
@@ -174,7 +181,8 @@ class Engine:
         draw, self._pending = self._pending, None
         if draw is None:
             return {}
-        with self.ctx, metering(self.touched):
+        self._make_current()
+        with metering(self.touched):
             return draw()
 
     def _animation(

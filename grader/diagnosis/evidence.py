@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.config import GradeConfig
+from grader.diagnosis.models import ModelInputs, predictions
 from grader.diagnosis.normal_vector import Candidate, known_vectors
 from grader.diagnosis.per_vertex import Evidence, Probes
 from grader.diagnosis.transfer import probe_sh
@@ -60,10 +61,7 @@ def mistake_models(scene: Scene, reference: Array, inputs: list[VertexInputs]) -
         return {}
     kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
     lambert = np.stack([lambert_point(scene, Effect(kind="lambert_point"), i) for i in inputs])
-    return {
-        "template_unchanged": lambert,
-        "point_light_term": reference * (lambert / kdiff),  # times max(n·l, 0)·ldiff
-    }
+    return predictions(ModelInputs(reference=reference, lambert=lambert, kdiff=kdiff))
 
 
 def vertex_evidence(

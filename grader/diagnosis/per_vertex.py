@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 
 from grader.diagnosis.linear_messages import channel_diagnosis, located, scale_diagnosis, term_diagnoses
 from grader.diagnosis.linear_mistakes import analyze_transfer
+from grader.diagnosis.models import MISTAKE_MODELS
 from grader.diagnosis.nonlinear import fit_output_function
 from grader.diagnosis.normal_vector import Candidate, classify_vector, explains, vector_per_vertex
 from grader.diagnosis.pointers import Pointers
@@ -92,17 +93,23 @@ def diagnose(ev: Evidence) -> list[Diagnosis]:
     found += _uses_sh9(ev)
     if not failing or any(d.code == "non_finite" for d in found):
         return found
-    template = ev.alternatives.get("template_unchanged")
-    if template is not None and _explains(ev.outputs, template, ev.reference):
-        return [*found, _template(ev)]
+    matched = _matched_model(ev)
+    if matched:
+        return [*found, matched]
     ignores = _ignores_sh(ev)
     if ignores:
         return found + ignores
-    model = ev.alternatives.get("point_light_term")
-    if model is not None and _explains(ev.outputs, model, ev.reference):
-        return [*found, _point_light(ev)]
     measured = _measured(ev) if ev.probes is not None else []
     return found + (measured or [wrong_output(failing, irradiance=ev.probes is not None)])
+
+
+def _matched_model(ev: Evidence) -> Diagnosis | None:
+    """The first whole-output mistake model (grader.diagnosis.models) that explains the output."""
+    for model in MISTAKE_MODELS:
+        predicted = ev.alternatives.get(model.code)
+        if predicted is not None and _explains(ev.outputs, predicted, ev.reference):
+            return located(model.code, model.text.en, model.text.ja, model.lines(ev.pointers), {})
+    return None
 
 
 def _measured(ev: Evidence) -> list[Diagnosis]:
@@ -294,25 +301,3 @@ def _ignores_sh(ev: Evidence) -> list[Diagnosis]:
             ev.pointers.output_lines(), detail,
         )
     ]  # fmt: skip
-
-
-def _template(ev: Evidence) -> Diagnosis:
-    return located(
-        "template_unchanged",
-        "The shader still computes the template's point-light Lambert shading. Replace it "
-        "with the SH irradiance E(n) from the coefficients sh[0..8].",
-        "テンプレートの点光源によるランバート反射のままです。sh[0..8] の係数による"
-        "放射照度 E(n) に置き換えてください。",
-        ev.pointers.output_lines(), {},
-    )  # fmt: skip
-
-
-def _point_light(ev: Evidence) -> Diagnosis:
-    return located(
-        "point_light_term",
-        "The output is the SH irradiance times the point light's cosine max(dot(n, l), 0). "
-        "The irradiance already contains all incoming light: drop the point-light term.",
-        "出力が SH 放射照度に点光源の余弦 max(dot(n, l), 0) を掛けたものになっています。"
-        "放射照度はすべての入射光を含んでいるので、点光源の項は取り除いてください。",
-        ev.pointers.calls("dot"), {},
-    )  # fmt: skip
