@@ -225,7 +225,7 @@ class Engine:
         probing = config.diagnose and grades_sh(scene) and scene.grading == "per_vertex"
         arrays = renderer.vertex_arrays(program, probes=probing)
         try:
-            sets = coefficient_sets(scene, config)
+            sets = coefficient_sets(scene, config, report.source_sha256)
             loops = (
                 LoopCheck(source.compiler_text(), find_loops(source.text)) if compiled.loop_sentinel else None
             )

@@ -51,8 +51,9 @@ def gradescope_results(report: dict[str, Any], rubric: dict[str, float] | None =
                     "score": round(each if f.get("passed") else 0.0, 4),
                     "max_score": round(each, 4),
                     "status": "passed" if f.get("passed") else "failed",
-                    "output": f"max |error| {f.get('max_abs_error', 0.0):.3g}, "
-                    f"rms {f.get('rms_error', 0.0):.3g}",
+                    "output": "a hidden set: pass or fail only"
+                    if f.get("hidden")
+                    else f"max |error| {f.get('max_abs_error', 0.0):.3g}, rms {f.get('rms_error', 0.0):.3g}",
                     "visibility": "visible",
                 }
             )

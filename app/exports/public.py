@@ -21,7 +21,16 @@ def public_report(report: dict[str, Any]) -> dict[str, Any]:
         detail = diagnosis.get("detail")
         if isinstance(detail, dict):
             detail.pop("traceback", None)
+    # Hidden frames: pass or fail only.  Their errors, over repeated uploads, would let a
+    # student estimate the hidden coefficients; instructors see them in batch results.
+    out["frames"] = [
+        {k: v for k, v in frame.items() if k in _HIDDEN_FRAME_KEYS} if frame.get("hidden") else frame
+        for frame in out.get("frames", [])
+    ]
     return out
+
+
+_HIDDEN_FRAME_KEYS = ("set", "set_index", "hidden", "angle", "passed")
 
 
 def image_names(report: dict[str, Any]) -> list[str]:

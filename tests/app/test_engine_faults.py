@@ -85,3 +85,15 @@ def test_a_batch_with_internal_errors_counts_them_neither_passed_nor_failed(
         and report["score"] is None
         and "Tell your instructor" in report["note"]["en"]
     )
+
+
+def test_students_see_only_pass_or_fail_of_hidden_frames(make_local_client: MakeClient) -> None:
+    client = make_local_client()
+    wrong = (ROOT / "tests" / "grader" / "corpus" / "term_swapped_x_y.vert").read_bytes()
+    graded = client.post("/api/submissions?wait=true", files={"file": ("w.vert", wrong)}).json()
+    hidden = [f for f in graded["frames"] if f["hidden"]]
+    course = [f for f in graded["frames"] if not f["hidden"]]
+    assert hidden and all(set(f) == {"set", "set_index", "hidden", "angle", "passed"} for f in hidden)
+    assert all("max_abs_error" in f and "max_abs_error_rgb" in f for f in course)
+    page = client.get(f"/s/{graded['id']}").text
+    assert page.count('class="card-error"') == len(course)  # no error number on a hidden card

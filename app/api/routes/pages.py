@@ -26,6 +26,7 @@ from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
+from app.exports.public import public_report
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
@@ -64,7 +65,7 @@ def body_context(row: Submission, lang: str) -> dict[str, Any]:
     """What the graded part of the page needs (empty while the row is not graded)."""
     if row.state != STATE_DONE or not row.report:
         return {"view": None, "images_ready": False}
-    report = json.loads(row.report)
+    report = public_report(json.loads(row.report))  # hidden frames: pass or fail only
     source = "" if report.get("status") == "rejected" and not row.source.strip() else student_source(row)
     view = build_view(report, source, lang)
     t = strings(lang)
