@@ -55,7 +55,9 @@ def test_readme_curl_line_passes_and_fails(live_server_factory: Callable[..., Li
     assert [code for code, _ in answers] == [201] * 50
     ids = {i for _, i in answers}
     assert len(ids) == 50
-    deadline = time.monotonic() + 90
+    # A bound for a hang, not a speed: one client's 50 uploads grade one at a time
+    # (GRADER_MAX_ACTIVE_PER_CLIENT), each with its own hidden sets, on a busy machine.
+    deadline = time.monotonic() + 400
     pending = set(ids)
     while pending and time.monotonic() < deadline:
         for submission_id in list(pending):
