@@ -20,7 +20,7 @@ axes permuted.  Pure numpy.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -128,8 +128,13 @@ def _unit(v: Array) -> Array:
     return np.divide(v, length, out=np.zeros_like(v), where=length > 0)
 
 
+def direction_error(a: Array, b: Array) -> float:
+    """RMS distance of the unit vectors of a and b, row by row."""
+    return float(np.sqrt(np.mean(np.sum((_unit(a) - _unit(b)) ** 2, axis=1))))
+
+
 def _same_direction(a: Array, b: Array) -> bool:
-    return float(np.sqrt(np.mean(np.sum((_unit(a) - _unit(b)) ** 2, axis=1)))) <= DIRECTION_MATCH
+    return direction_error(a, b) <= DIRECTION_MATCH
 
 
 def _signed_permutations() -> list[tuple[Array, str]]:
@@ -153,6 +158,29 @@ def classify_vector(u: Array, normals: Array, candidates: list[Candidate]) -> Ve
     """What the vector u (m, 3) used as the normal is; None when it is the unit normal."""
     if not np.isfinite(u).all() or len(u) == 0:
         return None
+    found = _classify(u, normals, candidates)
+    if found is None or (found.kind == "wrong_transform" and found.name == "M·n"):
+        return found
+    return replace(
+        found,
+        detail={
+            **found.detail,
+            "direction_error": direction_error(u, _vector_of(found, normals, candidates)),
+        },
+    )
+
+
+def _vector_of(found: VectorFinding, normals: Array, candidates: list[Candidate]) -> Array:
+    for candidate in candidates:
+        if candidate.name == found.name:
+            return candidate.vectors
+    for p, name in _PERMUTATIONS:
+        if name == found.name:
+            return normals @ p.T
+    return normals
+
+
+def _classify(u: Array, normals: Array, candidates: list[Candidate]) -> VectorFinding | None:
     lengths = np.linalg.norm(u, axis=1)
     low, high = float(lengths.min()), float(lengths.max())
     if _same_direction(u, normals):

@@ -13,7 +13,7 @@ student's lines (`grader.pointers`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -102,7 +102,11 @@ def diagnose(ev: Evidence) -> list[Diagnosis]:
     if model is not None and _explains(ev.outputs, model, ev.reference):
         return [*found, _point_light(ev)]
     measured = _measured(ev) if ev.probes is not None else []
-    return found + (measured or [wrong_output(failing, irradiance=ev.probes is not None)])
+    if measured:
+        return found + measured
+    unexplained = wrong_output(failing, irradiance=ev.probes is not None)
+    lines = ev.pointers.output_lines()
+    return [*found, replace(unexplained, line=next(iter(lines), None), lines=tuple(lines))]
 
 
 def _measured(ev: Evidence) -> list[Diagnosis]:
@@ -141,7 +145,9 @@ def _linear(ev: Evidence, fit: TransferFit) -> list[Diagnosis]:
         finding = classify_vector(u, ev.probes.normals, ev.probes.candidates)
         if finding is not None:
             found.append(normal_diagnosis(finding, ev.pointers, {"matrix": a.round(4).tolist()}))
-    return found + term_diagnoses(analysis, fit.transfer, ev.pointers)
+    found += term_diagnoses(analysis, fit.transfer, ev.pointers)
+    # What the map was read from: the fit's residual, under POLYNOMIAL_MATCH by construction.
+    return [replace(d, detail={**d.detail, "fit_residual": fit.residual}) for d in found]
 
 
 def _vector(ev: Evidence, fit: TransferFit) -> list[Diagnosis]:

@@ -13,6 +13,8 @@ from pathlib import Path
 import pytest
 
 from grader.config import GradeConfig
+from grader.diagnosis.normal_vector import DIRECTION_MATCH
+from grader.diagnosis.transfer import POLYNOMIAL_MATCH
 
 CORPUS = Path(__file__).parent / "corpus"
 CONFIG = GradeConfig(images=False, strict_compiler=False)
@@ -190,6 +192,10 @@ def test_corpus_verdict(engine, gl_clean, name: str) -> None:  # type: ignore[no
         if d.code in ("nonlinear", "clamped") and "max_error" in d.detail:
             # a fitted output function reproduces the shader within the grading tolerance
             assert d.detail["max_error"] <= CONFIG.tolerance
+        if "direction_error" in d.detail:  # the vector used matches the one named
+            assert d.detail["direction_error"] <= DIRECTION_MATCH
+        if "fit_residual" in d.detail:  # the transfer map was read from a polynomial fit
+            assert d.detail["fit_residual"] <= POLYNOMIAL_MATCH
         if "formula" in d.detail:
             assert d.detail["formula"]["slide"].startswith("E(n) = ") and d.detail["formula"]["terms"]
 
