@@ -18,9 +18,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.config import GradeConfig
+from grader.errors import RejectedSource, UniformError
 from grader.gpu.context import create_gl_context, gl_info
 from grader.gpu.gbuffer import PixelRenderer
-from grader.gpu.renderer import ProgramArrays, SceneRenderer, UniformError
+from grader.gpu.renderer import ProgramArrays, SceneRenderer
 from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
 from grader.pipelines.loop_limit import LoopCheck
@@ -34,8 +35,9 @@ from grader.scenes.frames import Frame, frame_at
 from grader.scenes.mesh import Mesh, scene_mesh
 from grader.scenes.model import Scene
 from grader.source.compile import StrictCheck, compile_shader
-from grader.source.decode import RejectedSource, decode_shader
+from grader.source.decode import decode_shader
 from grader.source.loops import find_loops
+from grader.text import Text
 
 _PREVIEW_CHUNK = 20  # preview frames drawn per atlas
 PREVIEW_FPS = 5.0  # the sets change every second: five frames each, yours beside the reference
@@ -49,6 +51,7 @@ def template_source(scene_name: str) -> bytes:
 
 class Engine:
     def __init__(self, ctx: moderngl.Context | None = None) -> None:
+        self._owns_context = ctx is None
         self.ctx = ctx or create_gl_context()
         # Told the name of each stage that ends ("decode", "compile", ...): a worker shares
         # it with the pool, so a timeout can say where the time went.
@@ -79,6 +82,24 @@ class Engine:
             )
         return self._renderers[key]
 
+    def close(self) -> None:
+        """Release every GL object the engine made (and its context, if it made that)."""
+        self.forget_references()
+        with self.ctx:
+            for renderer in self._renderers.values():
+                renderer.release()
+        self._renderers.clear()
+        for pipeline in self._pipelines.values():
+            pipeline.close()
+        if self._owns_context:
+            self.ctx.release()
+
+    def __enter__(self) -> Engine:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
     def forget_references(self) -> None:
         """Drop every cached reference (the next grade computes and counts them anew)."""
         for pipeline in self._pipelines.values():
@@ -92,7 +113,10 @@ class Engine:
         timer = Timer(report.timings_ms, listener=self.stage_listener)
         total_start = timer.start
         try:
-            outcome = self._grade(data, report, config, timer)
+            # Current for this call: another engine or context in this process may have
+            # been made current since (tests, benchmarks); the previous one is restored.
+            with self.ctx:
+                outcome = self._grade(data, report, config, timer)
         except Exception as exc:
             report.status = "internal_error"
             report.diagnoses.append(_internal_error(exc))
@@ -105,6 +129,10 @@ class Engine:
         reference's, or None when the shader does not compile or link.  Only the course
         sets are shown, never hidden ones."""
         self.touched.clear()
+        with self.ctx:
+            return self._preview(data, config, fps)
+
+    def _preview(self, data: bytes, config: GradeConfig, fps: float) -> tuple[bytes, str] | None:
         try:
             source = decode_shader(data, max_bytes=config.max_source_bytes)
         except RejectedSource:
@@ -200,12 +228,9 @@ class Engine:
             source = decode_shader(data, max_bytes=config.max_source_bytes)
         except RejectedSource as rejected:
             report.status = "rejected"
-            m = rejected.message
-            report.diagnoses.append(Diagnosis("rejected", "error", m.en, m.ja, line=m.line))
+            report.diagnoses.append(Diagnosis.of("rejected", "error", rejected.message))
             return GradeOutcome(report)
-        report.diagnoses += [
-            Diagnosis("source_warning", "warning", w.en, w.ja, line=w.line) for w in source.warnings
-        ]
+        report.diagnoses += [Diagnosis.of("source_warning", "warning", w) for w in source.warnings]
         scene = load_scene(config.scene)
         timer("decode")
         strict = StrictCheck(source, scene.student_stage) if config.strict_compiler else None
@@ -252,21 +277,20 @@ class Engine:
 
 
 def _internal_error(exc: Exception) -> Diagnosis:
-    return Diagnosis(
-        "internal_error", "error",
+    said = Text(
         "The grader failed on this submission. This is not your mistake: tell "
         f"your instructor. ({type(exc).__name__}: {exc})",
         "採点プログラムがこの提出で失敗しました。あなたの誤りではありません。"
         f"教員に知らせてください。({type(exc).__name__}: {exc})",
-        detail={"traceback": traceback.format_exc(limit=8)},
-    )  # fmt: skip
+    )
+    return Diagnosis.of("internal_error", "error", said, detail={"traceback": traceback.format_exc(limit=8)})
 
 
 def _uniform_mismatch(exc: UniformError) -> Diagnosis:
-    return Diagnosis(
-        "link_error", "error",
+    said = Text(
         f"A uniform does not have the type the program feeds ({exc}). Keep the "
         "template's declarations: mat4 mw, mc, mg and vec3 sh[10].",
         f"uniform の型がプログラムの与えるものと違います ({exc})。テンプレートの宣言 "
         "(mat4 mw, mc, mg と vec3 sh[10]) のままにしてください。",
-    )  # fmt: skip
+    )
+    return Diagnosis.of("link_error", "error", said)

@@ -3,8 +3,9 @@ which stage the time went to) or a driver that crashed twice."""
 
 from __future__ import annotations
 
+from grader.errors import RejectedSource
 from grader.report import Diagnosis
-from grader.source.decode import RejectedSource, decode_shader
+from grader.source.decode import decode_shader
 from grader.source.macros import expanded_tokens, is_preprocessor_bomb
 
 # What a worker was doing, as it tells the pool (a shared integer): the last stage that

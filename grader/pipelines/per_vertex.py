@@ -60,6 +60,9 @@ class VertexPipeline:
     def forget(self) -> None:
         self.cache.clear()
 
+    def close(self) -> None:
+        self._threads.shutdown()
+
     def run(self, run: GradeRun) -> GradeOutcome:
         scene, config = run.scene, run.config
         expected = self._reference(run)
@@ -76,7 +79,7 @@ class VertexPipeline:
         results = score_frames(
             frames, captured.outputs, captured.positions, expected.colours, expected.clip, config
         )
-        record_verdict(run, results)
+        record_verdict(run, results, config.tolerance)
         run.timer("scoring")
         if config.diagnose:
             evidence = vertex_evidence(
