@@ -50,7 +50,8 @@ MISTAKES = {
 
 @pytest.mark.parametrize("name", sorted(MISTAKES))
 def test_each_mistakes_mesa_message_is_explained_in_japanese(engine, name: str) -> None:  # type: ignore[no-untyped-def]
-    stage = compile_stage("vertex", uncached(MISTAKES[name]))
+    with engine.ctx:  # an engine makes its context current only while it grades
+        stage = compile_stage("vertex", uncached(MISTAKES[name]))
     assert not stage.ok
     first = next(line for line in stage.log.splitlines() if "error" in line)
     explained = explain(first)
