@@ -15,7 +15,8 @@ void main(void) {
   idiff = vec3(q);
 }
 """
-    stage = compile_stage("vertex", source)
+    with engine.ctx:  # an engine makes its context current only while it grades
+        stage = compile_stage("vertex", source)
     assert not stage.ok
     messages = parse_log(stage.log)
     errors = [m for m in messages if m.severity == "error"]
@@ -25,15 +26,17 @@ void main(void) {
 
 def test_real_mesa_warning_on_a_shader_that_compiles(engine) -> None:  # type: ignore[no-untyped-def]
     source = "#version 410 core\nvoid main(void) { float q; gl_Position = vec4(q); }\n"
-    for _ in range(2):  # the second compile must not come from a cache with an empty log
-        stage = compile_stage("vertex", uncached(source))
+    with engine.ctx:
+        for _ in range(2):  # the second compile must not come from a cache with an empty log
+            stage = compile_stage("vertex", uncached(source))
     assert stage.ok
     (warning,) = parse_log(stage.log)
     assert warning.severity == "warning" and warning.line == 2 and "uninitialized" in warning.text
 
 
 def test_real_mesa_preprocessor_error_from_a_bom(engine) -> None:  # type: ignore[no-untyped-def]
-    stage = compile_stage("vertex", "\ufeff#version 410 core\nvoid main(void) {}\n")
+    with engine.ctx:
+        stage = compile_stage("vertex", "\ufeff#version 410 core\nvoid main(void) {}\n")
     (message,) = [m for m in parse_log(stage.log) if m.severity == "error"]
     assert message.line == 1 and "HASH_TOKEN" in message.text and message.text.startswith("preprocessor")
 
