@@ -9,7 +9,6 @@ the shader.
 
 from __future__ import annotations
 
-from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
@@ -18,6 +17,7 @@ import moderngl
 import numpy as np
 from numpy.typing import NDArray
 
+from grader.errors import UniformError
 from grader.gpu.textures import TEXTURE_ROLES, SceneTextures
 from grader.scenes.frames import Frame
 from grader.scenes.mesh import Mesh, probe_vertices
@@ -60,15 +60,32 @@ class ProgramArrays:
             self.probe_points.release()
 
 
-class UniformError(Exception):
-    """A uniform's type does not match what the scene feeds (e.g. `vec4 sh[10]`)."""
-
-
 @dataclass
 class _ReferenceSlot:
     clip: moderngl.Buffer
     colour: moderngl.Buffer
     vao: moderngl.VertexArray
+
+    def release(self) -> None:
+        self.vao.release()
+        self.clip.release()
+        self.colour.release()
+
+
+def release_framebuffer(fbo: moderngl.Framebuffer) -> None:
+    """A framebuffer and its attachments (releasing a framebuffer leaves them alive).
+
+    A bound framebuffer is unbound first: moderngl rebinds the current framebuffer
+    after making a new one, and rebinding a deleted name is GL_INVALID_OPERATION.
+    """
+    ctx = fbo.ctx
+    if ctx.fbo is not None and ctx.fbo.glo == fbo.glo:
+        ctx.detect_framebuffer(0).use()
+    attachments = [*fbo.color_attachments, fbo.depth_attachment]
+    fbo.release()
+    for attachment in attachments:
+        if attachment is not None:
+            attachment.release()
 
 
 class SceneRenderer:
@@ -80,14 +97,13 @@ class SceneRenderer:
         scene: Scene,
         mesh: Mesh,
         size: tuple[int, int],
-        touched: Counter[str] | None = None,
     ):
         self.ctx, self.scene, self.mesh, self.size = ctx, scene, mesh, size
         self.positions = ctx.buffer(mesh.positions.astype("f4").tobytes())
         self.normals = ctx.buffer(mesh.normals.astype("f4").tobytes())
         self.indices = ctx.buffer(mesh.triangles.astype("u4").tobytes())
         # Maps are made the first time a sampler asks for one, and counted.
-        self.textures = SceneTextures(ctx, scene, touched if touched is not None else Counter())
+        self.textures = SceneTextures(ctx, scene)
         self._slots: list[_ReferenceSlot] = []
         self._atlas_fbo: moderngl.Framebuffer | None = None
 
@@ -103,6 +119,22 @@ class SceneRenderer:
         return self.ctx.program(
             vertex_shader=_PASS_THROUGH.format(output=self.scene.output), fragment_shader=fragment
         )
+
+    def release(self) -> None:
+        """Every GL object this renderer made; it cannot draw afterwards."""
+        for slot in self._slots:
+            slot.release()
+        self._slots.clear()
+        if self._atlas_fbo is not None:
+            release_framebuffer(self._atlas_fbo)
+            self._atlas_fbo = None
+        for made in ("pass_through", "feedback", "probe_index_buffer"):
+            resource = self.__dict__.pop(made, None)
+            if resource is not None:
+                resource.release()
+        for buffer in (self.positions, self.normals, self.indices):
+            buffer.release()
+        self.textures.release()
 
     def vertex_arrays(self, program: moderngl.Program, probes: bool = False) -> ProgramArrays:
         content = [(self.positions, "3f", "pv")]
@@ -222,7 +254,7 @@ class SceneRenderer:
         size = (self.size[0] * _ATLAS_COLUMNS, self.size[1] * rows)
         if self._atlas_fbo is None or self._atlas_fbo.size[1] < size[1]:
             if self._atlas_fbo is not None:
-                self._atlas_fbo.release()
+                release_framebuffer(self._atlas_fbo)
             self._atlas_fbo = self.ctx.framebuffer(
                 color_attachments=[self.ctx.renderbuffer(size, components=4, dtype="f4")],
                 depth_attachment=self.ctx.depth_renderbuffer(size),
