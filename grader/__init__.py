@@ -7,40 +7,130 @@ environment variables: configuration arrives as frozen dataclasses.
 
 This module is its one public face: the app, the benchmarks and other users import
 from `grader` (and the SH toolkit from `grader.sh`), never from the rooms inside.
+
+The names load on first use (PEP 562): `python -m grader grade` and the app's settings
+need a few of them, and importing every room (moderngl, the pipelines, the diagnosis)
+up front cost a new process about a quarter of its start.
 """
 
-from grader.config import DEFAULT_POSITION_TOLERANCE, DEFAULT_TOLERANCE, SHADERS_DIR, GradeConfig, Rubric
-from grader.engine import Engine, template_source
-from grader.errors import (
-    EnvMapError,
-    GLUnavailable,
-    GraderError,
-    LinkFailed,
-    RejectedSource,
-    SceneError,
-    SubmissionError,
-    UniformError,
-    WorkerError,
-)
-from grader.gpu.context import create_gl_context, gl_info
-from grader.gpu.gbuffer import PixelRenderer
-from grader.isolation.pool import PoolConfig, WorkerPool, failure_report
-from grader.output.images import HEAT_RANGE, encode_png, heat_colours
-from grader.pipelines.sets import coefficient_sets
-from grader.reference.catalog import load_scene
-from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
-from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport, ScorePart
-from grader.scenes.catalog import scene_files
-from grader.scenes.coefficients import COEFFICIENT_NAMES, CoefficientSet, hidden_sets, load_coefficient_sets
-from grader.scenes.frames import Frame, graded_frames
-from grader.scenes.model import Effect, Environment, Scene
-from grader.sh.coefficient_files import read_coefficient_file
-from grader.sh.envmap import NonFiniteMapError
-from grader.sh.slide import unit_normals
-from grader.source.compile import CompileResult, compile_shader
-from grader.source.decode import ShaderSource, decode_shader
-from grader.source.lines import code_lines
-from grader.text import Text
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from grader.config import DEFAULT_POSITION_TOLERANCE, DEFAULT_TOLERANCE, SHADERS_DIR, GradeConfig, Rubric
+    from grader.engine import Engine, template_source
+    from grader.errors import (
+        EnvMapError,
+        GLUnavailable,
+        GraderError,
+        LinkFailed,
+        RejectedSource,
+        SceneError,
+        SubmissionError,
+        UniformError,
+        WorkerError,
+    )
+    from grader.gpu.context import create_gl_context, gl_info
+    from grader.gpu.gbuffer import PixelRenderer
+    from grader.isolation.pool import PoolConfig, WorkerPool, failure_report
+    from grader.output.images import HEAT_RANGE, encode_png, heat_colours
+    from grader.pipelines.sets import coefficient_sets
+    from grader.reference.catalog import load_scene
+    from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
+    from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport, ScorePart
+    from grader.scenes.catalog import scene_files
+    from grader.scenes.coefficients import (
+        COEFFICIENT_NAMES,
+        CoefficientSet,
+        hidden_sets,
+        load_coefficient_sets,
+    )
+    from grader.scenes.frames import Frame, graded_frames
+    from grader.scenes.model import Effect, Environment, Scene
+    from grader.sh.coefficient_files import read_coefficient_file
+    from grader.sh.envmap import NonFiniteMapError
+    from grader.sh.slide import unit_normals
+    from grader.source.compile import CompileResult, compile_shader
+    from grader.source.decode import ShaderSource, decode_shader
+    from grader.source.lines import code_lines
+    from grader.text import Text
+
+# Where each public name lives; tests/grader/test_exported_members.py holds this table,
+# the imports above (for type checkers) and __all__ together.
+_HOMES = {
+    "COEFFICIENT_NAMES": "grader.scenes.coefficients",
+    "DEFAULT_POSITION_TOLERANCE": "grader.config",
+    "DEFAULT_TOLERANCE": "grader.config",
+    "HEAT_RANGE": "grader.output.images",
+    "SHADERS_DIR": "grader.config",
+    "CoefficientSet": "grader.scenes.coefficients",
+    "CompileResult": "grader.source.compile",
+    "Diagnosis": "grader.report",
+    "Effect": "grader.scenes.model",
+    "Engine": "grader.engine",
+    "EnvMapError": "grader.errors",
+    "Environment": "grader.scenes.model",
+    "Frame": "grader.scenes.frames",
+    "FrameResult": "grader.report",
+    "GLUnavailable": "grader.errors",
+    "GradeConfig": "grader.config",
+    "GradeOutcome": "grader.report",
+    "GradeReport": "grader.report",
+    "GraderError": "grader.errors",
+    "LinkFailed": "grader.errors",
+    "NonFiniteMapError": "grader.sh.envmap",
+    "PixelInputs": "grader.reference.effects",
+    "PixelRenderer": "grader.gpu.gbuffer",
+    "PoolConfig": "grader.isolation.pool",
+    "RejectedSource": "grader.errors",
+    "Rubric": "grader.config",
+    "Scene": "grader.scenes.model",
+    "SceneError": "grader.errors",
+    "ScorePart": "grader.report",
+    "ShaderSource": "grader.source.decode",
+    "SubmissionError": "grader.errors",
+    "Text": "grader.text",
+    "UniformError": "grader.errors",
+    "VertexInputs": "grader.reference.effects",
+    "WorkerError": "grader.errors",
+    "WorkerPool": "grader.isolation.pool",
+    "code_lines": "grader.source.lines",
+    "coefficient_sets": "grader.pipelines.sets",
+    "compile_shader": "grader.source.compile",
+    "create_gl_context": "grader.gpu.context",
+    "decode_shader": "grader.source.decode",
+    "encode_png": "grader.output.images",
+    "evaluate": "grader.reference.effects",
+    "failure_report": "grader.isolation.pool",
+    "gl_info": "grader.gpu.context",
+    "graded_frames": "grader.scenes.frames",
+    "heat_colours": "grader.output.images",
+    "hidden_sets": "grader.scenes.coefficients",
+    "load_coefficient_sets": "grader.scenes.coefficients",
+    "load_scene": "grader.reference.catalog",
+    "read_coefficient_file": "grader.sh.coefficient_files",
+    "reference_colours": "grader.reference.effects",
+    "scene_files": "grader.scenes.catalog",
+    "scene_needs": "grader.reference.effects",
+    "template_source": "grader.engine",
+    "unit_normals": "grader.sh.slide",
+}
+
+
+def __getattr__(name: str) -> Any:
+    home = _HOMES.get(name)
+    if home is None:
+        raise AttributeError(f"module 'grader' has no attribute {name!r}")
+    value = getattr(importlib.import_module(home), name)
+    globals()[name] = value  # once loaded, an ordinary attribute
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})
+
 
 __all__ = [
     "COEFFICIENT_NAMES",

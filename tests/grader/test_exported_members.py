@@ -3,7 +3,14 @@ exports, and each name is the engine's own object, importable by that name."""
 
 from __future__ import annotations
 
+import ast
+import importlib
+import subprocess
+import sys
 import types
+from pathlib import Path
+
+import pytest
 
 import grader
 import grader.sh
@@ -19,7 +26,36 @@ def _public(module: types.ModuleType) -> list[str]:
 
 def test_all_lists_every_public_member_once() -> None:
     assert len(set(grader.__all__)) == len(grader.__all__)
-    assert sorted(grader.__all__) == _public(grader)
+    assert set(grader.__all__) == set(grader._HOMES)  # the names load lazily from there
+
+
+def test_the_type_checkers_imports_are_the_lazy_table() -> None:
+    """grader/__init__.py names each export twice (for type checkers, and for loading on
+    first use): the two must agree."""
+    tree = ast.parse(Path(grader.__file__).read_text(encoding="utf-8"))
+    checking = next(n for n in tree.body if isinstance(n, ast.If))
+    imported = {
+        alias.name: node.module for node in checking.body if isinstance(node, ast.ImportFrom)
+        for alias in node.names
+    }  # fmt: skip
+    assert imported == grader._HOMES
+
+
+def test_every_export_loads_from_its_home() -> None:
+    for name, home in grader._HOMES.items():
+        assert getattr(grader, name) is getattr(importlib.import_module(home), name)
+    assert name in dir(grader)
+    with pytest.raises(AttributeError):
+        grader.NotAnExport  # type: ignore[attr-defined]  # noqa: B018
+
+
+def test_importing_the_face_loads_no_room() -> None:
+    probe = "import sys, grader; print(sorted(m for m in sys.modules if m.startswith('grader.')))"
+    done = subprocess.run(
+        [sys.executable, "-c", probe],
+        capture_output=True, text=True, timeout=120, check=True,
+    )  # fmt: skip
+    assert done.stdout.strip() == "[]"
 
 
 def test_sh_toolkit_all_lists_every_public_member_once() -> None:
