@@ -21,6 +21,7 @@ from starlette.types import ASGIApp, Receive, Scope, Send
 from app.api.routes import batches, health, pages, sets, submissions
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers, too_large
+from app.core.jsonsafe import FiniteJSONResponse
 from app.core.ratelimit import Limiter, RateLimiter, RedisRateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
 from app.services.grading import current_config
@@ -129,6 +130,7 @@ def create_app(
         summary="Grades GLSL vertex shaders of the SH-irradiance homework.",
         version="0.1.0",
         lifespan=lifespan,
+        default_response_class=FiniteJSONResponse,
     )
     install_error_handlers(app)
 

@@ -14,6 +14,8 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from app.core.jsonsafe import FiniteJSONResponse
+
 
 class APIError(Exception):
     def __init__(
@@ -40,7 +42,7 @@ class APIError(Exception):
         }
         if self.detail is not None:
             body["detail"] = self.detail
-        return JSONResponse(body, status_code=self.status, headers=self.headers)
+        return FiniteJSONResponse(body, status_code=self.status, headers=self.headers)
 
 
 def not_found(what: str = "submission") -> APIError:

@@ -4,6 +4,7 @@ configuration a grade uses now, and the report stored when the service itself fa
 from __future__ import annotations
 
 from app.core.config import Settings
+from app.core.setrules import set_problem
 from app.services.reports import config_key
 from app.storage.models import STATE_DONE
 from app.storage.repository import Repository
@@ -13,8 +14,13 @@ from grader.worker import failure_report
 
 
 def current_config(settings: Settings, repository: Repository, *, images: bool) -> GradeConfig:
-    """Read where a job is graded, so web and queue workers see the same sets."""
-    return settings.grade_config(images=images, extra_sets=repository.instructor_sets())
+    """Read where a job is graded, so web and queue workers see the same sets.  A stored
+    set that breaks the rules (kept from before they existed) is left out: it would make
+    every grade non-finite; GET /api/sets shows it as ignored."""
+    usable = tuple(
+        (name, rows) for name, rows in repository.instructor_sets() if set_problem(name, rows) is None
+    )
+    return settings.grade_config(images=images, extra_sets=usable)
 
 
 def store_service_failure(repository: Repository, submission_id: str, config: GradeConfig) -> None:

@@ -13,10 +13,11 @@ from urllib.parse import quote
 
 import anyio.to_thread
 from fastapi import APIRouter, File, Query, Request, UploadFile
-from fastapi.responses import JSONResponse, Response, StreamingResponse
+from fastapi.responses import Response, StreamingResponse
 
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import APIError, not_found, too_large
+from app.core.jsonsafe import FiniteJSONResponse
 from app.services import moodle
 from app.services.archive import ArchiveError, ArchiveLimits, read_zip
 from app.services.reports import feedback_line
@@ -65,7 +66,7 @@ async def create_batch(
         UploadFile | None, File(description="one zip (Moodle's 'Download all submissions')")
     ] = None,
     files: Annotated[list[UploadFile] | None, File(description="several shader files")] = None,
-) -> JSONResponse:
+) -> FiniteJSONResponse:
     if archive is None and not files:
         raise APIError(
             422,
@@ -105,7 +106,7 @@ async def create_batch(
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
     await anyio.to_thread.run_sync(runner.submit_many, ids, 1)
     base = str(request.base_url).rstrip("/")
-    return JSONResponse(
+    return FiniteJSONResponse(
         {
             "id": batch.id,
             "status": "queued",
@@ -193,11 +194,11 @@ Lang = Annotated[str, Query(pattern="^(ja|en|both)$", description="language of t
 @router.get("/{batch_id}/results.json", summary="One row per submission")
 async def results_json(
     request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both"
-) -> JSONResponse:
+) -> FiniteJSONResponse:
     batch = await _batch(repository, batch_id)
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    return JSONResponse({**_progress(batch, counts), "results": _rows(request, items, lang)})
+    return FiniteJSONResponse({**_progress(batch, counts), "results": _rows(request, items, lang)})
 
 
 @router.get(

@@ -15,6 +15,7 @@ from fastapi import APIRouter, File, Form, Response, UploadFile
 
 from app.api.deps import Instructor, RepositoryDep, SettingsDep
 from app.core.errors import APIError, not_found
+from app.core.setrules import set_problem
 from grader.coefficients import COEFFICIENT_NAMES, load_coefficient_sets, read_coefficient_file
 from grader.errors import SceneError
 from grader.scene import load_scene
@@ -53,10 +54,11 @@ def _parse(data: bytes, name: str | None) -> list[tuple[str, SetRows]]:
                 400, "bad_sets", f"Set {set_name!r} has fewer than nine coefficients (order 2 needs nine).",
                 f"セット {set_name!r} の係数が 9 個未満です（2 次には 9 個必要です）。",
             )  # fmt: skip
-        if not set_name.strip() or len(set_name) > 200:
-            raise APIError(400, "bad_sets", "Every set needs a name of 1 to 200 characters.",
-                           "セット名は 1〜200 文字にしてください。")  # fmt: skip
-        parsed.append((set_name.strip(), tuple((float(r), float(g), float(b)) for r, g, b in values[:9])))
+        rows = tuple((float(r), float(g), float(b)) for r, g, b in values[:9])
+        problem = set_problem(set_name.strip(), rows)
+        if problem is not None:
+            raise APIError(422, "invalid_set", *problem, detail={"set": set_name[:100]})
+        parsed.append((set_name.strip(), rows))
     return parsed
 
 
@@ -64,6 +66,9 @@ def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
     out: dict[str, Any] = {"name": name, "origin": origin}
     if rows is not None:
         out["coefficients"] = {n: list(v) for n, v in zip(COEFFICIENT_NAMES, rows, strict=True)}
+        problem = set_problem(name, rows)
+        if problem is not None:  # stored before the rules: grading skips it until it is replaced
+            out["ignored"] = {"message": problem[0], "message_ja": problem[1]}
     return out
 
 
@@ -99,7 +104,8 @@ async def add_sets(
     return {"added": [n for n, _ in sets]}
 
 
-@router.delete("/{name}", status_code=204, summary="Remove an instructor set")
+# `:path`: a set stored before names were checked may hold a '/'; it must stay removable.
+@router.delete("/{name:path}", status_code=204, summary="Remove an instructor set")
 async def delete_set(repository: RepositoryDep, name: str) -> Response:
     if not await anyio.to_thread.run_sync(repository.delete_instructor_set, name):
         raise not_found("coefficient set")

@@ -8,10 +8,11 @@ from typing import Annotated, Any
 
 import anyio.to_thread
 from fastapi import APIRouter, File, Form, Query, Request, UploadFile
-from fastapi.responses import JSONResponse, PlainTextResponse, Response
+from fastapi.responses import PlainTextResponse, Response
 
 from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import APIError, not_found, too_large
+from app.core.jsonsafe import FiniteJSONResponse
 from app.services.grading import current_config
 from app.services.reports import config_key, gradescope_results, image_names, public_report
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
@@ -100,7 +101,7 @@ async def create_submission(
     fail_on_error: Annotated[
         bool, Query(description="with wait: 422 unless it passes (for curl -f)")
     ] = False,
-) -> JSONResponse:
+) -> FiniteJSONResponse:
     client = request.client.host if request.client else "unknown"
     retry = await limiter.acquire(client)
     if retry > 0:
@@ -120,7 +121,7 @@ async def create_submission(
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
     await anyio.to_thread.run_sync(runner.submit, row.id, 0)
     if not wait:
-        return JSONResponse(
+        return FiniteJSONResponse(
             {"id": row.id, "state": row.state, "status": row.state, "links": links(request, row, None)},
             status_code=201,
         )
@@ -128,10 +129,12 @@ async def create_submission(
     row = await _get(repository, row.id)
     body = submission_body(request, row)
     if not graded:
-        return JSONResponse(body, status_code=503 if fail_on_error else 202, headers={"Retry-After": "5"})
+        return FiniteJSONResponse(
+            body, status_code=503 if fail_on_error else 202, headers={"Retry-After": "5"}
+        )
     if fail_on_error and not body.get("passed"):
-        return JSONResponse(body, status_code=422)
-    return JSONResponse(body, status_code=201)
+        return FiniteJSONResponse(body, status_code=422)
+    return FiniteJSONResponse(body, status_code=201)
 
 
 @router.get("/{submission_id}", summary="The report (or the state while grading)")
@@ -140,11 +143,11 @@ async def get_submission(request: Request, repository: RepositoryDep, submission
 
 
 @router.get("/{submission_id}/gradescope.json", summary="The result in Gradescope's results.json shape")
-async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONResponse:
+async def gradescope(repository: RepositoryDep, submission_id: str) -> FiniteJSONResponse:
     row = await _get(repository, submission_id)
     if row.state != STATE_DONE or not row.report:
         raise APIError(409, "not_graded", "Not graded yet.", "まだ採点されていません。")
-    return JSONResponse(gradescope_results(public_report(json.loads(row.report))))
+    return FiniteJSONResponse(gradescope_results(public_report(json.loads(row.report))))
 
 
 @router.get(
