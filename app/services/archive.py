@@ -7,13 +7,34 @@ bomb lies in).  Absolute paths, `..`, drive letters and symbolic links are refus
 
 from __future__ import annotations
 
+import bz2  # noqa: F401  (its OSError/EOFError are what a damaged BZIP2 member raises)
 import io
+import lzma
 import stat
+import struct
 import zipfile
+import zlib
 from dataclasses import dataclass
 from pathlib import PurePosixPath
 
 _CHUNK = 64 * 1024
+
+# What zipfile and its decompressors raise on damaged input, by failure mode: a bad
+# header or CRC (BadZipFile), a corrupt deflate stream (zlib.error), an encrypted member
+# (RuntimeError), a corrupt LZMA stream (LZMAError), a corrupt or cut BZIP2/LZMA stream
+# (OSError, EOFError), an unsupported method (NotImplementedError), a header whose
+# fields do not parse (struct.error, ValueError).
+_DAMAGE = (
+    zipfile.BadZipFile,
+    zlib.error,
+    lzma.LZMAError,
+    RuntimeError,
+    OSError,
+    EOFError,
+    NotImplementedError,
+    struct.error,
+    ValueError,
+)
 
 
 @dataclass(frozen=True)
@@ -31,11 +52,35 @@ class ArchiveFile:
 
 
 class ArchiveError(ValueError):
-    def __init__(self, code: str, message: str, message_ja: str) -> None:
+    def __init__(self, code: str, message: str, message_ja: str, member: str | None = None) -> None:
         super().__init__(message)
         self.code = code
         self.message = message
         self.message_ja = message_ja
+        self.member = member  # the entry at fault, when one is
+
+
+def _damaged(name: str, exc: BaseException) -> ArchiveError:
+    return ArchiveError(
+        "bad_archive",
+        f"The zip entry {name!r} cannot be read: {_reason(exc)}. The other files were not graded either: "
+        "download the zip again (from Moodle: 'Download all submissions') or zip the files again "
+        "without a password.",
+        f"zip の項目 {name!r} を読めません: {_reason(exc)}。ほかのファイルも採点していません。"
+        "zip をもう一度ダウンロードするか（Moodle の「すべての提出をダウンロード」）、"
+        "パスワードなしで zip し直してください。",
+        member=name,
+    )
+
+
+def _reason(exc: BaseException) -> str:
+    if isinstance(exc, RuntimeError) and "encrypted" in str(exc):
+        return "it is encrypted (password-protected)"
+    kind = {zlib.error: "corrupt deflate data", lzma.LZMAError: "corrupt LZMA data", EOFError: "cut short"}
+    for cls, text in kind.items():
+        if isinstance(exc, cls):
+            return f"{text} ({exc})"
+    return str(exc) or type(exc).__name__
 
 
 def _decode_name(info: zipfile.ZipInfo) -> str:
@@ -56,6 +101,7 @@ def _safe_path(name: str) -> str:
             "bad_path",
             f"A zip entry name contains a NUL byte: {name!r}.",
             f"zip の項目名に NUL 文字があります: {name!r}。",
+            member=name,
         )
     cleaned = name.replace("\\", "/")
     parts = PurePosixPath(cleaned).parts
@@ -64,12 +110,14 @@ def _safe_path(name: str) -> str:
             "path_traversal",
             f"The zip has an absolute path: {name!r}.",
             f"zip に絶対パスがあります: {name!r}。",
+            member=name,
         )
     if any(part == ".." for part in parts):
         raise ArchiveError(
             "path_traversal",
             f"The zip has a path leaving its folder: {name!r}.",
             f"zip にフォルダの外を指すパスがあります: {name!r}。",
+            member=name,
         )
     return "/".join(p for p in parts if p not in ("", "."))
 
@@ -78,9 +126,9 @@ def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None 
     """The files of a zip (those whose name ends with one of `wanted`, if given)."""
     try:
         archive = zipfile.ZipFile(io.BytesIO(data))
-    except (zipfile.BadZipFile, OSError, ValueError) as exc:
+    except _DAMAGE as exc:
         raise ArchiveError(
-            "bad_zip",
+            "bad_archive",
             f"The upload is not a readable zip file ({exc}).",
             f"アップロードされたファイルは読める zip ではありません ({exc})。",
         ) from exc
@@ -103,6 +151,7 @@ def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None 
                     "link",
                     f"The zip contains a symbolic link: {name!r}.",
                     f"zip にシンボリックリンクがあります: {name!r}。",
+                    member=name,
                 )
             if info.is_dir() or not path:
                 continue
@@ -126,14 +175,10 @@ def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None 
                         if kept <= limits.max_file_bytes:
                             chunks.append(chunk)
                             kept += len(chunk)
-            except (zipfile.BadZipFile, OSError, EOFError, ValueError, NotImplementedError) as exc:
-                if isinstance(exc, ArchiveError):
-                    raise
-                raise ArchiveError(
-                    "bad_zip",
-                    f"The zip entry {name!r} is damaged ({exc}).",
-                    f"zip の項目 {name!r} が壊れています ({exc})。",
-                ) from exc
+            except ArchiveError:
+                raise
+            except _DAMAGE as exc:
+                raise _damaged(name, exc) from exc
             body = b"".join(chunks)
             oversized = len(body) > limits.max_file_bytes
             files.append(ArchiveFile(path, body[: limits.max_file_bytes + 1], oversized))

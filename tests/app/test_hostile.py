@@ -53,7 +53,7 @@ def test_headers_that_lie_about_the_size_are_not_trusted(client: TestClient) -> 
     lying = _lie_about_size(honest, 100)
     assert zipfile.ZipFile(io.BytesIO(lying)).infolist()[0].file_size == 100
     status, code = post_zip(client, lying)
-    assert status == 400 and code in ("bad_zip", "too_large_uncompressed")
+    assert status == 400 and code in ("bad_archive", "too_large_uncompressed")
     limits = ArchiveLimits(max_members=10, max_total_bytes=1 << 20, max_file_bytes=1 << 16)
     with pytest.raises(ArchiveError):
         read_zip(lying, limits)
@@ -81,7 +81,7 @@ def test_too_many_members_is_refused(client: TestClient) -> None:
 
 
 def test_not_a_zip_is_400(client: TestClient) -> None:
-    assert post_zip(client, b"PK\x03\x04 this is not really a zip") == (400, "bad_zip")
+    assert post_zip(client, b"PK\x03\x04 this is not really a zip") == (400, "bad_archive")
     assert post_zip(client, zip_of(("readme.txt", b"no shaders"))) == (400, "empty_batch")
 
 

@@ -83,7 +83,8 @@ async def create_batch(
         try:
             members = await anyio.to_thread.run_sync(read_zip, data, limits, (".vert",))
         except ArchiveError as exc:
-            raise APIError(400, exc.code, exc.message, exc.message_ja) from exc
+            detail = None if exc.member is None else {"member": exc.member}
+            raise APIError(400, exc.code, exc.message, exc.message_ja, detail=detail) from exc
         kind, entries = moodle.entries(members)
         name = archive.filename
         items += [NewItem(e.filename, e.data, None, e.participant_id, e.participant_name) for e in entries]
