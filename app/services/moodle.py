@@ -14,6 +14,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from app.exports.csvsafe import safe_cell
 from app.services.archive import ArchiveFile
 
 _MOODLE = re.compile(
@@ -188,7 +189,8 @@ def fill_worksheet(
                 top = float(row.fields[maximum].value.replace(",", ".") or "100")
             except ValueError:
                 top = 100.0
-        for index, value in ((grade, fmt(score, top)), (feedback, comment)):
+        # The grade is a number we format; the comment is text a spreadsheet might run.
+        for index, value in ((grade, fmt(score, top)), (feedback, safe_cell(comment))):
             if index is None:
                 continue
             while len(row.fields) <= index:

@@ -18,6 +18,7 @@ from fastapi.responses import Response, StreamingResponse
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import APIError, not_found, too_large
 from app.core.jsonsafe import FiniteJSONResponse
+from app.exports.csvsafe import safe_cell
 from app.services import moodle
 from app.services.archive import ArchiveError, ArchiveLimits, read_zip
 from app.services.reports import feedback_line
@@ -217,13 +218,12 @@ async def results_csv(
     writer = csv.DictWriter(out, fieldnames=columns, extrasaction="ignore", lineterminator="\r\n")
     writer.writeheader()
     for row in _rows(request, items, lang):
-        writer.writerow(
-            {
-                **row,
-                "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
-                "score": "" if row["score"] is None else f"{row['score']:g}",
-            }
-        )
+        cells = {
+            **row,
+            "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
+            "score": "" if row["score"] is None else f"{row['score']:g}",
+        }
+        writer.writerow({key: safe_cell(str(value)) for key, value in cells.items()})
     return Response(
         ("\ufeff" + out.getvalue()).encode("utf-8"),
         media_type="text/csv; charset=utf-8",

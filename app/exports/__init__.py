@@ -1,0 +1,1 @@
+"""What leaves the service as files for other programs: spreadsheets, gradebooks."""
