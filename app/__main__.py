@@ -6,6 +6,9 @@ import argparse
 
 import uvicorn
 
+from app.core.config import get_settings
+from app.core.server import uvicorn_options
+
 
 def main() -> None:
     parser = argparse.ArgumentParser(prog="python -m app", description="Serve the shader grader.")
@@ -13,7 +16,14 @@ def main() -> None:
     parser.add_argument("--port", type=int, default=8000)
     parser.add_argument("--log-level", default="info")
     args = parser.parse_args()
-    uvicorn.run("app.main:create_app", factory=True, host=args.host, port=args.port, log_level=args.log_level)
+    uvicorn.run(
+        "app.main:create_app",
+        factory=True,
+        host=args.host,
+        port=args.port,
+        log_level=args.log_level,
+        **uvicorn_options(get_settings()),
+    )
 
 
 if __name__ == "__main__":

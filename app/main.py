@@ -16,11 +16,13 @@ from pathlib import Path
 import anyio.to_thread
 from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
-from starlette.types import ASGIApp, Receive, Scope, Send
 
+from app.api.bodyrules import body_rules
 from app.api.routes import batches, health, pages, sets, submissions
+from app.core.bodylimit import BodyLimit
 from app.core.config import Settings, get_settings
-from app.core.errors import install_error_handlers, too_large
+from app.core.errors import install_error_handlers
+from app.core.headers import HeaderedFastAPI
 from app.core.jsonsafe import FiniteJSONResponse
 from app.core.ratelimit import Limiter, RateLimiter, RedisRateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
@@ -33,24 +35,6 @@ from grader.worker import PoolConfig, WorkerPool
 
 log = logging.getLogger("app")
 STATIC = Path(__file__).resolve().parent / "static"
-
-
-class BodyLimit:
-    """Refuse a request whose declared body exceeds the limit, before it is read (413)."""
-
-    def __init__(self, app: ASGIApp, limit_for: Callable[[str], int]) -> None:
-        self.app = app
-        self.limit_for = limit_for
-
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] == "http" and scope["method"] in ("POST", "PUT"):
-            limit = self.limit_for(scope["path"])
-            for name, value in scope["headers"]:
-                if name == b"content-length" and value.isdigit() and int(value) > limit:
-                    response = too_large(limit, "upload").response()
-                    await response(scope, receive, send)
-                    return
-        await self.app(scope, receive, send)
 
 
 def _limiter(settings: Settings) -> Limiter:
@@ -125,7 +109,7 @@ def create_app(
                 await anyio.to_thread.run_sync(own_pool.close)
             engine.dispose()
 
-    app = FastAPI(
+    app = HeaderedFastAPI(
         title="ggsample10 shader grader",
         summary="Grades GLSL vertex shaders of the SH-irradiance homework.",
         version="0.1.0",
@@ -134,12 +118,8 @@ def create_app(
     )
     install_error_handlers(app)
 
-    def limit_for(path: str) -> int:
-        if path.startswith("/api/batches"):
-            return resolved.max_archive_bytes + 1024 * 1024
-        return resolved.max_file_bytes + 64 * 1024
-
-    app.add_middleware(BodyLimit, limit_for=limit_for)
+    rules, default_rule = body_rules(resolved)
+    app.add_middleware(BodyLimit, rules=rules, default=default_rule)
     app.include_router(health.router)
     app.include_router(submissions.router)
     app.include_router(batches.router)

@@ -45,11 +45,12 @@ def _limiter(request: Request) -> Limiter:
 _bearer = HTTPBearer(auto_error=False, description="GRADER_INSTRUCTOR_TOKEN")
 
 
-def _instructor(
-    request: Request, credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)]
-) -> None:
-    if credentials is None or credentials.scheme.lower() != "bearer":
-        raise APIError(
+def instructor_refusal(request: Request) -> APIError | None:
+    """Why this request may not use an instructor endpoint, or None.  Reads the headers
+    only, so the body limit's guard runs it before any of an upload is read."""
+    scheme, _, given = request.headers.get("authorization", "").partition(" ")
+    if scheme.lower() != "bearer" or not given.strip():
+        return APIError(
             401,
             "unauthorized",
             "This endpoint is for instructors: send 'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>'.",
@@ -57,8 +58,40 @@ def _instructor(
             "'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>' を付けてください。",
             headers={"WWW-Authenticate": "Bearer"},
         )
-    if not token_matches(credentials.credentials, request.app.state.instructor_token):
-        raise APIError(403, "forbidden", "The instructor token is wrong.", "教員用トークンが違います。")
+    if not token_matches(given.strip(), request.app.state.instructor_token):
+        return APIError(403, "forbidden", "The instructor token is wrong.", "教員用トークンが違います。")
+    return None
+
+
+async def instructor_guard(request: Request) -> APIError | None:
+    return instructor_refusal(request)
+
+
+async def upload_rate_guard(request: Request) -> APIError | None:
+    """A student upload takes a token from its client's bucket (429 when empty), before
+    the upload is read."""
+    limiter: Limiter = request.app.state.limiter
+    client = request.client.host if request.client else "unknown"
+    retry = await limiter.acquire(client)
+    if retry <= 0:
+        return None
+    return APIError(
+        429,
+        "rate_limited",
+        f"Too many uploads from your address; try again in {retry:.0f} s.",
+        f"アップロードが多すぎます。{retry:.0f} 秒後にもう一度試してください。",
+        headers={"Retry-After": str(max(1, round(retry)))},
+    )
+
+
+def _instructor(
+    request: Request, _credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)]
+) -> None:
+    # `_credentials` puts the bearer scheme into the OpenAPI document; the check is shared
+    # with the body limit's guard, which runs first for requests with a body.
+    refusal = instructor_refusal(request)
+    if refusal is not None:
+        raise refusal
 
 
 def _language(request: Request) -> str:

@@ -46,6 +46,9 @@ class Settings(BaseSettings):
     )
     max_file_bytes: int = Field(64 * 1024, ge=1, description="largest shader file accepted (413 above)")
     max_archive_bytes: int = Field(50 * 1024 * 1024, ge=1, description="largest batch upload (413 above)")
+    max_worksheet_bytes: int = Field(
+        10 * 1024 * 1024, ge=1, description="largest Moodle grading worksheet accepted (413 above)"
+    )
     max_zip_members: int = Field(2000, ge=1, description="most entries a zip may have (400 above)")
     max_zip_bytes: int = Field(
         100 * 1024 * 1024, ge=1, description="most uncompressed bytes read from a zip (400 above)"
@@ -54,6 +57,15 @@ class Settings(BaseSettings):
         30, ge=1, description="student uploads per client address per minute (429 above)"
     )
     rate_limit_burst: int = Field(60, ge=1, description="uploads a client may send at once")
+    trusted_proxies: str = Field(
+        "",
+        description="comma-separated addresses or networks of reverse proxies whose "
+        "X-Forwarded-For/-Proto are believed (default: none, the peer is the client)",
+    )
+    header_timeout_s: float = Field(
+        10.0, gt=0, description="a request's line and headers must arrive within this (else closed)"
+    )
+    keep_alive_s: int = Field(5, ge=1, description="an idle keep-alive connection is closed after this")
     batch_images: bool = Field(
         False, description="draw images while batch-grading (else drawn when a result page asks)"
     )

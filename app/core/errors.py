@@ -56,14 +56,56 @@ def not_found(what: str = "submission") -> APIError:
     return APIError(404, "not_found", f"No such {what}.", f"その{names.get(what, what)}は見つかりません。")
 
 
-def too_large(limit: int, what: str = "file") -> APIError:
+# What each limit applies to, in both languages, the setting that changes it, and what
+# to do: a 413 says its own limit (a shader's is not a batch's).
+_LIMITED: dict[str, tuple[str, str, str | None, str, str]] = {
+    "shader": (
+        "A shader file", "シェーダファイル", "GRADER_MAX_FILE_BYTES",
+        "Upload only your vertex shader (ggsample10.vert).",
+        "頂点シェーダ (ggsample10.vert) だけをアップロードしてください。",
+    ),
+    "batch": (
+        "A batch upload (one zip, or several shader files together)",
+        "バッチのアップロード（zip 1 個、または複数のシェーダファイルの合計）", "GRADER_MAX_ARCHIVE_BYTES",
+        "Split the submissions into several batches, or leave out files that are not shaders.",
+        "提出を複数のバッチに分けるか、シェーダ以外のファイルを除いてください。",
+    ),
+    "worksheet": (
+        "A grading worksheet", "成績ワークシート", "GRADER_MAX_WORKSHEET_BYTES",
+        "Upload the CSV of this assignment's 'Download grading worksheet'.",
+        "この課題の「評定ワークシートをダウンロード」の CSV をアップロードしてください。",
+    ),
+    "sets": (
+        "A coefficient file", "係数ファイル", None,
+        "Upload the JSON of 'python -m grader project-env FILE --json'.",
+        "'python -m grader project-env FILE --json' の JSON をアップロードしてください。",
+    ),
+    "request": (
+        "The body of this request", "このリクエストの本文", None,
+        "Send only the fields this endpoint takes.", "このエンドポイントの項目だけを送ってください。",
+    ),
+}  # fmt: skip
+
+
+def _size(limit: int) -> str:
+    for unit, scale in (("MiB", 1 << 20), ("KiB", 1 << 10)):
+        if limit >= scale:
+            return f"{limit / scale:.3g} {unit} ({limit} bytes)"
+    return f"{limit} bytes"
+
+
+def too_large(limit: int, what: str = "shader") -> APIError:
+    """413 for `what` (a key of _LIMITED), stating the limit that applies to it."""
+    subject, subject_ja, setting, advice, advice_ja = _LIMITED.get(what, _LIMITED["request"])
+    set_by = f", set by {setting}" if setting else ""
+    set_by_ja = f"（{setting} で設定）" if setting else ""
     return APIError(
         413,
         "too_large",
-        f"The {what} is larger than the limit of {limit} bytes. Upload only your vertex shader.",
-        f"{'ファイル' if what == 'file' else 'アップロード'}が上限の {limit} バイトを超えています。"
-        "頂点シェーダだけをアップロードしてください。",
-        detail={"limit_bytes": limit},
+        f"{subject} may be at most {_size(limit)}{set_by}; this one is larger. {advice}",
+        f"{subject_ja}の上限は {_size(limit)}{set_by_ja}です。これを超えています。{advice_ja}",
+        detail={"limit_bytes": limit, "applies_to": what},
+        headers={"Connection": "close"},
     )
 
 

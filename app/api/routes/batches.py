@@ -50,10 +50,10 @@ async def _batch(repository: Repository, batch_id: str) -> Batch:
     return batch
 
 
-async def _read_limited(upload: UploadFile, limit: int) -> bytes:
+async def _read_limited(upload: UploadFile, limit: int, what: str) -> bytes:
     data = await upload.read(limit + 1)
     if len(data) > limit:
-        raise too_large(limit, "upload")
+        raise too_large(limit, what)
     return data
 
 
@@ -79,7 +79,7 @@ async def create_batch(
     kind = "files"
     name = None
     if archive is not None:
-        data = await _read_limited(archive, settings.max_archive_bytes)
+        data = await _read_limited(archive, settings.max_archive_bytes, "batch")
         limits = ArchiveLimits(settings.max_zip_members, settings.max_zip_bytes, settings.max_file_bytes)
         try:
             members = await anyio.to_thread.run_sync(read_zip, data, limits, (".vert",))
@@ -94,7 +94,7 @@ async def create_batch(
         data = await upload.read(settings.max_file_bytes + 1)
         total += len(data)
         if total > settings.max_archive_bytes:
-            raise too_large(settings.max_archive_bytes, "upload")
+            raise too_large(settings.max_archive_bytes, "batch")
         items.append(
             NewItem(upload.filename or f"file-{len(items)}.vert", data[: settings.max_file_bytes + 1])
         )
@@ -244,7 +244,7 @@ async def moodle_worksheet(
     lang: Lang = "both",
 ) -> Response:
     await _batch(repository, batch_id)
-    data = await _read_limited(worksheet, settings.max_archive_bytes)
+    data = await _read_limited(worksheet, settings.max_worksheet_bytes, "worksheet")
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
     grades: dict[str, tuple[float, str]] = {}
     for item in items:

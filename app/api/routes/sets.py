@@ -13,8 +13,9 @@ from typing import Annotated, Any
 import anyio.to_thread
 from fastapi import APIRouter, File, Form, Response, UploadFile
 
+from app.api.bodyrules import SET_FILE_BYTES
 from app.api.deps import Instructor, RepositoryDep, SettingsDep
-from app.core.errors import APIError, not_found
+from app.core.errors import APIError, not_found, too_large
 from app.core.setrules import set_problem
 from grader.coefficients import COEFFICIENT_NAMES, load_coefficient_sets, read_coefficient_file
 from grader.errors import SceneError
@@ -22,7 +23,6 @@ from grader.scene import load_scene
 
 router = APIRouter(prefix="/api/sets", tags=["coefficient sets"], dependencies=[Instructor])
 
-_MAX_SET_FILE = 1024 * 1024
 SetRows = tuple[tuple[float, float, float], ...]
 
 
@@ -89,10 +89,9 @@ async def add_sets(
     file: Annotated[UploadFile, File(description="JSON of 'python -m grader project-env FILE --json'")],
     name: Annotated[str | None, Form(description="name for a file holding one set")] = None,
 ) -> dict[str, Any]:
-    data = await file.read(_MAX_SET_FILE + 1)
-    if len(data) > _MAX_SET_FILE:
-        raise APIError(413, "too_large", "A coefficient file is at most 1 MiB.",
-                       "係数ファイルは 1 MiB までです。")  # fmt: skip
+    data = await file.read(SET_FILE_BYTES + 1)
+    if len(data) > SET_FILE_BYTES:
+        raise too_large(SET_FILE_BYTES, "sets")
     sets = _parse(data, name)
     taken = set(_course_names(settings.scene)) & {n for n, _ in sets}
     if taken:

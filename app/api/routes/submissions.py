@@ -10,7 +10,7 @@ import anyio.to_thread
 from fastapi import APIRouter, File, Form, Query, Request, UploadFile
 from fastapi.responses import PlainTextResponse, Response
 
-from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
+from app.api.deps import FilesDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import APIError, not_found, too_large
 from app.core.jsonsafe import FiniteJSONResponse
 from app.services.grading import current_config
@@ -94,7 +94,6 @@ async def create_submission(
     settings: SettingsDep,
     repository: RepositoryDep,
     runner: RunnerDep,
-    limiter: LimiterDep,
     file: Annotated[UploadFile, File(description="the vertex shader, e.g. ggsample10.vert")],
     student: Annotated[str | None, Form(max_length=200, description="name or student number")] = None,
     wait: Annotated[bool, Query(description="answer when graded, with the report")] = False,
@@ -102,19 +101,10 @@ async def create_submission(
         bool, Query(description="with wait: 422 unless it passes (for curl -f)")
     ] = False,
 ) -> FiniteJSONResponse:
-    client = request.client.host if request.client else "unknown"
-    retry = await limiter.acquire(client)
-    if retry > 0:
-        raise APIError(
-            429,
-            "rate_limited",
-            f"Too many uploads from your address; try again in {retry:.0f} s.",
-            f"アップロードが多すぎます。{retry:.0f} 秒後にもう一度試してください。",
-            headers={"Retry-After": str(max(1, round(retry)))},
-        )
+    # The upload's rate-limit token was taken before its body was read (app.api.bodyrules).
     data = await file.read(settings.max_file_bytes + 1)
     if len(data) > settings.max_file_bytes:
-        raise too_large(settings.max_file_bytes)
+        raise too_large(settings.max_file_bytes, "shader")
     item = NewItem(
         filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None
     )

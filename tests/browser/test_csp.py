@@ -1,0 +1,96 @@
+"""The pages work under their Content-Security-Policy, and no other site can frame them.
+
+A violation (a blocked inline script or style, an image from elsewhere) is recorded by
+the browser's `securitypolicyviolation` event and its console; both must stay empty
+while a student uploads a wrong and a right shader and looks at the results.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+CHROMIUM = os.environ.get("GRADER_TEST_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+RECORD_VIOLATIONS = """
+window.__violations = [];
+document.addEventListener('securitypolicyviolation', e => window.__violations.push(
+  e.violatedDirective + ' ' + e.blockedURI + ' ' + (e.sourceFile || '') + ':' + e.lineNumber));
+"""
+
+
+@pytest.fixture()
+def browser() -> Iterator[Any]:
+    if not Path(CHROMIUM).exists():
+        pytest.skip(f"chromium is not installed ({CHROMIUM}); apt-get install chromium")
+    playwright_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
+    with playwright_api.sync_playwright() as p:
+        chromium = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
+        yield chromium
+        chromium.close()
+
+
+def _violations(page: Any, console: list[str]) -> list[str]:
+    found: list[str] = page.evaluate("window.__violations || []")
+    return found + [text for text in console if "Content Security Policy" in text]
+
+
+def test_pages_run_under_the_policy_without_violations(
+    browser: Any, live_server_factory: Callable[..., Any]
+) -> None:
+    server = live_server_factory()
+    context = browser.new_context(locale="en-US", viewport={"width": 1100, "height": 900})
+    context.add_init_script(RECORD_VIOLATIONS)
+    page = context.new_page()
+    console: list[str] = []
+    page.on("console", lambda message: console.append(message.text))
+
+    first = page.goto(server.url + "/?lang=en")
+    policy = first.headers["content-security-policy"]
+    assert "frame-ancestors 'none'" in policy and "'unsafe-inline'" not in policy
+    assert first.headers["x-content-type-options"] == "nosniff"
+    assert page.evaluate("window.GRADER && window.GRADER.lang") == "en"  # the nonce'd inline script ran
+    assert _violations(page, console) == []
+
+    for example, verdict in (("wrong-xor.vert", "#verdict.failed"), ("ggsample10.vert", "#verdict.passed")):
+        page.goto(server.url + "/")
+        page.set_input_files("#file-input", str(EXAMPLES / example))
+        page.click("#submit-button")  # upload.js: the static script handles the form
+        page.wait_for_url("**/s/*")
+        page.wait_for_selector(verdict, timeout=30000)
+        assert page.locator("#source .line").count() > 10  # result.js filled the source
+        assert _violations(page, console) == [], example
+    page.wait_for_function(
+        "() => { const i = document.querySelector('#frames img.thumb'); "
+        "return i && i.complete && i.naturalWidth > 0; }"
+    )
+    page.wait_for_function(
+        "() => { const i = document.getElementById('preview'); "
+        "return i && i.complete && i.naturalWidth > 0; }",
+        timeout=30000,
+    )
+    # the stylesheet (a file of ours) applied: a policy that blocked it would leave no rules
+    assert page.evaluate("document.styleSheets[0].cssRules.length") > 10
+    assert _violations(page, console) == []
+    context.close()
+
+
+def test_another_site_cannot_frame_the_pages(browser: Any, live_server_factory: Callable[..., Any]) -> None:
+    server = live_server_factory()
+    page = browser.new_page()
+    page.set_content(f'<iframe id="f" src="{server.url}/" width="600" height="400"></iframe>')
+    page.wait_for_function("() => window.frames.length === 1")
+    child = next(f for f in page.frames if f != page.main_frame)
+    child.wait_for_load_state()
+    print("CHILD", child.url)
+    # a framed page would show the upload form; a refused one is the browser's error page
+    assert child.url.startswith("chrome-error:")
+    assert page.frame_locator("#f").locator("#upload-form").count() == 0
+    page.close()
