@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from grader.coefficients import COEFFICIENT_NAMES
+from grader import COEFFICIENT_NAMES
 
 MAX_NAME_CHARS = 80
 MAX_ABS_COEFFICIENT = 1e4

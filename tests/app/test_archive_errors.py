@@ -19,7 +19,7 @@ import pytest
 from apphelpers import AUTH, EXAMPLES
 from fastapi.testclient import TestClient
 
-from app.services.archive import ArchiveError, ArchiveLimits, read_zip
+from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 
 SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()
 MEMBER = "Alice_1001_assignsubmission_file_/ggsample10.vert"

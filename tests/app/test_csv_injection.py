@@ -14,8 +14,8 @@ import pytest
 from apphelpers import AUTH, EXAMPLES, wait_batch
 from fastapi.testclient import TestClient
 
+from app.exports import moodle
 from app.exports.csvsafe import FORMULA_STARTS, safe_cell
-from app.services import moodle
 
 SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()
 # What students could call themselves (Moodle's folder) or their file; none holds a "/",

@@ -17,9 +17,7 @@ from app.api.bodyrules import SET_FILE_BYTES
 from app.api.deps import Instructor, RepositoryDep, SettingsDep
 from app.core.errors import APIError, not_found, too_large
 from app.core.setrules import set_problem
-from grader.coefficients import COEFFICIENT_NAMES, load_coefficient_sets, read_coefficient_file
-from grader.errors import SceneError
-from grader.scene import load_scene
+from grader import COEFFICIENT_NAMES, SceneError, load_coefficient_sets, load_scene, read_coefficient_file
 
 router = APIRouter(prefix="/api/sets", tags=["coefficient sets"], dependencies=[Instructor])
 
