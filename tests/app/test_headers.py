@@ -1,0 +1,140 @@
+"""Security headers on every response, and HEAD wherever GET is (issue 11, item 10)."""
+
+from __future__ import annotations
+
+import io
+import zipfile
+from collections.abc import Iterator
+from typing import Any
+
+import httpx
+import pytest
+from apphelpers import AUTH, EXAMPLES, TOKEN, LiveServer, wait_batch
+from fastapi.testclient import TestClient
+
+from app.core.headers import DOCS_PATHS
+
+SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()
+
+
+def _assert_secured(response: httpx.Response) -> None:
+    headers = response.headers
+    assert headers["x-content-type-options"] == "nosniff", response.url
+    policy = headers["content-security-policy"]
+    assert "frame-ancestors 'none'" in policy and "default-src 'self'" in policy, response.url
+    assert headers["referrer-policy"] == "same-origin"
+    assert headers["x-frame-options"] == "DENY"
+
+
+@pytest.fixture(scope="module")
+def graded(client: TestClient) -> dict[str, Any]:
+    body: dict[str, Any] = client.post(
+        "/api/submissions?wait=true", files={"file": ("a.vert", SOURCE)}
+    ).json()
+    return body
+
+
+def test_every_kind_of_response_carries_the_headers(client: TestClient, graded: dict[str, Any]) -> None:
+    sid = graded["id"]
+    image = next(iter(graded["links"]["images"].values()))
+    answers = [
+        client.get("/"),
+        client.get(f"/s/{sid}"),
+        client.get(f"/api/submissions/{sid}"),
+        client.get(image),
+        client.get(f"/api/submissions/{sid}/source"),
+        client.get("/static/style.css"),
+        client.get("/healthz"),
+        client.get("/openapi.json"),
+        client.get("/api/submissions/nope"),  # 404
+        client.post("/api/batches"),  # 401 from the body limit's guard
+        client.post("/api/submissions", files={"file": ("a.vert", b"x" * 70000)}),  # 413
+        client.post("/api/submissions"),  # 422
+        client.put("/healthz"),  # 405
+    ]
+    assert [a.status_code for a in answers] == [200] * 8 + [404, 401, 413, 422, 405]
+    for answer in answers:
+        _assert_secured(answer)
+    # the page's one inline script carries the nonce the header allows
+    page = answers[0]
+    nonce = page.headers["content-security-policy"].split("'nonce-")[1].split("'")[0]
+    assert f'<script nonce="{nonce}">' in page.text
+    assert "'unsafe-inline'" not in page.headers["content-security-policy"]
+    assert nonce != client.get("/").headers["content-security-policy"].split("'nonce-")[1].split("'")[0]
+
+
+def test_an_unhandled_error_still_carries_the_headers(client: TestClient) -> None:
+    app = client.app
+
+    async def boom() -> None:
+        raise RuntimeError("a bug of ours")
+
+    app.add_api_route("/test-boom", boom)  # type: ignore[attr-defined]
+    with TestClient(app, raise_server_exceptions=False) as other:
+        answer = other.get("/test-boom")
+    assert answer.status_code == 500
+    _assert_secured(answer)
+
+
+def test_the_api_docs_get_a_policy_their_inline_script_runs_under(client: TestClient) -> None:
+    for path in DOCS_PATHS[:2]:
+        answer = client.get(path)
+        assert answer.status_code == 200
+        assert "<script>" in answer.text or path != "/docs"  # Swagger UI starts from an inline script
+        policy = answer.headers["content-security-policy"]
+        assert "'unsafe-inline'" in policy.split("script-src")[1].split(";")[0]
+        assert "frame-ancestors 'none'" in policy
+
+
+# -- HEAD, over a real uvicorn --------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def live(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
+    server = LiveServer(tmp_path_factory.mktemp("head"), GRADER_WORKERS="1")
+    server.start()
+    yield server
+    server.stop()
+
+
+def _get_urls(live: LiveServer) -> list[str]:
+    """Every GET route of the service (from its OpenAPI document, plus the pages and
+    static files it leaves out), with real ids filled in."""
+    graded = httpx.post(
+        f"{live.url}/api/submissions?wait=true", files={"file": ("a.vert", SOURCE)}, timeout=90
+    ).json()
+    archive = io.BytesIO()
+    with zipfile.ZipFile(archive, "w") as z:
+        z.writestr("Aiko_101_assignsubmission_file_/ggsample10.vert", SOURCE)
+    with httpx.Client(base_url=live.url, timeout=90) as http:
+        batch = http.post("/api/batches", files={"archive": ("m.zip", archive.getvalue())}, headers=AUTH)
+        wait_batch(http, batch.json()["id"])
+        paths = http.get("/openapi.json").json()["paths"]
+    values = {
+        "submission_id": graded["id"],
+        "batch_id": batch.json()["id"],
+        "name": next(iter(graded["links"]["images"])),
+    }
+    urls = ["/", f"/s/{graded['id']}", "/static/style.css", "/docs", "/openapi.json"]
+    for path, operations in paths.items():
+        if "get" in operations:
+            urls.append(path.format(**values))
+    return urls
+
+
+def test_head_answers_wherever_get_does(live: LiveServer) -> None:
+    urls = _get_urls(live)
+    assert len(urls) >= 14
+    with httpx.Client(base_url=live.url, timeout=90, headers={"Authorization": f"Bearer {TOKEN}"}) as http:
+        for url in urls:
+            got = http.get(url)
+            assert got.status_code == 200, (url, got.text[:200])
+            head = http.head(url)
+            assert head.status_code == 200, url
+            assert head.content == b"", url
+            assert head.headers.get("content-type") == got.headers.get("content-type"), url
+            if "content-length" in got.headers and "event-stream" not in got.headers["content-type"]:
+                assert head.headers["content-length"] == got.headers["content-length"], url
+            _assert_secured(head)
+    # a method no route has is still a 405
+    assert httpx.request("PATCH", f"{live.url}/healthz").status_code == 405
