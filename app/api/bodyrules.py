@@ -34,7 +34,12 @@ def body_rules(settings: Settings) -> tuple[list[BodyRule], BodyRule]:
             "worksheet",
             guard=instructor_guard,
         ),
-        BodyRule(r"/api/sets(/.*)?", SET_FILE_BYTES, "sets", guard=instructor_guard),
+        BodyRule(
+            r"/api/sets(/.*)?",
+            max(settings.max_map_bytes, SET_FILE_BYTES),
+            "set_upload",
+            guard=instructor_guard,
+        ),
         BodyRule(_INSTRUCTOR, _SMALL, "request", envelope=0, guard=instructor_guard),
     ]
     return rules, BodyRule(r".*", _SMALL, "request", envelope=0)

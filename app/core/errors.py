@@ -80,6 +80,16 @@ _LIMITED: dict[str, tuple[str, str, str | None, str, str]] = {
         "Upload the JSON of 'python -m grader project-env FILE --json'.",
         "'python -m grader project-env FILE --json' の JSON をアップロードしてください。",
     ),
+    "probe_map": (
+        "A light-probe map", "光源マップのファイル", "GRADER_MAX_MAP_BYTES",
+        "Downsample the map before uploading it.", "縮小してからアップロードしてください。",
+    ),
+    "set_upload": (
+        "An upload to /api/sets (a coefficient file or a light-probe map)",
+        "/api/sets へのアップロード（係数ファイルまたは光源マップ）", "GRADER_MAX_MAP_BYTES",
+        "Downsample the map, or upload the JSON of 'python -m grader project-env FILE --json'.",
+        "マップを縮小するか、'python -m grader project-env FILE --json' の JSON をアップロードしてください。",
+    ),
     "request": (
         "The body of this request", "このリクエストの本文", None,
         "Send only the fields this endpoint takes.", "このエンドポイントの項目だけを送ってください。",

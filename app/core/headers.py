@@ -5,9 +5,10 @@ is never run as a script), a Content-Security-Policy with `frame-ancestors 'none
 page of ours inside another site's frame, so no clickjacking), `Referrer-Policy` (a
 result page's address, which holds the submission id, does not leave the site).
 
-The pages' scripts and styles are files under /static; the one inline script (the
-strings of the page) carries the request's nonce, `{{ request.state.csp_nonce }}` in a
-template.  Inline `style="..."` attributes are not allowed: use classes in style.css.
+The pages' scripts and styles are files under /static (a page's data rides in a
+`<script type="application/json">` block, which is not run).  A template that needs an
+inline script or style gives it the request's nonce, `{{ request.state.csp_nonce }}`.
+Inline `style="..."` attributes are not allowed: use classes in style.css.
 The interactive API docs (Swagger UI, ReDoc) are HTML that FastAPI writes with an inline
 script and assets from a CDN; only their paths get a policy that allows that.
 

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import io
+import re
 import zipfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import httpx
@@ -55,23 +56,25 @@ def test_every_kind_of_response_carries_the_headers(client: TestClient, graded: 
     assert [a.status_code for a in answers] == [200] * 8 + [404, 401, 413, 422, 405]
     for answer in answers:
         _assert_secured(answer)
-    # the page's one inline script carries the nonce the header allows
-    page = answers[0]
-    nonce = page.headers["content-security-policy"].split("'nonce-")[1].split("'")[0]
-    assert f'<script nonce="{nonce}">' in page.text
-    assert "'unsafe-inline'" not in page.headers["content-security-policy"]
-    assert nonce != client.get("/").headers["content-security-policy"].split("'nonce-")[1].split("'")[0]
+    # the pages run no inline script (data rides in a JSON block), and a template that needs
+    # one has a fresh nonce per response
+    for page in answers[:2]:
+        scripts = re.findall(r"<script([^>]*)>", page.text)
+        assert scripts and all("src=" in a or 'type="application/json"' in a for a in scripts), scripts
+        assert "'unsafe-inline'" not in page.headers["content-security-policy"]
+    nonces = {client.get("/").headers["content-security-policy"].split("'nonce-")[1] for _ in range(3)}
+    assert len(nonces) == 3
 
 
-def test_an_unhandled_error_still_carries_the_headers(client: TestClient) -> None:
-    app = client.app
+def test_an_unhandled_error_still_carries_the_headers(make_client: Callable[..., TestClient]) -> None:
+    app = make_client().app  # an app of its own (started), so the route added stays there
 
     async def boom() -> None:
         raise RuntimeError("a bug of ours")
 
     app.add_api_route("/test-boom", boom)  # type: ignore[attr-defined]
-    with TestClient(app, raise_server_exceptions=False) as other:
-        answer = other.get("/test-boom")
+    # not entered: the app is running already; this client only reports the 500 as one
+    answer = TestClient(app, raise_server_exceptions=False).get("/test-boom")
     assert answer.status_code == 500
     _assert_secured(answer)
 

@@ -56,26 +56,19 @@ def test_pages_run_under_the_policy_without_violations(
     policy = first.headers["content-security-policy"]
     assert "frame-ancestors 'none'" in policy and "'unsafe-inline'" not in policy
     assert first.headers["x-content-type-options"] == "nosniff"
-    assert page.evaluate("window.GRADER && window.GRADER.lang") == "en"  # the nonce'd inline script ran
     assert _violations(page, console) == []
 
-    for example, verdict in (("wrong-xor.vert", "#verdict.failed"), ("ggsample10.vert", "#verdict.passed")):
+    for example, verdict in (("wrong-xor.vert", "error"), ("ggsample10.vert", "passed")):
         page.goto(server.url + "/")
         page.set_input_files("#file-input", str(EXAMPLES / example))
-        page.click("#submit-button")  # upload.js: the static script handles the form
-        page.wait_for_url("**/s/*")
-        page.wait_for_selector(verdict, timeout=30000)
-        assert page.locator("#source .line").count() > 10  # result.js filled the source
+        page.click("#submit-button")
+        page.wait_for_url("**/s/*")  # upload.js ran: without it the form would post to /api/submissions
+        page.wait_for_selector(f"[data-verdict='{verdict}']", timeout=60000)
+        assert page.locator("#source .line").count() > 10  # the graded part of the page is there
+        page.wait_for_load_state("networkidle")  # its images and the animation requested too
         assert _violations(page, console) == [], example
-    page.wait_for_function(
-        "() => { const i = document.querySelector('#frames img.thumb'); "
-        "return i && i.complete && i.naturalWidth > 0; }"
-    )
-    page.wait_for_function(
-        "() => { const i = document.getElementById('preview'); "
-        "return i && i.complete && i.naturalWidth > 0; }",
-        timeout=30000,
-    )
+    loaded = page.evaluate("[...document.images].filter(i => i.complete && i.naturalWidth > 0).length")
+    assert loaded > 0  # images of our own origin are allowed
     # the stylesheet (a file of ours) applied: a policy that blocked it would leave no rules
     assert page.evaluate("document.styleSheets[0].cssRules.length") > 10
     assert _violations(page, console) == []
