@@ -12,6 +12,7 @@ from app.core.errors import APIError
 from app.core.i18n import choose_language
 from app.core.ratelimit import Limiter
 from app.core.security import token_matches
+from app.core.session import from_other_site, has_session
 from app.grading.runner import JobRunner
 from app.storage.files import ImageStore
 from app.storage.repository import Repository
@@ -47,9 +48,20 @@ _bearer = HTTPBearer(auto_error=False, description="GRADER_INSTRUCTOR_TOKEN")
 
 def instructor_refusal(request: Request) -> APIError | None:
     """Why this request may not use an instructor endpoint, or None.  Reads the headers
-    only, so the body limit's guard runs it before any of an upload is read."""
+    only, so the body limit's guard runs it before any of an upload is read: the bearer
+    token of scripts, or the session cookie of the browser's instructor pages."""
     scheme, _, given = request.headers.get("authorization", "").partition(" ")
-    if scheme.lower() != "bearer" or not given.strip():
+    bearer = given.strip() if scheme.lower() == "bearer" else ""
+    if not bearer and has_session(request):  # the browser's instructor pages
+        if from_other_site(request):
+            return APIError(
+                403,
+                "cross_site",
+                "Refused: this request was sent from another site.",
+                "他のサイトから送られたリクエストなので拒否しました。",
+            )
+        return None
+    if not bearer:
         return APIError(
             401,
             "unauthorized",
@@ -58,7 +70,7 @@ def instructor_refusal(request: Request) -> APIError | None:
             "'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>' を付けてください。",
             headers={"WWW-Authenticate": "Bearer"},
         )
-    if not token_matches(given.strip(), request.app.state.instructor_token):
+    if not token_matches(bearer, request.app.state.instructor_token):
         return APIError(403, "forbidden", "The instructor token is wrong.", "教員用トークンが違います。")
     return None
 

@@ -9,11 +9,13 @@ The pages' scripts and styles are files under /static (a page's data rides in a
 `<script type="application/json">` block, which is not run).  A template that needs an
 inline script or style gives it the request's nonce, `{{ request.state.csp_nonce }}`.
 Inline `style="..."` attributes are not allowed: use classes in style.css.
-The interactive API docs (Swagger UI, ReDoc) are HTML that FastAPI writes with an inline
-script and assets from a CDN; only their paths get a policy that allows that.
+The interactive API docs (Swagger UI, ReDoc, served from fastapi-offline's files) are
+HTML that FastAPI writes with an inline script; only their paths get a policy that
+allows inline scripts and styles.
 
-Both layers sit outside everything else (`HeaderedFastAPI`), so even the 500 of an
-unhandled error and the 413 of the body limit carry the headers.
+Both layers sit outside the other middleware (`install_response_layers`), so the 413 of
+the body limit carries the headers; the 500 of an unhandled error, which Starlette sends
+from outside every middleware, gets them from its handler.
 """
 
 from __future__ import annotations
@@ -21,8 +23,11 @@ from __future__ import annotations
 import secrets
 from collections.abc import Iterable
 
-from fastapi import FastAPI
+from fastapi import FastAPI, Request
+from starlette.responses import Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from app.core.errors import APIError
 
 _PAGE_POLICY = (
     "default-src 'self'; script-src 'self' 'nonce-{nonce}'; style-src 'self' 'nonce-{nonce}'; "
@@ -30,12 +35,9 @@ _PAGE_POLICY = (
     "form-action 'self'; frame-ancestors 'none'"
 )
 _DOCS_POLICY = (
-    "default-src 'self'; script-src 'self' 'unsafe-inline' https://cdn.jsdelivr.net; "
-    "style-src 'self' 'unsafe-inline' https://cdn.jsdelivr.net https://fonts.googleapis.com; "
-    "font-src 'self' https://fonts.gstatic.com; "
-    "img-src 'self' data: https://fastapi.tiangolo.com https://cdn.redoc.ly; "
-    "worker-src 'self' blob:; connect-src 'self'; object-src 'none'; base-uri 'none'; "
-    "frame-ancestors 'none'"
+    "default-src 'self'; script-src 'self' 'unsafe-inline'; style-src 'self' 'unsafe-inline'; "
+    "img-src 'self' data:; worker-src 'self' blob:; connect-src 'self'; object-src 'none'; "
+    "base-uri 'none'; frame-ancestors 'none'"
 )
 DOCS_PATHS = ("/docs", "/redoc", "/docs/oauth2-redirect")
 REFERRER_POLICY = "same-origin"
@@ -43,6 +45,16 @@ REFERRER_POLICY = "same-origin"
 
 def content_security_policy(path: str, nonce: str, docs_paths: Iterable[str] = DOCS_PATHS) -> str:
     return _DOCS_POLICY if path in docs_paths else _PAGE_POLICY.format(nonce=nonce)
+
+
+def _headers(path: str, nonce: str, docs_paths: Iterable[str]) -> list[tuple[bytes, bytes]]:
+    policy = content_security_policy(path, nonce, docs_paths)
+    return [
+        (b"x-content-type-options", b"nosniff"),
+        (b"content-security-policy", policy.encode("ascii")),
+        (b"referrer-policy", REFERRER_POLICY.encode("ascii")),
+        (b"x-frame-options", b"DENY"),  # frame-ancestors for browsers that predate CSP 2
+    ]
 
 
 class SecurityHeaders:
@@ -58,13 +70,7 @@ class SecurityHeaders:
             return
         nonce = secrets.token_urlsafe(16)
         scope.setdefault("state", {})["csp_nonce"] = nonce
-        policy = content_security_policy(scope["path"], nonce, self.docs_paths)
-        extra = [
-            (b"x-content-type-options", b"nosniff"),
-            (b"content-security-policy", policy.encode("ascii")),
-            (b"referrer-policy", REFERRER_POLICY.encode("ascii")),
-            (b"x-frame-options", b"DENY"),  # frame-ancestors for browsers that predate CSP 2
-        ]
+        extra = _headers(scope["path"], nonce, self.docs_paths)
 
         async def send_with_headers(message: Message) -> None:
             if message["type"] == "http.response.start":
@@ -105,9 +111,24 @@ class HeadAsGet:
         await self.app({**scope, "method": "GET"}, receive, send_without_body)
 
 
-class HeaderedFastAPI(FastAPI):
-    """FastAPI with HEAD answered and the security headers put on every response, the
-    error middleware's 500 included (both wrap the whole middleware stack)."""
+async def _unhandled(request: Request, _exc: Exception) -> Response:
+    """The 500 of a bug: JSON in both languages, with the headers (Starlette's error
+    middleware sends it outside every other middleware, so they are set here)."""
+    response = APIError(
+        500,
+        "internal_error",
+        "The service failed on this request. This is a fault of ours, not your mistake: try again, "
+        "and tell your instructor if it keeps happening.",
+        "サービスがこのリクエストの処理に失敗しました。あなたの誤りではありません。もう一度試し、"
+        "続くようなら教員に知らせてください。",
+    ).response()
+    for name, value in _headers(request.url.path, secrets.token_urlsafe(16), DOCS_PATHS):
+        response.headers[name.decode("ascii")] = value.decode("ascii")
+    return response
 
-    def build_middleware_stack(self) -> ASGIApp:
-        return SecurityHeaders(HeadAsGet(super().build_middleware_stack()))
+
+def install_response_layers(app: FastAPI) -> None:
+    """Call after every other add_middleware: both layers must be the outermost."""
+    app.add_middleware(HeadAsGet)
+    app.add_middleware(SecurityHeaders)
+    app.add_exception_handler(Exception, _unhandled)

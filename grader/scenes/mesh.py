@@ -173,3 +173,26 @@ def scene_mesh(scene: Scene, override: Path | None = None) -> Mesh:
     if spec.path is None:
         raise SceneError(f"scene {scene.name}: an obj mesh needs a path")
     return load_obj(scene.folder / spec.path)
+
+
+PROBE_DIRECTIONS = 256
+
+
+def fibonacci_directions(count: int) -> NDArray[np.float64]:
+    """`count` unit vectors spread evenly over the sphere."""
+    i = np.arange(count) + 0.5
+    z = 1 - 2 * i / count
+    r = np.sqrt(1 - z * z)
+    phi = np.pi * (1 + 5**0.5) * i
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
+
+
+def probe_vertices(normals: NDArray[np.floating], count: int = PROBE_DIRECTIONS) -> NDArray[np.int64]:
+    """The vertices the probes run on: the one whose normal is nearest each of `count`
+    spread directions, so the fits see every part of the sphere the mesh covers at a
+    tenth of the vertices (a rotation keeps them spread in eye space too)."""
+    n = np.asarray(normals, dtype=np.float64)
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    unit = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+    nearest = np.argmax(unit @ fibonacci_directions(count).T, axis=0)
+    return np.unique(nearest).astype(np.int64)

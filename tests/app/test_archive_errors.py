@@ -16,10 +16,10 @@ import zlib
 from collections.abc import Callable
 
 import pytest
-from apphelpers import AUTH, EXAMPLES
 from fastapi.testclient import TestClient
 
 from app.core.archive import ArchiveError, ArchiveLimits, read_zip
+from tests.utils.web import AUTH, EXAMPLES
 
 SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()
 MEMBER = "Alice_1001_assignsubmission_file_/ggsample10.vert"

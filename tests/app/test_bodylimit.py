@@ -19,7 +19,8 @@ from pathlib import Path
 
 import httpx
 import pytest
-from apphelpers import EXAMPLES, TOKEN, LiveServer
+
+from tests.utils.web import EXAMPLES, TOKEN, LiveServer
 
 MB = 1000 * 1000
 BLOCK = b"a" * (64 * 1024)

@@ -11,11 +11,11 @@ import io
 import zipfile
 
 import pytest
-from apphelpers import AUTH, EXAMPLES, wait_batch
 from fastapi.testclient import TestClient
 
 from app.exports import moodle
 from app.exports.csvsafe import FORMULA_STARTS, safe_cell
+from tests.utils.web import AUTH, EXAMPLES, wait_batch
 
 SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()
 # What students could call themselves (Moodle's folder) or their file; none holds a "/",

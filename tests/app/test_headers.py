@@ -10,10 +10,10 @@ from typing import Any
 
 import httpx
 import pytest
-from apphelpers import AUTH, EXAMPLES, TOKEN, LiveServer, wait_batch
 from fastapi.testclient import TestClient
 
 from app.core.headers import DOCS_PATHS
+from tests.utils.web import AUTH, EXAMPLES, TOKEN, LiveServer, wait_batch
 
 SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()
 
@@ -66,8 +66,8 @@ def test_every_kind_of_response_carries_the_headers(client: TestClient, graded: 
     assert len(nonces) == 3
 
 
-def test_an_unhandled_error_still_carries_the_headers(make_client: Callable[..., TestClient]) -> None:
-    app = make_client().app  # an app of its own (started), so the route added stays there
+def test_an_unhandled_error_still_carries_the_headers(make_local_client: Callable[..., TestClient]) -> None:
+    app = make_local_client().app  # an app of its own (started), so the route added stays there
 
     async def boom() -> None:
         raise RuntimeError("a bug of ours")
@@ -77,6 +77,7 @@ def test_an_unhandled_error_still_carries_the_headers(make_client: Callable[...,
     answer = TestClient(app, raise_server_exceptions=False).get("/test-boom")
     assert answer.status_code == 500
     _assert_secured(answer)
+    assert answer.json()["error"]["code"] == "internal_error" and answer.json()["error"]["message_ja"]
 
 
 def test_the_api_docs_get_a_policy_their_inline_script_runs_under(client: TestClient) -> None:
@@ -136,7 +137,8 @@ def test_head_answers_wherever_get_does(live: LiveServer) -> None:
             assert head.status_code == 200, url
             assert head.content == b"", url
             assert head.headers.get("content-type") == got.headers.get("content-type"), url
-            if "content-length" in got.headers and "event-stream" not in got.headers["content-type"]:
+            changing = "event-stream" in got.headers["content-type"] or url == "/metrics"  # counters move
+            if "content-length" in got.headers and not changing:
                 assert head.headers["content-length"] == got.headers["content-length"], url
             _assert_secured(head)
     # a method no route has is still a 405

@@ -15,8 +15,9 @@ from typing import Any
 from urllib.parse import quote
 
 import pytest
-from apphelpers import AUTH, EXAMPLES
 from fastapi.testclient import TestClient
+
+from tests.utils.web import AUTH, EXAMPLES
 
 CORRECT = (EXAMPLES / "ggsample10.vert").read_text(encoding="utf-8")
 # +inf in every channel of every vertex: the bit pattern of IEEE-754 infinity
@@ -70,7 +71,7 @@ def test_batch_results_with_a_non_finite_item_encode(client: TestClient) -> None
     created = client.post("/api/batches", files={"archive": ("b.zip", archive.getvalue())}, headers=AUTH)
     assert created.status_code == 202, created.text
     batch = created.json()["id"]
-    from apphelpers import wait_batch
+    from tests.utils.web import wait_batch
 
     wait_batch(client, batch)
     results = client.get(f"/api/batches/{batch}/results.json", headers=AUTH)
@@ -97,10 +98,18 @@ def test_a_huge_coefficient_is_422_naming_the_set_and_entry(make_client: Callabl
     # the limit itself is allowed
     edge = client.post("/api/sets", files={"file": ("s.json", _set_file("edge", -1e4))}, headers=AUTH)
     assert edge.status_code == 201
+    # (the queue backend's apps share one database: leave no set for other tests)
+    assert client.delete("/api/sets/edge", headers=AUTH).status_code == 204
     # an infinite one is refused by the file reader, still naming the set
     inf = _set_file("inf", 1.0).replace(b"1.0", b"1e999")
     refused_inf = client.post("/api/sets", files={"file": ("s.json", inf)}, headers=AUTH)
     assert refused_inf.status_code in (400, 422) and "inf" in refused_inf.json()["error"]["message"]
+
+
+def _instructor_names(client: TestClient) -> set[str]:
+    return {
+        s["name"] for s in client.get("/api/sets", headers=AUTH).json()["sets"] if s["origin"] != "course"
+    }
 
 
 @pytest.mark.parametrize(
@@ -117,7 +126,7 @@ def test_set_names_that_could_not_be_addressed_are_422(
     )
     assert answer.status_code == 422, answer.text
     assert answer.json()["error"]["code"] == "invalid_set" and answer.json()["error"]["message_ja"]
-    assert [s for s in client.get("/api/sets", headers=AUTH).json()["sets"] if s["origin"] != "course"] == []
+    assert name not in _instructor_names(client) and name.strip() not in _instructor_names(client)
 
 
 def test_eighty_printable_characters_are_a_fine_name(make_client: Callable[..., TestClient]) -> None:
@@ -151,4 +160,4 @@ def test_bad_sets_stored_before_the_rules_never_break_uploads(
     # both can be removed, the one with slashes percent-encoded
     assert client.delete("/api/sets/old huge", headers=AUTH).status_code == 204
     assert client.delete("/api/sets/" + quote("../../x", safe=""), headers=AUTH).status_code == 204
-    assert [s for s in client.get("/api/sets", headers=AUTH).json()["sets"] if s["origin"] != "course"] == []
+    assert not {"old huge", "../../x"} & _instructor_names(client)

@@ -9,7 +9,8 @@ import time
 from pathlib import Path
 
 import httpx
-from apphelpers import LiveServer
+
+from tests.utils.web import LiveServer
 
 
 def _closed_by_server(sock: socket.socket, within_s: float = 60.0) -> bool:

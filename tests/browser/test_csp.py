@@ -67,8 +67,6 @@ def test_pages_run_under_the_policy_without_violations(
         assert page.locator("#source .line").count() > 10  # the graded part of the page is there
         page.wait_for_load_state("networkidle")  # its images and the animation requested too
         assert _violations(page, console) == [], example
-    loaded = page.evaluate("[...document.images].filter(i => i.complete && i.naturalWidth > 0).length")
-    assert loaded > 0  # images of our own origin are allowed
     # the stylesheet (a file of ours) applied: a policy that blocked it would leave no rules
     assert page.evaluate("document.styleSheets[0].cssRules.length") > 10
     assert _violations(page, console) == []

@@ -24,14 +24,39 @@ class Expected:
     passed: bool
     codes: frozenset[str] = frozenset()
     absent: frozenset[str] = frozenset()
+    phrase: str = ""  # the first expected diagnosis's message must contain it
+    line_has: str = ""  # and its `line` must be a line of the file containing this
 
 
-def expect(status: str, passed: bool, *codes: str, absent: tuple[str, ...] = ()) -> Expected:
-    return Expected(status, passed, frozenset(codes), frozenset(absent))
+def expect(
+    status: str, passed: bool, *codes: str, absent: tuple[str, ...] = (), phrase: str = "", line_has: str = ""
+) -> Expected:
+    return Expected(status, passed, frozenset(codes), frozenset(absent), phrase, line_has)
 
 
-# Output diagnoses that must not be blamed on a shader whose colours are right.
-OUTPUT_CODES = ("scale", "term_mismatch", "ignores_sh", "normal_space", "point_light_term", "clamped")
+def mistake(code: str, phrase: str, line_has: str, *more: str) -> Expected:
+    """A graded, failing shader whose diagnosis `code` says `phrase` on a line with `line_has`."""
+    return Expected("graded", False, frozenset((code, *more)), frozenset(), phrase, line_has)
+
+
+# Diagnoses that say what is wrong with the colours: never for a shader whose colours are right.
+SEMANTIC_CODES = (
+    "scale", "term_mismatch", "ignores_sh", "normal_space", "point_light_term", "clamped",
+    "channel_mismatch", "normal_vector", "nonlinear", "extra_term", "wrong_output", "template_unchanged",
+)  # fmt: skip
+OUTPUT_CODES = SEMANTIC_CODES
+FIRST_CODE = {}  # filled below: the code whose phrase and line are checked
+
+# The corpus before the measured diagnosis (issue 10 added the rest).
+ORIGINAL = frozenset({
+    "correct_int_literals.vert", "correct_helper_function.vert", "correct_loop_basis.vert",
+    "correct_exact_constants.vert", "correct_old_header.vert", "removed_uniforms.vert", "compile_xor.vert",
+    "compile_undeclared_xyz.vert", "compile_unfinished.vert", "link_renamed_output.vert",
+    "link_wrong_output_type.vert", "template_unchanged.vert", "point_light_term.vert",
+    "pasted_constants.vert", "scale_no_kdiff.vert", "normal_space.vert", "uses_sh9.vert",
+    "term_swapped_x_y.vert", "term_missing_factor2.vert", "term_k5_sign.vert", "clamped_output.vert",
+    "non_finite.vert", "position_changed.vert",
+})  # fmt: skip
 
 CASES: dict[str, Expected] = {
     "correct_int_literals.vert": expect("graded", True, absent=OUTPUT_CODES),
@@ -39,29 +64,94 @@ CASES: dict[str, Expected] = {
     "correct_loop_basis.vert": expect("graded", True, absent=OUTPUT_CODES),
     "correct_exact_constants.vert": expect("graded", True, absent=OUTPUT_CODES),
     "correct_old_header.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "correct_macros.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "correct_per_channel.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "correct_matrix_form.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "correct_mw_w0.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "correct_clamp_high.vert": expect("graded", True, absent=OUTPUT_CODES),
     "removed_uniforms.vert": expect("graded", True, absent=OUTPUT_CODES),
     "compile_xor.vert": expect("compile_error", False, "compile_error"),
     "compile_undeclared_xyz.vert": expect("compile_error", False, "compile_error"),
     "compile_unfinished.vert": expect("compile_error", False, "compile_error"),
     "link_renamed_output.vert": expect("link_error", False, "link_error"),
     "link_wrong_output_type.vert": expect("link_error", False, "link_error"),
-    "template_unchanged.vert": expect("graded", False, "template_unchanged"),
-    "point_light_term.vert": expect("graded", False, "point_light_term"),
-    "pasted_constants.vert": expect("graded", False, "ignores_sh"),
-    "scale_no_kdiff.vert": expect("graded", False, "scale"),
-    "normal_space.vert": expect("graded", False, "normal_space"),
-    "uses_sh9.vert": expect("graded", False, "uses_sh9", "term_mismatch"),
-    "term_swapped_x_y.vert": expect("graded", False, "term_mismatch"),
-    "term_missing_factor2.vert": expect("graded", False, "term_mismatch"),
-    "term_k5_sign.vert": expect("graded", False, "term_mismatch"),
-    "clamped_output.vert": expect("graded", False, "clamped"),
+    "template_unchanged.vert": mistake("template_unchanged", "template", "idiff ="),
+    "point_light_term.vert": mistake("point_light_term", "cosine", "dot(n, l)"),
+    "pasted_constants.vert": mistake("ignores_sh", "Grace Cathedral", "idiff ="),
+    "scale_no_kdiff.vert": mistake("scale", "1/kdiff", "idiff ="),
+    "scale_kdiff_twice.vert": mistake("scale", "kdiff is multiplied twice", "kdiff"),
+    "normal_space.vert": mistake("normal_space", "model-space normal", "nv"),
+    "normal_model_nv.vert": mistake("normal_space", "model-space normal", "nv.xyz"),
+    "uses_sh9.vert": mistake("uses_sh9", "sh[9] is not a coefficient", "sh[9]", "term_mismatch"),
+    "term_one_based.vert": mistake("term_mismatch", "one index off", "sh[", "uses_sh9"),
+    "term_swapped_x_y.vert": mistake("term_mismatch", "L1-1 and L11 are swapped", "sh[1] * x"),
+    "term_missing_factor2.vert": mistake("term_mismatch", "factor 2", "k2"),
+    "term_k5_sign.vert": mistake("term_mismatch", "−k5·L20 has the wrong sign", "k5 * sh[6]"),
+    "term_k5_missing.vert": mistake("term_mismatch", "The term −k5·L20 is missing", "sh[6]"),
+    "term_l21_l2m1_swapped.vert": mistake(
+        "term_mismatch", "sh[5] drives xz and sh[7] drives yz", "sh[5] * x * z"
+    ),
+    "term_macro_swap.vert": mistake("term_mismatch", "L1-1 and L10 are swapped", "L10 * y"),
+    "term_l22_forgotten.vert": mistake("term_mismatch", "k1·L22·(x²−y²) is missing", "sh["),
+    "term_l22_plus.vert": mistake("term_mismatch", "sh[8] (L22)", "x * x + y * y"),
+    "term_int_div_k1.vert": mistake("term_mismatch", "k1 is 0: every term", "(1 / 4)"),
+    "term_int_div_k2.vert": mistake("term_mismatch", "integer division", "1 / 2"),
+    "term_k2_typo.vert": mistake("term_mismatch", "k2 is 0.591664 instead of 0.511664", "0.591664"),
+    "term_sign_l1m1.vert": mistake("term_mismatch", "sign of the term 2·k2·L1-1·y", "- sh[1] * y"),
+    "chan_bgr_swizzle.vert": mistake("channel_mismatch", "red and blue channels are swapped", ".bgr"),
+    "chan_red_only.vert": mistake("channel_mismatch", "from the red components", "sh[8].r"),
+    "chan_one_term_bgr.vert": mistake("channel_mismatch", "for sh[3] (L11)", "sh[3].bgr"),
+    "chan_grey.vert": mistake("channel_mismatch", "grey value 0.299·red", "idiff ="),
+    "chan_green_lost.vert": mistake("channel_mismatch", "green channel is computed from the red", "e.r, e.r"),
+    "normal_vec4_normalize.vert": mistake("normal_vector", "length 0.71", "normalize(mg * nv)"),
+    "normal_light_vector.vert": mistake("normal_vector", "light vector", "l.x"),
+    "normal_mw_w1.vert": mistake("normal_vector", "mw's translation", "mw * nv"),
+    "normal_transpose.vert": mistake("normal_vector", "transpose", "nv * mg"),
+    "normal_yz_swapped.vert": mistake("normal_vector", "axes are permuted", "y = n.z"),
+    "normal_negated.vert": mistake("normal_vector", "negated", "-normalize"),
+    "clamped_output.vert": mistake("clamped", "clamped at zero", "max("),
+    "nl_max_zero_vec.vert": mistake("clamped", "clamped at zero", "max("),
+    "nl_clamp01.vert": mistake("nonlinear", "clamped to [0, 1]", "clamp("),
+    "nl_gamma.vert": mistake("nonlinear", "gamma correction", "pow("),
+    "nl_abs.vert": mistake("nonlinear", "absolute value", "abs("),
+    "nl_normalize.vert": mistake("nonlinear", "normalized as a vector", "normalize(e)"),
+    "nl_reinhard.vert": mistake("nonlinear", "not linear in the coefficients", "idiff ="),
+    "nl_sqrt.vert": mistake("non_finite", "sqrt/pow of a negative", "sqrt("),
+    "extra_lambert_added.vert": mistake("extra_term", "Lambert term", "dot(n, l)"),
+    "extra_ambient.vert": mistake("extra_term", "adds a constant (0.1, 0.1, 0.1)", "kamb +"),
+    # Held out: written before the diagnosis was finished and graded once as it stood
+    # (docs/grading.md gives that first run's rates); expectations are a careful instructor's.
+    "correct_ho_dot.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "correct_ho_terms.vert": expect("graded", True, absent=OUTPUT_CODES),
+    "ho_ambient_in_e.vert": mistake("extra_term", "adds a constant (0.04, 0.04, 0.04)", "E += vec3(0.05)"),
+    "ho_clamp_before_kdiff.vert": mistake("nonlinear", "clamped to [0, 1] (before kdiff)", "clamp(E"),
+    "ho_green_blue.vert": mistake("channel_mismatch", "green and blue channels are swapped", ".rbg"),
+    "ho_k3_int_div.vert": mistake("term_mismatch", "k3·L20·z² is missing", "3 / 4"),
+    "ho_l10_l11_swapped.vert": mistake("term_mismatch", "L10 and L11 are swapped", "sh[3] * nz"),
+    "ho_lambert_added_white.vert": mistake("extra_term", "Lambert term", "dot(N, L)"),
+    "ho_loop_basis_xy_half.vert": mistake("term_mismatch", "factor 2 of the term 2·k1·L2-2·xy", "Y[4]"),
+    "ho_no_kdiff.vert": mistake("scale", "1/kdiff", "idiff = E"),
+    "ho_normal_mc.vert": mistake("normal_vector", "through the projection", "mc * nv"),
+    "ho_rgb_rotated.vert": mistake("channel_mismatch", "red takes green", ".gbr"),
+    "ho_squared.vert": mistake("nonlinear", "raised to the power 2", "E * E"),
+    "ho_vec4_normal.vert": mistake("normal_vector", "length 0.71", "normalize(mg * nv)"),
+    "ho_x_negated.vert": mistake("normal_vector", "vec3(-n.x, n.y, n.z)", "-N.x"),
     "non_finite.vert": expect("graded", False, "non_finite"),
-    "position_changed.vert": expect("graded", False, "position_changed", absent=OUTPUT_CODES),
+    "position_changed.vert": expect(
+        "graded", False, "position_changed", absent=OUTPUT_CODES, phrase="gl_Position", line_has="gl_Position"
+    ),
 }
+FIRST_CODE.update({
+    name: min(e.codes - {"uses_sh9"} or e.codes) if len(e.codes) > 1 else next(iter(e.codes))
+    for name, e in CASES.items() if e.codes
+})  # fmt: skip
+FIRST_CODE["uses_sh9.vert"] = "uses_sh9"
+FIRST_CODE["term_one_based.vert"] = "term_mismatch"
 
 
 def test_every_corpus_file_has_an_expectation() -> None:
     on_disk = {p.name for p in CORPUS.glob("*.vert")} - {"slow_loop.vert"}
+    assert len([n for n in CASES if n not in ORIGINAL]) >= 30  # new shaders of issue 10
     assert on_disk == set(CASES)
 
 
@@ -81,6 +171,18 @@ def test_corpus_verdict(engine, gl_clean, name: str) -> None:  # type: ignore[no
         assert report.score < 100.0
     for d in report.diagnoses:
         assert d.message and d.message_ja, "every diagnosis speaks English and Japanese"
+    if expected.phrase:
+        named = next(d for d in report.diagnoses if d.code == FIRST_CODE[name])
+        assert expected.phrase in named.message, named.message
+        lines = (CORPUS / name).read_text(encoding="utf-8").split("\n")
+        assert named.line is not None and expected.line_has in lines[named.line - 1], (
+            named.line,
+            named.lines,
+        )
+        assert named.lines[0] == named.line
+    for d in report.diagnoses:
+        if d.code in SEMANTIC_CODES and d.code != "wrong_output":
+            assert d.line is not None, f"{d.code} points at no line"
 
 
 def _report(engine, name: str):  # type: ignore[no-untyped-def]
@@ -129,17 +231,23 @@ def test_scale_reports_the_factor_of_a_missing_kdiff(engine) -> None:  # type: i
 
 def test_term_mismatch_names_the_swapped_coefficients(engine) -> None:  # type: ignore[no-untyped-def]
     report = _report(engine, "term_swapped_x_y.vert")
-    wrong = {d.detail["coefficient"] for d in report.diagnoses if d.code == "term_mismatch"}
-    assert wrong == {1, 3}
-    sh3 = next(d for d in report.diagnoses if d.code == "term_mismatch" and d.detail["coefficient"] == 3)
-    assert "instead of the x term" in sh3.message
+    (swap,) = [d for d in report.diagnoses if d.code == "term_mismatch"]
+    assert swap.detail["kind"] == "swapped" and set(swap.detail["coefficients"]) == {1, 3}
+    assert "sh[1] drives x and sh[3] drives y" in swap.message
+    # The page's formula: the student's weights term by term, the swap as missing and extra.
+    terms = {(t["coefficient"], t["term"]): t for t in swap.detail["formula"]["terms"]}
+    assert terms[(1, "y")]["status"] == "missing" and terms[(1, "x")]["status"] == "extra"
+    assert terms[(1, "x")]["student"] == pytest.approx(2 * 0.511664, abs=1e-4)
+    assert terms[(0, "1")]["status"] == "ok"
+    assert "L1-1·x" in swap.detail["formula"]["student"]
 
 
 def test_term_mismatch_finds_the_missing_factor_two(engine) -> None:  # type: ignore[no-untyped-def]
     report = _report(engine, "term_missing_factor2.vert")
-    wrong = [d for d in report.diagnoses if d.code == "term_mismatch"]
-    assert {d.detail["coefficient"] for d in wrong} == {1, 2, 3}
-    assert all("factor 2" in d.message for d in wrong)
+    (wrong,) = [d for d in report.diagnoses if d.code == "term_mismatch"]
+    assert wrong.detail["kind"] == "constant" and wrong.detail["constant"] == "k2"
+    assert set(wrong.detail["coefficients"]) == {1, 2, 3} and wrong.detail["factor"] == pytest.approx(0.5)
+    assert "factor 2" in wrong.message and "係数 2" in wrong.message_ja
 
 
 def test_term_mismatch_finds_the_sign_of_k5(engine) -> None:  # type: ignore[no-untyped-def]
@@ -147,8 +255,9 @@ def test_term_mismatch_finds_the_sign_of_k5(engine) -> None:  # type: ignore[no-
     (only,) = [d for d in report.diagnoses if d.code == "term_mismatch"]
     assert only.detail["coefficient"] == 6
     assert "k5" in only.message
-    # measured constant weight of L20: k3/3 + k5 instead of k3/3 - k5
-    assert only.detail["measured"][0] == pytest.approx(0.743125 / 3 + 0.247708, abs=1e-4)
+    # measured weights of L20 on the slide's polynomials 1 and z²: +k5 instead of −k5, and k3
+    assert only.detail["measured"][0] == pytest.approx(0.247708, abs=1e-4)
+    assert only.detail["measured"][6] == pytest.approx(0.743125, abs=1e-4)
 
 
 def test_uses_sh9_also_says_sh8_is_unused(engine) -> None:  # type: ignore[no-untyped-def]

@@ -132,10 +132,12 @@ def test_broken_radiance_files_get_reasons(tmp_path: Path) -> None:
         b"P6\n": "not a Radiance file",
         b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Z 4 +X 8\n": "bad resolution string",
         b"#?RADIANCE\nFORMAT=48-bit_rgb\n\n-Y 4 +X 8\n": "FORMAT=48-bit_rgb",
-        b"#?RADIANCE\n\n-Y 2 +X 8\n" + bytes([2, 2, 0, 8, 133, 1]): "ends inside its run-length",
-        b"#?RADIANCE\n\n-Y 1 +X 8\n" + bytes([2, 2, 0, 8, 140, 1]): "overruns the scanline",
+        b"#?RADIANCE\n\n-Y 1 +X 8\n"
+        + bytes([2, 2, 0, 8, 8, *range(8), 8, 1, 2]): "ends inside its run-length",
+        b"#?RADIANCE\n\n-Y 1 +X 8\n" + bytes([2, 2, 0, 8, 140, 1, *bytes(6)]): "overruns the scanline",
         b"#?RADIANCE\n\n-Y 1 +X 2\n" + bytes([1, 1, 1, 5, 9, 9, 9, 9]): "old-style run-length",
-        b"#?RADIANCE\n\n-Y 4 +X 8\n" + bytes(20): "ends inside its pixels",
+        b"#?RADIANCE\n\n-Y 4 +X 8\n" + bytes([9] * 60): "ends inside its pixels",
+        b"#?RADIANCE\n\n-Y 30000 +X 30000\n" + bytes([2, 2, 117, 48]) + bytes(64): "claims 30000x30000",
     }
     for index, (data, reason) in enumerate(cases.items()):
         path = tmp_path / f"bad{index}.hdr"
@@ -163,6 +165,9 @@ def test_pfm_colour_and_grey_in_both_byte_orders(tmp_path: Path) -> None:
     (tmp_path / "s.pfm").write_bytes(b"PF\n2 1\n-2.0\n" + bytes(24))
     with pytest.raises(EnvMapError, match="scale -2: only ±1"):
         read_envmap(tmp_path / "s.pfm")
+    (tmp_path / "big.pfm").write_bytes(b"PF\n40000 40000\n-1.0\n" + bytes(24))
+    with pytest.raises(EnvMapError, match="needs more bytes than the file has"):
+        read_envmap(tmp_path / "big.pfm")
 
 
 @pytest.mark.parametrize("suffix", [".hdr", ".exr", ".pfm"])
@@ -208,10 +213,8 @@ def test_a_latlong_tagged_exr_needs_no_mirror_and_a_cube_tag_reads_a_cube(tmp_pa
     with pytest.raises(EnvMapError, match="envmap tag says LATLONG"):
         read_envmap(tmp_path / "tagged.exr", "angular")
 
-    cube = openexr_cube(course, 24).astype(np.float32)
-    planes = {n: np.ascontiguousarray(cube[..., i]) for i, n in enumerate("RGB")}
-    with OpenEXR.File({**header, "envmap": OpenEXR.ENVMAP_CUBE}, planes) as f:
-        f.write(str(tmp_path / "cube.exr"))
+    # The toolkit's writer tags an openexr-* map (the reader above read a library-tagged one).
+    write_envmap(tmp_path / "cube.exr", EnvMap(openexr_cube(course, 24), layout="openexr-cube"))
     env = read_envmap(tmp_path / "cube.exr")
     assert env.layout == "openexr-cube"
     assert np.abs(project(env, 2) - course).max() < ROUND_TRIP
@@ -226,7 +229,9 @@ def test_project_env_reads_an_angular_hdr_and_refuses_an_unknown_layout(
     path = tmp_path / "grace_probe.hdr"
     write_envmap(path, EnvMap(angular_probe(course, 96, OFFSET)))
     assert main([str(path), "--json", "--layout", "angular"]) == 0
-    coefficients = np.array(json.loads(capsys.readouterr().out)["coefficients"])
+    out, err = capsys.readouterr()
+    coefficients = np.array(json.loads(out)["coefficients"])
+    assert "96x96, read as angular" in err
     assert np.abs(coefficients - with_offset(course, OFFSET)).max() < ROUND_TRIP
     assert main([str(path), "--json", "--layout", "mirrorball"]) == 2
     err = capsys.readouterr().err
@@ -236,3 +241,25 @@ def test_project_env_reads_an_angular_hdr_and_refuses_an_unknown_layout(
     assert main([str(square), "--json"]) == 1
     assert "--layout" in capsys.readouterr().err
     assert math.isfinite(float(coefficients[0, 0]))
+
+
+def test_a_half_float_sun_that_overflowed_can_be_projected_as_a_lower_bound(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import json
+
+    import OpenEXR
+
+    sky = np.full((32, 64, 3), 0.5, dtype=np.float32)
+    sky[8, 40] = 1e6  # a sun brighter than half floats hold: stored as +inf
+    header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+    with OpenEXR.File(header, {n: sky[..., i].astype(np.float16) for i, n in enumerate("RGB")}) as f:
+        f.write(str(tmp_path / "sun.exr"))
+    assert main([str(tmp_path / "sun.exr"), "--json"]) == 1
+    assert "3 +inf" in (err := capsys.readouterr().err) and "--inf-as 65504" in err
+    assert main([str(tmp_path / "sun.exr"), "--json", "--inf-as", "65504"]) == 0
+    out, err = capsys.readouterr()
+    assert "3 +inf values replaced by 65504" in err
+    l00 = json.loads(out)["coefficients"][0][0]
+    sky[8, 40] = 65504.0
+    assert l00 == pytest.approx(project(EnvMap(sky), 0)[0, 0], rel=1e-6)
