@@ -18,6 +18,7 @@ from fastapi import APIRouter, File, Form, Response, UploadFile
 
 from app.api.bodyrules import SET_FILE_BYTES
 from app.api.deps import Instructor, RepositoryDep, SettingsDep
+from app.api.schemas import CoefficientSets, SetsAdded
 from app.core.config import Settings
 from app.core.errors import APIError, not_found, too_large
 from app.core.setrules import name_problem, set_problem
@@ -147,7 +148,8 @@ async def _project_upload(
             return await anyio.to_thread.run_sync(job)
         except ProjectionError as exc:
             status, code, message, message_ja = _PROJECTION_ERRORS[exc.kind]
-            detail = str(exc).replace(path.name, file.filename or path.name)
+            shown = file.filename or path.name  # never the server's temporary path
+            detail = str(exc).replace(str(path), shown).replace(path.name, shown)
             raise APIError(status, code, message.format(detail=detail), message_ja.format(detail=detail),
                            detail={"kind": exc.kind}) from exc  # fmt: skip
 
@@ -162,7 +164,11 @@ def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
     return out
 
 
-@router.get("", summary="The sets every grade uses: the course's, then the instructor's")
+@router.get(
+    "",
+    response_model=CoefficientSets,
+    summary="The sets every grade uses: the course's, then the instructor's",
+)
 async def list_sets(settings: SettingsDep, repository: RepositoryDep) -> dict[str, Any]:
     """The coefficient sets every grade uses: the course's, then the instructor's own
     (by name, nine RGB rows sh[0..8] each), and how many hidden sets are added."""
@@ -185,7 +191,13 @@ def _map_suffix_of(file: UploadFile, head: bytes) -> str | None:
     return sniffed or (named if named in MAP_SUFFIXES else None)
 
 
-@router.post("", status_code=201, summary="Add (or replace, by name) instructor sets, or project a probe")
+@router.post(
+    "",
+    status_code=201,
+    response_model=SetsAdded,
+    response_model_exclude_none=True,
+    summary="Add (or replace, by name) instructor sets, or project a probe",
+)
 async def add_sets(
     settings: SettingsDep,
     repository: RepositoryDep,

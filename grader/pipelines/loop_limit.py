@@ -1,0 +1,85 @@
+"""Run the loop check of grader.source.loops inside a per-vertex grade.
+
+The graded program carries the sentinel (one more transform-feedback float per
+vertex); when any graded frame shows a cut, a counting variant is linked and run on
+that frame alone to name the loop, and the grade fails with `loop_limit`: status
+`timeout` (on a GPU the program may hang), score 0, the frames kept for instructors.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.gpu.context import LinkFailed, link_program
+from grader.gpu.renderer import SceneRenderer
+from grader.report import GradeReport
+from grader.scenes.frames import Frame
+from grader.scenes.model import Scene
+from grader.source.loops import BUSIEST_OUTPUT, Loop, loop_limit_diagnosis, with_loop_counters
+
+
+@dataclass(frozen=True)
+class LoopCheck:
+    """What the check needs of the student's source: the compiled text and its loops."""
+
+    compiler_text: str
+    loops: list[Loop]
+
+
+def cut_vertices(extra: NDArray[np.float32] | None, graded: int) -> tuple[int, int, int | None]:
+    """(vertices cut, frames with a cut, first such frame) among the graded frames."""
+    if extra is None:
+        return 0, 0, None
+    cut = extra[:graded, :, 0] > 0.5
+    frames = np.flatnonzero(cut.any(axis=1))
+    return int(cut.sum()), len(frames), (int(frames[0]) if len(frames) else None)
+
+
+def busiest_loop_line(
+    renderer: SceneRenderer,
+    scene: Scene,
+    source_text: str,
+    loops: list[Loop],
+    frame: Frame,
+) -> int | None:
+    """The student's line of the loop that ran most often in `frame` (None: unknown)."""
+    variant = with_loop_counters(source_text, loops)
+    if variant is None:
+        return None
+    shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
+    shaders["vertex"] = variant
+    try:
+        program = link_program(renderer.ctx, shaders, (BUSIEST_OUTPUT,))
+    except LinkFailed:
+        return None
+    arrays = renderer.vertex_arrays(program)
+    try:
+        values = renderer.capture_values(program, frame, arrays, 1)[:, 0]
+    finally:
+        arrays.release()
+        program.release()
+    indices = np.rint(values[values > 0.5]).astype(int)
+    if not len(indices):
+        return None
+    busiest = int(np.bincount(indices).argmax()) - 1
+    return loops[busiest].line if 0 <= busiest < len(loops) else None
+
+
+def fail_cut_loops(
+    renderer: SceneRenderer,
+    scene: Scene,
+    check: LoopCheck,
+    extra: NDArray[np.float32] | None,
+    frames: list[Frame],
+    report: GradeReport,
+) -> None:
+    """If the sentinel saw a cut in a graded frame, the grade fails with `loop_limit`."""
+    vertices, cut_frames, first = cut_vertices(extra, len(frames))
+    if first is None:
+        return
+    line = busiest_loop_line(renderer, scene, check.compiler_text, check.loops, frames[first])
+    report.status, report.passed, report.score = "timeout", False, 0.0
+    report.diagnoses.insert(0, loop_limit_diagnosis(check.loops, line, vertices, cut_frames))
