@@ -95,11 +95,21 @@ class BatchResults(BatchProgress):
     results: list[ResultRow]
 
 
+class IgnoredSet(BaseModel):
+    message: str
+    message_ja: str
+
+
 class CoefficientSetInfo(BaseModel):
     name: str
     origin: Literal["course", "instructor"]
     coefficients: dict[str, list[float]] | None = Field(
         None, description="instructor sets: sh[0..8] by name (L00 ... L22), [r, g, b] each"
+    )
+    ignored: IgnoredSet | None = Field(
+        None,
+        description="a set stored before the rules of app.core.setrules that breaks them: "
+        "grading leaves it out until it is replaced or removed; why, in both languages",
     )
 
 

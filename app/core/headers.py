@@ -57,6 +57,13 @@ def _headers(path: str, nonce: str, docs_paths: Iterable[str]) -> list[tuple[byt
     ]
 
 
+def _framed(name: bytes, value: bytes) -> tuple[bytes, bytes]:
+    """A route's own policy (an SVG's, say) is kept, with frame-ancestors added if missing."""
+    if name.lower() == b"content-security-policy" and b"frame-ancestors" not in value:
+        return name, value.rstrip(b"; ") + b"; frame-ancestors 'none'"
+    return name, value
+
+
 class SecurityHeaders:
     """Adds the headers to every HTTP response (a header the route set itself is kept)."""
 
@@ -74,7 +81,7 @@ class SecurityHeaders:
 
         async def send_with_headers(message: Message) -> None:
             if message["type"] == "http.response.start":
-                headers = list(message.get("headers", []))
+                headers = [_framed(name, value) for name, value in message.get("headers", [])]
                 present = {name.lower() for name, _ in headers}
                 headers += [(name, value) for name, value in extra if name not in present]
                 message = {**message, "headers": headers}
