@@ -13,7 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from grader.gpu.context import LinkFailed, link_program
+from grader.errors import LinkFailed
+from grader.gpu.context import link_program
 from grader.gpu.renderer import SceneRenderer
 from grader.report import GradeReport
 from grader.scenes.frames import Frame
