@@ -48,14 +48,14 @@ def test_non_finite_output_is_a_graded_failure_with_nulls(client: TestClient, so
     assert answer.status_code == 201, answer.text
     body = _strict_json(answer.text)
     assert body["status"] == "graded" and body["passed"] is False
-    frames = body["frames"]
+    frames = [f for f in body["frames"] if not f["hidden"]]  # hidden ones say pass/fail only
     assert frames and all(f["non_finite"] > 0 for f in frames)  # says why the numbers are missing
     assert all(f["max_abs_error"] is None or math.isfinite(f["max_abs_error"]) for f in frames)
     assert None in _numbers(frames)
     assert any(d["code"] == "non_finite" for d in body["diagnoses"])
 
     again = client.get(f"/api/submissions/{body['id']}")
-    assert again.status_code == 200 and _strict_json(again.text)["frames"] == frames
+    assert again.status_code == 200 and _strict_json(again.text)["frames"] == body["frames"]
     gradescope = client.get(f"/api/submissions/{body['id']}/gradescope.json")
     assert gradescope.status_code == 200 and _strict_json(gradescope.text)["score"] < 100
     for url in list(body["links"]["images"].values())[:3]:
