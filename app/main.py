@@ -18,12 +18,15 @@ from pathlib import Path
 import anyio.to_thread
 from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
-from starlette.types import ASGIApp, Receive, Scope, Send
 
+from app.api.bodyrules import body_rules
 from app.api.openapi import install_docs, install_openapi
 from app.api.routes import batch_insights, batches, health, instructor, metrics, pages, sets, submissions
+from app.core.bodylimit import BodyLimit
 from app.core.config import Settings, get_settings
-from app.core.errors import install_error_handlers, too_large
+from app.core.errors import install_error_handlers
+from app.core.headers import install_response_layers
+from app.core.jsonsafe import FiniteJSONResponse
 from app.core.ratelimit import Limiter, RateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
 from app.grading.runner import JobRunner, LocalJobRunner
@@ -36,24 +39,6 @@ from grader import PoolConfig, WorkerPool
 
 log = logging.getLogger("app")
 STATIC = Path(__file__).resolve().parent / "static"
-
-
-class BodyLimit:
-    """Refuse a request whose declared body exceeds the limit, before it is read (413)."""
-
-    def __init__(self, app: ASGIApp, limit_for: Callable[[str], int]) -> None:
-        self.app = app
-        self.limit_for = limit_for
-
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] == "http" and scope["method"] in ("POST", "PUT"):
-            limit = self.limit_for(scope["path"])
-            for name, value in scope["headers"]:
-                if name == b"content-length" and value.isdigit() and int(value) > limit:
-                    response = too_large(limit, "upload").response()
-                    await response(scope, receive, send)
-                    return
-        await self.app(scope, receive, send)
 
 
 def _limiter(settings: Settings) -> Limiter:
@@ -160,21 +145,17 @@ def create_app(
         lifespan=lifespan,
         docs_url=None,  # served by install_docs, from this machine
         redoc_url=None,
+        default_response_class=FiniteJSONResponse,
     )
     app.state.metrics = app_metrics
     install_error_handlers(app)
     install_openapi(app)
     install_docs(app)
 
-    def limit_for(path: str) -> int:
-        if path.startswith("/api/batches"):
-            return resolved.max_archive_bytes + 1024 * 1024
-        if path.startswith("/api/sets"):  # a light probe; the route checks the file itself
-            return resolved.max_map_bytes + 1024 * 1024
-        return resolved.max_file_bytes + 64 * 1024
-
-    app.add_middleware(BodyLimit, limit_for=limit_for)
+    rules, default_rule = body_rules(resolved)
+    app.add_middleware(BodyLimit, rules=rules, default=default_rule)
     app.add_middleware(MetricsMiddleware, metrics=app_metrics)
+    install_response_layers(app)  # outermost: after every other middleware
     app.include_router(health.router)
     app.include_router(submissions.router)
     app.include_router(batch_insights.router)
