@@ -79,12 +79,13 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
     page.set_input_files("#batch-files", [str(f) for f in files])
     page.click("#batch-submit")
     page.wait_for_url("**/instructor/batches/*")
-    page.wait_for_function("document.getElementById('count-done').textContent === '4'", timeout=60000)
-    page.wait_for_function("document.getElementById('progress-status').textContent === 'Done'")
+    page.wait_for_function("() => document.getElementById('count-done').textContent === '4'", timeout=60000)
+    page.wait_for_function("() => document.getElementById('progress-status').textContent === 'Done'")
     assert page.locator("#progress-bar").evaluate("b => b.value") == 4
     body = page.locator("#results-body tr")
     page.wait_for_function(
-        "document.querySelectorAll('#results-body tr[data-verdict=pending]').length === 0", timeout=30000
+        "() => document.querySelectorAll('#results-body tr[data-verdict=pending]').length === 0",
+        timeout=30000,
     )
     assert body.count() == 4
     assert page.locator("#count-passed").inner_text() == "3"
@@ -99,9 +100,9 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
         }"""
     )
     page.click("#regrade-button")
-    page.wait_for_function("window.seen.includes('0') && window.seen[window.seen.length - 1] === '4'",
+    page.wait_for_function("() => window.seen.includes('0') && window.seen[window.seen.length - 1] === '4'",
                            timeout=60000)  # fmt: skip
-    page.wait_for_function("document.getElementById('progress-status').textContent === 'Done'")
+    page.wait_for_function("() => document.getElementById('progress-status').textContent === 'Done'")
     assert page.evaluate("window.notReloaded") is True
 
     # the table: sort by score, filter by text and by verdict
@@ -195,10 +196,10 @@ def test_api_docs_render_with_no_outside_host(
 
     page.goto(server.url + "/redoc")
     page.wait_for_selector("h1", timeout=30000)
-    page.wait_for_function("document.body.innerText.includes('/api/batches/{batch_id}/similar')")
+    page.wait_for_function("() => document.body.innerText.includes('/api/batches/{batch_id}/similar')")
     assert "ggsample10 shader grader" in page.locator("h1").first.inner_text()
     # ReDoc's bundle hard-codes one decorative image, its maker's logo beside "API docs by
     # Redocly", and drops it when it does not load; nothing else may leave the machine.
     assert set(blocked) <= {"https://cdn.redoc.ly/redoc/logo-mini.svg"}
-    page.wait_for_function("!document.querySelector('img[alt=\"redocly logo\"]')")
+    page.wait_for_function("() => !document.querySelector('img[alt=\"redocly logo\"]')")
     context.close()
