@@ -238,13 +238,29 @@ async def moodle_worksheet(
     await _batch(repository, batch_id)
     data = await _read_limited(worksheet, settings.max_worksheet_bytes, "worksheet")
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
+
+    def fill() -> tuple[bytes, int]:  # seconds for a big worksheet: never on the event loop
+        return moodle.fill_worksheet(data, moodle.worksheet_grades(items, lang))
+
     try:
-        filled, _changed = moodle.fill_worksheet(data, moodle.worksheet_grades(items, lang))
+        filled, changed = await anyio.to_thread.run_sync(fill)
     except moodle.WorksheetError as exc:
         raise APIError(400, "bad_worksheet", exc.message, exc.message_ja) from exc
+    if changed == 0:
+        raise APIError(
+            422,
+            "no_matching_rows",
+            "No row of this worksheet belongs to a graded participant of this batch: is it the "
+            "worksheet of another assignment or course, or a batch that is not Moodle's zip? "
+            "Download the grading worksheet of the assignment whose submissions this batch graded.",
+            "この成績ワークシートには、このバッチで採点した参加者の行が 1 つもありません。"
+            "別の課題やコースのワークシートか、Moodle の zip ではないバッチではありませんか。"
+            "このバッチで採点した提出の課題の評定ワークシートをダウンロードしてください。",
+        )
     name = (worksheet.filename or "grades.csv").replace("/", "_").replace("\\", "_")
     disposition = f"attachment; filename=\"grades.csv\"; filename*=UTF-8''{quote(name)}"
-    return Response(filled, media_type="text/csv", headers={"Content-Disposition": disposition})
+    headers = {"Content-Disposition": disposition, "X-Rows-Filled": str(changed)}
+    return Response(filled, media_type="text/csv", headers=headers)
 
 
 @router.post(
