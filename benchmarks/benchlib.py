@@ -1,8 +1,15 @@
-"""What the service benchmarks share: the nearest-rank percentile and a free port."""
+"""What the service benchmarks share: the nearest-rank percentile, a free port, a live service."""
 
 from __future__ import annotations
 
+import os
 import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
 
 
 def percentile(values: list[float], q: float) -> float:
@@ -16,3 +23,40 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
+
+
+class Service:
+    """`python -m app` on a free port with a data dir of its own (and any GRADER_* settings)."""
+
+    def __init__(self, root: Path, data_dir: Path, **settings: str) -> None:
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        env = {
+            **os.environ,
+            "PYTHONPATH": os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")]),
+            "GRADER_DATA_DIR": str(data_dir),
+            "GRADER_RATE_LIMIT_PER_MINUTE": "1000000",
+            "GRADER_RATE_LIMIT_BURST": "1000000",
+            **settings,
+        }
+        env.pop("DATABASE_URL", None)
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "app", "--port", str(self.port), "--log-level", "warning"],
+            cwd=root,
+            env=env,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline:
+            try:
+                if httpx.get(f"{self.url}/healthz", timeout=1).status_code == 200:
+                    return
+            except httpx.HTTPError:
+                time.sleep(0.1)
+        self.stop()
+        raise SystemExit("the service did not start")
+
+    def stop(self) -> None:
+        self.process.terminate()
+        self.process.wait(timeout=20)

@@ -62,9 +62,13 @@ def _compile_diagnosis(
 ) -> Diagnosis:
     hint_en, hint_ja = _hint(message.text)
     explained = explain(message.text)
-    text_ja = message.text
+    # Japanese words only: Mesa's English stays in detail.excerpt, the compiler's output
+    # the page shows under the message (and the English message).
+    text_ja = (
+        "コンパイラが報告した" + ("エラー" if message.severity == "error" else "警告") + "（原文は下の出力）"
+    )
     if explained is not None:
-        text_ja = f"{explained[1]}（{message.text}）"
+        text_ja = explained[1]
         if not hint_en:
             hint_en, hint_ja = " " + explained[0], " " + explained[2]
     if also_on:

@@ -3,7 +3,8 @@
 Mesa's messages are English and terse.  `explain` recognises the errors a beginner
 meets (measured: each pattern below is the text this Mesa prints for a mistake of that
 class, tests/grader/test_compile_hints.py compiles one of each) and gives the message
-in Japanese, keeping Mesa's own words beside it so it can be searched, with a hint.
+in Japanese (Mesa's own words stay in the compiler output the page shows below it, to
+be searched), with a hint.
 `header_advice` and `portability_warnings` read the `#version` line: a missing one,
 an OpenGL ES / WebGL header, a version the fixed fragment shader does not share, and
 what macOS's OpenGL 4.1 core profile rejects although Mesa accepts it.
@@ -58,6 +59,12 @@ EXPLANATIONS: tuple[Explanation, ...] = (
         "(** is not a power: use pow or x * x).",
         "この行と前の行で ';' や ')' の抜け、GLSL にない演算子 (** はべき乗ではありません。pow か x * x) "
         "を確認してください。",
+    ),
+    _e(
+        rf"{_Q}(\w+)'? used uninitialized",
+        "「{1}」に値を入れる前に使っています",
+        "Give it a value before the first use (the expected shader starts from the formula).",
+        "最初に使う前に値を入れてください。",
     ),
     _e(
         rf"{_Q}(\w+)'? undeclared",

@@ -478,16 +478,18 @@ _CODE_WORDS = re.compile(
 )
 
 
-def test_the_japanese_page_has_no_english_fragments(chromium: Any, server: Any) -> None:
-    report = upload(server, EXAMPLES / "wrong-cosine.vert")
+@pytest.mark.parametrize("shader", [EXAMPLES / "wrong-cosine.vert", CORPUS / "compile_xor.vert"])
+def test_the_japanese_page_has_no_english_fragments(chromium: Any, server: Any, shader: Path) -> None:
+    report = upload(server, shader)
     page = open_page(chromium, server, f"/s/{report['id']}", lang="ja")
     shown = page.evaluate(
         "() => Array.from(document.querySelectorAll('header, #verdict, #parts-section summary,"
-        " #parts-section .note, .card-head, .card-error, #diagnoses .message, h2, .note, figcaption,"
-        " button, .meta, .links')).map(e => e.innerText).join('\\n')"
+        " #parts-section .note, .card-head, .card-error, #diagnoses .message, #source .marker, h2,"
+        " .note, figcaption, button, .meta, .links')).map(e => e.innerText).join('\\n')"
     )
     for proper in {f["set"] for f in report["frames"]} | {report["file"]}:
         shown = shown.replace(proper, "")  # the course's set names and the file's name stay as they are
+    shown = re.sub(r"'[^']*'|「[^」]*」", "", shown)  # quoted code ('^', 'x * x', 「e」)
     words = re.findall(r"[A-Za-z_][A-Za-z0-9_]*", shown)
     english = [w for w in words if not _CODE_WORDS.fullmatch(w)]
     assert english == [], english

@@ -1,0 +1,154 @@
+"""Verdict first against a naive image-diff grader, on the course's bunny, side by side.
+
+The naive grader is what a grader without per-vertex capture would do: compile the
+student's shader, render it and the reference shader at 640 × 480 for the 14 graded
+frames (10 course sets, 4 hidden), read both back and compare them pixel by pixel
+against the tolerance.  Its GL context is warm and the reference program compiled
+once (only the student's is new), so it pays for rendering and comparing, not setup.
+
+The service is measured as a student meets it: `POST /api/submissions?wait=true`
+over HTTP on a live service grading on the bunny (`GRADER_MESH`), until the answer
+with the verdict and diagnoses; then until the pictures are there (the first
+difference image, whose route waits for the worker's picture step).  The two run in
+turn, round after round, on the same machine, so load affects both alike.
+
+    python benchmarks/bench_verdict_first.py --mesh ../shared/ggsample10/bunny.obj --rounds 15
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import tempfile
+import time
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import httpx
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from benchmarks.benchlib import Service, percentile  # noqa: E402
+from grader import (  # noqa: E402
+    Engine,
+    GradeConfig,
+    coefficient_sets,
+    compile_shader,
+    decode_shader,
+    graded_frames,
+    load_scene,
+)
+
+NAIVE_SIZE = (640, 480)
+
+
+class NaiveImageDiff:
+    """Render both shaders at 640 × 480 for the graded frames, compare every pixel."""
+
+    def __init__(self, mesh: Path, tolerance: float) -> None:
+        self.engine = Engine()
+        self.scene = load_scene("ggsample10")
+        self.config = replace(GradeConfig(mesh=mesh), image_size=NAIVE_SIZE)
+        self.renderer = self.engine.renderer(self.scene, self.config)
+        self.frames = graded_frames(self.scene, coefficient_sets(self.scene, self.config), (), NAIVE_SIZE)
+        reference = self.scene.read_shader(self.scene.reference_shader).encode()
+        self.reference = self._program(reference)
+        self.tolerance = tolerance
+
+    def _program(self, data: bytes) -> Any:
+        compiled = compile_shader(self.engine.ctx, decode_shader(data, max_bytes=len(data) + 1), self.scene)
+        assert compiled.program is not None, compiled.log
+        return compiled.program
+
+    def grade(self, data: bytes) -> bool:
+        program = self._program(data)
+        arrays = self.renderer.vertex_arrays(program)
+        reference_arrays = self.renderer.vertex_arrays(self.reference)
+        try:
+            passed = True
+            for start in range(0, len(self.frames), 7):  # the atlas holds a few 640 × 480 tiles
+                chunk = self.frames[start : start + 7]
+                own = self.renderer.draw_images(program, arrays, chunk)
+                ref = self.renderer.draw_images(self.reference, reference_arrays, chunk)
+                passed &= all(
+                    float(np.abs(a - b).max()) <= self.tolerance for a, b in zip(own, ref, strict=True)
+                )
+            return passed
+        finally:
+            arrays.release()
+            reference_arrays.release()
+            program.release()
+
+
+def upload(service: Service, data: bytes) -> tuple[float, float, dict[str, Any]]:
+    """(ms to the verdict, ms to the first difference picture, the report)."""
+    started = time.perf_counter()
+    response = httpx.post(
+        f"{service.url}/api/submissions?wait=true", files={"file": ("ggsample10.vert", data)}, timeout=120
+    )
+    verdict = (time.perf_counter() - started) * 1000.0
+    report: dict[str, Any] = response.json()
+    picture = httpx.get(f"{service.url}/api/submissions/{report['id']}/images/difference-0.png", timeout=120)
+    assert picture.status_code == 200, picture.text
+    return verdict, (time.perf_counter() - started) * 1000.0, report
+
+
+def summary(values: list[float]) -> dict[str, float]:
+    return {
+        "p50": round(statistics.median(values), 1),
+        "p90": round(percentile(values, 90), 1),
+        "min": round(min(values), 1),
+    }
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--mesh", type=Path, default=ROOT.parent / "shared" / "ggsample10" / "bunny.obj")
+    parser.add_argument("--rounds", type=int, default=15)
+    parser.add_argument("--json", type=Path, help="write the figures here too")
+    args = parser.parse_args()
+    if not args.mesh.exists():
+        raise SystemExit(f"no mesh at {args.mesh} (the course's bunny.obj)")
+    correct = (ROOT / "examples" / "ggsample10.vert").read_bytes()
+    naive = NaiveImageDiff(args.mesh.resolve(), GradeConfig().tolerance)
+    with tempfile.TemporaryDirectory() as data_dir:
+        service = Service(ROOT, Path(data_dir), GRADER_MESH=str(args.mesh.resolve()), GRADER_WORKERS="2")
+        try:
+            for k in range(3):  # warm: both workers' references, the naive grader's context
+                upload(service, correct + f"\n// warm {k}\n".encode())
+                naive.grade(correct + f"\n// warm {k}\n".encode())
+            naive_ms, verdict_ms, pictures_ms = [], [], []
+            for k in range(args.rounds):
+                source = correct + f"\n// round {k}\n".encode()  # a new file each time, as students send
+                started = time.perf_counter()
+                assert naive.grade(source)
+                naive_ms.append((time.perf_counter() - started) * 1000.0)
+                verdict, pictures, report = upload(service, source)
+                assert report["passed"] and report["score"] == 100.0
+                verdict_ms.append(verdict)
+                pictures_ms.append(pictures)
+        finally:
+            service.stop()
+    figures = {
+        "rounds": args.rounds,
+        "mesh": args.mesh.name,
+        "naive_image_diff_ms": summary(naive_ms),
+        "upload_wait_true_ms": summary(verdict_ms),
+        "upload_to_pictures_ms": summary(pictures_ms),
+        "speedup_p50": round(statistics.median(naive_ms) / statistics.median(verdict_ms), 2),
+    }
+    print(json.dumps(figures, indent=2))
+    if args.json:
+        args.json.write_text(json.dumps(figures, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
