@@ -46,11 +46,21 @@ def test_the_worker_graded_and_the_images_are_in_the_database(
 ) -> None:
     graded = upload(queue_client, correct_source, wait=True, fail_on_error=True).json()
     engine = create_engine(scaled.database_url)
+
+    def row() -> Any:
+        with engine.connect() as connection:
+            return connection.execute(
+                text("SELECT claimed_by, attempts, config_key, images_ready FROM submissions WHERE id = :i"),
+                {"i": graded["id"]},
+            ).one()
+
+    # verdict first: the answer comes with the report, the worker stores the pictures after
+    def ready() -> Any:
+        found = row()
+        return found if found[3] else None
+
+    claimed_by, attempts, config_key, _ready = wait_until(ready, what="images")
     with engine.connect() as connection:
-        claimed_by, attempts, config_key = connection.execute(
-            text("SELECT claimed_by, attempts, config_key FROM submissions WHERE id = :i"),
-            {"i": graded["id"]},
-        ).one()
         names = set(
             connection.execute(
                 text("SELECT name FROM blobs WHERE submission_id = :i AND config_key = :k"),
