@@ -520,3 +520,42 @@ def test_screenshots_phone_and_desktop_in_both_languages(chromium: Any, server: 
             page.context.close()
     for name in ("result-ja-phone.png", "result-en-desktop.png"):
         assert (target / name).stat().st_size > 10_000
+
+
+STRICT_CSP = (
+    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' blob:; "
+    "connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'"
+)
+
+
+def test_the_pages_work_under_a_strict_content_security_policy(chromium: Any, server: Any) -> None:
+    """Every response gets a strict CSP (as the service's security headers will send);
+    the whole flow runs without one violation."""
+    context = chromium.new_context(viewport=PHONE, locale="ja-JP")
+    violations: list[str] = []
+
+    def with_csp(route: Any) -> None:
+        if route.request.resource_type != "document":  # a policy binds the document that carries it
+            route.continue_()
+            return
+        response = route.fetch()
+        headers = {**response.headers, "content-security-policy": STRICT_CSP}
+        route.fulfill(response=response, headers=headers)
+
+    context.route("**/*", with_csp)
+    page = context.new_page()
+    page.on("console", lambda m: violations.append(m.text) if "Content Security Policy" in m.text else None)
+    page.goto(f"{server.url}/?lang=ja")
+    page.set_input_files("#file-input", str(EXAMPLES / "wrong-cosine.vert"))
+    page.click("#submit-button")
+    page.wait_for_url("**/s/*")
+    page.locator("[data-verdict='failed']").wait_for(timeout=120000)
+    pictures_arrived(page)
+    page.locator("li.test[data-part='course_sets'] button.thumb").first.click()
+    assert page.locator("#lightbox").is_visible()
+    page.keyboard.press("Escape")
+    page.locator(".diagnosis a.line-link").first.click()
+    page.goto(f"{server.url}/?lang=ja")
+    assert page.locator("#history-list li").count() >= 1  # the history script ran too
+    assert violations == []
+    context.close()
