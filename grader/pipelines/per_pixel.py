@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 from grader.config import DEFAULT_TOLERANCE, GradeConfig
 from grader.diagnosis.per_pixel import PixelEvidence, diagnose_pixels
 from grader.gpu.gbuffer import GBufferTile, PixelRenderer
+from grader.meter import count
 from grader.pipelines.base import (
     GradeRun,
     Image,
@@ -73,6 +74,9 @@ class PixelPipeline:
     def forget(self) -> None:
         self.cache.clear()
 
+    def close(self) -> None:
+        pass  # nothing runs beside it
+
     def run(self, run: GradeRun) -> GradeOutcome:
         assert isinstance(run.renderer, PixelRenderer)
         scene, config, sets = run.scene, run.config, run.sets
@@ -88,7 +92,7 @@ class PixelPipeline:
         results = [
             score_pixels(f, outputs[k], expected.reference[k], tolerance) for k, f in enumerate(frames)
         ]
-        record_verdict(run, results, positions_graded=False)
+        record_verdict(run, results, tolerance, positions_graded=False)
         run.timer("scoring")
         if config.diagnose:
             first = gbuffer[0].mask
@@ -105,7 +109,7 @@ class PixelPipeline:
         pictures: dict[str, bytes] = {}
         if config.images:
             pictures = _pictures(run, frames, images, expected, tolerance)
-            run.touched["images:frames"] += len(frames)
+            count("images:frames", len(frames))
             run.timer("images")
         return outcome(run, pictures)
 
@@ -122,16 +126,16 @@ class PixelPipeline:
             drawn.append(frames[0])
         dark = frozenset({probes["dark_maps"]}) if "dark_maps" in probes else frozenset()
         images = run.renderer.draw_frames(run.program, run.arrays, drawn, dark=dark)
-        run.touched["capture:pixel_frames"] += len(drawn)
+        count("capture:pixel_frames", len(drawn))
         run.timer("capture")
         return images
 
     def _reference(self, run: GradeRun, frames: list[Frame]) -> PixelExpected:
         assert isinstance(run.renderer, PixelRenderer)
         gbuffer = run.renderer.gbuffer(frames)
-        run.touched["gbuffer:frames"] += len(frames)
+        count("gbuffer:frames", len(frames))
         reference = [
-            reference_colours(run.scene, PixelInputs(f, g.normals, g.positions, run.touched))
+            reference_colours(run.scene, PixelInputs(f, g.normals, g.positions))
             for f, g in zip(frames, gbuffer, strict=True)
         ]
         made = PixelExpected(frames, gbuffer, reference)
