@@ -24,6 +24,7 @@ from celery import Celery
 from kombu import Exchange, Queue
 
 from app.core.config import Settings
+from app.grading.publish_gate import PublishGate
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore
 from app.storage.repository import Repository
 
@@ -120,6 +121,10 @@ class CeleryJobRunner:
         self._health: dict[str, Any] = self._no_workers()
         self._last_sweep = time.monotonic()
         self.stale_after_s = max(600.0, 4.0 * settings.visibility_timeout_s)
+        # Students' jobs wait here until their client may start another (fairness).
+        self._gate = PublishGate(
+            settings.max_active_per_client, self._publish, repository.done_among, settings.lease_s
+        )
 
     # -- lifecycle -------------------------------------------------------------------
     def start(self) -> None:
@@ -131,11 +136,13 @@ class CeleryJobRunner:
             with contextlib.suppress(Exception):
                 self.submit_many(ids, priority)
         self._refresh()
+        self._gate.start()
         self._monitor = threading.Thread(target=self._watch, name="grader-queue-monitor", daemon=True)
         self._monitor.start()
 
     def stop(self) -> None:
         self._stopping.set()
+        self._gate.stop()
         if self._monitor is not None:
             self._monitor.join(timeout=5)
         self._monitor = None
@@ -155,6 +162,14 @@ class CeleryJobRunner:
         self.submit_many([submission_id], priority, client)
 
     def submit_many(self, submission_ids: Sequence[str], priority: int, client: str | None = None) -> None:
+        """A student's jobs go through the fairness gate (app.grading.publish_gate);
+        batches and restored jobs are published at once."""
+        if client is not None and not client.startswith("batch:"):
+            self._gate.submit(submission_ids, priority, client)
+            return
+        self._publish(list(submission_ids), priority)
+
+    def _publish(self, submission_ids: list[str], priority: int) -> None:
         """One connection for the lot.  If the broker is down the rows stay pending in the
         database and the monitor publishes them again later (`stale_after_s`)."""
         if not submission_ids:

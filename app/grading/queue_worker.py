@@ -22,6 +22,7 @@ import threading
 from typing import Any
 
 from celery import Celery, Task
+from celery.signals import worker_shutting_down
 
 from app.core.config import Settings, get_settings
 from app.grading.queue import GRADE, HEARTBEAT_S, RENDER_IMAGES, RENDER_PREVIEW, make_celery
@@ -181,6 +182,14 @@ def main(argv: list[str] | None = None) -> None:
     stop = threading.Event()
     beats = threading.Thread(target=_heartbeat, args=(grading, stop), name="grader-heartbeat", daemon=True)
     beats.start()
+
+    def stop_grading(**_: Any) -> None:
+        # Warm shutdown (SIGTERM, SIGINT) waits for running tasks: a runaway would keep them,
+        # and its grading process, for the whole limit.  Closing the pool ends them by
+        # process group now; their jobs, not acknowledged, go back to the broker.
+        threading.Thread(target=pool.close, name="grader-pool-close", daemon=True).start()
+
+    worker_shutting_down.connect(stop_grading, weak=False)
     try:
         _consume(celery, args, name, settings.queue_name)
     finally:

@@ -1,0 +1,123 @@
+"""The queue backend keeps the promises of the local one (issue 11, items 7 and 10): a
+newcomer's upload is served while another client's runaways grade, and a worker stopped
+mid-grade leaves no process behind.  Real PostgreSQL, Redis, Celery and uvicorn."""
+
+from __future__ import annotations
+
+import os
+import signal
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+import pytest
+
+from tests.app.test_shutdown import runaway
+from tests.utils.processes import descendants, group_members, running
+from tests.utils.scaled import (
+    REDIS,
+    QueueWorker,
+    forget_queue,
+    need_broker,
+    need_postgres,
+    postgres_database,
+    queue_name,
+    service_env,
+)
+from tests.utils.waiting import wait_until
+from tests.utils.web import EXAMPLES, ROOT, LiveServer
+
+pytestmark = pytest.mark.services
+
+SLOW = (ROOT / "tests" / "grader" / "corpus" / "slow_loop.vert").read_bytes()
+CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
+
+
+@pytest.fixture()
+def database() -> Iterator[str]:
+    need_postgres()
+    with postgres_database("fair") as url:
+        yield url
+
+
+def states(http: httpx.Client, ids: list[str]) -> list[str]:
+    return [http.get(f"/api/submissions/{i}").json()["state"] for i in ids]
+
+
+def test_a_newcomer_is_served_while_another_clients_runaways_grade(
+    database: str, tmp_path: Path, cpu_hogs: int
+) -> None:
+    broker = need_broker(REDIS)
+    queue = queue_name("fair")
+    env = service_env(
+        database, broker, queue, tmp_path, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25"
+    )
+    worker = QueueWorker(env, tmp_path / "worker.log", concurrency=2).start()
+    web_env = {k: v for k, v in env.items() if k != "DATABASE_URL"}
+    web_env["GRADER_DATABASE_URL"] = database
+    server: LiveServer | None = None
+    try:
+        worker.wait_ready()
+        server = LiveServer(tmp_path / "web", **web_env).start()
+        hog = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.2"))
+        newcomer = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.3"))
+        with hog, newcomer:
+            runaways = []
+            for k in range(8):
+                response = hog.post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)}, timeout=30)
+                assert response.status_code == 201
+                runaways.append(response.json()["id"])
+            wait_until(lambda: "running" in states(hog, runaways), what="the first runaway to grade")
+            assert states(hog, runaways).count("running") == 1  # one of that client's at a time
+            answer = newcomer.post(
+                "/api/submissions?wait=true", files={"file": ("mine.vert", CORRECT)}, timeout=120
+            )
+            seen_then = states(hog, runaways)
+            assert answer.status_code == 201 and answer.json()["passed"] is True
+            assert seen_then.count("done") <= 2 and seen_then.count("queued") >= 5, seen_then
+    finally:
+        if server is not None:
+            server.stop()
+        worker.stop()
+        forget_queue(broker, queue)
+        forget_queue(broker, f"{queue}-ratelimit")
+
+
+@pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
+def test_stopping_a_queue_worker_mid_grade_ends_every_child(
+    database: str, tmp_path: Path, stop: signal.Signals
+) -> None:
+    broker = need_broker(REDIS)
+    queue = queue_name("stop")
+    env = service_env(
+        database, broker, queue, tmp_path, GRADER_TIMEOUT_S="600", GRADER_VISIBILITY_TIMEOUT_S="1300"
+    )
+    worker = QueueWorker(env, tmp_path / "worker.log", concurrency=2).start()
+    web_env = {k: v for k, v in env.items() if k != "DATABASE_URL"}
+    web_env["GRADER_DATABASE_URL"] = database
+    server: LiveServer | None = None
+    try:
+        worker.wait_ready()
+        assert worker.process is not None
+        server = LiveServer(tmp_path / "web", **web_env).start()
+        made = httpx.post(
+            f"{server.url}/api/submissions", files={"file": ("spin.vert", runaway())}, timeout=30
+        )
+        state = f"{server.url}/api/submissions/{made.json()['id']}"
+        wait_until(lambda: httpx.get(state, timeout=10).json()["state"] == "running", what="grading to start")
+        children = descendants(worker.process.pid)
+        groups = [pid for pid in children if os.getpgid(pid) == pid]  # each grading process leads one
+        assert len(groups) >= 2, children
+        worker.process.send_signal(stop)
+        # Celery's warm shutdown waits for the running task; the pool ends it and its group.
+        worker.process.wait(timeout=120)
+        wait_until(
+            lambda: not any(running(pid) for pid in children), 30, what="every child of the worker to end"
+        )
+        assert [group for group in groups if group_members(group)] == []
+    finally:
+        if server is not None:
+            server.stop()
+        worker.kill()
+        forget_queue(broker, queue)
+        forget_queue(broker, f"{queue}-ratelimit")
