@@ -16,6 +16,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 from app.core.archive import ArchiveFile
+from app.exports.csvsafe import safe_cell
 from app.exports.feedback import feedback_line
 from app.storage.models import STATE_DONE, Submission
 
@@ -206,7 +207,8 @@ def fill_worksheet(
                 top = float(row.fields[maximum].value.replace(",", ".") or "100")
             except ValueError:
                 top = 100.0
-        for index, value in ((grade, fmt(score, top)), (feedback, comment)):
+        # The grade is a number we format; the comment is text a spreadsheet might run.
+        for index, value in ((grade, fmt(score, top)), (feedback, safe_cell(comment))):
             if index is None:
                 continue
             while len(row.fields) <= index:

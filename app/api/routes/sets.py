@@ -16,10 +16,12 @@ from typing import Annotated, Any
 import anyio.to_thread
 from fastapi import APIRouter, File, Form, Response, UploadFile
 
+from app.api.bodyrules import SET_FILE_BYTES
 from app.api.deps import Instructor, RepositoryDep, SettingsDep
 from app.api.schemas import CoefficientSets, SetsAdded
 from app.core.config import Settings
-from app.core.errors import APIError, not_found
+from app.core.errors import APIError, not_found, too_large
+from app.core.setrules import name_problem, set_problem
 from grader import COEFFICIENT_NAMES, SceneError, load_coefficient_sets, load_scene, read_coefficient_file
 from grader.sh import (
     LAYOUT_CHOICES,
@@ -34,7 +36,6 @@ from grader.sh import (
 
 router = APIRouter(prefix="/api/sets", tags=["coefficient sets"], dependencies=[Instructor])
 
-_MAX_SET_FILE = 1024 * 1024
 SetRows = tuple[tuple[float, float, float], ...]
 
 
@@ -72,10 +73,19 @@ def _parse(data: bytes, name: str | None) -> list[tuple[str, SetRows]]:
 
 
 def _checked_name(name: str) -> str:
-    if not name.strip() or len(name) > 200:
-        raise APIError(400, "bad_sets", "Every set needs a name of 1 to 200 characters.",
-                       "セット名は 1〜200 文字にしてください。")  # fmt: skip
+    problem = name_problem(name.strip())
+    if problem is not None:
+        raise APIError(422, "invalid_set", *problem, detail={"set": name[:100]})
     return name.strip()
+
+
+def _checked_sets(sets: list[tuple[str, SetRows]]) -> list[tuple[str, SetRows]]:
+    """422 naming the first set and entry that breaks app.core.setrules."""
+    for set_name, rows in sets:
+        problem = set_problem(set_name, rows)
+        if problem is not None:
+            raise APIError(422, "invalid_set", *problem, detail={"set": set_name[:100]})
+    return sets
 
 
 _SMALLER = "upload a smaller map"
@@ -116,14 +126,7 @@ async def _save_map(file: UploadFile, suffix: str, folder: Path, limit: int) -> 
         while chunk := await file.read(1 << 20):
             size += len(chunk)
             if size > limit:
-                raise APIError(
-                    413,
-                    "too_large",
-                    f"A light-probe file is at most {limit} bytes (GRADER_MAX_MAP_BYTES); downsample it.",
-                    f"光源マップのファイルは {limit} バイトまでです（GRADER_MAX_MAP_BYTES）。"
-                    "縮小してからアップロードしてください。",
-                    detail={"limit_bytes": limit},
-                )
+                raise too_large(limit, "probe_map")
             out.write(chunk)
     return path
 
@@ -155,6 +158,9 @@ def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
     out: dict[str, Any] = {"name": name, "origin": origin}
     if rows is not None:
         out["coefficients"] = {n: list(v) for n, v in zip(COEFFICIENT_NAMES, rows, strict=True)}
+        problem = set_problem(name, rows)
+        if problem is not None:  # stored before the rules: grading skips it until it is replaced
+            out["ignored"] = {"message": problem[0], "message_ja": problem[1]}
     return out
 
 
@@ -219,11 +225,11 @@ async def add_sets(
         sets = [(set_name, probe.coefficients[:9])]
         described = {"layout": probe.layout, "width": probe.width, "height": probe.height, "order": order}
     else:
-        data = await file.read(_MAX_SET_FILE + 1)
-        if len(data) > _MAX_SET_FILE:
-            raise APIError(413, "too_large", "A coefficient file is at most 1 MiB.",
-                           "係数ファイルは 1 MiB までです。")  # fmt: skip
+        data = await file.read(SET_FILE_BYTES + 1)
+        if len(data) > SET_FILE_BYTES:
+            raise too_large(SET_FILE_BYTES, "sets")
         sets, described = _parse(data, name), None
+    sets = _checked_sets([(n, tuple((float(r), float(g), float(b)) for r, g, b in rows)) for n, rows in sets])
     taken = set(_course_names(settings.scene)) & {n for n, _ in sets}
     if taken:
         raise APIError(
@@ -237,7 +243,8 @@ async def add_sets(
     return added
 
 
-@router.delete("/{name}", status_code=204, summary="Remove an instructor set")
+# `:path`: a set stored before names were checked may hold a '/'; it must stay removable.
+@router.delete("/{name:path}", status_code=204, summary="Remove an instructor set")
 async def delete_set(repository: RepositoryDep, name: str) -> Response:
     """Remove one instructor set by name (404 when there is none)."""
     if not await anyio.to_thread.run_sync(repository.delete_instructor_set, name):
