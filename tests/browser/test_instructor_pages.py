@@ -5,8 +5,7 @@ similar pairs and their diff, /docs and /redoc."""
 from __future__ import annotations
 
 import os
-import shutil
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 from urllib.parse import urlsplit
@@ -15,23 +14,11 @@ import pytest
 
 pytestmark = pytest.mark.browser
 
-CHROMIUM = os.environ.get("GRADER_TEST_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 SIMILAR = ROOT / "tests" / "app" / "similar"
 TOKEN = "instructor-test-token"  # the live server's (tests/utils/web.py)
 LOCAL_HOSTS = {"127.0.0.1", "localhost", "[::1]"}
-
-
-@pytest.fixture()
-def browser() -> Iterator[Any]:
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"chromium is not installed ({CHROMIUM}); apt-get install chromium")
-    playwright_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
-    with playwright_api.sync_playwright() as p:
-        chromium = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
-        yield chromium
-        chromium.close()
 
 
 def offline_context(browser: Any, blocked: list[str]) -> Any:
@@ -52,11 +39,11 @@ def offline_context(browser: Any, blocked: list[str]) -> Any:
 
 
 def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
-    browser: Any, live_server_factory: Callable[..., Any], tmp_path: Path
+    chromium: Any, live_server_factory: Callable[..., Any], tmp_path: Path
 ) -> None:
     server = live_server_factory()
     blocked: list[str] = []
-    context = offline_context(browser, blocked)
+    context = offline_context(chromium, blocked)
     page = context.new_page()
 
     # login: the pages send us to the form; a wrong token is said so
@@ -174,11 +161,11 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
 
 
 def test_api_docs_render_with_no_outside_host(
-    browser: Any, live_server_factory: Callable[..., Any], tmp_path: Path
+    chromium: Any, live_server_factory: Callable[..., Any], tmp_path: Path
 ) -> None:
     server = live_server_factory()
     blocked: list[str] = []
-    context = offline_context(browser, blocked)
+    context = offline_context(chromium, blocked)
     page = context.new_page()
     page.goto(server.url + "/")
     page.click("#docs-link")

@@ -13,6 +13,7 @@ import html
 import json
 from pathlib import Path
 from typing import Annotated, Any
+from urllib.parse import quote
 
 import anyio.to_thread
 from fastapi import APIRouter, Depends, FastAPI, Form, Query, Request
@@ -41,7 +42,7 @@ class LoginRequired(Exception):
 async def _login_required(request: Request, _exc: Exception) -> Response:
     if "text/html" in request.headers.get("accept", ""):
         target = request.url.path + (f"?{request.url.query}" if request.url.query else "")
-        return RedirectResponse(f"/instructor/login?next={_quote(target)}", status_code=303)
+        return RedirectResponse(f"/instructor/login?next={quote(target, safe='/')}", status_code=303)
     return APIError(
         401,
         "unauthorized",
@@ -54,12 +55,6 @@ def install(app: FastAPI) -> None:
     """The pages' router and what turns a missing session into the login page."""
     app.add_exception_handler(LoginRequired, _login_required)
     app.include_router(router)
-
-
-def _quote(path: str) -> str:
-    from urllib.parse import quote
-
-    return quote(path, safe="/")
 
 
 def _session(request: Request) -> None:
