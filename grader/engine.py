@@ -18,9 +18,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.config import GradeConfig
+from grader.errors import RejectedSource, UniformError
 from grader.gpu.context import create_gl_context, gl_info
 from grader.gpu.gbuffer import PixelRenderer
-from grader.gpu.renderer import ProgramArrays, SceneRenderer, UniformError
+from grader.gpu.renderer import ProgramArrays, SceneRenderer
+from grader.meter import metering
 from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
 from grader.pipelines.loop_limit import LoopCheck
@@ -34,8 +36,9 @@ from grader.scenes.frames import Frame, frame_at
 from grader.scenes.mesh import Mesh, scene_mesh
 from grader.scenes.model import Scene
 from grader.source.compile import StrictCheck, compile_shader
-from grader.source.decode import RejectedSource, decode_shader
+from grader.source.decode import decode_shader
 from grader.source.loops import find_loops
+from grader.text import Text
 
 _PREVIEW_CHUNK = 20  # preview frames drawn per atlas
 PREVIEW_FPS = 5.0  # the sets change every second: five frames each, yours beside the reference
@@ -49,7 +52,11 @@ def template_source(scene_name: str) -> bytes:
 
 class Engine:
     def __init__(self, ctx: moderngl.Context | None = None) -> None:
+        self._owns_context = ctx is None
         self.ctx = ctx or create_gl_context()
+        # Told the name of each stage that ends ("decode", "compile", ...): a worker shares
+        # it with the pool, so a timeout can say where the time went.
+        self.stage_listener: Callable[[str], None] | None = None
         self._renderers: dict[tuple[str, str, tuple[int, int]], SceneRenderer] = {}
         self._meshes: dict[tuple[str, str], Mesh] = {}
         # What the last grade or preview computed, loaded, sampled and drawn: the proof
@@ -71,10 +78,33 @@ class Engine:
         key = (*mesh_key, config.image_size)
         if key not in self._renderers:
             kind = PixelRenderer if scene.grading == "per_pixel" else SceneRenderer
-            self._renderers[key] = kind(
-                self.ctx, scene, self._meshes[mesh_key], config.image_size, self.touched
-            )
+            self._renderers[key] = kind(self.ctx, scene, self._meshes[mesh_key], config.image_size)
         return self._renderers[key]
+
+    def close(self) -> None:
+        """Release every GL object the engine made (and its context, if it made that)."""
+        self.forget_references()
+        self._make_current()
+        for renderer in self._renderers.values():
+            renderer.release()
+        self._renderers.clear()
+        for pipeline in self._pipelines.values():
+            pipeline.close()
+        if self._owns_context:
+            self.ctx.release()
+
+    def _make_current(self) -> None:
+        """Make the engine's context current on this thread: another engine or context in
+        the process (tests, benchmarks) may have been made current since.  Only entered,
+        never left: leaving moderngl's `with ctx` makes no context current at all (EGL),
+        and the caller may go on using `engine.ctx`."""
+        self.ctx.__enter__()  # type: ignore[no-untyped-call]
+
+    def __enter__(self) -> Engine:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
     def forget_references(self) -> None:
         """Drop every cached reference (the next grade computes and counts them anew)."""
@@ -86,10 +116,12 @@ class Engine:
         report = GradeReport(file=filename, status="internal_error", scene=config.scene)
         report.source_sha256 = hashlib.sha256(data).hexdigest()
         report.engine = {**self.info, "config": config.to_dict()}
-        timer = Timer(report.timings_ms)
+        timer = Timer(report.timings_ms, listener=self.stage_listener)
         total_start = timer.start
         try:
-            outcome = self._grade(data, report, config, timer)
+            self._make_current()
+            with metering(self.touched):
+                outcome = self._grade(data, report, config, timer)
         except Exception as exc:
             report.status = "internal_error"
             report.diagnoses.append(_internal_error(exc))
@@ -102,14 +134,21 @@ class Engine:
         reference's, or None when the shader does not compile or link.  Only the course
         sets are shown, never hidden ones."""
         self.touched.clear()
+        self._make_current()
+        with metering(self.touched):
+            return self._preview(data, config, fps)
+
+    def _preview(self, data: bytes, config: GradeConfig, fps: float) -> tuple[bytes, str] | None:
         try:
             source = decode_shader(data, max_bytes=config.max_source_bytes)
         except RejectedSource:
             return None
         scene = load_scene(config.scene)
+        self._stage("decode")
         compiled = compile_shader(self.ctx, source, scene)
         if compiled.program is None:
             return None
+        self._stage("compile")
         program = compiled.program
         renderer = self.renderer(scene, config)
         arrays = renderer.vertex_arrays(program)
@@ -120,6 +159,10 @@ class Engine:
         finally:
             arrays.release()
             program.release()
+
+    def _stage(self, name: str) -> None:
+        if self.stage_listener is not None:
+            self.stage_listener(name)
 
     def grade_staged(self, data: bytes, filename: str, config: GradeConfig) -> GradeOutcome:
         """`grade`, verdict first: with `config.images` the report comes back without its
@@ -136,7 +179,11 @@ class Engine:
         """The last staged grade's frame pictures (PNG by name), from the values its
         capture kept; {} when it kept none (it did not compile, or drew them already)."""
         draw, self._pending = self._pending, None
-        return draw() if draw is not None else {}
+        if draw is None:
+            return {}
+        self._make_current()
+        with metering(self.touched):
+            return draw()
 
     def _animation(
         self,
@@ -191,12 +238,9 @@ class Engine:
             source = decode_shader(data, max_bytes=config.max_source_bytes)
         except RejectedSource as rejected:
             report.status = "rejected"
-            m = rejected.message
-            report.diagnoses.append(Diagnosis("rejected", "error", m.en, m.ja, line=m.line))
+            report.diagnoses.append(Diagnosis.of("rejected", "error", rejected.message))
             return GradeOutcome(report)
-        report.diagnoses += [
-            Diagnosis("source_warning", "warning", w.en, w.ja, line=w.line) for w in source.warnings
-        ]
+        report.diagnoses += [Diagnosis.of("source_warning", "warning", w) for w in source.warnings]
         scene = load_scene(config.scene)
         timer("decode")
         strict = StrictCheck(source, scene.student_stage) if config.strict_compiler else None
@@ -216,12 +260,12 @@ class Engine:
         probing = config.diagnose and grades_sh(scene) and scene.grading == "per_vertex"
         arrays = renderer.vertex_arrays(program, probes=probing)
         try:
-            sets = coefficient_sets(scene, config)
+            sets = coefficient_sets(scene, config, report.source_sha256)
             loops = (
                 LoopCheck(source.compiler_text(), find_loops(source.text)) if compiled.loop_sentinel else None
             )
             run = GradeRun(
-                program, arrays, renderer, scene, sets, report, config, timer, self.touched, source.text,
+                program, arrays, renderer, scene, sets, report, config, timer, source.text,
                 loops, defer_pictures=self._staged,
             )  # fmt: skip
             outcome = self._pipelines[scene.grading].run(run)
@@ -243,21 +287,20 @@ class Engine:
 
 
 def _internal_error(exc: Exception) -> Diagnosis:
-    return Diagnosis(
-        "internal_error", "error",
+    said = Text(
         "The grader failed on this submission. This is not your mistake: tell "
         f"your instructor. ({type(exc).__name__}: {exc})",
         "採点プログラムがこの提出で失敗しました。あなたの誤りではありません。"
         f"教員に知らせてください。({type(exc).__name__}: {exc})",
-        detail={"traceback": traceback.format_exc(limit=8)},
-    )  # fmt: skip
+    )
+    return Diagnosis.of("internal_error", "error", said, detail={"traceback": traceback.format_exc(limit=8)})
 
 
 def _uniform_mismatch(exc: UniformError) -> Diagnosis:
-    return Diagnosis(
-        "link_error", "error",
+    said = Text(
         f"A uniform does not have the type the program feeds ({exc}). Keep the "
         "template's declarations: mat4 mw, mc, mg and vec3 sh[10].",
         f"uniform の型がプログラムの与えるものと違います ({exc})。テンプレートの宣言 "
         "(mat4 mw, mc, mg と vec3 sh[10]) のままにしてください。",
-    )  # fmt: skip
+    )
+    return Diagnosis.of("link_error", "error", said)

@@ -57,6 +57,7 @@ class BatchProgress(BaseModel):
     done: int
     passed: int
     failed: int
+    not_graded: int = Field(0, description="done, but the service failed on them: neither passed nor failed")
     queued: int
     running: int
     kind: str = Field(description="moodle (Moodle's download), zip (any zip) or files")
@@ -95,11 +96,21 @@ class BatchResults(BatchProgress):
     results: list[ResultRow]
 
 
+class IgnoredSet(BaseModel):
+    message: str
+    message_ja: str
+
+
 class CoefficientSetInfo(BaseModel):
     name: str
     origin: Literal["course", "instructor"]
     coefficients: dict[str, list[float]] | None = Field(
         None, description="instructor sets: sh[0..8] by name (L00 ... L22), [r, g, b] each"
+    )
+    ignored: IgnoredSet | None = Field(
+        None,
+        description="a set stored before the rules of app.core.setrules that breaks them: "
+        "grading leaves it out until it is replaced or removed; why, in both languages",
     )
 
 

@@ -16,6 +16,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 from app.core.archive import ArchiveFile
+from app.exports.csvsafe import safe_cell
 from app.exports.feedback import feedback_line
 from app.storage.models import STATE_DONE, Submission
 
@@ -65,6 +66,8 @@ def worksheet_grades(items: Iterable[Submission], lang: str) -> dict[str, tuple[
     grades: dict[str, tuple[float, str]] = {}
     for item in items:
         if item.participant_id is None or item.state != STATE_DONE or not item.report:
+            continue
+        if item.status == "internal_error":  # not a grade: the row keeps what it had
             continue
         score = float(item.score or 0.0)
         previous = grades.get(item.participant_id)
@@ -204,7 +207,8 @@ def fill_worksheet(
                 top = float(row.fields[maximum].value.replace(",", ".") or "100")
             except ValueError:
                 top = 100.0
-        for index, value in ((grade, fmt(score, top)), (feedback, comment)):
+        # The grade is a number we format; the comment is text a spreadsheet might run.
+        for index, value in ((grade, fmt(score, top)), (feedback, safe_cell(comment))):
             if index is None:
                 continue
             while len(row.fields) <= index:

@@ -8,6 +8,7 @@ import json
 from collections.abc import Iterable
 from typing import Any
 
+from app.exports.csvsafe import safe_cell
 from app.exports.feedback import feedback_line
 from app.storage.models import STATE_DONE, Submission
 
@@ -19,6 +20,7 @@ def result_rows(items: Iterable[Submission], base_url: str, lang: str) -> list[d
     rows = []
     for item in items:
         report = json.loads(item.report) if item.report and item.state == STATE_DONE else None
+        graded = report is not None and item.status != "internal_error"  # an error is not a grade
         rows.append(
             {
                 "participant_id": item.participant_id or "",
@@ -27,8 +29,8 @@ def result_rows(items: Iterable[Submission], base_url: str, lang: str) -> list[d
                 "submission_id": item.id,
                 "state": item.state,
                 "status": item.status if report else item.state,
-                "passed": bool(item.passed) if report else None,
-                "score": item.score if report else None,
+                "passed": bool(item.passed) if graded else None,
+                "score": item.score if graded else None,
                 "feedback": feedback_line(report, lang),
                 "url": f"{base_url}/s/{item.id}",
             }
@@ -42,11 +44,11 @@ def results_csv(rows: Iterable[dict[str, Any]]) -> bytes:
     writer = csv.DictWriter(out, fieldnames=CSV_COLUMNS, extrasaction="ignore", lineterminator="\r\n")
     writer.writeheader()
     for row in rows:
-        writer.writerow(
-            {
-                **row,
-                "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
-                "score": "" if row["score"] is None else f"{row['score']:g}",
-            }
-        )
+        cells = {
+            **row,
+            "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
+            "score": "" if row["score"] is None else f"{row['score']:g}",
+        }
+        # a student names the folder and the file: no cell may start a formula
+        writer.writerow({key: safe_cell(str(value)) for key, value in cells.items()})
     return ("\ufeff" + out.getvalue()).encode("utf-8")

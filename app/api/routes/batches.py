@@ -11,12 +11,13 @@ from urllib.parse import quote
 
 import anyio.to_thread
 from fastapi import APIRouter, File, Query, Request, UploadFile
-from fastapi.responses import JSONResponse, Response, StreamingResponse
+from fastapi.responses import Response, StreamingResponse
 
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
 from app.api.schemas import BatchCreated, BatchProgress, BatchResults
 from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.errors import APIError, not_found, too_large
+from app.core.jsonsafe import FiniteJSONResponse
 from app.exports import moodle, results
 from app.storage.models import Batch, Submission
 from app.storage.repository import BatchCounts, NewItem, Repository
@@ -32,6 +33,7 @@ def _progress(batch: Batch, counts: BatchCounts) -> dict[str, Any]:
         "done": counts.done,
         "passed": counts.passed,
         "failed": counts.failed,
+        "not_graded": counts.not_graded,
         "queued": counts.queued,
         "running": counts.running,
         "kind": batch.kind,
@@ -46,10 +48,10 @@ async def _batch(repository: Repository, batch_id: str) -> Batch:
     return batch
 
 
-async def _read_limited(upload: UploadFile, limit: int) -> bytes:
+async def _read_limited(upload: UploadFile, limit: int, what: str) -> bytes:
     data = await upload.read(limit + 1)
     if len(data) > limit:
-        raise too_large(limit, "upload")
+        raise too_large(limit, what)
     return data
 
 
@@ -68,7 +70,7 @@ async def create_batch(
         UploadFile | None, File(description="one zip (Moodle's 'Download all submissions')")
     ] = None,
     files: Annotated[list[UploadFile] | None, File(description="several shader files")] = None,
-) -> JSONResponse:
+) -> FiniteJSONResponse:
     """Grade a whole class: Moodle's "Download all submissions" zip as `archive` (one
     folder per participant; participants are read from the names), any zip of .vert files,
     or several files as `files`.  Answers 202 at once; follow `links.events` or poll
@@ -84,12 +86,13 @@ async def create_batch(
     kind = "files"
     name = None
     if archive is not None:
-        data = await _read_limited(archive, settings.max_archive_bytes)
+        data = await _read_limited(archive, settings.max_archive_bytes, "batch")
         limits = ArchiveLimits(settings.max_zip_members, settings.max_zip_bytes, settings.max_file_bytes)
         try:
             members = await anyio.to_thread.run_sync(read_zip, data, limits, (".vert",))
         except ArchiveError as exc:
-            raise APIError(400, exc.code, exc.message, exc.message_ja) from exc
+            detail = None if exc.member is None else {"member": exc.member}
+            raise APIError(400, exc.code, exc.message, exc.message_ja, detail=detail) from exc
         kind, entries = moodle.entries(members)
         name = archive.filename
         items += [NewItem(e.filename, e.data, None, e.participant_id, e.participant_name) for e in entries]
@@ -98,7 +101,7 @@ async def create_batch(
         data = await upload.read(settings.max_file_bytes + 1)
         total += len(data)
         if total > settings.max_archive_bytes:
-            raise too_large(settings.max_archive_bytes, "upload")
+            raise too_large(settings.max_archive_bytes, "batch")
         items.append(
             NewItem(upload.filename or f"file-{len(items)}.vert", data[: settings.max_file_bytes + 1])
         )
@@ -112,7 +115,7 @@ async def create_batch(
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
     await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch.id}")
     base = str(request.base_url).rstrip("/")
-    return JSONResponse(
+    return FiniteJSONResponse(
         {
             "id": batch.id,
             "status": "queued",
@@ -188,13 +191,13 @@ Lang = Annotated[str, Query(pattern="^(ja|en|both)$", description="language of t
 @router.get("/{batch_id}/results.json", response_model=BatchResults, summary="One row per submission")
 async def results_json(
     request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both"
-) -> JSONResponse:
+) -> FiniteJSONResponse:
     """One row per item: participant, file, status, passed, score, a one-line feedback in
     the chosen language and the link to the item's result page."""
     batch = await _batch(repository, batch_id)
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    return JSONResponse({**_progress(batch, counts), "results": _rows(request, items, lang)})
+    return FiniteJSONResponse({**_progress(batch, counts), "results": _rows(request, items, lang)})
 
 
 @router.get(
@@ -233,7 +236,7 @@ async def moodle_worksheet(
     best file when one sent several), every other byte as it came.  Upload the result
     to Moodle ("Upload grading worksheet")."""
     await _batch(repository, batch_id)
-    data = await _read_limited(worksheet, settings.max_archive_bytes)
+    data = await _read_limited(worksheet, settings.max_worksheet_bytes, "worksheet")
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
     try:
         filled, _changed = moodle.fill_worksheet(data, moodle.worksheet_grades(items, lang))
