@@ -174,7 +174,12 @@ def test_a_queue_worker_serves_its_own_grade_durations(tmp_path: Path, correct_s
                 assert response.status_code == 201 and response.json()["passed"]
             text = httpx.get(f"http://127.0.0.1:{port}/metrics", timeout=10).text
             assert sample(text, "grader_grade_duration_seconds_count", backend="celery", status="graded") == 1
-            assert sample(text, "grader_workers", backend="celery", state="idle") == 1
+            # one grading process, busy or not (it may still draw the pictures after the verdict)
+            busy = sample(text, "grader_workers", backend="celery", state="busy")
+            assert (
+                busy is not None
+                and busy + (sample(text, "grader_workers", backend="celery", state="idle") or 0) == 1
+            )
             assert sample(text, "grader_worker_restarts_total", backend="celery") == 0
             assert sample(text, "grader_jobs", backend="celery", state="done") is None  # the web's to say
         finally:
