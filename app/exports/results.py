@@ -8,6 +8,7 @@ import json
 from collections.abc import Iterable
 from typing import Any
 
+from app.exports.csvsafe import safe_cell
 from app.exports.feedback import feedback_line
 from app.storage.models import STATE_DONE, Submission
 
@@ -43,11 +44,11 @@ def results_csv(rows: Iterable[dict[str, Any]]) -> bytes:
     writer = csv.DictWriter(out, fieldnames=CSV_COLUMNS, extrasaction="ignore", lineterminator="\r\n")
     writer.writeheader()
     for row in rows:
-        writer.writerow(
-            {
-                **row,
-                "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
-                "score": "" if row["score"] is None else f"{row['score']:g}",
-            }
-        )
+        cells = {
+            **row,
+            "passed": "" if row["passed"] is None else str(row["passed"]).lower(),
+            "score": "" if row["score"] is None else f"{row['score']:g}",
+        }
+        # a student names the folder and the file: no cell may start a formula
+        writer.writerow({key: safe_cell(str(value)) for key, value in cells.items()})
     return ("\ufeff" + out.getvalue()).encode("utf-8")

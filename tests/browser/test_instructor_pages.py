@@ -5,8 +5,7 @@ similar pairs and their diff, /docs and /redoc."""
 from __future__ import annotations
 
 import os
-import shutil
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 from urllib.parse import urlsplit
@@ -15,23 +14,11 @@ import pytest
 
 pytestmark = pytest.mark.browser
 
-CHROMIUM = os.environ.get("GRADER_TEST_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 SIMILAR = ROOT / "tests" / "app" / "similar"
 TOKEN = "instructor-test-token"  # the live server's (tests/utils/web.py)
 LOCAL_HOSTS = {"127.0.0.1", "localhost", "[::1]"}
-
-
-@pytest.fixture()
-def browser() -> Iterator[Any]:
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"chromium is not installed ({CHROMIUM}); apt-get install chromium")
-    playwright_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
-    with playwright_api.sync_playwright() as p:
-        chromium = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
-        yield chromium
-        chromium.close()
 
 
 def offline_context(browser: Any, blocked: list[str]) -> Any:
@@ -52,11 +39,11 @@ def offline_context(browser: Any, blocked: list[str]) -> Any:
 
 
 def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
-    browser: Any, live_server_factory: Callable[..., Any], tmp_path: Path
+    chromium: Any, live_server_factory: Callable[..., Any], tmp_path: Path
 ) -> None:
     server = live_server_factory()
     blocked: list[str] = []
-    context = offline_context(browser, blocked)
+    context = offline_context(chromium, blocked)
     page = context.new_page()
 
     # login: the pages send us to the form; a wrong token is said so
@@ -79,12 +66,13 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
     page.set_input_files("#batch-files", [str(f) for f in files])
     page.click("#batch-submit")
     page.wait_for_url("**/instructor/batches/*")
-    page.wait_for_function("document.getElementById('count-done').textContent === '4'", timeout=60000)
-    page.wait_for_function("document.getElementById('progress-status').textContent === 'Done'")
+    page.wait_for_function("() => document.getElementById('count-done').textContent === '4'", timeout=60000)
+    page.wait_for_function("() => document.getElementById('progress-status').textContent === 'Done'")
     assert page.locator("#progress-bar").evaluate("b => b.value") == 4
     body = page.locator("#results-body tr")
     page.wait_for_function(
-        "document.querySelectorAll('#results-body tr[data-verdict=pending]').length === 0", timeout=30000
+        "() => document.querySelectorAll('#results-body tr[data-verdict=pending]').length === 0",
+        timeout=30000,
     )
     assert body.count() == 4
     assert page.locator("#count-passed").inner_text() == "3"
@@ -99,9 +87,9 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
         }"""
     )
     page.click("#regrade-button")
-    page.wait_for_function("window.seen.includes('0') && window.seen[window.seen.length - 1] === '4'",
+    page.wait_for_function("() => window.seen.includes('0') && window.seen[window.seen.length - 1] === '4'",
                            timeout=60000)  # fmt: skip
-    page.wait_for_function("document.getElementById('progress-status').textContent === 'Done'")
+    page.wait_for_function("() => document.getElementById('progress-status').textContent === 'Done'")
     assert page.evaluate("window.notReloaded") is True
 
     # the table: sort by score, filter by text and by verdict
@@ -174,11 +162,11 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
 
 
 def test_api_docs_render_with_no_outside_host(
-    browser: Any, live_server_factory: Callable[..., Any], tmp_path: Path
+    chromium: Any, live_server_factory: Callable[..., Any], tmp_path: Path
 ) -> None:
     server = live_server_factory()
     blocked: list[str] = []
-    context = offline_context(browser, blocked)
+    context = offline_context(chromium, blocked)
     page = context.new_page()
     page.goto(server.url + "/")
     page.click("#docs-link")
@@ -195,10 +183,10 @@ def test_api_docs_render_with_no_outside_host(
 
     page.goto(server.url + "/redoc")
     page.wait_for_selector("h1", timeout=30000)
-    page.wait_for_function("document.body.innerText.includes('/api/batches/{batch_id}/similar')")
+    page.wait_for_function("() => document.body.innerText.includes('/api/batches/{batch_id}/similar')")
     assert "ggsample10 shader grader" in page.locator("h1").first.inner_text()
     # ReDoc's bundle hard-codes one decorative image, its maker's logo beside "API docs by
     # Redocly", and drops it when it does not load; nothing else may leave the machine.
     assert set(blocked) <= {"https://cdn.redoc.ly/redoc/logo-mini.svg"}
-    page.wait_for_function("!document.querySelector('img[alt=\"redocly logo\"]')")
+    page.wait_for_function("() => !document.querySelector('img[alt=\"redocly logo\"]')")
     context.close()
