@@ -24,7 +24,7 @@ from grader.gpu.renderer import ProgramArrays, SceneRenderer
 from grader.output.images import channel_max, difference_map, encode_png, to_display
 from grader.pipelines.loop_limit import LoopCheck
 from grader.pipelines.scoring import rubric_parts, submission_passed
-from grader.report import FrameResult, GradeOutcome, GradeReport
+from grader.report import FrameResult, GradeOutcome, GradeReport, course_pictures, picture_name
 from grader.scenes.coefficients import CoefficientSet
 from grader.scenes.model import Scene
 
@@ -38,11 +38,14 @@ class Timer:
 
     timings: dict[str, float]
     start: float = field(default_factory=time.perf_counter)
+    listener: Callable[[str], None] | None = None  # told each stage that ended (the pool's watch)
 
     def __call__(self, stage: str) -> None:
         now = time.perf_counter()
         self.timings[stage] = self.timings.get(stage, 0.0) + (now - self.start) * 1000.0
         self.start = now
+        if self.listener is not None:
+            self.listener(stage)
 
 
 @dataclass
@@ -73,6 +76,9 @@ class Pipeline(Protocol):
 
     def forget(self) -> None:
         """Drop every cached reference."""
+
+    def close(self) -> None:
+        """Stop what the pipeline runs beside the engine (threads)."""
 
 
 class ReferenceCache(Generic[T]):
@@ -106,16 +112,22 @@ class ReferenceCache(Generic[T]):
         self._entries.clear()
 
 
-def record_verdict(run: GradeRun, results: list[FrameResult], positions_graded: bool = True) -> None:
-    """The frames, the pass rule and the rubric's score, written into the report."""
+def record_verdict(
+    run: GradeRun, results: list[FrameResult], tolerance: float, positions_graded: bool = True
+) -> None:
+    """The frames, the tolerances they were judged by, the pass rule and the rubric's
+    parts and score, written into the report."""
     config, report = run.config, run.report
     report.frames = results
+    report.tolerance = tolerance
+    report.position_tolerance = config.position_tolerance if positions_graded else None
     report.passed = submission_passed(results, config.position_tolerance)
     report.score_parts = rubric_parts(
         results, config.rubric, config.position_tolerance, positions_graded=positions_graded
     )
     report.score = round(sum(p.points for p in report.score_parts), 2)
     report.status = "graded"
+    report.pictures = course_pictures(results)
 
 
 def largest_finite(error: NDArray[np.float32]) -> float | None:
@@ -128,9 +140,9 @@ def frame_pictures(
 ) -> dict[str, bytes]:
     """Frame k's three pictures, by the names a report lists."""
     return {
-        f"student-{k}": encode_png(to_display(student)),
-        f"reference-{k}": reference_png,
-        f"difference-{k}": encode_png(difference_map(error, tolerance)),
+        picture_name("student", k): encode_png(to_display(student)),
+        picture_name("reference", k): reference_png,
+        picture_name("difference", k): encode_png(difference_map(error, tolerance)),
     }
 
 

@@ -73,6 +73,9 @@ class PixelPipeline:
     def forget(self) -> None:
         self.cache.clear()
 
+    def close(self) -> None:
+        pass  # nothing runs beside it
+
     def run(self, run: GradeRun) -> GradeOutcome:
         assert isinstance(run.renderer, PixelRenderer)
         scene, config, sets = run.scene, run.config, run.sets
@@ -88,7 +91,7 @@ class PixelPipeline:
         results = [
             score_pixels(f, outputs[k], expected.reference[k], tolerance) for k, f in enumerate(frames)
         ]
-        record_verdict(run, results, positions_graded=False)
+        record_verdict(run, results, tolerance, positions_graded=False)
         run.timer("scoring")
         if config.diagnose:
             first = gbuffer[0].mask

@@ -13,7 +13,8 @@ from dataclasses import dataclass, field, replace
 
 import moderngl
 
-from grader.gpu.context import LinkFailed, compile_stage, link_program, uncached
+from grader.errors import LinkFailed
+from grader.gpu.context import compile_stage, link_program, uncached
 from grader.report import Diagnosis
 from grader.scenes.model import Scene
 from grader.source.compile_hints import explain, header_advice, portability_warnings, version_line
@@ -60,6 +61,8 @@ def _hint(text: str) -> tuple[str, str]:
 def _compile_diagnosis(
     message: CompilerMessage, source: ShaderSource, also_on: list[int] | None = None
 ) -> Diagnosis:
+    if message.line is not None and not 1 <= message.line <= len(source.lines):
+        message = replace(message, line=None, column=None)  # never a line outside the file
     hint_en, hint_ja = _hint(message.text)
     explained = explain(message.text)
     text_ja = message.text
