@@ -29,7 +29,7 @@ from grader.output.images import HEAT_RANGE, heat_colours
 from grader.pipelines.sets import coefficient_sets
 from grader.reference.catalog import load_scene
 from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
-from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport, ScorePart
+from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport, ScorePart, course_pictures
 from grader.scenes.catalog import scene_files
 from grader.scenes.coefficients import COEFFICIENT_NAMES, CoefficientSet, hidden_sets, load_coefficient_sets
 from grader.scenes.frames import Frame, graded_frames
@@ -82,6 +82,7 @@ __all__ = [
     "code_lines",
     "coefficient_sets",
     "compile_shader",
+    "course_pictures",
     "create_gl_context",
     "decode_shader",
     "evaluate",

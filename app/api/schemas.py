@@ -8,9 +8,12 @@ one shape for every route, documented by `app.api.openapi`.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
+
+from grader import GradeReport
 
 
 class WorkerHost(BaseModel):
@@ -138,3 +141,59 @@ class GradescopeResults(BaseModel):
     visibility: str
     stdout_visibility: str
     tests: list[GradescopeTest]
+
+
+# -- submissions: the engine's report and the app's fields around it ------------------
+
+
+@dataclass
+class SubmissionLinks:
+    self: str
+    page: str
+    preview: str
+    source: str
+    gradescope: str
+    images: dict[str, str] = field(default_factory=dict)  # picture name -> PNG URL
+
+
+@dataclass(kw_only=True)
+class GradedSubmission(GradeReport):
+    """A graded submission: every field of the engine's report (the hidden sets' secrets
+    removed) and the service's own around it."""
+
+    id: str
+    state: Literal["done"]
+    student: str | None
+    created_at: str  # ISO 8601, UTC
+    links: SubmissionLinks
+    # An internal error of the service is not a grade: passed and score are None then,
+    # and `note` says so in English and Japanese.
+    passed: bool | None = False  # type: ignore[assignment]  # wider than the engine's: None
+    score: float | None = 0.0  # type: ignore[assignment]  # for "not a grade"
+    note: dict[str, str] | None = None
+
+
+class PendingSubmission(BaseModel):
+    """A submission not graded yet: its state (queued or running) and where to look."""
+
+    id: str
+    state: str
+    status: str = Field(description="the state, until the engine's status replaces it")
+    file: str
+    student: str | None
+    created_at: str
+    links: SubmissionLinks
+    note: dict[str, str] | None = Field(None, description="en/ja: the service failed once, retrying")
+
+
+class AcceptedSubmission(BaseModel):
+    """`POST /api/submissions` without `wait`: stored and queued."""
+
+    id: str
+    state: str
+    status: str
+    links: SubmissionLinks
+
+
+SubmissionBody = GradedSubmission | PendingSubmission
+SUBMISSION_SCHEMA: TypeAdapter[GradedSubmission | PendingSubmission] = TypeAdapter(SubmissionBody)

@@ -2,33 +2,36 @@
 
 from __future__ import annotations
 
-from typing import Any
+from grader import Diagnosis, GradeReport
 
 
-def feedback_line(report: dict[str, Any] | None, lang: str = "both") -> str:
+def _first_problem(report: GradeReport) -> Diagnosis | None:
+    errors = [d for d in report.diagnoses if d.severity == "error"]
+    if errors:
+        return errors[0]
+    return report.diagnoses[0] if report.diagnoses else None
+
+
+def feedback_line(report: GradeReport | None, lang: str = "both") -> str:
     """One line for a gradebook: the verdict, the score and the first problem."""
     if report is None:
         return "Not graded yet / 未採点"
-    if report.get("status") == "internal_error":
+    if report.status == "internal_error":
         en = "Not graded: the service failed on this submission (not the student's mistake)."
         ja = "未採点: サービスがこの提出で失敗しました（学生の誤りではありません）。"
         return en if lang == "en" else ja if lang == "ja" else f"{ja} / {en}"
-    score = float(report.get("score") or 0.0)
-    maximum = float(report.get("max_score") or 100.0)
-    frames = report.get("frames", [])
-    passed = sum(1 for f in frames if f.get("passed"))
-    if report.get("passed"):
+    score, maximum = report.score, report.max_score
+    frames = report.frames
+    passed = sum(1 for f in frames if f.passed)
+    if report.passed:
         en = f"Passed: {score:g}/{maximum:g}, all {len(frames)} frames match the reference."
         ja = f"合格: {score:g}/{maximum:g} 点、{len(frames)} 枚すべて正解と一致しました。"
     else:
-        first = next(
-            (d for d in report.get("diagnoses", []) if d.get("severity") == "error"),
-            next(iter(report.get("diagnoses", [])), None),
-        )
-        en_reason = first["message"] if first else "the colours differ from the reference."
-        ja_reason = first["message_ja"] if first else "色が正解と異なります。"
-        where = f" (line {first['line']})" if first and first.get("line") else ""
-        where_ja = f"（{first['line']} 行目）" if first and first.get("line") else ""
+        first = _first_problem(report)
+        en_reason = first.message if first else "the colours differ from the reference."
+        ja_reason = first.message_ja if first else "色が正解と異なります。"
+        where = f" (line {first.line})" if first and first.line else ""
+        where_ja = f"（{first.line} 行目）" if first and first.line else ""
         en = f"Not passed: {score:g}/{maximum:g}, {passed}/{len(frames)} frames match. {en_reason}{where}"
         ja = f"不合格: {score:g}/{maximum:g} 点、{passed}/{len(frames)} 枚一致。{ja_reason}{where_ja}"
     en, ja = (" ".join(t.split()) for t in (en, ja))

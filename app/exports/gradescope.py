@@ -1,77 +1,65 @@
-"""Gradescope's results.json for one graded submission."""
+"""Gradescope's results.json for one graded submission: the engine's rubric parts as tests."""
 
 from __future__ import annotations
 
 from typing import Any
 
 from app.exports.feedback import feedback_line
+from grader import DEFAULT_POSITION_TOLERANCE, FrameResult, GradeReport
+
+_PARTS = {
+    "course_sets": "Course coefficient sets / 授業の係数セット",
+    "hidden_sets": "Hidden coefficient sets / 非公開の係数セット",
+}
 
 
-def gradescope_results(report: dict[str, Any], rubric: dict[str, float] | None = None) -> dict[str, Any]:
-    """Gradescope's results.json: the score and one test per rubric part and per frame."""
-    rubric = (
-        rubric
-        or report.get("engine", {}).get("config", {}).get("rubric")
-        or {
-            "course_sets": 60.0,
-            "hidden_sets": 30.0,
-            "positions": 10.0,
-        }
-    )
-    frames = report.get("frames", [])
-    course = [f for f in frames if not f.get("hidden")]
-    hidden = [f for f in frames if f.get("hidden")]
-    score = float(report.get("score") or 0.0)
-    tests: list[dict[str, Any]] = []
-    compile_problem = [d for d in report.get("diagnoses", []) if d.get("severity") == "error"]
-    tests.append(
-        {
-            "name": "Compiles and links / コンパイルとリンク",
-            "score": 0.0,
-            "max_score": 0.0,
-            "status": "passed" if report.get("status") == "graded" else "failed",
-            "output": "\n".join(f"{d['message']}\n{d['message_ja']}" for d in compile_problem) or "OK",
-            "visibility": "visible",
-        }
-    )
-    parts = [
-        ("Course coefficient sets / 授業の係数セット", rubric.get("course_sets", 0.0), course),
-        ("Hidden coefficient sets / 非公開の係数セット", rubric.get("hidden_sets", 0.0), hidden),
-    ]
-    weights = sum(w for _n, w, fs in parts if fs) + (rubric.get("positions", 0.0) if frames else 0.0)
-    scale = 100.0 / weights if weights else 0.0
-    for name, weight, part in parts:
-        if not part:
-            continue
-        each = weight * scale / len(part)
-        for f in part:
-            tests.append(
-                {
-                    "name": f"{name}: {f['set']}",
-                    "score": round(each if f.get("passed") else 0.0, 4),
-                    "max_score": round(each, 4),
-                    "status": "passed" if f.get("passed") else "failed",
-                    "output": f"max |error| {f.get('max_abs_error', 0.0):.3g}, "
-                    f"rms {f.get('rms_error', 0.0):.3g}",
-                    "visibility": "visible",
-                }
-            )
-    if frames:
-        position_weight = rubric.get("positions", 0.0) * scale
-        tolerance = float(report.get("engine", {}).get("config", {}).get("position_tolerance", 1e-4))
-        ok = all(f.get("position_error", 0.0) <= tolerance for f in frames)
-        tests.append(
-            {
-                "name": "gl_Position = mc * pv",
-                "score": round(position_weight if ok else 0.0, 4),
-                "max_score": round(position_weight, 4),
-                "status": "passed" if ok else "failed",
-                "output": "",
-                "visibility": "visible",
-            }
-        )
+def _test(name: str, score: float, max_score: float, passed: bool, output: str) -> dict[str, Any]:
     return {
-        "score": score,
+        "name": name,
+        "score": round(score, 4),
+        "max_score": round(max_score, 4),
+        "status": "passed" if passed else "failed",
+        "output": output,
+        "visibility": "visible",
+    }
+
+
+def _frame_tests(report: GradeReport, points: dict[str, float]) -> list[dict[str, Any]]:
+    """One test per frame, sharing its rubric part's points equally."""
+    tests = []
+    for part, title in _PARTS.items():
+        frames: list[FrameResult] = [f for f in report.frames if f.hidden == (part == "hidden_sets")]
+        each = points.get(part, 0.0) / len(frames) if frames else 0.0
+        for f in frames:
+            output = f"max |error| {f.max_abs_error:.3g}, rms {f.rms_error:.3g}"
+            tests.append(_test(f"{title}: {f.set}", each if f.passed else 0.0, each, f.passed, output))
+    return tests
+
+
+def gradescope_results(report: GradeReport) -> dict[str, Any]:
+    """Gradescope's results.json: the score and one test per rubric part and per frame,
+    with the points the engine's rubric gave (report.score_parts)."""
+    problems = [d for d in report.diagnoses if d.severity == "error"]
+    tests = [
+        _test(
+            "Compiles and links / コンパイルとリンク",
+            0.0,
+            0.0,
+            report.status == "graded",
+            "\n".join(f"{d.message}\n{d.message_ja}" for d in problems) or "OK",
+        )
+    ]
+    points = {part.key: part.max_points for part in report.score_parts}
+    tests += _frame_tests(report, points)
+    if report.frames:
+        # (reports stored before they stated their tolerance were judged by the default)
+        tolerance = report.position_tolerance
+        tolerance = DEFAULT_POSITION_TOLERANCE if tolerance is None else tolerance
+        ok = all(f.position_error <= tolerance for f in report.frames)
+        weight = points.get("positions", 0.0)
+        tests.append(_test("gl_Position = mc * pv", weight if ok else 0.0, weight, ok, ""))
+    return {
+        "score": report.score,
         "output": feedback_line(report),
         "visibility": "visible",
         "stdout_visibility": "hidden",

@@ -10,14 +10,14 @@ changed, every other byte of every other field as it came.
 
 from __future__ import annotations
 
-import json
 import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 from app.core.archive import ArchiveFile
 from app.exports.feedback import feedback_line
-from app.storage.models import STATE_DONE, Submission
+from app.exports.public import graded_report
+from app.storage.models import Submission
 
 _MOODLE = re.compile(
     r"^(?P<name>.+?)_(?P<id>\d+)_assign(?:submission|feedback)_(?P<plugin>[a-z]+)_(?P<rest>.*)$"
@@ -64,14 +64,14 @@ def worksheet_grades(items: Iterable[Submission], lang: str) -> dict[str, tuple[
     """Score and feedback per participant id; of several files, the best one counts."""
     grades: dict[str, tuple[float, str]] = {}
     for item in items:
-        if item.participant_id is None or item.state != STATE_DONE or not item.report:
+        report = graded_report(item)
+        if item.participant_id is None or report is None:
             continue
-        if item.status == "internal_error":  # not a grade: the row keeps what it had
+        if report.status == "internal_error":  # not a grade: the row keeps what it had
             continue
-        score = float(item.score or 0.0)
         previous = grades.get(item.participant_id)
-        if previous is None or score > previous[0]:
-            grades[item.participant_id] = (score, feedback_line(json.loads(item.report), lang))
+        if previous is None or report.score > previous[0]:
+            grades[item.participant_id] = (report.score, feedback_line(report, lang))
     return grades
 
 

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 from collections.abc import Iterable
 from typing import Any
 
 from app.exports.feedback import feedback_line
-from app.storage.models import STATE_DONE, Submission
+from app.exports.public import graded_report
+from app.storage.models import Submission
 
 CSV_COLUMNS = ["participant_id", "name", "file", "status", "passed", "score", "feedback", "url"]
 
@@ -18,7 +18,7 @@ def result_rows(items: Iterable[Submission], base_url: str, lang: str) -> list[d
     """One row per submission; `base_url` makes each row's link to the result page."""
     rows = []
     for item in items:
-        report = json.loads(item.report) if item.report and item.state == STATE_DONE else None
+        report = graded_report(item)
         graded = report is not None and item.status != "internal_error"  # an error is not a grade
         rows.append(
             {

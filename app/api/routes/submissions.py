@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import asyncio
-import json
 import time
+from dataclasses import fields, replace
 from datetime import UTC, datetime
 from typing import Annotated, Any
 
@@ -13,16 +13,24 @@ from fastapi import APIRouter, File, Form, Query, Request, UploadFile
 from fastapi.responses import JSONResponse, PlainTextResponse, Response
 
 from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
-from app.api.schemas import GradescopeResults
+from app.api.schemas import (
+    SUBMISSION_SCHEMA,
+    AcceptedSubmission,
+    GradedSubmission,
+    GradescopeResults,
+    PendingSubmission,
+    SubmissionBody,
+    SubmissionLinks,
+)
 from app.core.errors import APIError, not_found, too_large
 from app.exports.gradescope import gradescope_results
-from app.exports.public import image_names, public_report
+from app.exports.public import graded_report, image_names, public_report
 from app.grading.store import PREVIEW_LIMITS, config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
 from app.views.thumbnails import resized_webp, snap_size
-from grader import RejectedSource, decode_shader
+from grader import GradeReport, RejectedSource, decode_shader
 
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
 _locks: dict[str, asyncio.Lock] = {}
@@ -35,48 +43,55 @@ def _lock(key: str) -> asyncio.Lock:
     return _locks.setdefault(key, asyncio.Lock())
 
 
-def links(request: Request, row: Submission, report: dict[str, Any] | None) -> dict[str, Any]:
+def links(request: Request, row: Submission, report: GradeReport | None) -> SubmissionLinks:
     base = str(request.base_url).rstrip("/")
     api = f"{base}/api/submissions/{row.id}"
-    out: dict[str, Any] = {
-        "self": api,
-        "page": f"{base}/s/{row.id}",
-        "preview": f"{api}/preview",
-        "source": f"{api}/source",
-        "gradescope": f"{api}/gradescope.json",
-        "images": {},
-    }
-    if report is not None:
-        out["images"] = {name: f"{api}/images/{name}.png" for name in image_names(report)}
-    return out
+    images = {name: f"{api}/images/{name}.png" for name in image_names(report)} if report else {}
+    return SubmissionLinks(
+        self=api,
+        page=f"{base}/s/{row.id}",
+        preview=f"{api}/preview",
+        source=f"{api}/source",
+        gradescope=f"{api}/gradescope.json",
+        images=images,
+    )
 
 
-def submission_body(request: Request, row: Submission) -> dict[str, Any]:
+def submission_body(request: Request, row: Submission) -> SubmissionBody:
     """A graded submission: the engine's report plus id, state and links; else the state."""
-    if row.state == STATE_DONE and row.report:
-        report = public_report(json.loads(row.report))
-        if report.get("status") == "internal_error":  # not a grade: neither passed nor failed
-            report = {**report, "passed": None, "score": None, "note": _NOT_GRADED}
-        return {
-            "id": row.id,
-            "state": row.state,
-            **report,
-            "student": row.student,
-            "created_at": row.created_at.isoformat(),
-            "links": links(request, row, report),
-        }
-    pending = {
-        "id": row.id,
-        "state": row.state,
-        "status": row.state,
-        "file": row.filename,
-        "student": row.student,
-        "created_at": row.created_at.isoformat(),
-        "links": links(request, row, None),
-    }
-    if row.status == "internal_error":  # the service failed on it once: it is retried
-        pending["note"] = _RETRYING
-    return pending
+    report = graded_report(row)
+    if report is None:
+        return PendingSubmission(
+            id=row.id,
+            state=row.state,
+            status=row.state,
+            file=row.filename,
+            student=row.student,
+            created_at=row.created_at.isoformat(),
+            links=links(request, row, None),
+            # the service failed on it once: it is retried
+            note=_RETRYING if row.status == "internal_error" else None,
+        )
+    public = public_report(report)
+    body = GradedSubmission(
+        **{f.name: getattr(public, f.name) for f in fields(GradeReport)},
+        id=row.id,
+        state="done",
+        student=row.student,
+        created_at=row.created_at.isoformat(),
+        links=links(request, row, public),
+    )
+    if body.status == "internal_error":  # not a grade: neither passed nor failed
+        body = replace(body, passed=None, score=None, note=_NOT_GRADED)
+    return body
+
+
+def submission_json(body: SubmissionBody) -> dict[str, Any]:
+    """The body as JSON: `note` only where there is one."""
+    content: dict[str, Any] = SUBMISSION_SCHEMA.dump_python(body, mode="json")
+    if content.get("note") is None:
+        content.pop("note", None)
+    return content
 
 
 _RETRYING = {
@@ -104,6 +119,7 @@ async def _get(repository: Repository, submission_id: str) -> Submission:
 @router.post(
     "",
     status_code=201,
+    response_model=SubmissionBody | AcceptedSubmission,
     summary="Upload a vertex shader",
     responses={
         413: {"description": "file too large"},
@@ -148,26 +164,29 @@ async def create_submission(
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
     await anyio.to_thread.run_sync(runner.submit, row.id, 0, client)
     if not wait:
-        return JSONResponse(
-            {"id": row.id, "state": row.state, "status": row.state, "links": links(request, row, None)},
-            status_code=201,
+        accepted = AcceptedSubmission(
+            id=row.id, state=row.state, status=row.state, links=links(request, row, None)
         )
+        return JSONResponse(accepted.model_dump(mode="json"), status_code=201)
     graded = await runner.wait(row.id, settings.timeout_s + 60.0)
     row = await _get(repository, row.id)
     body = submission_body(request, row)
+    content = submission_json(body)
     if not graded:
-        return JSONResponse(body, status_code=503 if fail_on_error else 202, headers={"Retry-After": "5"})
-    if fail_on_error and not body.get("passed"):
-        return JSONResponse(body, status_code=422)
-    return JSONResponse(body, status_code=201)
+        return JSONResponse(content, status_code=503 if fail_on_error else 202, headers={"Retry-After": "5"})
+    if fail_on_error and not (isinstance(body, GradedSubmission) and body.passed):
+        return JSONResponse(content, status_code=422)
+    return JSONResponse(content, status_code=201)
 
 
-@router.get("/{submission_id}", summary="The report (or the state while grading)")
-async def get_submission(request: Request, repository: RepositoryDep, submission_id: str) -> dict[str, Any]:
+@router.get(
+    "/{submission_id}", response_model=SubmissionBody, summary="The report (or the state while grading)"
+)
+async def get_submission(request: Request, repository: RepositoryDep, submission_id: str) -> JSONResponse:
     """The engine's report: status, passed, score, the diagnoses (each with its line and a
     message in English and Japanese), one row per frame, links to the images; while the
     submission waits or is graded, only its id, state and links."""
-    return submission_body(request, await _get(repository, submission_id))
+    return JSONResponse(submission_json(submission_body(request, await _get(repository, submission_id))))
 
 
 @router.get(
@@ -175,13 +194,13 @@ async def get_submission(request: Request, repository: RepositoryDep, submission
     response_model=GradescopeResults,
     summary="The result in Gradescope's results.json shape",
 )
-async def gradescope(repository: RepositoryDep, submission_id: str) -> JSONResponse:
+async def gradescope(repository: RepositoryDep, submission_id: str) -> dict[str, Any]:
     """The grade as Gradescope's autograder `results.json`: the score, one test per
     coefficient set and the position check.  409 until graded."""
-    row = await _get(repository, submission_id)
-    if row.state != STATE_DONE or not row.report:
+    report = graded_report(await _get(repository, submission_id))
+    if report is None:
         raise APIError(409, "not_graded", "Not graded yet.", "まだ採点されていません。")
-    return JSONResponse(gradescope_results(public_report(json.loads(row.report))))
+    return gradescope_results(public_report(report))
 
 
 @router.get(
@@ -251,9 +270,8 @@ async def image(
     """A PNG of one course frame: `student-K`, `reference-K` or `difference-K`.  Batch
     items' images are drawn the first time they are asked for."""
     row = await _get(repository, submission_id)
-    if row.state != STATE_DONE or not row.report or row.config_key is None:
-        raise not_found("image")
-    if name not in image_names(json.loads(row.report)):
+    report = graded_report(row)
+    if report is None or row.config_key is None or name not in image_names(report):
         raise not_found("image")
     key = row.config_key
     data = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
@@ -283,10 +301,8 @@ async def image_webp(
     asked for snaps up to the next one, so each image has a few cached sizes at most)."""
     width = snap_size(size)
     row = await _get(repository, submission_id)
-    if row.state != STATE_DONE or not row.report or row.config_key is None:
-        raise not_found("image")
-    report = json.loads(row.report)
-    if name not in image_names(report):
+    report = graded_report(row)
+    if report is None or row.config_key is None or name not in image_names(report):
         raise not_found("image")
     key, item = row.config_key, f"thumb-{name}-{width}.webp"
     data = await anyio.to_thread.run_sync(files.read, row.id, key, item)
@@ -298,7 +314,7 @@ async def image_webp(
         png = await anyio.to_thread.run_sync(files.read, row.id, key, image_item(name))
     if png is None:
         raise not_found("image")
-    size_config = report.get("engine", {}).get("config", {}).get("image_size") or [320, 240]
+    size_config = report.engine.get("config", {}).get("image_size") or [320, 240]
     crop = int(size_config[1]) if name.startswith("difference-") else None  # drop the legend strip
     data = await anyio.to_thread.run_sync(resized_webp, png, width, crop)
     await anyio.to_thread.run_sync(files.write, row.id, key, {item: data})
