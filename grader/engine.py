@@ -22,6 +22,7 @@ from grader.errors import RejectedSource, UniformError
 from grader.gpu.context import create_gl_context, gl_info
 from grader.gpu.gbuffer import PixelRenderer
 from grader.gpu.renderer import ProgramArrays, SceneRenderer
+from grader.meter import metering
 from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
 from grader.pipelines.loop_limit import LoopCheck
@@ -77,22 +78,27 @@ class Engine:
         key = (*mesh_key, config.image_size)
         if key not in self._renderers:
             kind = PixelRenderer if scene.grading == "per_pixel" else SceneRenderer
-            self._renderers[key] = kind(
-                self.ctx, scene, self._meshes[mesh_key], config.image_size, self.touched
-            )
+            self._renderers[key] = kind(self.ctx, scene, self._meshes[mesh_key], config.image_size)
         return self._renderers[key]
 
     def close(self) -> None:
         """Release every GL object the engine made (and its context, if it made that)."""
         self.forget_references()
-        with self.ctx:
-            for renderer in self._renderers.values():
-                renderer.release()
+        self._make_current()
+        for renderer in self._renderers.values():
+            renderer.release()
         self._renderers.clear()
         for pipeline in self._pipelines.values():
             pipeline.close()
         if self._owns_context:
             self.ctx.release()
+
+    def _make_current(self) -> None:
+        """Make the engine's context current on this thread: another engine or context in
+        the process (tests, benchmarks) may have been made current since.  Only entered,
+        never left: leaving moderngl's `with ctx` makes no context current at all (EGL),
+        and the caller may go on using `engine.ctx`."""
+        self.ctx.__enter__()  # type: ignore[no-untyped-call]
 
     def __enter__(self) -> Engine:
         return self
@@ -113,9 +119,8 @@ class Engine:
         timer = Timer(report.timings_ms, listener=self.stage_listener)
         total_start = timer.start
         try:
-            # Current for this call: another engine or context in this process may have
-            # been made current since (tests, benchmarks); the previous one is restored.
-            with self.ctx:
+            self._make_current()
+            with metering(self.touched):
                 outcome = self._grade(data, report, config, timer)
         except Exception as exc:
             report.status = "internal_error"
@@ -129,7 +134,8 @@ class Engine:
         reference's, or None when the shader does not compile or link.  Only the course
         sets are shown, never hidden ones."""
         self.touched.clear()
-        with self.ctx:
+        self._make_current()
+        with metering(self.touched):
             return self._preview(data, config, fps)
 
     def _preview(self, data: bytes, config: GradeConfig, fps: float) -> tuple[bytes, str] | None:
@@ -173,7 +179,11 @@ class Engine:
         """The last staged grade's frame pictures (PNG by name), from the values its
         capture kept; {} when it kept none (it did not compile, or drew them already)."""
         draw, self._pending = self._pending, None
-        return draw() if draw is not None else {}
+        if draw is None:
+            return {}
+        self._make_current()
+        with metering(self.touched):
+            return draw()
 
     def _animation(
         self,
@@ -250,12 +260,12 @@ class Engine:
         probing = config.diagnose and grades_sh(scene) and scene.grading == "per_vertex"
         arrays = renderer.vertex_arrays(program, probes=probing)
         try:
-            sets = coefficient_sets(scene, config)
+            sets = coefficient_sets(scene, config, report.source_sha256)
             loops = (
                 LoopCheck(source.compiler_text(), find_loops(source.text)) if compiled.loop_sentinel else None
             )
             run = GradeRun(
-                program, arrays, renderer, scene, sets, report, config, timer, self.touched, source.text,
+                program, arrays, renderer, scene, sets, report, config, timer, source.text,
                 loops, defer_pictures=self._staged,
             )  # fmt: skip
             outcome = self._pipelines[scene.grading].run(run)

@@ -13,7 +13,8 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
 
-from grader import GradeReport
+from app.exports.public import HiddenFrame
+from grader import FrameResult, GradeReport
 
 
 class WorkerHost(BaseModel):
@@ -168,6 +169,7 @@ class GradedSubmission(GradeReport):
     links: SubmissionLinks
     # An internal error of the service is not a grade: passed and score are None then,
     # and `note` says so in English and Japanese.
+    frames: list[FrameResult | HiddenFrame] = field(default_factory=list)  # type: ignore[assignment]
     passed: bool | None = False  # type: ignore[assignment]  # wider than the engine's: None
     score: float | None = 0.0  # type: ignore[assignment]  # for "not a grade"
     note: dict[str, str] | None = None

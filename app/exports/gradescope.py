@@ -31,7 +31,11 @@ def _frame_tests(report: GradeReport, points: dict[str, float]) -> list[dict[str
         frames: list[FrameResult] = [f for f in report.frames if f.hidden == (part == "hidden_sets")]
         each = points.get(part, 0.0) / len(frames) if frames else 0.0
         for f in frames:
-            output = f"max |error| {f.max_abs_error:.3g}, rms {f.rms_error:.3g}"
+            output = (
+                "a hidden set: pass or fail only"
+                if f.hidden
+                else f"max |error| {f.max_abs_error:.3g}, rms {f.rms_error:.3g}"
+            )
             tests.append(_test(f"{title}: {f.set}", each if f.passed else 0.0, each, f.passed, output))
     return tests
 

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import json
-from dataclasses import replace
+from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 from app.storage.models import STATE_DONE, Submission
-from grader import GradeReport, course_pictures
+from grader import FrameResult, GradeReport, course_pictures
 
 _SECRET_CONFIG_KEYS = ("hidden_seed", "extra_sets")
 
@@ -32,6 +32,26 @@ def public_report(report: GradeReport) -> GradeReport:
     return replace(report, engine=_public_engine(report.engine), diagnoses=diagnoses)
 
 
+@dataclass(frozen=True)
+class HiddenFrame:
+    """A hidden set's frame as students see it: pass or fail only.  Its errors, over
+    repeated uploads, would let a student estimate the hidden coefficients; instructors
+    see them in batch results."""
+
+    set: str
+    set_index: int
+    hidden: bool
+    angle: float
+    passed: bool
+
+
+def public_frames(report: GradeReport) -> list[FrameResult | HiddenFrame]:
+    """The report's frames, the hidden sets' ones cut to pass or fail."""
+    return [
+        HiddenFrame(f.set, f.set_index, f.hidden, f.angle, f.passed) if f.hidden else f for f in report.frames
+    ]
+
+
 def image_names(report: GradeReport) -> list[str]:
     """The pictures a grade has, drawn already or on demand (the engine names them; a
     report stored before reports listed them gets the engine's names for its frames)."""
@@ -47,3 +67,11 @@ def graded_report(row: Submission) -> GradeReport | None:
     if row.state != STATE_DONE or not row.report:
         return None
     return GradeReport.from_dict(json.loads(row.report))
+
+
+def public_dict(report: GradeReport) -> dict[str, Any]:
+    """`public_report` with `public_frames`, as JSON data (for the views that read dicts)."""
+    public = public_report(report)
+    data = public.to_dict()
+    data["frames"] = [asdict(f) if isinstance(f, HiddenFrame) else f.to_dict() for f in public_frames(public)]
+    return data

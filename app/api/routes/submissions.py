@@ -24,7 +24,7 @@ from app.api.schemas import (
 )
 from app.core.errors import APIError, not_found, too_large
 from app.exports.gradescope import gradescope_results
-from app.exports.public import graded_report, image_names, public_report
+from app.exports.public import graded_report, image_names, public_frames, public_report
 from app.grading.store import PREVIEW_LIMITS, config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
@@ -74,7 +74,8 @@ def submission_body(request: Request, row: Submission) -> SubmissionBody:
         )
     public = public_report(report)
     body = GradedSubmission(
-        **{f.name: getattr(public, f.name) for f in fields(GradeReport)},
+        **{f.name: getattr(public, f.name) for f in fields(GradeReport) if f.name != "frames"},
+        frames=public_frames(public),
         id=row.id,
         state="done",
         student=row.student,
