@@ -9,6 +9,7 @@ backend whose jobs the session's `python -m app.worker` grades.
 from __future__ import annotations
 
 import io
+import secrets
 import zipfile
 from datetime import datetime
 from typing import Any
@@ -44,22 +45,32 @@ def test_healthz_describes_the_queue_and_its_workers(queue_client: TestClient, s
 def test_the_worker_graded_and_the_images_are_in_the_database(
     queue_client: TestClient, correct_source: bytes, scaled: Scaled
 ) -> None:
-    graded = upload(queue_client, correct_source, wait=True, fail_on_error=True).json()
+    unique = correct_source + f"\n// {secrets.token_hex(4)}\n".encode()  # not graded before
+    graded = upload(queue_client, unique, wait=True, fail_on_error=True).json()
+    expected = {f"{n}.png" for n in graded["links"]["images"]}
     engine = create_engine(scaled.database_url)
-    with engine.connect() as connection:
-        claimed_by, attempts, config_key = connection.execute(
-            text("SELECT claimed_by, attempts, config_key FROM submissions WHERE id = :i"),
-            {"i": graded["id"]},
-        ).one()
-        names = set(
-            connection.execute(
-                text("SELECT name FROM blobs WHERE submission_id = :i AND config_key = :k"),
-                {"i": graded["id"], "k": config_key},
-            ).scalars()
-        )
-    engine.dispose()
-    assert claimed_by == scaled.worker.name and attempts == 1
-    assert graded["images"] and {f"{n}.png" for n in graded["images"]} <= names
+
+    def stored() -> tuple[str, int, set[str]] | None:
+        """The row's grader and attempts, and its blobs once the pictures are in: the
+        report is stored first (the answer comes then), the pictures after it."""
+        with engine.connect() as connection:
+            claimed_by, attempts, config_key = connection.execute(
+                text("SELECT claimed_by, attempts, config_key FROM submissions WHERE id = :i"),
+                {"i": graded["id"]},
+            ).one()
+            names = set(
+                connection.execute(
+                    text("SELECT name FROM blobs WHERE submission_id = :i AND config_key = :k"),
+                    {"i": graded["id"], "k": config_key},
+                ).scalars()
+            )
+        return (claimed_by, attempts, names) if expected <= names else None
+
+    try:
+        claimed_by, attempts, _names = wait_until(stored, what="the pictures in the database")
+    finally:
+        engine.dispose()
+    assert expected and claimed_by == scaled.worker.name and attempts == 1
     web_dir = queue_client.app.state.settings.data_dir  # type: ignore[attr-defined]
     assert not (web_dir / "images").exists()  # nothing on the web machine's disk
 
