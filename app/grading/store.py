@@ -16,6 +16,7 @@ from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 from app.core.config import Settings
+from app.core.setrules import set_problem
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
@@ -36,8 +37,13 @@ def config_key(config: GradeConfig) -> str:
 
 
 def current_config(settings: Settings, repository: Repository, *, images: bool) -> GradeConfig:
-    """Read where a job is graded, so web and queue workers see the same sets."""
-    return settings.grade_config(images=images, extra_sets=repository.instructor_sets())
+    """Read where a job is graded, so web and queue workers see the same sets.  A stored
+    set that breaks the rules (kept from before they existed) is left out: it would make
+    every grade non-finite; GET /api/sets shows it as ignored."""
+    usable = tuple(
+        (name, rows) for name, rows in repository.instructor_sets() if set_problem(name, rows) is None
+    )
+    return settings.grade_config(images=images, extra_sets=usable)
 
 
 @dataclass(frozen=True)

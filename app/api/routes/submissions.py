@@ -10,9 +10,9 @@ from typing import Annotated, Any
 
 import anyio.to_thread
 from fastapi import APIRouter, File, Form, Query, Request, UploadFile
-from fastapi.responses import JSONResponse, PlainTextResponse, Response
+from fastapi.responses import PlainTextResponse, Response
 
-from app.api.deps import FilesDep, LimiterDep, RepositoryDep, RunnerDep, SettingsDep
+from app.api.deps import FilesDep, RepositoryDep, RunnerDep, SettingsDep
 from app.api.schemas import (
     SUBMISSION_SCHEMA,
     AcceptedSubmission,
@@ -23,6 +23,7 @@ from app.api.schemas import (
     SubmissionLinks,
 )
 from app.core.errors import APIError, not_found, too_large
+from app.core.jsonsafe import FiniteJSONResponse
 from app.exports.gradescope import gradescope_results
 from app.exports.public import graded_report, image_names, public_frames, public_report
 from app.grading.store import PREVIEW_LIMITS, config_key, current_config
@@ -133,32 +134,22 @@ async def create_submission(
     settings: SettingsDep,
     repository: RepositoryDep,
     runner: RunnerDep,
-    limiter: LimiterDep,
     file: Annotated[UploadFile, File(description="the vertex shader, e.g. ggsample10.vert")],
     student: Annotated[str | None, Form(max_length=200, description="name or student number")] = None,
     wait: Annotated[bool, Query(description="answer when graded, with the report")] = False,
     fail_on_error: Annotated[
         bool, Query(description="with wait: 422 unless it passes (for curl -f)")
     ] = False,
-) -> JSONResponse:
+) -> FiniteJSONResponse:
     """Store the shader and grade it.  Without `wait` the answer is 201 at once with the
     id and links (poll the submission or open its page); with `wait=true` it comes when the
     grade is stored, with the whole report.  `fail_on_error=true` makes a shader that does
     not pass a 422, so `curl -f` fails in CI.  Uploads are rate-limited per client address
-    (429 with Retry-After)."""
+    (429 with Retry-After), the token taken before the body is read (app.api.bodyrules)."""
     client = request.client.host if request.client else "unknown"
-    retry = await limiter.acquire(client)
-    if retry > 0:
-        raise APIError(
-            429,
-            "rate_limited",
-            f"Too many uploads from your address; try again in {retry:.0f} s.",
-            f"アップロードが多すぎます。{retry:.0f} 秒後にもう一度試してください。",
-            headers={"Retry-After": str(max(1, round(retry)))},
-        )
     data = await file.read(settings.max_file_bytes + 1)
     if len(data) > settings.max_file_bytes:
-        raise too_large(settings.max_file_bytes)
+        raise too_large(settings.max_file_bytes, "shader")
     item = NewItem(
         filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None
     )
@@ -168,26 +159,32 @@ async def create_submission(
         accepted = AcceptedSubmission(
             id=row.id, state=row.state, status=row.state, links=links(request, row, None)
         )
-        return JSONResponse(accepted.model_dump(mode="json"), status_code=201)
+        return FiniteJSONResponse(accepted.model_dump(mode="json"), status_code=201)
     graded = await runner.wait(row.id, settings.timeout_s + 60.0)
     row = await _get(repository, row.id)
     body = submission_body(request, row)
     content = submission_json(body)
     if not graded:
-        return JSONResponse(content, status_code=503 if fail_on_error else 202, headers={"Retry-After": "5"})
+        return FiniteJSONResponse(
+            content, status_code=503 if fail_on_error else 202, headers={"Retry-After": "5"}
+        )
     if fail_on_error and not (isinstance(body, GradedSubmission) and body.passed):
-        return JSONResponse(content, status_code=422)
-    return JSONResponse(content, status_code=201)
+        return FiniteJSONResponse(content, status_code=422)
+    return FiniteJSONResponse(content, status_code=201)
 
 
 @router.get(
     "/{submission_id}", response_model=SubmissionBody, summary="The report (or the state while grading)"
 )
-async def get_submission(request: Request, repository: RepositoryDep, submission_id: str) -> JSONResponse:
+async def get_submission(
+    request: Request, repository: RepositoryDep, submission_id: str
+) -> FiniteJSONResponse:
     """The engine's report: status, passed, score, the diagnoses (each with its line and a
     message in English and Japanese), one row per frame, links to the images; while the
     submission waits or is graded, only its id, state and links."""
-    return JSONResponse(submission_json(submission_body(request, await _get(repository, submission_id))))
+    return FiniteJSONResponse(
+        submission_json(submission_body(request, await _get(repository, submission_id)))
+    )
 
 
 @router.get(
@@ -195,13 +192,13 @@ async def get_submission(request: Request, repository: RepositoryDep, submission
     response_model=GradescopeResults,
     summary="The result in Gradescope's results.json shape",
 )
-async def gradescope(repository: RepositoryDep, submission_id: str) -> dict[str, Any]:
+async def gradescope(repository: RepositoryDep, submission_id: str) -> FiniteJSONResponse:
     """The grade as Gradescope's autograder `results.json`: the score, one test per
     coefficient set and the position check.  409 until graded."""
     report = graded_report(await _get(repository, submission_id))
     if report is None:
         raise APIError(409, "not_graded", "Not graded yet.", "まだ採点されていません。")
-    return gradescope_results(public_report(report))
+    return FiniteJSONResponse(gradescope_results(public_report(report)))
 
 
 @router.get(
