@@ -12,6 +12,7 @@ from pathlib import Path
 import httpx
 import pytest
 
+from tests.app.test_engine_faults import write_sphere_obj
 from tests.app.test_shutdown import runaway
 from tests.utils.processes import descendants, group_members, running
 from tests.utils.scaled import (
@@ -119,5 +120,35 @@ def test_stopping_a_queue_worker_mid_grade_ends_every_child(
         if server is not None:
             server.stop()
         worker.kill()
+        forget_queue(broker, queue)
+        forget_queue(broker, f"{queue}-ratelimit")
+
+
+def test_an_internal_error_on_the_queue_backend_is_retried_then_graded(database: str, tmp_path: Path) -> None:
+    """A real transient fault of ours: the mesh to grade on is missing, then appears."""
+    broker = need_broker(REDIS)
+    queue = queue_name("retry")
+    mesh = tmp_path / "late.obj"
+    env = service_env(database, broker, queue, tmp_path, GRADER_MESH=str(mesh), GRADER_TIMEOUT_S="8")
+    worker = QueueWorker(env, tmp_path / "worker.log", concurrency=1).start()
+    web_env = {k: v for k, v in env.items() if k != "DATABASE_URL"}
+    web_env["GRADER_DATABASE_URL"] = database
+    server: LiveServer | None = None
+    try:
+        worker.wait_ready()
+        server = LiveServer(tmp_path / "web", **web_env).start()
+        with httpx.Client(base_url=server.url, timeout=30) as http:
+            made = http.post("/api/submissions", files={"file": ("ok.vert", CORRECT)})
+            url = f"/api/submissions/{made.json()['id']}"
+            note = wait_until(lambda: http.get(url).json().get("note"), what="the retry note")
+            assert "retry" in note["en"] and http.get(url).json()["state"] != "done"
+            write_sphere_obj(mesh)
+            wait_until(lambda: http.get(url).json()["state"] == "done", 180, what="the retry to grade")
+            graded = http.get(url).json()
+        assert graded["status"] == "graded" and graded["passed"] is True
+    finally:
+        if server is not None:
+            server.stop()
+        worker.stop()
         forget_queue(broker, queue)
         forget_queue(broker, f"{queue}-ratelimit")
