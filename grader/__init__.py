@@ -39,7 +39,7 @@ if TYPE_CHECKING:
     from grader.pipelines.sets import coefficient_sets
     from grader.reference.catalog import load_scene
     from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
-    from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport, ScorePart
+    from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport, ScorePart, course_pictures
     from grader.scenes.catalog import scene_files
     from grader.scenes.coefficients import (
         COEFFICIENT_NAMES,
@@ -98,6 +98,7 @@ _HOMES = {
     "WorkerPool": "grader.isolation.pool",
     "code_lines": "grader.source.lines",
     "coefficient_sets": "grader.pipelines.sets",
+    "course_pictures": "grader.report",
     "compile_shader": "grader.source.compile",
     "create_gl_context": "grader.gpu.context",
     "decode_shader": "grader.source.decode",
@@ -172,6 +173,7 @@ __all__ = [
     "code_lines",
     "coefficient_sets",
     "compile_shader",
+    "course_pictures",
     "create_gl_context",
     "decode_shader",
     "encode_png",

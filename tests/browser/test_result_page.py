@@ -478,16 +478,18 @@ _CODE_WORDS = re.compile(
 )
 
 
-def test_the_japanese_page_has_no_english_fragments(chromium: Any, server: Any) -> None:
-    report = upload(server, EXAMPLES / "wrong-cosine.vert")
+@pytest.mark.parametrize("shader", [EXAMPLES / "wrong-cosine.vert", CORPUS / "compile_xor.vert"])
+def test_the_japanese_page_has_no_english_fragments(chromium: Any, server: Any, shader: Path) -> None:
+    report = upload(server, shader)
     page = open_page(chromium, server, f"/s/{report['id']}", lang="ja")
     shown = page.evaluate(
         "() => Array.from(document.querySelectorAll('header, #verdict, #parts-section summary,"
-        " #parts-section .note, .card-head, .card-error, #diagnoses .message, h2, .note, figcaption,"
-        " button, .meta, .links')).map(e => e.innerText).join('\\n')"
+        " #parts-section .note, .card-head, .card-error, #diagnoses .message, #source .marker, h2,"
+        " .note, figcaption, button, .meta, .links')).map(e => e.innerText).join('\\n')"
     )
     for proper in {f["set"] for f in report["frames"]} | {report["file"]}:
         shown = shown.replace(proper, "")  # the course's set names and the file's name stay as they are
+    shown = re.sub(r"'[^']*'|「[^」]*」", "", shown)  # quoted code ('^', 'x * x', 「e」)
     words = re.findall(r"[A-Za-z_][A-Za-z0-9_]*", shown)
     english = [w for w in words if not _CODE_WORDS.fullmatch(w)]
     assert english == [], english
@@ -518,3 +520,42 @@ def test_screenshots_phone_and_desktop_in_both_languages(chromium: Any, server: 
             page.context.close()
     for name in ("result-ja-phone.png", "result-en-desktop.png"):
         assert (target / name).stat().st_size > 10_000
+
+
+STRICT_CSP = (
+    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' blob:; "
+    "connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'"
+)
+
+
+def test_the_pages_work_under_a_strict_content_security_policy(chromium: Any, server: Any) -> None:
+    """Every response gets a strict CSP (as the service's security headers will send);
+    the whole flow runs without one violation."""
+    context = chromium.new_context(viewport=PHONE, locale="ja-JP")
+    violations: list[str] = []
+
+    def with_csp(route: Any) -> None:
+        if route.request.resource_type != "document":  # a policy binds the document that carries it
+            route.continue_()
+            return
+        response = route.fetch()
+        headers = {**response.headers, "content-security-policy": STRICT_CSP}
+        route.fulfill(response=response, headers=headers)
+
+    context.route("**/*", with_csp)
+    page = context.new_page()
+    page.on("console", lambda m: violations.append(m.text) if "Content Security Policy" in m.text else None)
+    page.goto(f"{server.url}/?lang=ja")
+    page.set_input_files("#file-input", str(EXAMPLES / "wrong-cosine.vert"))
+    page.click("#submit-button")
+    page.wait_for_url("**/s/*")
+    page.locator("[data-verdict='failed']").wait_for(timeout=120000)
+    pictures_arrived(page)
+    page.locator("li.test[data-part='course_sets'] button.thumb").first.click()
+    assert page.locator("#lightbox").is_visible()
+    page.keyboard.press("Escape")
+    page.locator(".diagnosis a.line-link").first.click()
+    page.goto(f"{server.url}/?lang=ja")
+    assert page.locator("#history-list li").count() >= 1  # the history script ran too
+    assert violations == []
+    context.close()
