@@ -39,7 +39,16 @@ if TYPE_CHECKING:
     from grader.pipelines.sets import coefficient_sets
     from grader.reference.catalog import load_scene
     from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
-    from grader.report import Diagnosis, FrameResult, GradeOutcome, GradeReport, ScorePart, course_pictures
+    from grader.report import (
+        REPORT_SCHEMA,
+        Diagnosis,
+        FrameResult,
+        GradeOutcome,
+        GradeReport,
+        ScorePart,
+        course_pictures,
+        picture_name,
+    )
     from grader.scenes.catalog import scene_files
     from grader.scenes.coefficients import (
         COEFFICIENT_NAMES,
@@ -78,6 +87,8 @@ _HOMES = {
     "GradeConfig": "grader.config",
     "GradeOutcome": "grader.report",
     "GradeReport": "grader.report",
+    "REPORT_SCHEMA": "grader.report",
+    "picture_name": "grader.report",
     "GraderError": "grader.errors",
     "LinkFailed": "grader.errors",
     "NonFiniteMapError": "grader.sh.envmap",
@@ -138,6 +149,7 @@ __all__ = [
     "DEFAULT_POSITION_TOLERANCE",
     "DEFAULT_TOLERANCE",
     "HEAT_RANGE",
+    "REPORT_SCHEMA",
     "SHADERS_DIR",
     "CoefficientSet",
     "CompileResult",
@@ -185,6 +197,7 @@ __all__ = [
     "hidden_sets",
     "load_coefficient_sets",
     "load_scene",
+    "picture_name",
     "read_coefficient_file",
     "reference_colours",
     "scene_files",
