@@ -90,6 +90,9 @@ class VertexPipeline:
             evidence.pointers = Pointers(run.source_text, output=scene.output)
             run.report.diagnoses += diagnose(evidence)
             run.timer("diagnosis")
+        if run.loop_check:  # before the pictures: a deferred picture step returns early
+            fail_cut_loops(run.renderer, scene, run.loop_check, captured.extra, frames, run.report)
+            run.timer("loop_check")
         pictures: dict[str, bytes] = {}
         if config.images and run.defer_pictures:
             # Verdict first: the captured values and the cached reference wait in the
@@ -104,9 +107,6 @@ class VertexPipeline:
             pictures = self._pictures(run, expected, captured)
             count("images:frames", len(frames))
             run.timer("images")
-        if run.loop_check:
-            fail_cut_loops(run.renderer, scene, run.loop_check, captured.extra, frames, run.report)
-            run.timer("loop_check")
         return outcome(run, pictures)
 
     def _reference(self, run: GradeRun) -> ExpectedFrames:

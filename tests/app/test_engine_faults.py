@@ -13,7 +13,7 @@ from fastapi.testclient import TestClient
 from grader.scenes.mesh import icosphere
 from tests.utils.scaled import MakeClient
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, ROOT, wait_batch
+from tests.utils.web import AUTH, EXAMPLES, ROOT, runaway_source, wait_batch
 
 SLOW = (ROOT / "tests" / "grader" / "corpus" / "slow_loop.vert").read_bytes()
 CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
@@ -21,7 +21,7 @@ CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 
 def test_the_preview_of_a_slow_shader_says_slow_not_does_not_compile(make_client: MakeClient) -> None:
     client: TestClient = make_client(timeout_s=2.0)
-    graded = client.post("/api/submissions?wait=true", files={"file": ("slow.vert", SLOW)})
+    graded = client.post("/api/submissions?wait=true", files={"file": ("slow.vert", runaway_source())})
     assert graded.status_code == 201 and graded.json()["status"] == "timeout"
     preview = client.get(f"/api/submissions/{graded.json()['id']}/preview")
     assert preview.status_code == 404

@@ -12,19 +12,9 @@ import pytest
 
 from tests.utils.processes import descendants, group_members, running
 from tests.utils.waiting import wait_until
-from tests.utils.web import EXAMPLES, LiveServer
+from tests.utils.web import LiveServer, runaway_source
 
-
-def runaway() -> bytes:
-    """A shader whose grading would run for many minutes: the driver caps the outer loop's
-    iterations, but each is 32 unrolled sines."""
-    source = (EXAMPLES / "ggsample10.vert").read_text()
-    spin = (
-        "  float w = 0.0;\n"
-        "  for (int i = 0; i < 1000000; ++i) { for (int j = 0; j < 32; ++j) w += sin(float(i * j) * n.x); }\n"
-        "  idiff = kdiff * e + vec3(w * 1e-30);"
-    )
-    return source.replace("  idiff = kdiff * e;", spin).encode()
+runaway = runaway_source
 
 
 @pytest.mark.parametrize(

@@ -15,6 +15,8 @@ from typing import Any
 import httpx
 import pytest
 
+from tests.utils.web import runaway_source
+
 pytestmark = pytest.mark.browser
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -322,7 +324,7 @@ def test_the_animation_pauses_and_shows_the_reference_beside(chromium: Any, serv
 
 
 def test_each_state_has_its_own_words(chromium: Any, server: Any) -> None:
-    timeout = upload(server, CORPUS / "slow_loop.vert")
+    timeout = upload(server, data=runaway_source())
     assert timeout["status"] == "timeout"
     page = open_page(chromium, server, f"/s/{timeout['id']}", lang="ja")
     assert page.locator("[data-verdict='error']").count() == 1

@@ -101,3 +101,14 @@ def test_a_runaway_shader_gets_its_timeout_report_and_no_pictures(pool: WorkerPo
     broken: list[Any] = []
     assert pool.grade_staged(BROKEN, "x.vert", IMAGES, broken.append) == {}
     assert [o.report.status for o in broken] == ["compile_error"]
+
+
+def test_a_staged_grade_with_pictures_still_fails_a_loop_the_driver_cut(engine: Engine) -> None:
+    """The deferred picture step returns before the plain one: the loop check must come first
+    (it once came after, and a cut loop passed on every upload that asked for pictures)."""
+    plain = engine.grade(SLOW, "slow.vert", IMAGES)
+    staged = engine.grade_staged(SLOW, "slow.vert", IMAGES)
+    assert plain.report.status == staged.report.status == "timeout"
+    assert [d.code for d in staged.report.diagnoses] == [d.code for d in plain.report.diagnoses]
+    assert "loop_limit" in [d.code for d in staged.report.diagnoses]
+    engine.draw_pending()

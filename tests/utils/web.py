@@ -45,6 +45,21 @@ def settings_for(data_dir: Path, **overrides: Any) -> Settings:
     return Settings(**values)
 
 
+def runaway_source() -> bytes:
+    """A shader whose grading runs for many minutes on llvmpipe, past any time limit.
+
+    The driver cuts every loop at 65535 iterations (grader.source.loops reports that as
+    loop_limit), so a long loop alone finishes early; each of these capped iterations is
+    32 unrolled sines, which keeps the program running into the wall-clock limit."""
+    source = (EXAMPLES / "ggsample10.vert").read_text()
+    spin = (
+        "  float w = 0.0;\n"
+        "  for (int i = 0; i < 1000000; ++i) { for (int j = 0; j < 32; ++j) w += sin(float(i * j) * n.x); }\n"
+        "  idiff = kdiff * e + vec3(w * 1e-30);"
+    )
+    return source.replace("  idiff = kdiff * e;", spin).encode()
+
+
 def upload(client: TestClient, source: bytes, name: str = "ggsample10.vert", **params: Any) -> Any:
     """POST a shader as a student would; `params` go to the query (`wait=True`, ...)."""
     query = "&".join(f"{k}={str(v).lower()}" for k, v in params.items())

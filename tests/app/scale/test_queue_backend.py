@@ -20,7 +20,7 @@ from sqlalchemy import create_engine, text
 
 from tests.utils.scaled import MakeClient, Scaled, slow_correct
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, upload, wait_batch
+from tests.utils.web import AUTH, EXAMPLES, runaway_source, upload, wait_batch
 
 pytestmark = pytest.mark.services
 
@@ -90,17 +90,7 @@ def test_a_runaway_shader_stops_at_the_limit_in_the_worker(queue_client: TestCli
     """The engine's time limit holds inside the queue worker: the grading process is
     replaced (the heartbeat brings the restart to /healthz) and the next job is graded."""
     before = queue_client.get("/healthz").json()["workers"]["restarts"]
-    # llvmpipe stops a loop after 65535 iterations; two nested ones run for hours.
-    slow = (
-        (EXAMPLES / "ggsample10.vert")
-        .read_bytes()
-        .replace(
-            b"  idiff = kdiff * e;",
-            b"  float w = 0.0;\n  for (int i = 0; i < 60000; ++i)\n"
-            b"    for (int j = 0; j < 60000; ++j) w += sin(w + n.x);\n"
-            b"  idiff = kdiff * e + vec3(w * 1e-30);",
-        )
-    )
+    slow = runaway_source()
     response = upload(queue_client, slow, name="slow.vert", wait=True)
     assert response.status_code == 201
     body = response.json()
