@@ -9,7 +9,7 @@ the shader.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -326,27 +326,35 @@ class SceneRenderer:
         return self._draw_tiles(len(frames), draw)
 
     def draw_vertex_colours(
-        self, clips: NDArray[np.floating], colours: NDArray[np.floating]
+        self,
+        clips: NDArray[np.floating],
+        colours: NDArray[np.floating],
+        tiles: Sequence[int] | None = None,
     ) -> list[NDArray[np.float32]]:
         """Images of per-vertex clip positions and colours, (frames, vertices, 4 | 3), drawn
         through a pass-through vertex shader and the scene's own fragment shader.
 
         For a vertex-stage assignment the student's image is this, drawn from the values
         transform feedback captured: the fixed fragment shader sees exactly what the
-        student's vertex shader produced, and the reference goes the same way.
+        student's vertex shader produced, and the reference goes the same way.  `tiles`
+        places image k in atlas tile tiles[k] (default: k): the rasterizer's rounding
+        depends on where in the atlas a tile lies, so an image drawn on its own comes out
+        the same to the last bit only in the place it had when drawn with all others.
         """
-
+        places = list(range(len(clips))) if tiles is None else list(tiles)
         # Upload every tile's vertices before the first draw: a buffer written while a
         # draw that reads it is pending makes the driver wait for that draw, once a tile.
-        slots = [self._reference_slot(k) for k in range(len(clips))]
-        for k, slot in enumerate(slots):
-            slot.clip.write(np.ascontiguousarray(clips[k], dtype="f4").tobytes())
-            slot.colour.write(np.ascontiguousarray(colours[k], dtype="f4").tobytes())
+        slots = {place: self._reference_slot(place) for place in places}
+        for k, place in enumerate(places):
+            slots[place].clip.write(np.ascontiguousarray(clips[k], dtype="f4").tobytes())
+            slots[place].colour.write(np.ascontiguousarray(colours[k], dtype="f4").tobytes())
 
-        def draw(k: int) -> None:
-            slots[k].vao.render(moderngl.TRIANGLES)
+        def draw(place: int) -> None:
+            if place in slots:
+                slots[place].vao.render(moderngl.TRIANGLES)
 
-        return self._draw_tiles(len(clips), draw)
+        drawn = self._draw_tiles(max(places, default=-1) + 1, draw)
+        return [drawn[place] for place in places]
 
     def _tile(self, index: int) -> tuple[int, int, int, int]:
         w, h = self.size

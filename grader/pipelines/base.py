@@ -83,28 +83,31 @@ class Pipeline(Protocol):
 
 class ReferenceCache(Generic[T]):
     """The most recently used references, keyed by renderer (scene, mesh, size), the
-    extra angles and the sets: none of it depends on the student."""
+    extra angles and the sets: none of it depends on the student.  A pipeline may key
+    by part of the run's sets (the per-vertex one: the course's, without the hidden
+    sets that each submission draws anew)."""
 
     def __init__(self, size: int) -> None:
         self.size = size
         self._entries: OrderedDict[tuple[object, ...], T] = OrderedDict()
 
     @staticmethod
-    def key(run: GradeRun) -> tuple[object, ...]:
+    def key(run: GradeRun, sets: tuple[CoefficientSet, ...] | None = None) -> tuple[object, ...]:
         # A renderer is one scene, mesh and image size, and lives as long as the engine.
-        sets = tuple((s.name, s.coefficients.tobytes()) for s in run.sets)
-        return (id(run.renderer), run.config.extra_angles, sets)
+        chosen = run.sets if sets is None else sets
+        named = tuple((s.name, s.coefficients.tobytes()) for s in chosen)
+        return (id(run.renderer), run.config.extra_angles, named)
 
-    def get(self, run: GradeRun) -> T | None:
-        key = self.key(run)
+    def get(self, run: GradeRun, sets: tuple[CoefficientSet, ...] | None = None) -> T | None:
+        key = self.key(run, sets)
         found = self._entries.get(key)
         if found is not None:
             self._entries.move_to_end(key)
             count("reference:cached")
         return found
 
-    def put(self, run: GradeRun, entry: T) -> None:
-        self._entries[self.key(run)] = entry
+    def put(self, run: GradeRun, entry: T, sets: tuple[CoefficientSet, ...] | None = None) -> None:
+        self._entries[self.key(run, sets)] = entry
         while len(self._entries) > self.size:
             self._entries.popitem(last=False)
 

@@ -1,8 +1,9 @@
 """Grade a vertex-stage assignment at every vertex, by transform feedback.
 
 The graded frames and the diagnosis's probes are captured in one pass; the float64
-reference, its clip positions and (once drawn) its images are cached per renderer,
-angles and sets, so a warm engine computes them once for many submissions.
+reference of the course's frames, its clip positions and (once drawn) its images are
+cached per renderer, angles and course sets, so a warm engine computes them once for
+many submissions; each submission's hidden sets add only their coefficients' part.
 """
 
 from __future__ import annotations
@@ -41,20 +42,34 @@ EXPECTED_CACHE = 8  # reference entries kept per engine (about 15 MB each with i
 
 
 @dataclass(eq=False)
+class CourseReference:
+    """What a correct shader produces for the frames of the course's and the
+    instructor's sets, for one scene, mesh and list of those sets: the same for every
+    submission, so it is computed once and cached."""
+
+    inputs: list[VertexInputs]
+    colours: Array  # (course frames, vertices, 3)
+    clip: Array  # (course frames, vertices, 4)
+    images: list[Image] | None = None  # drawn on first use
+    pngs: dict[int, bytes] = field(default_factory=dict)  # by place in `inputs`
+
+
+@dataclass(eq=False)
 class ExpectedFrames:
-    """What a correct shader produces for one scene, mesh and list of sets."""
+    """One grade's reference, in the order of its frames: the cached course frames' and
+    the frames of the hidden sets this submission drew, computed for it."""
 
     frames: list[Frame]
     inputs: list[VertexInputs]
     colours: Array  # (frames, vertices, 3)
     clip: Array  # (frames, vertices, 4)
-    images: list[Image] | None = None  # drawn on first use
-    pngs: dict[int, bytes] = field(default_factory=dict)
+    course: CourseReference
+    places: list[int | None]  # each frame's place in `course`; None for a hidden frame
 
 
 class VertexPipeline:
     def __init__(self) -> None:
-        self.cache: ReferenceCache[ExpectedFrames] = ReferenceCache(EXPECTED_CACHE)
+        self.cache: ReferenceCache[CourseReference] = ReferenceCache(EXPECTED_CACHE)
         # numpy and zlib release the GIL: the frames' pictures are made on two threads.
         self._threads = ThreadPoolExecutor(max_workers=2, thread_name_prefix="grader-images")
 
@@ -110,48 +125,72 @@ class VertexPipeline:
         return outcome(run, pictures)
 
     def _reference(self, run: GradeRun) -> ExpectedFrames:
-        """The graded frames and their reference, computed once per scene, mesh and sets.
+        """The graded frames and their reference.
 
-        None of it depends on the student: each later grade with the same settings
-        reuses the frames, the float64 reference, and (once drawn) its images.
+        The course frames' part does not depend on the student: computed once per scene,
+        mesh and course sets, with (once drawn) its images.  The hidden sets are drawn
+        per submission, so their frames' part (nine coefficients over the mesh, on the
+        course frames' geometry) is computed for each grade.
         """
-        cached = self.cache.get(run)
-        if cached is not None:
-            return cached
         config = run.config
         frames = graded_frames(run.scene, run.sets, config.extra_angles, config.image_size)
+        course_sets = tuple(s for s in run.sets if not s.hidden)
+        course = self.cache.get(run, course_sets)
+        if course is None:
+            course = self._course(run, [f for f in frames if not f.hidden])
+            self.cache.put(run, course, course_sets)
+        places: list[int | None] = []
+        for frame in frames:
+            places.append(None if frame.hidden else sum(p is not None for p in places))
+        hidden = {k: _hidden_inputs(run, course, frames[k]) for k, p in enumerate(places) if p is None}
+        inputs = [hidden[k] if p is None else course.inputs[p] for k, p in enumerate(places)]
+        colours = np.empty((len(frames), *course.colours.shape[1:]))
+        clip = np.empty((len(frames), *course.clip.shape[1:]))
+        shown = [k for k, p in enumerate(places) if p is not None]
+        colours[shown], clip[shown] = course.colours, course.clip
+        for k, made in hidden.items():
+            colours[k] = reference_colours(run.scene, made)
+            clip[k] = made.clip_positions
+        count("reference:hidden_frames", len(hidden))
+        return ExpectedFrames(frames, inputs, colours, clip, course, places)
+
+    def _course(self, run: GradeRun, frames: list[Frame]) -> CourseReference:
+        count("reference:course")
         inputs = [VertexInputs(run.renderer.mesh, f) for f in frames]
-        made = ExpectedFrames(
-            frames=frames,
+        return CourseReference(
             inputs=inputs,
             colours=np.stack([reference_colours(run.scene, i) for i in inputs]),
             clip=np.stack([i.clip_positions for i in inputs]),
         )
-        self.cache.put(run, made)
-        return made
 
     def _pictures(self, run: GradeRun, expected: ExpectedFrames, captured: Captured) -> dict[str, bytes]:
         """Images of every frame, scored; only the course frames' images are shown."""
-        frames, renderer = expected.frames, run.renderer
+        frames, renderer, course, places = expected.frames, run.renderer, expected.course, expected.places
         count = len(frames)
-        if expected.images is None:
-            tiles = renderer.draw_vertex_colours(
-                np.concatenate([captured.positions[:count], expected.clip]),
-                np.concatenate([captured.outputs[:count], expected.colours]),
-            )
-            expected.images = [np.ascontiguousarray(t) for t in tiles[count:]]
-            students = tiles[:count]
-        else:
-            students = renderer.draw_vertex_colours(captured.positions[:count], captured.outputs[:count])
-        references = expected.images
+        # The reference's tiles drawn with the student's: the hidden frames' always, the
+        # course frames' until their images are kept; each in the place it has when all
+        # are drawn (count + k), so it is the same image whichever were kept.
+        missing = [k for k, place in enumerate(places) if place is None or course.images is None]
+        tiles = renderer.draw_vertex_colours(
+            np.concatenate([captured.positions[:count], expected.clip[missing]]),
+            np.concatenate([captured.outputs[:count], expected.colours[missing]]),
+            tiles=[*range(count), *(count + k for k in missing)],
+        )
+        students = tiles[:count]
+        drawn = dict(zip(missing, tiles[count:], strict=True))
+        if course.images is None:
+            course.images = [np.ascontiguousarray(drawn[k]) for k, p in enumerate(places) if p is not None]
+        known = course.images
+        references = [drawn[k] if p is None else known[p] for k, p in enumerate(places)]
 
         def pictures(k: int) -> tuple[float | None, dict[str, bytes]]:
             error = image_error(students[k], references[k])
-            if frames[k].hidden:
+            place = places[k]
+            if place is None:
                 return largest_finite(error), {}
-            if k not in expected.pngs:
-                expected.pngs[k] = reference_png(references[k])
-            made = frame_pictures(k, students[k], expected.pngs[k], error, run.config.tolerance)
+            if place not in course.pngs:
+                course.pngs[place] = reference_png(references[k])
+            made = frame_pictures(k, students[k], course.pngs[place], error, run.config.tolerance)
             return largest_finite(error), made
 
         images: dict[str, bytes] = {}
@@ -160,3 +199,13 @@ class VertexPipeline:
             report.frames[k] = replace(report.frames[k], image_max_abs_error=largest)
             images.update(made)
         return images
+
+
+def _hidden_inputs(run: GradeRun, course: CourseReference, frame: Frame) -> VertexInputs:
+    """A hidden frame's inputs: the course frame's at the same angle, shaded with the
+    hidden set (its geometry shared), or inputs of its own where no course frame has its
+    matrices."""
+    for known in course.inputs:
+        if known.frame.angle == frame.angle:
+            return known.shaded_with(frame)
+    return VertexInputs(run.renderer.mesh, frame)

@@ -3,11 +3,17 @@ hash (issue 11, item 10): the same source gets the same sets, another source oth
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
+
+import numpy as np
 
 from grader.config import GradeConfig
 from grader.pipelines.sets import coefficient_sets
 from grader.reference.catalog import load_scene
+from grader.reference.effects import VertexInputs, reference_colours
+from grader.scenes.frames import graded_frames
+from grader.scenes.mesh import scene_mesh
 
 CORPUS = Path(__file__).parent / "corpus"
 CONFIG = GradeConfig(images=False, strict_compiler=False)
@@ -39,3 +45,41 @@ def test_a_regrade_is_reproducible_and_a_changed_comment_moves_the_hidden_sets(e
     assert errors(first) != errors(moved)  # other hidden sets: no fixed target to estimate
     course = [f.max_abs_error for f in first.frames if not f.hidden]
     assert course == [f.max_abs_error for f in moved.frames if not f.hidden]
+
+
+def test_the_course_reference_is_computed_once_across_sources_and_verdicts_do_not_change(engine) -> None:  # type: ignore[no-untyped-def]
+    """Each source draws its own hidden sets; only their frames' reference is computed
+    for it, and a cached course reference grades exactly as one computed anew."""
+    config = replace(CONFIG, images=True)
+    sources = [(CORPUS / "term_swapped_x_y.vert").read_bytes() + f"\n// {k}\n".encode() for k in range(3)]
+    engine.forget_references()
+    engine.grade(sources[0], "w.vert", config)
+    assert engine.touched["reference:course"] == 1 and engine.touched["effect:sh_irradiance"] == 14
+    warm = []
+    for data in sources[1:]:
+        warm.append(engine.grade(data, "w.vert", config))
+        touched = engine.touched
+        assert "reference:course" not in touched and touched["reference:cached"] == 1
+        assert touched["reference:hidden_frames"] == 4 and touched["effect:sh_irradiance"] == 4
+    for data, kept in zip(sources[1:], warm, strict=True):
+        engine.forget_references()
+        cold = engine.grade(data, "w.vert", config)
+        assert engine.touched["reference:course"] == 1
+        assert [f.to_dict() for f in cold.report.frames] == [f.to_dict() for f in kept.report.frames]
+        assert (cold.report.score, cold.report.codes) == (kept.report.score, kept.report.codes)
+        assert cold.images == kept.images
+
+
+def test_a_hidden_frame_shares_the_course_geometry_and_its_reference_is_the_same_numbers() -> None:
+    sets = coefficient_sets(SCENE, CONFIG, "c" * 64)
+    frames = graded_frames(SCENE, sets)
+    mesh = scene_mesh(SCENE)
+    course = [VertexInputs(mesh, f) for f in frames if not f.hidden]
+    for inputs in course:
+        reference_colours(SCENE, inputs)
+    for frame in (f for f in frames if f.hidden):
+        twin = next(i for i in course if i.frame.angle == frame.angle).shaded_with(frame)
+        alone = VertexInputs(mesh, frame)
+        assert "eye_normals" in twin.__dict__  # shared, not computed again
+        assert np.array_equal(reference_colours(SCENE, twin), reference_colours(SCENE, alone))
+        assert np.array_equal(twin.clip_positions, alone.clip_positions)

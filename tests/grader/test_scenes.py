@@ -79,10 +79,11 @@ def test_reference_is_computed_once_per_scene_mesh_and_sets(engine: Engine) -> N
     first = engine.grade(source("ggsample10"), "a.vert", replace(FAST, images=True))
     assert engine.touched["effect:sh_irradiance"] == 14 and "reference:cached" not in engine.touched
     again = engine.grade(source("ggsample10"), "b.vert", replace(FAST, images=True))
-    assert "effect:sh_irradiance" not in engine.touched and engine.touched["reference:cached"] == 1
+    # the course frames' reference is kept; the four hidden frames' are the submission's
+    assert engine.touched["effect:sh_irradiance"] == 4 and engine.touched["reference:cached"] == 1
     assert again.report.passed and again.images["reference-3"] == first.images["reference-3"]
     other_seed = engine.grade(source("ggsample10"), "c.vert", replace(FAST, hidden_seed=FAST.hidden_seed + 1))
-    assert engine.touched["effect:sh_irradiance"] == 14  # other hidden sets: a new reference
+    assert engine.touched["effect:sh_irradiance"] == 4 and "reference:course" not in engine.touched
     assert other_seed.report.passed
 
 

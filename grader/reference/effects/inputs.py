@@ -89,6 +89,12 @@ class ShadingInputs:
         return self.environment(spec).irradiance(normals)
 
 
+# The cached properties that depend on the mesh and the frame's matrices only.
+_GEOMETRY = (
+    "eye_normals", "eye_positions", "view_vectors", "reflection_vectors", "model_normals", "clip_positions"
+)
+
+
 class VertexInputs(ShadingInputs):
     """The mesh's vertices under one frame's matrices."""
 
@@ -108,6 +114,21 @@ class VertexInputs(ShadingInputs):
 
     def _homogeneous(self) -> Array:
         return np.hstack([self.mesh.positions.astype(np.float64), np.ones((self.count, 1))])
+
+    def shaded_with(self, frame: Frame) -> VertexInputs:
+        """These vertices shaded with another frame's coefficients (a hidden set shown at
+        a course set's angle): what is computed of the geometry is shared, not computed
+        again, so only the coefficients' part of the reference is new.  A frame under
+        other matrices gets inputs of its own."""
+        twin = VertexInputs(self.mesh, frame)
+        same_matrices = np.array_equal(frame.model_view, self.frame.model_view) and np.array_equal(
+            frame.projection, self.frame.projection
+        )
+        if same_matrices:
+            for name in _GEOMETRY:
+                if name in self.__dict__:
+                    twin.__dict__[name] = self.__dict__[name]
+        return twin
 
     @cached_property
     def model_normals(self) -> Array:
