@@ -7,21 +7,12 @@ import ast
 import importlib
 import subprocess
 import sys
-import types
 from pathlib import Path
 
 import pytest
 
 import grader
 import grader.sh
-
-
-def _public(module: types.ModuleType) -> list[str]:
-    return sorted(
-        name
-        for name, value in vars(module).items()
-        if not name.startswith("_") and not isinstance(value, types.ModuleType)
-    )
 
 
 def test_all_lists_every_public_member_once() -> None:
@@ -60,7 +51,28 @@ def test_importing_the_face_loads_no_room() -> None:
 
 def test_sh_toolkit_all_lists_every_public_member_once() -> None:
     assert len(set(grader.sh.__all__)) == len(grader.sh.__all__)
-    assert sorted(grader.sh.__all__) == _public(grader.sh)
+    assert set(grader.sh.__all__) == set(grader.sh._HOMES)  # loaded lazily from there
+    tree = ast.parse(Path(grader.sh.__file__).read_text(encoding="utf-8"))
+    checking = next(n for n in tree.body if isinstance(n, ast.If))
+    imported = {
+        alias.name: node.module for node in checking.body if isinstance(node, ast.ImportFrom)
+        for alias in node.names
+    }  # fmt: skip
+    assert imported == grader.sh._HOMES
+    for name, home in grader.sh._HOMES.items():
+        assert getattr(grader.sh, name) is getattr(importlib.import_module(home), name)
+    assert set(grader.sh.__all__) <= set(dir(grader.sh))
+
+
+def test_the_slide_formula_loads_none_of_the_rest_of_the_toolkit() -> None:
+    """Every grade imports grader.sh.slide; the map readers and the projection's child
+    process are for project-env and the tests, not for a grade's start."""
+    probe = "import sys, grader.sh.slide; print(sorted(m for m in sys.modules if m.startswith('grader.')))"
+    done = subprocess.run(
+        [sys.executable, "-c", probe],
+        capture_output=True, text=True, timeout=120, check=True,
+    )  # fmt: skip
+    assert done.stdout.strip() == "['grader.sh', 'grader.sh.slide']"
 
 
 def test_every_export_is_defined_inside_the_engine() -> None:
