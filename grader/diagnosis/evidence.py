@@ -9,15 +9,14 @@ shader.
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import moderngl
 import numpy as np
 from numpy.typing import NDArray
 
 from grader.config import GradeConfig
-from grader.diagnosis.models import ModelInputs, predictions
-from grader.diagnosis.normal_vector import Candidate, known_vectors
-from grader.diagnosis.per_vertex import Evidence, Probes
+from grader.diagnosis.observed import Evidence, Probes
 from grader.diagnosis.transfer import probe_sh
 from grader.gpu.renderer import Captured
 from grader.reference.effects import VertexInputs, lambert_point
@@ -26,6 +25,9 @@ from grader.scenes.coefficients import CoefficientSet
 from grader.scenes.frames import Frame, make_frame
 from grader.scenes.model import Effect, Scene
 from grader.sh.slide import slide_irradiance
+
+if TYPE_CHECKING:
+    from grader.diagnosis.normal_vector import Candidate
 
 Array = NDArray[np.float64]
 
@@ -59,6 +61,8 @@ def mistake_models(scene: Scene, reference: Array, inputs: list[VertexInputs]) -
     is measured from the probes."""
     if not any(e.kind == "sh_irradiance" for e in scene.effects):
         return {}
+    from grader.diagnosis.models import ModelInputs, predictions  # only a failing grade loads it
+
     kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
     lambert = np.stack([lambert_point(scene, Effect(kind="lambert_point"), i) for i in inputs])
     return predictions(ModelInputs(reference=reference, lambert=lambert, kdiff=kdiff))
@@ -120,6 +124,8 @@ def _probes(
     candidates: list[Candidate] = []
     lambert = None
     if failing:
+        from grader.diagnosis.normal_vector import known_vectors  # only a failing grade loads it
+
         at_probe = VertexInputs(first.mesh, frame)
         normals = at_probe.eye_normals[vertices]
         candidates = known_vectors(

@@ -19,6 +19,7 @@ from grader.diagnosis.linear_mistakes import (
     LinearAnalysis,
     TermFinding,
 )
+from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.transfer import (
     CHANNEL_LETTERS,
@@ -95,13 +96,6 @@ def formula(analysis: LinearAnalysis, transfer: Array) -> dict[str, Any]:
                     "channel_out": channel_out, "term": _poly(i), "slide": s, "student": m, "status": status,
                 })  # fmt: skip
     return {"slide": SLIDE_FORMULA, "student": student.replace("  ", " "), "terms": terms}
-
-
-def located(code: str, en: str, ja: str, lines: list[int], detail: dict[str, Any]) -> Diagnosis:
-    """An error diagnosis on the student's lines (`line` the first of them)."""
-    return Diagnosis(
-        code, "error", en, ja, line=lines[0] if lines else None, detail=detail, lines=tuple(lines)
-    )
 
 
 def _channel_text(finding: ChannelFinding) -> tuple[str, str]:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from grader.diagnosis.per_vertex import wrong_output
+from grader.diagnosis.observed import wrong_output
 from grader.report import Diagnosis, FrameResult
 
 Array = NDArray[np.float64]

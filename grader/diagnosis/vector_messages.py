@@ -6,9 +6,9 @@ from typing import Any
 
 import numpy as np
 
-from grader.diagnosis.linear_messages import located
 from grader.diagnosis.nonlinear import OutputFunction
 from grader.diagnosis.normal_vector import VectorFinding
+from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
 from grader.report import Diagnosis
 

@@ -34,3 +34,38 @@ def test_grader_reads_no_environment_variables() -> None:
         if "os.environ" in path.read_text(encoding="utf-8") or "getenv" in path.read_text(encoding="utf-8")
     ]
     assert offenders == []
+
+
+LAZY_PROBE = """
+import sys
+from grader import Engine, GradeConfig, template_source
+FITS = ('grader.diagnosis.explain', 'grader.diagnosis.linear_messages', 'grader.diagnosis.normal_vector',
+        'grader.diagnosis.models', 'grader.sh.projection_job', 'grader.sh.mapfiles', 'multiprocessing')
+config = GradeConfig(images=False, strict_compiler=False)
+engine = Engine()
+scene = 'ggsample10'
+from grader import load_scene
+answer = load_scene(scene).read_shader(load_scene(scene).reference_shader).encode()
+assert engine.grade(answer, 'a.vert', config).report.passed
+print('passed', sorted(m for m in FITS if m in sys.modules))
+failed = engine.grade(template_source(scene), 't.vert', config).report
+assert not failed.passed and failed.diagnoses, failed.codes
+print('failed', sorted(m for m in FITS if m in sys.modules))
+engine.close()
+"""
+
+
+def test_a_passing_grade_loads_no_fit_and_no_sh_file_reader() -> None:
+    """A new process's first verdict pays only for what a grade needs: the diagnosis's
+    fits and messages load when a grade first fails, the SH toolkit's map readers and
+    projection job never (docs/engine-bench.md, the cold start)."""
+    done = subprocess.run(
+        [sys.executable, "-c", LAZY_PROBE], cwd=ROOT, capture_output=True, text=True, timeout=300
+    )
+    assert done.returncode == 0, done.stderr
+    passed, failed = done.stdout.splitlines()[-2:]
+    assert passed == "passed []"
+    assert failed == (
+        "failed ['grader.diagnosis.explain', 'grader.diagnosis.linear_messages', "
+        "'grader.diagnosis.models', 'grader.diagnosis.normal_vector']"
+    )

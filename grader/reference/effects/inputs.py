@@ -91,7 +91,12 @@ class ShadingInputs:
 
 # The cached properties that depend on the mesh and the frame's matrices only.
 _GEOMETRY = (
-    "eye_normals", "eye_positions", "view_vectors", "reflection_vectors", "model_normals", "clip_positions"
+    "eye_normals",
+    "eye_positions",
+    "view_vectors",
+    "reflection_vectors",
+    "model_normals",
+    "clip_positions",
 )
 
 
