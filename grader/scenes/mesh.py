@@ -195,4 +195,8 @@ def probe_vertices(normals: NDArray[np.floating], count: int = PROBE_DIRECTIONS)
     length = np.linalg.norm(n, axis=1, keepdims=True)
     unit = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
     nearest = np.argmax(unit @ fibonacci_directions(count).T, axis=0)
-    return np.unique(nearest).astype(np.int64)
+    # np.unique's answer (sorted, each once) without np.unique, which imports numpy.ma on
+    # first use: 20 to 40 ms of a new grading process's first verdict.
+    chosen = np.zeros(len(n), dtype=bool)
+    chosen[nearest] = True
+    return np.flatnonzero(chosen).astype(np.int64)
