@@ -36,6 +36,7 @@ if TYPE_CHECKING:
     from grader.gpu.gbuffer import PixelRenderer
     from grader.isolation.pool import PoolConfig, WorkerPool, failure_report
     from grader.output.images import HEAT_RANGE, encode_png, heat_colours
+    from grader.output.preview import preview_frames, preview_from_pictures
     from grader.pipelines.sets import coefficient_sets
     from grader.reference.catalog import load_scene
     from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
@@ -89,6 +90,8 @@ _HOMES = {
     "GradeReport": "grader.report",
     "REPORT_SCHEMA": "grader.report",
     "picture_name": "grader.report",
+    "preview_frames": "grader.output.preview",
+    "preview_from_pictures": "grader.output.preview",
     "GraderError": "grader.errors",
     "LinkFailed": "grader.errors",
     "NonFiniteMapError": "grader.sh.envmap",
@@ -198,6 +201,8 @@ __all__ = [
     "load_coefficient_sets",
     "load_scene",
     "picture_name",
+    "preview_frames",
+    "preview_from_pictures",
     "read_coefficient_file",
     "reference_colours",
     "scene_files",

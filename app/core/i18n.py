@@ -85,8 +85,8 @@ UI: dict[str, dict[str, str]] = {
         "ja": "非公開の係数セットでも採点しています。その係数は表示しません。",
     },
     "preview": {
-        "en": "Animation (as the course program shows it)",
-        "ja": "アニメーション（授業のプログラムと同じ表示）",
+        "en": "Animation (as the course program shows it: each set as graded, one a second)",
+        "ja": "アニメーション（授業のプログラムと同じ表示: 採点した各セットを 1 秒ずつ）",
     },
     "preview_none": {
         "en": "No animation: the shader does not compile.",

@@ -20,10 +20,18 @@ from app.core.setrules import set_problem
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
-from grader import Diagnosis, GradeConfig, GradeOutcome, WorkerPool, failure_report
+from grader import (
+    Diagnosis,
+    GradeConfig,
+    GradeOutcome,
+    GradeReport,
+    WorkerPool,
+    failure_report,
+    preview_frames,
+    preview_from_pictures,
+)
 
 log = logging.getLogger("app.grading")
-PREVIEW_LIMITS = 3.0
 SERVICE_ATTEMPTS = 3  # tries of a job the service fails on before it is stored, not graded
 
 
@@ -69,7 +77,7 @@ class StoredGrading:
         a batch item when batches draw them) verdict first: the report is stored (and
         `on_stored` called) as soon as it is known, then the same worker draws the frames'
         pictures from the values its capture kept, and they are stored after.  The
-        preview is drawn when the page asks for it (most students never play it).
+        preview is put together from those pictures when the page asks for it.
 
         False when the engine failed on it (an internal error is not a grade): the row
         went back to the queue, not graded, to be retried, unless it has had its
@@ -100,7 +108,7 @@ class StoredGrading:
             store(self.pool.grade(row.source, row.filename, config))
             return not retried
         images = self.pool.grade_staged(row.source, row.filename, config, store)
-        if images and not retried:  # else drawn when someone asks for them (the preview always is)
+        if images and not retried:  # else drawn when someone asks for them
             self._write_images(row.id, key, images)
             self.repository.set_images_ready(row.id, key)
         return not retried
@@ -127,21 +135,25 @@ class StoredGrading:
         return True
 
     def draw_preview(self, submission_id: str, key: str) -> bool:
-        """Draw and store the animated preview (or the marker that there is none); True when stored."""
+        """Store the animated preview (or the marker that there is none), made from the
+        grade's own stored pictures (`grader.preview_from_pictures`): the student's
+        program is neither compiled nor run for it.  True once stored; False while the
+        grade or its pictures are not there (a batch item's are drawn on request first)."""
         row = self.repository.get_submission(submission_id)
-        if row is None:
+        if row is None or row.state != STATE_DONE or not row.report or row.config_key != key:
             return False
         if self.files.read(submission_id, key, PREVIEW) is not None:
             return True
-        # The animation draws many more frames than a grade (and the reference beside
-        # them): it gets three grading limits, so a busy machine does not cut it short.
-        config = self.config(images=True)
-        limits = replace(config, timeout_s=PREVIEW_LIMITS * config.timeout_s)
-        made = self.pool.preview_outcome(row.source, limits)
-        if made.animation is not None:
-            self.files.write(submission_id, key, {PREVIEW: made.animation[0]})
-        else:  # the marker says why: a slow shader is not one that does not compile
-            self.files.write(submission_id, key, {NO_PREVIEW: made.reason.encode()})
+        report = GradeReport.from_dict(json.loads(row.report))
+        if not preview_frames(report.frames):  # no frame was run to the end: the marker says why
+            self.files.write(submission_id, key, {NO_PREVIEW: report.status.encode()})
+            return True
+        made = preview_from_pictures(
+            report.frames, lambda name: self.files.read(submission_id, key, image_item(name))
+        )
+        if made is None:
+            return False
+        self.files.write(submission_id, key, {PREVIEW: made[0]})
         return True
 
     def store_failure(self, submission_id: str, retry: bool = False) -> bool:

@@ -2,16 +2,21 @@
 
 from __future__ import annotations
 
+import io
 import json
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 from fastapi.testclient import TestClient
+from PIL import Image
+from sqlalchemy import update
 
-from grader import load_scene
-from tests.utils.web import upload
+from app.storage.models import Submission
+from grader import WorkerPool, load_scene
+from tests.utils.web import EXAMPLES, upload
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
@@ -102,6 +107,41 @@ def test_preview_is_an_animated_webp_and_cached(
     assert b"ANIM" in first.content[:200]
     second = client.get(f"/api/submissions/{graded['id']}/preview")
     assert second.content == first.content
+
+
+def test_the_preview_is_made_from_the_grades_pictures_without_running_the_shader_again(
+    make_local_client: Callable[..., TestClient], pool: WorkerPool
+) -> None:
+    """The animation is the graded course frames, yours beside the reference, put
+    together from the stored pictures: no job reaches a worker, and a source that no
+    longer compiles would not matter (it is not read)."""
+    client = make_local_client()
+    graded = upload(client, (EXAMPLES / "wrong-cosine.vert").read_bytes(), wait=True).json()
+    assert graded["status"] == "graded" and not graded["passed"]
+    api = f"/api/submissions/{graded['id']}"
+    assert client.get(f"{api}/images/student-0.png").status_code == 200  # waits for the pictures
+    repository = client.app.state.repository  # type: ignore[attr-defined]
+    with repository.sessions.begin() as session:  # were the shader run again, this would show
+        session.execute(update(Submission).where(Submission.id == graded["id"]).values(source=b"\x00"))
+    jobs = pool.stats()["completed"]
+    preview = client.get(f"{api}/preview")
+    assert preview.status_code == 200 and preview.headers["content-type"] == "image/webp"
+    assert pool.stats()["completed"] == jobs  # nothing was graded, compiled or run for it
+    frames = [f for f in graded["frames"] if not f["hidden"]]
+    shown = {f["set_index"] for f in frames}
+    animation = Image.open(io.BytesIO(preview.content))
+    assert animation.n_frames == len(shown)  # one frame a shown set
+    student = Image.open(io.BytesIO(client.get(f"{api}/images/student-0.png").content)).convert("RGB")
+    reference = Image.open(io.BytesIO(client.get(f"{api}/images/reference-0.png").content)).convert("RGB")
+    width, height = student.size
+    animation.seek(0)
+    first = np.asarray(animation.convert("RGB"), dtype=np.int16)
+    assert first.shape == (height, 2 * width, 3)
+    own, right = first[:, :width], first[:, width:]
+    # the graded frame 0 beside its reference, up to the lossy encoding of the animation
+    assert np.abs(own - np.asarray(student, dtype=np.int16)).mean() < 2.0
+    assert np.abs(right - np.asarray(reference, dtype=np.int16)).mean() < 2.0
+    assert np.abs(own - right).mean() > 5.0  # and the wrong shader's half is its own
 
 
 def test_gradescope_shape(client: TestClient, graded: dict[str, Any]) -> None:

@@ -28,7 +28,7 @@ def test_the_preview_of_a_slow_shader_says_slow_not_does_not_compile(make_client
     error = preview.json()
     text = str(error)
     assert "does not compile" not in text and "コンパイルできない" not in text
-    assert "slow" in text and "6 s" in text  # three grading limits for the 100-frame animation
+    assert "slow" in text and "2 s" in text  # the grading limit it ran past
 
 
 def write_sphere_obj(path: Path) -> None:

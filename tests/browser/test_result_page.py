@@ -310,7 +310,7 @@ def test_the_animation_pauses_and_shows_the_reference_beside(chromium: Any, serv
     toggle.click()
     assert toggle.get_attribute("aria-pressed") == "false" and "Play" in toggle.inner_text()
     paused = page.evaluate(frame)
-    page.wait_for_timeout(400)  # a paused animation must not move in the time of 4 frames
+    page.wait_for_timeout(1200)  # a paused animation must not move in the time of a frame (1 s)
     assert page.evaluate(frame) == paused
     width, height = page.evaluate(
         "[document.getElementById('preview-canvas').width, document.getElementById('preview-canvas').height]"

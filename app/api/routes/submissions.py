@@ -26,12 +26,12 @@ from app.core.errors import APIError, not_found, too_large
 from app.core.jsonsafe import FiniteJSONResponse
 from app.exports.gradescope import gradescope_results
 from app.exports.public import graded_report, image_names, public_frames, public_report
-from app.grading.store import PREVIEW_LIMITS, config_key, current_config
+from app.grading.store import config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
 from app.views.thumbnails import resized_webp, snap_size
-from grader import GradeReport, RejectedSource, decode_shader
+from grader import GradeReport, RejectedSource, decode_shader, preview_frames
 
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
 _locks: dict[str, asyncio.Lock] = {}
@@ -335,14 +335,18 @@ async def _read_preview(files: ImageStore, submission_id: str, key: str) -> tupl
 async def preview(
     settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep, submission_id: str
 ) -> Response:
-    """An animated WebP of the model turning under the cycling coefficient sets, drawn
-    on first request and kept.  404 when the shader cannot be previewed."""
+    """An animated WebP of yours beside the reference, one coefficient set a second, made
+    on first request from the grade's own pictures (the shader is not run again) and
+    kept.  404 when the shader cannot be previewed."""
     row = await _get(repository, submission_id)
     key = row.config_key or config_key(
         await anyio.to_thread.run_sync(lambda: current_config(settings, repository, images=False))
     )
     data, none = await _read_preview(files, row.id, key)
     if data is None and not none:
+        report = graded_report(row)
+        if report is not None and preview_frames(report.frames):
+            await _ensure_images(row, settings, runner, repository)  # a student's: drawn already
         async with _lock(f"preview-{row.id}"):
             data, none = await _read_preview(files, row.id, key)
             if data is None and not none:
@@ -360,14 +364,20 @@ async def preview(
         )
     why = await anyio.to_thread.run_sync(files.read, row.id, key, NO_PREVIEW)
     if why in (b"timeout", b"driver_crash"):
-        limit = PREVIEW_LIMITS * settings.timeout_s
         raise APIError(
             404,
             "no_preview",
-            f"No preview: drawing the animation took longer than {limit:g} s (the shader "
-            "is slow); the grade is not affected.",
-            f"プレビューはありません: アニメーションの描画に {limit:g} 秒以上かかりました"
-            "（シェーダが遅いため）。採点には影響しません。",
+            f"No preview: the shader did not run to the end within the {settings.timeout_s:g} s "
+            "grading limit (it is slow, or it crashed the driver).",
+            f"プレビューはありません: シェーダが採点の制限時間 {settings.timeout_s:g} 秒以内に"
+            "最後まで実行できませんでした（遅いか、ドライバを停止させました）。",
+        )
+    if why == b"rejected":
+        raise APIError(
+            404,
+            "no_preview",
+            "No preview: the file was not accepted.",
+            "ファイルを受け付けなかったためプレビューはありません。",
         )
     raise APIError(
         404,
