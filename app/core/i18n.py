@@ -225,9 +225,14 @@ UI: dict[str, dict[str, str]] = {
     "submitted_at": {"en": "Submitted", "ja": "提出日時"},
     "stage_uploading": {"en": "Uploading…", "ja": "アップロード中…"},
     "stage_queued": {"en": "Queued: waiting for a grader…", "ja": "順番待ち: 採点を待っています…"},
+    "stage_compiling": {"en": "Compiling your shader…", "ja": "シェーダをコンパイルしています…"},
     "stage_running": {
-        "en": "Grading: compiling, running and scoring your shader…",
-        "ja": "採点中: コンパイル・実行・比較をしています…",
+        "en": "Running your shader on the course's frames…",
+        "ja": "授業のフレームでシェーダを実行しています…",
+    },
+    "stage_scoring": {
+        "en": "Comparing with the reference and looking for mistakes…",
+        "ja": "正解と比べて、誤りを調べています…",
     },
     "stage_lost": {
         "en": "The connection to the grader was lost; reload the page.",

@@ -104,10 +104,15 @@ class StoredGrading:
                 except Exception:  # counting a grade must never turn it into a failure
                     log.exception("counting the grade of %s failed", row.id)
 
+        def entered(stage: str) -> None:  # shown to whoever waits (the event stream reads it)
+            self.repository.set_stage(row.id, stage)
+
+        # A student waits on the page; a batch item's stages are not worth their writes.
+        told = entered if row.batch_id is None else None
         if not config.images:
-            store(self.pool.grade(row.source, row.filename, config))
+            store(self.pool.grade(row.source, row.filename, config, on_stage=told))
             return not retried
-        images = self.pool.grade_staged(row.source, row.filename, config, store)
+        images = self.pool.grade_staged(row.source, row.filename, config, store, on_stage=told)
         if images and not retried:  # else drawn when someone asks for them
             self._write_images(row.id, key, images)
             self.repository.set_images_ready(row.id, key)

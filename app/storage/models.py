@@ -66,6 +66,9 @@ class Submission(Base):
     # Queue backend: who graded it last, and until when a claim keeps other workers off.
     claimed_by: Mapped[str | None] = mapped_column(String(200), nullable=True)
     lease_until: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
+    # While running: the stage the worker is in (grader.WorkerPool's `on_stage`), shown
+    # to the student who waits.
+    stage: Mapped[str | None] = mapped_column(String(16), nullable=True)
 
 
 class Blob(Base):

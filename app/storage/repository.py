@@ -134,7 +134,9 @@ class Repository:
             result = session.execute(
                 update(Submission)
                 .where(Submission.id == submission_id, Submission.state.in_(PENDING_STATES))
-                .values(state=STATE_RUNNING, attempts=Submission.attempts + 1, updated_at=utcnow())
+                .values(
+                    state=STATE_RUNNING, attempts=Submission.attempts + 1, stage=None, updated_at=utcnow()
+                )
             )
             if result.rowcount != 1:  # type: ignore[attr-defined]
                 return None
@@ -166,6 +168,7 @@ class Repository:
                     attempts=Submission.attempts + 1,
                     claimed_by=worker[:200],
                     lease_until=now + timedelta(seconds=lease_s),
+                    stage=None,
                     updated_at=now,
                 )
             )
@@ -225,6 +228,15 @@ class Repository:
                     lease_until=None,
                     updated_at=utcnow(),
                 )
+            )
+
+    def set_stage(self, submission_id: str, stage: str) -> None:
+        """The stage a running job entered; a row no longer running keeps none."""
+        with self.sessions.begin() as session:
+            session.execute(
+                update(Submission)
+                .where(Submission.id == submission_id, Submission.state == STATE_RUNNING)
+                .values(stage=stage[:16])
             )
 
     def set_images_ready(self, submission_id: str, config_key: str) -> None:

@@ -9,13 +9,20 @@ from grader.source.decode import decode_shader
 from grader.source.macros import expanded_tokens, is_preprocessor_bomb
 
 # What a worker was doing, as it tells the pool (a shared integer): the last stage that
-# ended decides.  Only these three are told apart.
-STARTED, COMPILING, RUNNING = 0, 1, 2
+# ended decides.  A timeout tells compiling from running (scoring counts as running: the
+# time went to the shader's output); the service shows all four while it waits.
+STARTED, COMPILING, RUNNING, SCORING = 0, 1, 2, 3
+# What a student is told of each: the worker has the job from STARTED on, and its first
+# step (decoding the bytes) takes microseconds, so that is "compiling" too.
+STAGE_NAMES = {STARTED: "compiling", COMPILING: "compiling", RUNNING: "running", SCORING: "scoring"}
+_BEFORE_THE_CAPTURE = ("compile", "reference")  # the engine's stages that end before its run
 
 
 def stage_code(ended: str) -> int:
     """The stage that begins when the engine's stage `ended` ends."""
-    return COMPILING if ended == "decode" else RUNNING
+    if ended == "decode":
+        return COMPILING
+    return RUNNING if ended in _BEFORE_THE_CAPTURE else SCORING
 
 
 def _preprocessing(data: bytes, max_bytes: int) -> int | None:
@@ -30,7 +37,7 @@ def _preprocessing(data: bytes, max_bytes: int) -> int | None:
 def timeout_diagnosis(limit: float, stage: int, data: bytes, max_bytes: int) -> Diagnosis:
     """Grading stopped after `limit` seconds in `stage`: say where the time went."""
     detail: dict[str, object] = {"limit_s": limit}
-    if stage == RUNNING:
+    if stage in (RUNNING, SCORING):
         return Diagnosis(
             "timeout", "error",
             f"Grading stopped after {limit:g} seconds while running the shader: it runs too long. "

@@ -39,10 +39,13 @@ from typing import Any
 
 from grader.config import GradeConfig
 from grader.errors import WorkerError
-from grader.isolation.faults import STARTED, crash_diagnosis, stage_code, timeout_diagnosis
+from grader.isolation.faults import STAGE_NAMES, STARTED, crash_diagnosis, stage_code, timeout_diagnosis
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 
 _READY_TIMEOUT_S = 60.0
+_STAGE_POLL_S = 0.05  # how often a job's stage is looked at, when someone listens
+# Told the name of each stage a job enters: "compiling", "running", "scoring".
+StageListener = Callable[[str], None]
 _PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
@@ -173,6 +176,26 @@ def failure_report(
     return report
 
 
+def _answered(worker: _Worker, timeout_s: float, on_stage: StageListener | None) -> bool:
+    """Whether the worker answers within `timeout_s`; meanwhile `on_stage` is told each
+    stage it enters (a listener's failure never costs the job its grade)."""
+    if on_stage is None:
+        return worker.conn.poll(timeout_s)
+    deadline = time.monotonic() + timeout_s
+    told = ""
+    while True:
+        name = STAGE_NAMES.get(worker.stage.value, "running")
+        if name != told:
+            told = name
+            with contextlib.suppress(Exception):
+                on_stage(name)
+        left = deadline - time.monotonic()
+        if left <= 0:
+            return False
+        if worker.conn.poll(min(_STAGE_POLL_S, left)):
+            return True
+
+
 @dataclass(frozen=True)
 class PreviewOutcome:
     animation: tuple[bytes, str] | None  # (WebP bytes, media type)
@@ -262,13 +285,19 @@ class WorkerPool:
         thread.start()
 
     def _run(
-        self, kind: str, data: bytes, filename: str, config: GradeConfig, then: _Then | None = None
+        self,
+        kind: str,
+        data: bytes,
+        filename: str,
+        config: GradeConfig,
+        then: _Then | None = None,
+        on_stage: StageListener | None = None,
     ) -> tuple[Any, Diagnosis | None, str]:
         """Run a job; a worker death is retried once, and a second is the shader's doing."""
         exitcodes: list[int | None] = []
         while True:
             try:
-                return self._run_once(kind, data, filename, config, then)
+                return self._run_once(kind, data, filename, config, then, on_stage)
             except _WorkerDied as died:
                 exitcodes.append(died.exitcode)
                 self.deaths += 1
@@ -276,7 +305,13 @@ class WorkerPool:
                     return None, crash_diagnosis(exitcodes), "driver_crash"
 
     def _run_once(
-        self, kind: str, data: bytes, filename: str, config: GradeConfig, then: _Then | None = None
+        self,
+        kind: str,
+        data: bytes,
+        filename: str,
+        config: GradeConfig,
+        then: _Then | None = None,
+        on_stage: StageListener | None = None,
     ) -> tuple[Any, Diagnosis | None, str]:
         if self._closed:
             raise WorkerError("the worker pool is closed")
@@ -286,14 +321,15 @@ class WorkerPool:
             raise WorkerError("the worker pool is closed")
         if not worker.process.is_alive():  # died while idle: not this job's doing
             self._replace(worker)
-            return self._run_once(kind, data, filename, config, then)
+            return self._run_once(kind, data, filename, config, then, on_stage)
         with self._lock:
             self.busy += 1
         healthy = True
         try:
             try:
+                worker.stage.value = STARTED  # not the stage the last job ended in
                 worker.conn.send((kind, data, filename, config))
-                if worker.conn.poll(config.timeout_s):
+                if _answered(worker, config.timeout_s, on_stage):
                     _done, result = worker.conn.recv()
                     worker.jobs += 1
                     if then is not None:  # more answers follow on the same worker
@@ -321,10 +357,13 @@ class WorkerPool:
             else:
                 self._replace(worker)
 
-    def grade(self, data: bytes, filename: str, config: GradeConfig) -> GradeOutcome:
-        """Grade one submission; never raises for anything the shader does."""
+    def grade(
+        self, data: bytes, filename: str, config: GradeConfig, on_stage: StageListener | None = None
+    ) -> GradeOutcome:
+        """Grade one submission; never raises for anything the shader does.  `on_stage`
+        (from this thread) is told each stage the job enters."""
         started = time.perf_counter()
-        result, diagnosis, status = self._run("grade", data, filename, config)
+        result, diagnosis, status = self._run("grade", data, filename, config, on_stage=on_stage)
         if diagnosis is None:
             assert isinstance(result, GradeOutcome)
             return result
@@ -336,14 +375,19 @@ class WorkerPool:
         return GradeOutcome(report)
 
     def grade_staged(
-        self, data: bytes, filename: str, config: GradeConfig, on_report: Callable[[GradeOutcome], None]
+        self,
+        data: bytes,
+        filename: str,
+        config: GradeConfig,
+        on_report: Callable[[GradeOutcome], None],
+        on_stage: StageListener | None = None,
     ) -> dict[str, bytes] | None:
         """Grade verdict first: `on_report` gets the report as soon as it is known (from
         this thread), then the same worker draws the frames' pictures from the values its
         capture kept, and they are returned: PNGs by name, {} when the grade has none,
         None when drawing failed (the report stands; they can be drawn on request).
         Never raises for anything the shader does; an exception of `on_report` is
-        raised once the worker is back."""
+        raised once the worker is back.  `on_stage` as for `grade`, until the report."""
         started = time.perf_counter()
         drawn: list[dict[str, bytes] | None] = [None]
         errors: list[Exception] = []
@@ -361,7 +405,7 @@ class WorkerPool:
             except (EOFError, OSError):
                 return False
 
-        _result, diagnosis, status = self._run("grade_staged", data, filename, config, then)
+        _result, diagnosis, status = self._run("grade_staged", data, filename, config, then, on_stage)
         if errors:
             raise errors[0]
         if diagnosis is not None:  # no report came: the same words as `grade`

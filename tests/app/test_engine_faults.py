@@ -4,6 +4,7 @@ preview is not "does not compile"; an internal error is not a grade."""
 from __future__ import annotations
 
 import io
+import json
 import zipfile
 from pathlib import Path
 from typing import Any
@@ -15,15 +16,36 @@ from tests.utils.scaled import MakeClient
 from tests.utils.waiting import wait_until
 from tests.utils.web import AUTH, EXAMPLES, ROOT, runaway_source, wait_batch
 
+STAGES = ["queued", "compiling", "running", "scoring"]
 SLOW = (ROOT / "tests" / "grader" / "corpus" / "slow_loop.vert").read_bytes()
 CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 
 
+def stages_announced(client: TestClient, submission_id: str, lang: str) -> list[str]:
+    """The `state` events of a result page's event stream, until its `done`."""
+    states: list[str] = []
+    with client.stream("GET", f"/s/{submission_id}/events?lang={lang}") as events:
+        name = ""
+        for line in events.iter_lines():
+            if line.startswith("event: "):
+                name = line[len("event: ") :]
+            elif line.startswith("data: ") and name == "state":
+                states.append(json.loads(line[len("data: ") :])["state"])
+            elif name == "done":
+                return states
+    return states
+
+
 def test_the_preview_of_a_slow_shader_says_slow_not_does_not_compile(make_client: MakeClient) -> None:
     client: TestClient = make_client(timeout_s=2.0)
-    graded = client.post("/api/submissions?wait=true", files={"file": ("slow.vert", runaway_source())})
-    assert graded.status_code == 201 and graded.json()["status"] == "timeout"
-    preview = client.get(f"/api/submissions/{graded.json()['id']}/preview")
+    made = client.post("/api/submissions", files={"file": ("slow.vert", runaway_source())})
+    assert made.status_code == 201
+    submission_id = made.json()["id"]
+    # the worker's stages reach the waiting page (local pool or Celery worker alike)
+    states = stages_announced(client, submission_id, "en")
+    assert "running" in states and states == sorted(states, key=STAGES.index), states
+    assert client.get(f"/api/submissions/{submission_id}").json()["status"] == "timeout"
+    preview = client.get(f"/api/submissions/{submission_id}/preview")
     assert preview.status_code == 404
     error = preview.json()
     text = str(error)

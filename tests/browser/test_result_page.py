@@ -65,7 +65,12 @@ def upload(server: Any, path: Path | None = None, data: bytes | None = None, **f
 
 
 def open_page(
-    chromium: Any, server: Any, path: str, lang: str = "ja", viewport: dict[str, int] | None = None
+    chromium: Any,
+    server: Any,
+    path: str,
+    lang: str = "ja",
+    viewport: dict[str, int] | None = None,
+    watch_stages: bool = False,
 ) -> Any:
     context = chromium.new_context(
         locale="ja-JP" if lang == "ja" else "en-GB",
@@ -73,9 +78,32 @@ def open_page(
         viewport=viewport or DESKTOP,
     )
     page = context.new_page()
+    if watch_stages:
+        page.add_init_script(STAGE_WATCH)
     separator = "&" if "?" in path else "?"
     page.goto(f"{server.url}{path}{separator}lang={lang}")
     return page
+
+
+# Every stage the waiting page shows, as "state|text", recorded from its first paint on.
+STAGE_WATCH = """
+window.__stages = [];
+new MutationObserver(() => {
+  const stage = document.getElementById("stage"), text = document.getElementById("stage-text");
+  if (!stage || !text || stage.dataset.state === "done" || stage.closest("[aria-live]") === null) return;
+  const entry = stage.dataset.state + "|" + text.textContent;
+  if (window.__stages[window.__stages.length - 1] !== entry) window.__stages.push(entry);
+}).observe(document, {subtree: true, childList: true, attributes: true, characterData: true});
+"""
+STAGE_ORDER = ["queued", "compiling", "running", "scoring"]
+
+
+def stages_seen(page: Any) -> list[tuple[str, str]]:
+    """The stages the page announced (in its aria-live region), in order; each at most once."""
+    seen = [tuple(entry.split("|", 1)) for entry in page.evaluate("window.__stages")]
+    states = [state for state, _text in seen]
+    assert states == sorted(states, key=STAGE_ORDER.index) and len(set(states)) == len(states), seen
+    return seen  # type: ignore[return-value]
 
 
 def pictures_arrived(page: Any) -> None:
@@ -324,9 +352,18 @@ def test_the_animation_pauses_and_shows_the_reference_beside(chromium: Any, serv
 
 
 def test_each_state_has_its_own_words(chromium: Any, server: Any) -> None:
-    timeout = upload(server, data=runaway_source())
-    assert timeout["status"] == "timeout"
-    page = open_page(chromium, server, f"/s/{timeout['id']}", lang="ja")
+    made = httpx.post(f"{server.url}/api/submissions", files={"file": ("loop.vert", runaway_source())})
+    assert made.status_code == 201
+    path = f"/s/{made.json()['id']}"
+    page = open_page(chromium, server, path, lang="ja", watch_stages=True)
+    english = open_page(chromium, server, path, lang="en", watch_stages=True)
+    for watching in (page, english):
+        watching.locator("[data-verdict='error']").wait_for(timeout=60000)  # it runs into the 3 s limit
+    seen = dict(stages_seen(page))
+    assert seen["running"] == "授業のフレームでシェーダを実行しています…"  # announced while it ran
+    assert "scoring" not in seen  # it never got that far
+    assert dict(stages_seen(english))["running"] == "Running your shader on the course's frames…"
+    english.context.close()
     assert page.locator("[data-verdict='error']").count() == 1
     assert page.inner_text("#verdict-text") == "3 秒で停止"
     assert "コンパイル" not in page.inner_text("#preview-section")
@@ -415,13 +452,13 @@ def test_a_pending_page_shows_its_stage_and_then_the_grade(chromium: Any, server
         f"{server.url}/api/submissions",
         files={"file": ("ggsample10.vert", (EXAMPLES / "ggsample10.vert").read_bytes())},
     ).json()
-    page = open_page(chromium, server, f"/s/{waiting['id']}", lang="en")
+    page = open_page(chromium, server, f"/s/{waiting['id']}", lang="en", watch_stages=True)
     stage = page.locator("#stage")
-    assert stage.get_attribute("data-state") in ("queued", "running")
-    assert "Queued" in page.inner_text("#stage-text") or "Grading" in page.inner_text("#stage-text")
     page.locator("[data-verdict='passed']").wait_for(timeout=60000)
     assert page.inner_text("#verdict-announcement") == "PASSED"
     assert stage.is_hidden()
+    seen = stages_seen(page)  # in order; the fast ones may pass between two looks
+    assert seen[0] == ("queued", "Queued: waiting for a grader…")  # both workers were busy
     page.locator("li.card img[src]").first.wait_for(state="attached")  # the pictures come after
     page.context.close()
 

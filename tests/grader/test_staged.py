@@ -70,6 +70,14 @@ def test_a_shader_that_does_not_compile_keeps_nothing(engine: Engine) -> None:
     assert engine.draw_pending() == {}
 
 
+STAGES = ["compiling", "running", "scoring"]
+
+
+def in_order(told: list[str]) -> bool:
+    """Each stage told once, in the order a grade goes through them."""
+    return len(set(told)) == len(told) and told == sorted(told, key=STAGES.index)
+
+
 @pytest.fixture(scope="module")
 def pool() -> Iterator[WorkerPool]:
     with WorkerPool(PoolConfig(workers=1, warm_up=None)) as p:
@@ -84,9 +92,11 @@ def test_the_pool_hands_over_the_report_before_it_draws(pool: WorkerPool) -> Non
         events.append("report")
         reports.append(outcome)
 
-    images = pool.grade_staged(CORRECT, "a.vert", IMAGES, on_report)
+    stages: list[str] = []
+    images = pool.grade_staged(CORRECT, "a.vert", IMAGES, on_report, stages.append)
     events.append("pictures")
     assert events == ["report", "pictures"]
+    assert in_order(stages) and stages[0] == "compiling"  # told as they come, never backwards
     assert reports[0].report.passed and reports[0].report.score == 100.0
     assert sum(p.points for p in reports[0].report.score_parts) == 100.0
     assert images is not None and len(images) == 30 and all(png[:4] == b"\x89PNG" for png in images.values())
@@ -95,9 +105,13 @@ def test_the_pool_hands_over_the_report_before_it_draws(pool: WorkerPool) -> Non
 
 def test_a_runaway_shader_gets_its_timeout_report_and_no_pictures(pool: WorkerPool) -> None:
     got: list[Any] = []
-    images = pool.grade_staged(SLOW, "slow.vert", GradeConfig(images=True, timeout_s=1.5), got.append)
+    stages: list[str] = []
+    limit = GradeConfig(images=True, timeout_s=1.5)
+    images = pool.grade_staged(SLOW, "slow.vert", limit, got.append, stages.append)
     assert images is None
     assert [o.report.status for o in got] == ["timeout"]
+    assert in_order(stages) and stages[-1] == "running"  # the time went to running it
+    assert got[0].report.diagnoses[0].detail["stage"] == "running"
     broken: list[Any] = []
     assert pool.grade_staged(BROKEN, "x.vert", IMAGES, broken.append) == {}
     assert [o.report.status for o in broken] == ["compile_error"]

@@ -27,7 +27,7 @@ from app.core.errors import not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
 from app.exports.public import graded_report, public_dict
-from app.storage.models import STATE_DONE, Submission
+from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
 from app.views.legend import legend_svg
@@ -77,6 +77,16 @@ def body_context(row: Submission, lang: str) -> dict[str, Any]:
     }
 
 
+def waiting_stage(row: Submission) -> str:
+    """What a student waits on: queued, then the worker's stage (compiling, running,
+    scoring; compiling until the worker has said), done once stored."""
+    if row.state == STATE_DONE:
+        return "done"
+    if row.state == STATE_RUNNING:
+        return row.stage if row.stage in ("compiling", "running", "scoring") else "compiling"
+    return "queued"
+
+
 async def _row(repository: Repository, submission_id: str) -> Submission | None:
     if len(submission_id) > 40:
         return None
@@ -106,6 +116,7 @@ async def result_page(
         filename=row.filename,
         student=row.student,
         state=row.state,
+        stage=waiting_stage(row),
         created_at=created.isoformat(),
         created_display=created.strftime("%Y-%m-%d %H:%M UTC"),
         **body_context(row, lang),
@@ -125,8 +136,9 @@ async def result_events(
     runner: RunnerDep,
     submission_id: str,
 ) -> StreamingResponse:
-    """`state` while grading (queued, running), `done` with the graded part of the page as
-    HTML, then `images` once the pictures are stored."""
+    """`state` while grading (queued, compiling, running, scoring: each stage once, as it
+    begins), `done` with the graded part of the page as HTML, then `images` once the
+    pictures are stored."""
     row = await _row(repository, submission_id)
     if row is None:
         raise not_found()
@@ -137,8 +149,9 @@ async def result_events(
         last = ""
         deadline = time.monotonic() + settings.timeout_s + 60.0
         while current is not None and current.state != STATE_DONE:
-            if current.state != last:
-                last = current.state
+            stage = waiting_stage(current)
+            if stage != last:
+                last = stage
                 yield _event("state", {"state": last, "text": t.get(f"stage_{last}", last)})
             if time.monotonic() > deadline or await request.is_disconnected():
                 yield _event("lost", {"text": t["stage_lost"]})
