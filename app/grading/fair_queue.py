@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import threading
 from collections import OrderedDict, deque
+from collections.abc import Callable
 from dataclasses import dataclass
 
 
@@ -27,11 +28,23 @@ class Job:
 
 
 class FairQueue:
-    """`put` jobs, `take` the next one a worker may run, `finish` it when graded."""
+    """`put` jobs, `take` the next one a worker may run, `finish` it when graded.
 
-    def __init__(self, max_active: int, uncapped_prefix: str = "batch:") -> None:
+    `admit`, if given, is asked last whether a job may start (a slot shared with other
+    processes, app.grading.client_slots); a job it refuses keeps its client's turn, and
+    `take` asks again every `admit_poll_s`, since the slot is freed elsewhere."""
+
+    def __init__(
+        self,
+        max_active: int,
+        uncapped_prefix: str = "batch:",
+        admit: Callable[[Job], bool] | None = None,
+        admit_poll_s: float = 0.1,
+    ) -> None:
         self.max_active = max(1, max_active)
         self.uncapped_prefix = uncapped_prefix
+        self._admit = admit
+        self._admit_poll_s = admit_poll_s
         self._ready = threading.Condition()
         # priority -> client -> its waiting jobs; a client's place in the OrderedDict is
         # its turn (served clients move to the end).
@@ -55,7 +68,7 @@ class FairQueue:
                 if job is not None:
                     self._active[job.client] = self._active.get(job.client, 0) + 1
                     return job
-                self._ready.wait()
+                self._ready.wait(self._admit_poll_s if self._admit is not None and len(self._lines) else None)
 
     def finish(self, job: Job) -> None:
         with self._ready:
@@ -93,6 +106,8 @@ class FairQueue:
             lines = self._lines[priority]
             for client in list(lines):
                 if not self._may_start(client):
+                    continue
+                if self._admit is not None and not self._admit(lines[client][0]):
                     continue
                 line = lines.pop(client)  # served: its next turn is after everyone else's
                 job = line.popleft()

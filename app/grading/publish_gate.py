@@ -5,9 +5,12 @@ The broker serves its queue in order (students' priority before batches): once e
 runaway uploads of one address are in it, a newcomer's upload waits behind them.  So a
 student's job is published only when its client may start another, taking turns with
 other clients (app.grading.fair_queue), and counts as out until the database says it
-is done.  Batch jobs ("batch:" clients) and jobs restored at start are published at
-once, as before.  A job out for longer than `give_up_after_s` (its worker vanished;
-the sweep republishes it) stops counting, so no client waits for ever.
+is done.  With `slots` (app.grading.client_slots, in Redis) the cap holds across every
+web process: a job is published only once it holds one of its client's shared slots,
+renewed while it grades and given back when it is done.  Batch jobs ("batch:" clients)
+and jobs restored at start are published at once, as before.  A job out for longer
+than `give_up_after_s` (its worker vanished; the sweep republishes it) stops counting,
+so no client waits for ever.
 """
 
 from __future__ import annotations
@@ -17,10 +20,13 @@ import threading
 import time
 from collections.abc import Callable, Sequence
 
+from app.grading.client_slots import SharedClientSlots
 from app.grading.fair_queue import FairQueue, Job
 
 log = logging.getLogger("app.queue")
 _POLL_S = 0.2
+_RENEW_S = 3.0  # how often the shared slots of jobs out are renewed (their lease: SLOT_LEASE_S)
+SLOT_LEASE_S = 15.0
 
 
 class PublishGate:
@@ -30,8 +36,12 @@ class PublishGate:
         publish: Callable[[list[str], int], None],
         done_among: Callable[[Sequence[str]], set[str]],
         give_up_after_s: float,
+        slots: SharedClientSlots | None = None,
     ) -> None:
-        self._line = FairQueue(max_active)
+        self._slots = slots
+        admit = None if slots is None else (lambda job: slots.take(job.client, job.submission_id))
+        self._line = FairQueue(max_active, admit=admit)
+        self._renewed = time.monotonic()
         self._publish = publish
         self._done_among = done_among
         self._give_up_after_s = give_up_after_s
@@ -89,10 +99,16 @@ class PublishGate:
             now = time.monotonic()
             stale = {i for i, (_job, since) in out.items() if now - since > self._give_up_after_s}
             self._finish(sorted(done | stale))
+            if self._slots is not None and now - self._renewed > _RENEW_S:
+                self._renewed = now
+                ended = done | stale
+                self._slots.renew((job.client, i) for i, (job, _since) in out.items() if i not in ended)
 
     def _finish(self, submission_ids: Sequence[str]) -> None:
         for submission_id in submission_ids:
             with self._lock:
                 entry = self._out.pop(submission_id, None)
             if entry is not None:
+                if self._slots is not None:
+                    self._slots.release(entry[0].client, submission_id)
                 self._line.finish(entry[0])

@@ -24,7 +24,8 @@ from celery import Celery
 from kombu import Exchange, Queue
 
 from app.core.config import Settings
-from app.grading.publish_gate import PublishGate
+from app.grading.client_slots import SharedClientSlots
+from app.grading.publish_gate import SLOT_LEASE_S, PublishGate
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore
 from app.storage.repository import Repository
 
@@ -121,9 +122,20 @@ class CeleryJobRunner:
         self._health: dict[str, Any] = self._no_workers()
         self._last_sweep = time.monotonic()
         self.stale_after_s = max(600.0, 4.0 * settings.visibility_timeout_s)
-        # Students' jobs wait here until their client may start another (fairness).
+        # Students' jobs wait here until their client may start another (fairness), the
+        # cap counted in Redis for all web processes when one is configured.
+        redis_url = settings.shared_redis_url
+        self._slots = (
+            SharedClientSlots(redis_url, settings.queue_name, settings.max_active_per_client, SLOT_LEASE_S)
+            if redis_url
+            else None
+        )
         self._gate = PublishGate(
-            settings.max_active_per_client, self._publish, repository.done_among, settings.lease_s
+            settings.max_active_per_client,
+            self._publish,
+            repository.done_among,
+            settings.lease_s,
+            self._slots,
         )
 
     # -- lifecycle -------------------------------------------------------------------
@@ -146,6 +158,8 @@ class CeleryJobRunner:
         if self._monitor is not None:
             self._monitor.join(timeout=5)
         self._monitor = None
+        if self._slots is not None:
+            self._slots.close()
         self.celery.close()
 
     # -- jobs ------------------------------------------------------------------------

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import os
 import signal
+import threading
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -78,6 +79,86 @@ def test_a_newcomer_is_served_while_another_clients_runaways_grade(
             assert seen_then.count("done") <= 2 and seen_then.count("queued") >= 5, seen_then
     finally:
         if server is not None:
+            server.stop()
+        worker.stop()
+        forget_queue(broker, queue)
+        forget_queue(broker, f"{queue}-ratelimit")
+
+
+class RunningCount:
+    """The most of `ids` seen running at once, read in one query (one snapshot) at a time."""
+
+    def __init__(self, database_url: str, ids: list[str]) -> None:
+        from sqlalchemy import create_engine, text
+
+        self.engine = create_engine(database_url)
+        self.query = text("SELECT count(*) FROM submissions WHERE state = 'running' AND id = ANY(:ids)")
+        self.ids = ids
+        self.most = 0
+        self.stopping = threading.Event()
+        self.thread = threading.Thread(target=self.watch, daemon=True)
+
+    def watch(self) -> None:
+        with self.engine.connect() as connection:
+            while not self.stopping.wait(0.02):
+                running = connection.execute(self.query, {"ids": self.ids}).scalar_one()
+                self.most = max(self.most, int(running))
+                connection.rollback()
+
+    def __enter__(self) -> RunningCount:
+        self.thread.start()
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self.stopping.set()
+        self.thread.join(timeout=10)
+        self.engine.dispose()
+
+
+def test_the_per_client_cap_holds_across_two_web_processes(database: str, tmp_path: Path) -> None:
+    """One client uploading through two web processes (behind a load balancer) still has one
+    job grading at a time, while a worker slot is free; a newcomer still gets that slot."""
+    broker = need_broker(REDIS)
+    queue = queue_name("cap")
+    env = service_env(
+        database, broker, queue, tmp_path, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25"
+    )
+    worker = QueueWorker(env, tmp_path / "worker.log", concurrency=2).start()
+    web_env = {k: v for k, v in env.items() if k != "DATABASE_URL"}
+    web_env["GRADER_DATABASE_URL"] = database
+    servers: list[LiveServer] = []
+    try:
+        worker.wait_ready()
+        servers = [LiveServer(tmp_path / f"web{k}", **web_env).start() for k in range(2)]
+        hogs = [
+            httpx.Client(base_url=s.url, transport=httpx.HTTPTransport(local_address="127.0.0.2"))
+            for s in servers
+        ]
+        newcomer = httpx.Client(
+            base_url=servers[1].url, transport=httpx.HTTPTransport(local_address="127.0.0.3")
+        )
+        runaways = []
+        for k in range(4):  # alternately through each web process
+            made = hogs[k % 2].post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)}, timeout=30)
+            assert made.status_code == 201
+            runaways.append(made.json()["id"])
+        with RunningCount(database, runaways) as seen:
+            wait_until(lambda: "running" in states(hogs[0], runaways), what="the first runaway to grade")
+            answer = newcomer.post(
+                "/api/submissions?wait=true", files={"file": ("mine.vert", CORRECT)}, timeout=120
+            )
+            waiting_then = states(hogs[0], runaways).count("queued")
+            wait_until(
+                lambda: states(hogs[0], runaways) == ["done"] * 4, 180, what="every runaway to be graded"
+            )
+        assert answer.status_code == 201 and answer.json()["passed"] is True
+        assert waiting_then >= 1  # the newcomer went before the client's later runaways
+        assert seen.most == 1, f"{seen.most} of one client's jobs graded at once"
+        assert [hogs[0].get(f"/api/submissions/{i}").json()["status"] for i in runaways] == ["timeout"] * 4
+        for http in (*hogs, newcomer):
+            http.close()
+    finally:
+        for server in servers:
             server.stop()
         worker.stop()
         forget_queue(broker, queue)
