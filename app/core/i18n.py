@@ -85,8 +85,8 @@ UI: dict[str, dict[str, str]] = {
         "ja": "非公開の係数セットでも採点しています。その係数は表示しません。",
     },
     "preview": {
-        "en": "Animation (as the course program shows it)",
-        "ja": "アニメーション（授業のプログラムと同じ表示）",
+        "en": "Animation (as the course program shows it: each set as graded, one a second)",
+        "ja": "アニメーション（授業のプログラムと同じ表示: 採点した各セットを 1 秒ずつ）",
     },
     "preview_none": {
         "en": "No animation: the shader does not compile.",
@@ -225,9 +225,14 @@ UI: dict[str, dict[str, str]] = {
     "submitted_at": {"en": "Submitted", "ja": "提出日時"},
     "stage_uploading": {"en": "Uploading…", "ja": "アップロード中…"},
     "stage_queued": {"en": "Queued: waiting for a grader…", "ja": "順番待ち: 採点を待っています…"},
+    "stage_compiling": {"en": "Compiling your shader…", "ja": "シェーダをコンパイルしています…"},
     "stage_running": {
-        "en": "Grading: compiling, running and scoring your shader…",
-        "ja": "採点中: コンパイル・実行・比較をしています…",
+        "en": "Running your shader on the course's frames…",
+        "ja": "授業のフレームでシェーダを実行しています…",
+    },
+    "stage_scoring": {
+        "en": "Comparing with the reference and looking for mistakes…",
+        "ja": "正解と比べて、誤りを調べています…",
     },
     "stage_lost": {
         "en": "The connection to the grader was lost; reload the page.",
