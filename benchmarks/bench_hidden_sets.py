@@ -3,8 +3,11 @@ repeated source, interleaved, on one warm engine.
 
     python benchmarks/bench_hidden_sets.py [--rounds 8] [--no-images]
 
-A new source draws its own hidden sets (grader.pipelines.sets.submission_seed), so its
-reference is computed (and, with images, drawn) anew; a repeated source finds it cached.
+A new source draws its own hidden sets (grader.pipelines.sets.submission_seed): the
+course frames' reference, images and PNGs come from the cache either way, and only the
+hidden frames' reference (their nine coefficients over the mesh) is computed and drawn
+for it, besides drawing the sets themselves.  Run it in two checkouts, one after the
+other, to compare (`PYTHONPATH=CHECKOUT python CHECKOUT/benchmarks/bench_hidden_sets.py`).
 """
 
 from __future__ import annotations

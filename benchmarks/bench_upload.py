@@ -52,7 +52,7 @@ class Service:
             cwd=checkout, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
         )  # fmt: skip
         self.http = httpx.Client(base_url=self.url, timeout=120)
-        deadline = time.monotonic() + 120
+        deadline = time.monotonic() + 300
         while time.monotonic() < deadline:
             try:
                 if self.http.get("/healthz").status_code == 200:
