@@ -12,7 +12,7 @@ import asyncio
 import contextlib
 import logging
 import threading
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, Protocol
 
 import anyio.to_thread
@@ -109,19 +109,20 @@ class LocalJobRunner:
             job = self._queue.take()
             if job is None or self._stopping.is_set():
                 return
+            slot = _ClientSlot(self._queue, job)
             try:
-                self._run(job)
+                self._run(job, slot.give_back)
             finally:
-                self._queue.finish(job)
+                slot.give_back()
 
-    def _run(self, job: Job) -> None:
+    def _run(self, job: Job, verdict_stored: Callable[[], None]) -> None:
         submission_id = job.submission_id
         with self._lock:
             self._queued.discard(submission_id)
             self._running.add(submission_id)
         retried = False
         try:
-            retried = not self._grade(submission_id)
+            retried = not self._grade(submission_id, verdict_stored)
         except Exception:
             log.exception("grading %s failed", submission_id)
             if not self._stopping.is_set():
@@ -132,12 +133,18 @@ class LocalJobRunner:
             else:
                 self._notify(submission_id)
 
-    def _grade(self, submission_id: str) -> bool:
+    def _grade(self, submission_id: str, verdict_stored: Callable[[], None]) -> bool:
         row = self.repository.claim(submission_id)
         if row is None:
             return True
-        # whoever waits is woken with the report, before the pictures
-        return self.grading.grade_stored(row, on_stored=lambda: self._notify(submission_id))
+
+        def stored() -> None:
+            # whoever waits is woken with the report, before the pictures; and the
+            # client's next job may grade while this one's pictures are drawn
+            self._notify(submission_id)
+            verdict_stored()
+
+        return self.grading.grade_stored(row, on_stored=stored)
 
     def _retry(self, job: Job) -> None:
         """An internal error is not a grade: grade the job again after a pause."""
@@ -198,6 +205,24 @@ class LocalJobRunner:
             "gl_version": info.get("gl_version"),
             "workers": {**self.pool.stats(), "queued_jobs": self.queue_length()},
         }
+
+
+class _ClientSlot:
+    """A job's place under its client's cap (app.grading.fair_queue), given back once:
+    when its verdict is stored, or when the job ends without one.  The pictures drawn
+    after the verdict do not hold it: a student's next upload waited for the last one's
+    pictures before (benchmarks/bench_upload.py, docs/service.md)."""
+
+    def __init__(self, queue: FairQueue, job: Job) -> None:
+        self._queue, self._job = queue, job
+        self._lock = threading.Lock()
+        self._held = True
+
+    def give_back(self) -> None:
+        with self._lock:
+            held, self._held = self._held, False
+        if held:
+            self._queue.finish(self._job)
 
 
 def _resolve(future: asyncio.Future[None]) -> None:
