@@ -1,6 +1,6 @@
 """One student's `?wait=true` upload, A/B across checkouts, each against its own uvicorn.
 
-    python benchmarks/bench_upload.py [--rounds 20] [--json OUT] [CHECKOUT ...]
+    python benchmarks/bench_upload.py [--rounds 20] [--back-to-back] [--json OUT] [CHECKOUT ...]
 
 Starts `python -m app` from every checkout given (default: this one) on its own port
 and data dir, warms each, then uploads, round after round, one new source to each
@@ -9,7 +9,10 @@ comment of its own, as a student's resubmission is, so its hidden sets are drawn
 For each upload: the wall clock to the answer with the verdict, the engine's own time
 inside the worker (`timings_ms.total` of that answer) and its stages, and the wall
 clock until its first picture is served (the next upload starts only then, so no
-service draws pictures while another answers).  Prints medians and the load average.
+service draws pictures while another answers).  With `--back-to-back` each round
+uploads twice to a service, the second at once after the first's answer (as
+`bench_service.py` does, and a student who resubmits): the figures are the second's,
+whose verdict may wait for the first's picture step.  Prints medians and the load average.
 """
 
 from __future__ import annotations
@@ -61,7 +64,7 @@ class Service:
                 time.sleep(0.2)
         raise SystemExit(f"{checkout}: the service did not start")
 
-    def upload(self, source: bytes) -> dict[str, Any]:
+    def upload(self, source: bytes, pictures: bool = True) -> dict[str, Any]:
         started = time.perf_counter()
         answer = self.http.post("/api/submissions?wait=true", files={"file": ("ggsample10.vert", source)})
         verdict = (time.perf_counter() - started) * 1000.0
@@ -71,10 +74,12 @@ class Service:
         url = images.get("difference-0") if isinstance(images, dict) else None
         if url is None:
             raise SystemExit(f"{self.checkout}: no picture link in the answer: {sorted(body)}")
-        self.http.get(url).raise_for_status()  # waits for the pictures where they come after
-        pictures = (time.perf_counter() - started) * 1000.0
+        if pictures:
+            self.http.get(url).raise_for_status()  # waits for the pictures where they come after
+        drawn = (time.perf_counter() - started) * 1000.0
         stages = {k: float(v) for k, v in body["timings_ms"].items()}
-        return {"verdict": verdict, "pictures": pictures, "engine": stages["total"], "stages": stages}
+        engine = stages["total"]
+        return {"verdict": verdict, "pictures": drawn, "engine": engine, "stages": stages, "url": url}
 
     def stop(self) -> None:
         self.http.close()
@@ -98,26 +103,37 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("checkouts", nargs="*", type=Path, default=[HERE])
     parser.add_argument("--rounds", type=int, default=20)
+    parser.add_argument("--back-to-back", action="store_true")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
     checkouts = [c.resolve() for c in args.checkouts]
     runs: dict[Path, list[dict[str, Any]]] = {c: [] for c in checkouts}
     with tempfile.TemporaryDirectory() as tmp:
-        services = [Service(c, Path(tmp) / str(i)) for i, c in enumerate(checkouts)]
+        services: list[Service] = []
         try:
+            for i, checkout in enumerate(checkouts):  # each stopped below, even if a later one fails
+                services.append(Service(checkout, Path(tmp) / str(i)))
             for service in services:
                 for k in range(3):  # the connection, the workers' caches, the reference
                     service.upload(SOURCE + f"\n// warm {k}\n".encode())
             load_before = os.getloadavg()
             for k in range(args.rounds):
                 for service in services if k % 2 == 0 else services[::-1]:
-                    runs[service.checkout].append(service.upload(SOURCE + f"\n// run {k}\n".encode()))
+                    source = SOURCE + f"\n// run {k}\n".encode()
+                    if args.back_to_back:
+                        service.upload(source + b"// first\n", pictures=False)
+                        second = service.upload(source, pictures=False)
+                        service.http.get(second["url"]).raise_for_status()  # all drawn before the next
+                        runs[service.checkout].append(second)
+                    else:
+                        runs[service.checkout].append(service.upload(source))
             load_after = os.getloadavg()
         finally:
             for service in services:
                 service.stop()
     results = {str(c): _medians(runs[c]) for c in checkouts}
-    print(f"load average before {load_before[0]:.2f}, after {load_after[0]:.2f}; {args.rounds} rounds")
+    mode = "back to back" if args.back_to_back else "one by one"
+    print(f"load average before {load_before[0]:.2f}, after {load_after[0]:.2f}; {args.rounds} rounds {mode}")
     for name, r in results.items():
         print(
             f"{name}: verdict p50 {r['verdict_p50_ms']:.0f} ms, pictures {r['pictures_p50_ms']:.0f} ms, "
@@ -125,7 +141,7 @@ def main() -> None:
         )
         print("   stages: " + ", ".join(f"{k[6:-7]} {v}" for k, v in r.items() if k.startswith("stage_")))
     if args.json:
-        out = {"rounds": args.rounds, "load": [load_before, load_after], "results": results}
+        out = {"rounds": args.rounds, "mode": mode, "load": [load_before, load_after], "results": results}
         args.json.write_text(json.dumps(out, indent=2) + "\n")
 
 
