@@ -233,10 +233,14 @@ class WorkerPool:
         }
 
     def _replace(self, worker: _Worker) -> None:
-        """Kill a worker and start its replacement in the background.
+        """Kill a worker and start its replacement; return once the fresh one is idle.
 
-        The caller whose job timed out gets its report at once; the fresh worker joins
-        the idle queue when its context is ready.
+        The caller whose job ended the worker (a time-out, a crash) waits for the
+        replacement before its report goes back: until then the pool is one worker
+        short, and a caller that went on at once would let its client's next job take
+        the other worker, so a newcomer's upload waited for the restart (measured:
+        benchmarks/bench_newcomer.py, docs/service.md).  The wait is a fresh worker's
+        start, well under a second on an idle machine.
         """
         worker.kill()
         with self._lock:
@@ -260,6 +264,7 @@ class WorkerPool:
         thread = threading.Thread(target=start, name="grader-worker-restart", daemon=True)
         self._starting.append(thread)
         thread.start()
+        thread.join(timeout=3 * _READY_TIMEOUT_S + 10)
 
     def _run(
         self, kind: str, data: bytes, filename: str, config: GradeConfig, then: _Then | None = None

@@ -17,10 +17,14 @@ from grader.sh.basis import FloatArray
 COURSE_COEFFICIENTS = SHADERS_DIR / "ggsample10" / "shcoeff.json"
 
 
-def read_coefficient_file(path: Path) -> list[tuple[str, NDArray[np.float64]]]:
+def read_coefficient_file(path: Path, finite: bool = True) -> list[tuple[str, NDArray[np.float64]]]:
     """(name, ((L+1)², 3) coefficients) of every set in a JSON file of either layout:
     the course's `{"sets": [{"name", "coefficients"}, ...]}`, or one set as
-    `python -m grader project-env --json` prints it, `{"order": L, "coefficients"}`."""
+    `python -m grader project-env --json` prints it, `{"order": L, "coefficients"}`.
+
+    Python's JSON reads `NaN`, `Infinity` and an overflowing `1e999` as non-finite
+    floats; with `finite=False` they are returned as such, for a caller that names the
+    entry itself (the service's 422), instead of refusing the whole file."""
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
         raw = data["sets"] if "sets" in data else [{"name": data.get("name", path.stem), **data}]
@@ -31,7 +35,7 @@ def read_coefficient_file(path: Path) -> list[tuple[str, NDArray[np.float64]]]:
         order = math.isqrt(c.shape[0]) - 1 if c.ndim == 2 and c.shape[0] else -1
         if c.ndim != 2 or c.shape[1] != 3 or (order + 1) ** 2 != c.shape[0]:
             raise SceneError(f"set {name!r} in {path.name}: need ((L+1)², 3) coefficients, got {c.shape}")
-        if not np.isfinite(c).all():
+        if finite and not np.isfinite(c).all():
             raise SceneError(f"set {name!r} in {path.name}: coefficients must be finite")
     return sets
 

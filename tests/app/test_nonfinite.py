@@ -100,10 +100,16 @@ def test_a_huge_coefficient_is_422_naming_the_set_and_entry(make_client: Callabl
     assert edge.status_code == 201
     # (the queue backend's apps share one database: leave no set for other tests)
     assert client.delete("/api/sets/edge", headers=AUTH).status_code == 204
-    # an infinite one is refused by the file reader, still naming the set
-    inf = _set_file("inf", 1.0).replace(b"1.0", b"1e999")
-    refused_inf = client.post("/api/sets", files={"file": ("s.json", inf)}, headers=AUTH)
-    assert refused_inf.status_code in (400, 422) and "inf" in refused_inf.json()["error"]["message"]
+    # numbers JSON reads as non-finite: an overflow, and the NaN/Infinity Python's JSON accepts
+    for token in (b"1e999", b"NaN", b"-Infinity", b'"1e999"'):
+        spoilt = _set_file("probe", 1.0).replace(b"1.0", token)
+        refused_token = client.post("/api/sets", files={"file": ("s.json", spoilt)}, headers=AUTH)
+        assert refused_token.status_code == 422, (token, refused_token.text)
+        error = refused_token.json()["error"]
+        assert error["code"] == "invalid_set" and refused_token.json()["detail"] == {"set": "probe"}, token
+        assert "'probe'" in error["message"] and "sh[1]" in error["message"] and "green" in error["message"]
+        assert "sh[1]" in error["message_ja"] and "緑" in error["message_ja"]
+    assert "probe" not in _instructor_names(client)
 
 
 def _instructor_names(client: TestClient) -> set[str]:

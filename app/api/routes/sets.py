@@ -49,7 +49,8 @@ def _parse(data: bytes, name: str | None) -> list[tuple[str, SetRows]]:
         path = Path(folder) / "sets.json"
         path.write_bytes(data)
         try:
-            sets = read_coefficient_file(path)
+            # Non-finite numbers come through, to be named per entry by _checked_sets (422).
+            sets = read_coefficient_file(path, finite=False)
         except SceneError as exc:
             raise APIError(
                 400, "bad_sets",
