@@ -21,10 +21,10 @@ import argparse
 import asyncio
 import contextlib
 import json
+import multiprocessing
 import os
 import resource
 import tempfile
-import threading
 import time
 from pathlib import Path
 from typing import Any
@@ -47,33 +47,40 @@ def raise_file_limit(needed: int) -> int:
     return resource.getrlimit(resource.RLIMIT_NOFILE)[0]
 
 
-class Latency(threading.Thread):
-    """A normal client asking /healthz on a fresh connection every 0.1 s until stopped."""
+def probe(url: str, stopping: Any, results: Any) -> None:
+    """A normal client asking /healthz on a fresh connection every 0.1 s until stopped
+    (its own process, so the slow clients' event loop does not delay its timings)."""
+    seconds: list[float] = []
+    failures = 0
+    while not stopping.wait(0.1):
+        began = time.perf_counter()
+        try:
+            ok = httpx.get(f"{url}/healthz", timeout=30).status_code == 200
+        except httpx.HTTPError:
+            ok = False
+        if ok:
+            seconds.append(time.perf_counter() - began)
+        else:
+            failures += 1
+    results.put((seconds, failures))
 
+
+class Latency:
     def __init__(self, url: str) -> None:
-        super().__init__(daemon=True)
-        self.url = url
-        self.seconds: list[float] = []
-        self.failures = 0
-        self.stopping = threading.Event()
+        context = multiprocessing.get_context("fork")
+        self.stopping = context.Event()
+        self.results: Any = context.Queue()
+        self.process = context.Process(target=probe, args=(url, self.stopping, self.results), daemon=True)
+        self.process.start()
 
-    def run(self) -> None:
-        while not self.stopping.wait(0.1):
-            began = time.perf_counter()
-            try:
-                ok = httpx.get(f"{self.url}/healthz", timeout=30).status_code == 200
-            except httpx.HTTPError:
-                ok = False
-            if ok:
-                self.seconds.append(time.perf_counter() - began)
-            else:
-                self.failures += 1
-
-    def figures(self) -> dict[str, Any]:
-        s = self.seconds or [float("nan")]
+    def stop(self) -> dict[str, Any]:
+        self.stopping.set()
+        seconds, failures = self.results.get(timeout=60)
+        self.process.join(timeout=10)
+        s = seconds or [float("nan")]
         return {
-            "requests": len(self.seconds),
-            "failures": self.failures,
+            "requests": len(seconds),
+            "failures": failures,
             "p50_ms": round(1000 * percentile(s, 50), 1),
             "p99_ms": round(1000 * percentile(s, 99), 1),
             "max_ms": round(1000 * max(s), 1),
@@ -169,19 +176,13 @@ def main() -> None:
         service = Service(ROOT, Path(data_dir))
         try:
             alone = Latency(service.url)
-            alone.start()
             time.sleep(10)
-            alone.stopping.set()
-            alone.join()
+            figures["healthz_alone"] = alone.stop()
             meanwhile = Latency(service.url)
-            meanwhile.start()
             figures["slow_clients"] = asyncio.run(attack(service.port, args.trickle, args.idle, args.grace))
-            meanwhile.stopping.set()
-            meanwhile.join()
+            figures["healthz_meanwhile"] = meanwhile.stop()
         finally:
             service.stop()
-    figures["healthz_alone"] = alone.figures()
-    figures["healthz_meanwhile"] = meanwhile.figures()
     figures["machine"]["load_average_after"] = [round(v, 2) for v in os.getloadavg()]
     print(json.dumps(figures, indent=2))
     if args.json:
