@@ -96,18 +96,22 @@ def make_frame(
     angle: float,
     size: tuple[int, int] | None = None,
     sh_override: Array | None = None,
+    camera: tuple[Array, Array] | None = None,
 ) -> Frame:
+    """Set `index` at `angle`; `camera` is the scene's (view, projection) when the caller
+    made them already (the same matrices: look_at alone took most of a frame's time)."""
     chosen = sets[index]
     following = sets[(index + 1) % len(sets)].coefficients[0]
     sh = sh_override if sh_override is not None else sh_uniform(scene, chosen.coefficients, following)
+    view, projection = camera if camera is not None else (view_matrix(scene), projection_matrix(scene, size))
     return Frame(
         label=chosen.public_name(index - sum(1 for s in sets[:index] if not s.hidden)),
         set_index=index,
         hidden=chosen.hidden,
         angle=angle,
         sh=sh,
-        model_view=view_matrix(scene) @ rotate_y(angle),
-        projection=projection_matrix(scene, size),
+        model_view=view @ rotate_y(angle),
+        projection=projection,
     )
 
 
@@ -119,12 +123,15 @@ def graded_frames(
 ) -> list[Frame]:
     """Each set at its mid-second angle; course sets again at each extra angle."""
     anim = scene.animation
+    camera = (view_matrix(scene), projection_matrix(scene, size))
     frames = []
     for index in range(len(sets)):
         second = (index % anim.sets_per_period) + 0.5
-        frames.append(make_frame(scene, sets, index, angle_at(scene, second), size))
+        frames.append(make_frame(scene, sets, index, angle_at(scene, second), size, camera=camera))
     for angle in extra_angles:
         frames.extend(
-            make_frame(scene, sets, index, angle, size) for index, s in enumerate(sets) if not s.hidden
+            make_frame(scene, sets, index, angle, size, camera=camera)
+            for index, s in enumerate(sets)
+            if not s.hidden
         )
     return frames
