@@ -40,6 +40,7 @@ from typing import Any
 from grader.config import GradeConfig
 from grader.errors import WorkerError
 from grader.isolation.faults import STAGE_NAMES, STARTED, crash_diagnosis, stage_code, timeout_diagnosis
+from grader.isolation.fork_server import ENGINE_MODULES
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 
 _READY_TIMEOUT_S = 60.0
@@ -217,7 +218,7 @@ class WorkerPool:
         self.config = config or PoolConfig()
         self._mp = multiprocessing.get_context(self.config.start_method)
         if self.config.start_method == "forkserver":
-            self._mp.set_forkserver_preload(["grader.engine"])
+            self._mp.set_forkserver_preload(ENGINE_MODULES)
         self._idle: queue.Queue[_Worker | None] = queue.Queue()  # None: closed
         self._lock = threading.Lock()
         self._closed = False
