@@ -36,6 +36,7 @@ if TYPE_CHECKING:
     from grader.gpu.gbuffer import PixelRenderer
     from grader.isolation.pool import PoolConfig, WorkerPool, failure_report
     from grader.output.images import HEAT_RANGE, encode_png, heat_colours
+    from grader.pipelines.scoring import score_parts_of
     from grader.pipelines.sets import coefficient_sets
     from grader.reference.catalog import load_scene
     from grader.reference.effects import PixelInputs, VertexInputs, evaluate, reference_colours, scene_needs
@@ -109,6 +110,7 @@ _HOMES = {
     "WorkerPool": "grader.isolation.pool",
     "code_lines": "grader.source.lines",
     "coefficient_sets": "grader.pipelines.sets",
+    "score_parts_of": "grader.pipelines.scoring",
     "course_pictures": "grader.report",
     "compile_shader": "grader.source.compile",
     "create_gl_context": "grader.gpu.context",
@@ -202,6 +204,7 @@ __all__ = [
     "reference_colours",
     "scene_files",
     "scene_needs",
+    "score_parts_of",
     "template_source",
     "unit_normals",
 ]

@@ -100,6 +100,10 @@ class ScorePart:
     points: float
     max_points: float
 
+    @property
+    def text(self) -> Text:
+        return Text(self.name, self.name_ja)
+
     def to_dict(self) -> dict[str, Any]:
         return SCORE_PART_SCHEMA.dump_python(self)
 

@@ -18,6 +18,11 @@ class Text:
     ja: str
     line: int | None = None
 
+    def in_language(self, lang: str) -> str:
+        """The text a reader of `lang` sees: Japanese for "ja", English otherwise (and
+        where the Japanese is empty)."""
+        return self.ja if lang == "ja" and self.ja else self.en
+
     def __add__(self, more: Text) -> Text:
         """Both languages extended (a hint after a message); the first text's line stays."""
         return Text(self.en + more.en, self.ja + more.ja, self.line)

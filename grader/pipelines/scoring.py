@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from dataclasses import fields
+
 import numpy as np
 from numpy.typing import NDArray
 
-from grader.config import GradeConfig, Rubric
-from grader.report import FrameResult, ScorePart
+from grader.config import DEFAULT_POSITION_TOLERANCE, GradeConfig, Rubric
+from grader.report import FrameResult, GradeReport, ScorePart
 from grader.scenes.frames import Frame
+from grader.text import Text
 
 
 def _rgb(values: NDArray[np.float64]) -> tuple[float, float, float]:
@@ -122,9 +125,9 @@ def submission_passed(frames: list[FrameResult], position_tolerance: float) -> b
 
 
 _PART_NAMES = {
-    "course_sets": ("Course coefficient sets", "授業の係数セット"),
-    "hidden_sets": ("Hidden coefficient sets", "非公開の係数セット"),
-    "positions": ("gl_Position = mc * pv", "gl_Position = mc * pv のまま"),
+    "course_sets": Text("Course coefficient sets", "授業の係数セット"),
+    "hidden_sets": Text("Hidden coefficient sets", "非公開の係数セット"),
+    "positions": Text("gl_Position = mc * pv", "gl_Position = mc * pv のまま"),
 }
 
 
@@ -157,9 +160,35 @@ def rubric_parts(
     parts = []
     for key, share in zip(kept, shares, strict=True):
         points = round(share * sum(outcomes[key]) / len(outcomes[key]), 2)
-        en, ja = _PART_NAMES[key]
-        parts.append(ScorePart(key, en, ja, points, share))
+        name = _PART_NAMES[key]
+        parts.append(ScorePart(key, name.en, name.ja, points, share))
     return parts
+
+
+def score_parts_of(report: GradeReport) -> list[ScorePart]:
+    """A graded report's rubric parts: those it states, or, for a report stored before
+    reports stated them, the parts this rubric gives its frames under the weights and the
+    position tolerance its engine config recorded (the defaults where it recorded none).
+    Whether the positions were graded is not recorded: the parts are those that add up
+    to the stored score, with the positions or without."""
+    if report.score_parts or report.status != "graded":
+        return list(report.score_parts)
+    config = report.engine.get("config")
+    config = config if isinstance(config, dict) else {}
+    weights = config.get("rubric")
+    known = {f.name for f in fields(Rubric)}
+    rubric = (
+        Rubric(**{k: float(v) for k, v in weights.items() if k in known})
+        if isinstance(weights, dict)
+        else Rubric()
+    )
+    tolerance = report.position_tolerance
+    if tolerance is None:
+        tolerance = float(config.get("position_tolerance", DEFAULT_POSITION_TOLERANCE))
+    parts = rubric_parts(report.frames, rubric, tolerance)
+    if abs(sum(p.points for p in parts) - report.score) < 0.05:
+        return parts
+    return rubric_parts(report.frames, rubric, tolerance, positions_graded=False)
 
 
 def rubric_score(

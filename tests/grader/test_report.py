@@ -8,7 +8,7 @@ from dataclasses import replace
 
 import pytest
 
-from grader import GradeConfig, GradeReport, Rubric
+from grader import GradeConfig, GradeReport, Rubric, score_parts_of
 from grader.engine import Engine
 from grader.report import REPORT_SCHEMA, course_pictures
 
@@ -102,3 +102,30 @@ def test_a_per_pixel_scene_states_its_own_tolerance_and_no_positions(engine: Eng
     assert report.status == "graded" and report.tolerance == load_scene(pixel).tolerance
     assert report.position_tolerance is None
     assert "positions" not in [p.key for p in report.score_parts]
+
+
+def _as_first_stored(report: GradeReport, **changes: object) -> GradeReport:
+    """The report as stored before reports stated their score parts and tolerances."""
+    data = {
+        k: v
+        for k, v in report.to_dict().items()
+        if k not in ("score_parts", "tolerance", "position_tolerance")
+    }
+    return GradeReport.from_dict({**data, **changes})
+
+
+def test_a_report_stored_without_score_parts_gets_the_engines_rubric_parts(graded: GradeReport) -> None:
+    assert score_parts_of(graded) == graded.score_parts  # stated: as stated
+    assert score_parts_of(_as_first_stored(graded)) == graded.score_parts
+
+
+def test_an_old_reports_parts_follow_its_frames_and_its_score(graded: GradeReport) -> None:
+    moved = [replace(f, position_error=1.0) for f in graded.frames]
+    frames = [f.to_dict() for f in moved]
+    parts = {p.key: p.points for p in score_parts_of(_as_first_stored(graded, frames=frames, score=90.0))}
+    assert parts == {"course_sets": 60.0, "hidden_sets": 30.0, "positions": 0.0}
+    # a score that only adds up without the positions: they were not graded
+    unplaced = score_parts_of(_as_first_stored(graded, frames=frames, score=100.0))
+    assert [p.key for p in unplaced] == ["course_sets", "hidden_sets"]
+    assert sum(p.points for p in unplaced) == pytest.approx(100.0)
+    assert score_parts_of(replace(_as_first_stored(graded), status="timeout")) == []
