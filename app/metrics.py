@@ -29,6 +29,8 @@ from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily, Metri
 from prometheus_client.registry import Collector
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
+from grader import GradeReport
+
 log = logging.getLogger("app.metrics")
 # No `_created` series beside every counter: they double the output and nobody graphs them.
 disable_created_metrics()  # type: ignore[no-untyped-call]
@@ -51,14 +53,13 @@ class GradeMetrics:
             registry=registry,
         )
 
-    def observe(self, report: Mapping[str, Any], fallback_s: float | None = None) -> None:
+    def observe(self, report: GradeReport, fallback_s: float | None = None) -> None:
         """Count a stored grade: its own total time if the report has it, else the caller's."""
-        timings = report.get("timings_ms")
-        total = timings.get("total") if isinstance(timings, Mapping) else None
-        seconds = float(total) / 1000.0 if isinstance(total, int | float) else fallback_s
+        total = report.timings_ms.get("total")
+        seconds = total / 1000.0 if total is not None else fallback_s
         if seconds is None:
             return
-        self.duration.labels(self.backend, str(report.get("status"))).observe(max(0.0, seconds))
+        self.duration.labels(self.backend, report.status).observe(max(0.0, seconds))
 
 
 class _StateCollector(Collector):

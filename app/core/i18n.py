@@ -2,7 +2,28 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
+from grader import Text
+
 LANGUAGES = ("ja", "en")
+
+
+class Phrasebook:
+    """Pages' strings by key, each one `Text`; a page takes the whole book in its reader's
+    language (the students' pages here, the instructor's in instructor_text.py)."""
+
+    def __init__(self, texts: Mapping[str, Text]) -> None:
+        self.texts = dict(texts)
+
+    def __contains__(self, key: object) -> bool:
+        return key in self.texts
+
+    def text(self, key: str, lang: str) -> str:
+        return self.texts[key].in_language(lang)
+
+    def in_language(self, lang: str) -> dict[str, str]:
+        return {key: text.in_language(lang) for key, text in self.texts.items()}
 
 
 def choose_language(query: str | None, cookie: str | None, accept_language: str | None) -> str:
@@ -28,250 +49,243 @@ def choose_language(query: str | None, cookie: str | None, accept_language: str 
 
 
 # Strings of the pages.  The result page's script takes the same table as JSON.
-UI: dict[str, dict[str, str]] = {
-    "title": {"en": "SH irradiance homework grader", "ja": "SH 放射照度 課題 自動採点"},
-    "course": {"en": "ggsample10: shading by the environment", "ja": "ggsample10: 環境による陰影付け"},
-    "task_heading": {"en": "The task", "ja": "課題"},
-    "task": {
-        "en": "Change the sample vertex shader, which shades the figure by Lambert's cosine law with "
-        "one point light, to shade it by the spherical-harmonic approximation of the environment's "
-        "irradiance. The coefficients are in the uniform array sh: sh[0] = L00, sh[1] = L1-1, "
-        "sh[2] = L10, sh[3] = L11, sh[4] = L2-2, sh[5] = L2-1, sh[6] = L20, sh[7] = L21, sh[8] = L22. "
-        "Upload ggsample10.vert.",
-        "ja": "点光源 1 個のランバートの余弦則で陰影を付けているサンプルの頂点シェーダを、"
-        "環境の放射照度マップの"
-        "球面調和関数による近似で陰影を付けるように変更してください。係数は uniform 配列 sh に入っています: "
-        "sh[0] = L00, sh[1] = L1-1, sh[2] = L10, sh[3] = L11, sh[4] = L2-2, sh[5] = L2-1, sh[6] = L20, "
-        "sh[7] = L21, sh[8] = L22。ggsample10.vert をアップロードしてください。",
-    },
-    "formula_note": {
-        "en": "with the unit eye-space normal n = (x, y, z) = normalize((mg * nv).xyz); "
-        "the answer is idiff = kdiff * E.",
-        "ja": "n = (x, y, z) は視点座標系の単位法線 normalize((mg * nv).xyz)。"
-        "答えは idiff = kdiff * E です。",
-    },
-    "upload_heading": {"en": "Upload your shader", "ja": "シェーダを提出"},
-    "drop": {
-        "en": "Drop ggsample10.vert here, or choose the file",
-        "ja": "ggsample10.vert をここにドロップするか、ファイルを選んでください",
-    },
-    "choose": {"en": "Choose file", "ja": "ファイルを選択"},
-    "student": {"en": "Name or student number (optional)", "ja": "名前または学籍番号（任意）"},
-    "submit": {"en": "Grade", "ja": "採点する"},
-    "uploading": {"en": "Uploading…", "ja": "アップロード中…"},
-    "no_file": {"en": "Choose a file first.", "ja": "先にファイルを選んでください。"},
-    "queued": {"en": "Waiting for a grader…", "ja": "採点の順番待ち…"},
-    "running": {"en": "Grading…", "ja": "採点中…"},
-    "done": {"en": "Graded", "ja": "採点済み"},
-    "passed": {"en": "PASSED", "ja": "合格"},
-    "failed": {"en": "NOT PASSED", "ja": "不合格"},
-    "score": {"en": "Score", "ja": "得点"},
-    "diagnoses": {"en": "What the grader found", "ja": "採点結果の説明"},
-    "no_diagnoses": {
-        "en": "Nothing to report: the shader matches the reference.",
-        "ja": "指摘はありません。正解と一致しています。",
-    },
-    "source": {"en": "Your shader", "ja": "あなたのシェーダ"},
-    "frames": {"en": "Graded frames", "ja": "採点したフレーム"},
-    "set": {"en": "Coefficient set", "ja": "係数セット"},
-    "angle": {"en": "Angle", "ja": "角度"},
-    "error": {"en": "Max error", "ja": "最大誤差"},
-    "pass": {"en": "Pass", "ja": "判定"},
-    "yours": {"en": "Yours", "ja": "あなたの画像"},
-    "reference": {"en": "Reference", "ja": "正解"},
-    "difference": {"en": "Difference", "ja": "差"},
-    "hidden_note": {
-        "en": "Hidden sets are graded too; their coefficients are not shown.",
-        "ja": "非公開の係数セットでも採点しています。その係数は表示しません。",
-    },
-    "preview": {
-        "en": "Animation (as the course program shows it)",
-        "ja": "アニメーション（授業のプログラムと同じ表示）",
-    },
-    "preview_none": {
-        "en": "No animation: the shader does not compile.",
-        "ja": "シェーダがコンパイルできないためアニメーションはありません。",
-    },
-    "json": {"en": "JSON report", "ja": "JSON レポート"},
-    "again": {"en": "Upload another", "ja": "もう一度提出"},
-    "line": {"en": "line", "ja": "行"},
-    "sev_error": {"en": "error", "ja": "エラー"},
-    "sev_warning": {"en": "warning", "ja": "警告"},
-    "sev_info": {"en": "note", "ja": "情報"},
-    "yes": {"en": "yes", "ja": "○"},
-    "no": {"en": "no", "ja": "×"},
-    "close": {"en": "Click to close", "ja": "クリックで閉じる"},
-    "hidden_set": {"en": "hidden set {n}", "ja": "非公開セット {n}"},
-    "positions_note": {
-        "en": "gl_Position must stay mc * pv: its largest error over all frames is {error} (relative to w).",
-        "ja": "gl_Position は mc * pv のままにします。"
-        "全フレームでの最大誤差は {error}（w に対する相対値）です。",
-    },
-    "passed_explained": {
-        "en": "All {total} frames match the reference.",
-        "ja": "{total} 枚すべてが正解と一致しました。",
-    },
-    "failed_explained": {
-        "en": "{matched} of {total} frames match the reference.",
-        "ja": "{total} 枚中 {matched} 枚が正解と一致しました。",
-    },
-    "state_compile_error": {"en": "Compile error", "ja": "コンパイルエラー"},
-    "state_link_error": {"en": "Link error", "ja": "リンクエラー"},
-    "state_rejected": {"en": "File not accepted", "ja": "受け付けられないファイル"},
-    "state_timeout": {"en": "Stopped after {seconds} s", "ja": "{seconds} 秒で停止"},
-    "state_driver_crash": {"en": "The graphics driver stopped", "ja": "グラフィックスドライバが停止"},
-    "state_loop_limit": {"en": "A loop does not end", "ja": "終わらないループ"},
-    "state_output_not_written": {"en": "idiff is never written", "ja": "idiff が書かれていません"},
-    "state_internal_error": {"en": "The grader failed", "ja": "採点プログラムの失敗"},
-    "status_compile_error": {
-        "en": "The shader does not compile, so it was not run: fix the marked line and upload again.",
-        "ja": "シェーダがコンパイルできないため実行していません。"
-        "印の付いた行を直してもう一度提出してください。",
-    },
-    "status_link_error": {
-        "en": "The shader compiles but does not fit the course program (its inputs, outputs or "
-        "uniforms differ from the template's): keep the template's declarations.",
-        "ja": "コンパイルはできましたが、授業のプログラムとつながりません（入力・出力・uniform "
-        "がテンプレートと違います）。テンプレートの宣言のままにしてください。",
-    },
-    "status_rejected": {
-        "en": "The file was not accepted as a shader source, so it was not compiled.",
-        "ja": "シェーダのソースとして受け付けられなかったため、コンパイルしていません。",
-    },
-    "status_timeout": {
-        "en": "Grading stopped after {seconds} s: the shader runs too long (look for a loop that "
-        "never ends). It compiled; nothing is wrong with its syntax.",
-        "ja": "{seconds} 秒で採点を止めました。シェーダの実行に時間がかかりすぎます（終わらない"
-        "ループがないか確認してください）。コンパイルはできています。",
-    },
-    "status_driver_crash": {
-        "en": "The graphics driver stopped while running this shader (deep recursion or huge "
-        "arrays can do that). It compiled; simplify the shader.",
-        "ja": "このシェーダの実行中にグラフィックスドライバが停止しました（深い再帰や巨大な配列で"
-        "起こります）。コンパイルはできています。シェーダを簡単にしてください。",
-    },
-    "status_loop_limit": {
-        "en": "A loop in the shader did not end; the expected shader needs no loop.",
-        "ja": "シェーダのループが終わりませんでした。正解のシェーダにループは要りません。",
-    },
-    "status_output_not_written": {
-        "en": "The shader never writes its output idiff.",
-        "ja": "シェーダが出力 idiff に値を書いていません。",
-    },
-    "status_internal_error": {
-        "en": "The grader failed on this submission. This is not your mistake: upload again later "
-        "or tell your instructor.",
-        "ja": "採点プログラムがこの提出で失敗しました。あなたの誤りではありません。"
-        "しばらくしてからもう一度提出するか、教員に知らせてください。",
-    },
-    "no_preview_compile_error": {
-        "en": "No animation: the shader does not compile.",
-        "ja": "シェーダがコンパイルできないためアニメーションはありません。",
-    },
-    "no_preview_link_error": {
-        "en": "No animation: the shader does not link with the course program.",
-        "ja": "シェーダが授業のプログラムとつながらないためアニメーションはありません。",
-    },
-    "no_preview_rejected": {
-        "en": "No animation: the file was not accepted.",
-        "ja": "ファイルを受け付けなかったためアニメーションはありません。",
-    },
-    "no_preview_timeout": {
-        "en": "No animation: the shader ran past the time limit.",
-        "ja": "シェーダが制限時間内に終わらなかったためアニメーションはありません。",
-    },
-    "no_preview_other": {
-        "en": "No animation: the shader could not be run to the end.",
-        "ja": "シェーダを最後まで実行できなかったためアニメーションはありません。",
-    },
-    "parts": {"en": "How the score is made", "ja": "得点の内訳"},
-    "points": {"en": "{points} / {max} points", "ja": "{points} / {max} 点"},
-    "frames_of_part": {"en": "{passed} of {total} frames pass", "ja": "{total} 枚中 {passed} 枚が一致"},
-    "frame_passed": {"en": "matches", "ja": "一致"},
-    "frame_failed": {"en": "differs", "ja": "不一致"},
-    "alt_yours": {
-        "en": "Your shader's picture for {set} at {angle}°",
-        "ja": "{set}・{angle}° でのあなたのシェーダの画像",
-    },
-    "alt_reference": {
-        "en": "The reference picture for {set} at {angle}°",
-        "ja": "{set}・{angle}° での正解の画像",
-    },
-    "alt_difference": {
-        "en": "Where yours differs from the reference for {set} at {angle}° (log scale heat map)",
-        "ja": "{set}・{angle}° であなたの画像が正解と違う場所（対数目盛のヒートマップ）",
-    },
-    "compare": {"en": "Yours, the reference and the difference", "ja": "あなたの画像・正解・差"},
-    "compare_choose": {"en": "Show the set", "ja": "表示するセット"},
-    "legend_caption": {
-        "en": "Difference per pixel: the largest of R, G and B, on a log scale from 10⁻⁴ (black) "
-        "to 1 (pale yellow). The green mark is the tolerance {tolerance}: a frame matches when "
-        "every vertex is within it.",
-        "ja": "画素ごとの差（R・G・B のうち最大のもの）。10⁻⁴（黒）から 1（淡黄）までの対数目盛です。"
-        "緑の印は許容誤差 {tolerance} で、すべての頂点がこれ以内ならそのフレームは一致です。",
-    },
-    "tolerance": {"en": "tolerance", "ja": "許容誤差"},
-    "enlarge": {"en": "Enlarge", "ja": "拡大"},
-    "close_button": {"en": "Close", "ja": "閉じる"},
-    "previous": {"en": "Previous", "ja": "前へ"},
-    "next": {"en": "Next", "ja": "次へ"},
-    "play": {"en": "Play", "ja": "再生"},
-    "pause": {"en": "Pause", "ja": "一時停止"},
-    "preview_yours": {"en": "Your shader", "ja": "あなたのシェーダ"},
-    "preview_reference": {"en": "Reference", "ja": "正解"},
-    "preview_loading": {"en": "Loading the animation…", "ja": "アニメーションを読み込み中…"},
-    "pictures_pending": {"en": "Drawing the pictures…", "ja": "画像を描いています…"},
-    "submitted_by": {"en": "Submitted by", "ja": "提出者"},
-    "submitted_at": {"en": "Submitted", "ja": "提出日時"},
-    "stage_uploading": {"en": "Uploading…", "ja": "アップロード中…"},
-    "stage_queued": {"en": "Queued: waiting for a grader…", "ja": "順番待ち: 採点を待っています…"},
-    "stage_running": {
-        "en": "Grading: compiling, running and scoring your shader…",
-        "ja": "採点中: コンパイル・実行・比較をしています…",
-    },
-    "stage_lost": {
-        "en": "The connection to the grader was lost; reload the page.",
-        "ja": "採点サーバとの接続が切れました。ページを再読み込みしてください。",
-    },
-    "history": {
-        "en": "Your recent submissions (kept in this browser)",
-        "ja": "最近の提出（このブラウザに保存）",
-    },
-    "history_empty": {"en": "None yet.", "ja": "まだありません。"},
-    "history_clear": {"en": "Forget this list", "ja": "この一覧を消す"},
-    "verdict_pending": {"en": "not graded yet", "ja": "未採点"},
-    "verdict_error": {"en": "not graded", "ja": "採点できず"},
-    "empty_file": {
-        "en": "The file is empty: choose your ggsample10.vert.",
-        "ja": "ファイルが空です。ggsample10.vert を選んでください。",
-    },
-    "binary_file": {
-        "en": "This is not a text file ({kind}): upload the shader's source file, ggsample10.vert.",
-        "ja": "テキストファイルではありません（{kind}）。シェーダのソースファイル ggsample10.vert を"
-        "アップロードしてください。",
-    },
-    "too_big": {
-        "en": "The file has {size} bytes, more than the limit of {limit}: upload only your vertex shader.",
-        "ja": "ファイルが {size} バイトあり、上限の {limit} バイトを超えています。"
-        "頂点シェーダだけをアップロードしてください。",
-    },
-    "not_found_title": {"en": "No such submission", "ja": "その提出は見つかりません"},
-    "not_found_text": {
-        "en": "The link is wrong, or the result is no longer kept. Upload your shader again.",
-        "ja": "リンクが間違っているか、結果がもう保存されていません。シェーダをもう一度提出してください。",
-    },
-    "line_link": {"en": "line {n}", "ja": "{n} 行目"},
-    "source_note": {
-        "en": "The lines the grader points at are marked; choose a finding above to jump to its line.",
-        "ja": "指摘のある行に印を付けています。上の指摘を選ぶとその行に移ります。",
-    },
-    "formula_yours": {"en": "your shader", "ja": "あなたの式"},
-    "formula_slide": {"en": "the slide", "ja": "スライドの式"},
-    "no_terms": {"en": "nothing (no effect)", "ja": "なし（効果なし）"},
-    "favicon_title": {"en": "grader", "ja": "採点"},
-    "skip": {"en": "Skip to the result", "ja": "結果へ移動"},
-}
+UI = Phrasebook(
+    {
+        "title": Text("SH irradiance homework grader", "SH 放射照度 課題 自動採点"),
+        "course": Text("ggsample10: shading by the environment", "ggsample10: 環境による陰影付け"),
+        "task_heading": Text("The task", "課題"),
+        "task": Text(
+            "Change the sample vertex shader, which shades the figure by Lambert's cosine law with "
+            "one point light, to shade it by the spherical-harmonic approximation of the environment's "
+            "irradiance. The coefficients are in the uniform array sh: sh[0] = L00, sh[1] = L1-1, "
+            "sh[2] = L10, sh[3] = L11, sh[4] = L2-2, sh[5] = L2-1, sh[6] = L20, sh[7] = L21, sh[8] = L22. "
+            "Upload ggsample10.vert.",
+            "点光源 1 個のランバートの余弦則で陰影を付けているサンプルの頂点シェーダを、"
+            "環境の放射照度マップの"
+            "球面調和関数による近似で陰影を付けるように変更してください。"
+            "係数は uniform 配列 sh に入っています: "
+            "sh[0] = L00, sh[1] = L1-1, sh[2] = L10, sh[3] = L11, sh[4] = L2-2, sh[5] = L2-1, sh[6] = L20, "
+            "sh[7] = L21, sh[8] = L22。ggsample10.vert をアップロードしてください。",
+        ),
+        "formula_note": Text(
+            "with the unit eye-space normal n = (x, y, z) = normalize((mg * nv).xyz); "
+            "the answer is idiff = kdiff * E.",
+            "n = (x, y, z) は視点座標系の単位法線 normalize((mg * nv).xyz)。答えは idiff = kdiff * E です。",
+        ),
+        "upload_heading": Text("Upload your shader", "シェーダを提出"),
+        "drop": Text(
+            "Drop ggsample10.vert here, or choose the file",
+            "ggsample10.vert をここにドロップするか、ファイルを選んでください",
+        ),
+        "choose": Text("Choose file", "ファイルを選択"),
+        "student": Text("Name or student number (optional)", "名前または学籍番号（任意）"),
+        "submit": Text("Grade", "採点する"),
+        "uploading": Text("Uploading…", "アップロード中…"),
+        "no_file": Text("Choose a file first.", "先にファイルを選んでください。"),
+        "queued": Text("Waiting for a grader…", "採点の順番待ち…"),
+        "running": Text("Grading…", "採点中…"),
+        "done": Text("Graded", "採点済み"),
+        "passed": Text("PASSED", "合格"),
+        "failed": Text("NOT PASSED", "不合格"),
+        "score": Text("Score", "得点"),
+        "diagnoses": Text("What the grader found", "採点結果の説明"),
+        "no_diagnoses": Text(
+            "Nothing to report: the shader matches the reference.", "指摘はありません。正解と一致しています。"
+        ),
+        "source": Text("Your shader", "あなたのシェーダ"),
+        "frames": Text("Graded frames", "採点したフレーム"),
+        "set": Text("Coefficient set", "係数セット"),
+        "angle": Text("Angle", "角度"),
+        "error": Text("Max error", "最大誤差"),
+        "pass": Text("Pass", "判定"),
+        "yours": Text("Yours", "あなたの画像"),
+        "reference": Text("Reference", "正解"),
+        "difference": Text("Difference", "差"),
+        "hidden_note": Text(
+            "Hidden sets are graded too; their coefficients are not shown.",
+            "非公開の係数セットでも採点しています。その係数は表示しません。",
+        ),
+        "preview": Text(
+            "Animation (as the course program shows it)", "アニメーション（授業のプログラムと同じ表示）"
+        ),
+        "preview_none": Text(
+            "No animation: the shader does not compile.",
+            "シェーダがコンパイルできないためアニメーションはありません。",
+        ),
+        "json": Text("JSON report", "JSON レポート"),
+        "again": Text("Upload another", "もう一度提出"),
+        "line": Text("line", "行"),
+        "sev_error": Text("error", "エラー"),
+        "sev_warning": Text("warning", "警告"),
+        "sev_info": Text("note", "情報"),
+        "yes": Text("yes", "○"),
+        "no": Text("no", "×"),
+        "close": Text("Click to close", "クリックで閉じる"),
+        "hidden_set": Text("hidden set {n}", "非公開セット {n}"),
+        "positions_note": Text(
+            "gl_Position must stay mc * pv: its largest error over all frames is {error} (relative to w).",
+            "gl_Position は mc * pv のままにします。"
+            "全フレームでの最大誤差は {error}（w に対する相対値）です。",
+        ),
+        "passed_explained": Text(
+            "All {total} frames match the reference.", "{total} 枚すべてが正解と一致しました。"
+        ),
+        "failed_explained": Text(
+            "{matched} of {total} frames match the reference.",
+            "{total} 枚中 {matched} 枚が正解と一致しました。",
+        ),
+        "state_compile_error": Text("Compile error", "コンパイルエラー"),
+        "state_link_error": Text("Link error", "リンクエラー"),
+        "state_rejected": Text("File not accepted", "受け付けられないファイル"),
+        "state_timeout": Text("Stopped after {seconds} s", "{seconds} 秒で停止"),
+        "state_driver_crash": Text("The graphics driver stopped", "グラフィックスドライバが停止"),
+        "state_loop_limit": Text("A loop does not end", "終わらないループ"),
+        "state_output_not_written": Text("idiff is never written", "idiff が書かれていません"),
+        "state_internal_error": Text("The grader failed", "採点プログラムの失敗"),
+        "status_compile_error": Text(
+            "The shader does not compile, so it was not run: fix the marked line and upload again.",
+            "シェーダがコンパイルできないため実行していません。"
+            "印の付いた行を直してもう一度提出してください。",
+        ),
+        "status_link_error": Text(
+            "The shader compiles but does not fit the course program (its inputs, outputs or "
+            "uniforms differ from the template's): keep the template's declarations.",
+            "コンパイルはできましたが、授業のプログラムとつながりません（入力・出力・uniform "
+            "がテンプレートと違います）。テンプレートの宣言のままにしてください。",
+        ),
+        "status_rejected": Text(
+            "The file was not accepted as a shader source, so it was not compiled.",
+            "シェーダのソースとして受け付けられなかったため、コンパイルしていません。",
+        ),
+        "status_timeout": Text(
+            "Grading stopped after {seconds} s: the shader runs too long (look for a loop that "
+            "never ends). It compiled; nothing is wrong with its syntax.",
+            "{seconds} 秒で採点を止めました。シェーダの実行に時間がかかりすぎます（終わらない"
+            "ループがないか確認してください）。コンパイルはできています。",
+        ),
+        "status_driver_crash": Text(
+            "The graphics driver stopped while running this shader (deep recursion or huge "
+            "arrays can do that). It compiled; simplify the shader.",
+            "このシェーダの実行中にグラフィックスドライバが停止しました（深い再帰や巨大な配列で"
+            "起こります）。コンパイルはできています。シェーダを簡単にしてください。",
+        ),
+        "status_loop_limit": Text(
+            "A loop in the shader did not end; the expected shader needs no loop.",
+            "シェーダのループが終わりませんでした。正解のシェーダにループは要りません。",
+        ),
+        "status_output_not_written": Text(
+            "The shader never writes its output idiff.", "シェーダが出力 idiff に値を書いていません。"
+        ),
+        "status_internal_error": Text(
+            "The grader failed on this submission. This is not your mistake: upload again later "
+            "or tell your instructor.",
+            "採点プログラムがこの提出で失敗しました。あなたの誤りではありません。"
+            "しばらくしてからもう一度提出するか、教員に知らせてください。",
+        ),
+        "no_preview_compile_error": Text(
+            "No animation: the shader does not compile.",
+            "シェーダがコンパイルできないためアニメーションはありません。",
+        ),
+        "no_preview_link_error": Text(
+            "No animation: the shader does not link with the course program.",
+            "シェーダが授業のプログラムとつながらないためアニメーションはありません。",
+        ),
+        "no_preview_rejected": Text(
+            "No animation: the file was not accepted.",
+            "ファイルを受け付けなかったためアニメーションはありません。",
+        ),
+        "no_preview_timeout": Text(
+            "No animation: the shader ran past the time limit.",
+            "シェーダが制限時間内に終わらなかったためアニメーションはありません。",
+        ),
+        "no_preview_other": Text(
+            "No animation: the shader could not be run to the end.",
+            "シェーダを最後まで実行できなかったためアニメーションはありません。",
+        ),
+        "parts": Text("How the score is made", "得点の内訳"),
+        "points": Text("{points} / {max} points", "{points} / {max} 点"),
+        "frames_of_part": Text("{passed} of {total} frames pass", "{total} 枚中 {passed} 枚が一致"),
+        "frame_passed": Text("matches", "一致"),
+        "frame_failed": Text("differs", "不一致"),
+        "alt_yours": Text(
+            "Your shader's picture for {set} at {angle}°", "{set}・{angle}° でのあなたのシェーダの画像"
+        ),
+        "alt_reference": Text(
+            "The reference picture for {set} at {angle}°", "{set}・{angle}° での正解の画像"
+        ),
+        "alt_difference": Text(
+            "Where yours differs from the reference for {set} at {angle}° (log scale heat map)",
+            "{set}・{angle}° であなたの画像が正解と違う場所（対数目盛のヒートマップ）",
+        ),
+        "compare": Text("Yours, the reference and the difference", "あなたの画像・正解・差"),
+        "compare_choose": Text("Show the set", "表示するセット"),
+        "legend_caption": Text(
+            "Difference per pixel: the largest of R, G and B, on a log scale from 10⁻⁴ (black) "
+            "to 1 (pale yellow). The green mark is the tolerance {tolerance}: a frame matches when "
+            "every vertex is within it.",
+            "画素ごとの差（R・G・B のうち最大のもの）。10⁻⁴（黒）から 1（淡黄）までの対数目盛です。"
+            "緑の印は許容誤差 {tolerance} で、すべての頂点がこれ以内ならそのフレームは一致です。",
+        ),
+        "tolerance": Text("tolerance", "許容誤差"),
+        "enlarge": Text("Enlarge", "拡大"),
+        "close_button": Text("Close", "閉じる"),
+        "previous": Text("Previous", "前へ"),
+        "next": Text("Next", "次へ"),
+        "play": Text("Play", "再生"),
+        "pause": Text("Pause", "一時停止"),
+        "preview_yours": Text("Your shader", "あなたのシェーダ"),
+        "preview_reference": Text("Reference", "正解"),
+        "preview_loading": Text("Loading the animation…", "アニメーションを読み込み中…"),
+        "pictures_pending": Text("Drawing the pictures…", "画像を描いています…"),
+        "submitted_by": Text("Submitted by", "提出者"),
+        "submitted_at": Text("Submitted", "提出日時"),
+        "stage_uploading": Text("Uploading…", "アップロード中…"),
+        "stage_queued": Text("Queued: waiting for a grader…", "順番待ち: 採点を待っています…"),
+        "stage_running": Text(
+            "Grading: compiling, running and scoring your shader…",
+            "採点中: コンパイル・実行・比較をしています…",
+        ),
+        "stage_lost": Text(
+            "The connection to the grader was lost; reload the page.",
+            "採点サーバとの接続が切れました。ページを再読み込みしてください。",
+        ),
+        "history": Text("Your recent submissions (kept in this browser)", "最近の提出（このブラウザに保存）"),
+        "history_empty": Text("None yet.", "まだありません。"),
+        "history_clear": Text("Forget this list", "この一覧を消す"),
+        "verdict_pending": Text("not graded yet", "未採点"),
+        "verdict_error": Text("not graded", "採点できず"),
+        "empty_file": Text(
+            "The file is empty: choose your ggsample10.vert.",
+            "ファイルが空です。ggsample10.vert を選んでください。",
+        ),
+        "binary_file": Text(
+            "This is not a text file ({kind}): upload the shader's source file, ggsample10.vert.",
+            "テキストファイルではありません（{kind}）。シェーダのソースファイル ggsample10.vert を"
+            "アップロードしてください。",
+        ),
+        "too_big": Text(
+            "The file has {size} bytes, more than the limit of {limit}: upload only your vertex shader.",
+            "ファイルが {size} バイトあり、上限の {limit} バイトを超えています。"
+            "頂点シェーダだけをアップロードしてください。",
+        ),
+        "not_found_title": Text("No such submission", "その提出は見つかりません"),
+        "not_found_text": Text(
+            "The link is wrong, or the result is no longer kept. Upload your shader again.",
+            "リンクが間違っているか、結果がもう保存されていません。シェーダをもう一度提出してください。",
+        ),
+        "line_link": Text("line {n}", "{n} 行目"),
+        "source_note": Text(
+            "The lines the grader points at are marked; choose a finding above to jump to its line.",
+            "指摘のある行に印を付けています。上の指摘を選ぶとその行に移ります。",
+        ),
+        "formula_yours": Text("your shader", "あなたの式"),
+        "formula_slide": Text("the slide", "スライドの式"),
+        "no_terms": Text("nothing (no effect)", "なし（効果なし）"),
+        "favicon_title": Text("grader", "採点"),
+        "skip": Text("Skip to the result", "結果へ移動"),
+    }
+)
 
 
 def strings(lang: str) -> dict[str, str]:
-    return {key: value.get(lang, value["en"]) for key, value in UI.items()}
+    return UI.in_language(lang)

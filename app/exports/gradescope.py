@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from app.exports.feedback import feedback_line
-from grader import DEFAULT_POSITION_TOLERANCE, FrameResult, GradeReport
+from grader import DEFAULT_POSITION_TOLERANCE, FrameResult, GradeReport, score_parts_of
 
 _PARTS = {
     "course_sets": "Course coefficient sets / 授業の係数セット",
@@ -42,7 +42,8 @@ def _frame_tests(report: GradeReport, points: dict[str, float]) -> list[dict[str
 
 def gradescope_results(report: GradeReport) -> dict[str, Any]:
     """Gradescope's results.json: the score and one test per rubric part and per frame,
-    with the points the engine's rubric gave (report.score_parts)."""
+    with the points the engine's rubric gave (`score_parts_of`: a report stored before
+    reports stated their parts gets them from the engine too)."""
     problems = [d for d in report.diagnoses if d.severity == "error"]
     tests = [
         _test(
@@ -53,7 +54,7 @@ def gradescope_results(report: GradeReport) -> dict[str, Any]:
             "\n".join(f"{d.message}\n{d.message_ja}" for d in problems) or "OK",
         )
     ]
-    points = {part.key: part.max_points for part in report.score_parts}
+    points = {part.key: part.max_points for part in score_parts_of(report)}
     tests += _frame_tests(report, points)
     if report.frames:
         # (reports stored before they stated their tolerance were judged by the default)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 from app.storage.models import STATE_DONE, Submission
@@ -67,11 +67,3 @@ def graded_report(row: Submission) -> GradeReport | None:
     if row.state != STATE_DONE or not row.report:
         return None
     return GradeReport.from_dict(json.loads(row.report))
-
-
-def public_dict(report: GradeReport) -> dict[str, Any]:
-    """`public_report` with `public_frames`, as JSON data (for the views that read dicts)."""
-    public = public_report(report)
-    data = public.to_dict()
-    data["frames"] = [asdict(f) if isinstance(f, HiddenFrame) else f.to_dict() for f in public_frames(public)]
-    return data

@@ -13,14 +13,13 @@ import json
 import logging
 from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, replace
-from typing import Any
 
 from app.core.config import Settings
 from app.core.setrules import set_problem
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
-from grader import Diagnosis, GradeConfig, GradeOutcome, WorkerPool, failure_report
+from grader import Diagnosis, GradeConfig, GradeOutcome, GradeReport, WorkerPool, failure_report
 
 log = logging.getLogger("app.grading")
 PREVIEW_LIMITS = 3.0
@@ -55,7 +54,7 @@ class StoredGrading:
     repository: Repository
     files: ImageStore
     # Told of every report stored (the metrics' grade durations); its failure is only logged.
-    on_graded: Callable[[Mapping[str, Any]], None] | None = None
+    on_graded: Callable[[GradeReport], None] | None = None
 
     def config(self, *, images: bool) -> GradeConfig:
         return current_config(self.settings, self.repository, images=images)
@@ -81,12 +80,12 @@ class StoredGrading:
         def store(outcome: GradeOutcome) -> None:
             if outcome.report.status == "internal_error" and row.attempts < SERVICE_ATTEMPTS:
                 log.warning("the engine failed on %s (attempt %d): retried", row.id, row.attempts)
-                self.repository.retry_later(row.id, outcome.report.to_dict())
+                self.repository.retry_later(row.id, outcome.report)
                 retried.append(True)
                 return
             if outcome.images:  # drawn with the report (per-pixel scenes)
                 self._write_images(row.id, key, outcome.images)
-            report = outcome.report.to_dict()
+            report = outcome.report
             self.repository.store_result(row.id, report, key, bool(outcome.images))
             if on_stored is not None:
                 on_stored()
@@ -159,9 +158,9 @@ class StoredGrading:
         )
         report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
         if retry and row.attempts < SERVICE_ATTEMPTS:
-            self.repository.retry_later(submission_id, report.to_dict())
+            self.repository.retry_later(submission_id, report)
             return True
-        self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
+        self.repository.store_result(submission_id, report, config_key(config), False)
         return False
 
     def _write_images(self, submission_id: str, key: str, images: Mapping[str, bytes]) -> None:

@@ -28,13 +28,19 @@ from app.storage.models import (
     WorkerBeat,
     utcnow,
 )
+from grader import GradeReport
 
 SetRows = tuple[tuple[float, float, float], ...]
 
 
-def is_grade(report: dict[str, Any]) -> bool:
+def is_grade(report: GradeReport) -> bool:
     """Whether a report grades the shader: an internal error says nothing about it."""
-    return report.get("status") != "internal_error"
+    return report.status != "internal_error"
+
+
+def stored_json(report: GradeReport) -> str:
+    """A report as the database keeps it: the engine's schema, as JSON."""
+    return json.dumps(report.to_dict(), ensure_ascii=False)
 
 
 def new_id() -> str:
@@ -189,7 +195,7 @@ class Repository:
             return set(found)
 
     def store_result(
-        self, submission_id: str, report: dict[str, Any], config_key: str, images_ready: bool
+        self, submission_id: str, report: GradeReport, config_key: str, images_ready: bool
     ) -> None:
         """Write a grade: the same job run twice overwrites the same row."""
         with self.sessions.begin() as session:
@@ -198,18 +204,18 @@ class Repository:
                 .where(Submission.id == submission_id)
                 .values(
                     state=STATE_DONE,
-                    status=str(report.get("status")),
+                    status=report.status,
                     # An internal error is not a grade: neither passed nor failed, no score.
-                    passed=bool(report.get("passed")) if is_grade(report) else None,
-                    score=float(report.get("score") or 0.0) if is_grade(report) else None,
-                    report=json.dumps(report, ensure_ascii=False),
+                    passed=report.passed if is_grade(report) else None,
+                    score=report.score if is_grade(report) else None,
+                    report=stored_json(report),
                     config_key=config_key,
                     images_ready=images_ready,
                     updated_at=utcnow(),
                 )
             )
 
-    def retry_later(self, submission_id: str, report: dict[str, Any]) -> None:
+    def retry_later(self, submission_id: str, report: GradeReport) -> None:
         """The service failed on a job: back to the queue, not graded, with the failure kept
         (the page says "not graded, will be retried") until a retry stores a grade."""
         with self.sessions.begin() as session:
@@ -218,10 +224,10 @@ class Repository:
                 .where(Submission.id == submission_id, Submission.state != STATE_DONE)
                 .values(
                     state=STATE_QUEUED,
-                    status=str(report.get("status")),
+                    status=report.status,
                     passed=None,
                     score=None,
-                    report=json.dumps(report, ensure_ascii=False),
+                    report=stored_json(report),
                     lease_until=None,
                     updated_at=utcnow(),
                 )

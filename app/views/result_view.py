@@ -1,9 +1,11 @@
 """The result page's content from a stored report: verdict, the score's parts with their
 frames, diagnoses on the student's lines, and the words for each state, in one language.
 
-Everything here is plain data; the template only lays it out.  A report stored before a
-field existed (no `score_parts`, no `lines`) still renders: what is missing is worked
-out from what is there, or left out.
+Everything here is plain data; the template only lays it out.  It reads the engine's
+typed report (`grader.GradeReport`, as `exports.public.public_report` shows it); a report
+stored before a field existed (no `score_parts`, no `lines`) still renders: the engine
+works out its score's parts (`grader.score_parts_of`), the rest is left out.  Hidden
+sets' frames show pass or fail only: their errors are never read here.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from markupsafe import Markup
 
 from app.core.i18n import UI
 from app.views.source_view import highlighted_lines
+from grader import DEFAULT_TOLERANCE, GradeReport, picture_name, score_parts_of
 
 # The slide's nine polynomials, in the order of a term diagnosis's detail.measured and
 # detail.expected (docs/grading.md, "What a diagnosis carries"): L20 is k3·z² − k5·1.
@@ -29,8 +32,7 @@ _LOCATION = re.compile(r"^(?:Line (\d+)(?:, column \d+)?|(\d+) 行目(?: \d+ 文
 
 
 def text(key: str, lang: str) -> str:
-    entry = UI[key]
-    return entry.get(lang, entry["en"])
+    return UI.text(key, lang)
 
 
 @dataclass(frozen=True)
@@ -110,16 +112,12 @@ class ResultView:
     preview_missing: str  # why there is no animation ("" when there is one)
 
 
-def verdict_of(report: dict[str, Any]) -> str:
+def verdict_of(report: GradeReport) -> str:
     """passed / failed (graded, wrong) / error (never scored: it did not compile, link,
     load or finish)."""
-    if report.get("status") != "graded":
+    if report.status != "graded":
         return "error"
-    return "passed" if report.get("passed") else "failed"
-
-
-def _message(d: dict[str, Any], lang: str) -> str:
-    return str((d.get("message_ja") if lang == "ja" else d.get("message")) or d.get("message") or "")
+    return "passed" if report.passed else "failed"
 
 
 def _legacy_formula(detail: dict[str, Any]) -> Formula | None:
@@ -168,22 +166,22 @@ def _formula(detail: dict[str, Any]) -> Formula | None:
     return Formula("E(n)", student, slide) if student or slide else None
 
 
-def diagnosis_items(report: dict[str, Any], lang: str, line_count: int) -> list[DiagnosisItem]:
+def diagnosis_items(report: GradeReport, lang: str, line_count: int) -> list[DiagnosisItem]:
     items = []
-    for d in report.get("diagnoses", []):
-        message = _message(d, lang)
+    for d in report.diagnoses:
+        message = d.text.in_language(lang)
         location = ""
         match = _LOCATION.match(message)
         if match:  # the location is shown once: as the link to the line
             location, message = match.group(0).rstrip(": "), message[match.end() :]
-        lines = sorted({n for n in [d.get("line"), *(d.get("lines") or [])] if isinstance(n, int)})
+        lines = sorted({n for n in [d.line, *d.lines] if isinstance(n, int)})
         lines = [n for n in lines if 1 <= n <= line_count]
-        detail = d.get("detail") if isinstance(d.get("detail"), dict) else {}
+        detail = d.detail
         excerpt = detail.get("excerpt")
-        severity = str(d.get("severity", "info"))
+        severity = d.severity
         items.append(
             DiagnosisItem(
-                code=str(d.get("code", "")),
+                code=d.code,
                 severity=severity,
                 severity_label=text(f"sev_{severity}", lang) if f"sev_{severity}" in UI else severity,
                 location=location,
@@ -217,121 +215,65 @@ def source_lines(source: str, items: list[DiagnosisItem]) -> list[SourceLine]:
     return out
 
 
-def frame_cards(report: dict[str, Any], lang: str) -> list[FrameCard]:
+def frame_cards(report: GradeReport, lang: str) -> list[FrameCard]:
     cards, hidden_count = [], 0
-    images = set(report.get("images") or [])
-    graded = report.get("status") == "graded"
-    for k, f in enumerate(report.get("frames", [])):
-        hidden = bool(f.get("hidden"))
-        if hidden:
+    images = set(report.images)
+    graded = report.status == "graded"
+    for k, f in enumerate(report.frames):
+        if f.hidden:  # pass or fail only
             hidden_count += 1
             label = text("hidden_set", lang).format(n=hidden_count)
         else:
-            label = str(f.get("set", ""))
-        degrees = round(math.degrees(float(f.get("angle", 0.0)))) % 360
-        has_images = not hidden and graded and (not images or f"student-{k}" in images)
-        cards.append(
-            FrameCard(
-                k,
-                label,
-                degrees,
-                float(f.get("max_abs_error", 0.0)),
-                bool(f.get("passed")),
-                hidden,
-                has_images,
-            )
-        )
+            label = f.set
+        degrees = round(math.degrees(f.angle)) % 360
+        has_images = not f.hidden and graded and (not images or picture_name("student", k) in images)
+        error = 0.0 if f.hidden else f.max_abs_error
+        cards.append(FrameCard(k, label, degrees, error, f.passed, f.hidden, has_images))
     return cards
 
 
-_PART_NAMES = {
-    "course_sets": ("Course coefficient sets", "授業の係数セット"),
-    "hidden_sets": ("Hidden coefficient sets", "非公開の係数セット"),
-    "positions": ("gl_Position = mc * pv", "gl_Position = mc * pv"),
-}
-
-
-def computed_score_parts(report: dict[str, Any]) -> list[dict[str, Any]]:
-    """The rubric's parts for a report stored without `score_parts`: each part's weight
-    times the fraction of its frames that pass, scaled so the parts add up to 100 (the
-    engine's rule); the positions part is left out where that is what the score says."""
-    config = report.get("engine", {}).get("config", {})
-    rubric = config.get("rubric") or {"course_sets": 60.0, "hidden_sets": 30.0, "positions": 10.0}
-    tolerance = float(config.get("position_tolerance", 1e-4))
-    frames = report.get("frames", [])
-    outcomes = {
-        "course_sets": [bool(f.get("passed")) for f in frames if not f.get("hidden")],
-        "hidden_sets": [bool(f.get("passed")) for f in frames if f.get("hidden")],
-        "positions": [all(float(f.get("position_error", 0.0)) <= tolerance for f in frames)]
-        if frames
-        else [],
-    }
-    for with_positions in (True, False):
-        keys = [k for k in outcomes if outcomes[k] and float(rubric.get(k, 0.0)) > 0]
-        if not with_positions:
-            keys = [k for k in keys if k != "positions"]
-        possible = sum(float(rubric[k]) for k in keys)
-        if not possible:
-            return []
-        parts: list[dict[str, Any]] = []
-        for key in keys:
-            share = 100.0 * float(rubric[key]) / possible
-            earned = share * sum(outcomes[key]) / len(outcomes[key])
-            en, ja = _PART_NAMES[key]
-            parts.append(
-                {
-                    "key": key,
-                    "name": en,
-                    "name_ja": ja,
-                    "points": round(earned, 2),
-                    "max_points": round(share, 2),
-                }
-            )
-        if abs(sum(float(p["points"]) for p in parts) - float(report.get("score", 0.0))) < 0.05:
-            return parts
-    return parts
-
-
-def score_parts(report: dict[str, Any], cards: list[FrameCard], lang: str) -> list[ScorePart]:
-    if report.get("status") != "graded":
+def score_parts(report: GradeReport, cards: list[FrameCard], lang: str) -> list[ScorePart]:
+    if report.status != "graded":
         return []
-    raw = report.get("score_parts") or computed_score_parts(report)
-    frames = report.get("frames", [])
     parts = []
-    for p in raw:
-        key = str(p.get("key", ""))
-        name = str((p.get("name_ja") if lang == "ja" else p.get("name")) or p.get("name") or key)
-        part = ScorePart(key, name, float(p.get("points", 0.0)), float(p.get("max_points", 0.0)))
-        if key == "course_sets":
+    for p in score_parts_of(report):
+        part = ScorePart(p.key, p.text.in_language(lang) or p.key, p.points, p.max_points)
+        if p.key == "course_sets":
             part.frames = [c for c in cards if not c.hidden]
-        elif key == "hidden_sets":
+        elif p.key == "hidden_sets":
             part.frames = [c for c in cards if c.hidden]
             part.note = text("hidden_note", lang)
-        elif key == "positions" and frames:
-            worst = max(float(f.get("position_error", 0.0)) for f in frames)
+        elif p.key == "positions" and report.frames:
+            # the course frames' worst (a hidden set's error is not shown)
+            worst = max((f.position_error for f in report.frames if not f.hidden), default=0.0)
             part.note = text("positions_note", lang).format(error=f"{worst:.2g}")
         parts.append(part)
     return parts
 
 
-def _limit(report: dict[str, Any]) -> float | None:
-    for d in report.get("diagnoses", []):
-        limit = (d.get("detail") or {}).get("limit_s")
+def _engine_config(report: GradeReport) -> dict[str, Any]:
+    config = report.engine.get("config")
+    return config if isinstance(config, dict) else {}
+
+
+def _limit(report: GradeReport) -> float | None:
+    for d in report.diagnoses:
+        limit = d.detail.get("limit_s")
         if isinstance(limit, int | float):
             return float(limit)
-    limit = report.get("engine", {}).get("config", {}).get("timeout_s")
+    limit = _engine_config(report).get("timeout_s")
     return float(limit) if isinstance(limit, int | float) else None
 
 
-def headline(report: dict[str, Any], lang: str) -> tuple[str, str]:
+def headline(report: GradeReport, lang: str) -> tuple[str, str]:
     """The verdict's words and one sentence on what that state means."""
-    status = str(report.get("status", ""))
+    status: str = report.status
     if status == "graded":
-        frames = report.get("frames", [])
-        matched = sum(1 for f in frames if f.get("passed"))
-        key = "passed" if report.get("passed") else "failed"
-        return text(key, lang), text(f"{key}_explained", lang).format(matched=matched, total=len(frames))
-    codes = {d.get("code") for d in report.get("diagnoses", [])}
+        matched = sum(1 for f in report.frames if f.passed)
+        key = "passed" if report.passed else "failed"
+        explained = text(f"{key}_explained", lang)
+        return text(key, lang), explained.format(matched=matched, total=len(report.frames))
+    codes = set(report.codes)
     for code in ("driver_crash", "loop_limit", "output_not_written"):
         if code in codes and f"state_{code}" in UI:
             status = code
@@ -343,13 +285,21 @@ def headline(report: dict[str, Any], lang: str) -> tuple[str, str]:
     return words[0].format(seconds=seconds), words[1].format(seconds=seconds)
 
 
-def build_view(report: dict[str, Any], source: str, lang: str) -> ResultView:
+def tolerance_of(report: GradeReport) -> float:
+    """The colour tolerance the frames were judged by, as the report states it (its
+    engine config's, or the default, for a report stored before it did)."""
+    if report.tolerance is not None:
+        return report.tolerance
+    stated = _engine_config(report).get("tolerance")
+    return float(stated) if isinstance(stated, int | float) else DEFAULT_TOLERANCE
+
+
+def build_view(report: GradeReport, source: str, lang: str) -> ResultView:
     line_count = len(source.split("\n"))
     items = diagnosis_items(report, lang, line_count)
     cards = frame_cards(report, lang)
-    status = str(report.get("status", ""))
+    status = report.status
     title, explanation = headline(report, lang)
-    config = report.get("engine", {}).get("config", {})
     missing = (
         ""
         if status == "graded"
@@ -360,12 +310,12 @@ def build_view(report: dict[str, Any], source: str, lang: str) -> ResultView:
         status=status,
         headline=title,
         explanation=explanation,
-        score=float(report.get("score", 0.0)),
-        max_score=float(report.get("max_score", 100.0)),
+        score=report.score,
+        max_score=report.max_score,
         parts=score_parts(report, cards, lang),
         diagnoses=items,
         source=source_lines(source, items),
         course_frames=[c for c in cards if c.has_images],
-        tolerance=float(config.get("tolerance", 1e-3)),
+        tolerance=tolerance_of(report),
         preview_missing=missing,
     )

@@ -6,11 +6,10 @@ the bearer token for scripts, the session cookie for the instructor's pages.
 
 from __future__ import annotations
 
-import json
 import threading
 from collections import Counter
 from datetime import UTC, datetime
-from typing import Annotated, Any
+from typing import Annotated
 
 import anyio.to_thread
 from fastapi import APIRouter, Query, Request
@@ -20,9 +19,10 @@ from pydantic import BaseModel, Field
 from app.api.deps import Instructor, LanguageDep, RepositoryDep, SettingsDep
 from app.core.errors import not_found
 from app.core.instructor_text import instructor_strings
-from app.storage.models import STATE_DONE, Batch, Submission
+from app.exports.public import graded_report
+from app.storage.models import Batch, Submission
 from app.storage.repository import BatchCounts, Repository
-from grader import template_source
+from grader import Diagnosis, GradeReport, template_source
 
 router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instructor])
 
@@ -169,15 +169,14 @@ SVG_HEADERS = {
 }
 
 
-def main_code(report: dict[str, Any]) -> str | None:
-    """The code of a report's first error, else of its first diagnosis."""
-    diagnoses = [d for d in report.get("diagnoses", []) if isinstance(d, dict)]
-    first = next((d for d in diagnoses if d.get("severity") == "error"), diagnoses[0] if diagnoses else None)
-    return str(first.get("code")) if first else None
+def main_diagnosis(report: GradeReport) -> Diagnosis | None:
+    """A report's first error, else its first diagnosis."""
+    diagnoses = report.diagnoses
+    return next((d for d in diagnoses if d.severity == "error"), diagnoses[0] if diagnoses else None)
 
 
-def _graded(items: list[Submission]) -> list[tuple[Submission, dict[str, Any]]]:
-    return [(i, json.loads(i.report)) for i in items if i.state == STATE_DONE and i.report]
+def _graded(items: list[Submission]) -> list[tuple[Submission, GradeReport]]:
+    return [(i, report) for i in items if (report := graded_report(i)) is not None]
 
 
 def _chart_labels(lang: str) -> dict[str, str]:
@@ -218,6 +217,6 @@ async def codes_chart(repository: RepositoryDep, batch_id: str, lang: LanguageDe
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
     codes: Counter[str] = Counter()
     for _item, report in _graded(items):
-        codes.update({str(d.get("code")) for d in report.get("diagnoses", []) if isinstance(d, dict)})
+        codes.update(set(report.codes))
     svg = await anyio.to_thread.run_sync(code_chart, codes, _chart_labels(lang))
     return Response(svg, media_type=SVG, headers=SVG_HEADERS)

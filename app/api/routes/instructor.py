@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import difflib
 import html
-import json
 from pathlib import Path
 from typing import Annotated, Any
 from urllib.parse import quote
@@ -21,13 +20,14 @@ from fastapi.responses import HTMLResponse, RedirectResponse, Response
 from fastapi.templating import Jinja2Templates
 
 from app.api.deps import LanguageDep, RepositoryDep, SettingsDep
-from app.api.routes.batch_insights import find_batch, main_code, similar_in, summary
+from app.api.routes.batch_insights import find_batch, main_diagnosis, similar_in, summary
 from app.core.errors import APIError, not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
 from app.core.security import token_matches
 from app.core.session import clear_cookie, from_other_site, has_session, set_cookie
-from app.storage.models import STATE_DONE, Submission
+from app.exports.public import graded_report
+from app.storage.models import Submission
 
 router = APIRouter(prefix="/instructor", include_in_schema=False)
 templates = Jinja2Templates(directory=str(Path(__file__).resolve().parent.parent.parent / "templates"))
@@ -128,15 +128,12 @@ def table_rows(items: list[Submission], lang: str) -> list[dict[str, Any]]:
     """What the batch table shows of each item."""
     out = []
     for item in items:
-        report = json.loads(item.report) if item.state == STATE_DONE and item.report else None
+        report = graded_report(item)
         diagnosis = None
-        if report is not None:
-            code = main_code(report)
-            first = next((d for d in report.get("diagnoses", []) if d.get("code") == code), None)
-            if first is not None:
-                message = first.get("message_ja" if lang == "ja" else "message") or ""
-                line = f" (L{first['line']})" if first.get("line") else ""
-                diagnosis = {"code": code, "text": f"{message}{line}"}
+        first = main_diagnosis(report) if report is not None else None
+        if first is not None:
+            line = f" (L{first.line})" if first.line else ""
+            diagnosis = {"code": first.code, "text": f"{first.text.in_language(lang)}{line}"}
         out.append(
             {
                 "id": item.id,
@@ -144,7 +141,7 @@ def table_rows(items: list[Submission], lang: str) -> list[dict[str, Any]]:
                 "participant_id": item.participant_id or "",
                 "file": item.filename,
                 "state": item.state,
-                "status": (report or {}).get("status") or item.state,
+                "status": report.status if report is not None else item.state,
                 "passed": None if report is None else bool(item.passed),
                 "score": None if report is None else float(item.score or 0.0),
                 "diagnosis": diagnosis,

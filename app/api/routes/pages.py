@@ -26,7 +26,7 @@ from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
-from app.exports.public import graded_report, public_dict
+from app.exports.public import graded_report, public_report
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
@@ -66,8 +66,8 @@ def body_context(row: Submission, lang: str) -> dict[str, Any]:
     graded = graded_report(row)
     if graded is None:
         return {"view": None, "images_ready": False}
-    report = public_dict(graded)  # hidden frames: pass or fail only
-    source = "" if report.get("status") == "rejected" and not row.source.strip() else student_source(row)
+    report = public_report(graded)  # the view shows hidden frames as pass or fail only
+    source = "" if report.status == "rejected" and not row.source.strip() else student_source(row)
     view = build_view(report, source, lang)
     t = strings(lang)
     return {

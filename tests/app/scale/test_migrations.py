@@ -19,6 +19,7 @@ from sqlalchemy.orm import sessionmaker
 from app.storage.database import current_revision, init_database, make_engine, migrate, upgrade
 from app.storage.models import Base
 from app.storage.repository import Repository
+from grader import GradeReport
 from tests.utils.scaled import need_postgres, postgres_database
 
 BACKENDS = ["sqlite", pytest.param("postgresql", marks=pytest.mark.services)]
@@ -91,7 +92,7 @@ def check_kept(engine: Engine) -> None:
     # and the new code works on the old rows: the queued job can be claimed and stored
     row, wait = repository.claim_leased("s2", "worker@test", 30.0)
     assert row is not None and wait == 0.0 and row.attempts == 1
-    repository.store_result("s2", REPORT, "k" * 32, False)
+    repository.store_result("s2", GradeReport.from_dict({**REPORT, "file": "other.vert"}), "k" * 32, False)
     assert repository.batch_counts("b1").done == 2
 
 
