@@ -18,8 +18,6 @@ import io
 import json
 import os
 import statistics
-import subprocess
-import sys
 import tempfile
 import threading
 import time
@@ -28,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-from benchlib import free_port, percentile
+from benchlib import Service, percentile
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
@@ -50,41 +48,6 @@ void main(void)
   gl_Position = mc * pv;
 }
 """
-
-
-class Server:
-    def __init__(self, data_dir: Path, timeout_s: float) -> None:
-        self.port = free_port()
-        self.url = f"http://127.0.0.1:{self.port}"
-        env = {
-            **os.environ,
-            "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
-            "GRADER_DATA_DIR": str(data_dir),
-            "GRADER_INSTRUCTOR_TOKEN": TOKEN,
-            "GRADER_RATE_LIMIT_PER_MINUTE": "1000000",
-            "GRADER_RATE_LIMIT_BURST": "1000000",
-            "GRADER_TIMEOUT_S": str(timeout_s),
-        }
-        env.pop("DATABASE_URL", None)
-        self.process = subprocess.Popen(
-            [sys.executable, "-m", "app", "--port", str(self.port), "--log-level", "warning"],
-            cwd=ROOT,
-            env=env,
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-        )
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:
-            try:
-                if httpx.get(f"{self.url}/healthz", timeout=1).status_code == 200:
-                    return
-            except httpx.HTTPError:
-                time.sleep(0.1)
-        raise SystemExit("the server did not start")
-
-    def stop(self) -> None:
-        self.process.terminate()
-        self.process.wait(timeout=20)
 
 
 class HealthProbe(threading.Thread):
@@ -144,7 +107,9 @@ def main() -> int:
 
     figures["engine_in_process_p50_ms"] = round(engine_time(correct, args.runs), 2)
     with tempfile.TemporaryDirectory() as data_dir:
-        server = Server(Path(data_dir), args.timeout)
+        server = Service(
+            ROOT, Path(data_dir), GRADER_INSTRUCTOR_TOKEN=TOKEN, GRADER_TIMEOUT_S=str(args.timeout)
+        )
         try:
             figures["machine"].update(httpx.get(f"{server.url}/healthz").json())
             with httpx.Client(base_url=server.url, timeout=60) as http:

@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import os
 import signal
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import httpx
@@ -41,114 +42,102 @@ def database() -> Iterator[str]:
         yield url
 
 
+@dataclass(frozen=True)
+class QueueService:
+    """A queue worker and a web server on one database and one queue."""
+
+    worker: QueueWorker
+    server: LiveServer
+
+
+StartService = Callable[..., QueueService]
+
+
+@pytest.fixture()
+def queue_service(database: str, tmp_path: Path) -> Iterator[StartService]:
+    """Starts the queue backend (`start(name, concurrency, **settings)`): a worker, ready,
+    then the web server; both stopped and the queue forgotten after the test."""
+    started: list[tuple[str, str, QueueWorker, list[LiveServer]]] = []
+
+    def start(name: str, concurrency: int, **settings: str) -> QueueService:
+        broker = need_broker(REDIS)
+        queue = queue_name(name)
+        env = service_env(database, broker, queue, tmp_path, **settings)
+        worker = QueueWorker(env, tmp_path / "worker.log", concurrency=concurrency).start()
+        servers: list[LiveServer] = []
+        started.append((broker, queue, worker, servers))
+        worker.wait_ready()
+        web_env = {**{k: v for k, v in env.items() if k != "DATABASE_URL"}, "GRADER_DATABASE_URL": database}
+        servers.append(LiveServer(tmp_path / "web", **web_env).start())
+        return QueueService(worker, servers[0])
+
+    yield start
+    for broker, queue, worker, servers in started:
+        for server in servers:
+            server.stop()
+        worker.stop()
+        forget_queue(broker, queue)
+        forget_queue(broker, f"{queue}-ratelimit")
+
+
 def states(http: httpx.Client, ids: list[str]) -> list[str]:
     return [http.get(f"/api/submissions/{i}").json()["state"] for i in ids]
 
 
 def test_a_newcomer_is_served_while_another_clients_runaways_grade(
-    database: str, tmp_path: Path, cpu_hogs: int
+    queue_service: StartService, cpu_hogs: int
 ) -> None:
-    broker = need_broker(REDIS)
-    queue = queue_name("fair")
-    env = service_env(
-        database, broker, queue, tmp_path, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25"
-    )
-    worker = QueueWorker(env, tmp_path / "worker.log", concurrency=2).start()
-    web_env = {k: v for k, v in env.items() if k != "DATABASE_URL"}
-    web_env["GRADER_DATABASE_URL"] = database
-    server: LiveServer | None = None
-    try:
-        worker.wait_ready()
-        server = LiveServer(tmp_path / "web", **web_env).start()
-        hog = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.2"))
-        newcomer = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.3"))
-        with hog, newcomer:
-            runaways = []
-            for k in range(8):
-                response = hog.post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)}, timeout=30)
-                assert response.status_code == 201
-                runaways.append(response.json()["id"])
-            wait_until(lambda: "running" in states(hog, runaways), what="the first runaway to grade")
-            assert states(hog, runaways).count("running") == 1  # one of that client's at a time
-            answer = newcomer.post(
-                "/api/submissions?wait=true", files={"file": ("mine.vert", CORRECT)}, timeout=120
-            )
-            seen_then = states(hog, runaways)
-            assert answer.status_code == 201 and answer.json()["passed"] is True
-            assert seen_then.count("done") <= 2 and seen_then.count("queued") >= 5, seen_then
-    finally:
-        if server is not None:
-            server.stop()
-        worker.stop()
-        forget_queue(broker, queue)
-        forget_queue(broker, f"{queue}-ratelimit")
+    server = queue_service("fair", 2, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25").server
+    hog = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.2"))
+    newcomer = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.3"))
+    with hog, newcomer:
+        runaways = []
+        for k in range(8):
+            response = hog.post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)}, timeout=30)
+            assert response.status_code == 201
+            runaways.append(response.json()["id"])
+        wait_until(lambda: "running" in states(hog, runaways), what="the first runaway to grade")
+        assert states(hog, runaways).count("running") == 1  # one of that client's at a time
+        answer = newcomer.post(
+            "/api/submissions?wait=true", files={"file": ("mine.vert", CORRECT)}, timeout=120
+        )
+        seen_then = states(hog, runaways)
+        assert answer.status_code == 201 and answer.json()["passed"] is True
+        assert seen_then.count("done") <= 2 and seen_then.count("queued") >= 5, seen_then
 
 
 @pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
 def test_stopping_a_queue_worker_mid_grade_ends_every_child(
-    database: str, tmp_path: Path, stop: signal.Signals
+    queue_service: StartService, stop: signal.Signals
 ) -> None:
-    broker = need_broker(REDIS)
-    queue = queue_name("stop")
-    env = service_env(
-        database, broker, queue, tmp_path, GRADER_TIMEOUT_S="600", GRADER_VISIBILITY_TIMEOUT_S="1300"
-    )
-    worker = QueueWorker(env, tmp_path / "worker.log", concurrency=2).start()
-    web_env = {k: v for k, v in env.items() if k != "DATABASE_URL"}
-    web_env["GRADER_DATABASE_URL"] = database
-    server: LiveServer | None = None
-    try:
-        worker.wait_ready()
-        assert worker.process is not None
-        server = LiveServer(tmp_path / "web", **web_env).start()
-        made = httpx.post(
-            f"{server.url}/api/submissions", files={"file": ("spin.vert", runaway())}, timeout=30
-        )
-        state = f"{server.url}/api/submissions/{made.json()['id']}"
-        wait_until(lambda: httpx.get(state, timeout=10).json()["state"] == "running", what="grading to start")
-        children = descendants(worker.process.pid)
-        groups = [pid for pid in children if os.getpgid(pid) == pid]  # each grading process leads one
-        assert len(groups) >= 2, children
-        worker.process.send_signal(stop)
-        # Celery's warm shutdown waits for the running task; the pool ends it and its group.
-        worker.process.wait(timeout=120)
-        wait_until(
-            lambda: not any(running(pid) for pid in children), 30, what="every child of the worker to end"
-        )
-        assert [group for group in groups if group_members(group)] == []
-    finally:
-        if server is not None:
-            server.stop()
-        worker.kill()
-        forget_queue(broker, queue)
-        forget_queue(broker, f"{queue}-ratelimit")
+    service = queue_service("stop", 2, GRADER_TIMEOUT_S="600", GRADER_VISIBILITY_TIMEOUT_S="1300")
+    worker, server = service.worker.process, service.server
+    assert worker is not None
+    made = httpx.post(f"{server.url}/api/submissions", files={"file": ("spin.vert", runaway())}, timeout=30)
+    state = f"{server.url}/api/submissions/{made.json()['id']}"
+    wait_until(lambda: httpx.get(state, timeout=10).json()["state"] == "running", what="grading to start")
+    children = descendants(worker.pid)
+    groups = [pid for pid in children if os.getpgid(pid) == pid]  # each grading process leads one
+    assert len(groups) >= 2, children
+    worker.send_signal(stop)
+    # Celery's warm shutdown waits for the running task; the pool ends it and its group.
+    worker.wait(timeout=120)
+    wait_until(lambda: not any(running(pid) for pid in children), 30, what="every child of the worker to end")
+    assert [group for group in groups if group_members(group)] == []
 
 
-def test_an_internal_error_on_the_queue_backend_is_retried_then_graded(database: str, tmp_path: Path) -> None:
+def test_an_internal_error_on_the_queue_backend_is_retried_then_graded(
+    queue_service: StartService, tmp_path: Path
+) -> None:
     """A real transient fault of ours: the mesh to grade on is missing, then appears."""
-    broker = need_broker(REDIS)
-    queue = queue_name("retry")
     mesh = tmp_path / "late.obj"
-    env = service_env(database, broker, queue, tmp_path, GRADER_MESH=str(mesh), GRADER_TIMEOUT_S="8")
-    worker = QueueWorker(env, tmp_path / "worker.log", concurrency=1).start()
-    web_env = {k: v for k, v in env.items() if k != "DATABASE_URL"}
-    web_env["GRADER_DATABASE_URL"] = database
-    server: LiveServer | None = None
-    try:
-        worker.wait_ready()
-        server = LiveServer(tmp_path / "web", **web_env).start()
-        with httpx.Client(base_url=server.url, timeout=30) as http:
-            made = http.post("/api/submissions", files={"file": ("ok.vert", CORRECT)})
-            url = f"/api/submissions/{made.json()['id']}"
-            note = wait_until(lambda: http.get(url).json().get("note"), what="the retry note")
-            assert "retry" in note["en"] and http.get(url).json()["state"] != "done"
-            write_sphere_obj(mesh)
-            wait_until(lambda: http.get(url).json()["state"] == "done", 180, what="the retry to grade")
-            graded = http.get(url).json()
-        assert graded["status"] == "graded" and graded["passed"] is True
-    finally:
-        if server is not None:
-            server.stop()
-        worker.stop()
-        forget_queue(broker, queue)
-        forget_queue(broker, f"{queue}-ratelimit")
+    server = queue_service("retry", 1, GRADER_MESH=str(mesh), GRADER_TIMEOUT_S="8").server
+    with httpx.Client(base_url=server.url, timeout=30) as http:
+        made = http.post("/api/submissions", files={"file": ("ok.vert", CORRECT)})
+        url = f"/api/submissions/{made.json()['id']}"
+        note = wait_until(lambda: http.get(url).json().get("note"), what="the retry note")
+        assert "retry" in note["en"] and http.get(url).json()["state"] != "done"
+        write_sphere_obj(mesh)
+        wait_until(lambda: http.get(url).json()["state"] == "done", 180, what="the retry to grade")
+        graded = http.get(url).json()
+    assert graded["status"] == "graded" and graded["passed"] is True
