@@ -19,7 +19,7 @@ from app.core.setrules import set_problem
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
-from grader import Diagnosis, GradeConfig, GradeOutcome, GradeReport, WorkerPool, failure_report
+from grader import Diagnosis, GradeConfig, GradeOutcome, GradeReport, Text, WorkerPool, failure_report
 
 log = logging.getLogger("app.grading")
 PREVIEW_LIMITS = 3.0
@@ -150,11 +150,15 @@ class StoredGrading:
         if row is None or row.state == STATE_DONE:
             return False
         config = self.config(images=False)
-        diagnosis = Diagnosis(
+        diagnosis = Diagnosis.of(
             "internal_error",
             "error",
-            "The service could not grade this submission. This is not your mistake: tell your instructor.",
-            "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
+            Text(
+                "The service could not grade this submission. This is not your mistake: "
+                "tell your instructor.",
+                "サービスがこの提出を採点できませんでした。あなたの誤りではありません。"
+                "教員に知らせてください。",
+            ),
         )
         report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
         if retry and row.attempts < SERVICE_ATTEMPTS:

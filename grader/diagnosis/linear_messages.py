@@ -7,6 +7,7 @@ reconstructed formula (the student's and the slide's, term by term) in
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -29,6 +30,7 @@ from grader.diagnosis.transfer import (
 )
 from grader.report import Diagnosis
 from grader.scenes.coefficients import COEFFICIENT_NAMES
+from grader.text import Text
 
 Array = NDArray[np.float64]
 CHANNEL_NAMES_JA = ("赤", "緑", "青")
@@ -97,14 +99,13 @@ def formula(analysis: LinearAnalysis, transfer: Array) -> dict[str, Any]:
     return {"slide": SLIDE_FORMULA, "student": student.replace("  ", " "), "terms": terms}
 
 
-def located(code: str, en: str, ja: str, lines: list[int], detail: dict[str, Any]) -> Diagnosis:
+def located(code: str, text: Text, lines: list[int], detail: dict[str, Any]) -> Diagnosis:
     """An error diagnosis on the student's lines (`line` the first of them)."""
-    return Diagnosis(
-        code, "error", en, ja, line=lines[0] if lines else None, detail=detail, lines=tuple(lines)
-    )
+    on_line = Text(text.en, text.ja, lines[0] if lines else None)
+    return replace(Diagnosis.of(code, "error", on_line, detail=detail), lines=tuple(lines))
 
 
-def _channel_text(finding: ChannelFinding) -> tuple[str, str]:
+def _channel_text(finding: ChannelFinding) -> Text:
     c = np.round(finding.matrix, 3)
     if np.allclose(c, c.round()) and set(np.unique(c.round())) <= {0.0, 1.0}:
         picks = [int(np.argmax(row)) if row.max() > 0 else None for row in c.round()]
@@ -112,11 +113,11 @@ def _channel_text(finding: ChannelFinding) -> tuple[str, str]:
         if zero:
             names = " and ".join(CHANNEL_NAMES[o] for o in zero)
             names_ja = "と".join(CHANNEL_NAMES_JA[o] for o in zero)
-            return f"the {names} channel is always 0", f"{names_ja}のチャンネルが常に 0 です"
+            return Text(f"the {names} channel is always 0", f"{names_ja}のチャンネルが常に 0 です")
         if len(set(picks)) == 1:
             p = picks[0]
             assert p is not None
-            return (
+            return Text(
                 f"every channel is computed from the {CHANNEL_NAMES[p]} components of the coefficients",
                 f"すべてのチャンネルが係数の{CHANNEL_NAMES_JA[p]}の成分から計算されています",
             )
@@ -124,14 +125,14 @@ def _channel_text(finding: ChannelFinding) -> tuple[str, str]:
         if len(moved) == 1:
             o, p = moved[0], picks[moved[0]]
             assert p is not None
-            return (
+            return Text(
                 f"the {CHANNEL_NAMES[o]} channel is computed from the {CHANNEL_NAMES[p]} components of "
                 "the coefficients",
                 f"{CHANNEL_NAMES_JA[o]}のチャンネルが係数の{CHANNEL_NAMES_JA[p]}の成分から計算されています",
             )
         if len(moved) == 2 and sorted(p for p in picks if p is not None) == [0, 1, 2]:
             a, b = moved
-            return (
+            return Text(
                 f"the {CHANNEL_NAMES[a]} and {CHANNEL_NAMES[b]} channels are swapped",
                 f"{CHANNEL_NAMES_JA[a]}と{CHANNEL_NAMES_JA[b]}のチャンネルが入れ替わっています",
             )
@@ -141,10 +142,10 @@ def _channel_text(finding: ChannelFinding) -> tuple[str, str]:
         pairs_ja = "、".join(
             f"{CHANNEL_NAMES_JA[o]}に{CHANNEL_NAMES_JA[p]}" for o, p in enumerate(picks) if p is not None
         )
-        return f"the channels are moved: {pairs}", f"チャンネルがずれています（{pairs_ja}）"
+        return Text(f"the channels are moved: {pairs}", f"チャンネルがずれています（{pairs_ja}）")
     if np.allclose(c, c[0:1]):
         grey = " + ".join(f"{c[0, i]:.3g}·{CHANNEL_NAMES[i]}" for i in range(3) if c[0, i])
-        return (
+        return Text(
             f"every channel is the same grey value {grey} of the coefficients' channels",
             f"すべてのチャンネルが係数のチャンネルの同じ灰色の値 {grey} になっています",
         )
@@ -153,44 +154,57 @@ def _channel_text(finding: ChannelFinding) -> tuple[str, str]:
         + " + ".join(f"{c[o, i]:.3g}·{CHANNEL_NAMES[i]}" for i in range(3) if c[o, i])
         for o in range(3)
     )
-    return f"the channels are mixed ({rows})", f"チャンネルが混ざっています（{rows}）"
+    return Text(f"the channels are mixed ({rows})", f"チャンネルが混ざっています（{rows}）")
 
 
 def channel_diagnosis(analysis: LinearAnalysis, transfer: Array, pointers: Pointers) -> Diagnosis:
     finding = analysis.channels
     assert finding is not None
-    what, what_ja = _channel_text(finding)
+    what = _channel_text(finding)
     every = finding.coefficients == tuple(range(9))
     whose = "" if every else " for " + ", ".join(_name(k) for k in finding.coefficients)
     whose_ja = "" if every else "（" + "、".join(_name(k) for k in finding.coefficients) + "）"
-    return located(
-        "channel_mismatch",
-        f"The colour channels are mixed up{whose}: {what}. Each channel of E(n) must use the same "
+    said = Text(
+        f"The colour channels are mixed up{whose}: {what.en}. Each channel of E(n) must use the same "
         "channel of every coefficient: compute with the vec3 values (sh[k] * x), with no swizzle "
         "such as .bgr or .r.",
-        f"色のチャンネルが正しくありません{whose_ja}: {what_ja}。E(n) の各チャンネルには各係数の同じ"
+        f"色のチャンネルが正しくありません{whose_ja}: {what.ja}。E(n) の各チャンネルには各係数の同じ"
         "チャンネルを使います。vec3 のまま (sh[k] * x) 計算し、.bgr や .r のような成分の指定をしないで"
         "ください。",
+    )
+    return located(
+        "channel_mismatch",
+        said,
         pointers.channels(finding.coefficients),
-        {"kind": "channels", "matrix": finding.matrix.round(4).tolist(),
-         "coefficients": list(finding.coefficients), "formula": formula(analysis, transfer)},
-    )  # fmt: skip
+        {
+            "kind": "channels",
+            "matrix": finding.matrix.round(4).tolist(),
+            "coefficients": list(finding.coefficients),
+            "formula": formula(analysis, transfer),
+        },
+    )
 
 
 def scale_diagnosis(analysis: LinearAnalysis, transfer: Array, pointers: Pointers, kdiff: Array) -> Diagnosis:
     assert analysis.scale is not None
     factor = float(np.mean(analysis.scale))
-    hint_en = hint_ja = ""
+    hint = Text("", "")
     if abs(factor - 1.0 / float(np.mean(kdiff))) < 1e-3:
-        hint_en = " That is 1/kdiff: multiply the irradiance by kdiff."
-        hint_ja = "これは 1/kdiff です。放射照度に kdiff を掛けてください。"
+        hint = Text(
+            " That is 1/kdiff: multiply the irradiance by kdiff.",
+            "これは 1/kdiff です。放射照度に kdiff を掛けてください。",
+        )
     elif abs(factor - float(np.mean(kdiff))) < 1e-3:
-        hint_en = " That is kdiff: kdiff is multiplied twice."
-        hint_ja = "これは kdiff です。kdiff を 2 回掛けています。"
+        hint = Text(
+            " That is kdiff: kdiff is multiplied twice.", "これは kdiff です。kdiff を 2 回掛けています。"
+        )
+    times = Text(
+        f"The output is {factor:.4g} times the expected value.",
+        f"出力が期待値の {factor:.4g} 倍になっています。",
+    )
     return located(
         "scale",
-        f"The output is {factor:.4g} times the expected value.{hint_en}",
-        f"出力が期待値の {factor:.4g} 倍になっています。{hint_ja}",
+        times + hint,
         pointers.output_lines(),
         {
             "factor": factor,
@@ -205,17 +219,16 @@ def term_diagnoses(analysis: LinearAnalysis, transfer: Array, pointers: Pointers
     return [_term(f, analysis.weights, shown, pointers) for f in analysis.terms]
 
 
-def _in_channels(finding: TermFinding) -> tuple[str, str]:
+def _in_channels(finding: TermFinding) -> Text:
     if finding.channels == (0, 1, 2):
-        return "", ""
+        return Text("", "")
     names = " and ".join(CHANNEL_NAMES[c] for c in finding.channels)
     names_ja = "と".join(CHANNEL_NAMES_JA[c] for c in finding.channels)
-    return f"In the {names} channel: ", f"{names_ja}のチャンネルで: "
+    return Text(f"In the {names} channel: ", f"{names_ja}のチャンネルで: ")
 
 
 def _term(finding: TermFinding, weights: Array, shown: dict[str, Any], pointers: Pointers) -> Diagnosis:
-    en, ja, lines = _term_words(finding, weights[finding.channels[0]], pointers)
-    where, where_ja = _in_channels(finding)
+    said, lines = _term_words(finding, weights[finding.channels[0]], pointers)
     detail: dict[str, Any] = {
         "kind": finding.kind, "coefficients": list(finding.coefficients), "formula": shown,
         "coefficient": finding.coefficients[0],
@@ -227,10 +240,10 @@ def _term(finding: TermFinding, weights: Array, shown: dict[str, Any], pointers:
         detail["constant"] = finding.constant
     if finding.factor is not None:
         detail["factor"] = finding.factor
-    return located("term_mismatch", where + en, where_ja + ja, lines, detail)
+    return located("term_mismatch", _in_channels(finding) + said, lines, detail)
 
 
-def _term_words(finding: TermFinding, measured: Array, pointers: Pointers) -> tuple[str, str, list[int]]:
+def _term_words(finding: TermFinding, measured: Array, pointers: Pointers) -> tuple[Text, list[int]]:
     k = finding.coefficients[0]
     lines = pointers.coefficient(*finding.coefficients)
     term = SLIDE_TERMS[k]
@@ -239,37 +252,45 @@ def _term_words(finding: TermFinding, measured: Array, pointers: Pointers) -> tu
     if finding.kind == "shifted":
         off = "sh[k+1]" if (finding.factor or 1) > 0 else "sh[k-1]"
         return (
-            f"The coefficients are read one index off: {off} is used where the slide has L_k (the "
-            "coefficients are sh[0] = L00 to sh[8] = L22, indices from 0).",
-            f"係数の添字が 1 つずれています。L_k に {off} を使っています（係数は sh[0] = L00 から "
-            "sh[8] = L22 で、添字は 0 から始まります）。",
+            Text(
+                f"The coefficients are read one index off: {off} is used where the slide has L_k (the "
+                "coefficients are sh[0] = L00 to sh[8] = L22, indices from 0).",
+                f"係数の添字が 1 つずれています。L_k に {off} を使っています（係数は sh[0] = L00 から "
+                "sh[8] = L22 で、添字は 0 から始まります）。",
+            ),
             pointers.coefficient(*range(10)),
         )
     if finding.kind == "missing":
         group = [j for j in range(9) if CONSTANT_OF.get((_main(j), j), ("", 0))[0] == _constant(k)]
         return (
-            f"The term {term} is missing: {_name(k)} is not used (it has no effect).",
-            f"項 {term} がありません。{_name(k)} が使われていません（効果がありません）。",
+            Text(
+                f"The term {term} is missing: {_name(k)} is not used (it has no effect).",
+                f"項 {term} がありません。{_name(k)} が使われていません（効果がありません）。",
+            ),
             lines or pointers.coefficient(*group) or pointers.any_coefficient(),
         )
     if finding.kind == "swapped":
         a, b = finding.coefficients
         return (
-            f"{COEFFICIENT_NAMES[a]} and {COEFFICIENT_NAMES[b]} are swapped: sh[{a}] drives "
-            f"{_poly(_main(b))} and sh[{b}] drives {_poly(_main(a))}. On the slide, {SLIDE_TERMS[a]} and "
-            f"{SLIDE_TERMS[b]}.",
-            f"{COEFFICIENT_NAMES[a]} と {COEFFICIENT_NAMES[b]} が入れ替わっています。sh[{a}] が "
-            f"{_poly(_main(b))} に、sh[{b}] が {_poly(_main(a))} に掛かっています。スライドでは "
-            f"{SLIDE_TERMS[a]} と {SLIDE_TERMS[b]} です。",
+            Text(
+                f"{COEFFICIENT_NAMES[a]} and {COEFFICIENT_NAMES[b]} are swapped: sh[{a}] drives "
+                f"{_poly(_main(b))} and sh[{b}] drives {_poly(_main(a))}. On the slide, {SLIDE_TERMS[a]} and "
+                f"{SLIDE_TERMS[b]}.",
+                f"{COEFFICIENT_NAMES[a]} と {COEFFICIENT_NAMES[b]} が入れ替わっています。sh[{a}] が "
+                f"{_poly(_main(b))} に、sh[{b}] が {_poly(_main(a))} に掛かっています。スライドでは "
+                f"{SLIDE_TERMS[a]} と {SLIDE_TERMS[b]} です。",
+            ),
             lines,
         )
     if finding.kind == "wrong_term":
         other = _poly(finding.drives[0])
         return (
-            f"{_name(k)} drives the {other} term instead of the {_poly(_main(k))} term: "
-            f"the slide has {term}.",
-            f"{_name(k)} が {_poly(_main(k))} の項ではなく {other} の項に掛かっています。"
-            f"スライドでは {term} です。",
+            Text(
+                f"{_name(k)} drives the {other} term instead of the {_poly(_main(k))} term: "
+                f"the slide has {term}.",
+                f"{_name(k)} が {_poly(_main(k))} の項ではなく {other} の項に掛かっています。"
+                f"スライドでは {term} です。",
+            ),
             lines,
         )
     if finding.kind in ("k5_missing", "k5_sign", "k3_missing"):
@@ -277,12 +298,14 @@ def _term_words(finding: TermFinding, measured: Array, pointers: Pointers) -> tu
         divided = [n for n in pointers.constant(constant, ()) if n not in lines]
         return _l20_words(finding.kind, divided[:1] + lines if finding.kind == "k3_missing" else lines)
     if finding.kind == "factor" and finding.factor is not None:
-        return (*_factor_words(k, finding.factor, term), lines)
+        return _factor_words(k, finding.factor, term), lines
     shown = _written(_column(measured, k))
     return (
-        f"{_name(k)}: in your shader it adds {shown} to E(n) (before kdiff); the slide adds {term}.",
-        f"{_name(k)}: あなたのシェーダでは E(n) に {shown} を加えています（kdiff の前）。"
-        f"スライドでは {term} です。",
+        Text(
+            f"{_name(k)}: in your shader it adds {shown} to E(n) (before kdiff); the slide adds {term}.",
+            f"{_name(k)}: あなたのシェーダでは E(n) に {shown} を加えています（kdiff の前）。"
+            f"スライドでは {term} です。",
+        ),
         lines,
     )
 
@@ -304,25 +327,25 @@ def _constant(k: int) -> str:
     return CONSTANT_OF[(_main(k), k)][0]
 
 
-def _factor_words(k: int, factor: float, term: str) -> tuple[str, str]:
+def _factor_words(k: int, factor: float, term: str) -> Text:
     doubled = CONSTANT_OF.get((_main(k), k), ("", 1.0))[1] == 2.0
     if abs(factor - 0.5) <= 0.02 and doubled:
-        return (
+        return Text(
             f"The factor 2 of the term {term} is missing ({_name(k)}).",
             f"項 {term} の係数 2 が抜けています（{_name(k)}）。",
         )
     if abs(factor + 1) <= 0.02:
-        return (
+        return Text(
             f"The sign of the term {term} is wrong ({_name(k)}).",
             f"項 {term} の符号が逆です（{_name(k)}）。",
         )
-    return (
+    return Text(
         f"The term {term} has {factor:.4g} times the slide's weight ({_name(k)}): check its constant.",
         f"項 {term} の重みがスライドの {factor:.4g} 倍です（{_name(k)}）。定数を確認してください。",
     )
 
 
-def _constant_words(finding: TermFinding, pointers: Pointers) -> tuple[str, str, list[int]]:
+def _constant_words(finding: TermFinding, pointers: Pointers) -> tuple[Text, list[int]]:
     name, factor = finding.constant or "k?", finding.factor or 0.0
     value = CONSTANT_VALUES.get(name, 0.0)
     which = ", ".join(COEFFICIENT_NAMES[k] for k in finding.coefficients)
@@ -331,38 +354,44 @@ def _constant_words(finding: TermFinding, pointers: Pointers) -> tuple[str, str,
     if abs(factor - 0.5) <= 0.02 and doubled:
         terms = ", ".join(SLIDE_TERMS[k] for k in finding.coefficients)
         return (
-            f"The factor 2 of the terms {terms} is missing (or {name} is half its value, {0.5 * value:.6g}).",
-            f"項 {terms} の係数 2 が抜けています（または {name} が半分の {0.5 * value:.6g} です）。",
+            Text(
+                f"The factor 2 of the terms {terms} is missing (or {name} is half its value, "
+                f"{0.5 * value:.6g}).",
+                f"項 {terms} の係数 2 が抜けています（または {name} が半分の {0.5 * value:.6g} です）。",
+            ),
             lines,
         )
     if abs(factor) <= 0.02:
         return (
-            f"{name} is 0: every term with {name} ({which}) is missing. Check for an integer division: "
-            f"in GLSL 1/4 is 0 and 2/3 is 0; write 1.0/4.0.",
-            f"{name} が 0 です。{name} を含む項 ({which}) がすべてありません。"
-            "整数の割り算を確認してください。"
-            "GLSL では 1/4 も 2/3 も 0 です。1.0/4.0 と書いてください。",
+            Text(
+                f"{name} is 0: every term with {name} ({which}) is missing. Check for an integer division: "
+                f"in GLSL 1/4 is 0 and 2/3 is 0; write 1.0/4.0.",
+                f"{name} が 0 です。{name} を含む項 ({which}) がすべてありません。"
+                "整数の割り算を確認してください。"
+                "GLSL では 1/4 も 2/3 も 0 です。1.0/4.0 と書いてください。",
+            ),
             lines,
         )
     return (
-        f"{name} is {factor * value:.6g} instead of {value} ({factor:.4g} times) in every term with it "
-        f"({which}).",
-        f"{name} が {value} ではなく {factor * value:.6g}（{factor:.4g} 倍）です（{which} の項）。",
+        Text(
+            f"{name} is {factor * value:.6g} instead of {value} ({factor:.4g} times) in every term with it "
+            f"({which}).",
+            f"{name} が {value} ではなく {factor * value:.6g}（{factor:.4g} 倍）です（{which} の項）。",
+        ),
         lines,
     )
 
 
-def _l20_words(kind: str, lines: list[int]) -> tuple[str, str, list[int]]:
+def _l20_words(kind: str, lines: list[int]) -> tuple[Text, list[int]]:
     words = {
-        "k5_missing": ("The term −k5·L20 is missing (sh[6]).", "項 −k5·L20 がありません (sh[6])。"),
-        "k5_sign": (
+        "k5_missing": Text("The term −k5·L20 is missing (sh[6]).", "項 −k5·L20 がありません (sh[6])。"),
+        "k5_sign": Text(
             "The term −k5·L20 has the wrong sign: it must be − k5·L20, not + k5·L20 (sh[6]).",
             "項 −k5·L20 の符号が逆です。+ k5·L20 ではなく − k5·L20 です (sh[6])。",
         ),
-        "k3_missing": (
+        "k3_missing": Text(
             "The term k3·L20·z² is missing (sh[6]); if k3 is computed, check for an integer division.",
             "項 k3·L20·z² がありません (sh[6])。k3 を計算しているなら整数の割り算を確認してください。",
         ),
     }
-    en, ja = words[kind]
-    return en, ja, lines
+    return words[kind], lines

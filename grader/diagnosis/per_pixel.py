@@ -14,6 +14,7 @@ from numpy.typing import NDArray
 
 from grader.diagnosis.per_vertex import wrong_output
 from grader.report import Diagnosis, FrameResult
+from grader.text import Text
 
 Array = NDArray[np.float64]
 
@@ -61,32 +62,41 @@ def _non_finite(ev: PixelEvidence) -> list[Diagnosis]:
             y, x = (int(v) for v in np.argwhere(ev.masks[k])[int(np.argmax(bad))])
             count = int(sum(int((~np.isfinite(o).all(axis=1)).sum()) for o in ev.outputs))
             return [
-                Diagnosis(
-                    "non_finite", "error",
-                    f"{count} pixels are NaN or infinite (first: pixel ({x}, {y}) in set "
-                    f"{ev.results[k].set}). Look for a division by zero, normalize() of a zero "
-                    "vector, or sqrt/pow of a negative number.",
-                    f"{count} 個の画素が NaN または無限大です（最初は {ev.results[k].set} の画素 "
-                    f"({x}, {y})）。0 による除算、零ベクトルの normalize()、負の数の sqrt/pow を"
-                    "確認してください。",
+                Diagnosis.of(
+                    "non_finite",
+                    "error",
+                    Text(
+                        f"{count} pixels are NaN or infinite (first: pixel ({x}, {y}) in set "
+                        f"{ev.results[k].set}). Look for a division by zero, normalize() of a zero "
+                        "vector, or sqrt/pow of a negative number.",
+                        f"{count} 個の画素が NaN または無限大です（最初は {ev.results[k].set} の画素 "
+                        f"({x}, {y})）。0 による除算、零ベクトルの normalize()、負の数の sqrt/pow を"
+                        "確認してください。",
+                    ),
                     detail={"count": count, "frame": k, "pixel": [x, y]},
                 )
-            ]  # fmt: skip
+            ]
     return []
 
 
-_IGNORES_SH = Diagnosis(
-    "ignores_sh", "error",
-    "The output does not follow the coefficients in 'sh': it stays the same when they all "
-    "become 0. Compute the diffuse irradiance E(n) from the uniform array sh[0..8].",
-    "出力が 'sh' の係数に従っていません。係数をすべて 0 にしても変化しません。"
-    "拡散反射の放射照度 E(n) は uniform 配列 sh[0..8] から計算してください。",
-)  # fmt: skip
-_IGNORES_REFLECTION = Diagnosis(
-    "ignores_reflection", "error",
-    "The output does not change when the environment map turns black: the mirror reflection "
-    "is missing. Sample the map 'env' in the reflection direction r = 2(n·v)n − v and blend "
-    "it in with kspec.",
-    "環境マップを黒にしても出力が変わりません。鏡面反射が抜けています。反射方向 "
-    "r = 2(n·v)n − v で環境マップ 'env' を参照し、kspec で合成してください。",
-)  # fmt: skip
+_IGNORES_SH = Diagnosis.of(
+    "ignores_sh",
+    "error",
+    Text(
+        "The output does not follow the coefficients in 'sh': it stays the same when they all "
+        "become 0. Compute the diffuse irradiance E(n) from the uniform array sh[0..8].",
+        "出力が 'sh' の係数に従っていません。係数をすべて 0 にしても変化しません。"
+        "拡散反射の放射照度 E(n) は uniform 配列 sh[0..8] から計算してください。",
+    ),
+)
+_IGNORES_REFLECTION = Diagnosis.of(
+    "ignores_reflection",
+    "error",
+    Text(
+        "The output does not change when the environment map turns black: the mirror reflection "
+        "is missing. Sample the map 'env' in the reflection direction r = 2(n·v)n − v and blend "
+        "it in with kspec.",
+        "環境マップを黒にしても出力が変わりません。鏡面反射が抜けています。反射方向 "
+        "r = 2(n·v)n − v で環境マップ 'env' を参照し、kspec で合成してください。",
+    ),
+)

@@ -32,6 +32,7 @@ from grader.diagnosis.vector_messages import (
     not_linear_diagnosis,
 )
 from grader.report import Diagnosis, FrameResult
+from grader.text import Text
 
 Array = NDArray[np.float64]
 
@@ -112,7 +113,7 @@ def _matched_model(ev: Evidence) -> Diagnosis | None:
     for model in MISTAKE_MODELS:
         predicted = ev.alternatives.get(model.code)
         if predicted is not None and _explains(ev.outputs, predicted, ev.reference):
-            return located(model.code, model.text.en, model.text.ja, model.lines(ev.pointers), {})
+            return located(model.code, model.text, model.lines(ev.pointers), {})
     return None
 
 
@@ -200,30 +201,28 @@ def _undecided(ev: Evidence, fit: TransferFit) -> Diagnosis:
     failing = [r for r in ev.results if not r.passed and r.max_abs_error > ev.tolerance]
     base = wrong_output(failing)
     detail = {**base.detail, "decidable": False, "weight_noise": fit.weight_noise}
-    return Diagnosis(
-        base.code, base.severity,
-        base.message + " (The mesh's normals are too few or too alike to measure the formula term "
-        "by term, so no term is named.)",
-        base.message_ja + "（メッシュの法線が少なすぎるか偏りすぎていて、式を項ごとに測れません。"
-        "そのため項を特定していません。）",
-        line=next(iter(ev.pointers.output_lines()), None),
-        detail=detail, lines=tuple(ev.pointers.output_lines()),
-    )  # fmt: skip
+    undecided = Text(
+        " (The mesh's normals are too few or too alike to measure the formula term by term, so no "
+        "term is named.)",
+        "（メッシュの法線が少なすぎるか偏りすぎていて、式を項ごとに測れません。そのため項を特定していません。）",
+    )
+    return located(base.code, base.text + undecided, ev.pointers.output_lines(), detail)
 
 
 def wrong_output(failing: list[FrameResult], irradiance: bool = True) -> Diagnosis:
     """The verdict when no mistake model explains the difference (any scene)."""
     worst = max(failing, key=lambda r: r.max_abs_error)
-    what, what_ja = ("irradiance", "放射照度") if irradiance else ("colour", "色")
-    return Diagnosis(
-        "wrong_output", "error",
-        f"The output differs from the expected {what} by up to {worst.max_abs_error:.3g} "
+    what = Text("irradiance", "放射照度") if irradiance else Text("colour", "色")
+    said = Text(
+        f"The output differs from the expected {what.en} by up to {worst.max_abs_error:.3g} "
         f"(set {worst.set}), and no single known mistake explains it. Check the formula "
         "against the slide term by term.",
-        f"出力が期待される{what_ja}と最大 {worst.max_abs_error:.3g} 異なります（{worst.set}）。"
+        f"出力が期待される{what.ja}と最大 {worst.max_abs_error:.3g} 異なります（{worst.set}）。"
         "既知の誤りのどれにも当てはまりません。スライドの式と項ごとに見比べてください。",
-        detail={"max_abs_error": worst.max_abs_error, "set": worst.set},
-    )  # fmt: skip
+    )
+    return Diagnosis.of(
+        "wrong_output", "error", said, detail={"max_abs_error": worst.max_abs_error, "set": worst.set}
+    )
 
 
 def _non_finite(ev: Evidence) -> list[Diagnosis]:
@@ -235,16 +234,18 @@ def _non_finite(ev: Evidence) -> list[Diagnosis]:
     return [
         located(
             "non_finite",
-            f"{count} vertex outputs are NaN or infinite (first: vertex {vertex} in set "
-            f"{ev.results[frame].set}). Look for a division by zero, normalize() of a zero "
-            "vector, or sqrt/pow of a negative number.",
-            f"{count} 個の頂点の出力が NaN または無限大です（最初は {ev.results[frame].set} の頂点 "
-            f"{vertex}）。0 による除算、零ベクトルの normalize()、負の数の sqrt/pow を"
-            "確認してください。",
+            Text(
+                f"{count} vertex outputs are NaN or infinite (first: vertex {vertex} in set "
+                f"{ev.results[frame].set}). Look for a division by zero, normalize() of a zero "
+                "vector, or sqrt/pow of a negative number.",
+                f"{count} 個の頂点の出力が NaN または無限大です（最初は {ev.results[frame].set} の頂点 "
+                f"{vertex}）。0 による除算、零ベクトルの normalize()、負の数の sqrt/pow を"
+                "確認してください。",
+            ),
             ev.pointers.calls("sqrt", "pow", "log", "log2", "inversesqrt", "normalize"),
             {"count": count, "frame": frame, "vertex": vertex},
         )
-    ]  # fmt: skip
+    ]
 
 
 def _position(ev: Evidence) -> list[Diagnosis]:
@@ -254,13 +255,16 @@ def _position(ev: Evidence) -> list[Diagnosis]:
     return [
         located(
             "position_changed",
-            f"gl_Position differs from mc * pv (relative error {worst:.3g}). Keep "
-            "'gl_Position = mc * pv;' from the template.",
-            f"gl_Position が mc * pv と異なります（相対誤差 {worst:.3g}）。テンプレートの "
-            "'gl_Position = mc * pv;' をそのまま残してください。",
-            ev.pointers.writes("gl_Position"), {"position_error": worst},
+            Text(
+                f"gl_Position differs from mc * pv (relative error {worst:.3g}). Keep "
+                "'gl_Position = mc * pv;' from the template.",
+                f"gl_Position が mc * pv と異なります（相対誤差 {worst:.3g}）。テンプレートの "
+                "'gl_Position = mc * pv;' をそのまま残してください。",
+            ),
+            ev.pointers.writes("gl_Position"),
+            {"position_error": worst},
         )
-    ]  # fmt: skip
+    ]
 
 
 def _uses_sh9(ev: Evidence) -> list[Diagnosis]:
@@ -272,13 +276,16 @@ def _uses_sh9(ev: Evidence) -> list[Diagnosis]:
     return [
         located(
             "uses_sh9",
-            "The output changes when only sh[9] changes. sh[9] is not a coefficient: the "
-            "program uploads ten vec3, but only sh[0] to sh[8] are L00 to L22.",
-            "sh[9] だけを変えても出力が変わります。sh[9] は係数ではありません。"
-            "プログラムは vec3 を 10 個送りますが、L00〜L22 は sh[0]〜sh[8] だけです。",
-            ev.pointers.coefficient(9), {"change": change},
+            Text(
+                "The output changes when only sh[9] changes. sh[9] is not a coefficient: the "
+                "program uploads ten vec3, but only sh[0] to sh[8] are L00 to L22.",
+                "sh[9] だけを変えても出力が変わります。sh[9] は係数ではありません。"
+                "プログラムは vec3 を 10 個送りますが、L00〜L22 は sh[0]〜sh[8] だけです。",
+            ),
+            ev.pointers.coefficient(9),
+            {"change": change},
         )
-    ]  # fmt: skip
+    ]
 
 
 def _ignores_sh(ev: Evidence) -> list[Diagnosis]:
@@ -288,22 +295,26 @@ def _ignores_sh(ev: Evidence) -> list[Diagnosis]:
     if float(np.max(np.abs(probes.units - probes.zero[None]))) > 1e-6:
         return []
     detail: dict[str, object] = {}
-    pasted = ""
-    pasted_ja = ""
+    pasted = Text("", "")
     for name, reference in ev.pasted_candidates.items():
         if _explains(probes.zero, reference, reference):
             detail["pasted_set"] = name
-            pasted = f" It computes the irradiance of '{name}' whatever the coefficients are."
-            pasted_ja = f"係数によらず「{name}」の放射照度を計算しています。"
+            pasted = Text(
+                f" It computes the irradiance of '{name}' whatever the coefficients are.",
+                f"係数によらず「{name}」の放射照度を計算しています。",
+            )
             break
     return [
         located(
             "ignores_sh",
-            "The output does not follow the coefficients in 'sh': it stays the same when they "
-            f"change.{pasted} Read the coefficients from the uniform array sh[0..8] instead of "
-            "constants.",
-            "出力が 'sh' の係数に従っていません。係数を変えても変化しません。"
-            f"{pasted_ja}定数ではなく uniform 配列 sh[0..8] から係数を読んでください。",
-            ev.pointers.output_lines(), detail,
+            Text(
+                "The output does not follow the coefficients in 'sh': it stays the same when they "
+                f"change.{pasted.en} Read the coefficients from the uniform array sh[0..8] instead of "
+                "constants.",
+                "出力が 'sh' の係数に従っていません。係数を変えても変化しません。"
+                f"{pasted.ja}定数ではなく uniform 配列 sh[0..8] から係数を読んでください。",
+            ),
+            ev.pointers.output_lines(),
+            detail,
         )
-    ]  # fmt: skip
+    ]

@@ -22,6 +22,7 @@ from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
 from grader.source.loops import CUT_OUTPUT, mentions_loops, with_loop_sentinel
 from grader.source.outputs import missing_feedback_outputs, output_not_written_diagnosis
+from grader.text import Text
 
 
 @dataclass
@@ -83,12 +84,10 @@ def _compile_diagnosis(
     if message.column:
         where += f", column {message.column}"
         where_ja += f" {message.column} 文字目"
-    return Diagnosis(
+    return Diagnosis.of(
         "compile_error" if message.severity == "error" else "compiler_warning",
         "error" if message.severity == "error" else "warning",
-        f"{where}: {message.text}.{hint_en}",
-        f"{where_ja}: {text_ja}。{hint_ja}",
-        line=message.line,
+        Text(f"{where}: {message.text}.{hint_en}", f"{where_ja}: {text_ja}。{hint_ja}", message.line),
         column=message.column,
         detail={"excerpt": message.with_source(source.lines)},
     )
@@ -98,15 +97,18 @@ def _non_ascii_diagnoses(source: ShaderSource) -> list[Diagnosis]:
     found = []
     for line, char in non_ascii_outside_comments(source.text)[:5]:
         found.append(
-            Diagnosis(
-                "non_ascii", "error",
-                f"Line {line} has the character '{char}' (U+{ord(char):04X}) outside a comment. "
-                "GLSL allows only ASCII: a full-width space or symbol must be replaced.",
-                f"{line} 行目のコメント外に文字 '{char}' (U+{ord(char):04X}) があります。"
-                "GLSL は ASCII のみです。全角の空白や記号を半角に直してください。",
-                line=line,
+            Diagnosis.of(
+                "non_ascii",
+                "error",
+                Text(
+                    f"Line {line} has the character '{char}' (U+{ord(char):04X}) outside a comment. "
+                    "GLSL allows only ASCII: a full-width space or symbol must be replaced.",
+                    f"{line} 行目のコメント外に文字 '{char}' (U+{ord(char):04X}) があります。"
+                    "GLSL は ASCII のみです。全角の空白や記号を半角に直してください。",
+                    line,
+                ),
             )
-        )  # fmt: skip
+        )
     return found
 
 
@@ -143,7 +145,7 @@ def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage,
 def version_warnings(source: ShaderSource) -> list[Diagnosis]:
     """What compiles here but not under macOS's OpenGL 4.1 core profile (compile_hints)."""
     return [
-        Diagnosis("portability", "warning", m.en, m.ja, line=m.line)
+        Diagnosis.of("portability", "warning", Text(m.en, m.ja, m.line))
         for m in portability_warnings(source.text)
     ]
 
@@ -159,9 +161,12 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
             errors = [_compile_diagnosis(CompilerMessage("error", stage.log.strip()), source)]
         errors[0] = _with_advice(errors[0], source)
         return CompileResult(
-            "compile_error", None, stage.log, messages,
+            "compile_error",
+            None,
+            stage.log,
+            messages,
             _non_ascii_diagnoses(source) + errors + warnings,
-        )  # fmt: skip
+        )
     shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
     shaders[scene.student_stage] = text
     varyings = (scene.output, "gl_Position") if scene.student_stage == "vertex" else ()
@@ -239,25 +244,31 @@ def _with_advice(diagnosis: Diagnosis, source: ShaderSource) -> Diagnosis:
 def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:
     body = " ".join(m.text for m in parse_log(log)) or log.strip()
     if f"varying {scene.output} undeclared" in log:
-        return Diagnosis(
-            "link_error", "error",
-            f"The vertex shader has no output 'out vec3 {scene.output};'. The fixed fragment "
-            f"shader reads '{scene.output}': keep its name and type from the template.",
-            f"頂点シェーダに出力 'out vec3 {scene.output};' がありません。固定のフラグメント"
-            f"シェーダは '{scene.output}' を読みます。テンプレートの名前と型のままにしてください。",
+        return Diagnosis.of(
+            "link_error",
+            "error",
+            Text(
+                f"The vertex shader has no output 'out vec3 {scene.output};'. The fixed fragment "
+                f"shader reads '{scene.output}': keep its name and type from the template.",
+                f"頂点シェーダに出力 'out vec3 {scene.output};' がありません。固定のフラグメント"
+                f"シェーダは '{scene.output}' を読みます。テンプレートの名前と型のままにしてください。",
+            ),
             detail={"log": log},
-        )  # fmt: skip
+        )
     fixed, fixed_ja = (
         ("vertex", "頂点") if scene.student_stage == "fragment" else ("fragment", "フラグメント")
     )
-    return Diagnosis(
-        "link_error", "error",
-        f"Linking with the fixed {fixed} shader failed: {body}. Keep the template's "
-        "inputs and outputs (names and types).",
-        f"固定の{fixed_ja}シェーダとのリンクに失敗しました: {body}。テンプレートの"
-        "入出力（名前と型）を変えないでください。",
+    return Diagnosis.of(
+        "link_error",
+        "error",
+        Text(
+            f"Linking with the fixed {fixed} shader failed: {body}. Keep the template's "
+            "inputs and outputs (names and types).",
+            f"固定の{fixed_ja}シェーダとのリンクに失敗しました: {body}。テンプレートの"
+            "入出力（名前と型）を変えないでください。",
+        ),
         detail={"log": log},
-    )  # fmt: skip
+    )
 
 
 class StrictCheck:
@@ -278,8 +289,10 @@ class StrictCheck:
         try:
             self._process = subprocess.Popen(
                 [tool, "--stdin", "-S", flag],
-                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-            )  # fmt: skip
+                stdin=subprocess.PIPE,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.DEVNULL,
+            )
             assert self._process.stdin is not None
             self._process.stdin.write(source.compiler_text().encode("utf-8"))
             self._process.stdin.close()
@@ -308,13 +321,16 @@ class StrictCheck:
             if message.severity != "error" or message.line is None:
                 continue
             found.append(
-                Diagnosis(
-                    "portability", "warning",
-                    f"Line {message.line}: a strict compiler (glslangValidator) rejects this: "
-                    f"{message.text}. It may fail on other drivers, e.g. macOS.",
-                    f"{message.line} 行目: 厳格なコンパイラ (glslangValidator) はこれを拒否します: "
-                    f"{message.text}。macOS など他のドライバでは失敗するかもしれません。",
-                    line=message.line,
+                Diagnosis.of(
+                    "portability",
+                    "warning",
+                    Text(
+                        f"Line {message.line}: a strict compiler (glslangValidator) rejects this: "
+                        f"{message.text}. It may fail on other drivers, e.g. macOS.",
+                        f"{message.line} 行目: 厳格なコンパイラ (glslangValidator) はこれを拒否します: "
+                        f"{message.text}。macOS など他のドライバでは失敗するかもしれません。",
+                        message.line,
+                    ),
                 )
-            )  # fmt: skip
+            )
         return found

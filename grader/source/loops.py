@@ -28,6 +28,7 @@ import re
 from dataclasses import dataclass
 
 from grader.report import Diagnosis
+from grader.text import Text
 
 DRIVER_LOOP_LIMIT = 65536  # what the messages say; llvmpipe cuts at 65535 or 65536 passes
 CUT_OUTPUT = "_grader_loop_cut"
@@ -212,17 +213,24 @@ def loop_limit_diagnosis(loops: list[Loop], busiest: int | None, vertices: int, 
     others = [loop.line for loop in loops if loop.line != line]
     also = f" (other loops: line {', '.join(map(str, others))})" if others and line else ""
     also_ja = f"（ほかのループ: {', '.join(map(str, others))} 行目）" if others and line else ""
-    return Diagnosis(
-        "loop_limit", "error",
-        f"{where}{also} did not end after {DRIVER_LOOP_LIMIT} iterations for one vertex: the "
-        "grader's driver stops loops there and goes on, so the result is not what your program "
-        "computes. On a GPU a loop that never ends hangs the program. Check the loop's condition "
-        "and what changes it; the expected shader needs no loop this long.",
-        f"{where_ja}{also_ja}が 1 頂点あたり {DRIVER_LOOP_LIMIT} 回繰り返しても終わりませんでした。"
-        "採点のドライバはそこでループを打ち切って先に進むため、結果はプログラム本来の計算では"
-        "ありません。GPU では終わらないループはプログラムを止めてしまいます。ループの条件と、"
-        "それを変える処理を確認してください。正解のシェーダにこれほど長いループは要りません。",
-        line=line,
-        detail={"limit": DRIVER_LOOP_LIMIT, "vertices_cut": vertices, "frames_cut": frames,
-                "loop_lines": [loop.line for loop in loops]},
-    )  # fmt: skip
+    return Diagnosis.of(
+        "loop_limit",
+        "error",
+        Text(
+            f"{where}{also} did not end after {DRIVER_LOOP_LIMIT} iterations for one vertex: the "
+            "grader's driver stops loops there and goes on, so the result is not what your program "
+            "computes. On a GPU a loop that never ends hangs the program. Check the loop's condition "
+            "and what changes it; the expected shader needs no loop this long.",
+            f"{where_ja}{also_ja}が 1 頂点あたり {DRIVER_LOOP_LIMIT} 回繰り返しても終わりませんでした。"
+            "採点のドライバはそこでループを打ち切って先に進むため、結果はプログラム本来の計算では"
+            "ありません。GPU では終わらないループはプログラムを止めてしまいます。ループの条件と、"
+            "それを変える処理を確認してください。正解のシェーダにこれほど長いループは要りません。",
+            line,
+        ),
+        detail={
+            "limit": DRIVER_LOOP_LIMIT,
+            "vertices_cut": vertices,
+            "frames_cut": frames,
+            "loop_lines": [loop.line for loop in loops],
+        },
+    )

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 from grader.report import Diagnosis
 from grader.source.loops import blank_comments, code_tokens
+from grader.text import Text
 
 _UNDECLARED = re.compile(r"[Tt]ransform feedback varying (\w+) undeclared")
 _TYPES = frozenset(
@@ -158,14 +159,17 @@ def output_not_written_diagnosis(text: str, name: str) -> Diagnosis | None:
     declared, which the link error already says in the student's terms)."""
     hidden = hiding_declarations(text, name)
     if name == "gl_Position":
-        return Diagnosis(
-            "output_not_written", "error",
-            "gl_Position is never written: the course program would draw nothing. Keep the "
-            "template's 'gl_Position = mc * pv;' in main.",
-            "gl_Position に値が書き込まれていません。授業のプログラムは何も描きません。"
-            "テンプレートの 'gl_Position = mc * pv;' を main に残してください。",
+        return Diagnosis.of(
+            "output_not_written",
+            "error",
+            Text(
+                "gl_Position is never written: the course program would draw nothing. Keep the "
+                "template's 'gl_Position = mc * pv;' in main.",
+                "gl_Position に値が書き込まれていません。授業のプログラムは何も描きません。"
+                "テンプレートの 'gl_Position = mc * pv;' を main に残してください。",
+            ),
             detail={"output": name},
-        )  # fmt: skip
+        )
     declared = declared_output_line(text, name)
     if declared is None:
         return None
@@ -179,25 +183,31 @@ def output_not_written_diagnosis(text: str, name: str) -> Diagnosis | None:
         else:
             fix = f"Remove the type in front of '{name}' on line {first.line}, so that it assigns the output."
             fix_ja = f"{first.line} 行目の '{name}' の前の型を消して、出力に代入してください。"
-        return Diagnosis(
-            "output_not_written", "error",
-            f"Line {first.line} declares {what} '{name}' in {first.function}(), which hides the "
-            f"output '{name}' of line {declared}: what you assign goes to that "
-            f"{'parameter' if first.kind == 'parameter' else 'variable'}, and the output is never "
-            f"written (the course program shows an undefined colour). {fix}",
-            f"{first.line} 行目で {first.function}() の{what_ja} '{name}' を宣言しているため、"
-            f"{declared} 行目の出力 '{name}' が隠れています。代入はその{what_ja}に入り、"
-            f"出力には何も書き込まれません（授業のプログラムでは色が不定になります）。"
-            f"{fix_ja}",
-            line=first.line,
+        return Diagnosis.of(
+            "output_not_written",
+            "error",
+            Text(
+                f"Line {first.line} declares {what} '{name}' in {first.function}(), which hides the "
+                f"output '{name}' of line {declared}: what you assign goes to that "
+                f"{'parameter' if first.kind == 'parameter' else 'variable'}, and the output is never "
+                f"written (the course program shows an undefined colour). {fix}",
+                f"{first.line} 行目で {first.function}() の{what_ja} '{name}' を宣言しているため、"
+                f"{declared} 行目の出力 '{name}' が隠れています。代入はその{what_ja}に入り、"
+                f"出力には何も書き込まれません（授業のプログラムでは色が不定になります）。"
+                f"{fix_ja}",
+                first.line,
+            ),
             detail={"output": name, "declared_on": declared, "hidden_on": [h.line for h in hidden]},
-        )  # fmt: skip
-    return Diagnosis(
-        "output_not_written", "error",
-        f"The output '{name}' declared on line {declared} is never written on the way through "
-        "main (the course program shows an undefined colour). Assign it in main.",
-        f"{declared} 行目で宣言した出力 '{name}' に、main の中で値が書き込まれていません"
-        "（授業のプログラムでは色が不定になります）。main で代入してください。",
-        line=declared,
+        )
+    return Diagnosis.of(
+        "output_not_written",
+        "error",
+        Text(
+            f"The output '{name}' declared on line {declared} is never written on the way through "
+            "main (the course program shows an undefined colour). Assign it in main.",
+            f"{declared} 行目で宣言した出力 '{name}' に、main の中で値が書き込まれていません"
+            "（授業のプログラムでは色が不定になります）。main で代入してください。",
+            declared,
+        ),
         detail={"output": name, "declared_on": declared, "hidden_on": []},
-    )  # fmt: skip
+    )
