@@ -14,7 +14,7 @@ The JSON field names are those of the first stored reports: add fields, never re
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Annotated, Any, Literal
 
 from pydantic import PlainSerializer, TypeAdapter
@@ -66,6 +66,10 @@ class Diagnosis:
     @property
     def text(self) -> Text:
         return Text(self.message, self.message_ja, self.line)
+
+    def with_text(self, text: Text) -> Diagnosis:
+        """The same diagnosis saying `text` instead (on the line it was on)."""
+        return replace(self, message=text.en, message_ja=text.ja)
 
     def to_dict(self) -> dict[str, Any]:
         return DIAGNOSIS_SCHEMA.dump_python(self)

@@ -7,6 +7,7 @@ reconstructed formula (the student's and the slide's, term by term) in
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any
 
@@ -23,7 +24,6 @@ from grader.diagnosis.linear_mistakes import (
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.transfer import (
     CHANNEL_LETTERS,
-    CHANNEL_NAMES,
     TERM_NAMES,
     TERM_TOLERANCE,
     slide_weights,
@@ -33,7 +33,7 @@ from grader.scenes.coefficients import COEFFICIENT_NAMES
 from grader.text import Text
 
 Array = NDArray[np.float64]
-CHANNEL_NAMES_JA = ("赤", "緑", "青")
+CHANNELS = (Text("red", "赤"), Text("green", "緑"), Text("blue", "青"))
 SLIDE_FORMULA = (
     "E(n) = k1·L22·(x²−y²) + k3·L20·z² + k4·L00 − k5·L20 + 2·k1·(L2-2·xy + L21·xz + L2-1·yz) "
     "+ 2·k2·(L11·x + L1-1·y + L10·z)"
@@ -42,6 +42,11 @@ SLIDE_TERMS = (
     "k4·L00", "2·k2·L1-1·y", "2·k2·L10·z", "2·k2·L11·x", "2·k1·L2-2·xy", "2·k1·L2-1·yz",
     "k3·L20·z² − k5·L20", "2·k1·L21·xz", "k1·L22·(x²−y²)",
 )  # fmt: skip
+
+
+def _channel_names(channels: Sequence[int]) -> Text:
+    """ "red and blue" / "赤と青"."""
+    return Text(" and ".join(CHANNELS[c].en for c in channels), "と".join(CHANNELS[c].ja for c in channels))
 
 
 def _name(k: int) -> str:
@@ -111,47 +116,44 @@ def _channel_text(finding: ChannelFinding) -> Text:
         picks = [int(np.argmax(row)) if row.max() > 0 else None for row in c.round()]
         zero = [o for o, p in enumerate(picks) if p is None]
         if zero:
-            names = " and ".join(CHANNEL_NAMES[o] for o in zero)
-            names_ja = "と".join(CHANNEL_NAMES_JA[o] for o in zero)
-            return Text(f"the {names} channel is always 0", f"{names_ja}のチャンネルが常に 0 です")
+            names = _channel_names(zero)
+            return Text(f"the {names.en} channel is always 0", f"{names.ja}のチャンネルが常に 0 です")
         if len(set(picks)) == 1:
             p = picks[0]
             assert p is not None
             return Text(
-                f"every channel is computed from the {CHANNEL_NAMES[p]} components of the coefficients",
-                f"すべてのチャンネルが係数の{CHANNEL_NAMES_JA[p]}の成分から計算されています",
+                f"every channel is computed from the {CHANNELS[p].en} components of the coefficients",
+                f"すべてのチャンネルが係数の{CHANNELS[p].ja}の成分から計算されています",
             )
         moved = [o for o, p in enumerate(picks) if p != o]
         if len(moved) == 1:
             o, p = moved[0], picks[moved[0]]
             assert p is not None
             return Text(
-                f"the {CHANNEL_NAMES[o]} channel is computed from the {CHANNEL_NAMES[p]} components of "
+                f"the {CHANNELS[o].en} channel is computed from the {CHANNELS[p].en} components of "
                 "the coefficients",
-                f"{CHANNEL_NAMES_JA[o]}のチャンネルが係数の{CHANNEL_NAMES_JA[p]}の成分から計算されています",
+                f"{CHANNELS[o].ja}のチャンネルが係数の{CHANNELS[p].ja}の成分から計算されています",
             )
         if len(moved) == 2 and sorted(p for p in picks if p is not None) == [0, 1, 2]:
             a, b = moved
             return Text(
-                f"the {CHANNEL_NAMES[a]} and {CHANNEL_NAMES[b]} channels are swapped",
-                f"{CHANNEL_NAMES_JA[a]}と{CHANNEL_NAMES_JA[b]}のチャンネルが入れ替わっています",
+                f"the {CHANNELS[a].en} and {CHANNELS[b].en} channels are swapped",
+                f"{CHANNELS[a].ja}と{CHANNELS[b].ja}のチャンネルが入れ替わっています",
             )
-        pairs = ", ".join(
-            f"{CHANNEL_NAMES[o]} takes {CHANNEL_NAMES[p]}" for o, p in enumerate(picks) if p is not None
+        moves = [(CHANNELS[o], CHANNELS[p]) for o, p in enumerate(picks) if p is not None]
+        pairs = Text(
+            ", ".join(f"{to.en} takes {source.en}" for to, source in moves),
+            "、".join(f"{to.ja}に{source.ja}" for to, source in moves),
         )
-        pairs_ja = "、".join(
-            f"{CHANNEL_NAMES_JA[o]}に{CHANNEL_NAMES_JA[p]}" for o, p in enumerate(picks) if p is not None
-        )
-        return Text(f"the channels are moved: {pairs}", f"チャンネルがずれています（{pairs_ja}）")
+        return Text(f"the channels are moved: {pairs.en}", f"チャンネルがずれています（{pairs.ja}）")
     if np.allclose(c, c[0:1]):
-        grey = " + ".join(f"{c[0, i]:.3g}·{CHANNEL_NAMES[i]}" for i in range(3) if c[0, i])
+        grey = " + ".join(f"{c[0, i]:.3g}·{CHANNELS[i].en}" for i in range(3) if c[0, i])
         return Text(
             f"every channel is the same grey value {grey} of the coefficients' channels",
             f"すべてのチャンネルが係数のチャンネルの同じ灰色の値 {grey} になっています",
         )
     rows = "; ".join(
-        f"{CHANNEL_NAMES[o]} = "
-        + " + ".join(f"{c[o, i]:.3g}·{CHANNEL_NAMES[i]}" for i in range(3) if c[o, i])
+        f"{CHANNELS[o].en} = " + " + ".join(f"{c[o, i]:.3g}·{CHANNELS[i].en}" for i in range(3) if c[o, i])
         for o in range(3)
     )
     return Text(f"the channels are mixed ({rows})", f"チャンネルが混ざっています（{rows}）")
@@ -162,13 +164,15 @@ def channel_diagnosis(analysis: LinearAnalysis, transfer: Array, pointers: Point
     assert finding is not None
     what = _channel_text(finding)
     every = finding.coefficients == tuple(range(9))
-    whose = "" if every else " for " + ", ".join(_name(k) for k in finding.coefficients)
-    whose_ja = "" if every else "（" + "、".join(_name(k) for k in finding.coefficients) + "）"
+    whose = Text("", "")
+    if not every:
+        named = [_name(k) for k in finding.coefficients]
+        whose = Text(" for " + ", ".join(named), "（" + "、".join(named) + "）")
     said = Text(
-        f"The colour channels are mixed up{whose}: {what.en}. Each channel of E(n) must use the same "
+        f"The colour channels are mixed up{whose.en}: {what.en}. Each channel of E(n) must use the same "
         "channel of every coefficient: compute with the vec3 values (sh[k] * x), with no swizzle "
         "such as .bgr or .r.",
-        f"色のチャンネルが正しくありません{whose_ja}: {what.ja}。E(n) の各チャンネルには各係数の同じ"
+        f"色のチャンネルが正しくありません{whose.ja}: {what.ja}。E(n) の各チャンネルには各係数の同じ"
         "チャンネルを使います。vec3 のまま (sh[k] * x) 計算し、.bgr や .r のような成分の指定をしないで"
         "ください。",
     )
@@ -222,9 +226,8 @@ def term_diagnoses(analysis: LinearAnalysis, transfer: Array, pointers: Pointers
 def _in_channels(finding: TermFinding) -> Text:
     if finding.channels == (0, 1, 2):
         return Text("", "")
-    names = " and ".join(CHANNEL_NAMES[c] for c in finding.channels)
-    names_ja = "と".join(CHANNEL_NAMES_JA[c] for c in finding.channels)
-    return Text(f"In the {names} channel: ", f"{names_ja}のチャンネルで: ")
+    names = _channel_names(finding.channels)
+    return Text(f"In the {names.en} channel: ", f"{names.ja}のチャンネルで: ")
 
 
 def _term(finding: TermFinding, weights: Array, shown: dict[str, Any], pointers: Pointers) -> Diagnosis:

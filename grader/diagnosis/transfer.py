@@ -32,7 +32,6 @@ from grader.sh.slide import K1, K2, K3, K4, K5
 Array = NDArray[np.float64]
 
 TERM_NAMES = ("1", "y", "z", "x", "xy", "yz", "z²", "xz", "x²−y²")
-CHANNEL_NAMES = ("red", "green", "blue")
 CHANNEL_LETTERS = "rgb"
 # The slide's constant of each coefficient's term, as it is printed.
 SLIDE_CONSTANTS = ("k4", "2·k2", "2·k2", "2·k2", "2·k1", "2·k1", "k3", "2·k1", "k1")

@@ -13,8 +13,10 @@ from grader.diagnosis.pointers import Pointers
 from grader.report import Diagnosis
 from grader.text import Text
 
-_USE = "Use the unit eye-space normal n = normalize((mg * nv).xyz)."
-_USE_JA = "視点座標系の単位法線 n = normalize((mg * nv).xyz) を使ってください。"
+_USE = Text(
+    "Use the unit eye-space normal n = normalize((mg * nv).xyz).",
+    "視点座標系の単位法線 n = normalize((mg * nv).xyz) を使ってください。",
+)
 
 
 def normal_diagnosis(finding: VectorFinding, pointers: Pointers, extra: dict[str, Any]) -> Diagnosis:
@@ -40,9 +42,9 @@ def _normal_words(finding: VectorFinding) -> Text:
         if not finding.constant_length:
             return Text(
                 f"The vector your shader uses as the normal is not normalized (its length runs from "
-                f"{finding.length_min:.2f} to {finding.length_max:.2f}). {_USE}",
+                f"{finding.length_min:.2f} to {finding.length_max:.2f}). {_USE.en}",
                 f"法線として使っているベクトルが正規化されていません（長さ {finding.length_min:.2f}〜"
-                f"{finding.length_max:.2f}）。{_USE_JA}",
+                f"{finding.length_max:.2f}）。{_USE.ja}",
             )
         length = finding.length
         if abs(length - 2**-0.5) < 0.01:
@@ -55,13 +57,13 @@ def _normal_words(finding: VectorFinding) -> Text:
                 "正規化してください: normalize((mg * nv).xyz)。",
             )
         return Text(
-            f"The vector your shader uses as the normal has length {length:.3g}, not 1. {_USE}",
-            f"法線として使っているベクトルの長さが 1 ではなく {length:.3g} です。{_USE_JA}",
+            f"The vector your shader uses as the normal has length {length:.3g}, not 1. {_USE.en}",
+            f"法線として使っているベクトルの長さが 1 ではなく {length:.3g} です。{_USE.ja}",
         )
     if finding.kind == "axes_permuted":
         if finding.name == "vec3(-n.x, -n.y, -n.z)":
             return Text(
-                f"Your shader uses the normal negated, −n. {_USE}", f"法線の向きが逆 (−n) です。{_USE_JA}"
+                f"Your shader uses the normal negated, −n. {_USE.en}", f"法線の向きが逆 (−n) です。{_USE.ja}"
             )
         return Text(
             f"The normal's axes are permuted: your shader's (x, y, z) is {finding.name}. Take x = n.x, "
@@ -72,8 +74,8 @@ def _normal_words(finding: VectorFinding) -> Text:
     if finding.kind == "light_vector":
         return Text(
             "Your shader uses the light vector l (towards the point light) as the normal. The irradiance "
-            f"is a function of the surface normal: {_USE}",
-            "点光源への光線ベクトル l を法線として使っています。放射照度は面の法線の関数です。" + _USE_JA,
+            f"is a function of the surface normal: {_USE.en}",
+            "点光源への光線ベクトル l を法線として使っています。放射照度は面の法線の関数です。" + _USE.ja,
         )
     if finding.kind == "model_space":
         return Text(
@@ -83,8 +85,8 @@ def _normal_words(finding: VectorFinding) -> Text:
             "n = normalize((mg * nv).xyz) を使ってください。",
         )
     return Text(
-        f"Your shader uses {finding.name} as the normal, not the eye-space normal. {_USE}",
-        f"法線として {finding.name} を使っています（視点座標系の法線ではありません）。{_USE_JA}",
+        f"Your shader uses {finding.name} as the normal, not the eye-space normal. {_USE.en}",
+        f"法線として {finding.name} を使っています（視点座標系の法線ではありません）。{_USE.ja}",
     )
 
 
@@ -103,8 +105,9 @@ _FUNCTION_WORDS = {
 
 def nonlinear_diagnosis(found: OutputFunction, pointers: Pointers) -> Diagnosis:
     what, functions = _FUNCTION_WORDS[found.kind]
-    where = " (before kdiff)" if found.applied_to == "irradiance" else ""
-    where_ja = "（kdiff を掛ける前）" if found.applied_to == "irradiance" else ""
+    where = (
+        Text(" (before kdiff)", "（kdiff を掛ける前）") if found.applied_to == "irradiance" else Text("", "")
+    )
     detail: dict[str, Any] = {
         "kind": found.kind,
         "applied_to": found.applied_to,
@@ -136,9 +139,9 @@ def nonlinear_diagnosis(found: OutputFunction, pointers: Pointers) -> Diagnosis:
     return located(
         "nonlinear",
         Text(
-            f"The output is the expected value {what.en}{where}.{hint.en} The formula is linear in the "
+            f"The output is the expected value {what.en}{where.en}.{hint.en} The formula is linear in the "
             "coefficients and the fixed fragment shader shows the values as they are: remove it.",
-            f"出力が期待値を{what.ja}ものになっています{where_ja}。{hint.ja}式は係数について線形で、固定の"
+            f"出力が期待値を{what.ja}ものになっています{where.ja}。{hint.ja}式は係数について線形で、固定の"
             "フラグメントシェーダは値をそのまま表示します。取り除いてください。",
         ),
         lines,

@@ -35,28 +35,28 @@ class CompileResult:
     loop_sentinel: bool = False  # the program also writes grader.source.loops.CUT_OUTPUT
 
 
-def _hint(text: str) -> tuple[str, str]:
+def _hint(text: str) -> Text:
     lowered = text.lower()
     if "'^'" in text or "`^'" in text or ("^" in text and "integer" in lowered):
-        return (
+        return Text(
             " In GLSL '^' is the bitwise XOR of integers, not a power: write x * x.",
             " GLSL の '^' は整数の排他的論理和で、べき乗ではありません。x * x と書いてください。",
         )
     match = re.search(r"[`'\"](\w+)'? undeclared|undeclared identifier.*?[`'\"](\w+)", text)
     name = (match.group(1) or match.group(2)) if match else None
     if name in {"x", "y", "z"}:
-        return (
+        return Text(
             f" '{name}' is not declared: take it from the normal, e.g. float {name} = n.{name};",
             f" '{name}' が宣言されていません。法線から取り出してください（例: float {name} = n.{name};）。",
         )
     if name:
-        return (f" Declare '{name}' before using it.", f" '{name}' を使う前に宣言してください。")
+        return Text(f" Declare '{name}' before using it.", f" '{name}' を使う前に宣言してください。")
     if "unexpected end of file" in lowered:
-        return (
+        return Text(
             " The file ends inside a statement: look for a missing ';' or '}'.",
             " 文の途中でファイルが終わっています。';' や '}' の抜けを確認してください。",
         )
-    return ("", "")
+    return Text("", "")
 
 
 def _compile_diagnosis(
@@ -64,30 +64,32 @@ def _compile_diagnosis(
 ) -> Diagnosis:
     if message.line is not None and not 1 <= message.line <= len(source.lines):
         message = replace(message, line=None, column=None)  # never a line outside the file
-    hint_en, hint_ja = _hint(message.text)
+    hint = _hint(message.text)
     explained = explain(message.text)
     # Japanese words only: Mesa's English stays in detail.excerpt, the compiler's output
     # the page shows under the message (and the English message).
-    text_ja = (
-        "コンパイラが報告した" + ("エラー" if message.severity == "error" else "警告") + "（原文は下の出力）"
-    )
+    reported = "エラー" if message.severity == "error" else "警告"
+    said = Text(message.text, f"コンパイラが報告した{reported}（原文は下の出力）")
     if explained is not None:
-        text_ja = explained[1]
-        if not hint_en:
-            hint_en, hint_ja = " " + explained[0], " " + explained[2]
+        translation, explained_hint = explained
+        said = Text(message.text, translation)
+        if not hint.en:
+            hint = Text(" " + explained_hint.en, " " + explained_hint.ja)
     if also_on:
         listed = ", ".join(str(line) for line in also_on)
-        hint_en += f" (The same error is on line{'s' if len(also_on) > 1 else ''} {listed}.)"
-        hint_ja += f"（同じエラーが {listed} 行目にもあります。）"
-    where = f"Line {message.line}" if message.line else "Shader"
-    where_ja = f"{message.line} 行目" if message.line else "シェーダ"
+        hint += Text(
+            f" (The same error is on line{'s' if len(also_on) > 1 else ''} {listed}.)",
+            f"（同じエラーが {listed} 行目にもあります。）",
+        )
+    where = (
+        Text(f"Line {message.line}", f"{message.line} 行目") if message.line else Text("Shader", "シェーダ")
+    )
     if message.column:
-        where += f", column {message.column}"
-        where_ja += f" {message.column} 文字目"
+        where += Text(f", column {message.column}", f" {message.column} 文字目")
     return Diagnosis.of(
         "compile_error" if message.severity == "error" else "compiler_warning",
         "error" if message.severity == "error" else "warning",
-        Text(f"{where}: {message.text}.{hint_en}", f"{where_ja}: {text_ja}。{hint_ja}", message.line),
+        Text(f"{where.en}: {said.en}.{hint.en}", f"{where.ja}: {said.ja}。{hint.ja}", message.line),
         column=message.column,
         detail={"excerpt": message.with_source(source.lines)},
     )
@@ -144,10 +146,7 @@ def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage,
 
 def version_warnings(source: ShaderSource) -> list[Diagnosis]:
     """What compiles here but not under macOS's OpenGL 4.1 core profile (compile_hints)."""
-    return [
-        Diagnosis.of("portability", "warning", Text(m.en, m.ja, m.line))
-        for m in portability_warnings(source.text)
-    ]
+    return [Diagnosis.of("portability", "warning", m) for m in portability_warnings(source.text)]
 
 
 def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) -> CompileResult:
@@ -233,12 +232,8 @@ def _with_advice(diagnosis: Diagnosis, source: ShaderSource) -> Diagnosis:
         return diagnosis
     version = version_line(source.text)
     kind = "missing_version" if version.number is None else "es_header" if version.es else "version_mismatch"
-    return replace(
-        diagnosis,
-        message=f"{diagnosis.message} {advice.en}",
-        message_ja=f"{diagnosis.message_ja} {advice.ja}",
-        detail={**diagnosis.detail, "advice": kind, "version_line": advice.line},
-    )
+    advised = diagnosis.with_text(diagnosis.text + Text(f" {advice.en}", f" {advice.ja}"))
+    return replace(advised, detail={**diagnosis.detail, "advice": kind, "version_line": advice.line})
 
 
 def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:
@@ -255,16 +250,14 @@ def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:
             ),
             detail={"log": log},
         )
-    fixed, fixed_ja = (
-        ("vertex", "頂点") if scene.student_stage == "fragment" else ("fragment", "フラグメント")
-    )
+    fixed = Text("vertex", "頂点") if scene.student_stage == "fragment" else Text("fragment", "フラグメント")
     return Diagnosis.of(
         "link_error",
         "error",
         Text(
-            f"Linking with the fixed {fixed} shader failed: {body}. Keep the template's "
+            f"Linking with the fixed {fixed.en} shader failed: {body}. Keep the template's "
             "inputs and outputs (names and types).",
-            f"固定の{fixed_ja}シェーダとのリンクに失敗しました: {body}。テンプレートの"
+            f"固定の{fixed.ja}シェーダとのリンクに失敗しました: {body}。テンプレートの"
             "入出力（名前と型）を変えないでください。",
         ),
         detail={"log": log},

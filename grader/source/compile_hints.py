@@ -21,13 +21,12 @@ from grader.text import Text
 @dataclass(frozen=True)
 class Explanation:
     pattern: re.Pattern[str]
-    ja: str  # the message in Japanese; {1}, {2} are the pattern's groups
-    hint_en: str
-    hint_ja: str
+    translation: str  # Mesa's (English) message in Japanese; {1}, {2} are the pattern's groups
+    hint: Text
 
 
-def _e(pattern: str, ja: str, hint_en: str = "", hint_ja: str = "") -> Explanation:
-    return Explanation(re.compile(pattern), ja, hint_en, hint_ja)
+def _e(pattern: str, translation: str, hint: Text | None = None) -> Explanation:
+    return Explanation(re.compile(pattern), translation, hint or Text("", ""))
 
 
 _Q = r"[`'\"]"  # Mesa quotes names as `name' or 'name'
@@ -35,211 +34,262 @@ EXPLANATIONS: tuple[Explanation, ...] = (
     _e(
         r"syntax error, unexpected end of file",
         "構文エラー: 文の途中でファイルが終わっています",
-        "The file ends inside a statement: look for a missing ';' or '}'.",
-        "';' や '}' の抜けを確認してください。",
+        Text(
+            "The file ends inside a statement: look for a missing ';' or '}'.",
+            "';' や '}' の抜けを確認してください。",
+        ),
     ),
     _e(
         r"syntax error, unexpected NEW_IDENTIFIER",
         "構文エラー: ここに知らない名前があります",
-        "The compiler met a name it does not know where a type or keyword belongs: a type "
-        "from HLSL (float3, half) or a missing ';' on the line before.",
-        "型やキーワードがあるべき所に知らない名前があります。HLSL の型 (float3, half) や、"
-        "前の行の ';' の抜けを確認してください。",
+        Text(
+            "The compiler met a name it does not know where a type or keyword belongs: a type "
+            "from HLSL (float3, half) or a missing ';' on the line before.",
+            "型やキーワードがあるべき所に知らない名前があります。HLSL の型 (float3, half) や、"
+            "前の行の ';' の抜けを確認してください。",
+        ),
     ),
     _e(
         r"syntax error, unexpected (\S+?),? expecting (.+)",
         "構文エラー: 予期しない {1} です（{2} が必要）",
-        "Often the line before is unfinished: a missing ';' or ')'.",
-        "前の行が終わっていないことがよくあります。';' や ')' の抜けを確認してください。",
+        Text(
+            "Often the line before is unfinished: a missing ';' or ')'.",
+            "前の行が終わっていないことがよくあります。';' や ')' の抜けを確認してください。",
+        ),
     ),
     _e(
         r"syntax error, unexpected (\S+)",
         "構文エラー: 予期しない {1} です",
-        "Check this line and the one before for a missing ';', ')' or an operator GLSL does not have "
-        "(** is not a power: use pow or x * x).",
-        "この行と前の行で ';' や ')' の抜け、GLSL にない演算子 (** はべき乗ではありません。pow か x * x) "
-        "を確認してください。",
+        Text(
+            "Check this line and the one before for a missing ';', ')' or an operator GLSL does not have "
+            "(** is not a power: use pow or x * x).",
+            "この行と前の行で ';' や ')' の抜け、GLSL にない演算子 (** はべき乗ではありません。pow か x * x) "
+            "を確認してください。",
+        ),
     ),
     _e(
         rf"{_Q}(\w+)'? used uninitialized",
         "「{1}」に値を入れる前に使っています",
-        "Give it a value before the first use (the expected shader starts from the formula).",
-        "最初に使う前に値を入れてください。",
+        Text(
+            "Give it a value before the first use (the expected shader starts from the formula).",
+            "最初に使う前に値を入れてください。",
+        ),
     ),
     _e(
         rf"{_Q}(\w+)'? undeclared",
         "「{1}」が宣言されていません",
-        "Declare it before using it (a name is known only after its declaration, in its block).",
-        "使う前に宣言してください（名前は宣言の後、そのブロックの中でだけ使えます）。",
+        Text(
+            "Declare it before using it (a name is known only after its declaration, in its block).",
+            "使う前に宣言してください（名前は宣言の後、そのブロックの中でだけ使えます）。",
+        ),
     ),
     _e(
         rf"LHS of {_Q}\^' must be an integer",
         "'^' の左辺は整数でなければなりません",
-        "In GLSL '^' is the bitwise XOR of integers, not a power: write x * x.",
-        "GLSL の '^' は整数の排他的論理和で、べき乗ではありません。x * x と書いてください。",
+        Text(
+            "In GLSL '^' is the bitwise XOR of integers, not a power: write x * x.",
+            "GLSL の '^' は整数の排他的論理和で、べき乗ではありません。x * x と書いてください。",
+        ),
     ),
     _e(
         r"(?:initializer|value) of type (\w+) cannot be assigned to variable of type (\w+)",
         "型 {1} の値は型 {2} の変数に代入できません",
-        "The two sides have different types: take .xyz of a vec4 for a vec3, write 1.0 (not 1) for a float.",
-        "両辺の型が違います。vec4 から vec3 には .xyz を取り、float には 1 ではなく 1.0 と書いてください。",
+        Text(
+            "The two sides have different types: take .xyz of a vec4 for a vec3, "
+            "write 1.0 (not 1) for a float.",
+            "両辺の型が違います。vec4 から vec3 には .xyz を取り、"
+            "float には 1 ではなく 1.0 と書いてください。",
+        ),
     ),
     _e(
         r"no matching function for call to `([^']*)'",
         "呼び出し {1} に合う関数がありません",
-        "The arguments' types fit no version of this function: e.g. dot needs two vectors of the same "
-        "size, pow two floats.",
-        "引数の型に合う関数がありません。例えば dot は同じ大きさのベクトル 2 つ、"
-        "pow は float 2 つを取ります。",
+        Text(
+            "The arguments' types fit no version of this function: e.g. dot needs two vectors of the same "
+            "size, pow two floats.",
+            "引数の型に合う関数がありません。例えば dot は同じ大きさのベクトル 2 つ、"
+            "pow は float 2 つを取ります。",
+        ),
     ),
     _e(
         rf"no function with name {_Q}(\w+)'",
         "「{1}」という名前の関数はありません",
-        "GLSL has no such function (saturate, mul, lerp, frac are HLSL: use clamp(x, 0.0, 1.0), *, mix, "
-        "fract), or it is declared after its use.",
-        "GLSL にこの関数はありません（saturate, mul, lerp, frac は HLSL です。clamp(x, 0.0, 1.0), *, "
-        "mix, fract を使います）。または使う場所より後で宣言されています。",
+        Text(
+            "GLSL has no such function (saturate, mul, lerp, frac are HLSL: use clamp(x, 0.0, 1.0), *, mix, "
+            "fract), or it is declared after its use.",
+            "GLSL にこの関数はありません（saturate, mul, lerp, frac は HLSL です。clamp(x, 0.0, 1.0), *, "
+            "mix, fract を使います）。または使う場所より後で宣言されています。",
+        ),
     ),
     _e(
         r"invalid swizzle / mask `(\w+)'",
         "成分の指定「{1}」が無効です",
-        "A vec3 has only .x .y .z (or .r .g .b); a float has no components.",
-        "vec3 の成分は .x .y .z（または .r .g .b）だけです。float には成分がありません。",
+        Text(
+            "A vec3 has only .x .y .z (or .r .g .b); a float has no components.",
+            "vec3 の成分は .x .y .z（または .r .g .b）だけです。float には成分がありません。",
+        ),
     ),
     _e(
         r"cannot access field `(\w+)' of non-structure / non-vector",
         "ベクトルでない値から成分「{1}」は取り出せません",
-        "This value is a float, not a vector.",
-        "この値は float で、ベクトルではありません。",
+        Text("This value is a float, not a vector.", "この値は float で、ベクトルではありません。"),
     ),
     _e(
         rf"assignment to read-only variable {_Q}(\w+)'",
         "読み取り専用の変数「{1}」に代入しています",
-        "Inputs (pv, nv), uniforms (mg, sh) and constants cannot be written: copy the value into a "
-        "local variable first.",
-        "入力 (pv, nv)、uniform (mg, sh)、定数には代入できません。まずローカル変数にコピーしてください。",
+        Text(
+            "Inputs (pv, nv), uniforms (mg, sh) and constants cannot be written: copy the value into a "
+            "local variable first.",
+            "入力 (pv, nv)、uniform (mg, sh)、定数には代入できません。まずローカル変数にコピーしてください。",
+        ),
     ),
     _e(
         r"array index must be < (\d+)",
         "配列の添字は {1} 未満でなければなりません",
-        "The coefficients are sh[0] to sh[8].",
-        "係数は sh[0] から sh[8] です。",
+        Text("The coefficients are sh[0] to sh[8].", "係数は sh[0] から sh[8] です。"),
     ),
     _e(
         r"`(\w+)' redeclared",
         "「{1}」が二重に宣言されています",
-        "Give the second one another name, or assign to the first without repeating its type.",
-        "2 つ目に別の名前を付けるか、型を書かずに 1 つ目へ代入してください。",
+        Text(
+            "Give the second one another name, or assign to the first without repeating its type.",
+            "2 つ目に別の名前を付けるか、型を書かずに 1 つ目へ代入してください。",
+        ),
     ),
     _e(
         r"too few components to construct `(\w+)'",
         "{1} を作るには成分が足りません",
-        "A vec3 needs three values (or one, repeated).",
-        "vec3 には値が 3 つ（または 1 つ）必要です。",
+        Text("A vec3 needs three values (or one, repeated).", "vec3 には値が 3 つ（または 1 つ）必要です。"),
     ),
     _e(
         r"too many parameters to `(\w+)' constructor",
         "{1} のコンストラクタの引数が多すぎます",
-        "A vec3 takes three values; take .xyz of a vec4.",
-        "vec3 の値は 3 つです。vec4 からは .xyz を取ってください。",
+        Text(
+            "A vec3 takes three values; take .xyz of a vec4.",
+            "vec3 の値は 3 つです。vec4 からは .xyz を取ってください。",
+        ),
     ),
     _e(
         r"illegal use of reserved word `(\w+)'",
         "予約語「{1}」は名前に使えません",
-        "GLSL reserves it (input, output, sample, half, filter, ...): rename the variable.",
-        "GLSL の予約語です（input, output, sample, half, filter など）。変数名を変えてください。",
+        Text(
+            "GLSL reserves it (input, output, sample, half, filter, ...): rename the variable.",
+            "GLSL の予約語です（input, output, sample, half, filter など）。変数名を変えてください。",
+        ),
     ),
     _e(
         r"vector size mismatch for arithmetic operator",
         "演算子の両辺のベクトルの大きさが違います",
-        "E.g. vec3 + vec4: take .xyz of the vec4.",
-        "例えば vec3 + vec4 です。vec4 の .xyz を取ってください。",
+        Text(
+            "E.g. vec3 + vec4: take .xyz of the vec4.",
+            "例えば vec3 + vec4 です。vec4 の .xyz を取ってください。",
+        ),
     ),
     _e(
         r"size mismatch for matrix multiplication",
         "行列とベクトルの大きさが合いません",
-        "A mat4 multiplies a vec4: write (mg * nv).xyz, not mg * n with a vec3.",
-        "mat4 には vec4 を掛けます。vec3 の n ではなく (mg * nv).xyz と書いてください。",
+        Text(
+            "A mat4 multiplies a vec4: write (mg * nv).xyz, not mg * n with a vec3.",
+            "mat4 には vec4 を掛けます。vec3 の n ではなく (mg * nv).xyz と書いてください。",
+        ),
     ),
     _e(
         r"could not implicitly convert operands to arithmetic operator",
         "演算子のオペランドを暗黙に変換できません",
-        "Mixing int and float: write 2.0 instead of 2.",
-        "int と float が混ざっています。2 ではなく 2.0 と書いてください。",
+        Text(
+            "Mixing int and float: write 2.0 instead of 2.",
+            "int と float が混ざっています。2 ではなく 2.0 と書いてください。",
+        ),
     ),
     _e(
         r"GLSL ([\d.]+(?: ES)?) is not supported",
         "GLSL {1} はサポートされていません",
-        "Keep the template's '#version 410 core'.",
-        "テンプレートの '#version 410 core' のままにしてください。",
+        Text(
+            "Keep the template's '#version 410 core'.",
+            "テンプレートの '#version 410 core' のままにしてください。",
+        ),
     ),
     _e(
         r"#version must appear on the first line",
         "#version は最初の行に書かなければなりません",
-        "Move '#version 410 core' to line 1; only comments and blank lines may come before it.",
-        "'#version 410 core' を 1 行目に移してください。前に書けるのはコメントと空行だけです。",
+        Text(
+            "Move '#version 410 core' to line 1; only comments and blank lines may come before it.",
+            "'#version 410 core' を 1 行目に移してください。前に書けるのはコメントと空行だけです。",
+        ),
     ),
     _e(
         r"function `(\w+)' has non-void return type (\w+), but no return statement",
         "関数「{1}」は {2} を返すはずですが return 文がありません",
-        "End the function with 'return value;'.",
-        "関数の最後に 'return 値;' を書いてください。",
+        Text("End the function with 'return value;'.", "関数の最後に 'return 値;' を書いてください。"),
     ),
     _e(
         r"`return' with wrong type (\w+), in function `(\w+)' returning (\w+)",
         "関数「{2}」は {3} を返しますが、return の値の型は {1} です",
-        "main returns nothing: write the result to idiff.",
-        "main は何も返しません。結果は idiff に書いてください。",
+        Text(
+            "main returns nothing: write the result to idiff.",
+            "main は何も返しません。結果は idiff に書いてください。",
+        ),
     ),
     _e(
         r"if-statement condition must be scalar boolean",
         "if 文の条件はスカラーの bool でなければなりません",
-        "Compare one component (e.x > 0.0) or use any()/all().",
-        "1 つの成分を比べるか (e.x > 0.0)、any()/all() を使ってください。",
+        Text(
+            "Compare one component (e.x > 0.0) or use any()/all().",
+            "1 つの成分を比べるか (e.x > 0.0)、any()/all() を使ってください。",
+        ),
     ),
     _e(
         r"operands to relational operators must be scalar and numeric",
         "比較演算子の両辺はスカラーの数値でなければなりません",
-        "Vectors are compared with lessThan()/greaterThan(), or component by component.",
-        "ベクトルは lessThan()/greaterThan() か成分ごとに比べます。",
+        Text(
+            "Vectors are compared with lessThan()/greaterThan(), or component by component.",
+            "ベクトルは lessThan()/greaterThan() か成分ごとに比べます。",
+        ),
     ),
     _e(
         r"C-style initialization requires",
         "{...} による初期化はこの版の GLSL では使えません",
-        "Write float w[3] = float[3](1.0, 2.0, 3.0);",
-        "float w[3] = float[3](1.0, 2.0, 3.0); と書いてください。",
+        Text(
+            "Write float w[3] = float[3](1.0, 2.0, 3.0);",
+            "float w[3] = float[3](1.0, 2.0, 3.0); と書いてください。",
+        ),
     ),
     _e(
         r"initializer of const variable `(\w+)' must be a constant expression",
         "const 変数「{1}」の初期値は定数式でなければなりません",
-        "A value computed from the normal is not constant: drop 'const'.",
-        "法線から計算する値は定数ではありません。'const' を外してください。",
+        Text(
+            "A value computed from the normal is not constant: drop 'const'.",
+            "法線から計算する値は定数ではありません。'const' を外してください。",
+        ),
     ),
     _e(
         r"array size must be a constant valued expression",
         "配列の大きさは定数式でなければなりません",
-        "Write the size as a literal or a const int.",
-        "大きさはリテラルか const int で書いてください。",
+        Text(
+            "Write the size as a literal or a const int.", "大きさはリテラルか const int で書いてください。"
+        ),
     ),
     _e(
         r"unrecognized layout identifier `(\w+)'",
         "layout の指定「{1}」がわかりません",
-        "Keep the template's 'layout (location = 0) in vec4 pv;'.",
-        "テンプレートの 'layout (location = 0) in vec4 pv;' のままにしてください。",
+        Text(
+            "Keep the template's 'layout (location = 0) in vec4 pv;'.",
+            "テンプレートの 'layout (location = 0) in vec4 pv;' のままにしてください。",
+        ),
     ),
 )
 
 
-def explain(text: str) -> tuple[str, str, str] | None:
-    """(hint in English, the message in Japanese, hint in Japanese), or None."""
+def explain(text: str) -> tuple[str, Text] | None:
+    """(Mesa's message in Japanese, the hint), or None."""
     for explanation in EXPLANATIONS:
         match = explanation.pattern.search(text)
         if match:
             groups = {f"{{{i}}}": g or "" for i, g in enumerate(match.groups(), start=1)}
-            ja = explanation.ja
+            translation = explanation.translation
             for key, value in groups.items():
-                ja = ja.replace(key, value)
-            return explanation.hint_en, ja, explanation.hint_ja
+                translation = translation.replace(key, value)
+            return translation, explanation.hint
     return None
 
 
@@ -314,21 +364,20 @@ def portability_warnings(text: str) -> list[Text]:
     """What compiles here but not under macOS's OpenGL 4.1 core profile."""
     found: list[Text] = []
     version = version_line(text)
-    keep = "Keep '#version 410 core'."
-    keep_ja = "'#version 410 core' のままにしてください。"
+    keep = Text("Keep '#version 410 core'.", "'#version 410 core' のままにしてください。")
     if version.number is None:
         found.append(Text(
             "The file has no '#version' line: it is GLSL 1.10, which macOS's core profile (GLSL 1.50 "
-            f"to 4.10) does not compile. {keep}",
+            f"to 4.10) does not compile. {keep.en}",
             f"'#version' の行がありません。GLSL 1.10 になり、macOS のコアプロファイル (GLSL 1.50〜4.10) "
-            f"ではコンパイルできません。{keep_ja}",
+            f"ではコンパイルできません。{keep.ja}",
         ))  # fmt: skip
     elif not version.es and not MACOS_MIN_VERSION <= version.number <= MACOS_MAX_VERSION:
         found.append(Text(
             f"Line {version.line}: #version {version.number} is accepted here, but macOS's core profile "
-            f"compiles only #version 150 to 410: the course program would not run there. {keep}",
+            f"compiles only #version 150 to 410: the course program would not run there. {keep.en}",
             f"{version.line} 行目: #version {version.number} はここでは通りますが、"
-            f"macOS のコアプロファイルは #version 150〜410 だけです。授業のプログラムが動きません。{keep_ja}",
+            f"macOS のコアプロファイルは #version 150〜410 だけです。授業のプログラムが動きません。{keep.ja}",
             line=version.line,
         ))  # fmt: skip
     code = _COMMENT.sub(lambda m: "\n" * m.group(0).count("\n"), text)
@@ -344,19 +393,19 @@ def portability_warnings(text: str) -> list[Text]:
 
 
 def _removed_word(word: str, line: int) -> Text:
-    instead, instead_ja = {
-        "attribute": ("'layout (location = N) in'", "'layout (location = N) in'"),
-        "varying": ("'out'", "'out'"),
-        "gl_FragColor": ("an 'out vec4' of the fragment shader", "フラグメントシェーダの 'out vec4'"),
-        "gl_FragData": ("'out vec4' outputs", "'out vec4' の出力"),
-        "texture2D": ("texture()", "texture()"),
-        "textureCube": ("texture()", "texture()"),
-    }.get(word, ("the template's uniforms (mw, mc, mg) and inputs (pv, nv)",
-                 "テンプレートの uniform (mw, mc, mg) と入力 (pv, nv)"))  # fmt: skip
+    instead = {
+        "attribute": Text("'layout (location = N) in'", "'layout (location = N) in'"),
+        "varying": Text("'out'", "'out'"),
+        "gl_FragColor": Text("an 'out vec4' of the fragment shader", "フラグメントシェーダの 'out vec4'"),
+        "gl_FragData": Text("'out vec4' outputs", "'out vec4' の出力"),
+        "texture2D": Text("texture()", "texture()"),
+        "textureCube": Text("texture()", "texture()"),
+    }.get(word, Text("the template's uniforms (mw, mc, mg) and inputs (pv, nv)",
+                     "テンプレートの uniform (mw, mc, mg) と入力 (pv, nv)"))  # fmt: skip
     return Text(
         f"Line {line}: '{word}' belongs to old or compatibility GLSL; Mesa accepts it here, but macOS's "
-        f"core profile rejects it. Use {instead}.",
+        f"core profile rejects it. Use {instead.en}.",
         f"{line} 行目: '{word}' は古い GLSL（互換プロファイル）のものです。ここでは通りますが、macOS の"
-        f"コアプロファイルでは拒否されます。代わりに {instead_ja} を使ってください。",
+        f"コアプロファイルでは拒否されます。代わりに {instead.ja} を使ってください。",
         line=line,
     )

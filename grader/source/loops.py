@@ -208,20 +208,23 @@ def mentions_loops(text: str) -> bool:
 def loop_limit_diagnosis(loops: list[Loop], busiest: int | None, vertices: int, frames: int) -> Diagnosis:
     """The report's error: which loop (the student's own line), and what it means on a GPU."""
     line = busiest if busiest is not None else (loops[0].line if len(loops) == 1 else None)
-    where = f"The loop on line {line}" if line else "A loop"
-    where_ja = f"{line} 行目のループ" if line else "ループ"
-    others = [loop.line for loop in loops if loop.line != line]
-    also = f" (other loops: line {', '.join(map(str, others))})" if others and line else ""
-    also_ja = f"（ほかのループ: {', '.join(map(str, others))} 行目）" if others and line else ""
+    where = Text(f"The loop on line {line}", f"{line} 行目のループ") if line else Text("A loop", "ループ")
+    others = ", ".join(str(loop.line) for loop in loops if loop.line != line)
+    also = (
+        Text(f" (other loops: line {others})", f"（ほかのループ: {others} 行目）")
+        if others and line
+        else None
+    )
+    where += also or Text("", "")
     return Diagnosis.of(
         "loop_limit",
         "error",
         Text(
-            f"{where}{also} did not end after {DRIVER_LOOP_LIMIT} iterations for one vertex: the "
+            f"{where.en} did not end after {DRIVER_LOOP_LIMIT} iterations for one vertex: the "
             "grader's driver stops loops there and goes on, so the result is not what your program "
             "computes. On a GPU a loop that never ends hangs the program. Check the loop's condition "
             "and what changes it; the expected shader needs no loop this long.",
-            f"{where_ja}{also_ja}が 1 頂点あたり {DRIVER_LOOP_LIMIT} 回繰り返しても終わりませんでした。"
+            f"{where.ja}が 1 頂点あたり {DRIVER_LOOP_LIMIT} 回繰り返しても終わりませんでした。"
             "採点のドライバはそこでループを打ち切って先に進むため、結果はプログラム本来の計算では"
             "ありません。GPU では終わらないループはプログラムを止めてしまいます。ループの条件と、"
             "それを変える処理を確認してください。正解のシェーダにこれほど長いループは要りません。",

@@ -175,26 +175,30 @@ def output_not_written_diagnosis(text: str, name: str) -> Diagnosis | None:
         return None
     if hidden:
         first = hidden[0]
-        what = "a parameter" if first.kind == "parameter" else "a local variable"
-        what_ja = "引数" if first.kind == "parameter" else "ローカル変数"
         if first.kind == "parameter":
-            fix = f"Rename the parameter, and assign the output '{name}' itself."
-            fix_ja = f"引数の名前を変えて、出力 '{name}' そのものに代入してください。"
+            what = Text("a parameter", "引数")
+            fix = Text(
+                f"Rename the parameter, and assign the output '{name}' itself.",
+                f"引数の名前を変えて、出力 '{name}' そのものに代入してください。",
+            )
         else:
-            fix = f"Remove the type in front of '{name}' on line {first.line}, so that it assigns the output."
-            fix_ja = f"{first.line} 行目の '{name}' の前の型を消して、出力に代入してください。"
+            what = Text("a local variable", "ローカル変数")
+            fix = Text(
+                f"Remove the type in front of '{name}' on line {first.line}, so that it assigns the output.",
+                f"{first.line} 行目の '{name}' の前の型を消して、出力に代入してください。",
+            )
         return Diagnosis.of(
             "output_not_written",
             "error",
             Text(
-                f"Line {first.line} declares {what} '{name}' in {first.function}(), which hides the "
+                f"Line {first.line} declares {what.en} '{name}' in {first.function}(), which hides the "
                 f"output '{name}' of line {declared}: what you assign goes to that "
                 f"{'parameter' if first.kind == 'parameter' else 'variable'}, and the output is never "
-                f"written (the course program shows an undefined colour). {fix}",
-                f"{first.line} 行目で {first.function}() の{what_ja} '{name}' を宣言しているため、"
-                f"{declared} 行目の出力 '{name}' が隠れています。代入はその{what_ja}に入り、"
+                f"written (the course program shows an undefined colour). {fix.en}",
+                f"{first.line} 行目で {first.function}() の{what.ja} '{name}' を宣言しているため、"
+                f"{declared} 行目の出力 '{name}' が隠れています。代入はその{what.ja}に入り、"
                 f"出力には何も書き込まれません（授業のプログラムでは色が不定になります）。"
-                f"{fix_ja}",
+                f"{fix.ja}",
                 first.line,
             ),
             detail={"output": name, "declared_on": declared, "hidden_on": [h.line for h in hidden]},

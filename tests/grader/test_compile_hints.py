@@ -56,9 +56,9 @@ def test_each_mistakes_mesa_message_is_explained_in_japanese(engine, name: str) 
     first = next(line for line in stage.log.splitlines() if "error" in line)
     explained = explain(first)
     assert explained is not None, first
-    hint_en, text_ja, hint_ja = explained
-    assert hint_en and hint_ja
-    assert any("\u3040" <= c <= "\u30ff" or "\u4e00" <= c <= "\u9fff" for c in text_ja)
+    translation, hint = explained
+    assert hint.en and hint.ja
+    assert any("\u3040" <= c <= "\u30ff" or "\u4e00" <= c <= "\u9fff" for c in translation)
 
 
 def test_there_are_at_least_twenty_explanations() -> None:
