@@ -106,7 +106,8 @@ UI = Phrasebook(
             "非公開の係数セットでも採点しています。その係数は表示しません。",
         ),
         "preview": Text(
-            "Animation (as the course program shows it)", "アニメーション（授業のプログラムと同じ表示）"
+            "Animation (as the course program shows it: each set as graded, one a second)",
+            "アニメーション（授業のプログラムと同じ表示: 採点した各セットを 1 秒ずつ）",
         ),
         "preview_none": Text(
             "No animation: the shader does not compile.",
@@ -241,9 +242,12 @@ UI = Phrasebook(
         "submitted_at": Text("Submitted", "提出日時"),
         "stage_uploading": Text("Uploading…", "アップロード中…"),
         "stage_queued": Text("Queued: waiting for a grader…", "順番待ち: 採点を待っています…"),
+        "stage_compiling": Text("Compiling your shader…", "シェーダをコンパイルしています…"),
         "stage_running": Text(
-            "Grading: compiling, running and scoring your shader…",
-            "採点中: コンパイル・実行・比較をしています…",
+            "Running your shader on the course's frames…", "授業のフレームでシェーダを実行しています…"
+        ),
+        "stage_scoring": Text(
+            "Comparing with the reference and looking for mistakes…", "正解と比べて、誤りを調べています…"
         ),
         "stage_lost": Text(
             "The connection to the grader was lost; reload the page.",

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import os
 import signal
+import threading
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -44,10 +45,15 @@ def database() -> Iterator[str]:
 
 @dataclass(frozen=True)
 class QueueService:
-    """A queue worker and a web server on one database and one queue."""
+    """A queue worker and web servers on one database and one queue."""
 
     worker: QueueWorker
-    server: LiveServer
+    servers: list[LiveServer]
+    database_url: str
+
+    @property
+    def server(self) -> LiveServer:
+        return self.servers[0]
 
 
 StartService = Callable[..., QueueService]
@@ -55,11 +61,11 @@ StartService = Callable[..., QueueService]
 
 @pytest.fixture()
 def queue_service(database: str, tmp_path: Path) -> Iterator[StartService]:
-    """Starts the queue backend (`start(name, concurrency, **settings)`): a worker, ready,
-    then the web server; both stopped and the queue forgotten after the test."""
+    """Starts the queue backend (`start(name, concurrency, web=1, **settings)`): a worker,
+    ready, then `web` web servers; all stopped and the queue forgotten after the test."""
     started: list[tuple[str, str, QueueWorker, list[LiveServer]]] = []
 
-    def start(name: str, concurrency: int, **settings: str) -> QueueService:
+    def start(name: str, concurrency: int, web: int = 1, **settings: str) -> QueueService:
         broker = need_broker(REDIS)
         queue = queue_name(name)
         env = service_env(database, broker, queue, tmp_path, **settings)
@@ -68,8 +74,9 @@ def queue_service(database: str, tmp_path: Path) -> Iterator[StartService]:
         started.append((broker, queue, worker, servers))
         worker.wait_ready()
         web_env = {**{k: v for k, v in env.items() if k != "DATABASE_URL"}, "GRADER_DATABASE_URL": database}
-        servers.append(LiveServer(tmp_path / "web", **web_env).start())
-        return QueueService(worker, servers[0])
+        for k in range(web):
+            servers.append(LiveServer(tmp_path / f"web{k}", **web_env).start())
+        return QueueService(worker, servers, database)
 
     yield start
     for broker, queue, worker, servers in started:
@@ -104,6 +111,66 @@ def test_a_newcomer_is_served_while_another_clients_runaways_grade(
         seen_then = states(hog, runaways)
         assert answer.status_code == 201 and answer.json()["passed"] is True
         assert seen_then.count("done") <= 2 and seen_then.count("queued") >= 5, seen_then
+
+
+class RunningCount:
+    """The most of `ids` seen running at once, read in one query (one snapshot) at a time."""
+
+    def __init__(self, database_url: str, ids: list[str]) -> None:
+        from sqlalchemy import create_engine, text
+
+        self.engine = create_engine(database_url)
+        self.query = text("SELECT count(*) FROM submissions WHERE state = 'running' AND id = ANY(:ids)")
+        self.ids = ids
+        self.most = 0
+        self.stopping = threading.Event()
+        self.thread = threading.Thread(target=self.watch, daemon=True)
+
+    def watch(self) -> None:
+        with self.engine.connect() as connection:
+            while not self.stopping.wait(0.02):
+                running = connection.execute(self.query, {"ids": self.ids}).scalar_one()
+                self.most = max(self.most, int(running))
+                connection.rollback()
+
+    def __enter__(self) -> RunningCount:
+        self.thread.start()
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self.stopping.set()
+        self.thread.join(timeout=10)
+        self.engine.dispose()
+
+
+def test_the_per_client_cap_holds_across_two_web_processes(queue_service: StartService) -> None:
+    """One client uploading through two web processes (behind a load balancer) still has one
+    job grading at a time, while a worker slot is free; a newcomer still gets that slot."""
+    service = queue_service("cap", 2, web=2, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25")
+    servers = service.servers
+    hogs = [
+        httpx.Client(base_url=s.url, transport=httpx.HTTPTransport(local_address="127.0.0.2"))
+        for s in servers
+    ]
+    newcomer = httpx.Client(base_url=servers[1].url, transport=httpx.HTTPTransport(local_address="127.0.0.3"))
+    runaways = []
+    for k in range(4):  # alternately through each web process
+        made = hogs[k % 2].post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)}, timeout=30)
+        assert made.status_code == 201
+        runaways.append(made.json()["id"])
+    with RunningCount(service.database_url, runaways) as seen:
+        wait_until(lambda: "running" in states(hogs[0], runaways), what="the first runaway to grade")
+        answer = newcomer.post(
+            "/api/submissions?wait=true", files={"file": ("mine.vert", CORRECT)}, timeout=120
+        )
+        waiting_then = states(hogs[0], runaways).count("queued")
+        wait_until(lambda: states(hogs[0], runaways) == ["done"] * 4, 180, what="every runaway to be graded")
+    assert answer.status_code == 201 and answer.json()["passed"] is True
+    assert waiting_then >= 1  # the newcomer went before the client's later runaways
+    assert seen.most == 1, f"{seen.most} of one client's jobs graded at once"
+    assert [hogs[0].get(f"/api/submissions/{i}").json()["status"] for i in runaways] == ["timeout"] * 4
+    for http in (*hogs, newcomer):
+        http.close()
 
 
 @pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
