@@ -23,6 +23,15 @@ class Text:
         where the Japanese is empty)."""
         return self.ja if lang == "ja" and self.ja else self.en
 
+    def message_fields(self) -> dict[str, str]:
+        """How a message is written in JSON beside other fields (an error body, a set's
+        problem): `message` and `message_ja`."""
+        return {"message": self.en, "message_ja": self.ja}
+
+    def by_language(self) -> dict[str, str]:
+        """How a note is written in JSON on its own: `{"en": ..., "ja": ...}`."""
+        return {"en": self.en, "ja": self.ja}
+
     def __add__(self, more: Text) -> Text:
         """Both languages extended (a hint after a message); the first text's line stays."""
         return Text(self.en + more.en, self.ja + more.ja, self.line)

@@ -8,6 +8,7 @@ by a lazy import is still a circle.
 from __future__ import annotations
 
 import ast
+import re
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -175,3 +176,100 @@ def test_no_function_or_module_of_the_app_is_too_long() -> None:
 @pytest.mark.parametrize("package", ["grader", "app"])
 def test_the_sizes_check_reads_every_module(package: str) -> None:
     assert len(_modules(package)) > 10 and all(p.suffix == ".py" for p in _modules(package).values())
+
+
+# -- one bilingual message type --------------------------------------------------------
+
+_JAPANESE = re.compile(r"[\u3040-\u30ff\u3400-\u9fff\uff01-\uff5e]")
+# The shapes of JSON that clients and data files read (a report's fields, the error
+# body, scene.json) are the only other places a `*_ja` field stands: they are what a
+# Text is written out as or read from.
+_JSON_SHAPES = {"grader.report", "grader.scenes.model", "app.api.schemas", "app.api.openapi"}
+
+
+def _says_japanese(node: ast.AST) -> bool:
+    return any(
+        isinstance(n, ast.Constant) and isinstance(n.value, str) and bool(_JAPANESE.search(n.value))
+        for n in ast.walk(node)
+    )
+
+
+def _is_text(node: ast.AST) -> bool:
+    return isinstance(node, ast.Constant | ast.JoinedStr) and not (
+        isinstance(node, ast.Constant) and not isinstance(node.value, str)
+    )
+
+
+def _called(node: ast.AST, function: str) -> bool:
+    return isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == function
+
+
+def _json_fields(tree: ast.AST) -> set[ast.AST]:
+    """The annotated fields of the classes in a module (`message_ja: str`)."""
+    return {
+        item.target
+        for cls in ast.walk(tree)
+        if isinstance(cls, ast.ClassDef)
+        for item in cls.body
+        if isinstance(item, ast.AnnAssign)
+    }
+
+
+def _bilingual_shapes(tree: ast.AST, json_shapes: bool = False) -> Iterator[tuple[int, str]]:
+    """(line, what) for every bilingual message built some other way than `Text`."""
+    fields = _json_fields(tree) if json_shapes else set()
+    for node in ast.walk(tree):
+        if node in fields or (json_shapes and isinstance(node, ast.keyword)):
+            continue  # a field of the JSON shape, or one written
+        if isinstance(node, ast.Dict):
+            keys = {k.value for k in node.keys if isinstance(k, ast.Constant)}
+            if {"en", "ja"} <= keys or {"message", "message_ja"} <= keys:
+                yield node.lineno, "a dict of languages"
+        elif isinstance(node, ast.Tuple | ast.List):
+            texts = [e for e in node.elts if _is_text(e)]
+            if any(_says_japanese(e) for e in texts) and any(not _says_japanese(e) for e in texts):
+                yield node.lineno, "an (en, ja) pair"
+        elif isinstance(node, ast.Name | ast.arg | ast.keyword):
+            name = node.id if isinstance(node, ast.Name) else node.arg
+            if name is not None and (name.lower() == "ja" or name.lower().endswith("_ja")):
+                yield node.lineno, f"a name of its own for the Japanese ({name})"
+        elif _called(node, "Diagnosis") and len(node.args) > 2:
+            yield node.lineno, "a Diagnosis from two strings (Diagnosis.of takes a Text)"
+
+
+def _bilingual_offenders(package: str) -> list[str]:
+    found = []
+    for name, path in _modules(package).items():
+        if name == "grader.text":
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        shapes = _bilingual_shapes(tree, json_shapes=name in _JSON_SHAPES)
+        found += [f"{path.relative_to(ROOT)}:{line} {what}" for line, what in shapes]
+    return found
+
+
+def test_the_bilingual_check_sees_every_other_shape() -> None:
+    source = (
+        'A = {"en": "Yes", "ja": "はい"}\n'
+        'B = ("Yes", "はい")\n'
+        "def f(message: str, message_ja: str) -> None: ...\n"
+        'hint, hint_ja = "a", "あ"\n'
+        'D = Diagnosis("c", "error", "Yes", "はい")\n'
+        'NAMES_JA = ("赤", "緑")\n'
+        'OK = Text("Yes", "はい")\n'
+        'ALSO_OK = ("max", "clamp")\n'
+        "class Body:\n"
+        "    message_ja: str\n"
+    )
+    lines = sorted({line for line, _what in _bilingual_shapes(ast.parse(source))})
+    assert lines == [1, 2, 3, 4, 5, 6, 10]
+    assert sorted({line for line, _what in _bilingual_shapes(ast.parse(source), json_shapes=True)}) == [
+        1, 2, 3, 4, 5, 6,
+    ]  # fmt: skip
+
+
+@pytest.mark.parametrize("package", ["grader", "app"])
+def test_every_bilingual_message_is_one_text(package: str) -> None:
+    """Japanese and English travel together as `grader.Text`: no dict of languages, no
+    (en, ja) pair, no separate `*_ja` value beside an English one."""
+    assert _bilingual_offenders(package) == []

@@ -16,6 +16,7 @@ from app.core.session import from_other_site, has_session
 from app.grading.runner import JobRunner
 from app.storage.files import ImageStore
 from app.storage.repository import Repository
+from grader import Text
 
 
 def _settings(request: Request) -> Settings:
@@ -57,21 +58,27 @@ def instructor_refusal(request: Request) -> APIError | None:
             return APIError(
                 403,
                 "cross_site",
-                "Refused: this request was sent from another site.",
-                "他のサイトから送られたリクエストなので拒否しました。",
+                Text(
+                    "Refused: this request was sent from another site.",
+                    "他のサイトから送られたリクエストなので拒否しました。",
+                ),
             )
         return None
     if not bearer:
         return APIError(
             401,
             "unauthorized",
-            "This endpoint is for instructors: send 'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>'.",
-            "教員用のエンドポイントです。"
-            "'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>' を付けてください。",
+            Text(
+                "This endpoint is for instructors: send 'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>'.",
+                "教員用のエンドポイントです。"
+                "'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>' を付けてください。",
+            ),
             headers={"WWW-Authenticate": "Bearer"},
         )
     if not token_matches(bearer, request.app.state.instructor_token):
-        return APIError(403, "forbidden", "The instructor token is wrong.", "教員用トークンが違います。")
+        return APIError(
+            403, "forbidden", Text("The instructor token is wrong.", "教員用トークンが違います。")
+        )
     return None
 
 
@@ -90,8 +97,10 @@ async def upload_rate_guard(request: Request) -> APIError | None:
     return APIError(
         429,
         "rate_limited",
-        f"Too many uploads from your address; try again in {retry:.0f} s.",
-        f"アップロードが多すぎます。{retry:.0f} 秒後にもう一度試してください。",
+        Text(
+            f"Too many uploads from your address; try again in {retry:.0f} s.",
+            f"アップロードが多すぎます。{retry:.0f} 秒後にもう一度試してください。",
+        ),
         headers={"Retry-After": str(max(1, round(retry)))},
     )
 

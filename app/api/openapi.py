@@ -22,6 +22,8 @@ from fastapi.responses import HTMLResponse
 from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, Field
 
+from grader import Text
+
 DESCRIPTION = """\
 Grades students' GLSL vertex shaders for the SH-irradiance homework (ggsample10).
 
@@ -63,34 +65,62 @@ class ErrorBody(BaseModel):
     detail: Any = Field(None, description="more, where there is more: the invalid fields, the limit")
 
 
-_EXAMPLES: dict[str, tuple[str, str, str, str]] = {
-    "400": ("Bad input", "bad_request", "The upload is not a valid zip file.",
-            "アップロードが正しい zip ではありません。"),
-    "401": ("No instructor credentials", "unauthorized",
+_EXAMPLES: dict[str, tuple[str, str, Text]] = {
+    "400": (
+        "Bad input",
+        "bad_request",
+        Text("The upload is not a valid zip file.", "アップロードが正しい zip ではありません。"),
+    ),
+    "401": (
+        "No instructor credentials",
+        "unauthorized",
+        Text(
             "This endpoint is for instructors: send 'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>'.",
             "教員用のエンドポイントです。"
-            "'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>' を付けてください。"),
-    "403": ("Wrong instructor token", "forbidden", "The instructor token is wrong.",
-            "教員用トークンが違います。"),
-    "404": ("No such thing", "not_found", "No such submission.", "その提出は見つかりません。"),
-    "413": ("Too large", "too_large", "The file is larger than the limit of 65536 bytes.",
-            "ファイルが上限の 65536 バイトを超えています。"),
-    "422": ("A field is missing or invalid", "invalid_request",
+            "'Authorization: Bearer <GRADER_INSTRUCTOR_TOKEN>' を付けてください。",
+        ),
+    ),
+    "403": (
+        "Wrong instructor token",
+        "forbidden",
+        Text("The instructor token is wrong.", "教員用トークンが違います。"),
+    ),
+    "404": ("No such thing", "not_found", Text("No such submission.", "その提出は見つかりません。")),
+    "413": (
+        "Too large",
+        "too_large",
+        Text(
+            "The file is larger than the limit of 65536 bytes.",
+            "ファイルが上限の 65536 バイトを超えています。",
+        ),
+    ),
+    "422": (
+        "A field is missing or invalid",
+        "invalid_request",
+        Text(
             "Missing field: file. Send the shader as multipart field 'file'.",
-            "項目がありません: file。シェーダはマルチパートの 'file' 項目で送ってください。"),
-    "429": ("Too many uploads", "rate_limited", "Too many uploads: wait a little and send again.",
-            "アップロードが多すぎます。少し待ってから送り直してください。"),
-}  # fmt: skip
+            "項目がありません: file。シェーダはマルチパートの 'file' 項目で送ってください。",
+        ),
+    ),
+    "429": (
+        "Too many uploads",
+        "rate_limited",
+        Text(
+            "Too many uploads: wait a little and send again.",
+            "アップロードが多すぎます。少し待ってから送り直してください。",
+        ),
+    ),
+}
 
 
 def _error_response(status: str, description: str | None = None) -> dict[str, Any]:
-    title, code, message, message_ja = _EXAMPLES.get(status, ("Error", "http_error", "Error.", "エラー。"))
+    title, code, said = _EXAMPLES.get(status, ("Error", "http_error", Text("Error.", "エラー。")))
     return {
         "description": description or title,
         "content": {
             "application/json": {
                 "schema": {"$ref": "#/components/schemas/ErrorBody"},
-                "example": {"error": {"code": code, "message": message, "message_ja": message_ja}},
+                "example": {"error": {"code": code, **said.message_fields()}},
             }
         },
     }

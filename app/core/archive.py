@@ -17,6 +17,8 @@ import zlib
 from dataclasses import dataclass
 from pathlib import PurePosixPath
 
+from grader import Text
+
 _CHUNK = 64 * 1024
 
 # What zipfile and its decompressors raise on damaged input, by failure mode: a bad
@@ -52,23 +54,24 @@ class ArchiveFile:
 
 
 class ArchiveError(ValueError):
-    def __init__(self, code: str, message: str, message_ja: str, member: str | None = None) -> None:
-        super().__init__(message)
+    def __init__(self, code: str, text: Text, member: str | None = None) -> None:
+        super().__init__(text.en)
         self.code = code
-        self.message = message
-        self.message_ja = message_ja
+        self.text = text
         self.member = member  # the entry at fault, when one is
 
 
 def _damaged(name: str, exc: BaseException) -> ArchiveError:
     return ArchiveError(
         "bad_archive",
-        f"The zip entry {name!r} cannot be read: {_reason(exc)}. The other files were not graded either: "
-        "download the zip again (from Moodle: 'Download all submissions') or zip the files again "
-        "without a password.",
-        f"zip の項目 {name!r} を読めません: {_reason(exc)}。ほかのファイルも採点していません。"
-        "zip をもう一度ダウンロードするか（Moodle の「すべての提出をダウンロード」）、"
-        "パスワードなしで zip し直してください。",
+        Text(
+            f"The zip entry {name!r} cannot be read: {_reason(exc)}. The other files were not graded either: "
+            "download the zip again (from Moodle: 'Download all submissions') or zip the files again "
+            "without a password.",
+            f"zip の項目 {name!r} を読めません: {_reason(exc)}。ほかのファイルも採点していません。"
+            "zip をもう一度ダウンロードするか（Moodle の「すべての提出をダウンロード」）、"
+            "パスワードなしで zip し直してください。",
+        ),
         member=name,
     )
 
@@ -99,8 +102,10 @@ def _safe_path(name: str) -> str:
     if "\x00" in name:
         raise ArchiveError(
             "bad_path",
-            f"A zip entry name contains a NUL byte: {name!r}.",
-            f"zip の項目名に NUL 文字があります: {name!r}。",
+            Text(
+                f"A zip entry name contains a NUL byte: {name!r}.",
+                f"zip の項目名に NUL 文字があります: {name!r}。",
+            ),
             member=name,
         )
     cleaned = name.replace("\\", "/")
@@ -108,15 +113,16 @@ def _safe_path(name: str) -> str:
     if cleaned.startswith("/") or (parts and len(parts[0]) == 2 and parts[0][1] == ":"):
         raise ArchiveError(
             "path_traversal",
-            f"The zip has an absolute path: {name!r}.",
-            f"zip に絶対パスがあります: {name!r}。",
+            Text(f"The zip has an absolute path: {name!r}.", f"zip に絶対パスがあります: {name!r}。"),
             member=name,
         )
     if any(part == ".." for part in parts):
         raise ArchiveError(
             "path_traversal",
-            f"The zip has a path leaving its folder: {name!r}.",
-            f"zip にフォルダの外を指すパスがあります: {name!r}。",
+            Text(
+                f"The zip has a path leaving its folder: {name!r}.",
+                f"zip にフォルダの外を指すパスがあります: {name!r}。",
+            ),
             member=name,
         )
     return "/".join(p for p in parts if p not in ("", "."))
@@ -129,16 +135,21 @@ def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None 
     except _DAMAGE as exc:
         raise ArchiveError(
             "bad_archive",
-            f"The upload is not a readable zip file ({exc}).",
-            f"アップロードされたファイルは読める zip ではありません ({exc})。",
+            Text(
+                f"The upload is not a readable zip file ({exc}).",
+                f"アップロードされたファイルは読める zip ではありません ({exc})。",
+            ),
         ) from exc
     with archive:
         members = archive.infolist()
         if len(members) > limits.max_members:
             raise ArchiveError(
                 "too_many_members",
-                f"The zip has {len(members)} entries; at most {limits.max_members} are accepted.",
-                f"zip の項目が {len(members)} 個あります。受け付けるのは {limits.max_members} 個までです。",
+                Text(
+                    f"The zip has {len(members)} entries; at most {limits.max_members} are accepted.",
+                    f"zip の項目が {len(members)} 個あります。"
+                    f"受け付けるのは {limits.max_members} 個までです。",
+                ),
             )
         total = 0
         files: list[ArchiveFile] = []
@@ -149,8 +160,10 @@ def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None 
             if stat.S_ISLNK(mode):
                 raise ArchiveError(
                     "link",
-                    f"The zip contains a symbolic link: {name!r}.",
-                    f"zip にシンボリックリンクがあります: {name!r}。",
+                    Text(
+                        f"The zip contains a symbolic link: {name!r}.",
+                        f"zip にシンボリックリンクがあります: {name!r}。",
+                    ),
                     member=name,
                 )
             if info.is_dir() or not path:
@@ -169,8 +182,10 @@ def read_zip(data: bytes, limits: ArchiveLimits, wanted: tuple[str, ...] | None 
                         if total > limits.max_total_bytes:
                             raise ArchiveError(
                                 "too_large_uncompressed",
-                                f"The zip unpacks to more than {limits.max_total_bytes} bytes.",
-                                f"zip を展開すると {limits.max_total_bytes} バイトを超えます。",
+                                Text(
+                                    f"The zip unpacks to more than {limits.max_total_bytes} bytes.",
+                                    f"zip を展開すると {limits.max_total_bytes} バイトを超えます。",
+                                ),
                             )
                         if kept <= limits.max_file_bytes:
                             chunks.append(chunk)

@@ -28,6 +28,7 @@ from starlette.responses import Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from app.core.errors import APIError
+from grader import Text
 
 _PAGE_POLICY = (
     "default-src 'self'; script-src 'self' 'nonce-{nonce}'; style-src 'self' 'nonce-{nonce}'; "
@@ -124,10 +125,12 @@ async def _unhandled(request: Request, _exc: Exception) -> Response:
     response = APIError(
         500,
         "internal_error",
-        "The service failed on this request. This is a fault of ours, not your mistake: try again, "
-        "and tell your instructor if it keeps happening.",
-        "サービスがこのリクエストの処理に失敗しました。あなたの誤りではありません。もう一度試し、"
-        "続くようなら教員に知らせてください。",
+        Text(
+            "The service failed on this request. This is a fault of ours, not your mistake: try again, "
+            "and tell your instructor if it keeps happening.",
+            "サービスがこのリクエストの処理に失敗しました。あなたの誤りではありません。もう一度試し、"
+            "続くようなら教員に知らせてください。",
+        ),
     ).response()
     for name, value in _headers(request.url.path, secrets.token_urlsafe(16), DOCS_PATHS):
         response.headers[name.decode("ascii")] = value.decode("ascii")

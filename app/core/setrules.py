@@ -14,35 +14,34 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from grader import COEFFICIENT_NAMES
+from grader import COEFFICIENT_NAMES, Text
 
 MAX_NAME_CHARS = 80
 MAX_ABS_COEFFICIENT = 1e4
-_CHANNELS = ("red", "green", "blue")
-_CHANNELS_JA = ("赤", "緑", "青")
+_CHANNELS = (Text("red", "赤"), Text("green", "緑"), Text("blue", "青"))
 
 
-def name_problem(name: str) -> tuple[str, str] | None:
-    """(English, Japanese) of what is wrong with a set's name, or None when it is fine.
+def name_problem(name: str) -> Text | None:
+    """What is wrong with a set's name, or None when it is fine.
 
     A name is a path segment of `DELETE /api/sets/{name}`: with a `/` (or a bare `.`/`..`)
     it could never be addressed again."""
     shown = repr(name[:100])
     if not name.strip():
-        return "A set's name must not be empty.", "セット名を空にはできません。"
+        return Text("A set's name must not be empty.", "セット名を空にはできません。")
     if len(name) > MAX_NAME_CHARS:
-        return (
+        return Text(
             f"The set name {shown} is longer than {MAX_NAME_CHARS} characters.",
             f"セット名 {shown} が {MAX_NAME_CHARS} 文字を超えています。",
         )
     if not name.isprintable():
-        return (
+        return Text(
             f"The set name {shown} has a control character (a line break, a tab...): use printable "
             "characters only.",
             f"セット名 {shown} に制御文字（改行やタブなど）があります。表示できる文字だけにしてください。",
         )
     if "/" in name or "\\" in name or name.strip() in (".", ".."):
-        return (
+        return Text(
             f"The set name {shown} has '/' or '\\' or is '.' or '..': choose a name without them, "
             "so the set can be addressed as /api/sets/NAME.",
             f"セット名 {shown} に '/' や '\\' があるか、'.' や '..' です。"
@@ -51,22 +50,22 @@ def name_problem(name: str) -> tuple[str, str] | None:
     return None
 
 
-def coefficients_problem(name: str, rows: Sequence[Sequence[float]]) -> tuple[str, str] | None:
-    """(English, Japanese) naming the first coefficient that is not finite or too large."""
+def coefficients_problem(name: str, rows: Sequence[Sequence[float]]) -> Text | None:
+    """What names the first coefficient that is not finite or too large."""
     for index, row in enumerate(rows):
         for channel, value in enumerate(row):
             if math.isfinite(value) and abs(value) <= MAX_ABS_COEFFICIENT:
                 continue
             where = f"{COEFFICIENT_NAMES[index]} (sh[{index}])" if index < len(COEFFICIENT_NAMES) else ""
-            return (
-                f"Set {name!r}, coefficient {where} {_CHANNELS[channel]}: {value!r} is not a finite "
+            return Text(
+                f"Set {name!r}, coefficient {where} {_CHANNELS[channel].en}: {value!r} is not a finite "
                 f"number within ±{MAX_ABS_COEFFICIENT:g}. Check the probe's units and exposure.",
-                f"セット {name!r} の係数 {where} の{_CHANNELS_JA[channel]}: {value!r} は "
+                f"セット {name!r} の係数 {where} の{_CHANNELS[channel].ja}: {value!r} は "
                 f"±{MAX_ABS_COEFFICIENT:g} 以内の有限の数ではありません。"
                 "光源データの単位と露出を確認してください。",
             )
     return None
 
 
-def set_problem(name: str, rows: Sequence[Sequence[float]]) -> tuple[str, str] | None:
+def set_problem(name: str, rows: Sequence[Sequence[float]]) -> Text | None:
     return name_problem(name) or coefficients_problem(name, rows)

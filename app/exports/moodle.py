@@ -19,6 +19,7 @@ from app.exports.csvsafe import safe_cell
 from app.exports.feedback import feedback_line
 from app.exports.public import graded_report
 from app.storage.models import Submission
+from grader import Text
 
 _MOODLE = re.compile(
     r"^(?P<name>.+?)_(?P<id>\d+)_assign(?:submission|feedback)_(?P<plugin>[a-z]+)_(?P<rest>.*)$"
@@ -77,10 +78,9 @@ def worksheet_grades(items: Iterable[Submission], lang: str) -> dict[str, tuple[
 
 
 class WorksheetError(ValueError):
-    def __init__(self, message: str, message_ja: str) -> None:
-        super().__init__(message)
-        self.message = message
-        self.message_ja = message_ja
+    def __init__(self, text: Text) -> None:
+        super().__init__(text.en)
+        self.text = text
 
 
 @dataclass
@@ -155,7 +155,10 @@ def _decode(data: bytes) -> tuple[str, str, bool]:
         except UnicodeDecodeError:
             continue
     raise WorksheetError(
-        "The worksheet's text encoding is not recognised.", "成績ワークシートの文字コードを判別できません。"
+        Text(
+            "The worksheet's text encoding is not recognised.",
+            "成績ワークシートの文字コードを判別できません。",
+        )
     )
 
 
@@ -177,7 +180,7 @@ def fill_worksheet(
     delimiter = max((",", ";", "\t", ":"), key=first_line.count)
     rows = _parse(text, delimiter)
     if not rows:
-        raise WorksheetError("The worksheet is empty.", "成績ワークシートが空です。")
+        raise WorksheetError(Text("The worksheet is empty.", "成績ワークシートが空です。"))
     header = [f.value for f in rows[0].fields]
     ident = _column(header, "Identifier", "識別子")
     grade = _column(header, "Grade", "評点")
@@ -185,12 +188,14 @@ def fill_worksheet(
     feedback = _column(header, "Feedback comments", "フィードバックコメント")
     if ident is None or grade is None:
         raise WorksheetError(
-            "This is not Moodle's grading worksheet: it needs the columns 'Identifier' and 'Grade'. "
-            "In Moodle: assignment > View all submissions > Grading action > Download grading worksheet "
-            "(with 'Offline grading worksheet' and 'Feedback comments' enabled).",
-            "Moodle の成績ワークシートではありません。'Identifier' と 'Grade' の列が必要です。"
-            "Moodle の課題 > すべての提出を表示 > 評定操作 > "
-            "評定ワークシートをダウンロード で取得してください。",
+            Text(
+                "This is not Moodle's grading worksheet: it needs the columns 'Identifier' and 'Grade'. "
+                "In Moodle: assignment > View all submissions > Grading action > Download grading worksheet "
+                "(with 'Offline grading worksheet' and 'Feedback comments' enabled).",
+                "Moodle の成績ワークシートではありません。'Identifier' と 'Grade' の列が必要です。"
+                "Moodle の課題 > すべての提出を表示 > 評定操作 > "
+                "評定ワークシートをダウンロード で取得してください。",
+            ),
         )
     fmt = fmt_grade or (lambda score, top: f"{score * top / 100.0:.2f}")
     changed = 0

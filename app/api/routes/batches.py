@@ -21,6 +21,7 @@ from app.core.jsonsafe import FiniteJSONResponse
 from app.exports import moodle, results
 from app.storage.models import Batch, Submission
 from app.storage.repository import BatchCounts, NewItem, Repository
+from grader import Text
 
 router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instructor])
 
@@ -79,8 +80,10 @@ async def create_batch(
         raise APIError(
             422,
             "invalid_request",
-            "Missing field: send multipart field 'archive' (a zip) or 'files'.",
-            "項目がありません。マルチパートの 'archive'（zip）または 'files' を送ってください。",
+            Text(
+                "Missing field: send multipart field 'archive' (a zip) or 'files'.",
+                "項目がありません。マルチパートの 'archive'（zip）または 'files' を送ってください。",
+            ),
         )
     items: list[NewItem] = []
     kind = "files"
@@ -92,7 +95,7 @@ async def create_batch(
             members = await anyio.to_thread.run_sync(read_zip, data, limits, (".vert",))
         except ArchiveError as exc:
             detail = None if exc.member is None else {"member": exc.member}
-            raise APIError(400, exc.code, exc.message, exc.message_ja, detail=detail) from exc
+            raise APIError(400, exc.code, exc.text, detail=detail) from exc
         kind, entries = moodle.entries(members)
         name = archive.filename
         items += [NewItem(e.filename, e.data, None, e.participant_id, e.participant_name) for e in entries]
@@ -109,8 +112,10 @@ async def create_batch(
         raise APIError(
             400,
             "empty_batch",
-            "The upload contains no .vert file to grade.",
-            "採点する .vert ファイルがアップロードに含まれていません。",
+            Text(
+                "The upload contains no .vert file to grade.",
+                "採点する .vert ファイルがアップロードに含まれていません。",
+            ),
         )
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
     await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch.id}")
@@ -245,17 +250,19 @@ async def moodle_worksheet(
     try:
         filled, changed = await anyio.to_thread.run_sync(fill)
     except moodle.WorksheetError as exc:
-        raise APIError(400, "bad_worksheet", exc.message, exc.message_ja) from exc
+        raise APIError(400, "bad_worksheet", exc.text) from exc
     if changed == 0:
         raise APIError(
             422,
             "no_matching_rows",
-            "No row of this worksheet belongs to a graded participant of this batch: is it the "
-            "worksheet of another assignment or course, or a batch that is not Moodle's zip? "
-            "Download the grading worksheet of the assignment whose submissions this batch graded.",
-            "この成績ワークシートには、このバッチで採点した参加者の行が 1 つもありません。"
-            "別の課題やコースのワークシートか、Moodle の zip ではないバッチではありませんか。"
-            "このバッチで採点した提出の課題の評定ワークシートをダウンロードしてください。",
+            Text(
+                "No row of this worksheet belongs to a graded participant of this batch: is it the "
+                "worksheet of another assignment or course, or a batch that is not Moodle's zip? "
+                "Download the grading worksheet of the assignment whose submissions this batch graded.",
+                "この成績ワークシートには、このバッチで採点した参加者の行が 1 つもありません。"
+                "別の課題やコースのワークシートか、Moodle の zip ではないバッチではありませんか。"
+                "このバッチで採点した提出の課題の評定ワークシートをダウンロードしてください。",
+            ),
         )
     name = (worksheet.filename or "grades.csv").replace("/", "_").replace("\\", "_")
     disposition = f"attachment; filename=\"grades.csv\"; filename*=UTF-8''{quote(name)}"

@@ -28,6 +28,7 @@ from app.core.security import token_matches
 from app.core.session import clear_cookie, from_other_site, has_session, set_cookie
 from app.exports.public import graded_report
 from app.storage.models import Submission
+from grader import Text
 
 router = APIRouter(prefix="/instructor", include_in_schema=False)
 templates = Jinja2Templates(directory=str(Path(__file__).resolve().parent.parent.parent / "templates"))
@@ -46,8 +47,7 @@ async def _login_required(request: Request, _exc: Exception) -> Response:
     return APIError(
         401,
         "unauthorized",
-        "Log in at /instructor/login first.",
-        "先に /instructor/login でログインしてください。",
+        Text("Log in at /instructor/login first.", "先に /instructor/login でログインしてください。"),
     ).response()
 
 

@@ -22,7 +22,14 @@ from app.api.schemas import CoefficientSets, SetsAdded
 from app.core.config import Settings
 from app.core.errors import APIError, not_found, too_large
 from app.core.setrules import name_problem, set_problem
-from grader import COEFFICIENT_NAMES, SceneError, load_coefficient_sets, load_scene, read_coefficient_file
+from grader import (
+    COEFFICIENT_NAMES,
+    SceneError,
+    Text,
+    load_coefficient_sets,
+    load_scene,
+    read_coefficient_file,
+)
 from grader.sh import (
     LAYOUT_CHOICES,
     LAYOUT_HELP,
@@ -52,21 +59,29 @@ def _parse(data: bytes, name: str | None) -> list[tuple[str, SetRows]]:
             sets = read_coefficient_file(path)
         except SceneError as exc:
             raise APIError(
-                400, "bad_sets",
-                f"Not a coefficient file: {exc}. Upload the JSON of 'python -m grader project-env FILE "
-                "--json' or a file laid out like the course's shcoeff.json.",
-                f"係数ファイルではありません: {exc}。'python -m grader project-env FILE --json' の JSON か、"
-                "授業の shcoeff.json と同じ形のファイルをアップロードしてください。",
-            ) from exc  # fmt: skip
+                400,
+                "bad_sets",
+                Text(
+                    f"Not a coefficient file: {exc}. Upload the JSON of 'python -m grader project-env FILE "
+                    "--json' or a file laid out like the course's shcoeff.json.",
+                    f"係数ファイルではありません: {exc}。"
+                    "'python -m grader project-env FILE --json' の JSON か、"
+                    "授業の shcoeff.json と同じ形のファイルをアップロードしてください。",
+                ),
+            ) from exc
     if name and len(sets) == 1:
         sets = [(name, sets[0][1])]
     parsed = []
     for set_name, values in sets:
         if values.shape[0] < 9:
             raise APIError(
-                400, "bad_sets", f"Set {set_name!r} has fewer than nine coefficients (order 2 needs nine).",
-                f"セット {set_name!r} の係数が 9 個未満です（2 次には 9 個必要です）。",
-            )  # fmt: skip
+                400,
+                "bad_sets",
+                Text(
+                    f"Set {set_name!r} has fewer than nine coefficients (order 2 needs nine).",
+                    f"セット {set_name!r} の係数が 9 個未満です（2 次には 9 個必要です）。",
+                ),
+            )
         rows = tuple((float(r), float(g), float(b)) for r, g, b in values[:9])
         parsed.append((_checked_name(set_name), rows))
     return parsed
@@ -75,7 +90,7 @@ def _parse(data: bytes, name: str | None) -> list[tuple[str, SetRows]]:
 def _checked_name(name: str) -> str:
     problem = name_problem(name.strip())
     if problem is not None:
-        raise APIError(422, "invalid_set", *problem, detail={"set": name[:100]})
+        raise APIError(422, "invalid_set", problem, detail={"set": name[:100]})
     return name.strip()
 
 
@@ -84,36 +99,37 @@ def _checked_sets(sets: list[tuple[str, SetRows]]) -> list[tuple[str, SetRows]]:
     for set_name, rows in sets:
         problem = set_problem(set_name, rows)
         if problem is not None:
-            raise APIError(422, "invalid_set", *problem, detail={"set": set_name[:100]})
+            raise APIError(422, "invalid_set", problem, detail={"set": set_name[:100]})
     return sets
 
 
-_SMALLER = "upload a smaller map"
-_SMALLER_JA = "小さいマップをアップロードしてください"
+_SMALLER = Text("upload a smaller map", "小さいマップをアップロードしてください")
 _PROJECTION_ERRORS = {
     "bad_map": (
         400,
         "bad_map",
-        "The light probe cannot be used: {detail}",
-        "この光源マップは使えません: {detail}",
+        Text("The light probe cannot be used: {detail}", "この光源マップは使えません: {detail}"),
     ),
     "too_large": (
         413,
         "too_large",
-        "Projecting the light probe needs too much memory ({detail}); " + _SMALLER + ".",
-        "光源マップの射影に必要なメモリが多すぎます（{detail}）。" + _SMALLER_JA + "。",
+        Text(
+            "Projecting the light probe needs too much memory ({detail}); " + _SMALLER.en + ".",
+            "光源マップの射影に必要なメモリが多すぎます（{detail}）。" + _SMALLER.ja + "。",
+        ),
     ),
     "timeout": (
         422,
         "map_timeout",
-        "Projecting the light probe took too long ({detail}); " + _SMALLER + ".",
-        "光源マップの射影に時間がかかりすぎました（{detail}）。" + _SMALLER_JA + "。",
+        Text(
+            "Projecting the light probe took too long ({detail}); " + _SMALLER.en + ".",
+            "光源マップの射影に時間がかかりすぎました（{detail}）。" + _SMALLER.ja + "。",
+        ),
     ),
     "crashed": (
         422,
         "bad_map",
-        "The light probe cannot be read: {detail}.",
-        "この光源マップを読めません: {detail}。",
+        Text("The light probe cannot be read: {detail}.", "この光源マップを読めません: {detail}。"),
     ),
 }
 
@@ -135,11 +151,23 @@ async def _project_upload(
     settings: Settings, file: UploadFile, suffix: str, layout: str | None, order: int
 ) -> ProjectedProbe:
     if layout is not None and layout not in LAYOUT_CHOICES:
-        raise APIError(400, "bad_layout", f"Unknown layout {layout!r}; the layouts are {LAYOUT_HELP}.",
-                       f"レイアウト {layout!r} は使えません。使えるレイアウト: {LAYOUT_HELP}。")  # fmt: skip
+        raise APIError(
+            400,
+            "bad_layout",
+            Text(
+                f"Unknown layout {layout!r}; the layouts are {LAYOUT_HELP}.",
+                f"レイアウト {layout!r} は使えません。使えるレイアウト: {LAYOUT_HELP}。",
+            ),
+        )
     if not 2 <= order <= 8:
-        raise APIError(400, "bad_order", f"order must be 2 to 8, got {order}.",
-                       f"order は 2〜8 にしてください（{order} が指定されました）。")  # fmt: skip
+        raise APIError(
+            400,
+            "bad_order",
+            Text(
+                f"order must be 2 to 8, got {order}.",
+                f"order は 2〜8 にしてください（{order} が指定されました）。",
+            ),
+        )
     limits = ProjectionLimits(timeout_s=settings.map_timeout_s, memory_limit_mb=settings.memory_limit_mb)
     with tempfile.TemporaryDirectory() as folder:
         path = await _save_map(file, suffix, Path(folder), settings.max_map_bytes)
@@ -147,11 +175,15 @@ async def _project_upload(
         try:
             return await anyio.to_thread.run_sync(job)
         except ProjectionError as exc:
-            status, code, message, message_ja = _PROJECTION_ERRORS[exc.kind]
+            status, code, said = _PROJECTION_ERRORS[exc.kind]
             shown = file.filename or path.name  # never the server's temporary path
             detail = str(exc).replace(str(path), shown).replace(path.name, shown)
-            raise APIError(status, code, message.format(detail=detail), message_ja.format(detail=detail),
-                           detail={"kind": exc.kind}) from exc  # fmt: skip
+            raise APIError(
+                status,
+                code,
+                Text(said.en.format(detail=detail), said.ja.format(detail=detail)),
+                detail={"kind": exc.kind},
+            ) from exc
 
 
 def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
@@ -160,7 +192,7 @@ def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
         out["coefficients"] = {n: list(v) for n, v in zip(COEFFICIENT_NAMES, rows, strict=True)}
         problem = set_problem(name, rows)
         if problem is not None:  # stored before the rules: grading skips it until it is replaced
-            out["ignored"] = {"message": problem[0], "message_ja": problem[1]}
+            out["ignored"] = problem.message_fields()
     return out
 
 
@@ -233,9 +265,13 @@ async def add_sets(
     taken = set(_course_names(settings.scene)) & {n for n, _ in sets}
     if taken:
         raise APIError(
-            409, "name_taken", f"{sorted(taken)} are names of the course's sets: choose another name.",
-            f"{sorted(taken)} は授業の係数セットの名前です。別の名前にしてください。",
-        )  # fmt: skip
+            409,
+            "name_taken",
+            Text(
+                f"{sorted(taken)} are names of the course's sets: choose another name.",
+                f"{sorted(taken)} は授業の係数セットの名前です。別の名前にしてください。",
+            ),
+        )
     await anyio.to_thread.run_sync(repository.add_instructor_sets, sets)
     added: dict[str, Any] = {"added": [n for n, _ in sets]}
     if described is not None:

@@ -31,7 +31,7 @@ from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
 from app.views.thumbnails import resized_webp, snap_size
-from grader import GradeReport, RejectedSource, decode_shader, preview_frames
+from grader import GradeReport, RejectedSource, Text, decode_shader, preview_frames
 
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
 _locks: dict[str, asyncio.Lock] = {}
@@ -71,7 +71,7 @@ def submission_body(request: Request, row: Submission) -> SubmissionBody:
             created_at=row.created_at.isoformat(),
             links=links(request, row, None),
             # the service failed on it once: it is retried
-            note=_RETRYING if row.status == "internal_error" else None,
+            note=_RETRYING.by_language() if row.status == "internal_error" else None,
         )
     public = public_report(report)
     body = GradedSubmission(
@@ -84,7 +84,7 @@ def submission_body(request: Request, row: Submission) -> SubmissionBody:
         links=links(request, row, public),
     )
     if body.status == "internal_error":  # not a grade: neither passed nor failed
-        body = replace(body, passed=None, score=None, note=_NOT_GRADED)
+        body = replace(body, passed=None, score=None, note=_NOT_GRADED.by_language())
     return body
 
 
@@ -96,17 +96,16 @@ def submission_json(body: SubmissionBody) -> dict[str, Any]:
     return content
 
 
-_RETRYING = {
-    "en": "Not graded yet: the service failed on this submission (not your mistake) and will retry it.",
-    "ja": "まだ採点されていません: サービスがこの提出で失敗しました（あなたの誤りではありません）。"
+_RETRYING = Text(
+    "Not graded yet: the service failed on this submission (not your mistake) and will retry it.",
+    "まだ採点されていません: サービスがこの提出で失敗しました（あなたの誤りではありません）。"
     "自動的にやり直します。",
-}
-_NOT_GRADED = {
-    "en": "Not graded: the service failed on this submission several times (not your mistake). "
+)
+_NOT_GRADED = Text(
+    "Not graded: the service failed on this submission several times (not your mistake). "
     "Tell your instructor.",
-    "ja": "未採点: サービスがこの提出で何度か失敗しました（あなたの誤りではありません）。"
-    "教員に知らせてください。",
-}
+    "未採点: サービスがこの提出で何度か失敗しました（あなたの誤りではありません）。教員に知らせてください。",
+)
 
 
 async def _get(repository: Repository, submission_id: str) -> Submission:
@@ -197,7 +196,7 @@ async def gradescope(repository: RepositoryDep, submission_id: str) -> FiniteJSO
     coefficient set and the position check.  409 until graded."""
     report = graded_report(await _get(repository, submission_id))
     if report is None:
-        raise APIError(409, "not_graded", "Not graded yet.", "まだ採点されていません。")
+        raise APIError(409, "not_graded", Text("Not graded yet.", "まだ採点されていません。"))
     return FiniteJSONResponse(gradescope_results(public_report(report)))
 
 
@@ -358,8 +357,10 @@ async def preview(
         raise APIError(
             503,
             "preview_pending",
-            "The preview is not drawn yet; try again in a moment.",
-            "プレビューはまだ描かれていません。少し待ってからもう一度試してください。",
+            Text(
+                "The preview is not drawn yet; try again in a moment.",
+                "プレビューはまだ描かれていません。少し待ってからもう一度試してください。",
+            ),
             headers={"Retry-After": "5"},
         )
     why = await anyio.to_thread.run_sync(files.read, row.id, key, NO_PREVIEW)
@@ -367,21 +368,27 @@ async def preview(
         raise APIError(
             404,
             "no_preview",
-            f"No preview: the shader did not run to the end within the {settings.timeout_s:g} s "
-            "grading limit (it is slow, or it crashed the driver).",
-            f"プレビューはありません: シェーダが採点の制限時間 {settings.timeout_s:g} 秒以内に"
-            "最後まで実行できませんでした（遅いか、ドライバを停止させました）。",
+            Text(
+                f"No preview: the shader did not run to the end within the {settings.timeout_s:g} s "
+                "grading limit (it is slow, or it crashed the driver).",
+                f"プレビューはありません: シェーダが採点の制限時間 {settings.timeout_s:g} 秒以内に"
+                "最後まで実行できませんでした（遅いか、ドライバを停止させました）。",
+            ),
         )
     if why == b"rejected":
         raise APIError(
             404,
             "no_preview",
-            "No preview: the file was not accepted.",
-            "ファイルを受け付けなかったためプレビューはありません。",
+            Text(
+                "No preview: the file was not accepted.",
+                "ファイルを受け付けなかったためプレビューはありません。",
+            ),
         )
     raise APIError(
         404,
         "no_preview",
-        "No preview: the shader does not compile.",
-        "シェーダがコンパイルできないためプレビューはありません。",
+        Text(
+            "No preview: the shader does not compile.",
+            "シェーダがコンパイルできないためプレビューはありません。",
+        ),
     )
