@@ -45,7 +45,7 @@ SLIDE_TERMS = (
 
 
 def _channel_names(channels: Sequence[int]) -> Text:
-    """ "red and blue" / "赤と青"."""
+    """The channels' names joined, as in "red and blue", "赤と青"."""
     return Text(" and ".join(CHANNELS[c].en for c in channels), "と".join(CHANNELS[c].ja for c in channels))
 
 
