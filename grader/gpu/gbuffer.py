@@ -100,6 +100,28 @@ class PixelRenderer(SceneRenderer):
         dark: frozenset[int] = frozenset(),
     ) -> list[NDArray[np.float32]]:
         """The student's images; tiles in `dark` are drawn with every map black."""
+        return self._draw_student(program, arrays, frames, dark, cut=False)[0]
+
+    def draw_frames_and_cuts(
+        self,
+        program: moderngl.Program,
+        arrays: ProgramArrays,
+        frames: Sequence[Frame],
+        dark: frozenset[int] = frozenset(),
+    ) -> tuple[list[NDArray[np.float32]], list[NDArray[np.float32]]]:
+        """The images of a program that carries the loop sentinel, and its second output
+        per pixel, (h, w) each (grader.source.loops: > 0.5 where a loop was cut).  Drawn
+        into the G-buffer's two attachments, which have the atlas's layout."""
+        return self._draw_student(program, arrays, frames, dark, cut=True)
+
+    def _draw_student(
+        self,
+        program: moderngl.Program,
+        arrays: ProgramArrays,
+        frames: Sequence[Frame],
+        dark: frozenset[int],
+        cut: bool,
+    ) -> tuple[list[NDArray[np.float32]], list[NDArray[np.float32]]]:
         roles = {role for role in self.scene.uniforms.values()}
 
         def draw(k: int) -> None:
@@ -108,6 +130,14 @@ class PixelRenderer(SceneRenderer):
             arrays.triangles.render(moderngl.TRIANGLES)
 
         try:
-            return self._draw_tiles(len(frames), draw)
+            if not cut:
+                return self._draw_tiles(len(frames), draw), []
+            fbo = self._gbuffer_fbo(len(frames))
+            # The scene's clear colour, as in the images: the second output is read only
+            # where the mesh covers a pixel (its G-buffer mask).
+            self.render_tiles(fbo, len(frames), draw)
+            images = self.read_tiles(fbo, len(frames))
+            cuts = [tile[:, :, 0] for tile in self.read_tiles(fbo, len(frames), attachment=1, channels=1)]
+            return images, cuts
         finally:
             self.textures.dark = set()

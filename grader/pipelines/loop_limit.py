@@ -1,9 +1,11 @@
-"""Run the loop check of grader.source.loops inside a per-vertex grade.
+"""Run the loop check of grader.source.loops inside a grade.
 
-The graded program carries the sentinel (one more transform-feedback float per
-vertex); when any graded frame shows a cut, a counting variant is linked and run on
+Per vertex, the graded program carries the sentinel (one more transform-feedback float
+per vertex); when any graded frame shows a cut, a counting variant is linked and run on
 that frame alone to name the loop, and the grade fails with `loop_limit`: status
 `timeout` (on a GPU the program may hang), score 0, the frames kept for instructors.
+Per pixel, the student's fragment shader carries it as a second colour output, read
+where the mesh covers a pixel; the loop is named when there is one (no counting pass).
 """
 
 from __future__ import annotations
@@ -84,3 +86,16 @@ def fail_cut_loops(
     line = busiest_loop_line(renderer, scene, check.compiler_text, check.loops, frames[first])
     report.status, report.passed, report.score = "timeout", False, 0.0
     report.diagnoses.insert(0, loop_limit_diagnosis(check.loops, line, vertices, cut_frames))
+
+
+def fail_cut_pixels(
+    check: LoopCheck, cuts: list[NDArray[np.float32]], masks: list[NDArray[np.bool_]], report: GradeReport
+) -> None:
+    """If the fragment sentinel saw a cut on a covered pixel of a graded frame (one cut
+    map and mask per graded frame), the grade fails with `loop_limit`."""
+    per_frame = [int((cut[mask] > 0.5).sum()) for cut, mask in zip(cuts, masks, strict=False)]
+    pixels, cut_frames = sum(per_frame), sum(1 for n in per_frame if n)
+    if not pixels:
+        return
+    report.status, report.passed, report.score = "timeout", False, 0.0
+    report.diagnoses.insert(0, loop_limit_diagnosis(check.loops, None, pixels, cut_frames, per="pixel"))

@@ -28,6 +28,7 @@ from grader.pipelines.base import (
     record_verdict,
     reference_png,
 )
+from grader.pipelines.loop_limit import fail_cut_pixels
 from grader.pipelines.scoring import score_pixels
 from grader.reference.effects import PixelInputs, reference_colours, scene_needs
 from grader.report import GradeOutcome
@@ -83,7 +84,7 @@ class PixelPipeline:
         known = self.cache.get(run)
         frames = known.frames if known else graded_frames(scene, sets, config.extra_angles, config.image_size)
         probes = _probes(scene, len(frames), config)
-        images = self._draw(run, frames, probes)
+        images, cuts = self._draw(run, frames, probes)
         expected = known or self._reference(run, frames)
         run.timer("reference")
         tolerance = colour_tolerance(scene, config)
@@ -106,6 +107,9 @@ class PixelPipeline:
             )
             run.report.diagnoses += diagnose_pixels(evidence)
             run.timer("diagnosis")
+        if run.loop_check:  # the fragment shader carries the loop sentinel
+            fail_cut_pixels(run.loop_check, cuts[: len(frames)], [g.mask for g in gbuffer], run.report)
+            run.timer("loop_check")
         pictures: dict[str, bytes] = {}
         if config.images:
             pictures = _pictures(run, frames, images, expected, tolerance)
@@ -113,8 +117,11 @@ class PixelPipeline:
             run.timer("images")
         return outcome(run, pictures)
 
-    def _draw(self, run: GradeRun, frames: list[Frame], probes: dict[str, int]) -> list[Image]:
-        """The student's images of the graded frames, then of the probes."""
+    def _draw(
+        self, run: GradeRun, frames: list[Frame], probes: dict[str, int]
+    ) -> tuple[list[Image], list[NDArray[np.float32]]]:
+        """The student's images of the graded frames, then of the probes, and where the
+        program carries the loop sentinel, its cut maps (grader.pipelines.loop_limit)."""
         assert isinstance(run.renderer, PixelRenderer)
         drawn = list(frames)
         if "sh_zero" in probes:
@@ -125,10 +132,13 @@ class PixelPipeline:
         if "dark_maps" in probes:
             drawn.append(frames[0])
         dark = frozenset({probes["dark_maps"]}) if "dark_maps" in probes else frozenset()
-        images = run.renderer.draw_frames(run.program, run.arrays, drawn, dark=dark)
+        if run.loop_check:
+            images, cuts = run.renderer.draw_frames_and_cuts(run.program, run.arrays, drawn, dark=dark)
+        else:
+            images, cuts = run.renderer.draw_frames(run.program, run.arrays, drawn, dark=dark), []
         count("capture:pixel_frames", len(drawn))
         run.timer("capture")
-        return images
+        return images, cuts
 
     def _reference(self, run: GradeRun, frames: list[Frame]) -> PixelExpected:
         assert isinstance(run.renderer, PixelRenderer)

@@ -165,7 +165,7 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
     shaders[scene.student_stage] = text
     varyings = (scene.output, "gl_Position") if scene.student_stage == "vertex" else ()
-    sentinel = _link_with_loop_sentinel(ctx, source, shaders, varyings)
+    sentinel = _link_with_loop_sentinel(ctx, source, shaders, scene.student_stage, varyings)
     if sentinel is not None:
         return CompileResult(
             "ok", sentinel, stage.log, messages, warnings + version_warnings(source), loop_sentinel=True
@@ -205,18 +205,24 @@ def _feedback_failure(
 
 
 def _link_with_loop_sentinel(
-    ctx: moderngl.Context, source: ShaderSource, shaders: dict[str, str], varyings: tuple[str, ...]
+    ctx: moderngl.Context,
+    source: ShaderSource,
+    shaders: dict[str, str],
+    stage: str,
+    varyings: tuple[str, ...],
 ) -> moderngl.Program | None:
-    """For a vertex shader with loops, the program that also reports a loop the driver cut
-    (grader.source.loops); None when there are no loops or that variant does not link, and
-    the student's own text is linked instead, so the instrumentation never shows."""
-    if not varyings or not mentions_loops(source.text):
+    """For a student's shader with loops, the program that also reports a loop the driver
+    cut (grader.source.loops): a captured output of a vertex shader, a second colour
+    output of a fragment shader.  None when there are no loops or that variant does not
+    link, and the student's own text is linked instead, so the instrumentation never shows."""
+    if stage not in ("vertex", "fragment") or not mentions_loops(source.text):
         return None
-    variant = with_loop_sentinel(source.compiler_text())
+    variant = with_loop_sentinel(source.compiler_text(), stage)
     if variant is None:
         return None
+    captured = (*varyings, CUT_OUTPUT) if stage == "vertex" else ()
     try:
-        return link_program(ctx, {**shaders, "vertex": uncached(variant)}, (*varyings, CUT_OUTPUT))
+        return link_program(ctx, {**shaders, stage: uncached(variant)}, captured)
     except LinkFailed:
         return None
 

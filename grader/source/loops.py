@@ -142,19 +142,22 @@ def _rename_main(text: str) -> str | None:
     return "".join(out)
 
 
-def with_loop_sentinel(text: str) -> str | None:
+def with_loop_sentinel(text: str, stage: str = "vertex") -> str | None:
     """The student's shader with the sentinel after its `main` (None: no main found).
 
     The extra output `_grader_loop_cut` is 0 where the sentinel ran both iterations and
-    1 or 2 where the loops before it had used up the driver's iteration budget.
+    1 or 2 where the loops before it had used up the driver's iteration budget: one
+    more transform-feedback float per vertex, or for a fragment shader a second colour
+    output (location 1: the student's own output keeps location 0), one per pixel.
     """
     renamed = _rename_main(text)
     if renamed is None:
         return None
+    where = "layout (location = 1) " if stage == "fragment" else ""
     return (
         f"{renamed}\n"
         "uniform int _grader_zero;\n"
-        f"out float {CUT_OUTPUT};\n"
+        f"{where}out float {CUT_OUTPUT};\n"
         "void main(void) {\n"
         f"  {_STUDENT_MAIN}();\n"
         "  int passes = 0;\n"
@@ -204,8 +207,12 @@ def mentions_loops(text: str) -> bool:
     return re.search(r"\b(for|while|do)\b", blank_comments(text)) is not None
 
 
-def loop_limit_diagnosis(loops: list[Loop], busiest: int | None, vertices: int, frames: int) -> Diagnosis:
-    """The report's error: which loop (the student's own line), and what it means on a GPU."""
+def loop_limit_diagnosis(
+    loops: list[Loop], busiest: int | None, cut: int, frames: int, per: str = "vertex"
+) -> Diagnosis:
+    """The report's error: which loop (the student's own line), and what it means on a GPU.
+    `cut` counts the vertices (or, with per="pixel", the pixels) whose loops were cut."""
+    unit, unit_ja = ("pixel", "1 画素") if per == "pixel" else ("vertex", "1 頂点")
     line = busiest if busiest is not None else (loops[0].line if len(loops) == 1 else None)
     where = f"The loop on line {line}" if line else "A loop"
     where_ja = f"{line} 行目のループ" if line else "ループ"
@@ -214,15 +221,16 @@ def loop_limit_diagnosis(loops: list[Loop], busiest: int | None, vertices: int, 
     also_ja = f"（ほかのループ: {', '.join(map(str, others))} 行目）" if others and line else ""
     return Diagnosis(
         "loop_limit", "error",
-        f"{where}{also} did not end after {DRIVER_LOOP_LIMIT} iterations for one vertex: the "
+        f"{where}{also} did not end after {DRIVER_LOOP_LIMIT} iterations for one {unit}: the "
         "grader's driver stops loops there and goes on, so the result is not what your program "
         "computes. On a GPU a loop that never ends hangs the program. Check the loop's condition "
         "and what changes it; the expected shader needs no loop this long.",
-        f"{where_ja}{also_ja}が 1 頂点あたり {DRIVER_LOOP_LIMIT} 回繰り返しても終わりませんでした。"
+        f"{where_ja}{also_ja}が{unit_ja}あたり {DRIVER_LOOP_LIMIT} 回繰り返しても終わりませんでした。"
         "採点のドライバはそこでループを打ち切って先に進むため、結果はプログラム本来の計算では"
         "ありません。GPU では終わらないループはプログラムを止めてしまいます。ループの条件と、"
         "それを変える処理を確認してください。正解のシェーダにこれほど長いループは要りません。",
         line=line,
-        detail={"limit": DRIVER_LOOP_LIMIT, "vertices_cut": vertices, "frames_cut": frames,
+        detail={"limit": DRIVER_LOOP_LIMIT, f"{'pixels' if per == 'pixel' else 'vertices'}_cut": cut,
+                "frames_cut": frames,
                 "loop_lines": [loop.line for loop in loops]},
     )  # fmt: skip

@@ -4,11 +4,12 @@
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
-from grader.config import GradeConfig
+from grader.config import SHADERS_DIR, GradeConfig
 from grader.source.loops import find_loops, with_loop_counters, with_loop_sentinel
 
 CORPUS = Path(__file__).parent / "corpus"
@@ -150,3 +151,62 @@ def test_the_instrumentation_never_shows_as_the_students_error(engine) -> None: 
     assert report.status == "compile_error"
     assert report.diagnoses[0].line == line_of(broken, "w += q")
     assert "_grader" not in report.compiler_log
+
+
+# Per pixel: the student's fragment shader (irradiance-reflection) carries the sentinel
+# as a second colour output; the driver cuts a fragment's loops as it cuts a vertex's.
+# Small images and no hidden sets: a cut loop costs 65536 passes per covered pixel.
+PIXEL_CONFIG = GradeConfig(
+    scene="irradiance-reflection", images=False, strict_compiler=False, image_size=(48, 36), hidden_sets=0
+)
+PIXEL_CORRECT = (SHADERS_DIR / "irradiance-reflection" / "reference.frag").read_text(encoding="utf-8")
+PIXEL_ANCHOR = "  fc = vec4(kdiff * (1.0 - kspec) * e + kspec * s, 1.0);"
+
+
+def with_pixel_code(code: str, text: str = PIXEL_CORRECT) -> str:
+    assert PIXEL_ANCHOR in text
+    return text.replace(PIXEL_ANCHOR, f"{code}\n  e += w * 1e-30;\n{PIXEL_ANCHOR}")
+
+
+@pytest.mark.parametrize(
+    ("code", "needle"),
+    [
+        ("  float w = 0.0;\n  while (true) { w += 1.0; if (w < -1.0) break; }", "while (true)"),
+    ],
+    ids=["while-true"],
+)
+def test_a_fragment_loop_cut_by_the_driver_does_not_pass(engine, code: str, needle: str) -> None:  # type: ignore[no-untyped-def]
+    text = with_pixel_code(code)
+    report = engine.grade(text.encode(), "cut.frag", PIXEL_CONFIG).report
+    assert report.status == "timeout" and not report.passed and report.score == 0
+    cut = report.diagnoses[0]
+    assert cut.code == "loop_limit" and cut.line == line_of(text, needle)
+    assert "one pixel" in cut.message and "画素" in cut.message_ja
+    assert cut.detail["pixels_cut"] > 0 and cut.detail["frames_cut"] > 0
+
+
+@pytest.mark.parametrize(
+    "code",
+    [
+        "  float w = 0.0;\n  for (int i = 0; i < 60000; ++i) { w += 1.0; }",  # long, but ends
+        "  float w = 0.0;\n  while (true) { w += 1.0; if (w > 100.0) break; }",
+    ],
+    ids=["sixty-thousand", "break-at-100"],
+)
+def test_fragment_loops_that_end_are_graded_and_pass(engine, code: str) -> None:  # type: ignore[no-untyped-def]
+    report = engine.grade(with_pixel_code(code).encode(), "ends.frag", PIXEL_CONFIG).report
+    assert report.status == "graded" and report.passed and report.score == 100
+    assert "loop_limit" not in report.codes
+
+
+def test_a_fragment_output_without_a_location_keeps_its_own_beside_the_sentinel(engine) -> None:  # type: ignore[no-untyped-def]
+    """The sentinel's output takes location 1: a student's `out vec4 fc;` (no layout) is
+    still the colour graded, and its pictures are drawn."""
+    plain = PIXEL_CORRECT.replace("layout (location = 0) out vec4 fc;", "out vec4 fc;")
+    assert plain != PIXEL_CORRECT
+    text = with_pixel_code("  float w = 0.0;\n  for (int i = 0; i < 9; ++i) w += 0.0;", plain)
+    outcome = engine.grade(text.encode(), "plain.frag", replace(PIXEL_CONFIG, images=True))
+    assert outcome.report.status == "graded" and outcome.report.passed, outcome.report.codes
+    assert outcome.images and all(png.startswith(b"\x89PNG") for png in outcome.images.values())
+    cut = with_pixel_code("  float w = 0.0;\n  while (true) { w += 1.0; if (w < -1.0) break; }", plain)
+    assert engine.grade(cut.encode(), "plain-cut.frag", PIXEL_CONFIG).report.codes[0] == "loop_limit"
