@@ -8,7 +8,6 @@ reconstructed formula (the student's and the slide's, term by term) in
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -21,6 +20,7 @@ from grader.diagnosis.linear_mistakes import (
     LinearAnalysis,
     TermFinding,
 )
+from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.transfer import (
     CHANNEL_LETTERS,
@@ -102,12 +102,6 @@ def formula(analysis: LinearAnalysis, transfer: Array) -> dict[str, Any]:
                     "channel_out": channel_out, "term": _poly(i), "slide": s, "student": m, "status": status,
                 })  # fmt: skip
     return {"slide": SLIDE_FORMULA, "student": student.replace("  ", " "), "terms": terms}
-
-
-def located(code: str, text: Text, lines: list[int], detail: dict[str, Any]) -> Diagnosis:
-    """An error diagnosis on the student's lines (`line` the first of them)."""
-    on_line = Text(text.en, text.ja, lines[0] if lines else None)
-    return replace(Diagnosis.of(code, "error", on_line, detail=detail), lines=tuple(lines))
 
 
 def _channel_text(finding: ChannelFinding) -> Text:
