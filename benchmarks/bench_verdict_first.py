@@ -9,7 +9,8 @@ once (only the student's is new), so it pays for rendering and comparing, not se
 The service is measured as a student meets it: `POST /api/submissions?wait=true`
 over HTTP on a live service grading on the bunny (`GRADER_MESH`), until the answer
 with the verdict and diagnoses; then until the pictures are there (the first
-difference image, whose route waits for the worker's picture step).  The two run in
+difference image, whose route waits for the worker's picture step); then until the
+result page's large comparison is served (three WebPs made from those PNGs on request).  The two run in
 turn, round after round, on the same machine, so load affects both alike.
 
     python benchmarks/bench_verdict_first.py --mesh ../shared/ggsample10/bunny.obj --rounds 15
@@ -19,10 +20,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -85,17 +88,29 @@ class NaiveImageDiff:
             program.release()
 
 
-def upload(service: Service, data: bytes) -> tuple[float, float, dict[str, Any]]:
-    """(ms to the verdict, ms to the first difference picture, the report)."""
+def upload(service: Service, data: bytes) -> tuple[float, float, float, dict[str, Any]]:
+    """(ms to the verdict, ms to the first difference picture, ms to the result page's
+    large comparison of the first set (yours, the reference, the difference: the WebPs
+    the page shows first, asked for together as a browser does), the report)."""
     started = time.perf_counter()
     response = httpx.post(
         f"{service.url}/api/submissions?wait=true", files={"file": ("ggsample10.vert", data)}, timeout=120
     )
     verdict = (time.perf_counter() - started) * 1000.0
     report: dict[str, Any] = response.json()
-    picture = httpx.get(f"{service.url}/api/submissions/{report['id']}/images/difference-0.png", timeout=120)
+    api = f"{service.url}/api/submissions/{report['id']}/images"
+    picture = httpx.get(f"{api}/difference-0.png", timeout=120)
     assert picture.status_code == 200, picture.text
-    return verdict, (time.perf_counter() - started) * 1000.0, report
+    pictures = (time.perf_counter() - started) * 1000.0
+    with ThreadPoolExecutor(3) as browser:
+        shown = list(
+            browser.map(
+                lambda kind: httpx.get(f"{api}/{kind}-0.webp?size=320", timeout=120),
+                ("student", "reference", "difference"),
+            )
+        )
+    assert all(r.status_code == 200 for r in shown)
+    return verdict, pictures, (time.perf_counter() - started) * 1000.0, report
 
 
 def summary(values: list[float]) -> dict[str, float]:
@@ -124,16 +139,17 @@ def main() -> int:
             for k in range(3):  # warm: both workers' references, the naive grader's context
                 upload(service, correct + f"\n// warm {k}\n".encode())
                 naive.grade(correct + f"\n// warm {k}\n".encode())
-            naive_ms, verdict_ms, pictures_ms = [], [], []
+            naive_ms, verdict_ms, pictures_ms, comparison_ms = [], [], [], []
             for k in range(args.rounds):
                 source = correct + f"\n// round {k}\n".encode()  # a new file each time, as students send
                 started = time.perf_counter()
                 assert naive.grade(source)
                 naive_ms.append((time.perf_counter() - started) * 1000.0)
-                verdict, pictures, report = upload(service, source)
+                verdict, pictures, comparison, report = upload(service, source)
                 assert report["passed"] and report["score"] == 100.0
                 verdict_ms.append(verdict)
                 pictures_ms.append(pictures)
+                comparison_ms.append(comparison)
         finally:
             service.stop()
     figures = {
@@ -142,6 +158,8 @@ def main() -> int:
         "naive_image_diff_ms": summary(naive_ms),
         "upload_wait_true_ms": summary(verdict_ms),
         "upload_to_pictures_ms": summary(pictures_ms),
+        "upload_to_page_comparison_ms": summary(comparison_ms),
+        "load_average_1min": round(os.getloadavg()[0], 2),
         "speedup_p50": round(statistics.median(naive_ms) / statistics.median(verdict_ms), 2),
     }
     print(json.dumps(figures, indent=2))

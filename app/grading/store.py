@@ -105,7 +105,8 @@ class StoredGrading:
                     log.exception("counting the grade of %s failed", row.id)
 
         def entered(stage: str) -> None:  # shown to whoever waits (the event stream reads it)
-            self.repository.set_stage(row.id, stage)
+            if stage != "compiling":  # what a running row shows until told otherwise: no write
+                self.repository.set_stage(row.id, stage)
 
         # A student waits on the page; a batch item's stages are not worth their writes.
         told = entered if row.batch_id is None else None
