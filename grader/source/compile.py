@@ -22,6 +22,7 @@ from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
 from grader.source.loops import CUT_OUTPUT, mentions_loops, with_loop_sentinel
 from grader.source.outputs import missing_feedback_outputs, output_not_written_diagnosis
+from grader.text import Text
 
 
 @dataclass
@@ -34,28 +35,28 @@ class CompileResult:
     loop_sentinel: bool = False  # the program also writes grader.source.loops.CUT_OUTPUT
 
 
-def _hint(text: str) -> tuple[str, str]:
+def _hint(text: str) -> Text:
     lowered = text.lower()
     if "'^'" in text or "`^'" in text or ("^" in text and "integer" in lowered):
-        return (
+        return Text(
             " In GLSL '^' is the bitwise XOR of integers, not a power: write x * x.",
             " GLSL の '^' は整数の排他的論理和で、べき乗ではありません。x * x と書いてください。",
         )
     match = re.search(r"[`'\"](\w+)'? undeclared|undeclared identifier.*?[`'\"](\w+)", text)
     name = (match.group(1) or match.group(2)) if match else None
     if name in {"x", "y", "z"}:
-        return (
+        return Text(
             f" '{name}' is not declared: take it from the normal, e.g. float {name} = n.{name};",
             f" '{name}' が宣言されていません。法線から取り出してください（例: float {name} = n.{name};）。",
         )
     if name:
-        return (f" Declare '{name}' before using it.", f" '{name}' を使う前に宣言してください。")
+        return Text(f" Declare '{name}' before using it.", f" '{name}' を使う前に宣言してください。")
     if "unexpected end of file" in lowered:
-        return (
+        return Text(
             " The file ends inside a statement: look for a missing ';' or '}'.",
             " 文の途中でファイルが終わっています。';' や '}' の抜けを確認してください。",
         )
-    return ("", "")
+    return Text("", "")
 
 
 def _compile_diagnosis(
@@ -63,32 +64,32 @@ def _compile_diagnosis(
 ) -> Diagnosis:
     if message.line is not None and not 1 <= message.line <= len(source.lines):
         message = replace(message, line=None, column=None)  # never a line outside the file
-    hint_en, hint_ja = _hint(message.text)
+    hint = _hint(message.text)
     explained = explain(message.text)
     # Japanese words only: Mesa's English stays in detail.excerpt, the compiler's output
     # the page shows under the message (and the English message).
-    text_ja = (
-        "コンパイラが報告した" + ("エラー" if message.severity == "error" else "警告") + "（原文は下の出力）"
-    )
+    reported = "エラー" if message.severity == "error" else "警告"
+    said = Text(message.text, f"コンパイラが報告した{reported}（原文は下の出力）")
     if explained is not None:
-        text_ja = explained[1]
-        if not hint_en:
-            hint_en, hint_ja = " " + explained[0], " " + explained[2]
+        translation, explained_hint = explained
+        said = Text(message.text, translation)
+        if not hint.en:
+            hint = Text(" " + explained_hint.en, " " + explained_hint.ja)
     if also_on:
         listed = ", ".join(str(line) for line in also_on)
-        hint_en += f" (The same error is on line{'s' if len(also_on) > 1 else ''} {listed}.)"
-        hint_ja += f"（同じエラーが {listed} 行目にもあります。）"
-    where = f"Line {message.line}" if message.line else "Shader"
-    where_ja = f"{message.line} 行目" if message.line else "シェーダ"
+        hint += Text(
+            f" (The same error is on line{'s' if len(also_on) > 1 else ''} {listed}.)",
+            f"（同じエラーが {listed} 行目にもあります。）",
+        )
+    where = (
+        Text(f"Line {message.line}", f"{message.line} 行目") if message.line else Text("Shader", "シェーダ")
+    )
     if message.column:
-        where += f", column {message.column}"
-        where_ja += f" {message.column} 文字目"
-    return Diagnosis(
+        where += Text(f", column {message.column}", f" {message.column} 文字目")
+    return Diagnosis.of(
         "compile_error" if message.severity == "error" else "compiler_warning",
         "error" if message.severity == "error" else "warning",
-        f"{where}: {message.text}.{hint_en}",
-        f"{where_ja}: {text_ja}。{hint_ja}",
-        line=message.line,
+        Text(f"{where.en}: {said.en}.{hint.en}", f"{where.ja}: {said.ja}。{hint.ja}", message.line),
         column=message.column,
         detail={"excerpt": message.with_source(source.lines)},
     )
@@ -98,15 +99,18 @@ def _non_ascii_diagnoses(source: ShaderSource) -> list[Diagnosis]:
     found = []
     for line, char in non_ascii_outside_comments(source.text)[:5]:
         found.append(
-            Diagnosis(
-                "non_ascii", "error",
-                f"Line {line} has the character '{char}' (U+{ord(char):04X}) outside a comment. "
-                "GLSL allows only ASCII: a full-width space or symbol must be replaced.",
-                f"{line} 行目のコメント外に文字 '{char}' (U+{ord(char):04X}) があります。"
-                "GLSL は ASCII のみです。全角の空白や記号を半角に直してください。",
-                line=line,
+            Diagnosis.of(
+                "non_ascii",
+                "error",
+                Text(
+                    f"Line {line} has the character '{char}' (U+{ord(char):04X}) outside a comment. "
+                    "GLSL allows only ASCII: a full-width space or symbol must be replaced.",
+                    f"{line} 行目のコメント外に文字 '{char}' (U+{ord(char):04X}) があります。"
+                    "GLSL は ASCII のみです。全角の空白や記号を半角に直してください。",
+                    line,
+                ),
             )
-        )  # fmt: skip
+        )
     return found
 
 
@@ -142,10 +146,7 @@ def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage,
 
 def version_warnings(source: ShaderSource) -> list[Diagnosis]:
     """What compiles here but not under macOS's OpenGL 4.1 core profile (compile_hints)."""
-    return [
-        Diagnosis("portability", "warning", m.en, m.ja, line=m.line)
-        for m in portability_warnings(source.text)
-    ]
+    return [Diagnosis.of("portability", "warning", m) for m in portability_warnings(source.text)]
 
 
 def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) -> CompileResult:
@@ -159,13 +160,16 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
             errors = [_compile_diagnosis(CompilerMessage("error", stage.log.strip()), source)]
         errors[0] = _with_advice(errors[0], source)
         return CompileResult(
-            "compile_error", None, stage.log, messages,
+            "compile_error",
+            None,
+            stage.log,
+            messages,
             _non_ascii_diagnoses(source) + errors + warnings,
-        )  # fmt: skip
+        )
     shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
     shaders[scene.student_stage] = text
     varyings = (scene.output, "gl_Position") if scene.student_stage == "vertex" else ()
-    sentinel = _link_with_loop_sentinel(ctx, source, shaders, varyings)
+    sentinel = _link_with_loop_sentinel(ctx, source, shaders, scene.student_stage, varyings)
     if sentinel is not None:
         return CompileResult(
             "ok", sentinel, stage.log, messages, warnings + version_warnings(source), loop_sentinel=True
@@ -205,18 +209,24 @@ def _feedback_failure(
 
 
 def _link_with_loop_sentinel(
-    ctx: moderngl.Context, source: ShaderSource, shaders: dict[str, str], varyings: tuple[str, ...]
+    ctx: moderngl.Context,
+    source: ShaderSource,
+    shaders: dict[str, str],
+    stage: str,
+    varyings: tuple[str, ...],
 ) -> moderngl.Program | None:
-    """For a vertex shader with loops, the program that also reports a loop the driver cut
-    (grader.source.loops); None when there are no loops or that variant does not link, and
-    the student's own text is linked instead, so the instrumentation never shows."""
-    if not varyings or not mentions_loops(source.text):
+    """For a student's shader with loops, the program that also reports a loop the driver
+    cut (grader.source.loops): a captured output of a vertex shader, a second colour
+    output of a fragment shader.  None when there are no loops or that variant does not
+    link, and the student's own text is linked instead, so the instrumentation never shows."""
+    if stage not in ("vertex", "fragment") or not mentions_loops(source.text):
         return None
-    variant = with_loop_sentinel(source.compiler_text())
+    variant = with_loop_sentinel(source.compiler_text(), stage)
     if variant is None:
         return None
+    captured = (*varyings, CUT_OUTPUT) if stage == "vertex" else ()
     try:
-        return link_program(ctx, {**shaders, "vertex": uncached(variant)}, (*varyings, CUT_OUTPUT))
+        return link_program(ctx, {**shaders, stage: uncached(variant)}, captured)
     except LinkFailed:
         return None
 
@@ -228,36 +238,36 @@ def _with_advice(diagnosis: Diagnosis, source: ShaderSource) -> Diagnosis:
         return diagnosis
     version = version_line(source.text)
     kind = "missing_version" if version.number is None else "es_header" if version.es else "version_mismatch"
-    return replace(
-        diagnosis,
-        message=f"{diagnosis.message} {advice.en}",
-        message_ja=f"{diagnosis.message_ja} {advice.ja}",
-        detail={**diagnosis.detail, "advice": kind, "version_line": advice.line},
-    )
+    advised = diagnosis.with_text(diagnosis.text + Text(f" {advice.en}", f" {advice.ja}"))
+    return replace(advised, detail={**diagnosis.detail, "advice": kind, "version_line": advice.line})
 
 
 def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:
     body = " ".join(m.text for m in parse_log(log)) or log.strip()
     if f"varying {scene.output} undeclared" in log:
-        return Diagnosis(
-            "link_error", "error",
-            f"The vertex shader has no output 'out vec3 {scene.output};'. The fixed fragment "
-            f"shader reads '{scene.output}': keep its name and type from the template.",
-            f"頂点シェーダに出力 'out vec3 {scene.output};' がありません。固定のフラグメント"
-            f"シェーダは '{scene.output}' を読みます。テンプレートの名前と型のままにしてください。",
+        return Diagnosis.of(
+            "link_error",
+            "error",
+            Text(
+                f"The vertex shader has no output 'out vec3 {scene.output};'. The fixed fragment "
+                f"shader reads '{scene.output}': keep its name and type from the template.",
+                f"頂点シェーダに出力 'out vec3 {scene.output};' がありません。固定のフラグメント"
+                f"シェーダは '{scene.output}' を読みます。テンプレートの名前と型のままにしてください。",
+            ),
             detail={"log": log},
-        )  # fmt: skip
-    fixed, fixed_ja = (
-        ("vertex", "頂点") if scene.student_stage == "fragment" else ("fragment", "フラグメント")
-    )
-    return Diagnosis(
-        "link_error", "error",
-        f"Linking with the fixed {fixed} shader failed: {body}. Keep the template's "
-        "inputs and outputs (names and types).",
-        f"固定の{fixed_ja}シェーダとのリンクに失敗しました: {body}。テンプレートの"
-        "入出力（名前と型）を変えないでください。",
+        )
+    fixed = Text("vertex", "頂点") if scene.student_stage == "fragment" else Text("fragment", "フラグメント")
+    return Diagnosis.of(
+        "link_error",
+        "error",
+        Text(
+            f"Linking with the fixed {fixed.en} shader failed: {body}. Keep the template's "
+            "inputs and outputs (names and types).",
+            f"固定の{fixed.ja}シェーダとのリンクに失敗しました: {body}。テンプレートの"
+            "入出力（名前と型）を変えないでください。",
+        ),
         detail={"log": log},
-    )  # fmt: skip
+    )
 
 
 class StrictCheck:
@@ -278,8 +288,10 @@ class StrictCheck:
         try:
             self._process = subprocess.Popen(
                 [tool, "--stdin", "-S", flag],
-                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-            )  # fmt: skip
+                stdin=subprocess.PIPE,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.DEVNULL,
+            )
             assert self._process.stdin is not None
             self._process.stdin.write(source.compiler_text().encode("utf-8"))
             self._process.stdin.close()
@@ -308,13 +320,16 @@ class StrictCheck:
             if message.severity != "error" or message.line is None:
                 continue
             found.append(
-                Diagnosis(
-                    "portability", "warning",
-                    f"Line {message.line}: a strict compiler (glslangValidator) rejects this: "
-                    f"{message.text}. It may fail on other drivers, e.g. macOS.",
-                    f"{message.line} 行目: 厳格なコンパイラ (glslangValidator) はこれを拒否します: "
-                    f"{message.text}。macOS など他のドライバでは失敗するかもしれません。",
-                    line=message.line,
+                Diagnosis.of(
+                    "portability",
+                    "warning",
+                    Text(
+                        f"Line {message.line}: a strict compiler (glslangValidator) rejects this: "
+                        f"{message.text}. It may fail on other drivers, e.g. macOS.",
+                        f"{message.line} 行目: 厳格なコンパイラ (glslangValidator) はこれを拒否します: "
+                        f"{message.text}。macOS など他のドライバでは失敗するかもしれません。",
+                        message.line,
+                    ),
                 )
-            )  # fmt: skip
+            )
         return found
