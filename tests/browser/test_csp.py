@@ -7,9 +7,6 @@ while a student uploads a wrong and a right shader and looks at the results.
 
 from __future__ import annotations
 
-import os
-import shutil
-from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -17,7 +14,6 @@ import pytest
 
 pytestmark = pytest.mark.browser
 
-CHROMIUM = os.environ.get("GRADER_TEST_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 RECORD_VIOLATIONS = """
 window.__violations = [];
@@ -26,27 +22,13 @@ document.addEventListener('securitypolicyviolation', e => window.__violations.pu
 """
 
 
-@pytest.fixture()
-def browser() -> Iterator[Any]:
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"chromium is not installed ({CHROMIUM}); apt-get install chromium")
-    playwright_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
-    with playwright_api.sync_playwright() as p:
-        chromium = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
-        yield chromium
-        chromium.close()
-
-
 def _violations(page: Any, console: list[str]) -> list[str]:
     found: list[str] = page.evaluate("window.__violations || []")
     return found + [text for text in console if "Content Security Policy" in text]
 
 
-def test_pages_run_under_the_policy_without_violations(
-    browser: Any, live_server_factory: Callable[..., Any]
-) -> None:
-    server = live_server_factory()
-    context = browser.new_context(locale="en-US", viewport={"width": 1100, "height": 900})
+def test_pages_run_under_the_policy_without_violations(chromium: Any, server: Any) -> None:
+    context = chromium.new_context(locale="en-US", viewport={"width": 1100, "height": 900})
     context.add_init_script(RECORD_VIOLATIONS)
     page = context.new_page()
     console: list[str] = []
@@ -73,9 +55,8 @@ def test_pages_run_under_the_policy_without_violations(
     context.close()
 
 
-def test_another_site_cannot_frame_the_pages(browser: Any, live_server_factory: Callable[..., Any]) -> None:
-    server = live_server_factory()
-    page = browser.new_page()
+def test_another_site_cannot_frame_the_pages(chromium: Any, server: Any) -> None:
+    page = chromium.new_page()
     page.set_content(f'<iframe id="f" src="{server.url}/" width="600" height="400"></iframe>')
     page.wait_for_function("() => window.frames.length === 1")
     child = next(f for f in page.frames if f != page.main_frame)

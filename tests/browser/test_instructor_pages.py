@@ -5,7 +5,6 @@ similar pairs and their diff, /docs and /redoc."""
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 from urllib.parse import urlsplit
@@ -39,9 +38,8 @@ def offline_context(browser: Any, blocked: list[str]) -> Any:
 
 
 def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
-    chromium: Any, live_server_factory: Callable[..., Any], tmp_path: Path
+    chromium: Any, server: Any, tmp_path: Path
 ) -> None:
-    server = live_server_factory()
     blocked: list[str] = []
     context = offline_context(chromium, blocked)
     page = context.new_page()
@@ -161,10 +159,7 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
     context.close()
 
 
-def test_api_docs_render_with_no_outside_host(
-    chromium: Any, live_server_factory: Callable[..., Any], tmp_path: Path
-) -> None:
-    server = live_server_factory()
+def test_api_docs_render_with_no_outside_host(chromium: Any, server: Any, tmp_path: Path) -> None:
     blocked: list[str] = []
     context = offline_context(chromium, blocked)
     page = context.new_page()

@@ -2,9 +2,6 @@
 
 from __future__ import annotations
 
-import os
-import shutil
-from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -12,26 +9,11 @@ import pytest
 
 pytestmark = pytest.mark.browser
 
-CHROMIUM = os.environ.get("GRADER_TEST_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
-@pytest.fixture()
-def browser() -> Iterator[Any]:
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"chromium is not installed ({CHROMIUM}); apt-get install chromium")
-    playwright_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
-    with playwright_api.sync_playwright() as p:
-        chromium = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
-        yield chromium
-        chromium.close()
-
-
-def test_upload_see_images_diagnosis_and_switch_language(
-    browser: Any, live_server_factory: Callable[..., Any], tmp_path: Path
-) -> None:
-    server = live_server_factory()
-    context = browser.new_context(
+def test_upload_see_images_diagnosis_and_switch_language(chromium: Any, server: Any, tmp_path: Path) -> None:
+    context = chromium.new_context(
         locale="ja-JP",
         extra_http_headers={"Accept-Language": "ja,en;q=0.5"},
         viewport={"width": 1100, "height": 900},

@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import os
 import re
-import shutil
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -22,7 +21,6 @@ pytestmark = pytest.mark.browser
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 CORPUS = ROOT / "tests" / "grader" / "corpus"
-CHROMIUM = os.environ.get("GRADER_TEST_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
 PHONE = {"width": 390, "height": 844}
 SMALL_PHONE = {"width": 360, "height": 740}
 DESKTOP = {"width": 1280, "height": 800}
@@ -36,17 +34,6 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Any]:
     live.start()
     yield live
     live.stop()
-
-
-@pytest.fixture(scope="module")
-def chromium() -> Iterator[Any]:
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"chromium is not installed ({CHROMIUM}); apt-get install chromium")
-    playwright_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
-    with playwright_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
-        yield browser
-        browser.close()
 
 
 def upload(server: Any, path: Path | None = None, data: bytes | None = None, **form: str) -> dict[str, Any]:
@@ -81,6 +68,17 @@ def open_page(
 def pictures_arrived(page: Any) -> None:
     """The report comes first; the pictures are put in when the worker has drawn them."""
     page.wait_for_function("() => !document.querySelector('img[data-src]')", timeout=60000)
+
+
+def settled(page: Any) -> None:
+    """The page as it stays: the pictures put in and every image that was requested loaded
+    (a lazy one outside the view is not requested: no currentSrc).  A condition, where
+    networkidle would wait a fixed half second of silence on every page."""
+    pictures_arrived(page)
+    page.wait_for_function(
+        "() => document.readyState === 'complete'"
+        " && [...document.images].every(i => i.complete || !i.currentSrc)"
+    )
 
 
 def no_horizontal_scroll(page: Any) -> bool:
@@ -175,7 +173,7 @@ def test_no_horizontal_scroll_on_phones(chromium: Any, server: Any, lang: str) -
     for viewport in (SMALL_PHONE, PHONE):
         for path in ("/", f"/s/{wrong['id']}", f"/s/{broken['id']}", "/s/no-such-id"):
             page = open_page(chromium, server, path, lang=lang, viewport=viewport)
-            page.wait_for_load_state("networkidle")
+            settled(page)
             assert no_horizontal_scroll(page), (viewport, path)
             if path == f"/s/{wrong['id']}":
                 card = page.locator("li.test[data-part='course_sets'] li.card").first
@@ -516,7 +514,7 @@ def test_screenshots_phone_and_desktop_in_both_languages(chromium: Any, server: 
     for lang in ("ja", "en"):
         for device, viewport in (("phone", PHONE), ("desktop", DESKTOP)):
             page = open_page(chromium, server, f"/s/{report['id']}", lang=lang, viewport=viewport)
-            page.wait_for_load_state("networkidle")
+            settled(page)
             page.screenshot(path=str(target / f"result-{lang}-{device}.png"), full_page=False)
             assert no_horizontal_scroll(page)
             page.context.close()
