@@ -28,13 +28,19 @@ from app.storage.models import (
     WorkerBeat,
     utcnow,
 )
+from grader import GradeReport
 
 SetRows = tuple[tuple[float, float, float], ...]
 
 
-def is_grade(report: dict[str, Any]) -> bool:
+def is_grade(report: GradeReport) -> bool:
     """Whether a report grades the shader: an internal error says nothing about it."""
-    return report.get("status") != "internal_error"
+    return report.status != "internal_error"
+
+
+def stored_json(report: GradeReport) -> str:
+    """A report as the database keeps it: the engine's schema, as JSON."""
+    return json.dumps(report.to_dict(), ensure_ascii=False)
 
 
 def new_id() -> str:
@@ -134,7 +140,9 @@ class Repository:
             result = session.execute(
                 update(Submission)
                 .where(Submission.id == submission_id, Submission.state.in_(PENDING_STATES))
-                .values(state=STATE_RUNNING, attempts=Submission.attempts + 1, updated_at=utcnow())
+                .values(
+                    state=STATE_RUNNING, attempts=Submission.attempts + 1, stage=None, updated_at=utcnow()
+                )
             )
             if result.rowcount != 1:  # type: ignore[attr-defined]
                 return None
@@ -166,6 +174,7 @@ class Repository:
                     attempts=Submission.attempts + 1,
                     claimed_by=worker[:200],
                     lease_until=now + timedelta(seconds=lease_s),
+                    stage=None,
                     updated_at=now,
                 )
             )
@@ -189,7 +198,7 @@ class Repository:
             return set(found)
 
     def store_result(
-        self, submission_id: str, report: dict[str, Any], config_key: str, images_ready: bool
+        self, submission_id: str, report: GradeReport, config_key: str, images_ready: bool
     ) -> None:
         """Write a grade: the same job run twice overwrites the same row."""
         with self.sessions.begin() as session:
@@ -198,18 +207,18 @@ class Repository:
                 .where(Submission.id == submission_id)
                 .values(
                     state=STATE_DONE,
-                    status=str(report.get("status")),
+                    status=report.status,
                     # An internal error is not a grade: neither passed nor failed, no score.
-                    passed=bool(report.get("passed")) if is_grade(report) else None,
-                    score=float(report.get("score") or 0.0) if is_grade(report) else None,
-                    report=json.dumps(report, ensure_ascii=False),
+                    passed=report.passed if is_grade(report) else None,
+                    score=report.score if is_grade(report) else None,
+                    report=stored_json(report),
                     config_key=config_key,
                     images_ready=images_ready,
                     updated_at=utcnow(),
                 )
             )
 
-    def retry_later(self, submission_id: str, report: dict[str, Any]) -> None:
+    def retry_later(self, submission_id: str, report: GradeReport) -> None:
         """The service failed on a job: back to the queue, not graded, with the failure kept
         (the page says "not graded, will be retried") until a retry stores a grade."""
         with self.sessions.begin() as session:
@@ -218,13 +227,22 @@ class Repository:
                 .where(Submission.id == submission_id, Submission.state != STATE_DONE)
                 .values(
                     state=STATE_QUEUED,
-                    status=str(report.get("status")),
+                    status=report.status,
                     passed=None,
                     score=None,
-                    report=json.dumps(report, ensure_ascii=False),
+                    report=stored_json(report),
                     lease_until=None,
                     updated_at=utcnow(),
                 )
+            )
+
+    def set_stage(self, submission_id: str, stage: str) -> None:
+        """The stage a running job entered; a row no longer running keeps none."""
+        with self.sessions.begin() as session:
+            session.execute(
+                update(Submission)
+                .where(Submission.id == submission_id, Submission.state == STATE_RUNNING)
+                .values(stage=stage[:16])
             )
 
     def set_images_ready(self, submission_id: str, config_key: str) -> None:

@@ -26,12 +26,12 @@ from app.core.errors import APIError, not_found, too_large
 from app.core.jsonsafe import FiniteJSONResponse
 from app.exports.gradescope import gradescope_results
 from app.exports.public import graded_report, image_names, public_frames, public_report
-from app.grading.store import PREVIEW_LIMITS, config_key, current_config
+from app.grading.store import config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
 from app.views.thumbnails import resized_webp, snap_size
-from grader import GradeReport, RejectedSource, decode_shader
+from grader import GradeReport, RejectedSource, Text, decode_shader, preview_frames
 
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
 _locks: dict[str, asyncio.Lock] = {}
@@ -71,7 +71,7 @@ def submission_body(request: Request, row: Submission) -> SubmissionBody:
             created_at=row.created_at.isoformat(),
             links=links(request, row, None),
             # the service failed on it once: it is retried
-            note=_RETRYING if row.status == "internal_error" else None,
+            note=_RETRYING.by_language() if row.status == "internal_error" else None,
         )
     public = public_report(report)
     body = GradedSubmission(
@@ -84,7 +84,7 @@ def submission_body(request: Request, row: Submission) -> SubmissionBody:
         links=links(request, row, public),
     )
     if body.status == "internal_error":  # not a grade: neither passed nor failed
-        body = replace(body, passed=None, score=None, note=_NOT_GRADED)
+        body = replace(body, passed=None, score=None, note=_NOT_GRADED.by_language())
     return body
 
 
@@ -96,17 +96,16 @@ def submission_json(body: SubmissionBody) -> dict[str, Any]:
     return content
 
 
-_RETRYING = {
-    "en": "Not graded yet: the service failed on this submission (not your mistake) and will retry it.",
-    "ja": "まだ採点されていません: サービスがこの提出で失敗しました（あなたの誤りではありません）。"
+_RETRYING = Text(
+    "Not graded yet: the service failed on this submission (not your mistake) and will retry it.",
+    "まだ採点されていません: サービスがこの提出で失敗しました（あなたの誤りではありません）。"
     "自動的にやり直します。",
-}
-_NOT_GRADED = {
-    "en": "Not graded: the service failed on this submission several times (not your mistake). "
+)
+_NOT_GRADED = Text(
+    "Not graded: the service failed on this submission several times (not your mistake). "
     "Tell your instructor.",
-    "ja": "未採点: サービスがこの提出で何度か失敗しました（あなたの誤りではありません）。"
-    "教員に知らせてください。",
-}
+    "未採点: サービスがこの提出で何度か失敗しました（あなたの誤りではありません）。教員に知らせてください。",
+)
 
 
 async def _get(repository: Repository, submission_id: str) -> Submission:
@@ -197,7 +196,7 @@ async def gradescope(repository: RepositoryDep, submission_id: str) -> FiniteJSO
     coefficient set and the position check.  409 until graded."""
     report = graded_report(await _get(repository, submission_id))
     if report is None:
-        raise APIError(409, "not_graded", "Not graded yet.", "まだ採点されていません。")
+        raise APIError(409, "not_graded", Text("Not graded yet.", "まだ採点されていません。"))
     return FiniteJSONResponse(gradescope_results(public_report(report)))
 
 
@@ -335,14 +334,18 @@ async def _read_preview(files: ImageStore, submission_id: str, key: str) -> tupl
 async def preview(
     settings: SettingsDep, repository: RepositoryDep, runner: RunnerDep, files: FilesDep, submission_id: str
 ) -> Response:
-    """An animated WebP of the model turning under the cycling coefficient sets, drawn
-    on first request and kept.  404 when the shader cannot be previewed."""
+    """An animated WebP of yours beside the reference, one coefficient set a second, made
+    on first request from the grade's own pictures (the shader is not run again) and
+    kept.  404 when the shader cannot be previewed."""
     row = await _get(repository, submission_id)
     key = row.config_key or config_key(
         await anyio.to_thread.run_sync(lambda: current_config(settings, repository, images=False))
     )
     data, none = await _read_preview(files, row.id, key)
     if data is None and not none:
+        report = graded_report(row)
+        if report is not None and preview_frames(report.frames):
+            await _ensure_images(row, settings, runner, repository)  # a student's: drawn already
         async with _lock(f"preview-{row.id}"):
             data, none = await _read_preview(files, row.id, key)
             if data is None and not none:
@@ -354,24 +357,38 @@ async def preview(
         raise APIError(
             503,
             "preview_pending",
-            "The preview is not drawn yet; try again in a moment.",
-            "プレビューはまだ描かれていません。少し待ってからもう一度試してください。",
+            Text(
+                "The preview is not drawn yet; try again in a moment.",
+                "プレビューはまだ描かれていません。少し待ってからもう一度試してください。",
+            ),
             headers={"Retry-After": "5"},
         )
     why = await anyio.to_thread.run_sync(files.read, row.id, key, NO_PREVIEW)
     if why in (b"timeout", b"driver_crash"):
-        limit = PREVIEW_LIMITS * settings.timeout_s
         raise APIError(
             404,
             "no_preview",
-            f"No preview: drawing the animation took longer than {limit:g} s (the shader "
-            "is slow); the grade is not affected.",
-            f"プレビューはありません: アニメーションの描画に {limit:g} 秒以上かかりました"
-            "（シェーダが遅いため）。採点には影響しません。",
+            Text(
+                f"No preview: the shader did not run to the end within the {settings.timeout_s:g} s "
+                "grading limit (it is slow, or it crashed the driver).",
+                f"プレビューはありません: シェーダが採点の制限時間 {settings.timeout_s:g} 秒以内に"
+                "最後まで実行できませんでした（遅いか、ドライバを停止させました）。",
+            ),
+        )
+    if why == b"rejected":
+        raise APIError(
+            404,
+            "no_preview",
+            Text(
+                "No preview: the file was not accepted.",
+                "ファイルを受け付けなかったためプレビューはありません。",
+            ),
         )
     raise APIError(
         404,
         "no_preview",
-        "No preview: the shader does not compile.",
-        "シェーダがコンパイルできないためプレビューはありません。",
+        Text(
+            "No preview: the shader does not compile.",
+            "シェーダがコンパイルできないためプレビューはありません。",
+        ),
     )
