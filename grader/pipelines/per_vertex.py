@@ -112,7 +112,7 @@ class VertexPipeline:
         if config.images and run.defer_pictures:
             # Verdict first: the captured values and the cached reference wait in the
             # worker, and the pictures are drawn from them once the report is out.
-            run.pending = lambda: self._pictures(run, expected, captured)
+            run.pending = lambda: self._pictures(run, expected, captured, shown_only=True)
             run.report.images = sorted(
                 f"{kind}-{k}" for k, f in enumerate(frames) if not f.hidden
                 for kind in ("student", "reference", "difference")
@@ -120,7 +120,6 @@ class VertexPipeline:
             return GradeOutcome(run.report, {})
         if config.images:
             pictures = self._pictures(run, expected, captured)
-            count("images:frames", len(frames))
             run.timer("images")
         return outcome(run, pictures)
 
@@ -163,25 +162,32 @@ class VertexPipeline:
             clip=np.stack([i.clip_positions for i in inputs]),
         )
 
-    def _pictures(self, run: GradeRun, expected: ExpectedFrames, captured: Captured) -> dict[str, bytes]:
-        """Images of every frame, scored; only the course frames' images are shown."""
+    def _pictures(
+        self, run: GradeRun, expected: ExpectedFrames, captured: Captured, shown_only: bool = False
+    ) -> dict[str, bytes]:
+        """Images of every frame, scored; only the course frames' images are shown.  With
+        `shown_only` (verdict first: the report is out) the hidden frames are not drawn:
+        their image error has no report left to go into and their pictures are never
+        shown, and on the bunny they were 8 of 28 tiles and half the atlas read back."""
         frames, renderer, course, places = expected.frames, run.renderer, expected.course, expected.places
-        count = len(frames)
+        total = len(frames)
+        wanted = [k for k, place in enumerate(places) if place is not None or not shown_only]
         # The reference's tiles drawn with the student's: the hidden frames' always, the
         # course frames' until their images are kept; each in the place it has when all
-        # are drawn (count + k), so it is the same image whichever were kept.
-        missing = [k for k, place in enumerate(places) if place is None or course.images is None]
+        # are drawn (total + k), so it is the same image whichever were kept.
+        missing = [k for k in wanted if places[k] is None or course.images is None]
         tiles = renderer.draw_vertex_colours(
-            np.concatenate([captured.positions[:count], expected.clip[missing]]),
-            np.concatenate([captured.outputs[:count], expected.colours[missing]]),
-            tiles=[*range(count), *(count + k for k in missing)],
+            np.concatenate([captured.positions[wanted], expected.clip[missing]]),
+            np.concatenate([captured.outputs[wanted], expected.colours[missing]]),
+            tiles=[*wanted, *(total + k for k in missing)],
         )
-        students = tiles[:count]
-        drawn = dict(zip(missing, tiles[count:], strict=True))
-        if course.images is None:
+        count("images:frames", len(wanted))
+        students = dict(zip(wanted, tiles[: len(wanted)], strict=True))
+        drawn = dict(zip(missing, tiles[len(wanted) :], strict=True))
+        if course.images is None:  # every course frame is wanted: all were drawn
             course.images = [np.ascontiguousarray(drawn[k]) for k, p in enumerate(places) if p is not None]
         known = course.images
-        references = [drawn[k] if p is None else known[p] for k, p in enumerate(places)]
+        references = {k: drawn[k] if (p := places[k]) is None else known[p] for k in wanted}
 
         def pictures(k: int) -> tuple[float | None, dict[str, bytes]]:
             error = image_error(students[k], references[k])
@@ -195,7 +201,7 @@ class VertexPipeline:
 
         images: dict[str, bytes] = {}
         report = run.report
-        for k, (largest, made) in enumerate(self._threads.map(pictures, range(count))):
+        for k, (largest, made) in zip(wanted, self._threads.map(pictures, wanted), strict=True):
             report.frames[k] = replace(report.frames[k], image_max_abs_error=largest)
             images.update(made)
         return images

@@ -31,9 +31,12 @@ def test_the_staged_report_matches_a_plain_grade_and_carries_no_pictures(engine:
     assert staged.report.score == plain.report.score and staged.report.passed == plain.report.passed
     assert [d.code for d in staged.report.diagnoses] == [d.code for d in plain.report.diagnoses]
     assert staged.report.images == sorted(plain.images)  # the names the pictures will have
+    shown = sum(not f.hidden for f in plain.report.frames)
+    assert engine.touched["images:frames"] == 0  # the report went out before any was drawn
     captured = engine.touched["capture:vertex_frames"]
     pictures = engine.draw_pending()
     assert engine.touched["capture:vertex_frames"] == captured  # no second capture of the grade
+    assert 0 < shown == engine.touched["images:frames"] < len(plain.report.frames)  # hidden: not drawn
     assert sorted(pictures) == sorted(plain.images)
     for name in ("student-0", "difference-3"):
         assert Image.open(io.BytesIO(pictures[name])).size == Image.open(io.BytesIO(plain.images[name])).size
