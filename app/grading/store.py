@@ -13,7 +13,6 @@ import json
 import logging
 from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, replace
-from typing import Any
 
 from app.core.config import Settings
 from app.core.setrules import set_problem
@@ -25,6 +24,7 @@ from grader import (
     GradeConfig,
     GradeOutcome,
     GradeReport,
+    Text,
     WorkerPool,
     failure_report,
     preview_frames,
@@ -63,7 +63,7 @@ class StoredGrading:
     repository: Repository
     files: ImageStore
     # Told of every report stored (the metrics' grade durations); its failure is only logged.
-    on_graded: Callable[[Mapping[str, Any]], None] | None = None
+    on_graded: Callable[[GradeReport], None] | None = None
 
     def config(self, *, images: bool) -> GradeConfig:
         return current_config(self.settings, self.repository, images=images)
@@ -89,12 +89,12 @@ class StoredGrading:
         def store(outcome: GradeOutcome) -> None:
             if outcome.report.status == "internal_error" and row.attempts < SERVICE_ATTEMPTS:
                 log.warning("the engine failed on %s (attempt %d): retried", row.id, row.attempts)
-                self.repository.retry_later(row.id, outcome.report.to_dict())
+                self.repository.retry_later(row.id, outcome.report)
                 retried.append(True)
                 return
             if outcome.images:  # drawn with the report (per-pixel scenes)
                 self._write_images(row.id, key, outcome.images)
-            report = outcome.report.to_dict()
+            report = outcome.report
             self.repository.store_result(row.id, report, key, bool(outcome.images))
             if on_stored is not None:
                 on_stored()
@@ -169,17 +169,21 @@ class StoredGrading:
         if row is None or row.state == STATE_DONE:
             return False
         config = self.config(images=False)
-        diagnosis = Diagnosis(
+        diagnosis = Diagnosis.of(
             "internal_error",
             "error",
-            "The service could not grade this submission. This is not your mistake: tell your instructor.",
-            "サービスがこの提出を採点できませんでした。あなたの誤りではありません。教員に知らせてください。",
+            Text(
+                "The service could not grade this submission. This is not your mistake: "
+                "tell your instructor.",
+                "サービスがこの提出を採点できませんでした。あなたの誤りではありません。"
+                "教員に知らせてください。",
+            ),
         )
         report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
         if retry and row.attempts < SERVICE_ATTEMPTS:
-            self.repository.retry_later(submission_id, report.to_dict())
+            self.repository.retry_later(submission_id, report)
             return True
-        self.repository.store_result(submission_id, report.to_dict(), config_key(config), False)
+        self.repository.store_result(submission_id, report, config_key(config), False)
         return False
 
     def _write_images(self, submission_id: str, key: str, images: Mapping[str, bytes]) -> None:

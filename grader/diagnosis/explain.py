@@ -33,6 +33,7 @@ from grader.diagnosis.vector_messages import (
     not_linear_diagnosis,
 )
 from grader.report import Diagnosis, FrameResult
+from grader.text import Text
 
 
 def explain(ev: Evidence, failing: list[FrameResult]) -> list[Diagnosis]:
@@ -56,7 +57,7 @@ def _matched_model(ev: Evidence) -> Diagnosis | None:
     for model in MISTAKE_MODELS:
         predicted = ev.alternatives.get(model.code)
         if predicted is not None and model_explains(ev.outputs, predicted, ev.reference):
-            return located(model.code, model.text.en, model.text.ja, model.lines(ev.pointers), {})
+            return located(model.code, model.text, model.lines(ev.pointers), {})
     return None
 
 
@@ -67,25 +68,29 @@ def _ignores_sh(ev: Evidence) -> list[Diagnosis]:
     if float(np.max(np.abs(probes.units - probes.zero[None]))) > 1e-6:
         return []
     detail: dict[str, object] = {}
-    pasted = ""
-    pasted_ja = ""
+    pasted = Text("", "")
     for name, reference in ev.pasted_candidates.items():
         if model_explains(probes.zero, reference, reference):
             detail["pasted_set"] = name
-            pasted = f" It computes the irradiance of '{name}' whatever the coefficients are."
-            pasted_ja = f"係数によらず「{name}」の放射照度を計算しています。"
+            pasted = Text(
+                f" It computes the irradiance of '{name}' whatever the coefficients are.",
+                f"係数によらず「{name}」の放射照度を計算しています。",
+            )
             break
     return [
         located(
             "ignores_sh",
-            "The output does not follow the coefficients in 'sh': it stays the same when they "
-            f"change.{pasted} Read the coefficients from the uniform array sh[0..8] instead of "
-            "constants.",
-            "出力が 'sh' の係数に従っていません。係数を変えても変化しません。"
-            f"{pasted_ja}定数ではなく uniform 配列 sh[0..8] から係数を読んでください。",
-            ev.pointers.output_lines(), detail,
+            Text(
+                "The output does not follow the coefficients in 'sh': it stays the same when they "
+                f"change.{pasted.en} Read the coefficients from the uniform array sh[0..8] instead of "
+                "constants.",
+                "出力が 'sh' の係数に従っていません。係数を変えても変化しません。"
+                f"{pasted.ja}定数ではなく uniform 配列 sh[0..8] から係数を読んでください。",
+            ),
+            ev.pointers.output_lines(),
+            detail,
         )
-    ]  # fmt: skip
+    ]
 
 
 def _measured(ev: Evidence) -> list[Diagnosis]:
@@ -172,12 +177,9 @@ def _undecided(ev: Evidence, fit: TransferFit) -> Diagnosis:
     failing = [r for r in ev.results if not r.passed and r.max_abs_error > ev.tolerance]
     base = wrong_output(failing)
     detail = {**base.detail, "decidable": False, "weight_noise": fit.weight_noise}
-    return Diagnosis(
-        base.code, base.severity,
-        base.message + " (The mesh's normals are too few or too alike to measure the formula term "
-        "by term, so no term is named.)",
-        base.message_ja + "（メッシュの法線が少なすぎるか偏りすぎていて、式を項ごとに測れません。"
-        "そのため項を特定していません。）",
-        line=next(iter(ev.pointers.output_lines()), None),
-        detail=detail, lines=tuple(ev.pointers.output_lines()),
-    )  # fmt: skip
+    undecided = Text(
+        " (The mesh's normals are too few or too alike to measure the formula term by term, so no "
+        "term is named.)",
+        "（メッシュの法線が少なすぎるか偏りすぎていて、式を項ごとに測れません。そのため項を特定していません。）",
+    )
+    return located(base.code, base.text + undecided, ev.pointers.output_lines(), detail)
