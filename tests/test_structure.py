@@ -11,6 +11,7 @@ import ast
 import re
 from collections.abc import Iterator
 from pathlib import Path
+from typing import TypeGuard
 
 import pytest
 
@@ -200,7 +201,7 @@ def _is_text(node: ast.AST) -> bool:
     )
 
 
-def _called(node: ast.AST, function: str) -> bool:
+def _called(node: ast.AST, function: str) -> TypeGuard[ast.Call]:
     return isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == function
 
 
@@ -219,8 +220,8 @@ def _bilingual_shapes(tree: ast.AST, json_shapes: bool = False) -> Iterator[tupl
     """(line, what) for every bilingual message built some other way than `Text`."""
     fields = _json_fields(tree) if json_shapes else set()
     for node in ast.walk(tree):
-        if node in fields or (json_shapes and isinstance(node, ast.keyword)):
-            continue  # a field of the JSON shape, or one written
+        if node in fields or (json_shapes and isinstance(node, ast.keyword | ast.Attribute)):
+            continue  # a field of the JSON shape, written or read
         if isinstance(node, ast.Dict):
             keys = {k.value for k in node.keys if isinstance(k, ast.Constant)}
             if {"en", "ja"} <= keys or {"message", "message_ja"} <= keys:
@@ -230,9 +231,11 @@ def _bilingual_shapes(tree: ast.AST, json_shapes: bool = False) -> Iterator[tupl
             if any(_says_japanese(e) for e in texts) and any(not _says_japanese(e) for e in texts):
                 yield node.lineno, "an (en, ja) pair"
         elif isinstance(node, ast.Name | ast.arg | ast.keyword):
-            name = node.id if isinstance(node, ast.Name) else node.arg
-            if name is not None and (name.lower() == "ja" or name.lower().endswith("_ja")):
+            name = (node.id if isinstance(node, ast.Name) else node.arg) or ""
+            if name.lower() == "ja" or name.lower().endswith("_ja"):
                 yield node.lineno, f"a name of its own for the Japanese ({name})"
+        elif isinstance(node, ast.Attribute) and node.attr.lower().endswith("_ja"):
+            yield node.lineno, f"the Japanese read apart from its English (.{node.attr}: use .text)"
         elif _called(node, "Diagnosis") and len(node.args) > 2:
             yield node.lineno, "a Diagnosis from two strings (Diagnosis.of takes a Text)"
 
@@ -260,9 +263,10 @@ def test_the_bilingual_check_sees_every_other_shape() -> None:
         'ALSO_OK = ("max", "clamp")\n'
         "class Body:\n"
         "    message_ja: str\n"
+        "SHOWN = d.message_ja\n"
     )
     lines = sorted({line for line, _what in _bilingual_shapes(ast.parse(source))})
-    assert lines == [1, 2, 3, 4, 5, 6, 10]
+    assert lines == [1, 2, 3, 4, 5, 6, 10, 11]
     assert sorted({line for line, _what in _bilingual_shapes(ast.parse(source), json_shapes=True)}) == [
         1, 2, 3, 4, 5, 6,
     ]  # fmt: skip

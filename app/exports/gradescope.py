@@ -51,7 +51,7 @@ def gradescope_results(report: GradeReport) -> dict[str, Any]:
             0.0,
             0.0,
             report.status == "graded",
-            "\n".join(f"{d.message}\n{d.message_ja}" for d in problems) or "OK",
+            "\n".join(f"{d.text.en}\n{d.text.ja}" for d in problems) or "OK",
         )
     ]
     points = {part.key: part.max_points for part in score_parts_of(report)}
