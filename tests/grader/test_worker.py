@@ -9,6 +9,7 @@ import signal
 import threading
 import time
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -94,6 +95,33 @@ def test_two_deaths_are_the_shaders_doing_a_graded_driver_crash(pool: WorkerPool
     assert "recursion" in crash.message and "再帰" in crash.message_ja
     assert crash.detail["exitcodes"] == [-signal.SIGKILL, -signal.SIGKILL]
     assert pool.grade(CORRECT, "after.vert", FAST).report.passed
+
+
+def nested_macros(levels: int) -> bytes:
+    """A shader whose macros each double the nesting of the one before: N13 expands to an
+    expression nested 8192 deep, which Mesa's compiler cannot hold in a worker's memory
+    (measured: it takes all of a 1, 4 or 8 GB address-space limit and segfaults).  Never
+    graded outside a pool with a memory limit: in the caller's process it eats the machine."""
+    text = (CORPUS / "correct_int_literals.vert").read_text(encoding="utf-8")
+    macros = "#define N1(x) ((x) * 0.5 + 0.25)\n" + "".join(
+        f"#define N{k}(x) N{k - 1}(N{k - 1}(x))\n" for k in range(2, levels + 1)
+    )
+    anchor = "  idiff = kdiff * e;"
+    assert anchor in text and "void main(void)" in text
+    text = text.replace("void main(void)", f"{macros}void main(void)")
+    return text.replace(anchor, f"  e += vec3(N{levels}(n.x)) * 1e-30;\n{anchor}").encode()
+
+
+def test_a_shader_that_crashes_the_driver_twice_is_a_graded_driver_crash() -> None:
+    """A real shader, not a kill from outside: each fresh worker dies compiling it."""
+    with WorkerPool(PoolConfig(workers=1, memory_limit_mb=1024, warm_up=None)) as small:
+        report = small.grade(nested_macros(13), "nested.vert", replace(FAST, timeout_s=120)).report
+        assert report.status == "graded" and not report.passed and report.score == 0
+        assert report.codes == ["driver_crash"], report.codes
+        exitcodes = report.diagnoses[0].detail["exitcodes"]
+        assert exitcodes in ([-signal.SIGSEGV] * 2, [-signal.SIGABRT] * 2), exitcodes  # its own crash
+        assert small.stats()["deaths"] == 2
+        assert small.grade(CORRECT, "after.vert", FAST).report.passed  # the pool goes on
 
 
 def test_killed_worker_mid_batch_every_correct_shader_passes(cpu_hogs: int) -> None:
