@@ -8,7 +8,7 @@ which only a failing grade loads.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 
 from grader.diagnosis.pointers import Pointers
 from grader.report import Diagnosis, FrameResult
+from grader.text import Text
 
 if TYPE_CHECKING:
     from grader.diagnosis.normal_vector import Candidate
@@ -71,23 +72,23 @@ def model_explains(outputs: Array, model: Array, reference: Array) -> bool:
     return rms(outputs - model) <= MODEL_MATCH * max(rms(reference), 1e-12)
 
 
-def located(code: str, en: str, ja: str, lines: list[int], detail: dict[str, Any]) -> Diagnosis:
+def located(code: str, text: Text, lines: list[int], detail: dict[str, Any]) -> Diagnosis:
     """An error diagnosis on the student's lines (`line` the first of them)."""
-    return Diagnosis(
-        code, "error", en, ja, line=lines[0] if lines else None, detail=detail, lines=tuple(lines)
-    )
+    on_line = Text(text.en, text.ja, lines[0] if lines else None)
+    return replace(Diagnosis.of(code, "error", on_line, detail=detail), lines=tuple(lines))
 
 
 def wrong_output(failing: list[FrameResult], irradiance: bool = True) -> Diagnosis:
     """The verdict when no mistake model explains the difference (any scene)."""
     worst = max(failing, key=lambda r: r.max_abs_error)
-    what, what_ja = ("irradiance", "放射照度") if irradiance else ("colour", "色")
-    return Diagnosis(
-        "wrong_output", "error",
-        f"The output differs from the expected {what} by up to {worst.max_abs_error:.3g} "
+    what = Text("irradiance", "放射照度") if irradiance else Text("colour", "色")
+    said = Text(
+        f"The output differs from the expected {what.en} by up to {worst.max_abs_error:.3g} "
         f"(set {worst.set}), and no single known mistake explains it. Check the formula "
         "against the slide term by term.",
-        f"出力が期待される{what_ja}と最大 {worst.max_abs_error:.3g} 異なります（{worst.set}）。"
+        f"出力が期待される{what.ja}と最大 {worst.max_abs_error:.3g} 異なります（{worst.set}）。"
         "既知の誤りのどれにも当てはまりません。スライドの式と項ごとに見比べてください。",
-        detail={"max_abs_error": worst.max_abs_error, "set": worst.set},
-    )  # fmt: skip
+    )
+    return Diagnosis.of(
+        "wrong_output", "error", said, detail={"max_abs_error": worst.max_abs_error, "set": worst.set}
+    )

@@ -17,6 +17,7 @@ import numpy as np
 
 from grader.diagnosis.observed import Evidence, located
 from grader.report import Diagnosis
+from grader.text import Text
 
 
 def diagnose(ev: Evidence) -> list[Diagnosis]:
@@ -44,16 +45,18 @@ def _non_finite(ev: Evidence) -> list[Diagnosis]:
     return [
         located(
             "non_finite",
-            f"{count} vertex outputs are NaN or infinite (first: vertex {vertex} in set "
-            f"{ev.results[frame].set}). Look for a division by zero, normalize() of a zero "
-            "vector, or sqrt/pow of a negative number.",
-            f"{count} 個の頂点の出力が NaN または無限大です（最初は {ev.results[frame].set} の頂点 "
-            f"{vertex}）。0 による除算、零ベクトルの normalize()、負の数の sqrt/pow を"
-            "確認してください。",
+            Text(
+                f"{count} vertex outputs are NaN or infinite (first: vertex {vertex} in set "
+                f"{ev.results[frame].set}). Look for a division by zero, normalize() of a zero "
+                "vector, or sqrt/pow of a negative number.",
+                f"{count} 個の頂点の出力が NaN または無限大です（最初は {ev.results[frame].set} の頂点 "
+                f"{vertex}）。0 による除算、零ベクトルの normalize()、負の数の sqrt/pow を"
+                "確認してください。",
+            ),
             ev.pointers.calls("sqrt", "pow", "log", "log2", "inversesqrt", "normalize"),
             {"count": count, "frame": frame, "vertex": vertex},
         )
-    ]  # fmt: skip
+    ]
 
 
 def _position(ev: Evidence) -> list[Diagnosis]:
@@ -63,13 +66,16 @@ def _position(ev: Evidence) -> list[Diagnosis]:
     return [
         located(
             "position_changed",
-            f"gl_Position differs from mc * pv (relative error {worst:.3g}). Keep "
-            "'gl_Position = mc * pv;' from the template.",
-            f"gl_Position が mc * pv と異なります（相対誤差 {worst:.3g}）。テンプレートの "
-            "'gl_Position = mc * pv;' をそのまま残してください。",
-            ev.pointers.writes("gl_Position"), {"position_error": worst},
+            Text(
+                f"gl_Position differs from mc * pv (relative error {worst:.3g}). Keep "
+                "'gl_Position = mc * pv;' from the template.",
+                f"gl_Position が mc * pv と異なります（相対誤差 {worst:.3g}）。テンプレートの "
+                "'gl_Position = mc * pv;' をそのまま残してください。",
+            ),
+            ev.pointers.writes("gl_Position"),
+            {"position_error": worst},
         )
-    ]  # fmt: skip
+    ]
 
 
 def _uses_sh9(ev: Evidence) -> list[Diagnosis]:
@@ -81,10 +87,13 @@ def _uses_sh9(ev: Evidence) -> list[Diagnosis]:
     return [
         located(
             "uses_sh9",
-            "The output changes when only sh[9] changes. sh[9] is not a coefficient: the "
-            "program uploads ten vec3, but only sh[0] to sh[8] are L00 to L22.",
-            "sh[9] だけを変えても出力が変わります。sh[9] は係数ではありません。"
-            "プログラムは vec3 を 10 個送りますが、L00〜L22 は sh[0]〜sh[8] だけです。",
-            ev.pointers.coefficient(9), {"change": change},
+            Text(
+                "The output changes when only sh[9] changes. sh[9] is not a coefficient: the "
+                "program uploads ten vec3, but only sh[0] to sh[8] are L00 to L22.",
+                "sh[9] だけを変えても出力が変わります。sh[9] は係数ではありません。"
+                "プログラムは vec3 を 10 個送りますが、L00〜L22 は sh[0]〜sh[8] だけです。",
+            ),
+            ev.pointers.coefficient(9),
+            {"change": change},
         )
-    ]  # fmt: skip
+    ]
