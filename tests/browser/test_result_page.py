@@ -21,6 +21,7 @@ pytestmark = pytest.mark.browser
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 CORPUS = ROOT / "tests" / "grader" / "corpus"
+SLOW_LOOP = (CORPUS / "slow_loop.vert").read_bytes()  # runs into the time limit
 PHONE = {"width": 390, "height": 844}
 SMALL_PHONE = {"width": 360, "height": 740}
 DESKTOP = {"width": 1280, "height": 800}
@@ -30,7 +31,11 @@ DESKTOP = {"width": 1280, "height": 800}
 def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Any]:
     from tests.utils.web import LiveServer
 
-    live = LiveServer(tmp_path_factory.mktemp("result-page"), GRADER_TIMEOUT_S="3")
+    # One grading slot per client (the default, said here because the waiting tests build
+    # on it): a job of the test's address waits in line while its job ahead grades.
+    live = LiveServer(
+        tmp_path_factory.mktemp("result-page"), GRADER_TIMEOUT_S="3", GRADER_MAX_ACTIVE_PER_CLIENT="1"
+    )
     live.start()
     yield live
     live.stop()
@@ -72,9 +77,17 @@ def open_page(
     return page
 
 
-# Every stage the waiting page shows, as "state|text", recorded from its first paint on.
+# Every stage the waiting page shows, as "state|text", recorded from its first paint on;
+# and every state its event stream sent (`__streamed`: one entry means it is connected).
 STAGE_WATCH = """
 window.__stages = [];
+window.__streamed = [];
+const NativeEventSource = window.EventSource;
+window.EventSource = function (url, options) {
+  const source = new NativeEventSource(url, options);
+  source.addEventListener("state", (e) => window.__streamed.push(JSON.parse(e.data).state));
+  return source;
+};
 new MutationObserver(() => {
   const stage = document.getElementById("stage"), text = document.getElementById("stage-text");
   if (!stage || !text || stage.dataset.state === "done" || stage.closest("[aria-live]") === null) return;
@@ -91,6 +104,40 @@ def stages_seen(page: Any) -> list[tuple[str, str]]:
     states = [state for state, _text in seen]
     assert states == sorted(states, key=STAGE_ORDER.index) and len(set(states)) == len(states), seen
     return seen  # type: ignore[return-value]
+
+
+def post_shader(server: Any, name: str, source: bytes) -> str:
+    """An upload over the API that does not wait for its grade: the submission's id."""
+    made = httpx.post(f"{server.url}/api/submissions", files={"file": (name, source)}, timeout=60.0)
+    assert made.status_code == 201, made.text
+    return str(made.json()["id"])
+
+
+def watched_while_queued(
+    chromium: Any, server: Any, source: bytes, blocker: bytes, langs: tuple[str, ...], tries: int = 4
+) -> list[Any]:
+    """Pages (one per language) on a fresh upload of `source` whose event streams were all
+    connected while it was still queued, so each of them sees every stage it enters after.
+
+    Jobs of the same client (this test's address) go ahead of it: under the per-client cap
+    it waits in line until they are graded.  How long a page takes to open depends on the
+    machine's load, not on the service, so the order is checked, not assumed: once every
+    page's stream has spoken, the API must still say "queued"; if the job started first,
+    the pages are closed and a fresh upload tries again behind more jobs (`tries` at most).
+    """
+    for attempt in range(1, tries + 1):
+        for k in range(attempt):
+            post_shader(server, f"ahead-{k}.vert", blocker)
+        submission = post_shader(server, "ggsample10.vert", source)
+        pages = [open_page(chromium, server, f"/s/{submission}", lang, watch_stages=True) for lang in langs]
+        for page in pages:
+            page.wait_for_function("() => window.__streamed.length > 0", timeout=120000)
+        state = httpx.get(f"{server.url}/api/submissions/{submission}", timeout=60.0).json()["state"]
+        if state == "queued":
+            return pages
+        for page in pages:
+            page.context.close()
+    raise AssertionError(f"every upload had started before its pages connected, {tries} times")
 
 
 def pictures_arrived(page: Any) -> None:
@@ -350,13 +397,10 @@ def test_the_animation_pauses_and_shows_the_reference_beside(chromium: Any, serv
 
 
 def test_each_state_has_its_own_words(chromium: Any, server: Any) -> None:
-    made = httpx.post(f"{server.url}/api/submissions", files={"file": ("loop.vert", runaway_source())})
-    assert made.status_code == 201
-    path = f"/s/{made.json()['id']}"
-    page = open_page(chromium, server, path, lang="ja", watch_stages=True)
-    english = open_page(chromium, server, path, lang="en", watch_stages=True)
+    runaway = runaway_source()
+    page, english = watched_while_queued(chromium, server, runaway, runaway, ("ja", "en"))
     for watching in (page, english):
-        watching.locator("[data-verdict='error']").wait_for(timeout=60000)  # it runs into the 3 s limit
+        watching.locator("[data-verdict='error']").wait_for(timeout=120000)  # it runs into the 3 s limit
     seen = dict(stages_seen(page))
     assert seen["running"] == "授業のフレームでシェーダを実行しています…"  # announced while it ran
     assert "scoring" not in seen  # it never got that far
@@ -437,26 +481,16 @@ def test_the_verdict_arrives_by_events_with_the_stage_announced(chromium: Any, s
 
 
 def test_a_pending_page_shows_its_stage_and_then_the_grade(chromium: Any, server: Any) -> None:
-    # a slow shader holds both workers, so the next upload waits its turn: queued first
-    slow = [
-        httpx.post(
-            f"{server.url}/api/submissions",
-            files={"file": ("slow.vert", (CORPUS / "slow_loop.vert").read_bytes())},
-        )
-        for _ in range(2)
-    ]
-    assert all(r.status_code == 201 for r in slow)
-    waiting = httpx.post(
-        f"{server.url}/api/submissions",
-        files={"file": ("ggsample10.vert", (EXAMPLES / "ggsample10.vert").read_bytes())},
-    ).json()
-    page = open_page(chromium, server, f"/s/{waiting['id']}", lang="en", watch_stages=True)
+    # a slow shader of the same client grades first, so the upload waits its turn: queued first
+    (page,) = watched_while_queued(
+        chromium, server, (EXAMPLES / "ggsample10.vert").read_bytes(), SLOW_LOOP, ("en",)
+    )
     stage = page.locator("#stage")
-    page.locator("[data-verdict='passed']").wait_for(timeout=60000)
+    page.locator("[data-verdict='passed']").wait_for(timeout=120000)
     assert page.inner_text("#verdict-announcement") == "PASSED"
     assert stage.is_hidden()
     seen = stages_seen(page)  # in order; the fast ones may pass between two looks
-    assert seen[0] == ("queued", "Queued: waiting for a grader…")  # both workers were busy
+    assert seen[0] == ("queued", "Queued: waiting for a grader…")  # the job ahead was grading
     page.locator("li.card img[src]").first.wait_for(state="attached")  # the pictures come after
     page.context.close()
 
