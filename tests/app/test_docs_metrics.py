@@ -101,6 +101,16 @@ def sample(text: str, name: str, **labels: str) -> float | None:
     return None
 
 
+def counted(text: str, backend: str, *statuses: str) -> str | None:
+    """The scrape once a grade of each status is counted: a grade's duration is observed
+    after its report is stored, so whoever waited for the verdict may scrape before that."""
+    found = [
+        sample(text, "grader_grade_duration_seconds_count", backend=backend, status=status)
+        for status in statuses
+    ]
+    return text if None not in found else None
+
+
 def test_metrics_count_requests_jobs_and_grades(
     make_local_client: Callable[..., TestClient], correct_source: bytes, xor_source: bytes
 ) -> None:
@@ -113,7 +123,11 @@ def test_metrics_count_requests_jobs_and_grades(
     response = client.get("/metrics")
     assert response.status_code == 200
     assert response.headers["content-type"].startswith("text/plain")
-    text = response.text
+    text = wait_until(
+        lambda: counted(client.get("/metrics").text, "local", "graded", "compile_error"),
+        timeout=60,
+        what="both grades on /metrics",
+    )
     assert sample(text, "grader_http_requests_total", method="POST", route="/api/submissions") == 2
     assert (
         sample(text, "grader_http_requests_total", route="/api/submissions/{submission_id}", status="404")
@@ -172,7 +186,13 @@ def test_a_queue_worker_serves_its_own_grade_durations(tmp_path: Path, correct_s
                     "/api/submissions?wait=true", files={"file": ("s.vert", correct_source)}
                 )
                 assert response.status_code == 201 and response.json()["passed"]
-            text = httpx.get(f"http://127.0.0.1:{port}/metrics", timeout=10).text
+            text = wait_until(
+                lambda: counted(
+                    httpx.get(f"http://127.0.0.1:{port}/metrics", timeout=10).text, "celery", "graded"
+                ),
+                timeout=60,
+                what="the grade on the worker's /metrics",
+            )
             assert sample(text, "grader_grade_duration_seconds_count", backend="celery", status="graded") == 1
             # one grading process, busy or not (it may still draw the pictures after the verdict)
             busy = sample(text, "grader_workers", backend="celery", state="busy")
