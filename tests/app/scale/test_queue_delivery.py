@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import io
 import json
-import time
 import zipfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -31,6 +30,7 @@ from tests.utils.scaled import (
     slow_correct,
     stop_all,
 )
+from tests.utils.waiting import wait_until
 from tests.utils.web import AUTH, EXAMPLES, LiveServer, settings_for, wait_batch
 
 pytestmark = pytest.mark.services
@@ -101,25 +101,23 @@ def test_a_worker_killed_mid_job_leaves_it_to_another(database: str, broker: str
             assert response.status_code == 202
             batch_id = response.json()["id"]
             victim, survivor = workers
-            deadline = time.monotonic() + 60
-            in_flight: list[str] = []
-            while time.monotonic() < deadline and not in_flight:
-                in_flight = [
+
+            def held_by_victim() -> list[str]:
+                return [
                     r["id"] for r in rows(database, batch_id)
                     if r["state"] == "running" and r["claimed_by"] == victim.name
                     and r["filename"][1:3] != "00"
                 ]  # fmt: skip
-                if not in_flight:
-                    time.sleep(0.01)
+
+            in_flight = wait_until(held_by_victim, 180, every=0.01, what="the victim to hold a job")
             victim.kill()  # in the middle of grading `in_flight`: no acknowledgement was sent
-            assert in_flight, "the victim never held a job"
             stored = {r["id"]: r for r in rows(database, batch_id)}
             assert [
                 i for i, r in stored.items() if r["state"] == "running" and r["claimed_by"] == victim.name
             ] == (in_flight)  # still its own: the kill came before the result was stored
             assert sum(r["state"] == "done" for r in stored.values()) < 12
 
-            done = wait_batch(client, batch_id, timeout=90)
+            done = wait_batch(client, batch_id, timeout=240)  # a hang bound: the lease runs out first
             assert done["done"] == 12 and done["passed"] == 6 and done["failed"] == 6
             results = client.get(f"/api/batches/{batch_id}/results.json", headers=AUTH).json()["results"]
         check_results(results, 12)
@@ -151,13 +149,12 @@ def test_the_web_process_restarted_mid_batch(database: str, tmp_path: Path) -> N
         )
         assert response.status_code == 202
         batch_id = response.json()["id"]
-        deadline = time.monotonic() + 60
-        progress: dict[str, Any] = {}
-        while time.monotonic() < deadline:
-            progress = httpx.get(f"{first.url}/api/batches/{batch_id}", headers=AUTH).json()
-            if progress["done"] >= 3:
-                break
-            time.sleep(0.05)
+
+        def three_done() -> dict[str, Any] | None:
+            progress: dict[str, Any] = httpx.get(f"{first.url}/api/batches/{batch_id}", headers=AUTH).json()
+            return progress if progress["done"] >= 3 else None
+
+        progress = wait_until(three_done, 180, what="three of the batch to be graded")
         first.kill()
         assert 3 <= progress["done"] < 30, "the restart must come in the middle of the batch"
 
