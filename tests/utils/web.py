@@ -66,6 +66,12 @@ def upload(client: TestClient, source: bytes, name: str = "ggsample10.vert", **p
     return client.post(f"/api/submissions?{query}", files={"file": (name, source)}, data={"student": "s1234"})
 
 
+def graded_body(client: TestClient | httpx.Client, submission_id: str) -> dict[str, Any] | None:
+    """The submission's body once it is graded (None before): for `wait_until`."""
+    body: dict[str, Any] = client.get(f"/api/submissions/{submission_id}").json()
+    return body if body["state"] == "done" else None
+
+
 def wait_batch(client: TestClient | httpx.Client, batch_id: str, timeout: float = 120.0) -> dict[str, Any]:
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:

@@ -27,8 +27,9 @@ from tests.utils.scaled import (
     queue_name,
     service_env,
 )
+from tests.utils.stored import one_grading, others_when_started
 from tests.utils.waiting import wait_until
-from tests.utils.web import EXAMPLES, ROOT, LiveServer
+from tests.utils.web import EXAMPLES, ROOT, LiveServer, graded_body
 
 pytestmark = pytest.mark.services
 
@@ -94,7 +95,8 @@ def states(http: httpx.Client, ids: list[str]) -> list[str]:
 def test_a_newcomer_is_served_while_another_clients_runaways_grade(
     queue_service: StartService, cpu_hogs: int
 ) -> None:
-    server = queue_service("fair", 2, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25").server
+    service = queue_service("fair", 2, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25")
+    server, database = service.server, service.database_url
     hog = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.2"))
     newcomer = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.3"))
     with hog, newcomer:
@@ -103,14 +105,19 @@ def test_a_newcomer_is_served_while_another_clients_runaways_grade(
             response = hog.post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)}, timeout=30)
             assert response.status_code == 201
             runaways.append(response.json()["id"])
-        wait_until(lambda: "running" in states(hog, runaways), what="the first runaway to grade")
-        assert states(hog, runaways).count("running") == 1  # one of that client's at a time
-        answer = newcomer.post(
-            "/api/submissions?wait=true", files={"file": ("mine.vert", CORRECT)}, timeout=120
+        # read in one snapshot: asked one by one, a runaway may end and the next begin between
+        first = wait_until(lambda: one_grading(database, runaways), what="the first runaway to grade")
+        assert first.count("running") == 1, first  # one of that client's at a time
+        made = newcomer.post("/api/submissions", files={"file": ("mine.vert", CORRECT)}, timeout=30)
+        assert made.status_code == 201
+        mine = made.json()["id"]
+        # most runaways still waited when it began (when it was done depends on the machine)
+        seen_then = wait_until(
+            lambda: others_when_started(database, mine, runaways), what="the newcomer's job to start"
         )
-        seen_then = states(hog, runaways)
-        assert answer.status_code == 201 and answer.json()["passed"] is True
         assert seen_then.count("done") <= 2 and seen_then.count("queued") >= 5, seen_then
+        body = wait_until(lambda: graded_body(newcomer, mine), what="the newcomer's grade")
+        assert body["passed"] is True, body
 
 
 class RunningCount:
@@ -158,15 +165,19 @@ def test_the_per_client_cap_holds_across_two_web_processes(queue_service: StartS
         made = hogs[k % 2].post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)}, timeout=30)
         assert made.status_code == 201
         runaways.append(made.json()["id"])
-    with RunningCount(service.database_url, runaways) as seen:
-        wait_until(lambda: "running" in states(hogs[0], runaways), what="the first runaway to grade")
-        answer = newcomer.post(
-            "/api/submissions?wait=true", files={"file": ("mine.vert", CORRECT)}, timeout=120
+    database = service.database_url
+    with RunningCount(database, runaways) as seen:
+        wait_until(lambda: one_grading(database, runaways), what="the first runaway to grade")
+        made = newcomer.post("/api/submissions", files={"file": ("mine.vert", CORRECT)}, timeout=30)
+        assert made.status_code == 201
+        mine = made.json()["id"]
+        seen_then = wait_until(
+            lambda: others_when_started(database, mine, runaways), what="the newcomer's job to start"
         )
-        waiting_then = states(hogs[0], runaways).count("queued")
+        answer = wait_until(lambda: graded_body(newcomer, mine), what="the newcomer's grade")
         wait_until(lambda: states(hogs[0], runaways) == ["done"] * 4, 180, what="every runaway to be graded")
-    assert answer.status_code == 201 and answer.json()["passed"] is True
-    assert waiting_then >= 1  # the newcomer went before the client's later runaways
+    assert answer["passed"] is True, answer
+    assert seen_then.count("queued") >= 1, seen_then  # it went before the client's later runaways
     assert seen.most == 1, f"{seen.most} of one client's jobs graded at once"
     assert [hogs[0].get(f"/api/submissions/{i}").json()["status"] for i in runaways] == ["timeout"] * 4
     for http in (*hogs, newcomer):
