@@ -16,7 +16,8 @@ from sqlalchemy import update
 
 from app.storage.models import Submission
 from grader import WorkerPool, load_scene
-from tests.utils.web import EXAMPLES, upload
+from tests.utils.waiting import wait_until
+from tests.utils.web import EXAMPLES, graded_body, upload
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
@@ -187,14 +188,7 @@ def test_without_wait_answers_201_then_the_report_arrives(client: TestClient, co
     body = response.json()
     assert body["status"] in ("queued", "running", "done")
     assert set(body["links"]) >= {"self", "page", "preview", "images"}
-    import time
-
-    deadline = time.monotonic() + 30
-    while time.monotonic() < deadline:
-        state = client.get(f"/api/submissions/{body['id']}").json()
-        if state["state"] == "done":
-            break
-        time.sleep(0.05)
+    state = wait_until(lambda: graded_body(client, body["id"]), what="the report")
     assert state["passed"] is True
 
 

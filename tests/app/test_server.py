@@ -11,10 +11,12 @@ import zipfile
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
+from typing import Any
 
 import httpx
 import pytest
 
+from tests.utils.waiting import wait_until
 from tests.utils.web import AUTH, EXAMPLES, ROOT, LiveServer, wait_batch
 
 CURL = "curl -fsS -F file=@{file} '{url}/api/submissions?wait=true&fail_on_error=true'"
@@ -87,18 +89,18 @@ def test_restart_in_the_middle_of_a_batch(
     )
     assert response.status_code == 202
     batch_id = response.json()["id"]
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        progress = httpx.get(f"{first.url}/api/batches/{batch_id}", headers=AUTH).json()
-        if progress["done"] >= 3:
-            break
-        time.sleep(0.05)
+
+    def three_done() -> dict[str, Any] | None:
+        progress: dict[str, Any] = httpx.get(f"{first.url}/api/batches/{batch_id}", headers=AUTH).json()
+        return progress if progress["done"] >= 3 else None
+
+    progress = wait_until(three_done, 180, what="three of the batch to be graded")
     first.kill()
     assert 3 <= progress["done"] < 40, "the crash must come in the middle of the batch"
 
     second = live_server_factory(data_dir)
     with httpx.Client(base_url=second.url, timeout=30) as http:
-        done = wait_batch(http, batch_id, timeout=120)
+        done = wait_batch(http, batch_id, timeout=300)  # a hang bound for a busy machine
         assert done["total"] == 40 and done["done"] == 40
         assert done["passed"] == 20 and done["failed"] == 20
         rows = http.get(f"/api/batches/{batch_id}/results.json", headers=AUTH).json()["results"]
