@@ -20,6 +20,8 @@ process's start (docs/engine-bench.md).
 from __future__ import annotations
 
 import importlib
+import sys
+import types
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
@@ -88,6 +90,20 @@ def __getattr__(name: str) -> Any:
 
 def __dir__() -> list[str]:
     return sorted({*globals(), *__all__})
+
+
+class _Toolkit(types.ModuleType):
+    """This package, which binds each submodule imported to an attribute of its name:
+    where that is a public name as well (`grader.sh.project`, the module, and
+    `project`, its function), the name wins, as it did when it was imported eagerly."""
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if isinstance(value, types.ModuleType) and _HOMES.get(name) == value.__name__:
+            value = getattr(value, name)
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Toolkit
 
 
 __all__ = [

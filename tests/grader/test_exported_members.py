@@ -64,6 +64,19 @@ def test_sh_toolkit_all_lists_every_public_member_once() -> None:
     assert set(grader.sh.__all__) <= set(dir(grader.sh))
 
 
+def test_a_submodule_named_like_an_export_does_not_hide_it() -> None:
+    """Importing grader.sh.project binds the module to grader.sh's attribute `project`,
+    the function's name, the first time it is imported (in a fresh interpreter here)."""
+    probe = (
+        "import grader.sh, grader.sh.project as m, importlib; "
+        "print(grader.sh.project is importlib.import_module('grader.sh.project').project)"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, timeout=120, check=True
+    )
+    assert done.stdout.strip() == "True"
+
+
 def test_the_slide_formula_loads_none_of_the_rest_of_the_toolkit() -> None:
     """Every grade imports grader.sh.slide; the map readers and the projection's child
     process are for project-env and the tests, not for a grade's start."""
