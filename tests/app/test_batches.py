@@ -171,6 +171,8 @@ def test_regrade_gives_the_same_results(client: TestClient, moodle_batch: dict[s
     before = client.get(f"{url}/results.json", headers=AUTH).json()["results"]
     response = client.post(f"{url}/regrade", headers=AUTH)
     assert response.status_code == 202
+    restarted = response.json()  # counted before the jobs went out: all five queued again
+    assert restarted["queued"] == 5 and restarted["done"] == 0 and restarted["status"] != "done"
     done = wait_batch(client, moodle_batch["id"])
     assert done["regrades"] == 1 and done["done"] == 5
     after = client.get(f"{url}/results.json", headers=AUTH).json()["results"]

@@ -281,6 +281,8 @@ async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -
     coefficient sets; old results stay until the new ones land."""
     batch = await _batch(repository, batch_id)
     ids = await anyio.to_thread.run_sync(repository.requeue_batch, batch_id)
-    await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch_id}")
+    # Counted before the jobs go out: the answer says every item is queued again (read
+    # after, a quick item could already be graded and a page never show the restart).
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
+    await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch_id}")
     return _progress(batch, counts)
