@@ -9,8 +9,9 @@ is done.  With `slots` (app.grading.client_slots, in Redis) the cap holds across
 web process: a job is published only once it holds one of its client's shared slots,
 renewed while it grades and given back when it is done.  Batch jobs ("batch:" clients)
 and jobs restored at start are published at once, as before.  A job out for longer
-than `give_up_after_s` (its worker vanished; the sweep republishes it) stops counting,
-so no client waits for ever.
+than `give_up_after_s` (the sweep's threshold: its message was lost, the sweep publishes
+it again) stops counting, so no client waits for ever; a job that merely waits in the
+broker or on a slow worker still counts.
 """
 
 from __future__ import annotations

@@ -130,11 +130,15 @@ class CeleryJobRunner:
             if redis_url
             else None
         )
+        # A job out stops counting when the sweep would publish it again (its message
+        # lost), not after a grading lease: on a busy machine, or behind other clients'
+        # jobs in the broker, a job waits longer than that before a worker takes it, and
+        # giving up then let a client's next job out beside it.
         self._gate = PublishGate(
             settings.max_active_per_client,
             self._publish,
             repository.done_among,
-            settings.lease_s,
+            self.stale_after_s,
             self._slots,
         )
 
