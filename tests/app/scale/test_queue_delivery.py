@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import io
 import json
+import signal
 import zipfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -18,6 +19,7 @@ from app.main import create_app
 from tests.utils.scaled import (
     AMQP,
     REDIS,
+    RUN,
     SEED,
     QueueWorker,
     forget_queue,
@@ -72,9 +74,12 @@ def database(tmp_path: Path) -> Iterator[str]:
 
 
 def start_workers(env: dict[str, str], folder: Path, count: int, concurrency: int) -> list[QueueWorker]:
+    # A worker's name is global on the broker (RabbitMQ keeps its control queue exclusive to
+    # one connection): this run's token in it, or a parallel run's worker of the same test
+    # makes this one exit with RESOURCE_LOCKED.
     workers = [
         QueueWorker(
-            env, folder / f"worker-{k}.log", concurrency=concurrency, name=f"w{k}-{folder.name}@test"
+            env, folder / f"worker-{k}.log", concurrency=concurrency, name=f"w{k}-{RUN}-{folder.name}@test"
         ).start()
         for k in range(count)
     ]
@@ -109,7 +114,19 @@ def test_a_worker_killed_mid_job_leaves_it_to_another(database: str, broker: str
                     and r["filename"][1:3] != "00"
                 ]  # fmt: skip
 
-            in_flight = wait_until(held_by_victim, 180, every=0.01, what="the victim to hold a job")
+            def stopped_holding_a_job() -> list[str] | None:
+                """The victim's jobs, read while it is stopped (SIGSTOP: its threads store the
+                results, so nothing it holds can change before the kill); let go if none."""
+                if not held_by_victim():
+                    return None
+                assert victim.process is not None
+                victim.process.send_signal(signal.SIGSTOP)
+                held = held_by_victim()
+                if not held:  # it stored that job between the two looks: let it go on
+                    victim.process.send_signal(signal.SIGCONT)
+                return held or None
+
+            in_flight = wait_until(stopped_holding_a_job, 180, every=0.01, what="the victim to hold a job")
             victim.kill()  # in the middle of grading `in_flight`: no acknowledgement was sent
             stored = {r["id"]: r for r in rows(database, batch_id)}
             assert [
