@@ -8,9 +8,15 @@ other clients (app.grading.fair_queue), and counts as out until the database say
 is done.  With `slots` (app.grading.client_slots, in Redis) the cap holds across every
 web process: a job is published only once it holds one of its client's shared slots,
 renewed while it grades and given back when it is done.  Batch jobs ("batch:" clients)
-and jobs restored at start are published at once, as before.  A job out for longer
-than `give_up_after_s` (its worker vanished; the sweep republishes it) stops counting,
-so no client waits for ever.
+and jobs restored at start are published at once, as before.
+
+A job stops counting only when the database says it ended or vanished, never after a
+time since it was published: a runaway shader legitimately takes the time limit, the
+restart of its grading process (long on a loaded machine) and its wait in the broker.
+Vanished means its row is gone, or running with its lease run out (its worker renews
+the lease while it grades, app.grading.queue_worker, so it died), or still unclaimed
+`unclaimed_after_s` after it was published (its message was lost; the sweep publishes
+it again).  So no client waits for ever, and none gets two jobs graded at once.
 """
 
 from __future__ import annotations
@@ -22,6 +28,8 @@ from collections.abc import Callable, Sequence
 
 from app.grading.client_slots import SharedClientSlots
 from app.grading.fair_queue import FairQueue, Job
+from app.storage.models import STATE_DONE, STATE_QUEUED
+from app.storage.repository import LAPSED
 
 log = logging.getLogger("app.queue")
 _POLL_S = 0.2
@@ -34,8 +42,8 @@ class PublishGate:
         self,
         max_active: int,
         publish: Callable[[list[str], int], None],
-        done_among: Callable[[Sequence[str]], set[str]],
-        give_up_after_s: float,
+        job_states: Callable[[Sequence[str]], dict[str, str]],
+        unclaimed_after_s: float,
         slots: SharedClientSlots | None = None,
     ) -> None:
         self._slots = slots
@@ -43,8 +51,8 @@ class PublishGate:
         self._line = FairQueue(max_active, admit=admit)
         self._renewed = time.monotonic()
         self._publish = publish
-        self._done_among = done_among
-        self._give_up_after_s = give_up_after_s
+        self._job_states = job_states
+        self._unclaimed_after_s = unclaimed_after_s
         self._out: dict[str, tuple[Job, float]] = {}
         self._lock = threading.Lock()
         self._stopping = threading.Event()
@@ -92,17 +100,30 @@ class PublishGate:
             if not out:
                 continue
             try:
-                done = self._done_among(list(out))
+                states = self._job_states(list(out))
             except Exception:
-                log.exception("could not read which published jobs are done")
+                log.exception("could not read the states of the published jobs")
                 continue
             now = time.monotonic()
-            stale = {i for i, (_job, since) in out.items() if now - since > self._give_up_after_s}
-            self._finish(sorted(done | stale))
+            ended = {i for i, (_job, since) in out.items() if self._ended(i, states.get(i), now - since)}
+            self._finish(sorted(ended))
             if self._slots is not None and now - self._renewed > _RENEW_S:
                 self._renewed = now
-                ended = done | stale
                 self._slots.renew((job.client, i) for i, (job, _since) in out.items() if i not in ended)
+
+    def _ended(self, submission_id: str, state: str | None, out_for_s: float) -> bool:
+        """Done, or vanished (see the module's docstring): it no longer counts as out."""
+        if state == STATE_DONE:
+            return True
+        vanished = (
+            "its row is gone" if state is None
+            else "its worker stopped renewing its lease" if state == LAPSED
+            else "it was never claimed" if state == STATE_QUEUED and out_for_s > self._unclaimed_after_s
+            else None
+        )  # fmt: skip
+        if vanished is not None:
+            log.warning("job %s no longer counts as out for grading: %s", submission_id, vanished)
+        return vanished is not None
 
     def _finish(self, submission_ids: Sequence[str]) -> None:
         for submission_id in submission_ids:

@@ -133,8 +133,8 @@ class CeleryJobRunner:
         self._gate = PublishGate(
             settings.max_active_per_client,
             self._publish,
-            repository.done_among,
-            settings.lease_s,
+            repository.job_states,
+            self.stale_after_s,  # longer than any wait in the broker: the message was lost
             self._slots,
         )
 

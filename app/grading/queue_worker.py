@@ -41,6 +41,40 @@ class NotGraded(Exception):
     """The engine failed on a job (an internal error, not a grade): Celery retries it."""
 
 
+class LeaseRenewal:
+    """Renews a claimed job's lease every third of it while the job grades.
+
+    A grade may outlast one lease (a runaway shader takes the time limit, then waits
+    for its grading process to be replaced, long on a loaded machine), and a lease run
+    out means the worker died: another worker would take the job over, and the web
+    process would let its client's next job go.  A renewal that fails is logged and
+    tried again at the next beat; it never fails the grade."""
+
+    def __init__(self, repository: Repository, submission_id: str, worker: str, lease_s: float) -> None:
+        self.repository = repository
+        self.submission_id = submission_id
+        self.worker = worker
+        self.lease_s = lease_s
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._renew, name=f"grader-lease-{submission_id}", daemon=True)
+
+    def __enter__(self) -> LeaseRenewal:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self._stop.set()
+        self._thread.join(timeout=10)
+
+    def _renew(self) -> None:
+        while not self._stop.wait(self.lease_s / 3):
+            try:
+                if not self.repository.renew_lease(self.submission_id, self.worker, self.lease_s):
+                    return  # stored, given back or taken over: nothing of ours to renew
+            except Exception:
+                log.exception("could not renew the lease of job %s; trying again", self.submission_id)
+
+
 class Grading:
     """What a task needs: the stored grading of this process's pool, and the worker's name."""
 
@@ -51,10 +85,13 @@ class Grading:
 
     def grade(self, submission_id: str) -> float:
         """Grade and store one job; 0 when finished (or nothing to do), else seconds to wait."""
-        row, wait = self.repository.claim_leased(submission_id, self.name, self.stored.settings.lease_s)
+        lease_s = self.stored.settings.lease_s
+        row, wait = self.repository.claim_leased(submission_id, self.name, lease_s)
         if row is None:
             return wait
-        if not self.stored.grade_stored(row):
+        with LeaseRenewal(self.repository, submission_id, self.name, lease_s):
+            graded = self.stored.grade_stored(row)
+        if not graded:
             raise NotGraded(f"the engine failed on {submission_id}; it is retried")
         return 0.0
 

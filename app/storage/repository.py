@@ -31,6 +31,7 @@ from app.storage.models import (
 from grader import GradeReport
 
 SetRows = tuple[tuple[float, float, float], ...]
+LAPSED = "lapsed"  # job_states: a running job whose worker stopped renewing its lease
 
 
 def is_grade(report: GradeReport) -> bool:
@@ -186,6 +187,36 @@ class Repository:
         if row is None or row[0] != STATE_RUNNING or row[1] is None:
             return None, 0.0
         return None, max(0.5, (_aware(row[1]) - now).total_seconds() + 0.5)
+
+    def renew_lease(self, submission_id: str, worker: str, lease_s: float) -> bool:
+        """Extend the lease of a job this worker still grades (its heartbeat, so a job that
+        runs longer than one lease is not taken over); False when it is no longer its job."""
+        with self.sessions.begin() as session:
+            result = session.execute(
+                update(Submission)
+                .where(
+                    Submission.id == submission_id,
+                    Submission.state == STATE_RUNNING,
+                    Submission.claimed_by == worker[:200],
+                )
+                .values(lease_until=utcnow() + timedelta(seconds=lease_s))
+            )
+            return result.rowcount == 1  # type: ignore[attr-defined]
+
+    def job_states(self, ids: Sequence[str]) -> dict[str, str]:
+        """Each stored job's state: queued, running, done, or `lapsed` (running, but its lease
+        ran out: its worker stopped renewing it, so it died).  Jobs not stored are absent."""
+        if not ids:
+            return {}
+        now = utcnow()
+        with self.sessions() as session:
+            rows = session.execute(
+                select(Submission.id, Submission.state, Submission.lease_until).where(
+                    Submission.id.in_(list(ids))
+                )
+            ).all()
+        lapsed = {r[0] for r in rows if r[1] == STATE_RUNNING and r[2] is not None and _aware(r[2]) < now}
+        return {r[0]: LAPSED if r[0] in lapsed else r[1] for r in rows}
 
     def done_among(self, ids: Sequence[str]) -> set[str]:
         """Which of these submissions are graded (one query for every request that waits)."""
