@@ -86,8 +86,12 @@ def test_a_job_graded_longer_than_its_lease_keeps_its_clients_next_waiting(repos
             later = claimed_until + timedelta(seconds=2 * LEASE_S)
             wait_until(lambda: lease_until(repository, first) > later, what="the lease to be renewed twice")
             looks = out.looks
-            wait_until(lambda: out.looks > looks + 1, what="the gate to look again")
-            assert out.published == [first]
+
+            def looked_again() -> bool:  # or let the next job go, as the old gate did
+                return out.looks > looks + 1 or out.published != [first]
+
+            wait_until(looked_again, what="the gate to look again")
+            assert out.published == [first], "the client's next job went out while its first one graded"
             assert repository.claim_leased(first, "w2@test", LEASE_S)[0] is None  # still w1's
         # w1 died: nothing renews its lease, which runs out; then the client goes on
         wait_until(lambda: out.published == [first, second], what="the next job once the lease ran out")
