@@ -23,6 +23,17 @@ ROOT = Path(__file__).resolve().parent.parent
 COURSE_DATA = ROOT.parent / "shared" / "ggsample10"  # the course's files, never committed
 
 
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Which tests pytest-xdist keeps in one process (`--dist loadgroup`): a test file's
+    tests stay together, so a module's live server or browser is started once; every
+    test on PostgreSQL, Redis or RabbitMQ (marked `services`) runs in one process, one
+    after another, since four processes' web apps and queue workers at once held more
+    connections than a stock PostgreSQL allows (100)."""
+    for item in items:
+        group = "services" if item.get_closest_marker("services") else item.nodeid.split("::")[0]
+        item.add_marker(pytest.mark.xdist_group(group))
+
+
 @pytest.fixture(scope="session")
 def warm_engine() -> Iterator[Engine]:
     """The session's engine, its context collecting GL objects dropped unreleased.
