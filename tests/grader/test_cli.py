@@ -68,7 +68,9 @@ def test_timeout_option(tmp_path: Path) -> None:
 
 
 def test_mesh_option_grades_on_the_course_bunny(bunny_path: Path) -> None:
-    done = run("grade", str(GOOD), "--mesh", str(bunny_path), "--json")
+    # A limit for a machine with every core busy: the bunny's first grade in a new process
+    # ran past the default 10 s at a load of 15; the default limit has tests of its own.
+    done = run("grade", str(GOOD), "--mesh", str(bunny_path), "--timeout", "120", "--json")
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["passed"] is True
 

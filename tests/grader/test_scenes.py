@@ -168,9 +168,11 @@ def test_command_line_lists_and_grades_every_scene(tmp_path: Path) -> None:
     assert [e["kind"] for e in rows[PIXEL]["effects"]] == ["blend"]
     answer = tmp_path / "answer.frag"
     answer.write_bytes(source(PIXEL))
+    # A limit for a machine with every core busy: a per-pixel scene's first grade in a new
+    # process ran past the default 10 s at a load of 15.
+    command = ["grade", str(answer), "--scene", PIXEL, "--timeout", "100", "--json"]
     done = subprocess.run(
-        [sys.executable, "-m", "grader", "grade", str(answer), "--scene", PIXEL, "--json"],
-        cwd=ROOT, capture_output=True, text=True, timeout=120,
-    )  # fmt: skip
+        [sys.executable, "-m", "grader", *command], cwd=ROOT, capture_output=True, text=True, timeout=120
+    )
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["passed"] is True
