@@ -130,11 +130,15 @@ class CeleryJobRunner:
             if redis_url
             else None
         )
+        # A job out stops counting when the database says it is done, or its worker died
+        # (its lease lapsed), or it was never claimed by the time the sweep would publish
+        # it again (its message lost): never after a time since publishing, since on a
+        # busy machine a live job waits and grades longer than a lease.
         self._gate = PublishGate(
             settings.max_active_per_client,
             self._publish,
-            repository.done_among,
-            settings.lease_s,
+            repository.job_states,
+            self.stale_after_s,
             self._slots,
         )
 
