@@ -130,14 +130,14 @@ class CeleryJobRunner:
             if redis_url
             else None
         )
-        # A job out stops counting when the sweep would publish it again (its message
-        # lost), not after a grading lease: on a busy machine, or behind other clients'
-        # jobs in the broker, a job waits longer than that before a worker takes it, and
-        # giving up then let a client's next job out beside it.
+        # A job out stops counting when the database says it is done, or its worker died
+        # (its lease lapsed), or it was never claimed by the time the sweep would publish
+        # it again (its message lost): never after a time since publishing, since on a
+        # busy machine a live job waits and grades longer than a lease.
         self._gate = PublishGate(
             settings.max_active_per_client,
             self._publish,
-            repository.done_among,
+            repository.job_states,
             self.stale_after_s,
             self._slots,
         )
