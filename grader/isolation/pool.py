@@ -44,6 +44,10 @@ from grader.isolation.fork_server import ENGINE_MODULES
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 
 _READY_TIMEOUT_S = 60.0
+# How long a worker whose pipe closed is given to end: its exit status is the diagnosis
+# (driver_crash), and a process that held a 1 GB address space takes seconds to tear down
+# on a busy machine (5 s lost the status at load 15: exit code None).
+_DEATH_WAIT_S = 60.0
 _STAGE_POLL_S = 0.05  # how often a job's stage is looked at, when someone listens
 # Told the name of each stage a job enters: "compiling", "running", "scoring".
 StageListener = Callable[[str], None]
@@ -350,7 +354,7 @@ class WorkerPool:
                 )
             except (EOFError, OSError) as exc:
                 healthy = False
-                worker.process.join(timeout=5)
+                worker.process.join(timeout=_DEATH_WAIT_S)
                 if self._closed:
                     raise WorkerError("the worker pool closed during the job") from exc
                 raise _WorkerDied(worker.process.exitcode) from exc
