@@ -13,8 +13,9 @@ and jobs restored at start are published at once, as before.
 A job stops counting only when the database says it ended or vanished, never after a
 time since it was published: a runaway shader legitimately takes the time limit, the
 restart of its grading process (long on a loaded machine) and its wait in the broker.
-Vanished means its row is gone, or running with its lease run out (its worker renews
-the lease while it grades, app.grading.queue_worker, so it died), or still unclaimed
+Vanished means its row is gone, or running with its lease over for one more lease (its
+worker renews the lease while it grades, app.grading.queue_worker, so it died; the
+extra lease forgives a worker that a loaded machine stalled), or still unclaimed
 `unclaimed_after_s` after it was published (its message was lost; the sweep publishes
 it again).  So no client waits for ever, and none gets two jobs graded at once.
 """

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import functools
 import logging
 import threading
 import time
@@ -131,13 +132,14 @@ class CeleryJobRunner:
             else None
         )
         # A job out stops counting when the database says it is done, or its worker died
-        # (its lease lapsed), or it was never claimed by the time the sweep would publish
-        # it again (its message lost): never after a time since publishing, since on a
-        # busy machine a live job waits and grades longer than a lease.
+        # (its lease lapsed, by one more lease: a worker stalled on a loaded machine
+        # renews late), or it was never claimed by the time the sweep would publish it
+        # again (its message lost): never after a time since publishing, since on a busy
+        # machine a live job waits and grades longer than a lease.
         self._gate = PublishGate(
             settings.max_active_per_client,
             self._publish,
-            repository.job_states,
+            functools.partial(repository.job_states, grace_s=settings.lease_s),
             self.stale_after_s,
             self._slots,
         )

@@ -203,19 +203,20 @@ class Repository:
             )
             return result.rowcount == 1  # type: ignore[attr-defined]
 
-    def job_states(self, ids: Sequence[str]) -> dict[str, str]:
-        """Each stored job's state: queued, running, done, or `lapsed` (running, but its lease
-        ran out: its worker stopped renewing it, so it died).  Jobs not stored are absent."""
+    def job_states(self, ids: Sequence[str], grace_s: float = 0.0) -> dict[str, str]:
+        """Each stored job's state: queued, running, done, or `lapsed` (running, its lease
+        over for more than `grace_s`: its worker stopped renewing it, so it died).  Jobs not
+        stored are absent."""
         if not ids:
             return {}
-        now = utcnow()
+        before = utcnow() - timedelta(seconds=grace_s)
         with self.sessions() as session:
             rows = session.execute(
                 select(Submission.id, Submission.state, Submission.lease_until).where(
                     Submission.id.in_(list(ids))
                 )
             ).all()
-        lapsed = {r[0] for r in rows if r[1] == STATE_RUNNING and r[2] is not None and _aware(r[2]) < now}
+        lapsed = {r[0] for r in rows if r[1] == STATE_RUNNING and r[2] is not None and _aware(r[2]) < before}
         return {r[0]: LAPSED if r[0] in lapsed else r[1] for r in rows}
 
     def done_among(self, ids: Sequence[str]) -> set[str]:

@@ -50,7 +50,7 @@ class Gate:
         self.published.extend(ids)
 
     def job_states(self, ids: Sequence[str]) -> dict[str, str]:
-        states = self.repository.job_states(ids)
+        states = self.repository.job_states(ids, grace_s=LEASE_S)  # as the service's gate
         self.looks += 1
         return states
 
