@@ -18,6 +18,7 @@ from app.main import create_app
 from tests.utils.scaled import (
     AMQP,
     REDIS,
+    RUN,
     SEED,
     QueueWorker,
     forget_queue,
@@ -72,9 +73,11 @@ def database(tmp_path: Path) -> Iterator[str]:
 
 
 def start_workers(env: dict[str, str], folder: Path, count: int, concurrency: int) -> list[QueueWorker]:
+    # the run's token in the name: RabbitMQ refuses a second worker of one name (its
+    # control queue is exclusive), as a parallel run of the same test would start
     workers = [
         QueueWorker(
-            env, folder / f"worker-{k}.log", concurrency=concurrency, name=f"w{k}-{folder.name}@test"
+            env, folder / f"worker-{k}.log", concurrency=concurrency, name=f"w{k}-{RUN}-{folder.name}@test"
         ).start()
         for k in range(count)
     ]
