@@ -83,8 +83,12 @@ def start_workers(env: dict[str, str], folder: Path, count: int, concurrency: in
         ).start()
         for k in range(count)
     ]
-    for worker in workers:
-        worker.wait_ready()
+    try:
+        for worker in workers:
+            worker.wait_ready()
+    except BaseException:  # the ones that did start would outlive the test, names and all
+        stop_all(workers)
+        raise
     return workers
 
 
