@@ -21,7 +21,6 @@ import json
 import multiprocessing
 import os
 import secrets
-import signal
 import statistics
 import subprocess
 import sys
@@ -34,10 +33,8 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-from bench_queue import base_env, machine, start, stop, wait_for
+from bench_queue import base_env, bench_database, machine, start, stop, stop_all, wait_for
 from benchlib import free_port
-from sqlalchemy import create_engine, text
-from sqlalchemy.engine import make_url
 
 ROOT = Path(__file__).resolve().parent.parent
 RUNAWAY = (ROOT / "tests" / "grader" / "corpus" / "slow_loop.vert").read_bytes()
@@ -88,13 +85,14 @@ def local_service(folder: Path) -> Iterator[str]:
 
 @contextmanager
 def queue_service(folder: Path, postgres: str, broker: str) -> Iterator[str]:
-    name = f"shgrader_bench_{secrets.token_hex(3)}"
-    admin = create_engine(postgres, isolation_level="AUTOCOMMIT")
-    with admin.connect() as connection:
-        connection.execute(text(f'CREATE DATABASE "{name}"'))
+    with bench_database(postgres) as database_url:
+        yield from _queue_service(folder, database_url, broker)
+
+
+def _queue_service(folder: Path, database_url: str, broker: str) -> Iterator[str]:
     env = {
         **base_env(folder),
-        "DATABASE_URL": make_url(postgres).set(database=name).render_as_string(hide_password=False),
+        "DATABASE_URL": database_url,
         "GRADER_BROKER_URL": broker,
         "GRADER_QUEUE_NAME": f"shgrader-bench-{secrets.token_hex(3)}",
     }
@@ -109,14 +107,7 @@ def queue_service(folder: Path, postgres: str, broker: str) -> Iterator[str]:
         )
         yield url
     finally:
-        for process in processes:
-            if process.poll() is None:
-                process.send_signal(signal.SIGTERM)
-        for process in processes:
-            stop(process)
-        with admin.connect() as connection:
-            connection.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
-        admin.dispose()
+        stop_all(processes)
 
 
 def client(url: str, address: str) -> httpx.Client:

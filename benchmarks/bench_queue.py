@@ -27,6 +27,8 @@ import sys
 import tempfile
 import time
 import zipfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -150,12 +152,37 @@ def local_run(archive: bytes, folder: Path) -> dict[str, Any]:
         stop(web)
 
 
-def queue_run(archive: bytes, folder: Path, postgres: str, broker: str) -> dict[str, Any]:
+@contextmanager
+def bench_database(postgres: str) -> Iterator[str]:
+    """A database of its own for one run, dropped afterwards (FORCE: a worker that was
+    killed may still hold a connection)."""
     name = f"shgrader_bench_{secrets.token_hex(3)}"
     admin = create_engine(postgres, isolation_level="AUTOCOMMIT")
     with admin.connect() as connection:
         connection.execute(text(f'CREATE DATABASE "{name}"'))
-    database_url = make_url(postgres).set(database=name).render_as_string(hide_password=False)
+    try:
+        yield make_url(postgres).set(database=name).render_as_string(hide_password=False)
+    finally:
+        with admin.connect() as connection:
+            connection.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
+        admin.dispose()
+
+
+def stop_all(processes: list[subprocess.Popen[bytes]]) -> None:
+    """SIGTERM to every process still running first, so they stop side by side."""
+    for process in processes:
+        if process.poll() is None:
+            process.send_signal(signal.SIGTERM)
+    for process in processes:
+        stop(process)
+
+
+def queue_run(archive: bytes, folder: Path, postgres: str, broker: str) -> dict[str, Any]:
+    with bench_database(postgres) as database_url:
+        return _queue_batch(archive, folder, database_url, broker)
+
+
+def _queue_batch(archive: bytes, folder: Path, database_url: str, broker: str) -> dict[str, Any]:
     data_dir = folder / "queue"
     data_dir.mkdir()
     env = {
@@ -184,14 +211,7 @@ def queue_run(archive: bytes, folder: Path, postgres: str, broker: str) -> dict[
         )
         return run_batch(url, archive, database_url)
     finally:
-        for process in processes:
-            if process.poll() is None:
-                process.send_signal(signal.SIGTERM)
-        for process in processes:
-            stop(process)
-        with admin.connect() as connection:
-            connection.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
-        admin.dispose()
+        stop_all(processes)
 
 
 def machine() -> dict[str, Any]:
