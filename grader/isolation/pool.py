@@ -169,7 +169,11 @@ class _Worker:
             except (ProcessLookupError, PermissionError):  # not yet its own group
                 self.process.kill()
         self.process.join(timeout=5)
-        self.conn.close()
+        # close() kills a busy worker while its caller's thread, woken by the closed pipe,
+        # kills it again: the second close of the same descriptor raised EBADF over the
+        # caller's WorkerError (seen as a flaky test_closing_the_pool_kills_busy_workers...).
+        with contextlib.suppress(OSError):
+            self.conn.close()
 
 
 def failure_report(
