@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Annotated, Any, Literal
 
-from pydantic import PlainSerializer, TypeAdapter
+from pydantic import ConfigDict, PlainSerializer, TypeAdapter, with_config
 
 from grader.text import Text
 
@@ -33,11 +33,18 @@ Milliseconds = Annotated[
 ]
 
 
+# The schemas below are built on first use, not at import: the pool's workers import
+# this module with the engine and send their reports pickled, never dumped, and
+# building the four at import was 8 ms of `import grader.engine`.
+_SCHEMA_ON_FIRST_USE = ConfigDict(defer_build=True)
+
+
 def picture_name(kind: PictureKind, frame: int) -> str:
     """The name of frame `frame`'s picture of one kind, e.g. ``difference-3``."""
     return f"{kind}-{frame}"
 
 
+@with_config(_SCHEMA_ON_FIRST_USE)
 @dataclass(frozen=True)
 class Diagnosis:
     code: str
@@ -75,6 +82,7 @@ class Diagnosis:
         return DIAGNOSIS_SCHEMA.dump_python(self)
 
 
+@with_config(_SCHEMA_ON_FIRST_USE)
 @dataclass(frozen=True)
 class FrameResult:
     set: str
@@ -94,6 +102,7 @@ class FrameResult:
         return FRAME_SCHEMA.dump_python(self)
 
 
+@with_config(_SCHEMA_ON_FIRST_USE)
 @dataclass(frozen=True)
 class ScorePart:
     """One part of the rubric as graded: its points out of its share of max_score."""
@@ -112,6 +121,7 @@ class ScorePart:
         return SCORE_PART_SCHEMA.dump_python(self)
 
 
+@with_config(_SCHEMA_ON_FIRST_USE)
 @dataclass
 class GradeReport:
     file: str
