@@ -11,28 +11,13 @@ count.  If the preprocessor refuses the text, the lines are searched as written.
 
 from __future__ import annotations
 
-import io
 import re
 from dataclasses import dataclass
 from functools import lru_cache
 
-from pcpp import Preprocessor
-
 _BLANKED = re.compile(r"^\s*#\s*(version|extension|pragma|line)\b.*$", re.MULTILINE)
 _LINE_MARKER = re.compile(r'^#line (\d+)(?: "[^"]*")?$')
 _COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
-
-
-class _Quiet(Preprocessor):  # type: ignore[misc]
-    """pcpp reports its errors on stderr; here they only mean "search the raw text"."""
-
-    def __init__(self) -> None:
-        super().__init__()
-        self.failed = False
-        self.line_directive = "#line"
-
-    def on_error(self, file: str, line: int, msg: str) -> None:
-        self.failed = True
 
 
 @dataclass(frozen=True)
@@ -69,18 +54,14 @@ def code_lines(text: str) -> CodeLines:
         # Nothing for a preprocessor to do (most submissions): the same lines, 50 times
         # faster (pcpp takes 1 to 3 ms for a 40-line file on a quiet machine, 80 on a busy one).
         return _raw(prepared)
-    try:
-        pre = _Quiet()
-        pre.parse(prepared, "student")
-        out = io.StringIO()
-        pre.write(out)
-    except Exception:  # pcpp raises its own and ply's errors on odd input
-        return _raw(text)
-    if pre.failed:
+    from grader.source.preprocessor import preprocessed  # pcpp loads for macros only
+
+    expanded = preprocessed(prepared)
+    if expanded is None:
         return _raw(text)
     lines: list[tuple[int, str]] = []
     number = 1
-    for row in out.getvalue().split("\n"):
+    for row in expanded.split("\n"):
         marker = _LINE_MARKER.match(row.strip())
         if marker:
             number = int(marker.group(1))
