@@ -20,13 +20,15 @@ from grader.text import Text
 
 @dataclass(frozen=True)
 class Explanation:
-    pattern: re.Pattern[str]
+    # Compiled by the first `explain` (re's cache keeps them), not at import: the thirty
+    # patterns were 1.6 ms of `import grader.engine`, and only a compiler message needs them.
+    pattern: str
     translation: str  # Mesa's (English) message in Japanese; {1}, {2} are the pattern's groups
     hint: Text
 
 
 def _e(pattern: str, translation: str, hint: Text | None = None) -> Explanation:
-    return Explanation(re.compile(pattern), translation, hint or Text("", ""))
+    return Explanation(pattern, translation, hint or Text("", ""))
 
 
 _Q = r"[`'\"]"  # Mesa quotes names as `name' or 'name'
@@ -283,7 +285,7 @@ EXPLANATIONS: tuple[Explanation, ...] = (
 def explain(text: str) -> tuple[str, Text] | None:
     """(Mesa's message in Japanese, the hint), or None."""
     for explanation in EXPLANATIONS:
-        match = explanation.pattern.search(text)
+        match = re.search(explanation.pattern, text)
         if match:
             groups = {f"{{{i}}}": g or "" for i, g in enumerate(match.groups(), start=1)}
             translation = explanation.translation
