@@ -14,7 +14,9 @@ from functools import lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
-from PIL import Image, ImageDraw, ImageFont
+
+# Pillow loads with the first legend or animation, not with the engine: a verdict needs
+# neither (the PNGs are encoded here), and it was 12 ms of `import grader.engine`.
 
 HEAT_RANGE = (1e-4, 1.0)  # log10 span of the heat map's colours
 # A perceptually ordered dark-to-bright ramp (black, purple, red, orange, pale yellow).
@@ -92,6 +94,8 @@ def difference_map(error: NDArray[np.float32], tolerance: float) -> NDArray[np.u
 
 @lru_cache(maxsize=8)
 def _legend(width: int, tolerance: float) -> NDArray[np.uint8]:
+    from PIL import Image, ImageDraw, ImageFont
+
     height = 28
     strip = Image.new("RGB", (width, height), (255, 255, 255))
     margin = 18  # room for the end labels
@@ -112,6 +116,8 @@ def _legend(width: int, tolerance: float) -> NDArray[np.uint8]:
 
 def encode_animation(frames: list[NDArray[np.uint8]], frame_ms: int) -> tuple[bytes, str]:
     """An endlessly looping animation: animated WebP (small, smooth gradients)."""
+    from PIL import Image
+
     images = [Image.fromarray(f) for f in frames]
     buffer = io.BytesIO()
     images[0].save(
