@@ -69,3 +69,34 @@ def test_a_passing_grade_loads_no_fit_and_no_sh_file_reader() -> None:
         "failed ['grader.diagnosis.explain', 'grader.diagnosis.linear_messages', "
         "'grader.diagnosis.models', 'grader.diagnosis.normal_vector']"
     )
+
+
+ENGINE_PROBE = """
+import sys
+import grader.engine
+from grader.report import DIAGNOSIS_SCHEMA, FRAME_SCHEMA, REPORT_SCHEMA, SCORE_PART_SCHEMA, GradeReport
+schemas = (DIAGNOSIS_SCHEMA, FRAME_SCHEMA, REPORT_SCHEMA, SCORE_PART_SCHEMA)
+LATE = ('PIL', 'pcpp')
+print('import', [s.pydantic_complete for s in schemas], sorted(m for m in LATE if m in sys.modules))
+GradeReport(file='a.vert', status='graded').to_dict()
+from grader.output.images import difference_map
+from grader.source.lines import code_lines
+import numpy as np
+difference_map(np.zeros((4, 64), np.float32), 1e-3)
+code_lines('#define L sh[0]\\nvoid main() { idiff = L; }\\n')
+print('used', REPORT_SCHEMA.pydantic_complete, sorted(m for m in LATE if m in sys.modules))
+"""
+
+
+def test_importing_the_engine_defers_what_a_verdict_does_not_need() -> None:
+    """The pool's fork server imports the engine before its first worker: the report's
+    schemas are built by the first report written out (a worker sends its reports
+    pickled), Pillow loads with the first legend or animation, pcpp with the first
+    source that has macros to expand (docs/engine-bench.md, the cold start)."""
+    done = subprocess.run(
+        [sys.executable, "-c", ENGINE_PROBE], cwd=ROOT, capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 0, done.stderr
+    imported, used = done.stdout.splitlines()[-2:]
+    assert imported == "import [False, False, False, False] []"
+    assert used == "used True ['PIL', 'pcpp']"
