@@ -20,13 +20,11 @@ from numpy.typing import NDArray
 from grader.config import GradeConfig
 from grader.errors import RejectedSource, UniformError
 from grader.gpu.context import create_gl_context, gl_info
-from grader.gpu.gbuffer import PixelRenderer
 from grader.gpu.renderer import ProgramArrays, SceneRenderer
 from grader.meter import metering
 from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
 from grader.pipelines.loop_limit import LoopCheck
-from grader.pipelines.per_pixel import PixelPipeline
 from grader.pipelines.per_vertex import VertexPipeline
 from grader.pipelines.sets import coefficient_sets, grades_sh
 from grader.reference.catalog import load_scene
@@ -62,7 +60,9 @@ class Engine:
         # What the last grade or preview computed, loaded, sampled and drawn: the proof
         # that a scene pays only for the effects it lists.
         self.touched: Counter[str] = Counter()
-        self._pipelines: dict[str, Pipeline] = {"per_vertex": VertexPipeline(), "per_pixel": PixelPipeline()}
+        # The per-pixel pipeline (G-buffer, scoring, diagnosis) is made, and imported, for
+        # the first per-pixel scene: the course's homework is per-vertex (_pipeline).
+        self._pipelines: dict[str, Pipeline] = {"per_vertex": VertexPipeline()}
         self._staged = False
         self._pending: Callable[[], dict[str, bytes]] | None = None
         self._reference_animations: dict[tuple[object, ...], list[NDArray[np.uint8]] | None] = {}
@@ -77,9 +77,20 @@ class Engine:
             self._meshes[mesh_key] = scene_mesh(scene, config.mesh)
         key = (*mesh_key, config.image_size)
         if key not in self._renderers:
-            kind = PixelRenderer if scene.grading == "per_pixel" else SceneRenderer
+            kind = SceneRenderer
+            if scene.grading == "per_pixel":
+                from grader.gpu.gbuffer import PixelRenderer
+
+                kind = PixelRenderer
             self._renderers[key] = kind(self.ctx, scene, self._meshes[mesh_key], config.image_size)
         return self._renderers[key]
+
+    def _pipeline(self, grading: str) -> Pipeline:
+        if grading == "per_pixel" and grading not in self._pipelines:
+            from grader.pipelines.per_pixel import PixelPipeline
+
+            self._pipelines[grading] = PixelPipeline()
+        return self._pipelines[grading]
 
     def close(self) -> None:
         """Release every GL object the engine made (and its context, if it made that)."""
@@ -268,7 +279,7 @@ class Engine:
                 program, arrays, renderer, scene, sets, report, config, timer, source.text,
                 loops, defer_pictures=self._staged,
             )  # fmt: skip
-            outcome = self._pipelines[scene.grading].run(run)
+            outcome = self._pipeline(scene.grading).run(run)
             if strict:
                 report.diagnoses += strict.warnings()
                 timer("strict_compiler")
