@@ -21,7 +21,6 @@ from grader.source.compile_hints import explain, header_advice, portability_warn
 from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
 from grader.source.loops import CUT_OUTPUT, mentions_loops, with_loop_sentinel
-from grader.source.outputs import missing_feedback_outputs, output_not_written_diagnosis
 from grader.text import Text
 
 
@@ -195,6 +194,9 @@ def _feedback_failure(
     failure, grader.source.outputs), or was not declared (the link error says so);
     if it does not link at all, that link error is the student's.
     """
+    # Loaded by the first failed link, not with the engine: a passing grade never reads it.
+    from grader.source.outputs import missing_feedback_outputs, output_not_written_diagnosis
+
     names = missing_feedback_outputs(failed.log)
     if not names:
         return failed
