@@ -5,13 +5,16 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from grader.config import SHADERS_DIR
 from grader.errors import EnvMapError, SceneError
-from grader.sh.basis import FloatArray
+
+if TYPE_CHECKING:  # the basis itself is not needed to read a file, and every grade reads one
+    from grader.sh.basis import FloatArray
 
 # The course's ten sets, shipped with the repository.
 COURSE_COEFFICIENTS = SHADERS_DIR / "ggsample10" / "shcoeff.json"
