@@ -76,7 +76,7 @@ import sys
 import grader.engine
 from grader.report import DIAGNOSIS_SCHEMA, FRAME_SCHEMA, REPORT_SCHEMA, SCORE_PART_SCHEMA, GradeReport
 schemas = (DIAGNOSIS_SCHEMA, FRAME_SCHEMA, REPORT_SCHEMA, SCORE_PART_SCHEMA)
-LATE = ('PIL', 'pcpp')
+LATE = ('PIL', 'pcpp', 'grader.pipelines.per_pixel', 'grader.source.outputs')
 print('import', [s.pydantic_complete for s in schemas], sorted(m for m in LATE if m in sys.modules))
 GradeReport(file='a.vert', status='graded').to_dict()
 from grader.output.images import difference_map
@@ -92,7 +92,9 @@ def test_importing_the_engine_defers_what_a_verdict_does_not_need() -> None:
     """The pool's fork server imports the engine before its first worker: the report's
     schemas are built by the first report written out (a worker sends its reports
     pickled), Pillow loads with the first legend or animation, pcpp with the first
-    source that has macros to expand (docs/engine-bench.md, the cold start)."""
+    source that has macros to expand, the per-pixel pipeline with the first per-pixel
+    scene and the outputs' reading with the first failed link (docs/engine-bench.md,
+    the cold start)."""
     done = subprocess.run(
         [sys.executable, "-c", ENGINE_PROBE], cwd=ROOT, capture_output=True, text=True, timeout=120
     )
