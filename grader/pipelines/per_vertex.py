@@ -10,10 +10,12 @@ from __future__ import annotations
 
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
 
+from grader.config import GradeConfig
 from grader.diagnosis.evidence import probe_frames, vertex_evidence
 from grader.diagnosis.per_vertex import diagnose
 from grader.diagnosis.pointers import Pointers
@@ -34,7 +36,7 @@ from grader.pipelines.loop_limit import fail_cut_loops
 from grader.pipelines.scoring import score_frames
 from grader.pipelines.sets import grades_sh
 from grader.reference.effects import VertexInputs, reference_colours
-from grader.report import GradeOutcome
+from grader.report import FrameResult, GradeOutcome
 from grader.scenes.frames import Frame, graded_frames
 
 Array = NDArray[np.float64]
@@ -57,14 +59,41 @@ class CourseReference:
 @dataclass(eq=False)
 class ExpectedFrames:
     """One grade's reference, in the order of its frames: the cached course frames' and
-    the frames of the hidden sets this submission drew, computed for it."""
+    the frames of the hidden sets this submission drew, computed for it.  The two parts
+    stay apart (on the bunny a stacked copy of all frames cost 9 ms a grade); `colours`
+    stacks them for the consumers that read every frame at once."""
 
     frames: list[Frame]
     inputs: list[VertexInputs]
-    colours: Array  # (frames, vertices, 3)
-    clip: Array  # (frames, vertices, 4)
     course: CourseReference
     places: list[int | None]  # each frame's place in `course`; None for a hidden frame
+    hidden_colours: Array  # (hidden frames, vertices, 3), in the order of `frames`
+    hidden_clip: Array  # (hidden frames, vertices, 4)
+
+    def parts(self) -> list[tuple[list[int], Array, Array]]:
+        """(frame numbers, their colours, their clip positions) for the course frames and
+        for the hidden ones."""
+        shown = [k for k, p in enumerate(self.places) if p is not None]
+        hidden = [k for k, p in enumerate(self.places) if p is None]
+        course = (shown, self.course.colours, self.course.clip)
+        return [part for part in (course, (hidden, self.hidden_colours, self.hidden_clip)) if part[0]]
+
+    def colours_of(self, ks: list[int]) -> Array:
+        return self._rows(ks, self.course.colours, self.hidden_colours)
+
+    def clip_of(self, ks: list[int]) -> Array:
+        return self._rows(ks, self.course.clip, self.hidden_clip)
+
+    @cached_property
+    def colours(self) -> Array:  # (frames, vertices, 3)
+        return self.colours_of(list(range(len(self.frames))))
+
+    def _rows(self, ks: list[int], course: Array, hidden: Array) -> Array:
+        rows = np.empty((len(ks), *course.shape[1:]))
+        for row, k in enumerate(ks):
+            place = self.places[k]
+            rows[row] = course[place] if place is not None else hidden[self.places[:k].count(None)]
+        return rows
 
 
 class VertexPipeline:
@@ -92,9 +121,7 @@ class VertexPipeline:
         count("capture:vertex_frames", len(frames))
         count("capture:probe_frames", len(probes))
         run.timer("capture")
-        results = score_frames(
-            frames, captured.outputs, captured.positions, expected.colours, expected.clip, config
-        )
+        results = _score(expected, captured, config)
         record_verdict(run, results, config.tolerance)
         run.timer("scoring")
         if config.diagnose:
@@ -143,15 +170,14 @@ class VertexPipeline:
             places.append(None if frame.hidden else sum(p is not None for p in places))
         hidden = {k: _hidden_inputs(run, course, frames[k]) for k, p in enumerate(places) if p is None}
         inputs = [hidden[k] if p is None else course.inputs[p] for k, p in enumerate(places)]
-        colours = np.empty((len(frames), *course.colours.shape[1:]))
-        clip = np.empty((len(frames), *course.clip.shape[1:]))
-        shown = [k for k, p in enumerate(places) if p is not None]
-        colours[shown], clip[shown] = course.colours, course.clip
-        for k, made in hidden.items():
-            colours[k] = reference_colours(run.scene, made)
-            clip[k] = made.clip_positions
+        vertices = course.colours.shape[1]
+        hidden_colours = np.empty((len(hidden), vertices, 3))
+        hidden_clip = np.empty((len(hidden), vertices, 4))
+        for row, made in enumerate(hidden.values()):
+            hidden_colours[row] = reference_colours(run.scene, made)
+            hidden_clip[row] = made.clip_positions
         count("reference:hidden_frames", len(hidden))
-        return ExpectedFrames(frames, inputs, colours, clip, course, places)
+        return ExpectedFrames(frames, inputs, course, places, hidden_colours, hidden_clip)
 
     def _course(self, run: GradeRun, frames: list[Frame]) -> CourseReference:
         count("reference:course")
@@ -177,8 +203,8 @@ class VertexPipeline:
         # are drawn (total + k), so it is the same image whichever were kept.
         missing = [k for k in wanted if places[k] is None or course.images is None]
         tiles = renderer.draw_vertex_colours(
-            np.concatenate([captured.positions[wanted], expected.clip[missing]]),
-            np.concatenate([captured.outputs[wanted], expected.colours[missing]]),
+            np.concatenate([captured.positions[wanted], expected.clip_of(missing)]),
+            np.concatenate([captured.outputs[wanted], expected.colours_of(missing)]),
             tiles=[*wanted, *(total + k for k in missing)],
         )
         count("images:frames", len(wanted))
@@ -205,6 +231,19 @@ class VertexPipeline:
             report.frames[k] = replace(report.frames[k], image_max_abs_error=largest)
             images.update(made)
         return images
+
+
+def _score(expected: ExpectedFrames, captured: Captured, config: GradeConfig) -> list[FrameResult]:
+    """Every frame scored, the course frames against the cached reference and the hidden
+    ones against theirs, each part in one pass."""
+    results: dict[int, FrameResult] = {}
+    for ks, colours, clip in expected.parts():
+        # Consecutive frames (the usual course part) are read in place, not copied.
+        rows: slice | list[int] = slice(ks[0], ks[-1] + 1) if ks == list(range(ks[0], ks[-1] + 1)) else ks
+        frames = [expected.frames[k] for k in ks]
+        scored = score_frames(frames, captured.outputs[rows], captured.positions[rows], colours, clip, config)
+        results.update(zip(ks, scored, strict=True))
+    return [results[k] for k in range(len(expected.frames))]
 
 
 def _hidden_inputs(run: GradeRun, course: CourseReference, frame: Frame) -> VertexInputs:

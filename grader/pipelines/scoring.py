@@ -79,19 +79,29 @@ def score_frames(
     """Every per-vertex frame at once, (frames, vertices, channels) arrays: one pass of
     numpy over all of them costs less than many small per-frame passes."""
     count = len(frames)
-    out = outputs[:count].astype(np.float64)
-    placed = positions[:count]
-    if not (np.isfinite(out).all() and np.isfinite(placed).all()):
+    out, placed = outputs[:count], positions[:count]
+    # In float64, as score_frame does, with the channels first: a maximum over the
+    # vertices then runs along memory (on the bunny, 14 frames of 35,000 vertices, the
+    # float64 copies and the maximum across the middle axis were most of the 40 ms this
+    # took).  The ufuncs widen the float32 outputs as they go.
+    error = np.empty((count, out.shape[2], out.shape[1]))
+    np.subtract(out.transpose(0, 2, 1), reference.transpose(0, 2, 1), out=error, dtype=np.float64)
+    np.abs(error, out=error)
+    max_rgb = error.max(axis=2)
+    rms_rgb = np.sqrt(np.einsum("fcv,fcv->fc", error, error) / error.shape[2])
+    w = np.maximum(np.abs(reference_clip[:, :, 3:4]), 1e-12)
+    moved = np.subtract(placed, reference_clip, dtype=np.float64)
+    np.abs(moved, out=moved)
+    np.divide(moved, w, out=moved)
+    position_error = moved.reshape(count, -1).max(axis=1)
+    # A NaN or an infinity anywhere reaches these maxima (the reference is finite), so
+    # they tell whether the careful path is needed without another pass over the outputs.
+    if not (np.isfinite(max_rgb).all() and np.isfinite(position_error).all()):
         # Non-finite values need per-vertex masks: the careful, per-frame path.
         return [
             score_frame(f, outputs[k], positions[k], reference[k], reference_clip[k], config)
             for k, f in enumerate(frames)
         ]
-    error = np.abs(out - reference)
-    max_rgb = error.max(axis=1)
-    rms_rgb = np.sqrt(np.einsum("fvc,fvc->fc", error, error) / error.shape[1])
-    w = np.maximum(np.abs(reference_clip[:, :, 3:4]), 1e-12)
-    position_error = (np.abs(placed.astype(np.float64) - reference_clip) / w).reshape(count, -1).max(axis=1)
     return [
         FrameResult(
             set=f.label,

@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 
 from grader.errors import SceneError
 from grader.sh.coefficient_files import read_coefficient_file
-from grader.sh.slide import sh_basis_order2, slide_irradiance
+from grader.sh.slide import sh_basis_order2, slide_polynomials, slide_weights
 
 COEFFICIENT_NAMES = ("L00", "L1-1", "L10", "L11", "L2-2", "L2-1", "L20", "L21", "L22")
 
@@ -58,13 +58,18 @@ def _fibonacci_sphere(count: int) -> NDArray[np.float64]:
     return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
 
 
-_CHECK_NORMALS = _fibonacci_sphere(4096)
+CHECK_NORMALS = _fibonacci_sphere(4096)
+_CHECK_POLYNOMIALS = slide_polynomials(CHECK_NORMALS)  # one product per set checks it
 _L00_IRRADIANCE = 0.886227  # k4: the irradiance of L00 = 1, the same in every direction
 
 
 def min_irradiance(coefficients: NDArray[np.float64]) -> float:
     """The smallest order-2 irradiance over the sphere (dense sampling), any channel."""
-    return float(slide_irradiance(_CHECK_NORMALS, coefficients).min())
+    return float(_check_irradiance(coefficients).min())
+
+
+def _check_irradiance(coefficients: NDArray[np.float64]) -> NDArray[np.float64]:
+    return _CHECK_POLYNOMIALS @ slide_weights(coefficients)
 
 
 @lru_cache(maxsize=32)
@@ -83,12 +88,13 @@ def hidden_sets(count: int, seed: int) -> tuple[CoefficientSet, ...]:
             coefficients += np.outer(sh_basis_order2(direction[None, :])[0], power)
         # Truncated to order 2, a light's irradiance rings slightly negative opposite
         # it; lift the constant term until the darkest direction gets 2 % of the peak.
-        irradiance = slide_irradiance(_CHECK_NORMALS, coefficients)
-        shortfall = 0.02 * float(irradiance.max()) - float(irradiance.min())
+        irradiance = _check_irradiance(coefficients)
+        peak = float(irradiance.max())
+        shortfall = 0.02 * peak - float(irradiance.min())
         if shortfall > 0:
             coefficients[0] += shortfall / _L00_IRRADIANCE
+            peak += shortfall  # L00 adds k4·L00 in every direction: the peak moves as much
         # Bring the brightest direction into the course probes' range (about 0.6 to 2.3).
-        peak = float(slide_irradiance(_CHECK_NORMALS, coefficients).max())
         coefficients *= rng.uniform(0.8, 2.2) / peak
         coefficients.setflags(write=False)  # cached and shared: nobody may change them
         out.append(CoefficientSet(f"hidden-{seed}-{index}", coefficients, hidden=True))

@@ -5,12 +5,14 @@ import pytest
 
 from grader.reference.catalog import load_scene
 from grader.scenes.catalog import scene_files
-from grader.scenes.coefficients import hidden_sets, load_coefficient_sets, min_irradiance
+from grader.scenes.coefficients import CHECK_NORMALS, hidden_sets, load_coefficient_sets, min_irradiance
 from grader.scenes.frames import angle_at, frame_at, graded_frames, set_shown_at
 from grader.scenes.transforms import cofactor_normal_matrix, look_at, perspective, rotate_y
+from grader.sh.slide import K4, sh_basis_order2, slide_irradiance, unit_normals
 
 SCENE = load_scene("ggsample10")
 SETS = load_coefficient_sets(SCENE.folder / SCENE.coefficients)
+SPHERE = unit_normals(np.random.default_rng(11).normal(size=(100_000, 3)))
 
 
 def test_scene_file_describes_the_course_program() -> None:
@@ -65,3 +67,37 @@ def test_hidden_sets_are_seeded_plausible_and_unlike_the_course() -> None:
         assert floor >= 0.0  # physically plausible: lit from every direction
         assert s.hidden and np.isfinite(s.coefficients).all()
         assert min(np.abs(s.coefficients - course.coefficients).max() for course in SETS) > 0.05
+        # The brightest direction in the course probes' range, the darkest at 2 % of it,
+        # measured on other normals than the ones the sets were checked on.
+        irradiance = slide_irradiance(SPHERE, s.coefficients)
+        assert 0.8 * 0.99 < irradiance.max() <= 2.2 * 1.01
+        assert irradiance.min() >= 0.02 * irradiance.max() * 0.9
+
+
+def _hidden_sets_measured_twice(count: int, seed: int) -> list[np.ndarray]:
+    """The hidden sets as first written: the irradiance measured again after the lift."""
+    rng, made = np.random.default_rng(seed), []
+    for _ in range(count):
+        coefficients = np.zeros((9, 3))
+        coefficients[0] = rng.uniform(0.05, 0.6, size=3) * 2.0 * np.sqrt(np.pi)
+        for _ in range(rng.integers(2, 5)):
+            direction = rng.normal(size=3)
+            direction /= np.linalg.norm(direction)
+            power = rng.uniform(0.2, 2.0) * rng.dirichlet([2.0, 2.0, 2.0]) * 3.0
+            coefficients += np.outer(sh_basis_order2(direction[None, :])[0], power)
+        irradiance = slide_irradiance(CHECK_NORMALS, coefficients)
+        shortfall = 0.02 * irradiance.max() - irradiance.min()
+        if shortfall > 0:
+            coefficients[0] += shortfall / K4
+        coefficients *= rng.uniform(0.8, 2.2) / slide_irradiance(CHECK_NORMALS, coefficients).max()
+        made.append(coefficients)
+    return made
+
+
+def test_hidden_sets_scale_their_lifted_peak_without_measuring_it_again() -> None:
+    """The lift adds k4·L00 = the shortfall in every direction, so the peak after it is
+    the peak before plus the shortfall: the same sets as measuring again, to rounding."""
+    for seed in (9, 20240610, 77):
+        again = _hidden_sets_measured_twice(12, seed)
+        for made, expected in zip(hidden_sets(12, seed), again, strict=True):
+            assert np.allclose(made.coefficients, expected, rtol=1e-12, atol=1e-15)

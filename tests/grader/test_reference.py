@@ -51,6 +51,21 @@ def test_exact_constants_match_the_slide_to_its_rounding() -> None:
     assert abs(K3 - 3 * K5) == pytest.approx(1e-6, abs=2e-7)
 
 
+@pytest.mark.parametrize("index", [0, 4, 9])
+def test_polynomials_times_weights_is_the_slide_written_out(index: int) -> None:
+    """`slide_irradiance` is a product of polynomials and weights; the slide as printed,
+    term by term, gives the same irradiance to float64 rounding (a dropped, doubled or
+    misplaced constant moves it by 0.1 or more)."""
+    L = SETS[index].coefficients
+    x, y, z = (NORMALS[:, i : i + 1] for i in range(3))
+    printed = (
+        K1 * L[8] * (x * x - y * y) + K3 * L[6] * z * z + K4 * L[0] - K5 * L[6]
+        + 2 * K1 * (L[4] * x * y + L[7] * x * z + L[5] * y * z)
+        + 2 * K2 * (L[3] * x + L[1] * y + L[2] * z)
+    )  # fmt: skip
+    assert np.abs(slide_irradiance(NORMALS, L) - printed).max() < 1e-13
+
+
 def test_term_weights_rebuild_the_formula() -> None:
     coefficients = SETS[3].coefficients
     rebuilt = basis_polynomials(NORMALS) @ expected_term_weights() @ coefficients

@@ -23,8 +23,11 @@ def test_vectorized_and_per_frame_scores_agree() -> None:
     count, vertices = len(FRAMES), 300
     reference = rng.normal(size=(count, vertices, 3))
     clip = rng.normal(size=(count, vertices, 4)) + np.array([0, 0, 0, 3.0])
-    outputs = (reference + rng.normal(scale=1e-4, size=reference.shape)).astype(np.float32)
-    positions = (clip * (1 + 1e-6)).astype(np.float32)
+    # Captured as transform feedback leaves them: views into one buffer of 7 floats a vertex.
+    captured = np.empty((count, vertices, 7), dtype=np.float32)
+    captured[:, :, :3] = reference + rng.normal(scale=1e-4, size=reference.shape)
+    captured[:, :, 3:] = clip * (1 + 1e-6)
+    outputs, positions = captured[:, :, :3], captured[:, :, 3:]
     config = GradeConfig()
     fast = score_frames(FRAMES, outputs, positions, reference, clip, config)
     slow = [
@@ -37,13 +40,16 @@ def test_vectorized_and_per_frame_scores_agree() -> None:
         np.testing.assert_allclose(a.position_error, b.position_error, rtol=1e-12)
 
 
-def test_a_non_finite_vertex_takes_the_per_frame_path() -> None:
+@pytest.mark.parametrize(
+    ("where", "value"), [("output", np.nan), ("output", np.inf), ("position", np.nan), ("position", -np.inf)]
+)
+def test_a_non_finite_vertex_takes_the_per_frame_path(where: str, value: float) -> None:
     count, vertices = len(FRAMES), 50
     reference = np.ones((count, vertices, 3))
     clip = np.ones((count, vertices, 4))
-    outputs = reference.astype(np.float32)
-    outputs[3, 7, 1] = np.nan
-    results = score_frames(FRAMES, outputs, clip.astype(np.float32), reference, clip, GradeConfig())
+    outputs, positions = reference.astype(np.float32), clip.astype(np.float32)
+    (outputs if where == "output" else positions)[3, 7, 1] = value
+    results = score_frames(FRAMES, outputs, positions, reference, clip, GradeConfig())
     assert [r.non_finite for r in results] == [0, 0, 0, 1] + [0] * (count - 4)
     assert not results[3].passed and results[2].passed
 

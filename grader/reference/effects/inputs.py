@@ -18,7 +18,7 @@ from grader.scenes.environment import ProceduralEnvironment, procedural_environm
 from grader.scenes.frames import Frame
 from grader.scenes.mesh import Mesh
 from grader.scenes.model import Environment
-from grader.sh.slide import unit_normals
+from grader.sh.slide import slide_polynomials, unit_normals
 
 Array = NDArray[np.float64]
 
@@ -47,6 +47,12 @@ class ShadingInputs:
     def eye_normals(self) -> Array:
         count("eye_normals")
         return unit_normals(self._normals())
+
+    @cached_property
+    def slide_polynomials(self) -> Array:
+        """The slide's polynomials of the eye-space normal (`grader.sh.slide`): part of
+        the geometry, so a hidden set shaded at a course frame's angle reuses them."""
+        return slide_polynomials(self.eye_normals)
 
     @cached_property
     def eye_positions(self) -> Array:
@@ -92,6 +98,7 @@ class ShadingInputs:
 # The cached properties that depend on the mesh and the frame's matrices only.
 _GEOMETRY = (
     "eye_normals",
+    "slide_polynomials",
     "eye_positions",
     "view_vectors",
     "reflection_vectors",

@@ -5,7 +5,7 @@ from __future__ import annotations
 from grader.reference.effects.base import Array, Colour, EffectPart, Params, colour, register
 from grader.reference.effects.inputs import ShadingInputs
 from grader.scenes.model import Scene
-from grader.sh.slide import slide_irradiance
+from grader.sh.slide import slide_weights
 
 
 class SHParams(Params):
@@ -13,8 +13,10 @@ class SHParams(Params):
 
 
 def sh_irradiance(scene: Scene, params: SHParams, inputs: ShadingInputs) -> Array:
-    """albedo ⊗ E(n), E from the slide's formula at the eye-space normal."""
-    return colour(scene, params.albedo) * slide_irradiance(inputs.eye_normals, inputs.sh_coefficients)
+    """albedo ⊗ E(n), E from the slide's formula at the eye-space normal (its
+    polynomials times its weights, as `grader.sh.slide.slide_irradiance` is)."""
+    irradiance = inputs.slide_polynomials @ slide_weights(inputs.sh_coefficients)
+    return colour(scene, params.albedo) * irradiance
 
 
 SH_IRRADIANCE = register(
