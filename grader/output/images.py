@@ -29,11 +29,15 @@ def channel_max(image: NDArray[np.float32]) -> NDArray[np.float32]:
 
 
 def to_display(image: NDArray[np.float32]) -> NDArray[np.uint8]:
-    """Clamp to [0, 1] and quantize as an 8-bit window would; NaN shows as white."""
-    clamped = np.clip(image, 0.0, 1.0)
-    if not np.isfinite(clamped).all():
-        clamped = np.nan_to_num(clamped, nan=1.0)
-    return (clamped * 255.0 + 0.5).astype(np.uint8)
+    """Clamp to [0, 1] and quantize as an 8-bit window would; NaN shows as white.
+
+    fmin and fmax pass the number over a NaN: NaN becomes 1, as +inf does, and -inf 0,
+    in two passes where a clip then a NaN check took four."""
+    shown = np.fmin(image, 1.0)
+    np.fmax(shown, 0.0, out=shown)
+    shown *= 255.0
+    shown += 0.5
+    return shown.astype(np.uint8)
 
 
 def _png_chunk(kind: bytes, data: bytes) -> bytes:
@@ -51,11 +55,11 @@ def encode_png(pixels: NDArray[np.uint8]) -> bytes:
     (flat background, smooth shading).  Pillow still decodes these files in the tests.
     """
     height, width, channels = pixels.shape
-    sub = pixels.astype(np.int16)
-    sub[:, 1:] -= pixels[:, :-1]
     rows = np.empty((height, 1 + width * channels), dtype=np.uint8)
     rows[:, 0] = 1  # filter type 1: each byte minus the byte one pixel to its left
-    rows[:, 1:] = (sub & 0xFF).astype(np.uint8).reshape(height, width * channels)
+    body = rows[:, 1:].reshape(height, width, channels)
+    body[:, 0] = pixels[:, 0]
+    np.subtract(pixels[:, 1:], pixels[:, :-1], out=body[:, 1:])  # uint8 wraps modulo 256
     colour_type = {3: 2, 4: 6}[channels]
     header = struct.pack(">IIBBBBB", width, height, 8, colour_type, 0, 0, 0)
     return (
@@ -76,17 +80,23 @@ def _ramp_table(steps: int = 256) -> NDArray[np.uint8]:
 _TABLE = _ramp_table()
 
 
-def heat_colours(values: NDArray[np.float64]) -> NDArray[np.uint8]:
-    """Colours for errors on the log scale HEAT_RANGE, through a 256-entry table."""
+def heat_colours(values: NDArray[np.floating]) -> NDArray[np.uint8]:
+    """Colours for errors on the log scale HEAT_RANGE, through a 256-entry table.  NaN
+    and +inf take the top colour (fmin passes the number over a NaN)."""
     lo, hi = np.log10(HEAT_RANGE[0]), np.log10(HEAT_RANGE[1])
-    clipped = np.clip(np.nan_to_num(values, nan=HEAT_RANGE[1]), HEAT_RANGE[0], HEAT_RANGE[1])
-    t = (np.log10(clipped) - lo) * ((len(_TABLE) - 1) / (hi - lo))
-    return _TABLE[np.rint(t).astype(np.intp)]
+    clipped = np.fmin(values, HEAT_RANGE[1])
+    np.fmax(clipped, HEAT_RANGE[0], out=clipped)
+    np.log10(clipped, out=clipped)
+    t = np.subtract(clipped, lo)  # float64, as the scale's end points are
+    t *= (len(_TABLE) - 1) / (hi - lo)
+    np.rint(t, out=t)
+    return _TABLE[t.astype(np.intp)]
 
 
 def difference_map(error: NDArray[np.float32], tolerance: float) -> NDArray[np.uint8]:
-    """A per-pixel error (its largest channel) as a heat map with a legend strip below."""
-    heat = heat_colours(np.where(np.isfinite(error), error, HEAT_RANGE[1]))
+    """A per-pixel error (its largest channel) as a heat map with a legend strip below;
+    a non-finite error shows in the top colour."""
+    heat = heat_colours(error)
     return np.vstack([heat, _legend(heat.shape[1], tolerance)])
 
 

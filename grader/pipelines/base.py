@@ -134,6 +134,9 @@ def record_verdict(
 
 
 def largest_finite(error: NDArray[np.float32]) -> float | None:
+    largest = np.fmax.reduce(error, axis=None)  # passes over NaN; finite unless inf is there
+    if np.isfinite(largest):
+        return float(largest)
     finite = error[np.isfinite(error)]
     return float(finite.max()) if finite.size else None
 

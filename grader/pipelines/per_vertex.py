@@ -139,7 +139,7 @@ class VertexPipeline:
         if config.images and run.defer_pictures:
             # Verdict first: the captured values and the cached reference wait in the
             # worker, and the pictures are drawn from them once the report is out.
-            run.pending = lambda: self._pictures(run, expected, captured, shown_only=True)
+            run.pending = lambda: self._pictures(run, expected, captured)
             run.report.images = sorted(
                 f"{kind}-{k}" for k, f in enumerate(frames) if not f.hidden
                 for kind in ("student", "reference", "difference")
@@ -188,46 +188,38 @@ class VertexPipeline:
             clip=np.stack([i.clip_positions for i in inputs]),
         )
 
-    def _pictures(
-        self, run: GradeRun, expected: ExpectedFrames, captured: Captured, shown_only: bool = False
-    ) -> dict[str, bytes]:
-        """Images of every frame, scored; only the course frames' images are shown.  With
-        `shown_only` (verdict first: the report is out) the hidden frames are not drawn:
-        their image error has no report left to go into and their pictures are never
-        shown, and on the bunny they were 8 of 28 tiles and half the atlas read back."""
-        frames, renderer, course, places = expected.frames, run.renderer, expected.course, expected.places
-        total = len(frames)
-        wanted = [k for k, place in enumerate(places) if place is not None or not shown_only]
-        # The reference's tiles drawn with the student's: the hidden frames' always, the
-        # course frames' until their images are kept; each in the place it has when all
-        # are drawn (total + k), so it is the same image whichever were kept.
-        missing = [k for k in wanted if places[k] is None or course.images is None]
-        tiles = renderer.draw_vertex_colours(
-            np.concatenate([captured.positions[wanted], expected.clip_of(missing)]),
-            np.concatenate([captured.outputs[wanted], expected.colours_of(missing)]),
-            tiles=[*wanted, *(total + k for k in missing)],
-        )
-        count("images:frames", len(wanted))
-        students = dict(zip(wanted, tiles[: len(wanted)], strict=True))
-        drawn = dict(zip(missing, tiles[len(wanted) :], strict=True))
-        if course.images is None:  # every course frame is wanted: all were drawn
-            course.images = [np.ascontiguousarray(drawn[k]) for k, p in enumerate(places) if p is not None]
-        known = course.images
-        references = {k: drawn[k] if (p := places[k]) is None else known[p] for k in wanted}
+    def _pictures(self, run: GradeRun, expected: ExpectedFrames, captured: Captured) -> dict[str, bytes]:
+        """The course frames' pictures, and their image errors into the report.
 
-        def pictures(k: int) -> tuple[float | None, dict[str, bytes]]:
-            error = image_error(students[k], references[k])
-            place = places[k]
-            if place is None:
-                return largest_finite(error), {}
+        A hidden frame is never pictured, whether the report waits for the pictures or
+        not: its pictures are never shown, its grade is per vertex, and on the default
+        mesh its tiles were 8 of 28 drawn and read back (a third of the picture step)."""
+        course, places = expected.course, expected.places
+        shown = [k for k, place in enumerate(places) if place is not None]
+        # The student's tiles first, then the reference's until its images are kept,
+        # each always in the same place (the rasterizer's rounding depends on it).
+        missing = shown if course.images is None else []
+        tiles = run.renderer.draw_vertex_colours(
+            np.concatenate([captured.positions[shown], expected.clip_of(missing)]),
+            np.concatenate([captured.outputs[shown], expected.colours_of(missing)]),
+        )
+        count("images:frames", len(shown))
+        students = tiles[: len(shown)]
+        if course.images is None:
+            course.images = [np.ascontiguousarray(tile) for tile in tiles[len(shown) :]]
+        references = course.images
+
+        def pictures(place: int) -> tuple[float | None, dict[str, bytes]]:
+            error = image_error(students[place], references[place])
             if place not in course.pngs:
-                course.pngs[place] = reference_png(references[k])
-            made = frame_pictures(k, students[k], course.pngs[place], error, run.config.tolerance)
+                course.pngs[place] = reference_png(references[place])
+            k = shown[place]
+            made = frame_pictures(k, students[place], course.pngs[place], error, run.config.tolerance)
             return largest_finite(error), made
 
         images: dict[str, bytes] = {}
         report = run.report
-        for k, (largest, made) in zip(wanted, self._threads.map(pictures, wanted), strict=True):
+        for k, (largest, made) in zip(shown, self._threads.map(pictures, range(len(shown))), strict=True):
             report.frames[k] = replace(report.frames[k], image_max_abs_error=largest)
             images.update(made)
         return images

@@ -90,7 +90,11 @@ def test_reference_is_computed_once_per_scene_mesh_and_sets(engine: Engine) -> N
 def test_images_and_extra_angles_only_when_asked(engine: Engine) -> None:
     config = replace(FAST, images=True, extra_angles=(0.3,))
     outcome = engine.grade(source("ggsample10"), "answer.vert", config)
-    assert engine.touched["images:frames"] == 24 and "student-0" in outcome.images
+    # The course frames are pictured at both angles (10 + 10); the 4 hidden frames never.
+    assert engine.touched["images:frames"] == 20 and "student-0" in outcome.images
+    frames = outcome.report.frames
+    assert [f.image_max_abs_error is None for f in frames] == [f.hidden for f in frames]
+    assert len(outcome.images) == 3 * 20 and set(outcome.report.images) == set(outcome.images)
     engine.grade(source("ggsample10"), "answer.vert", replace(FAST, diagnose=False))
     assert engine.touched["capture:vertex_frames"] == 14  # no probes, no extra angles
 
