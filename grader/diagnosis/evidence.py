@@ -8,6 +8,7 @@ shader.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
@@ -74,17 +75,18 @@ def vertex_evidence(
     vertices: NDArray[np.int64] | None,
     probes: list[Frame],
     captured: Captured,
-    reference: Array,
+    reference_of: Callable[[], Array],
     inputs: list[VertexInputs],
     results: list[FrameResult],
     config: GradeConfig,
 ) -> Evidence:
-    """The graded frames' outputs and, where probed, the probes' on `vertices`."""
+    """The graded frames' outputs and, where probed, the probes' on `vertices`;
+    `reference_of` makes the graded frames' reference, for a failing shader only."""
     kdiff = np.asarray(scene.material.kdiff, dtype=np.float64)
     # Mistake models and the probes' comparisons cost inputs no listed effect reads:
     # only a failing shader pays.
     failing = any(not r.passed and r.max_abs_error > config.tolerance for r in results)
-    alternatives = mistake_models(scene, reference, inputs) if failing else {}
+    alternatives = mistake_models(scene, reference_of(), inputs) if failing else {}
     measured = None
     pasted: dict[str, Array] = {}
     if probes and vertices is not None and captured.probe_outputs is not None:
@@ -97,8 +99,8 @@ def vertex_evidence(
             }
     return Evidence(
         results=results,
-        outputs=captured.outputs.astype(np.float64),
-        reference=reference,
+        captured_outputs=captured.outputs,
+        reference_of=reference_of,
         alternatives=alternatives,
         probes=measured,
         kdiff=kdiff,

@@ -8,7 +8,9 @@ which only a failing grade loads.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -49,11 +51,13 @@ class Probes:
 
 @dataclass
 class Evidence:
-    """Everything the checks look at, in float64."""
+    """Everything the checks look at, in float64.  The outputs and the reference over all
+    frames are made on first use: a passing grade reads neither (on the bunny, widening
+    the one and stacking the other cost 4 ms a grade)."""
 
     results: list[FrameResult]
-    outputs: Array  # (frames, vertices, 3) from the shader
-    reference: Array  # (frames, vertices, 3)
+    captured_outputs: NDArray[np.floating]  # (frames, vertices, 3) from the shader
+    reference_of: Callable[[], Array]  # makes the (frames, vertices, 3) reference
     alternatives: dict[str, Array]  # whole-output mistake models, each (frames, vertices, 3)
     probes: Probes | None  # None where the scene grades no SH term
     kdiff: Array  # (3,)
@@ -61,6 +65,14 @@ class Evidence:
     position_tolerance: float
     pasted_candidates: dict[str, Array]  # course set name -> reference at the probe vertices
     pointers: Pointers = field(default_factory=lambda: Pointers(""))
+
+    @cached_property
+    def outputs(self) -> Array:
+        return self.captured_outputs.astype(np.float64)
+
+    @cached_property
+    def reference(self) -> Array:
+        return self.reference_of()
 
 
 def rms(a: Array) -> float:

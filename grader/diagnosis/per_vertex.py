@@ -37,6 +37,8 @@ def diagnose(ev: Evidence) -> list[Diagnosis]:
 
 
 def _non_finite(ev: Evidence) -> list[Diagnosis]:
+    if not any(r.non_finite for r in ev.results):  # scoring counted every NaN and infinity
+        return []
     bad = ~np.isfinite(ev.outputs).all(axis=2)
     if not bad.any():
         return []

@@ -127,7 +127,7 @@ class VertexPipeline:
         if config.diagnose:
             evidence = vertex_evidence(
                 scene, run.sets, run.renderer.probe_indices if probes else None, probes, captured,
-                expected.colours, expected.inputs, results, config,
+                lambda: expected.colours, expected.inputs, results, config,
             )  # fmt: skip
             evidence.pointers = Pointers(run.source_text, output=scene.output)
             run.report.diagnoses += diagnose(evidence)
