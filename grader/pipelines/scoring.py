@@ -89,11 +89,15 @@ def score_frames(
     np.abs(error, out=error)
     max_rgb = error.max(axis=2)
     rms_rgb = np.sqrt(np.einsum("fcv,fcv->fc", error, error) / error.shape[2])
-    w = np.maximum(np.abs(reference_clip[:, :, 3:4]), 1e-12)
-    moved = np.subtract(placed, reference_clip, dtype=np.float64)
+    # A vertex's largest component first, then divided by its w: w > 0 and rounding
+    # keep the order, so the maximum is the same as dividing every component.
+    w = np.maximum(np.abs(reference_clip[:, :, 3]), 1e-12)
+    moved = np.empty((count, placed.shape[2], placed.shape[1]))
+    np.subtract(placed.transpose(0, 2, 1), reference_clip.transpose(0, 2, 1), out=moved, dtype=np.float64)
     np.abs(moved, out=moved)
-    np.divide(moved, w, out=moved)
-    position_error = moved.reshape(count, -1).max(axis=1)
+    worst = moved.max(axis=1)
+    worst /= w
+    position_error = worst.max(axis=1)
     # A NaN or an infinity anywhere reaches these maxima (the reference is finite), so
     # they tell whether the careful path is needed without another pass over the outputs.
     if not (np.isfinite(max_rgb).all() and np.isfinite(position_error).all()):
