@@ -81,7 +81,7 @@ def score_frames(
     count = len(frames)
     out, placed = outputs[:count], positions[:count]
     # In float64, as score_frame does, with the channels first: a maximum over the
-    # vertices then runs along memory (on the bunny, 14 frames of 35,000 vertices, the
+    # vertices then runs along memory (on the bunny, 14 frames of 26,037 vertices, the
     # float64 copies and the maximum across the middle axis were most of the 40 ms this
     # took).  The ufuncs widen the float32 outputs as they go.
     error = np.empty((count, out.shape[2], out.shape[1]))
