@@ -45,9 +45,15 @@ def cofactor_normal_matrix(model_view: Matrix) -> Matrix:
     Not divided by the determinant and not normalised; for a rigid mw it equals the
     rotation part.
     """
-    a = model_view[:3, :3]
-    c0, c1, c2 = a[:, 0], a[:, 1], a[:, 2]
+    c0, c1, c2 = model_view[:3, :3].T.tolist()
     m = np.eye(4)
     # The cofactor matrix's columns are cross products of the other two columns.
-    m[:3, 0], m[:3, 1], m[:3, 2] = np.cross(c1, c2), np.cross(c2, c0), np.cross(c0, c1)
+    m[:3, 0], m[:3, 1], m[:3, 2] = _cross(c1, c2), _cross(c2, c0), _cross(c0, c1)
     return m
+
+
+def _cross(u: list[float], v: list[float]) -> list[float]:
+    """np.cross of two 3-vectors, the same products in the same order, on floats: a
+    grade makes 15 normal matrices, and np.cross's checks of its arguments took ten
+    times its arithmetic (2.3 ms a grade)."""
+    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
