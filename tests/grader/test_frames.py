@@ -57,6 +57,17 @@ def test_matrices() -> None:
     assert np.allclose(cof, np.linalg.det(scaled[:3, :3]) * np.linalg.inv(scaled[:3, :3]).T)
 
 
+def test_normal_matrix_columns_are_numpys_cross_products_to_the_bit() -> None:
+    """The reference and the uniforms use these matrices: written on floats for speed,
+    they must be the very numbers np.cross gives (a swapped product moves the last bits)."""
+    rng = np.random.default_rng(4)
+    for _ in range(500):
+        mw = rng.normal(size=(4, 4)) * rng.choice([1e-3, 1.0, 1e3])
+        c0, c1, c2 = mw[:3, 0], mw[:3, 1], mw[:3, 2]
+        expected = np.stack([np.cross(c1, c2), np.cross(c2, c0), np.cross(c0, c1)], axis=1)
+        assert np.array_equal(cofactor_normal_matrix(mw)[:3, :3], expected)
+
+
 def test_hidden_sets_are_seeded_plausible_and_unlike_the_course() -> None:
     a, b = hidden_sets(4, 123), hidden_sets(4, 123)
     assert all(np.array_equal(x.coefficients, y.coefficients) for x, y in zip(a, b, strict=True))
