@@ -59,7 +59,8 @@ def test_matrices() -> None:
 
 def test_normal_matrix_columns_are_numpys_cross_products_to_the_bit() -> None:
     """The reference and the uniforms use these matrices: written on floats for speed,
-    they must be the very numbers np.cross gives (a swapped product moves the last bits)."""
+    they must be the very numbers np.cross gives (det · inverse transposed, the same
+    cofactors by another route, differs in the last bits for all 500 of these)."""
     rng = np.random.default_rng(4)
     for _ in range(500):
         mw = rng.normal(size=(4, 4)) * rng.choice([1e-3, 1.0, 1e3])
