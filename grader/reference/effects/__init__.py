@@ -56,7 +56,13 @@ def scene_needs(scene: Scene) -> frozenset[str]:
 
 
 def reference_colours(scene: Scene, inputs: ShadingInputs) -> Array:
-    total = np.zeros((inputs.count, 3))
+    """The sum of the scene's effects at every point, (n, 3).  The sum is built in the
+    first term's array (copied only if it is a view or read-only): no pass over zeros."""
+    total: Array | None = None
     for effect in scene.effects:
-        total += evaluate(scene, effect, inputs)
-    return total
+        term = evaluate(scene, effect, inputs)
+        if total is None:
+            total = np.require(term, dtype=np.float64, requirements=["W", "O"])
+        else:
+            total += term
+    return np.zeros((inputs.count, 3)) if total is None else total

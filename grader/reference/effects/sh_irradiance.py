@@ -15,8 +15,9 @@ class SHParams(Params):
 def sh_irradiance(scene: Scene, params: SHParams, inputs: ShadingInputs) -> Array:
     """albedo ⊗ E(n), E from the slide's formula at the eye-space normal (its
     polynomials times its weights, as `grader.sh.slide.slide_irradiance` is)."""
-    irradiance = inputs.slide_polynomials @ slide_weights(inputs.sh_coefficients)
-    return colour(scene, params.albedo) * irradiance
+    # The albedo folded into the nine weights: one pass over the points, not two.
+    weights = slide_weights(inputs.sh_coefficients) * colour(scene, params.albedo)
+    return inputs.slide_polynomials @ weights
 
 
 SH_IRRADIANCE = register(
