@@ -16,6 +16,7 @@ import pytest
 
 from tests.app.test_engine_faults import write_sphere_obj
 from tests.app.test_shutdown import runaway
+from tests.utils.fairness import CORRECT, SLOW, client_from, newcomer_served_beside_runaways, states
 from tests.utils.processes import descendants, group_members, running
 from tests.utils.scaled import (
     REDIS,
@@ -29,12 +30,9 @@ from tests.utils.scaled import (
 )
 from tests.utils.stored import one_grading, others_when_started
 from tests.utils.waiting import wait_until
-from tests.utils.web import EXAMPLES, ROOT, LiveServer, graded_body
+from tests.utils.web import LiveServer, graded_body
 
 pytestmark = pytest.mark.services
-
-SLOW = (ROOT / "tests" / "grader" / "corpus" / "slow_loop.vert").read_bytes()
-CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 
 
 @pytest.fixture()
@@ -88,36 +86,13 @@ def queue_service(database: str, tmp_path: Path) -> Iterator[StartService]:
         forget_queue(broker, f"{queue}-ratelimit")
 
 
-def states(http: httpx.Client, ids: list[str]) -> list[str]:
-    return [http.get(f"/api/submissions/{i}").json()["state"] for i in ids]
-
-
 def test_a_newcomer_is_served_while_another_clients_runaways_grade(
     queue_service: StartService, cpu_hogs: int
 ) -> None:
     service = queue_service("fair", 2, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25")
-    server, database = service.server, service.database_url
-    hog = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.2"))
-    newcomer = httpx.Client(base_url=server.url, transport=httpx.HTTPTransport(local_address="127.0.0.3"))
-    with hog, newcomer:
-        runaways = []
-        for k in range(8):
-            response = hog.post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)}, timeout=30)
-            assert response.status_code == 201
-            runaways.append(response.json()["id"])
-        # read in one snapshot: asked one by one, a runaway may end and the next begin between
-        first = wait_until(lambda: one_grading(database, runaways), what="the first runaway to grade")
-        assert first.count("running") == 1, first  # one of that client's at a time
-        made = newcomer.post("/api/submissions", files={"file": ("mine.vert", CORRECT)}, timeout=30)
-        assert made.status_code == 201
-        mine = made.json()["id"]
-        # most runaways still waited when it began (when it was done depends on the machine)
-        seen_then = wait_until(
-            lambda: others_when_started(database, mine, runaways), what="the newcomer's job to start"
-        )
-        assert seen_then.count("done") <= 2 and seen_then.count("queued") >= 5, seen_then
-        body = wait_until(lambda: graded_body(newcomer, mine), what="the newcomer's grade")
-        assert body["passed"] is True, body
+    server = service.server
+    with client_from("127.0.0.2", server, 30) as hog, client_from("127.0.0.3", server, 30) as newcomer:
+        newcomer_served_beside_runaways(hog, newcomer, service.database_url)
 
 
 class RunningCount:
@@ -155,20 +130,17 @@ def test_the_per_client_cap_holds_across_two_web_processes(queue_service: StartS
     job grading at a time, while a worker slot is free; a newcomer still gets that slot."""
     service = queue_service("cap", 2, web=2, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25")
     servers = service.servers
-    hogs = [
-        httpx.Client(base_url=s.url, transport=httpx.HTTPTransport(local_address="127.0.0.2"))
-        for s in servers
-    ]
-    newcomer = httpx.Client(base_url=servers[1].url, transport=httpx.HTTPTransport(local_address="127.0.0.3"))
+    hogs = [client_from("127.0.0.2", s, 30) for s in servers]
+    newcomer = client_from("127.0.0.3", servers[1], 30)
     runaways = []
     for k in range(4):  # alternately through each web process
-        made = hogs[k % 2].post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)}, timeout=30)
+        made = hogs[k % 2].post("/api/submissions", files={"file": (f"r{k}.vert", SLOW)})
         assert made.status_code == 201
         runaways.append(made.json()["id"])
     database = service.database_url
     with RunningCount(database, runaways) as seen:
         wait_until(lambda: one_grading(database, runaways), what="the first runaway to grade")
-        made = newcomer.post("/api/submissions", files={"file": ("mine.vert", CORRECT)}, timeout=30)
+        made = newcomer.post("/api/submissions", files={"file": ("mine.vert", CORRECT)})
         assert made.status_code == 201
         mine = made.json()["id"]
         seen_then = wait_until(
