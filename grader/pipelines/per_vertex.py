@@ -70,30 +70,28 @@ class ExpectedFrames:
     hidden_colours: Array  # (hidden frames, vertices, 3), in the order of `frames`
     hidden_clip: Array  # (hidden frames, vertices, 4)
 
+    @cached_property
+    def shown(self) -> list[int]:
+        """The course frames' numbers, in their order in `course`."""
+        return [k for k, place in enumerate(self.places) if place is not None]
+
+    @cached_property
+    def hidden(self) -> list[int]:
+        """The hidden frames' numbers, in their order in `hidden_colours`."""
+        return [k for k, place in enumerate(self.places) if place is None]
+
     def parts(self) -> list[tuple[list[int], Array, Array]]:
         """(frame numbers, their colours, their clip positions) for the course frames and
-        for the hidden ones."""
-        shown = [k for k, p in enumerate(self.places) if p is not None]
-        hidden = [k for k, p in enumerate(self.places) if p is None]
-        course = (shown, self.course.colours, self.course.clip)
-        return [part for part in (course, (hidden, self.hidden_colours, self.hidden_clip)) if part[0]]
-
-    def colours_of(self, ks: list[int]) -> Array:
-        return self._rows(ks, self.course.colours, self.hidden_colours)
-
-    def clip_of(self, ks: list[int]) -> Array:
-        return self._rows(ks, self.course.clip, self.hidden_clip)
+        for the hidden ones, leaving out a part without frames."""
+        course = (self.shown, self.course.colours, self.course.clip)
+        hidden = (self.hidden, self.hidden_colours, self.hidden_clip)
+        return [part for part in (course, hidden) if part[0]]
 
     @cached_property
     def colours(self) -> Array:  # (frames, vertices, 3)
-        return self.colours_of(list(range(len(self.frames))))
-
-    def _rows(self, ks: list[int], course: Array, hidden: Array) -> Array:
-        rows = np.empty((len(ks), *course.shape[1:]))
-        for row, k in enumerate(ks):
-            place = self.places[k]
-            rows[row] = course[place] if place is not None else hidden[self.places[:k].count(None)]
-        return rows
+        stacked = np.empty((len(self.frames), *self.course.colours.shape[1:]))
+        stacked[self.shown], stacked[self.hidden] = self.course.colours, self.hidden_colours
+        return stacked
 
 
 class VertexPipeline:
@@ -194,15 +192,14 @@ class VertexPipeline:
         A hidden frame is never pictured, whether the report waits for the pictures or
         not: its pictures are never shown, its grade is per vertex, and on the default
         mesh its tiles were 8 of 28 drawn and read back (a third of the picture step)."""
-        course, places = expected.course, expected.places
-        shown = [k for k, place in enumerate(places) if place is not None]
-        # The student's tiles first, then the reference's until its images are kept,
-        # each always in the same place (the rasterizer's rounding depends on it).
-        missing = shown if course.images is None else []
-        tiles = run.renderer.draw_vertex_colours(
-            np.concatenate([captured.positions[shown], expected.clip_of(missing)]),
-            np.concatenate([captured.outputs[shown], expected.colours_of(missing)]),
-        )
+        course, shown = expected.course, expected.shown
+        clips, colours = captured.positions[shown], captured.outputs[shown]
+        if course.images is None:
+            # The student's tiles first, then the reference's until its images are kept,
+            # each always in the same place (the rasterizer's rounding depends on it).
+            clips = np.concatenate([clips, course.clip])
+            colours = np.concatenate([colours, course.colours])
+        tiles = run.renderer.draw_vertex_colours(clips, colours)
         count("images:frames", len(shown))
         students = tiles[: len(shown)]
         if course.images is None:
