@@ -26,10 +26,10 @@ from grader.diagnosis.transfer import (
     CHANNEL_LETTERS,
     TERM_NAMES,
     TERM_TOLERANCE,
-    slide_weights,
 )
 from grader.report import Diagnosis
 from grader.scenes.coefficients import COEFFICIENT_NAMES
+from grader.sh.slide import slide_weights
 from grader.text import Text
 
 Array = NDArray[np.float64]

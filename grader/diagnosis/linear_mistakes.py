@@ -15,8 +15,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.diagnosis.normal_vector import vector_from_weights, weights_for_vector
-from grader.diagnosis.transfer import TERM_TOLERANCE, TransferFit, slide_weights
-from grader.sh.slide import K1, K2, K3, K4, K5
+from grader.diagnosis.transfer import TERM_TOLERANCE, TransferFit
+from grader.sh.slide import K1, K2, K3, K4, K5, slide_weights
 
 Array = NDArray[np.float64]
 

@@ -25,8 +25,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from grader.diagnosis.transfer import least_squares, slide_polynomials, slide_weights
-from grader.sh.slide import K2, K4
+from grader.diagnosis.transfer import least_squares
+from grader.sh.slide import K2, K4, slide_polynomials, slide_weights
 
 Array = NDArray[np.float64]
 

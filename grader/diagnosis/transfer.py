@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from grader.sh.slide import K1, K2, K3, K4, K5
+from grader.sh.slide import slide_polynomials, slide_weights
 
 Array = NDArray[np.float64]
 
@@ -52,24 +52,6 @@ LINEAR_MATCH = 1e-4
 # float32 arithmetic error of a shader's evaluation, relative to what it adds up.
 FLOAT_NOISE = 1e-6
 MIN_VERTICES = 18  # twice the nine polynomials: fewer points cannot test a fit
-
-
-def slide_polynomials(normals: Array) -> Array:
-    """The nine polynomials of the slide at (m, 3) unit normals: (m, 9), in sh order."""
-    x, y, z = (normals[:, i] for i in range(3))
-    return np.stack([np.ones_like(x), y, z, x, x * y, y * z, z * z, x * z, x * x - y * y], axis=1)
-
-
-def slide_weights() -> Array:
-    """W[i, k]: the weight the slide's E(n) puts on polynomial i for coefficient k."""
-    w = np.zeros((9, 9))
-    w[0, 0] = K4
-    w[1, 1] = w[2, 2] = w[3, 3] = 2 * K2
-    w[4, 4] = w[5, 5] = w[7, 7] = 2 * K1
-    w[6, 6] = K3
-    w[0, 6] = -K5
-    w[8, 8] = K1
-    return w
 
 
 def probe_sh(length: int) -> Array:

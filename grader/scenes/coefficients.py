@@ -69,7 +69,7 @@ def min_irradiance(coefficients: NDArray[np.float64]) -> float:
 
 
 def _check_irradiance(coefficients: NDArray[np.float64]) -> NDArray[np.float64]:
-    return _CHECK_POLYNOMIALS @ slide_weights(coefficients)
+    return _CHECK_POLYNOMIALS @ (slide_weights() @ coefficients[:9])
 
 
 @lru_cache(maxsize=32)

@@ -48,35 +48,36 @@ def sh_basis_order2(normals: Array) -> Array:
 
 def slide_irradiance(normals: Array, coefficients: Array) -> Array:
     """E(n) per RGB channel, from the slide's formula: (n, 3)."""
-    return slide_polynomials(normals) @ slide_weights(coefficients)
+    return slide_polynomials(normals) @ (slide_weights() @ coefficients[:9])
 
 
 def slide_polynomials(normals: Array) -> Array:
-    """The slide's nine polynomials of n, (n, 9): 1, y, z, x, xy, yz, z², xz, x²−y².
+    """The slide's nine polynomials of (m, 3) unit normals, (m, 9), in sh order:
+    1, y, z, x, xy, yz, z², xz, x²−y².
 
-    The slide's E(n) is these times `slide_weights`: written so, one frame's polynomials
-    serve every coefficient set shaded on its normals (the hidden sets), and a product
-    of (n, 9) by (9, 3) costs 0.15 ms on 35,000 normals where the slide's expression
-    evaluated term by term costs 4.8 ms (the two agree to a few ulp).
+    The slide's E(n) is these times `slide_weights` times the coefficients: written so,
+    one frame's polynomials serve every coefficient set shaded on its normals (the hidden
+    sets), and a product of (n, 9) by (9, 3) costs 0.15 ms on 35,000 normals where the
+    slide's expression evaluated term by term costs 4.8 ms (the two agree to a few ulp).
+    The diagnosis fits a shader's responses onto the same polynomials.
     """
     x, y, z = (normals[:, i] for i in range(3))
     return np.stack([np.ones_like(x), y, z, x, x * y, y * z, z * z, x * z, x * x - y * y], axis=1)
 
 
-def slide_weights(coefficients: Array) -> Array:
-    """What each of `slide_polynomials` is multiplied by, per channel, (9, 3):
+def slide_weights() -> Array:
+    """W[i, k]: the weight the slide's E(n) puts on polynomial i for coefficient k,
 
     E(n) = k1 L22 (x²−y²) + k3 L20 z² + k4 L00 − k5 L20
          + 2 k1 (L2−2 xy + L21 xz + L2−1 yz) + 2 k2 (L11 x + L1−1 y + L10 z)
     """
-    L = np.asarray(coefficients, dtype=np.float64)
-    w = np.empty((9, 3))
-    w[0] = K4 * L[0] - K5 * L[6]
-    w[1:4] = 2.0 * K2 * L[1:4]  # y, z, x: L1-1, L10, L11
-    w[4:6] = 2.0 * K1 * L[4:6]  # xy, yz: L2-2, L2-1
-    w[6] = K3 * L[6]  # z²: L20
-    w[7] = 2.0 * K1 * L[7]  # xz: L21
-    w[8] = K1 * L[8]  # x² − y²: L22
+    w = np.zeros((9, 9))
+    w[0, 0] = K4
+    w[1, 1] = w[2, 2] = w[3, 3] = 2 * K2
+    w[4, 4] = w[5, 5] = w[7, 7] = 2 * K1
+    w[6, 6] = K3
+    w[0, 6] = -K5
+    w[8, 8] = K1
     return w
 
 

@@ -23,8 +23,8 @@ from grader.diagnosis.normal_vector import (
     vector_from_weights,
     vector_per_vertex,
 )
-from grader.diagnosis.transfer import fit_transfer, probe_sh, slide_polynomials, slide_weights, superposition
-from grader.sh.slide import K2, K5, slide_irradiance
+from grader.diagnosis.transfer import fit_transfer, probe_sh, superposition
+from grader.sh.slide import K2, K5, slide_irradiance, slide_polynomials, slide_weights
 
 KDIFF = np.array([0.8, 0.8, 0.8])
 Shader = Callable[[np.ndarray, np.ndarray], np.ndarray]

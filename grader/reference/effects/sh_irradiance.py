@@ -16,7 +16,7 @@ def sh_irradiance(scene: Scene, params: SHParams, inputs: ShadingInputs) -> Arra
     """albedo ⊗ E(n), E from the slide's formula at the eye-space normal (its
     polynomials times its weights, as `grader.sh.slide.slide_irradiance` is)."""
     # The albedo folded into the nine weights: one pass over the points, not two.
-    weights = slide_weights(inputs.sh_coefficients) * colour(scene, params.albedo)
+    weights = (slide_weights() @ inputs.sh_coefficients[:9]) * colour(scene, params.albedo)
     return inputs.slide_polynomials @ weights
 
 
