@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 
 from grader.errors import SceneError
 from grader.sh.coefficient_files import read_coefficient_file
-from grader.sh.slide import sh_basis_order2, slide_polynomials, slide_weights
+from grader.sh.slide import K4, sh_basis_order2, slide_polynomials, slide_weights
 
 COEFFICIENT_NAMES = ("L00", "L1-1", "L10", "L11", "L2-2", "L2-1", "L20", "L21", "L22")
 
@@ -60,7 +60,7 @@ def _fibonacci_sphere(count: int) -> NDArray[np.float64]:
 
 CHECK_NORMALS = _fibonacci_sphere(4096)
 _CHECK_POLYNOMIALS = slide_polynomials(CHECK_NORMALS)  # one product per set checks it
-_L00_IRRADIANCE = 0.886227  # k4: the irradiance of L00 = 1, the same in every direction
+_L00_IRRADIANCE = K4  # the irradiance of L00 = 1, the same in every direction
 
 
 def min_irradiance(coefficients: NDArray[np.float64]) -> float:
