@@ -29,6 +29,12 @@ fi
 # `scale`: PostgreSQL, Celery and Redis clients for tests/app/scale (they skip without the servers).
 .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,scale]'
 
+# The code's own checks first: a lint or type error fails the run before any test does.
+echo "ruff check"
+.venv/bin/ruff check grader app tests benchmarks
+echo "mypy --strict (pyproject.toml)"
+.venv/bin/mypy
+
 set +e
 .venv/bin/python -m pytest "$@"
 status=$?

@@ -6,8 +6,8 @@ read from an EXR's envmap tag, or from the map's aspect and content, or named wi
 ``sun:theta=0.3,phi=1.0,radius=0.05,power=10``.  The text output is a C table in the
 style of the course program's coefficient table; --json prints
 ``{"order": L, "coefficients": [[r, g, b], ...]}`` in index order l(l+1)+m, which
-``sh:file=...`` reads back.  Until grader/cli.py wires it in, the module runs on its own:
-``python -m grader.sh.project_env FILE``.
+``sh:file=...`` reads back.  grader/commands/cli.py adds it to `python -m grader`; the
+module also runs on its own: ``python -m grader.sh.project_env FILE``.
 """
 
 from __future__ import annotations

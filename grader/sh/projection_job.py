@@ -3,7 +3,7 @@
 A probe uploaded to the service is someone else's file: a decoder can take minutes or
 gigabytes on a crafted one (an RLE header claiming 30000×30000 pixels, a huge EXR data
 window), and the web process must survive it.  So the file is read and projected in a
-child process, as the grading workers do it (grader/worker.py): the child sets an
+child process, as the grading workers do it (grader/isolation/pool.py): the child sets an
 address-space limit (RLIMIT_AS) on itself first, the parent waits at most `timeout_s`
 and kills it after that.  What comes back is the coefficients, or a ProjectionError
 whose `kind` says what went wrong: "bad_map" (unreadable, unknown layout, NaN/inf),

@@ -12,6 +12,10 @@ from datetime import datetime, timedelta
 
 import pytest
 
+# The queue's modules import Celery and its AMQP client: without the `scale` extra this
+# file skips with the reason instead of leaving the suite uncollectable.
+pytest.importorskip("celery", reason="celery is not installed (pip install -e '.[scale]')")
+
 from app.grading.publish_gate import PublishGate
 from app.grading.queue import INTERACTIVE
 from app.grading.queue_worker import LeaseRenewal
