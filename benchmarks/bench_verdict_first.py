@@ -10,8 +10,12 @@ The service is measured as a student meets it: `POST /api/submissions?wait=true`
 over HTTP on a live service grading on the bunny (`GRADER_MESH`), until the answer
 with the verdict and diagnoses; then until the pictures are there (the first
 difference image, whose route waits for the worker's picture step); then until the
-result page's large comparison is served (three WebPs made from those PNGs on request).  The two run in
-turn, round after round, on the same machine, so load affects both alike.
+result page's large comparison is served (three WebPs made from those PNGs on request).
+The engine's own verdict is the third: `Engine.grade` in this process, on the same
+source and mesh, with the service's settings less the pictures (what a worker computes
+before the verdict is stored); upload-to-verdict over it is what the service adds
+(the HTTP request, storage, the hand-over to a worker and back).  The three run in
+turn, round after round, on the same machine, so load affects them alike.
 
     python benchmarks/bench_verdict_first.py --mesh ../shared/ggsample10/bunny.obj --rounds 15
 """
@@ -139,12 +143,17 @@ def main() -> int:
             for k in range(3):  # warm: both workers' references, the naive grader's context
                 upload(service, correct + f"\n// warm {k}\n".encode())
                 naive.grade(correct + f"\n// warm {k}\n".encode())
-            naive_ms, verdict_ms, pictures_ms, comparison_ms = [], [], [], []
+            verdict_config = GradeConfig(mesh=args.mesh.resolve(), images=False)
+            naive_ms, engine_ms, verdict_ms, pictures_ms, comparison_ms = [], [], [], [], []
             for k in range(args.rounds):
                 source = correct + f"\n// round {k}\n".encode()  # a new file each time, as students send
                 started = time.perf_counter()
                 assert naive.grade(source)
                 naive_ms.append((time.perf_counter() - started) * 1000.0)
+                started = time.perf_counter()
+                outcome = naive.engine.grade(source, "ggsample10.vert", verdict_config)
+                engine_ms.append((time.perf_counter() - started) * 1000.0)
+                assert outcome.report.passed
                 verdict, pictures, comparison, report = upload(service, source)
                 assert report["passed"] and report["score"] == 100.0
                 verdict_ms.append(verdict)
@@ -156,11 +165,13 @@ def main() -> int:
         "rounds": args.rounds,
         "mesh": args.mesh.name,
         "naive_image_diff_ms": summary(naive_ms),
+        "engine_verdict_ms": summary(engine_ms),
         "upload_wait_true_ms": summary(verdict_ms),
         "upload_to_pictures_ms": summary(pictures_ms),
         "upload_to_page_comparison_ms": summary(comparison_ms),
         "load_average_1min": round(os.getloadavg()[0], 2),
         "speedup_p50": round(statistics.median(naive_ms) / statistics.median(verdict_ms), 2),
+        "upload_over_engine_p50": round(statistics.median(verdict_ms) / statistics.median(engine_ms), 2),
     }
     print(json.dumps(figures, indent=2))
     if args.json:
