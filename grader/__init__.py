@@ -52,14 +52,16 @@ if TYPE_CHECKING:
         picture_name,
     )
     from grader.scenes.catalog import scene_files
-    from grader.scenes.coefficients import (
-        COEFFICIENT_NAMES,
-        CoefficientSet,
-        hidden_sets,
-        load_coefficient_sets,
-    )
+    from grader.scenes.coefficients import CoefficientSet, hidden_sets, load_coefficient_sets
     from grader.scenes.frames import Frame, graded_frames
     from grader.scenes.model import Effect, Environment, Scene
+    from grader.scenes.set_rules import (
+        COEFFICIENT_NAMES,
+        InvalidSets,
+        check_instructor_sets,
+        parse_instructor_sets,
+        set_problem,
+    )
     from grader.sh.coefficient_files import read_coefficient_file
     from grader.sh.envmap import NonFiniteMapError
     from grader.sh.slide import unit_normals
@@ -71,7 +73,7 @@ if TYPE_CHECKING:
 # Where each public name lives; tests/grader/test_exported_members.py holds this table,
 # the imports above (for type checkers) and __all__ together.
 _HOMES = {
-    "COEFFICIENT_NAMES": "grader.scenes.coefficients",
+    "COEFFICIENT_NAMES": "grader.scenes.set_rules",
     "DEFAULT_POSITION_TOLERANCE": "grader.config",
     "DEFAULT_TOLERANCE": "grader.config",
     "HEAT_RANGE": "grader.output.images",
@@ -133,6 +135,10 @@ _HOMES = {
     "scene_needs": "grader.reference.effects",
     "template_source": "grader.engine",
     "unit_normals": "grader.sh.slide",
+    "InvalidSets": "grader.scenes.set_rules",
+    "check_instructor_sets": "grader.scenes.set_rules",
+    "parse_instructor_sets": "grader.scenes.set_rules",
+    "set_problem": "grader.scenes.set_rules",
 }
 
 
@@ -170,6 +176,7 @@ __all__ = [
     "GradeOutcome",
     "GradeReport",
     "GraderError",
+    "InvalidSets",
     "LinkFailed",
     "NonFiniteMapError",
     "PixelInputs",
@@ -187,6 +194,7 @@ __all__ = [
     "VertexInputs",
     "WorkerError",
     "WorkerPool",
+    "check_instructor_sets",
     "code_lines",
     "coefficient_sets",
     "compile_shader",
@@ -202,6 +210,7 @@ __all__ = [
     "hidden_sets",
     "load_coefficient_sets",
     "load_scene",
+    "parse_instructor_sets",
     "picture_name",
     "preview_frames",
     "preview_from_pictures",
@@ -210,6 +219,7 @@ __all__ = [
     "scene_files",
     "scene_needs",
     "score_parts_of",
+    "set_problem",
     "template_source",
     "unit_normals",
 ]

@@ -113,7 +113,7 @@ class CoefficientSetInfo(BaseModel):
     )
     ignored: IgnoredSet | None = Field(
         None,
-        description="a set stored before the rules of app.core.setrules that breaks them: "
+        description="a set stored before the rules of grader.set_problem that breaks them: "
         "grading leaves it out until it is replaced or removed; why, in both languages",
     )
 

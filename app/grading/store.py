@@ -15,7 +15,6 @@ from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, replace
 
 from app.core.config import Settings
-from app.core.setrules import set_problem
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
@@ -29,6 +28,7 @@ from grader import (
     failure_report,
     preview_frames,
     preview_from_pictures,
+    set_problem,
 )
 
 log = logging.getLogger("app.grading")

@@ -125,9 +125,9 @@ def default_environments(height: int) -> list[tuple[str, str]]:
 
 
 def course_environments() -> list[tuple[str, str]]:
-    from grader.sh.coefficient_files import load_coefficient_sets
+    from grader.sh.coefficient_files import environment_sets
 
-    return [(name, f"course:set={i}") for i, (name, _) in enumerate(load_coefficient_sets())]
+    return [(name, f"course:set={i}") for i, (name, _) in enumerate(environment_sets())]
 
 
 # --- studies beyond the main table -----------------------------------------------------

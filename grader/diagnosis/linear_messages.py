@@ -28,7 +28,7 @@ from grader.diagnosis.transfer import (
     TERM_TOLERANCE,
 )
 from grader.report import Diagnosis
-from grader.scenes.coefficients import COEFFICIENT_NAMES
+from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.sh.slide import slide_weights
 from grader.text import Text
 

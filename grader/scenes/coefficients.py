@@ -8,7 +8,6 @@ lights), and its order-2 irradiance is non-negative over the whole sphere.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -17,10 +16,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.errors import SceneError
+from grader.scenes.set_rules import order_problem
 from grader.sh.coefficient_files import read_coefficient_file
 from grader.sh.slide import K4, sh_basis_order2, slide_polynomials, slide_weights
-
-COEFFICIENT_NAMES = ("L00", "L1-1", "L10", "L11", "L2-2", "L2-1", "L20", "L21", "L22")
 
 
 @dataclass(frozen=True, eq=False)
@@ -38,10 +36,8 @@ def load_coefficient_sets(path: Path) -> tuple[CoefficientSet, ...]:
     """The sets of a file, for grading: each one's order-2 part (sh[0..8])."""
     sets = read_coefficient_file(path)
     for name, c in sets:
-        if c.shape[0] < 9:
-            raise SceneError(
-                f"set {name!r} in {path.name} has order {math.isqrt(c.shape[0]) - 1}; grading needs 2"
-            )
+        if (problem := order_problem(name, c.shape[0])) is not None:
+            raise SceneError(f"{path.name}: {problem.en}")
     frozen = []
     for name, c in sets:
         order2 = c[:9].copy()

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from grader.sh.basis import FloatArray
-from grader.sh.coefficient_files import COURSE_COEFFICIENTS, load_coefficient_sets
+from grader.sh.coefficient_files import COURSE_COEFFICIENTS, environment_sets
 from grader.sh.envmap import (
     EnvMap,
     EnvMapError,
@@ -149,7 +149,7 @@ def environment_from_spec(spec: str, height: int = 256) -> EnvMap:
         )
     else:
         path = Path(p["file"]) if kind == "sh" and "file" in p else COURSE_COEFFICIENTS
-        sets = load_coefficient_sets(path)
+        sets = environment_sets(path)
         name, coefficients = sets[_set_index(p, len(sets))]
         env = sh_map(coefficients, h)
         return EnvMap(env.pixels, f"{name} (SH order {int(np.sqrt(len(coefficients))) - 1})")

@@ -13,13 +13,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.sh.basis import real_sh
-from grader.sh.coefficient_files import load_coefficient_sets
+from grader.sh.coefficient_files import environment_sets
 
 Array = NDArray[np.float64]
 
 
 def grace_cathedral() -> Array:
-    sets = dict(load_coefficient_sets())
+    sets = dict(environment_sets())
     return np.asarray(sets["Grace Cathedral"], dtype=np.float64)
 
 

@@ -9,6 +9,7 @@ memory limit (grader.sh.project_probe_file), never in the web process.
 from __future__ import annotations
 
 import tempfile
+from collections.abc import Callable
 from functools import partial
 from pathlib import Path, PurePosixPath
 from typing import Annotated, Any
@@ -21,14 +22,15 @@ from app.api.deps import Instructor, RepositoryDep, SettingsDep
 from app.api.schemas import CoefficientSets, SetsAdded
 from app.core.config import Settings
 from app.core.errors import APIError, not_found, too_large
-from app.core.setrules import name_problem, set_problem
 from grader import (
     COEFFICIENT_NAMES,
-    SceneError,
+    InvalidSets,
     Text,
+    check_instructor_sets,
     load_coefficient_sets,
     load_scene,
-    read_coefficient_file,
+    parse_instructor_sets,
+    set_problem,
 )
 from grader.sh import (
     LAYOUT_CHOICES,
@@ -43,7 +45,7 @@ from grader.sh import (
 
 router = APIRouter(prefix="/api/sets", tags=["coefficient sets"], dependencies=[Instructor])
 
-SetRows = tuple[tuple[float, float, float], ...]
+SetRows = tuple[tuple[float, float, float], ...]  # nine RGB rows, as grader.parse_instructor_sets gives them
 
 
 def _course_names(scene_name: str) -> list[str]:
@@ -51,57 +53,15 @@ def _course_names(scene_name: str) -> list[str]:
     return [s.name for s in load_coefficient_sets(scene.folder / scene.coefficients)]
 
 
-def _parse(data: bytes, name: str | None) -> list[tuple[str, SetRows]]:
-    with tempfile.TemporaryDirectory() as folder:
-        path = Path(folder) / "sets.json"
-        path.write_bytes(data)
-        try:
-            # Non-finite numbers come through, to be named per entry by _checked_sets (422).
-            sets = read_coefficient_file(path, finite=False)
-        except SceneError as exc:
-            raise APIError(
-                400,
-                "bad_sets",
-                Text(
-                    f"Not a coefficient file: {exc}. Upload the JSON of 'python -m grader project-env FILE "
-                    "--json' or a file laid out like the course's shcoeff.json.",
-                    f"係数ファイルではありません: {exc}。"
-                    "'python -m grader project-env FILE --json' の JSON か、"
-                    "授業の shcoeff.json と同じ形のファイルをアップロードしてください。",
-                ),
-            ) from exc
-    if name and len(sets) == 1:
-        sets = [(name, sets[0][1])]
-    parsed = []
-    for set_name, values in sets:
-        if values.shape[0] < 9:
-            raise APIError(
-                400,
-                "bad_sets",
-                Text(
-                    f"Set {set_name!r} has fewer than nine coefficients (order 2 needs nine).",
-                    f"セット {set_name!r} の係数が 9 個未満です（2 次には 9 個必要です）。",
-                ),
-            )
-        rows = tuple((float(r), float(g), float(b)) for r, g, b in values[:9])
-        parsed.append((_checked_name(set_name), rows))
-    return parsed
-
-
-def _checked_name(name: str) -> str:
-    problem = name_problem(name.strip())
-    if problem is not None:
-        raise APIError(422, "invalid_set", problem, detail={"set": name[:100]})
-    return name.strip()
-
-
-def _checked_sets(sets: list[tuple[str, SetRows]]) -> list[tuple[str, SetRows]]:
-    """422 naming the first set and entry that breaks app.core.setrules."""
-    for set_name, rows in sets:
-        problem = set_problem(set_name, rows)
-        if problem is not None:
-            raise APIError(422, "invalid_set", problem, detail={"set": set_name[:100]})
-    return sets
+def _checked(sets: Callable[[], list[tuple[str, SetRows]]]) -> list[tuple[str, SetRows]]:
+    """The engine's rules for an instructor's sets, its refusal as the answer: 400 for a
+    file that is not a coefficient file, 422 naming the set that breaks a rule."""
+    try:
+        return sets()
+    except InvalidSets as exc:
+        status = 400 if exc.code == "bad_sets" else 422
+        detail = {"set": exc.set_name} if exc.set_name is not None and status == 422 else None
+        raise APIError(status, exc.code, exc.message, detail=detail) from exc
 
 
 _SMALLER = Text("upload a smaller map", "小さいマップをアップロードしてください")
@@ -254,15 +214,14 @@ async def add_sets(
     suffix = _map_suffix_of(file, head)
     if suffix is not None:
         probe = await _project_upload(settings, file, suffix, layout, order)
-        set_name = _checked_name(name or _base_name(file.filename).stem or "probe")
-        sets = [(set_name, probe.coefficients[:9])]
+        set_name = name or _base_name(file.filename).stem or "probe"
+        sets = _checked(partial(check_instructor_sets, [(set_name, probe.coefficients)]))
         described = {"layout": probe.layout, "width": probe.width, "height": probe.height, "order": order}
     else:
         data = await file.read(SET_FILE_BYTES + 1)
         if len(data) > SET_FILE_BYTES:
             raise too_large(SET_FILE_BYTES, "sets")
-        sets, described = _parse(data, name), None
-    sets = _checked_sets([(n, tuple((float(r), float(g), float(b)) for r, g, b in rows)) for n, rows in sets])
+        sets, described = _checked(partial(parse_instructor_sets, data, name)), None
     taken = set(_course_names(settings.scene)) & {n for n, _ in sets}
     if taken:
         raise APIError(

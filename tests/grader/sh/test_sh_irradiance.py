@@ -9,7 +9,7 @@ import pytest
 from numpy.typing import NDArray
 
 from grader.sh.basis import Y00, real_sh, sh_count, slide_constants
-from grader.sh.coefficient_files import load_coefficient_sets
+from grader.sh.coefficient_files import environment_sets
 from grader.sh.envmap import EnvMap, NonFiniteMapError, constant_map, sun_direction, sun_map
 from grader.sh.irradiance import (
     direct_irradiance,
@@ -36,7 +36,7 @@ def slide_formula(n: NDArray[np.float64], c: NDArray[np.float64], k: dict[str, f
 
 def test_order_two_irradiance_is_the_slides_formula() -> None:
     n = fibonacci_directions(500)
-    for _, c in load_coefficient_sets():
+    for _, c in environment_sets():
         ours = sh_irradiance(c, n)
         np.testing.assert_allclose(ours, slide_formula(n, c, slide_constants()), atol=1e-14)
         # The printed constants are within 1.2e-6 of the exact ones (test_sh_basis), so

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader.sh.coefficient_files import COURSE_COEFFICIENTS, load_coefficient_sets
+from grader.sh.coefficient_files import COURSE_COEFFICIENTS, environment_sets
 from grader.sh.envmap import EnvMapError, row_solid_angles, sun_direction
 from grader.sh.spec import environment_from_spec, is_spec, load_environment, parse_spec
 
@@ -52,7 +52,7 @@ def test_constant_sky_and_course_specs() -> None:
 
 
 def test_course_file_has_ten_order_two_sets() -> None:
-    sets = load_coefficient_sets()
+    sets = environment_sets()
     assert COURSE_COEFFICIENTS.name == "shcoeff.json"
     assert len(sets) == 10 and all(c.shape == (9, 3) for _, c in sets)
     assert sets[1][0] == "Grace Cathedral"
