@@ -13,8 +13,8 @@ import zipfile
 import pytest
 from fastapi.testclient import TestClient
 
-from app.exports import moodle
 from app.exports.csvsafe import FORMULA_STARTS, safe_cell
+from app.exports.worksheet import fill_worksheet
 from tests.utils.web import AUTH, EXAMPLES, wait_batch
 
 SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()
@@ -77,9 +77,9 @@ def test_worksheet_feedback_cells_never_start_a_formula() -> None:
         "Participant 1,A,,100,\nParticipant 2,B,,100,\nParticipant 3,C,,100,\n"
     ).encode()
     grades = {"1": (100.0, "=HYPERLINK(1)"), "2": (50.0, "-see line 3"), "3": (0.0, "fine text")}
-    filled, changed = moodle.fill_worksheet(worksheet, grades)
-    assert changed == 3
-    rows = {r[0]: r for r in _cells_of(filled.decode("utf-8-sig"))[1:]}
+    filled = fill_worksheet(worksheet, grades)
+    assert filled.rows == 3
+    rows = {r[0]: r for r in _cells_of(filled.data.decode("utf-8-sig"))[1:]}
     assert rows["Participant 1"][4] == "'=HYPERLINK(1)"
     assert rows["Participant 2"][4] == "'-see line 3"
     assert rows["Participant 3"][4] == "fine text"

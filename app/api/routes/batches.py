@@ -19,6 +19,7 @@ from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.errors import APIError, not_found, too_large
 from app.core.jsonsafe import FiniteJSONResponse
 from app.exports import moodle, results
+from app.exports import worksheet as sheets
 from app.storage.models import Batch, Submission
 from app.storage.repository import BatchCounts, NewItem, Repository
 from grader import Text
@@ -224,6 +225,16 @@ async def results_csv(
     )
 
 
+def _download_name(batch: Batch) -> str:
+    """The filled worksheet's file name: the batch's (its zip's name, `.csv`), so the week's
+    worksheets are told apart in Downloads; ASCII for old clients, UTF-8 for the rest."""
+    stem = (batch.archive_name or f"batch-{batch.id}").replace("/", "_").replace("\\", "_")
+    stem = stem[:-4] if stem.lower().endswith(".zip") else stem
+    name = "".join(c for c in stem if c.isprintable()).strip() or f"batch-{batch.id}"
+    ascii_name = "".join(c if c.isascii() and c not in '"%;' else "_" for c in name)
+    return f"attachment; filename=\"{ascii_name}.csv\"; filename*=UTF-8''{quote(name + '.csv')}"
+
+
 @router.post(
     "/{batch_id}/moodle-worksheet",
     summary="Moodle's grading worksheet with Grade and Feedback filled",
@@ -238,20 +249,23 @@ async def moodle_worksheet(
 ) -> Response:
     """Upload Moodle's grading worksheet CSV ("Download grading worksheet"); get it back
     with `Grade` and `Feedback comments` filled for each participant of this batch (the
-    best file when one sent several), every other byte as it came.  Upload the result
-    to Moodle ("Upload grading worksheet")."""
-    await _batch(repository, batch_id)
+    best file when one sent several), every other byte as it came, in the encoding it came
+    in (UTF-8 with or without BOM, UTF-16, Shift_JIS, Windows-1252/Latin-1) and with its
+    headers in any language Moodle writes.  422 `feedback_not_encodable` when a feedback
+    cannot be written in that encoding.  Upload the result to Moodle ("Upload grading
+    worksheet"); it downloads as the batch's name."""
+    batch = await _batch(repository, batch_id)
     data = await _read_limited(worksheet, settings.max_worksheet_bytes, "worksheet")
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
 
-    def fill() -> tuple[bytes, int]:  # seconds for a big worksheet: never on the event loop
-        return moodle.fill_worksheet(data, moodle.worksheet_grades(items, lang))
+    def fill() -> sheets.Filled:  # seconds for a big worksheet: never on the event loop
+        return sheets.fill_worksheet(data, moodle.worksheet_grades(items, lang))
 
     try:
-        filled, changed = await anyio.to_thread.run_sync(fill)
-    except moodle.WorksheetError as exc:
-        raise APIError(400, "bad_worksheet", exc.text) from exc
-    if changed == 0:
+        filled = await anyio.to_thread.run_sync(fill)
+    except sheets.WorksheetError as exc:
+        raise APIError(exc.status, exc.code, exc.text) from exc
+    if filled.rows == 0:
         raise APIError(
             422,
             "no_matching_rows",
@@ -264,10 +278,8 @@ async def moodle_worksheet(
                 "このバッチで採点した提出の課題の評定ワークシートをダウンロードしてください。",
             ),
         )
-    name = (worksheet.filename or "grades.csv").replace("/", "_").replace("\\", "_")
-    disposition = f"attachment; filename=\"grades.csv\"; filename*=UTF-8''{quote(name)}"
-    headers = {"Content-Disposition": disposition, "X-Rows-Filled": str(changed)}
-    return Response(filled, media_type="text/csv", headers=headers)
+    headers = {"Content-Disposition": _download_name(batch), "X-Rows-Filled": str(filled.rows)}
+    return Response(filled.data, media_type=f"text/csv; charset={filled.encoding.charset}", headers=headers)
 
 
 @router.post(
