@@ -10,8 +10,6 @@ the English of older Moodles.  A language not listed is still read: the columns 
 then found by what they hold (app.exports.worksheet_columns).
 """
 
-# ruff: noqa: E501  (a table: one language a line reads better than wrapped rows)
-
 from __future__ import annotations
 
 from typing import NamedTuple
