@@ -23,42 +23,59 @@ class Headers(NamedTuple):
     feedback: str  # assignfeedback_comments | pluginname
 
 
-PACKS: dict[str, Headers] = {
-    "ar": Headers("المُعرَّف", "المشارك", "الدرجة", "أعلى تقدير", "تعليقات الإفادة"),
-    "ca": Headers(
-        "Identificador", "Participant", "Qualificació", "Qualificació màxima", "Comentaris de retroacció."
+# (Moodle's name of the pack, its strings): a table of data, not a message of ours
+PACKS: tuple[tuple[str, Headers], ...] = (
+    ("ar", Headers("المُعرَّف", "المشارك", "الدرجة", "أعلى تقدير", "تعليقات الإفادة")),
+    (
+        "ca",
+        Headers(
+            "Identificador", "Participant", "Qualificació", "Qualificació màxima", "Comentaris de retroacció."
+        ),
     ),
-    "de": Headers("ID", "Teilnehmer/in", "Bewertung", "Bestwertung", "Feedback als Kommentar"),
-    "el": Headers("Αναγνωριστικό", "Συμμετέχων", "Βαθμός", "Μέγιστος Βαθμός", "Σχόλια ανατροφοδότησης"),
-    "en": Headers("Identifier", "Participant", "Grade", "Maximum grade", "Feedback comments"),
-    "es": Headers(
-        "Identificador",
-        "Participante",
-        "Calificación",
-        "Calificación máxima",
-        "Comentarios de retroalimentación",
+    ("de", Headers("ID", "Teilnehmer/in", "Bewertung", "Bestwertung", "Feedback als Kommentar")),
+    ("el", Headers("Αναγνωριστικό", "Συμμετέχων", "Βαθμός", "Μέγιστος Βαθμός", "Σχόλια ανατροφοδότησης")),
+    ("en", Headers("Identifier", "Participant", "Grade", "Maximum grade", "Feedback comments")),
+    (
+        "es",
+        Headers(
+            "Identificador",
+            "Participante",
+            "Calificación",
+            "Calificación máxima",
+            "Comentarios de retroalimentación",
+        ),
     ),
-    "eu": Headers(
-        "Identifikatzailea", "Partaidea", "Kalifikazioa", "Gehieneko kalifikazioa", "Feedback-iruzkinak"
+    (
+        "eu",
+        Headers(
+            "Identifikatzailea", "Partaidea", "Kalifikazioa", "Gehieneko kalifikazioa", "Feedback-iruzkinak"
+        ),
     ),
-    "fr": Headers("Identifiant", "Participant", "Note", "Note maximale", "Feedback par commentaires"),
-    "gl": Headers("Identificador", "Participante", "Cualificación", "Cualificación máxima", "Comentarios"),
-    "it": Headers("Identificativo", "Partecipante", "Valutazione", "Valutazione massima", "Commenti"),
-    "ja": Headers("ID", "参加者", "評点", "最大評点", "フィードバックコメント"),
-    "ko": Headers("식별자", "참가자", "성적", "최대 성적", "피드백 코멘트"),
-    "lt": Headers(
-        "Identifikatorius", "Dalyvis", "Įvertinimas", "Didžiausias įvertinimas", "Grįžtamojo ryšio komentarai"
+    ("fr", Headers("Identifiant", "Participant", "Note", "Note maximale", "Feedback par commentaires")),
+    ("gl", Headers("Identificador", "Participante", "Cualificación", "Cualificación máxima", "Comentarios")),
+    ("it", Headers("Identificativo", "Partecipante", "Valutazione", "Valutazione massima", "Commenti")),
+    ("ja", Headers("ID", "参加者", "評点", "最大評点", "フィードバックコメント")),
+    ("ko", Headers("식별자", "참가자", "성적", "최대 성적", "피드백 코멘트")),
+    (
+        "lt",
+        Headers(
+            "Identifikatorius",
+            "Dalyvis",
+            "Įvertinimas",
+            "Didžiausias įvertinimas",
+            "Grįžtamojo ryšio komentarai",
+        ),
     ),
-    "nl": Headers("Identificatie", "Deelnemer", "Cijfer", "Maximaal cijfer", "Feedback tekstvak"),
-    "pt": Headers("Identificador", "Participante", "Avaliação", "Nota máxima", "Comentários de feedback"),
-    "ro": Headers("Identificator", "Participant", "Notă", "Notă maximă", "Comentarii de feedback"),
-    "ru": Headers("Идентификатор", "Участник", "Оценка", "Максимальная оценка", "Отзыв в виде комментария"),
-    "sv": Headers("Identifierare", "Deltagare", "Betyg", "Maxbetyg", "Återkopplingskommentarer"),
-    "tr": Headers("Tanımlayıcı", "Katılımcı", "Not", "Enyüksek not", "Geri bildirim yorumları"),
-    "uk": Headers("Ідентифікатор", "Учасник", "Оцінка", "Максимальна оцінка", "Відгук - коментарем"),
-    "ur": Headers("شناخت کنندہ", "شریک", "درجہ", "زیادہ سے زیادہ گریڈ", "تاثرات کے تبصرے"),
-    "zh_cn": Headers("标识符", "参与人", "成绩", "最高分", "反馈意见"),
-}
+    ("nl", Headers("Identificatie", "Deelnemer", "Cijfer", "Maximaal cijfer", "Feedback tekstvak")),
+    ("pt", Headers("Identificador", "Participante", "Avaliação", "Nota máxima", "Comentários de feedback")),
+    ("ro", Headers("Identificator", "Participant", "Notă", "Notă maximă", "Comentarii de feedback")),
+    ("ru", Headers("Идентификатор", "Участник", "Оценка", "Максимальная оценка", "Отзыв в виде комментария")),
+    ("sv", Headers("Identifierare", "Deltagare", "Betyg", "Maxbetyg", "Återkopplingskommentarer")),
+    ("tr", Headers("Tanımlayıcı", "Katılımcı", "Not", "Enyüksek not", "Geri bildirim yorumları")),
+    ("uk", Headers("Ідентифікатор", "Учасник", "Оцінка", "Максимальна оцінка", "Відгук - коментарем")),
+    ("ur", Headers("شناخت کنندہ", "شریک", "درجہ", "زیادہ سے زیادہ گریڈ", "تاثرات کے تبصرے")),
+    ("zh_cn", Headers("标识符", "参与人", "成绩", "最高分", "反馈意见")),
+)
 
 # Older Moodles (3.x and before) wrote these; some sites' own packs keep them.
 OLDER: tuple[Headers, ...] = (
@@ -69,4 +86,4 @@ OLDER: tuple[Headers, ...] = (
 
 def every(field: str) -> frozenset[str]:
     """One field's names in every known pack, case-folded and stripped."""
-    return frozenset(getattr(h, field).strip().casefold() for h in (*PACKS.values(), *OLDER))
+    return frozenset(getattr(h, field).strip().casefold() for h in (*(h for _pack, h in PACKS), *OLDER))
