@@ -13,6 +13,7 @@ app.exports.worksheet_columns.
 
 from __future__ import annotations
 
+import unicodedata
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -217,6 +218,56 @@ def _unencodable(identifier: str, line: int, value: str, encoding: Encoding) -> 
     )
 
 
+# The feedback's mathematics in the characters a legacy encoding has: Shift_JIS has no
+# U+00B7 middle dot, superscript two or approximately-equal, Windows-1252 no U+2212 minus,
+# and the diagnoses write "0.4290·L22·(x²−y²)".  Spelled with the first form that fits,
+# so nothing is lost; a Japanese feedback in Windows-1252 has no such form and is refused.
+# Each character's forms, best first, one word each.
+_SPELLED = {
+    "\u00b7": "\u30fb *",  # middle dot: katakana's, then a product
+    "\u2212": "-",
+    "\u2013": "-",
+    "\u2297": "(x)",
+    "\u2265": "\u2267 >=",
+    "\u2264": "\u2266 <=",
+    "\u2248": "\u2252 ~=",
+    "\u2194": "\u21d4 <->",
+    "\u00bd": "1/2",
+    "\u00bc": "1/4",
+    "\u00b5": "\u03bc u",
+}
+
+
+def _spelled(char: str, codec: str) -> tuple[str, str] | None:
+    """A form of `char` that `codec` writes, and the mark it is raised or lowered by."""
+    kind, _, codes = unicodedata.decomposition(char).partition(" ")
+    if kind in ("<super>", "<sub>"):  # x² -> x^2, L₂₂ -> L_22, M⁻¹ -> M^-1
+        base = "".join(chr(int(c, 16)) for c in codes.split())
+        fitted = base if _encodes(base, codec) else _spelled(base, codec)
+        form = fitted if isinstance(fitted, str) else fitted[1] if fitted else None
+        return None if form is None else ("^" if kind == "<super>" else "_", form)
+    return next((("", c) for c in _SPELLED.get(char, "").split() if _encodes(c, codec)), None)
+
+
+def written_in(value: str, codec: str) -> str | None:
+    """`value` as `codec` can write it (its mathematics respelled), None when it cannot."""
+    if _encodes(value, codec):
+        return value
+    out: list[str] = []
+    mark = ""  # the raised or lowered run going on
+    for char in value:
+        if _encodes(char, codec):
+            out.append(char)
+            mark = ""
+            continue
+        spelled = _spelled(char, codec)
+        if spelled is None:
+            return None
+        out.append(spelled[1] if spelled[0] and spelled[0] == mark else spelled[0] + spelled[1])
+        mark = spelled[0]
+    return "".join(out)
+
+
 def _encodes(value: str, codec: str) -> bool:
     try:
         value.encode(codec)
@@ -272,9 +323,10 @@ def fill_worksheet(
         _set(row, columns.grade, fmt(score, top).replace(".", mark), delimiter)
         if columns.feedback is not None:
             feedback = safe_cell(comment)
-            if not _encodes(feedback, encoding.codec):
+            written = written_in(feedback, encoding.codec)
+            if written is None:
                 raise _unencodable(row.fields[columns.identifier].value, line, feedback, encoding)
-            _set(row, columns.feedback, feedback, delimiter)
+            _set(row, columns.feedback, written, delimiter)
         changed += 1
     out = "".join(
         "".join(
