@@ -19,6 +19,7 @@ from app.exports.moodle_strings import every
 
 _IDENTIFIER_VALUE = re.compile(r"^\s*(?P<prefix>\D*?)\s*(?P<number>\d+)\s*$")
 _NUMBER = re.compile(r"^\s*-?\d+(?:[.,]\d+)?\s*$")
+_TIME = re.compile(r"\d{1,2}:\d{2}")
 
 
 @dataclass(frozen=True)
@@ -99,9 +100,23 @@ def _grade_and_maximum(
     return None, None
 
 
+def _feedback(header: Sequence[str], rows: Sequence[Sequence[str]], maximum: int | None) -> int | None:
+    """Named; else by place and content: Moodle writes the comments last, after the
+    "Last modified (grade)" column, whose cells are "-" or a date and time; a last column
+    holding one of those is that column (no comments plugin), not the feedback."""
+    named = _named(header, "feedback")
+    if named:
+        return named[0]
+    last = len(header) - 1
+    if maximum is None or last <= maximum + 1 or not rows:
+        return None
+    if any(c.strip() == "-" or _TIME.search(c) for c in _cells(rows, last)):
+        return None
+    return last
+
+
 def find_columns(header: Sequence[str], rows: Sequence[Sequence[str]]) -> Columns:
     """The columns of a worksheet whose first row is `header` and data rows `rows`."""
     identifier = _identifier(header, rows)
     grade, maximum = _grade_and_maximum(header, rows, identifier if identifier is not None else -1)
-    feedback = next(iter(_named(header, "feedback")), None)
-    return Columns(identifier, grade, maximum, feedback)
+    return Columns(identifier, grade, maximum, _feedback(header, rows, maximum))
