@@ -1,36 +1,48 @@
-"""Similar submissions in a batch: the same shader modulo comments, whitespace and names.
+"""Similar submissions in a batch: what two students wrote, compared as tokens.
 
-Fingerprints are copydetect's: pygments' GLSL lexer drops comments and whitespace and
-turns every identifier into one letter, then winnowing keeps a robust sample of the
-k-grams of what is left (Schleimer, Wilkerson and Aiken 2003).  Only the part a student
-wrote counts: lines that are the template's own (after normalizing whitespace) are cut
-before fingerprinting, and the template's fingerprints are copydetect's boilerplate, so a
-template line with a renamed variable does not count either.
+Each file is read as canonical statements (app.similarity_tokens: pygments' GLSL tokens,
+comments cut, declared names made `V`, numbers by value, the terms of sums and the
+factors of products sorted).  Pygments because it is the GLSL lexer the service already
+keeps for highlighting and it tokenizes what does not compile; copydetect (its winnowing
+over the same lexer) was the previous engine, but it fingerprints the file as one text,
+so a swapped pair of statements or a reordered sum broke its k-grams, and its template
+cut went by raw lines with their comments, so deleting the comments of a copy made its
+declarations equal the template's and they were cut from one file and not the other.
 
-A pair's similarity is the smaller of its two coverages (copydetect's per-file
-similarities: how much of each file's fingerprinted text the other file shares).  The
-smaller one, so that a short submission inside a long one is not called a copy of it.
+What counts is the student's own code: a statement whose canonical form is one of the
+template's is cut, whatever its comments, spacing and names, and so are the template's
+k-grams.  A file's features are the k-grams of its remaining statements (a statement
+shorter than k is one feature), never across statements, so swapping independent
+statements changes nothing.  A pair's similarity is the smaller of the two coverages,
+|A ∩ B| / max(|A|, |B|): a short answer inside a long one is not a copy of it.
+
+Correct answers to this homework are short and alike, so beside each pair: the class's
+median similarity (what two unrelated answers of this class share), the part of what the
+pair shares that at most a few others of the class have, and the comments both have that
+the template does not.
 """
 
 from __future__ import annotations
 
-import io
-from collections.abc import Sequence
+import math
+from collections import Counter
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from itertools import combinations
 
 import numpy as np
-from copydetect import CodeFingerprint, compare_files
+from scipy import sparse
 
-# copydetect's noise threshold is 25 characters of filtered code; GLSL filtered this way is
-# dense ("V=V*V[8]*(V*V-V*V)"), so 25 characters are 12 to 20 tokens, a statement or so.
-NOISE_CHARACTERS = 25
-# Every k-gram is a fingerprint (window 1): shaders are short, so the sample is affordable.
-GUARANTEE_CHARACTERS = 25
-# Under this much fingerprinted text of their own (about three statements) a submission is
-# left out: two students who changed the same one line of the template are not a finding.
-MIN_OWN_CHARACTERS = 60
-LANGUAGE = "glsl"
+from app.similarity_tokens import Shader, global_names, read_shader
+
+K = 6  # words a feature holds: "idiff = V * kdiff" is five, a sum's term about six
+# Under this many features of their own (about two statements) a file is left out: two
+# students who changed the same line of the template are not a finding.
+MIN_OWN_FEATURES = 12
+# A shared feature is unusual when at most this share of the class (and at least the
+# pair itself) has it.
+RARE_SHARE = 0.05
+MIN_COMMENT = 12  # characters: "// normal" is no evidence, a sentence is
 
 
 @dataclass(frozen=True)
@@ -41,101 +53,120 @@ class Document:
     filename: str
     owner: str | None
     text: str
+    name: str | None = None  # the student's name (Moodle's full name), when known
 
 
 @dataclass(frozen=True)
 class SimilarPair:
     a: str
     b: str
-    similarity: float
+    similarity: float  # three decimals, rounded down: 1.000 only for the same code
     file_a: str
     file_b: str
+    participant_a: str | None = None  # the owners: a participant id or a student
+    participant_b: str | None = None
+    name_a: str | None = None
+    name_b: str | None = None
+    class_median: float = 0.0  # the class's usual similarity, to read this one against
+    unusual: float = 0.0  # the share of what they share that few others have
+    shared_comments: tuple[str, ...] = ()
 
 
-def _normalized(line: str) -> str:
-    return " ".join(line.split())
+@dataclass(frozen=True)
+class _Own:
+    document: Document
+    features: frozenset[str]
+    comments: frozenset[str]
 
 
-def own_lines(text: str, template: str) -> str:
-    """The text without the lines that are the template's (blank lines dropped too)."""
-    shared = {_normalized(line) for line in template.splitlines()}
-    kept = [line for line in text.splitlines() if _normalized(line) not in shared]
-    return "\n".join(kept) + "\n"
+def features(shader: Shader, template: Shader) -> frozenset[str]:
+    """The k-grams of a file's own statements, less the template's statements and k-grams."""
+    cut = set(template.statements)
+    own = _grams(s for s in shader.statements if s not in cut)
+    return own - _grams(template.statements)
 
 
-def _fingerprint(text: str, boilerplate: np.ndarray | None) -> CodeFingerprint:
-    return CodeFingerprint(
-        "submission.vert",
-        NOISE_CHARACTERS,
-        GUARANTEE_CHARACTERS - NOISE_CHARACTERS + 1,
-        boilerplate=boilerplate,
-        language=LANGUAGE,
-        fp=io.StringIO(text),
-    )
+def _grams(statements: Iterable[str]) -> frozenset[str]:
+    found: set[str] = set()
+    for statement in statements:
+        words = statement.split()
+        if len(words) <= K:
+            found.add(statement)
+        else:
+            found.update(" ".join(words[i : i + K]) for i in range(len(words) - K + 1))
+    return frozenset(found)
 
 
-def similarity(a: CodeFingerprint, b: CodeFingerprint) -> float:
-    _overlap, (first, second), _slices = compare_files(a, b)
-    return float(min(first, second))
-
-
-def _cannot_reach(a: CodeFingerprint, b: CodeFingerprint, threshold: float) -> bool:
-    """True when the pair is surely under `threshold`, without comparing it.
-
-    A file's shared text is covered by its shared k-grams, each at most k characters long
-    and each at most as often in the file as its most repeated k-gram, so it is at most
-    k * shared * that.  Comparing costs about 0.2 ms a pair (copydetect's numpy on tiny
-    arrays), 45 000 pairs in a class of 300; pairs that share a few k-grams stop here."""
-    shared = len(a.hashes & b.hashes)
-    if not shared:
-        return True
-    return any(
-        NOISE_CHARACTERS * shared * _most_repeated(mine) < threshold * mine.token_coverage for mine in (a, b)
-    )
-
-
-def _most_repeated(fingerprint: CodeFingerprint) -> int:
-    cached: int | None = getattr(fingerprint, "most_repeated", None)
-    if cached is None:
-        cached = max((len(v) for v in fingerprint.hash_idx.values()), default=1)
-        fingerprint.most_repeated = cached
-    return cached
-
-
-def _grouped(documents: Sequence[Document], template: str) -> list[tuple[list[Document], CodeFingerprint]]:
-    """Files with the same text after filtering (copies modulo comments, spaces and names)
-    share one fingerprint: they are 1.0 to each other and compared with the rest once."""
-    boilerplate = np.array(sorted(_fingerprint(template, None).hashes))
-    groups: dict[str, tuple[list[Document], CodeFingerprint]] = {}
+def _read(documents: Sequence[Document], template: str) -> list[_Own]:
+    keep = global_names(template)
+    base = read_shader(template, keep)
+    template_comments = set(base.comments)
+    owns = []
     for document in documents:
-        fingerprint = _fingerprint(own_lines(document.text, template), boilerplate)
-        if fingerprint.token_coverage < MIN_OWN_CHARACTERS:
-            continue
-        found = groups.setdefault(fingerprint.filtered_code, ([], fingerprint))
-        found[0].append(document)
-    return list(groups.values())
+        shader = read_shader(document.text, keep)
+        own = features(shader, base)
+        if len(own) >= MIN_OWN_FEATURES:
+            comments = frozenset(c for c in shader.comments if len(c) >= MIN_COMMENT) - template_comments
+            owns.append(_Own(document, own, comments))
+    return owns
 
 
-def _pairs_of(
-    first: Sequence[Document], second: Sequence[Document] | None, value: float
-) -> list[SimilarPair]:
-    matches = combinations(first, 2) if second is None else ((a, b) for a in first for b in second)
-    return [
-        SimilarPair(a.id, b.id, round(value, 4), a.filename, b.filename)
-        for a, b in matches
-        if a.owner is None or a.owner != b.owner
-    ]
+def _matrix(owns: Sequence[_Own]) -> np.ndarray:
+    """Every pair's similarity, files x files: one sparse product for the whole class."""
+    vocabulary: dict[str, int] = {}
+    rows, columns = [], []
+    for row, own in enumerate(owns):
+        for feature in own.features:
+            rows.append(row)
+            columns.append(vocabulary.setdefault(feature, len(vocabulary)))
+    shape = (len(owns), len(vocabulary))
+    x = sparse.csr_matrix((np.ones(len(rows), dtype=np.float32), (rows, columns)), shape=shape)
+    shared = (x @ x.T).toarray()
+    sizes = np.diag(shared).copy()
+    similarity = shared / np.maximum(np.maximum.outer(sizes, sizes), 1.0)
+    return similarity
+
+
+def _three_decimals(value: float) -> float:
+    return math.floor(value * 1000 + 1e-6) / 1000
+
+
+def _pair(a: _Own, b: _Own, value: float, median: float, unusual: float) -> SimilarPair:
+    first, second = a.document, b.document
+    return SimilarPair(
+        first.id, second.id, _three_decimals(value), first.filename, second.filename,
+        first.owner, second.owner, first.name, second.name, _three_decimals(median),
+        _three_decimals(unusual), tuple(sorted(a.comments & b.comments))[:5],
+    )  # fmt: skip
 
 
 def similar_pairs(documents: Sequence[Document], template: str, threshold: float) -> list[SimilarPair]:
     """Pairs at or above `threshold`, most similar first; two files of one owner are no pair."""
-    groups = _grouped(documents, template)
-    pairs = [pair for members, _print in groups for pair in _pairs_of(members, None, 1.0)]
-    for (members_a, a), (members_b, b) in combinations(groups, 2):
-        if _cannot_reach(a, b, threshold):
-            continue
-        value = similarity(a, b)
-        if value >= threshold:
-            pairs += _pairs_of(members_a, members_b, value)
-    pairs.sort(key=lambda p: (-p.similarity, p.file_a, p.file_b))
+    owns = _read(documents, template)
+    if len(owns) < 2:
+        return []
+    similarity = _matrix(owns)
+    candidates = [
+        (i, j)
+        for i, j in combinations(range(len(owns)), 2)
+        if owns[i].document.owner is None or owns[i].document.owner != owns[j].document.owner
+    ]
+    if not candidates:
+        return []
+    median = float(np.median([similarity[i, j] for i, j in candidates]))
+    rare = _rare_features(owns)
+    pairs = []
+    for i, j in candidates:
+        if similarity[i, j] + 1e-9 >= threshold:
+            shared = owns[i].features & owns[j].features
+            unusual = len(shared & rare) / len(shared) if shared else 0.0
+            pairs.append(_pair(owns[i], owns[j], float(similarity[i, j]), median, unusual))
+    pairs.sort(key=lambda p: (-p.similarity, p.file_a, p.file_b, p.a, p.b))
     return pairs
+
+
+def _rare_features(owns: Sequence[_Own]) -> frozenset[str]:
+    """The features at most RARE_SHARE of the class has (and never fewer than two files)."""
+    limit = max(2, math.floor(RARE_SHARE * len(owns)))
+    seen = Counter(feature for own in owns for feature in own.features)
+    return frozenset(f for f, n in seen.items() if n <= limit)

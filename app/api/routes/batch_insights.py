@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import threading
 from collections import Counter
+from dataclasses import asdict
 from datetime import UTC, datetime
 from typing import Annotated
 
@@ -58,6 +59,16 @@ class SimilarPairBody(BaseModel):
     similarity: float = Field(ge=0.0, le=1.0, description="the smaller of the two files' shared fraction")
     file_a: str
     file_b: str
+    # -- who, and what to read the figure against (issue 22) --
+    participant_a: str | None = Field(None, description="the first file's participant id (or student)")
+    participant_b: str | None = Field(None, description="the second file's participant id (or student)")
+    name_a: str | None = Field(None, description="the first file's student (Moodle's full name)")
+    name_b: str | None = Field(None, description="the second file's student (Moodle's full name)")
+    class_median: float = Field(0.0, description="the median similarity of the batch's pairs")
+    unusual: float = Field(0.0, description="the share of what they share that few others have")
+    shared_comments: list[str] = Field(
+        default_factory=list, description="comments both have, not the template's"
+    )
 
 
 def summary(request: Request, batch: Batch, counts: BatchCounts) -> BatchSummary:
@@ -114,7 +125,7 @@ def _template(scene: str) -> str:
 
 
 def _similar(repository: Repository, scene: str, batch_id: str, threshold: float) -> list[SimilarPairBody]:
-    from app.similarity import Document, similar_pairs  # copydetect takes 0.5 s to import
+    from app.similarity import Document, similar_pairs  # scipy and pygments load on first use
 
     items = repository.batch_sources(batch_id)
     version = ",".join(f"{i.id}:{i.sha256}" for i in items)
@@ -123,12 +134,17 @@ def _similar(repository: Repository, scene: str, batch_id: str, threshold: float
         if key in _cache:
             return _cache[key]
     documents = [
-        Document(i.id, i.filename, i.participant_id or i.student, i.source.decode("utf-8", "replace"))
+        Document(
+            i.id,
+            i.filename,
+            i.participant_id or i.student,
+            i.source.decode("utf-8", "replace"),
+            i.participant_name or i.student,
+        )
         for i in items
     ]
     pairs = similar_pairs(documents, _template(scene), threshold)
-    found = [SimilarPairBody(a=p.a, b=p.b, similarity=p.similarity, file_a=p.file_a, file_b=p.file_b)
-             for p in pairs]  # fmt: skip
+    found = [SimilarPairBody.model_validate(asdict(p)) for p in pairs]
     with _cache_lock:
         if len(_cache) >= 64:
             _cache.pop(next(iter(_cache)))
@@ -148,12 +164,15 @@ async def similar(
     batch_id: str,
     minimum: Annotated[float, Query(alias="min", ge=0.0, le=1.0, description="the lowest similarity")] = 0.8,
 ) -> list[SimilarPairBody]:
-    """Pairs of a batch's submissions whose own code (the template's lines left out) is the
-    same apart from comments, whitespace and identifier names, most similar first.
+    """Pairs of a batch's submissions whose own code (the template's statements left out) is
+    the same apart from comments, layout, names and order, most similar first, each named
+    with both students.
 
-    Fingerprints: pygments' GLSL tokens with every name made one letter, winnowed k-grams
-    (copydetect).  `similarity` is the smaller of the two files' shared fractions, so a short
-    file inside a long one is not a copy of it.  Two files of one participant are no pair."""
+    Compared as pygments' GLSL tokens: comments cut, declared names made one, numbers by
+    value, sums and products in sorted order, statement by statement (app.similarity).
+    `similarity` (three decimals, rounded down) is the smaller of the two files' shared
+    fractions, so a short file inside a long one is not a copy of it; `class_median` is the
+    batch's usual similarity to read it against.  Two files of one participant are no pair."""
     await find_batch(repository, batch_id)
     return await anyio.to_thread.run_sync(similar_in, repository, settings.scene, batch_id, minimum)
 

@@ -1,0 +1,88 @@
+"""The similar pairs of a Moodle class over HTTP (issue 22): each pair names both students
+(Moodle's full name and participant id), its similarity to three decimals, the class's
+median beside it; copies disguised by their comments, names, order and layout are found,
+independent answers are not."""
+
+from __future__ import annotations
+
+import io
+import statistics
+import zipfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pytest
+from fastapi.testclient import TestClient
+
+from tests.utils.web import AUTH, EXAMPLES, wait_batch
+
+SIMILAR = Path(__file__).resolve().parent / "similar"
+ORIGINAL = (SIMILAR / "polynomial.vert").read_text()
+ADDED = ORIGINAL.replace("  idiff = kdiff", "  irradiance = max(irradiance, vec3(0.0));\n  idiff = kdiff")
+CLASS = {  # participant id: (Moodle's full name, the file)
+    "1207": ("山田 太郎", ORIGINAL),
+    "1342": ("佐藤 花子", (SIMILAR / "uncommented-renamed.vert").read_text()),  # 0.737 before
+    "1519": ("鈴木 一郎", (SIMILAR / "swapped.vert").read_text()),
+    "1588": ("高橋 美咲", ADDED),  # the original and one line of its own
+    "1603": ("Béatrice Müller", (SIMILAR / "matrix-form.vert").read_text()),
+    "1711": ("田中 翔太", (EXAMPLES / "ggsample10.vert").read_text()),
+}
+COPIES = {"1207", "1342", "1519", "1588"}
+
+
+@pytest.fixture(scope="module")
+def graded(make_local_client: Callable[..., TestClient]) -> tuple[TestClient, str]:
+    client = make_local_client()
+    archive = io.BytesIO()
+    with zipfile.ZipFile(archive, "w") as z:
+        for pid, (name, text) in CLASS.items():
+            z.writestr(f"{name}_{pid}_assignsubmission_file_/ggsample10.vert", text)
+    created = client.post("/api/batches", files={"archive": ("week10.zip", archive.getvalue())}, headers=AUTH)
+    assert created.status_code == 202, created.text
+    wait_batch(client, created.json()["id"])
+    return client, created.json()["id"]
+
+
+def _pairs(client: TestClient, batch_id: str, minimum: float) -> list[dict[str, Any]]:
+    answer = client.get(f"/api/batches/{batch_id}/similar", params={"min": minimum}, headers=AUTH)
+    assert answer.status_code == 200, answer.text
+    pairs: list[dict[str, Any]] = answer.json()
+    return pairs
+
+
+def test_each_pair_names_both_students(graded: tuple[TestClient, str]) -> None:
+    client, batch_id = graded
+    pairs = _pairs(client, batch_id, 0.8)
+    # every two of the four copies, and nothing else
+    assert sorted(tuple(sorted((p["participant_a"], p["participant_b"]))) for p in pairs) == sorted(
+        tuple(sorted(two)) for two in [(a, b) for a in COPIES for b in COPIES if a < b]
+    )
+    results = client.get(f"/api/batches/{batch_id}/results.json", headers=AUTH).json()["results"]
+    ids = {row["participant_id"]: row["submission_id"] for row in results}
+    for pair in pairs:
+        for side in "ab":
+            pid = pair[f"participant_{side}"]
+            assert pair[f"name_{side}"] == CLASS[pid][0]  # Moodle's full name
+            assert pair[side] == ids[pid] and pair[f"file_{side}"] == "ggsample10.vert"
+        assert pair["similarity"] >= 0.9
+
+
+def test_similarity_has_three_decimals_and_the_class_median_beside_it(graded: tuple[TestClient, str]) -> None:
+    client, batch_id = graded
+    everything = _pairs(client, batch_id, 0.0)
+    assert len(everything) == 15  # six students, every pair
+    for pair in everything:
+        assert pair["similarity"] == round(pair["similarity"], 3)
+    # the one with a line of its own is a copy but not the same: below 1.000, not rounded up
+    added = [p for p in everything if "1588" in (p["participant_a"], p["participant_b"])]
+    assert all(
+        0.9 <= p["similarity"] < 1.0 for p in added if {p["participant_a"], p["participant_b"]} <= COPIES
+    )
+    medians = {p["class_median"] for p in everything}
+    assert len(medians) == 1
+    median = medians.pop()
+    assert median == pytest.approx(statistics.median(p["similarity"] for p in everything), abs=0.0011)
+    # independent answers (the matrix form, the course's example) are not copies of anyone
+    independent = [p for p in everything if not {p["participant_a"], p["participant_b"]} <= COPIES]
+    assert max(p["similarity"] for p in independent) < 0.5
