@@ -40,6 +40,8 @@ _QUALIFIERS = frozenset(
     ("const", "in", "out", "inout", "uniform", "highp", "mediump", "lowp", "flat", "smooth", "layout")
 )
 _OPEN = {"(": ")", "[": "]"}
+# Brackets nested deeper than this (no shader of this course has ten) are not sorted inside.
+MAX_DEPTH = 40
 _SUFFIX = re.compile(r"^[fFuUlL]{1,2}$")
 
 
@@ -160,16 +162,17 @@ def _words(statement: list[tuple[str, str]], renamed: frozenset[str]) -> list[st
     return words
 
 
-def _nest(words: list[str], start: int = 0, close: str = "") -> tuple[list[object], int]:
-    """The words as nested lists, one per pair of brackets (the bracket words kept)."""
+def _nest(words: list[str], start: int = 0, close: str = "", depth: int = 0) -> tuple[list[object], int]:
+    """The words as nested lists, one per pair of brackets (the bracket words kept); past
+    MAX_DEPTH levels brackets are plain words, so a `((((...` source cannot recurse deep."""
     items: list[object] = []
     i = start
     while i < len(words):
         word = words[i]
         if word == close:
             return items, i + 1
-        if word in _OPEN:
-            inner, i = _nest(words, i + 1, _OPEN[word])
+        if word in _OPEN and depth < MAX_DEPTH:
+            inner, i = _nest(words, i + 1, _OPEN[word], depth + 1)
             items.append([word, *inner, _OPEN[word]])
             continue
         items.append(word)

@@ -170,3 +170,25 @@ def test_a_short_answer_inside_a_long_one_is_not_a_copy_of_it() -> None:
 def test_undecodable_or_empty_text_is_harmless() -> None:
     documents = [doc("empty", ""), doc("junk", "\x00\ufffd" * 50), doc("poly", shader("polynomial.vert"))]
     assert similar_pairs(documents, TEMPLATE, 0.0) == []
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "void main(){ x = " + "(" * 3000 + "a" + ")" * 3000 + "; }",  # nested past any recursion
+        "void main(){ x = " + "(" * 6000,  # never closed
+        ")" * 6000 + "]" * 1000,  # closed, never opened
+        "/*x" * 21000,  # pygments' quadratic comment
+    ],
+)
+def test_pathological_sources_compare_without_failing(text: str) -> None:
+    assert similar_pairs([doc("a", text), doc("b", text)], TEMPLATE, 0.8) == []
+    assert read_shader(text, KEEP).statements is not None
+
+
+def test_a_long_sum_is_compared_like_a_short_one() -> None:
+    text = "void main(){ x = " + " + ".join(f"a{i} * b" for i in range(2000)) + "; }"
+    reordered = "void main(){ x = " + " + ".join(f"b * a{i}" for i in reversed(range(2000))) + "; }"
+    assert [p.similarity for p in similar_pairs([doc("a", text), doc("b", reordered)], TEMPLATE, 0.8)] == [
+        1.0
+    ]
