@@ -18,8 +18,8 @@ statements changes nothing.  A pair's similarity is the smaller of the two cover
 
 Correct answers to this homework are short and alike, so beside each pair: the class's
 median similarity (what two unrelated answers of this class share), the part of what the
-pair shares that at most a few others of the class have, and the comments both have that
-the template does not.
+pair shares that at most a few others of the class have, the comments both have that
+the template does not, and whether both failed with the same diagnosis.
 """
 
 from __future__ import annotations
@@ -54,6 +54,7 @@ class Document:
     owner: str | None
     text: str
     name: str | None = None  # the student's name (Moodle's full name), when known
+    mistake: str | None = None  # what its grade found wrong (a diagnosis), when it failed
 
 
 @dataclass(frozen=True)
@@ -70,6 +71,7 @@ class SimilarPair:
     class_median: float = 0.0  # the class's usual similarity, to read this one against
     unusual: float = 0.0  # the share of what they share that few others have
     shared_comments: tuple[str, ...] = ()
+    same_mistake: bool = False  # both failed, with the same diagnosis
 
 
 @dataclass(frozen=True)
@@ -137,6 +139,7 @@ def _pair(a: _Own, b: _Own, value: float, median: float, unusual: float) -> Simi
         first.id, second.id, _three_decimals(value), first.filename, second.filename,
         first.owner, second.owner, first.name, second.name, _three_decimals(median),
         _three_decimals(unusual), tuple(sorted(a.comments & b.comments))[:5],
+        first.mistake is not None and first.mistake == second.mistake,
     )  # fmt: skip
 
 

@@ -236,7 +236,8 @@ def test_renamed_copy_is_paired_and_the_independent_shader_is_not(own: TestClien
     assert {pair["file_a"], pair["file_b"]} == {"polynomial.vert", "polynomial-renamed.vert"}
     assert pair["similarity"] >= 0.9
     assert set(pair) == {"a", "b", "similarity", "file_a", "file_b", "participant_a", "participant_b",
-                         "name_a", "name_b", "class_median", "unusual", "shared_comments"}  # fmt: skip
+                         "name_a", "name_b", "class_median", "unusual", "shared_comments",
+                         "same_mistake"}  # fmt: skip
     items = own.get(f"/api/batches/{graded_batch}/results.json", headers=AUTH).json()["results"]
     ids = {row["file"]: row["submission_id"] for row in items}
     assert {pair["a"], pair["b"]} == {ids["polynomial.vert"], ids["polynomial-renamed.vert"]}

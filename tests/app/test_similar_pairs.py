@@ -86,3 +86,20 @@ def test_similarity_has_three_decimals_and_the_class_median_beside_it(graded: tu
     # independent answers (the matrix form, the course's example) are not copies of anyone
     independent = [p for p in everything if not {p["participant_a"], p["participant_b"]} <= COPIES]
     assert max(p["similarity"] for p in independent) < 0.5
+
+
+def test_a_pair_that_fails_the_same_way_says_so(make_local_client: Callable[..., TestClient]) -> None:
+    # two students with the same wrong term (x² + y² for x² − y²), one of them recommented;
+    # a third right: the pair says it shares the mistake, the others do not
+    wrong = ORIGINAL.replace("n.x * n.x - n.y * n.y", "n.x * n.x + n.y * n.y")
+    client = make_local_client()
+    archive = io.BytesIO()
+    with zipfile.ZipFile(archive, "w") as z:
+        for pid, name, text in [("1", "山田 太郎", wrong), ("2", "佐藤 花子", "// mine\n" + wrong),
+                                ("3", "鈴木 一郎", ORIGINAL)]:  # fmt: skip
+            z.writestr(f"{name}_{pid}_assignsubmission_file_/ggsample10.vert", text)
+    created = client.post("/api/batches", files={"archive": ("w.zip", archive.getvalue())}, headers=AUTH)
+    wait_batch(client, created.json()["id"])
+    pairs = _pairs(client, created.json()["id"], 0.0)
+    same = {frozenset((p["participant_a"], p["participant_b"])): p["same_mistake"] for p in pairs}
+    assert same == {frozenset("12"): True, frozenset("13"): False, frozenset("23"): False}

@@ -69,6 +69,7 @@ class SimilarPairBody(BaseModel):
     shared_comments: list[str] = Field(
         default_factory=list, description="comments both have, not the template's"
     )
+    same_mistake: bool = Field(False, description="both failed with the same diagnosis")
 
 
 def summary(request: Request, batch: Batch, counts: BatchCounts) -> BatchSummary:
@@ -140,6 +141,7 @@ def _similar(repository: Repository, scene: str, batch_id: str, threshold: float
             i.participant_id or i.student,
             i.source.decode("utf-8", "replace"),
             i.participant_name or i.student,
+            _mistake(i),
         )
         for i in items
     ]
@@ -150,6 +152,13 @@ def _similar(repository: Repository, scene: str, batch_id: str, threshold: float
             _cache.pop(next(iter(_cache)))
         _cache[key] = found
     return found
+
+
+def _mistake(item: Submission) -> str | None:
+    """What a failed submission's grade found (its main diagnosis, in full), for pairs."""
+    report = graded_report(item)
+    found = main_diagnosis(report) if report is not None and not report.passed else None
+    return None if found is None else f"{found.code}|{found.text.en}"
 
 
 def similar_in(repository: Repository, scene: str, batch_id: str, threshold: float) -> list[SimilarPairBody]:
