@@ -191,8 +191,8 @@ def _quote(value: str, delimiter: str) -> str:
 def _not_moodles() -> WorksheetError:
     return WorksheetError(
         Text(
-            "This is not Moodle's grading worksheet: no column holds the participants' identifiers "
-            "('Participant 1234', in the teacher's language) or no column is the grade. "
+            "This is not Moodle's grading worksheet: no column is the Identifier (values such as "
+            "'Participant 1234', in the teacher's language) or no column is the Grade. "
             "In Moodle: assignment > View all submissions > Grading action > Download grading worksheet "
             "(with 'Offline grading worksheet' and 'Feedback comments' enabled).",
             "Moodle の成績ワークシートではありません。参加者の ID（「参加者1234」の形）の列か評点の列が"
