@@ -82,9 +82,11 @@ INSTRUCTOR_UI = Phrasebook(
         ),
         "similar": Text("Similar submissions", "類似した提出"),
         "similar_help": Text(
-            "Pairs whose own code (the template's lines left out) is the same apart from comments, "
-            "whitespace and names. A pair is a reason to look, not a verdict.",
-            "テンプレートの行を除いた各自のコードが、コメント・空白・名前の違いを除いて同じ組です。"
+            "Pairs whose own code (the template's statements left out) is the same apart from comments, "
+            "layout, names and the order of statements and terms. Read it against the class median: "
+            "correct answers are alike. A pair is a reason to look, not a verdict.",
+            "テンプレートの文を除いた各自のコードが、コメント・書式・名前・文や項の順序の違いを除いて"
+            "同じ組です。正解どうしは似るので、クラスの中央値と比べてください。"
             "確認のきっかけであり、判定ではありません。",
         ),
         "threshold": Text("At least", "類似度の下限"),
@@ -115,6 +117,13 @@ INSTRUCTOR_UI = Phrasebook(
             "Watch the batch page until it is done: scores, common mistakes, similar submissions.",
             "バッチのページで採点の完了を待ちます。得点の分布、多い誤り、類似した提出が見られます。",
         ),
+        # -- beside a similar pair (issue 22) --
+        "class_median": Text("class median %.3f", "クラスの中央値 %.3f"),
+        "pair_unusual": Text(
+            "%.0f %% of what they share few others have", "共通部分の %.0f %% はほかにほとんどない"
+        ),
+        "pair_same_mistake": Text("the same mistake", "同じ誤り"),
+        "pair_comments": Text("%d identical comments", "同じコメント %d 件"),
         "moodle_step_3": Text(
             "Moodle: Download grading worksheet; fill it on the batch page; upload it back to Moodle.",
             "Moodle で評定ワークシートをダウンロードし、バッチのページで記入して Moodle に"

@@ -15,6 +15,7 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
+from tests.app.test_instructor import login
 from tests.utils.web import AUTH, EXAMPLES, wait_batch
 
 SIMILAR = Path(__file__).resolve().parent / "similar"
@@ -103,3 +104,21 @@ def test_a_pair_that_fails_the_same_way_says_so(make_local_client: Callable[...,
     pairs = _pairs(client, created.json()["id"], 0.0)
     same = {frozenset((p["participant_a"], p["participant_b"])): p["same_mistake"] for p in pairs}
     assert same == {frozenset("12"): True, frozenset("13"): False, frozenset("23"): False}
+
+
+def test_the_batch_page_names_the_students_and_shows_the_median(graded: tuple[TestClient, str]) -> None:
+    client, batch_id = graded
+    pairs = _pairs(client, batch_id, 0.8)
+    median = pairs[0]["class_median"]
+    login(client)
+    for lang, says in (("ja", f"クラスの中央値 {median:.3f}"), ("en", f"class median {median:.3f}")):
+        fragment = client.get(f"/instructor/batches/{batch_id}/similar", params={"lang": lang}).text
+        assert fragment.count('class="pair"') == len(pairs) == 6
+        assert fragment.count(says) == 6
+        for pid in COPIES:
+            assert f">{CLASS[pid][0]}</a>" in fragment  # the student's name is the link
+        for pair in pairs:
+            assert f'<span class="similarity">{pair["similarity"]:.3f}</span>' in fragment
+    assert '<span class="similarity">1.000</span>' in fragment
+    assert any(0.9 <= p["similarity"] < 1.0 for p in pairs)  # shown as such, not as 1.00
+    client.cookies.clear()
