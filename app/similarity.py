@@ -28,7 +28,6 @@ import math
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from itertools import combinations
 
 import numpy as np
 from scipy import sparse
@@ -149,23 +148,33 @@ def similar_pairs(documents: Sequence[Document], template: str, threshold: float
     if len(owns) < 2:
         return []
     similarity = _matrix(owns)
-    candidates = [
-        (i, j)
-        for i, j in combinations(range(len(owns)), 2)
-        if owns[i].document.owner is None or owns[i].document.owner != owns[j].document.owner
-    ]
-    if not candidates:
+    first, second = _candidates(owns)
+    if not len(first):
         return []
-    median = float(np.median([similarity[i, j] for i, j in candidates]))
+    values = similarity[first, second]
+    median = float(np.median(values))
     rare = _rare_features(owns)
     pairs = []
-    for i, j in candidates:
-        if similarity[i, j] + 1e-9 >= threshold:
-            shared = owns[i].features & owns[j].features
-            unusual = len(shared & rare) / len(shared) if shared else 0.0
-            pairs.append(_pair(owns[i], owns[j], float(similarity[i, j]), median, unusual))
+    for k in np.nonzero(values + 1e-6 >= threshold)[0]:
+        a, b = owns[first[k]], owns[second[k]]
+        shared = a.features & b.features
+        unusual = len(shared & rare) / len(shared) if shared else 0.0
+        pairs.append(_pair(a, b, float(values[k]), median, unusual))
     pairs.sort(key=lambda p: (-p.similarity, p.file_a, p.file_b, p.a, p.b))
     return pairs
+
+
+def _candidates(owns: Sequence[_Own]) -> tuple[np.ndarray, np.ndarray]:
+    """Every pair of files (i < j) of two owners, as two index arrays: 45,000 for a class
+    of 300, found by numpy rather than a Python loop."""
+    codes: dict[str, int] = {}
+    owner = np.array(
+        [codes.setdefault(o.document.owner, len(codes)) if o.document.owner is not None else -1 - k
+         for k, o in enumerate(owns)]
+    )  # fmt: skip
+    first, second = np.triu_indices(len(owns), 1)
+    keep = owner[first] != owner[second]
+    return first[keep], second[keep]
 
 
 def _rare_features(owns: Sequence[_Own]) -> frozenset[str]:

@@ -73,7 +73,11 @@ def split_comments(text: str) -> tuple[str, list[str]]:
     return _COMMENT.sub(cut, text), comments
 
 
+@cache
 def _kind(token: _TokenType) -> str:
+    """The token type's kind; "" for what is not code (whitespace, comments)."""
+    if token in Text or token in Comment:
+        return ""
     if token in Number:
         return "number"
     if token in Keyword.Type:
@@ -87,13 +91,14 @@ def _kind(token: _TokenType) -> str:
 
 def _tokens(code: str) -> list[tuple[str, str]]:
     found: list[tuple[str, str]] = []
-    previous = ""
+    previous = ""  # the number just before, when the token before was one
     for token, value in _lexer().get_tokens(code):
-        if found and found[-1][0] == "number" and previous and token in Name and _SUFFIX.match(value):
-            found[-1] = ("number", found[-1][1] + value)  # 2.0f: the lexer's name `f` is the suffix
-        elif token not in Text and token not in Comment and value.strip():
-            found.append((_kind(token), value))
-        previous = value if token in Number else ""
+        kind = _kind(token)
+        if previous and kind == "name" and _SUFFIX.match(value):
+            found[-1] = ("number", previous + value)  # 2.0f: the lexer's name `f` is the suffix
+        elif kind and value.strip():
+            found.append((kind, value))
+        previous = value if kind == "number" else ""
     return found
 
 
