@@ -27,6 +27,9 @@ CONSTANT_OF: dict[tuple[int, int], tuple[str, float]] = {
     (4, 4): ("k1", 2.0), (5, 5): ("k1", 2.0), (7, 7): ("k1", 2.0), (8, 8): ("k1", 1.0),
     (6, 6): ("k3", 1.0), (0, 6): ("k5", -1.0),
 }  # fmt: skip
+# Weights are one factor times the slide's to this (absolute, on weights of about 1):
+# correct shaders and a scaled output agree to 1e-6, the smallest term slip is 0.02.
+SCALE_MATCH = 2e-3
 CONSTANT_VALUES = {"k1": K1, "k2": K2, "k3": K3, "k4": K4, "k5": K5}
 
 
@@ -116,7 +119,10 @@ def _scale(weights: Array) -> Array | None:
     factors = np.array([float(np.sum(weights[c] * w) / np.sum(w * w)) for c in range(3)])
     if np.abs(factors - 1).max() <= 1e-3:
         return None
-    if all(np.abs(weights[c] - factors[c] * w).max() <= TERM_TOLERANCE for c in range(3)):
+    # One factor for every term, to float32 and six-digit noise: a factor that fits only
+    # to TERM_TOLERANCE would hide two terms' weights 2 % off (1.0 for 2·k2 = 1.023328,
+    # a precedence slip) behind a global 0.9931.
+    if all(np.abs(weights[c] - f * w).max() <= SCALE_MATCH * max(1.0, abs(f)) for c, f in enumerate(factors)):
         return factors
     return None
 
@@ -195,7 +201,12 @@ def _constants(measured: Array, expected: Array, wrong: list[int]) -> list[TermF
             continue
         ratios = [measured[i, k] / expected[i, k] for i, k in cells]
         factor = float(np.mean(ratios))
-        others = np.delete(measured[:, list(coefficients)], [i for i, _ in cells], axis=0)
+        # Everything else these coefficients drive, the other cells of the constant's own
+        # rows included: sh[1..3] read in another order leave the k2 cells 0 too, and drive
+        # y, z, x where the slide has them on another coefficient.
+        others = measured[:, list(coefficients)].copy()
+        for i, k in cells:
+            others[i, coefficients.index(k)] = 0.0
         if (
             max(abs(r - factor) for r in ratios) * K1 <= TERM_TOLERANCE
             and np.abs(others).max() <= TERM_TOLERANCE

@@ -32,8 +32,10 @@ def diagnose(ev: Evidence) -> list[Diagnosis]:
     # The fits and their messages load when a grade first fails: a passing grade (and
     # a new process's first verdict) never pays for them.
     from grader.diagnosis.explain import explain
+    from grader.diagnosis.program import read_into
 
-    return found + explain(ev, failing)
+    # Measured, then read: the program names the expressions and decides between causes.
+    return read_into(found + explain(ev, failing), ev.pointers)
 
 
 def _non_finite(ev: Evidence) -> list[Diagnosis]:

@@ -122,3 +122,36 @@ def variables_assigned_from(code: CodeLines, source: str) -> list[str]:
     """Names declared or assigned from an expression that uses `source`."""
     pattern = re.compile(rf"\b(\w+)\s*(?:\.\w+\s*)?=(?!=)([^;]*){_name(source)}")
     return sorted({m.group(1) for _, text in code.lines for m in pattern.finditer(text)} - {source})
+
+
+@lru_cache(maxsize=64)
+def expanded_rows(text: str) -> tuple[str, tuple[int, ...]]:
+    """The code the compiler reads, macros expanded, and each row's physical line.
+
+    The rows a parser is given: the directives the C preprocessor does not know and
+    `#line` blanked (as in `code_lines`), comments kept (a parser skips them).  Without
+    macros the rows are the student's lines themselves."""
+    prepared = _BLANKED.sub("", text)
+    if not _MACROS.search(prepared):
+        rows = prepared.split("\n")
+        return prepared, tuple(range(1, len(rows) + 1))
+    from grader.source.preprocessor import preprocessed
+
+    expanded = preprocessed(prepared)
+    if expanded is None:
+        rows = prepared.split("\n")
+        return prepared, tuple(range(1, len(rows) + 1))
+    kept: list[str] = []
+    numbers: list[int] = []
+    number = 1
+    for row in expanded.split("\n"):
+        marker = _LINE_MARKER.match(row.strip())
+        if marker:
+            number = int(marker.group(1))
+            kept.append("")
+            numbers.append(number)
+            continue
+        kept.append(row)
+        numbers.append(number)
+        number += 1
+    return "\n".join(kept), tuple(numbers)
