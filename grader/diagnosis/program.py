@@ -79,13 +79,12 @@ def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | Non
     output = reading.outputs[-1]
     lines = sorted({w.line for w in reading.late})
     variables = sorted({w.variable for w in reading.late})
-    named = ", ".join(f"line {n}" for n in lines)
-    named_ja = "、".join(f"{n} 行目" for n in lines)
+    named = _lines(lines)
     text = Text(
-        f"'{output.text}' (line {output.line}) is assigned before the terms on {named} are added to "
+        f"'{output.text}' (line {output.line}) is assigned before the terms on {named.en} are added to "
         f"{', '.join(variables)}: the output never gets them (GLSL runs the statements in order). "
         f"Move the assignment to {output.variable} after the last term.",
-        f"'{output.text}'（{output.line} 行目）が、{named_ja}で {', '.join(variables)} に項を足す前に"
+        f"'{output.text}'（{output.line} 行目）が、{named.ja}で {', '.join(variables)} に項を足す前に"
         f"代入されています。出力にはその項が入りません（GLSL は文を順に実行します）。"
         f"{output.variable} への代入を最後の項の後に移してください。",
     )
@@ -96,6 +95,11 @@ def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | Non
         + [_expression(w.line, w.text) for w in reading.late],
     }
     return located("term_mismatch", text, [output.line, *lines], detail)
+
+
+def _lines(numbers: list[int]) -> Text:
+    """"line 3, line 5" in both languages."""
+    return Text(", ".join(f"line {n}" for n in numbers), "、".join(f"{n} 行目" for n in numbers))
 
 
 def _in(term: Term, write: Write) -> bool:
@@ -147,15 +151,14 @@ def _not_added(reading: Reading, coefficients: list[int]) -> list[Term]:
 def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
     targets = sorted({t.target for t in terms if t.target})
     lines = list(dict.fromkeys(t.line for t in terms))
-    where = ", ".join(f"line {n}" for n in lines)
-    where_ja = "、".join(f"{n} 行目" for n in lines)
+    where = _lines(lines)
     names = ", ".join(COEFFICIENT_NAMES[k] for k in sorted({t.index for t in terms}))
     into = "', '".join(targets) or "?"
     text = Text(
-        f"The terms of {names} are computed ({where}, into '{into}') but never added to the output: "
+        f"The terms of {names} are computed ({where.en}, into '{into}') but never added to the output: "
         f"'{into}' is not used in what {reading.outputs[-1].variable if reading.outputs else 'idiff'} is "
         "computed from. Add it to the sum.",
-        f"{names} の項を計算していますが（{where_ja}、'{into}'）、出力に足されていません。"
+        f"{names} の項を計算していますが（{where.ja}、'{into}'）、出力に足されていません。"
         f"'{into}' が出力の計算に使われていません。和に加えてください。",
     )
     detail = {
