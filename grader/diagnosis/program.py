@@ -23,26 +23,20 @@ from typing import Any
 
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_constants import off_constant, off_constants, rounded
+from grader.diagnosis.program_macros import as_written, misnamed
+from grader.diagnosis.program_terms import (
+    SLIDE_CONSTANTS,
+    SLIDE_TERMS,
+    constant_named,
+    expression,
+    named_lines,
+    slide_term,
+)
 from grader.report import Diagnosis
 from grader.scenes.coefficients import COEFFICIENT_NAMES
-from grader.sh.slide import K1, K2, K3, K4, K5
 from grader.source.reading import Reading, Term, Write, read_program
 from grader.text import Text
-
-# The slide's term(s) of each coefficient: (polynomial as the reader writes it, weight).
-SLIDE_TERMS: dict[int, tuple[tuple[str, float], ...]] = {
-    0: (("", K4),), 1: (("y", 2 * K2),), 2: (("z", 2 * K2),), 3: (("x", 2 * K2),),
-    4: (("xy", 2 * K1),), 5: (("yz", 2 * K1),), 6: (("zz", K3), ("", -K5)),
-    7: (("xz", 2 * K1),), 8: (("xx-yy", K1),),
-}  # fmt: skip
-SLIDE_CONSTANTS = {"k1": K1, "k2": K2, "k3": K3, "k4": K4, "k5": K5}
-# The values a student writes as constants: k1..k5 and the doubled 2·k1, 2·k2.
-_SLIDE_VALUES = [(m * v, n if m == 1.0 else f"2·{n}") for n, v in SLIDE_CONSTANTS.items() for m in (1.0, 2.0)]
-# A weight the program writes agrees with the slide's to this relative error: the
-# slide prints six digits (1e-6); two or three digits are 1e-3 to 1e-2 off.
-DIGITS_MATCH = 5e-5
-# How far a rounded constant may be from the slide's and still be read as that constant.
-ROUNDED_RANGE = 0.03
 
 
 def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
@@ -57,15 +51,29 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided: list[Diagnosis] = []
     for d in found:
         decided += _decided(d, reading, pointers)
+    decided = _fold_vector_terms(decided, reading)
+    decided = [misnamed(d, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
-        read = _rounded(reading) or _normal(reading)
+        read = rounded(reading) or _normal(reading)
         if read is not None:
             decided = [read]
-    return [_named(d, reading) for d in decided]
+    return [as_written(_named(d, reading), pointers) for d in decided]
 
 
-def _expression(line: int, text: str) -> dict[str, Any]:
-    return {"line": line, "text": re.sub(r"\s+", " ", text).strip()}
+def _fold_vector_terms(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """Terms read on a vector other than the normal, once named, are that one cause:
+    their other term findings follow from it."""
+    vectors = {v for d in found if d.detail.get("kind") == "vector_terms" for v in d.detail["vectors"]}
+    if not vectors:
+        return found
+
+    def follows(d: Diagnosis) -> bool:
+        if d.code != "term_mismatch":
+            return False
+        terms = [t for k in d.detail.get("coefficients", []) for t in reading.terms_of(int(k))]
+        return bool(terms) and all(set(t.vectors) <= vectors and t.vectors for t in terms if t.axes)
+
+    return [d for d in found if not follows(d)]
 
 
 def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | None:
@@ -79,7 +87,7 @@ def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | Non
     output = reading.outputs[-1]
     lines = sorted({w.line for w in reading.late})
     variables = sorted({w.variable for w in reading.late})
-    named = _lines(lines)
+    named = named_lines(lines)
     text = Text(
         f"'{output.text}' (line {output.line}) is assigned before the terms on {named.en} are added to "
         f"{', '.join(variables)}: the output never gets them (GLSL runs the statements in order). "
@@ -91,15 +99,10 @@ def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | Non
     detail = {
         "kind": "assigned_early",
         "coefficients": sorted({t.index for t in late_terms}),
-        "expressions": [_expression(output.line, output.text)]
-        + [_expression(w.line, w.text) for w in reading.late],
+        "expressions": [expression(output.line, output.text)]
+        + [expression(w.line, w.text) for w in reading.late],
     }
     return located("term_mismatch", text, [output.line, *lines], detail)
-
-
-def _lines(numbers: list[int]) -> Text:
-    """"line 3, line 5" in both languages."""
-    return Text(", ".join(f"line {n}" for n in numbers), "、".join(f"{n} 行目" for n in numbers))
 
 
 def _in(term: Term, write: Write) -> bool:
@@ -108,7 +111,7 @@ def _in(term: Term, write: Write) -> bool:
 
 def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnosis]:
     if d.code == "channel_mismatch" and reading.swizzles:
-        picked = [w.line for w in reading.swizzles]
+        picked = [w.line for w in _channel_suspects(d, reading.swizzles)]
         if d.line not in picked:  # the components are picked there, not where the output is written
             ordered = list(dict.fromkeys(picked + list(d.lines)))
             return [replace(d, line=ordered[0], lines=tuple(ordered))]
@@ -118,26 +121,99 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     coefficients = [int(k) for k in d.detail.get("coefficients", [])]
     if kind == "constant" and abs(float(d.detail.get("factor", 1.0))) <= 0.02:
         return [_zero_constant(d, reading, coefficients)]
+    if kind == "constant":
+        return [off_constant(d, reading, coefficients)]
     if kind == "missing":
         unsummed = _not_added(reading, coefficients)
         if unsummed:
             return [_not_added_diagnosis(d, unsummed, reading)]
-    wrong = [t for k in coefficients for t in reading.terms_of(k) if not _slide_term(t)]
-    if wrong and kind in ("wrong_term", "swapped", "other", "factor", "shifted"):
-        lines = [t.line for t in wrong]
-        ordered = lines + [n for n in d.lines if n not in lines]
-        return [replace(d, line=ordered[0], lines=tuple(dict.fromkeys(ordered)))]
+    wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)]
+    if wrong and kind in _TERM_KINDS:
+        return [_wrong_terms(d, reading, wrong)]
     return [d]
 
 
-def _slide_term(term: Term) -> bool:
-    """Whether a term the program writes is one of the slide's, to its six digits."""
-    if term.axes is None or term.weight is None:
-        return True  # not read: not blamed
-    return any(
-        term.axes == axes and abs(term.weight - weight) <= DIGITS_MATCH * abs(weight)
-        for axes, weight in SLIDE_TERMS.get(term.index, ())
+def _wrong_terms(d: Diagnosis, reading: Reading, wrong: list[Term]) -> Diagnosis:
+    """A term finding on the terms the program writes unlike the slide: those terms (and
+    the constant they are written with, where its value is what is off)."""
+    constants = off_constants(reading, wrong)
+    lines = [w.line for w in constants] + [t.line for t in wrong]
+    ordered = lines + [n for n in d.lines if n not in lines]
+    named = [expression(w.line, w.text) for w in constants] + [expression(t.line, t.text) for t in wrong]
+    said = d.text
+    for w in constants:
+        value, k = reading.constants[w.variable].value or 0.0, f"k{w.variable[1]}"
+        said += Text(
+            f" The term is written with {w.variable} = {value:.6g} (line {w.line}: {w.text}); "
+            f"the slide's {k} is {SLIDE_CONSTANTS[k]:.6g}.",
+            f"この項は {w.variable} = {value:.6g}（{w.line} 行目: {w.text}）で書かれていますが、"
+            f"スライドの {k} は {SLIDE_CONSTANTS[k]:.6g} です。",
+        )
+    slips = [p for p in (_precedence(t, reading) for t in wrong) if p is not None]
+    if slips:  # the program says why the weight is off: that, not "check its constant"
+        said = slips[0]
+        for more in slips[1:]:
+            said += Text(" ", "") + more
+    detail = {**d.detail, "expressions": named}
+    moved = replace(d, line=ordered[0], lines=tuple(dict.fromkeys(ordered)), detail=detail)
+    return moved.with_text(said)
+
+
+def _precedence(term: Term, reading: Reading) -> Text | None:
+    """A term added with no factor beside one of the same statement that has the factor
+    it lacks (`2.0 * k2 * sh[3] * x + sh[1] * y`: * binds before +)."""
+    slide = [w for a, w in SLIDE_TERMS.get(term.index, ()) if a == term.axes]
+    if term.weight is None or abs(abs(term.weight) - 1.0) > 1e-9 or not slide or abs(slide[0]) == 1.0:
+        return None
+    beside = [
+        t for t in reading.terms
+        if t is not term and t.line == term.line and t.target == term.target and slide_term(t)
+        and t.weight is not None and abs(abs(t.weight) - abs(slide[0])) <= 1e-6 * abs(slide[0])
+    ]  # fmt: skip
+    if not beside:
+        return None
+    other, weight = beside[0], abs(slide[0])
+    return Text(
+        f"Line {term.line}: {term.text} is added with no factor, while {other.text} on the same line has "
+        f"the factor {weight:.6g}: in `a * b + c` the * applies to b only. Put the terms that share the "
+        "factor in parentheses after it, as on the slide: factor * (a + b + c).",
+        f"{term.line} 行目: {term.text} には係数が掛かっていません。同じ行の {other.text} には係数 "
+        f"{weight:.6g} が掛かっています。`a * b + c` の * は b にしか掛かりません。係数を共有する項を"
+        "括弧で囲み、スライドの通り 係数 * (a + b + c) としてください。",
     )
+
+
+_CHANNELS = {"r": 0, "x": 0, "red": 0, "g": 1, "y": 1, "green": 1, "b": 2, "z": 2, "blue": 2}
+
+
+def _channel_of(written: str) -> int | None:
+    """The colour channel a statement writes, by its target: `e.g`, `g`, `green`, `sum_b`."""
+    field = written.rsplit(".", 1)[-1] if "." in written else None
+    if field is not None:
+        return _CHANNELS.get(field) if len(field) == 1 else None
+    name = written.lower()
+    tail = re.split(r"_", name)[-1] if "_" in name else name
+    return {"r": 0, "red": 0, "g": 1, "green": 1, "b": 2, "blue": 2}.get(tail)
+
+
+def _channel_suspects(d: Diagnosis, swizzles: tuple[Write, ...]) -> list[Write]:
+    """The swizzles that make the channels the measurement finds wrong: one component
+    picked into a channel of another colour (`g += w * sh[i].r`), or a reordering
+    (`.bgr`); all of them where the program does not say which channel each writes."""
+    matrix = d.detail.get("matrix") or []
+    wrong = {o for o, row in enumerate(matrix) if any(abs(v - (o == i)) > 1e-3 for i, v in enumerate(row))}
+    suspects = []
+    for w in swizzles:
+        letters = w.text.rsplit(".", 1)[-1]
+        target = _channel_of(w.variable)
+        stray = len(letters) == 1 and target is not None and target in wrong and _CHANNELS[letters] != target
+        if stray or len(letters) > 1:
+            suspects.append(w)
+    return suspects or list(swizzles)
+
+
+# The term findings whose terms the program can point at, one by one.
+_TERM_KINDS = frozenset({"wrong_term", "swapped", "other", "factor", "shifted", "k5_sign", "k3_missing"})
 
 
 def _not_added(reading: Reading, coefficients: list[int]) -> list[Term]:
@@ -151,7 +227,7 @@ def _not_added(reading: Reading, coefficients: list[int]) -> list[Term]:
 def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
     targets = sorted({t.target for t in terms if t.target})
     lines = list(dict.fromkeys(t.line for t in terms))
-    where = _lines(lines)
+    where = named_lines(lines)
     names = ", ".join(COEFFICIENT_NAMES[k] for k in sorted({t.index for t in terms}))
     into = "', '".join(targets) or "?"
     text = Text(
@@ -164,20 +240,10 @@ def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> D
     detail = {
         **d.detail,
         "kind": "not_added",
-        "expressions": [_expression(t.line, t.text) for t in terms],
+        "expressions": [expression(t.line, t.text) for t in terms],
     }
     output_lines = [w.line for w in reading.outputs]
     return located("term_mismatch", text, lines + [n for n in output_lines if n not in lines], detail)
-
-
-def _constant_named(reading: Reading, name: str) -> list[Write]:
-    digit = name[-1]
-    found = []
-    for letter in "kKcC":
-        constant = reading.constants.get(f"{letter}{digit}")
-        if constant is not None:
-            found.append(Write(constant.name, constant.line, constant.text))
-    return found
 
 
 def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Diagnosis:
@@ -186,10 +252,10 @@ def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> D
     unsummed = _not_added(reading, coefficients)
     if unsummed:
         return _not_added_diagnosis(d, unsummed, reading)
-    defined = [(w, reading.constants[w.variable].value) for w in _constant_named(reading, name)]
+    defined = [(w, reading.constants[w.variable].value) for w in constant_named(reading, name)]
     zero = [w for w, value in defined if value is not None and abs(value) <= 1e-6]
     if zero:  # the program agrees: the constant is 0 where it is defined
-        return replace(d, detail={**d.detail, "expressions": [_expression(w.line, w.text) for w in zero]})
+        return replace(d, detail={**d.detail, "expressions": [expression(w.line, w.text) for w in zero]})
     terms = [t for k in coefficients for t in reading.terms_of(k)]
     zero_terms = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
     if zero_terms:
@@ -216,7 +282,7 @@ def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> D
         f"そこで {name} が 0 になっていないか（整数の割り算: GLSL では 1/2 は 0）、これらの項が出力に"
         "届いているかを確認してください。",
     )
-    detail = {**d.detail, "kind": "one_of", "expressions": [_expression(n, t) for n, t in candidates]}
+    detail = {**d.detail, "kind": "one_of", "expressions": [expression(n, t) for n, t in candidates]}
     return located("term_mismatch", text, [n for n, _ in candidates], detail)
 
 
@@ -228,45 +294,8 @@ def _zero_terms(d: Diagnosis, terms: list[Term]) -> Diagnosis:
         f"次の項に 0 が掛かっています: {where}。係数に整数の割り算がないか確認してください。"
         "GLSL では 1/2 も 2/3 も 0 です。1.0/2.0 と書いてください。",
     )
-    detail = {**d.detail, "kind": "zero_factor", "expressions": [_expression(t.line, t.text) for t in terms]}
+    detail = {**d.detail, "kind": "zero_factor", "expressions": [expression(t.line, t.text) for t in terms]}
     return located("term_mismatch", text, list(dict.fromkeys(t.line for t in terms)), detail)
-
-
-def _rounded(reading: Reading) -> Diagnosis | None:
-    """Constants within a few percent of the slide's, but not to its six digits."""
-    named: list[tuple[Write, str, float]] = []
-    for constant in reading.constants.values():
-        if constant.value is None:
-            continue
-        value = constant.value
-        slide, label = min(_SLIDE_VALUES, key=lambda pair: abs(value - pair[0]))
-        if DIGITS_MATCH * slide < abs(constant.value - slide) <= ROUNDED_RANGE * slide:
-            named.append((Write(constant.name, constant.line, constant.text), label, slide))
-    used = {w.variable for w, _, _ in named}
-    inline = [] if named else [
-        t for t in reading.terms
-        if t.summed and not _slide_term(t) and t.axes is not None and t.weight is not None
-        and not (used & set(re.findall(r"\w+", t.text)))
-        and any(t.axes == a and abs(t.weight - w) <= ROUNDED_RANGE * abs(w) for a, w in SLIDE_TERMS[t.index])
-    ]  # fmt: skip
-    if not named and not inline:
-        return None
-    parts = [(w.line, w.text, f"{label} = {slide:.6g}") for w, label, slide in named] + [
-        (t.line, t.text, f"{_slide_weight(t):.6g}") for t in inline
-    ]
-    listed = "; ".join(f"line {n}: {text} (the slide: {slide})" for n, text, slide in parts)
-    text = Text(
-        f"These constants are rounded: {listed}. The grading compares to the slide's formula to about "
-        "1e-3: write the constants with the slide's six digits.",
-        f"次の定数が丸められています: {listed}。採点はスライドの式と 1e-3 程度まで比べます。"
-        "スライドの 6 桁で定数を書いてください。",
-    )
-    detail = {"kind": "rounded", "expressions": [_expression(n, t) for n, t, _ in parts]}
-    return located("term_mismatch", text, list(dict.fromkeys(n for n, _, _ in parts)), detail)
-
-
-def _slide_weight(term: Term) -> float:
-    return next(w for a, w in SLIDE_TERMS[term.index] if a == term.axes)
 
 
 _NOT_NORMALS = (
@@ -298,7 +327,7 @@ def _normal(reading: Reading) -> Diagnosis | None:
     detail = {
         "kind": "program_normal",
         "vector": normal.text,
-        "expressions": [_expression(normal.line, normal.text)],
+        "expressions": [expression(normal.line, normal.text)],
     }
     return located("normal_vector", text, [normal.line], detail)
 
@@ -313,20 +342,40 @@ def _named(d: Diagnosis, reading: Reading) -> Diagnosis:
     return replace(d, detail={**d.detail, "expressions": expressions})
 
 
+# The terms written together on the slide: a missing one belongs in their sum.
+_BANDS = {
+    0: (0,),
+    1: (1, 2, 3),
+    2: (1, 2, 3),
+    3: (1, 2, 3),
+    4: (4, 5, 7),
+    5: (4, 5, 7),
+    7: (4, 5, 7),
+    6: (6, 8),
+    8: (6, 8),
+}
+
+
 def _about(d: Diagnosis, reading: Reading) -> list[dict[str, Any]]:
     """What on the program a diagnosis of this code is about, wherever it is."""
     coefficients = [int(k) for k in d.detail.get("coefficients", [])]
     if d.code == "term_mismatch" and d.detail.get("kind") == "constant":
         name = str(d.detail.get("constant", ""))
-        found = [_expression(w.line, w.text) for w in _constant_named(reading, name)]
-        return found + [_expression(t.line, t.text) for k in coefficients for t in reading.terms_of(k)]
+        found = [expression(w.line, w.text) for w in constant_named(reading, name)]
+        return found + [expression(t.line, t.text) for k in coefficients for t in reading.terms_of(k)]
     if d.code in ("term_mismatch", "uses_sh9"):
         indices = coefficients or ([9] if d.code == "uses_sh9" else [])
-        return [_expression(t.line, t.text) for k in indices for t in reading.terms_of(k)]
+        own = [expression(t.line, t.text) for k in indices for t in reading.terms_of(k)]
+        if own or d.code != "term_mismatch":
+            return own
+        # a term the program never writes: the sum it belongs in (its band's other terms), else the output
+        band = {j for k in indices for j in _BANDS.get(k, ())} - set(indices)
+        beside = [expression(t.line, t.text) for t in reading.terms if t.index in band and t.summed]
+        return beside or [expression(w.line, w.text) for w in reading.outputs]
     if d.code == "channel_mismatch":
-        return [_expression(w.line, w.text) for w in reading.swizzles]
+        return [expression(w.line, w.text) for w in reading.swizzles]
     if d.code in ("normal_vector", "normal_space"):
-        return [_expression(w.line, w.text) for w in reading.normal_chain]
+        return [expression(w.line, w.text) for w in reading.normal_chain]
     if d.code in ("scale", "wrong_output", "template_unchanged", "ignores_sh", "extra_term", "nonlinear"):
-        return [_expression(w.line, w.text) for w in reading.outputs]
+        return [expression(w.line, w.text) for w in reading.outputs]
     return []

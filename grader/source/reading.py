@@ -22,7 +22,7 @@ are None there, and the diagnosis falls back to the lines the measurement names.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 from grader.source.constants import Evaluator, literal
@@ -48,6 +48,7 @@ class Term:
     weight: float | None  # the numeric factors' product, constants resolved; None when unknown
     target: str | None  # the variable its statement writes (a function's name for a return)
     summed: bool  # whether what it writes reaches the output
+    vectors: tuple[str, ...] = ()  # the vectors whose components make its polynomial
 
 
 @dataclass(frozen=True)
@@ -75,11 +76,16 @@ class Reading:
     late: tuple[Write, ...]  # writes to what the last output assignment read, after it
     normal: Write | None  # where the vector whose x, y, z the terms use gets its value
     normal_chain: tuple[Write, ...]  # that write and the writes of the vectors it is made from
-    swizzles: tuple[Write, ...]  # colour components picked from a coefficient (`sh[3].bgr`, `c.r`)
+    definitions: dict[str, Write]  # each variable's first write
+    swizzles: tuple[Write, ...]  # components picked from a coefficient (`sh[3].bgr`, `c.r`); variable:
+    # what the statement writes, as written (`g`, `e.g`; "" outside an assignment)
     rows: dict[int, str]  # the student's line -> its expanded code
 
     def terms_of(self, index: int) -> list[Term]:
         return [t for t in self.terms if t.index == index]
+
+    def writes_of(self, names: list[str]) -> list[Write]:
+        return [self.definitions[n] for n in names if n in self.definitions]
 
     def has(self, line: int, text: str) -> bool:
         """Whether `text` is on the student's line `line` (spaces ignored)."""
@@ -181,6 +187,7 @@ class _TermReader:
         self.program = program
         self.evaluator = Evaluator(program.values, program.rewritten)
         self.vectors: dict[str, int] = {}  # the vectors whose x, y, z the terms use, and how often
+        self.current: set[str] = set()  # those of the term being read
 
     def axis(self, node: Node, depth: int = 0) -> str | None:
         """The axis letter a node reads (`n.x`, or `x` where `float x = n.x`)."""
@@ -191,6 +198,7 @@ class _TermReader:
             if letter in _AXES and argument is not None and not self._reads_uniform(argument):
                 name = text_of(argument)
                 self.vectors[name] = self.vectors.get(name, 0) + 1
+                self.current.add(name)
                 return letter
             return None
         if node.type == "identifier" and depth < 4:
@@ -244,6 +252,7 @@ class _TermReader:
         return None, None
 
     def term(self, read: Node, index: int) -> Term:
+        self.current = set()
         weight: float | None = 1.0
         axes: str | None = ""
         current = read
@@ -280,7 +289,8 @@ class _TermReader:
         target, negated = self._statement(current)
         if negated and weight is not None:
             weight = -weight
-        return Term(index, self.program.line(read), text_of(product), axes, weight, target, False)
+        line = self.program.line(read)
+        return Term(index, line, text_of(product), axes, weight, target, False, tuple(sorted(self.current)))
 
     def _divisor(self, node: Node) -> tuple[float | None, str | None]:
         value = self.evaluator.value(node)
@@ -368,6 +378,14 @@ def _normal(program: _Program, vectors: dict[str, int]) -> Write | None:
     return None
 
 
+def _definitions(program: _Program) -> dict[str, Write]:
+    found: dict[str, Write] = {}
+    for variable, statement, _ in program.writes:
+        if variable not in found and statement.type != "return_statement":
+            found[variable] = _write(program, variable, statement)
+    return found
+
+
 def _chain(program: _Program, normal: Write | None) -> list[Write]:
     """The normal's write, then those of what it is made from, three steps deep."""
     if normal is None:
@@ -411,9 +429,24 @@ def _swizzles(program: _Program) -> list[Write]:
         if name is None or letters in _IDENTITY or not re.fullmatch(r"[rgbxyz]{1,4}", letters):
             continue
         if name == program.uniform or name in derived:
-            found.append(Write(name, program.line(n), text_of(n)))
+            found.append(Write(_written(n), program.line(n), text_of(n)))
     found.sort(key=lambda w: w.line)
     return found
+
+
+def _written(node: Node) -> str:
+    """What the statement around `node` writes, as written (`e.g`, `r`), or ""."""
+    parent = node.parent
+    while parent is not None and parent.type not in ("assignment_expression", "init_declarator"):
+        if parent.type in ("compound_statement", "argument_list"):
+            return ""
+        parent = parent.parent
+    if parent is None:
+        return ""
+    if parent.type == "init_declarator":
+        return _declared_name(parent) or ""
+    left = parent.child_by_field_name("left")
+    return text_of(left) if left is not None else ""
 
 
 def _constants(program: _Program) -> dict[str, Constant]:
@@ -441,7 +474,7 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
     for node, index in _uniform_reads(program.root, uniform):
         term = reader.term(node, index)
         summed = term.target == output or (term.target is not None and term.target in reaching)
-        terms.append(Term(term.index, term.line, term.text, term.axes, term.weight, term.target, summed))
+        terms.append(replace(term, summed=summed))
     normal = _normal(program, reader.vectors)
     rows: dict[int, str] = {}
     code = text_of(program.root).split("\n")
@@ -454,6 +487,7 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
         late=tuple(_late_writes(program, outputs)),
         normal=normal,
         normal_chain=tuple(_chain(program, normal)),
+        definitions=_definitions(program),
         swizzles=tuple(_swizzles(program)),
         rows=rows,
     )

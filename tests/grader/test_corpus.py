@@ -260,7 +260,9 @@ def test_term_mismatch_names_the_swapped_coefficients(engine) -> None:  # type: 
 def test_term_mismatch_finds_the_missing_factor_two(engine) -> None:  # type: ignore[no-untyped-def]
     report = _report(engine, "term_missing_factor2.vert")
     (wrong,) = [d for d in report.diagnoses if d.code == "term_mismatch"]
-    assert wrong.detail["kind"] == "constant" and wrong.detail["constant"] == "k2"
+    # measured as k2 times 0.5; the program says k2 is right and its terms lack the factor 2
+    assert wrong.detail["kind"] == "terms_factor" and wrong.detail["constant"] == "k2"
+    assert "k2 is right" in wrong.message and "sh[1] * y" in wrong.message
     assert set(wrong.detail["coefficients"]) == {1, 2, 3} and wrong.detail["factor"] == pytest.approx(0.5)
     assert "factor 2" in wrong.message and "係数 2" in wrong.message_ja
 

@@ -1,0 +1,180 @@
+"""Constants the measurement blames, checked against the program: a constant the
+program defines right puts the blame on the terms written with it, or on the vector
+they read; constants written with two or three digits are named as rounded."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+from grader.diagnosis.observed import located
+from grader.diagnosis.program_terms import (
+    DIGITS_MATCH,
+    ROUNDED_RANGE,
+    SLIDE_CONSTANTS,
+    SLIDE_TERMS,
+    SLIDE_VALUES,
+    constant_named,
+    expression,
+    is_slide,
+    slide_term,
+    slide_weight,
+)
+from grader.report import Diagnosis
+from grader.scenes.coefficients import COEFFICIENT_NAMES
+from grader.source.reading import Reading, Term, Write
+from grader.text import Text
+
+
+def off_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Diagnosis:
+    """`k is f times` measured: the program says whether k is off where it is defined,
+    or the terms carry the factor, or (the terms being the slide's) the vector they read."""
+    name = str(d.detail.get("constant", "k?"))
+    factor = float(d.detail.get("factor", 1.0))
+    named = constant_named(reading, name) or _valued(reading, name, factor)
+    defined = [w for w in named if w.variable[-1:] == name[-1] and is_slide(reading, w, name)]
+    if not defined:
+        if named:  # the program's own value is off: the measured statement stands, on its line
+            lines = [w.line for w in named] + [n for n in d.lines if n not in {w.line for w in named}]
+            detail = {**d.detail, "expressions": [expression(w.line, w.text) for w in named]}
+            return replace(d, line=lines[0], lines=tuple(lines), detail=detail)
+        return d
+    terms = [t for k in coefficients for t in reading.terms_of(k)]
+    constant = defined[0]
+    which = ", ".join(COEFFICIENT_NAMES[k] for k in coefficients)
+    if terms and all(t.weight is not None and t.axes is not None for t in terms):
+        off = [t for t in terms if not slide_term(t)]
+        if off:
+            return _factor_in_terms(d, off, constant, which)
+        vector = _vector_terms(d, terms, reading, constant, which)
+        if vector is not None:
+            return vector
+    candidates = [(constant.line, constant.text)] + [(t.line, t.text) for t in terms]
+    candidates += [(w.line, w.text) for w in reading.normal_chain]
+    where = "; ".join(f"line {n}: {text}" for n, text in candidates)
+    text = Text(
+        f"Every term with {name} ({which}) has {factor:.4g} times the slide's weight, and {name} is right "
+        f"where it is defined ({constant.text}): one of these is wrong: {where}.",
+        f"{name} を含む項 ({which}) の重みがスライドの {factor:.4g} 倍ですが、"
+        f"{name} の定義（{constant.text}）は正しい値です。次のどれかが誤りです: {where}。",
+    )
+    detail = {**d.detail, "kind": "one_of", "expressions": [expression(n, t) for n, t in candidates]}
+    return located("term_mismatch", text, list(dict.fromkeys(n for n, _ in candidates)), detail)
+
+
+def _valued(reading: Reading, name: str, factor: float) -> list[Write]:
+    """The program's constants, whatever their names, whose value is the slide's `name`
+    (or twice it) times the measured factor: where the program's k is."""
+    found = []
+    for constant in reading.constants.values():
+        value = constant.value
+        if value is None or factor == 0:
+            continue
+        for slide, label in SLIDE_VALUES:
+            if label in (name, f"2·{name}") and abs(value / slide - factor) <= 1e-3 * abs(factor):
+                found.append(Write(constant.name, constant.line, constant.text))
+                break
+    return found
+
+
+def _factor_in_terms(d: Diagnosis, off: list[Term], constant: Write, which: str) -> Diagnosis:
+    """k is right, and the terms written with it have the measured factor: those terms."""
+    name, factor = str(d.detail.get("constant", "k?")), float(d.detail.get("factor", 1.0))
+    where = "; ".join(f"line {t.line}: {t.text}" for t in off)
+    if abs(factor - 0.5) <= 0.02:
+        said = Text("the factor 2 is missing in them", "その係数 2 が抜けています")
+    else:
+        said = Text(
+            f"they have {factor:.4g} times the slide's weight", f"重みがスライドの {factor:.4g} 倍です"
+        )
+    text = Text(
+        f"{name} is right ({constant.text}, line {constant.line}), but the terms with it ({which}) are not "
+        f"the slide's: {said.en} ({where}). Write them as on the slide.",
+        f"{name} は正しい値です（{constant.text}、{constant.line} 行目）が、{name} を含む項 ({which}) が"
+        f"スライドと違います: {said.ja}（{where}）。スライドの通りに書いてください。",
+    )
+    detail = {**d.detail, "kind": "terms_factor", "expressions": [expression(t.line, t.text) for t in off]}
+    return located("term_mismatch", text, list(dict.fromkeys(t.line for t in off)), detail)
+
+
+def _vector_terms(
+    d: Diagnosis, terms: list[Term], reading: Reading, constant: Write, which: str
+) -> Diagnosis | None:
+    """The terms are the slide's and k is right: the factor is the length of the vector
+    whose components they read, when that is not the normal."""
+    name, factor = str(d.detail.get("constant", "k?")), float(d.detail.get("factor", 1.0))
+    normal = reading.normal.variable if reading.normal else None
+    vectors = sorted({v for t in terms for v in t.vectors} - {normal}) if normal else []
+    made = reading.writes_of(vectors)
+    if not made or factor <= 0:
+        return None
+    length = factor**0.5 if name in ("k1", "k3") else factor
+    places = "; ".join(f"line {w.line}: {w.text}" for w in made)
+    text = Text(
+        f"The terms with {name} ({which}) have {factor:.4g} times the slide's weight, but {name} is right "
+        f"({constant.text}, line {constant.line}): they read the components of {', '.join(vectors)}, not of "
+        f"the normal {normal} ({places}), a vector of length {length:.3g}. Use the unit eye-space normal "
+        "n = normalize((mg * nv).xyz) in every term.",
+        f"{name} を含む項 ({which}) の重みがスライドの {factor:.4g} 倍ですが、{name} は正しい値です"
+        f"（{constant.text}、{constant.line} 行目）。これらの項は法線 {normal} ではなく "
+        f"{', '.join(vectors)} の成分を使っています（{places}）。その長さは {length:.3g} です。"
+        "すべての項で視点座標系の単位法線 n = normalize((mg * nv).xyz) を使ってください。",
+    )
+    named = [expression(w.line, w.text) for w in made] + [expression(t.line, t.text) for t in terms]
+    detail = {**d.detail, "kind": "vector_terms", "vectors": vectors, "expressions": named}
+    lines = list(dict.fromkeys([w.line for w in made] + [t.line for t in terms]))
+    return located("normal_vector", text, lines, detail)
+
+
+def off_constants(reading: Reading, terms: list[Term]) -> list[Write]:
+    """The named constants (k1..k5) a wrong term is written with whose value is not the
+    slide's, and whose ratio to it is the term's: the term is right, the constant is not."""
+    found: list[Write] = []
+    for term in terms:
+        slide = [w for a, w in SLIDE_TERMS.get(term.index, ()) if a == term.axes]
+        if term.weight is None or not slide:
+            continue
+        ratio = term.weight / slide[0]
+        for name in dict.fromkeys(re.findall(r"\b[kKcC][1-5]\b", term.text)):
+            constant = reading.constants.get(name)
+            value = constant.value if constant is not None else None
+            expected = SLIDE_CONSTANTS[f"k{name[1]}"]
+            if constant is None or value is None or abs(value - expected) <= DIGITS_MATCH * expected:
+                continue
+            if abs(value / expected - ratio) <= 1e-3 * abs(ratio):
+                found.append(Write(constant.name, constant.line, constant.text))
+    return list(dict.fromkeys(found))
+
+
+def rounded(reading: Reading) -> Diagnosis | None:
+    """Constants within a few percent of the slide's, but not to its six digits."""
+    named: list[tuple[Write, str, float]] = []
+    for constant in reading.constants.values():
+        if constant.value is None:
+            continue
+        value = constant.value
+        slide, label = min(SLIDE_VALUES, key=lambda pair: abs(value - pair[0]))
+        if DIGITS_MATCH * slide < abs(constant.value - slide) <= ROUNDED_RANGE * slide:
+            named.append((Write(constant.name, constant.line, constant.text), label, slide))
+    named.sort(key=lambda item: -abs((reading.constants[item[0].variable].value or 0.0) - item[2]) / item[2])
+    used = {w.variable for w, _, _ in named}
+    inline = [] if named else [
+        t for t in reading.terms
+        if t.summed and not slide_term(t) and t.axes is not None and t.weight is not None
+        and not (used & set(re.findall(r"\w+", t.text)))
+        and any(t.axes == a and abs(t.weight - w) <= ROUNDED_RANGE * abs(w) for a, w in SLIDE_TERMS[t.index])
+    ]  # fmt: skip
+    if not named and not inline:
+        return None
+    parts = [(w.line, w.text, f"{label} = {slide:.6g}") for w, label, slide in named] + [
+        (t.line, t.text, f"{slide_weight(t):.6g}") for t in inline
+    ]
+    listed = "; ".join(f"line {n}: {text} (the slide: {slide})" for n, text, slide in parts)
+    text = Text(
+        f"These constants are rounded: {listed}. The grading compares to the slide's formula to about "
+        "1e-3: write the constants with the slide's six digits.",
+        f"次の定数が丸められています: {listed}。採点はスライドの式と 1e-3 程度まで比べます。"
+        "スライドの 6 桁で定数を書いてください。",
+    )
+    detail = {"kind": "rounded", "expressions": [expression(n, t) for n, t, _ in parts]}
+    return located("term_mismatch", text, list(dict.fromkeys(n for n, _, _ in parts)), detail)

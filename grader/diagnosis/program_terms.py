@@ -1,0 +1,73 @@
+"""The slide's formula as the program reader writes it, and the small pieces every
+part of `grader.diagnosis.program` shares (an expression, a constant's writes)."""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from grader.sh.slide import K1, K2, K3, K4, K5
+from grader.source.reading import Reading, Term, Write
+from grader.text import Text
+
+# The slide's term(s) of each coefficient: (polynomial as the reader writes it, weight).
+SLIDE_TERMS: dict[int, tuple[tuple[str, float], ...]] = {
+    0: (("", K4),), 1: (("y", 2 * K2),), 2: (("z", 2 * K2),), 3: (("x", 2 * K2),),
+    4: (("xy", 2 * K1),), 5: (("yz", 2 * K1),), 6: (("zz", K3), ("", -K5)),
+    7: (("xz", 2 * K1),), 8: (("xx-yy", K1),),
+}  # fmt: skip
+
+
+SLIDE_CONSTANTS = {"k1": K1, "k2": K2, "k3": K3, "k4": K4, "k5": K5}
+
+
+# The values a student writes as constants: k1..k5 and the doubled 2·k1, 2·k2.
+SLIDE_VALUES = [(m * v, n if m == 1.0 else f"2·{n}") for n, v in SLIDE_CONSTANTS.items() for m in (1.0, 2.0)]
+
+
+# A weight the program writes agrees with the slide's to this relative error: the
+# slide prints six digits (1e-6); two or three digits are 1e-3 to 1e-2 off.
+DIGITS_MATCH = 5e-5
+
+
+# How far a rounded constant may be from the slide's and still be read as that constant.
+ROUNDED_RANGE = 0.03
+
+
+def expression(line: int, text: str) -> dict[str, Any]:
+    return {"line": line, "text": re.sub(r"\s+", " ", text).strip()}
+
+
+def named_lines(numbers: list[int]) -> Text:
+    """ "line 3, line 5" in both languages."""
+    return Text(", ".join(f"line {n}" for n in numbers), "、".join(f"{n} 行目" for n in numbers))
+
+
+def slide_term(term: Term) -> bool:
+    """Whether a term the program writes is one of the slide's, to its six digits."""
+    if term.axes is None or term.weight is None:
+        return True  # not read: not blamed
+    return any(
+        term.axes == axes and abs(term.weight - weight) <= DIGITS_MATCH * abs(weight)
+        for axes, weight in SLIDE_TERMS.get(term.index, ())
+    )
+
+
+def constant_named(reading: Reading, name: str) -> list[Write]:
+    digit = name[-1]
+    found = []
+    for letter in "kKcC":
+        constant = reading.constants.get(f"{letter}{digit}")
+        if constant is not None:
+            found.append(Write(constant.name, constant.line, constant.text))
+    return found
+
+
+def is_slide(reading: Reading, write: Write, name: str) -> bool:
+    """Whether the program's constant is the slide's `name` (to 1e-3: a rounded one is not blamed here)."""
+    value, slide = reading.constants[write.variable].value, SLIDE_CONSTANTS[name]
+    return value is not None and abs(value - slide) <= DIGITS_MATCH * slide * 20
+
+
+def slide_weight(term: Term) -> float:
+    return next(w for a, w in SLIDE_TERMS[term.index] if a == term.axes)

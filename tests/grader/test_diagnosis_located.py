@@ -1,0 +1,96 @@
+"""Diagnosis = measurement + reading (issue 19): every error names the expression and
+the line that produce it.
+
+tests/grader/located/ holds shaders written for this test, one or more per class of
+mistake the measurement alone mislocated (band-1 index mix-ups, terms computed but not
+added, a precedence slip, the output assigned before the last terms, a vec4 normal
+normalized with w = 1, the reflection vector or pv as the normal, rounded constants, a
+channel typo inside a loop, a constant off by a factor, a macro naming the wrong
+coefficient, `#line`), and correct shaders written differently (helper functions,
+loops, macros, fractions, three-digit constants, `#line`).  The first line of each
+says what the student must see: `// expect: pass`, or `// expect: CODE @ TEXT`, where
+CODE is the first error's code and TEXT is on the line it names.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from grader.config import GradeConfig
+from grader.report import Diagnosis
+
+LOCATED = Path(__file__).parent / "located"
+CONFIG = GradeConfig(images=False, strict_compiler=False)
+COLOUR_CODES = frozenset({
+    "scale", "term_mismatch", "ignores_sh", "normal_space", "point_light_term", "clamped",
+    "channel_mismatch", "normal_vector", "nonlinear", "extra_term", "wrong_output", "template_unchanged",
+})  # fmt: skip
+_EXPECT = re.compile(r"^// expect: (?:(pass)|(\w+) @ (.+))$")
+
+
+def _squeezed(text: str) -> str:
+    return re.sub(r"\s+", "", text)
+
+
+def expressions_off_their_lines(d: Diagnosis, source: str) -> list[str]:
+    """The expressions an error names that are not written where it says (each must
+    start on its line and read on from there as written), and the diagnosis's own line
+    when none of its expressions is on it."""
+    rows = source.split("\n")
+    wrong = []
+    named = d.detail.get("expressions", [])
+    for e in named:
+        line, text = int(e["line"]), _squeezed(e["text"])
+        if not 0 < line <= len(rows):
+            wrong.append(f"line {line} is not in the file")
+            continue
+        rest = _squeezed("\n".join(rows[line - 1 :]))
+        if not (rest.startswith(text[:1]) or text[: min(12, len(text))] in _squeezed(rows[line - 1])):
+            wrong.append(f"{e['text']!r} does not start on line {line}: {rows[line - 1].strip()!r}")
+        elif text not in rest:
+            wrong.append(f"{e['text']!r} is not written from line {line} on")
+    if named and d.line not in {int(e["line"]) for e in named}:
+        wrong.append(f"none of {[e['text'] for e in named]} is on the diagnosis's line {d.line}")
+    return wrong
+
+
+def _cases() -> list[str]:
+    return sorted(p.name for p in LOCATED.glob("*.vert"))
+
+
+def test_the_located_corpus_covers_every_class() -> None:
+    names = _cases()
+    wrong = [n for n in names if not n.startswith("correct_")]
+    assert len(wrong) >= 15 and len(names) - len(wrong) >= 6
+    for name in names:
+        assert _EXPECT.match((LOCATED / name).read_text(encoding="utf-8").split("\n")[0]), name
+
+
+@pytest.mark.parametrize("name", _cases())
+def test_each_diagnosis_names_the_expression_on_its_line(engine, name: str) -> None:  # type: ignore[no-untyped-def]
+    source = (LOCATED / name).read_text(encoding="utf-8")
+    match = _EXPECT.match(source.split("\n")[0])
+    assert match is not None
+    report = engine.grade(source.encode("utf-8"), name, CONFIG).report
+    assert report.status == "graded"
+    errors = [d for d in report.diagnoses if d.severity == "error"]
+    if match.group(1):  # a correct shader written differently: no error of any kind
+        assert report.passed, [d.message for d in errors]
+        assert not errors and not (set(report.codes) & COLOUR_CODES), report.codes
+        return
+    code, fragment = match.group(2), match.group(3)
+    assert not report.passed
+    assert errors and errors[0].code == code, [(d.code, d.message) for d in errors]
+    rows = source.split("\n")
+    first = errors[0]
+    assert first.line is not None and _squeezed(fragment) in _squeezed(rows[first.line - 1]), (
+        first.line,
+        first.message,
+    )
+    for d in errors:
+        assert d.detail.get("expressions"), f"{d.code} names no expression: {d.message}"
+        assert expressions_off_their_lines(d, source) == [], d.message
+        assert d.lines and d.lines[0] == d.line
