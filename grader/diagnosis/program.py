@@ -51,13 +51,31 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided: list[Diagnosis] = []
     for d in found:
         decided += _decided(d, reading, pointers)
-    decided = _fold_vector_terms(decided, reading)
+    decided = _fold_not_added(_fold_vector_terms(decided, reading), reading)
     decided = [misnamed(d, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
         read = rounded(reading) or _normal(reading)
         if read is not None:
             decided = [read]
     return [as_written(_named(d, reading), pointers) for d in decided]
+
+
+def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """Terms not added into the same variable are one mistake, said once."""
+    kept: list[Diagnosis] = []
+    for d in found:
+        index = next(
+            (i for i, k in enumerate(kept) if d.detail.get("kind") == "not_added" == k.detail.get("kind")
+             and k.line == d.line),
+            None,
+        )  # fmt: skip
+        if index is None:
+            kept.append(d)
+            continue
+        both = sorted({int(k) for x in (kept[index], d) for k in x.detail.get("coefficients", [])})
+        merged = replace(kept[index], detail={**kept[index].detail, "coefficients": both})
+        kept[index] = _not_added_diagnosis(merged, [t for k in both for t in reading.terms_of(k)], reading)
+    return kept
 
 
 def _fold_vector_terms(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
@@ -123,10 +141,14 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         return [_zero_constant(d, reading, coefficients)]
     if kind == "constant":
         return [off_constant(d, reading, coefficients)]
-    if kind == "missing":
+    if kind in ("missing", "k3_missing"):
         unsummed = _not_added(reading, coefficients)
         if unsummed:
             return [_not_added_diagnosis(d, unsummed, reading)]
+        terms = [t for k in coefficients for t in reading.terms_of(k)]
+        zero = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
+        if zero:  # written, but multiplied by 0
+            return [_zero_terms(d, zero, reading)]
     wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)]
     if wrong and kind in _TERM_KINDS:
         return [_wrong_terms(d, reading, wrong)]
@@ -227,23 +249,38 @@ def _not_added(reading: Reading, coefficients: list[int]) -> list[Term]:
 def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
     targets = sorted({t.target for t in terms if t.target})
     lines = list(dict.fromkeys(t.line for t in terms))
-    where = named_lines(lines)
+    outputs = {o.variable for o in reading.outputs}
+    calls = [
+        w for w in reading.writes
+        if w.variable not in targets and w.variable not in outputs
+        and any(re.search(rf"\b{re.escape(f)}\s*\(", w.text) for f in targets)
+    ]  # fmt: skip
     names = ", ".join(COEFFICIENT_NAMES[k] for k in sorted({t.index for t in terms}))
+    output = reading.outputs[-1].variable if reading.outputs else "idiff"
+    where = named_lines(lines)
     into = "', '".join(targets) or "?"
-    text = Text(
-        f"The terms of {names} are computed ({where.en}, into '{into}') but never added to the output: "
-        f"'{into}' is not used in what {reading.outputs[-1].variable if reading.outputs else 'idiff'} is "
-        "computed from. Add it to the sum.",
-        f"{names} の項を計算していますが（{where.ja}、'{into}'）、出力に足されていません。"
-        f"'{into}' が出力の計算に使われていません。和に加えてください。",
-    )
-    detail = {
-        **d.detail,
-        "kind": "not_added",
-        "expressions": [expression(t.line, t.text) for t in terms],
-    }
+    if calls:  # a helper's result, kept in a variable the output does not read
+        kept = "', '".join(sorted({w.variable for w in calls}))
+        at = named_lines(list(dict.fromkeys(w.line for w in calls)))
+        text = Text(
+            f"The terms of {names} are computed in {into}() ({where.en}), but its result '{kept}' ({at.en}) "
+            f"is never added to the output: '{kept}' is not used in what {output} is computed from. "
+            "Add it to the sum.",
+            f"{names} の項を {into}() で計算していますが（{where.ja}）、その結果 '{kept}'（{at.ja}）が出力に"
+            f"足されていません。'{kept}' が {output} の計算に使われていません。和に加えてください。",
+        )
+    else:
+        text = Text(
+            f"The terms of {names} are computed ({where.en}, into '{into}') but never added to the output: "
+            f"'{into}' is not used in what {output} is computed from. Add it to the sum.",
+            f"{names} の項を計算していますが（{where.ja}、'{into}'）、出力に足されていません。"
+            f"'{into}' が出力の計算に使われていません。和に加えてください。",
+        )
+    named = [expression(w.line, w.text) for w in calls] + [expression(t.line, t.text) for t in terms]
+    detail = {**d.detail, "kind": "not_added", "expressions": named}
+    first = list(dict.fromkeys([w.line for w in calls] + lines))
     output_lines = [w.line for w in reading.outputs]
-    return located("term_mismatch", text, lines + [n for n in output_lines if n not in lines], detail)
+    return located("term_mismatch", text, first + [n for n in output_lines if n not in first], detail)
 
 
 def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Diagnosis:
@@ -259,7 +296,7 @@ def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> D
     terms = [t for k in coefficients for t in reading.terms_of(k)]
     zero_terms = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
     if zero_terms:
-        return _zero_terms(d, zero_terms)
+        return _zero_terms(d, zero_terms, reading)
     candidates = [(w.line, w.text) for w, _ in defined] + [(t.line, t.text) for t in terms]
     if not candidates:
         return d
@@ -286,16 +323,34 @@ def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> D
     return located("term_mismatch", text, [n for n, _ in candidates], detail)
 
 
-def _zero_terms(d: Diagnosis, terms: list[Term]) -> Diagnosis:
-    where = "; ".join(f"line {t.line}: {t.text}" for t in terms)
-    text = Text(
-        f"These terms are multiplied by 0: {where}. Check their factors for an integer division: in "
-        "GLSL 1/2 and 2/3 are 0; write 1.0/2.0.",
-        f"次の項に 0 が掛かっています: {where}。係数に整数の割り算がないか確認してください。"
-        "GLSL では 1/2 も 2/3 も 0 です。1.0/2.0 と書いてください。",
+def _zero_terms(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
+    """Terms whose factors make 0: the constants among them that are 0 (an integer
+    division where they are defined) first."""
+    names = {n for t in terms for n in re.findall(r"[A-Za-z_]\w*", t.text)}
+    zeros = [c for c in reading.constants.values() if c.name in names and c.value is not None]
+    zeros = [c for c in zeros if abs(c.value or 0.0) <= 1e-9]
+    parts = [(c.line, c.text) for c in zeros] + [(t.line, t.text) for t in terms]
+    where = "; ".join(f"line {n}: {text}" for n, text in parts)
+    divided = [c for c in zeros if c.integer_division]
+    why = (
+        Text(
+            f" {divided[0].name} is 0 because of an integer division: in GLSL 1/2 and 2/3 are 0; "
+            "write 1.0/2.0.",
+            f"{divided[0].name} は整数の割り算のため 0 です。GLSL では 1/2 も 2/3 も 0 です。"
+            "1.0/2.0 と書いてください。",
+        )
+        if divided
+        else Text(
+            " Check their factors for an integer division: in GLSL 1/2 and 2/3 are 0; write 1.0/2.0.",
+            "係数に整数の割り算がないか確認してください。GLSL では 1/2 も 2/3 も 0 です。"
+            "1.0/2.0 と書いてください。",
+        )
     )
-    detail = {**d.detail, "kind": "zero_factor", "expressions": [expression(t.line, t.text) for t in terms]}
-    return located("term_mismatch", text, list(dict.fromkeys(t.line for t in terms)), detail)
+    text = Text(f"These terms are multiplied by 0: {where}.", f"次の項に 0 が掛かっています: {where}。") + why
+    if d.detail.get("kind") in ("missing", "k3_missing"):  # measured as missing: say so, then why
+        text = d.text + Text(" ", "") + text
+    detail = {**d.detail, "kind": "zero_factor", "expressions": [expression(n, t) for n, t in parts]}
+    return located("term_mismatch", text, list(dict.fromkeys(n for n, _ in parts)), detail)
 
 
 _NOT_NORMALS = (
@@ -307,29 +362,41 @@ _NOT_NORMALS = (
 
 def _normal(reading: Reading) -> Diagnosis | None:
     """The vector whose x, y, z the terms use, when the program makes it from something
-    other than the normal attribute."""
+    other than the normal attribute (itself, or a vector it is made from)."""
     normal = reading.normal
     if normal is None:
         return None
-    what = next((t for pattern, t in _NOT_NORMALS if pattern.search(normal.text)), None)
-    if what is None:
-        if re.search(r"\bnv\b", normal.text):
+    chain = list(reading.normal_chain) or [normal]
+    made = next(
+        ((w, t) for w in chain for pattern, t in _NOT_NORMALS if pattern.search(w.text)), None
+    )  # the first step of the chain that is not the normal
+    if made is None:
+        if any(re.search(r"\bnv\b", w.text) for w in chain):
             return None
-        what = Text(f"'{normal.text}'", f"'{normal.text}'")
+        made = (normal, Text(f"'{normal.text}'", f"'{normal.text}'"))
+    source, what = made
+    via = (
+        Text("", "")
+        if source == normal
+        else Text(
+            f", from '{source.text}' (line {source.line})", f"（{source.line} 行目の '{source.text}' から）"
+        )
+    )
     text = Text(
         f"Your formula's x, y, z are the components of {normal.variable}, made on line {normal.line} as "
-        f"'{normal.text}': that is {what.en}, not the surface normal. Use the unit eye-space normal "
+        f"'{normal.text}'{via.en}: that is {what.en}, not the surface normal. Use the unit eye-space normal "
         "n = normalize((mg * nv).xyz).",
-        f"式の x, y, z は {normal.line} 行目で '{normal.text}' として作った {normal.variable} の成分です。"
-        f"これは{what.ja}で、面の法線ではありません。視点座標系の単位法線 n = normalize((mg * nv).xyz) を"
-        "使ってください。",
+        f"式の x, y, z は {normal.line} 行目で '{normal.text}' として作った {normal.variable} の成分です"
+        f"{via.ja}。これは{what.ja}で、面の法線ではありません。視点座標系の単位法線 "
+        "n = normalize((mg * nv).xyz) を使ってください。",
     )
     detail = {
         "kind": "program_normal",
         "vector": normal.text,
-        "expressions": [expression(normal.line, normal.text)],
+        "expressions": [expression(source.line, source.text)]
+        + ([expression(normal.line, normal.text)] if source != normal else []),
     }
-    return located("normal_vector", text, [normal.line], detail)
+    return located("normal_vector", text, list(dict.fromkeys([source.line, normal.line])), detail)
 
 
 def _named(d: Diagnosis, reading: Reading) -> Diagnosis:
@@ -337,6 +404,10 @@ def _named(d: Diagnosis, reading: Reading) -> Diagnosis:
     if d.severity != "error" or d.line is None or "expressions" in d.detail:
         return d
     expressions = [e for e in _about(d, reading) if e["line"] == d.line]
+    if not expressions:  # what the line the measurement points at writes, or its code
+        expressions = [expression(w.line, w.text) for w in reading.writes_on(d.line)]
+        code = reading.rows.get(d.line, "").strip().rstrip(";").strip()
+        expressions = expressions or ([expression(d.line, code)] if code else [])
     if not expressions:
         return d
     return replace(d, detail={**d.detail, "expressions": expressions})

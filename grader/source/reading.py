@@ -77,6 +77,7 @@ class Reading:
     normal: Write | None  # where the vector whose x, y, z the terms use gets its value
     normal_chain: tuple[Write, ...]  # that write and the writes of the vectors it is made from
     definitions: dict[str, Write]  # each variable's first write
+    writes: tuple[Write, ...]  # every assignment, declaration with a value and return, in order
     swizzles: tuple[Write, ...]  # components picked from a coefficient (`sh[3].bgr`, `c.r`); variable:
     # what the statement writes, as written (`g`, `e.g`; "" outside an assignment)
     rows: dict[int, str]  # the student's line -> its expanded code
@@ -86,6 +87,10 @@ class Reading:
 
     def writes_of(self, names: list[str]) -> list[Write]:
         return [self.definitions[n] for n in names if n in self.definitions]
+
+    def writes_on(self, line: int) -> list[Write]:
+        """The statements that write something starting on the student's line `line`."""
+        return [w for w in self.writes if w.line == line]
 
     def has(self, line: int, text: str) -> bool:
         """Whether `text` is on the student's line `line` (spaces ignored)."""
@@ -100,8 +105,8 @@ class _Program:
     """The tree and the row -> line map, with the reader's lookups."""
 
     def __init__(self, text: str, uniform: str, output: str) -> None:
-        code, self.line_map = expanded_rows(text)
-        self.root = parse(code).root_node
+        self.code, self.line_map = expanded_rows(text)
+        self.root = parse(self.code).root_node
         self.uniform = uniform
         self.output = output
         self.values: dict[str, Node] = {}  # a variable's (last) defining expression
@@ -176,10 +181,6 @@ def _identifiers(node: Node | None) -> set[str]:
     return found
 
 
-def _written_again(program: _Program, name: str) -> bool:
-    return name in program.rewritten
-
-
 class _TermReader:
     """Each literal coefficient read's weight, polynomial and statement."""
 
@@ -203,7 +204,7 @@ class _TermReader:
             return None
         if node.type == "identifier" and depth < 4:
             source = self.program.values.get(text_of(node))
-            if source is not None and not _written_again(self.program, text_of(node)):
+            if source is not None and text_of(node) not in self.program.rewritten:
                 return self.axis(source, depth + 1)
         return None
 
@@ -226,7 +227,7 @@ class _TermReader:
             return (None if weight is None else -weight), axes
         if kind == "identifier" and depth < 4:
             source = self.program.values.get(text_of(node))
-            if source is not None and not _written_again(self.program, text_of(node)):
+            if source is not None and text_of(node) not in self.program.rewritten:
                 return self.factor(source, depth + 1)
         if kind == "binary_expression":
             return self._binary_factor(node, depth)
@@ -452,7 +453,7 @@ def _written(node: Node) -> str:
 def _constants(program: _Program) -> dict[str, Constant]:
     found: dict[str, Constant] = {}
     for variable, statement, value in program.writes:
-        if statement.type != "init_declarator" or value is None or _written_again(program, variable):
+        if statement.type != "init_declarator" or value is None or variable in program.rewritten:
             continue
         evaluator = Evaluator(program.values, program.rewritten)
         result = evaluator.value(value)
@@ -477,8 +478,7 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
         terms.append(replace(term, summed=summed))
     normal = _normal(program, reader.vectors)
     rows: dict[int, str] = {}
-    code = text_of(program.root).split("\n")
-    for row, number in zip(code, program.line_map, strict=False):
+    for row, number in zip(program.code.split("\n"), program.line_map, strict=False):
         rows[number] = f"{rows[number]} {row}" if number in rows else row
     return Reading(
         terms=tuple(terms),
@@ -488,6 +488,7 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
         normal=normal,
         normal_chain=tuple(_chain(program, normal)),
         definitions=_definitions(program),
+        writes=tuple(_write(program, v, statement) for v, statement, _ in program.writes),
         swizzles=tuple(_swizzles(program)),
         rows=rows,
     )

@@ -15,6 +15,7 @@ import pytest
 from grader.config import GradeConfig
 from grader.diagnosis.normal_vector import DIRECTION_MATCH
 from grader.diagnosis.transfer import POLYNOMIAL_MATCH
+from tests.grader.test_diagnosis_located import expressions_off_their_lines
 
 CORPUS = Path(__file__).parent / "corpus"
 CONFIG = GradeConfig(images=False, strict_compiler=False)
@@ -186,7 +187,10 @@ def test_corpus_verdict(engine, name: str) -> None:  # type: ignore[no-untyped-d
             named.lines,
         )
         assert named.lines[0] == named.line
+    source = (CORPUS / name).read_text(encoding="utf-8")
     for d in report.diagnoses:
+        if d.severity == "error":  # what an error names is written where it says (issue 19)
+            assert expressions_off_their_lines(d, source) == [], d.message
         if d.code in SEMANTIC_CODES and d.code != "wrong_output":
             assert d.line is not None, f"{d.code} points at no line"
         if d.code in ("nonlinear", "clamped") and "max_error" in d.detail:

@@ -9,7 +9,8 @@ channel typo inside a loop, a constant off by a factor, a macro naming the wrong
 coefficient, `#line`), and correct shaders written differently (helper functions,
 loops, macros, fractions, three-digit constants, `#line`).  The first line of each
 says what the student must see: `// expect: pass`, or `// expect: CODE @ TEXT`, where
-CODE is the first error's code and TEXT is on the line it names.
+CODE is the first error's code and TEXT is on the line it names (`A || B`: either is
+right, as for two coefficients swapped, each on its own line).
 """
 
 from __future__ import annotations
@@ -86,7 +87,8 @@ def test_each_diagnosis_names_the_expression_on_its_line(engine, name: str) -> N
     assert errors and errors[0].code == code, [(d.code, d.message) for d in errors]
     rows = source.split("\n")
     first = errors[0]
-    assert first.line is not None and _squeezed(fragment) in _squeezed(rows[first.line - 1]), (
+    fragments = [_squeezed(f) for f in fragment.split(" || ")]
+    assert first.line is not None and any(f in _squeezed(rows[first.line - 1]) for f in fragments), (
         first.line,
         first.message,
     )

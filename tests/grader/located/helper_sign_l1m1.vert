@@ -1,0 +1,26 @@
+// expect: term_mismatch @ - sh[1] * d.y
+#version 410 core
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+vec3 linear(vec3 d)
+{
+  return 1.023328 * (sh[3] * d.x
+                     - sh[1] * d.y
+                     + sh[2] * d.z);
+}
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  vec3 quad = 0.858086 * (sh[4] * n.x * n.y + sh[5] * n.y * n.z + sh[7] * n.x * n.z)
+            + 0.743125 * sh[6] * n.z * n.z - 0.247708 * sh[6]
+            + 0.429043 * sh[8] * (n.x * n.x - n.y * n.y);
+  idiff = kdiff * (0.886227 * sh[0] + linear(n) + quad);
+  gl_Position = mc * pv;
+}
