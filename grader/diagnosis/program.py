@@ -24,6 +24,7 @@ from typing import Any
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_constants import off_constant, off_constants, rounded
+from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
 from grader.diagnosis.program_terms import (
     SLIDE_CONSTANTS,
@@ -52,7 +53,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     for d in found:
         decided += _decided(d, reading, pointers)
     decided = _fold_not_added(_fold_vector_terms(decided, reading), reading)
-    decided = [misnamed(d, pointers) for d in decided]
+    decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
         read = rounded(reading) or _normal(reading)
         if read is not None:

@@ -103,8 +103,11 @@ def _vector_terms(
     """The terms are the slide's and k is right: the factor is the length of the vector
     whose components they read, when that is not the normal."""
     name, factor = str(d.detail.get("constant", "k?")), float(d.detail.get("factor", 1.0))
-    normal = reading.normal.variable if reading.normal else None
-    vectors = sorted({v for t in terms for v in t.vectors} - {normal}) if normal else []
+    # the normal: what the other coefficients' terms read (else the most read vector)
+    others = [v for t in reading.terms if t.index not in {u.index for u in terms} for v in t.vectors]
+    normal = max(set(others), key=others.count) if others else None
+    normal = normal or (reading.normal.variable if reading.normal else None)
+    vectors = sorted({v for t in terms for v in t.vectors} - set(others) - {normal}) if normal else []
     made = reading.writes_of(vectors)
     if not made or factor <= 0:
         return None

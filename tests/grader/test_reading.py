@@ -6,6 +6,7 @@ import pytest
 
 from grader.sh.slide import K1, K2
 from grader.source.coefficient_macros import coefficient_macros, named_index
+from grader.source.loop_reads import coefficient_loops
 from grader.source.reading import read_program
 
 HEADER = "#version 410 core\n\nuniform vec3 sh[10];\nin vec4 nv;\nuniform mat4 mg;\nout vec3 idiff;\n"
@@ -79,3 +80,21 @@ def test_coefficient_macros_say_which_coefficient_their_name_means() -> None:
     source = "#define L21 sh[5]\n#define L2m1 (sh[5])\n#define K 0.4\nvoid main() {}\n"
     macros = coefficient_macros(source)
     assert [(m.name, m.index, m.meant, m.line) for m in macros] == [("L21", 5, 7, 1), ("L2m1", 5, 5, 2)]
+
+
+def test_loops_over_the_coefficients_say_which_they_read() -> None:
+    source = HEADER + (
+        "void main() {\n"
+        "  vec3 e = vec3(0.0);\n"
+        "  for (int i = 1; i < 9; ++i) e += sh[i];\n"
+        "  for (int j = 0; j <= 3; j++) { e += 2.0 * sh[j]; }\n"
+        "  for (int k = 0; k < n(); k++) e += sh[k];\n"
+        "  idiff = e;\n"
+        "}\n"
+    )
+    loops = coefficient_loops(source)
+    assert [(loop.line, loop.variable, loop.first, loop.last) for loop in loops] == [
+        (_line(source, "int i = 1"), "i", 1, 8),
+        (_line(source, "int j = 0"), "j", 0, 3),
+    ]  # the third's end is not a literal: not read
+    assert loops[0].header == "for (int i = 1; i < 9; ++i)" and 0 not in loops[0].reads

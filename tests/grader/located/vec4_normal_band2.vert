@@ -1,0 +1,22 @@
+// expect: normal_vector @ vec4 m = normalize(mg * vec4(nv.xyz, 1.0));
+#version 410 core
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+void main(void)
+{
+  const float k1 = 0.429043, k2 = 0.511664, k3 = 0.743125, k4 = 0.886227, k5 = 0.247708;
+  vec3 n = normalize((mg * nv).xyz);
+  vec4 m = normalize(mg * vec4(nv.xyz, 1.0));
+  vec3 e = k4 * sh[0] + 2.0 * k2 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z);
+  e += 2.0 * k1 * (sh[4] * m.x * m.y + sh[5] * m.y * m.z + sh[7] * m.x * m.z);
+  e += k1 * sh[8] * (m.x * m.x - m.y * m.y);
+  e += k3 * sh[6] * n.z * n.z - k5 * sh[6];
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}
