@@ -33,6 +33,7 @@ from grader.diagnosis.program_terms import (
     expression,
     named_lines,
     slide_term,
+    uses_of,
 )
 from grader.report import Diagnosis
 from grader.scenes.coefficients import COEFFICIENT_NAMES
@@ -298,11 +299,15 @@ def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> D
     zero_terms = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
     if zero_terms:
         return _zero_terms(d, zero_terms, reading)
-    candidates = [(w.line, w.text) for w, _ in defined] + [(t.line, t.text) for t in terms]
+    right = [w for w, value in defined if value is not None and abs(value - SLIDE_CONSTANTS[name]) <= 1e-4]
+    if right:  # k is right: where it is used beside the terms, and the terms
+        used = uses_of(reading, right[0].variable, {t.line for t in terms} | {right[0].line})
+        candidates = [(w.line, w.text) for w in used] + [(t.line, t.text) for t in terms]
+    else:
+        candidates = [(w.line, w.text) for w, _ in defined] + [(t.line, t.text) for t in terms]
     if not candidates:
         return d
     where = "; ".join(f"line {n}: {text}" for n, text in candidates)
-    right = [w for w, value in defined if value is not None and abs(value - SLIDE_CONSTANTS[name]) <= 1e-4]
     said = (
         Text(
             f"{name} is right where it is defined ({right[0].text}), so o",
@@ -321,7 +326,7 @@ def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> D
         "届いているかを確認してください。",
     )
     detail = {**d.detail, "kind": "one_of", "expressions": [expression(n, t) for n, t in candidates]}
-    return located("term_mismatch", text, [n for n, _ in candidates], detail)
+    return located("term_mismatch", text, list(dict.fromkeys(n for n, _ in candidates)), detail)
 
 
 def _zero_terms(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:

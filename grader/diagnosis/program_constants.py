@@ -19,6 +19,7 @@ from grader.diagnosis.program_terms import (
     is_slide,
     slide_term,
     slide_weight,
+    uses_of,
 )
 from grader.report import Diagnosis
 from grader.scenes.coefficients import COEFFICIENT_NAMES
@@ -49,7 +50,9 @@ def off_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Dia
         vector = _vector_terms(d, terms, reading, constant, which)
         if vector is not None:
             return vector
-    candidates = [(constant.line, constant.text)] + [(t.line, t.text) for t in terms]
+    # k is right: where it is used beside the terms, the terms, the normal they read
+    used = uses_of(reading, constant.variable, {t.line for t in terms} | {constant.line})
+    candidates = [(w.line, w.text) for w in used] + [(t.line, t.text) for t in terms]
     candidates += [(w.line, w.text) for w in reading.normal_chain]
     where = "; ".join(f"line {n}: {text}" for n, text in candidates)
     text = Text(

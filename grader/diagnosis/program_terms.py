@@ -71,3 +71,18 @@ def is_slide(reading: Reading, write: Write, name: str) -> bool:
 
 def slide_weight(term: Term) -> float:
     return next(w for a, w in SLIDE_TERMS[term.index] if a == term.axes)
+
+
+def uses_of(reading: Reading, name: str, skip: set[int]) -> list[Write]:
+    """The statements other than its definition that read `name`, off the lines in
+    `skip`, each narrowed to the call that passes it where there is one (a constant
+    passed to a helper: `band1(n, k2)`)."""
+    pattern = re.compile(rf"(?<![\w.]){re.escape(name)}\b")
+    call = re.compile(rf"\b\w+\s*\([^()]*(?<![\w.]){re.escape(name)}\b[^()]*\)")
+    found = []
+    for w in reading.writes:
+        if w.line in skip or w.variable == name or not pattern.search(w.text.split("=", 1)[-1]):
+            continue
+        passed = call.search(w.text)
+        found.append(Write(w.variable, w.line, passed.group(0)) if passed else w)
+    return found

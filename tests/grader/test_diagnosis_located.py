@@ -6,7 +6,8 @@ mistake the measurement alone mislocated (band-1 index mix-ups, terms computed b
 added, a precedence slip, the output assigned before the last terms, a vec4 normal
 normalized with w = 1, the reflection vector or pv as the normal, rounded constants, a
 channel typo inside a loop, a constant off by a factor, a macro naming the wrong
-coefficient, `#line`), and correct shaders written differently (helper functions,
+coefficient, `#line`, a loop that skips sh[0]; `one_of_*`: where the program cannot
+decide, every candidate), and correct shaders written differently (helper functions,
 loops, macros, fractions, three-digit constants, `#line`).  The first line of each
 says what the student must see: `// expect: pass`, or `// expect: CODE @ TEXT`, where
 CODE is the first error's code and TEXT is on the line it names (`A || B`: either is
@@ -92,6 +93,9 @@ def test_each_diagnosis_names_the_expression_on_its_line(engine, name: str) -> N
         first.line,
         first.message,
     )
+    if name.startswith("one_of_"):  # the program cannot decide: every candidate, with its line
+        assert first.detail["kind"] == "one_of" and "one of these" in first.message
+        assert len(first.detail["expressions"]) >= 2 and len(set(first.lines)) >= 2
     for d in errors:
         assert d.detail.get("expressions"), f"{d.code} names no expression: {d.message}"
         assert expressions_off_their_lines(d, source) == [], d.message
