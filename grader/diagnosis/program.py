@@ -90,8 +90,8 @@ def _fold_vector_terms(found: list[Diagnosis], reading: Reading) -> list[Diagnos
     def follows(d: Diagnosis) -> bool:
         if d.code != "term_mismatch":
             return False
-        terms = [t for k in d.detail.get("coefficients", []) for t in reading.terms_of(int(k))]
-        return bool(terms) and all(set(t.vectors) <= vectors and t.vectors for t in terms if t.axes)
+        terms = [t for k in d.detail.get("coefficients", []) for t in reading.terms_of(int(k)) if t.axes]
+        return bool(terms) and all(t.vectors and set(t.vectors) <= vectors for t in terms)
 
     return [d for d in found if not follows(d)]
 

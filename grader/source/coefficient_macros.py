@@ -43,6 +43,8 @@ def named_index(name: str) -> int | None:
 @lru_cache(maxsize=32)
 def coefficient_macros(text: str, uniform: str = "sh") -> tuple[CoefficientMacro, ...]:
     """Every object-like macro whose whole value is `uniform[k]` (parentheses allowed)."""
+    if "define" not in text:  # most sources: no second tree
+        return ()
     value = re.compile(rf"^\(?\s*{re.escape(uniform)}\s*\[\s*(\d+)\s*\]\s*\)?$")
     found: list[CoefficientMacro] = []
     stack: list[Node] = [parse(text).root_node]
