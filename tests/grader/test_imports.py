@@ -40,7 +40,8 @@ LAZY_PROBE = """
 import sys
 from grader import Engine, GradeConfig, template_source
 FITS = ('grader.diagnosis.explain', 'grader.diagnosis.linear_messages', 'grader.diagnosis.normal_vector',
-        'grader.diagnosis.models', 'grader.sh.projection_job', 'grader.sh.mapfiles', 'multiprocessing')
+        'grader.diagnosis.models', 'grader.sh.projection_job', 'grader.sh.mapfiles', 'multiprocessing',
+        'grader.diagnosis.program', 'grader.source.reading', 'tree_sitter')
 config = GradeConfig(images=False, strict_compiler=False)
 engine = Engine()
 scene = 'ggsample10'
@@ -67,8 +68,9 @@ def test_a_passing_grade_loads_no_fit_and_no_sh_file_reader() -> None:
     assert passed == "passed []"
     assert failed == (
         "failed ['grader.diagnosis.explain', 'grader.diagnosis.linear_messages', "
-        "'grader.diagnosis.models', 'grader.diagnosis.normal_vector']"
-    )
+        "'grader.diagnosis.models', 'grader.diagnosis.normal_vector', 'grader.diagnosis.program', "
+        "'grader.source.reading', 'tree_sitter']"
+    )  # the program's parse tree too: read for a failing grade only (docs/engine-bench.md)
 
 
 ENGINE_PROBE = """
