@@ -27,6 +27,7 @@ from grader.diagnosis.program_constants import off_constant, off_constants, roun
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
 from grader.diagnosis.program_terms import (
+    MAX_NAMED,
     SLIDE_CONSTANTS,
     SLIDE_TERMS,
     constant_named,
@@ -151,7 +152,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         zero = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
         if zero:  # written, but multiplied by 0
             return [_zero_terms(d, zero, reading)]
-    wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)]
+    wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)][:MAX_NAMED]
     if wrong and kind in _TERM_KINDS:
         return [_wrong_terms(d, reading, wrong)]
     return [d]
@@ -250,6 +251,7 @@ def _not_added(reading: Reading, coefficients: list[int]) -> list[Term]:
 
 def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
     targets = sorted({t.target for t in terms if t.target})
+    terms = terms[:MAX_NAMED]
     lines = list(dict.fromkeys(t.line for t in terms))
     outputs = {o.variable for o in reading.outputs}
     calls = [
@@ -305,6 +307,7 @@ def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> D
         candidates = [(w.line, w.text) for w in used] + [(t.line, t.text) for t in terms]
     else:
         candidates = [(w.line, w.text) for w, _ in defined] + [(t.line, t.text) for t in terms]
+    candidates = candidates[:MAX_NAMED]
     if not candidates:
         return d
     where = "; ".join(f"line {n}: {text}" for n, text in candidates)

@@ -10,6 +10,7 @@ from dataclasses import replace
 from grader.diagnosis.observed import located
 from grader.diagnosis.program_terms import (
     DIGITS_MATCH,
+    MAX_NAMED,
     ROUNDED_RANGE,
     SLIDE_CONSTANTS,
     SLIDE_TERMS,
@@ -44,7 +45,7 @@ def off_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Dia
     constant = defined[0]
     which = ", ".join(COEFFICIENT_NAMES[k] for k in coefficients)
     if terms and all(t.weight is not None and t.axes is not None for t in terms):
-        off = [t for t in terms if not slide_term(t)]
+        off = [t for t in terms if not slide_term(t)][:MAX_NAMED]
         if off:
             return _factor_in_terms(d, off, constant, which)
         vector = _vector_terms(d, terms, reading, constant, which)
@@ -53,7 +54,7 @@ def off_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Dia
     # k is right: where it is used beside the terms, the terms, the normal they read
     used = uses_of(reading, constant.variable, {t.line for t in terms} | {constant.line})
     candidates = [(w.line, w.text) for w in used] + [(t.line, t.text) for t in terms]
-    candidates += [(w.line, w.text) for w in reading.normal_chain]
+    candidates = (candidates + [(w.line, w.text) for w in reading.normal_chain])[:MAX_NAMED]
     where = "; ".join(f"line {n}: {text}" for n, text in candidates)
     text = Text(
         f"Every term with {name} ({which}) has {factor:.4g} times the slide's weight, and {name} is right "

@@ -34,6 +34,11 @@ DIGITS_MATCH = 5e-5
 ROUNDED_RANGE = 0.03
 
 
+# The most expressions one diagnosis lists (a student reads a few; a generated source
+# with thousands of terms must not make the diagnosis quadratic or its message a page).
+MAX_NAMED = 12
+
+
 def expression(line: int, text: str) -> dict[str, Any]:
     return {"line": line, "text": re.sub(r"\s+", " ", text).strip()}
 
