@@ -15,6 +15,7 @@ import pytest
 from grader.config import GradeConfig
 from grader.diagnosis.normal_vector import DIRECTION_MATCH
 from grader.diagnosis.transfer import POLYNOMIAL_MATCH
+from tests.grader.test_diagnosis_located import expressions_off_their_lines
 
 CORPUS = Path(__file__).parent / "corpus"
 CONFIG = GradeConfig(images=False, strict_compiler=False)
@@ -186,7 +187,10 @@ def test_corpus_verdict(engine, name: str) -> None:  # type: ignore[no-untyped-d
             named.lines,
         )
         assert named.lines[0] == named.line
+    source = (CORPUS / name).read_text(encoding="utf-8")
     for d in report.diagnoses:
+        if d.severity == "error":  # what an error names is written where it says (issue 19)
+            assert expressions_off_their_lines(d, source) == [], d.message
         if d.code in SEMANTIC_CODES and d.code != "wrong_output":
             assert d.line is not None, f"{d.code} points at no line"
         if d.code in ("nonlinear", "clamped") and "max_error" in d.detail:
@@ -260,7 +264,9 @@ def test_term_mismatch_names_the_swapped_coefficients(engine) -> None:  # type: 
 def test_term_mismatch_finds_the_missing_factor_two(engine) -> None:  # type: ignore[no-untyped-def]
     report = _report(engine, "term_missing_factor2.vert")
     (wrong,) = [d for d in report.diagnoses if d.code == "term_mismatch"]
-    assert wrong.detail["kind"] == "constant" and wrong.detail["constant"] == "k2"
+    # measured as k2 times 0.5; the program says k2 is right and its terms lack the factor 2
+    assert wrong.detail["kind"] == "terms_factor" and wrong.detail["constant"] == "k2"
+    assert "k2 is right" in wrong.message and "sh[1] * y" in wrong.message
     assert set(wrong.detail["coefficients"]) == {1, 2, 3} and wrong.detail["factor"] == pytest.approx(0.5)
     assert "factor 2" in wrong.message and "係数 2" in wrong.message_ja
 

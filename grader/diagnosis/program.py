@@ -1,0 +1,461 @@
+"""Diagnosis = measurement + reading: the measured findings checked against the program.
+
+The transfer model says what the shader computes; `grader.source.reading` says which
+expression computes it.  Each measured diagnosis is given the expression(s) it is
+about (`detail["expressions"]`, each on the line the diagnosis points at), and where
+the program contradicts the cause a measurement alone would state, the program decides:
+
+* a constant measured as 0 (`k2 is 0`) whose value in the program is right: its
+  terms are computed but not added to the output, or (where the program says
+  neither) "one of these" with each line;
+* the output assigned before terms are added to what it reads: the terms after it;
+* no measured cause, and the program's constants are the slide's rounded: the
+  constants; or its normal is not made from `nv`: the normal's expression.
+
+Loaded with `grader.diagnosis.explain`, for failing grades only.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+from typing import Any
+
+from grader.diagnosis.observed import located
+from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_constants import off_constant, off_constants, rounded
+from grader.diagnosis.program_loops import loop_range
+from grader.diagnosis.program_macros import as_written, misnamed
+from grader.diagnosis.program_terms import (
+    MAX_NAMED,
+    SLIDE_CONSTANTS,
+    SLIDE_TERMS,
+    constant_named,
+    expression,
+    named_lines,
+    slide_term,
+    uses_of,
+)
+from grader.report import Diagnosis
+from grader.scenes.coefficients import COEFFICIENT_NAMES
+from grader.source.reading import Reading, Term, Write, read_program
+from grader.text import Text
+
+
+def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
+    """The measured diagnoses, decided and located by the program where it can."""
+    try:
+        reading = read_program(pointers.text, pointers.uniform, pointers.output)
+    except RecursionError:  # a pathologically nested source: the measurement stands alone
+        return found
+    early = _assigned_early(found, reading)
+    if early is not None:
+        return [early]
+    decided: list[Diagnosis] = []
+    for d in found:
+        decided += _decided(d, reading, pointers)
+    decided = _fold_not_added(_fold_vector_terms(decided, reading), reading)
+    decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
+    if all(d.code == "wrong_output" for d in decided):
+        read = rounded(reading) or _normal(reading)
+        if read is not None:
+            decided = [read]
+    return [as_written(_named(d, reading), pointers) for d in decided]
+
+
+def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """Terms not added into the same variable are one mistake, said once."""
+    kept: list[Diagnosis] = []
+    for d in found:
+        index = next(
+            (i for i, k in enumerate(kept) if d.detail.get("kind") == "not_added" == k.detail.get("kind")
+             and k.line == d.line),
+            None,
+        )  # fmt: skip
+        if index is None:
+            kept.append(d)
+            continue
+        both = sorted({int(k) for x in (kept[index], d) for k in x.detail.get("coefficients", [])})
+        merged = replace(kept[index], detail={**kept[index].detail, "coefficients": both})
+        kept[index] = _not_added_diagnosis(merged, [t for k in both for t in reading.terms_of(k)], reading)
+    return kept
+
+
+def _fold_vector_terms(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """Terms read on a vector other than the normal, once named, are that one cause:
+    their other term findings follow from it."""
+    vectors = {v for d in found if d.detail.get("kind") == "vector_terms" for v in d.detail["vectors"]}
+    if not vectors:
+        return found
+
+    def follows(d: Diagnosis) -> bool:
+        if d.code != "term_mismatch":
+            return False
+        terms = [t for k in d.detail.get("coefficients", []) for t in reading.terms_of(int(k)) if t.axes]
+        return bool(terms) and all(t.vectors and set(t.vectors) <= vectors for t in terms)
+
+    return [d for d in found if not follows(d)]
+
+
+def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | None:
+    """The output written before terms are added to what it reads (a fact of the
+    program; the numbers only show what the missing terms cost)."""
+    if not reading.late or not reading.outputs or any(d.code in ("nonlinear", "clamped") for d in found):
+        return None
+    late_terms = [t for t in reading.terms if any(_in(t, w) for w in reading.late)]
+    if not late_terms:
+        return None
+    output = reading.outputs[-1]
+    lines = sorted({w.line for w in reading.late})
+    variables = sorted({w.variable for w in reading.late})
+    named = named_lines(lines)
+    text = Text(
+        f"'{output.text}' (line {output.line}) is assigned before the terms on {named.en} are added to "
+        f"{', '.join(variables)}: the output never gets them (GLSL runs the statements in order). "
+        f"Move the assignment to {output.variable} after the last term.",
+        f"'{output.text}'（{output.line} 行目）が、{named.ja}で {', '.join(variables)} に項を足す前に"
+        f"代入されています。出力にはその項が入りません（GLSL は文を順に実行します）。"
+        f"{output.variable} への代入を最後の項の後に移してください。",
+    )
+    detail = {
+        "kind": "assigned_early",
+        "coefficients": sorted({t.index for t in late_terms}),
+        "expressions": [expression(output.line, output.text)]
+        + [expression(w.line, w.text) for w in reading.late],
+    }
+    return located("term_mismatch", text, [output.line, *lines], detail)
+
+
+def _in(term: Term, write: Write) -> bool:
+    return term.target == write.variable and write.line <= term.line <= max(write.line, write.end_line)
+
+
+def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnosis]:
+    if d.code == "channel_mismatch" and reading.swizzles:
+        picked = [w.line for w in _channel_suspects(d, reading.swizzles)]
+        if d.line not in picked:  # the components are picked there, not where the output is written
+            ordered = list(dict.fromkeys(picked + list(d.lines)))
+            return [replace(d, line=ordered[0], lines=tuple(ordered))]
+    if d.code != "term_mismatch":
+        return [d]
+    kind = d.detail.get("kind")
+    coefficients = [int(k) for k in d.detail.get("coefficients", [])]
+    if kind == "constant" and abs(float(d.detail.get("factor", 1.0))) <= 0.02:
+        return [_zero_constant(d, reading, coefficients)]
+    if kind == "constant":
+        return [off_constant(d, reading, coefficients)]
+    if kind in ("missing", "k3_missing"):
+        unsummed = _not_added(reading, coefficients)
+        if unsummed:
+            return [_not_added_diagnosis(d, unsummed, reading)]
+        terms = [t for k in coefficients for t in reading.terms_of(k)]
+        zero = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
+        if zero:  # written, but multiplied by 0
+            return [_zero_terms(d, zero, reading)]
+    wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)][:MAX_NAMED]
+    if wrong and kind in _TERM_KINDS:
+        return [_wrong_terms(d, reading, wrong)]
+    return [d]
+
+
+def _wrong_terms(d: Diagnosis, reading: Reading, wrong: list[Term]) -> Diagnosis:
+    """A term finding on the terms the program writes unlike the slide: those terms (and
+    the constant they are written with, where its value is what is off)."""
+    constants = off_constants(reading, wrong)
+    lines = [w.line for w in constants] + [t.line for t in wrong]
+    ordered = lines + [n for n in d.lines if n not in lines]
+    named = [expression(w.line, w.text) for w in constants] + [expression(t.line, t.text) for t in wrong]
+    said = d.text
+    for w in constants:
+        value, k = reading.constants[w.variable].value or 0.0, f"k{w.variable[1]}"
+        said += Text(
+            f" The term is written with {w.variable} = {value:.6g} (line {w.line}: {w.text}); "
+            f"the slide's {k} is {SLIDE_CONSTANTS[k]:.6g}.",
+            f"この項は {w.variable} = {value:.6g}（{w.line} 行目: {w.text}）で書かれていますが、"
+            f"スライドの {k} は {SLIDE_CONSTANTS[k]:.6g} です。",
+        )
+    slips = [p for p in (_precedence(t, reading) for t in wrong) if p is not None]
+    if slips:  # the program says why the weight is off: that, not "check its constant"
+        said = slips[0]
+        for more in slips[1:]:
+            said += Text(" ", "") + more
+    detail = {**d.detail, "expressions": named}
+    moved = replace(d, line=ordered[0], lines=tuple(dict.fromkeys(ordered)), detail=detail)
+    return moved.with_text(said)
+
+
+def _precedence(term: Term, reading: Reading) -> Text | None:
+    """A term added with no factor beside one of the same statement that has the factor
+    it lacks (`2.0 * k2 * sh[3] * x + sh[1] * y`: * binds before +)."""
+    slide = [w for a, w in SLIDE_TERMS.get(term.index, ()) if a == term.axes]
+    if term.weight is None or abs(abs(term.weight) - 1.0) > 1e-9 or not slide or abs(slide[0]) == 1.0:
+        return None
+    beside = [
+        t for t in reading.terms
+        if t is not term and t.line == term.line and t.target == term.target and slide_term(t)
+        and t.weight is not None and abs(abs(t.weight) - abs(slide[0])) <= 1e-6 * abs(slide[0])
+    ]  # fmt: skip
+    if not beside:
+        return None
+    other, weight = beside[0], abs(slide[0])
+    return Text(
+        f"Line {term.line}: {term.text} is added with no factor, while {other.text} on the same line has "
+        f"the factor {weight:.6g}: in `a * b + c` the * applies to b only. Put the terms that share the "
+        "factor in parentheses after it, as on the slide: factor * (a + b + c).",
+        f"{term.line} 行目: {term.text} には係数が掛かっていません。同じ行の {other.text} には係数 "
+        f"{weight:.6g} が掛かっています。`a * b + c` の * は b にしか掛かりません。係数を共有する項を"
+        "括弧で囲み、スライドの通り 係数 * (a + b + c) としてください。",
+    )
+
+
+_CHANNELS = {"r": 0, "x": 0, "red": 0, "g": 1, "y": 1, "green": 1, "b": 2, "z": 2, "blue": 2}
+
+
+def _channel_of(written: str) -> int | None:
+    """The colour channel a statement writes, by its target: `e.g`, `g`, `green`, `sum_b`."""
+    field = written.rsplit(".", 1)[-1] if "." in written else None
+    if field is not None:
+        return _CHANNELS.get(field) if len(field) == 1 else None
+    name = written.lower()
+    tail = re.split(r"_", name)[-1] if "_" in name else name
+    return {"r": 0, "red": 0, "g": 1, "green": 1, "b": 2, "blue": 2}.get(tail)
+
+
+def _channel_suspects(d: Diagnosis, swizzles: tuple[Write, ...]) -> list[Write]:
+    """The swizzles that make the channels the measurement finds wrong: one component
+    picked into a channel of another colour (`g += w * sh[i].r`), or a reordering
+    (`.bgr`); all of them where the program does not say which channel each writes."""
+    matrix = d.detail.get("matrix") or []
+    wrong = {o for o, row in enumerate(matrix) if any(abs(v - (o == i)) > 1e-3 for i, v in enumerate(row))}
+    suspects = []
+    for w in swizzles:
+        letters = w.text.rsplit(".", 1)[-1]
+        target = _channel_of(w.variable)
+        stray = len(letters) == 1 and target is not None and target in wrong and _CHANNELS[letters] != target
+        if stray or len(letters) > 1:
+            suspects.append(w)
+    return suspects or list(swizzles)
+
+
+# The term findings whose terms the program can point at, one by one.
+_TERM_KINDS = frozenset({"wrong_term", "swapped", "other", "factor", "shifted", "k5_sign", "k3_missing"})
+
+
+def _not_added(reading: Reading, coefficients: list[int]) -> list[Term]:
+    """The terms of `coefficients`, when every one of them is written and none reaches the output."""
+    terms = [t for k in coefficients for t in reading.terms_of(k)]
+    if not terms or any(t.summed for t in terms) or not all(reading.terms_of(k) for k in coefficients):
+        return []
+    return terms
+
+
+def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
+    targets = sorted({t.target for t in terms if t.target})
+    terms = terms[:MAX_NAMED]
+    lines = list(dict.fromkeys(t.line for t in terms))
+    outputs = {o.variable for o in reading.outputs}
+    calls = [
+        w for w in reading.writes
+        if w.variable not in targets and w.variable not in outputs
+        and any(re.search(rf"\b{re.escape(f)}\s*\(", w.text) for f in targets)
+    ]  # fmt: skip
+    names = ", ".join(COEFFICIENT_NAMES[k] for k in sorted({t.index for t in terms}))
+    output = reading.outputs[-1].variable if reading.outputs else "idiff"
+    where = named_lines(lines)
+    into = "', '".join(targets) or "?"
+    if calls:  # a helper's result, kept in a variable the output does not read
+        kept = "', '".join(sorted({w.variable for w in calls}))
+        at = named_lines(list(dict.fromkeys(w.line for w in calls)))
+        text = Text(
+            f"The terms of {names} are computed in {into}() ({where.en}), but its result '{kept}' ({at.en}) "
+            f"is never added to the output: '{kept}' is not used in what {output} is computed from. "
+            "Add it to the sum.",
+            f"{names} の項を {into}() で計算していますが（{where.ja}）、その結果 '{kept}'（{at.ja}）が出力に"
+            f"足されていません。'{kept}' が {output} の計算に使われていません。和に加えてください。",
+        )
+    else:
+        text = Text(
+            f"The terms of {names} are computed ({where.en}, into '{into}') but never added to the output: "
+            f"'{into}' is not used in what {output} is computed from. Add it to the sum.",
+            f"{names} の項を計算していますが（{where.ja}、'{into}'）、出力に足されていません。"
+            f"'{into}' が出力の計算に使われていません。和に加えてください。",
+        )
+    named = [expression(w.line, w.text) for w in calls] + [expression(t.line, t.text) for t in terms]
+    detail = {**d.detail, "kind": "not_added", "expressions": named}
+    first = list(dict.fromkeys([w.line for w in calls] + lines))
+    output_lines = [w.line for w in reading.outputs]
+    return located("term_mismatch", text, first + [n for n in output_lines if n not in first], detail)
+
+
+def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Diagnosis:
+    """`k is 0` measured: the program says whether k is 0, or its terms are not added."""
+    name = str(d.detail.get("constant", "k?"))
+    unsummed = _not_added(reading, coefficients)
+    if unsummed:
+        return _not_added_diagnosis(d, unsummed, reading)
+    defined = [(w, reading.constants[w.variable].value) for w in constant_named(reading, name)]
+    zero = [w for w, value in defined if value is not None and abs(value) <= 1e-6]
+    if zero:  # the program agrees: the constant is 0 where it is defined
+        return replace(d, detail={**d.detail, "expressions": [expression(w.line, w.text) for w in zero]})
+    terms = [t for k in coefficients for t in reading.terms_of(k)]
+    zero_terms = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
+    if zero_terms:
+        return _zero_terms(d, zero_terms, reading)
+    right = [w for w, value in defined if value is not None and abs(value - SLIDE_CONSTANTS[name]) <= 1e-4]
+    if right:  # k is right: where it is used beside the terms, and the terms
+        used = uses_of(reading, right[0].variable, {t.line for t in terms} | {right[0].line})
+        candidates = [(w.line, w.text) for w in used] + [(t.line, t.text) for t in terms]
+    else:
+        candidates = [(w.line, w.text) for w, _ in defined] + [(t.line, t.text) for t in terms]
+    candidates = candidates[:MAX_NAMED]
+    if not candidates:
+        return d
+    where = "; ".join(f"line {n}: {text}" for n, text in candidates)
+    said = (
+        Text(
+            f"{name} is right where it is defined ({right[0].text}), so o",
+            f"{name} の定義（{right[0].text}）は正しく、",
+        )
+        if right
+        else Text("O", "")
+    )
+    which = ", ".join(COEFFICIENT_NAMES[k] for k in coefficients)
+    text = Text(
+        f"Every term with {name} ({which}) has no effect on the output. {said.en}ne of these is "
+        f"wrong: {where}. Check that {name} is not 0 there (an integer division: 1/2 is 0 in GLSL) and "
+        "that these terms reach the output.",
+        f"{name} を含む項 ({which}) がすべて出力に効いていません。{said.ja}次のどれかが誤りです: {where}。"
+        f"そこで {name} が 0 になっていないか（整数の割り算: GLSL では 1/2 は 0）、これらの項が出力に"
+        "届いているかを確認してください。",
+    )
+    detail = {**d.detail, "kind": "one_of", "expressions": [expression(n, t) for n, t in candidates]}
+    return located("term_mismatch", text, list(dict.fromkeys(n for n, _ in candidates)), detail)
+
+
+def _zero_terms(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
+    """Terms whose factors make 0: the constants among them that are 0 (an integer
+    division where they are defined) first."""
+    names = {n for t in terms for n in re.findall(r"[A-Za-z_]\w*", t.text)}
+    zeros = [c for c in reading.constants.values() if c.name in names and c.value is not None]
+    zeros = [c for c in zeros if abs(c.value or 0.0) <= 1e-9]
+    parts = [(c.line, c.text) for c in zeros] + [(t.line, t.text) for t in terms]
+    where = "; ".join(f"line {n}: {text}" for n, text in parts)
+    divided = [c for c in zeros if c.integer_division]
+    why = (
+        Text(
+            f" {divided[0].name} is 0 because of an integer division: in GLSL 1/2 and 2/3 are 0; "
+            "write 1.0/2.0.",
+            f"{divided[0].name} は整数の割り算のため 0 です。GLSL では 1/2 も 2/3 も 0 です。"
+            "1.0/2.0 と書いてください。",
+        )
+        if divided
+        else Text(
+            " Check their factors for an integer division: in GLSL 1/2 and 2/3 are 0; write 1.0/2.0.",
+            "係数に整数の割り算がないか確認してください。GLSL では 1/2 も 2/3 も 0 です。"
+            "1.0/2.0 と書いてください。",
+        )
+    )
+    text = Text(f"These terms are multiplied by 0: {where}.", f"次の項に 0 が掛かっています: {where}。") + why
+    if d.detail.get("kind") in ("missing", "k3_missing"):  # measured as missing: say so, then why
+        text = d.text + Text(" ", "") + text
+    detail = {**d.detail, "kind": "zero_factor", "expressions": [expression(n, t) for n, t in parts]}
+    return located("term_mismatch", text, list(dict.fromkeys(n for n, _ in parts)), detail)
+
+
+_NOT_NORMALS = (
+    (re.compile(r"\breflect\s*\("), Text("the reflection vector", "反射ベクトル")),
+    (re.compile(r"\brefract\s*\("), Text("the refraction vector", "屈折ベクトル")),
+    (re.compile(r"\bpv\b"), Text("the vertex position pv", "頂点の位置 pv")),
+)
+
+
+def _normal(reading: Reading) -> Diagnosis | None:
+    """The vector whose x, y, z the terms use, when the program makes it from something
+    other than the normal attribute (itself, or a vector it is made from)."""
+    normal = reading.normal
+    if normal is None:
+        return None
+    chain = list(reading.normal_chain) or [normal]
+    made = next(
+        ((w, t) for w in chain for pattern, t in _NOT_NORMALS if pattern.search(w.text)), None
+    )  # the first step of the chain that is not the normal
+    if made is None:
+        if any(re.search(r"\bnv\b", w.text) for w in chain):
+            return None
+        made = (normal, Text(f"'{normal.text}'", f"'{normal.text}'"))
+    source, what = made
+    via = (
+        Text("", "")
+        if source == normal
+        else Text(
+            f", from '{source.text}' (line {source.line})", f"（{source.line} 行目の '{source.text}' から）"
+        )
+    )
+    text = Text(
+        f"Your formula's x, y, z are the components of {normal.variable}, made on line {normal.line} as "
+        f"'{normal.text}'{via.en}: that is {what.en}, not the surface normal. Use the unit eye-space normal "
+        "n = normalize((mg * nv).xyz).",
+        f"式の x, y, z は {normal.line} 行目で '{normal.text}' として作った {normal.variable} の成分です"
+        f"{via.ja}。これは{what.ja}で、面の法線ではありません。視点座標系の単位法線 "
+        "n = normalize((mg * nv).xyz) を使ってください。",
+    )
+    detail = {
+        "kind": "program_normal",
+        "vector": normal.text,
+        "expressions": [expression(source.line, source.text)]
+        + ([expression(normal.line, normal.text)] if source != normal else []),
+    }
+    return located("normal_vector", text, list(dict.fromkeys([source.line, normal.line])), detail)
+
+
+def _named(d: Diagnosis, reading: Reading) -> Diagnosis:
+    """The diagnosis with the expression(s) on its line that it is about."""
+    if d.severity != "error" or d.line is None or "expressions" in d.detail:
+        return d
+    expressions = [e for e in _about(d, reading) if e["line"] == d.line]
+    if not expressions:  # what the line the measurement points at writes, or its code
+        expressions = [expression(w.line, w.text) for w in reading.writes_on(d.line)]
+        code = reading.rows.get(d.line, "").strip().rstrip(";").strip()
+        expressions = expressions or ([expression(d.line, code)] if code else [])
+    if not expressions:
+        return d
+    return replace(d, detail={**d.detail, "expressions": expressions})
+
+
+# The terms written together on the slide: a missing one belongs in their sum.
+_BANDS = {
+    0: (0,),
+    1: (1, 2, 3),
+    2: (1, 2, 3),
+    3: (1, 2, 3),
+    4: (4, 5, 7),
+    5: (4, 5, 7),
+    7: (4, 5, 7),
+    6: (6, 8),
+    8: (6, 8),
+}
+
+
+def _about(d: Diagnosis, reading: Reading) -> list[dict[str, Any]]:
+    """What on the program a diagnosis of this code is about, wherever it is."""
+    coefficients = [int(k) for k in d.detail.get("coefficients", [])]
+    if d.code == "term_mismatch" and d.detail.get("kind") == "constant":
+        name = str(d.detail.get("constant", ""))
+        found = [expression(w.line, w.text) for w in constant_named(reading, name)]
+        return found + [expression(t.line, t.text) for k in coefficients for t in reading.terms_of(k)]
+    if d.code in ("term_mismatch", "uses_sh9"):
+        indices = coefficients or ([9] if d.code == "uses_sh9" else [])
+        own = [expression(t.line, t.text) for k in indices for t in reading.terms_of(k)]
+        if own or d.code != "term_mismatch":
+            return own
+        # a term the program never writes: the sum it belongs in (its band's other terms), else the output
+        band = {j for k in indices for j in _BANDS.get(k, ())} - set(indices)
+        beside = [expression(t.line, t.text) for t in reading.terms if t.index in band and t.summed]
+        return beside or [expression(w.line, w.text) for w in reading.outputs]
+    if d.code == "channel_mismatch":
+        return [expression(w.line, w.text) for w in reading.swizzles]
+    if d.code in ("normal_vector", "normal_space"):
+        return [expression(w.line, w.text) for w in reading.normal_chain]
+    if d.code in ("scale", "wrong_output", "template_unchanged", "ignores_sh", "extra_term", "nonlinear"):
+        return [expression(w.line, w.text) for w in reading.outputs]
+    return []
