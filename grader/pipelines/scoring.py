@@ -12,6 +12,22 @@ from grader.report import FrameResult, GradeReport, ScorePart
 from grader.scenes.frames import Frame
 from grader.text import Text
 
+# float32 rounding grows with the coefficients (a correct shader's worst error measured
+# at about 1.5e-6 x the largest |coefficient|: 1.5e-5 at 10, 1.3e-2 at 9000), and so does
+# every mistake's.  Up to the course's magnitudes (below 10) the tolerance is the absolute
+# one; beyond, it grows with the set, keeping both margins (docs/grading.md).
+COURSE_COEFFICIENT_SCALE = 10.0
+
+
+def frame_tolerance(tolerance: float, frame: Frame) -> float:
+    """The colour tolerance of `frame`: `tolerance`, scaled by its set's largest |coefficient|
+    over `COURSE_COEFFICIENT_SCALE` when that is above 1."""
+    coefficients = frame.sh[:9]
+    largest = float(np.abs(coefficients).max()) if coefficients.size else 0.0
+    if not np.isfinite(largest):
+        return tolerance
+    return tolerance * max(1.0, largest / COURSE_COEFFICIENT_SCALE)
+
 
 def _rgb(values: NDArray[np.float64]) -> tuple[float, float, float]:
     return (float(values[0]), float(values[1]), float(values[2]))
@@ -46,7 +62,7 @@ def _frame_result(
         rms_error_rgb=_rgb(rms_rgb),
         non_finite=non_finite,
         position_error=position_error,
-        passed=non_finite == 0 and max_error <= tolerance,
+        passed=non_finite == 0 and max_error <= frame_tolerance(tolerance, frame),
     )
 
 
@@ -118,7 +134,7 @@ def score_frames(
             rms_error_rgb=_rgb(rms_rgb[k]),
             non_finite=0,
             position_error=float(position_error[k]),
-            passed=float(max_rgb[k].max()) <= config.tolerance,
+            passed=float(max_rgb[k].max()) <= frame_tolerance(config.tolerance, f),
         )
         for k, f in enumerate(frames)
     ]
