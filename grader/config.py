@@ -49,6 +49,10 @@ class GradeConfig:
     position_tolerance: float = DEFAULT_POSITION_TOLERANCE
     hidden_sets: int = 4
     hidden_seed: int = 20240610
+    # What a submission's hidden sets are drawn from besides the seed: the caller's name
+    # for a grade of record (a batch's participant and assignment), so that nothing in
+    # the file (a comment, a space) can draw other sets; empty: the source's hash.
+    hidden_draw: str = ""
     extra_angles: tuple[float, ...] = ()  # radians, graded for each course set too
     images: bool = True
     image_size: tuple[int, int] = (320, 240)
@@ -63,6 +67,7 @@ class GradeConfig:
         """The settings a report may show a student: no seed, no coefficients, no paths."""
         data = asdict(self)
         del data["hidden_seed"]  # with the seed, anyone could regenerate the hidden sets
+        del data["hidden_draw"]  # whose grade it is: the caller knows, the report need not say
         data["extra_sets"] = [name for name, _ in self.extra_sets]
         data["mesh"] = self.mesh.name if self.mesh else None
         return data

@@ -41,6 +41,7 @@ def config_key(config: GradeConfig) -> str:
     of them is a new key.  Only a hash leaves the process."""
     data = asdict(config)
     data.pop("images", None)
+    data.pop("hidden_draw", None)  # per row, from the row itself: not the installation's
     return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:32]
 
 
@@ -52,6 +53,19 @@ def current_config(settings: Settings, repository: Repository, *, images: bool) 
         (name, rows) for name, rows in repository.instructor_sets() if set_problem(name, rows) is None
     )
     return settings.grade_config(images=images, extra_sets=usable)
+
+
+def hidden_draw(row: Submission, archive_name: str | None) -> str:
+    """What a batch item's hidden sets are drawn from: its assignment (the archive's name,
+    so a batch downloaded again from Moodle draws the same; else the batch) and its
+    participant (Moodle's id, else the name, else the file's path in the batch).  Never
+    the file's bytes: a grade of record cannot be re-rolled by editing a comment.  A
+    student's own upload (no batch) draws from its source (docs/grading.md says why that
+    cannot be shopped either)."""
+    if row.batch_id is None:
+        return ""
+    participant = row.participant_id or row.participant_name or row.student or row.filename
+    return f"{archive_name or row.batch_id}\0{participant}"
 
 
 @dataclass(frozen=True)
@@ -68,6 +82,14 @@ class StoredGrading:
     def config(self, *, images: bool) -> GradeConfig:
         return current_config(self.settings, self.repository, images=images)
 
+    def row_config(self, row: Submission, *, images: bool) -> GradeConfig:
+        """The configuration `row` is graded under: a batch item's hidden sets are its participant's."""
+        config = self.config(images=images)
+        if row.batch_id is None:
+            return config
+        batch = self.repository.get_batch(row.batch_id)
+        return replace(config, hidden_draw=hidden_draw(row, batch.archive_name if batch else None))
+
     def current_key(self) -> str:
         """The key of what is graded now (instructor sets can change it)."""
         return config_key(self.config(images=False))
@@ -82,7 +104,7 @@ class StoredGrading:
         False when the engine failed on it (an internal error is not a grade): the row
         went back to the queue, not graded, to be retried, unless it has had its
         `SERVICE_ATTEMPTS`; `on_stored` is not called then."""
-        config = self.config(images=row.batch_id is None or self.settings.batch_images)
+        config = self.row_config(row, images=row.batch_id is None or self.settings.batch_images)
         key = config_key(config)
         retried: list[bool] = []
 
@@ -132,7 +154,7 @@ class StoredGrading:
         if key != self.current_key():
             log.warning("images of %s asked for configuration %s, graded now: another", submission_id, key)
             return False
-        config = replace(self.config(images=True), diagnose=False, strict_compiler=False)
+        config = replace(self.row_config(row, images=True), diagnose=False, strict_compiler=False)
         outcome = self.pool.grade(row.source, row.filename, config)
         if not outcome.images:
             return False

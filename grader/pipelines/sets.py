@@ -18,11 +18,13 @@ def grades_sh(scene: Scene) -> bool:
     return "sh_coefficients" in scene_needs(scene)
 
 
-def submission_seed(installation_seed: int, source_sha256: str) -> int:
+def submission_seed(installation_seed: int, drawn_from: str) -> int:
     """The seed of one submission's hidden sets: drawn from the installation's secret and
-    the source's hash, so the same source gets the same sets (a regrade reproduces its
-    grade) and no fixed target exists that repeated uploads could estimate."""
-    digest = hashlib.sha256(f"{installation_seed}:{source_sha256}".encode()).digest()
+    `drawn_from`, the source's hash for a self-check (the same source gets the same sets,
+    and no fixed target exists that repeated uploads could estimate) or the caller's
+    `GradeConfig.hidden_draw` for a grade of record (the same participant gets the same
+    sets whatever the file says: its comments cannot shop for easier ones)."""
+    digest = hashlib.sha256(f"{installation_seed}:{drawn_from}".encode()).digest()
     return int.from_bytes(digest[:8], "big")
 
 
@@ -30,11 +32,13 @@ def coefficient_sets(
     scene: Scene, config: GradeConfig, source_sha256: str = ""
 ) -> tuple[CoefficientSet, ...]:
     """The sets a grade uses: the course's, the instructor's extra ones, then hidden ones
-    (per submission when its source's hash is given)."""
+    (per participant when the config names one, else per source when its hash is given)."""
     course = load_coefficient_sets(scene.folder / scene.coefficients)
     extra = tuple(
         CoefficientSet(name, np.array(values, dtype=np.float64)) for name, values in config.extra_sets
     )
-    seed = submission_seed(config.hidden_seed, source_sha256) if source_sha256 else config.hidden_seed
+    # A name that is never a hex hash: a participant cannot collide with a source.
+    drawn_from = f"record\0{config.hidden_draw}" if config.hidden_draw else source_sha256
+    seed = submission_seed(config.hidden_seed, drawn_from) if drawn_from else config.hidden_seed
     hidden = hidden_sets(config.hidden_sets, seed) if grades_sh(scene) else ()
     return course + extra + hidden
