@@ -40,9 +40,9 @@ from sqlalchemy.engine import make_url
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
-TOKEN = "bench-token"
+TOKEN = "bench-token-Yt6pW3nQ8zLr2Kx5"
 AUTH = {"Authorization": f"Bearer {TOKEN}"}
-SEED = 1_234_567
+SEED = (1 << 128) + 1_234_567  # a hand-set seed needs 128 bits
 
 
 def batch_zip(count: int) -> bytes:

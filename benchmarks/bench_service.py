@@ -30,7 +30,7 @@ from benchlib import Service, percentile
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
-TOKEN = "bench-token"
+TOKEN = "bench-token-Yt6pW3nQ8zLr2Kx5"
 AUTH = {"Authorization": f"Bearer {TOKEN}"}
 RUNAWAY = b"""#version 410 core
 layout (location = 0) in vec4 pv;
@@ -81,7 +81,7 @@ def engine_time(source: bytes, runs: int) -> float:
     from app.core.config import Settings
     from grader import Engine
 
-    config = Settings(instructor_token="x").grade_config(images=True)
+    config = Settings().grade_config(images=True)
     engine = Engine()
     engine.grade(source, "warm", config)
     times = []

@@ -43,7 +43,7 @@ class Service:
             **os.environ,
             "PYTHONPATH": str(checkout),
             "GRADER_DATA_DIR": str(data_dir),
-            "GRADER_INSTRUCTOR_TOKEN": "bench-token",
+            "GRADER_INSTRUCTOR_TOKEN": "bench-token-Yt6pW3nQ8zLr2Kx5",
             "GRADER_RATE_LIMIT_PER_MINUTE": "1000000",
             "GRADER_RATE_LIMIT_BURST": "1000000",
         }

@@ -24,7 +24,7 @@ class WorkerHost(BaseModel):
     size: int
     busy: int
     restarts: int
-    config_key: str | None
+    # No configuration key: it hashed the hidden seed, which a short seed let anyone recover.
     gl_renderer: str | None
     seen_at: str
 

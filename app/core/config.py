@@ -14,9 +14,10 @@ from pathlib import Path
 from typing import Literal
 from urllib.parse import urlsplit, urlunsplit
 
-from pydantic import AliasChoices, Field, model_validator
+from pydantic import AliasChoices, Field, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from app.core.security import MAKE_SEED, seed_problem, token_problem
 from grader import GradeConfig
 
 
@@ -104,6 +105,30 @@ class Settings(BaseSettings):
     wait_poll_s: float = Field(
         0.05, gt=0, le=5.0, description="queue backend: how often a waiting request looks at the database"
     )
+
+    @field_validator("hidden_seed", mode="before")
+    @classmethod
+    def _seed_is_a_number(cls, value: object) -> object:
+        # Said here, with the way to make one, rather than as pydantic's "not an integer".
+        if isinstance(value, str) and value.strip() and not value.strip().isdigit():
+            raise ValueError(f"GRADER_HIDDEN_SEED must be a whole number; make one with: {MAKE_SEED}")
+        return value
+
+    @field_validator("hidden_seed")
+    @classmethod
+    def _seed_is_long(cls, value: int | None) -> int | None:
+        problem = None if value is None else seed_problem(value)
+        if problem:
+            raise ValueError(problem)
+        return value
+
+    @field_validator("instructor_token")
+    @classmethod
+    def _token_is_long(cls, value: str | None) -> str | None:
+        problem = token_problem(value.strip()) if value and value.strip() else None
+        if problem:
+            raise ValueError(problem)
+        return value
 
     @model_validator(mode="after")
     def _one_seed_for_every_machine(self) -> Settings:

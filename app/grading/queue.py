@@ -318,7 +318,7 @@ class CeleryJobRunner:
             workers["processes"] += 1
         workers["idle"] = max(0, workers["size"] - workers["busy"])
         workers["hosts"] = [
-            {"id": b.id, "size": b.size, "busy": b.busy, "restarts": b.restarts, "config_key": b.config_key,
+            {"id": b.id, "size": b.size, "busy": b.busy, "restarts": b.restarts,
              "gl_renderer": b.gl_renderer, "seen_at": b.seen_at.isoformat()}
             for b in beats
         ]  # fmt: skip

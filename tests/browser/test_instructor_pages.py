@@ -11,12 +11,13 @@ from urllib.parse import urlsplit
 
 import pytest
 
+from tests.utils.web import TOKEN  # the live server's
+
 pytestmark = pytest.mark.browser
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 SIMILAR = ROOT / "tests" / "app" / "similar"
-TOKEN = "instructor-test-token"  # the live server's (tests/utils/web.py)
 LOCAL_HOSTS = {"127.0.0.1", "localhost", "[::1]"}
 
 

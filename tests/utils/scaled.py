@@ -28,7 +28,7 @@ REDIS = os.environ.get("GRADER_TEST_REDIS", "redis://127.0.0.1:6379/0")
 AMQP = os.environ.get("GRADER_TEST_AMQP", "amqp://guest:guest@127.0.0.1:5672//")
 
 QUEUE_TIMEOUT_S = 10.0  # the grading limit of the queue backend's web process and its worker
-SEED = 7_340_029  # the web process and its workers must share one (GRADER_HIDDEN_SEED)
+SEED = (1 << 128) + 7_340_029  # one for the web process and its workers (GRADER_HIDDEN_SEED), 128 bits
 RUN = secrets.token_hex(4)  # this test run's names: parallel runs never share a queue or a database
 
 

@@ -20,7 +20,7 @@ from app.core.config import Settings
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
-TOKEN = "instructor-test-token"
+TOKEN = "instructor-test-token-7kQ2xV9pLm4Rz8Wb"  # long enough: short tokens are refused
 AUTH = {"Authorization": f"Bearer {TOKEN}"}
 
 
