@@ -29,12 +29,16 @@ from app.core.headers import install_response_layers
 from app.core.jsonsafe import FiniteJSONResponse
 from app.core.ratelimit import Limiter, RateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
+from app.core.server import TrustedProxies, trusted_proxies
+from app.core.session import MAX_AGE_S
+from app.core.throttle import LoginThrottle
 from app.grading.runner import JobRunner, LocalJobRunner
 from app.grading.store import StoredGrading
 from app.metrics import AppMetrics, MetricsMiddleware
 from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
 from app.storage.repository import Repository
+from app.storage.sessions import SessionBook
 from grader import PoolConfig, WorkerPool
 
 log = logging.getLogger("app")
@@ -134,6 +138,12 @@ def create_app(
             app.state.files = files
             app.state.runner = runner
             app.state.limiter = limiter
+            # Instructor sessions and failed logins (issue 24, item 5).
+            app.state.session_book = SessionBook(repository.sessions, MAX_AGE_S)
+            app.state.login_throttle = LoginThrottle(
+                resolved.login_failures_per_address, resolved.login_failures_overall
+            )
+            stack.callback(app.state.login_throttle.close)
             app_metrics.watch(repository.job_counts, runner.health)
             await _start_runner(runner, stack)
             yield
@@ -156,6 +166,8 @@ def create_app(
     app.add_middleware(BodyLimit, rules=rules, default=default_rule)
     app.add_middleware(MetricsMiddleware, metrics=app_metrics)
     install_response_layers(app)  # outermost: after every other middleware
+    if trusted_proxies(resolved):  # outside even those: the client's address comes first
+        app.add_middleware(TrustedProxies, trusted_hosts=trusted_proxies(resolved))
     app.include_router(health.router)
     app.include_router(submissions.router)
     app.include_router(batch_insights.router)

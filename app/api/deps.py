@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
+import anyio.to_thread
 from fastapi import Depends, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
@@ -13,6 +14,7 @@ from app.core.i18n import choose_language
 from app.core.ratelimit import Limiter
 from app.core.security import token_matches
 from app.core.session import from_other_site, has_session
+from app.core.throttle import LoginThrottle
 from app.grading.runner import JobRunner
 from app.storage.files import ImageStore
 from app.storage.repository import Repository
@@ -47,10 +49,30 @@ def _limiter(request: Request) -> Limiter:
 _bearer = HTTPBearer(auto_error=False, description="GRADER_INSTRUCTOR_TOKEN")
 
 
+def client_address(request: Request) -> str:
+    return request.client.host if request.client else "unknown"
+
+
+def login_throttled(retry: float) -> APIError:
+    """The answer to an instructor token sent while its address is throttled."""
+    wait = max(1, round(retry))
+    return APIError(
+        429,
+        "login_throttled",
+        Text(
+            f"Too many wrong instructor tokens; try again in {wait} s.",
+            f"教員用トークンの誤りが多すぎます。{wait} 秒後にもう一度試してください。",
+        ),
+        headers={"Retry-After": str(wait)},
+    )
+
+
 def instructor_refusal(request: Request) -> APIError | None:
     """Why this request may not use an instructor endpoint, or None.  Reads the headers
     only, so the body limit's guard runs it before any of an upload is read: the bearer
-    token of scripts, or the session cookie of the browser's instructor pages."""
+    token of scripts, or the session cookie of the browser's instructor pages.  A session
+    is looked up in the database, and wrong tokens are throttled (app.core.throttle):
+    call it from a thread."""
     scheme, _, given = request.headers.get("authorization", "").partition(" ")
     bearer = given.strip() if scheme.lower() == "bearer" else ""
     if not bearer and has_session(request):  # the browser's instructor pages
@@ -75,15 +97,22 @@ def instructor_refusal(request: Request) -> APIError | None:
             ),
             headers={"WWW-Authenticate": "Bearer"},
         )
+    throttle: LoginThrottle = request.app.state.login_throttle
+    address = client_address(request)
+    retry = throttle.wait(address)
+    if retry > 0:
+        return login_throttled(retry)
     if not token_matches(bearer, request.app.state.instructor_token):
+        throttle.failed(address)
         return APIError(
             403, "forbidden", Text("The instructor token is wrong.", "教員用トークンが違います。")
         )
+    throttle.succeeded(address)
     return None
 
 
 async def instructor_guard(request: Request) -> APIError | None:
-    return instructor_refusal(request)
+    return await anyio.to_thread.run_sync(instructor_refusal, request)
 
 
 async def upload_rate_guard(request: Request) -> APIError | None:

@@ -106,6 +106,15 @@ class Settings(BaseSettings):
         0.05, gt=0, le=5.0, description="queue backend: how often a waiting request looks at the database"
     )
 
+    # Failed instructor logins (form and bearer token): app.core.throttle.
+    login_failures_per_address: int = Field(
+        10, ge=1, description="wrong instructor tokens an address may send a minute (429 above)"
+    )
+    login_failures_overall: int = Field(
+        100, ge=1, description="wrong instructor tokens a minute from all addresses together (429 above, "
+        "except for addresses that have proved the token)",
+    )
+
     @field_validator("hidden_seed", mode="before")
     @classmethod
     def _seed_is_a_number(cls, value: object) -> object:

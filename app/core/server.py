@@ -6,7 +6,10 @@ header byte now and then holds it for ever (3000 such clients held the service's
 connections in the issue).  `header_timeout_protocol` is uvicorn's own h11 protocol with
 one timer added: a request's headers must be complete within `seconds` of the
 connection's opening or of the previous response, else the connection is closed.
-`X-Forwarded-For` is believed only from the addresses in GRADER_TRUSTED_PROXIES.
+`X-Forwarded-For` is believed only from the addresses in GRADER_TRUSTED_PROXIES, by
+`TrustedProxies` inside the app (uvicorn's own proxy handling stays off), which also
+marks the requests that came through such a proxy: only theirs say truly what
+`X-Forwarded-Host` the client asked for (app.core.session).
 """
 
 from __future__ import annotations
@@ -15,9 +18,11 @@ import asyncio
 from typing import Any
 
 import h11
+from uvicorn.middleware.proxy_headers import ProxyHeadersMiddleware
 from uvicorn.protocols.http.h11_impl import H11Protocol
 
 from app.core.config import Settings
+from app.core.session import PROXIED
 
 MAX_HEADER_BYTES = 32 * 1024  # request line and headers together (h11's default is 16 KiB)
 
@@ -62,15 +67,28 @@ def header_timeout_protocol(seconds: float) -> type[H11Protocol]:
     return type("HeaderTimeoutH11", (_HeaderTimeoutH11,), {"header_timeout_s": seconds})
 
 
+def trusted_proxies(settings: Settings) -> list[str]:
+    return [p.strip() for p in settings.trusted_proxies.split(",") if p.strip()]
+
+
+class TrustedProxies(ProxyHeadersMiddleware):
+    """uvicorn's X-Forwarded-For/-Proto handling, with the peer's trust kept in the scope."""
+
+    async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
+        if scope["type"] in ("http", "websocket"):
+            client = scope.get("client")
+            scope[PROXIED] = bool(client) and client[0] in self.trusted_hosts
+        await super().__call__(scope, receive, send)
+
+
 def uvicorn_options(settings: Settings) -> dict[str, Any]:
     """The keyword arguments of uvicorn.run that come from the settings."""
-    proxies = [p.strip() for p in settings.trusted_proxies.split(",") if p.strip()]
     return {
         "http": header_timeout_protocol(settings.header_timeout_s),
         "h11_max_incomplete_event_size": MAX_HEADER_BYTES,
         "timeout_keep_alive": settings.keep_alive_s,
         # uvicorn's default believes X-Forwarded-For from 127.0.0.1: anyone behind a local
-        # proxy could then choose their address (and their rate limit).
-        "proxy_headers": bool(proxies),
-        "forwarded_allow_ips": proxies,
+        # proxy could then choose their address (and their rate limit).  The app's
+        # TrustedProxies does it, from GRADER_TRUSTED_PROXIES only.
+        "proxy_headers": False,
     }

@@ -110,3 +110,14 @@ class InstructorSet(Base):
     name: Mapped[str] = mapped_column(String(200), primary_key=True)
     coefficients: Mapped[str] = mapped_column(Text)  # JSON: nine [r, g, b] rows, sh[0..8]
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class InstructorSession(Base):
+    """An instructor's browser session: the cookie names it (signed), logout deletes it, so
+    a copied cookie stops working the moment its owner logs out."""
+
+    __tablename__ = "instructor_sessions"
+
+    id: Mapped[str] = mapped_column(String(64), primary_key=True)  # sha256 of the cookie's id
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    expires_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), index=True)

@@ -115,12 +115,16 @@ def test_login_redirects_only_inside_the_instructor_area(own: TestClient) -> Non
 
 
 def test_tampered_expired_and_foreign_cookies_are_refused(own: TestClient) -> None:
-    good = session.issue(TOKEN)
+    own.cookies.clear()
+    login(own)
+    good = own.cookies[session.COOKIE]
+    sid = session.session_id(good, TOKEN)
     payload, stamp, signature = good.rsplit(".", 2)
     forged = [
         f"{payload}.{stamp}.{signature[:-2]}AA",  # the signature changed
         "eyJyb2xlIjoiYWRtaW4ifQ." + f"{stamp}.{signature}",  # the claim changed
-        session.issue("another installation's token"),
+        session.issue("another installation's token", str(sid)),
+        session.issue(TOKEN, "a session never opened"),  # signed, but no such session
     ]
 
     class SignedLongAgo(TimestampSigner):
@@ -129,9 +133,10 @@ def test_tampered_expired_and_foreign_cookies_are_refused(own: TestClient) -> No
 
     old = session._serializer(TOKEN)
     old.signer = SignedLongAgo
-    forged.append(old.dumps({"role": "instructor"}))
-    for value in forged:
+    forged.append(old.dumps({"role": "instructor", "sid": sid}))
+    for value in forged[:3] + forged[4:]:
         assert not session.is_valid(value, TOKEN)
+    for value in forged:
         own.cookies.clear()
         own.cookies.set(session.COOKIE, value)
         assert own.get("/instructor/batches", follow_redirects=False).status_code == 401

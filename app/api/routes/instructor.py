@@ -19,13 +19,14 @@ from fastapi import APIRouter, Depends, FastAPI, Form, Query, Request
 from fastapi.responses import HTMLResponse, RedirectResponse, Response
 from fastapi.templating import Jinja2Templates
 
-from app.api.deps import LanguageDep, RepositoryDep, SettingsDep
+from app.api.deps import LanguageDep, RepositoryDep, SettingsDep, client_address
 from app.api.routes.batch_insights import find_batch, main_diagnosis, similar_in, summary
 from app.core.errors import APIError, not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
 from app.core.security import token_matches
-from app.core.session import clear_cookie, from_other_site, has_session, set_cookie
+from app.core.session import clear_cookie, end_session, from_other_site, has_session, set_cookie
+from app.core.throttle import LoginThrottle
 from app.exports.public import graded_report
 from app.storage.models import Submission
 from grader import Text
@@ -92,9 +93,17 @@ async def instructor_home() -> RedirectResponse:
 
 @router.get("/login", response_class=HTMLResponse)
 async def login_form(request: Request, lang: LanguageDep, next: str | None = None) -> Response:
-    if has_session(request):
+    if await anyio.to_thread.run_sync(has_session, request):
         return RedirectResponse(_safe_next(next), status_code=303)
     return _page(request, "instructor/login.html", lang, next=_safe_next(next), wrong=False)
+
+
+def _throttled_text(retry: float) -> Text:
+    wait = max(1, round(retry))
+    return Text(
+        f"Too many wrong tokens from your address; try again in {wait} s.",
+        f"このアドレスからのトークンの誤りが多すぎます。{wait} 秒後にもう一度試してください。",
+    )
 
 
 @router.post("/login", response_class=HTMLResponse)
@@ -104,15 +113,43 @@ async def login(
     token: Annotated[str, Form(max_length=1024)],
     next: Annotated[str | None, Form(max_length=2048)] = None,
 ) -> Response:
-    if from_other_site(request) or not token_matches(token.strip(), request.app.state.instructor_token):
+    """The form's login: wrong tokens are throttled per address and in all (429 with
+    Retry-After, app.core.throttle), a right one opens a session kept in the database."""
+    if from_other_site(request):  # not counted: another site must not throttle the instructor
+        return _page(request, "instructor/login.html", lang, 403, next=_safe_next(next), wrong=True)
+    throttle: LoginThrottle = request.app.state.login_throttle
+    address = client_address(request)
+    retry = throttle.wait(address)
+    if retry > 0:
+        page = _page(
+            request, "instructor/login.html", lang, 429,
+            next=_safe_next(next), wrong=_throttled_text(retry).in_language(lang),
+        )  # fmt: skip
+        page.headers["Retry-After"] = str(max(1, round(retry)))
+        return page
+    if not token_matches(token.strip(), request.app.state.instructor_token):
+        throttle.failed(address)
         return _page(request, "instructor/login.html", lang, 401, next=_safe_next(next), wrong=True)
+    throttle.succeeded(address)
     response = RedirectResponse(_safe_next(next), status_code=303)
-    set_cookie(response, request)
+    await anyio.to_thread.run_sync(set_cookie, response, request)
     return response
 
 
 @router.post("/logout", response_class=RedirectResponse)
 async def logout(request: Request) -> RedirectResponse:
+    """Ends the session server-side (its cookie no longer opens anything, even copied).
+    A POST; one another site sends is refused, so a cross-site form cannot log anyone out."""
+    if from_other_site(request):
+        raise APIError(
+            403,
+            "cross_site",
+            Text(
+                "Refused: this request was sent from another site.",
+                "他のサイトから送られたリクエストなので拒否しました。",
+            ),
+        )
+    await anyio.to_thread.run_sync(end_session, request)
     response = RedirectResponse("/instructor/login", status_code=303)
     clear_cookie(response, request)
     return response
