@@ -171,6 +171,13 @@ def install_error_handlers(app: FastAPI) -> None:
             str(err["loc"][-1]) for err in exc.errors() if err.get("type") == "missing" and err.get("loc")
         ]
         said = Text("The request has an invalid field.", "リクエストの項目が正しくありません。")
+        invalid = sorted({str(e["loc"][-1]) for e in exc.errors() if e.get("loc")})
+        if invalid:  # name them: "student: String should have at most 200 characters"
+            shown = "; ".join(f"{e['loc'][-1]}: {e['msg']}" for e in exc.errors() if e.get("loc"))
+            said = Text(
+                f"Invalid field {', '.join(invalid)} ({shown}): correct it and send again.",
+                f"項目 {', '.join(invalid)} が正しくありません ({shown})。直してもう一度送ってください。",
+            )
         if missing:
             fields = ", ".join(missing)
             said = Text(

@@ -14,6 +14,7 @@ from fastapi import APIRouter, File, Query, Request, UploadFile
 from fastapi.responses import Response, StreamingResponse
 
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
+from app.api.fieldrules import checked_items
 from app.api.schemas import BatchCreated, BatchProgress, BatchResults
 from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.errors import APIError, not_found, too_large
@@ -117,6 +118,7 @@ async def create_batch(
                 "採点する .vert ファイルがアップロードに含まれていません。",
             ),
         )
+    checked_items(items, name)  # the same on every database
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
     await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch.id}")
     base = str(request.base_url).rstrip("/")

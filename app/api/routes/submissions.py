@@ -13,6 +13,7 @@ from fastapi import APIRouter, File, Form, Query, Request, UploadFile
 from fastapi.responses import PlainTextResponse, Response
 
 from app.api.deps import FilesDep, RepositoryDep, RunnerDep, SettingsDep
+from app.api.fieldrules import checked
 from app.api.schemas import (
     SUBMISSION_SCHEMA,
     AcceptedSubmission,
@@ -152,6 +153,8 @@ async def create_submission(
     item = NewItem(
         filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None
     )
+    checked("file", item.filename)  # the same rules on every database (app.api.fieldrules)
+    checked("student", item.student)
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
     await anyio.to_thread.run_sync(runner.submit, row.id, 0, client)
     if not wait:
