@@ -28,7 +28,7 @@ from app.core.errors import install_error_handlers
 from app.core.headers import install_response_layers
 from app.core.jsonsafe import FiniteJSONResponse
 from app.core.ratelimit import Limiter, RateLimiter
-from app.core.security import ensure_hidden_seed, ensure_instructor_token
+from app.core.security import ensure_hidden_seed, ensure_instructor_token, keep_private
 from app.core.server import TrustedProxies, trusted_proxies
 from app.core.session import MAX_AGE_S
 from app.core.throttle import LoginThrottle
@@ -60,7 +60,7 @@ RunnerFactory = Callable[[Settings, Repository, ImageStore], Awaitable[JobRunner
 
 def _prepare_data_dir(settings: Settings) -> tuple[Settings, str]:
     """The data dir, the hidden seed kept in it, and the instructor token (made on first start)."""
-    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    keep_private(settings.data_dir)  # 0700/0600 for everything made from here on
     seed = ensure_hidden_seed(settings.hidden_seed, settings.data_dir)
     settings = settings.model_copy(update={"hidden_seed": seed})
     token, generated = ensure_instructor_token(settings.instructor_token, settings.data_dir)

@@ -15,6 +15,7 @@ import logging
 import math
 import os
 import secrets
+import stat
 import string
 from collections.abc import Callable
 from pathlib import Path
@@ -30,6 +31,29 @@ TOKEN_FILE = "instructor-token"
 
 
 SEED_FILE = "hidden-seed"
+
+# Everything the service writes is its owner's only: students' sources are in the database.
+PRIVATE_UMASK = 0o077
+# What older versions left readable by others (0755 folders, 0644 files), closed at start.
+_KEPT = ("grader.db", "grader.db-wal", "grader.db-shm", "grader.db.migrate-lock", "images")
+
+
+def keep_private(data_dir: Path) -> None:
+    """From now on this process creates 0700 folders and 0600 files (the umask: the
+    database and its journal, images, previews, secrets, whatever writes them), and the
+    data dir, with what an older version made there at 0755/0644, is closed to others."""
+    os.umask(PRIVATE_UMASK)
+    data_dir.mkdir(parents=True, exist_ok=True, mode=0o700)
+    for path in (data_dir, *(data_dir / name for name in _KEPT)):
+        try:
+            mode = stat.S_IMODE(path.lstat().st_mode)
+            if mode & 0o077 and not path.is_symlink():
+                path.chmod(mode & 0o700)
+                log.warning("%s was readable by other users (mode %o): made %o", path, mode, mode & 0o700)
+        except FileNotFoundError:
+            continue
+        except PermissionError as exc:  # not ours: say so, grade on
+            log.warning("cannot make %s private: %s", path, exc)
 
 
 def ensure_secret(
