@@ -26,12 +26,11 @@ MAX_CHARS = {
 
 
 def _refused(field: str, problem: Text, member: str | None) -> APIError:
-    where_en = f" (zip entry {member!r})" if member else ""
-    where_ja = f"（zip の項目 {member!r}）" if member else ""
+    where = Text(f" (zip entry {member!r})", f"（zip の項目 {member!r}）") if member else Text("", "")
     return APIError(
         422,
         "invalid_field",
-        Text(f"The field '{field}'{where_en} {problem.en}", f"項目 '{field}'{where_ja}{problem.ja}"),
+        Text(f"The field '{field}'", f"項目 '{field}'") + where + Text(" ", "") + problem,
         detail={"field": field, **({"member": member} if member else {})},
     )
 
