@@ -140,7 +140,9 @@ def test_comment_salts_cannot_change_the_hidden_part_of_a_grade_of_record(tmp_pa
 
         # One participant handing in every salt: one grade, whatever the comment says.
         folder = "Ben Carter_102_assignsubmission_file_"
-        same = _batch(server, {f"{folder}/try{s}.vert": _salted(s) for s in salts}, "CG-sh-1.zip")
+        tries = {f"{folder}/try{s}.vert": _salted(s) for s in salts}
+        tries[f"{folder}/spaced.vert"] = _salted(0).replace(b";\n", b";   \n")  # trailing spaces
+        same = _batch(server, tries, "CG-sh-1.zip")
         assert len({(_hidden(b), b["score"]) for b in same.values()}) == 1
         # Downloaded again from Moodle (same assignment), another salt: still that grade.
         again = _batch(server, {f"{folder}/later.vert": _salted(99)}, "CG-sh-1.zip")
