@@ -111,7 +111,9 @@ class Settings(BaseSettings):
         10, ge=1, description="wrong instructor tokens an address may send a minute (429 above)"
     )
     login_failures_overall: int = Field(
-        100, ge=1, description="wrong instructor tokens a minute from all addresses together (429 above, "
+        100,
+        ge=1,
+        description="wrong instructor tokens a minute from all addresses together (429 above, "
         "except for addresses that have proved the token)",
     )
 

@@ -37,7 +37,7 @@ from grader.diagnosis.program_terms import (
     uses_of,
 )
 from grader.report import Diagnosis
-from grader.scenes.coefficients import COEFFICIENT_NAMES
+from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.reading import Reading, Term, Write, read_program
 from grader.text import Text
 

@@ -23,7 +23,7 @@ from grader.diagnosis.program_terms import (
     uses_of,
 )
 from grader.report import Diagnosis
-from grader.scenes.coefficients import COEFFICIENT_NAMES
+from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.reading import Reading, Term, Write
 from grader.text import Text
 

@@ -14,11 +14,11 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from app.core.setrules import MAX_ABS_COEFFICIENT, set_problem
 from grader import GradeConfig
 from grader.engine import Engine
 from grader.pipelines.scoring import frame_tolerance
 from grader.scenes.frames import Frame
+from grader.scenes.set_rules import MAX_ABS_COEFFICIENT, set_problem
 from tests.utils.web import ROOT
 
 CORPUS = ROOT / "tests" / "grader" / "corpus"
