@@ -277,7 +277,7 @@ class Engine:
             )
             run = GradeRun(
                 program, arrays, renderer, scene, sets, report, config, timer, source.text,
-                loops, defer_pictures=self._staged,
+                loops, output_skip=compiled.output_skip, defer_pictures=self._staged,
             )  # fmt: skip
             outcome = self._pipeline(scene.grading).run(run)
             if strict:

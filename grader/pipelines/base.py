@@ -28,6 +28,7 @@ from grader.pipelines.scoring import rubric_parts, submission_passed
 from grader.report import FrameResult, GradeOutcome, GradeReport, course_pictures, picture_name
 from grader.scenes.coefficients import CoefficientSet
 from grader.scenes.model import Scene
+from grader.source.paths import Skip
 
 T = TypeVar("T")
 Image = NDArray[np.float32]
@@ -63,6 +64,9 @@ class GradeRun:
     timer: Callable[[str], None]
     source_text: str = ""  # the student's decoded file: the diagnosis points at its lines
     loop_check: LoopCheck | None = None  # the program carries the loop sentinel
+    # The program first writes a sentinel into the output (grader.source.paths): where
+    # the tree says a path may skip writing it, and there.
+    output_skip: Skip | None = None
     # Staged (verdict first): the pipeline leaves its pictures to `pending`, which the
     # engine calls after the report has been sent.
     defer_pictures: bool = False

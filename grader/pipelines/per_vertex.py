@@ -33,6 +33,7 @@ from grader.pipelines.base import (
     reference_png,
 )
 from grader.pipelines.loop_limit import fail_cut_loops
+from grader.pipelines.output_paths import fail_unwritten
 from grader.pipelines.scoring import score_frames
 from grader.pipelines.sets import grades_sh
 from grader.reference.effects import VertexInputs, reference_colours
@@ -121,8 +122,11 @@ class VertexPipeline:
         run.timer("capture")
         results = _score(expected, captured, config)
         record_verdict(run, results, config.tolerance)
+        skipped = run.output_skip is not None and fail_unwritten(
+            run.output_skip, captured.outputs, len(frames), run.report
+        )
         run.timer("scoring")
-        if config.diagnose:
+        if config.diagnose and not skipped:
             evidence = vertex_evidence(
                 scene, run.sets, run.renderer.probe_indices if probes else None, probes, captured,
                 lambda: expected.colours, expected.inputs, results, config,

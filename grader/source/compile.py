@@ -21,6 +21,7 @@ from grader.source.compile_hints import explain, header_advice, portability_warn
 from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
 from grader.source.loops import CUT_OUTPUT, mentions_loops, with_loop_sentinel
+from grader.source.paths import Skip, unwritten_path, with_output_sentinel
 from grader.text import Text
 
 
@@ -32,6 +33,9 @@ class CompileResult:
     messages: list[CompilerMessage] = field(default_factory=list)
     diagnoses: list[Diagnosis] = field(default_factory=list)
     loop_sentinel: bool = False  # the program also writes grader.source.loops.CUT_OUTPUT
+    # Where a path may skip writing the output: the linked program first writes
+    # grader.source.paths.SENTINEL into it (None: the student's own main is linked).
+    output_skip: Skip | None = None
 
 
 def _hint(text: str) -> Text:
@@ -168,7 +172,12 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
     shaders[scene.student_stage] = text
     varyings = (scene.output, "gl_Position") if scene.student_stage == "vertex" else ()
-    sentinel = _link_with_loop_sentinel(ctx, source, shaders, scene.student_stage, varyings)
+    with_sentinel = _link_with_output_sentinel(ctx, source, shaders, scene, varyings)
+    if with_sentinel is not None:
+        program, skip, loop_sentinel = with_sentinel
+        said = warnings + version_warnings(source)
+        return CompileResult("ok", program, stage.log, messages, said, loop_sentinel, skip)
+    sentinel = _link_with_loop_sentinel(ctx, source.compiler_text(), shaders, scene.student_stage, varyings)
     if sentinel is not None:
         return CompileResult(
             "ok", sentinel, stage.log, messages, warnings + version_warnings(source), loop_sentinel=True
@@ -210,9 +219,47 @@ def _feedback_failure(
     return [diagnosis for diagnosis in found if diagnosis is not None]
 
 
-def _link_with_loop_sentinel(
+def _link_with_output_sentinel(
     ctx: moderngl.Context,
     source: ShaderSource,
+    shaders: dict[str, str],
+    scene: Scene,
+    varyings: tuple[str, ...],
+) -> tuple[moderngl.Program, Skip, bool] | None:
+    """Where the parse tree says a path through main may skip writing the output, the
+    program whose main first writes the sentinel into it (grader.source.paths), with the
+    loop sentinel too when there are loops: (program, where, carries the loop sentinel).
+
+    None, and the student's own text is linked, where every path writes it, where a local
+    hides the output (the failed link says so on the hiding line), where nothing writes it
+    at all (the same), or where the variant does not link."""
+    text = source.compiler_text()
+    if scene.student_stage != "vertex":
+        return None
+    skip = unwritten_path(text, scene.output)
+    if skip is None:
+        return None
+    from grader.source.outputs import hiding_declarations  # as _feedback_failure: rarely needed
+
+    if hiding_declarations(text, scene.output):
+        return None
+    if skip.kind == "unseen" and "#define" not in text:
+        return None  # never written: the driver drops the output, and the link says so
+    variant = with_output_sentinel(text, scene.output)
+    if variant is None:
+        return None
+    looped = _link_with_loop_sentinel(ctx, variant, shaders, scene.student_stage, varyings)
+    if looped is not None:
+        return looped, skip, True
+    try:
+        return link_program(ctx, {**shaders, scene.student_stage: uncached(variant)}, varyings), skip, False
+    except LinkFailed:
+        return None
+
+
+def _link_with_loop_sentinel(
+    ctx: moderngl.Context,
+    text: str,
     shaders: dict[str, str],
     stage: str,
     varyings: tuple[str, ...],
@@ -221,9 +268,9 @@ def _link_with_loop_sentinel(
     cut (grader.source.loops): a captured output of a vertex shader, a second colour
     output of a fragment shader.  None when there are no loops or that variant does not
     link, and the student's own text is linked instead, so the instrumentation never shows."""
-    if stage not in ("vertex", "fragment") or not mentions_loops(source.text):
+    if stage not in ("vertex", "fragment") or not mentions_loops(text):
         return None
-    variant = with_loop_sentinel(source.compiler_text(), stage)
+    variant = with_loop_sentinel(text, stage)
     if variant is None:
         return None
     captured = (*varyings, CUT_OUTPUT) if stage == "vertex" else ()
