@@ -34,7 +34,8 @@ from grader.scenes.frames import Frame, frame_at
 from grader.scenes.mesh import Mesh, scene_mesh
 from grader.scenes.model import Scene
 from grader.source.compile import StrictCheck, compile_shader
-from grader.source.decode import decode_shader
+from grader.source.decode import ShaderSource, decode_shader
+from grader.source.endless import unproven_loops
 from grader.source.loops import find_loops
 from grader.text import Text
 
@@ -265,6 +266,8 @@ class Engine:
             report.status = "compile_error" if compiled.status == "compile_error" else "link_error"
             if compiled.status == "output_not_written":  # the program runs: a graded failure
                 report.status = "graded"
+            if compiled.status == "timeout":  # a loop before the output never ends
+                report.status = "timeout"
             return GradeOutcome(report)
         program = compiled.program
         renderer = self.renderer(scene, config)
@@ -272,9 +275,7 @@ class Engine:
         arrays = renderer.vertex_arrays(program, probes=probing)
         try:
             sets = coefficient_sets(scene, config, report.source_sha256)
-            loops = (
-                LoopCheck(source.compiler_text(), find_loops(source.text)) if compiled.loop_sentinel else None
-            )
+            loops = _loop_check(source) if compiled.loop_sentinel else None
             run = GradeRun(
                 program, arrays, renderer, scene, sets, report, config, timer, source.text,
                 loops, output_skip=compiled.output_skip, defer_pictures=self._staged,
@@ -295,6 +296,11 @@ class Engine:
                 strict.cancel()
             arrays.release()
             program.release()
+
+
+def _loop_check(source: ShaderSource) -> LoopCheck:
+    text = source.compiler_text()
+    return LoopCheck(text, find_loops(source.text), tuple(unproven_loops(text)))
 
 
 def _internal_error(exc: Exception) -> Diagnosis:

@@ -10,7 +10,7 @@ where the mesh covers a pixel; the loop is named when there is one (no counting 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -21,7 +21,14 @@ from grader.gpu.renderer import SceneRenderer
 from grader.report import GradeReport
 from grader.scenes.frames import Frame
 from grader.scenes.model import Scene
-from grader.source.loops import BUSIEST_OUTPUT, Loop, loop_limit_diagnosis, with_loop_counters
+from grader.source.endless import with_loops_kept
+from grader.source.loops import (
+    BUSIEST_OUTPUT,
+    CUT_OUTPUT,
+    Loop,
+    loop_limit_diagnosis,
+    with_loop_counters,
+)
 
 
 @dataclass(frozen=True)
@@ -30,6 +37,9 @@ class LoopCheck:
 
     compiler_text: str
     loops: list[Loop]
+    # Lines of the loops not plainly counted (grader.source.endless.unproven_loops): the
+    # driver may have removed one that never ends, which the sentinel then cannot see.
+    endless: tuple[int, ...] = ()
 
 
 def cut_vertices(extra: NDArray[np.float32] | None, graded: int) -> tuple[int, int, int | None]:
@@ -99,3 +109,48 @@ def fail_cut_pixels(
         return
     report.status, report.passed, report.score = "timeout", False, 0.0
     report.diagnoses.insert(0, loop_limit_diagnosis(check.loops, None, pixels, cut_frames, per="pixel"))
+
+
+def kept_loops_cut(
+    renderer: SceneRenderer, scene: Scene, check: LoopCheck, frame: Frame
+) -> tuple[int, int | None]:
+    """(vertices of `frame` that run past the driver's budget with every loop kept, the
+    line of the loop that ran most on them) by grader.source.endless.with_loops_kept;
+    (0, None) where the variant does not link."""
+    made = with_loops_kept(check.compiler_text)
+    if made is None:
+        return 0, None
+    variant, lines = made
+    shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
+    shaders["vertex"] = variant
+    try:
+        program = link_program(renderer.ctx, shaders, (CUT_OUTPUT, BUSIEST_OUTPUT))
+    except LinkFailed:
+        return 0, None
+    arrays = renderer.vertex_arrays(program)
+    try:
+        values = renderer.capture_values(program, frame, arrays, 2)
+    finally:
+        arrays.release()
+        program.release()
+    cut = values[:, 0] > 0.5
+    indices = np.rint(values[cut, 1]).astype(int) - 1
+    indices = indices[(indices >= 0) & (indices < len(lines))]
+    busiest = lines[int(np.bincount(indices).argmax())] if len(indices) else None
+    return int(cut.sum()), busiest
+
+
+def fail_endless_loops(
+    renderer: SceneRenderer, scene: Scene, check: LoopCheck, frames: list[Frame], report: GradeReport
+) -> None:
+    """A loop that may not end, which the driver removed (its result unused) and so never
+    cut: run with every loop kept on the first graded frame, it fails the grade with
+    `loop_limit` where it runs past the budget there."""
+    if not check.endless or not frames or any(d.code == "loop_limit" for d in report.diagnoses):
+        return
+    vertices, line = kept_loops_cut(renderer, scene, check, frames[0])
+    if not vertices:
+        return
+    report.status, report.passed, report.score = "timeout", False, 0.0
+    diagnosis = loop_limit_diagnosis(check.loops, line or check.endless[0], vertices, 1)
+    report.diagnoses.insert(0, replace(diagnosis, detail={**diagnosis.detail, "removed_by_driver": True}))

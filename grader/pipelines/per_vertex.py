@@ -32,7 +32,7 @@ from grader.pipelines.base import (
     record_verdict,
     reference_png,
 )
-from grader.pipelines.loop_limit import fail_cut_loops
+from grader.pipelines.loop_limit import fail_cut_loops, fail_endless_loops
 from grader.pipelines.output_paths import fail_unwritten
 from grader.pipelines.scoring import score_frames
 from grader.pipelines.sets import grades_sh
@@ -136,6 +136,7 @@ class VertexPipeline:
             run.timer("diagnosis")
         if run.loop_check:  # before the pictures: a deferred picture step returns early
             fail_cut_loops(run.renderer, scene, run.loop_check, captured.extra, frames, run.report)
+            fail_endless_loops(run.renderer, scene, run.loop_check, frames, run.report)
             run.timer("loop_check")
         pictures: dict[str, bytes] = {}
         if config.images and run.defer_pictures:

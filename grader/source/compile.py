@@ -27,7 +27,7 @@ from grader.text import Text
 
 @dataclass
 class CompileResult:
-    status: str  # "ok" | "compile_error" | "link_error" | "output_not_written"
+    status: str  # "ok" | "compile_error" | "link_error" | "output_not_written" | "timeout"
     program: moderngl.Program | None = None
     log: str = ""
     messages: list[CompilerMessage] = field(default_factory=list)
@@ -187,6 +187,9 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     except LinkFailed as exc:
         failure = _feedback_failure(ctx, exc, source, shaders)
         if isinstance(failure, list):
+            endless = _endless_before(source, scene)
+            if endless is not None:  # the cause: nothing after that loop runs
+                return CompileResult("timeout", None, exc.log, messages, [endless, *warnings])
             return CompileResult("output_not_written", None, exc.log, messages, [*failure, *warnings])
         linked = _with_advice(_link_diagnosis(failure.log, scene), source)
         return CompileResult("link_error", None, failure.log, messages, [linked, *warnings])
@@ -217,6 +220,21 @@ def _feedback_failure(
     if any(diagnosis is None for diagnosis in found):
         return failed  # not declared: "the vertex shader has no output ..."
     return [diagnosis for diagnosis in found if diagnosis is not None]
+
+
+def _endless_before(source: ShaderSource, scene: Scene) -> Diagnosis | None:
+    """Where an output is never written because a loop before it never ends, that loop's
+    error (grader.source.endless): a loop nothing in which changes its condition, or,
+    where every path through main writes the output as written, the first loop that is
+    not plainly counted (the driver dropped the write, so it proved that loop endless).
+    None where no such loop is found."""
+    from grader.source.endless import endless_diagnosis, endless_loops, unproven_loops  # rarely
+
+    text = source.compiler_text()
+    lines = endless_loops(text)
+    if not lines and unwritten_path(text, scene.output) is None:
+        lines = unproven_loops(text)
+    return endless_diagnosis(lines[0], scene.output) if lines else None
 
 
 def _link_with_output_sentinel(

@@ -33,7 +33,7 @@ from grader.text import Text
 DRIVER_LOOP_LIMIT = 65536  # what the messages say; llvmpipe cuts at 65535 or 65536 passes
 CUT_OUTPUT = "_grader_loop_cut"
 BUSIEST_OUTPUT = "_grader_busiest_loop"
-_STUDENT_MAIN = "_grader_student_main"
+STUDENT_MAIN = "_grader_student_main"
 _COUNTS = "_grader_loop_passes"
 
 _TOKEN = re.compile(r"[A-Za-z_]\w*|\d+\.?\d*(?:[eE][+-]?\d+)?\w*|\S")
@@ -130,14 +130,15 @@ def _ends_do_body(tokens: list[tuple[str, int]], k: int) -> bool:
     return False
 
 
-def _rename_main(text: str) -> str | None:
+def rename_main(text: str) -> str | None:
+    """The text with `main` renamed (every token), so a new main can call it; None: no main."""
     code = blank_comments(text)
     spots = [offset for token, offset in code_tokens(code) if token == "main"]
     if not spots:
         return None
     out, last = [], 0
     for offset in spots:
-        out += [text[last:offset], _STUDENT_MAIN]
+        out += [text[last:offset], STUDENT_MAIN]
         last = offset + len("main")
     out.append(text[last:])
     return "".join(out)
@@ -151,7 +152,7 @@ def with_loop_sentinel(text: str, stage: str = "vertex") -> str | None:
     more transform-feedback float per vertex, or for a fragment shader a second colour
     output (location 1: the student's own output keeps location 0), one per pixel.
     """
-    renamed = _rename_main(text)
+    renamed = rename_main(text)
     if renamed is None:
         return None
     where = "layout (location = 1) " if stage == "fragment" else ""
@@ -160,7 +161,7 @@ def with_loop_sentinel(text: str, stage: str = "vertex") -> str | None:
         "uniform int _grader_zero;\n"
         f"{where}out float {CUT_OUTPUT};\n"
         "void main(void) {\n"
-        f"  {_STUDENT_MAIN}();\n"
+        f"  {STUDENT_MAIN}();\n"
         "  int passes = 0;\n"
         "  for (int i = 0; i < _grader_zero + 2; ++i) ++passes;\n"
         f"  {CUT_OUTPUT} = float(2 - passes);\n"
@@ -168,15 +169,14 @@ def with_loop_sentinel(text: str, stage: str = "vertex") -> str | None:
     )
 
 
-def with_loop_counters(text: str, loops: list[Loop]) -> str | None:
-    """A variant that counts the passes through each loop with a block body and writes
-    the index of the busiest (+1; 0: none counted) to `_grader_busiest_loop`."""
+def _counted(text: str, loops: list[Loop]) -> str | None:
+    """The text with a pass counter in each loop with a block body (a global array, so
+    loops in helpers count too) and main renamed; None: nothing to count, or no main."""
     counted = [k for k, loop in enumerate(loops) if loop.body_open is not None]
     tokens = code_tokens(blank_comments(text))
     if not counted or not tokens:
         return None
-    size = len(loops)
-    inserts = {tokens[0][1]: f"int {_COUNTS}[{size}]; "}
+    inserts = {tokens[0][1]: f"int {_COUNTS}[{len(loops)}]; "}
     for k in counted:
         body_open = loops[k].body_open
         assert body_open is not None
@@ -186,15 +186,22 @@ def with_loop_counters(text: str, loops: list[Loop]) -> str | None:
         out += [text[last:offset], inserts[offset]]
         last = offset
     out.append(text[last:])
-    renamed = _rename_main("".join(out))
+    return rename_main("".join(out))
+
+
+def with_loop_counters(text: str, loops: list[Loop]) -> str | None:
+    """A variant that counts the passes through each loop with a block body and writes
+    the index of the busiest (+1; 0: none counted) to `_grader_busiest_loop`."""
+    renamed = _counted(text, loops)
     if renamed is None:
         return None
+    size = len(loops)
     return (
         f"{renamed}\n"
         f"out float {BUSIEST_OUTPUT};\n"
         "void main(void) {\n"
         f"  for (int k = 0; k < {size}; ++k) {_COUNTS}[k] = 0;\n"
-        f"  {_STUDENT_MAIN}();\n"
+        f"  {STUDENT_MAIN}();\n"
         "  int busiest = -1, most = 0;\n"
         f"  for (int k = 0; k < {size}; ++k)\n"
         f"    if ({_COUNTS}[k] > most) {{ most = {_COUNTS}[k]; busiest = k; }}\n"

@@ -71,7 +71,7 @@ def output_width(root: Node, name: str) -> int | None:
     return None
 
 
-def _functions(root: Node) -> dict[str, Node]:
+def functions_of(root: Node) -> dict[str, Node]:
     found: dict[str, Node] = {}
     for node in root.children:
         if node.type != "function_definition":
@@ -88,7 +88,7 @@ def unwritten_path(text: str, output: str) -> Skip | None:
     writes every component, or the output or main is not found)."""
     root = parse(text).root_node
     width = output_width(root, output)
-    functions = _functions(root)
+    functions = functions_of(root)
     main = functions.get("main")
     if width is None or main is None:
         return None
@@ -109,13 +109,13 @@ def unwritten_path(text: str, output: str) -> Skip | None:
 def _unseen(root: Node, output: str, state: _State) -> tuple[int, str]:
     """No construct skipped the write: part of the output is never written (its first
     write's line), or no write was seen at all (the declaration's line)."""
-    writes = [n for n in _descendants(root) if n.type == "identifier" and text_of(n) == output]
+    writes = [n for n in descendants(root) if n.type == "identifier" and text_of(n) == output]
     if state.written and len(writes) > 1:
         return line_of(writes[1]), "partial"
     return (line_of(writes[0]) if writes else 1), "unseen"
 
 
-def _descendants(node: Node) -> Iterator[Node]:
+def descendants(node: Node) -> Iterator[Node]:
     stack = [node]
     while stack:
         current = stack.pop()
@@ -181,7 +181,7 @@ def _if(walk: _Walk, node: Node, state: _State) -> _State | None:
     return _join([after_then, after_else], line_of(node), "branch")
 
 
-def _always_true(condition: Node | None) -> bool:
+def always_true(condition: Node | None) -> bool:
     if condition is None:
         return True
     while condition.type == "parenthesized_expression" and condition.named_children:
@@ -199,7 +199,7 @@ def _loop(walk: _Walk, node: Node, state: _State) -> _State | None:
     condition = node.child_by_field_name("condition")
     body = node.child_by_field_name("body")
     walk.breaks.append([])
-    if node.type == "do_statement" or _always_true(condition):
+    if node.type == "do_statement" or always_true(condition):
         after = _statement(walk, body, state) if body is not None else state
         left = walk.breaks.pop()
         if node.type != "do_statement":  # for (;;): only a break (or return) leaves it
@@ -331,7 +331,7 @@ def _out_parameters(root: Node, output: str, functions: dict[str, Node]) -> list
     undefined value would overwrite a sentinel of main's, so the sentinel goes into the
     parameter itself at the start of the function."""
     found: list[tuple[Node, str]] = []
-    for call in _descendants(root):
+    for call in descendants(root):
         if call.type != "call_expression":
             continue
         callee = call.child_by_field_name("function")
@@ -360,7 +360,7 @@ def with_output_sentinel(text: str, output: str) -> str | None:
     passed as; None where main or the output's type is not found."""
     root = parse(text).root_node
     width = output_width(root, output)
-    functions = _functions(root)
+    functions = functions_of(root)
     main = functions.get("main")
     body = main.child_by_field_name("body") if main is not None else None
     if width is None or body is None:
