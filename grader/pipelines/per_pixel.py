@@ -95,7 +95,11 @@ class PixelPipeline:
         ]
         record_verdict(run, results, tolerance, positions_graded=False)
         run.timer("scoring")
-        if config.diagnose:
+        if run.loop_check:  # the fragment shader carries the loop sentinel
+            fail_cut_pixels(run.loop_check, cuts[: len(frames)], [g.mask for g in gbuffer], run.report)
+            run.timer("loop_check")
+        # A cut loop explains the colours: no colour diagnosis after it (one root cause).
+        if config.diagnose and "loop_limit" not in run.report.codes:
             first = gbuffer[0].mask
             evidence = PixelEvidence(
                 results=results,
@@ -107,9 +111,6 @@ class PixelPipeline:
             )
             run.report.diagnoses += diagnose_pixels(evidence)
             run.timer("diagnosis")
-        if run.loop_check:  # the fragment shader carries the loop sentinel
-            fail_cut_pixels(run.loop_check, cuts[: len(frames)], [g.mask for g in gbuffer], run.report)
-            run.timer("loop_check")
         pictures: dict[str, bytes] = {}
         if config.images:
             pictures = _pictures(run, frames, images, expected, tolerance)

@@ -122,10 +122,19 @@ class VertexPipeline:
         run.timer("capture")
         results = _score(expected, captured, config)
         record_verdict(run, results, config.tolerance)
-        skipped = run.output_skip is not None and fail_unwritten(
-            run.output_skip, captured.outputs, len(frames), run.report
-        )
         run.timer("scoring")
+        # One root cause, one error: a loop the driver cut (or would hang on) explains the
+        # output's numbers, so neither the unwritten-output check nor the colour diagnosis
+        # runs after it; before the pictures, since a deferred picture step returns early.
+        if run.loop_check:
+            fail_cut_loops(run.renderer, scene, run.loop_check, captured.extra, frames, run.report)
+            fail_endless_loops(run.renderer, scene, run.loop_check, frames, run.report)
+            run.timer("loop_check")
+        looped = "loop_limit" in run.report.codes
+        skipped = looped or (
+            run.output_skip is not None
+            and fail_unwritten(run.output_skip, captured.outputs, len(frames), run.report)
+        )
         if config.diagnose and not skipped:
             evidence = vertex_evidence(
                 scene, run.sets, run.renderer.probe_indices if probes else None, probes, captured,
@@ -134,10 +143,6 @@ class VertexPipeline:
             evidence.pointers = Pointers(run.source_text, output=scene.output)
             run.report.diagnoses += diagnose(evidence)
             run.timer("diagnosis")
-        if run.loop_check:  # before the pictures: a deferred picture step returns early
-            fail_cut_loops(run.renderer, scene, run.loop_check, captured.extra, frames, run.report)
-            fail_endless_loops(run.renderer, scene, run.loop_check, frames, run.report)
-            run.timer("loop_check")
         pictures: dict[str, bytes] = {}
         if config.images and run.defer_pictures:
             # Verdict first: the captured values and the cached reference wait in the

@@ -10,6 +10,7 @@ import re
 import shutil
 import subprocess
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import moderngl
 
@@ -54,12 +55,7 @@ def _hint(text: str) -> Text:
         )
     if name:
         return Text(f" Declare '{name}' before using it.", f" '{name}' を使う前に宣言してください。")
-    if "unexpected end of file" in lowered:
-        return Text(
-            " The file ends inside a statement: look for a missing ';' or '}'.",
-            " 文の途中でファイルが終わっています。';' や '}' の抜けを確認してください。",
-        )
-    return Text("", "")
+    return Text("", "")  # "unexpected end of file": compile_hints says it, once in each language
 
 
 def _compile_diagnosis(
@@ -147,6 +143,62 @@ def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage,
     return ordered[:_MAX_ERRORS]
 
 
+def _compile_failure(
+    log: str, messages: list[CompilerMessage], source: ShaderSource, warnings: list[Diagnosis]
+) -> CompileResult:
+    """A compile error: each root error once, without what follows from another.
+
+    Mesa's lexer stops at the first non-ASCII character outside a comment and reports
+    "unexpected end of file" there: the `non_ascii` error says what is wrong, so the
+    compiler's errors from that line on are folded into it (kept in its detail).  A
+    variable whose initializer failed to compile is then "used uninitialized": that
+    warning is folded into the error on the initializer's line."""
+    errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages)]
+    if not errors:
+        errors = [_compile_diagnosis(CompilerMessage("error", log.strip()), source)]
+    strange = _non_ascii_diagnoses(source)
+    if strange:
+        first = min(d.line or 0 for d in strange)
+        folded = [d for d in errors if d.line is None or d.line >= first]
+        errors = [d for d in errors if d not in folded]
+        strange[0] = replace(strange[0], detail={**strange[0].detail, "folded": [d.message for d in folded]})
+    if errors:
+        errors[0] = _with_advice(errors[0], source)
+    else:
+        strange[0] = _with_advice(strange[0], source)
+    error_lines = {m.line for m in messages if m.severity == "error" and m.line}
+    kept = [w for w in warnings if not _follows_from_errors(w, source, error_lines)]
+    return CompileResult("compile_error", None, log, messages, strange + errors + kept)
+
+
+def _follows_from_errors(warning: Diagnosis, source: ShaderSource, error_lines: set[int]) -> bool:
+    """Whether a compiler warning is "'name' used uninitialized" for a variable whose
+    declaration (its initializer included) spans a line with an error."""
+    match = re.search(r"[`'\"](\w+)'? used uninitialized", warning.message)
+    if match is None:
+        return False
+    from grader.source.syntax import parse  # only a failed compile with this warning reads it
+
+    name = match.group(1)
+    for node in _declarators(parse(source.compiler_text()).root_node):
+        named = node.child_by_field_name("declarator")
+        if named is not None and named.text == name.encode():
+            span = range(node.start_point[0] + 1, node.end_point[0] + 2)
+            if any(line in span for line in error_lines):
+                return True
+    return False
+
+
+def _declarators(root: Any) -> list[Any]:
+    found, stack = [], [root]
+    while stack:
+        node = stack.pop()
+        if node.type == "init_declarator":
+            found.append(node)
+        stack.extend(node.children)
+    return found
+
+
 def version_warnings(source: ShaderSource) -> list[Diagnosis]:
     """What compiles here but not under macOS's OpenGL 4.1 core profile (compile_hints)."""
     return [Diagnosis.of("portability", "warning", m) for m in portability_warnings(source.text)]
@@ -158,17 +210,7 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     messages = parse_log(stage.log)
     warnings = [_compile_diagnosis(m, source) for m in messages if m.severity != "error" and m.line]
     if not stage.ok:
-        errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages)]
-        if not errors:
-            errors = [_compile_diagnosis(CompilerMessage("error", stage.log.strip()), source)]
-        errors[0] = _with_advice(errors[0], source)
-        return CompileResult(
-            "compile_error",
-            None,
-            stage.log,
-            messages,
-            _non_ascii_diagnoses(source) + errors + warnings,
-        )
+        return _compile_failure(stage.log, messages, source, warnings)
     shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
     shaders[scene.student_stage] = text
     varyings = (scene.output, "gl_Position") if scene.student_stage == "vertex" else ()
