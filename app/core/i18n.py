@@ -135,6 +135,13 @@ UI = Phrasebook(
             "{matched} of {total} frames match the reference.",
             "{total} 枚中 {matched} 枚が正解と一致しました。",
         ),
+        # A failed verdict whose frames all match (gl_Position, an output left unwritten on
+        # some path): the summary says so instead of "14 of 14 frames match" alone.
+        "failed_all_frames_explained": Text(
+            "The colours of all {total} frames match the reference, but the first error below "
+            "fails the submission.",
+            "{total} 枚すべての色は正解と一致していますが、下の最初のエラーのため不合格です。",
+        ),
         "state_compile_error": Text("Compile error", "コンパイルエラー"),
         "state_link_error": Text("Link error", "リンクエラー"),
         "state_rejected": Text("File not accepted", "受け付けられないファイル"),

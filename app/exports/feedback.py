@@ -38,15 +38,40 @@ def feedback_line(report: GradeReport | None, lang: str = "both") -> str:
             f"合格: {score:g}/{maximum:g} 点、{len(frames)} 枚すべて正解と一致しました。",
         )
     else:
-        first = _first_problem(report)
-        reason = (
-            first.text if first else Text("the colours differ from the reference.", "色が正解と異なります。")
-        )
-        where = (
-            Text(f" (line {first.line})", f"（{first.line} 行目）") if first and first.line else Text("", "")
-        )
-        said = Text(
-            f"Not passed: {score:g}/{maximum:g}, {passed}/{len(frames)} frames match. {reason.en}{where.en}",
-            f"不合格: {score:g}/{maximum:g} 点、{passed}/{len(frames)} 枚一致。{reason.ja}{where.ja}",
+        said = Text(f"Not passed: {score:g}/{maximum:g}", f"不合格: {score:g}/{maximum:g} 点") + _what_failed(
+            report, passed
         )
     return _in(Text(" ".join(said.en.split()), " ".join(said.ja.split())), lang)
+
+
+# What stopped a submission that was not graded frame by frame (no frame counts: "0 of 0
+# frames match" would count nothing).
+_STOPPED = {
+    "compile_error": Text("does not compile", "コンパイルできません"),
+    "link_error": Text("does not link with the course program", "授業のプログラムとリンクできません"),
+    "rejected": Text("file not accepted", "受け付けられないファイルです"),
+    "timeout": Text("stopped: it ran past the time limit", "停止: 制限時間を超えました"),
+}
+
+
+def _what_failed(report: GradeReport, passed: int) -> Text:
+    """ ", <what failed>. <the first problem> (line N)": the state for a submission that
+    did not run to the end, the frames that match only where they were graded (and never
+    "all match" beside a failed verdict without saying what else failed)."""
+    first = _first_problem(report)
+    reason = first.text if first else Text("the colours differ from the reference.", "色が正解と異なります。")
+    where = Text(f" (line {first.line})", f"（{first.line} 行目）") if first and first.line else Text("", "")
+    frames = len(report.frames)
+    if first is not None and first.code == "loop_limit":
+        state = Text("a loop does not end", "終わらないループがあります")
+    elif first is not None and first.code == "output_not_written":
+        state = Text("the output is not written on every path", "出力がすべての経路で書かれていません")
+    elif report.status != "graded" or not frames:
+        state = _STOPPED.get(report.status, Text("not graded", "採点できませんでした"))
+    elif passed == frames:
+        state = Text(
+            f"the colours of all {frames} frames match, but", f"{frames} 枚すべての色は一致していますが、"
+        )
+    else:
+        state = Text(f"{passed}/{frames} frames match", f"{passed}/{frames} 枚一致")
+    return Text(f", {state.en}: {reason.en}{where.en}", f"、{state.ja}: {reason.ja}{where.ja}")

@@ -271,8 +271,12 @@ def headline(report: GradeReport, lang: str) -> tuple[str, str]:
     if status == "graded":
         matched = sum(1 for f in report.frames if f.passed)
         key = "passed" if report.passed else "failed"
+        if not report.passed and report.frames and matched == len(report.frames):
+            key = "failed_all_frames"  # never "NOT PASSED · 14 of 14 frames match" alone
         explained = text(f"{key}_explained", lang)
-        return text(key, lang), explained.format(matched=matched, total=len(report.frames))
+        return text("passed" if report.passed else "failed", lang), explained.format(
+            matched=matched, total=len(report.frames)
+        )
     codes = set(report.codes)
     for code in ("driver_crash", "loop_limit", "output_not_written"):
         if code in codes and f"state_{code}" in UI:
