@@ -23,6 +23,7 @@ from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
 from grader.source.loops import CUT_OUTPUT, mentions_loops, with_loop_sentinel
 from grader.source.paths import Skip, unwritten_path, with_output_sentinel
+from grader.source.undefined import undefined_warnings
 from grader.text import Text
 
 
@@ -199,6 +200,12 @@ def _declarators(root: Any) -> list[Any]:
     return found
 
 
+def _ok_warnings(warnings: list[Diagnosis], source: ShaderSource) -> list[Diagnosis]:
+    """A program that compiled: the compiler's warnings, what macOS would reject, and
+    what GLSL leaves undefined (grader.source.undefined)."""
+    return warnings + version_warnings(source) + undefined_warnings(source.compiler_text(), warnings)
+
+
 def version_warnings(source: ShaderSource) -> list[Diagnosis]:
     """What compiles here but not under macOS's OpenGL 4.1 core profile (compile_hints)."""
     return [Diagnosis.of("portability", "warning", m) for m in portability_warnings(source.text)]
@@ -217,12 +224,12 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     with_sentinel = _link_with_output_sentinel(ctx, source, shaders, scene, varyings)
     if with_sentinel is not None:
         program, skip, loop_sentinel = with_sentinel
-        said = warnings + version_warnings(source)
+        said = _ok_warnings(warnings, source)
         return CompileResult("ok", program, stage.log, messages, said, loop_sentinel, skip)
     sentinel = _link_with_loop_sentinel(ctx, source.compiler_text(), shaders, scene.student_stage, varyings)
     if sentinel is not None:
         return CompileResult(
-            "ok", sentinel, stage.log, messages, warnings + version_warnings(source), loop_sentinel=True
+            "ok", sentinel, stage.log, messages, _ok_warnings(warnings, source), loop_sentinel=True
         )
     try:
         program = link_program(ctx, shaders, varyings)
@@ -235,7 +242,7 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
             return CompileResult("output_not_written", None, exc.log, messages, [*failure, *warnings])
         linked = _with_advice(_link_diagnosis(failure.log, scene), source)
         return CompileResult("link_error", None, failure.log, messages, [linked, *warnings])
-    return CompileResult("ok", program, stage.log, messages, warnings + version_warnings(source))
+    return CompileResult("ok", program, stage.log, messages, _ok_warnings(warnings, source))
 
 
 def _feedback_failure(

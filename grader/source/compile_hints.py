@@ -73,7 +73,10 @@ EXPLANATIONS: tuple[Explanation, ...] = (
         rf"{_Q}(\w+)'? used uninitialized",
         "「{1}」に値を入れる前に使っています",
         Text(
-            "Give it a value before the first use (the expected shader starts from the formula).",
+            "GLSL leaves its value undefined until then: the grader's driver used one value, a GPU "
+            "may use another. Give it a value before the first use (the expected shader starts "
+            "from the formula).",
+            "それまでの値は GLSL では未定義です（採点のドライバと GPU で違う値になり得ます）。"
             "最初に使う前に値を入れてください。",
         ),
     ),

@@ -106,6 +106,14 @@ def unwritten_path(text: str, output: str) -> Skip | None:
     return None
 
 
+def writes_on_every_path(statement: Node, name: str, functions: dict[str, Node]) -> bool:
+    """Whether every path through `statement` assigns the variable `name` (a component
+    of it counts) or leaves the function: grader.source.undefined's question."""
+    walk = _Walk(name, frozenset({0}), functions)
+    after = _statement(walk, statement, _State(frozenset()))
+    return after is None or bool(after.written)
+
+
 def _unseen(root: Node, output: str, state: _State) -> tuple[int, str]:
     """No construct skipped the write: part of the output is never written (its first
     write's line), or no write was seen at all (the declaration's line)."""

@@ -1,0 +1,407 @@
+"""What GLSL leaves undefined, read from the parse tree: warnings, not failures.
+
+The grader's driver (llvmpipe) gives these programs one result, which may even be the
+expected one; a student's GPU may give another.  Each warning names the line and says
+what a GPU may do instead:
+
+- `pow(x, y)` whose base may be negative (GLSL: undefined for x < 0).  `pow(n.z, 2.0)`
+  happens to give n.z * n.z here; a GPU may compute exp2(y * log2(x)) and return NaN.
+- an index outside an array or vector that is not a constant expression (a constant
+  one is a compile error): `int k = 9; sh[k]` on `uniform vec3 sh[9]`, or a for loop's
+  counter that runs one past the end.  GLSL leaves the value read undefined.
+- a local variable that may be read before any statement gives it a value, where
+  Mesa's own "used uninitialized" warning is silent (a write only inside an if, a loop,
+  or a switch's case).  GLSL leaves its value undefined.
+
+Cautious in the other direction from grader.source.paths: what cannot be shown to be
+undefined (a base that is a function's result, an index the tree cannot bound) is
+never warned about, so a correct shader written in an unusual way gets no warning.
+"""
+
+from __future__ import annotations
+
+from grader.report import Diagnosis
+from grader.source.paths import descendants, functions_of, writes_on_every_path
+from grader.source.syntax import Node, line_of, parse, text_of
+from grader.text import Text
+
+_NONNEGATIVE_CALLS = ("abs", "length", "exp", "exp2", "sqrt", "inversesqrt", "distance")
+_WIDTHS = {"vec2": 2, "vec3": 3, "vec4": 4, "ivec2": 2, "ivec3": 3, "ivec4": 4}
+
+
+def _strip(node: Node) -> Node:
+    while node.type == "parenthesized_expression" and node.named_children:
+        node = node.named_children[0]
+    return node
+
+
+def _number(node: Node) -> float | None:
+    node = _strip(node)
+    if node.type == "unary_expression" and text_of(node).startswith("-") and node.named_children:
+        inner = _number(node.named_children[-1])
+        return -inner if inner is not None else None
+    if node.type != "number_literal":
+        return None
+    try:
+        return float(text_of(node).rstrip("fFuU"))
+    except ValueError:
+        return None
+
+
+def _assigned_values(function: Node, name: str) -> list[Node] | None:
+    """Every value `name` is given in `function` (its initializer, each `=`); None where
+    it is also changed otherwise (+=, ++, an out argument) or is a parameter."""
+    values: list[Node] = []
+    for node in descendants(function):
+        if node.type == "init_declarator":
+            named, value = node.child_by_field_name("declarator"), node.child_by_field_name("value")
+            if named is not None and text_of(named) == name and value is not None:
+                values.append(value)
+        elif node.type == "assignment_expression":
+            left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
+            operator = node.child_by_field_name("operator")
+            if left is not None and text_of(_strip(left)) == name:
+                if operator is None or text_of(operator) != "=" or right is None:
+                    return None
+                values.append(right)
+        elif node.type == "update_expression":
+            if text_of(node).replace("+", "").replace("-", "").strip() == name:
+                return None
+        elif node.type == "parameter_declaration":
+            named = node.child_by_field_name("declarator")
+            if named is not None and text_of(named) == name:
+                return None
+    return values
+
+
+def _nonnegative(node: Node, function: Node, depth: int = 0) -> bool:
+    """Whether an expression is provably >= 0 (a literal, abs(), max(_, c >= 0), a square
+    a * a, a variable every value of which is): the cautious side for a warning."""
+    node = _strip(node)
+    number = _number(node)
+    if number is not None:
+        return number >= 0
+    if depth > 4:
+        return False
+    if node.type == "call_expression":
+        callee = node.child_by_field_name("function")
+        name = text_of(callee) if callee is not None else ""
+        arguments = node.child_by_field_name("arguments")
+        args = arguments.named_children if arguments is not None else []
+        if name in _NONNEGATIVE_CALLS:
+            return True
+        if name in ("max", "clamp") and len(args) >= 2:
+            return _nonnegative(args[1], function, depth + 1) or _nonnegative(args[0], function, depth + 1)
+        if name == "dot" and len(args) == 2 and text_of(args[0]) == text_of(args[1]):
+            return True
+        if name in ("min", "pow") and args:
+            return all(_nonnegative(a, function, depth + 1) for a in args[: 1 if name == "pow" else 2])
+        return False
+    if node.type == "binary_expression":
+        left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
+        operator = node.child_by_field_name("operator")
+        if left is None or right is None or operator is None:
+            return False
+        if text_of(operator) == "*" and text_of(_strip(left)) == text_of(_strip(right)):
+            return True
+        if text_of(operator) in ("*", "/", "+"):
+            return _nonnegative(left, function, depth + 1) and _nonnegative(right, function, depth + 1)
+        return False
+    if node.type == "identifier":
+        values = _assigned_values(function, text_of(node))
+        return bool(values) and all(_nonnegative(v, function, depth + 1) for v in values or [])
+    return False
+
+
+def _enclosing_function(node: Node) -> Node:
+    current = node
+    while current.parent is not None and current.type != "function_definition":
+        current = current.parent
+    return current
+
+
+def _pow_warnings(root: Node) -> list[Diagnosis]:
+    found = []
+    for node in descendants(root):
+        callee = node.child_by_field_name("function") if node.type == "call_expression" else None
+        arguments = node.child_by_field_name("arguments")
+        if callee is None or text_of(callee) != "pow" or arguments is None or not arguments.named_children:
+            continue
+        base = arguments.named_children[0]
+        if _nonnegative(base, _enclosing_function(node)):
+            continue
+        call = text_of(node)
+        found.append(
+            Diagnosis.of(
+                "undefined_pow",
+                "warning",
+                Text(
+                    f"Line {line_of(node)}: {call} is undefined in GLSL where its base "
+                    f"'{text_of(base)}' is negative (a normal's component is, on half the model). The "
+                    "grader's driver may have computed it as a product, but a GPU may compute "
+                    "exp2(y * log2(x)) there and show NaN (black). Write the product instead, e.g. "
+                    "z * z for pow(z, 2.0).",
+                    f"{line_of(node)} 行目: {call} は底 '{text_of(base)}' が負のとき GLSL では未定義です"
+                    "（法線の成分はモデルの半分で負になります）。採点のドライバは積として計算したかも"
+                    "しれませんが、GPU では exp2(y * log2(x)) として NaN（黒）になることがあります。"
+                    "pow(z, 2.0) なら z * z のように積で書いてください。",
+                    line_of(node),
+                ),
+                detail={"expression": call},
+            )
+        )
+    return found
+
+
+def _sizes(root: Node) -> dict[str, int]:
+    """The constant size of every array declared (global or local), and each vector's
+    component count, by name (a name declared twice with different sizes is left out)."""
+    sizes: dict[str, int] = {}
+    clashes: set[str] = set()
+    for node in descendants(root):
+        if node.type == "array_declarator":
+            named, size = node.child_by_field_name("declarator"), node.child_by_field_name("size")
+            count = _number(size) if size is not None else None
+            if named is not None and count is not None:
+                name = text_of(named)
+                clashes |= {name} if sizes.get(name, int(count)) != int(count) else set()
+                sizes[name] = int(count)
+        elif node.type == "declaration":
+            declared = node.child_by_field_name("type")
+            width = _WIDTHS.get(text_of(declared)) if declared is not None else None
+            for named in node.children_by_field_name("declarator"):
+                if width is None or named.type == "array_declarator":
+                    continue
+                target = named.child_by_field_name("declarator") if named.type == "init_declarator" else named
+                if target is not None and target.type == "identifier":
+                    name = text_of(target)
+                    clashes |= {name} if sizes.get(name, width) != width else set()
+                    sizes[name] = width
+    return {name: size for name, size in sizes.items() if name not in clashes}
+
+
+def _counter_range(node: Node, name: str) -> tuple[int, int] | None:
+    """The values a for loop's counter takes in its body: `for (int i = a; i < b; ++i)`
+    (or <=), where the body does not assign i; None otherwise."""
+    current = node.parent
+    while current is not None:
+        if current.type == "for_statement":
+            start, condition = (
+                current.child_by_field_name("initializer"),
+                current.child_by_field_name("condition"),
+            )
+            first = None
+            if start is not None:
+                for found in descendants(start):
+                    named = (
+                        found.child_by_field_name("declarator") if found.type == "init_declarator" else None
+                    )
+                    value = found.child_by_field_name("value")
+                    if named is not None and text_of(named) == name and value is not None:
+                        first = _number(value)
+            if first is not None and condition is not None and condition.type == "binary_expression":
+                left, right = condition.child_by_field_name("left"), condition.child_by_field_name("right")
+                operator = condition.child_by_field_name("operator")
+                bound = _number(right) if right is not None else None
+                if left is not None and text_of(left) == name and bound is not None and operator is not None:
+                    last = {"<": bound - 1, "<=": bound}.get(text_of(operator))
+                    body = current.child_by_field_name("body")
+                    if last is not None and body is not None and _assigned_values(body, name) == []:
+                        return int(first), int(last)
+            return None
+        current = current.parent
+    return None
+
+
+def _index_range(index: Node, function: Node) -> tuple[int, int] | None:
+    """The values an index may take, where the tree can bound them: a literal, a local
+    int given one literal value, a for loop's counter, either plus or minus a literal."""
+    index = _strip(index)
+    number = _number(index)
+    if number is not None:
+        return int(number), int(number)
+    if index.type == "binary_expression":
+        left, right = index.child_by_field_name("left"), index.child_by_field_name("right")
+        operator = index.child_by_field_name("operator")
+        shift = _number(right) if right is not None else None
+        if left is None or shift is None or operator is None or text_of(operator) not in "+-":
+            return None
+        inner = _index_range(left, function)
+        sign = 1 if text_of(operator) == "+" else -1
+        return (inner[0] + sign * int(shift), inner[1] + sign * int(shift)) if inner else None
+    if index.type != "identifier":
+        return None
+    counted = _counter_range(index, text_of(index))
+    if counted is not None:
+        return counted
+    values = _assigned_values(function, text_of(index))
+    numbers = [_number(v) for v in values or []]
+    if values and len(numbers) == 1 and numbers[0] is not None:
+        return int(numbers[0]), int(numbers[0])
+    return None
+
+
+def _index_warnings(root: Node) -> list[Diagnosis]:
+    sizes = _sizes(root)
+    found = []
+    for node in descendants(root):
+        if node.type != "subscript_expression":
+            continue
+        array, index = node.child_by_field_name("argument"), node.child_by_field_name("index")
+        if array is None or index is None or array.type != "identifier" or text_of(array) not in sizes:
+            continue
+        if _number(index) is not None:
+            continue  # a constant index out of range is the compiler's error
+        bounds = _index_range(index, _enclosing_function(node))
+        size = sizes[text_of(array)]
+        if bounds is None or (bounds[0] >= 0 and bounds[1] < size):
+            continue
+        outside = bounds[1] if bounds[1] >= size else bounds[0]
+        name, line = text_of(array), line_of(node)
+        found.append(
+            Diagnosis.of(
+                "index_out_of_range",
+                "warning",
+                Text(
+                    f"Line {line}: {text_of(node)} reads {name}[{outside}], outside '{name}' "
+                    f"(valid: 0 to {size - 1}). GLSL leaves the value undefined: the grader's driver "
+                    "read one value (often 0 or a neighbouring entry), a GPU may read another uniform "
+                    f"or garbage. Keep the index between 0 and {size - 1}.",
+                    f"{line} 行目: {text_of(node)} は範囲外の {name}[{outside}] を読みます（有効なのは "
+                    f"0 から {size - 1}）。GLSL ではその値は未定義です。採点のドライバはある値（0 や"
+                    "隣の要素など）を読みましたが、GPU では別の uniform や無意味な値になることが"
+                    f"あります。添字を 0 から {size - 1} の間にしてください。",
+                    line,
+                ),
+                detail={"expression": text_of(node), "index": outside, "size": size},
+            )
+        )
+    return found
+
+
+def _out_argument(node: Node, functions: dict[str, Node]) -> bool:
+    """Whether an identifier is passed as an `out` argument of the student's function."""
+    listing = node.parent
+    call = listing.parent if listing is not None else None
+    callee = call.child_by_field_name("function") if call is not None else None
+    function = functions.get(text_of(callee)) if callee is not None else None
+    if listing is None or function is None:
+        return False
+    declarator = function.child_by_field_name("declarator")
+    parameters = declarator.child_by_field_name("parameters") if declarator is not None else None
+    declared = [
+        p for p in (parameters.named_children if parameters else []) if p.type == "parameter_declaration"
+    ]
+    place = [k for k, a in enumerate(listing.named_children) if a == node]
+    if not place or place[0] >= len(declared):
+        return False
+    return any(c.type == "out" for c in declared[place[0]].children)
+
+
+def _is_read(node: Node, functions: dict[str, Node]) -> bool:
+    """An identifier that is read: not the target of a plain `=`, a declaration or an
+    `out` argument."""
+    parent = node.parent
+    if parent is None:
+        return False
+    if parent.type == "argument_list":
+        return not _out_argument(node, functions)
+    if parent.type == "assignment_expression" and parent.child_by_field_name("left") == node:
+        operator = parent.child_by_field_name("operator")
+        return operator is not None and text_of(operator) != "="
+    if (
+        parent.type in ("init_declarator", "declaration", "field_expression")
+        and parent.child_by_field_name("declarator") == node
+    ):
+        return False
+    if parent.type == "field_expression" and parent.child_by_field_name("field") == node:
+        return False
+    return parent.type not in ("parameter_declaration", "function_declarator")
+
+
+def _first_unset_read(declaration: Node, name: str, functions: dict[str, Node]) -> Node | None:
+    """The first read of `name` (declared without a value by `declaration`) that some path
+    reaches with no statement having assigned it."""
+    block = declaration.parent
+    if block is None or block.type != "compound_statement":
+        return None
+    later = [c for c in block.named_children if c.start_byte > declaration.start_byte]
+    for statement in later:
+        reads = [
+            n
+            for n in descendants(statement)
+            if n.type == "identifier" and text_of(n) == name and _is_read(n, functions)
+        ]
+        for read in reads:
+            if not _assigned_before(read, statement, name, functions):
+                return read
+        if writes_on_every_path(statement, name, functions):
+            return None
+    return None
+
+
+def _assigned_before(read: Node, top: Node, name: str, functions: dict[str, Node]) -> bool:
+    """Whether, inside the statement `top`, every path to `read` has assigned `name`: a
+    statement before it in one of the blocks that enclose it does, or an assignment of
+    the same statement, evaluated before the read (`v = 1.0, v`, a for's initializer)."""
+    current = read
+    while current != top and current.parent is not None:
+        parent = current.parent
+        if parent.type == "compound_statement":
+            for sibling in parent.named_children:
+                if sibling.start_byte >= current.start_byte:
+                    break
+                if writes_on_every_path(sibling, name, functions):
+                    return True
+        elif parent.type == "for_statement" and parent.child_by_field_name("initializer") != current:
+            start = parent.child_by_field_name("initializer")
+            if start is not None and writes_on_every_path(start, name, functions):
+                return True
+        current = parent
+    return False
+
+
+def _uninitialised_warnings(root: Node) -> list[Diagnosis]:
+    functions = functions_of(root)
+    found = []
+    for function in functions.values():
+        for node in descendants(function):
+            if node.type != "declaration" or node.parent is None or node.parent.type != "compound_statement":
+                continue
+            for named in node.children_by_field_name("declarator"):
+                if named.type != "identifier":
+                    continue  # initialised, or an array (left to the compiler)
+                read = _first_unset_read(node, text_of(named), functions)
+                if read is not None:
+                    found.append(_uninitialised(text_of(named), line_of(read), line_of(node)))
+    return found
+
+
+def _uninitialised(name: str, line: int, declared: int) -> Diagnosis:
+    return Diagnosis.of(
+        "uninitialized_read",
+        "warning",
+        Text(
+            f"Line {line}: '{name}' (declared on line {declared} without a value) may be read here "
+            "before any statement assigns it (on a path where an if, a loop or a switch skips the "
+            "assignment). GLSL leaves its value undefined: the grader's driver used one value, a GPU "
+            f"may use any other, so the colour may differ on your computer. Give '{name}' a value "
+            "where it is declared.",
+            f"{line} 行目: '{name}'（{declared} 行目で値なしに宣言）は、代入される前にここで読まれる"
+            "ことがあります（if・ループ・switch が代入を飛ばす経路）。GLSL ではその値は未定義です。"
+            "採点のドライバはある値を使いましたが、GPU では別の値になることがあり、手元の色が"
+            f"違って見えるかもしれません。宣言するときに '{name}' に値を入れてください。",
+            line,
+        ),
+        detail={"variable": name, "declared": declared},
+    )
+
+
+def undefined_warnings(text: str, already: list[Diagnosis]) -> list[Diagnosis]:
+    """The warnings for what GLSL leaves undefined in `text`, leaving out a line the
+    compiler already warned about for the same variable (`already`: its warnings)."""
+    root = parse(text).root_node
+    compiler_lines = {d.line for d in already if "uninitialized" in d.message}
+    found = _pow_warnings(root) + _index_warnings(root)
+    found += [w for w in _uninitialised_warnings(root) if w.line not in compiler_lines]
+    return sorted(found, key=lambda d: d.line or 0)

@@ -1,0 +1,140 @@
+"""What GLSL leaves undefined is a warning on its line saying what a GPU may do, not a
+failure (grader.source.undefined); correct shaders written in unusual but defined ways
+get no such warning.  Fresh cases, written as students write them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from grader.config import GradeConfig
+
+CORPUS = Path(__file__).parent / "corpus"
+CONFIG = GradeConfig(images=False, strict_compiler=False)
+CORRECT = (CORPUS / "correct_int_literals.vert").read_text(encoding="utf-8")
+ANCHOR = "  idiff = kdiff * e;"
+CODES = ("undefined_pow", "index_out_of_range", "uninitialized_read")
+
+
+def edited(old: str, new: str, helper: str = "") -> str:
+    assert old in CORRECT
+    return CORRECT.replace(old, new).replace("void main(void)", f"{helper}void main(void)")
+
+
+def line_of(text: str, needle: str) -> int:
+    return next(k for k, line in enumerate(text.split("\n"), start=1) if needle in line)
+
+
+# (shader, the code, the text on the line it must name)
+WARNED = {
+    "pow-of-z": (edited("k3 * sh[6] * z * z", "k3 * sh[6] * pow(z, 2.0)"), "undefined_pow", "pow(z, 2.0)"),
+    "pow-in-a-helper": (
+        edited("(x * x - y * y)", "(sq(x) - sq(y))", "float sq(float t)\n{\n  return pow(t, 2.0);\n}\n"),
+        "undefined_pow",
+        "pow(t, 2.0)",
+    ),
+    "index-from-a-local": (
+        edited("k4 * sh[0]", "k4 * sh[first - 12]").replace(
+            "  float x = n.x;", "  int first = 22;\n  float x = n.x;"
+        ),
+        "index_out_of_range",
+        "sh[first - 12]",
+    ),
+    "loop-one-past-the-end": (
+        edited(
+            ANCHOR,
+            "  vec3 extra = vec3(0.0);\n  for (int b = 1; b <= 10; b++) {\n    extra += 0.0 * sh[b];\n  }\n"
+            "  idiff = kdiff * (e + extra);",
+        ),
+        "index_out_of_range",
+        "0.0 * sh[b]",
+    ),
+    "set-only-in-an-if": (
+        edited(ANCHOR, "  float boost;\n  if (z > 5.0) boost = 0.0;\n  idiff = kdiff * e + boost * 0.0;"),
+        "uninitialized_read",
+        "boost * 0.0",
+    ),
+    "set-only-in-a-loop": (
+        edited(
+            ANCHOR,
+            "  vec3 last;\n  for (int i = 0; i < int(z); ++i) last = e;\n  idiff = kdiff * e + 0.0 * last;",
+        ),
+        "uninitialized_read",
+        "0.0 * last",
+    ),
+    "switch-without-default": (
+        edited(
+            ANCHOR,
+            "  float gain;\n  switch (int(z * 2.0)) {\n  case 0: gain = 1.0; break;\n"
+            "  case 1: gain = 1.0; break;\n  }\n"
+            "  idiff = kdiff * e * (gain * 0.0 + 1.0);",
+        ),
+        "uninitialized_read",
+        "(gain * 0.0",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(WARNED))
+def test_undefined_behaviour_warns_on_its_line(engine, name: str) -> None:  # type: ignore[no-untyped-def]
+    text, code, needle = WARNED[name]
+    report = engine.grade(text.encode(), f"{name}.vert", CONFIG).report
+    found = [d for d in report.diagnoses if d.code == code]
+    assert found, report.codes
+    assert found[0].severity == "warning" and found[0].line == line_of(text, needle), found[0].message
+    assert "GPU" in found[0].message and "GPU" in found[0].message_ja
+    assert not any(
+        d.code == code for d in report.diagnoses[1:] if d.line != found[0].line and d is not found[0]
+    )
+
+
+def test_a_warning_is_not_a_failure(engine) -> None:  # type: ignore[no-untyped-def]
+    text, _, _ = WARNED["pow-of-z"]
+    report = engine.grade(text.encode(), "pow.vert", CONFIG).report
+    assert report.passed is True and report.score == 100
+
+
+DEFINED = {
+    "pow-of-a-clamped-base": edited(
+        "k3 * sh[6] * z * z", "k3 * sh[6] * (pow(max(z, 0.0), 2.0) + pow(max(-z, 0.0), 2.0))"
+    ),
+    "pow-of-a-square": edited("k3 * sh[6] * z * z", "k3 * sh[6] * pow(z * z, 1.0)"),
+    "pow-of-abs-in-a-local": edited("k3 * sh[6] * z * z", "k3 * sh[6] * pow(az, 2.0)").replace(
+        "  float z = n.z;", "  float z = n.z;\n  float az = abs(z);"
+    ),
+    "indices-in-range": edited(
+        ANCHOR,
+        "  vec3 s = vec3(0.0);\n  int last = 9;\n  for (int i = 0; i < 10; ++i) s += 0.0 * sh[i];\n"
+        "  idiff = kdiff * (e + s + 0.0 * sh[last]);",
+    ),
+    "declared-then-set-in-both-branches": edited(
+        ANCHOR, "  vec3 c;\n  if (z > 0.0) { c = kdiff * e; } else { c = e * kdiff; }\n  idiff = c;"
+    ),
+    "declared-then-set-by-out-parameter": edited(
+        ANCHOR,
+        "  vec3 c;\n  shade(e, c);\n  idiff = c;",
+        "void shade(vec3 irr, out vec3 result)\n{\n  result = kdiff * irr;\n}\n",
+    ),
+    "declared-then-set-in-every-case": edited(
+        ANCHOR,
+        "  float g;\n  switch (int(z > 0.0)) {\n  case 1: g = 1.0; break;\n  default: g = 1.0; break;\n  }\n"
+        "  idiff = kdiff * e * g;",
+    ),
+    "set-in-a-do-loop": edited(
+        ANCHOR, "  vec3 c;\n  int k = 0;\n  do { c = kdiff * e; k++; } while (k < 2);\n  idiff = c;"
+    ),
+    "early-return-before-the-read": edited(
+        ANCHOR,
+        "  float g;\n  gl_Position = mc * pv;\n  idiff = kdiff * e;\n  if (z > 2.0) return;\n"
+        "  g = 1.0;\n  idiff *= g;",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(DEFINED))
+def test_correct_unusual_shaders_get_no_wrong_warning(engine, name: str) -> None:  # type: ignore[no-untyped-def]
+    report = engine.grade(DEFINED[name].encode(), f"{name}.vert", CONFIG).report
+    assert report.passed is True and report.score == 100, report.codes
+    assert not set(CODES) & set(report.codes), [d.message for d in report.diagnoses]
+    assert not any("uninitialized" in d.message for d in report.diagnoses)
