@@ -279,6 +279,7 @@ class Engine:
             run = GradeRun(
                 program, arrays, renderer, scene, sets, report, config, timer, source.text,
                 loops, output_skip=compiled.output_skip, defer_pictures=self._staged,
+                compiler_text=source.compiler_text(),
             )  # fmt: skip
             outcome = self._pipeline(scene.grading).run(run)
             if strict:

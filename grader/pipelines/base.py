@@ -71,6 +71,7 @@ class GradeRun:
     # engine calls after the report has been sent.
     defer_pictures: bool = False
     pending: Callable[[], dict[str, bytes]] | None = None
+    compiler_text: str = ""  # the text the driver compiled (grader.source.decode)
 
 
 class Pipeline(Protocol):

@@ -36,6 +36,7 @@ from grader.pipelines.loop_limit import fail_cut_loops, fail_endless_loops
 from grader.pipelines.output_paths import fail_unwritten
 from grader.pipelines.scoring import score_frames
 from grader.pipelines.sets import grades_sh
+from grader.pipelines.zeros import zero_warnings
 from grader.reference.effects import VertexInputs, reference_colours
 from grader.report import FrameResult, GradeOutcome
 from grader.scenes.frames import Frame, graded_frames
@@ -135,6 +136,8 @@ class VertexPipeline:
             run.output_skip is not None
             and fail_unwritten(run.output_skip, captured.outputs, len(frames), run.report)
         )
+        if not looped:  # what GLSL leaves undefined on some vertices: warnings
+            run.report.diagnoses += zero_warnings(run.renderer, scene, run.compiler_text, frames)
         if config.diagnose and not skipped:
             evidence = vertex_evidence(
                 scene, run.sets, run.renderer.probe_indices if probes else None, probes, captured,

@@ -35,10 +35,10 @@ def _strip(node: Node) -> Node:
     return node
 
 
-def _number(node: Node) -> float | None:
+def number_of(node: Node) -> float | None:
     node = _strip(node)
     if node.type == "unary_expression" and text_of(node).startswith("-") and node.named_children:
-        inner = _number(node.named_children[-1])
+        inner = number_of(node.named_children[-1])
         return -inner if inner is not None else None
     if node.type != "number_literal":
         return None
@@ -48,7 +48,7 @@ def _number(node: Node) -> float | None:
         return None
 
 
-def _assigned_values(function: Node, name: str) -> list[Node] | None:
+def assigned_values(function: Node, name: str) -> list[Node] | None:
     """Every value `name` is given in `function` (its initializer, each `=`); None where
     it is also changed otherwise (+=, ++, an out argument) or is a parameter."""
     values: list[Node] = []
@@ -78,7 +78,7 @@ def _nonnegative(node: Node, function: Node, depth: int = 0) -> bool:
     """Whether an expression is provably >= 0 (a literal, abs(), max(_, c >= 0), a square
     a * a, a variable every value of which is): the cautious side for a warning."""
     node = _strip(node)
-    number = _number(node)
+    number = number_of(node)
     if number is not None:
         return number >= 0
     if depth > 4:
@@ -108,12 +108,12 @@ def _nonnegative(node: Node, function: Node, depth: int = 0) -> bool:
             return _nonnegative(left, function, depth + 1) and _nonnegative(right, function, depth + 1)
         return False
     if node.type == "identifier":
-        values = _assigned_values(function, text_of(node))
+        values = assigned_values(function, text_of(node))
         return bool(values) and all(_nonnegative(v, function, depth + 1) for v in values or [])
     return False
 
 
-def _enclosing_function(node: Node) -> Node:
+def enclosing_function(node: Node) -> Node:
     current = node
     while current.parent is not None and current.type != "function_definition":
         current = current.parent
@@ -128,7 +128,7 @@ def _pow_warnings(root: Node) -> list[Diagnosis]:
         if callee is None or text_of(callee) != "pow" or arguments is None or not arguments.named_children:
             continue
         base = arguments.named_children[0]
-        if _nonnegative(base, _enclosing_function(node)):
+        if _nonnegative(base, enclosing_function(node)):
             continue
         call = text_of(node)
         found.append(
@@ -161,7 +161,7 @@ def _sizes(root: Node) -> dict[str, int]:
     for node in descendants(root):
         if node.type == "array_declarator":
             named, size = node.child_by_field_name("declarator"), node.child_by_field_name("size")
-            count = _number(size) if size is not None else None
+            count = number_of(size) if size is not None else None
             if named is not None and count is not None:
                 name = text_of(named)
                 clashes |= {name} if sizes.get(name, int(count)) != int(count) else set()
@@ -198,15 +198,15 @@ def _counter_range(node: Node, name: str) -> tuple[int, int] | None:
                     )
                     value = found.child_by_field_name("value")
                     if named is not None and text_of(named) == name and value is not None:
-                        first = _number(value)
+                        first = number_of(value)
             if first is not None and condition is not None and condition.type == "binary_expression":
                 left, right = condition.child_by_field_name("left"), condition.child_by_field_name("right")
                 operator = condition.child_by_field_name("operator")
-                bound = _number(right) if right is not None else None
+                bound = number_of(right) if right is not None else None
                 if left is not None and text_of(left) == name and bound is not None and operator is not None:
                     last = {"<": bound - 1, "<=": bound}.get(text_of(operator))
                     body = current.child_by_field_name("body")
-                    if last is not None and body is not None and _assigned_values(body, name) == []:
+                    if last is not None and body is not None and assigned_values(body, name) == []:
                         return int(first), int(last)
             return None
         current = current.parent
@@ -217,13 +217,13 @@ def _index_range(index: Node, function: Node) -> tuple[int, int] | None:
     """The values an index may take, where the tree can bound them: a literal, a local
     int given one literal value, a for loop's counter, either plus or minus a literal."""
     index = _strip(index)
-    number = _number(index)
+    number = number_of(index)
     if number is not None:
         return int(number), int(number)
     if index.type == "binary_expression":
         left, right = index.child_by_field_name("left"), index.child_by_field_name("right")
         operator = index.child_by_field_name("operator")
-        shift = _number(right) if right is not None else None
+        shift = number_of(right) if right is not None else None
         if left is None or shift is None or operator is None or text_of(operator) not in "+-":
             return None
         inner = _index_range(left, function)
@@ -234,8 +234,8 @@ def _index_range(index: Node, function: Node) -> tuple[int, int] | None:
     counted = _counter_range(index, text_of(index))
     if counted is not None:
         return counted
-    values = _assigned_values(function, text_of(index))
-    numbers = [_number(v) for v in values or []]
+    values = assigned_values(function, text_of(index))
+    numbers = [number_of(v) for v in values or []]
     if values and len(numbers) == 1 and numbers[0] is not None:
         return int(numbers[0]), int(numbers[0])
     return None
@@ -250,9 +250,9 @@ def _index_warnings(root: Node) -> list[Diagnosis]:
         array, index = node.child_by_field_name("argument"), node.child_by_field_name("index")
         if array is None or index is None or array.type != "identifier" or text_of(array) not in sizes:
             continue
-        if _number(index) is not None:
+        if number_of(index) is not None:
             continue  # a constant index out of range is the compiler's error
-        bounds = _index_range(index, _enclosing_function(node))
+        bounds = _index_range(index, enclosing_function(node))
         size = sizes[text_of(array)]
         if bounds is None or (bounds[0] >= 0 and bounds[1] < size):
             continue
