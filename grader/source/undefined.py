@@ -120,10 +120,12 @@ def enclosing_function(node: Node) -> Node:
     return current
 
 
-def _pow_warnings(root: Node) -> list[Diagnosis]:
+def _pow_warnings(nodes: list[Node]) -> list[Diagnosis]:
     found = []
-    for node in descendants(root):
-        callee = node.child_by_field_name("function") if node.type == "call_expression" else None
+    for node in nodes:
+        if node.type != "call_expression":
+            continue
+        callee = node.child_by_field_name("function")
         arguments = node.child_by_field_name("arguments")
         if callee is None or text_of(callee) != "pow" or arguments is None or not arguments.named_children:
             continue
@@ -153,12 +155,12 @@ def _pow_warnings(root: Node) -> list[Diagnosis]:
     return found
 
 
-def _sizes(root: Node) -> dict[str, int]:
+def _sizes(nodes: list[Node]) -> dict[str, int]:
     """The constant size of every array declared (global or local), and each vector's
     component count, by name (a name declared twice with different sizes is left out)."""
     sizes: dict[str, int] = {}
     clashes: set[str] = set()
-    for node in descendants(root):
+    for node in nodes:
         if node.type == "array_declarator":
             named, size = node.child_by_field_name("declarator"), node.child_by_field_name("size")
             count = number_of(size) if size is not None else None
@@ -241,10 +243,10 @@ def _index_range(index: Node, function: Node) -> tuple[int, int] | None:
     return None
 
 
-def _index_warnings(root: Node) -> list[Diagnosis]:
-    sizes = _sizes(root)
+def _index_warnings(nodes: list[Node]) -> list[Diagnosis]:
+    sizes = _sizes(nodes)
     found = []
-    for node in descendants(root):
+    for node in nodes:
         if node.type != "subscript_expression":
             continue
         array, index = node.child_by_field_name("argument"), node.child_by_field_name("index")
@@ -402,6 +404,7 @@ def undefined_warnings(text: str, already: list[Diagnosis]) -> list[Diagnosis]:
     compiler already warned about for the same variable (`already`: its warnings)."""
     root = parse(text).root_node
     compiler_lines = {d.line for d in already if "uninitialized" in d.message}
-    found = _pow_warnings(root) + _index_warnings(root)
+    nodes = list(descendants(root))
+    found = _pow_warnings(nodes) + _index_warnings(nodes)
     found += [w for w in _uninitialised_warnings(root) if w.line not in compiler_lines]
     return sorted(found, key=lambda d: d.line or 0)

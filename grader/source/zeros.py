@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from grader.source.loops import STUDENT_MAIN, rename_main
 from grader.source.paths import descendants
 from grader.source.syntax import Node, line_of, parse, text_of
-from grader.source.undefined import assigned_values, enclosing_function, number_of
+from grader.source.undefined import assigned_values, number_of
 
 ZEROS_OUTPUT = "_grader_zero_sites"
 _HITS = "_grader_zero_hits"
@@ -133,10 +133,8 @@ def zero_sites(text: str) -> list[tuple[ZeroSite, Node]]:
     root = parse(text).root_node
     inputs, uniforms = _globals(root, "in"), _globals(root, "uniform")
     found: list[tuple[ZeroSite, Node]] = []
-    for node in descendants(root):
-        function = enclosing_function(node)
-        if function.type != "function_definition":
-            continue
+    functions = [node for node in root.children if node.type == "function_definition"]
+    for function, node in ((f, n) for f in functions for n in descendants(f)):
         if node.type == "call_expression":
             callee, arguments = node.child_by_field_name("function"), node.child_by_field_name("arguments")
             args = arguments.named_children if arguments is not None else []
