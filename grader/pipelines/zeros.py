@@ -1,5 +1,5 @@
-"""Warn where `normalize` met a zero vector or a division a zero divisor, on the graded
-frames' vertices (grader.source.zeros picks the sites and builds the variant).
+"""Warn where `normalize` met a zero vector, a division a zero divisor or `pow` a
+negative base, on the graded frames' vertices (grader.source.zeros picks the sites and builds the variant).
 
 The variant is linked and run only for a shader with such a site; the usual shader
 (`normalize` of the normal through the uniform matrices, constant divisors) has none.
@@ -68,6 +68,18 @@ def _warning(site: ZeroSite, vertices: int, frames: int) -> Diagnosis:
             "確かめるなど）。",
             line,
         )
+    elif site.kind == "pow":
+        said = Text(
+            f"Line {line}: {site.expression} gets a negative base at {where.en}. GLSL leaves "
+            "pow(x, y) undefined for x < 0: the grader's driver may compute it as a product, but a "
+            "GPU may compute exp2(y * log2(x)) and give NaN (black). Write the product instead, "
+            "e.g. z * z for pow(z, 2.0).",
+            f"{line} 行目: {site.expression} の底が {where.ja}で負になります。x < 0 の pow(x, y) は"
+            "GLSL では未定義です。採点のドライバは積として計算したかもしれませんが、GPU では "
+            "exp2(y * log2(x)) として NaN（黒）になることがあります。pow(z, 2.0) なら z * z の"
+            "ように積で書いてください。",
+            line,
+        )
     else:
         said = Text(
             f"Line {line}: the divisor '{site.expression}' is zero at {where.en}. GLSL "
@@ -80,7 +92,7 @@ def _warning(site: ZeroSite, vertices: int, frames: int) -> Diagnosis:
             "ならないようにしてください。",
             line,
         )
-    code = "zero_normalize" if site.kind == "normalize" else "division_by_zero"
+    code = {"normalize": "zero_normalize", "pow": "undefined_pow"}.get(site.kind, "division_by_zero")
     return Diagnosis.of(
         code,
         "warning",

@@ -4,8 +4,6 @@ The grader's driver (llvmpipe) gives these programs one result, which may even b
 expected one; a student's GPU may give another.  Each warning names the line and says
 what a GPU may do instead:
 
-- `pow(x, y)` whose base may be negative (GLSL: undefined for x < 0).  `pow(n.z, 2.0)`
-  happens to give n.z * n.z here; a GPU may compute exp2(y * log2(x)) and return NaN.
 - an index outside an array or vector that is not a constant expression (a constant
   one is a compile error): `int k = 9; sh[k]` on `uniform vec3 sh[9]`, or a for loop's
   counter that runs one past the end.  GLSL leaves the value read undefined.
@@ -14,8 +12,10 @@ what a GPU may do instead:
   or a switch's case).  GLSL leaves its value undefined.
 
 Cautious in the other direction from grader.source.paths: what cannot be shown to be
-undefined (a base that is a function's result, an index the tree cannot bound) is
-never warned about, so a correct shader written in an unusual way gets no warning.
+undefined (an index the tree cannot bound) is never warned about, so a correct shader
+written in an unusual way gets no warning.  `pow` of a negative base, `normalize` of a
+zero vector and a division by zero depend on the values: grader.source.zeros (whose
+`nonnegative` from here leaves out the bases that cannot be negative).
 """
 
 from __future__ import annotations
@@ -74,7 +74,7 @@ def assigned_values(function: Node, name: str) -> list[Node] | None:
     return values
 
 
-def _nonnegative(node: Node, function: Node, depth: int = 0) -> bool:
+def nonnegative(node: Node, function: Node, depth: int = 0) -> bool:
     """Whether an expression is provably >= 0 (a literal, abs(), max(_, c >= 0), a square
     a * a, a variable every value of which is): the cautious side for a warning."""
     node = _strip(node)
@@ -91,11 +91,11 @@ def _nonnegative(node: Node, function: Node, depth: int = 0) -> bool:
         if name in _NONNEGATIVE_CALLS:
             return True
         if name in ("max", "clamp") and len(args) >= 2:
-            return _nonnegative(args[1], function, depth + 1) or _nonnegative(args[0], function, depth + 1)
+            return nonnegative(args[1], function, depth + 1) or nonnegative(args[0], function, depth + 1)
         if name == "dot" and len(args) == 2 and text_of(args[0]) == text_of(args[1]):
             return True
         if name in ("min", "pow") and args:
-            return all(_nonnegative(a, function, depth + 1) for a in args[: 1 if name == "pow" else 2])
+            return all(nonnegative(a, function, depth + 1) for a in args[: 1 if name == "pow" else 2])
         return False
     if node.type == "binary_expression":
         left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
@@ -105,11 +105,11 @@ def _nonnegative(node: Node, function: Node, depth: int = 0) -> bool:
         if text_of(operator) == "*" and text_of(_strip(left)) == text_of(_strip(right)):
             return True
         if text_of(operator) in ("*", "/", "+"):
-            return _nonnegative(left, function, depth + 1) and _nonnegative(right, function, depth + 1)
+            return nonnegative(left, function, depth + 1) and nonnegative(right, function, depth + 1)
         return False
     if node.type == "identifier":
         values = assigned_values(function, text_of(node))
-        return bool(values) and all(_nonnegative(v, function, depth + 1) for v in values or [])
+        return bool(values) and all(nonnegative(v, function, depth + 1) for v in values or [])
     return False
 
 
@@ -118,41 +118,6 @@ def enclosing_function(node: Node) -> Node:
     while current.parent is not None and current.type != "function_definition":
         current = current.parent
     return current
-
-
-def _pow_warnings(nodes: list[Node]) -> list[Diagnosis]:
-    found = []
-    for node in nodes:
-        if node.type != "call_expression":
-            continue
-        callee = node.child_by_field_name("function")
-        arguments = node.child_by_field_name("arguments")
-        if callee is None or text_of(callee) != "pow" or arguments is None or not arguments.named_children:
-            continue
-        base = arguments.named_children[0]
-        if _nonnegative(base, enclosing_function(node)):
-            continue
-        call = text_of(node)
-        found.append(
-            Diagnosis.of(
-                "undefined_pow",
-                "warning",
-                Text(
-                    f"Line {line_of(node)}: {call} is undefined in GLSL where its base "
-                    f"'{text_of(base)}' is negative (a normal's component is, on half the model). The "
-                    "grader's driver may have computed it as a product, but a GPU may compute "
-                    "exp2(y * log2(x)) there and show NaN (black). Write the product instead, e.g. "
-                    "z * z for pow(z, 2.0).",
-                    f"{line_of(node)} 行目: {call} は底 '{text_of(base)}' が負のとき GLSL では未定義です"
-                    "（法線の成分はモデルの半分で負になります）。採点のドライバは積として計算したかも"
-                    "しれませんが、GPU では exp2(y * log2(x)) として NaN（黒）になることがあります。"
-                    "pow(z, 2.0) なら z * z のように積で書いてください。",
-                    line_of(node),
-                ),
-                detail={"expression": call},
-            )
-        )
-    return found
 
 
 def _sizes(nodes: list[Node]) -> dict[str, int]:
@@ -405,6 +370,6 @@ def undefined_warnings(text: str, already: list[Diagnosis]) -> list[Diagnosis]:
     root = parse(text).root_node
     compiler_lines = {d.line for d in already if "uninitialized" in d.message}
     nodes = list(descendants(root))
-    found = _pow_warnings(nodes) + _index_warnings(nodes)
+    found = _index_warnings(nodes)
     found += [w for w in _uninitialised_warnings(root) if w.line not in compiler_lines]
     return sorted(found, key=lambda d: d.line or 0)

@@ -1,15 +1,18 @@
-"""`normalize` of a zero vector and division by zero, on the vertices where they happen.
+"""`normalize` of a zero vector, division by zero and `pow` of a negative base, on the
+vertices where they happen.
 
-GLSL leaves both undefined: llvmpipe gives NaN or infinity, which a `clamp`, `max` or
-`?:` after them may hide, and a GPU may give 0, NaN or anything.  Only the values can
-tell which vertices reach them, so the parse tree picks the sites (`normalize(E)`, and
-`A / B` or `A /= B` whose divisor is not a constant) and a variant of the program
-records, per vertex, which sites met a zero (grader.pipelines.zeros runs it).
+GLSL leaves all three undefined: llvmpipe gives NaN or infinity (which a `clamp`, `max`
+or `?:` after them may hide) or, for `pow(z, 2.0)`, the product; a GPU may give 0, NaN
+or anything.  Only the values can tell which vertices reach them, so the parse tree
+picks the sites (`normalize(E)`, `A / B` or `A /= B` whose divisor is not a constant,
+`pow(B, y)` whose base is not plainly >= 0) and a variant of the program records, per
+vertex, which sites met a zero or a negative base (grader.pipelines.zeros runs it).
 
 Sites that cannot meet a zero are left out, so that the usual shader needs no variant
 (and no second compile): `normalize` of the vertex's normal through the uniform
 matrices (`normalize((mg * nv).xyz)`, `normalize(mat3(mg) * nv.xyz)`, a local holding
-such a value), and divisors made only of literals and constants (`1.0 / (4.0 * PI)`).
+such a value), divisors made only of literals and constants (`1.0 / (4.0 * PI)`), and bases such as
+`max(d, 0.0)`, `abs(z)` or `z * z` (grader.source.undefined.nonnegative).
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from dataclasses import dataclass
 from grader.source.loops import STUDENT_MAIN, rename_main
 from grader.source.paths import descendants
 from grader.source.syntax import Node, line_of, parse, text_of
-from grader.source.undefined import assigned_values, number_of
+from grader.source.undefined import assigned_values, nonnegative, number_of
 
 ZEROS_OUTPUT = "_grader_zero_sites"
 _HITS = "_grader_zero_hits"
@@ -30,7 +33,7 @@ _INTS = ("int", "ivec2", "ivec3", "ivec4")
 
 @dataclass(frozen=True)
 class ZeroSite:
-    kind: str  # "normalize" | "division"
+    kind: str  # "normalize" | "division" | "pow"
     line: int
     expression: str  # the call, or the divisor
 
@@ -138,9 +141,15 @@ def zero_sites(text: str) -> list[tuple[ZeroSite, Node]]:
         if node.type == "call_expression":
             callee, arguments = node.child_by_field_name("function"), node.child_by_field_name("arguments")
             args = arguments.named_children if arguments is not None else []
-            named = callee is not None and text_of(callee) == "normalize" and len(args) == 1
-            if named and not _from_normal(args[0], inputs, uniforms, function):
+            name = text_of(callee) if callee is not None else ""
+            if (
+                name == "normalize"
+                and len(args) == 1
+                and not _from_normal(args[0], inputs, uniforms, function)
+            ):
                 found.append((ZeroSite("normalize", line_of(node), text_of(node)), args[0]))
+            elif name == "pow" and len(args) == 2 and not nonnegative(args[0], function):
+                found.append((ZeroSite("pow", line_of(node), text_of(node)), args[0]))
         elif node.type in ("binary_expression", "assignment_expression"):
             operator, right = node.child_by_field_name("operator"), node.child_by_field_name("right")
             if operator is None or right is None or text_of(operator) not in ("/", "/="):
@@ -172,6 +181,9 @@ def _helpers() -> str:
             f"{kind} _grader_nz({kind} v, int k) "
             f"{{ if (dot(v, v) == 0.0) {_HITS}[k] = 1; return normalize(v); }}"
         )
+    for kind in _FLOATS:
+        test = "v < 0.0" if kind == "float" else f"any(lessThan(v, {kind}(0)))"
+        out.append(f"{kind} _grader_nb({kind} v, int k) {{ if ({test}) {_HITS}[k] = 1; return v; }}")
     for kind in _FLOATS + _INTS:
         zero = f"{kind}(0)"
         test = f"v == {zero}" if kind in ("float", "int") else f"any(equal(v, {zero}))"
@@ -201,9 +213,10 @@ def with_zero_checks(text: str) -> tuple[str, list[ZeroSite]] | None:
                 (callee.start_byte, callee.end_byte, size, "_grader_nz"),
                 (node.end_byte, node.end_byte, size, f", {k}"),
             ]
-        else:
+        else:  # the divisor, or pow's base, wrapped
+            wrapper = "_grader_dz(" if site.kind == "division" else "_grader_nb("
             inserts += [
-                (node.start_byte, node.start_byte, -size, "_grader_dz("),
+                (node.start_byte, node.start_byte, -size, wrapper),
                 (node.end_byte, node.end_byte, size, f", {k})"),
             ]
     encoded = text.encode("utf-8")

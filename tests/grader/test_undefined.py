@@ -1,6 +1,6 @@
 """What GLSL leaves undefined is a warning on its line saying what a GPU may do, not a
-failure (grader.source.undefined); correct shaders written in unusual but defined ways
-get no such warning.  Fresh cases, written as students write them."""
+failure (grader.source.undefined, and for pow grader.source.zeros); correct shaders
+written in unusual but defined ways get no such warning.  Fresh cases, written as students write them."""
 
 from __future__ import annotations
 
@@ -99,6 +99,8 @@ DEFINED = {
     "pow-of-a-clamped-base": edited(
         "k3 * sh[6] * z * z", "k3 * sh[6] * (pow(max(z, 0.0), 2.0) + pow(max(-z, 0.0), 2.0))"
     ),
+    # not provably >= 0 from the text, but never negative on a vertex: the values decide
+    "pow-of-a-shifted-base": edited("k3 * sh[6] * z * z", "k3 * sh[6] * (pow(z + 2.0, 2.0) - 4.0 * z - 4.0)"),
     "pow-of-a-square": edited("k3 * sh[6] * z * z", "k3 * sh[6] * pow(z * z, 1.0)"),
     "pow-of-abs-in-a-local": edited("k3 * sh[6] * z * z", "k3 * sh[6] * pow(az, 2.0)").replace(
         "  float z = n.z;", "  float z = n.z;\n  float az = abs(z);"
