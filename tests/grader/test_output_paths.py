@@ -71,6 +71,27 @@ UNWRITTEN = {
         "if (n.x < 0.2) return;",
     ),
     "blue-never-written": ("  idiff.rg = (kdiff * e).rg;", "", "idiff.rg"),
+    "while-may-not-run": (
+        "  float left = n.z;\n  while (left > 0.5) {\n    idiff = kdiff * e;\n    left -= 1.0;\n  }",
+        "",
+        "while (left > 0.5)",
+    ),
+    "return-inside-a-block": (
+        "  if (z < -0.2) {\n    gl_Position = mc * pv;\n    return;\n  }\n  idiff = kdiff * e;",
+        "",
+        "return;",
+    ),
+    "helper-inout-param": (
+        "  paint(idiff, e, y);",
+        "void paint(inout vec3 colour, vec3 irr, float up)\n{\n  if (up >= 0.0)\n"
+        "    colour = kdiff * irr;\n}\n",
+        "if (up >= 0.0)",
+    ),
+    "switch-case-falls-out": (
+        "  switch (int(sign(x))) {\n  case -1:\n    break;\n  default:\n    idiff = kdiff * e;\n  }",
+        "",
+        "switch (",
+    ),
 }
 
 # Every path writes the output: graded as before, and passes.
