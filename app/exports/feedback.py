@@ -66,6 +66,8 @@ def _what_failed(report: GradeReport, passed: int) -> Text:
         state = Text("a loop does not end", "終わらないループがあります")
     elif first is not None and first.code == "output_not_written":
         state = Text("the output is not written on every path", "出力がすべての経路で書かれていません")
+    elif first is not None and first.code == "driver_crash":
+        state = Text("the graphics driver stopped on it", "グラフィックスドライバが停止しました")
     elif report.status != "graded" or not frames:
         state = _STOPPED.get(report.status, Text("not graded", "採点できませんでした"))
     elif passed == frames:

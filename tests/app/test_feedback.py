@@ -10,6 +10,8 @@ from pathlib import Path
 from app.exports.feedback import feedback_line
 from app.views.result_view import headline
 from grader.config import GradeConfig
+from grader.isolation.faults import RUNNING, crash_diagnosis, timeout_diagnosis
+from grader.isolation.pool import failure_report
 
 CORPUS = Path(__file__).parent.parent / "grader" / "corpus"
 CONFIG = GradeConfig(images=False, strict_compiler=False)
@@ -59,3 +61,16 @@ def test_a_failed_grade_still_counts_its_matching_frames(engine) -> None:  # typ
     assert not report.passed and matched < len(report.frames)
     assert f"{matched}/{len(report.frames)} frames match" in feedback_line(report, "en")
     assert f"{matched} of {len(report.frames)} frames match" in headline(report, "en")[1]
+
+
+def test_a_driver_crash_and_a_wall_clock_timeout_say_what_stopped_them() -> None:
+    """The reports the worker pool writes when the shader kills the driver or runs past
+    the time limit: no frames, and no "0/0 frames match"."""
+    data = CORRECT.encode()
+    crashed = failure_report(data, "c.vert", CONFIG, "graded", crash_diagnosis([-11, -11]))
+    line = feedback_line(crashed, "en")
+    assert "the graphics driver stopped on it" in line and "0/0" not in line
+    slow = failure_report(data, "t.vert", CONFIG, "timeout", timeout_diagnosis(10.0, RUNNING, data, 1 << 16))
+    for lang, words in (("en", "ran past the time limit"), ("ja", "制限時間を超えました")):
+        said = feedback_line(slow, lang)
+        assert words in said and "0/0" not in said and "frames match" not in said
