@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 
 from grader.errors import LinkFailed
 from grader.gpu.context import link_program
+from grader.gpu.gbuffer import PixelRenderer
 from grader.gpu.renderer import SceneRenderer
 from grader.report import GradeReport
 from grader.scenes.frames import Frame
@@ -153,4 +154,40 @@ def fail_endless_loops(
         return
     report.status, report.passed, report.score = "timeout", False, 0.0
     diagnosis = loop_limit_diagnosis(check.loops, line or check.endless[0], vertices, 1)
+    report.diagnoses.insert(0, replace(diagnosis, detail={**diagnosis.detail, "removed_by_driver": True}))
+
+
+def fail_endless_pixels(
+    renderer: PixelRenderer,
+    scene: Scene,
+    check: LoopCheck,
+    frame: Frame,
+    mask: NDArray[np.bool_],
+    report: GradeReport,
+) -> None:
+    """Per pixel, as `fail_endless_loops`: the fragment shader with every loop kept,
+    drawn once for the first graded frame; a cut on a covered pixel fails the grade."""
+    if not check.endless or any(d.code == "loop_limit" for d in report.diagnoses):
+        return
+    made = with_loops_kept(check.compiler_text, stage="fragment")
+    if made is None:
+        return
+    shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
+    shaders["fragment"] = made[0]
+    try:
+        program = link_program(renderer.ctx, shaders)
+    except LinkFailed:
+        return
+    arrays = renderer.vertex_arrays(program)
+    try:
+        _, cuts = renderer.draw_frames_and_cuts(program, arrays, [frame])
+    finally:
+        arrays.release()
+        program.release()
+    pixels = int((cuts[0][mask] > 0.5).sum())
+    if not pixels:
+        return
+    line = check.endless[0] if len(check.endless) == 1 else None
+    report.status, report.passed, report.score = "timeout", False, 0.0
+    diagnosis = loop_limit_diagnosis(check.loops, line, pixels, 1, per="pixel")
     report.diagnoses.insert(0, replace(diagnosis, detail={**diagnosis.detail, "removed_by_driver": True}))

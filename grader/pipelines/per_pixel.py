@@ -28,7 +28,7 @@ from grader.pipelines.base import (
     record_verdict,
     reference_png,
 )
-from grader.pipelines.loop_limit import fail_cut_pixels
+from grader.pipelines.loop_limit import fail_cut_pixels, fail_endless_pixels
 from grader.pipelines.scoring import score_pixels
 from grader.reference.effects import PixelInputs, reference_colours, scene_needs
 from grader.report import GradeOutcome
@@ -97,6 +97,7 @@ class PixelPipeline:
         run.timer("scoring")
         if run.loop_check:  # the fragment shader carries the loop sentinel
             fail_cut_pixels(run.loop_check, cuts[: len(frames)], [g.mask for g in gbuffer], run.report)
+            fail_endless_pixels(run.renderer, scene, run.loop_check, frames[0], gbuffer[0].mask, run.report)
             run.timer("loop_check")
         # A cut loop explains the colours: no colour diagnosis after it (one root cause).
         if config.diagnose and "loop_limit" not in run.report.codes:

@@ -181,7 +181,7 @@ def unproven_loops(text: str) -> list[int]:
     return sorted({line_of(loop) for loop in loops if not _ends(loop, functions)})
 
 
-def with_loops_kept(text: str) -> tuple[str, list[int]] | None:
+def with_loops_kept(text: str, stage: str = "vertex") -> tuple[str, list[int]] | None:
     """A variant whose loops the driver cannot remove, with the loop sentinel after
     them, and the line of each loop it counts (None: no loop, or no main).
 
@@ -191,7 +191,8 @@ def with_loops_kept(text: str) -> tuple[str, list[int]] | None:
     (a block or one statement) is wrapped in a block that first counts the pass into a
     global array, and the counts decide an output (only where their sum is -1, which the
     compiler cannot rule out), so each loop runs as written: `_grader_loop_cut` says
-    whether the budget ran out, `_grader_busiest_loop` which loop ran most (index + 1).
+    whether the budget ran out, `_grader_busiest_loop` which loop ran most (index + 1;
+    vertex stage only: a fragment shader's flag is its second colour output, location 1).
     Nothing moves to another line."""
     root = parse(text).root_node
     loops = [node for node in descendants(root) if node.type in _LOOPS]
@@ -209,12 +210,12 @@ def with_loops_kept(text: str) -> tuple[str, list[int]] | None:
     renamed = rename_main(encoded.decode("utf-8"))
     if renamed is None:
         return None
-    size = len(loops)
+    size, fragment = len(loops), stage == "fragment"
     return (
         f"{renamed}\n"
         "uniform int _grader_zero;\n"
-        f"out float {CUT_OUTPUT};\n"
-        f"out float {BUSIEST_OUTPUT};\n"
+        f"{'layout (location = 1) ' if fragment else ''}out float {CUT_OUTPUT};\n"
+        f"{'' if fragment else f'out float {BUSIEST_OUTPUT};'}\n"
         "void main(void) {\n"
         f"  for (int k = 0; k < {size}; ++k) {_KEPT}[k] = 0;\n"
         f"  {STUDENT_MAIN}();\n"
@@ -225,7 +226,7 @@ def with_loops_kept(text: str) -> tuple[str, list[int]] | None:
         f"    if ({_KEPT}[k] > most) {{ most = {_KEPT}[k]; busiest = k; }}\n"
         "  }\n"
         f"  {CUT_OUTPUT} = float(2 - passes) + (total == -1 ? 4.0 : 0.0);\n"
-        f"  {BUSIEST_OUTPUT} = float(busiest + 1);\n"
+        f"  {'' if fragment else f'{BUSIEST_OUTPUT} = float(busiest + 1);'}\n"
         "}\n"
     ), [line_of(loop) for loop in loops]
 

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from grader.config import GradeConfig
+from grader.config import SHADERS_DIR, GradeConfig
 from grader.source.endless import endless_loops, unproven_loops, with_loops_kept
 from grader.source.syntax import parse
 
@@ -102,3 +102,31 @@ def test_the_kept_variant_moves_no_line_and_parses() -> None:
         if k in lines:  # the body wrapped in a counting block, on the loop's own line
             line = re.sub(r"\{ \+\+_grader_kept_passes\[\d\]; (.*?) \}", r"\1", line)
         assert line == student[k - 1], (k, line)
+
+
+# Per pixel (the student's fragment shader): the same, drawn once with every loop kept.
+PIXEL_CONFIG = GradeConfig(
+    scene="irradiance-reflection", images=False, strict_compiler=False, image_size=(48, 36), hidden_sets=0
+)
+PIXEL_CORRECT = (SHADERS_DIR / "irradiance-reflection" / "reference.frag").read_text(encoding="utf-8")
+PIXEL_ANCHOR = "  fc = vec4(kdiff * (1.0 - kspec) * e + kspec * s, 1.0);"
+
+
+def test_a_fragment_loop_that_never_ends_fails_even_where_its_result_is_unused(engine) -> None:  # type: ignore[no-untyped-def]
+    text = PIXEL_CORRECT.replace(
+        PIXEL_ANCHOR, f"  float glow = 1.0;\n  while (glow > 0.0) glow += 1.0;\n{PIXEL_ANCHOR}"
+    )
+    report = engine.grade(text.encode(), "spin.frag", PIXEL_CONFIG).report
+    assert report.status == "timeout" and report.passed is False, report.codes
+    first = report.diagnoses[0]
+    assert first.code == "loop_limit" and first.line == line_of(text, "while (glow > 0.0)")
+    assert first.detail["removed_by_driver"] is True and first.detail["pixels_cut"] > 0
+    assert [d.code for d in report.diagnoses if d.severity == "error"] == ["loop_limit"]
+
+
+def test_a_fragment_loop_that_ends_passes(engine) -> None:  # type: ignore[no-untyped-def]
+    text = PIXEL_CORRECT.replace(
+        PIXEL_ANCHOR, f"  float glow = 64.0;\n  while (glow > 1.0) glow *= 0.5;\n{PIXEL_ANCHOR}"
+    )
+    report = engine.grade(text.encode(), "halve.frag", PIXEL_CONFIG).report
+    assert report.passed is True and "loop_limit" not in report.codes, report.codes
