@@ -32,9 +32,11 @@ from grader.pipelines.base import (
     record_verdict,
     reference_png,
 )
-from grader.pipelines.loop_limit import fail_cut_loops
+from grader.pipelines.loop_limit import fail_cut_loops, fail_endless_loops
+from grader.pipelines.output_paths import fail_unwritten
 from grader.pipelines.scoring import score_frames
 from grader.pipelines.sets import grades_sh
+from grader.pipelines.zeros import zero_warnings
 from grader.reference.effects import VertexInputs, reference_colours
 from grader.report import FrameResult, GradeOutcome
 from grader.scenes.frames import Frame, graded_frames
@@ -122,7 +124,21 @@ class VertexPipeline:
         results = _score(expected, captured, config)
         record_verdict(run, results, config.tolerance)
         run.timer("scoring")
-        if config.diagnose:
+        # One root cause, one error: a loop the driver cut (or would hang on) explains the
+        # output's numbers, so neither the unwritten-output check nor the colour diagnosis
+        # runs after it; before the pictures, since a deferred picture step returns early.
+        if run.loop_check:
+            fail_cut_loops(run.renderer, scene, run.loop_check, captured.extra, frames, run.report)
+            fail_endless_loops(run.renderer, scene, run.loop_check, frames, run.report)
+            run.timer("loop_check")
+        looped = "loop_limit" in run.report.codes
+        skipped = looped or (
+            run.output_skip is not None
+            and fail_unwritten(run.output_skip, captured.outputs, len(frames), run.report)
+        )
+        if not looped:  # what GLSL leaves undefined on some vertices: warnings
+            run.report.diagnoses += zero_warnings(run.renderer, scene, run.compiler_text, frames)
+        if config.diagnose and not skipped:
             evidence = vertex_evidence(
                 scene, run.sets, run.renderer.probe_indices if probes else None, probes, captured,
                 lambda: expected.colours, expected.inputs, results, config,
@@ -130,9 +146,6 @@ class VertexPipeline:
             evidence.pointers = Pointers(run.source_text, output=scene.output)
             run.report.diagnoses += diagnose(evidence)
             run.timer("diagnosis")
-        if run.loop_check:  # before the pictures: a deferred picture step returns early
-            fail_cut_loops(run.renderer, scene, run.loop_check, captured.extra, frames, run.report)
-            run.timer("loop_check")
         pictures: dict[str, bytes] = {}
         if config.images and run.defer_pictures:
             # Verdict first: the captured values and the cached reference wait in the

@@ -10,6 +10,7 @@ import re
 import shutil
 import subprocess
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import moderngl
 
@@ -21,17 +22,22 @@ from grader.source.compile_hints import explain, header_advice, portability_warn
 from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
 from grader.source.loops import CUT_OUTPUT, mentions_loops, with_loop_sentinel
+from grader.source.paths import Skip, unwritten_path, with_output_sentinel
+from grader.source.undefined import undefined_warnings
 from grader.text import Text
 
 
 @dataclass
 class CompileResult:
-    status: str  # "ok" | "compile_error" | "link_error" | "output_not_written"
+    status: str  # "ok" | "compile_error" | "link_error" | "output_not_written" | "timeout"
     program: moderngl.Program | None = None
     log: str = ""
     messages: list[CompilerMessage] = field(default_factory=list)
     diagnoses: list[Diagnosis] = field(default_factory=list)
     loop_sentinel: bool = False  # the program also writes grader.source.loops.CUT_OUTPUT
+    # Where a path may skip writing the output: the linked program first writes
+    # grader.source.paths.SENTINEL into it (None: the student's own main is linked).
+    output_skip: Skip | None = None
 
 
 def _hint(text: str) -> Text:
@@ -50,12 +56,7 @@ def _hint(text: str) -> Text:
         )
     if name:
         return Text(f" Declare '{name}' before using it.", f" '{name}' を使う前に宣言してください。")
-    if "unexpected end of file" in lowered:
-        return Text(
-            " The file ends inside a statement: look for a missing ';' or '}'.",
-            " 文の途中でファイルが終わっています。';' や '}' の抜けを確認してください。",
-        )
-    return Text("", "")
+    return Text("", "")  # "unexpected end of file": compile_hints says it, once in each language
 
 
 def _compile_diagnosis(
@@ -143,6 +144,68 @@ def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage,
     return ordered[:_MAX_ERRORS]
 
 
+def _compile_failure(
+    log: str, messages: list[CompilerMessage], source: ShaderSource, warnings: list[Diagnosis]
+) -> CompileResult:
+    """A compile error: each root error once, without what follows from another.
+
+    Mesa's lexer stops at the first non-ASCII character outside a comment and reports
+    "unexpected end of file" there: the `non_ascii` error says what is wrong, so the
+    compiler's errors from that line on are folded into it (kept in its detail).  A
+    variable whose initializer failed to compile is then "used uninitialized": that
+    warning is folded into the error on the initializer's line."""
+    errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages)]
+    if not errors:
+        errors = [_compile_diagnosis(CompilerMessage("error", log.strip()), source)]
+    strange = _non_ascii_diagnoses(source)
+    if strange:
+        first = min(d.line or 0 for d in strange)
+        folded = [d for d in errors if d.line is None or d.line >= first]
+        errors = [d for d in errors if d not in folded]
+        strange[0] = replace(strange[0], detail={**strange[0].detail, "folded": [d.message for d in folded]})
+    if errors:
+        errors[0] = _with_advice(errors[0], source)
+    else:
+        strange[0] = _with_advice(strange[0], source)
+    error_lines = {m.line for m in messages if m.severity == "error" and m.line}
+    kept = [w for w in warnings if not _follows_from_errors(w, source, error_lines)]
+    return CompileResult("compile_error", None, log, messages, strange + errors + kept)
+
+
+def _follows_from_errors(warning: Diagnosis, source: ShaderSource, error_lines: set[int]) -> bool:
+    """Whether a compiler warning is "'name' used uninitialized" for a variable whose
+    declaration (its initializer included) spans a line with an error."""
+    match = re.search(r"[`'\"](\w+)'? used uninitialized", warning.message)
+    if match is None:
+        return False
+    from grader.source.syntax import parse  # only a failed compile with this warning reads it
+
+    name = match.group(1)
+    for node in _declarators(parse(source.compiler_text()).root_node):
+        named = node.child_by_field_name("declarator")
+        if named is not None and named.text == name.encode():
+            span = range(node.start_point[0] + 1, node.end_point[0] + 2)
+            if any(line in span for line in error_lines):
+                return True
+    return False
+
+
+def _declarators(root: Any) -> list[Any]:
+    found, stack = [], [root]
+    while stack:
+        node = stack.pop()
+        if node.type == "init_declarator":
+            found.append(node)
+        stack.extend(node.children)
+    return found
+
+
+def _ok_warnings(warnings: list[Diagnosis], source: ShaderSource) -> list[Diagnosis]:
+    """A program that compiled: the compiler's warnings, what macOS would reject, and
+    what GLSL leaves undefined (grader.source.undefined)."""
+    return warnings + version_warnings(source) + undefined_warnings(source.compiler_text(), warnings)
+
+
 def version_warnings(source: ShaderSource) -> list[Diagnosis]:
     """What compiles here but not under macOS's OpenGL 4.1 core profile (compile_hints)."""
     return [Diagnosis.of("portability", "warning", m) for m in portability_warnings(source.text)]
@@ -154,34 +217,32 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
     messages = parse_log(stage.log)
     warnings = [_compile_diagnosis(m, source) for m in messages if m.severity != "error" and m.line]
     if not stage.ok:
-        errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages)]
-        if not errors:
-            errors = [_compile_diagnosis(CompilerMessage("error", stage.log.strip()), source)]
-        errors[0] = _with_advice(errors[0], source)
-        return CompileResult(
-            "compile_error",
-            None,
-            stage.log,
-            messages,
-            _non_ascii_diagnoses(source) + errors + warnings,
-        )
+        return _compile_failure(stage.log, messages, source, warnings)
     shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
     shaders[scene.student_stage] = text
     varyings = (scene.output, "gl_Position") if scene.student_stage == "vertex" else ()
-    sentinel = _link_with_loop_sentinel(ctx, source, shaders, scene.student_stage, varyings)
+    with_sentinel = _link_with_output_sentinel(ctx, source, shaders, scene, varyings)
+    if with_sentinel is not None:
+        program, skip, loop_sentinel = with_sentinel
+        said = _ok_warnings(warnings, source)
+        return CompileResult("ok", program, stage.log, messages, said, loop_sentinel, skip)
+    sentinel = _link_with_loop_sentinel(ctx, source.compiler_text(), shaders, scene.student_stage, varyings)
     if sentinel is not None:
         return CompileResult(
-            "ok", sentinel, stage.log, messages, warnings + version_warnings(source), loop_sentinel=True
+            "ok", sentinel, stage.log, messages, _ok_warnings(warnings, source), loop_sentinel=True
         )
     try:
         program = link_program(ctx, shaders, varyings)
     except LinkFailed as exc:
         failure = _feedback_failure(ctx, exc, source, shaders)
         if isinstance(failure, list):
+            endless = _endless_before(source, scene)
+            if endless is not None:  # the cause: nothing after that loop runs
+                return CompileResult("timeout", None, exc.log, messages, [endless, *warnings])
             return CompileResult("output_not_written", None, exc.log, messages, [*failure, *warnings])
         linked = _with_advice(_link_diagnosis(failure.log, scene), source)
         return CompileResult("link_error", None, failure.log, messages, [linked, *warnings])
-    return CompileResult("ok", program, stage.log, messages, warnings + version_warnings(source))
+    return CompileResult("ok", program, stage.log, messages, _ok_warnings(warnings, source))
 
 
 def _feedback_failure(
@@ -210,9 +271,62 @@ def _feedback_failure(
     return [diagnosis for diagnosis in found if diagnosis is not None]
 
 
-def _link_with_loop_sentinel(
+def _endless_before(source: ShaderSource, scene: Scene) -> Diagnosis | None:
+    """Where an output is never written because a loop before it never ends, that loop's
+    error (grader.source.endless): a loop nothing in which changes its condition, or,
+    where every path through main writes the output as written, the first loop that is
+    not plainly counted (the driver dropped the write, so it proved that loop endless).
+    None where no such loop is found."""
+    from grader.source.endless import endless_diagnosis, endless_loops, unproven_loops  # rarely
+
+    text = source.compiler_text()
+    lines = endless_loops(text)
+    if not lines and unwritten_path(text, scene.output) is None:
+        lines = unproven_loops(text)
+    return endless_diagnosis(lines[0], scene.output) if lines else None
+
+
+def _link_with_output_sentinel(
     ctx: moderngl.Context,
     source: ShaderSource,
+    shaders: dict[str, str],
+    scene: Scene,
+    varyings: tuple[str, ...],
+) -> tuple[moderngl.Program, Skip, bool] | None:
+    """Where the parse tree says a path through main may skip writing the output, the
+    program whose main first writes the sentinel into it (grader.source.paths), with the
+    loop sentinel too when there are loops: (program, where, carries the loop sentinel).
+
+    None, and the student's own text is linked, where every path writes it, where a local
+    hides the output (the failed link says so on the hiding line), where nothing writes it
+    at all (the same), or where the variant does not link."""
+    text = source.compiler_text()
+    if scene.student_stage != "vertex":
+        return None
+    skip = unwritten_path(text, scene.output)
+    if skip is None:
+        return None
+    from grader.source.outputs import hiding_declarations  # as _feedback_failure: rarely needed
+
+    if hiding_declarations(text, scene.output):
+        return None
+    if skip.kind == "unseen" and "#define" not in text:
+        return None  # never written: the driver drops the output, and the link says so
+    variant = with_output_sentinel(text, scene.output)
+    if variant is None:
+        return None
+    looped = _link_with_loop_sentinel(ctx, variant, shaders, scene.student_stage, varyings)
+    if looped is not None:
+        return looped, skip, True
+    try:
+        return link_program(ctx, {**shaders, scene.student_stage: uncached(variant)}, varyings), skip, False
+    except LinkFailed:
+        return None
+
+
+def _link_with_loop_sentinel(
+    ctx: moderngl.Context,
+    text: str,
     shaders: dict[str, str],
     stage: str,
     varyings: tuple[str, ...],
@@ -221,9 +335,9 @@ def _link_with_loop_sentinel(
     cut (grader.source.loops): a captured output of a vertex shader, a second colour
     output of a fragment shader.  None when there are no loops or that variant does not
     link, and the student's own text is linked instead, so the instrumentation never shows."""
-    if stage not in ("vertex", "fragment") or not mentions_loops(source.text):
+    if stage not in ("vertex", "fragment") or not mentions_loops(text):
         return None
-    variant = with_loop_sentinel(source.compiler_text(), stage)
+    variant = with_loop_sentinel(text, stage)
     if variant is None:
         return None
     captured = (*varyings, CUT_OUTPUT) if stage == "vertex" else ()
