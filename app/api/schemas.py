@@ -45,7 +45,13 @@ class Workers(BaseModel):
 class Health(BaseModel):
     model_config = ConfigDict(extra="allow")
 
-    status: Literal["ok", "no_workers", "broker_unreachable"]
+    status: Literal["ok", "degraded"]
+    reasons: list[Literal["storage_unreachable", "disk_full", "workers_down", "broker_unreachable"]] = Field(
+        default_factory=list, description="why it is degraded (empty when ok); 503 while there is one"
+    )
+    storage: Literal["ok", "storage_unreachable", "disk_full"] = Field(
+        "ok", description="the last probe of the database and the data dir (every 2 s), or the last fault met"
+    )
     gl_renderer: str | None
     gl_version: str | None
     workers: Workers

@@ -96,10 +96,17 @@ class Settings(BaseSettings):
         "auto",
         description="where images and previews live; auto: the database when a broker is set, else files",
     )
-    visibility_timeout_s: float = Field(
-        120.0,
+    visibility_timeout_s: float | None = Field(
+        None,
         gt=0,
-        description="Redis broker: an unacknowledged job goes to another worker after this long",
+        description="Redis broker: an unacknowledged job (its worker killed) goes to another worker "
+        "after this long; default a job's lease + 5 s (2 x GRADER_TIMEOUT_S + 10)",
+    )
+    wait_timeout_s: float | None = Field(
+        None,
+        gt=0,
+        description="longest an upload with ?wait=true waits for its grade before 202 (503 with "
+        "fail_on_error) and Retry-After; default GRADER_TIMEOUT_S + 60",
     )
     wait_poll_s: float = Field(
         0.05, gt=0, le=5.0, description="queue backend: how often a waiting request looks at the database"
@@ -120,10 +127,10 @@ class Settings(BaseSettings):
         if (
             self.broker_url
             and self.broker_url.startswith("redis")
-            and self.visibility_timeout_s <= self.lease_s
+            and self.redis_visibility_s <= self.lease_s
         ):
             raise ValueError(
-                f"GRADER_VISIBILITY_TIMEOUT_S ({self.visibility_timeout_s:g}) must exceed a job's lease "
+                f"GRADER_VISIBILITY_TIMEOUT_S ({self.redis_visibility_s:g}) must exceed a job's lease "
                 f"({self.lease_s:g} s = 2 x GRADER_TIMEOUT_S + 5), or Redis hands running jobs out twice"
             )
         return self
@@ -149,6 +156,18 @@ class Settings(BaseSettings):
     def lease_s(self) -> float:
         """How long a claimed job belongs to its worker before another may take it over."""
         return 2.0 * self.timeout_s + 5.0
+
+    @property
+    def redis_visibility_s(self) -> float:
+        """When Redis hands a dead worker's job to another: the lease, which covers a job
+        (its time limit, and the replacement of a grading process it overran), plus a
+        margin for a loaded machine; it was 120 s whatever the limit (issue 24)."""
+        return self.visibility_timeout_s or self.lease_s + 5.0
+
+    @property
+    def upload_wait_s(self) -> float:
+        """How long `?wait=true` waits for the grade: a queue's wait and the job."""
+        return self.wait_timeout_s or self.timeout_s + 60.0
 
     @property
     def sqlalchemy_url(self) -> str:

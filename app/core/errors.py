@@ -16,6 +16,7 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from app.core.jsonsafe import FiniteJSONResponse
+from app.storage.health import DISK_FULL, STORAGE_ERRORS, storage_fault
 from grader import Text
 
 
@@ -160,10 +161,51 @@ _STATUS_TEXT = {
 }
 
 
+STORAGE_RETRY_AFTER_S = 15  # a database restart or a cleaned disk takes seconds, not minutes
+
+
+def storage_unavailable(fault: str) -> APIError:
+    """503 with Retry-After for a storage fault (app.storage.health): nothing the client
+    did, and nothing was stored, so sending the same request later is right."""
+    said = (
+        Text(
+            "The service's disk is full, so nothing can be stored now. Nothing was saved: "
+            "send it again in a minute. If this lasts, tell your instructor.",
+            "サービスのディスクがいっぱいのため、今は保存できません。何も保存されていません。"
+            "1 分ほどしてからもう一度送ってください。続くようなら教員に知らせてください。",
+        )
+        if fault == DISK_FULL
+        else Text(
+            "The service's storage does not answer right now. Nothing was saved: send it "
+            "again in a minute. If this lasts, tell your instructor.",
+            "サービスの保存先が今は応答しません。何も保存されていません。"
+            "1 分ほどしてからもう一度送ってください。続くようなら教員に知らせてください。",
+        )
+    )
+    return APIError(
+        503, fault, said, detail={"retry_after_s": STORAGE_RETRY_AFTER_S},
+        headers={"Retry-After": str(STORAGE_RETRY_AFTER_S)},
+    )  # fmt: skip
+
+
 def install_error_handlers(app: FastAPI) -> None:
     @app.exception_handler(APIError)
     async def _api_error(_request: Request, exc: APIError) -> JSONResponse:
         return exc.response()
+
+    async def _storage_error(request: Request, exc: Exception) -> JSONResponse:
+        """A storage fault is a 503 the client may retry; any other error stays a 500.
+        Answered as a response, so the keep-alive connection stays open."""
+        fault = storage_fault(exc)
+        if fault is None:
+            raise exc
+        watch = getattr(getattr(request.app.state, "runner", None), "storage", None)
+        if watch is not None:
+            watch.report(exc)  # /healthz says so at once, before the next probe
+        return storage_unavailable(fault).response()
+
+    for kind in STORAGE_ERRORS:
+        app.add_exception_handler(kind, _storage_error)
 
     @app.exception_handler(RequestValidationError)
     async def _validation(_request: Request, exc: RequestValidationError) -> JSONResponse:

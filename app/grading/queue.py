@@ -28,6 +28,7 @@ from app.core.config import Settings
 from app.grading.client_slots import SharedClientSlots
 from app.grading.publish_gate import SLOT_LEASE_S, PublishGate
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore
+from app.storage.health import watch_for
 from app.storage.repository import Repository
 
 log = logging.getLogger("app.queue")
@@ -61,11 +62,12 @@ def make_celery(settings: Settings) -> Celery:
     transport: dict[str, Any] = {}
     arguments: dict[str, Any] | None = None
     if redis:
-        restore_every = max(1.0, min(10.0, settings.visibility_timeout_s / 10.0))
+        visibility_s = settings.redis_visibility_s
+        restore_every = max(1.0, min(10.0, visibility_s / 10.0))
         transport = {
             # A message a worker took but did not acknowledge goes back to the queue after
-            # this long (a worker killed mid-job): longer than any job may run.
-            "visibility_timeout": settings.visibility_timeout_s,
+            # this long (a worker killed mid-job): a job's lease and a margin (config.py).
+            "visibility_timeout": visibility_s,
             "unacked_restore_interval": restore_every,
             "unacked_restore_throttle": 1,
             # This installation's own bookkeeping keys, so several can share one Redis.
@@ -122,7 +124,8 @@ class CeleryJobRunner:
         self._monitor: threading.Thread | None = None
         self._health: dict[str, Any] = self._no_workers()
         self._last_sweep = time.monotonic()
-        self.stale_after_s = max(600.0, 4.0 * settings.visibility_timeout_s)
+        self.stale_after_s = max(600.0, 4.0 * settings.redis_visibility_s)
+        self.storage = watch_for(settings, repository)  # probed by the monitor, every 2 s
         # Students' jobs wait here until their client may start another (fairness), the
         # cap counted in Redis for all web processes when one is configured.
         redis_url = settings.shared_redis_url
@@ -276,7 +279,8 @@ class CeleryJobRunner:
 
     def _no_workers(self) -> dict[str, Any]:
         return {
-            "status": "no_workers",
+            "status": "degraded",
+            "reasons": ["workers_down"],
             "backend": "celery",
             "broker": Settings.redact(self.broker_url),
             "queue": self.settings.queue_name,
@@ -302,10 +306,12 @@ class CeleryJobRunner:
 
     def _refresh(self) -> None:
         health = self._no_workers()
+        self.storage.check()
         try:
             beats = self.repository.workers_seen(LIVE_S)
-        except Exception:
-            log.exception("reading the workers' heartbeats failed")
+        except Exception as error:
+            if self.storage.report(error) is None:
+                log.exception("reading the workers' heartbeats failed")
             beats = []
         workers = health["workers"]
         for beat in sorted(beats, key=lambda b: b.id):
@@ -323,9 +329,19 @@ class CeleryJobRunner:
             for b in beats
         ]  # fmt: skip
         workers["queued_jobs"] = self.queue_length()
-        if beats:
-            health["status"] = "ok" if workers["queued_jobs"] is not None else "broker_unreachable"
+        health.update(self._verdict(bool(beats), workers["queued_jobs"] is not None))
         self._health = health
+
+    def _verdict(self, workers_seen: bool, broker_answers: bool) -> dict[str, Any]:
+        """`ok`, or `degraded` and why.  Heartbeats live in the database: with the storage
+        down, not seeing them says nothing of the workers."""
+        storage = self.storage.state()
+        reasons = [] if storage["storage"] == "ok" else [storage["storage"]]
+        if not workers_seen and not reasons:
+            reasons.append("workers_down")
+        if not broker_answers:
+            reasons.append("broker_unreachable")
+        return {"status": "degraded" if reasons else "ok", "reasons": reasons, **storage}
 
     def _watch(self) -> None:
         while not self._stopping.wait(2.0):

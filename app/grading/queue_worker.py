@@ -30,11 +30,13 @@ from app.grading.store import StoredGrading
 from app.metrics import serve_worker_metrics
 from app.storage.database import init_database
 from app.storage.files import make_store
+from app.storage.health import storage_fault
 from app.storage.repository import Repository
 from grader import PoolConfig, WorkerPool
 
 log = logging.getLogger("app.worker")
 MAX_FAILURES = 5  # a job that fails this often (not the shader: the service) gets an error report
+STORAGE_RETRY_MAX_S = 5.0  # longest pause between tries of a job while the storage is down
 
 
 class NotGraded(Exception):
@@ -110,23 +112,36 @@ class Grading:
 def register_tasks(celery: Celery, grading: Grading) -> None:
     """The three tasks, bound to this process's pool."""
 
-    def failed(task: Task[Any, Any], submission_id: str, exc: Exception) -> None:
-        log.exception("job %s failed (attempt %d)", submission_id, task.request.retries + 1, exc_info=exc)
-        if task.request.retries + 1 >= MAX_FAILURES:
-            grading.stored.store_failure(submission_id)
-            return
+    def failed(task: Task[Any, Any], submission_id: str, exc: Exception, failures: int) -> None:
+        """`failures` counts the service's own failures on the job: a storage fault is not
+        one (the job waits for the storage however long it is down, docs/service.md)."""
+        if storage_fault(exc) is not None:
+            log.warning("job %s met a storage fault (%s); retried", submission_id, exc)
+            pause = min(STORAGE_RETRY_MAX_S, 0.5 * 2 ** min(task.request.retries, 6))
+            raise task.retry(countdown=pause, exc=exc, kwargs={"failures": failures})
+        log.exception("job %s failed (attempt %d)", submission_id, failures + 1, exc_info=exc)
+        if failures + 1 >= MAX_FAILURES:
+            try:
+                grading.stored.store_failure(submission_id)
+                return
+            except Exception as again:  # the failure report must be stored: keep the job
+                if storage_fault(again) is None:
+                    raise
+                raise task.retry(
+                    countdown=STORAGE_RETRY_MAX_S, exc=again, kwargs={"failures": failures}
+                ) from again
         try:
             grading.repository.release(submission_id)
         except Exception:
             log.exception("could not give job %s back; its lease will run out", submission_id)
-        raise task.retry(countdown=min(30, 2**task.request.retries), exc=exc)
+        raise task.retry(countdown=min(30, 2**failures), exc=exc, kwargs={"failures": failures + 1})
 
     @celery.task(name=GRADE, bind=True, max_retries=None)
-    def grade(task: Task[Any, Any], submission_id: str) -> None:
+    def grade(task: Task[Any, Any], submission_id: str, failures: int = 0) -> None:
         try:
             wait = grading.grade(submission_id)
         except Exception as exc:
-            failed(task, submission_id, exc)
+            failed(task, submission_id, exc, failures)
             return
         if wait > 0:  # a live worker holds it: look again when its lease runs out
             raise task.retry(countdown=wait)

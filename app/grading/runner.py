@@ -19,10 +19,16 @@ import anyio.to_thread
 
 from app.grading.fair_queue import FairQueue, Job
 from app.grading.store import StoredGrading
+from app.storage.health import StorageWatch, watch_for
 from app.storage.models import STATE_DONE
 
 log = logging.getLogger("app.runner")
 RETRY_AFTER_S = 1.0  # pause before a job the engine failed on is graded again
+# A job the storage failed under goes back to the queue at once (the threads wait for the
+# storage before they take it); failing again while the storage seems fine, it waits
+# 0.5, 1, 2 ... up to this many seconds: never a hot loop, never given up on.
+STORAGE_BACKOFF_MAX_S = 10.0
+WORKERS_DOWN = "workers_down"
 
 
 class JobRunner(Protocol):
@@ -49,7 +55,9 @@ class JobRunner(Protocol):
         """Draw and store the animated preview (or the marker that there is none); True when done."""
 
     def health(self) -> dict[str, Any]:
-        """Cheap facts for /healthz: the renderer and the workers' state (answered from memory)."""
+        """Cheap facts for /healthz, answered from memory: `status` (`ok`, or `degraded`
+        with its `reasons`: storage_unreachable, disk_full, workers_down, broker_unreachable),
+        the renderer and the workers' state."""
 
 
 class LocalJobRunner:
@@ -68,11 +76,14 @@ class LocalJobRunner:
         self._queued: set[str] = set()
         self._running: set[str] = set()
         self._finished: dict[str, None] = {}  # recently graded ids, oldest first
+        self._storage_failures: dict[str, int] = {}  # jobs the storage failed under, in a row
+        self.storage: StorageWatch = watch_for(grading.settings, grading.repository)
 
     # -- lifecycle -------------------------------------------------------------------
     def start(self) -> None:
         self._stopping.clear()
         self._queue.reopen()
+        self.storage.start()
         for k in range(self.pool.config.workers):
             thread = threading.Thread(target=self._loop, name=f"grader-job-{k}", daemon=True)
             thread.start()
@@ -86,6 +97,7 @@ class LocalJobRunner:
         for thread in self._threads:
             thread.join(timeout=0.5)
         self._threads.clear()
+        self.storage.stop()
 
     # -- jobs ------------------------------------------------------------------------
     def submit(self, submission_id: str, priority: int, client: str | None = None) -> None:
@@ -105,33 +117,80 @@ class LocalJobRunner:
         return len(self._queue)
 
     def _loop(self) -> None:
+        """One grading thread, supervised: no exception ends it, only `stop`.  While the
+        storage is down it takes no job (claiming one would only fail)."""
         while not self._stopping.is_set():
-            job = self._queue.take()
-            if job is None or self._stopping.is_set():
-                return
-            slot = _ClientSlot(self._queue, job)
             try:
-                self._run(job, slot.give_back)
-            finally:
-                slot.give_back()
+                if not self.storage.wait_ok(self._stopping):
+                    return
+                job = self._queue.take()
+                if job is None or self._stopping.is_set():
+                    return
+                self._take(job)
+            except Exception:  # a bug of ours, never the job's end: it was put back by _run
+                log.exception("the grading loop met an error; it goes on")
+                self._stopping.wait(RETRY_AFTER_S)
+
+    def _take(self, job: Job) -> None:
+        slot = _ClientSlot(self._queue, job)
+        try:
+            self._run(job, slot.give_back)
+        finally:
+            slot.give_back()
 
     def _run(self, job: Job, verdict_stored: Callable[[], None]) -> None:
+        """Grade a job; whatever happens it ends graded, queued again, or left pending in
+        the database for the next start (when stopping)."""
         submission_id = job.submission_id
         with self._lock:
             self._queued.discard(submission_id)
             self._running.add(submission_id)
-        retried = False
+        then = "notify"
         try:
-            retried = not self._grade(submission_id, verdict_stored)
-        except Exception:
-            log.exception("grading %s failed", submission_id)
-            if not self._stopping.is_set():
-                retried = self.grading.store_failure(submission_id, retry=True)
+            then = "notify" if self._grade(submission_id, verdict_stored) else "retry"
+        except Exception as error:
+            then = self._failed(submission_id, error)
         finally:
-            if retried and not self._stopping.is_set():
+            if self._stopping.is_set():
+                then = "notify"  # pending in the database: the next start grades it
+            if then == "retry":
                 self._retry(job)  # whoever waits keeps waiting: it is not graded yet
+            elif then == "storage":
+                self._after_storage(job)
             else:
                 self._notify(submission_id)
+
+    def _failed(self, submission_id: str, error: Exception) -> str:
+        """What comes after a job raised: `storage` (the storage's fault: the job waits for
+        it, its attempts untouched), `retry` or `notify` (stored as not graded)."""
+        if self.storage.report(error) is not None:
+            log.warning("grading %s met a storage fault (%s); it waits for the storage", submission_id, error)
+            return "storage"
+        log.exception("grading %s failed", submission_id, exc_info=error)
+        if self._stopping.is_set():
+            return "notify"
+        try:
+            return "retry" if self.grading.store_failure(submission_id, retry=True) else "notify"
+        except Exception as again:
+            if self.storage.report(again) is None:
+                log.exception("storing the failure of %s failed; it is graded again", submission_id)
+                return "retry"
+            return "storage"
+
+    def _after_storage(self, job: Job) -> None:
+        """Back to the queue, at once the first time (the threads wait for the storage
+        before taking it), after a growing pause when it fails again and again."""
+        with self._lock:
+            self._running.discard(job.submission_id)
+            failures = self._storage_failures.get(job.submission_id, 0) + 1
+            self._storage_failures[job.submission_id] = failures
+        if failures == 1:
+            self.submit(job.submission_id, job.priority, job.client)
+            return
+        pause = min(STORAGE_BACKOFF_MAX_S, 0.5 * 2 ** (failures - 2))
+        timer = threading.Timer(pause, self.submit, (job.submission_id, job.priority, job.client))
+        timer.daemon = True
+        timer.start()
 
     def _grade(self, submission_id: str, verdict_stored: Callable[[], None]) -> bool:
         row = self.repository.claim(submission_id)
@@ -159,6 +218,7 @@ class LocalJobRunner:
         with self._lock:
             futures = self._waiters.pop(submission_id, [])
             self._running.discard(submission_id)
+            self._storage_failures.pop(submission_id, None)
             self._finished[submission_id] = None
             if len(self._finished) > 4096:
                 del self._finished[next(iter(self._finished))]
@@ -177,9 +237,11 @@ class LocalJobRunner:
                 row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
                 if row is None or row.state == STATE_DONE:
                     return row is not None
+            # Shielded: wait_for cancels what it waits on at the bound, and a cancelled
+            # future is done too, which read as "graded" (a 201 `queued` past the bound).
             with contextlib.suppress(TimeoutError):
-                await asyncio.wait_for(future, timeout)
-            if future.done():
+                await asyncio.wait_for(asyncio.shield(future), timeout)
+            if future.done() and not future.cancelled():
                 return True
             row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
             return row is not None and row.state == STATE_DONE
@@ -200,10 +262,19 @@ class LocalJobRunner:
 
     def health(self) -> dict[str, Any]:
         info = self.pool.info
+        storage = self.storage.state()
+        reasons = [] if storage["storage"] == "ok" else [storage["storage"]]
+        threads = list(self._threads)
+        alive = sum(thread.is_alive() for thread in threads)
+        if alive < len(threads) or not threads:
+            reasons.append(WORKERS_DOWN)
         return {
+            "status": "degraded" if reasons else "ok",
+            "reasons": reasons,
+            **storage,
             "gl_renderer": info.get("gl_renderer"),
             "gl_version": info.get("gl_version"),
-            "workers": {**self.pool.stats(), "queued_jobs": self.queue_length()},
+            "workers": {**self.pool.stats(), "queued_jobs": self.queue_length(), "threads_alive": alive},
         }
 
 

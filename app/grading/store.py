@@ -17,7 +17,7 @@ from dataclasses import asdict, dataclass, replace
 from app.core.config import Settings
 from app.core.setrules import set_problem
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
-from app.storage.models import STATE_DONE, Submission
+from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
 from app.storage.repository import Repository
 from grader import (
     Diagnosis,
@@ -85,17 +85,23 @@ class StoredGrading:
         config = self.config(images=row.batch_id is None or self.settings.batch_images)
         key = config_key(config)
         retried: list[bool] = []
+        stale: list[bool] = []
 
         def store(outcome: GradeOutcome) -> None:
             if outcome.report.status == "internal_error" and row.attempts < SERVICE_ATTEMPTS:
                 log.warning("the engine failed on %s (attempt %d): retried", row.id, row.attempts)
-                self.repository.retry_later(row.id, outcome.report)
+                self.repository.retry_later(row.id, outcome.report, attempt=row.attempts)
                 retried.append(True)
                 return
             if outcome.images:  # drawn with the report (per-pixel scenes)
                 self._write_images(row.id, key, outcome.images)
             report = outcome.report
-            self.repository.store_result(row.id, report, key, bool(outcome.images))
+            # Stored under this claim only (its attempt is the token): a job claimed again
+            # since, by another worker or after a restart, keeps the newer claim's grade.
+            if not self.repository.store_result(row.id, report, key, bool(outcome.images), row.attempts):
+                log.warning("%s was claimed again while graded (attempt %d): not kept", row.id, row.attempts)
+                stale.append(True)
+                return
             if on_stored is not None:
                 on_stored()
             if self.on_graded is not None:
@@ -114,7 +120,7 @@ class StoredGrading:
             store(self.pool.grade(row.source, row.filename, config, on_stage=told))
             return not retried
         images = self.pool.grade_staged(row.source, row.filename, config, store, on_stage=told)
-        if images and not retried:  # else drawn when someone asks for them
+        if images and not retried and not stale:  # else drawn when someone asks for them
             self._write_images(row.id, key, images)
             self.repository.set_images_ready(row.id, key)
         return not retried
@@ -180,10 +186,12 @@ class StoredGrading:
             ),
         )
         report = failure_report(row.source, row.filename, config, "internal_error", diagnosis)
+        # A running row is written under its claim only; a queued one was given back.
+        attempt = row.attempts if row.state == STATE_RUNNING else None
         if retry and row.attempts < SERVICE_ATTEMPTS:
-            self.repository.retry_later(submission_id, report)
+            self.repository.retry_later(submission_id, report, attempt)
             return True
-        self.repository.store_result(submission_id, report, config_key(config), False)
+        self.repository.store_result(submission_id, report, config_key(config), False, attempt)
         return False
 
     def _write_images(self, submission_id: str, key: str, images: Mapping[str, bytes]) -> None:

@@ -230,13 +230,21 @@ class Repository:
             return set(found)
 
     def store_result(
-        self, submission_id: str, report: GradeReport, config_key: str, images_ready: bool
-    ) -> None:
-        """Write a grade: the same job run twice overwrites the same row."""
+        self,
+        submission_id: str,
+        report: GradeReport,
+        config_key: str,
+        images_ready: bool,
+        attempt: int | None = None,
+    ) -> bool:
+        """Write a grade; True when written.  With `attempt` (the claim's `attempts`, its
+        token) only while that claim still holds the row: a claim taken over since (a
+        stalled worker's lease lapsed, a process killed and its job claimed again, a
+        regrade) makes the stale store a no-op, so one grade is stored per claim."""
         with self.sessions.begin() as session:
-            session.execute(
+            result = session.execute(
                 update(Submission)
-                .where(Submission.id == submission_id)
+                .where(Submission.id == submission_id, *_held_by(attempt))
                 .values(
                     state=STATE_DONE,
                     status=report.status,
@@ -249,14 +257,16 @@ class Repository:
                     updated_at=utcnow(),
                 )
             )
+            return result.rowcount == 1  # type: ignore[attr-defined]
 
-    def retry_later(self, submission_id: str, report: GradeReport) -> None:
+    def retry_later(self, submission_id: str, report: GradeReport, attempt: int | None = None) -> None:
         """The service failed on a job: back to the queue, not graded, with the failure kept
-        (the page says "not graded, will be retried") until a retry stores a grade."""
+        (the page says "not graded, will be retried") until a retry stores a grade.  With
+        `attempt`, only while that claim holds the row (as `store_result`)."""
         with self.sessions.begin() as session:
             session.execute(
                 update(Submission)
-                .where(Submission.id == submission_id, Submission.state != STATE_DONE)
+                .where(Submission.id == submission_id, Submission.state != STATE_DONE, *_held_by(attempt))
                 .values(
                     state=STATE_QUEUED,
                     status=report.status,
@@ -467,6 +477,13 @@ class Repository:
     def ping(self) -> bool:
         with self.sessions() as session:
             return session.execute(select(1)).scalar() == 1
+
+
+def _held_by(attempt: int | None) -> tuple[Any, ...]:
+    """The conditions of a write made under a claim: the row is still running that attempt."""
+    if attempt is None:
+        return ()
+    return (Submission.state == STATE_RUNNING, Submission.attempts == attempt)
 
 
 _BEAT_FIELDS = ("pid", "gl_renderer", "gl_version", "config_key", "size", "busy", "completed", "restarts")

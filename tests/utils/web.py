@@ -146,7 +146,8 @@ class LiveServer(ChildProcess):
             if self.process.poll() is not None:
                 raise AssertionError(f"the server exited: {self.log.read_text(errors='replace')}")
             try:
-                if httpx.get(f"{self.url}/healthz", timeout=1.0).status_code == 200:
+                # Up: it answers, ok (200) or degraded (503: a queue backend with no worker yet).
+                if httpx.get(f"{self.url}/healthz", timeout=1.0).status_code in (200, 503):
                     return self
             except httpx.HTTPError:
                 pass

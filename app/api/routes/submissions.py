@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import logging
 import time
 from dataclasses import fields, replace
 from datetime import UTC, datetime
@@ -22,17 +23,19 @@ from app.api.schemas import (
     SubmissionBody,
     SubmissionLinks,
 )
-from app.core.errors import APIError, not_found, too_large
+from app.core.errors import APIError, not_found, storage_unavailable, too_large
 from app.core.jsonsafe import FiniteJSONResponse
 from app.exports.gradescope import gradescope_results
 from app.exports.public import graded_report, image_names, public_frames, public_report
 from app.grading.store import config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
+from app.storage.health import storage_fault
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
 from app.views.thumbnails import resized_webp, snap_size
 from grader import GradeReport, RejectedSource, Text, decode_shader, preview_frames
 
+log = logging.getLogger("app.submissions")
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
 _locks: dict[str, asyncio.Lock] = {}
 
@@ -123,9 +126,11 @@ async def _get(repository: Repository, submission_id: str) -> Submission:
     response_model=SubmissionBody | AcceptedSubmission,
     summary="Upload a vertex shader",
     responses={
+        202: {"description": "wait=true: not graded within GRADER_WAIT_TIMEOUT_S (Retry-After)"},
         413: {"description": "file too large"},
         422: {"description": "missing field, or not passed"},
         429: {"description": "too many uploads"},
+        503: {"description": "storage down or disk full (Retry-After); fail_on_error: not graded in time"},
     },
 )
 async def create_submission(
@@ -146,6 +151,9 @@ async def create_submission(
     not pass a 422, so `curl -f` fails in CI.  Uploads are rate-limited per client address
     (429 with Retry-After), the token taken before the body is read (app.api.bodyrules)."""
     client = request.client.host if request.client else "unknown"
+    known = getattr(runner, "storage", None)  # the storage's last word (app.storage.health)
+    if known is not None and not known.ok:  # it would not be stored, or never graded
+        raise storage_unavailable(known.state()["storage"])
     data = await file.read(settings.max_file_bytes + 1)
     if len(data) > settings.max_file_bytes:
         raise too_large(settings.max_file_bytes, "shader")
@@ -159,11 +167,11 @@ async def create_submission(
             id=row.id, state=row.state, status=row.state, links=links(request, row, None)
         )
         return FiniteJSONResponse(accepted.model_dump(mode="json"), status_code=201)
-    graded = await runner.wait(row.id, settings.timeout_s + 60.0)
+    graded = await runner.wait(row.id, settings.upload_wait_s)
     row = await _get(repository, row.id)
     body = submission_body(request, row)
     content = submission_json(body)
-    if not graded:
+    if not graded or row.state != STATE_DONE:  # past the bound: not a grade, so not a 201 or a 422
         return FiniteJSONResponse(
             content, status_code=503 if fail_on_error else 202, headers={"Retry-After": "5"}
         )
@@ -314,7 +322,12 @@ async def image_webp(
     size_config = report.engine.get("config", {}).get("image_size") or [320, 240]
     crop = int(size_config[1]) if name.startswith("difference-") else None  # drop the legend strip
     data = await anyio.to_thread.run_sync(resized_webp, png, width, crop)
-    await anyio.to_thread.run_sync(files.write, row.id, key, {item: data})
+    try:
+        await anyio.to_thread.run_sync(files.write, row.id, key, {item: data})
+    except Exception as error:  # a cache: a full disk or a database away must not fail the read
+        if storage_fault(error) is None:
+            raise
+        log.warning("thumbnail %s of %s not kept: %s", item, row.id, error)
     return Response(data, media_type="image/webp", headers=_CACHED)
 
 

@@ -257,7 +257,9 @@ def test_jobs_stored_while_the_broker_was_down_are_published_at_the_next_start(
         response = client.post("/api/batches", files={"archive": ("b.zip", batch_zip(6, 10))}, headers=AUTH)
         assert response.status_code == 202
         batch_id = response.json()["id"]
-        assert client.get("/healthz").json()["status"] in ("no_workers", "broker_unreachable")
+        health = client.get("/healthz")
+        assert health.status_code == 503 and health.json()["status"] == "degraded"
+        assert {"workers_down", "broker_unreachable"} <= set(health.json()["reasons"])
     assert {r["state"] for r in rows(database, batch_id)} == {"queued"}
 
     env = service_env(database, broker, queue, tmp_path, **FAST)
