@@ -15,6 +15,7 @@ import httpx
 import pytest
 from fastapi.testclient import TestClient
 
+from app.grading.queue import make_celery
 from app.main import create_app
 from tests.utils.scaled import (
     AMQP,
@@ -41,8 +42,9 @@ WRONG = (EXAMPLES / "wrong-cosine.vert").read_bytes()
 # An 8 s limit (the slow items take about 0.5 s alone, several times that with every
 # core busy) gives a lease of 21 s (2 x limit + 5): how long a dead worker's job waits
 # before another takes it over.  Redis hands an unacknowledged message out again after
-# the visibility timeout, which must be longer than the lease.
-FAST = {"GRADER_TIMEOUT_S": "8", "GRADER_VISIBILITY_TIMEOUT_S": "25"}
+# the visibility timeout, by default tied to the limit (the lease + 5 s: 26 s here; it
+# was 120 s whatever the limit), so these tests run with the default (issue 24).
+FAST = {"GRADER_TIMEOUT_S": "8"}
 
 
 def batch_zip(count: int, iterations: int) -> bytes:
@@ -92,6 +94,23 @@ def start_workers(env: dict[str, str], folder: Path, count: int, concurrency: in
     return workers
 
 
+@pytest.mark.parametrize(("limit_s", "visibility_s"), [(10.0, 30.0), (8.0, 26.0), (60.0, 130.0)])
+def test_redis_redelivers_a_dead_workers_job_after_its_lease_not_120_s(
+    tmp_path: Path, limit_s: float, visibility_s: float
+) -> None:
+    """The visibility timeout follows the time limit (a job's lease, 2 x limit + 5, and
+    5 s more); it was 120 s whatever the limit, so a killed worker's job waited 2 minutes."""
+    redis = {"broker_url": REDIS, "queue_name": "q", "hidden_seed": SEED}
+    settings = settings_for(tmp_path, **redis, timeout_s=limit_s)
+    options = make_celery(settings).conf.broker_transport_options
+    assert options["visibility_timeout"] == visibility_s > settings.lease_s
+    assert options["unacked_restore_interval"] <= visibility_s / 10 + 1
+    chosen = settings_for(tmp_path, **redis, visibility_timeout_s=40.0)
+    assert make_celery(chosen).conf.broker_transport_options["visibility_timeout"] == 40.0
+    with pytest.raises(ValueError, match="must exceed a job's lease"):
+        settings_for(tmp_path, **redis, visibility_timeout_s=20.0)
+
+
 @pytest.mark.parametrize("broker", [REDIS, AMQP], ids=["redis", "rabbitmq"])
 def test_a_worker_killed_mid_job_leaves_it_to_another(database: str, broker: str, tmp_path: Path) -> None:
     need_broker(broker)
@@ -100,7 +119,7 @@ def test_a_worker_killed_mid_job_leaves_it_to_another(database: str, broker: str
     workers = start_workers(env, tmp_path, 2, concurrency=1)
     settings = settings_for(
         tmp_path / "web", DATABASE_URL=database, broker_url=broker, queue_name=queue, hidden_seed=SEED,
-        timeout_s=8.0, visibility_timeout_s=25.0,
+        timeout_s=8.0,
     )  # fmt: skip
     try:
         with TestClient(create_app(settings)) as client:
