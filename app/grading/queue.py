@@ -344,11 +344,16 @@ class CeleryJobRunner:
         return {"status": "degraded" if reasons else "ok", "reasons": reasons, **storage}
 
     def _watch(self) -> None:
+        """Supervised: an error of one round is logged, never the monitor's end (/healthz
+        would keep its last word for good)."""
         while not self._stopping.wait(2.0):
-            self._refresh()
-            if time.monotonic() - self._last_sweep > min(60.0, self.stale_after_s):
-                self._last_sweep = time.monotonic()
-                self._sweep()
+            try:
+                self._refresh()
+                if time.monotonic() - self._last_sweep > min(60.0, self.stale_after_s):
+                    self._last_sweep = time.monotonic()
+                    self._sweep()
+            except Exception:
+                log.exception("the queue monitor met an error; it goes on")
 
     def _sweep(self) -> None:
         """Publish again jobs pending for long (a broker that lost its messages, a failed publish)."""

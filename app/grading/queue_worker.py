@@ -85,10 +85,11 @@ class Grading:
         self.repository = stored.repository
         self.name = name
 
-    def grade(self, submission_id: str) -> float:
-        """Grade and store one job; 0 when finished (or nothing to do), else seconds to wait."""
+    def grade(self, submission_id: str, own: bool = False) -> float:
+        """Grade and store one job; 0 when finished (or nothing to do), else seconds to wait.
+        `own`: this worker's last claim of it met a storage fault; it takes it again at once."""
         lease_s = self.stored.settings.lease_s
-        row, wait = self.repository.claim_leased(submission_id, self.name, lease_s)
+        row, wait = self.repository.claim_leased(submission_id, self.name, lease_s, own)
         if row is None:
             return wait
         with LeaseRenewal(self.repository, submission_id, self.name, lease_s):
@@ -118,7 +119,8 @@ def register_tasks(celery: Celery, grading: Grading) -> None:
         if storage_fault(exc) is not None:
             log.warning("job %s met a storage fault (%s); retried", submission_id, exc)
             pause = min(STORAGE_RETRY_MAX_S, 0.5 * 2 ** min(task.request.retries, 6))
-            raise task.retry(countdown=pause, exc=exc, kwargs={"failures": failures})
+            # Its claim is still ours: taken again at once then, not after the lease.
+            raise task.retry(countdown=pause, exc=exc, kwargs={"failures": failures, "own": True})
         log.exception("job %s failed (attempt %d)", submission_id, failures + 1, exc_info=exc)
         if failures + 1 >= MAX_FAILURES:
             try:
@@ -128,7 +130,7 @@ def register_tasks(celery: Celery, grading: Grading) -> None:
                 if storage_fault(again) is None:
                     raise
                 raise task.retry(
-                    countdown=STORAGE_RETRY_MAX_S, exc=again, kwargs={"failures": failures}
+                    countdown=STORAGE_RETRY_MAX_S, exc=again, kwargs={"failures": failures, "own": True}
                 ) from again
         try:
             grading.repository.release(submission_id)
@@ -137,14 +139,14 @@ def register_tasks(celery: Celery, grading: Grading) -> None:
         raise task.retry(countdown=min(30, 2**failures), exc=exc, kwargs={"failures": failures + 1})
 
     @celery.task(name=GRADE, bind=True, max_retries=None)
-    def grade(task: Task[Any, Any], submission_id: str, failures: int = 0) -> None:
+    def grade(task: Task[Any, Any], submission_id: str, failures: int = 0, own: bool = False) -> None:
         try:
-            wait = grading.grade(submission_id)
+            wait = grading.grade(submission_id, own)
         except Exception as exc:
             failed(task, submission_id, exc, failures)
             return
         if wait > 0:  # a live worker holds it: look again when its lease runs out
-            raise task.retry(countdown=wait)
+            raise task.retry(countdown=wait, kwargs={"failures": failures})
 
     @celery.task(name=RENDER_IMAGES, max_retries=0)
     def render_images(submission_id: str, key: str) -> None:

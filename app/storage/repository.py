@@ -150,25 +150,25 @@ class Repository:
             return session.get(Submission, submission_id)
 
     def claim_leased(
-        self, submission_id: str, worker: str, lease_s: float
+        self, submission_id: str, worker: str, lease_s: float, own: bool = False
     ) -> tuple[Submission | None, float]:
         """The queue backend's claim: a job another worker holds is left to it while its lease runs.
 
         Returns (row, 0) when claimed; (None, seconds) when another worker's lease still
         runs (ask again then: if that worker died, the job is ours after its lease); (None,
         0) when the job is done or gone, so a redelivered or duplicate message is harmless.
+        `own`: `worker`'s own claim is taken again too (its grade was lost to a storage fault).
         """
         now = utcnow()
+        lapsed = or_(Submission.lease_until.is_(None), Submission.lease_until < now)
+        if own:
+            lapsed = or_(lapsed, Submission.claimed_by == worker[:200])
         with self.sessions.begin() as session:
             result = session.execute(
                 update(Submission)
                 .where(
                     Submission.id == submission_id,
-                    or_(
-                        Submission.state == STATE_QUEUED,
-                        (Submission.state == STATE_RUNNING)
-                        & or_(Submission.lease_until.is_(None), Submission.lease_until < now),
-                    ),
+                    or_(Submission.state == STATE_QUEUED, (Submission.state == STATE_RUNNING) & lapsed),
                 )
                 .values(
                     state=STATE_RUNNING,

@@ -10,13 +10,11 @@ Retry-After on a connection that stays open, and stored pictures are still serve
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import httpx
 import pytest
-from sqlalchemy.engine import make_url
 
 from app.storage.database import init_database
 from app.storage.repository import NewItem, Repository
@@ -24,15 +22,15 @@ from grader import GradeReport
 from tests.utils.faults import (
     CORRECT,
     check_batch_graded,
+    hold_outage,
     progress,
     start_batch,
     upload_on_kept_connection,
     wait_health,
 )
-from tests.utils.outage import OutageProxy, fill, small_disk
-from tests.utils.scaled import need_postgres, postgres_database
+from tests.utils.outage import OutageProxy, fill, proxied_database, small_disk
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, LiveServer, wait_batch
+from tests.utils.web import LiveServer, wait_batch
 
 OUTAGE_S = 12.0  # the outage the issue saw end the grading threads
 COUNT = 24
@@ -40,29 +38,8 @@ COUNT = 24
 
 @pytest.fixture()
 def proxied_postgres() -> Iterator[tuple[str, OutageProxy]]:
-    """A fresh PostgreSQL database, reached through an `OutageProxy`."""
-    need_postgres()
-    with postgres_database("outage") as url:
-        real = make_url(url)
-        with OutageProxy(real.host or "127.0.0.1", real.port or 5432) as proxy:
-            yield real.set(host="127.0.0.1", port=proxy.port).render_as_string(hide_password=False), proxy
-
-
-def hold_outage(proxy: OutageProxy, base_url: str, seconds: float) -> None:
-    """Take the database away for `seconds`, checking what clients meet meanwhile."""
-    proxy.down()
-    went_down = time.monotonic()
-    body = wait_health(base_url, 503, "storage_unreachable", timeout=seconds * 4)
-    assert body["status"] == "degraded" and body["storage"] == "storage_unreachable"
-    answer = upload_on_kept_connection(base_url, CORRECT)
-    assert answer.status == 503 and answer.getheader("Retry-After"), answer.status
-    # Any other route that needs the database: 503 too, never a 500.
-    batch = httpx.get(f"{base_url}/api/batches", headers=AUTH, timeout=30)
-    assert batch.status_code == 503 and batch.headers["Retry-After"], batch.text
-    left = seconds - (time.monotonic() - went_down)
-    if left > 0:
-        time.sleep(left)  # the outage's length, not an assertion
-    proxy.up()
+    with proxied_database("outage") as found:
+        yield found
 
 
 @pytest.mark.services
@@ -145,4 +122,23 @@ def test_a_store_under_a_claim_taken_over_since_is_a_no_op(tmp_path: Path) -> No
     assert repository.store_result(row.id, failed, "k" * 32, False, second.attempts) is False  # once
     stored = repository.get_submission(row.id)
     assert stored is not None and stored.state == "done" and stored.score == 100.0
+    engine.dispose()
+
+
+def test_a_worker_takes_its_own_claim_again_after_a_storage_fault(tmp_path: Path) -> None:
+    """The queue worker whose store failed (the database away) still holds the job's lease:
+    its retry takes the job again at once (`own`), not after the lease; no other worker may."""
+    engine, sessions = init_database(f"sqlite:///{tmp_path / 'g.db'}")
+    repository = Repository(sessions)
+    row = repository.create_submission(NewItem("a.vert", CORRECT))
+    first, _ = repository.claim_leased(row.id, "w1", 60.0)
+    assert first is not None
+    again, wait = repository.claim_leased(row.id, "w1", 60.0)
+    assert again is None and wait > 30  # without `own`, even its own worker waits for the lease
+    other, wait = repository.claim_leased(row.id, "w2", 60.0, own=True)
+    assert other is None and wait > 30  # `own` is only the holder's
+    mine, _ = repository.claim_leased(row.id, "w1", 60.0, own=True)
+    assert mine is not None and mine.attempts == first.attempts + 1
+    assert repository.store_result(row.id, REPORT, "k" * 32, False, first.attempts) is False
+    assert repository.store_result(row.id, REPORT, "k" * 32, False, mine.attempts) is True
     engine.dispose()

@@ -5,12 +5,14 @@ from __future__ import annotations
 
 import http.client
 import io
+import time
 import zipfile
 from typing import Any
 from urllib.parse import urlsplit
 
 import httpx
 
+from tests.utils.outage import OutageProxy
 from tests.utils.scaled import slow_correct
 from tests.utils.waiting import wait_until
 from tests.utils.web import AUTH, EXAMPLES
@@ -102,3 +104,21 @@ def upload_on_kept_connection(base_url: str, source: bytes) -> http.client.HTTPR
         return answer
     finally:
         connection.close()
+
+
+def hold_outage(proxy: OutageProxy, base_url: str, seconds: float) -> None:
+    """Take the database away for `seconds`, checking what clients meet meanwhile: /healthz
+    503 `storage_unreachable`, an upload 503 with Retry-After on a connection kept open,
+    and another route that needs the database 503 too, never a 500."""
+    proxy.down()
+    went_down = time.monotonic()
+    body = wait_health(base_url, 503, "storage_unreachable", timeout=seconds * 4)
+    assert body["status"] == "degraded" and body["storage"] == "storage_unreachable"
+    answer = upload_on_kept_connection(base_url, CORRECT)
+    assert answer.status == 503 and answer.getheader("Retry-After"), answer.status
+    batch = httpx.get(f"{base_url}/api/batches", headers=AUTH, timeout=30)
+    assert batch.status_code == 503 and batch.headers["Retry-After"], batch.text
+    left = seconds - (time.monotonic() - went_down)
+    if left > 0:
+        time.sleep(left)  # the outage's length, not an assertion
+    proxy.up()

@@ -12,6 +12,9 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from sqlalchemy.engine import make_url
+
+from tests.utils.scaled import need_postgres, postgres_database
 
 
 class OutageProxy:
@@ -128,3 +131,14 @@ def fill(folder: Path) -> Path:
     finally:
         os.close(fd)
     return filler
+
+
+@contextlib.contextmanager
+def proxied_database(label: str) -> Iterator[tuple[str, OutageProxy]]:
+    """A fresh PostgreSQL database (skipped without the server) reached through an
+    `OutageProxy`: its URL through the proxy, and the proxy."""
+    need_postgres()
+    with postgres_database(label) as url:
+        real = make_url(url)
+        with OutageProxy(real.host or "127.0.0.1", real.port or 5432) as proxy:
+            yield real.set(host="127.0.0.1", port=proxy.port).render_as_string(hide_password=False), proxy
