@@ -155,10 +155,10 @@ def local_disk(folder: Path, args: argparse.Namespace) -> dict[str, Any]:
 
 @contextmanager
 def queue_service(
-    folder: Path, database_url: str, workers: int, concurrency: int
+    folder: Path, database_url: str, workers: int, concurrency: int, **extra: str
 ) -> Iterator[tuple[LiveServer, list[QueueWorker]]]:
     queue = queue_name("bfault")
-    env = service_env(database_url, REDIS, queue, folder / "web", GRADER_TIMEOUT_S="10")
+    env = service_env(database_url, REDIS, queue, folder / "web", GRADER_TIMEOUT_S="10", **extra)
     started = [
         QueueWorker(env, folder / f"w{k}.log", concurrency=concurrency, name=f"b{k}-{RUN}@bench").start()
         for k in range(workers)
@@ -187,9 +187,11 @@ def queue_outage(folder: Path, args: argparse.Namespace) -> dict[str, Any]:
 
 def worker_kill(folder: Path, args: argparse.Namespace) -> dict[str, Any]:
     """Kill the worker that grades a job; time until the other stored its grade."""
+    visibility_s = args.visibility or 30.0  # the default: 2 x GRADER_TIMEOUT_S + 10
+    chosen = {"GRADER_VISIBILITY_TIMEOUT_S": str(args.visibility)} if args.visibility else {}
     with (
         postgres_database("bkill") as database_url,
-        queue_service(folder, database_url, 2, 1) as (server, workers),
+        queue_service(folder, database_url, 2, 1, **chosen) as (server, workers),
         httpx.Client(base_url=server.url, timeout=60) as http,
     ):
         answer = http.post("/api/batches", files={"archive": ("b.zip", batch_zip(8, 6000))}, headers=AUTH)
@@ -226,7 +228,7 @@ def worker_kill(folder: Path, args: argparse.Namespace) -> dict[str, Any]:
         final = next(r for r in rows(database_url, batch_id) if r["id"] == job)
         return {
             "grader_timeout_s": 10.0,
-            "visibility_timeout_s": 30.0,
+            "visibility_timeout_s": visibility_s,
             "kill_to_regraded_s": round(took, 2),
             "regraded_by_other": final["claimed_by"] == workers[1].name,
             "attempts": final["attempts"],
@@ -246,6 +248,9 @@ def main() -> None:
     parser.add_argument("--outage", type=float, default=12.0, help="seconds the database is away")
     parser.add_argument("--full", type=float, default=15.0, help="seconds the data disk is full")
     parser.add_argument("--files", type=int, default=24)
+    parser.add_argument(
+        "--visibility", type=float, default=None, help="worker-kill: a visibility timeout to set"
+    )
     parser.add_argument("--only", default=",".join(SCENARIOS))
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args()
