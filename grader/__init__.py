@@ -19,6 +19,7 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
+    from grader.bounded import BoundExceeded, ChildLimits, run_bounded
     from grader.config import DEFAULT_POSITION_TOLERANCE, DEFAULT_TOLERANCE, SHADERS_DIR, GradeConfig, Rubric
     from grader.engine import Engine, template_source
     from grader.errors import (
@@ -76,6 +77,8 @@ _HOMES = {
     "DEFAULT_TOLERANCE": "grader.config",
     "HEAT_RANGE": "grader.output.images",
     "SHADERS_DIR": "grader.config",
+    "BoundExceeded": "grader.bounded",
+    "ChildLimits": "grader.bounded",
     "CoefficientSet": "grader.scenes.coefficients",
     "CompileResult": "grader.source.compile",
     "Diagnosis": "grader.report",
@@ -129,6 +132,7 @@ _HOMES = {
     "load_scene": "grader.reference.catalog",
     "read_coefficient_file": "grader.sh.coefficient_files",
     "reference_colours": "grader.reference.effects",
+    "run_bounded": "grader.bounded",
     "scene_files": "grader.scenes.catalog",
     "scene_needs": "grader.reference.effects",
     "template_source": "grader.engine",
@@ -156,6 +160,8 @@ __all__ = [
     "HEAT_RANGE",
     "REPORT_SCHEMA",
     "SHADERS_DIR",
+    "BoundExceeded",
+    "ChildLimits",
     "CoefficientSet",
     "CompileResult",
     "Diagnosis",
@@ -207,6 +213,7 @@ __all__ = [
     "preview_from_pictures",
     "read_coefficient_file",
     "reference_colours",
+    "run_bounded",
     "scene_files",
     "scene_needs",
     "score_parts_of",
