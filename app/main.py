@@ -23,6 +23,7 @@ from app.api.bodyrules import body_rules
 from app.api.openapi import install_docs, install_openapi
 from app.api.routes import batch_insights, batches, health, instructor, metrics, pages, sets, submissions
 from app.core.bodylimit import BodyLimit
+from app.core.bounded_work import heavy_work_limiter
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
 from app.core.headers import install_response_layers
@@ -134,6 +135,7 @@ def create_app(
             app.state.files = files
             app.state.runner = runner
             app.state.limiter = limiter
+            app.state.heavy_work = heavy_work_limiter()
             app_metrics.watch(repository.job_counts, runner.health)
             await _start_runner(runner, stack)
             yield

@@ -253,6 +253,16 @@ UI = Phrasebook(
             "The connection to the grader was lost; reload the page.",
             "採点サーバとの接続が切れました。ページを再読み込みしてください。",
         ),
+        "source_plain_too_slow": Text(
+            "Shown without colours: colouring this file took longer than {bound} s (an unclosed "
+            "/* comment or a very long line does that). The grade is not affected.",
+            "色分けせずに表示しています。このファイルの色分けが {bound} 秒を超えました（閉じていない /* "
+            "コメントやとても長い行が原因です）。採点には影響しません。",
+        ),
+        "source_plain_too_long": Text(
+            "Shown without colours: the file has more than {lines} lines. The grade is not affected.",
+            "色分けせずに表示しています。ファイルが {lines} 行を超えています。採点には影響しません。",
+        ),
         "history": Text("Your recent submissions (kept in this browser)", "最近の提出（このブラウザに保存）"),
         "history_empty": Text("None yet.", "まだありません。"),
         "history_clear": Text("Forget this list", "この一覧を消す"),

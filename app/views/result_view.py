@@ -18,7 +18,7 @@ from typing import Any
 from markupsafe import Markup
 
 from app.core.i18n import UI
-from app.views.source_view import highlighted_lines
+from app.views.source_view import PlainReason, highlighted
 from grader import DEFAULT_TOLERANCE, GradeReport, picture_name, score_parts_of
 
 # The slide's nine polynomials, in the order of a term diagnosis's detail.measured and
@@ -110,6 +110,7 @@ class ResultView:
     course_frames: list[FrameCard]
     tolerance: float
     preview_missing: str  # why there is no animation ("" when there is one)
+    source_plain: PlainReason = ""  # why the source is not highlighted ("" when it is)
 
 
 def verdict_of(report: GradeReport) -> str:
@@ -202,17 +203,19 @@ def diagnosis_items(report: GradeReport, lang: str, line_count: int) -> list[Dia
     return items
 
 
-def source_lines(source: str, items: list[DiagnosisItem]) -> list[SourceLine]:
+def source_lines(source: str, items: list[DiagnosisItem]) -> tuple[list[SourceLine], PlainReason]:
+    """The lines with their marks, and why they are plain text ("" when highlighted)."""
+    shown = highlighted(source)
     marks: dict[int, list[DiagnosisItem]] = {}
     for item in items:
         for number in item.lines:
             marks.setdefault(number, []).append(item)
     out = []
-    for number, html in enumerate(highlighted_lines(source), start=1):
+    for number, html in enumerate(shown.lines, start=1):
         on_line = marks.get(number, [])
         worst = max(on_line, key=lambda i: _SEVERITY_RANK.get(i.severity, 0)).severity if on_line else ""
         out.append(SourceLine(number, html, worst, tuple(i.message for i in on_line)))
-    return out
+    return out, shown.plain
 
 
 def frame_cards(report: GradeReport, lang: str) -> list[FrameCard]:
@@ -305,6 +308,7 @@ def build_view(report: GradeReport, source: str, lang: str) -> ResultView:
         if status == "graded"
         else text(f"no_preview_{status}" if f"no_preview_{status}" in UI else "no_preview_other", lang)
     )
+    lines, plain = source_lines(source, items)
     return ResultView(
         verdict=verdict_of(report),
         status=status,
@@ -314,8 +318,9 @@ def build_view(report: GradeReport, source: str, lang: str) -> ResultView:
         max_score=report.max_score,
         parts=score_parts(report, cards, lang),
         diagnoses=items,
-        source=source_lines(source, items),
+        source=lines,
         course_frames=[c for c in cards if c.has_images],
         tolerance=tolerance_of(report),
         preview_missing=missing,
+        source_plain=plain,
     )

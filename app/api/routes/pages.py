@@ -23,6 +23,7 @@ from fastapi.responses import HTMLResponse, Response, StreamingResponse
 from fastapi.templating import Jinja2Templates
 
 from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
+from app.core.bounded_work import off_loop
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
@@ -32,7 +33,7 @@ from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
 from app.views.legend import legend_svg
 from app.views.result_view import build_view
-from app.views.source_view import highlight_css
+from app.views.source_view import HIGHLIGHT_BOUND_S, MAX_LINES, highlight_css
 from grader import RejectedSource, decode_shader
 
 router = APIRouter(include_in_schema=False)
@@ -62,7 +63,10 @@ def student_source(row: Submission) -> str:
 
 
 def body_context(row: Submission, lang: str) -> dict[str, Any]:
-    """What the graded part of the page needs (empty while the row is not graded)."""
+    """What the graded part of the page needs (empty while the row is not graded).
+
+    Up to seconds of work on a pathological source (the highlighting, bounded in
+    app.views.source_view): call it from a thread, never on the event loop."""
     graded = graded_report(row)
     if graded is None:
         return {"view": None, "images_ready": False}
@@ -74,6 +78,8 @@ def body_context(row: Submission, lang: str) -> dict[str, Any]:
         "view": view,
         "images_ready": bool(row.images_ready) or not view.course_frames,
         "legend_svg": legend_svg(view.tolerance, t["tolerance"]),
+        "source_bound_s": HIGHLIGHT_BOUND_S,
+        "source_max_lines": MAX_LINES,
     }
 
 
@@ -108,19 +114,32 @@ async def result_page(
     if row is None:
         return _page(request, "not_found.html", lang, status_code=404)
     created = row.created_at
-    return _page(
-        request,
-        "result.html",
-        lang,
-        submission_id=row.id,
-        filename=row.filename,
-        student=row.student,
-        state=row.state,
-        stage=waiting_stage(row),
-        created_at=created.isoformat(),
-        created_display=created.strftime("%Y-%m-%d %H:%M UTC"),
-        **body_context(row, lang),
+
+    def draw() -> HTMLResponse:  # the highlighting and the page's thousands of lines: off the loop
+        return _page(
+            request,
+            "result.html",
+            lang,
+            submission_id=row.id,
+            filename=row.filename,
+            student=row.student,
+            state=row.state,
+            stage=waiting_stage(row),
+            created_at=created.isoformat(),
+            created_display=created.strftime("%Y-%m-%d %H:%M UTC"),
+            **body_context(row, lang),
+        )
+
+    return await off_loop(request, draw)
+
+
+def _graded_part(row: Submission, lang: str) -> tuple[dict[str, Any], str]:
+    """The graded part of the page as HTML, for the event stream (call it from a thread)."""
+    context = body_context(row, lang)
+    html = templates.env.get_template("result_body.html").render(
+        _context(lang, submission_id=row.id, **context)
     )
+    return context, html
 
 
 def _event(name: str, data: dict[str, Any]) -> str:
@@ -160,10 +179,7 @@ async def result_events(
             current = await _row(repository, submission_id)
         if current is None:
             return
-        context = body_context(current, lang)
-        html = templates.env.get_template("result_body.html").render(
-            _context(lang, submission_id=current.id, **context)
-        )
+        context, html = await off_loop(request, _graded_part, current, lang)
         yield _event("done", {"verdict": context["view"].verdict, "html": html,
                               "headline": context["view"].headline,
                               "images_ready": context["images_ready"]})  # fmt: skip
