@@ -97,6 +97,16 @@ INSTRUCTOR_UI = Phrasebook(
         "similar_wait": Text("Comparing the submissions…", "提出を比較しています…"),
         "no_similar": Text("No pair above the threshold.", "下限を超える組はありません。"),
         "diff": Text("side-by-side diff", "並べて比較"),
+        "diff_too_slow": Text(
+            "Shown line by line (line k beside line k, differing lines marked): aligning these two "
+            "files took longer than {bound} s.",
+            "行ごとに並べて表示しています（k 行目どうし、違う行に印）。この 2 つのファイルの対応付けが "
+            "{bound} 秒を超えました。",
+        ),
+        "diff_too_large": Text(
+            "Too large to compare: a file has more than {lines} lines.",
+            "大きすぎて比較できません。ファイルが {lines} 行を超えています。",
+        ),
         "api": Text("API documentation", "API ドキュメント"),
         "back": Text("All batches", "バッチ一覧へ"),
         "for_instructors": Text("For instructors and scripts", "教員・スクリプト向け"),

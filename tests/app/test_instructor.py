@@ -260,8 +260,9 @@ def test_diff_of_a_pair_is_side_by_side_and_escaped(make_local_client: Callable[
     login(client)
     diff = client.get(f"/instructor/batches/{batch_id}/diff?a={pair['a']}&b={pair['b']}").text
     assert 'class="diff"' in diff
-    assert diff.count("<tr>") >= 40  # every line of both, side by side
-    assert 'class="diff_sub">irradianc</span>e' in diff  # the changed name is marked
+    assert diff.count('<tr class="diff_row') >= 40  # every line of both, side by side
+    assert '<span class="diff_chg">irradianc</span>e' in diff  # the changed name is marked
+    assert 'tr class="diff_row changed"' in diff and "data-fallback" not in diff  # aligned, not line by line
     assert "<b>a</b>" not in diff and "&lt;b&gt;a&lt;/b&gt;.vert" in diff
     other = client.get(f"/instructor/batches/{batch_id}/diff?a={pair['a']}&b=elsewhere")
     assert other.status_code == 404

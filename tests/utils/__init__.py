@@ -4,5 +4,6 @@
 submissions' states read from the database in one snapshot; `scaled`: the local
 PostgreSQL/Redis/RabbitMQ servers, queue workers as processes; `waiting`: wait on a
 condition instead of sleeping for a guessed time; `probes`: light probes synthesized
-from coefficients in every layout, from the written conventions.
+from coefficients in every layout, from the written conventions; `heavy`: the worst
+inputs known for the pages' highlighting, diff and similarity.
 """

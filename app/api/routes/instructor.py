@@ -8,8 +8,6 @@ Every page needs the session (a browser is sent to the login form; anything else
 
 from __future__ import annotations
 
-import difflib
-import html
 from pathlib import Path
 from typing import Annotated, Any
 from urllib.parse import quote
@@ -21,6 +19,7 @@ from fastapi.templating import Jinja2Templates
 
 from app.api.deps import LanguageDep, RepositoryDep, SettingsDep
 from app.api.routes.batch_insights import find_batch, main_diagnosis, similar_in, summary
+from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
@@ -28,6 +27,7 @@ from app.core.security import token_matches
 from app.core.session import clear_cookie, from_other_site, has_session, set_cookie
 from app.exports.public import graded_report
 from app.storage.models import Submission
+from app.views.diff_view import DIFF_BOUND_S, MAX_DIFF_LINES, compared
 from grader import Text
 
 router = APIRouter(prefix="/instructor", include_in_schema=False)
@@ -161,14 +161,9 @@ async def batch_page(
     batch = await find_batch(repository, batch_id)
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    return _page(
-        request,
-        "instructor/batch.html",
-        lang,
-        batch=summary(request, batch, counts),
-        rows=table_rows(items, lang),
-        minimum=minimum,
-    )
+    rows = await off_loop(request, table_rows, items, lang)  # every report parsed: off the loop
+    batch_summary = summary(request, batch, counts)
+    return _page(request, "instructor/batch.html", lang, batch=batch_summary, rows=rows, minimum=minimum)
 
 
 @router.get("/batches/{batch_id}/similar", response_class=HTMLResponse, dependencies=[Session])
@@ -195,7 +190,8 @@ async def batch_rows(
     """The table's body alone: the page's script swaps it in while the batch is graded."""
     await find_batch(repository, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    return _page(request, "instructor/_rows.html", lang, rows=table_rows(items, lang))
+    rows = await off_loop(request, table_rows, items, lang)
+    return _page(request, "instructor/_rows.html", lang, rows=rows)
 
 
 @router.get("/batches/{batch_id}/diff", response_class=HTMLResponse, dependencies=[Session])
@@ -207,16 +203,21 @@ async def pair_diff(
     a: Annotated[str, Query(max_length=40)],
     b: Annotated[str, Query(max_length=40)],
 ) -> HTMLResponse:
-    """The two files side by side (difflib), the lines that differ marked."""
+    """The two files side by side, the lines that differ marked (app.views.diff_view:
+    bounded, off the event loop, line by line or "too large" past its bounds)."""
     await find_batch(repository, batch_id)
     first = await anyio.to_thread.run_sync(repository.get_submission, a)
     second = await anyio.to_thread.run_sync(repository.get_submission, b)
     if first is None or second is None or first.batch_id != batch_id or second.batch_id != batch_id:
         raise not_found()
-    table = difflib.HtmlDiff(tabsize=4, wrapcolumn=72).make_table(
+    table, fallback = await off_loop(
+        request,
+        compared,
         first.source.decode("utf-8", "replace").splitlines(),
         second.source.decode("utf-8", "replace").splitlines(),
-        html.escape(first.filename),
-        html.escape(second.filename),
-    )  # HtmlDiff escapes the lines' text itself, but not the two headings
-    return _page(request, "instructor/_diff.html", lang, table=table)
+        first.filename,
+        second.filename,
+    )
+    note = instructor_strings(lang)[f"diff_{fallback}"] if fallback else ""
+    note = note.format(bound=f"{DIFF_BOUND_S:g}", lines=MAX_DIFF_LINES)
+    return _page(request, "instructor/_diff.html", lang, table=table, note=note, fallback=fallback)
