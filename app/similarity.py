@@ -63,7 +63,18 @@ def own_lines(text: str, template: str) -> str:
     return "\n".join(kept) + "\n"
 
 
+def closed_comments(text: str) -> str:
+    """The text with `*/` appended where a `/*` after the last `*/` may open a comment.
+
+    pygments' GLSL lexer, on a `/*` with no `*/` after it, tries again from every later
+    `/*`: 63 KB of `/*x` took it minutes (issue 24).  Closed at the end, the comment runs
+    to the end in one scan, as the compiler reads it; a `/*` that was inside a `//`
+    comment only gains two operator characters at the end, too few to fingerprint."""
+    return text + "\n*/" if "/*" in text[text.rfind("*/") + 1 :] else text
+
+
 def _fingerprint(text: str, boilerplate: np.ndarray | None) -> CodeFingerprint:
+    text = closed_comments(text)
     return CodeFingerprint(
         "submission.vert",
         NOISE_CHARACTERS,

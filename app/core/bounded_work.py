@@ -23,6 +23,7 @@ such thread slows the event loop a little, and the database calls of every reque
 from __future__ import annotations
 
 import threading
+import time
 from collections.abc import Callable
 from typing import Any, TypeVar
 
@@ -53,9 +54,11 @@ def in_child(target: Callable[..., T], *args: Any, timeout_s: float) -> T:
     """`target(*args)` in a child process, or BoundExceeded: "timeout" past `timeout_s`
     (waiting for a free child included), "too_large" past its memory, "crashed".
     Blocking: call it from a thread (anyio.to_thread.run_sync)."""
+    deadline = time.monotonic() + timeout_s
     if not _slots.acquire(timeout=timeout_s):
         raise BoundExceeded("timeout", f"no child process was free within {timeout_s:g} s")
     try:
-        return run_bounded(target, *args, limits=ChildLimits(timeout_s, MEMORY_LIMIT_MB))
+        left = max(deadline - time.monotonic(), 0.001)
+        return run_bounded(target, *args, limits=ChildLimits(left, MEMORY_LIMIT_MB))
     finally:
         _slots.release()

@@ -7,6 +7,7 @@ the bearer token for scripts, the session cookie for the instructor's pages.
 from __future__ import annotations
 
 import threading
+import time
 from collections import Counter
 from datetime import UTC, datetime
 from typing import Annotated
@@ -17,12 +18,13 @@ from fastapi.responses import Response
 from pydantic import BaseModel, Field
 
 from app.api.deps import Instructor, LanguageDep, RepositoryDep, SettingsDep
-from app.core.errors import not_found
+from app.core.bounded_work import in_child
+from app.core.errors import APIError, not_found
 from app.core.instructor_text import instructor_strings
 from app.exports.public import graded_report
 from app.storage.models import Batch, Submission
 from app.storage.repository import BatchCounts, Repository
-from grader import Diagnosis, GradeReport, template_source
+from grader import BoundExceeded, Diagnosis, GradeReport, Text, template_source
 
 router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instructor])
 
@@ -107,6 +109,24 @@ async def list_batches(request: Request, repository: RepositoryDep) -> list[Batc
 
 _cache: dict[tuple[str, float, str], list[SimilarPairBody]] = {}
 _cache_lock = threading.Lock()
+# Comparing a class of 300 took seconds (benchmarks/bench_instructor.py); a class of
+# crafted files (the GLSL lexer is quadratic on some) could take hours.  The comparison
+# runs in a child process killed at this bound; a batch past it is "too large to
+# compare" for _OVERRUN_KEPT_S, then tried again.
+SIMILARITY_BOUND_S = 60.0
+_OVERRUN_KEPT_S = 600.0
+_overruns: dict[tuple[str, float, str], float] = {}
+
+
+class TooLargeToCompare(Exception):
+    """The batch's comparison ran past SIMILARITY_BOUND_S."""
+
+    text = Text(
+        f"Too large to compare: comparing this batch's submissions took longer than "
+        f"{SIMILARITY_BOUND_S:g} s. The grades are not affected; try again in a few minutes.",
+        f"大きすぎて比較できません。このバッチの提出の比較が {SIMILARITY_BOUND_S:g} 秒を超えました。"
+        "採点には影響しません。数分後にもう一度お試しください。",
+    )
 
 
 def _template(scene: str) -> str:
@@ -122,11 +142,18 @@ def _similar(repository: Repository, scene: str, batch_id: str, threshold: float
     with _cache_lock:
         if key in _cache:
             return _cache[key]
+        if time.monotonic() < _overruns.get(key, 0.0):
+            raise TooLargeToCompare()
     documents = [
         Document(i.id, i.filename, i.participant_id or i.student, i.source.decode("utf-8", "replace"))
         for i in items
     ]
-    pairs = similar_pairs(documents, _template(scene), threshold)
+    try:
+        pairs = in_child(similar_pairs, documents, _template(scene), threshold, timeout_s=SIMILARITY_BOUND_S)
+    except BoundExceeded as exc:
+        with _cache_lock:
+            _overruns[key] = time.monotonic() + _OVERRUN_KEPT_S
+        raise TooLargeToCompare() from exc
     found = [SimilarPairBody(a=p.a, b=p.b, similarity=p.similarity, file_a=p.file_a, file_b=p.file_b)
              for p in pairs]  # fmt: skip
     with _cache_lock:
@@ -137,7 +164,7 @@ def _similar(repository: Repository, scene: str, batch_id: str, threshold: float
 
 
 def similar_in(repository: Repository, scene: str, batch_id: str, threshold: float) -> list[SimilarPairBody]:
-    """The pairs (shared with the batch page); call it from a thread."""
+    """The pairs (shared with the batch page), or TooLargeToCompare; call it from a thread."""
     return _similar(repository, scene, batch_id, round(threshold, 3))
 
 
@@ -155,7 +182,10 @@ async def similar(
     (copydetect).  `similarity` is the smaller of the two files' shared fractions, so a short
     file inside a long one is not a copy of it.  Two files of one participant are no pair."""
     await find_batch(repository, batch_id)
-    return await anyio.to_thread.run_sync(similar_in, repository, settings.scene, batch_id, minimum)
+    try:
+        return await anyio.to_thread.run_sync(similar_in, repository, settings.scene, batch_id, minimum)
+    except TooLargeToCompare as exc:
+        raise APIError(422, "too_large_to_compare", exc.text) from exc
 
 
 # -- charts ---------------------------------------------------------------------------
@@ -197,9 +227,12 @@ async def scores_chart(repository: RepositoryDep, batch_id: str, lang: LanguageD
 
     await find_batch(repository, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    scores = [(float(i.score or 0.0), bool(i.passed)) for i, _ in _graded(items)]
-    svg = await anyio.to_thread.run_sync(score_histogram, scores, _chart_labels(lang))
-    return Response(svg, media_type=SVG, headers=SVG_HEADERS)
+
+    def draw() -> bytes:  # every report parsed, then matplotlib: off the loop
+        scores = [(float(i.score or 0.0), bool(i.passed)) for i, _ in _graded(items)]
+        return score_histogram(scores, _chart_labels(lang))
+
+    return Response(await anyio.to_thread.run_sync(draw), media_type=SVG, headers=SVG_HEADERS)
 
 
 @router.get(
@@ -215,8 +248,11 @@ async def codes_chart(repository: RepositoryDep, batch_id: str, lang: LanguageDe
 
     await find_batch(repository, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    codes: Counter[str] = Counter()
-    for _item, report in _graded(items):
-        codes.update(set(report.codes))
-    svg = await anyio.to_thread.run_sync(code_chart, codes, _chart_labels(lang))
-    return Response(svg, media_type=SVG, headers=SVG_HEADERS)
+
+    def draw() -> bytes:
+        codes: Counter[str] = Counter()
+        for _item, report in _graded(items):
+            codes.update(set(report.codes))
+        return code_chart(codes, _chart_labels(lang))
+
+    return Response(await anyio.to_thread.run_sync(draw), media_type=SVG, headers=SVG_HEADERS)

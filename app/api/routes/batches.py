@@ -16,6 +16,7 @@ from fastapi.responses import Response, StreamingResponse
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
 from app.api.schemas import BatchCreated, BatchProgress, BatchResults
 from app.core.archive import ArchiveError, ArchiveLimits, read_zip
+from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found, too_large
 from app.core.jsonsafe import FiniteJSONResponse
 from app.exports import moodle, results
@@ -202,7 +203,8 @@ async def results_json(
     batch = await _batch(repository, batch_id)
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
-    return FiniteJSONResponse({**_progress(batch, counts), "results": _rows(request, items, lang)})
+    rows = await off_loop(request, _rows, request, items, lang)  # every report parsed: off the loop
+    return FiniteJSONResponse({**_progress(batch, counts), "results": rows})
 
 
 @router.get(
@@ -217,8 +219,9 @@ async def results_csv(
     Japanese names."""
     await _batch(repository, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
+    text = await off_loop(request, lambda: results.results_csv(_rows(request, items, lang)))
     return Response(
-        results.results_csv(_rows(request, items, lang)),
+        text,
         media_type="text/csv; charset=utf-8",
         headers={"Content-Disposition": f'attachment; filename="results-{batch_id}.csv"'},
     )

@@ -18,7 +18,7 @@ from fastapi.responses import HTMLResponse, RedirectResponse, Response
 from fastapi.templating import Jinja2Templates
 
 from app.api.deps import LanguageDep, RepositoryDep, SettingsDep
-from app.api.routes.batch_insights import find_batch, main_diagnosis, similar_in, summary
+from app.api.routes.batch_insights import TooLargeToCompare, find_batch, main_diagnosis, similar_in, summary
 from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found
 from app.core.i18n import UI, strings
@@ -178,7 +178,10 @@ async def similar_fragment(
     """The similar pairs' table alone, fetched after the page: comparing a large class takes
     seconds (benchmarks/bench_instructor.py), and the page should not wait for it."""
     await find_batch(repository, batch_id)
-    pairs = await anyio.to_thread.run_sync(similar_in, repository, settings.scene, batch_id, minimum)
+    try:
+        pairs = await anyio.to_thread.run_sync(similar_in, repository, settings.scene, batch_id, minimum)
+    except TooLargeToCompare as exc:
+        return _page(request, "instructor/_similar.html", lang, pairs=[], more=0, too_large=exc.text)
     shown = pairs[:SHOWN_PAIRS]
     return _page(request, "instructor/_similar.html", lang, pairs=shown, more=len(pairs) - len(shown))
 
