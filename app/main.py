@@ -30,6 +30,7 @@ from app.core.headers import install_response_layers
 from app.core.jsonsafe import FiniteJSONResponse
 from app.core.ratelimit import Limiter, RateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
+from app.core.streams import StreamSlots
 from app.grading.runner import JobRunner, LocalJobRunner
 from app.grading.store import StoredGrading
 from app.metrics import AppMetrics, MetricsMiddleware
@@ -135,6 +136,7 @@ def create_app(
             app.state.files = files
             app.state.runner = runner
             app.state.limiter = limiter
+            app.state.streams = StreamSlots(resolved.max_streams_per_client, resolved.max_streams)
             app.state.heavy_work = heavy_work_limiter()
             app_metrics.watch(repository.job_counts, runner.health)
             await _start_runner(runner, stack)

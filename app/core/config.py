@@ -66,6 +66,12 @@ class Settings(BaseSettings):
         30, ge=1, description="student uploads per client address per minute (429 above)"
     )
     rate_limit_burst: int = Field(60, ge=1, description="uploads a client may send at once")
+    max_streams_per_client: int = Field(
+        16, ge=1, description="open event streams (live progress) per client address (429 above)"
+    )
+    max_streams: int = Field(
+        256, ge=1, description="open event streams of this web process in all (429 above)"
+    )
     trusted_proxies: str = Field(
         "",
         description="comma-separated addresses or networks of reverse proxies whose "

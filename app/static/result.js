@@ -201,8 +201,16 @@
   }
 
   if (root.dataset.state === "done") init();
-  if (root.dataset.state !== "done" || document.querySelector("img[data-src]")) {
+  let refusals = 0;
+  function follow() {
     const source = new EventSource("/s/" + encodeURIComponent(id) + "/events?lang=" + lang);
+    // Refused (429: too many streams from this address) or cut: the browser gives up on an
+    // answer that is not a stream, so try again a few times, then say to reload.
+    source.addEventListener("error", () => {
+      if (source.readyState !== EventSource.CLOSED) return;  // it reconnects by itself
+      if (refusals++ < 5) setTimeout(follow, 5000);
+      else $("stage-text").textContent = t.stage_lost;
+    });
     source.addEventListener("state", (e) => {
       const message = JSON.parse(e.data);
       $("stage").dataset.state = message.state;
@@ -215,4 +223,5 @@
       $("stage-text").textContent = JSON.parse(e.data).text;
     });
   }
+  if (root.dataset.state !== "done" || document.querySelector("img[data-src]")) follow();
 })();

@@ -19,6 +19,7 @@ from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found, too_large
 from app.core.jsonsafe import FiniteJSONResponse
+from app.core.streams import HeldStream, take_stream_slot
 from app.exports import moodle, results
 from app.storage.models import Batch, Submission
 from app.storage.repository import BatchCounts, NewItem, Repository
@@ -180,8 +181,10 @@ async def batch_events(
             await asyncio.sleep(interval)
             idle += interval
 
-    return StreamingResponse(
+    give_back = take_stream_slot(request)  # 429 past the caps (app.core.streams)
+    return HeldStream(
         stream(),
+        give_back,
         media_type="text/event-stream",
         headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"},
     )

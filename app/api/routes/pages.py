@@ -19,7 +19,7 @@ from typing import Any
 
 import anyio.to_thread
 from fastapi import APIRouter, Request
-from fastapi.responses import HTMLResponse, Response, StreamingResponse
+from fastapi.responses import HTMLResponse, Response
 from fastapi.templating import Jinja2Templates
 
 from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
@@ -27,6 +27,7 @@ from app.core.bounded_work import off_loop
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
+from app.core.streams import HeldStream, take_stream_slot
 from app.exports.public import graded_report, public_report
 from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
 from app.storage.repository import Repository
@@ -154,7 +155,7 @@ async def result_events(
     repository: RepositoryDep,
     runner: RunnerDep,
     submission_id: str,
-) -> StreamingResponse:
+) -> HeldStream:
     """`state` while grading (queued, compiling, running, scoring: each stage once, as it
     begins), `done` with the graded part of the page as HTML, then `images` once the
     pictures are stored."""
@@ -192,7 +193,8 @@ async def result_events(
         yield _event("images", {"ready": ready})
 
     headers = {"Cache-Control": "no-store", "X-Accel-Buffering": "no"}
-    return StreamingResponse(stream(), media_type="text/event-stream", headers=headers)
+    give_back = take_stream_slot(request)  # 429 past the caps (app.core.streams)
+    return HeldStream(stream(), give_back, media_type="text/event-stream", headers=headers)
 
 
 @lru_cache(maxsize=1)
