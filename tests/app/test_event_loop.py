@@ -1,0 +1,110 @@
+"""Nothing CPU-heavy on the event loop (issue 24 item 2): while the worst inputs known
+for the result page's highlighting, its event stream's final render, the instructor's
+diff, the similar pairs and the class's tables are served, /healthz from another client
+answers within 1 s.  On a real uvicorn, the local runner.
+
+The one timed assertion of the suite, because the issue asks for it: the failure it
+guards against is a loop frozen for tens of seconds (28 s for the `/*x` result page,
+22 s and 250 s for the 300- and 600-line diffs), so the margin is wide.  Under a CPU hog
+per core, a process can still lose the processor for a moment: one probe in twenty may
+take up to 3 s, never more (a frozen loop makes the one probe sent into it wait for the
+whole freeze)."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from contextlib import ExitStack
+
+import httpx
+
+from tests.utils.fairness import client_from
+from tests.utils.heavy import ONE_CHARACTER_TOKENS, UNCLOSED_COMMENTS, near_copies
+from tests.utils.waiting import wait_until
+from tests.utils.web import AUTH, TOKEN, LiveServer, graded_body, wait_batch
+
+
+def _batch(http: httpx.Client) -> tuple[str, dict[str, str]]:
+    """A batch of the near-copy pairs and the lexer's worst files; its ids by file name."""
+    files = {"unclosed.vert": UNCLOSED_COMMENTS, "tokens.vert": ONE_CHARACTER_TOKENS}
+    for n in (300, 600):
+        a, b = near_copies(n)
+        files[f"a{n}.vert"] = "\n".join(a).encode()
+        files[f"b{n}.vert"] = "\n".join(b).encode()
+    made = http.post("/api/batches", files=[("files", (k, v)) for k, v in files.items()], headers=AUTH)
+    assert made.status_code == 202, made.text
+    batch_id: str = made.json()["id"]
+    wait_batch(http, batch_id, timeout=600)
+    rows = http.get(f"/api/batches/{batch_id}/results.json", headers=AUTH).json()["results"]
+    return batch_id, {row["file"]: row["submission_id"] for row in rows}
+
+
+def _final_render(http: httpx.Client, submission_id: str) -> str:
+    """The event stream's `done` event (the graded part of the page, drawn for it)."""
+    with http.stream("GET", f"/s/{submission_id}/events") as response:
+        assert response.status_code == 200
+        lines = response.iter_lines()
+        for line in lines:
+            if line == "event: done":
+                return next(lines)
+    raise AssertionError("the stream ended without its done event")
+
+
+def _heavy_requests(http: httpx.Client, student: list[str], batch_id: str, ids: dict[str, str]) -> None:
+    """Each worst case once, with what its answer must hold."""
+    for submission_id in student:
+        page = http.get(f"/s/{submission_id}")
+        assert page.status_code == 200 and 'id="source"' in page.text
+        assert '"html"' in _final_render(http, submission_id)
+    base = f"/instructor/batches/{batch_id}"
+    for n in (300, 600):
+        diff = http.get(f"{base}/diff?a={ids[f'a{n}.vert']}&b={ids[f'b{n}.vert']}")
+        assert diff.status_code == 200 and diff.text.count('<tr class="diff_row') == n + n // 50
+    similar = http.get(f"{base}/similar")
+    assert similar.status_code == 200 and "a300.vert" in similar.text  # the near-copies are paired
+    assert http.get(f"/api/batches/{batch_id}/results.csv", headers=AUTH).status_code == 200
+    assert http.get(f"/api/batches/{batch_id}/scores.svg", headers=AUTH).status_code == 200
+
+
+def test_healthz_answers_while_the_worst_inputs_are_served(
+    live_server_factory: Callable[..., LiveServer],
+) -> None:
+    server = live_server_factory(GRADER_WORKERS="2")
+    with ExitStack() as stack:
+        setup, prober = (stack.enter_context(client_from(f"127.0.0.{k}", server, 600)) for k in (2, 3))
+        batch_id, ids = _batch(setup)
+        student = []
+        for name, source in (("unclosed.vert", UNCLOSED_COMMENTS), ("tokens.vert", ONE_CHARACTER_TOKENS)):
+            made = setup.post("/api/submissions", files={"file": (name, source)})
+            assert made.status_code == 201, made.text
+            student.append(made.json()["id"])
+        for submission_id in student:
+            wait_until(lambda i=submission_id: graded_body(setup, i), what="the student's grade")
+        heavy = [stack.enter_context(client_from(f"127.0.0.{k}", server, 600)) for k in (4, 5, 6)]
+        for http in heavy:
+            made = http.post("/instructor/login", data={"token": TOKEN}, follow_redirects=False)
+            assert made.status_code == 303
+        failures: list[BaseException] = []
+
+        def serve(http: httpx.Client) -> None:
+            try:
+                _heavy_requests(http, student, batch_id, ids)
+            except BaseException as exc:  # reported by the test's thread
+                failures.append(exc)
+
+        workers = [threading.Thread(target=serve, args=(http,)) for http in heavy]
+        for worker in workers:
+            worker.start()
+        latencies = []
+        while any(w.is_alive() for w in workers):
+            started = time.monotonic()
+            assert prober.get("/healthz").status_code == 200
+            latencies.append(time.monotonic() - started)
+            time.sleep(0.05)
+        for worker in workers:
+            worker.join()
+        assert not failures, failures
+    slow = [t for t in latencies if t >= 1.0]
+    assert latencies and max(latencies) < 3.0, latencies
+    assert len(slow) <= len(latencies) // 20, latencies
