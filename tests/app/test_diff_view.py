@@ -22,9 +22,8 @@ def test_near_copies_are_aligned_with_their_changes_marked() -> None:
         assert fallback == ""
         found = rows(table)
         assert len(found) == len(b)  # every line of b once; a's lines beside their own
-        changed = [r for r in found if "diff_row changed" in r]
-        assert len(changed) == n // 2 + n // 50  # the renamed lines and the added ones
-        assert '<span class="diff_chg">v</span>' in table and '<span class="diff_chg">w</span>' in table
+        assert all("diff_row changed" in r for r in found)  # every line renamed, some added
+        assert "ormal</span>, light[" in table  # the rename marked within its line
         assert '<td class="diff_header"></td><td class="diff_text diff_none"></td>' in table  # an insertion
 
 

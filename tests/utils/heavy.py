@@ -9,16 +9,16 @@ ONE_CHARACTER_TOKENS = ("x." * 31000).encode()
 
 
 def near_copies(n: int) -> tuple[list[str], list[str]]:
-    """Two files of `n` lines, every other line of the second with a renamed variable and
-    a line inserted every 50: what a student who copied and disguised a file sends (and
-    what made difflib.HtmlDiff compare every line of a block with every other)."""
+    """Two files of `n` lines, the second with a variable renamed on every line and a line
+    inserted every 50: what a student who copied and disguised a file sends.  Every line
+    differs, so difflib.HtmlDiff compared each with every other (22 s for 300 lines)."""
     a = [
         f"  float v{i} = clamp(pow(max(dot(n, light[{i % 8}]), 0.0), shine) * {i % 13}.5, 0.0, 1.0); // {i}"
         for i in range(n)
     ]  # not the template's formula, whose fingerprints the similarity leaves out
     b = []
     for i, line in enumerate(a):
-        b.append(line.replace(f"v{i} ", f"w{i} ") if i % 2 else line)
+        b.append(line.replace("dot(n,", "dot(normal,"))
         if i % 50 == 49:
             b.append(f"  // added {i}")
     return a, b
