@@ -12,6 +12,9 @@ the compiler reads it (one scan: linear), and the token loop stops at a deadline
 (`HIGHLIGHT_BOUND_S`): one token is one regular-expression match, which scans at most
 the 64 KiB file, so the bound holds to about a millisecond whatever the lexer does.  Past
 it, or past `MAX_LINES`, the lines are shown as plain escaped text and the view says why.
+A file larger than a course's shaders is highlighted in a child process, killed past
+the bound (and its start), so its seconds of Python never hold the interpreter lock
+the web process's event loop needs.
 Results are cached by the text's hash, so viewing a page again costs nothing.
 """
 
@@ -30,6 +33,9 @@ from pygments.formatters import HtmlFormatter
 from pygments.lexers.graphics import GLShaderLexer
 from pygments.token import STANDARD_TYPES, Comment, _TokenType
 
+from app.core.bounded_work import in_child
+from grader import BoundExceeded
+
 MAX_LINES = 2000  # a shader file is at most 64 KiB; past this the view stops highlighting
 # The linear lexer's slowest 64 KiB files (30 000 one-character tokens) took 0.6 s on a
 # loaded machine (docs/service.md); the bound leaves room for the GIL's waits under load.
@@ -37,6 +43,10 @@ HIGHLIGHT_BOUND_S = 2.0
 # The cache holds this many characters of HTML: a 64 KiB file highlights to 1.5 MB at
 # worst, a course-sized shader to about 30 kB.
 _CACHED_CHARACTERS = 48_000_000
+# Up to this many characters the highlighting runs in the calling thread; a course
+# shader has 2 to 10 KB (at most some 50 ms of the interpreter lock).
+IN_PROCESS_CHARACTERS = 16_384
+CHILD_START_S = 5.0  # a child's start, imports and answer, on top of the bound
 PlainReason = Literal["", "too_long", "too_slow"]
 
 
@@ -84,7 +94,7 @@ def highlighted(text: str, bound_s: float = HIGHLIGHT_BOUND_S) -> Highlighted:
         if found is not None:
             _cache.move_to_end(key)
             return found
-    result = _highlight(text, bound_s)
+    result = _drawn(text, bound_s)
     with _cache_lock:
         if key not in _cache:  # another thread may have drawn it meanwhile
             _cache[key] = result
@@ -92,6 +102,18 @@ def highlighted(text: str, bound_s: float = HIGHLIGHT_BOUND_S) -> Highlighted:
         while _cached_characters > _CACHED_CHARACTERS and len(_cache) > 1:
             _cached_characters -= _size(_cache.popitem(last=False)[1])
     return result
+
+
+def _drawn(text: str, bound_s: float) -> Highlighted:
+    """A course-sized file highlighted in this thread (tens of milliseconds), a larger one
+    in a child process (app.core.bounded_work.in_child): its Python would otherwise hold
+    the interpreter lock the event loop needs for up to the whole bound."""
+    if len(text) <= IN_PROCESS_CHARACTERS or text.count("\n") > MAX_LINES:
+        return _highlight(text, bound_s)
+    try:
+        return in_child(_highlight, text, bound_s, timeout_s=bound_s + CHILD_START_S)
+    except BoundExceeded:
+        return _plain(text, "too_slow")
 
 
 def _size(result: Highlighted) -> int:
