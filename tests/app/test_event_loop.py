@@ -3,12 +3,13 @@ for the result page's highlighting, its event stream's final render, the instruc
 diff, the similar pairs and the class's tables are served, /healthz from another client
 answers within 1 s.  On a real uvicorn, the local runner.
 
-The one timed assertion of the suite, because the issue asks for it: the failure it
-guards against is a loop frozen for tens of seconds (28 s for the `/*x` result page,
-22 s and 250 s for the 300- and 600-line diffs), so the margin is wide.  Under a CPU hog
-per core, a process can still lose the processor for a moment: one probe in twenty may
-take up to 3 s, never more (a frozen loop makes the one probe sent into it wait for the
-whole freeze)."""
+The one timed assertion of the suite, because the issue asks for it.  The failure it
+guards against is a loop frozen for seconds to minutes (28 s for the `/*x` result page,
+22 s and 250 s for the 300- and 600-line diffs; 2 s if the highlighting's own deadline
+ran on the loop): a probe sent into a freeze waits for all of it.  Every probe answers
+within 1 s but the slowest, which may take up to 2 s: on 2 cores at a load average of
+20 with a CPU hog per core, the web process sometimes lost the processor for 1.2 s (one
+probe in about 250, in one run of two); a freeze of 2 s or more fails either way."""
 
 from __future__ import annotations
 
@@ -105,6 +106,5 @@ def test_healthz_answers_while_the_worst_inputs_are_served(
         for worker in workers:
             worker.join()
         assert not failures, failures
-    slow = [t for t in latencies if t >= 1.0]
-    assert latencies and max(latencies) < 3.0, latencies
-    assert len(slow) <= len(latencies) // 20, latencies
+    slowest = sorted(latencies)[-2:]
+    assert len(slowest) == 2 and slowest[0] < 1.0 and slowest[1] < 2.0, slowest
