@@ -72,6 +72,7 @@ def test_each_bound_is_reported_by_kind() -> None:
 def test_no_child_is_left_running() -> None:
     import multiprocessing
 
+    before = set(multiprocessing.active_children())  # other tests' pools, in this process
     with pytest.raises(BoundExceeded):
         run_bounded(_spin, limits=ChildLimits(timeout_s=0.2, memory_limit_mb=None))
-    assert multiprocessing.active_children() == []
+    assert set(multiprocessing.active_children()) <= before
