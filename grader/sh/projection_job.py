@@ -83,3 +83,6 @@ def project_probe_file(
         why = str(exc).removeprefix("the child process stopped (").removesuffix(")")
         message = _MESSAGES[exc.kind].format(timeout=limits.timeout_s, memory=limits.memory_limit_mb, why=why)
         raise ProjectionError(exc.kind, message) from None
+    except Exception as exc:  # a decoder's own failure (it ended the child before run_bounded)
+        why = f"{type(exc).__name__}: {exc}"
+        raise ProjectionError("crashed", _MESSAGES["crashed"].format(why=why)) from None
