@@ -5,8 +5,9 @@ froze the whole process (28 s for a result page, 250 s for a diff).  Work that g
 with its input goes either to a thread, when it is bounded by its own construction
 (the highlighting and the diff check a deadline as they go, app.views.source_view and
 app.views.diff_view), or to a child process killed at its bound (`in_child`), when a
-single library call can run away (the class's similarity: copydetect over pygments).
-Each caller has a plain fallback for the bound.
+single library call can run away (the class's similarity: copydetect over pygments)
+or when its Python would hold the interpreter lock for long (highlighting a file
+larger than a course's shaders).  Each caller has a plain fallback for the bound.
 
 At most `CHILDREN` children at a time: each is a CPU the graders also need; a caller
 that cannot have one within its own bound gets the fallback as if the work had run
