@@ -23,6 +23,7 @@ from app.api.bodyrules import body_rules
 from app.api.openapi import install_docs, install_openapi
 from app.api.routes import batch_insights, batches, health, instructor, metrics, pages, sets, submissions
 from app.core.bodylimit import BodyLimit
+from app.core.bounded_work import heavy_work_limiter
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
 from app.core.headers import install_response_layers
@@ -31,6 +32,7 @@ from app.core.ratelimit import Limiter, RateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token, keep_private
 from app.core.server import TrustedProxies, trusted_proxies
 from app.core.session import MAX_AGE_S
+from app.core.streams import StreamSlots
 from app.core.throttle import LoginThrottle
 from app.grading.runner import JobRunner, LocalJobRunner
 from app.grading.store import StoredGrading
@@ -144,6 +146,8 @@ def create_app(
                 resolved.login_failures_per_address, resolved.login_failures_overall
             )
             stack.callback(app.state.login_throttle.close)
+            app.state.streams = StreamSlots(resolved.max_streams_per_client, resolved.max_streams)
+            app.state.heavy_work = heavy_work_limiter()
             app_metrics.watch(repository.job_counts, runner.health)
             await _start_runner(runner, stack)
             yield
