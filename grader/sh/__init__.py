@@ -4,9 +4,11 @@ Pure numpy, float64.  `basis` holds the real SH of any order in the assignment's
 convention and the clamped-cosine coefficients A_l; `envmap` makes lat-long maps and
 fixes the course's frame; `layouts` (with `angular`, `cubemaps`) says where every pixel
 of a lat-long, angular, cross or strip probe looks and the exact solid angle it covers;
-`mapfiles` (with `rgbe`) reads .hdr/.exr/.pfm probes; `project` turns a map into
-coefficients and `projection_job` does it in a child process under time and memory
-limits; `irradiance` evaluates E(n) from coefficients and, as ground truth, by
+`mapfiles` (with `rgbe`, `cubefaces`) reads .hdr/.exr/.pfm probes and six-file cubes;
+`orientation` turns a map in another frame into the course's and `exposure` scales it;
+`project` turns a map into coefficients, `probe_reading` does all of it for a probe file
+with the notes an instructor should see, and `projection_job` runs that in a child
+process under time and memory limits; `irradiance` evaluates E(n) from coefficients and, as ground truth, by
 integrating the map directly.  `project_env` is the command-line tool built on them.
 Files are read with OpenEXR (.exr) and OpenCV (.pfm; it also writes run-length .hdr);
 plots need the optional 'sh' extra (matplotlib).
@@ -33,10 +35,14 @@ if TYPE_CHECKING:
         sh_count,
         sh_index,
     )
+    from grader.sh.cubefaces import FACE_FILE_NAMES, extract_faces, face_of
     from grader.sh.envmap import EnvMap, EnvMapError, NonFiniteMapError
+    from grader.sh.exposure import EXPOSURE_HELP, Exposure, parse_exposure
     from grader.sh.irradiance import direct_irradiance, irradiance_minimum, sh_irradiance
-    from grader.sh.layouts import LAYOUT_CHOICES, LAYOUT_HELP, layout_pixels
-    from grader.sh.mapfiles import MAP_SUFFIXES, map_suffix, read_envmap, write_envmap
+    from grader.sh.layouts import LAYOUT_CHOICES, LAYOUT_HELP, LAYOUT_NAMES, LayoutUndecided, layout_pixels
+    from grader.sh.mapfiles import MAP_SUFFIXES, map_suffix, read_envmap, read_probe, write_envmap
+    from grader.sh.orientation import AXES_HELP, parse_axes
+    from grader.sh.probe_reading import ProbeOptions, ProbeReading, read_and_project
     from grader.sh.project import project
     from grader.sh.projection_job import (
         ProjectedProbe,
@@ -50,6 +56,20 @@ if TYPE_CHECKING:
 # Where each public name lives; tests/grader/test_exported_members.py holds this table,
 # the imports above (for type checkers) and __all__ together.
 _HOMES = {
+    "AXES_HELP": "grader.sh.orientation",
+    "EXPOSURE_HELP": "grader.sh.exposure",
+    "Exposure": "grader.sh.exposure",
+    "FACE_FILE_NAMES": "grader.sh.cubefaces",
+    "LAYOUT_NAMES": "grader.sh.layouts",
+    "LayoutUndecided": "grader.sh.layouts",
+    "ProbeOptions": "grader.sh.probe_reading",
+    "ProbeReading": "grader.sh.probe_reading",
+    "extract_faces": "grader.sh.cubefaces",
+    "face_of": "grader.sh.cubefaces",
+    "parse_axes": "grader.sh.orientation",
+    "parse_exposure": "grader.sh.exposure",
+    "read_and_project": "grader.sh.probe_reading",
+    "read_probe": "grader.sh.mapfiles",
     "EnvMap": "grader.sh.envmap",
     "EnvMapError": "grader.sh.envmap",
     "LAYOUT_CHOICES": "grader.sh.layouts",
@@ -107,25 +127,39 @@ sys.modules[__name__].__class__ = _Toolkit
 
 
 __all__ = [
+    "AXES_HELP",
+    "EXPOSURE_HELP",
+    "FACE_FILE_NAMES",
     "LAYOUT_CHOICES",
     "LAYOUT_HELP",
+    "LAYOUT_NAMES",
     "MAP_SUFFIXES",
     "EnvMap",
     "EnvMapError",
+    "Exposure",
+    "LayoutUndecided",
     "NonFiniteMapError",
+    "ProbeOptions",
+    "ProbeReading",
     "ProjectedProbe",
     "ProjectionError",
     "ProjectionFailure",
     "ProjectionLimits",
     "clamped_cosine_coefficients",
     "direct_irradiance",
+    "extract_faces",
+    "face_of",
     "irradiance_minimum",
     "layout_pixels",
     "map_suffix",
     "normalize_directions",
+    "parse_axes",
+    "parse_exposure",
     "project",
     "project_probe_file",
+    "read_and_project",
     "read_envmap",
+    "read_probe",
     "real_sh",
     "real_sh_angles",
     "sh_count",

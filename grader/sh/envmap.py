@@ -33,13 +33,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from grader.errors import EnvMapError as EnvMapError  # re-exported: the toolkit's callers catch it here
 from grader.sh.basis import FloatArray, normalize_directions, real_sh
+from grader.text import Text
 
 RGB = ArrayLike  # a scalar or an RGB triple
 
@@ -80,12 +81,16 @@ class NonFiniteMapError(EnvMapError):
 @dataclass(frozen=True, eq=False)
 class EnvMap:
     """A map: `pixels` is (H, W, 3) linear radiance, row 0 at the top, in `layout`
-    (equirectangular unless a reader says otherwise; grader/sh/layouts.py)."""
+    (equirectangular unless a reader says otherwise; grader/sh/layouts.py).  `orientation`
+    (orientation.py) turns the layout's directions into the course's frame, when the map
+    was made in another; `notes` are what a reader said about the file (layout hints...)."""
 
     pixels: NDArray[np.floating]
     name: str = "map"
     meta: dict[str, str] = field(default_factory=dict)
     layout: str = "latlong"  # one of layouts.LAYOUTS: where each pixel looks
+    orientation: FloatArray | None = None  # 3×3: course direction = orientation @ layout direction
+    notes: tuple[Text, ...] = ()
 
     def __post_init__(self) -> None:
         p = self.pixels
@@ -112,7 +117,9 @@ class EnvMap:
                 f"{self.name}: mirroring is for plain lat-long maps; this map is read as "
                 f"{self.layout}, whose frame is already the course's"
             )
-        return EnvMap(self.pixels[:, ::-1].copy(), f"{self.name} (mirrored)", dict(self.meta))
+        return replace(
+            self, pixels=self.pixels[:, ::-1].copy(), name=f"{self.name} (mirrored)", meta=dict(self.meta)
+        )
 
 
 def inspect_pixels(pixels: NDArray[np.floating]) -> PixelReport:
@@ -162,7 +169,7 @@ def replace_posinf(envmap: EnvMap, value: float) -> tuple[EnvMap, int]:
     if not count:
         return envmap, 0
     pixels = np.where(infinite, np.asarray(value, dtype=envmap.pixels.dtype), envmap.pixels)
-    return EnvMap(pixels, envmap.name, dict(envmap.meta), envmap.layout), count
+    return replace(envmap, pixels=pixels, meta=dict(envmap.meta)), count
 
 
 # --- geometry --------------------------------------------------------------------------

@@ -25,7 +25,7 @@ from grader.sh.basis import (
     sh_degrees,
 )
 from grader.sh.envmap import EnvMap, require_finite
-from grader.sh.layouts import layout_geometry
+from grader.sh.layouts import layout_geometry, map_geometry
 from grader.sh.summation import CompensatedSum
 
 DEFAULT_CHUNK_BYTES = 32 << 20
@@ -99,7 +99,7 @@ def direct_irradiance(
         total = CompensatedSum((block.shape[0], 3))
         for r0 in range(0, height, row_step):
             rows = slice(r0, min(height, r0 + row_step))
-            d, omega = layout_geometry(envmap.layout, height, width, rows)
+            d, omega = map_geometry(envmap, rows)
             weighted = envmap.pixels[rows].reshape(-1, 3).astype(np.float64) * omega[:, None]
             cosine = np.maximum(block @ d.T, 0.0)  # (normals, pixels)
             total.add(cosine @ weighted)

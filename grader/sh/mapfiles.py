@@ -10,11 +10,14 @@
   refused, since tools disagree about what it means.
 
 `read_envmap(path, layout)` returns an EnvMap in the layout the user named (one of
-layouts.LAYOUT_CHOICES), the file's tag says, or its aspect and content show.
+layouts.LAYOUT_CHOICES), the file's tag says, or its aspect and content show, with the
+notes of that choice (layouts.py); `read_probe(paths, layout)` also reads a cube map as
+six face files (cubefaces.py), given as six paths or a folder.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -22,15 +25,20 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.errors import EnvMapError
+from grader.sh.cubefaces import assemble_faces, face_paths
+from grader.sh.cubemaps import STRIP_6X1
 from grader.sh.envmap import EnvMap
 from grader.sh.layouts import (
     LAYOUT_HELP,
     OPENEXR_CUBE,
     OPENEXR_LATLONG,
+    LayoutUndecided,
+    choose_layout,
     layout_geometry,
-    resolve_layout,
+    require_light,
 )
 from grader.sh.rgbe import read_rgbe
+from grader.text import Text
 
 MAP_SUFFIXES = (".hdr", ".pic", ".rgbe", ".exr", ".pfm")
 _RADIANCE_SUFFIXES = (".hdr", ".pic", ".rgbe")
@@ -119,9 +127,11 @@ def _read_pixels(path: Path) -> tuple[NDArray[np.float32], dict[str, str], str |
     raise EnvMapError(f"{path.name}: unknown map format {suffix!r} (use .hdr, .exr or .pfm)")
 
 
-def _layout_for(pixels: NDArray[np.float32], requested: str | None, tag: str | None, name: str) -> str:
+def _layout_for(
+    pixels: NDArray[np.float32], requested: str | None, tag: str | None, name: str
+) -> tuple[str, tuple[Text, ...]]:
     if tag is None:
-        return resolve_layout(pixels, requested)
+        return choose_layout(pixels, requested)
     wanted = {"LATLONG": ("latlong", OPENEXR_LATLONG), "CUBE": ("strip", OPENEXR_CUBE)}.get(tag)
     if wanted is None:
         raise EnvMapError(f"{name}: the file says it is a {tag} map; only LATLONG and CUBE are known")
@@ -131,7 +141,8 @@ def _layout_for(pixels: NDArray[np.float32], requested: str | None, tag: str | N
             "leave --layout out (the layouts are " + LAYOUT_HELP + ")"
         )
     layout_geometry(wanted[1], pixels.shape[0], pixels.shape[1], slice(0, 0))  # checks the shape
-    return wanted[1]
+    require_light(pixels)
+    return wanted[1], ()
 
 
 def read_envmap(path: str | Path, layout: str | None = None) -> EnvMap:
@@ -141,6 +152,18 @@ def read_envmap(path: str | Path, layout: str | None = None) -> EnvMap:
     an EnvMapError naming the supported ones.
     """
     p = Path(path)
+    pixels, meta, tag = _read_checked(p)
+    try:
+        chosen, notes = _layout_for(pixels, layout, tag, p.name)
+    except LayoutUndecided as exc:
+        raise LayoutUndecided(Text(f"{p.name}: {exc.text.en}", f"{p.name}: {exc.text.ja}")) from exc
+    except EnvMapError as exc:
+        raise EnvMapError(exc.args[0] if str(exc).startswith(p.name) else f"{p.name}: {exc}") from exc
+    meta = {"path": p.name, "format": p.suffix.lower(), "layout": chosen, **meta}
+    return EnvMap(np.ascontiguousarray(pixels), p.name, meta, chosen, notes=notes)
+
+
+def _read_checked(p: Path) -> tuple[NDArray[np.float32], dict[str, str], str | None]:
     try:
         pixels, meta, tag = _read_pixels(p)
     except (EnvMapError, MemoryError):
@@ -151,12 +174,29 @@ def read_envmap(path: str | Path, layout: str | None = None) -> EnvMap:
         raise EnvMapError(f"{p.name}: cannot read: {exc}") from exc
     if pixels.ndim != 3 or pixels.shape[2] != 3 or pixels.shape[0] < 1 or pixels.shape[1] < 1:
         raise EnvMapError(f"{p.name}: expected an RGB image, got shape {pixels.shape}")
-    try:
-        chosen = _layout_for(pixels, layout, tag, p.name)
-    except EnvMapError as exc:
-        raise EnvMapError(exc.args[0] if str(exc).startswith(p.name) else f"{p.name}: {exc}") from exc
-    meta = {"path": p.name, "format": p.suffix.lower(), "layout": chosen, **meta}
-    return EnvMap(np.ascontiguousarray(pixels), p.name, meta, chosen)
+    return pixels, meta, tag
+
+
+def _read_face(path: Path) -> NDArray[np.float32]:
+    pixels, _, tag = _read_checked(path)
+    if tag is not None:
+        raise EnvMapError(f"{path.name}: a face file cannot itself be a tagged {tag} environment map")
+    return pixels
+
+
+def read_probe(paths: Sequence[str | Path], layout: str | None = None) -> EnvMap:
+    """One map file, or a cube map as six face files (six paths, or one folder of them)."""
+    found = [Path(p) for p in paths]
+    if len(found) == 1 and not found[0].is_dir():
+        return read_envmap(found[0], layout)
+    if layout not in (None, "strip", "cross"):
+        raise EnvMapError(f"six face files are a cube map; they cannot be read as {layout!r}")
+    faces = face_paths(found)
+    pixels = assemble_faces(faces, _read_face)
+    require_light(pixels)
+    name = found[0].name if len(found) == 1 else faces["px"].parent.name or "cube"
+    meta = {"path": name, "format": "six faces", "layout": STRIP_6X1.name}
+    return EnvMap(pixels, name, meta, STRIP_6X1.name)
 
 
 def write_envmap(path: str | Path, envmap: EnvMap) -> None:

@@ -19,7 +19,7 @@ import numpy as np
 
 from grader.sh.basis import FloatArray, real_sh, sh_count
 from grader.sh.envmap import EnvMap, require_finite
-from grader.sh.layouts import layout_geometry
+from grader.sh.layouts import check_resolves, map_geometry
 from grader.sh.summation import CompensatedSum
 
 DEFAULT_CHUNK_BYTES = 32 << 20
@@ -34,15 +34,17 @@ def rows_per_chunk(width: int, lmax: int, max_chunk_bytes: int = DEFAULT_CHUNK_B
 def project(envmap: EnvMap, lmax: int, *, max_chunk_bytes: int = DEFAULT_CHUNK_BYTES) -> FloatArray:
     """SH coefficients ((lmax+1)², 3) of the map's radiance, index order l(l+1)+m.
 
-    Raises NonFiniteMapError (with counts and the first bad pixel) for NaN/inf pixels.
+    Raises NonFiniteMapError (with counts and the first bad pixel) for NaN/inf pixels, and
+    EnvMapError, saying the minimum, for a map too small to resolve band `lmax`.
     """
     require_finite(envmap)
     height, width = envmap.height, envmap.width
+    check_resolves(envmap.layout, height, width, min(lmax, 2))  # band 2: the course's order
     step = rows_per_chunk(width, lmax, max_chunk_bytes)
     total = CompensatedSum((sh_count(lmax), 3))
     for r0 in range(0, height, step):
         rows = slice(r0, min(height, r0 + step))
-        directions, omega = layout_geometry(envmap.layout, height, width, rows)
+        directions, omega = map_geometry(envmap, rows)
         weighted = envmap.pixels[rows].reshape(-1, 3).astype(np.float64) * omega[:, None]
         basis = real_sh(directions, lmax)  # (n, K), a view of a (K, n) array
         total.add(basis.T @ weighted)

@@ -7,7 +7,10 @@ child process, as the grading workers do it (grader/worker.py): the child sets a
 address-space limit (RLIMIT_AS) on itself first, the parent waits at most `timeout_s`
 and kills it after that.  What comes back is the coefficients, or a ProjectionError
 whose `kind` says what went wrong: "bad_map" (unreadable, unknown layout, NaN/inf),
-"too_large" (the child ran out of its memory), "timeout", or "crashed" (it died).
+"bad_layout" (the layout detection cannot decide: `text` says why in both languages and
+names the layouts), "too_large" (the child ran out of its memory), "timeout", or
+"crashed" (it died).  The child reads and projects through probe_reading.py, the
+command line's path, so the service answers the same layout, exposure and notes.
 """
 
 from __future__ import annotations
@@ -20,8 +23,10 @@ from pathlib import Path
 from typing import Any, Literal
 
 from grader.errors import EnvMapError
+from grader.sh.probe_reading import ProbeOptions
+from grader.text import Text
 
-ProjectionFailure = Literal["bad_map", "too_large", "timeout", "crashed"]
+ProjectionFailure = Literal["bad_map", "bad_layout", "too_large", "timeout", "crashed"]
 
 
 @dataclass(frozen=True)
@@ -38,59 +43,71 @@ class ProjectedProbe:
     width: int
     height: int
     order: int
-    coefficients: tuple[tuple[float, float, float], ...]  # index order l(l+1)+m
+    coefficients: tuple[tuple[float, float, float], ...]  # index order l(l+1)+m, exposure applied
     negative_pixels: int
+    exposure: float = 1.0  # the factor applied
+    notes: tuple[Text, ...] = ()
 
 
 class ProjectionError(EnvMapError):
-    def __init__(self, kind: ProjectionFailure, message: str) -> None:
+    def __init__(self, kind: ProjectionFailure, message: str, text: Text | None = None) -> None:
         super().__init__(message)
         self.kind: ProjectionFailure = kind
+        self.text = text  # both languages, where the engine wrote them (bad_layout)
 
 
 def _project_in_child(
     conn: multiprocessing.connection.Connection,
-    path: str,
-    layout: str | None,
-    order: int,
+    paths: list[str],
+    options: ProbeOptions,
     memory_limit_mb: int | None,
 ) -> None:
     if memory_limit_mb:
         limit = memory_limit_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     try:
-        from grader.sh.envmap import require_finite
-        from grader.sh.mapfiles import read_envmap
-        from grader.sh.project import project
+        from grader.sh.layouts import LayoutUndecided
+        from grader.sh.probe_reading import read_and_project
 
-        env = read_envmap(path, layout)
-        report = require_finite(env)
-        values = project(env, order)
-        rows = tuple((float(r), float(g), float(b)) for r, g, b in values)
-        result = ProjectedProbe(env.name, env.layout, env.width, env.height, order, rows, report.negative)
+        try:
+            reading = read_and_project(paths, options)
+        except LayoutUndecided as exc:
+            conn.send(("bad_layout", (str(exc), exc.text)))
+            return
+        env = reading.envmap
+        rows = tuple((float(r), float(g), float(b)) for r, g, b in reading.coefficients)
+        result = ProjectedProbe(
+            env.name, env.layout, env.width, env.height, options.order, rows,
+            reading.report.negative, reading.exposure, reading.notes,
+        )  # fmt: skip
         conn.send(("ok", result))
     except MemoryError:
-        conn.send(("too_large", f"reading and projecting it needs more than {memory_limit_mb} MiB"))
+        conn.send(("too_large", (f"reading and projecting it needs more than {memory_limit_mb} MiB", None)))
     except EnvMapError as exc:
-        conn.send(("bad_map", str(exc)))
+        conn.send(("bad_map", (str(exc), None)))
     finally:
         conn.close()
 
 
 def project_probe_file(
-    path: str | Path,
+    path: str | Path | list[Path],
     *,
     layout: str | None = None,
     order: int = 2,
     limits: ProjectionLimits | None = None,
+    options: ProbeOptions | None = None,
 ) -> ProjectedProbe:
-    """The SH coefficients of a probe file, computed in a child process; blocking."""
+    """The SH coefficients of a probe file (or six face files), computed in a child
+    process; blocking.  `options` (layout, order, frame, exposure) win over `layout` and
+    `order`, which stay for callers of one file."""
     limits = limits or ProjectionLimits()
+    options = options or ProbeOptions(layout=layout, order=order)
+    paths = [str(p) for p in path] if isinstance(path, list) else [str(path)]
     mp: Any = multiprocessing.get_context(limits.start_method)  # typeshed lacks Process on BaseContext
     receiver, sender = mp.Pipe(duplex=False)
     child = mp.Process(
         target=_project_in_child,
-        args=(sender, str(path), layout, order, limits.memory_limit_mb),
+        args=(sender, paths, options, limits.memory_limit_mb),
         daemon=True,
     )
     child.start()
@@ -114,4 +131,5 @@ def project_probe_file(
     if kind == "ok":
         assert isinstance(payload, ProjectedProbe)
         return payload
-    raise ProjectionError(kind, payload)
+    message, text = payload
+    raise ProjectionError(kind, message, text)

@@ -174,7 +174,7 @@ def test_unreadable_and_non_latlong_files_are_refused(tmp_path: Path) -> None:
     with pytest.raises(EnvMapError):
         read_envmap(tmp_path / "map.png")
     write_envmap(tmp_path / "square.exr", EnvMap(np.ones((8, 8, 3))))
-    with pytest.raises(EnvMapError, match="square, but not dark outside"):
+    with pytest.raises(EnvMapError, match="square, but 100 % of the pixels outside its inscribed disc"):
         read_envmap(tmp_path / "square.exr")
 
 

@@ -233,7 +233,7 @@ def test_project_env_reads_an_angular_hdr_and_refuses_an_unknown_layout(
     coefficients = np.array(json.loads(out)["coefficients"])
     assert "96x96, read as angular" in err
     assert np.abs(coefficients - with_offset(course, OFFSET)).max() < ROUND_TRIP
-    assert main([str(path), "--json", "--layout", "mirrorball"]) == 2
+    assert main([str(path), "--json", "--layout", "fisheye"]) == 2
     err = capsys.readouterr().err
     assert "mirrorball" in err and all(n in err for n in ("latlong", "angular", "cross", "strip"))
     square = tmp_path / "square.hdr"

@@ -9,7 +9,7 @@ import pytest
 
 from grader.sh.basis import sh_index
 from grader.sh.envmap import EnvMap, EnvMapError, sh_map
-from grader.sh.layouts import LAYOUT_CHOICES, detect_layout, layout_pixels, resolve_layout
+from grader.sh.layouts import LAYOUT_CHOICES, choose_layout, detect_layout, layout_pixels, resolve_layout
 from grader.sh.project import project
 from tests.utils.probes import (
     angular_probe,
@@ -134,19 +134,19 @@ def test_unknown_and_ambiguous_layouts_are_refused_with_the_list() -> None:
     with pytest.raises(EnvMapError) as unknown:
         detect_layout(np.ones((30, 50, 3)))
     assert all(n in str(unknown.value) for n in names)
-    with pytest.raises(EnvMapError, match="not dark outside"):
+    with pytest.raises(EnvMapError, match="outside its inscribed disc are lit"):
         detect_layout(np.ones((32, 32, 3)))  # square, lit corners: not a probe we can trust
     padded = np.zeros((32, 64, 3))
     padded[:, 16:48] = angular_probe(grace_cathedral(), 32, offset=0.2)
-    with pytest.raises(EnvMapError, match="padded"):
-        detect_layout(padded)
+    layout, notes = choose_layout(padded, None)  # 2:1 is lat-long; the note says what it looks like
+    assert layout == "latlong" and any("padded" in n.en and "--layout angular" in n.en for n in notes)
     lit_cross = np.ones((32, 24, 3))
     with pytest.raises(EnvMapError, match="empty tiles are not dark"):
         detect_layout(lit_cross)
     with pytest.raises(EnvMapError) as named:
-        resolve_layout(np.ones((32, 32, 3)), "mirrorball")
-    assert all(n in str(named.value) for n in names)
+        resolve_layout(np.ones((32, 32, 3)), "fisheye")
+    assert all(n in str(named.value) for n in [*names, "mirrorball (1:1"])
     assert resolve_layout(np.ones((32, 32, 3)), "angular") == "angular"  # named: no guessing needed
-    assert set(LAYOUT_CHOICES) == {"latlong", "angular", "cross", "strip"}
+    assert set(LAYOUT_CHOICES) == {"latlong", "angular", "mirrorball", "cross", "strip"}
     with pytest.raises(EnvMapError, match="2:1"):
         resolve_layout(np.ones((32, 32, 3)), "latlong")

@@ -45,7 +45,8 @@ def test_bad_maps_memory_and_time_are_reported_by_kind(tmp_path: Path) -> None:
     write_envmap(square, EnvMap(np.ones((32, 32, 3))))
     with pytest.raises(ProjectionError, match="--layout") as unknown:
         project_probe_file(square, limits=LIMITS)
-    assert unknown.value.kind == "bad_map"
+    assert unknown.value.kind == "bad_layout" and unknown.value.text is not None
+    assert "mirrorball" in unknown.value.text.en and "レイアウト" in unknown.value.text.ja
     with pytest.raises(ProjectionError) as slow:
         project_probe_file(junk, limits=ProjectionLimits(timeout_s=0.001))
     assert slow.value.kind == "timeout"
