@@ -21,6 +21,9 @@ from grader import Engine, create_gl_context, gl_info
 
 ROOT = Path(__file__).resolve().parent.parent
 COURSE_DATA = ROOT.parent / "shared" / "ggsample10"  # the course's files, never committed
+# Real light probes (their README says where each comes from); GRADER_TEST_SHARED names
+# another folder holding probes/, for a checkout that is not beside ../shared.
+PROBE_DATA = Path(os.environ.get("GRADER_TEST_SHARED") or ROOT.parent / "shared") / "probes"
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:

@@ -128,6 +128,11 @@ class ProjectedProbeInfo(BaseModel):
     width: int
     height: int
     order: int
+    # How the probe was read (issue 20): the factor applied and what a reader should know.
+    exposure: float = Field(1.0, description="the factor the coefficients were multiplied by")
+    notes: list[dict[str, str]] = Field(
+        default_factory=list, description="each {en, ja}: layout hint, caption ignored, frame, exposure"
+    )
 
 
 class SetsAdded(BaseModel):

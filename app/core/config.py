@@ -59,6 +59,13 @@ class Settings(BaseSettings):
     map_timeout_s: float = Field(
         120.0, gt=0, description="wall-clock limit of projecting one uploaded light probe"
     )
+    # The projection gate (app/core/projection_gate.py): instructors cannot starve students.
+    map_projections: int = Field(
+        1, ge=1, le=8, description="light-probe projections run at once (POST /api/sets with a map)"
+    )
+    map_projections_waiting: int = Field(
+        4, ge=0, le=64, description="projections kept waiting for their turn beyond those (429 above)"
+    )
     max_zip_bytes: int = Field(
         100 * 1024 * 1024, ge=1, description="most uncompressed bytes read from a zip (400 above)"
     )

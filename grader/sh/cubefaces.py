@@ -52,16 +52,17 @@ def face_paths(paths: Sequence[Path]) -> dict[str, Path]:
     return found
 
 
-def extract_faces(archive: Path, folder: Path, suffixes: Sequence[str]) -> list[Path]:
-    """The six face files of a zip, written into `folder` under their face names."""
+def extract_faces(
+    archive: Path, folder: Path, suffixes: Sequence[str], limit_bytes: int = MAX_FACE_ZIP_BYTES
+) -> list[Path]:
+    """The face files of a zip, written into `folder` under their face names; EnvMapError
+    when they would unpack to more than `limit_bytes`."""
     try:
         with zipfile.ZipFile(archive) as zipped:
             members = [m for m in zipped.infolist() if not m.is_dir() and face_of(m.filename)]
             members = [m for m in members if Path(m.filename).suffix.lower() in suffixes]
-            if sum(m.file_size for m in members) > MAX_FACE_ZIP_BYTES:
-                raise EnvMapError(
-                    f"the faces in {archive.name} unpack to more than {MAX_FACE_ZIP_BYTES >> 20} MiB"
-                )
+            if sum(m.file_size for m in members) > limit_bytes:
+                raise EnvMapError(f"the faces in {archive.name} unpack to more than {limit_bytes} bytes")
             out = []
             for member in members:
                 target = folder / f"{face_of(member.filename)}{Path(member.filename).suffix.lower()}"

@@ -93,7 +93,11 @@ def test_an_instructor_uploads_an_angular_hdr_probe(
     assert added.status_code == 201, added.text
     body = added.json()
     assert body["added"] == ["grace_probe"]
-    assert body["probe"] == {"layout": "angular", "width": 64, "height": 64, "order": 2}
+    probe = body["probe"]
+    assert {k: probe[k] for k in ("layout", "width", "height", "order", "exposure")} == {
+        "layout": "angular", "width": 64, "height": 64, "order": 2, "exposure": 1.0,
+    }  # fmt: skip
+    assert any("--layout mirrorball" in n["en"] and "ミラーボール" in n["ja"] for n in probe["notes"])
     (mine,) = [s for s in client.get("/api/sets", headers=AUTH).json()["sets"] if s["origin"] == "instructor"]
     got = np.array(list(mine["coefficients"].values()))
     assert np.abs(got - with_offset(grace_cathedral(), offset)).max() < 3e-3
@@ -118,13 +122,17 @@ def test_bad_probe_uploads_get_clear_4xx_errors(make_client: Callable[..., TestC
     assert noise.status_code == 400 and "/tmp" not in noise.text and tempfile.gettempdir() not in noise.text
     small = angular_hdr(16, 0.2)
     layout = client.post(
-        "/api/sets", files={"file": ("s.hdr", small)}, data={"layout": "mirrorball"}, headers=AUTH
+        "/api/sets", files={"file": ("s.hdr", small)}, data={"layout": "fisheye"}, headers=AUTH
     )
-    assert layout.status_code == 400
-    assert all(n in layout.json()["error"]["message"] for n in ("latlong", "angular", "cross", "strip"))
-    lit = b"PF\n8 8\n-1.0\n" + np.ones((8, 8, 3), "<f4").tobytes()  # square, lit corners: ambiguous
+    assert layout.status_code == 400 and layout.json()["error"]["code"] == "bad_layout"
+    names = ("latlong", "angular", "mirrorball", "cross", "strip")
+    assert all(n in layout.json()["error"]["message"] for n in names)
+    lit = b"PF\n16 16\n-1.0\n" + np.ones((16, 16, 3), "<f4").tobytes()  # square, lit corners: ambiguous
     ambiguous = client.post("/api/sets", files={"file": ("lit.pfm", lit)}, headers=AUTH)
-    assert ambiguous.status_code == 400 and "angular" in ambiguous.json()["error"]["message"]
+    assert ambiguous.status_code == 400 and ambiguous.json()["error"]["code"] == "bad_layout"
+    said = ambiguous.json()["error"]
+    assert all(n in said["message"] for n in names) and "レイアウト" in said["message_ja"]
+    assert "lit.pfm" in said["message"] and tempfile.gettempdir() not in ambiguous.text
     named = client.post(  # a browser on Windows may send the whole path: the set is named "lit"
         "/api/sets", files={"file": ("C:\\probes\\lit.pfm", lit)}, data={"layout": "angular"}, headers=AUTH
     )

@@ -9,18 +9,19 @@ memory limit (grader.sh.project_probe_file), never in the web process.
 from __future__ import annotations
 
 import tempfile
-from functools import partial
-from pathlib import Path, PurePosixPath
+from pathlib import Path
 from typing import Annotated, Any
 
 import anyio.to_thread
-from fastapi import APIRouter, File, Form, Response, UploadFile
+from fastapi import APIRouter, File, Form, Request, Response, UploadFile
 
 from app.api.bodyrules import SET_FILE_BYTES
 from app.api.deps import Instructor, RepositoryDep, SettingsDep
+from app.api.probe_upload import ProbeForm, base_name, probe_info, probe_suffix, project_upload
 from app.api.schemas import CoefficientSets, SetsAdded
 from app.core.config import Settings
 from app.core.errors import APIError, not_found, too_large
+from app.core.projection_gate import ProjectionGate
 from app.core.setrules import name_problem, set_problem
 from grader import (
     COEFFICIENT_NAMES,
@@ -30,16 +31,7 @@ from grader import (
     load_scene,
     read_coefficient_file,
 )
-from grader.sh import (
-    LAYOUT_CHOICES,
-    LAYOUT_HELP,
-    MAP_SUFFIXES,
-    ProjectedProbe,
-    ProjectionError,
-    ProjectionLimits,
-    map_suffix,
-    project_probe_file,
-)
+from grader.sh import EXPOSURE_HELP, LAYOUT_HELP
 
 router = APIRouter(prefix="/api/sets", tags=["coefficient sets"], dependencies=[Instructor])
 
@@ -104,89 +96,6 @@ def _checked_sets(sets: list[tuple[str, SetRows]]) -> list[tuple[str, SetRows]]:
     return sets
 
 
-_SMALLER = Text("upload a smaller map", "小さいマップをアップロードしてください")
-_PROJECTION_ERRORS = {
-    "bad_map": (
-        400,
-        "bad_map",
-        Text("The light probe cannot be used: {detail}", "この光源マップは使えません: {detail}"),
-    ),
-    "too_large": (
-        413,
-        "too_large",
-        Text(
-            "Projecting the light probe needs too much memory ({detail}); " + _SMALLER.en + ".",
-            "光源マップの射影に必要なメモリが多すぎます（{detail}）。" + _SMALLER.ja + "。",
-        ),
-    ),
-    "timeout": (
-        422,
-        "map_timeout",
-        Text(
-            "Projecting the light probe took too long ({detail}); " + _SMALLER.en + ".",
-            "光源マップの射影に時間がかかりすぎました（{detail}）。" + _SMALLER.ja + "。",
-        ),
-    ),
-    "crashed": (
-        422,
-        "bad_map",
-        Text("The light probe cannot be read: {detail}.", "この光源マップを読めません: {detail}。"),
-    ),
-}
-
-
-async def _save_map(file: UploadFile, suffix: str, folder: Path, limit: int) -> Path:
-    """The upload in a file of its own, read in chunks: 413 beyond `limit` bytes."""
-    path = folder / f"probe{suffix}"
-    size = 0
-    with path.open("wb") as out:
-        while chunk := await file.read(1 << 20):
-            size += len(chunk)
-            if size > limit:
-                raise too_large(limit, "probe_map")
-            out.write(chunk)
-    return path
-
-
-async def _project_upload(
-    settings: Settings, file: UploadFile, suffix: str, layout: str | None, order: int
-) -> ProjectedProbe:
-    if layout is not None and layout not in LAYOUT_CHOICES:
-        raise APIError(
-            400,
-            "bad_layout",
-            Text(
-                f"Unknown layout {layout!r}; the layouts are {LAYOUT_HELP}.",
-                f"レイアウト {layout!r} は使えません。使えるレイアウト: {LAYOUT_HELP}。",
-            ),
-        )
-    if not 2 <= order <= 8:
-        raise APIError(
-            400,
-            "bad_order",
-            Text(
-                f"order must be 2 to 8, got {order}.",
-                f"order は 2〜8 にしてください（{order} が指定されました）。",
-            ),
-        )
-    limits = ProjectionLimits(timeout_s=settings.map_timeout_s, memory_limit_mb=settings.memory_limit_mb)
-    with tempfile.TemporaryDirectory() as folder:
-        path = await _save_map(file, suffix, Path(folder), settings.max_map_bytes)
-        job = partial(project_probe_file, path, layout=layout, order=order, limits=limits)
-        try:
-            return await anyio.to_thread.run_sync(job)
-        except ProjectionError as exc:
-            status, code, said = _PROJECTION_ERRORS[exc.kind]
-            shown = file.filename or path.name  # never the server's temporary path
-            detail = str(exc).replace(str(path), shown).replace(path.name, shown)
-            raise APIError(
-                status,
-                code,
-                Text(said.en.format(detail=detail), said.ja.format(detail=detail)),
-                detail={"kind": exc.kind},
-            ) from exc
-
-
 def _describe(name: str, rows: SetRows | None, origin: str) -> dict[str, Any]:
     out: dict[str, Any] = {"name": name, "origin": origin}
     if rows is not None:
@@ -213,20 +122,22 @@ async def list_sets(settings: SettingsDep, repository: RepositoryDep) -> dict[st
     }
 
 
-_FILE_HELP = "a light probe (.hdr, .exr, .pfm), or the JSON of 'python -m grader project-env FILE --json'"
+_FILE_HELP = (
+    "a light probe (.hdr, .exr, .pfm), six cube faces px nx py ny pz nz (this field six times) "
+    "or a zip of them, or the JSON of 'python -m grader project-env FILE --json'"
+)
 _LAYOUT_FORM_HELP = f"a probe's layout when its shape does not tell: {LAYOUT_HELP}"
+_YAW_HELP = "a probe's turn about +y in degrees into the course's frame (+z towards +x; Probulator's: -90)"
+_AXES_HELP = "where a probe's +x, +y, +z land in the course's frame, e.g. x,-z,y for a z-up map"
 
 
-def _base_name(filename: str | None) -> PurePosixPath:
-    """The file's own name, whichever separator the client's system used."""
-    return PurePosixPath((filename or "").replace("\\", "/").rsplit("/", 1)[-1])
-
-
-def _map_suffix_of(file: UploadFile, head: bytes) -> str | None:
-    """.hdr/.exr/.pfm when the first bytes (or, failing them, the name) say it is a probe."""
-    sniffed = map_suffix(head)
-    named = _base_name(file.filename).suffix.lower()
-    return sniffed or (named if named in MAP_SUFFIXES else None)
+def _gate(request: Request, settings: Settings) -> ProjectionGate:
+    """The app's projection gate, made on first use (in the app's event loop)."""
+    gate: ProjectionGate | None = getattr(request.app.state, "projection_gate", None)
+    if gate is None:
+        gate = ProjectionGate(settings.map_projections, settings.map_projections_waiting)
+        request.app.state.projection_gate = gate
+    return gate
 
 
 @router.post(
@@ -237,28 +148,34 @@ def _map_suffix_of(file: UploadFile, head: bytes) -> str | None:
     summary="Add (or replace, by name) instructor sets, or project a probe",
 )
 async def add_sets(
+    request: Request,
     settings: SettingsDep,
     repository: RepositoryDep,
-    file: Annotated[UploadFile, File(description=_FILE_HELP)],
+    file: Annotated[list[UploadFile], File(description=_FILE_HELP)],
     name: Annotated[str | None, Form(description="name of the set (a probe: default its file name)")] = None,
     layout: Annotated[str | None, Form(description=_LAYOUT_FORM_HELP)] = None,
     order: Annotated[int, Form(description="SH order a probe is projected to (the first 9 are kept)")] = 2,
+    yaw: Annotated[float, Form(description=_YAW_HELP)] = 0.0,
+    axes: Annotated[str | None, Form(description=_AXES_HELP)] = None,
+    exposure: Annotated[str | None, Form(description=f"a probe's exposure: {EXPOSURE_HELP}")] = None,
 ) -> dict[str, Any]:
     """Add instructor coefficient sets, or replace sets of the same name: a JSON file of
     coefficients (`python -m grader project-env FILE --json`, or the course's shcoeff.json
-    layout), or a light-probe image (.hdr, .exr, .pfm) projected here.  Graded
+    layout), or a light probe (.hdr, .exr, .pfm; six cube faces or their zip) projected
+    here, at most GRADER_MAP_PROJECTIONS at once (429 when the line is full).  Graded
     with the course's from the next submission on (older grades stay as they were; regrade
     a batch to apply them)."""
-    head = await file.read(64)
-    await file.seek(0)
-    suffix = _map_suffix_of(file, head)
+    head = await file[0].read(64)
+    await file[0].seek(0)
+    suffix = ".hdr" if len(file) > 1 else probe_suffix(file[0].filename, head)
     if suffix is not None:
-        probe = await _project_upload(settings, file, suffix, layout, order)
-        set_name = _checked_name(name or _base_name(file.filename).stem or "probe")
-        sets = [(set_name, probe.coefficients[:9])]
-        described = {"layout": probe.layout, "width": probe.width, "height": probe.height, "order": order}
+        form = ProbeForm(layout, order, yaw, axes, exposure)
+        probe = await project_upload(settings, _gate(request, settings), file, suffix, form)
+        default = "cube" if len(file) > 1 else base_name(file[0].filename).stem or "probe"
+        sets = [(_checked_name(name or default), probe.coefficients[:9])]
+        described: dict[str, Any] | None = probe_info(probe)
     else:
-        data = await file.read(SET_FILE_BYTES + 1)
+        data = await file[0].read(SET_FILE_BYTES + 1)
         if len(data) > SET_FILE_BYTES:
             raise too_large(SET_FILE_BYTES, "sets")
         sets, described = _parse(data, name), None
