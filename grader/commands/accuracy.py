@@ -34,15 +34,18 @@ from grader.commands.accuracy_study import (
     default_environments,
     evaluate_environment,
     large_map_cost,
+    real_probes,
     sun_radius_study,
     sun_share_study,
 )
 from grader.sh.envmap import (
+    EnvMap,
     EnvMapError,
 )
 from grader.sh.irradiance import (
     fibonacci_directions,
 )
+from grader.sh.mapfiles import read_probe
 from grader.sh.spec import load_environment
 
 # --- command line ----------------------------------------------------------------------
@@ -70,6 +73,12 @@ def _configure(parser: argparse.ArgumentParser) -> None:
         metavar="FILE",
         help=".hdr/.exr map or procedural spec to add (repeatable)",
     )
+    parser.add_argument(
+        "--probes",
+        default=None,
+        metavar="DIR",
+        help="also every real light probe in DIR (e.g. ../shared/probes), its layout found by itself",
+    )
     parser.add_argument("--out", default="docs", help="folder for accuracy.md and accuracy/")
     parser.add_argument("--height", type=int, default=256, help="rows of procedural maps")
     parser.add_argument("--normals", type=int, default=3000, help="test normals")
@@ -84,6 +93,11 @@ def _configure(parser: argparse.ArgumentParser) -> None:
     parser.set_defaults(handler=run_accuracy)
 
 
+def _load(source: str, height: int) -> EnvMap:
+    """A spec or a map file, or a folder of six cube faces."""
+    return read_probe([source]) if Path(source).is_dir() else load_environment(source, height)
+
+
 def run_accuracy(args: argparse.Namespace) -> int:
     start = time.perf_counter()
     out = Path(args.out)
@@ -95,10 +109,12 @@ def run_accuracy(args: argparse.Namespace) -> int:
     if args.quick:
         sources = sources[:4] + sources[5:6]
     sources += [(Path(e).name if not e.count(":") else e, e) for e in args.env]
+    if args.probes:
+        sources += real_probes(Path(args.probes))
     results: list[EnvResult] = []
     for label, source in sources:
         try:
-            env = load_environment(source, height)
+            env = _load(source, height)
             results.append(evaluate_environment(label, source, env, normals))
         except EnvMapError as exc:
             print(f"accuracy: {exc}", file=sys.stderr)
@@ -122,6 +138,7 @@ def run_accuracy(args: argparse.Namespace) -> int:
             large = (args.large, 8, made, proj_s, mib)
     command = "python -m grader accuracy " + " ".join(
         [f"--env {e}" for e in args.env]
+        + ([f"--probes {args.probes}"] if args.probes else [])
         + [f"--out {args.out}"]
         + ([] if args.height == 256 else [f"--height {args.height}"])
         + ([] if args.normals == 3000 else [f"--normals {args.normals}"])

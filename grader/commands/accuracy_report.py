@@ -327,11 +327,12 @@ def _findings(
     return [
         "* **The classic claim holds for soft light.**  The clamped cosine keeps 99.22% "
         "(127/128) of its energy in degrees 0..2, so the order-2 irradiance of a smooth "
-        "environment is within about 1% on average.  There are no natural HDR light "
-        "probes in this repository, so the stand-ins for natural light are (a) a "
-        "procedural sky gradient over a ground plane with a soft glow and (b) the course's "
-        "ten coefficient sets (Debevec's probes as Ramamoorthi & Hanrahan projected them) "
-        "turned back into maps." + measured + course_text,
+        "environment is within about 1% on average." + _real_text(results) + "  The "
+        "stand-ins show what real files cannot isolate: (a) a procedural sky gradient over "
+        "a ground plane with a soft glow and (b) the course's ten coefficient sets "
+        "(Debevec's probes as Ramamoorthi & Hanrahan projected them) turned back into maps."
+        + measured
+        + course_text,
         "* **It breaks for a small bright sun.**  A sun's irradiance has a kink at the "
         "terminator that no finite order represents: at L = 2 the band-limited irradiance "
         "of a delta light is 3/32 (9.4%) of the peak too high at the terminator, 1/16 "
@@ -339,6 +340,29 @@ def _findings(
         "cos γ = −8/15; the maximum error falls only slowly with L (the kink), and the "
         "relative error on the dark side is unbounded." + share_text,
     ]
+
+
+def _real_text(results: Sequence[EnvResult]) -> str:
+    """What the real light probes of this run (`--probes`) measure at L = 2."""
+    real = [(r, o) for r in results if r.label.endswith(" (real)") and (o := _order(r, 2))]
+    if not real:
+        return "  No real light probes in this run (`--probes DIR` adds them)."
+
+    def span(pick: Callable[[OrderResult], float]) -> str:
+        values = sorted(pick(o) for _, o in real)
+        return f"{_pct(values[0])}–{_pct(values[-1])}%"
+
+    softest = min(real, key=lambda ro: ro[1].mean_rel)[0].label.removesuffix(" (real)")
+    return (
+        f"  Measured on {len(real)} real light probes (`--probes`, each read by itself; the "
+        "rows marked real), order 2: the error relative to the peak is "
+        f"{span(lambda o: o.mean_peak)} on average and at most {span(lambda o: o.max_peak)}; "
+        f"the mean relative error, which counts the dim side down to 1% of the peak, is "
+        f"{span(lambda o: o.mean_rel)} (lowest: {softest}).  So about 1% holds relative to "
+        "the peak, on average; point by point it holds where the light is soft, not in the "
+        "dim parts of a scene lit by a few bright windows or lamps, where the truncated "
+        "bands are a large share of little light."
+    )
 
 
 def _floor(results: Sequence[EnvResult]) -> str:

@@ -10,6 +10,7 @@ import time
 import tracemalloc
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -122,6 +123,23 @@ def default_environments(height: int) -> list[tuple[str, str]]:
         ("sky + glow + sun (20x)", f"sky:glow=1,sun_power=20,sun_radius=0.02,{sun}"),
         ("sun alone (r=0.02)", f"sun:theta={SUN_THETA},phi={SUN_PHI},radius=0.02,power=1"),
     ]
+
+
+REAL = " (real)"  # the label's mark of a real light probe
+
+
+def real_probes(folder: Path) -> list[tuple[str, str]]:
+    """(label, path) of every light probe in `folder`, as an instructor would bring it: map
+    files (.hdr/.exr/.pfm) and folders of six face files, each read by itself later."""
+    from grader.sh.cubefaces import face_of
+    from grader.sh.mapfiles import MAP_SUFFIXES
+
+    found = []
+    for path in sorted(folder.iterdir()):
+        faces = path.is_dir() and sum(1 for p in path.iterdir() if face_of(p.name)) == 6
+        if faces or (path.is_file() and path.suffix.lower() in MAP_SUFFIXES):
+            found.append((path.name + REAL, str(path)))
+    return found
 
 
 def course_environments() -> list[tuple[str, str]]:

@@ -99,3 +99,23 @@ def test_accuracy_quick_writes_report_and_plots(tmp_path: Path) -> None:
     constant = next(line for line in rows if line.startswith("| constant"))
     # Constant light: every order is exact up to the quadrature floor (16-row maps).
     assert all(float(v) < 1.0 for v in constant.split("|")[2:-1])
+
+
+def test_accuracy_measures_real_probes_of_a_folder(tmp_path: Path) -> None:
+    from tests.utils.probes import angular_probe, face_image, grace_cathedral
+
+    probes = tmp_path / "probes"
+    (probes / "lab_faces").mkdir(parents=True)
+    write_envmap(probes / "grace_probe.hdr", EnvMap(angular_probe(grace_cathedral(), 32, 0.3)))
+    faces = {"px": "+X", "nx": "-X", "py": "+Y", "ny": "-Y", "pz": "+Z", "nz": "-Z"}
+    for name, face in faces.items():
+        image = face_image(grace_cathedral(), face, 8, 0.3)
+        write_envmap(probes / "lab_faces" / f"{name}.hdr", EnvMap(image))
+    (probes / "README.md").write_text("not a probe")
+    args = parse(["accuracy", "--quick", "--out", str(tmp_path / "out"), "--probes", str(probes)])
+    assert run_accuracy(args) == 0
+    report = (tmp_path / "out" / "accuracy.md").read_text(encoding="utf-8")
+    assert f"--probes {probes}" in report and "Measured on 2 real light probes" in report
+    table = report.split("## Mean relative error (%)")[1].split("##")[0]
+    assert "| grace_probe.hdr (real) |" in table and "| lab_faces (real) |" in table
+    assert "README" not in table
