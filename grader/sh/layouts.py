@@ -218,6 +218,21 @@ def _disc_parts(pixels: NDArray[np.floating]) -> tuple[NDArray[np.floating], NDA
     return sample[r > 1.0 + 1.5 / size][None], sample[r < 1.0][None]
 
 
+def _disc_has_light(pixels: NDArray[np.floating], level: float) -> bool:
+    """Whether any pixel centred inside the inscribed disc is lit, at full resolution (a
+    sampled look can miss the one small sun of a dark probe)."""
+    size = pixels.shape[0]
+    step = max(1, (1 << 20) // max(1, pixels[0].size))
+    for r0 in range(0, size, step):
+        rows = slice(r0, min(size, r0 + step))
+        u, v = pixel_centres(size, rows)
+        block = np.abs(np.asarray(pixels[rows], dtype=np.float64))
+        lit = np.where(np.isfinite(block), block, 0.0).max(axis=2) > level
+        if np.any(lit & (u * u + v * v < 1.0)):
+            return True
+    return False
+
+
 def _caption_note(lit_share: float, where: Text) -> tuple[Text, ...]:
     if lit_share <= 0.0:
         return ()
@@ -246,8 +261,19 @@ def _square_layout(pixels: NDArray[np.floating], level: float) -> tuple[str, tup
     if not outside.size:
         check_resolves(ANGULAR, size, size, 2)
     black = _black_share(outside, level)
-    if black >= EMPTY_SHARE and _black_share(inside, level) < 1.0:
+    if black >= EMPTY_SHARE and (_black_share(inside, level) < 1.0 or _disc_has_light(pixels, level)):
         return ANGULAR, (MIRRORBALL_HINT, *_caption_note(1.0 - black, _OUTSIDE))
+    if black >= EMPTY_SHARE:  # black inside and out: the only light is a few pixels outside
+        raise _undecided(
+            size,
+            size,
+            Text(
+                "square and black outside its inscribed disc, but the disc holds no light either: "
+                "the map's light lies outside it (a caption?)",
+                "正方形で内接円の外側は黒いですが、円の中にも光がありません。"
+                "光は円の外側にしかありません（キャプション？）",
+            ),
+        )
     pct = f"{100.0 * (1.0 - black):.0f} %"
     raise _undecided(
         size,

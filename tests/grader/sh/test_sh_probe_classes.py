@@ -138,3 +138,14 @@ def test_six_face_files_on_the_command_line(tmp_path: Path, capsys: pytest.Captu
     assert main([*six[:5], six[0]]) == 1
     assert "two files for the face nz" in capsys.readouterr().err
     assert math.isfinite(said["coefficients"][0][0])
+
+
+def test_a_dark_probe_with_one_small_sun_is_angular() -> None:
+    night = np.zeros((2048, 2048, 3), dtype=np.float32)  # sampled every 4th pixel by the look
+    night[1001, 1003] = 1e5  # one sun, off the sampling grid, inside the disc
+    layout, notes = choose_layout(night, None)
+    assert layout == "angular" and any("mirrorball" in n.en for n in notes)
+    night[1001, 1003] = 0.0
+    night[2040:2043, 1:9] = 50.0  # only a caption, outside the disc
+    with pytest.raises(LayoutUndecided, match="the disc holds no light"):
+        choose_layout(night, None)
