@@ -190,14 +190,10 @@ def run_project_env(args: argparse.Namespace) -> int:
         print(f"project-env: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     name = args.name or name
-    if read is None:
-        text = (format_json if args.json else format_c_table)(coefficients, args.order, name)
+    if args.json:
+        text = format_json(coefficients, args.order, name, read)
     else:
-        text = (
-            format_json(coefficients, args.order, name, read)
-            if args.json
-            else format_c_table(coefficients, args.order, name)
-        )
+        text = format_c_table(coefficients, args.order, name)
     print(text)
     return EXIT_OK if np.isfinite(coefficients).all() else EXIT_BAD_INPUT
 
