@@ -19,7 +19,7 @@ import anyio.to_thread
 from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
 
-from app.api.bodyrules import body_rules
+from app.api.bodyrules import SET_FILE_BYTES, body_rules
 from app.api.openapi import install_docs, install_openapi
 from app.api.routes import batch_insights, batches, health, instructor, metrics, pages, sets, submissions
 from app.core.bodylimit import BodyLimit
@@ -27,6 +27,7 @@ from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
 from app.core.headers import install_response_layers
 from app.core.jsonsafe import FiniteJSONResponse
+from app.core.projection_gate import ProjectionAdmission, ProjectionGate
 from app.core.ratelimit import Limiter, RateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token
 from app.grading.runner import JobRunner, LocalJobRunner
@@ -153,6 +154,10 @@ def create_app(
     install_docs(app)
 
     rules, default_rule = body_rules(resolved)
+    # Inside the body limit, so a map upload's token is checked first (app/core/projection_gate.py).
+    gate = ProjectionGate(resolved.map_projections, resolved.map_projections_waiting)
+    app.state.projection_gate = gate
+    app.add_middleware(ProjectionAdmission, gate=gate, threshold=SET_FILE_BYTES + 64 * 1024)
     app.add_middleware(BodyLimit, rules=rules, default=default_rule)
     app.add_middleware(MetricsMiddleware, metrics=app_metrics)
     install_response_layers(app)  # outermost: after every other middleware

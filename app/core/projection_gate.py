@@ -4,8 +4,16 @@ A projection (POST /api/sets with a map) is a child process that may take a core
 few hundred MiB for up to `map_timeout_s`; forty-two at once pushed a student's upload
 to 22.6 s (issue 24).  The gate lets `at_once` run (GRADER_MAP_PROJECTIONS, 1 by
 default), keeps up to `waiting` more in line, first come first served
-(GRADER_MAP_PROJECTIONS_WAITING), and answers any beyond those 429 with Retry-After at
-once, before anything is read or started.  One gate per app, in its event loop.
+(GRADER_MAP_PROJECTIONS_WAITING), and answers any beyond those 429 with Retry-After.
+One gate per app, in its event loop.
+
+The gate is taken in the route, after the upload was received; but 42 maps of 8 MiB
+arriving at once are 336 MiB of multipart parsing in the web process, which delayed a
+student's upload as much as the projections did (benchmarks/bench_probe_flood.py).  So
+`ProjectionAdmission`, an ASGI layer inside the body limit (after the instructor's
+token is checked), also admits at most `at_once + waiting` requests to POST /api/sets
+whose body is larger than any coefficient file (a map), and answers the rest 429 before
+their body is read.
 """
 
 from __future__ import annotations
@@ -14,6 +22,8 @@ import asyncio
 from collections import deque
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
+
+from starlette.types import ASGIApp, Receive, Scope, Send
 
 from app.core.errors import APIError
 from grader import Text
@@ -27,6 +37,7 @@ class ProjectionGate:
         self.max_waiting = waiting
         self._running = 0
         self._line: deque[asyncio.Future[None]] = deque()
+        self.admitted = 0  # map uploads inside ProjectionAdmission (being received or in the route)
 
     @property
     def running(self) -> int:
@@ -35,6 +46,12 @@ class ProjectionGate:
     @property
     def waiting(self) -> int:
         return sum(1 for f in self._line if not f.done())
+
+    @property
+    def full(self) -> bool:
+        """No room for another map upload: every place is taken, projecting or waiting."""
+        places = self.at_once + self.max_waiting
+        return self.admitted >= places or (self._running >= self.at_once and self.waiting >= self.max_waiting)
 
     def busy(self) -> APIError:
         return APIError(
@@ -84,3 +101,39 @@ class ProjectionGate:
             yield
         finally:
             self.release()
+
+
+class ProjectionAdmission:
+    """ASGI: POST /api/sets bodies larger than `threshold` bytes (a map: no coefficient file
+    is that large) are let in at most as many at once as the gate has places; the others
+    get the gate's 429 before their body is read."""
+
+    def __init__(self, app: ASGIApp, gate: ProjectionGate, threshold: int) -> None:
+        self.app = app
+        self.gate = gate
+        self.threshold = threshold
+
+    def _is_map_upload(self, scope: Scope) -> bool:
+        if scope["type"] != "http" or scope["method"] != "POST" or scope["path"].rstrip("/") != "/api/sets":
+            return False
+        for name, value in scope["headers"]:
+            if name == b"transfer-encoding":
+                return True  # no length said: it may be a map
+            if name == b"content-length":
+                return not value.strip().isdigit() or int(value) > self.threshold
+        return False
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if not self._is_map_upload(scope):
+            await self.app(scope, receive, send)
+            return
+        if self.gate.full:
+            response = self.gate.busy().response()
+            response.headers["connection"] = "close"  # and read none of this body
+            await response(scope, receive, send)
+            return
+        self.gate.admitted += 1
+        try:
+            await self.app(scope, receive, send)
+        finally:
+            self.gate.admitted -= 1

@@ -110,12 +110,18 @@ def test_projections_beyond_the_gate_wait_their_turn_or_get_429(
     assert refused.status_code == 429 and refused.headers["retry-after"]
     assert refused.json()["error"]["code"] == "projections_busy" and refused.json()["error"]["message_ja"]
     assert not answers  # still waiting: nothing projected it while the slot was held
+    # A map-sized upload is refused before its body is read: this one has no `file` field,
+    # which the route would answer 422 had the body been parsed.
+    unread = client.post("/api/sets", files={"other": ("big.hdr", bytes(3 << 20))}, headers=AUTH)
+    assert unread.status_code == 429 and unread.json()["error"]["code"] == "projections_busy"
     student = client.post("/api/sets", files={"file": ("s.json", b"{not json")}, headers=AUTH)
     assert student.status_code == 400  # what is not a projection does not queue behind them
     client.portal.call(gate.release)
     waiter.join(timeout=300)
     assert [a.status_code for a in answers] == [201]
-    assert (gate.running, gate.waiting) == (0, 0)
+    assert (gate.running, gate.waiting, gate.admitted) == (0, 0, 0)
+    big = client.post("/api/sets", files={"other": ("big.hdr", bytes(3 << 20))}, headers=AUTH)
+    assert big.status_code == 422  # with room again, the same upload reaches the route
     names = [s["name"] for s in client.get("/api/sets", headers=AUTH).json()["sets"]]
     assert "w" in names and "third" not in names
 
