@@ -7,8 +7,8 @@ default), keeps up to `waiting` more in line, first come first served
 (GRADER_MAP_PROJECTIONS_WAITING), and answers any beyond those 429 with Retry-After.
 One gate per app, in its event loop.
 
-The gate is taken in the route, after the upload was received; but 42 maps of 8 MiB
-arriving at once are 336 MiB of multipart parsing in the web process, which delayed a
+The gate is taken in the route, after the upload was received; but 42 maps of 7 MiB
+arriving at once are 290 MiB of multipart parsing in the web process, which delayed a
 student's upload as much as the projections did (benchmarks/bench_probe_flood.py).  So
 `ProjectionAdmission`, an ASGI layer inside the body limit (after the instructor's
 token is checked), also admits at most `at_once + waiting` requests to POST /api/sets
