@@ -68,12 +68,16 @@ def run_cap(cap: int, probe: bytes, probes: int, rounds: int) -> dict[str, Any]:
             statuses: list[int] = []
 
             def instructor(i: int) -> None:
-                answer = httpx.post(
-                    f"{service.url}/api/sets",
-                    files={"file": (f"p{i}.hdr", probe)},
-                    headers=AUTH,
-                    timeout=900,
-                )
+                try:
+                    answer = httpx.post(
+                        f"{service.url}/api/sets",
+                        files={"file": (f"p{i}.hdr", probe)},
+                        headers=AUTH,
+                        timeout=900,
+                    )
+                except httpx.HTTPError:  # e.g. the connection closed mid-upload: counted as 0
+                    statuses.append(0)
+                    return
                 statuses.append(answer.status_code)
 
             threads = [threading.Thread(target=instructor, args=(i,)) for i in range(probes)]
