@@ -3,11 +3,14 @@
 A probe uploaded to the service is someone else's file: a decoder can take minutes or
 gigabytes on a crafted one (an RLE header claiming 30000×30000 pixels, a huge EXR data
 window), and the web process must survive it.  So the file is read and projected in a
-child process (grader.bounded): the child sets an address-space limit
-(RLIMIT_AS) on itself first, the parent waits at most `timeout_s` and kills it after
-that.  What comes back is the coefficients, or a ProjectionError whose `kind` says
-what went wrong: "bad_map" (unreadable, unknown layout, NaN/inf), "too_large" (the
-child ran out of its memory), "timeout", or "crashed" (it died).
+child process (grader.bounded): the child sets an address-space limit (RLIMIT_AS) on
+itself first, the parent waits at most `timeout_s` and kills it after that.  What comes
+back is the coefficients, or a ProjectionError whose `kind` says what went wrong:
+"bad_map" (unreadable, unknown layout, NaN/inf), "bad_layout" (the layout detection
+cannot decide: `text` says why in both languages and names the layouts), "too_large"
+(the child ran out of its memory), "timeout", or "crashed" (it died).  The child reads
+and projects through probe_reading.py, the command line's path, so the service answers
+the same layout, exposure and notes.
 """
 
 from __future__ import annotations
@@ -18,8 +21,10 @@ from typing import Literal
 
 from grader.bounded import BoundExceeded, BoundKind, ChildLimits, run_bounded
 from grader.errors import EnvMapError
+from grader.sh.probe_reading import ProbeOptions
+from grader.text import Text
 
-ProjectionFailure = Literal["bad_map", "too_large", "timeout", "crashed"]
+ProjectionFailure = Literal["bad_map", "bad_layout", "too_large", "timeout", "crashed"]
 
 
 @dataclass(frozen=True)
@@ -36,26 +41,35 @@ class ProjectedProbe:
     width: int
     height: int
     order: int
-    coefficients: tuple[tuple[float, float, float], ...]  # index order l(l+1)+m
+    coefficients: tuple[tuple[float, float, float], ...]  # index order l(l+1)+m, exposure applied
     negative_pixels: int
+    exposure: float = 1.0  # the factor applied
+    notes: tuple[Text, ...] = ()
 
 
 class ProjectionError(EnvMapError):
-    def __init__(self, kind: ProjectionFailure, message: str) -> None:
+    def __init__(self, kind: ProjectionFailure, message: str, text: Text | None = None) -> None:
         super().__init__(message)
         self.kind: ProjectionFailure = kind
+        self.text = text  # both languages, where the engine wrote them (bad_layout)
 
 
-def _project(path: str, layout: str | None, order: int) -> ProjectedProbe:
-    from grader.sh.envmap import require_finite
-    from grader.sh.mapfiles import read_envmap
-    from grader.sh.project import project
+def _project(paths: list[str], options: ProbeOptions) -> ProjectedProbe | Text:
+    """In the child: the projected probe, or why its layout cannot be decided (a Text
+    crosses the pipe where LayoutUndecided, built from one, would not unpickle)."""
+    from grader.sh.layouts import LayoutUndecided
+    from grader.sh.probe_reading import read_and_project
 
-    env = read_envmap(path, layout)
-    report = require_finite(env)
-    values = project(env, order)
-    rows = tuple((float(r), float(g), float(b)) for r, g, b in values)
-    return ProjectedProbe(env.name, env.layout, env.width, env.height, order, rows, report.negative)
+    try:
+        reading = read_and_project(paths, options)
+    except LayoutUndecided as exc:
+        return exc.text
+    env = reading.envmap
+    rows = tuple((float(r), float(g), float(b)) for r, g, b in reading.coefficients)
+    return ProjectedProbe(
+        env.name, env.layout, env.width, env.height, options.order, rows,
+        reading.report.negative, reading.exposure, reading.notes,
+    )  # fmt: skip
 
 
 _MESSAGES: dict[BoundKind, str] = {
@@ -66,17 +80,22 @@ _MESSAGES: dict[BoundKind, str] = {
 
 
 def project_probe_file(
-    path: str | Path,
+    path: str | Path | list[Path],
     *,
     layout: str | None = None,
     order: int = 2,
     limits: ProjectionLimits | None = None,
+    options: ProbeOptions | None = None,
 ) -> ProjectedProbe:
-    """The SH coefficients of a probe file, computed in a child process; blocking."""
+    """The SH coefficients of a probe file (or six face files), computed in a child
+    process; blocking.  `options` (layout, order, frame, exposure) win over `layout` and
+    `order`, which stay for callers of one file."""
     limits = limits or ProjectionLimits()
+    options = options or ProbeOptions(layout=layout, order=order)
+    paths = [str(p) for p in path] if isinstance(path, list) else [str(path)]
     bounds = ChildLimits(limits.timeout_s, limits.memory_limit_mb, limits.start_method)
     try:
-        return run_bounded(_project, str(path), layout, order, limits=bounds)
+        projected = run_bounded(_project, paths, options, limits=bounds)
     except EnvMapError as exc:
         raise ProjectionError("bad_map", str(exc)) from None
     except BoundExceeded as exc:
@@ -86,3 +105,6 @@ def project_probe_file(
     except Exception as exc:  # a decoder's own failure (it ended the child before run_bounded)
         why = f"{type(exc).__name__}: {exc}"
         raise ProjectionError("crashed", _MESSAGES["crashed"].format(why=why)) from None
+    if isinstance(projected, Text):
+        raise ProjectionError("bad_layout", projected.en, projected)
+    return projected

@@ -1,6 +1,7 @@
 """The class's similarity under its bounds (issue 24 item 2): an unclosed `/*` no longer
-makes pygments' lexer quadratic (app.similarity_tokens cuts comments first), and a comparison past its time bound is
-"too large to compare" (422 on the API, a note on the page), never a frozen process."""
+makes pygments' lexer quadratic (app.similarity_tokens cuts comments first), and a
+comparison past its time bound is "too large to compare" (422 on the API, a note on the
+page), never a frozen process."""
 
 from __future__ import annotations
 
