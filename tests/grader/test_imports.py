@@ -41,7 +41,7 @@ import sys
 from grader import Engine, GradeConfig, template_source
 FITS = ('grader.diagnosis.explain', 'grader.diagnosis.linear_messages', 'grader.diagnosis.normal_vector',
         'grader.diagnosis.models', 'grader.sh.projection_job', 'grader.sh.mapfiles', 'multiprocessing',
-        'grader.diagnosis.program', 'grader.source.reading', 'tree_sitter')
+        'grader.diagnosis.program', 'grader.source.reading')
 config = GradeConfig(images=False, strict_compiler=False)
 engine = Engine()
 scene = 'ggsample10'
@@ -69,8 +69,10 @@ def test_a_passing_grade_loads_no_fit_and_no_sh_file_reader() -> None:
     assert failed == (
         "failed ['grader.diagnosis.explain', 'grader.diagnosis.linear_messages', "
         "'grader.diagnosis.models', 'grader.diagnosis.normal_vector', 'grader.diagnosis.program', "
-        "'grader.source.reading', 'tree_sitter']"
-    )  # the program's parse tree too: read for a failing grade only (docs/engine-bench.md)
+        "'grader.source.reading']"
+    )  # the program's reading too: for a failing grade only (docs/engine-bench.md).  The parse
+    # tree itself (tree_sitter) is built for every grade: the verdict by meaning asks it
+    # whether a path skips the output's write or a loop cannot end (docs/grading.md).
 
 
 ENGINE_PROBE = """
