@@ -17,7 +17,7 @@ from pathlib import Path
 
 import anyio.to_thread
 from fastapi import FastAPI
-from fastapi.staticfiles import StaticFiles
+from starlette.middleware.gzip import GZipMiddleware
 
 from app.api.bodyrules import body_rules
 from app.api.openapi import install_docs, install_openapi
@@ -35,6 +35,8 @@ from app.metrics import AppMetrics, MetricsMiddleware
 from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
 from app.storage.repository import Repository
+from app.views.error_pages import install_error_pages
+from app.views.templating import VersionedStatic
 from grader import PoolConfig, WorkerPool
 
 log = logging.getLogger("app")
@@ -155,6 +157,8 @@ def create_app(
     rules, default_rule = body_rules(resolved)
     app.add_middleware(BodyLimit, rules=rules, default=default_rule)
     app.add_middleware(MetricsMiddleware, metrics=app_metrics)
+    # pages, scripts, styles, SVG charts and JSON go compressed (event streams and images don't)
+    app.add_middleware(GZipMiddleware, minimum_size=1000, compresslevel=6)
     install_response_layers(app)  # outermost: after every other middleware
     app.include_router(health.router)
     app.include_router(submissions.router)
@@ -164,5 +168,6 @@ def create_app(
     app.include_router(metrics.router)
     app.include_router(pages.router)
     instructor.install(app)
-    app.mount("/static", StaticFiles(directory=STATIC), name="static")
+    app.mount("/static", VersionedStatic(directory=STATIC), name="static")
+    install_error_pages(app)  # last: wraps the JSON error handlers installed above
     return app

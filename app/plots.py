@@ -77,8 +77,11 @@ def score_histogram(scores: Sequence[tuple[float, bool]], labels: dict[str, str]
     return _svg(draw, 5.0, 2.8)
 
 
-def code_chart(codes: Counter[str], labels: dict[str, str], most: int = 15) -> bytes:
-    """How many submissions have each diagnosis code, the most common on top."""
+CODE_CHART_INCHES = (5.0, 3.4)  # fixed, so the page reserves its place before it loads (no shift)
+
+
+def code_chart(codes: Counter[str], labels: dict[str, str], most: int = 10) -> bytes:
+    """How many submissions have each main diagnosis (by its readable name), the most common on top."""
     common = codes.most_common(most)
 
     def draw(axes: Axes) -> None:
@@ -92,4 +95,4 @@ def code_chart(codes: Counter[str], labels: dict[str, str], most: int = 15) -> b
         if not common:
             axes.text(0.5, 0.5, labels["empty"], ha="center", transform=axes.transAxes)
 
-    return _svg(draw, 5.0, max(2.2, 0.3 * len(common) + 1.0))
+    return _svg(draw, *CODE_CHART_INCHES)

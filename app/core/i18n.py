@@ -287,6 +287,16 @@ UI = Phrasebook(
         "no_terms": Text("nothing (no effect)", "なし（効果なし）"),
         "favicon_title": Text("grader", "採点"),
         "skip": Text("Skip to the result", "結果へ移動"),
+        "skip_links": Text("Skip links", "移動リンク"),
+        "skip_main": Text("Skip to the content", "本文へ移動"),
+        "skip_verdict": Text("Skip to the verdict", "判定へ移動"),
+        "skip_compare": Text("Skip to the picture comparison", "画像の比較へ移動"),
+        "meta_description": Text(
+            "Upload your ggsample10 vertex shader (SH irradiance) and get its grade at once: the verdict, "
+            "what is wrong and on which line, and your pictures beside the reference.",
+            "ggsample10 の頂点シェーダ（SH 放射照度）をアップロードすると、すぐに採点します。判定、"
+            "誤りとその行、参照画像との比較が見られます。",
+        ),
     }
 )
 

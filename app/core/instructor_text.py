@@ -120,6 +120,16 @@ INSTRUCTOR_UI = Phrasebook(
             "Moodle で評定ワークシートをダウンロードし、バッチのページで記入して Moodle に"
             "アップロードし直します。",
         ),
+        # issue 22: labels, the regrade's question, the tables' scroll regions
+        "batch_files_label": Text("Moodle zip or shader files", "Moodle の zip またはシェーダファイル"),
+        "worksheet_file_label": Text("Grading worksheet (CSV)", "評定ワークシート（CSV）"),
+        "regrade_confirm": Text(
+            "Grade every item of this finished batch again? Its current results are replaced "
+            "while it grades.",
+            "採点の終わったこのバッチをすべて採点し直しますか？ 採点し直す間、今の結果は置き換わります。",
+        ),
+        "results_region": Text("Results table", "結果の表"),
+        "batches_region": Text("Batches table", "バッチの表"),
     }
 )
 

@@ -151,8 +151,13 @@
 
   // regrade
   const error = document.getElementById("batch-error");
-  document.getElementById("regrade-button").addEventListener("click", async () => {
+  const regrade = document.getElementById("regrade-button");
+  regrade.addEventListener("click", async () => {
     error.hidden = true;
+    // a finished batch's results are what the instructor may be reading: ask first
+    const finished = document.getElementById("count-done").textContent
+      === document.getElementById("count-total").textContent;
+    if (finished && !window.confirm(regrade.dataset.confirm)) return;
     const response = await fetch(api + "/regrade", {method: "POST", credentials: "same-origin"});
     const answer = await response.json().catch(() => null);
     if (!response.ok) { error.textContent = errorText(answer, response.status, lang); error.hidden = false; return; }

@@ -15,6 +15,8 @@ from pygments.formatters import HtmlFormatter
 from pygments.lexers import get_lexer_by_name
 from pygments.token import STANDARD_TYPES, _TokenType
 
+from app.views.contrast import readable_css
+
 _MAX_LINES = 2000  # a shader file is at most 64 KiB; past this the view stops highlighting
 
 
@@ -46,5 +48,6 @@ def highlighted_lines(text: str) -> list[Markup]:
 
 @lru_cache(maxsize=1)
 def highlight_css() -> str:
-    """The token colours, scoped to the source view."""
-    return str(HtmlFormatter(style="friendly").get_style_defs(".source .code"))
+    """The token colours, scoped to the source view, each readable on every line's background."""
+    css = str(HtmlFormatter(style="friendly").get_style_defs(".source .code"))
+    return readable_css(css)

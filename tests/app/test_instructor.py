@@ -199,7 +199,11 @@ def test_batch_page_shows_rows_diagnosis_and_pairs(own: TestClient, graded_batch
     page = own.get(f"/instructor/batches/{graded_batch}?lang=en").text
     for name in ("polynomial.vert", "polynomial-renamed.vert", "matrix-form.vert", "xor.vert"):
         assert name in page
-    assert "<code>compile_error</code>" in page  # the main diagnosis of the XOR file
+    # the XOR file's main diagnosis and status by name, in the page's language, never as codes
+    assert "<summary>Does not compile</summary>" in page and "· does not compile</td>" in page
+    assert ">compile_error" not in page and "compile_error<" not in page
+    ja = own.get(f"/instructor/batches/{graded_batch}?lang=ja").text
+    assert "<summary>コンパイルエラー</summary>" in ja
     similar = own.get(f"/instructor/batches/{graded_batch}/similar?lang=en").text
     assert similar.count('class="pair"') == 1 and "polynomial-renamed.vert" in similar
     everything = own.get(f"/instructor/batches/{graded_batch}/similar?min=0&lang=en").text
@@ -280,6 +284,10 @@ def test_charts_are_svg_with_the_batchs_codes(own: TestClient, graded_batch: str
     assert "script-src" not in scores.headers["content-security-policy"]  # no script may run in it
     codes = own.get(f"/api/batches/{graded_batch}/codes.svg?lang=en", headers=AUTH).content.decode()
     ET.fromstring(codes)
-    assert "compile_error" in codes and "point_light_term" not in codes
+    # each submission's main diagnosis by its name in the page's language, never the raw code
+    assert "Does not compile" in codes and "compile_error" not in codes
+    assert "Point light" not in codes
+    codes_ja = own.get(f"/api/batches/{graded_batch}/codes.svg?lang=ja", headers=AUTH).content.decode()
+    assert "コンパイルエラー" in codes_ja
     own.cookies.clear()
     assert own.get(f"/api/batches/{graded_batch}/codes.svg").status_code == 401

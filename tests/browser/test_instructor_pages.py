@@ -84,6 +84,14 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
             .observe(node, {childList: true, characterData: true, subtree: true});
         }"""
     )
+    # a finished batch: regrade asks first, and a "no" leaves it as it is
+    asked: list[str] = []
+    page.once("dialog", lambda dialog: (asked.append(dialog.message), dialog.dismiss()))
+    page.click("#regrade-button")
+    page.wait_for_function("() => true")
+    assert asked and "finished batch" in asked[0]
+    assert page.locator("#count-done").inner_text() == "4" and page.evaluate("window.seen.length") == 0
+    page.once("dialog", lambda dialog: dialog.accept())
     page.click("#regrade-button")
     page.wait_for_function("() => window.seen.includes('0') && window.seen[window.seen.length - 1] === '4'",
                            timeout=60000)  # fmt: skip
@@ -93,7 +101,8 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
     # the table: sort by score, filter by text and by verdict
     page.click("#results th[data-key='2']")
     assert page.locator("#results-body tr").first.locator("td").nth(1).inner_text() == "wrong-xor.vert"
-    assert "compile_error" in page.locator("#results-body tr").first.inner_text()
+    first_row = page.locator("#results-body tr").first.inner_text()
+    assert "Does not compile" in first_row and "compile_error" not in first_row  # named, not coded
     page.click("#results th[data-key='2']")
     assert page.locator("#results-body tr").first.locator("td").nth(2).inner_text() == "100"
     page.fill("#table-filter", "matrix")

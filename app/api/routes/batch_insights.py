@@ -22,6 +22,7 @@ from app.core.instructor_text import instructor_strings
 from app.exports.public import graded_report
 from app.storage.models import Batch, Submission
 from app.storage.repository import BatchCounts, Repository
+from app.views.diagnosis_names import diagnosis_name
 from grader import Diagnosis, GradeReport, template_source
 
 router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instructor])
@@ -209,14 +210,17 @@ async def scores_chart(repository: RepositoryDep, batch_id: str, lang: LanguageD
     responses={200: {"content": {SVG: {}}, "description": "an SVG image"}},
 )
 async def codes_chart(repository: RepositoryDep, batch_id: str, lang: LanguageDep) -> Response:
-    """How many graded items have each diagnosis code, the most common first: what this
-    class gets wrong most often."""
+    """How many graded items have each main diagnosis (the first error, else the first
+    finding: its root cause, not the warnings that follow from it), by readable name in
+    `lang`, the most common first: what this class gets wrong most often."""
     from app.plots import code_chart
 
     await find_batch(repository, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
     codes: Counter[str] = Counter()
     for _item, report in _graded(items):
-        codes.update(set(report.codes))
+        main = main_diagnosis(report)
+        if main is not None:
+            codes[diagnosis_name(main, lang)] += 1
     svg = await anyio.to_thread.run_sync(code_chart, codes, _chart_labels(lang))
     return Response(svg, media_type=SVG, headers=SVG_HEADERS)

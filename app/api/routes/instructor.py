@@ -10,14 +10,12 @@ from __future__ import annotations
 
 import difflib
 import html
-from pathlib import Path
 from typing import Annotated, Any
 from urllib.parse import quote
 
 import anyio.to_thread
 from fastapi import APIRouter, Depends, FastAPI, Form, Query, Request
 from fastapi.responses import HTMLResponse, RedirectResponse, Response
-from fastapi.templating import Jinja2Templates
 
 from app.api.deps import LanguageDep, RepositoryDep, SettingsDep
 from app.api.routes.batch_insights import find_batch, main_diagnosis, similar_in, summary
@@ -28,10 +26,12 @@ from app.core.security import token_matches
 from app.core.session import clear_cookie, from_other_site, has_session, set_cookie
 from app.exports.public import graded_report
 from app.storage.models import Submission
-from grader import Text
+from app.views.diagnosis_names import diagnosis_name, status_name
+from app.views.templating import page_templates
+from grader import GradeReport, Text
 
 router = APIRouter(prefix="/instructor", include_in_schema=False)
-templates = Jinja2Templates(directory=str(Path(__file__).resolve().parent.parent.parent / "templates"))
+templates = page_templates()
 HOME = "/instructor/batches"
 SHOWN_PAIRS = 200  # the most similar; the API lists them all
 
@@ -124,8 +124,21 @@ async def batches_page(request: Request, lang: LanguageDep, repository: Reposito
     return _page(request, "instructor/batches.html", lang, batches=[summary(request, b, c) for b, c in rows])
 
 
+def _verdict_text(item: Submission, report: GradeReport | None, it: dict[str, str], lang: str) -> str:
+    """The verdict as the instructor reads it: passed, not passed and why (a compile error,
+    a timeout), or the queue's state while it grades; never an engine code."""
+    if report is None:
+        return it.get(item.state, it["pending"])
+    if item.passed:
+        return it["passed"]
+    if report.status == "graded":
+        return it["failed"]
+    return f"{it['failed']} · {status_name(report.status, lang)}"
+
+
 def table_rows(items: list[Submission], lang: str) -> list[dict[str, Any]]:
     """What the batch table shows of each item."""
+    it = instructor_strings(lang)
     out = []
     for item in items:
         report = graded_report(item)
@@ -133,7 +146,11 @@ def table_rows(items: list[Submission], lang: str) -> list[dict[str, Any]]:
         first = main_diagnosis(report) if report is not None else None
         if first is not None:
             line = f" (L{first.line})" if first.line else ""
-            diagnosis = {"code": first.code, "text": f"{first.text.in_language(lang)}{line}"}
+            diagnosis = {
+                "code": first.code,
+                "name": diagnosis_name(first, lang),
+                "text": f"{first.text.in_language(lang)}{line}",
+            }
         out.append(
             {
                 "id": item.id,
@@ -142,6 +159,7 @@ def table_rows(items: list[Submission], lang: str) -> list[dict[str, Any]]:
                 "file": item.filename,
                 "state": item.state,
                 "status": report.status if report is not None else item.state,
+                "verdict": _verdict_text(item, report, it, lang),
                 "passed": None if report is None else bool(item.passed),
                 "score": None if report is None else float(item.score or 0.0),
                 "diagnosis": diagnosis,

@@ -10,17 +10,16 @@ Scripts and styles are files of their own (no inline script or style: strict CSP
 from __future__ import annotations
 
 import asyncio
+import hashlib
 import json
 import time
 from collections.abc import AsyncIterator
 from functools import lru_cache
-from pathlib import Path
 from typing import Any
 
 import anyio.to_thread
 from fastapi import APIRouter, Request
 from fastapi.responses import HTMLResponse, Response, StreamingResponse
-from fastapi.templating import Jinja2Templates
 
 from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.errors import not_found
@@ -33,12 +32,11 @@ from app.views.favicon import favicon_ico
 from app.views.legend import legend_svg
 from app.views.result_view import build_view
 from app.views.source_view import highlight_css
+from app.views.templating import YEAR_S, page_templates
 from grader import RejectedSource, decode_shader
 
 router = APIRouter(include_in_schema=False)
-templates_dir = Path(__file__).resolve().parent.parent.parent / "templates"
-templates = Jinja2Templates(directory=str(templates_dir))
-templates.env.filters["num"] = lambda value: f"{float(value):g}"
+templates = page_templates()
 _IMAGES_WAIT_S = 15.0  # how long the event stream waits for the pictures after the verdict
 
 
@@ -189,11 +187,18 @@ def _highlight_css() -> bytes:
     return "\n".join(rules).encode()
 
 
+def highlight_css_url() -> str:
+    """The stylesheet's address, named by its content (cached a year, like /static's)."""
+    return f"/assets/highlight.css?v={hashlib.sha256(_highlight_css()).hexdigest()[:12]}"
+
+
+templates.env.globals["highlight_css_url"] = highlight_css_url
+
+
 @router.get("/assets/highlight.css")
 async def highlight_stylesheet() -> Response:
-    return Response(
-        _highlight_css(), media_type="text/css", headers={"Cache-Control": "public, max-age=86400"}
-    )
+    cache = f"public, max-age={YEAR_S}, immutable"
+    return Response(_highlight_css(), media_type="text/css", headers={"Cache-Control": cache})
 
 
 @router.get("/favicon.ico")
