@@ -291,6 +291,9 @@ UI = Phrasebook(
         "skip_main": Text("Skip to the content", "本文へ移動"),
         "skip_verdict": Text("Skip to the verdict", "判定へ移動"),
         "skip_compare": Text("Skip to the picture comparison", "画像の比較へ移動"),
+        "formula_region": Text(
+            "The slide's formula (scrolls sideways)", "スライドの式（横にスクロールできます）"
+        ),
         "meta_description": Text(
             "Upload your ggsample10 vertex shader (SH irradiance) and get its grade at once: the verdict, "
             "what is wrong and on which line, and your pictures beside the reference.",
