@@ -99,3 +99,32 @@ def test_no_page_has_an_axe_violation(chromium: Any, site: dict[str, Any], width
         report["batch page with a diff open"] = found
     context.close()
     assert report == {}, "\n".join(f"{path}: {lines}" for path, lines in report.items())
+
+
+def test_the_keyboard_skips_to_the_verdict_and_to_the_comparison(chromium: Any, site: dict[str, Any]) -> None:
+    """The first Tab stops on "skip to the verdict", the second on "skip to the comparison";
+    following either lands there, past the language links and the thumbnails."""
+    context = chromium.new_context(viewport={"width": 390, "height": 844})
+    page = context.new_page()
+    wrong = site["submissions"][1]  # a wrong output: verdict, diagnoses, pictures
+    page.goto(f"{site['server'].url}/s/{wrong}?lang=en")
+    page.wait_for_selector("#verdict")
+    page.keyboard.press("Tab")
+    focused = page.evaluate("() => [document.activeElement.textContent, document.activeElement.hash]")
+    assert focused == ["Skip to the verdict", "#verdict"]
+    box = page.evaluate("() => document.activeElement.getBoundingClientRect().width")
+    assert box > 50  # shown when focused, not off-screen
+    page.keyboard.press("Tab")
+    assert page.evaluate("() => document.activeElement.hash") == "#compare-section"
+    page.keyboard.press("Enter")
+    page.wait_for_function("() => location.hash === '#compare-section'")
+    top = page.evaluate("() => document.getElementById('compare-section').getBoundingClientRect().top")
+    assert abs(top) < 5  # the comparison is at the top of the screen
+    page.keyboard.press("Tab")  # the next stop is inside the comparison, not a thumbnail above it
+    inside = page.evaluate(
+        "() => document.getElementById('compare-section').contains(document.activeElement)"
+        " || document.getElementById('compare-section').compareDocumentPosition(document.activeElement)"
+        " & Node.DOCUMENT_POSITION_FOLLOWING"
+    )
+    assert inside
+    context.close()
