@@ -24,9 +24,19 @@
     const numbers = score ? score.textContent.match(/([\d.]+)\s*\/\s*([\d.]+)/) : null;
     window.GraderHistory.update(id, {
       file: root.dataset.file, time: root.dataset.created, verdict: verdict.dataset.verdict,
+      status: verdict.dataset.status,
       score: numbers ? Number(numbers[1]) : null, max_score: numbers ? Number(numbers[2]) : null,
     });
   }
+
+  // -- the submission's time, in the reader's own zone (the server writes UTC) --------
+  document.querySelectorAll(".result-head time[datetime]").forEach((when) => {
+    const moment = new Date(when.dateTime);
+    if (!isNaN(moment)) {
+      when.textContent = moment.toLocaleString(lang === "ja" ? "ja-JP" : "en-GB", {year: "numeric",
+        month: "short", day: "numeric", hour: "numeric", minute: "2-digit", timeZoneName: "short"});
+    }
+  });
 
   // -- lines ----------------------------------------------------------------------
   function jumpTo(number) {

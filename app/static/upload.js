@@ -99,6 +99,8 @@
 
   // -- history ----------------------------------------------------------------------
   const verdictWords = {passed: t.passed, failed: t.failed, error: t.verdict_error};
+  // a time stored without its zone (older entries, the API on SQLite) is the server's UTC
+  const inUtc = (iso) => (/([zZ]|[+-]\d\d:?\d\d)$/.test(iso) ? iso : iso + "Z");
   function drawHistory() {
     const items = window.GraderHistory.list();
     const list = $("history-list");
@@ -112,11 +114,15 @@
       link.textContent = item.file || item.id;
       const when = document.createElement("time");
       when.dateTime = item.time || "";
-      when.textContent = item.time ? new Date(item.time).toLocaleString(lang === "ja" ? "ja-JP" : "en-GB") : "";
+      when.textContent = item.time ? new Date(inUtc(item.time)).toLocaleString(lang === "ja" ? "ja-JP" : "en-GB") : "";
       const verdict = document.createElement("span");
       verdict.className = "history-verdict";
-      verdict.textContent = (verdictWords[item.verdict] || t.verdict_pending) +
-        (typeof item.score === "number" && item.verdict !== "error" ? " " + item.score + "/" + (item.max_score || 100) : "");
+      // a compile error, a timeout or a rejected file is graded: not passed, 0 points;
+      // only the service's own failure is "not graded"
+      const zero = item.verdict === "error" && item.status && item.status !== "internal_error";
+      verdict.textContent = zero ? t.failed + " 0/" + (item.max_score || 100)
+        : (verdictWords[item.verdict] || t.verdict_pending) +
+          (typeof item.score === "number" && item.verdict !== "error" ? " " + item.score + "/" + (item.max_score || 100) : "");
       li.append(link, " ", when, " ", verdict);
       list.appendChild(li);
     });
@@ -125,4 +131,17 @@
   }
   $("history-clear").addEventListener("click", () => { window.GraderHistory.clear(); drawHistory(); });
   drawHistory();
+  // a submission left while it graded: ask the server once for its grade
+  window.GraderHistory.list().filter((item) => !item.verdict).forEach(async (item) => {
+    try {
+      const response = await fetch("/api/submissions/" + encodeURIComponent(item.id));
+      if (!response.ok) return;
+      const body = await response.json();
+      if (body.state !== "done") return;
+      const verdict = body.status !== "graded" ? "error" : (body.passed ? "passed" : "failed");
+      window.GraderHistory.update(item.id, {verdict: verdict, status: body.status, time: body.created_at,
+        score: typeof body.score === "number" ? body.score : null, max_score: body.max_score || 100});
+      drawHistory();
+    } catch (err) { /* offline: it stays "not graded yet" until the page is reopened */ }
+  });
 })();

@@ -142,7 +142,10 @@ def _term_name(entry: dict[str, Any]) -> str:
     channels = ""
     if entry.get("channel_in", "rgb") != "rgb" or entry.get("channel_out", "rgb") != "rgb":
         channels = f" [{entry.get('channel_in')}→{entry.get('channel_out')}]"
-    return (name if term in ("", "1") else f"{name}·{term}") + channels
+    if term in ("", "1"):
+        return name + channels
+    grouped = f"({term})" if any(sign in term[1:] for sign in "+-−") else term  # L22·(x²−y²)
+    return f"{name}·{grouped}" + channels
 
 
 def _formula(detail: dict[str, Any]) -> Formula | None:

@@ -74,3 +74,17 @@ def test_a_hidden_sets_error_never_reaches_the_page() -> None:
     hidden = [card for part in view.parts for card in part.frames if card.hidden]
     assert len(hidden) == 1 and hidden[0].max_error == 0.0 and not hidden[0].has_images
     assert "0.37" not in repr(view)
+
+
+def test_a_polynomial_of_several_terms_is_bracketed_in_the_formula() -> None:
+    """ "+0.429·L22·x²−y²" read as L22·x² − y²: the polynomial needs its parentheses (issue 22)."""
+    from app.views.result_view import _formula
+
+    terms = [
+        {"name": "L22", "term": "x²−y²", "student": 0.429, "slide": 0.429, "status": "ok"},
+        {"name": "L2-1", "term": "yz", "student": 0.858, "slide": 0.858, "status": "ok"},
+        {"name": "L00", "term": "1", "student": 0.886, "slide": 0.886, "status": "ok"},
+    ]
+    formula = _formula({"formula": {"terms": terms}})
+    assert formula is not None
+    assert [t.name for t in formula.student] == ["L22·(x²−y²)", "L2-1·yz", "L00"]

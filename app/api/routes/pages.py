@@ -14,6 +14,7 @@ import hashlib
 import json
 import time
 from collections.abc import AsyncIterator
+from datetime import UTC
 from functools import lru_cache
 from typing import Any
 
@@ -105,7 +106,8 @@ async def result_page(
     row = await _row(repository, submission_id)
     if row is None:
         return _page(request, "not_found.html", lang, status_code=404)
-    created = row.created_at
+    created = row.created_at  # SQLite gives it back without its zone, which is UTC
+    created = created if created.tzinfo else created.replace(tzinfo=UTC)
     return _page(
         request,
         "result.html",

@@ -1,0 +1,111 @@
+"""The student's pages at their edges (issue 22): times in the reader's own zone, a
+compile error in the history as graded 0 (not "not graded"), a submission left while it
+graded updated on the next visit without reopening it, and the set buttons' pass or fail
+said by a mark and in words, not by colour alone."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from datetime import UTC, datetime, timedelta
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+from tests.utils.waiting import wait_until
+from tests.utils.web import LiveServer
+
+pytestmark = pytest.mark.browser
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+TOKYO = timedelta(hours=9)
+
+
+@pytest.fixture(scope="module")
+def live(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
+    server = LiveServer(tmp_path_factory.mktemp("edges")).start()
+    yield server
+    server.stop()
+
+
+def _send(live: LiveServer, name: str, wait: bool = True) -> dict[str, Any]:
+    answer = httpx.post(
+        f"{live.url}/api/submissions?wait={'true' if wait else 'false'}",
+        files={"file": (name, (EXAMPLES / name).read_bytes())},
+        timeout=120.0,
+    )
+    assert answer.status_code in (200, 201, 202), answer.text
+    body: dict[str, Any] = answer.json()
+    return body
+
+
+def _tokyo_clock(created_at: str) -> str:
+    moment = datetime.fromisoformat(created_at)
+    moment = moment if moment.tzinfo else moment.replace(tzinfo=UTC)
+    return (moment.astimezone(UTC) + TOKYO).strftime("%H:%M").lstrip("0")  # ja-JP writes 6:26, not 06:26
+
+
+def test_times_are_the_readers_and_a_compile_error_is_graded_zero(chromium: Any, live: LiveServer) -> None:
+    context = chromium.new_context(
+        locale="ja-JP", timezone_id="Asia/Tokyo", viewport={"width": 390, "height": 844}
+    )
+    page = context.new_page()
+    broken = _send(live, "wrong-xor.vert")
+    clock = _tokyo_clock(broken["created_at"])
+    page.goto(f"{live.url}/s/{broken['id']}?lang=ja")
+    page.wait_for_selector("#verdict")
+    shown = page.inner_text(".result-head time")
+    assert clock in shown and "UTC" not in shown, (clock, shown)
+    page.goto(f"{live.url}/?lang=ja")
+    item = page.locator(f"#history-list li[data-id='{broken['id']}']")
+    assert clock in item.locator("time").inner_text()
+    verdict = item.locator(".history-verdict").inner_text()
+    assert verdict.startswith("不合格") and "0/100" in verdict and "採点できず" not in verdict
+    context.close()
+
+
+def test_a_submission_left_while_grading_is_updated_on_the_next_visit(
+    chromium: Any, live: LiveServer
+) -> None:
+    context = chromium.new_context(locale="en-GB", viewport={"width": 1366, "height": 900})
+    page = context.new_page()
+    page.goto(f"{live.url}/?lang=en")
+    sent = _send(live, "ggsample10.vert", wait=False)  # the student leaves before the grade
+    entry = {
+        "id": sent["id"],
+        "file": "ggsample10.vert",
+        "time": datetime.now(UTC).isoformat(),
+        "verdict": "",
+    }
+    page.evaluate("(entry) => localStorage.setItem('shgrader-history-v1', JSON.stringify([entry]))", entry)
+    with httpx.Client(base_url=live.url, timeout=30.0) as client:
+        wait_until(
+            lambda: client.get(f"/api/submissions/{sent['id']}").json()["state"] == "done", what="grade"
+        )
+    page.goto(f"{live.url}/?lang=en")  # the next visit, without opening the result page
+    item = page.locator(f"#history-list li[data-id='{sent['id']}']")
+    page.wait_for_function(
+        "(id) => document.querySelector(`#history-list li[data-id='${id}']`).classList.contains('passed')",
+        arg=sent["id"],
+    )
+    assert "100/100" in item.inner_text()
+    stored = json.loads(page.evaluate("() => localStorage.getItem('shgrader-history-v1')"))
+    assert stored[0]["verdict"] == "passed"
+    context.close()
+
+
+def test_set_buttons_say_pass_or_fail_in_words(chromium: Any, live: LiveServer) -> None:
+    wrong = _send(live, "wrong-cosine.vert")
+    context = chromium.new_context(viewport={"width": 1366, "height": 900})
+    page = context.new_page()
+    page.goto(f"{live.url}/s/{wrong['id']}?lang=en")
+    buttons = page.locator(".set-button")
+    assert buttons.count() > 0
+    for k in range(buttons.count()):
+        button = buttons.nth(k)
+        failed = "fail" in (button.get_attribute("class") or "")
+        assert button.locator(".mark").inner_text() == ("✗" if failed else "✓")
+        assert ("NOT PASSED" if failed else "PASSED") in button.text_content()  # read out, not only coloured
+    context.close()
