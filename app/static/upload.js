@@ -50,10 +50,15 @@
     chosen = file;
     error.hidden = true;
     text.textContent = file ? file.name + " (" + file.size + " B)" : t.drop;
-    zone.classList.toggle("chosen", !!file);
+    zone.classList.remove("chosen", "refused");
     if (file) {
       const wrong = await problem(file);
-      if (wrong) showError(wrong);
+      // green only for a file that may be a shader; a refused one is red, its reason in view
+      zone.classList.add(wrong ? "refused" : "chosen");
+      if (wrong) {
+        showError(wrong);
+        error.scrollIntoView({block: "nearest"});
+      }
     }
   }
   input.addEventListener("change", () => choose(input.files[0] || null));

@@ -119,7 +119,8 @@ def test_the_keyboard_skips_to_the_verdict_and_to_the_comparison(chromium: Any, 
     page.keyboard.press("Enter")
     page.wait_for_function("() => location.hash === '#compare-section'")
     top = page.evaluate("() => document.getElementById('compare-section').getBoundingClientRect().top")
-    assert abs(top) < 5  # the comparison is at the top of the screen
+    # scrolled to the comparison: at the top of the screen, or as near as the page's end allows
+    assert page.evaluate("() => window.scrollY") > 300 and -1 <= top < 844 / 3
     page.keyboard.press("Tab")  # the next stop is inside the comparison, not a thumbnail above it
     inside = page.evaluate(
         "() => document.getElementById('compare-section').contains(document.activeElement)"

@@ -109,3 +109,43 @@ def test_set_buttons_say_pass_or_fail_in_words(chromium: Any, live: LiveServer) 
         assert button.locator(".mark").inner_text() == ("✗" if failed else "✓")
         assert ("NOT PASSED" if failed else "PASSED") in button.text_content()  # read out, not only coloured
     context.close()
+
+
+def test_on_a_phone_yours_is_beside_the_reference_and_thumbnails_have_captions(
+    chromium: Any, live: LiveServer
+) -> None:
+    wrong = _send(live, "wrong-cosine.vert")
+    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="ja-JP")
+    page = context.new_page()
+    page.goto(f"{live.url}/s/{wrong['id']}?lang=ja")
+    yours, reference = (
+        page.locator("#compare-student").bounding_box(),
+        page.locator("#compare-reference").bounding_box(),
+    )
+    assert yours is not None and reference is not None
+    assert abs(yours["y"] - reference["y"]) < 1 and yours["x"] + yours["width"] <= reference["x"]
+    assert reference["x"] + reference["width"] <= 390
+    captions = page.locator(".thumbs .thumb-figure figcaption")
+    assert captions.count() > 0 and captions.count() == page.locator(".thumbs button.thumb").count()
+    assert [captions.nth(k).inner_text() for k in range(3)] == ["あなたの画像", "正解", "差"]
+    context.close()
+
+
+def test_a_refused_file_turns_the_drop_zone_red_with_its_reason_in_view(
+    chromium: Any, live: LiveServer, tmp_path: Path
+) -> None:
+    picture = tmp_path / "ggsample10.png"
+    picture.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(200))
+    context = chromium.new_context(viewport={"width": 390, "height": 500})
+    page = context.new_page()
+    page.goto(f"{live.url}/?lang=en")
+    page.set_input_files("#file-input", str(picture))
+    page.wait_for_selector("#upload-error:not([hidden])")
+    assert "refused" in (page.get_attribute("#drop-zone", "class") or "")
+    assert "chosen" not in (page.get_attribute("#drop-zone", "class") or "")
+    box = page.locator("#upload-error").bounding_box()
+    assert box is not None and box["y"] >= 0 and box["y"] + box["height"] <= 501  # on screen
+    page.set_input_files("#file-input", str(EXAMPLES / "ggsample10.vert"))
+    page.wait_for_function("() => document.getElementById('drop-zone').classList.contains('chosen')")
+    assert page.locator("#upload-error").is_hidden()
+    context.close()
