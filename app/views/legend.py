@@ -30,17 +30,17 @@ def legend_svg(tolerance: float, tolerance_word: str) -> Markup:
     ticks = []
     for exponent in range(math.ceil(lo), math.floor(hi) + 1):
         x = _x(10.0**exponent)
-        label = "1" if exponent == 0 else f'10<tspan dy="-7" font-size="12">{exponent}</tspan>'
+        label = "1" if exponent == 0 else f'10<tspan dy="-7" font-size="11">{exponent}</tspan>'
         ticks.append(
             f'<line x1="{x:.1f}" y1="{_TOP + _BAR}" x2="{x:.1f}" y2="{_TOP + _BAR + 6}" stroke="#1d232b"/>'
-            f'<text x="{x:.1f}" y="{_TOP + _BAR + 24}" text-anchor="middle" font-size="17">{label}</text>'
+            f'<text x="{x:.1f}" y="{_TOP + _BAR + 24}" text-anchor="middle" font-size="15">{label}</text>'
         )
     clipped = min(max(tolerance, HEAT_RANGE[0]), HEAT_RANGE[1])
     xt = _x(clipped)
     mark = (
         f'<line x1="{xt:.1f}" y1="{_TOP - 4}" x2="{xt:.1f}" y2="{_TOP + _BAR + 2}" '
         'stroke="#00a000" stroke-width="3"/>'
-        f'<text x="{xt:.1f}" y="{_TOP - 9}" text-anchor="middle" font-size="17" fill="#006400">'
+        f'<text x="{xt:.1f}" y="{_TOP - 9}" text-anchor="middle" font-size="15" fill="#006400">'
         f"{escape(tolerance_word)} {tolerance:g}</text>"
     )
     return Markup(

@@ -149,3 +149,20 @@ def test_a_refused_file_turns_the_drop_zone_red_with_its_reason_in_view(
     page.wait_for_function("() => document.getElementById('drop-zone').classList.contains('chosen')")
     assert page.locator("#upload-error").is_hidden()
     context.close()
+
+
+def test_the_legends_labels_are_about_the_captions_size(chromium: Any, live: LiveServer) -> None:
+    wrong = _send(live, "wrong-cosine.vert")
+    context = chromium.new_context(viewport={"width": 1366, "height": 900})
+    page = context.new_page()
+    page.goto(f"{live.url}/s/{wrong['id']}?lang=en")
+    sizes = page.evaluate(
+        """() => {
+          const tick = document.querySelector('#legend svg text').getBoundingClientRect().height;
+          const caption = parseFloat(getComputedStyle(document.querySelector('#legend figcaption')).fontSize);
+          return [tick, caption];
+        }"""
+    )
+    tick, caption = sizes
+    assert tick < 1.6 * caption, sizes  # was about twice
+    context.close()
