@@ -11,6 +11,7 @@ scrolls in its own region), and no engine code is on the page."""
 from __future__ import annotations
 
 import io
+import os
 import zipfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -123,6 +124,11 @@ def test_the_class_table_reads_as_words(
     assert page.evaluate("() => document.documentElement.scrollWidth <= window.innerWidth + 1")
     region = page.locator(".table-scroll").filter(has=page.locator("#results"))
     assert region.get_attribute("tabindex") == "0" and region.get_attribute("aria-label")
+    if os.environ.get("GRADER_SCREENSHOTS"):  # docs/screenshots/instructor-class-*.png
+        page.locator("#results").scroll_into_view_if_needed()
+        page.screenshot(
+            path=str(Path(os.environ["GRADER_SCREENSHOTS"]) / f"instructor-class-{lang}-{width}.png")
+        )
     body = page.inner_text("#results")
     for code in ("compile_error", "graded", "term_mismatch"):
         assert code not in body
