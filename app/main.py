@@ -17,7 +17,7 @@ from pathlib import Path
 
 import anyio.to_thread
 from fastapi import FastAPI
-from fastapi.staticfiles import StaticFiles
+from starlette.middleware.gzip import GZipMiddleware
 
 from app.api.bodyrules import SET_FILE_BYTES, body_rules
 from app.api.openapi import install_docs, install_openapi
@@ -42,6 +42,8 @@ from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
 from app.storage.repository import Repository
 from app.storage.sessions import SessionBook
+from app.views.error_pages import install_error_pages
+from app.views.templating import VersionedStatic
 from grader import PoolConfig, WorkerPool
 
 log = logging.getLogger("app")
@@ -174,6 +176,8 @@ def create_app(
     app.add_middleware(ProjectionAdmission, gate=gate, threshold=SET_FILE_BYTES + 64 * 1024)
     app.add_middleware(BodyLimit, rules=rules, default=default_rule)
     app.add_middleware(MetricsMiddleware, metrics=app_metrics)
+    # pages, scripts, styles, SVG charts and JSON go compressed (event streams and images don't)
+    app.add_middleware(GZipMiddleware, minimum_size=1000, compresslevel=6)
     install_response_layers(app)  # outermost: after every other middleware
     if trusted_proxies(resolved):  # outside even those: the client's address comes first
         app.add_middleware(TrustedProxies, trusted_hosts=trusted_proxies(resolved))
@@ -185,5 +189,6 @@ def create_app(
     app.include_router(metrics.router)
     app.include_router(pages.router)
     instructor.install(app)
-    app.mount("/static", StaticFiles(directory=STATIC), name="static")
+    app.mount("/static", VersionedStatic(directory=STATIC), name="static")
+    install_error_pages(app)  # last: wraps the JSON error handlers installed above
     return app

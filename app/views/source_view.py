@@ -34,6 +34,7 @@ from pygments.lexers.graphics import GLShaderLexer
 from pygments.token import STANDARD_TYPES, Comment, _TokenType
 
 from app.core.bounded_work import in_child
+from app.views.contrast import readable_css
 from grader import BoundExceeded
 
 MAX_LINES = 2000  # a shader file is at most 64 KiB; past this the view stops highlighting
@@ -156,5 +157,6 @@ def _highlight(text: str, bound_s: float) -> Highlighted:
 
 @lru_cache(maxsize=1)
 def highlight_css() -> str:
-    """The token colours, scoped to the source view."""
-    return str(HtmlFormatter(style="friendly").get_style_defs(".source .code"))
+    """The token colours, scoped to the source view, each readable on every line's background."""
+    css = str(HtmlFormatter(style="friendly").get_style_defs(".source .code"))
+    return readable_css(css)
