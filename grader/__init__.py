@@ -19,13 +19,15 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from grader.bounded import BoundExceeded, ChildLimits, run_bounded
+    from grader.bounded import ChildLimits, run_bounded
     from grader.config import DEFAULT_POSITION_TOLERANCE, DEFAULT_TOLERANCE, SHADERS_DIR, GradeConfig, Rubric
     from grader.engine import Engine, template_source
     from grader.errors import (
+        BoundExceeded,
         EnvMapError,
         GLUnavailable,
         GraderError,
+        InvalidSets,
         LinkFailed,
         RejectedSource,
         SceneError,
@@ -58,7 +60,6 @@ if TYPE_CHECKING:
     from grader.scenes.model import Effect, Environment, Scene
     from grader.scenes.set_rules import (
         COEFFICIENT_NAMES,
-        InvalidSets,
         check_instructor_sets,
         parse_instructor_sets,
         set_problem,
@@ -79,7 +80,7 @@ _HOMES = {
     "DEFAULT_TOLERANCE": "grader.config",
     "HEAT_RANGE": "grader.output.images",
     "SHADERS_DIR": "grader.config",
-    "BoundExceeded": "grader.bounded",
+    "BoundExceeded": "grader.errors",
     "ChildLimits": "grader.bounded",
     "CoefficientSet": "grader.scenes.coefficients",
     "CompileResult": "grader.source.compile",
@@ -139,7 +140,7 @@ _HOMES = {
     "scene_needs": "grader.reference.effects",
     "template_source": "grader.engine",
     "unit_normals": "grader.sh.slide",
-    "InvalidSets": "grader.scenes.set_rules",
+    "InvalidSets": "grader.errors",
     "check_instructor_sets": "grader.scenes.set_rules",
     "parse_instructor_sets": "grader.scenes.set_rules",
     "set_problem": "grader.scenes.set_rules",

@@ -21,9 +21,10 @@ import pickle
 import resource
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Literal, TypeVar, cast
+from typing import Any, TypeVar, cast
 
-BoundKind = Literal["timeout", "too_large", "crashed"]
+from grader.errors import BoundExceeded
+
 T = TypeVar("T")
 
 
@@ -32,12 +33,6 @@ class ChildLimits:
     timeout_s: float = 120.0
     memory_limit_mb: int | None = 4096  # address space of the child; None: no limit
     start_method: str = "forkserver"  # never plain fork: the caller has threads
-
-
-class BoundExceeded(Exception):
-    def __init__(self, kind: BoundKind, message: str) -> None:
-        super().__init__(message)
-        self.kind: BoundKind = kind
 
 
 def _child_main(

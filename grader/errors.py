@@ -11,7 +11,12 @@
     ├── EnvMapError               an environment map file or spec that cannot be used
     │   └── NonFiniteMapError     a map with NaN or infinite pixels (grader.sh.envmap)
     ├── GLUnavailable             no headless OpenGL context could be created
-    └── WorkerError               the worker pool failed, not the shader
+    ├── WorkerError               the worker pool failed, not the shader
+    ├── InvalidSets               an instructor's coefficient file or set the rules refuse;
+    │                             `code` and a bilingual `message` (grader.scenes.set_rules)
+    └── BoundExceeded             work run in a bounded child process went past its time or
+                                  memory, or the child died; `kind` says which
+                                  (grader.bounded)
 
 A student's mistake is never an exception that escapes `Engine.grade`: a
 `SubmissionError` becomes a `GradeReport` with a status and diagnoses, and so does a
@@ -21,6 +26,8 @@ onto this hierarchy at one boundary each, with ``raise ... from``.
 """
 
 from __future__ import annotations
+
+from typing import Literal
 
 from grader.text import Text
 
@@ -67,3 +74,28 @@ class GLUnavailable(GraderError):
 
 class WorkerError(GraderError):
     """A grading worker died or misbehaved."""
+
+
+class InvalidSets(GraderError):
+    """An instructor's coefficient file or set that cannot be graded with.
+
+    `code` is "bad_sets" when the file is not a coefficient file at all, "invalid_set"
+    when one set breaks a rule (`set_name` names it); `message` says what to do."""
+
+    def __init__(self, code: Literal["bad_sets", "invalid_set"], message: Text, set_name: str | None) -> None:
+        super().__init__(message.en)
+        self.code = code
+        self.message = message
+        self.set_name = set_name
+
+
+BoundKind = Literal["timeout", "too_large", "crashed"]
+
+
+class BoundExceeded(GraderError):
+    """Work in a bounded child process (grader.bounded) went past its time ("timeout") or
+    memory ("too_large"), or the child died ("crashed")."""
+
+    def __init__(self, kind: BoundKind, message: str) -> None:
+        super().__init__(message)
+        self.kind: BoundKind = kind

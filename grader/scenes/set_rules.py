@@ -15,12 +15,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from grader.errors import GraderError, SceneError
+from grader.errors import InvalidSets, SceneError
 from grader.sh.coefficient_files import parse_coefficient_json
 from grader.text import Text
 
@@ -30,19 +29,6 @@ COEFFICIENT_NAMES = ("L00", "L1-1", "L10", "L11", "L2-2", "L2-1", "L20", "L21", 
 _CHANNELS = (Text("red", "赤"), Text("green", "緑"), Text("blue", "青"))
 
 SetRows = tuple[tuple[float, float, float], ...]
-
-
-class InvalidSets(GraderError):
-    """An instructor's coefficient file or set that cannot be graded with.
-
-    `code` is "bad_sets" when the file is not a coefficient file at all, "invalid_set"
-    when one set breaks a rule (`set_name` names it); `message` says what to do."""
-
-    def __init__(self, code: Literal["bad_sets", "invalid_set"], message: Text, set_name: str | None) -> None:
-        super().__init__(message.en)
-        self.code = code
-        self.message = message
-        self.set_name = set_name
 
 
 def name_problem(name: str) -> Text | None:

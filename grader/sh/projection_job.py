@@ -19,8 +19,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
-from grader.bounded import BoundExceeded, BoundKind, ChildLimits, run_bounded
-from grader.errors import EnvMapError
+from grader.bounded import ChildLimits, run_bounded
+from grader.errors import BoundExceeded, BoundKind, EnvMapError
 from grader.sh.probe_reading import ProbeOptions
 from grader.text import Text
 

@@ -66,6 +66,9 @@ def test_errors_are_documented_with_the_real_shape(client: TestClient) -> None:
         for status, response in responses.items():
             if status.startswith(("4", "5")):
                 body = response["content"]["application/json"]
+                if (path, status) == ("/healthz", "503"):  # degraded: the health itself, with its reasons
+                    assert body["schema"] == {"$ref": "#/components/schemas/Health"}
+                    continue
                 assert body["schema"] == {"$ref": "#/components/schemas/ErrorBody"}
                 assert set(body["example"]["error"]) == {"code", "message", "message_ja"}
     # and the example is what the service really answers

@@ -13,8 +13,10 @@ def _drawn_tree() -> dict[str, str | None]:
     parents: dict[str, str | None] = {}
     stack: list[tuple[int, str]] = []
     for line in (grader.errors.__doc__ or "").splitlines():
-        match = re.match(r"^(\s*(?:[│├└─ ]*?))([A-Z]\w+)\s", line + " ")
-        if match is None or not match.group(2).endswith(("Error", "Source", "Failed", "Unavailable")):
+        # A class is a capitalised name after the indent and the box drawing, then two
+        # spaces or the line's end; prose starts at the margin, descriptions lower-case.
+        match = re.match(r"^(\s+[│├└─ ]*)([A-Z][A-Za-z]+)(?:\s{2,}|$)", line)
+        if match is None:
             continue
         depth = len(match.group(1))
         while stack and stack[-1][0] >= depth:
