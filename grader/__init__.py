@@ -37,7 +37,7 @@ if TYPE_CHECKING:
     )
     from grader.gpu.context import create_gl_context, gl_info
     from grader.gpu.gbuffer import PixelRenderer
-    from grader.isolation.pool import PoolConfig, WorkerPool, failure_report
+    from grader.isolation.pool import PoolConfig, WorkerPool
     from grader.output.images import HEAT_RANGE, encode_png, heat_colours
     from grader.output.preview import preview_frames, preview_from_pictures
     from grader.pipelines.scoring import score_parts_of
@@ -52,6 +52,7 @@ if TYPE_CHECKING:
         GradeReport,
         ScorePart,
         course_pictures,
+        failure_report,
         picture_name,
     )
     from grader.scenes.catalog import scene_files
@@ -126,7 +127,7 @@ _HOMES = {
     "decode_shader": "grader.source.decode",
     "encode_png": "grader.output.images",
     "evaluate": "grader.reference.effects",
-    "failure_report": "grader.isolation.pool",
+    "failure_report": "grader.report",
     "gl_info": "grader.gpu.context",
     "graded_frames": "grader.scenes.frames",
     "heat_colours": "grader.output.images",

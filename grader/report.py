@@ -14,12 +14,16 @@ The JSON field names are those of the first stored reports: add fields, never re
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass, field, replace
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from pydantic import ConfigDict, PlainSerializer, TypeAdapter, with_config
 
 from grader.text import Text
+
+if TYPE_CHECKING:
+    from grader.config import GradeConfig
 
 Status = Literal["graded", "compile_error", "link_error", "rejected", "timeout", "internal_error"]
 Severity = Literal["error", "warning", "info"]
@@ -172,6 +176,17 @@ class GradeOutcome:
 
     report: GradeReport
     images: dict[str, bytes] = field(default_factory=dict)
+
+
+def failure_report(
+    data: bytes, filename: str, config: GradeConfig, status: str, diagnosis: Diagnosis
+) -> GradeReport:
+    """The report of a grade that ended without a verdict of its own (a timeout, a crash,
+    a job the service lost): the status, the source's hash and the one diagnosis."""
+    report = GradeReport(file=filename, status=status, scene=config.scene)  # type: ignore[arg-type]
+    report.source_sha256 = hashlib.sha256(data).hexdigest()
+    report.diagnoses.append(diagnosis)
+    return report
 
 
 DIAGNOSIS_SCHEMA: TypeAdapter[Diagnosis] = TypeAdapter(Diagnosis)

@@ -24,7 +24,6 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import ctypes.util
-import hashlib
 import multiprocessing
 import multiprocessing.connection
 import os
@@ -41,7 +40,7 @@ from grader.config import GradeConfig
 from grader.errors import WorkerError
 from grader.isolation.faults import STAGE_NAMES, STARTED, crash_diagnosis, stage_code, timeout_diagnosis
 from grader.isolation.fork_server import ENGINE_MODULES
-from grader.report import Diagnosis, GradeOutcome, GradeReport
+from grader.report import Diagnosis, GradeOutcome, failure_report
 
 _READY_TIMEOUT_S = 60.0
 # How long a worker whose pipe closed is given to end: its exit status is the diagnosis
@@ -174,15 +173,6 @@ class _Worker:
         # caller's WorkerError (seen as a flaky test_closing_the_pool_kills_busy_workers...).
         with contextlib.suppress(OSError):
             self.conn.close()
-
-
-def failure_report(
-    data: bytes, filename: str, config: GradeConfig, status: str, diagnosis: Diagnosis
-) -> GradeReport:
-    report = GradeReport(file=filename, status=status, scene=config.scene)  # type: ignore[arg-type]
-    report.source_sha256 = hashlib.sha256(data).hexdigest()
-    report.diagnoses.append(diagnosis)
-    return report
 
 
 def _answered(worker: _Worker, timeout_s: float, on_stage: StageListener | None) -> bool:

@@ -11,7 +11,7 @@ from app.exports.feedback import feedback_line
 from app.views.result_view import headline
 from grader.config import GradeConfig
 from grader.isolation.faults import RUNNING, crash_diagnosis, timeout_diagnosis
-from grader.isolation.pool import failure_report
+from grader.report import failure_report
 
 CORPUS = Path(__file__).parent.parent / "grader" / "corpus"
 CONFIG = GradeConfig(images=False, strict_compiler=False)
