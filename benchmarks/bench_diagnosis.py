@@ -119,15 +119,11 @@ def capture_costs(repeats: int) -> dict[str, float]:
 
     import numpy as np
 
-    from grader import (
-        Engine,
-        GradeConfig,
-        coefficient_sets,
-        compile_shader,
-        decode_shader,
-        graded_frames,
-        load_scene,
-    )
+    from grader import GradeConfig, decode_shader, load_scene
+    from grader.engine import Engine
+    from grader.pipelines.sets import coefficient_sets
+    from grader.scenes.frames import graded_frames
+    from grader.source.compile import compile_shader
 
     engine, config = Engine(), GradeConfig(images=False, strict_compiler=False)
     scene = load_scene("ggsample10")

@@ -19,18 +19,13 @@ from typing import Any
 
 import numpy as np
 
-from grader import (
-    Effect,
-    Engine,
-    GradeConfig,
-    PixelInputs,
-    evaluate,
-    graded_frames,
-    load_coefficient_sets,
-    load_scene,
-    scene_files,
-    unit_normals,
-)
+from grader import GradeConfig, load_coefficient_sets, load_scene
+from grader.engine import Engine
+from grader.reference.effects import PixelInputs, evaluate
+from grader.scenes.catalog import scene_files
+from grader.scenes.frames import graded_frames
+from grader.scenes.model import Effect
+from grader.sh.slide import unit_normals
 
 _EFFECTS: list[tuple[str, dict[str, Any]]] = [
     ("ambient", {"kind": "ambient", "light": [0.1, 0.1, 0.15]}),

@@ -17,7 +17,8 @@ import statistics
 import time
 from pathlib import Path
 
-from grader import Engine, GradeConfig
+from grader import GradeConfig
+from grader.engine import Engine
 
 SOURCE = (Path(__file__).resolve().parents[1] / "examples" / "ggsample10.vert").read_text()
 

@@ -18,7 +18,9 @@ import numpy as np
 from numpy.typing import NDArray
 from PIL import Image
 
-from grader import Engine, GradeConfig, encode_png, load_scene
+from grader import GradeConfig, load_scene
+from grader.engine import Engine
+from grader.output.images import encode_png
 
 
 def pillow_png(pixels: NDArray[np.uint8], level: int) -> bytes:

@@ -215,7 +215,7 @@ def _queue_batch(archive: bytes, folder: Path, database_url: str, broker: str) -
 
 
 def machine() -> dict[str, Any]:
-    from grader import create_gl_context, gl_info
+    from grader.gpu.context import create_gl_context, gl_info
 
     ctx = create_gl_context()
     info = gl_info(ctx)

@@ -79,7 +79,7 @@ class HealthProbe(threading.Thread):
 def engine_time(source: bytes, runs: int) -> float:
     """The engine's own grading time in this process, same configuration as the service."""
     from app.core.config import Settings
-    from grader import Engine
+    from grader.engine import Engine
 
     config = Settings().grade_config(images=True)
     engine = Engine()

@@ -41,15 +41,11 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from benchmarks.benchlib import Service, percentile  # noqa: E402
-from grader import (  # noqa: E402
-    Engine,
-    GradeConfig,
-    coefficient_sets,
-    compile_shader,
-    decode_shader,
-    graded_frames,
-    load_scene,
-)
+from grader import GradeConfig, decode_shader, load_scene  # noqa: E402
+from grader.engine import Engine  # noqa: E402
+from grader.pipelines.sets import coefficient_sets  # noqa: E402
+from grader.scenes.frames import graded_frames  # noqa: E402
+from grader.source.compile import compile_shader  # noqa: E402
 
 NAIVE_SIZE = (640, 480)
 

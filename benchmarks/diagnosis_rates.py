@@ -25,7 +25,9 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from grader import Engine, GradeConfig, code_lines  # noqa: E402
+from grader import GradeConfig  # noqa: E402
+from grader.engine import Engine  # noqa: E402
+from grader.source.lines import code_lines  # noqa: E402
 
 COEFFICIENT_CODES = {"term_mismatch", "uses_sh9"}
 

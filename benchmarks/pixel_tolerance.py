@@ -15,19 +15,14 @@ from dataclasses import replace
 
 import numpy as np
 
-from grader import (
-    Engine,
-    GradeConfig,
-    PixelInputs,
-    PixelRenderer,
-    Scene,
-    coefficient_sets,
-    compile_shader,
-    decode_shader,
-    graded_frames,
-    load_scene,
-    reference_colours,
-)
+from grader import GradeConfig, decode_shader, load_scene
+from grader.engine import Engine
+from grader.gpu.gbuffer import PixelRenderer
+from grader.pipelines.sets import coefficient_sets
+from grader.reference.effects import PixelInputs, reference_colours
+from grader.scenes.frames import graded_frames
+from grader.scenes.model import Scene
+from grader.source.compile import compile_shader
 
 # Mistakes as edits of the reference shader: (name, old text, new text).
 MISTAKES = [

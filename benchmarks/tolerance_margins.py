@@ -10,7 +10,9 @@ import argparse
 from dataclasses import replace
 from pathlib import Path
 
-from grader import Engine, GradeConfig, hidden_sets
+from grader import GradeConfig
+from grader.engine import Engine
+from grader.scenes.coefficients import hidden_sets
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -17,7 +17,8 @@ from pathlib import Path
 import moderngl
 import pytest
 
-from grader import Engine, create_gl_context, gl_info
+from grader.engine import Engine
+from grader.gpu.context import create_gl_context, gl_info
 
 ROOT = Path(__file__).resolve().parent.parent
 COURSE_DATA = ROOT.parent / "shared" / "ggsample10"  # the course's files, never committed

@@ -1,5 +1,6 @@
-"""The layout holds: imports flow one way, the app and benchmarks use the engine's public
-face only, and no function or module grows past what a reader takes in at once.
+"""The layout holds: imports flow one way, the app uses the engine's public faces only
+(`grader`, and the SH toolkit's `grader.sh`), benchmarks import the rooms they measure
+by names that exist, and no function or module grows past what a reader takes in at once.
 
 Imports are read with `ast`, lazy ones (inside functions) included: a circle broken only
 by a lazy import is still a circle.
@@ -8,6 +9,7 @@ by a lazy import is still a circle.
 from __future__ import annotations
 
 import ast
+import importlib
 import re
 from collections.abc import Iterator
 from pathlib import Path
@@ -147,8 +149,33 @@ def test_the_app_uses_only_the_engines_public_names() -> None:
     assert _engine_imports("app") == []
 
 
-def test_the_benchmarks_use_only_the_engines_public_names() -> None:
-    assert _engine_imports("benchmarks") == []
+def _unresolved_engine_imports(paths: list[Path]) -> list[str]:
+    """`file:line module.name` for every engine name the files import that is not there."""
+    found = []
+    for path in paths:
+        for target, names, line in _imports(path, path.stem):
+            if target != "grader" and not target.startswith("grader."):
+                continue
+            try:
+                module = importlib.import_module(target)
+            except ImportError:
+                found.append(f"{path.name}:{line} {target}")
+                continue
+            found += [f"{path.name}:{line} {target}.{n}" for n in names if not hasattr(module, n)]
+    return found
+
+
+def test_the_import_check_sees_a_name_that_is_not_there(tmp_path: Path) -> None:
+    bench = tmp_path / "bench_x.py"
+    bench.write_text("from grader.engine import Engine, Gone\nfrom grader.nowhere import x\n")
+    found = _unresolved_engine_imports([bench])
+    assert found == ["bench_x.py:1 grader.engine.Gone", "bench_x.py:2 grader.nowhere"]
+
+
+def test_the_benchmarks_engine_imports_resolve() -> None:
+    """Benchmarks measure rooms and take them from there (nothing runs them in the suite:
+    a room renamed or a name moved shows here, not on the day a figure is wanted)."""
+    assert _unresolved_engine_imports(sorted((ROOT / "benchmarks").rglob("*.py"))) == []
 
 
 def _too_long(package: str) -> list[str]:

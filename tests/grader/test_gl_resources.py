@@ -13,7 +13,9 @@ from dataclasses import replace
 import moderngl
 import pytest
 
-from grader import Engine, GradeConfig, create_gl_context, load_scene
+from grader import GradeConfig, load_scene
+from grader.engine import Engine
+from grader.gpu.context import create_gl_context
 
 Dropped = Callable[[moderngl.Context], list[str]]
 WRONG = b"""#version 410 core

@@ -38,7 +38,8 @@ def test_grader_reads_no_environment_variables() -> None:
 
 LAZY_PROBE = """
 import sys
-from grader import Engine, GradeConfig, template_source
+from grader import GradeConfig, template_source
+from grader.engine import Engine
 FITS = ('grader.diagnosis.explain', 'grader.diagnosis.linear_messages', 'grader.diagnosis.normal_vector',
         'grader.diagnosis.models', 'grader.sh.projection_job', 'grader.sh.mapfiles', 'multiprocessing',
         'grader.diagnosis.program', 'grader.source.reading')

@@ -8,7 +8,8 @@ from dataclasses import replace
 
 import pytest
 
-from grader import GradeConfig, GradeReport, Rubric, score_parts_of
+from grader import GradeConfig, GradeReport, score_parts_of
+from grader.config import Rubric
 from grader.engine import Engine
 from grader.report import REPORT_SCHEMA, course_pictures
 

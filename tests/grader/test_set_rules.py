@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 from grader import (
-    SHADERS_DIR,
     InvalidSets,
     SceneError,
     check_instructor_sets,
@@ -19,6 +18,7 @@ from grader import (
     parse_instructor_sets,
     set_problem,
 )
+from grader.config import SHADERS_DIR
 
 COURSE = SHADERS_DIR / "ggsample10" / "shcoeff.json"
 

@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from grader import Engine, GradeConfig, GradeOutcome, PoolConfig, WorkerPool
+from grader import GradeConfig, GradeOutcome, PoolConfig, WorkerPool
+from grader.engine import Engine
 
 ROOT = Path(__file__).resolve().parents[2]
 CORRECT = (ROOT / "examples" / "ggsample10.vert").read_bytes()
