@@ -1,5 +1,7 @@
-"""`grader.__all__` is the engine's one public face: it lists exactly what the package
-exports, and each name is the engine's own object, importable by that name."""
+"""`grader.__all__` is the service's contract with the engine: exactly the names the app
+imports, and the error tree.  Each face (`grader`, `grader.sh`) lists its names once, in
+its `__init__.pyi`, which mypy reads and lazy_loader loads the names from; each name is
+the engine's own object, importable by that name."""
 
 from __future__ import annotations
 
@@ -8,36 +10,55 @@ import importlib
 import subprocess
 import sys
 from pathlib import Path
+from types import ModuleType
 
 import pytest
 
 import grader
 import grader.sh
 
-
-def test_all_lists_every_public_member_once() -> None:
-    assert len(set(grader.__all__)) == len(grader.__all__)
-    assert set(grader.__all__) == set(grader._HOMES)  # the names load lazily from there
+ROOT = Path(__file__).resolve().parents[2]
+FACES = [grader, grader.sh]
 
 
-def test_the_type_checkers_imports_are_the_lazy_table() -> None:
-    """grader/__init__.py names each export twice (for type checkers, and for loading on
-    first use): the two must agree."""
-    tree = ast.parse(Path(grader.__file__).read_text(encoding="utf-8"))
-    checking = next(n for n in tree.body if isinstance(n, ast.If))
-    imported = {
-        alias.name: node.module for node in checking.body if isinstance(node, ast.ImportFrom)
-        for alias in node.names
-    }  # fmt: skip
-    assert imported == grader._HOMES
+def _stub_names(face: ModuleType) -> dict[str, str]:
+    """name -> the module it lives in, read off the face's `__init__.pyi`."""
+    stub = Path(face.__file__ or "").with_suffix(".pyi")
+    homes = {}
+    for node in ast.parse(stub.read_text(encoding="utf-8")).body:
+        assert isinstance(node, ast.ImportFrom) and node.level == 1 and node.module, ast.unparse(node)
+        for alias in node.names:
+            # `X as X`: a stub's import is re-exported (mypy) only in this form
+            assert alias.asname == alias.name, ast.unparse(node)
+            homes[alias.name] = f"{face.__name__}.{node.module}"
+    return homes
 
 
-def test_every_export_loads_from_its_home() -> None:
-    for name, home in grader._HOMES.items():
-        assert getattr(grader, name) is getattr(importlib.import_module(home), name)
-    assert name in dir(grader)
+def _names_the_app_imports(face: str) -> set[str]:
+    """Every name app/ takes from a face: `from grader import X` or `grader.X`, at any depth."""
+    names: set[str] = set()
+    for path in (ROOT / "app").rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom) and node.module == face and not node.level:
+                names.update(alias.name for alias in node.names)
+            elif isinstance(node, ast.Attribute) and ast.unparse(node.value) == face:
+                names.add(node.attr)
+    return names
+
+
+@pytest.mark.parametrize("face", FACES, ids=lambda f: f.__name__)
+def test_all_is_the_stubs_list(face: ModuleType) -> None:
+    assert len(set(face.__all__)) == len(face.__all__)
+    assert set(face.__all__) == set(_stub_names(face))
+    assert set(face.__all__) <= set(dir(face))
+
+
+@pytest.mark.parametrize("face", FACES, ids=lambda f: f.__name__)
+def test_every_export_loads_from_its_home(face: ModuleType) -> None:
+    for name, home in _stub_names(face).items():
+        assert getattr(face, name) is getattr(importlib.import_module(home), name)
     with pytest.raises(AttributeError):
-        grader.NotAnExport  # type: ignore[attr-defined]  # noqa: B018
+        face.NotAnExport  # noqa: B018
 
 
 def test_importing_the_face_loads_no_room() -> None:
@@ -47,21 +68,6 @@ def test_importing_the_face_loads_no_room() -> None:
         capture_output=True, text=True, timeout=120, check=True,
     )  # fmt: skip
     assert done.stdout.strip() == "[]"
-
-
-def test_sh_toolkit_all_lists_every_public_member_once() -> None:
-    assert len(set(grader.sh.__all__)) == len(grader.sh.__all__)
-    assert set(grader.sh.__all__) == set(grader.sh._HOMES)  # loaded lazily from there
-    tree = ast.parse(Path(grader.sh.__file__).read_text(encoding="utf-8"))
-    checking = next(n for n in tree.body if isinstance(n, ast.If))
-    imported = {
-        alias.name: node.module for node in checking.body if isinstance(node, ast.ImportFrom)
-        for alias in node.names
-    }  # fmt: skip
-    assert imported == grader.sh._HOMES
-    for name, home in grader.sh._HOMES.items():
-        assert getattr(grader.sh, name) is getattr(importlib.import_module(home), name)
-    assert set(grader.sh.__all__) <= set(dir(grader.sh))
 
 
 def test_a_submodule_named_like_an_export_does_not_hide_it() -> None:
@@ -96,13 +102,18 @@ def test_every_export_is_defined_inside_the_engine() -> None:
         assert value.__module__.startswith("grader."), f"{name} comes from {value.__module__}"
 
 
-def test_the_names_the_app_and_benchmarks_need_are_exported() -> None:
-    needed = {
-        "Engine", "WorkerPool", "PoolConfig", "GradeConfig", "GradeReport", "GradeOutcome",
-        "Diagnosis", "FrameResult", "GraderError", "SceneError", "failure_report",
-        "decode_shader", "RejectedSource", "load_scene", "Scene", "scene_files",
-        "graded_frames", "hidden_sets", "load_coefficient_sets", "read_coefficient_file",
-        "COEFFICIENT_NAMES", "coefficient_sets", "compile_shader", "PixelRenderer",
-        "PixelInputs", "reference_colours", "evaluate", "unit_normals", "Effect",
-    }  # fmt: skip
-    assert needed <= set(grader.__all__)
+def test_the_face_is_what_the_app_uses_and_the_error_tree() -> None:
+    """No name waits on the face for a user who left, and none the app needs is missing;
+    the errors stay whole (a caller catches GraderError; tests/grader/test_errors.py
+    holds them to the tree grader/errors.py draws)."""
+    needed = _names_the_app_imports("grader")
+    assert {"WorkerPool", "GradeReport", "Text"} <= needed  # the reading sees the app's imports
+    values = {n: getattr(grader, n) for n in grader.__all__}
+    errors = {n for n, v in values.items() if isinstance(v, type) and issubclass(v, Exception)}
+    assert set(grader.__all__) == needed | errors
+
+
+def test_the_toolkit_face_holds_what_the_app_takes_from_it() -> None:
+    needed = _names_the_app_imports("grader.sh")
+    assert "project_probe_file" in needed
+    assert needed <= set(grader.sh.__all__)
