@@ -19,4 +19,9 @@ the diagnosis) up front cost a new process about a quarter of its start.
 
 import lazy_loader
 
+# attach_stub, not attach with a dict: one list of names, and no slower than the former
+# hand-written loader (benchmarks/bench_face_import.py, 2 shared cores: `import grader`
+# 14.2 ms against 19.0 ms, 1.2 against 1.7 ms once typing and dataclasses are loaded, as
+# in every grading or serving process; a dict would save 0.4 ms more there and write each
+# name twice, for the runtime and for mypy).  docs/engine-bench.md, "The faces' loader".
 __getattr__, __dir__, __all__ = lazy_loader.attach_stub(__name__, __file__)
