@@ -37,7 +37,9 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from grader import Engine, GradeConfig, GradeReport, create_gl_context, gl_info  # noqa: E402
+from grader import GradeConfig, GradeReport  # noqa: E402
+from grader.engine import Engine  # noqa: E402
+from grader.gpu.context import create_gl_context, gl_info  # noqa: E402
 
 CORPUS = Path(__file__).resolve().parent / "heldout"
 
