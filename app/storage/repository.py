@@ -17,6 +17,7 @@ from typing import Any
 from sqlalchemy import case, delete, func, or_, select, update
 from sqlalchemy.orm import Session, defer, sessionmaker
 
+from app.storage.counts import BatchCounts
 from app.storage.models import (
     PENDING_STATES,
     STATE_DONE,
@@ -56,25 +57,6 @@ class NewItem:
     student: str | None = None
     participant_id: str | None = None
     participant_name: str | None = None
-
-
-@dataclass(frozen=True)
-class BatchCounts:
-    total: int
-    queued: int
-    running: int
-    done: int
-    passed: int
-    failed: int
-    not_graded: int = 0  # done, but the service failed on them: neither passed nor failed
-
-    @property
-    def status(self) -> str:
-        if self.done >= self.total:
-            return STATE_DONE
-        if self.running or self.done:
-            return STATE_RUNNING
-        return STATE_QUEUED
 
 
 class Repository:
@@ -347,7 +329,7 @@ class Repository:
                 ).where(Submission.batch_id == batch_id)
             ).one()
         total, queued, running, done, passed, failed = (int(v or 0) for v in row)
-        return BatchCounts(total, queued, running, done, passed, failed, done - passed - failed)
+        return BatchCounts.counted(total, queued, running, done, passed, failed, done - passed - failed)
 
     def batch_items(self, batch_id: str) -> list[Submission]:
         with self.sessions() as session:
@@ -405,7 +387,7 @@ class Repository:
         out = []
         for batch, *values in rows:
             total, queued, running, done, passed = (int(v or 0) for v in values)
-            out.append((batch, BatchCounts(total, queued, running, done, passed, done - passed)))
+            out.append((batch, BatchCounts.counted(total, queued, running, done, passed, done - passed)))
         return out
 
     def batch_sources(self, batch_id: str) -> list[Submission]:

@@ -23,8 +23,9 @@ from app.core.bounded_work import in_child
 from app.core.errors import APIError, not_found
 from app.core.instructor_text import instructor_strings
 from app.exports.public import graded_report
+from app.storage.counts import BatchCounts
 from app.storage.models import Batch, Submission
-from app.storage.repository import BatchCounts, Repository
+from app.storage.repository import Repository
 from app.views.diagnosis_names import diagnosis_name
 from grader import BoundExceeded, Diagnosis, GradeReport, Text, template_source
 
@@ -40,18 +41,13 @@ class BatchLinks(BaseModel):
     similar: str
 
 
-class BatchSummary(BaseModel):
+class BatchSummary(BatchCounts):
+    """One batch of the list: its counts (declared once, app.storage.counts) and more."""
+
     id: str
     created_at: datetime
     kind: str = Field(description="moodle, zip or files")
     archive_name: str | None
-    status: str = Field(description="queued, running or done")
-    total: int
-    queued: int
-    running: int
-    done: int
-    passed: int
-    failed: int
     regrades: int
     links: BatchLinks
 
@@ -84,14 +80,8 @@ def summary(request: Request, batch: Batch, counts: BatchCounts) -> BatchSummary
         created_at=created,
         kind=batch.kind,
         archive_name=batch.archive_name,
-        status=counts.status,
-        total=counts.total,
-        queued=counts.queued,
-        running=counts.running,
-        done=counts.done,
-        passed=counts.passed,
-        failed=counts.failed,
         regrades=batch.regrades,
+        **dict(counts),
         links=BatchLinks(
             self=api,
             page=f"{base}/instructor/batches/{batch.id}",
