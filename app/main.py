@@ -27,7 +27,6 @@ from app.core.bounded_work import heavy_work_limiter
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
 from app.core.headers import install_response_layers
-from app.core.jsonsafe import FiniteJSONResponse
 from app.core.projection_gate import ProjectionAdmission, ProjectionGate
 from app.core.ratelimit import Limiter, RateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token, keep_private
@@ -162,7 +161,6 @@ def create_app(
         lifespan=lifespan,
         docs_url=None,  # served by install_docs, from this machine
         redoc_url=None,
-        default_response_class=FiniteJSONResponse,
     )
     app.state.metrics = app_metrics
     install_error_handlers(app)

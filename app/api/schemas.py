@@ -1,5 +1,11 @@
-"""The JSON bodies the API answers, as pydantic models: FastAPI checks each route's answer
-against its `response_model` and `/openapi.json` lists every field.
+"""The JSON bodies the API answers, as pydantic models: each route returns its model,
+FastAPI validates the answer against the route's `response_model` (a bogus body is a 500,
+never sent) and serialises it, and `/openapi.json` lists every field.
+
+JSON has no spelling for a float that is not finite (a student's shader can write NaN
+and infinity, and a report carries the errors it measured): every model holding floats
+says `ser_json_inf_nan="null"` (FINITE), so such a number goes out as `null`; each frame
+counts its non-finite outputs (`non_finite`), which says why a number is missing.
 
 The report itself is the engine's (`grader.GradeReport`); here are the app's own
 shapes around it: health, batches, results, coefficient sets, Gradescope.  Errors have
@@ -9,12 +15,17 @@ one shape for every route, documented by `app.api.openapi`.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
 
 from app.exports.public import HiddenFrame
+from app.storage.counts import BatchCounts
+from app.storage.models import Batch
 from grader import FrameResult, GradeReport
+
+FINITE = ConfigDict(ser_json_inf_nan="null")
+"""A non-finite float is `null` in JSON (pydantic's default since 2.5, said here)."""
 
 
 class WorkerHost(BaseModel):
@@ -60,18 +71,17 @@ class Health(BaseModel):
     queue: str | None = Field(None, description="queue backend: the queue's name")
 
 
-class BatchProgress(BaseModel):
+class BatchProgress(BatchCounts):
+    """A batch's counts (app.storage.counts.BatchCounts, declared there once) and the
+    batch's own fields."""
+
     id: str
-    status: Literal["queued", "running", "done"]
-    total: int
-    done: int
-    passed: int
-    failed: int
-    not_graded: int = Field(0, description="done, but the service failed on them: neither passed nor failed")
-    queued: int
-    running: int
     kind: str = Field(description="moodle (Moodle's download), zip (any zip) or files")
     regrades: int
+
+    @classmethod
+    def of(cls, batch: Batch, counts: BatchCounts) -> BatchProgress:
+        return cls(id=batch.id, kind=batch.kind, regrades=batch.regrades, **dict(counts))
 
 
 class NewBatchLinks(BaseModel):
@@ -90,6 +100,8 @@ class BatchCreated(BaseModel):
 
 
 class ResultRow(BaseModel):
+    model_config = FINITE
+
     participant_id: str = Field(description="Moodle's participant id, '' outside Moodle")
     name: str = Field(description="Moodle's full name, '' outside Moodle")
     file: str
@@ -147,6 +159,8 @@ class SetsAdded(BaseModel):
 
 
 class GradescopeTest(BaseModel):
+    model_config = FINITE
+
     name: str
     score: float
     max_score: float
@@ -157,6 +171,8 @@ class GradescopeTest(BaseModel):
 
 class GradescopeResults(BaseModel):
     """Gradescope's results.json."""
+
+    model_config = FINITE
 
     score: float
     output: str
@@ -178,10 +194,18 @@ class SubmissionLinks:
     images: dict[str, str] = field(default_factory=dict)  # picture name -> PNG URL
 
 
+def _absent(value: object) -> bool:
+    return value is None
+
+
 @dataclass(kw_only=True)
 class GradedSubmission(GradeReport):
     """A graded submission: every field of the engine's report (the hidden sets' secrets
     removed) and the service's own around it."""
+
+    # Checked field by field on the way out, the engine's dataclasses inside it too (a
+    # dataclass instance is otherwise passed through as it is), non-finite floats as null.
+    __pydantic_config__ = ConfigDict(revalidate_instances="always", ser_json_inf_nan="null")
 
     id: str
     state: Literal["done"]
@@ -193,7 +217,7 @@ class GradedSubmission(GradeReport):
     frames: list[FrameResult | HiddenFrame] = field(default_factory=list)  # type: ignore[assignment]
     passed: bool | None = False  # type: ignore[assignment]  # wider than the engine's: None
     score: float | None = 0.0  # type: ignore[assignment]  # for "not a grade"
-    note: dict[str, str] | None = None
+    note: Annotated[dict[str, str] | None, Field(exclude_if=_absent)] = None  # only where there is one
 
 
 class PendingSubmission(BaseModel):
@@ -206,7 +230,9 @@ class PendingSubmission(BaseModel):
     student: str | None
     created_at: str
     links: SubmissionLinks
-    note: dict[str, str] | None = Field(None, description="en/ja: the service failed once, retrying")
+    note: dict[str, str] | None = Field(
+        None, exclude_if=_absent, description="en/ja: the service failed once, retrying"
+    )
 
 
 class AcceptedSubmission(BaseModel):

@@ -15,7 +15,6 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from app.core.jsonsafe import FiniteJSONResponse
 from app.storage.health import DISK_FULL, STORAGE_ERRORS, storage_fault
 from grader import Text
 
@@ -41,7 +40,7 @@ class APIError(Exception):
         body: dict[str, Any] = {"error": {"code": self.code, **self.text.message_fields()}}
         if self.detail is not None:
             body["detail"] = self.detail
-        return FiniteJSONResponse(body, status_code=self.status, headers=self.headers)
+        return JSONResponse(body, status_code=self.status, headers=self.headers)  # str and int only
 
 
 _THINGS = {

@@ -4,7 +4,6 @@ the filled Moodle worksheet out; regrade without uploading again."""
 from __future__ import annotations
 
 import asyncio
-import json
 from collections.abc import AsyncIterator
 from typing import Annotated, Any
 from urllib.parse import quote
@@ -15,35 +14,23 @@ from fastapi.responses import Response, StreamingResponse
 
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
 from app.api.fieldrules import checked_items
-from app.api.schemas import BatchCreated, BatchProgress, BatchResults
+from app.api.schemas import BatchCreated, BatchProgress, BatchResults, NewBatchLinks
 from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found, too_large
-from app.core.jsonsafe import FiniteJSONResponse
 from app.core.streams import HeldStream, take_stream_slot
 from app.exports import moodle, results
 from app.exports import worksheet as sheets
+from app.storage.counts import BatchCounts
 from app.storage.models import Batch, Submission
-from app.storage.repository import BatchCounts, NewItem, Repository
+from app.storage.repository import NewItem, Repository
 from grader import Text
 
 router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instructor])
 
 
-def _progress(batch: Batch, counts: BatchCounts) -> dict[str, Any]:
-    return {
-        "id": batch.id,
-        "status": counts.status,
-        "total": counts.total,
-        "done": counts.done,
-        "passed": counts.passed,
-        "failed": counts.failed,
-        "not_graded": counts.not_graded,
-        "queued": counts.queued,
-        "running": counts.running,
-        "kind": batch.kind,
-        "regrades": batch.regrades,
-    }
+def _progress(batch: Batch, counts: BatchCounts) -> BatchProgress:
+    return BatchProgress.of(batch, counts)
 
 
 async def _batch(repository: Repository, batch_id: str) -> Batch:
@@ -75,7 +62,7 @@ async def create_batch(
         UploadFile | None, File(description="one zip (Moodle's 'Download all submissions')")
     ] = None,
     files: Annotated[list[UploadFile] | None, File(description="several shader files")] = None,
-) -> FiniteJSONResponse:
+) -> BatchCreated:
     """Grade a whole class: Moodle's "Download all submissions" zip as `archive` (one
     folder per participant; participants are read from the names), any zip of .vert files,
     or several files as `files`.  Answers 202 at once; follow `links.events` or poll
@@ -124,28 +111,25 @@ async def create_batch(
     checked_items(items, name)  # the same on every database
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
     await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch.id}")
-    base = str(request.base_url).rstrip("/")
-    return FiniteJSONResponse(
-        {
-            "id": batch.id,
-            "status": "queued",
-            "total": len(ids),
-            "kind": kind,
-            "links": {
-                "self": f"{base}/api/batches/{batch.id}",
-                "events": f"{base}/api/batches/{batch.id}/events",
-                "results_csv": f"{base}/api/batches/{batch.id}/results.csv",
-                "results_json": f"{base}/api/batches/{batch.id}/results.json",
-            },
-        },
-        status_code=202,
+    api = f"{str(request.base_url).rstrip('/')}/api/batches/{batch.id}"
+    return BatchCreated(
+        id=batch.id,
+        status="queued",
+        total=len(ids),
+        kind=kind,
+        links=NewBatchLinks(
+            self=api,
+            events=f"{api}/events",
+            results_csv=f"{api}/results.csv",
+            results_json=f"{api}/results.json",
+        ),
     )
 
 
 @router.get(
     "/{batch_id}", response_model=BatchProgress, summary="Progress: status, total, done, passed, failed"
 )
-async def get_batch(repository: RepositoryDep, batch_id: str) -> dict[str, Any]:
+async def get_batch(repository: RepositoryDep, batch_id: str) -> BatchProgress:
     """How far the batch is: total items, how many are queued, running, done, passed and
     not passed, and how often it was regraded."""
     batch = await _batch(repository, batch_id)
@@ -166,7 +150,7 @@ async def batch_events(
     batch = await _batch(repository, batch_id)
 
     async def stream() -> AsyncIterator[str]:
-        last: dict[str, Any] | None = None
+        last: BatchProgress | None = None
         idle = 0.0
         yield "retry: 2000\n\n"
         while not await request.is_disconnected():
@@ -174,9 +158,10 @@ async def batch_events(
             progress = _progress(batch, counts)
             if progress != last:
                 last, idle = progress, 0.0
-                yield f"event: progress\ndata: {json.dumps(progress)}\n\n"
+                data = progress.model_dump_json()
+                yield f"event: progress\ndata: {data}\n\n"
                 if counts.status == "done":
-                    yield f"event: done\ndata: {json.dumps(progress)}\n\n"
+                    yield f"event: done\ndata: {data}\n\n"
                     return
             elif idle > 15.0:
                 idle = 0.0
@@ -203,14 +188,14 @@ Lang = Annotated[str, Query(pattern="^(ja|en|both)$", description="language of t
 @router.get("/{batch_id}/results.json", response_model=BatchResults, summary="One row per submission")
 async def results_json(
     request: Request, repository: RepositoryDep, batch_id: str, lang: Lang = "both"
-) -> FiniteJSONResponse:
+) -> BatchResults:
     """One row per item: participant, file, status, passed, score, a one-line feedback in
     the chosen language and the link to the item's result page."""
     batch = await _batch(repository, batch_id)
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     items = await anyio.to_thread.run_sync(repository.batch_items, batch_id)
     rows = await off_loop(request, _rows, request, items, lang)  # every report parsed: off the loop
-    return FiniteJSONResponse({**_progress(batch, counts), "results": rows})
+    return BatchResults.model_validate({**dict(_progress(batch, counts)), "results": rows})
 
 
 @router.get(
@@ -296,7 +281,7 @@ async def moodle_worksheet(
     response_model=BatchProgress,
     summary="Grade every item again with the current settings",
 )
-async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -> dict[str, Any]:
+async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -> BatchProgress:
     """Put every item back in the queue, graded again with the current settings and
     coefficient sets; old results stay until the new ones land."""
     batch = await _batch(repository, batch_id)

@@ -8,11 +8,10 @@ fault lasts; the storage's state comes from a probe made off the loop every 2 s
 
 from __future__ import annotations
 
-from fastapi import APIRouter
+from fastapi import APIRouter, Response
 
 from app.api.deps import RunnerDep
 from app.api.schemas import Health
-from app.core.jsonsafe import FiniteJSONResponse
 
 router = APIRouter(tags=["health"])
 
@@ -23,10 +22,10 @@ router = APIRouter(tags=["health"])
     summary="Liveness and the renderer the workers use",
     responses={503: {"model": Health, "description": "degraded: see `reasons`"}},
 )
-async def healthz(runner: RunnerDep) -> FiniteJSONResponse:
+async def healthz(runner: RunnerDep, response: Response) -> Health:
     """Liveness, answered from memory: the OpenGL renderer the graders use and the
     workers' state (size, busy, restarts, queued jobs); for the queue backend, the live
     workers' heartbeats and the broker.  503 while `degraded`."""
     body = {"status": "ok", "reasons": [], **runner.health()}
-    checked = Health.model_validate(body).model_dump(mode="json", exclude_none=False)
-    return FiniteJSONResponse(checked, status_code=200 if body["status"] == "ok" else 503)
+    response.status_code = 200 if body["status"] == "ok" else 503
+    return Health.model_validate(body)

@@ -7,7 +7,7 @@ import logging
 import time
 from dataclasses import fields, replace
 from datetime import UTC, datetime
-from typing import Annotated, Any
+from typing import Annotated
 
 import anyio.to_thread
 from fastapi import APIRouter, File, Form, Query, Request, UploadFile
@@ -16,7 +16,6 @@ from fastapi.responses import PlainTextResponse, Response
 from app.api.deps import FilesDep, RepositoryDep, RunnerDep, SettingsDep
 from app.api.fieldrules import checked
 from app.api.schemas import (
-    SUBMISSION_SCHEMA,
     AcceptedSubmission,
     GradedSubmission,
     GradescopeResults,
@@ -25,7 +24,6 @@ from app.api.schemas import (
     SubmissionLinks,
 )
 from app.core.errors import APIError, not_found, storage_unavailable, too_large
-from app.core.jsonsafe import FiniteJSONResponse
 from app.exports.gradescope import gradescope_results
 from app.exports.public import graded_report, image_names, public_frames, public_report
 from app.grading.store import config_key, current_config
@@ -63,7 +61,9 @@ def links(request: Request, row: Submission, report: GradeReport | None) -> Subm
 
 
 def submission_body(request: Request, row: Submission) -> SubmissionBody:
-    """A graded submission: the engine's report plus id, state and links; else the state."""
+    """The one builder of a submission's answer: the engine's report (public part) plus id,
+    state and links once graded, else the state.  The routes return it as it is; its model
+    checks and serialises it (`note` only where there is one)."""
     report = graded_report(row)
     if report is None:
         return PendingSubmission(
@@ -92,14 +92,6 @@ def submission_body(request: Request, row: Submission) -> SubmissionBody:
     return body
 
 
-def submission_json(body: SubmissionBody) -> dict[str, Any]:
-    """The body as JSON: `note` only where there is one."""
-    content: dict[str, Any] = SUBMISSION_SCHEMA.dump_python(body, mode="json")
-    if content.get("note") is None:
-        content.pop("note", None)
-    return content
-
-
 _RETRYING = Text(
     "Not graded yet: the service failed on this submission (not your mistake) and will retry it.",
     "まだ採点されていません: サービスがこの提出で失敗しました（あなたの誤りではありません）。"
@@ -121,21 +113,31 @@ async def _get(repository: Repository, submission_id: str) -> Submission:
     return row
 
 
+_MODEL_OF_STATUS = {"model": SubmissionBody}
+
+
 @router.post(
     "",
     status_code=201,
     response_model=SubmissionBody | AcceptedSubmission,
     summary="Upload a vertex shader",
     responses={
-        202: {"description": "wait=true: not graded within GRADER_WAIT_TIMEOUT_S (Retry-After)"},
+        202: {
+            **_MODEL_OF_STATUS,
+            "description": "wait=true: not graded within GRADER_WAIT_TIMEOUT_S (Retry-After)",
+        },
         413: {"description": "file too large"},
-        422: {"description": "missing field, or not passed"},
+        422: {**_MODEL_OF_STATUS, "description": "missing field; fail_on_error: the report, not passed"},
         429: {"description": "too many uploads"},
-        503: {"description": "storage down or disk full (Retry-After); fail_on_error: not graded in time"},
+        503: {
+            **_MODEL_OF_STATUS,
+            "description": "storage down or disk full (Retry-After); fail_on_error: not graded in time",
+        },
     },
 )
 async def create_submission(
     request: Request,
+    response: Response,
     settings: SettingsDep,
     repository: RepositoryDep,
     runner: RunnerDep,
@@ -145,12 +147,13 @@ async def create_submission(
     fail_on_error: Annotated[
         bool, Query(description="with wait: 422 unless it passes (for curl -f)")
     ] = False,
-) -> FiniteJSONResponse:
+) -> SubmissionBody | AcceptedSubmission:
     """Store the shader and grade it.  Without `wait` the answer is 201 at once with the
     id and links (poll the submission or open its page); with `wait=true` it comes when the
     grade is stored, with the whole report.  `fail_on_error=true` makes a shader that does
     not pass a 422, so `curl -f` fails in CI.  Uploads are rate-limited per client address
-    (429 with Retry-After), the token taken before the body is read (app.api.bodyrules)."""
+    (429 with Retry-After), the token taken before the body is read (app.api.bodyrules).
+    Every answer is its model, checked by FastAPI; only the status (and Retry-After) vary."""
     client = request.client.host if request.client else "unknown"
     known = getattr(runner, "storage", None)  # the storage's last word (app.storage.health)
     if known is not None and not known.ok:  # it would not be stored, or never graded
@@ -166,49 +169,43 @@ async def create_submission(
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
     await anyio.to_thread.run_sync(runner.submit, row.id, 0, client)
     if not wait:
-        accepted = AcceptedSubmission(
+        return AcceptedSubmission(
             id=row.id, state=row.state, status=row.state, links=links(request, row, None)
         )
-        return FiniteJSONResponse(accepted.model_dump(mode="json"), status_code=201)
     graded = await runner.wait(row.id, settings.upload_wait_s)
     row = await _get(repository, row.id)
     body = submission_body(request, row)
-    content = submission_json(body)
     if not graded or row.state != STATE_DONE:  # past the bound: not a grade, so not a 201 or a 422
-        return FiniteJSONResponse(
-            content, status_code=503 if fail_on_error else 202, headers={"Retry-After": "5"}
-        )
-    if fail_on_error and not (isinstance(body, GradedSubmission) and body.passed):
-        return FiniteJSONResponse(content, status_code=422)
-    return FiniteJSONResponse(content, status_code=201)
+        response.status_code = 503 if fail_on_error else 202
+        response.headers["Retry-After"] = "5"
+    elif fail_on_error and not (isinstance(body, GradedSubmission) and body.passed):
+        response.status_code = 422
+    return body
 
 
 @router.get(
     "/{submission_id}", response_model=SubmissionBody, summary="The report (or the state while grading)"
 )
-async def get_submission(
-    request: Request, repository: RepositoryDep, submission_id: str
-) -> FiniteJSONResponse:
+async def get_submission(request: Request, repository: RepositoryDep, submission_id: str) -> SubmissionBody:
     """The engine's report: status, passed, score, the diagnoses (each with its line and a
     message in English and Japanese), one row per frame, links to the images; while the
     submission waits or is graded, only its id, state and links."""
-    return FiniteJSONResponse(
-        submission_json(submission_body(request, await _get(repository, submission_id)))
-    )
+    return submission_body(request, await _get(repository, submission_id))
 
 
 @router.get(
     "/{submission_id}/gradescope.json",
     response_model=GradescopeResults,
     summary="The result in Gradescope's results.json shape",
+    responses={409: {"description": "not graded yet"}},
 )
-async def gradescope(repository: RepositoryDep, submission_id: str) -> FiniteJSONResponse:
+async def gradescope(repository: RepositoryDep, submission_id: str) -> GradescopeResults:
     """The grade as Gradescope's autograder `results.json`: the score, one test per
     coefficient set and the position check.  409 until graded."""
     report = graded_report(await _get(repository, submission_id))
     if report is None:
         raise APIError(409, "not_graded", Text("Not graded yet.", "まだ採点されていません。"))
-    return FiniteJSONResponse(gradescope_results(public_report(report)))
+    return GradescopeResults.model_validate(gradescope_results(public_report(report)))
 
 
 @router.get(
