@@ -1,5 +1,6 @@
-"""Every JSON route declares its body: /openapi.json lists each field, and what the routes
-answer is what the schema says (FastAPI checks it against the route's response_model)."""
+"""Every JSON route declares its body: /openapi.json lists each field, and the routes
+return their models, so FastAPI checks every answer against its response_model (that it
+does, on real answers of every status: tests/app/test_answer_schemas.py)."""
 
 from __future__ import annotations
 
