@@ -113,30 +113,24 @@ _EXAMPLES: dict[str, tuple[str, str, Text]] = {
 }
 
 
-def _error_response(
-    status: str, description: str | None = None, also: dict[str, Any] | None = None
-) -> dict[str, Any]:
-    """The error shape for `status`; `also`: the body a route answers with that status too
-    (POST /api/submissions' report under fail_on_error), so the schema is either."""
+def _error_response(status: str, description: str | None = None) -> dict[str, Any]:
     title, code, said = _EXAMPLES.get(status, ("Error", "http_error", Text("Error.", "エラー。")))
-    error: dict[str, Any] = {"$ref": "#/components/schemas/ErrorBody"}
     return {
         "description": description or title,
         "content": {
             "application/json": {
-                "schema": error if also is None else {"anyOf": [error, also]},
+                "schema": {"$ref": "#/components/schemas/ErrorBody"},
                 "example": {"error": {"code": code, **said.message_fields()}},
             }
         },
     }
 
 
-def _declared_body(response: dict[str, Any] | None) -> dict[str, Any] | None:
-    """The schema a route declared for an error status itself (not FastAPI's own 422)."""
+def _declared(response: dict[str, Any] | None) -> bool:
+    """Whether a route declared the body of this status itself (not FastAPI's own 422):
+    the health's 503, or an upload's 422 and 503 that are the report or an ErrorBody."""
     schema = (response or {}).get("content", {}).get("application/json", {}).get("schema")
-    if not schema or schema.get("$ref", "").endswith(("/HTTPValidationError", "/ErrorBody")):
-        return None
-    return dict(schema)
+    return bool(schema) and not schema.get("$ref", "").endswith("/HTTPValidationError")
 
 
 def _errors_of(path: str, operation: dict[str, Any]) -> list[str]:
@@ -168,12 +162,16 @@ def document_errors(schema: dict[str, Any]) -> dict[str, Any]:
             responses = operation.setdefault("responses", {})
             needed = _errors_of(path, operation) + (["422"] if "422" in responses else [])
             for status in needed:
-                responses[status] = _error_response(status, also=_declared_body(responses.get(status)))
+                if not _declared(responses.get(status)):
+                    responses[status] = _error_response(status)
             for status, response in list(responses.items()):  # errors a route declared itself
-                if status[:1] in "45" and status not in needed:
-                    also = _declared_body(response)
-                    if "content" not in response or also is not None:
-                        responses[status] = _error_response(status, response.get("description"), also)
+                if status[:1] in "45" and "content" not in response:
+                    responses[status] = _error_response(status, response.get("description"))
+                elif status[:1] in "45" and "/ErrorBody" in str(
+                    response["content"]
+                ):  # the report or an error
+                    example = _error_response(status)["content"]["application/json"]["example"]
+                    response["content"]["application/json"].setdefault("example", example)
     return schema
 
 

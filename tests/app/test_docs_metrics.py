@@ -69,7 +69,9 @@ def test_errors_are_documented_with_the_real_shape(client: TestClient) -> None:
                 if (path, status) == ("/healthz", "503"):  # degraded: the health itself, with its reasons
                     assert body["schema"] == {"$ref": "#/components/schemas/Health"}
                     continue
-                assert body["schema"] == {"$ref": "#/components/schemas/ErrorBody"}
+                error = {"$ref": "#/components/schemas/ErrorBody"}
+                # an upload's 422 and 503 may be its report too (fail_on_error): either shape
+                assert body["schema"] == error or error in body["schema"].get("anyOf", []), (path, status)
                 assert set(body["example"]["error"]) == {"code", "message", "message_ja"}
     # and the example is what the service really answers
     real = client.post("/api/submissions", files={}).json()

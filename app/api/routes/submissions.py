@@ -15,6 +15,7 @@ from fastapi.responses import PlainTextResponse, Response
 
 from app.api.deps import FilesDep, RepositoryDep, RunnerDep, SettingsDep
 from app.api.fieldrules import checked
+from app.api.openapi import ErrorBody
 from app.api.schemas import (
     AcceptedSubmission,
     GradedSubmission,
@@ -114,6 +115,7 @@ async def _get(repository: Repository, submission_id: str) -> Submission:
 
 
 _MODEL_OF_STATUS = {"model": SubmissionBody}
+_REPORT_OR_ERROR = {"model": SubmissionBody | ErrorBody}  # fail_on_error's report, or an error
 
 
 @router.post(
@@ -127,10 +129,10 @@ _MODEL_OF_STATUS = {"model": SubmissionBody}
             "description": "wait=true: not graded within GRADER_WAIT_TIMEOUT_S (Retry-After)",
         },
         413: {"description": "file too large"},
-        422: {**_MODEL_OF_STATUS, "description": "missing field; fail_on_error: the report, not passed"},
+        422: {**_REPORT_OR_ERROR, "description": "missing field; fail_on_error: the report, not passed"},
         429: {"description": "too many uploads"},
         503: {
-            **_MODEL_OF_STATUS,
+            **_REPORT_OR_ERROR,
             "description": "storage down or disk full (Retry-After); fail_on_error: not graded in time",
         },
     },
