@@ -126,6 +126,13 @@ def _error_response(status: str, description: str | None = None) -> dict[str, An
     }
 
 
+def _declared(response: dict[str, Any] | None) -> bool:
+    """Whether a route declared the body of this status itself (not FastAPI's own 422):
+    the health's 503, or an upload's 422 and 503 that are the report or an ErrorBody."""
+    schema = (response or {}).get("content", {}).get("application/json", {}).get("schema")
+    return bool(schema) and not schema.get("$ref", "").endswith("/HTTPValidationError")
+
+
 def _errors_of(path: str, operation: dict[str, Any]) -> list[str]:
     found = []
     if operation.get("security"):
@@ -155,10 +162,16 @@ def document_errors(schema: dict[str, Any]) -> dict[str, Any]:
             responses = operation.setdefault("responses", {})
             needed = _errors_of(path, operation) + (["422"] if "422" in responses else [])
             for status in needed:
-                responses[status] = _error_response(status)
+                if not _declared(responses.get(status)):
+                    responses[status] = _error_response(status)
             for status, response in list(responses.items()):  # errors a route declared itself
                 if status[:1] in "45" and "content" not in response:
                     responses[status] = _error_response(status, response.get("description"))
+                elif status[:1] in "45" and "/ErrorBody" in str(
+                    response["content"]
+                ):  # the report or an error
+                    example = _error_response(status)["content"]["application/json"]["example"]
+                    response["content"]["application/json"].setdefault("example", example)
     return schema
 
 
