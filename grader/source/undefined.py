@@ -266,11 +266,18 @@ def _out_argument(node: Node, functions: dict[str, Node]) -> bool:
 
 
 def _is_read(node: Node, functions: dict[str, Node]) -> bool:
-    """An identifier that is read: not the target of a plain `=`, a declaration or an
-    `out` argument."""
+    """An identifier that is read: not the target of a plain `=` (whole or a component),
+    a declaration or an `out` argument."""
     parent = node.parent
     if parent is None:
         return False
+    component = parent.type in ("subscript_expression", "field_expression")
+    if component and parent.child_by_field_name("argument") == node:
+        above = parent.parent  # `e[i] = ...`, `e.x = ...`: a component written, not read
+        target = above.child_by_field_name("left") if above is not None else None
+        if above is not None and above.type == "assignment_expression" and target == parent:
+            operator = above.child_by_field_name("operator")
+            return operator is not None and text_of(operator) != "="
     if parent.type == "argument_list":
         return not _out_argument(node, functions)
     if parent.type == "assignment_expression" and parent.child_by_field_name("left") == node:
@@ -286,9 +293,75 @@ def _is_read(node: Node, functions: dict[str, Node]) -> bool:
     return parent.type not in ("parameter_declaration", "function_declarator")
 
 
+def _counted_passes(loop: Node) -> tuple[str, int, int] | None:
+    """A for loop's counter and the values it takes, where the tree shows the loop runs
+    at least once: `for (int i = a; i < b; i++)` (<=, >, >=; ++i, i--, i += 1) with
+    literal a and b and a body that neither assigns i nor leaves early."""
+    start, condition = loop.child_by_field_name("initializer"), loop.child_by_field_name("condition")
+    step, body = loop.child_by_field_name("update"), loop.child_by_field_name("body")
+    declared = [n for n in descendants(start) if n.type == "init_declarator"] if start is not None else []
+    if len(declared) != 1 or condition is None or condition.type != "binary_expression" or body is None:
+        return None
+    named, value = declared[0].child_by_field_name("declarator"), declared[0].child_by_field_name("value")
+    left, right = condition.child_by_field_name("left"), condition.child_by_field_name("right")
+    operator = condition.child_by_field_name("operator")
+    if named is None or value is None or left is None or right is None or operator is None:
+        return None
+    name, first, bound = text_of(named), number_of(value), number_of(right)
+    if text_of(left) != name or first is None or bound is None or step is None:
+        return None
+    stepped = text_of(step).replace(" ", "")
+    rising = stepped in (f"{name}++", f"++{name}", f"{name}+=1")
+    falling = stepped in (f"{name}--", f"--{name}", f"{name}-=1")
+    last = {"<": bound - 1, "<=": bound} if rising else {">": bound + 1, ">=": bound} if falling else {}
+    end = last.get(text_of(operator))
+    leaves = ("break_statement", "continue_statement", "return_statement", "discard_statement")
+    if end is None or (end < first if rising else end > first) or assigned_values(body, name) != []:
+        return None
+    if any(n.type in leaves or text_of(n) == "discard" for n in descendants(body)):
+        return None
+    return name, int(min(first, end)), int(max(first, end))
+
+
+def _loop_fills(loop: Node, name: str, width: int | None, functions: dict[str, Node]) -> bool:
+    """Whether a counted loop that surely runs assigns `name` whatever its condition: a
+    statement of its body that writes it on every path, or `name[i] = ...` (i the
+    counter) where the counter's values cover every component."""
+    passes = _counted_passes(loop) if loop.type == "for_statement" else None
+    body = loop.child_by_field_name("body")
+    if passes is None or body is None:
+        return False
+    counter, low, high = passes
+    statements = body.named_children if body.type == "compound_statement" else [body]
+    for statement in statements:
+        if writes_on_every_path(statement, name, functions):
+            return True
+        target = statement.named_children[0] if statement.type == "expression_statement" else None
+        left = target.child_by_field_name("left") if target is not None else None
+        operator = target.child_by_field_name("operator") if target is not None else None
+        if target is None or target.type != "assignment_expression" or left is None or operator is None:
+            continue
+        array, index = left.child_by_field_name("argument"), left.child_by_field_name("index")
+        if left.type != "subscript_expression" or array is None or index is None:
+            continue
+        covers = width is not None and low <= 0 and high >= width - 1
+        plain = text_of(operator) == "=" and text_of(_strip(index)) == counter
+        if text_of(array) == name and plain and covers:
+            return True
+    return False
+
+
+def _writes(statement: Node, name: str, width: int | None, functions: dict[str, Node]) -> bool:
+    """Whether every path through `statement` assigns `name` (grader.source.paths), or it
+    is a counted loop that surely runs and fills it."""
+    return writes_on_every_path(statement, name, functions) or _loop_fills(statement, name, width, functions)
+
+
 def _first_unset_read(declaration: Node, name: str, functions: dict[str, Node]) -> Node | None:
     """The first read of `name` (declared without a value by `declaration`) that some path
     reaches with no statement having assigned it."""
+    declared = declaration.child_by_field_name("type")
+    width = _WIDTHS.get(text_of(declared)) if declared is not None else None
     block = declaration.parent
     if block is None or block.type != "compound_statement":
         return None
@@ -300,14 +373,14 @@ def _first_unset_read(declaration: Node, name: str, functions: dict[str, Node]) 
             if n.type == "identifier" and text_of(n) == name and _is_read(n, functions)
         ]
         for read in reads:
-            if not _assigned_before(read, statement, name, functions):
+            if not _assigned_before(read, statement, name, width, functions):
                 return read
-        if writes_on_every_path(statement, name, functions):
+        if _writes(statement, name, width, functions):
             return None
     return None
 
 
-def _assigned_before(read: Node, top: Node, name: str, functions: dict[str, Node]) -> bool:
+def _assigned_before(read: Node, top: Node, name: str, width: int | None, functions: dict[str, Node]) -> bool:
     """Whether, inside the statement `top`, every path to `read` has assigned `name`: a
     statement before it in one of the blocks that enclose it does, or an assignment of
     the same statement, evaluated before the read (`v = 1.0, v`, a for's initializer)."""
@@ -318,7 +391,7 @@ def _assigned_before(read: Node, top: Node, name: str, functions: dict[str, Node
             for sibling in parent.named_children:
                 if sibling.start_byte >= current.start_byte:
                     break
-                if writes_on_every_path(sibling, name, functions):
+                if _writes(sibling, name, width, functions):
                     return True
         elif parent.type == "for_statement" and parent.child_by_field_name("initializer") != current:
             start = parent.child_by_field_name("initializer")

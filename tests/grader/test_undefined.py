@@ -73,6 +73,22 @@ WARNED = {
         "uninitialized_read",
         "(gain * 0.0",
     ),
+    "counted-loop-fills-two-of-three": (
+        edited(
+            ANCHOR,
+            "  vec3 lit;\n  for (int c = 0; c < 2; c++) { lit[c] = e[c]; }\n  idiff = kdiff * lit;",
+        ),
+        "uninitialized_read",
+        "idiff = kdiff * lit;",
+    ),
+    "counted-loop-that-never-runs": (
+        edited(
+            ANCHOR,
+            "  vec3 lit;\n  for (int c = 3; c < 3; ++c)\n    lit[c] = e[c];\n  idiff = kdiff * lit;",
+        ),
+        "uninitialized_read",
+        "idiff = kdiff * lit;",
+    ),
 }
 
 
@@ -130,6 +146,24 @@ DEFINED = {
         ANCHOR,
         "  float g;\n  gl_Position = mc * pv;\n  idiff = kdiff * e;\n  if (z > 2.0) return;\n"
         "  g = 1.0;\n  idiff *= g;",
+    ),
+    # a counted loop with literal bounds surely runs, and its counter covers every component
+    "filled-per-channel-by-a-counted-loop": edited(
+        ANCHOR,
+        "  vec3 lit;\n  for (int c = 0; c <= 2; ++c) {\n    lit[c] = kdiff[c] * e[c];\n  }\n  idiff = lit;",
+    ),
+    "filled-by-a-loop-counting-down": edited(
+        ANCHOR,
+        "  vec4 lit;\n  for (int c = 3; c >= 0; c--)\n    lit[c] = c == 3 ? 1.0 : e[c];\n"
+        "  idiff = kdiff * lit.rgb;",
+    ),
+    "whole-value-set-inside-a-counted-loop": edited(
+        ANCHOR, "  vec3 lit;\n  for (int pass = 0; pass < 2; pass++) lit = kdiff * e;\n  idiff = lit;"
+    ),
+    "filled-component-by-component": edited(
+        ANCHOR,
+        "  vec3 lit;\n  lit.r = kdiff.r * e.r;\n  lit.g = kdiff.g * e.g;\n"
+        "  lit[2] = kdiff.b * e.b;\n  idiff = lit;",
     ),
 }
 
