@@ -27,10 +27,13 @@ from grader.diagnosis.program_constants import off_constant, off_constants, roun
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
 from grader.diagnosis.program_terms import (
+    INT_DIVISION,
     MAX_NAMED,
     SLIDE_CONSTANTS,
     SLIDE_TERMS,
+    as_floats,
     constant_named,
+    divided_terms,
     expression,
     named_lines,
     slide_term,
@@ -144,7 +147,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         return [_zero_constant(d, reading, coefficients)]
     if kind == "constant":
         return [off_constant(d, reading, coefficients)]
-    if kind in ("missing", "k3_missing"):
+    if kind in _MISSING:
         unsummed = _not_added(reading, coefficients)
         if unsummed:
             return [_not_added_diagnosis(d, unsummed, reading)]
@@ -152,6 +155,9 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         zero = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
         if zero:  # written, but multiplied by 0
             return [_zero_terms(d, zero, reading)]
+        divided = divided_terms(d, terms)
+        if divided is not None:  # `(z * z - 1 / 3)`: the part lost is an integer division
+            return [divided]
     wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)][:MAX_NAMED]
     if wrong and kind in _TERM_KINDS:
         return [_wrong_terms(d, reading, wrong)]
@@ -238,6 +244,7 @@ def _channel_suspects(d: Diagnosis, swizzles: tuple[Write, ...]) -> list[Write]:
 
 
 # The term findings whose terms the program can point at, one by one.
+_MISSING = ("missing", "k3_missing", "k5_missing")  # term findings of a term measured as absent
 _TERM_KINDS = frozenset({"wrong_term", "swapped", "other", "factor", "shifted", "k5_sign", "k3_missing"})
 
 
@@ -341,6 +348,7 @@ def _zero_terms(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
     parts = [(c.line, c.text) for c in zeros] + [(t.line, t.text) for t in terms]
     where = "; ".join(f"line {n}: {text}" for n, text in parts)
     divided = [c for c in zeros if c.integer_division]
+    inline = [(t.line, m.group(0)) for t in terms for m in [INT_DIVISION.search(t.text)] if m]
     why = (
         Text(
             f" {divided[0].name} is 0 because of an integer division: in GLSL 1/2 and 2/3 are 0; "
@@ -350,13 +358,20 @@ def _zero_terms(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
         )
         if divided
         else Text(
+            f" Line {inline[0][0]}: {inline[0][1]} divides two integers, which is 0 in GLSL (1/2 and 2/3 "
+            f"are 0 too); write {as_floats(inline[0][1])}.",
+            f"{inline[0][0]} 行目: {inline[0][1]} は整数どうしの割り算で、GLSL では 0 です（1/2 も 2/3 も"
+            f" 0）。{as_floats(inline[0][1])} と書いてください。",
+        )
+        if inline
+        else Text(
             " Check their factors for an integer division: in GLSL 1/2 and 2/3 are 0; write 1.0/2.0.",
             "係数に整数の割り算がないか確認してください。GLSL では 1/2 も 2/3 も 0 です。"
             "1.0/2.0 と書いてください。",
         )
     )
     text = Text(f"These terms are multiplied by 0: {where}.", f"次の項に 0 が掛かっています: {where}。") + why
-    if d.detail.get("kind") in ("missing", "k3_missing"):  # measured as missing: say so, then why
+    if d.detail.get("kind") in _MISSING:  # measured as missing: say so, then why
         text = d.text + Text(" ", "") + text
     detail = {**d.detail, "kind": "zero_factor", "expressions": [expression(n, t) for n, t in parts]}
     return located("term_mismatch", text, list(dict.fromkeys(n for n, _ in parts)), detail)

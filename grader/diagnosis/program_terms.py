@@ -6,6 +6,8 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from grader.diagnosis.observed import located
+from grader.report import Diagnosis
 from grader.sh.slide import K1, K2, K3, K4, K5
 from grader.source.reading import Reading, Term, Write
 from grader.text import Text
@@ -91,3 +93,30 @@ def uses_of(reading: Reading, name: str, skip: set[int]) -> list[Write]:
         passed = call.search(w.text)
         found.append(Write(w.variable, w.line, passed.group(0)) if passed else w)
     return found
+
+
+# `1 / 3`, `(1/4)`: a division of two int literals, 0 in GLSL where the student means 1/3.
+INT_DIVISION = re.compile(r"(?<![\w.])\d+\s*/\s*\d+(?![\w.])")
+
+
+def as_floats(division: str) -> str:
+    """`1 / 3` written as the student meant it: `1.0 / 3.0`."""
+    return re.sub(r"\d+", lambda m: m.group(0) + ".0", division)
+
+
+def divided_terms(d: Diagnosis, terms: list[Term]) -> Diagnosis | None:
+    """A term measured as missing whose own text divides two integers (`k3 * L20 *
+    (z * z - 1 / 3)`): that division, on its line, is why (None: no such term)."""
+    found = [(t, m.group(0)) for t in terms for m in [INT_DIVISION.search(t.text)] if m]
+    if not found:
+        return None
+    term, division = found[0]
+    text = d.text + Text(
+        f" Line {term.line}: {division} in {term.text} divides two integers, which is 0 in GLSL "
+        f"(1/2 and 2/3 are 0 too), so that part of the term is lost. Write {as_floats(division)}.",
+        f" {term.line} 行目: {term.text} の {division} は整数どうしの割り算で、GLSL では 0 になり"
+        f"（1/2 も 2/3 も 0）、項のその部分が消えます。{as_floats(division)} と書いてください。",
+    )
+    named = [expression(t.line, t.text) for t, _ in found]
+    detail = {**d.detail, "kind": "integer_division", "expressions": named}
+    return located("term_mismatch", text, list(dict.fromkeys(t.line for t, _ in found)), detail)
