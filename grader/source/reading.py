@@ -27,6 +27,10 @@ from functools import lru_cache
 
 from grader.source.constants import Evaluator, literal
 from grader.source.lines import expanded_rows
+from grader.source.swizzles import base_name as _base_name
+from grader.source.swizzles import declared_name as _declared_name
+from grader.source.swizzles import identifiers as _identifiers
+from grader.source.swizzles import picked_components
 from grader.source.syntax import Node, parse, text_of
 
 _AXES = frozenset("xyz")
@@ -146,19 +150,6 @@ class _Program:
         self.writes.sort(key=lambda w: w[1].start_byte)
 
 
-def _declared_name(declarator: Node) -> str | None:
-    inner = declarator.child_by_field_name("declarator")
-    while inner is not None and inner.type != "identifier":
-        inner = inner.child_by_field_name("declarator")
-    return text_of(inner) if inner is not None else None
-
-
-def _base_name(node: Node | None) -> str | None:
-    while node is not None and node.type in ("field_expression", "subscript_expression"):
-        node = node.child_by_field_name("argument")
-    return text_of(node) if node is not None and node.type == "identifier" else None
-
-
 def _enclosing_function(node: Node) -> str | None:
     parent = node.parent
     while parent is not None and parent.type != "function_definition":
@@ -168,17 +159,6 @@ def _enclosing_function(node: Node) -> str | None:
     declarator = parent.child_by_field_name("declarator")
     name = declarator.child_by_field_name("declarator") if declarator is not None else None
     return text_of(name) if name is not None else None
-
-
-def _identifiers(node: Node | None) -> set[str]:
-    found: set[str] = set()
-    stack = [node] if node is not None else []
-    while stack:
-        n = stack.pop()
-        if n.type == "identifier":
-            found.add(text_of(n))
-        stack.extend(n.named_children)
-    return found
 
 
 class _TermReader:
@@ -411,45 +391,6 @@ def _write(program: _Program, variable: str, statement: Node) -> Write:
     return Write(variable, program.line(statement), text_of(statement), end)
 
 
-_IDENTITY = frozenset({"xyz", "rgb", "stp", "xyzw", "rgba"})
-
-
-def _swizzles(program: _Program) -> list[Write]:
-    """Components picked from a coefficient or a variable made from one."""
-    derived = {v for v, _, value in program.writes if program.uniform in _identifiers(value)}
-    found: list[Write] = []
-    stack = [program.root]
-    while stack:
-        n = stack.pop()
-        stack.extend(n.named_children)
-        if n.type != "field_expression":
-            continue
-        field = n.child_by_field_name("field")
-        name = _base_name(n.child_by_field_name("argument"))
-        letters = text_of(field) if field is not None else ""
-        if name is None or letters in _IDENTITY or not re.fullmatch(r"[rgbxyz]{1,4}", letters):
-            continue
-        if name == program.uniform or name in derived:
-            found.append(Write(_written(n), program.line(n), text_of(n)))
-    found.sort(key=lambda w: w.line)
-    return found
-
-
-def _written(node: Node) -> str:
-    """What the statement around `node` writes, as written (`e.g`, `r`), or ""."""
-    parent = node.parent
-    while parent is not None and parent.type not in ("assignment_expression", "init_declarator"):
-        if parent.type in ("compound_statement", "argument_list"):
-            return ""
-        parent = parent.parent
-    if parent is None:
-        return ""
-    if parent.type == "init_declarator":
-        return _declared_name(parent) or ""
-    left = parent.child_by_field_name("left")
-    return text_of(left) if left is not None else ""
-
-
 def _constants(program: _Program) -> dict[str, Constant]:
     found: dict[str, Constant] = {}
     for variable, statement, value in program.writes:
@@ -489,6 +430,9 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
         normal_chain=tuple(_chain(program, normal)),
         definitions=_definitions(program),
         writes=tuple(_write(program, v, statement) for v, statement, _ in program.writes),
-        swizzles=tuple(_swizzles(program)),
+        swizzles=tuple(
+            Write(variable, program.line(node), text_of(node))
+            for variable, node in picked_components(program.root, program.writes, program.uniform)
+        ),
         rows=rows,
     )

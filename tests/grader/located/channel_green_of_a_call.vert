@@ -1,0 +1,38 @@
+// expect: channel_mismatch @ vec3 total = vec3(sum3(d).g);
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+
+vec3 lowBands(vec3 d)
+{
+  vec3 l0 = 0.886227 * sh[0] - 0.247708 * sh[6];
+  vec3 l1 = 1.023328 * (sh[1] * d.y + sh[2] * d.z + sh[3] * d.x);
+  return l0 + l1;
+}
+
+vec3 highBands(vec3 d)
+{
+  return 0.858086 * (sh[4] * d.x * d.y + sh[5] * d.y * d.z + sh[7] * d.x * d.z)
+       + 0.743125 * sh[6] * d.z * d.z + 0.429043 * sh[8] * (d.x * d.x - d.y * d.y);
+}
+
+vec3 sum3(vec3 d)
+{
+  vec3 low = lowBands(d);
+  vec3 high = highBands(d);
+  return low + high;
+}
+
+void main(void)
+{
+  vec3 d = normalize((mg * nv).xyz);
+  vec3 total = vec3(sum3(d).g);
+  vec3 e = total;
+  idiff = vec3(0.8, 0.8, 0.8) * e;
+  gl_Position = mc * pv;
+}
