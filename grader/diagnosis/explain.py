@@ -108,12 +108,35 @@ def _measured(ev: Evidence) -> list[Diagnosis]:
     if not fit.decidable:
         return [_undecided(ev, fit)]
     extra = _extra_term(ev)
-    if fit.polynomial:
-        return _linear(ev, fit) + extra
-    return _vector(ev, fit) + extra
+    found = _linear(ev, fit, added=bool(extra)) if fit.polynomial else _vector(ev, fit)
+    return _added_first(found, extra, ev.kdiff)
 
 
-def _linear(ev: Evidence, fit: TransferFit) -> list[Diagnosis]:
+def _added_first(found: list[Diagnosis], extra: list[Diagnosis], kdiff: np.ndarray) -> list[Diagnosis]:
+    """A constant added beside a scale: the output is then no multiple of the expected one,
+    so the addition is the main error; kdiff added where it should multiply says so."""
+    scaled = [d for d in found if d.code == "scale"]
+    if not extra or not scaled:
+        return found + extra
+    added, factor = extra[0], float(scaled[0].detail.get("factor", 1.0))
+    value = added.detail.get("value")
+    inverse = abs(factor - 1.0 / float(np.mean(kdiff))) < 1e-3
+    if value is not None and inverse and np.allclose(value, kdiff, atol=1e-3):
+        shown = ", ".join(f"{v:.4g}" for v in value)
+        added = added.with_text(
+            Text(
+                f"The output adds a constant ({shown}) to the irradiance, whatever the coefficients are, "
+                "and the irradiance is not multiplied by kdiff: that constant is kdiff, added where it "
+                "should multiply. Write kdiff * E(n), not kdiff + E(n).",
+                f"係数によらず、出力に定数 ({shown}) が足され、放射照度には kdiff が掛かっていません。"
+                "その定数は kdiff で、掛けるところで足しています。kdiff + E(n) ではなく kdiff * E(n) と"
+                "書いてください。",
+            )
+        )
+    return [added, *found, *extra[1:]]
+
+
+def _linear(ev: Evidence, fit: TransferFit, added: bool = False) -> list[Diagnosis]:
     analysis = analyze_transfer(fit)
     if analysis.correct:
         return []
@@ -121,7 +144,7 @@ def _linear(ev: Evidence, fit: TransferFit) -> list[Diagnosis]:
     if analysis.channels is not None:
         found.append(channel_diagnosis(analysis, fit.transfer, ev.pointers))
     if analysis.scale is not None:
-        found.append(scale_diagnosis(analysis, fit.transfer, ev.pointers, ev.kdiff))
+        found.append(scale_diagnosis(analysis, fit.transfer, ev.pointers, ev.kdiff, added))
     if analysis.vector is not None:
         assert ev.probes is not None
         a, b = analysis.vector

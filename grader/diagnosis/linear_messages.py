@@ -183,7 +183,11 @@ def channel_diagnosis(analysis: LinearAnalysis, transfer: Array, pointers: Point
     )
 
 
-def scale_diagnosis(analysis: LinearAnalysis, transfer: Array, pointers: Pointers, kdiff: Array) -> Diagnosis:
+def scale_diagnosis(
+    analysis: LinearAnalysis, transfer: Array, pointers: Pointers, kdiff: Array, added: bool = False
+) -> Diagnosis:
+    """The output a multiple of the expected one; `added`: a constant is added to it too,
+    so only the part that follows the coefficients is that multiple."""
     assert analysis.scale is not None
     factor = float(np.mean(analysis.scale))
     hint = Text("", "")
@@ -196,9 +200,17 @@ def scale_diagnosis(analysis: LinearAnalysis, transfer: Array, pointers: Pointer
         hint = Text(
             " That is kdiff: kdiff is multiplied twice.", "これは kdiff です。kdiff を 2 回掛けています。"
         )
-    times = Text(
-        f"The output is {factor:.4g} times the expected value.",
-        f"出力が期待値の {factor:.4g} 倍になっています。",
+    times = (
+        Text(
+            f"Apart from the constant added, the output follows the coefficients {factor:.4g} times as "
+            "strongly as expected.",
+            f"足されている定数を除くと、出力は係数に対して期待の {factor:.4g} 倍の強さで変化しています。",
+        )
+        if added
+        else Text(
+            f"The output is {factor:.4g} times the expected value.",
+            f"出力が期待値の {factor:.4g} 倍になっています。",
+        )
     )
     return located(
         "scale",

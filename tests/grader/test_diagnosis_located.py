@@ -100,3 +100,19 @@ def test_each_diagnosis_names_the_expression_on_its_line(engine, name: str) -> N
         assert d.detail.get("expressions"), f"{d.code} names no expression: {d.message}"
         assert expressions_off_their_lines(d, source) == [], d.message
         assert d.lines and d.lines[0] == d.line
+
+
+@pytest.mark.parametrize(
+    ("name", "advice"),
+    [("kdiff_added_to_sum.vert", "kdiff * E(n), not kdiff + E(n)"), ("ambient_added_doubled.vert", "remove")],
+)
+def test_a_constant_added_beside_a_scale_is_the_main_error(engine, name: str, advice: str) -> None:  # type: ignore[no-untyped-def]
+    """With a constant added, the output is no multiple of the expected one: the addition
+    comes first, and the scale speaks only of the part that follows the coefficients."""
+    report = engine.grade((LOCATED / name).read_bytes(), name, CONFIG).report
+    errors = [d for d in report.diagnoses if d.severity == "error"]
+    assert [d.code for d in errors[:2]] == ["extra_term", "scale"], [d.code for d in errors]
+    assert advice in errors[0].message
+    assert errors[1].message.startswith("Apart from the constant added") and "times the expected" not in (
+        errors[1].message
+    )
