@@ -299,10 +299,12 @@ def _counted_passes(loop: Node) -> tuple[str, int, int] | None:
     literal a and b and a body that neither assigns i nor leaves early."""
     start, condition = loop.child_by_field_name("initializer"), loop.child_by_field_name("condition")
     step, body = loop.child_by_field_name("update"), loop.child_by_field_name("body")
-    declared = [n for n in descendants(start) if n.type == "init_declarator"] if start is not None else []
+    kinds = ("init_declarator", "assignment_expression")  # `int i = 0`, or `i = 0` on a declared i
+    declared = [n for n in descendants(start) if n.type in kinds] if start is not None else []
     if len(declared) != 1 or condition is None or condition.type != "binary_expression" or body is None:
         return None
-    named, value = declared[0].child_by_field_name("declarator"), declared[0].child_by_field_name("value")
+    fields = ("declarator", "value") if declared[0].type == "init_declarator" else ("left", "right")
+    named, value = (declared[0].child_by_field_name(f) for f in fields)
     left, right = condition.child_by_field_name("left"), condition.child_by_field_name("right")
     operator = condition.child_by_field_name("operator")
     if named is None or value is None or left is None or right is None or operator is None:
@@ -318,7 +320,7 @@ def _counted_passes(loop: Node) -> tuple[str, int, int] | None:
     leaves = ("break_statement", "continue_statement", "return_statement", "discard_statement")
     if end is None or (end < first if rising else end > first) or assigned_values(body, name) != []:
         return None
-    if any(n.type in leaves or text_of(n) == "discard" for n in descendants(body)):
+    if any(n.type in leaves or (n.child_count == 0 and text_of(n) == "discard") for n in descendants(body)):
         return None
     return name, int(min(first, end)), int(max(first, end))
 

@@ -157,6 +157,10 @@ DEFINED = {
         "  vec4 lit;\n  for (int c = 3; c >= 0; c--)\n    lit[c] = c == 3 ? 1.0 : e[c];\n"
         "  idiff = kdiff * lit.rgb;",
     ),
+    "filled-by-a-loop-over-a-declared-counter": edited(
+        ANCHOR,
+        "  vec3 lit;\n  int c;\n  for (c = 0; c < 3; c += 1) lit[c] = kdiff[c] * e[c];\n  idiff = lit;",
+    ),
     "whole-value-set-inside-a-counted-loop": edited(
         ANCHOR, "  vec3 lit;\n  for (int pass = 0; pass < 2; pass++) lit = kdiff * e;\n  idiff = lit;"
     ),
