@@ -36,6 +36,7 @@ from app.core.streams import StreamSlots
 from app.core.throttle import LoginThrottle
 from app.grading.runner import JobRunner, LocalJobRunner
 from app.grading.store import StoredGrading
+from app.loop_watch import watching_the_loop
 from app.metrics import AppMetrics, MetricsMiddleware
 from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
@@ -151,6 +152,7 @@ def create_app(
             app.state.streams = StreamSlots(resolved.max_streams_per_client, resolved.max_streams)
             app.state.heavy_work = heavy_work_limiter()
             app_metrics.watch(repository.job_counts, runner.health)
+            await stack.enter_async_context(watching_the_loop(app_metrics.registry))
             await _start_runner(runner, stack)
             yield
 

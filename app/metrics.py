@@ -10,7 +10,10 @@ What an operator watches on a deadline night (docs/scale-out.md, "What to monito
   engine's status (graded, compile_error, timeout ...), observed where a grade is stored;
 - `grader_worker_restarts_total{backend}`: grading processes replaced (timeouts, crashes);
   `grader_workers{backend,state}` busy and idle; `grader_queue_messages{backend}` waiting
-  in the broker.
+  in the broker;
+- `grader_event_loop_busy_seconds`: the CPU time the event loop's thread spends between
+  two of its 20 ms ticks (app.loop_watch): a stretch of 0.25 s or more is work that
+  belongs off the loop.
 
 A registry per app, not the global one, so several apps in one process (the tests) each
 count their own.  Queue workers are other processes: they serve their own grade-duration

@@ -1,15 +1,21 @@
 """Nothing CPU-heavy on the event loop (issue 24 item 2): while the worst inputs known
 for the result page's highlighting, its event stream's final render, the instructor's
-diff, the similar pairs and the class's tables are served, /healthz from another client
-answers within 1 s.  On a real uvicorn, the local runner.
+diff, the similar pairs and the class's tables are served, the loop never computes for
+long, and /healthz from another client keeps answering.  On a real uvicorn, the local
+runner.
 
-The one timed assertion of the suite, because the issue asks for it.  The failure it
-guards against is a loop frozen for seconds to minutes (28 s for the `/*x` result page,
-22 s and 250 s for the 300- and 600-line diffs; 2 s if the highlighting's own deadline
-ran on the loop): a probe sent into a freeze waits for all of it.  Every probe answers
-within 1 s but the slowest, which may take up to 2 s: on 2 cores at a load average of
-20 with a CPU hog per core, the web process sometimes lost the processor for 1.2 s (one
-probe in about 250, in one run of two); a freeze of 2 s or more fails either way."""
+The failure guarded against is a loop frozen for seconds to minutes (28 s for the `/*x`
+result page, 22 s and 250 s for the 300- and 600-line diffs; the highlighting, linear
+now, would still cost the loop 0.25-0.5 s of CPU a page).  Two measures:
+- the loop's own busy stretches (app.loop_watch: the CPU time its thread spends between
+  two 20 ms ticks, from /metrics): none may reach 0.25 s; with the work off the loop the
+  longest was under 0.05 s, and with the page's highlighting put back on the loop one
+  stretch reached 0.25-0.5 s and failed it.  CPU time, not wall time, so a machine with
+  a CPU hog per core, which delays the process but gives the loop no work, cannot fail
+  it;
+- the wall clock, as a client sees it: 90 % of the /healthz probes within 1 s, none over
+  5 s.  On 2 cores at a load average of 20 the web process sometimes waits 1.2-1.4 s for
+  the processor, a wait no code of ours can shorten; a freeze fails either way."""
 
 from __future__ import annotations
 
@@ -94,6 +100,7 @@ def test_healthz_answers_while_the_worst_inputs_are_served(
             except BaseException as exc:  # reported by the test's thread
                 failures.append(exc)
 
+        busy_before = _long_busy_stretches(prober)
         workers = [threading.Thread(target=serve, args=(http,)) for http in heavy]
         for worker in workers:
             worker.start()
@@ -106,5 +113,21 @@ def test_healthz_answers_while_the_worst_inputs_are_served(
         for worker in workers:
             worker.join()
         assert not failures, failures
-    slowest = sorted(latencies)[-2:]
-    assert len(slowest) == 2 and slowest[0] < 1.0 and slowest[1] < 2.0, slowest
+        assert _long_busy_stretches(prober) == busy_before  # no new stretch of 0.25 s or more
+    ordered = sorted(latencies)
+    assert len(ordered) >= 10, ordered
+    assert ordered[int(len(ordered) * 0.9)] < 1.0 and ordered[-1] < 5.0, ordered[-10:]
+
+
+def _long_busy_stretches(http: httpx.Client) -> float:
+    """How many of the loop's busy stretches so far reached 0.25 s (app.loop_watch)."""
+    text = http.get("/metrics").text
+    values = {}
+    for line in text.splitlines():
+        if line.startswith("grader_event_loop_busy_seconds_"):
+            name, _, value = line.rpartition(" ")
+            values[name] = float(value)
+    return (
+        values["grader_event_loop_busy_seconds_count"]
+        - values['grader_event_loop_busy_seconds_bucket{le="0.25"}']
+    )
