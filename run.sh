@@ -15,7 +15,7 @@ fi
 if ! .venv/bin/python - <<'PY'
 import sys
 try:
-    from grader import create_gl_context, gl_info
+    from grader.gpu.context import create_gl_context, gl_info
     ctx = create_gl_context()
     print("run.sh: OpenGL", gl_info(ctx)["gl_version"], "on", gl_info(ctx)["gl_renderer"])
     ctx.release()

@@ -300,10 +300,12 @@ def test_the_large_comparison_switches_sets_and_has_a_captioned_legend(chromium:
     for kind in ("student", "reference", "difference"):
         img = page.locator(f"#compare-{kind}")
         assert img.evaluate("i => i.getBoundingClientRect().width") >= 300  # large, side by side
-    assert (
-        page.locator("#compare-student").bounding_box()["y"]
-        == page.locator("#compare-difference").bounding_box()["y"]
+    # side by side: one row.  Both read in one script, since a late part of the page (the
+    # pictures' note) may move everything between two separate reads.
+    tops = page.evaluate(
+        "() => ['student', 'difference'].map((k) => document.getElementById('compare-' + k).getBoundingClientRect().top)"
     )
+    assert tops[0] == tops[1], tops
     legend = page.locator("#legend")
     caption = legend.locator("figcaption").inner_text()
     assert "対数目盛" in caption and "許容誤差 0.001" in caption
