@@ -303,7 +303,8 @@ def test_the_large_comparison_switches_sets_and_has_a_captioned_legend(chromium:
     # side by side: one row.  Both read in one script, since a late part of the page (the
     # pictures' note) may move everything between two separate reads.
     tops = page.evaluate(
-        "() => ['student', 'difference'].map((k) => document.getElementById('compare-' + k).getBoundingClientRect().top)"
+        "() => ['student', 'difference']"
+        ".map((k) => document.getElementById('compare-' + k).getBoundingClientRect().top)"
     )
     assert tops[0] == tops[1], tops
     legend = page.locator("#legend")
