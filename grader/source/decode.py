@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from grader.errors import RejectedSource
 from grader.text import Text
@@ -38,7 +39,14 @@ class ShaderSource:
         `#line` directives are blanked (the line stays, empty): they renumber the
         compiler's messages, and every message must name the student's own line.
         """
-        return _LINE_DIRECTIVE.sub("", _asciify_comments(self.text))
+        return _compiler_text(self.text)
+
+
+@lru_cache(maxsize=16)
+def _compiler_text(text: str) -> str:
+    # One grade asks for it five times (compile, the verdict by meaning's variants, the
+    # warnings): 0.4 ms a time on a course shader, 2 ms of a 40 ms verdict.
+    return _LINE_DIRECTIVE.sub("", _asciify_comments(text))
 
 
 def decode_shader(data: bytes, *, max_bytes: int) -> ShaderSource:
