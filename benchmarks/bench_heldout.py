@@ -26,8 +26,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import sys
 import time
 from dataclasses import dataclass
@@ -37,9 +35,10 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from benchlib import machine  # noqa: E402
+
 from grader import GradeConfig, GradeReport  # noqa: E402
 from grader.engine import Engine  # noqa: E402
-from grader.gpu.context import create_gl_context, gl_info  # noqa: E402
 
 CORPUS = Path(__file__).resolve().parent / "heldout"
 
@@ -102,19 +101,6 @@ def judge(name: str, expected: Expected, report: GradeReport) -> dict[str, Any]:
         "code_ok": code_ok,
         "line_ok": line_ok,
         "debatable": expected.debatable,
-    }
-
-
-def machine() -> dict[str, Any]:
-    ctx = create_gl_context()
-    info = gl_info(ctx)
-    ctx.release()
-    return {
-        "cpus": os.cpu_count(),
-        "load_average_before": [round(v, 2) for v in os.getloadavg()],
-        "python": platform.python_version(),
-        "gl_renderer": info["gl_renderer"],
-        "gl_version": info["gl_version"],
     }
 
 

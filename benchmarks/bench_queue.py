@@ -19,7 +19,6 @@ import argparse
 import io
 import json
 import os
-import platform
 import secrets
 import signal
 import subprocess
@@ -34,7 +33,7 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-from benchlib import free_port, percentile
+from benchlib import free_port, machine, percentile
 from sqlalchemy import create_engine, select, text
 from sqlalchemy.engine import make_url
 
@@ -212,21 +211,6 @@ def _queue_batch(archive: bytes, folder: Path, database_url: str, broker: str) -
         return run_batch(url, archive, database_url)
     finally:
         stop_all(processes)
-
-
-def machine() -> dict[str, Any]:
-    from grader.gpu.context import create_gl_context, gl_info
-
-    ctx = create_gl_context()
-    info = gl_info(ctx)
-    ctx.release()
-    return {
-        "cpus": os.cpu_count(),
-        "load_average_before": [round(v, 2) for v in os.getloadavg()],
-        "python": platform.python_version(),
-        "gl_renderer": info["gl_renderer"],
-        "gl_version": info["gl_version"],
-    }
 
 
 def main() -> None:

@@ -1,13 +1,15 @@
-"""What the service benchmarks share: the nearest-rank percentile, a free port, a live service."""
+"""What the benchmarks share: the nearest-rank percentile, a free port, the machine, a live service."""
 
 from __future__ import annotations
 
 import os
+import platform
 import socket
 import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import httpx
 
@@ -23,6 +25,22 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
+
+
+def machine() -> dict[str, Any]:
+    """What a figure was measured on: cores, load before, Python, the OpenGL driver."""
+    from grader.gpu.context import create_gl_context, gl_info  # only the benchmarks that report it
+
+    ctx = create_gl_context()
+    info = gl_info(ctx)
+    ctx.release()
+    return {
+        "cpus": os.cpu_count(),
+        "load_average_before": [round(v, 2) for v in os.getloadavg()],
+        "python": platform.python_version(),
+        "gl_renderer": info["gl_renderer"],
+        "gl_version": info["gl_version"],
+    }
 
 
 class Service:
