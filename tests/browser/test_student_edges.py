@@ -118,11 +118,14 @@ def test_on_a_phone_yours_is_beside_the_reference_and_thumbnails_have_captions(
     context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="ja-JP")
     page = context.new_page()
     page.goto(f"{live.url}/s/{wrong['id']}?lang=ja")
-    yours, reference = (
-        page.locator("#compare-student").bounding_box(),
-        page.locator("#compare-reference").bounding_box(),
+    # The page as it stays (the pictures put in), both boxes read in one script: a part of
+    # the page arriving between two reads moved everything by a line under load.
+    page.wait_for_function("() => !document.querySelector('img[data-src]')", timeout=60000)
+    yours, reference = page.evaluate(
+        "() => ['student', 'reference'].map((k) => {"
+        " const r = document.getElementById('compare-' + k).getBoundingClientRect();"
+        " return {x: r.x, y: r.y, width: r.width}; })"
     )
-    assert yours is not None and reference is not None
     assert abs(yours["y"] - reference["y"]) < 1 and yours["x"] + yours["width"] <= reference["x"]
     assert reference["x"] + reference["width"] <= 390
     captions = page.locator(".thumbs .thumb-figure figcaption")
