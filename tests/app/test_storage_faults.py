@@ -22,14 +22,12 @@ from grader import GradeReport
 from tests.utils.faults import (
     CORRECT,
     check_batch_graded,
-    hold_outage,
-    progress,
+    outage_while_grading,
     start_batch,
     upload_on_kept_connection,
     wait_health,
 )
 from tests.utils.outage import OutageProxy, fill, proxied_database, small_disk
-from tests.utils.waiting import wait_until
 from tests.utils.web import LiveServer, wait_batch
 
 OUTAGE_S = 12.0  # the outage the issue saw end the grading threads
@@ -49,12 +47,7 @@ def test_grading_goes_on_after_a_postgresql_outage(
     database_url, proxy = proxied_postgres
     server = live_server_factory(GRADER_DATABASE_URL=database_url, GRADER_WORKERS="2", GRADER_TIMEOUT_S="10")
     with httpx.Client(base_url=server.url, timeout=60) as http:
-        batch_id = start_batch(http, COUNT)
-        before = wait_until(
-            lambda: (p := progress(http, batch_id))["done"] >= 2 and p, 180, what="the batch to start grading"
-        )
-        assert before["done"] < COUNT - 4, "the outage must come while the batch grades"
-        hold_outage(proxy, server.url, OUTAGE_S)
+        batch_id = outage_while_grading(http, proxy, server.url, COUNT, OUTAGE_S)
 
         healthy = wait_health(server.url, 200, timeout=60)
         assert healthy["status"] == "ok" and healthy["reasons"] == []

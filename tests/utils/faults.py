@@ -43,6 +43,20 @@ def progress(http: httpx.Client, batch_id: str) -> dict[str, Any]:
     return body
 
 
+def outage_while_grading(
+    http: httpx.Client, proxy: OutageProxy, base_url: str, count: int, seconds: float
+) -> str:
+    """A batch of `count` started, then the database cut for `seconds` once two are graded
+    and well before the last: the batch's id."""
+    batch_id = start_batch(http, count)
+    before = wait_until(
+        lambda: (p := progress(http, batch_id))["done"] >= 2 and p, 180, what="the batch to start grading"
+    )
+    assert before["done"] < count - 4, "the outage must come while the batch grades"
+    hold_outage(proxy, base_url, seconds)
+    return batch_id
+
+
 def check_batch_graded(http: httpx.Client, batch_id: str, count: int) -> None:
     """Every item graded once and right: correct ones passed, wrong ones failed, none
     stored as "not graded" (a storage fault is never the shader's failure)."""

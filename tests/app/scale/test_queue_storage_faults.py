@@ -15,7 +15,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from tests.utils.faults import CORRECT, check_batch_graded, hold_outage, progress, start_batch, wait_health
+from tests.utils.faults import CORRECT, check_batch_graded, outage_while_grading, wait_health
 from tests.utils.outage import OutageProxy, proxied_database
 from tests.utils.scaled import (
     REDIS,
@@ -27,7 +27,6 @@ from tests.utils.scaled import (
     rows,
     service_env,
 )
-from tests.utils.waiting import wait_until
 from tests.utils.web import LiveServer, wait_batch
 
 pytestmark = pytest.mark.services
@@ -64,12 +63,7 @@ def test_the_queue_backend_grades_on_after_a_postgresql_outage(
     healthy = wait_health(server.url, 200, timeout=60)  # the worker's heartbeat is seen
     assert healthy["status"] == "ok" and healthy["workers"]["processes"] == 1
     with httpx.Client(base_url=server.url, timeout=60) as http:
-        batch_id = start_batch(http, COUNT)
-        before = wait_until(
-            lambda: (p := progress(http, batch_id))["done"] >= 2 and p, 180, what="the batch to start grading"
-        )
-        assert before["done"] < COUNT - 4, "the outage must come while the batch grades"
-        hold_outage(proxy, server.url, OUTAGE_S)
+        batch_id = outage_while_grading(http, proxy, server.url, COUNT, OUTAGE_S)
 
         assert wait_health(server.url, 200, timeout=90)["reasons"] == []
         wait_batch(http, batch_id, timeout=300)  # a hang bound
