@@ -1,0 +1,33 @@
+#version 410 core
+// heldout: fail loop_limit
+// line: while (j < 9)
+// why: a leftover debugging loop whose counter is never incremented; its result is unused, so a driver may drop it, but a GPU that keeps it never ends
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+
+  // 係数の合計 (デバッグ用)
+  float total = 0.0;
+  int j = 0;
+  while (j < 9)
+  {
+    total += sh[j].r;
+  }
+
+  vec3 e = 0.429043 * sh[8] * (n.x * n.x - n.y * n.y) + 0.743125 * sh[6] * n.z * n.z
+         + 0.886227 * sh[0] - 0.247708 * sh[6]
+         + 0.858086 * (sh[4] * n.x * n.y + sh[7] * n.x * n.z + sh[5] * n.y * n.z)
+         + 1.023328 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z);
+  idiff = vec3(0.8) * e;
+  gl_Position = mc * pv;
+}

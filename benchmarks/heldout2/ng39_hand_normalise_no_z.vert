@@ -1,0 +1,25 @@
+#version 410 core
+// heldout: fail normal_vector
+// line: vec3 n = m / sqrt(m.x * m.x + m.y * m.y);
+// why: the length computed by hand without z * z: the normal is too long (and infinite where it points along z)
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+void main(void)
+{
+  vec3 m = (mg * nv).xyz;
+  vec3 n = m / sqrt(m.x * m.x + m.y * m.y);
+  vec3 e = 0.429043 * sh[8] * (n.x * n.x - n.y * n.y) + 0.743125 * sh[6] * n.z * n.z
+         + 0.886227 * sh[0] - 0.247708 * sh[6]
+         + 0.858086 * (sh[4] * n.x * n.y + sh[7] * n.x * n.z + sh[5] * n.y * n.z)
+         + 1.023328 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z);
+  idiff = vec3(0.8) * e;
+  gl_Position = mc * pv;
+}
