@@ -1,8 +1,9 @@
 """How the engine does on shaders written apart from it: verdict, main code, main line.
 
-    python benchmarks/bench_heldout.py [--only w0 c0] [--json out.json]
+    python benchmarks/bench_heldout.py [--dir benchmarks/heldout2] [--only w0 c0] [--json out.json]
 
-Grades every shader of benchmarks/heldout/ through the engine's public face.  Each file
+Grades every shader of benchmarks/heldout/ (or of the set `--dir` names, in the same
+format) through the engine's public face.  Each file
 says what it expects in comments under its `#version` line, written before the engine
 ever saw it:
 
@@ -120,11 +121,11 @@ def missed(case: dict[str, Any]) -> bool:
     return not (case["verdict_ok"] and case["code_ok"] and case["line_ok"] is not False)
 
 
-def grade_all(only: tuple[str, ...]) -> list[dict[str, Any]]:
+def grade_all(corpus: Path, only: tuple[str, ...]) -> list[dict[str, Any]]:
     engine = Engine()
     config = GradeConfig(images=False, strict_compiler=False)
     cases = []
-    for path in sorted(CORPUS.glob("*.vert")):
+    for path in sorted(corpus.glob("*.vert")):
         if only and not path.name.startswith(only):
             continue
         expected = expectation(path.read_text(encoding="utf-8"))
@@ -141,12 +142,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
+    parser.add_argument("--dir", type=Path, default=CORPUS, help="the held-out set to grade")
     parser.add_argument("--only", nargs="*", default=(), help="file name prefixes to grade")
     parser.add_argument("--json", type=Path, help="write the figures and every case here")
     args = parser.parse_args(argv)
     about = machine()
     started = time.perf_counter()
-    cases = grade_all(tuple(args.only))
+    cases = grade_all(args.dir, tuple(args.only))
     figures = {key: rate(cases, f"{key}_ok") for key in ("verdict", "code", "line")}
     print()
     for key, figure in figures.items():
@@ -157,7 +159,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"| {case['file']} | {expected} | {got} | {case['debatable']} |")
     if args.json:
         seconds = round(time.perf_counter() - started, 1)
-        result = {"machine": about, "seconds": seconds, "figures": figures, "cases": cases}
+        result = {
+            "machine": about,
+            "corpus": args.dir.name,
+            "seconds": seconds,
+            "figures": figures,
+            "cases": cases,
+        }
         args.json.write_text(json.dumps(result, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
     return 0
 
