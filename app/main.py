@@ -21,7 +21,18 @@ from starlette.middleware.gzip import GZipMiddleware
 
 from app.api.bodyrules import SET_FILE_BYTES, body_rules
 from app.api.openapi import install_docs, install_openapi
-from app.api.routes import batch_insights, batches, health, instructor, metrics, pages, sets, submissions
+from app.api.routes import (
+    batch_insights,
+    batches,
+    health,
+    instructor,
+    lti,
+    lti_instructor,
+    metrics,
+    pages,
+    sets,
+    submissions,
+)
 from app.core.bodylimit import BodyLimit
 from app.core.bounded_work import heavy_work_limiter
 from app.core.config import Settings, get_settings
@@ -37,9 +48,15 @@ from app.core.throttle import LoginThrottle
 from app.grading.runner import JobRunner, LocalJobRunner
 from app.grading.store import StoredGrading
 from app.loop_watch import watching_the_loop
+from app.lti.keys import ensure_tool_keys
+from app.lti.launch import LtiTool
+from app.lti.outbox import ScoreSender
 from app.metrics import AppMetrics, MetricsMiddleware
 from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
+from app.storage.lti_people import LtiPeople
+from app.storage.lti_registry import LaunchCache, PlatformRegistry
+from app.storage.lti_scores import ScoreOutbox
 from app.storage.repository import Repository
 from app.storage.sessions import SessionBook
 from app.views.error_pages import install_error_pages
@@ -115,6 +132,23 @@ async def _make_runner(
     )
 
 
+def _open_lti(app: FastAPI, settings: Settings, repository: Repository, stack: AsyncExitStack) -> None:
+    """LTI 1.3 (docs/lti.md): the tool's keys (made at the first start), the registrations,
+    and the sender of the scores owed to platforms, which stops with `stack`."""
+    sessions = repository.sessions
+    app.state.lti = LtiTool(
+        PlatformRegistry(sessions), LaunchCache(sessions), ensure_tool_keys(settings.data_dir)
+    )
+    app.state.lti_people = LtiPeople(sessions)
+    app.state.lti_outbox = ScoreOutbox(sessions)
+    sender = ScoreSender(
+        app.state.lti, app.state.lti_people, app.state.lti_outbox,
+        settings.lti_poll_s, settings.lti_retry_first_s, settings.lti_retry_max_s,
+    )  # fmt: skip
+    sender.start()
+    stack.callback(sender.stop)
+
+
 async def _start_runner(runner: JobRunner, stack: AsyncExitStack) -> None:
     await anyio.to_thread.run_sync(runner.start)
     stack.push_async_callback(anyio.to_thread.run_sync, runner.stop)
@@ -151,6 +185,7 @@ def create_app(
             stack.callback(app.state.login_throttle.close)
             app.state.streams = StreamSlots(resolved.max_streams_per_client, resolved.max_streams)
             app.state.heavy_work = heavy_work_limiter()
+            _open_lti(app, resolved, repository, stack)
             app_metrics.watch(repository.job_counts, runner.health)
             await stack.enter_async_context(watching_the_loop(app_metrics.registry))
             await _start_runner(runner, stack)
@@ -188,7 +223,10 @@ def create_app(
     app.include_router(sets.router)
     app.include_router(metrics.router)
     app.include_router(pages.router)
+    app.include_router(lti.router)
+    app.include_router(lti.api)
     instructor.install(app)
+    app.include_router(lti_instructor.router)
     app.mount("/static", VersionedStatic(directory=STATIC), name="static")
     install_error_pages(app)  # last: wraps the JSON error handlers installed above
     return app

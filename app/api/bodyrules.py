@@ -13,8 +13,8 @@ from app.core.config import Settings
 
 SET_FILE_BYTES = 1024 * 1024
 _SMALL = 64 * 1024  # a body that carries no file: a form, a JSON object
-# Instructor endpoints that take a body: /api/batches..., /api/sets...
-_INSTRUCTOR = r"/api/(batches|sets)(/.*)?"
+# Instructor endpoints that take a body: /api/batches..., /api/sets..., /api/lti...
+_INSTRUCTOR = r"/api/(batches|sets|lti)(/.*)?"
 
 
 def body_rules(settings: Settings) -> tuple[list[BodyRule], BodyRule]:

@@ -137,6 +137,18 @@ class Settings(BaseSettings):
         "except for addresses that have proved the token)",
     )
 
+    # LTI 1.3 (docs/lti.md): the scores outbox's sender, and how long a launch's page works.
+    lti_poll_s: float = Field(
+        1.0, gt=0, le=60, description="LTI: how often newly graded launch submissions are looked for"
+    )
+    lti_retry_first_s: float = Field(
+        5.0, gt=0, description="LTI: wait after a score the platform did not take (doubles each time)"
+    )
+    lti_retry_max_s: float = Field(600.0, gt=0, description="LTI: the longest wait between two tries")
+    lti_ticket_hours: float = Field(
+        8.0, gt=0, le=72, description="LTI: how long a student's launched upload page keeps working"
+    )
+
     @field_validator("hidden_seed", mode="before")
     @classmethod
     def _seed_is_a_number(cls, value: object) -> object:

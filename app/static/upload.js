@@ -80,8 +80,12 @@
     if (wrong) { showError(wrong); return; }
     const body = new FormData();
     body.append("file", chosen, chosen.name);
-    const student = $("student-input").value.trim();
-    if (student) body.append("student", student);
+    // Launched from the course (LTI): the page's ticket says who uploads, not a typed name.
+    const ticket = $("lti-ticket");
+    const typed = $("student-input");
+    const student = ticket ? $("lti-student").querySelector("strong").textContent : typed.value.trim();
+    if (ticket) body.append("lti_ticket", ticket.value);
+    else if (student) body.append("student", student);
     button.disabled = true;
     button.textContent = t.uploading;
     stage.textContent = t.stage_uploading;

@@ -10,7 +10,18 @@ from __future__ import annotations
 
 from datetime import UTC, datetime
 
-from sqlalchemy import Boolean, DateTime, Float, ForeignKey, Index, Integer, LargeBinary, String, Text
+from sqlalchemy import (
+    Boolean,
+    DateTime,
+    Float,
+    ForeignKey,
+    Index,
+    Integer,
+    LargeBinary,
+    String,
+    Text,
+    UniqueConstraint,
+)
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 
 STATE_QUEUED, STATE_RUNNING, STATE_DONE = "queued", "running", "done"
@@ -121,3 +132,133 @@ class InstructorSession(Base):
     id: Mapped[str] = mapped_column(String(64), primary_key=True)  # sha256 of the cookie's id
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
     expires_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), index=True)
+
+
+# -- LTI 1.3 (docs/lti.md): the platforms registered, what their launches told us, and the
+# scores owed to them.  Kept apart from `submissions`: a submission made through a launch
+# has one `lti_submissions` row naming who made it, under the identity key
+# "lti:<issuer>|<deployment>|<context>|<sub>" that a generic attempts table can join on.
+
+
+class LtiPlatform(Base):
+    """A platform registration (Moodle's "External tool" with this tool's URLs): issuer and
+    client id identify it; the URLs are where its login, tokens and keys are."""
+
+    __tablename__ = "lti_platforms"
+    __table_args__ = (UniqueConstraint("issuer", "client_id", name="uq_lti_platforms_issuer_client"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    issuer: Mapped[str] = mapped_column(String(255))
+    client_id: Mapped[str] = mapped_column(String(255))
+    auth_login_url: Mapped[str] = mapped_column(String(1024))
+    auth_token_url: Mapped[str] = mapped_column(String(1024))
+    key_set_url: Mapped[str] = mapped_column(String(1024))
+    auth_audience: Mapped[str | None] = mapped_column(String(1024), nullable=True)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class LtiDeployment(Base):
+    __tablename__ = "lti_deployments"
+
+    platform_id: Mapped[int] = mapped_column(ForeignKey("lti_platforms.id"), primary_key=True)
+    deployment_id: Mapped[str] = mapped_column(String(255), primary_key=True)
+
+
+class LtiCacheEntry(Base):
+    """pylti1p3's launch data (nonces, states, the platforms' key sets) with an expiry:
+    in the database, so every web process sees a login another one answered."""
+
+    __tablename__ = "lti_cache"
+
+    key: Mapped[str] = mapped_column(String(255), primary_key=True)
+    value: Mapped[str] = mapped_column(Text)  # JSON
+    expires_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), index=True)
+
+
+class LtiContext(Base):
+    """A course on a platform, as its launches name it."""
+
+    __tablename__ = "lti_contexts"
+
+    id: Mapped[str] = mapped_column(String(64), primary_key=True)  # sha256 of issuer|deployment|context
+    platform_id: Mapped[int] = mapped_column(ForeignKey("lti_platforms.id"))
+    deployment_id: Mapped[str] = mapped_column(String(255))
+    context_id: Mapped[str] = mapped_column(String(255))
+    title: Mapped[str | None] = mapped_column(String(255), nullable=True)
+    memberships_url: Mapped[str | None] = mapped_column(String(1024), nullable=True)  # NRPS
+
+
+class LtiResourceLink(Base):
+    """An activity placed in a course: where its line item is and how its grade is chosen."""
+
+    __tablename__ = "lti_resource_links"
+
+    id: Mapped[str] = mapped_column(String(64), primary_key=True)  # sha256 of issuer|deployment|link
+    context_key: Mapped[str] = mapped_column(ForeignKey("lti_contexts.id"))
+    resource_link_id: Mapped[str] = mapped_column(String(255))
+    title: Mapped[str | None] = mapped_column(String(255), nullable=True)
+    lineitems_url: Mapped[str | None] = mapped_column(String(1024), nullable=True)
+    lineitem_url: Mapped[str | None] = mapped_column(String(1024), nullable=True)
+    ags_scopes: Mapped[str | None] = mapped_column(Text, nullable=True)  # JSON list
+    score_policy: Mapped[str] = mapped_column(String(8), default="latest")  # latest or best
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class LtiUser(Base):
+    """A person in one context of one platform (the same person in two courses is two keys)."""
+
+    __tablename__ = "lti_users"
+
+    id: Mapped[str] = mapped_column(String(64), primary_key=True)  # sha256 of student_key
+    student_key: Mapped[str] = mapped_column(Text)  # lti:<issuer>|<deployment>|<context>|<sub>
+    context_key: Mapped[str] = mapped_column(ForeignKey("lti_contexts.id"), index=True)
+    sub: Mapped[str] = mapped_column(String(255))
+    name: Mapped[str | None] = mapped_column(String(255), nullable=True)
+    roles: Mapped[str] = mapped_column(Text, default="[]")  # JSON list of role URIs
+    seen_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class LtiLaunch(Base):
+    """A student's launch: the upload page carries its ticket (no third-party cookie is
+    needed inside the platform's frame), and an upload that sends it is theirs."""
+
+    __tablename__ = "lti_launches"
+
+    id: Mapped[str] = mapped_column(String(64), primary_key=True)  # sha256 of the ticket
+    user_key: Mapped[str] = mapped_column(ForeignKey("lti_users.id"))
+    link_key: Mapped[str] = mapped_column(ForeignKey("lti_resource_links.id"))
+    expires_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), index=True)
+
+
+class LtiSubmission(Base):
+    """Who made a submission through a launch, and for which activity."""
+
+    __tablename__ = "lti_submissions"
+    __table_args__ = (Index("ix_lti_submissions_link_user", "link_key", "user_key"),)
+
+    submission_id: Mapped[str] = mapped_column(ForeignKey("submissions.id"), primary_key=True)
+    user_key: Mapped[str] = mapped_column(ForeignKey("lti_users.id"))
+    link_key: Mapped[str] = mapped_column(ForeignKey("lti_resource_links.id"))
+    student_key: Mapped[str] = mapped_column(Text)
+    scored: Mapped[bool] = mapped_column(Boolean, default=False)  # its grade is in the outbox
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class LtiScore(Base):
+    """The outbox: the score owed to the platform for one student and activity, kept until
+    the platform accepts it (a newer grade replaces one not yet sent)."""
+
+    __tablename__ = "lti_scores"
+
+    link_key: Mapped[str] = mapped_column(ForeignKey("lti_resource_links.id"), primary_key=True)
+    user_key: Mapped[str] = mapped_column(ForeignKey("lti_users.id"), primary_key=True)
+    submission_id: Mapped[str] = mapped_column(String(40))
+    score_given: Mapped[float] = mapped_column(Float)
+    score_maximum: Mapped[float] = mapped_column(Float)
+    comment: Mapped[str] = mapped_column(Text)
+    graded_at: Mapped[datetime] = mapped_column(DateTime(timezone=True))
+    state: Mapped[str] = mapped_column(String(8), default="pending", index=True)  # pending, sent
+    tries: Mapped[int] = mapped_column(Integer, default=0)
+    next_try_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    last_error: Mapped[str | None] = mapped_column(Text, nullable=True)
+    sent_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)

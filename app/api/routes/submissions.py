@@ -30,6 +30,7 @@ from app.exports.public import graded_report, image_names, public_frames, public
 from app.grading.store import config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.health import storage_fault
+from app.storage.lti_people import Holder, LtiPeople
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
 from app.views.thumbnails import resized_webp, snap_size
@@ -105,6 +106,25 @@ _NOT_GRADED = Text(
 )
 
 
+async def _launched_by(request: Request, ticket: str | None) -> Holder | None:
+    """Whose launched page sent the upload (None without a ticket); a ticket that is no
+    longer valid is refused rather than taken as anonymous."""
+    if not ticket:
+        return None
+    people: LtiPeople = request.app.state.lti_people
+    holder = await anyio.to_thread.run_sync(people.holder, ticket)
+    if holder is None:
+        raise APIError(
+            403,
+            "lti_ticket_expired",
+            Text(
+                "This page's launch has expired: open the activity again from the course page.",
+                "このページの起動の有効期限が切れています。コースのページから活動をもう一度開いてください。",
+            ),
+        )
+    return holder
+
+
 async def _get(repository: Repository, submission_id: str) -> Submission:
     if len(submission_id) > 40:
         raise not_found()
@@ -149,6 +169,9 @@ async def create_submission(
     fail_on_error: Annotated[
         bool, Query(description="with wait: 422 unless it passes (for curl -f)")
     ] = False,
+    lti_ticket: Annotated[
+        str | None, Form(max_length=128, description="the ticket of a page launched from the course (LTI)")
+    ] = None,
 ) -> SubmissionBody | AcceptedSubmission:
     """Store the shader and grade it.  Without `wait` the answer is 201 at once with the
     id and links (poll the submission or open its page); with `wait=true` it comes when the
@@ -166,9 +189,14 @@ async def create_submission(
     item = NewItem(
         filename=file.filename or "upload.vert", source=data, student=(student or "").strip() or None
     )
+    holder = await _launched_by(request, lti_ticket)
+    if holder is not None:  # the course said who this is: their name, not a typed one
+        item = replace(item, student=(holder.name or holder.student_key)[:200])
     checked("file", item.filename)  # the same rules on every database (app.api.fieldrules)
     checked("student", item.student)
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
+    if holder is not None:  # before it is graded, so its grade is owed to the platform
+        await anyio.to_thread.run_sync(request.app.state.lti_people.attach, row.id, holder)
     await anyio.to_thread.run_sync(runner.submit, row.id, 0, client)
     if not wait:
         return AcceptedSubmission(

@@ -1,0 +1,181 @@
+"""LTI 1.3 (docs/lti.md): login initiation, the launch, the tool's key set, the student's
+launched upload page, and the platforms' registrations (instructor API).
+
+A student's launch lands on the upload page of that activity, which carries a ticket
+naming them (no cookie is needed inside the platform's frame); an instructor's (LTI role
+Instructor, ContentDeveloper or Administrator) opens an instructor session and lands on
+the activity's workspace.  A refused launch is a page saying why, in the reader's
+language, with a 4xx status.
+"""
+
+from __future__ import annotations
+
+import logging
+from typing import Annotated, Any
+
+import anyio.to_thread
+from fastapi import APIRouter, Request
+from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response
+from pydantic import BaseModel, Field
+
+from app.api.deps import Instructor, LanguageDep, SettingsDep
+from app.core.i18n import UI, strings
+from app.core.instructor_text import instructor_strings
+from app.core.lti_text import lti_strings
+from app.core.session import set_cookie
+from app.lti.adapters import LaunchRequest
+from app.lti.launch import LtiTool
+from app.lti.refusals import REASONS, Refusal
+from app.storage.lti_people import LaunchFacts, LtiPeople
+from app.storage.lti_registry import NewPlatform
+from app.views.templating import page_templates
+
+log = logging.getLogger("app.lti")
+router = APIRouter(include_in_schema=False)
+api = APIRouter(prefix="/api/lti", tags=["lti"], dependencies=[Instructor])
+templates = page_templates()
+
+
+def _tool(request: Request) -> LtiTool:
+    tool: LtiTool = request.app.state.lti
+    return tool
+
+
+def _people(request: Request) -> LtiPeople:
+    people: LtiPeople = request.app.state.lti_people
+    return people
+
+
+def page(request: Request, name: str, lang: str, status_code: int = 200, **context: Any) -> HTMLResponse:
+    response = templates.TemplateResponse(
+        request,
+        name,
+        {"lang": lang, "t": strings(lang), "ui": UI, "l": lti_strings(lang), "it": instructor_strings(lang),
+         **context},
+        status_code=status_code,
+    )  # fmt: skip
+    response.headers["Cache-Control"] = "no-store"
+    return response
+
+
+def refused(request: Request, lang: str, refusal: Refusal) -> HTMLResponse:
+    log.info("LTI refused %s %s: %s", request.method, request.url.path, refusal.code)
+    return page(
+        request, "lti/refused.html", lang, refusal.status,
+        code=refusal.code, reason=refusal.text.in_language(lang), advice=refusal.advice.in_language(lang),
+    )  # fmt: skip
+
+
+async def _launch_request(request: Request) -> LaunchRequest:
+    """The parameters of a login (GET or POST) or launch (POST), read once for pylti1p3."""
+    params = {k: v for k, v in request.query_params.items()}
+    if request.method == "POST":
+        form = await request.form()
+        params.update({k: v for k, v in form.items() if isinstance(v, str)})
+    return LaunchRequest(params, request.cookies, secure=request.url.scheme == "https")
+
+
+@router.api_route("/lti/login", methods=["GET", "POST"], name="lti_login")
+async def lti_login(request: Request, lang: LanguageDep) -> Response:
+    """OIDC login initiation: off to the platform's authorization URL, a state cookie set."""
+    launch_request = await _launch_request(request)
+    launch_url = str(request.url_for("lti_launch"))
+    try:
+        answer: Response = await anyio.to_thread.run_sync(_tool(request).login, launch_request, launch_url)
+    except Refusal as refusal:
+        return refused(request, lang, refusal)
+    return answer
+
+
+@router.post("/lti/launch", name="lti_launch")
+async def lti_launch(request: Request, lang: LanguageDep, settings: SettingsDep) -> Response:
+    """The platform's signed launch: checked, remembered, then the student's upload page or
+    the instructor's workspace."""
+    launch_request = await _launch_request(request)
+    try:
+        facts, _launch = await anyio.to_thread.run_sync(_tool(request).launch, launch_request)
+    except Refusal as refusal:
+        return refused(request, lang, refusal)
+    people = _people(request)
+    await anyio.to_thread.run_sync(people.remember, facts)
+    if facts.message_type == "LtiDeepLinkingRequest":
+        return refused(request, lang, REASONS["bad_message"])  # placing the activity: not yet
+    if facts.is_staff:
+        return await _instructor_lands(request, lang, facts)
+    ticket = await anyio.to_thread.run_sync(people.open_ticket, facts, settings.lti_ticket_hours * 3600)
+    return RedirectResponse(f"/lti/a/{ticket}?lang={lang}", status_code=303)
+
+
+async def _instructor_lands(request: Request, lang: str, facts: LaunchFacts) -> Response:
+    """An instructor session, then the workspace.  Through a page of this site rather
+    than a redirect: the session cookie is SameSite=Strict, and a browser does not send
+    it on a redirect that the platform's cross-site POST started."""
+    target = f"/instructor/lti/{facts.link_key}?lang={lang}"
+    response = page(request, "lti/opening.html", lang, target=target)
+    await anyio.to_thread.run_sync(set_cookie, response, request)
+    return response
+
+
+@router.get("/lti/a/{ticket}", response_class=HTMLResponse)
+async def launched_upload_page(
+    request: Request, lang: LanguageDep, settings: SettingsDep, ticket: str
+) -> Response:
+    """The upload page of the activity a student launched, with their name."""
+    holder = await anyio.to_thread.run_sync(_people(request).holder, ticket)
+    if holder is None:
+        return refused(request, lang, REASONS["ticket_expired"])
+    lti = {
+        "ticket": ticket,
+        "name": holder.name or holder.student_key.rsplit("|", 1)[-1],
+        "activity": holder.activity.title,
+        "text": lti_strings(lang),
+    }
+    return page(request, "index.html", lang, max_file_bytes=settings.max_file_bytes, lti=lti)
+
+
+@router.get("/lti/jwks", name="lti_jwks")
+async def lti_jwks(request: Request) -> JSONResponse:
+    """The tool's public key set (JWKS): what platforms check the tool's signatures with."""
+    return JSONResponse(_tool(request).keys.jwks(), headers={"Cache-Control": "public, max-age=300"})
+
+
+class PlatformIn(BaseModel):
+    """A platform's registration, with the values its tool settings page shows."""
+
+    issuer: Annotated[str, Field(min_length=1, max_length=255, description="Platform ID (iss)")]
+    client_id: Annotated[str, Field(min_length=1, max_length=255)]
+    auth_login_url: Annotated[str, Field(pattern=r"^https?://", max_length=1024)]
+    auth_token_url: Annotated[str, Field(pattern=r"^https?://", max_length=1024)]
+    key_set_url: Annotated[str, Field(pattern=r"^https?://", max_length=1024)]
+    deployment_ids: Annotated[
+        list[Annotated[str, Field(min_length=1, max_length=255)]], Field(max_length=100)
+    ]
+    auth_audience: Annotated[str | None, Field(max_length=1024)] = None
+
+
+class PlatformOut(PlatformIn):
+    id: int
+
+
+@api.post("/platforms", response_model=PlatformOut, status_code=201, summary="Register an LTI platform")
+async def register_platform(request: Request, body: PlatformIn) -> PlatformOut:
+    """Add a platform (or update one of the same issuer and client id; deployments add up)."""
+    new = NewPlatform(
+        body.issuer, body.client_id, body.auth_login_url, body.auth_token_url, body.key_set_url,
+        tuple(body.deployment_ids), body.auth_audience,
+    )  # fmt: skip
+    record = await anyio.to_thread.run_sync(_tool(request).registry.register, new)
+    return PlatformOut(id=record.id, deployment_ids=list(record.deployments),
+                       **body.model_dump(exclude={"deployment_ids"}))  # fmt: skip
+
+
+@api.get("/platforms", response_model=list[PlatformOut], summary="The registered LTI platforms")
+async def list_platforms(request: Request) -> list[PlatformOut]:
+    """Every platform registered, with its deployments (docs/lti.md)."""
+    records = await anyio.to_thread.run_sync(_tool(request).registry.all)
+    return [
+        PlatformOut(id=r.id, issuer=r.issuer, client_id=r.client_id, auth_login_url=r.auth_login_url,
+                    auth_token_url=r.auth_token_url, key_set_url=r.key_set_url,
+                    deployment_ids=list(r.deployments), auth_audience=r.auth_audience)
+        for r in records
+    ]  # fmt: skip

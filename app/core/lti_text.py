@@ -1,0 +1,52 @@
+"""Strings of the LTI pages (the refusal, the student's launched page, the workspace)."""
+
+from __future__ import annotations
+
+from app.core.i18n import Phrasebook
+from grader import Text
+
+LTI_UI = Phrasebook(
+    {
+        "refused_title": Text("The launch was refused", "起動を受け付けられませんでした"),
+        "reason": Text("Reason", "理由"),
+        "what_to_do": Text("What to do", "どうすればよいか"),
+        "code": Text("Code", "コード"),
+        "signed_in_as": Text("Signed in from the course as", "コースからのログイン:"),
+        "activity": Text("Activity", "活動"),
+        "graded_back": Text(
+            "Your grade is sent to the course's gradebook when your upload is graded.",
+            "提出が採点されると、成績はコースの評定表に送られます。",
+        ),
+        "opening": Text("Opening the activity's workspace…", "活動の作業画面を開いています…"),
+        "open": Text("Open the workspace", "作業画面を開く"),
+        "workspace": Text("Activity workspace", "活動の作業画面"),
+        "course": Text("Course", "コース"),
+        "policy": Text("Grade sent to the gradebook", "評定表に送る成績"),
+        "policy_latest": Text("the latest graded attempt", "最後に採点された提出"),
+        "policy_best": Text("the best attempt", "最高点の提出"),
+        "save": Text("Save", "保存"),
+        "student": Text("Student", "学生"),
+        "attempts": Text("Attempts", "提出回数"),
+        "latest": Text("Latest", "最新"),
+        "best": Text("Best", "最高"),
+        "sent": Text("Gradebook", "評定表"),
+        "state_sent": Text("sent", "送信済み"),
+        "state_pending": Text("pending", "送信待ち"),
+        "state_none": Text("—", "—"),
+        "result": Text("Result", "結果"),
+        "open_result": Text("open", "開く"),
+        "no_students": Text(
+            "No student has launched this activity yet.", "この活動を開いた学生はまだいません。"
+        ),
+        "not_submitted": Text("Not submitted yet (course roster)", "未提出（コースの名簿）"),
+        "roster_unavailable": Text(
+            "The course roster could not be read from the platform.",
+            "プラットフォームからコースの名簿を読めませんでした。",
+        ),
+        "everyone_submitted": Text("Everyone on the roster has submitted.", "名簿の全員が提出済みです。"),
+    }
+)
+
+
+def lti_strings(lang: str) -> dict[str, str]:
+    return LTI_UI.in_language(lang)

@@ -1,0 +1,280 @@
+"""LTI 1.3 against a real platform implementation on loopback (lti1p3platform, from PyPI,
+in tests/utils/lti_platform.py) and the real service (`python -m app` in uvicorn):
+registration, a student's launch, an upload graded and its score arriving at the
+platform's line item, an instructor's launch onto the workspace with the roster, the
+platform going away while a score is pending, and every refused launch of the LTI
+security framework (signature, audience, nonce reuse, expiry, state; unknown platform
+and deployment), each answered with a page in the reader's language and a 4xx.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import sqlite3
+import stat
+from collections.abc import Iterator
+from typing import Any
+
+import httpx
+import pytest
+
+from tests.utils.lti_platform import (
+    INSTRUCTOR,
+    LEARNER,
+    LaunchKnobs,
+    Person,
+    PlatformState,
+    RunningPlatform,
+    launch_form,
+)
+from tests.utils.waiting import wait_until
+from tests.utils.web import AUTH, EXAMPLES, LiveServer, graded_body
+
+CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
+WRONG = (EXAMPLES / "wrong-cosine.vert").read_bytes()
+JA = {"Accept-Language": "ja"}
+
+
+@pytest.fixture(scope="module")
+def tool(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
+    server = LiveServer(
+        tmp_path_factory.mktemp("lti-tool"),
+        GRADER_WORKERS="1",
+        GRADER_LTI_POLL_S="0.2",
+        GRADER_LTI_RETRY_FIRST_S="0.2",
+        GRADER_LTI_RETRY_MAX_S="1",
+    )
+    server.start()
+    yield server
+    server.stop()
+
+
+@pytest.fixture(scope="module")
+def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
+    state = PlatformState(tool_url=tool.url)
+    for person in (
+        Person("alice", "田中 アリス", [LEARNER]),
+        Person("bob", "Bob Sato", [LEARNER]),
+        Person("dan", "Dan Ito", [LEARNER]),
+        Person("erin", "Erin Mori", [LEARNER]),
+        Person("carol", "Carol Suzuki", [INSTRUCTOR]),
+    ):
+        state.people[person.sub] = person
+    running = RunningPlatform(state).start()
+    registered = httpx.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH)
+    assert registered.status_code == 201, registered.text
+    yield running
+    running.stop()
+
+
+def _browser(**headers: str) -> httpx.Client:
+    return httpx.Client(follow_redirects=True, timeout=60.0, headers=headers)
+
+
+def _to_form(
+    browser: httpx.Client, platform: RunningPlatform, user: str, link: str
+) -> tuple[str, dict[str, str]]:
+    """The course page's link followed: login initiation, the tool's redirect to the
+    platform's authorization, whose answer is the auto-submitting launch form."""
+    page = browser.get(f"{platform.state.url}/start", params={"user": user, "link": link})
+    assert page.status_code == 200, page.text
+    return launch_form(page.text)
+
+
+def launch(browser: httpx.Client, platform: RunningPlatform, user: str, link: str) -> httpx.Response:
+    action, fields = _to_form(browser, platform, user, link)
+    return browser.post(action, data=fields)
+
+
+def _ticket(page: httpx.Response) -> str:
+    marker = 'id="lti-ticket" type="hidden" name="lti_ticket" value="'
+    assert marker in page.text, page.text[:2000]
+    return page.text.split(marker, 1)[1].split('"', 1)[0]
+
+
+def _upload(tool: LiveServer, ticket: str, source: bytes) -> dict[str, Any]:
+    answer = httpx.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", source)},
+                        data={"lti_ticket": ticket}, timeout=60.0)  # fmt: skip
+    assert answer.status_code == 201, answer.text
+    return wait_until(
+        lambda: graded_body(httpx.Client(base_url=tool.url), answer.json()["id"]), what="graded"
+    )
+
+
+def _line_item(state: PlatformState, link: str) -> dict[str, Any] | None:
+    return next((i for i in state.line_items.values() if i.get("resourceLinkId") == link), None)
+
+
+def _scores_of(state: PlatformState, link: str, user: str) -> list[dict[str, Any]]:
+    item = _line_item(state, link)
+    return [s for s in state.scores.get(item["id"], []) if s.get("userId") == user] if item else []
+
+
+def test_the_tool_publishes_its_public_key_and_keeps_the_private_one_private(tool: LiveServer) -> None:
+    keys = httpx.get(f"{tool.url}/lti/jwks").json()["keys"]
+    assert len(keys) == 1 and keys[0]["kty"] == "RSA" and keys[0]["alg"] == "RS256" and keys[0]["kid"]
+    assert "d" not in keys[0] and "p" not in keys[0]  # no private part
+    pem = tool.data_dir / "lti-private-key.pem"
+    assert stat.S_IMODE(pem.stat().st_mode) == 0o600
+    assert httpx.get(f"{tool.url}/lti/jwks").json()["keys"] == keys  # the same key on every call
+
+
+def test_a_students_launch_lands_on_the_upload_page_with_their_name(platform: RunningPlatform) -> None:
+    with _browser() as browser:
+        page = launch(browser, platform, "alice", "activity-page")
+    assert page.status_code == 200 and "/lti/a/" in str(page.url)
+    assert 'id="lti-student"' in page.text and "田中 アリス" in page.text and "SH irradiance" in page.text
+    assert 'id="student-input"' not in page.text  # no free-text name under a launch
+    assert _ticket(page)
+
+
+def test_an_upload_from_the_launched_page_is_graded_and_its_score_reaches_the_line_item(
+    tool: LiveServer, platform: RunningPlatform
+) -> None:
+    with _browser() as browser:
+        page = launch(browser, platform, "alice", "activity-upload")
+    body = _upload(tool, _ticket(page), CORRECT)
+    assert body["student"] == "田中 アリス"
+    score = wait_until(lambda: _scores_of(platform.state, "activity-upload", "alice"), what="score posted")[
+        -1
+    ]
+    assert score["scoreGiven"] == pytest.approx(body["score"]) and score["scoreMaximum"] == 100
+    assert score["activityProgress"] == "Completed" and score["gradingProgress"] == "FullyGraded"
+    assert "合格" in score["comment"] and "Passed" in score["comment"]
+    item = _line_item(platform.state, "activity-upload")
+    assert item is not None and item["scoreMaximum"] == 100 and item["label"] == "SH irradiance"
+    assert platform.state.tokens_issued >= 1  # the tool's signed assertion was accepted
+    with sqlite3.connect(tool.data_dir / "grader.db") as db:
+        key = db.execute(
+            "SELECT student_key FROM lti_submissions WHERE submission_id = ?", (body["id"],)
+        ).fetchone()
+    assert key == (f"lti:{platform.state.issuer}|deployment-1|course-cg2026|alice",)
+
+
+def test_an_instructors_launch_opens_the_workspace_with_the_roster(
+    tool: LiveServer, platform: RunningPlatform
+) -> None:
+    with _browser() as student:
+        _upload(tool, _ticket(launch(student, platform, "dan", "activity-roster")), WRONG)
+    wait_until(lambda: _scores_of(platform.state, "activity-roster", "dan"), what="dan's score")
+    with _browser() as browser:
+        opening = launch(browser, platform, "carol", "activity-roster")
+        assert opening.status_code == 200 and 'id="lti-open"' in opening.text
+        target = opening.text.split('id="lti-open" class="button primary" href="', 1)[1].split('"', 1)[0]
+        workspace = browser.get(f"{tool.url}{target.replace('&amp;', '&')}")
+    assert workspace.status_code == 200 and "/instructor/lti/" in str(workspace.url)  # no token login
+    assert 'id="lti-students"' in workspace.text and "Dan Ito" in workspace.text
+    assert 'data-sub="dan" data-sent="sent"' in workspace.text
+    roster = workspace.text.split('id="lti-roster"', 1)[1]
+    assert 'data-sub="bob"' in roster and 'data-sub="dan"' not in roster and 'data-sub="carol"' not in roster
+    with _browser() as outsider:  # without the launch, the workspace needs the login
+        assert outsider.get(f"{tool.url}{target}", follow_redirects=False).status_code in (303, 401)
+
+
+def test_a_score_waits_while_the_platform_is_away_and_arrives_when_it_is_back(
+    tool: LiveServer, platform: RunningPlatform
+) -> None:
+    with _browser() as browser:
+        ticket = _ticket(launch(browser, platform, "erin", "activity-away"))
+        opening = launch(browser, platform, "carol", "activity-away")
+        target = opening.text.split('id="lti-open" class="button primary" href="', 1)[1].split('"', 1)[0]
+        platform.stop()
+        try:
+            body = _upload(tool, ticket, CORRECT)
+
+            def pending() -> bool:
+                page = browser.get(f"{tool.url}{target.replace('&amp;', '&')}").text
+                return (
+                    'data-sub="erin" data-sent="pending"' in page
+                    and "title=" in page.split('data-sub="erin"')[1]
+                )
+
+            wait_until(pending, what="pending, with the failure said")
+        finally:
+            platform.start()
+        score = wait_until(lambda: _scores_of(platform.state, "activity-away", "erin"), what="sent after")[-1]
+        assert score["scoreGiven"] == pytest.approx(body["score"])
+        page = browser.get(f"{tool.url}{target.replace('&amp;', '&')}").text
+        assert 'data-sub="erin" data-sent="sent"' in page
+
+
+# -- refused launches --------------------------------------------------------------------
+
+
+def _refused(page: httpx.Response, code: str) -> str:
+    assert 400 <= page.status_code < 500, (page.status_code, page.text[:500])
+    assert f'data-code="{code}"' in page.text, page.text[:1500]
+    return page.text
+
+
+def _tampered(token: str) -> str:
+    """The id_token with its payload changed (another user) and its signature kept."""
+    header, payload, signature = token.split(".")
+    claims = json.loads(base64.urlsafe_b64decode(payload + "=" * (-len(payload) % 4)))
+    claims["sub"] = "bob"
+    forged = base64.urlsafe_b64encode(json.dumps(claims).encode()).rstrip(b"=").decode()
+    return f"{header}.{forged}.{signature}"
+
+
+def test_a_token_whose_signature_does_not_verify_is_refused(platform: RunningPlatform) -> None:
+    with _browser(**JA) as browser:
+        action, fields = _to_form(browser, platform, "alice", "activity-refused")
+        text = _refused(browser.post(action, data={**fields, "id_token": _tampered(fields["id_token"])}),
+                        "bad_signature")  # fmt: skip
+    assert "署名" in text
+
+
+def test_a_token_for_another_audience_is_refused(platform: RunningPlatform) -> None:
+    platform.state.knobs = LaunchKnobs(claims={"aud": "another-tool", "azp": "another-tool"})
+    with _browser() as browser:
+        text = _refused(launch(browser, platform, "alice", "activity-refused"), "wrong_audience")
+    assert "meant for another tool" in text
+
+
+def test_an_expired_token_is_refused(platform: RunningPlatform) -> None:
+    platform.state.knobs = LaunchKnobs(expires_in_s=-120)
+    with _browser(**JA) as browser:
+        text = _refused(launch(browser, platform, "alice", "activity-refused"), "expired")
+    assert "有効期限" in text
+
+
+def test_a_replayed_launch_is_refused_the_second_time(platform: RunningPlatform) -> None:
+    with _browser() as browser:
+        action, fields = _to_form(browser, platform, "alice", "activity-refused")
+        assert browser.post(action, data=fields).status_code == 200
+        text = _refused(browser.post(action, data=fields), "replayed")
+    assert "already used" in text
+
+
+def test_a_launch_with_another_state_is_refused(platform: RunningPlatform) -> None:
+    with _browser() as browser:
+        action, fields = _to_form(browser, platform, "alice", "activity-refused")
+        _refused(browser.post(action, data={**fields, "state": "state-not-the-one-given"}), "bad_state")
+    with _browser() as other:  # the right token, posted by a browser that did not log in
+        action, fields = _to_form(_browser(), platform, "alice", "activity-refused")
+        _refused(other.post(action, data=fields), "bad_state")
+
+
+def test_a_launch_from_an_unregistered_deployment_is_refused(platform: RunningPlatform) -> None:
+    deployment = "https://purl.imsglobal.org/spec/lti/claim/deployment_id"
+    platform.state.knobs = LaunchKnobs(claims={deployment: "deployment-unknown"})
+    with _browser() as browser:
+        _refused(launch(browser, platform, "alice", "activity-refused"), "unknown_deployment")
+
+
+def test_a_login_from_an_unregistered_platform_is_refused(tool: LiveServer) -> None:
+    params = {
+        "iss": "https://moodle.example.org",
+        "login_hint": "2",
+        "target_link_uri": f"{tool.url}/lti/launch",
+    }
+    with _browser(**JA) as browser:
+        text = _refused(browser.get(f"{tool.url}/lti/login", params=params), "unknown_platform")
+    assert "登録されていません" in text
+
+
+def test_an_expired_ticket_is_refused_on_upload(tool: LiveServer) -> None:
+    answer = httpx.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", CORRECT)},
+                        data={"lti_ticket": "not-a-ticket"})  # fmt: skip
+    assert answer.status_code == 403 and answer.json()["error"]["code"] == "lti_ticket_expired"
