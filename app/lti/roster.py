@@ -11,7 +11,7 @@ from pylti1p3.names_roles import NamesRolesProvisioningService
 from pylti1p3.service_connector import ServiceConnector
 
 from app.lti.launch import LtiTool
-from app.storage.lti_people import STAFF_ROLES, Activity
+from app.storage.lti_people import Activity, is_staff, role_words
 from app.storage.lti_scores import StudentRow
 
 
@@ -26,8 +26,7 @@ class Member:
 
 
 def _is_learner(roles: list[str]) -> bool:
-    words = {role.rsplit("#", 1)[-1].rsplit("/", 1)[-1] for role in roles}
-    return "Learner" in words and not words & set(STAFF_ROLES)
+    return "Learner" in role_words(roles) and not is_staff(roles)
 
 
 def learners(tool: LtiTool, activity: Activity) -> list[Member]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import secrets
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
 from typing import Any
@@ -34,6 +34,16 @@ POLICIES = ("latest", "best")
 def digest(*parts: str) -> str:
     """A fixed-length key for names of any length (issuer URLs, ids chosen by platforms)."""
     return hashlib.sha256("\x1f".join(parts).encode("utf-8")).hexdigest()
+
+
+def role_words(roles: Iterable[str]) -> set[str]:
+    """LIS role URIs by their last word: "…/membership#Instructor" is "Instructor",
+    "…/membership/Instructor#TeachingAssistant" is "TeachingAssistant"."""
+    return {str(role).rsplit("#", 1)[-1].rsplit("/", 1)[-1] for role in roles}
+
+
+def is_staff(roles: Iterable[str]) -> bool:
+    return bool(role_words(roles) & set(STAFF_ROLES))
 
 
 @dataclass(frozen=True)
@@ -64,7 +74,7 @@ class LaunchFacts:
     def is_staff(self) -> bool:
         """Instructor, ContentDeveloper or Administrator, by the role URI's last word
         ("…/membership#Instructor"; "…/membership/Instructor#TeachingAssistant" is not)."""
-        return any(role.rsplit("#", 1)[-1].rsplit("/", 1)[-1] in STAFF_ROLES for role in self.roles)
+        return is_staff(self.roles)
 
     @property
     def context_key(self) -> str:

@@ -10,6 +10,7 @@ the sender (app.lti.outbox) tries again later with a growing wait.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
@@ -17,7 +18,7 @@ from datetime import UTC, datetime, timedelta
 from sqlalchemy import select
 from sqlalchemy.orm import Session, sessionmaker
 
-from app.storage.lti_people import Activity, activity_of
+from app.storage.lti_people import Activity, activity_of, is_staff
 from app.storage.lti_registry import aware
 from app.storage.models import (
     STATE_DONE,
@@ -180,6 +181,8 @@ class ScoreOutbox:
             out = []
             for user in users:
                 attempts = _attempts(session, link_key, user.id)
+                if not attempts and is_staff(json.loads(user.roles)):  # the course's teachers
+                    continue
                 scores = [
                     row.score for row in attempts if row.score is not None and row.status != "internal_error"
                 ]

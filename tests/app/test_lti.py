@@ -58,6 +58,7 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
         Person("bob", "Bob Sato", [LEARNER]),
         Person("dan", "Dan Ito", [LEARNER]),
         Person("erin", "Erin Mori", [LEARNER]),
+        Person("fay", "Fay Abe", [LEARNER]),
         Person("carol", "Carol Suzuki", [INSTRUCTOR]),
     ):
         state.people[person.sub] = person
@@ -197,6 +198,39 @@ def test_a_score_waits_while_the_platform_is_away_and_arrives_when_it_is_back(
         assert score["scoreGiven"] == pytest.approx(body["score"])
         page = browser.get(f"{tool.url}{target.replace('&amp;', '&')}").text
         assert 'data-sub="erin" data-sent="sent"' in page
+
+
+def _workspace(browser: httpx.Client, platform: RunningPlatform, link: str) -> str:
+    """An instructor's launch of `link` followed to the workspace: its path."""
+    opening = launch(browser, platform, "carol", link)
+    return (
+        opening.text.split('id="lti-open" class="button primary" href="', 1)[1].split('"', 1)[0].split("?")[0]
+    )
+
+
+def test_the_grade_sent_follows_the_instructors_policy(tool: LiveServer, platform: RunningPlatform) -> None:
+    with _browser() as student:
+        ticket = _ticket(launch(student, platform, "fay", "activity-policy"))
+    best = _upload(tool, ticket, CORRECT)
+    wait_until(lambda: _scores_of(platform.state, "activity-policy", "fay"), what="first score")
+    worse = _upload(tool, ticket, WRONG)
+    assert worse["score"] < best["score"]
+
+    def latest_sent() -> bool:
+        return any(
+            s["scoreGiven"] == pytest.approx(worse["score"])
+            for s in _scores_of(platform.state, "activity-policy", "fay")
+        )
+
+    wait_until(latest_sent, what="the latest (worse) grade sent")
+    with _browser() as browser:
+        workspace = _workspace(browser, platform, "activity-policy")
+        assert browser.post(f"{tool.url}{workspace}/policy", data={"policy": "best"}).status_code == 200
+        wait_until(lambda: _scores_of(platform.state, "activity-policy", "fay")[-1]["scoreGiven"]
+                   == pytest.approx(best["score"]), what="the best grade sent again")  # fmt: skip
+        page = browser.get(f"{tool.url}{workspace}").text
+    assert 'value="best" checked' in page and 'data-sub="fay" data-sent="sent"' in page
+    assert 'data-sub="carol"' not in page.split('id="lti-roster"', 1)[0]  # teachers are no students
 
 
 # -- refused launches --------------------------------------------------------------------
