@@ -43,6 +43,12 @@ LTI_UI = Phrasebook(
             "The course roster could not be read from the platform.",
             "プラットフォームからコースの名簿を読めませんでした。",
         ),
+        "place_title": Text("Add the grader's activity to the course", "採点サービスの活動をコースに追加"),
+        "place_help": Text(
+            "This adds the SH irradiance assignment, graded out of 100, with its own gradebook column.",
+            "SH 放射照度の課題（100 点満点、評定表に専用の列）をコースに追加します。",
+        ),
+        "place": Text("Add this activity", "この活動を追加"),
         "everyone_submitted": Text("Everyone on the roster has submitted.", "名簿の全員が提出済みです。"),
     }
 )

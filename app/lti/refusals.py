@@ -97,6 +97,12 @@ REASONS: dict[str, Refusal] = {
             status=502,
         ),
         Refusal(
+            "not_staff",
+            Text("Only an instructor can add the grader's activity to a course.",
+                 "採点サービスの活動をコースに追加できるのは教員だけです。"),
+            status=403,
+        ),
+        Refusal(
             "ticket_expired",
             Text("This page's launch has expired.", "このページの起動の有効期限が切れています。"),
             status=403,

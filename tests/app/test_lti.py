@@ -233,6 +233,30 @@ def test_the_grade_sent_follows_the_instructors_policy(tool: LiveServer, platfor
     assert 'data-sub="carol"' not in page.split('id="lti-roster"', 1)[0]  # teachers are no students
 
 
+def test_an_instructor_places_the_activity_through_deep_linking(
+    tool: LiveServer, platform: RunningPlatform
+) -> None:
+    platform.state.knobs = LaunchKnobs(deep_linking=True)
+    with _browser() as browser:
+        chooser = launch(browser, platform, "carol", "activity-chooser")
+        assert chooser.status_code == 200 and 'id="lti-place"' in chooser.text
+        assert f"form-action {platform.state.url}" in chooser.headers["content-security-policy"]
+        action = chooser.text.split('id="lti-place" method="post" action="', 1)[1].split('"', 1)[0]
+        jwt_value = chooser.text.split('name="JWT" value="', 1)[1].split('"', 1)[0]
+        assert action == f"{platform.state.url}/deep-link-return"
+        answer = browser.post(action, data={"JWT": jwt_value})
+    assert answer.status_code == 200, answer.text
+    (item,) = platform.state.placed
+    assert item["type"] == "ltiResourceLink" and item["url"] == f"{tool.url}/lti/launch"
+    assert item["lineItem"]["scoreMaximum"] == 100 and item["title"].startswith("ggsample10")
+
+
+def test_a_student_cannot_place_the_activity(platform: RunningPlatform) -> None:
+    platform.state.knobs = LaunchKnobs(deep_linking=True)
+    with _browser() as browser:
+        _refused(launch(browser, platform, "alice", "activity-chooser"), "not_staff")
+
+
 # -- refused launches --------------------------------------------------------------------
 
 

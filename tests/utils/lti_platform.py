@@ -73,6 +73,7 @@ class LaunchKnobs:
 
     claims: dict[str, Any] = field(default_factory=dict)  # extra claims, replacing the usual ones
     expires_in_s: int = 300
+    deep_linking: bool = False  # an LtiDeepLinkingRequest (the activity chooser) instead
 
 
 @dataclass
@@ -94,6 +95,7 @@ class PlatformState:
     scores: dict[str, list[dict[str, Any]]] = field(default_factory=dict)  # line item id -> posted
     knobs: LaunchKnobs = field(default_factory=LaunchKnobs)
     tokens_issued: int = 0
+    placed: list[dict[str, Any]] = field(default_factory=list)  # content items deep linking returned
     _ids: itertools.count[int] = field(default_factory=lambda: itertools.count(1))
 
     @property
@@ -288,6 +290,17 @@ def platform_app(state: PlatformState) -> FastAPI:
         service = Grades(await _metadata(request), config(), context)
         return _serve(service.handle_update_score, f"{state.line_items_url(context)}/{item}")
 
+    @app.post("/deep-link-return")
+    async def deep_link_return(request: Request) -> JSONResponse:
+        """The tool's answer to the chooser: its signature checked against the tool's JWKS."""
+        form = {k: v for k, v in (await request.form()).items() if isinstance(v, str)}
+        try:
+            items = config().validate_deeplinking_resp(form)
+        except Exception as error:
+            return JSONResponse({"error": str(error)}, status_code=400)
+        state.placed.extend(items)
+        return JSONResponse({"placed": len(items)})
+
     @app.get("/memberships/{context}")
     async def memberships(request: Request, context: str) -> Response:
         return _serve(Roster(await _metadata(request), config(), context).handle_get_members)
@@ -316,6 +329,10 @@ def _launch(request: Request, config: PlatformConfig, state: PlatformState) -> R
     launch.set_ags(lineitems_url=state.line_items_url(), allow_creating_lineitems=True)
     launch.set_nrps(f"{state.url}/memberships/{CONTEXT}")
     knobs, state.knobs = state.knobs, LaunchKnobs()
+    if knobs.deep_linking:
+        launch.set_dl(
+            f"{state.url}/deep-link-return", title="Choose an activity", accept_types={"ltiResourceLink"}
+        )
     launch.set_extra_claims(knobs.claims)
     launch.set_id_token_expiration(knobs.expires_in_s)
     return launch.lti_launch()  # type: ignore[no-any-return]

@@ -24,6 +24,7 @@ from app.core.instructor_text import instructor_strings
 from app.core.lti_text import lti_strings
 from app.core.session import set_cookie
 from app.lti.adapters import LaunchRequest
+from app.lti.deep_linking import Placement, placement
 from app.lti.launch import LtiTool
 from app.lti.refusals import REASONS, Refusal
 from app.storage.lti_people import LaunchFacts, LtiPeople
@@ -99,11 +100,27 @@ async def lti_launch(request: Request, lang: LanguageDep, settings: SettingsDep)
     people = _people(request)
     await anyio.to_thread.run_sync(people.remember, facts)
     if facts.message_type == "LtiDeepLinkingRequest":
-        return refused(request, lang, REASONS["bad_message"])  # placing the activity: not yet
+        if not facts.is_staff:
+            return refused(request, lang, REASONS["not_staff"])
+        placed = await anyio.to_thread.run_sync(placement, _launch, str(request.url_for("lti_launch")))
+        return _placement_page(request, lang, placed)
     if facts.is_staff:
         return await _instructor_lands(request, lang, facts)
     ticket = await anyio.to_thread.run_sync(people.open_ticket, facts, settings.lti_ticket_hours * 3600)
     return RedirectResponse(f"/lti/a/{ticket}?lang={lang}", status_code=303)
+
+
+def _placement_page(request: Request, lang: str, placed: Placement) -> Response:
+    """The chooser's answer: one button posting the signed content item back.  Its form
+    goes to the platform and the page opens in the platform's dialog, so this page's
+    policy names the platform where every other page says 'self' and 'none'."""
+    response = page(request, "lti/deep_link.html", lang, placed=placed)
+    origin = placed.return_origin
+    response.headers["Content-Security-Policy"] = (
+        "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; object-src 'none'; "
+        f"base-uri 'none'; form-action {origin}; frame-ancestors {origin}"
+    )
+    return response
 
 
 async def _instructor_lands(request: Request, lang: str, facts: LaunchFacts) -> Response:
