@@ -49,6 +49,11 @@ LTI_UI = Phrasebook(
             "SH 放射照度の課題（100 点満点、評定表に専用の列）をコースに追加します。",
         ),
         "place": Text("Add this activity", "この活動を追加"),
+        "registered_title": Text("The grader is registered", "採点サービスを登録しました"),
+        "registered_help": Text(
+            "The platform can now launch the grader; close this window if it stays open.",
+            "プラットフォームから採点サービスを起動できるようになりました。この画面が閉じない場合は閉じてください。",
+        ),
         "everyone_submitted": Text("Everyone on the roster has submitted.", "名簿の全員が提出済みです。"),
     }
 )

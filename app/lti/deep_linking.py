@@ -22,6 +22,15 @@ ACTIVITY_ID = "ggsample10"
 _HOST = re.compile(r"[A-Za-z0-9.-]+(:[0-9]{1,5})?")
 
 
+def plain_origin(url: str) -> str | None:
+    """ "scheme://host[:port]" of an http(s) URL whose host is a plain name, else None: what
+    may go into a Content-Security-Policy (no ';' or space to start another directive)."""
+    parts = urlsplit(url)
+    if parts.scheme not in ("http", "https") or not _HOST.fullmatch(parts.netloc):
+        return None
+    return f"{parts.scheme}://{parts.netloc}"
+
+
 @dataclass(frozen=True)
 class Placement:
     """The signed answer and where it goes."""
@@ -32,8 +41,7 @@ class Placement:
 
     @property
     def return_origin(self) -> str:
-        parts = urlsplit(self.return_url)
-        return f"{parts.scheme}://{parts.netloc}"
+        return plain_origin(self.return_url) or "'none'"
 
 
 def placement(launch: Launch, launch_url: str, max_score: float = 100.0) -> Placement:
@@ -56,8 +64,6 @@ def placement(launch: Launch, launch_url: str, max_score: float = 100.0) -> Plac
         "https://purl.imsglobal.org/spec/lti-dl/claim/deep_linking_settings"
     )
     return_url = str((settings or {}).get("deep_link_return_url", ""))
-    parts = urlsplit(return_url)
-    # The origin goes into the page's Content-Security-Policy: a plain host and port only.
-    if parts.scheme not in ("http", "https") or not _HOST.fullmatch(parts.netloc):
+    if plain_origin(return_url) is None:  # its origin goes into the page's policy
         raise REASONS["bad_message"]
     return Placement(return_url, deep_link.get_response_jwt([resource]), ACTIVITY_TITLE)

@@ -103,6 +103,14 @@ REASONS: dict[str, Refusal] = {
             status=403,
         ),
         Refusal(
+            "registration_denied",
+            Text("This registration URL is not the grader's (its secret is wrong or old).",
+                 "この登録 URL は採点サービスのものではありません（秘密の部分が違うか古いものです）。"),
+            Text("Copy the URL again from GET /api/lti/registration-url (docs/lti.md).",
+                 "GET /api/lti/registration-url から URL をもう一度コピーしてください（docs/lti.md）。"),
+            403,
+        ),
+        Refusal(
             "ticket_expired",
             Text("This page's launch has expired.", "このページの起動の有効期限が切れています。"),
             status=403,

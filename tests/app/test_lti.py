@@ -257,6 +257,37 @@ def test_a_student_cannot_place_the_activity(platform: RunningPlatform) -> None:
         _refused(launch(browser, platform, "alice", "activity-chooser"), "not_staff")
 
 
+def test_dynamic_registration_registers_the_platform_and_its_launches_work(tool: LiveServer) -> None:
+    """The platform side of Dynamic Registration is tests/utils/lti_platform.py's own (two
+    endpoints: lti1p3platform has none); the launch after it is lti1p3platform's."""
+    url = httpx.get(f"{tool.url}/api/lti/registration-url", headers=AUTH).json()["url"]
+    state = PlatformState(tool_url=tool.url, client_id="not-yet-registered")
+    state.people["gina"] = Person("gina", "Gina Kato", [LEARNER])
+    newcomer = RunningPlatform(state).start()
+    try:
+        with _browser() as browser:
+            params = {"openid_configuration": f"{state.url}/.well-known/openid-configuration",
+                      "registration_token": state.registration_token}  # fmt: skip
+            done = browser.get(url, params=params)
+            assert done.status_code == 200 and 'data-client-id="dynamic-client-1"' in done.text, done.text[
+                :800
+            ]
+            assert f"frame-ancestors {state.url}" in done.headers["content-security-policy"]
+            (asked,) = state.registrations
+            assert asked["initiate_login_uri"] == f"{tool.url}/lti/login"
+            assert (
+                asked["redirect_uris"] == [f"{tool.url}/lti/launch"]
+                and asked["jwks_uri"] == f"{tool.url}/lti/jwks"
+            )
+            assert "https://purl.imsglobal.org/spec/lti-ags/scope/score" in asked["scope"].split()
+            page = launch(browser, newcomer, "gina", "activity-dynamic")
+        assert page.status_code == 200 and "Gina Kato" in page.text
+        denied = httpx.get(url.rsplit("/", 1)[0] + "/0123456789abcdef0123456789abcdef", params=params)
+        _refused(denied, "registration_denied")
+    finally:
+        newcomer.stop()
+
+
 # -- refused launches --------------------------------------------------------------------
 
 

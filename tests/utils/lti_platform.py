@@ -6,9 +6,11 @@ and Role services (bearer token checked, scopes checked).
 
 What is written here is only what lti1p3platform leaves to a framework: the routes of a
 FastAPI app, in-memory storage for line items, scores and members, and the launch form
-(its own template imports `pkg_resources`).  It runs in a real uvicorn in a thread; it
-can be stopped and started again on the same port with its state kept (the platform
-going away and coming back).
+(its own template imports `pkg_resources`).  lti1p3platform has no Dynamic Registration:
+the two endpoints of it here (the OpenID configuration and the registration endpoint)
+are this file's own, the smallest a platform needs, stated as such where a test uses them.
+It runs in a real uvicorn in a thread; it can be stopped and started again on the same
+port with its state kept (the platform going away and coming back).
 
 `LaunchKnobs` changes the next launch the way an attacker or a broken platform would
 (another audience, an expired token, another deployment); the browser side (tampering
@@ -96,6 +98,8 @@ class PlatformState:
     knobs: LaunchKnobs = field(default_factory=LaunchKnobs)
     tokens_issued: int = 0
     placed: list[dict[str, Any]] = field(default_factory=list)  # content items deep linking returned
+    registration_token: str = "registration-token-1"  # Dynamic Registration's one-time bearer
+    registrations: list[dict[str, Any]] = field(default_factory=list)  # what tools asked to register
     _ids: itertools.count[int] = field(default_factory=lambda: itertools.count(1))
 
     @property
@@ -289,6 +293,33 @@ def platform_app(state: PlatformState) -> FastAPI:
     async def scores(request: Request, context: str, item: str) -> Response:
         service = Grades(await _metadata(request), config(), context)
         return _serve(service.handle_update_score, f"{state.line_items_url(context)}/{item}")
+
+    @app.get("/.well-known/openid-configuration")
+    async def openid_configuration() -> JSONResponse:
+        """Dynamic Registration (this file's own, not lti1p3platform's): the platform's configuration."""
+        return JSONResponse({
+            "issuer": state.issuer,
+            "authorization_endpoint": f"{state.url}/authorize",
+            "token_endpoint": f"{state.url}/token",
+            "jwks_uri": f"{state.url}/jwks",
+            "registration_endpoint": f"{state.url}/register",
+            "https://purl.imsglobal.org/spec/lti-platform-configuration": {
+                "product_family_code": "lti1p3platform-loopback",
+                "messages_supported": [{"type": "LtiResourceLinkRequest"}, {"type": "LtiDeepLinkingRequest"}],
+            },
+        })  # fmt: skip
+
+    @app.post("/register")
+    async def register(request: Request) -> JSONResponse:
+        """Dynamic Registration (this file's own): the tool's registration, given a client id."""
+        if request.headers.get("authorization") != f"Bearer {state.registration_token}":
+            return JSONResponse({"error": "invalid_token"}, status_code=401)
+        asked = await request.json()
+        state.registrations.append(asked)
+        state.client_id, state.deployment_id = "dynamic-client-1", "dynamic-deployment-1"
+        key = "https://purl.imsglobal.org/spec/lti-tool-configuration"
+        tool_configuration = {**asked[key], "deployment_id": state.deployment_id}
+        return JSONResponse({**asked, "client_id": state.client_id, key: tool_configuration})
 
     @app.post("/deep-link-return")
     async def deep_link_return(request: Request) -> JSONResponse:

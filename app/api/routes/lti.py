@@ -14,7 +14,7 @@ import logging
 from typing import Annotated, Any
 
 import anyio.to_thread
-from fastapi import APIRouter, Request
+from fastapi import APIRouter, Query, Request
 from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response
 from pydantic import BaseModel, Field
 
@@ -24,9 +24,11 @@ from app.core.instructor_text import instructor_strings
 from app.core.lti_text import lti_strings
 from app.core.session import set_cookie
 from app.lti.adapters import LaunchRequest
-from app.lti.deep_linking import Placement, placement
+from app.lti.deep_linking import Placement, placement, plain_origin
 from app.lti.launch import LtiTool
 from app.lti.refusals import REASONS, Refusal
+from app.lti.registration import register as register_dynamically
+from app.lti.registration import registration_secret, secret_matches
 from app.storage.lti_people import LaunchFacts, LtiPeople
 from app.storage.lti_registry import NewPlatform
 from app.views.templating import page_templates
@@ -154,6 +156,42 @@ async def launched_upload_page(
 async def lti_jwks(request: Request) -> JSONResponse:
     """The tool's public key set (JWKS): what platforms check the tool's signatures with."""
     return JSONResponse(_tool(request).keys.jwks(), headers={"Cache-Control": "public, max-age=300"})
+
+
+@router.get("/lti/register/{secret}")
+async def dynamic_registration(
+    request: Request,
+    lang: LanguageDep,
+    secret: str,
+    openid_configuration: Annotated[str, Query(pattern=r"^https?://", max_length=2048)],
+    registration_token: Annotated[str | None, Query(max_length=4096)] = None,
+) -> Response:
+    """LTI Dynamic Registration: the platform opens this with its configuration's address."""
+    if not secret_matches(secret, request.app.state.instructor_token):
+        return refused(request, lang, REASONS["registration_denied"])
+    base = str(request.base_url)
+    try:
+        record = await anyio.to_thread.run_sync(
+            register_dynamically, _tool(request), base, openid_configuration, registration_token
+        )
+    except Refusal as refusal:
+        return refused(request, lang, refusal)
+    response = page(request, "lti/registered.html", lang, record=record)
+    origin = plain_origin(record.issuer)
+    if origin is not None:  # the page opens in the platform's registration dialog
+        response.headers["Content-Security-Policy"] = (
+            "default-src 'self'; object-src 'none'; base-uri 'none'; form-action 'self'; "
+            f"frame-ancestors {origin}"
+        )
+    return response
+
+
+@api.get("/registration-url", summary="The URL a platform's administrator pastes to register the tool")
+async def registration_url(request: Request) -> dict[str, str]:
+    """Moodle 4.x: Site administration > Plugins > External tool > Manage tools > Tool URL
+    (docs/lti.md).  It carries a secret derived from the instructor token."""
+    secret = registration_secret(request.app.state.instructor_token)
+    return {"url": f"{str(request.base_url).rstrip('/')}/lti/register/{secret}"}
 
 
 class PlatformIn(BaseModel):
