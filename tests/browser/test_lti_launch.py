@@ -1,0 +1,76 @@
+"""A real chromium launched into the grader by a real LTI 1.3 platform (lti1p3platform on
+loopback, tests/utils/lti_platform.py): the platform's auto-submitting forms, the tool's
+state cookie and redirects as a browser follows them, the launched upload page's script
+sending the ticket, the score arriving at the platform, and an instructor's launch
+landing on the workspace through the page's refresh (the session cookie is Strict)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+from tests.utils.lti_platform import INSTRUCTOR, LEARNER, Person, PlatformState, RunningPlatform
+from tests.utils.waiting import wait_until
+from tests.utils.web import AUTH, LiveServer
+
+pytestmark = pytest.mark.browser
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+@pytest.fixture(scope="module")
+def tool(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
+    live = LiveServer(
+        tmp_path_factory.mktemp("lti-browser"), GRADER_WORKERS="1", GRADER_LTI_POLL_S="0.2"
+    ).start()
+    yield live
+    live.stop()
+
+
+@pytest.fixture(scope="module")
+def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
+    state = PlatformState(tool_url=tool.url)
+    state.people["hana"] = Person("hana", "佐藤 花子", [LEARNER])
+    state.people["ken"] = Person("ken", "Ken Ogawa", [INSTRUCTOR])
+    running = RunningPlatform(state).start()
+    assert (
+        httpx.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH).status_code
+        == 201
+    )
+    yield running
+    running.stop()
+
+
+def test_a_student_launched_in_chromium_uploads_and_the_grade_reaches_the_platform(
+    chromium: Any, tool: LiveServer, platform: RunningPlatform
+) -> None:
+    context = chromium.new_context(locale="ja-JP", extra_http_headers={"Accept-Language": "ja"})
+    page = context.new_page()
+    page.goto(f"{platform.state.url}/start?user=hana&link=activity-browser")
+    page.wait_for_url("**/lti/a/*")
+    assert "佐藤 花子" in page.inner_text("#lti-student")
+    page.set_input_files("#file-input", str(EXAMPLES / "ggsample10.vert"))
+    page.click("#submit-button")
+    page.wait_for_url("**/s/*")
+    page.wait_for_selector("[data-verdict='passed']", timeout=60000)
+
+    def posted() -> list[dict[str, Any]]:
+        items = [
+            i for i in platform.state.line_items.values() if i.get("resourceLinkId") == "activity-browser"
+        ]
+        return [s for i in items for s in platform.state.scores.get(i["id"], []) if s["userId"] == "hana"]
+
+    assert wait_until(posted, what="hana's score at the platform")[-1]["scoreGiven"] == 100
+    context.close()
+
+    teacher = chromium.new_context()
+    desk = teacher.new_page()
+    desk.goto(f"{platform.state.url}/start?user=ken&link=activity-browser")
+    desk.wait_for_url("**/instructor/lti/*")  # the session cookie went with the page's refresh
+    assert "佐藤 花子" in desk.inner_text("#lti-students")
+    assert desk.locator("tr[data-sub='hana']").get_attribute("data-sent") == "sent"
+    teacher.close()
