@@ -74,3 +74,42 @@ def test_a_student_launched_in_chromium_uploads_and_the_grade_reaches_the_platfo
     assert "佐藤 花子" in desk.inner_text("#lti-students")
     assert desk.locator("tr[data-sub='hana']").get_attribute("data-sent") == "sent"
     teacher.close()
+
+
+@pytest.mark.parametrize("lang", ["ja", "en"])
+@pytest.mark.parametrize("width", [390, 1366])
+def test_the_lti_pages_have_no_axe_violation(
+    chromium: Any, tool: LiveServer, platform: RunningPlatform, width: int, lang: str
+) -> None:
+    """The launched upload page, the workspace (with its roster) and a refusal, as
+    tests/browser/test_accessibility.py checks every other page."""
+    axe = pytest.importorskip("axe_playwright_python.sync_playwright", reason="pip install .[test]").Axe()
+    found: dict[str, list[str]] = {}
+
+    def check(page: Any, name: str) -> None:
+        page.wait_for_load_state("networkidle")
+        violations = axe.run(page).response["violations"]
+        if violations:
+            found[name] = [
+                f"{v['id']} ({v['impact']}): {[n['target'] for n in v['nodes'][:4]]}" for v in violations
+            ]
+
+    headers = {"Accept-Language": lang}
+    for user, landing, name in (
+        ("hana", "**/lti/a/*", "upload"),
+        ("ken", "**/instructor/lti/*", "workspace"),
+    ):
+        context = chromium.new_context(viewport={"width": width, "height": 900}, extra_http_headers=headers)
+        page = context.new_page()
+        page.goto(f"{platform.state.url}/start?user={user}&link=activity-axe")
+        page.wait_for_url(landing)
+        assert page.locator("html").get_attribute("lang") == lang
+        check(page, name)
+        context.close()
+    context = chromium.new_context(viewport={"width": width, "height": 900}, extra_http_headers=headers)
+    page = context.new_page()
+    page.goto(f"{tool.url}/lti/login?iss=https%3A%2F%2Funknown.example&login_hint=1")
+    assert page.locator("#lti-refused").get_attribute("data-code") == "unknown_platform"
+    check(page, "refused")
+    context.close()
+    assert found == {}
