@@ -15,7 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
 
-from sqlalchemy import select
+from sqlalchemy import select, update
 from sqlalchemy.orm import Session, sessionmaker
 
 from app.storage.lti_people import Activity, activity_of, is_staff
@@ -34,6 +34,7 @@ from app.storage.models import (
 # for a result that is no grade (the service's own failure).
 Grading = Callable[[Submission], tuple[float, float, str] | None]
 PENDING, SENT = "pending", "sent"
+CLAIM_S = 120.0  # a sender's hold on a score it is posting (the post's own timeouts are far shorter)
 
 
 @dataclass(frozen=True)
@@ -61,6 +62,21 @@ class DueScore:
     graded_at: datetime
     tries: int
     activity: Activity
+
+
+def _due(score: LtiScore, user: LtiUser, activity: Activity) -> DueScore:
+    return DueScore(
+        link_key=score.link_key,
+        user_key=score.user_key,
+        submission_id=score.submission_id,
+        sub=user.sub,
+        score_given=score.score_given,
+        score_maximum=score.score_maximum,
+        comment=score.comment,
+        graded_at=aware(score.graded_at),
+        tries=score.tries,
+        activity=activity,
+    )
 
 
 def _attempts(session: Session, link_key: str, user_key: str) -> list[Submission]:
@@ -133,9 +149,12 @@ class ScoreOutbox:
                     _owe(session, link, user_key, grading)
             return len(owed)
 
-    def due(self, limit: int = 20) -> list[DueScore]:
+    def due(self, limit: int = 20, lease_s: float = CLAIM_S) -> list[DueScore]:
+        """Scores due now, each claimed for `lease_s` (its next try moved on), so that
+        another web process's sender does not post it at the same time; a sender that
+        dies while posting leaves it to be tried again when the claim runs out."""
         now = datetime.now(UTC)
-        with self.sessions() as session:
+        with self.sessions.begin() as session:
             rows = session.execute(
                 select(LtiScore, LtiUser, LtiResourceLink, LtiContext)
                 .join(LtiUser, LtiUser.id == LtiScore.user_key)
@@ -145,12 +164,18 @@ class ScoreOutbox:
                 .order_by(LtiScore.next_try_at)
                 .limit(limit)
             ).all()
-            return [
-                DueScore(score.link_key, score.user_key, score.submission_id, user.sub, score.score_given,
-                         score.score_maximum, score.comment, aware(score.graded_at), score.tries,
-                         activity_of(link, context))
-                for score, user, link, context in rows
-            ]  # fmt: skip
+            claimed = []
+            for score, user, link, context in rows:
+                taken = session.execute(
+                    update(LtiScore)
+                    .where(LtiScore.link_key == score.link_key, LtiScore.user_key == score.user_key,
+                           LtiScore.state == PENDING, LtiScore.next_try_at <= now)
+                    .values(next_try_at=now + timedelta(seconds=lease_s))
+                    .execution_options(synchronize_session=False)
+                )  # fmt: skip
+                if getattr(taken, "rowcount", 0) == 1:
+                    claimed.append(_due(score, user, activity_of(link, context)))
+            return claimed
 
     def sent(self, due: DueScore) -> None:
         """The platform took it: sent, unless a newer grade replaced it meanwhile."""

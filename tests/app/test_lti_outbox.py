@@ -1,0 +1,86 @@
+"""The scores outbox on a real SQLite file (app.storage.lti_scores): what is owed under
+each policy, a newer grade replacing one not yet sent, the wait after a failure, and
+one sender's claim keeping another web process's sender off the same score."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from sqlalchemy import update
+
+from app.storage.database import init_database
+from app.storage.lti_people import LaunchFacts, LtiPeople
+from app.storage.lti_registry import NewPlatform, PlatformRegistry
+from app.storage.lti_scores import ScoreOutbox
+from app.storage.models import STATE_DONE, Submission
+from app.storage.repository import NewItem, Repository
+
+
+def _world(tmp_path: Path) -> tuple[Repository, LtiPeople, ScoreOutbox, LaunchFacts]:
+    _engine, sessions = init_database(f"sqlite:///{tmp_path / 'grader.db'}")
+    platform = PlatformRegistry(sessions).register(
+        NewPlatform(
+            "https://moodle.example", "c1", "https://m/auth", "https://m/token", "https://m/jwks", ("d1",)
+        )
+    )
+    facts = LaunchFacts(
+        platform_id=platform.id, issuer="https://moodle.example", client_id="c1", deployment_id="d1",
+        message_type="LtiResourceLinkRequest", sub="s1", name="Student One", roles=("Learner",),
+        context_id="course", context_title="CG", resource_link_id="link", resource_link_title="SH",
+        ags={"lineitems": "https://m/lineitems", "scope": ["https://purl.imsglobal.org/spec/lti-ags/scope/score"]},
+        memberships_url=None, deep_linking=None,
+    )  # fmt: skip
+    people = LtiPeople(sessions)
+    people.remember(facts)
+    return Repository(sessions), people, ScoreOutbox(sessions), facts
+
+
+def _graded(repository: Repository, people: LtiPeople, ticket: str, score: float) -> str:
+    holder = people.holder(ticket)
+    assert holder is not None
+    row = repository.create_submission(NewItem("a.vert", f"// {score}".encode(), student="Student One"))
+    people.attach(row.id, holder)
+    with repository.sessions.begin() as session:  # what a worker's stored grade leaves
+        session.execute(
+            update(Submission).where(Submission.id == row.id).values(state=STATE_DONE, score=score)
+        )
+    return row.id
+
+
+def _grading(row: Submission) -> tuple[float, float, str]:
+    return float(row.score or 0.0), 100.0, f"scored {row.score:g}"
+
+
+def test_the_owed_grade_follows_the_policy_and_one_sender_claims_it(tmp_path: Path) -> None:
+    repository, people, outbox, facts = _world(tmp_path)
+    ticket = people.open_ticket(facts, 3600)
+    first = _graded(repository, people, ticket, 90.0)
+    assert outbox.owe_new_grades(_grading) == 1
+    second = _graded(repository, people, ticket, 40.0)
+    outbox.owe_new_grades(_grading)  # before the first was sent: replaced, one row still
+    (due,) = outbox.due()
+    assert (due.submission_id, due.score_given, due.comment) == (second, 40.0, "scored 40")
+    assert outbox.due() == []  # claimed: another process's sender gets nothing now
+    outbox.failed(due, "HTTP 503: down", wait_s=0.0)
+    (again,) = outbox.due()
+    assert again.tries == 1
+    outbox.sent(again)
+    assert outbox.due() == [] and outbox.owe_new_grades(_grading) == 0
+    (row,) = outbox.students(facts.link_key, facts.context_key)
+    assert (row.attempts, row.latest, row.best, row.sent) == (2, 40.0, 90.0, "sent")
+
+    people.set_policy(facts.link_key, "best")
+    outbox.owe_new_grades(_grading)
+    (best,) = outbox.due()
+    assert (best.submission_id, best.score_given, best.tries) == (first, 90.0, 0)
+
+
+def test_a_failed_score_waits_before_it_is_tried_again(tmp_path: Path) -> None:
+    repository, people, outbox, facts = _world(tmp_path)
+    _graded(repository, people, people.open_ticket(facts, 3600), 100.0)
+    outbox.owe_new_grades(_grading)
+    (due,) = outbox.due()
+    outbox.failed(due, "ConnectionError: refused", wait_s=3600.0)
+    assert outbox.due() == []
+    (row,) = outbox.students(facts.link_key, facts.context_key)
+    assert row.sent == "pending" and row.last_error == "ConnectionError: refused"
