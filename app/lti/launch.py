@@ -64,6 +64,7 @@ def _facts(body: Mapping[str, Any], platform_id: int) -> LaunchFacts:
         ags=body.get(AGS_CLAIM),
         memberships_url=nrps.get("context_memberships_url"),
         deep_linking=body.get(DL_CLAIM),
+        locale=(body.get(f"{CLAIM}launch_presentation") or {}).get("locale"),
     )
 
 

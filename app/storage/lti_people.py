@@ -65,6 +65,7 @@ class LaunchFacts:
     ags: Mapping[str, Any] | None
     memberships_url: str | None
     deep_linking: Mapping[str, Any] | None
+    locale: str | None = None  # the platform's language for this user ("ja", "en-US", ...)
 
     @property
     def student_key(self) -> str:

@@ -55,7 +55,7 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
     state = PlatformState(tool_url=tool.url)
     for person in (
         Person("alice", "田中 アリス", [LEARNER]),
-        Person("bob", "Bob Sato", [LEARNER]),
+        Person("bob", "Bob Sato", [LEARNER], locale="ja-JP"),
         Person("dan", "Dan Ito", [LEARNER]),
         Person("erin", "Erin Mori", [LEARNER]),
         Person("fay", "Fay Abe", [LEARNER]),
@@ -128,6 +128,16 @@ def test_a_students_launch_lands_on_the_upload_page_with_their_name(platform: Ru
     assert 'id="lti-student"' in page.text and "田中 アリス" in page.text and "SH irradiance" in page.text
     assert 'id="student-input"' not in page.text  # no free-text name under a launch
     assert _ticket(page)
+
+
+def test_the_page_speaks_the_language_the_platform_gives_for_the_user(platform: RunningPlatform) -> None:
+    with _browser(**{"Accept-Language": "en"}) as browser:
+        page = launch(browser, platform, "bob", "activity-page")  # Moodle says ja-JP for bob
+    assert page.url.params["lang"] == "ja" and '<html lang="ja">' in page.text
+    with _browser(**{"Accept-Language": "en"}) as browser:
+        browser.cookies.set("lang", "en")  # chosen here once: that wins
+        page = launch(browser, platform, "bob", "activity-page")
+    assert '<html lang="en">' in page.text
 
 
 def test_an_upload_from_the_launched_page_is_graded_and_its_score_reaches_the_line_item(

@@ -83,6 +83,7 @@ class Person:
     sub: str
     name: str
     roles: list[str]
+    locale: str | None = None  # the platform's language for them (Moodle's user setting)
 
 
 @dataclass
@@ -357,6 +358,9 @@ def _launch(request: Request, config: PlatformConfig, state: PlatformState) -> R
     launch.set_resource_link_claim(params.get("lti_message_hint", "activity-1"), title="SH irradiance")
     launch.set_launch_context_claim(CONTEXT, context_title="Computer Graphics 2026", context_label="CG")
     launch.set_launch_presentation_claim(document_target="window")
+    if person.locale:  # lti1p3platform's claim has no locale: added beside it
+        presentation = "https://purl.imsglobal.org/spec/lti/claim/launch_presentation"
+        launch.lti_claim_launch_presentation[presentation]["locale"] = person.locale  # type: ignore[index]
     launch.set_ags(lineitems_url=state.line_items_url(), allow_creating_lineitems=True)
     launch.set_nrps(f"{state.url}/memberships/{CONTEXT}")
     knobs, state.knobs = state.knobs, LaunchKnobs()

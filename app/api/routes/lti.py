@@ -19,7 +19,7 @@ from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Resp
 from pydantic import BaseModel, Field
 
 from app.api.deps import Instructor, LanguageDep, SettingsDep
-from app.core.i18n import UI, strings
+from app.core.i18n import LANGUAGES, UI, strings
 from app.core.instructor_text import instructor_strings
 from app.core.lti_text import lti_strings
 from app.core.session import set_cookie
@@ -101,6 +101,7 @@ async def lti_launch(request: Request, lang: LanguageDep, settings: SettingsDep)
         return refused(request, lang, refusal)
     people = _people(request)
     await anyio.to_thread.run_sync(people.remember, facts)
+    lang = _launch_language(request, facts, lang)
     if facts.message_type == "LtiDeepLinkingRequest":
         if not facts.is_staff:
             return refused(request, lang, REASONS["not_staff"])
@@ -110,6 +111,14 @@ async def lti_launch(request: Request, lang: LanguageDep, settings: SettingsDep)
         return await _instructor_lands(request, lang, facts)
     ticket = await anyio.to_thread.run_sync(people.open_ticket, facts, settings.lti_ticket_hours * 3600)
     return RedirectResponse(f"/lti/a/{ticket}?lang={lang}", status_code=303)
+
+
+def _launch_language(request: Request, facts: LaunchFacts, lang: str) -> str:
+    """The platform's language for this user (Moodle's own setting), unless the reader
+    chose one here (`?lang=` or the cookie)."""
+    chosen = request.query_params.get("lang") or request.cookies.get("lang")
+    said = (facts.locale or "").split("-")[0].split("_")[0].lower()
+    return lang if chosen in LANGUAGES or said not in LANGUAGES else said
 
 
 def _placement_page(request: Request, lang: str, placed: Placement) -> Response:
