@@ -20,6 +20,7 @@ INSTRUCTOR_UI = Phrasebook(
         "logout": Text("Log out", "ログアウト"),
         "login_wrong": Text("The token is wrong.", "トークンが違います。"),
         "batches": Text("Batches", "バッチ一覧"),
+        "lti_activities": Text("Course activities (LTI)", "コースの活動（LTI）"),
         "no_batches": Text("No batch yet.", "バッチはまだありません。"),
         "created": Text("Created", "作成日時"),
         "batch": Text("Batch", "バッチ"),

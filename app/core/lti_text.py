@@ -54,6 +54,15 @@ LTI_UI = Phrasebook(
             "The platform can now launch the grader; close this window if it stays open.",
             "プラットフォームから採点サービスを起動できるようになりました。この画面が閉じない場合は閉じてください。",
         ),
+        "activities": Text("Course activities (LTI)", "コースの活動（LTI）"),
+        "activities_help": Text(
+            "Activities that a course's platform has launched (docs/lti.md); each opens its workspace.",
+            "コースのプラットフォームから起動された活動です（docs/lti.md）。それぞれ作業画面が開きます。",
+        ),
+        "submitted": Text("Students who submitted", "提出した学生"),
+        "no_activities": Text(
+            "No course has launched the grader yet.", "まだどのコースからも起動されていません。"
+        ),
         "everyone_submitted": Text("Everyone on the roster has submitted.", "名簿の全員が提出済みです。"),
     }
 )

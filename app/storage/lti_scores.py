@@ -15,7 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
 
-from sqlalchemy import select, update
+from sqlalchemy import func, select, update
 from sqlalchemy.orm import Session, sessionmaker
 
 from app.storage.lti_people import Activity, activity_of, is_staff
@@ -218,3 +218,34 @@ class ScoreOutbox:
                                owed.state if owed else None, owed.last_error if owed else None)
                 )  # fmt: skip
             return out
+
+    def activities(self) -> list[tuple[Activity, int, int]]:
+        """Every activity launched so far, newest first, with its students who submitted
+        and its grades not yet sent."""
+        with self.sessions() as session:
+            rows = session.execute(
+                select(LtiResourceLink, LtiContext)
+                .join(LtiContext, LtiContext.id == LtiResourceLink.context_key)
+                .where(LtiResourceLink.resource_link_id.not_like("deep-linking:%"))
+                .order_by(LtiResourceLink.created_at.desc())
+            ).all()
+            submitted = dict(
+                session.execute(
+                    select(
+                        LtiSubmission.link_key, func.count(func.distinct(LtiSubmission.user_key))
+                    ).group_by(LtiSubmission.link_key)
+                )
+                .tuples()
+                .all()
+            )
+            pending = dict(
+                session.execute(
+                    select(LtiScore.link_key, func.count())
+                    .where(LtiScore.state == PENDING)
+                    .group_by(LtiScore.link_key)
+                )
+                .tuples()
+                .all()
+            )
+            return [(activity_of(link, context), submitted.get(link.id, 0), pending.get(link.id, 0))
+                    for link, context in rows]  # fmt: skip

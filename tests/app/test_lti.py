@@ -174,11 +174,13 @@ def test_an_instructors_launch_opens_the_workspace_with_the_roster(
         assert opening.status_code == 200 and 'id="lti-open"' in opening.text
         target = opening.text.split('id="lti-open" class="button primary" href="', 1)[1].split('"', 1)[0]
         workspace = browser.get(f"{tool.url}{target.replace('&amp;', '&')}")
+        listed = browser.get(f"{tool.url}/instructor/lti").text  # the same session: every activity
     assert workspace.status_code == 200 and "/instructor/lti/" in str(workspace.url)  # no token login
     assert 'id="lti-students"' in workspace.text and "Dan Ito" in workspace.text
     assert 'data-sub="dan" data-sent="sent"' in workspace.text
     roster = workspace.text.split('id="lti-roster"', 1)[1]
     assert 'data-sub="bob"' in roster and 'data-sub="dan"' not in roster and 'data-sub="carol"' not in roster
+    assert 'id="lti-activities"' in listed and target.split("?")[0] in listed
     with _browser() as outsider:  # without the launch, the workspace needs the login
         assert outsider.get(f"{tool.url}{target}", follow_redirects=False).status_code in (303, 401)
 

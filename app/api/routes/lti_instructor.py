@@ -31,6 +31,14 @@ _CROSS_SITE = Text(
 router = APIRouter(prefix="/instructor/lti", include_in_schema=False, dependencies=[Session])
 
 
+@router.get("", response_class=HTMLResponse)
+async def activities_page(request: Request, lang: LanguageDep) -> HTMLResponse:
+    """Every activity a course has launched, for an instructor who logged in with the token."""
+    outbox: ScoreOutbox = request.app.state.lti_outbox
+    rows = await anyio.to_thread.run_sync(outbox.activities)
+    return page(request, "instructor/lti_activities.html", lang, rows=rows)
+
+
 @router.get("/{link_key}", response_class=HTMLResponse)
 async def activity_page(request: Request, lang: LanguageDep, link_key: str) -> HTMLResponse:
     people: LtiPeople = request.app.state.lti_people
