@@ -31,6 +31,7 @@ CLAIM = "https://purl.imsglobal.org/spec/lti/claim/"
 AGS_CLAIM = "https://purl.imsglobal.org/spec/lti-ags/claim/endpoint"
 NRPS_CLAIM = "https://purl.imsglobal.org/spec/lti-nrps/claim/namesroleservice"
 DL_CLAIM = "https://purl.imsglobal.org/spec/lti-dl/claim/deep_linking_settings"
+LAUNCH_DATA_S = 900  # a login's nonce, a launch's state and data: the launch comes within seconds
 KEY_SET_CACHE_S = 600  # a platform's key set, fetched again after this (key rotation)
 
 
@@ -81,6 +82,9 @@ class LtiTool:
         """The answer to a login initiation: the redirect to the platform, state cookie set."""
         session, cookies, storage = services(request, self.cache)
         login = Login(request, self.config, session, cookies, storage)
+        # A nonce lives minutes, not pylti1p3's day: anyone may start logins, and each
+        # one leaves a row until it expires.
+        login.set_launch_data_lifetime(LAUNCH_DATA_S)
         try:
             return login.redirect(launch_url)
         except (OIDCException, LtiException) as error:
@@ -91,6 +95,7 @@ class LtiTool:
         session, cookies, storage = services(request, self.cache)
         launch = Launch(request, self.config, session, cookies, storage)
         launch.set_public_key_caching(storage, cache_lifetime=KEY_SET_CACHE_S)
+        launch.set_launch_data_lifetime(LAUNCH_DATA_S)
         try:
             body = launch.get_launch_data()
         except (LtiException, OIDCException, AssertionError) as error:

@@ -107,6 +107,8 @@ def _chosen(
 
 
 def _owe(session: Session, link: LtiResourceLink, user_key: str, grading: Grading) -> None:
+    if not link.lineitem_url and not link.lineitems_url:  # the platform takes no grades here
+        return
     chosen = _chosen(_attempts(session, link.id, user_key), link.score_policy, grading)
     if chosen is None:
         return

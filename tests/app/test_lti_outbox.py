@@ -4,6 +4,7 @@ one sender's claim keeping another web process's sender off the same score."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from sqlalchemy import update
@@ -84,3 +85,12 @@ def test_a_failed_score_waits_before_it_is_tried_again(tmp_path: Path) -> None:
     assert outbox.due() == []
     (row,) = outbox.students(facts.link_key, facts.context_key)
     assert row.sent == "pending" and row.last_error == "ConnectionError: refused"
+
+
+def test_an_activity_without_a_grade_service_owes_nothing(tmp_path: Path) -> None:
+    repository, people, outbox, facts = _world(tmp_path)
+    without = replace(facts, resource_link_id="link-without-ags", ags=None)
+    people.remember(without)
+    _graded(repository, people, people.open_ticket(without, 3600), 100.0)
+    outbox.owe_new_grades(_grading)
+    assert outbox.due() == []
