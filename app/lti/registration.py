@@ -45,10 +45,10 @@ def secret_matches(given: str, instructor_token: str) -> bool:
     return hmac.compare_digest(given.encode(), registration_secret(instructor_token).encode())
 
 
-def _failed(en: str, ja: str) -> Refusal:
+def _failed(said: Text) -> Refusal:
     return Refusal(
         "registration_failed",
-        Text(en, ja),
+        said,
         Text(
             "Check the tool URL pasted into the platform, or register the tool by hand (docs/lti.md).",
             "プラットフォームに貼り付けたツール URL を確認するか、手動で登録してください（docs/lti.md）。",
@@ -88,16 +88,28 @@ def _platform_configuration(url: str, session: requests.Session) -> dict[str, An
         answer.raise_for_status()
         config = answer.json()
     except (requests.RequestException, ValueError) as error:
-        raise _failed(f"The platform's configuration could not be read ({error}).",
-                      f"プラットフォームの設定を読めませんでした（{error}）。") from error  # fmt: skip
+        raise _failed(
+            Text(
+                f"The platform's configuration could not be read ({error}).",
+                f"プラットフォームの設定を読めませんでした（{error}）。",
+            )
+        ) from error
     needed = ("issuer", "authorization_endpoint", "token_endpoint", "jwks_uri", "registration_endpoint")
     if not isinstance(config, dict) or any(not isinstance(config.get(k), str) for k in needed):
-        raise _failed("The platform's configuration lacks " + ", ".join(needed) + ".",
-                      "プラットフォームの設定に " + ", ".join(needed) + " がありません。")  # fmt: skip
+        raise _failed(
+            Text(
+                "The platform's configuration lacks " + ", ".join(needed) + ".",
+                "プラットフォームの設定に " + ", ".join(needed) + " がありません。",
+            )
+        )
     # The configuration must come from the issuer it names (Dynamic Registration, 3.5.1).
     if not url.startswith(config["issuer"].rstrip("/") + "/"):
-        raise _failed("The platform's configuration names an issuer it does not come from.",
-                      "プラットフォームの設定が、その取得元ではない issuer を名乗っています。")  # fmt: skip
+        raise _failed(
+            Text(
+                "The platform's configuration names an issuer it does not come from.",
+                "プラットフォームの設定が、その取得元ではない issuer を名乗っています。",
+            )
+        )
     return config
 
 
@@ -109,15 +121,23 @@ def register(
     config = _platform_configuration(openid_configuration, session)
     headers = {"Authorization": f"Bearer {registration_token}"} if registration_token else {}
     try:
-        answer = session.post(config["registration_endpoint"], json=tool_configuration(base_url),
-                              headers=headers, timeout=_TIMEOUT_S)  # fmt: skip
+        answer = session.post(
+            config["registration_endpoint"],
+            json=tool_configuration(base_url),
+            headers=headers,
+            timeout=_TIMEOUT_S,
+        )
         answer.raise_for_status()
         registered = answer.json()
         client_id = str(registered["client_id"])
         deployment = (registered.get(TOOL_CONFIGURATION) or {}).get("deployment_id")
     except (requests.RequestException, ValueError, KeyError, TypeError) as error:
-        raise _failed(f"The platform did not take the registration ({error}).",
-                      f"プラットフォームが登録を受け付けませんでした（{error}）。") from error  # fmt: skip
+        raise _failed(
+            Text(
+                f"The platform did not take the registration ({error}).",
+                f"プラットフォームが登録を受け付けませんでした（{error}）。",
+            )
+        ) from error
     return tool.registry.register(
         NewPlatform(
             issuer=config["issuer"],
