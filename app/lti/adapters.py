@@ -14,6 +14,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+import requests
 from pylti1p3.cookie import CookieService
 from pylti1p3.deployment import Deployment
 from pylti1p3.launch_data_storage.base import LaunchDataStorage
@@ -30,7 +31,16 @@ from app.lti.keys import ToolKeys
 from app.storage.lti_registry import LaunchCache, PlatformRecord, PlatformRegistry
 
 COOKIE_PATH = "/lti/"
+TIMEOUT_S = 10.0  # every call to a platform: a platform that hangs must not hold a thread
 _COOKIE_PREFIX = "lti1p3"
+
+
+class TimedSession(requests.Session):
+    """requests has no session-wide timeout, and pylti1p3 passes none: this one has."""
+
+    def request(self, *args: Any, **kwargs: Any) -> requests.Response:
+        kwargs.setdefault("timeout", TIMEOUT_S)
+        return super().request(*args, **kwargs)
 
 
 class LaunchRequest(Request):

@@ -21,7 +21,7 @@ from typing import Any
 from pylti1p3.exception import LtiException, OIDCException
 from starlette.responses import Response
 
-from app.lti.adapters import Launch, LaunchRequest, Login, ToolConfig, services
+from app.lti.adapters import Launch, LaunchRequest, Login, TimedSession, ToolConfig, services
 from app.lti.keys import ToolKeys
 from app.lti.refusals import REASONS, Refusal, refusal_of
 from app.storage.lti_people import LaunchFacts
@@ -93,7 +93,7 @@ class LtiTool:
     def launch(self, request: LaunchRequest) -> tuple[LaunchFacts, Launch]:
         """The validated launch, or a `Refusal` saying which check failed."""
         session, cookies, storage = services(request, self.cache)
-        launch = Launch(request, self.config, session, cookies, storage)
+        launch = Launch(request, self.config, session, cookies, storage, requests_session=TimedSession())
         launch.set_public_key_caching(storage, cache_lifetime=KEY_SET_CACHE_S)
         launch.set_launch_data_lifetime(LAUNCH_DATA_S)
         try:

@@ -24,6 +24,7 @@ from pylti1p3.service_connector import ServiceConnector
 
 from app.exports.feedback import feedback_line
 from app.exports.public import graded_report
+from app.lti.adapters import TIMEOUT_S, TimedSession
 from app.lti.launch import LtiTool
 from app.storage.lti_people import Activity, LtiPeople
 from app.storage.lti_scores import DueScore, ScoreOutbox
@@ -31,7 +32,6 @@ from app.storage.models import Submission
 
 log = logging.getLogger("app.lti.outbox")
 LINE_ITEM_TAG = "shgrader"
-_TIMEOUT_S = 10.0
 
 
 def grade_of(row: Submission) -> tuple[float, float, str] | None:
@@ -40,14 +40,6 @@ def grade_of(row: Submission) -> tuple[float, float, str] | None:
     if report is None or report.status == "internal_error":
         return None
     return float(report.score), float(report.max_score), feedback_line(report)[:1000]
-
-
-class _TimedSession(requests.Session):
-    """requests has no session-wide timeout: a platform that hangs must not hold the sender."""
-
-    def request(self, *args: Any, **kwargs: Any) -> requests.Response:
-        kwargs.setdefault("timeout", _TIMEOUT_S)
-        return super().request(*args, **kwargs)
 
 
 class ScoreSender:
@@ -67,7 +59,7 @@ class ScoreSender:
     def stop(self) -> None:
         self._stop.set()
         if self._thread is not None:
-            self._thread.join(timeout=_TIMEOUT_S * 3)
+            self._thread.join(timeout=TIMEOUT_S * 3)
 
     def _run(self) -> None:
         while not self._stop.is_set():
@@ -106,7 +98,7 @@ class ScoreSender:
             record = self.tool.registry.get(activity.platform_id)
             if record is None:
                 raise LtiException("the platform is no longer registered")
-            session = _TimedSession()
+            session = TimedSession()
             connectors[activity.platform_id] = ServiceConnector(
                 self.tool.config.registration(record), session
             )

@@ -18,6 +18,7 @@ from urllib.parse import urlsplit
 
 import requests
 
+from app.lti.adapters import TimedSession
 from app.lti.launch import LtiTool
 from app.lti.refusals import Refusal
 from app.storage.lti_registry import NewPlatform, PlatformRecord
@@ -32,7 +33,6 @@ SCOPES = (
     "https://purl.imsglobal.org/spec/lti-ags/scope/score",
     "https://purl.imsglobal.org/spec/lti-nrps/scope/contextmembership.readonly",
 )
-_TIMEOUT_S = 10.0
 
 
 def registration_secret(instructor_token: str) -> str:
@@ -84,7 +84,7 @@ def tool_configuration(base_url: str) -> dict[str, Any]:
 
 def _platform_configuration(url: str, session: requests.Session) -> dict[str, Any]:
     try:
-        answer = session.get(url, timeout=_TIMEOUT_S)
+        answer = session.get(url)
         answer.raise_for_status()
         config = answer.json()
     except (requests.RequestException, ValueError) as error:
@@ -117,7 +117,7 @@ def register(
     tool: LtiTool, base_url: str, openid_configuration: str, registration_token: str | None
 ) -> PlatformRecord:
     """Register the tool at the platform and keep the platform's registration."""
-    session = requests.Session()
+    session = TimedSession()
     config = _platform_configuration(openid_configuration, session)
     headers = {"Authorization": f"Bearer {registration_token}"} if registration_token else {}
     try:
@@ -125,7 +125,6 @@ def register(
             config["registration_endpoint"],
             json=tool_configuration(base_url),
             headers=headers,
-            timeout=_TIMEOUT_S,
         )
         answer.raise_for_status()
         registered = answer.json()

@@ -10,6 +10,7 @@ from pylti1p3.exception import LtiException, LtiServiceException
 from pylti1p3.names_roles import NamesRolesProvisioningService
 from pylti1p3.service_connector import ServiceConnector
 
+from app.lti.adapters import TimedSession
 from app.lti.launch import LtiTool
 from app.storage.lti_people import Activity, is_staff, role_words
 from app.storage.lti_scores import StudentRow
@@ -34,7 +35,7 @@ def learners(tool: LtiTool, activity: Activity) -> list[Member]:
     record = tool.registry.get(activity.platform_id)
     if record is None or not activity.memberships_url:
         raise RosterUnavailable()
-    connector = ServiceConnector(tool.config.registration(record))
+    connector = ServiceConnector(tool.config.registration(record), TimedSession())
     service = NamesRolesProvisioningService(connector, {"context_memberships_url": activity.memberships_url})
     try:
         members = service.get_members()

@@ -352,8 +352,8 @@ def test_a_launch_with_another_state_is_refused(platform: RunningPlatform) -> No
     with _browser() as browser:
         action, fields = _to_form(browser, platform, "alice", "activity-refused")
         _refused(browser.post(action, data={**fields, "state": "state-not-the-one-given"}), "bad_state")
-    with _browser() as other:  # the right token, posted by a browser that did not log in
-        action, fields = _to_form(_browser(), platform, "alice", "activity-refused")
+    with _browser() as other, _browser() as logged_in:  # the right token, posted by another browser
+        action, fields = _to_form(logged_in, platform, "alice", "activity-refused")
         _refused(other.post(action, data=fields), "bad_state")
 
 
