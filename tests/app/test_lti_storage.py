@@ -1,24 +1,39 @@
-"""The scores outbox on a real SQLite file (app.storage.lti_scores): what is owed under
-each policy, a newer grade replacing one not yet sent, the wait after a failure, and
-one sender's claim keeping another web process's sender off the same score."""
+"""LTI storage (app.storage.lti_scores, lti_registry) on a real SQLite file, and on PostgreSQL
+where the server runs (marked `services`): what is owed under each policy, a newer grade
+replacing one not yet sent, the wait after a failure, one sender's claim keeping another
+web process's sender off the same score, and a nonce taken only once."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
 
-from sqlalchemy import update
+import pytest
+from sqlalchemy import Engine, update
 
 from app.storage.database import init_database
 from app.storage.lti_people import LaunchFacts, LtiPeople
-from app.storage.lti_registry import NewPlatform, PlatformRegistry
+from app.storage.lti_registry import LaunchCache, NewPlatform, PlatformRegistry
 from app.storage.lti_scores import ScoreOutbox
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
+from tests.utils.scaled import need_postgres, postgres_database
 
 
-def _world(tmp_path: Path) -> tuple[Repository, LtiPeople, ScoreOutbox, LaunchFacts]:
-    _engine, sessions = init_database(f"sqlite:///{tmp_path / 'grader.db'}")
+@pytest.fixture(params=["sqlite", pytest.param("postgresql", marks=pytest.mark.services)])
+def url(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[str]:
+    if request.param == "sqlite":
+        yield f"sqlite:///{tmp_path / 'grader.db'}"
+        return
+    need_postgres()
+    with postgres_database("lti") as database_url:
+        yield database_url
+
+
+def _world(url: str) -> tuple[Repository, LtiPeople, ScoreOutbox, LaunchFacts]:
+    engine, sessions = init_database(url)
+    _ENGINES.append(engine)
     platform = PlatformRegistry(sessions).register(
         NewPlatform(
             "https://moodle.example", "c1", "https://m/auth", "https://m/token", "https://m/jwks", ("d1",)
@@ -34,6 +49,17 @@ def _world(tmp_path: Path) -> tuple[Repository, LtiPeople, ScoreOutbox, LaunchFa
     people = LtiPeople(sessions)
     people.remember(facts)
     return Repository(sessions), people, ScoreOutbox(sessions), facts
+
+
+_ENGINES: list[Engine] = []
+
+
+@pytest.fixture(autouse=True)
+def _closed() -> Iterator[None]:
+    """Each test's database connections closed, so PostgreSQL can drop its database."""
+    yield
+    while _ENGINES:
+        _ENGINES.pop().dispose()
 
 
 def _graded(repository: Repository, people: LtiPeople, ticket: str, score: float) -> str:
@@ -52,8 +78,8 @@ def _grading(row: Submission) -> tuple[float, float, str]:
     return float(row.score or 0.0), 100.0, f"scored {row.score:g}"
 
 
-def test_the_owed_grade_follows_the_policy_and_one_sender_claims_it(tmp_path: Path) -> None:
-    repository, people, outbox, facts = _world(tmp_path)
+def test_the_owed_grade_follows_the_policy_and_one_sender_claims_it(url: str) -> None:
+    repository, people, outbox, facts = _world(url)
     ticket = people.open_ticket(facts, 3600)
     first = _graded(repository, people, ticket, 90.0)
     assert outbox.owe_new_grades(_grading) == 1
@@ -76,8 +102,8 @@ def test_the_owed_grade_follows_the_policy_and_one_sender_claims_it(tmp_path: Pa
     assert (best.submission_id, best.score_given, best.tries) == (first, 90.0, 0)
 
 
-def test_a_failed_score_waits_before_it_is_tried_again(tmp_path: Path) -> None:
-    repository, people, outbox, facts = _world(tmp_path)
+def test_a_failed_score_waits_before_it_is_tried_again(url: str) -> None:
+    repository, people, outbox, facts = _world(url)
     _graded(repository, people, people.open_ticket(facts, 3600), 100.0)
     outbox.owe_new_grades(_grading)
     (due,) = outbox.due()
@@ -87,10 +113,22 @@ def test_a_failed_score_waits_before_it_is_tried_again(tmp_path: Path) -> None:
     assert row.sent == "pending" and row.last_error == "ConnectionError: refused"
 
 
-def test_an_activity_without_a_grade_service_owes_nothing(tmp_path: Path) -> None:
-    repository, people, outbox, facts = _world(tmp_path)
+def test_an_activity_without_a_grade_service_owes_nothing(url: str) -> None:
+    repository, people, outbox, facts = _world(url)
     without = replace(facts, resource_link_id="link-without-ags", ags=None)
     people.remember(without)
     _graded(repository, people, people.open_ticket(without, 3600), 100.0)
     outbox.owe_new_grades(_grading)
     assert outbox.due() == []
+
+
+def test_a_nonce_is_taken_once_and_an_expired_one_not_at_all(url: str) -> None:
+    engine, sessions = init_database(url)
+    _ENGINES.append(engine)
+    cache = LaunchCache(sessions)
+    cache.set("lti1p3-nonce-abc", True, 600)
+    cache.set("lti1p3-nonce-old", True, -1)
+    assert cache.get("lti1p3-nonce-abc") is True and cache.get("lti1p3-nonce-old") is None
+    assert cache.take("lti1p3-nonce-abc") is True
+    assert cache.take("lti1p3-nonce-abc") is False  # a replay finds nothing
+    assert cache.take("lti1p3-nonce-old") is False
