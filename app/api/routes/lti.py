@@ -96,7 +96,7 @@ async def lti_launch(request: Request, lang: LanguageDep, settings: SettingsDep)
     the instructor's workspace."""
     launch_request = await _launch_request(request)
     try:
-        facts, _launch = await anyio.to_thread.run_sync(_tool(request).launch, launch_request)
+        facts, checked = await anyio.to_thread.run_sync(_tool(request).launch, launch_request)
     except Refusal as refusal:
         return refused(request, lang, refusal)
     people = _people(request)
@@ -105,7 +105,7 @@ async def lti_launch(request: Request, lang: LanguageDep, settings: SettingsDep)
     if facts.message_type == "LtiDeepLinkingRequest":
         if not facts.is_staff:
             return refused(request, lang, REASONS["not_staff"])
-        placed = await anyio.to_thread.run_sync(placement, _launch, str(request.url_for("lti_launch")))
+        placed = await anyio.to_thread.run_sync(placement, checked, str(request.url_for("lti_launch")))
         return _placement_page(request, lang, placed)
     if facts.is_staff:
         return await _instructor_lands(request, lang, facts)
