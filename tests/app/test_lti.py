@@ -300,6 +300,25 @@ def test_dynamic_registration_registers_the_platform_and_its_launches_work(tool:
         newcomer.stop()
 
 
+def test_a_login_initiation_posted_as_moodle_does_is_answered_like_a_get(
+    tool: LiveServer, platform: RunningPlatform
+) -> None:
+    """Moodle posts the login initiation as a form; lti1p3platform's is a GET redirect."""
+    state = platform.state
+    form = {"iss": state.issuer, "login_hint": "alice", "target_link_uri": f"{tool.url}/lti/launch",
+            "lti_message_hint": "activity-page", "client_id": state.client_id,
+            "lti_deployment_id": state.deployment_id}  # fmt: skip
+    with _browser() as browser:
+        answer = browser.post(f"{tool.url}/lti/login", data=form, follow_redirects=False)
+        assert answer.status_code == 302 and answer.headers["location"].startswith(f"{state.url}/authorize?")
+        cookie = answer.headers["set-cookie"]
+        assert cookie.startswith("lti1p3-state-") and "HttpOnly" in cookie and "Path=/lti/" in cookie
+        page = browser.get(answer.headers["location"])
+        action, fields = launch_form(page.text)
+        landed = browser.post(action, data=fields)
+    assert landed.status_code == 200 and "田中 アリス" in landed.text
+
+
 # -- refused launches --------------------------------------------------------------------
 
 
