@@ -130,7 +130,7 @@ class ScoreSender:
             Grade()
             .set_score_given(due.score_given)
             .set_score_maximum(due.score_maximum)
-            .set_timestamp(due.graded_at.astimezone(UTC).isoformat())
+            .set_timestamp(due.owed_at.astimezone(UTC).isoformat())
             .set_activity_progress("Completed")
             .set_grading_progress("FullyGraded")
             .set_user_id(due.sub)

@@ -59,7 +59,7 @@ class DueScore:
     score_given: float
     score_maximum: float
     comment: str
-    graded_at: datetime
+    owed_at: datetime
     tries: int
     activity: Activity
 
@@ -73,7 +73,7 @@ def _due(score: LtiScore, user: LtiUser, activity: Activity) -> DueScore:
         score_given=score.score_given,
         score_maximum=score.score_maximum,
         comment=score.comment,
-        graded_at=aware(score.graded_at),
+        owed_at=aware(score.owed_at),
         tries=score.tries,
         activity=activity,
     )
@@ -120,7 +120,9 @@ def _owe(session: Session, link: LtiResourceLink, user_key: str, grading: Gradin
         owed = LtiScore(link_key=link.id, user_key=user_key)
         session.add(owed)
     owed.submission_id, owed.score_given, owed.score_maximum, owed.comment = row.id, given, maximum, comment
-    owed.graded_at = aware(row.updated_at or row.created_at)
+    # The score's AGS timestamp: a platform ignores a score older than the last it took,
+    # so it is when the grade became owed (a policy change re-sends an older attempt).
+    owed.owed_at = datetime.now(UTC)
     owed.state, owed.tries, owed.last_error = PENDING, 0, None
     owed.next_try_at = datetime.now(UTC)
 

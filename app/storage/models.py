@@ -256,7 +256,7 @@ class LtiScore(Base):
     score_given: Mapped[float] = mapped_column(Float)
     score_maximum: Mapped[float] = mapped_column(Float)
     comment: Mapped[str] = mapped_column(Text)
-    graded_at: Mapped[datetime] = mapped_column(DateTime(timezone=True))
+    owed_at: Mapped[datetime] = mapped_column(DateTime(timezone=True))  # the score's timestamp
     state: Mapped[str] = mapped_column(String(8), default="pending", index=True)  # pending, sent
     tries: Mapped[int] = mapped_column(Integer, default=0)
     next_try_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)

@@ -25,6 +25,7 @@ import re
 import threading
 import time
 from dataclasses import dataclass, field
+from datetime import datetime
 from typing import Any
 
 import httpx
@@ -212,7 +213,12 @@ class Grades(AssignmentsGradesService):
         self.state.line_items.pop(line_item_id, None)
 
     def update_score(self, line_item_id: str, score: Any) -> UpdateScoreStatus:
-        self.state.scores.setdefault(line_item_id, []).append(dict(score))
+        """As AGS says a platform must: a score older than the user's last is not applied."""
+        taken = self.state.scores.setdefault(line_item_id, [])
+        last = [s["timestamp"] for s in taken if s.get("userId") == score.get("userId")]
+        if last and datetime.fromisoformat(score["timestamp"]) <= datetime.fromisoformat(last[-1]):
+            return UpdateScoreStatus.OLD_TIMESTAMP
+        taken.append(dict(score))
         return UpdateScoreStatus.SUCCESS
 
     def get_results(

@@ -110,7 +110,7 @@ def _work() -> None:
         sa.Column("score_given", sa.Float, nullable=False),
         sa.Column("score_maximum", sa.Float, nullable=False),
         sa.Column("comment", sa.Text, nullable=False),
-        sa.Column("graded_at", _WHEN, nullable=False),
+        sa.Column("owed_at", _WHEN, nullable=False),
         sa.Column("state", sa.String(8), nullable=False),
         sa.Column("tries", sa.Integer, nullable=False),
         sa.Column("next_try_at", _WHEN, nullable=False),
