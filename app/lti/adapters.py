@@ -141,9 +141,12 @@ class ToolConfig(ToolConfAbstract[LaunchRequest]):
     """Registrations from the database; several client ids per issuer (one per tool
     registered on a platform), so pylti1p3 always asks by issuer and client id."""
 
-    def __init__(self, registry: PlatformRegistry, keys: ToolKeys) -> None:
+    def __init__(
+        self, registry: PlatformRegistry, keys: ToolKeys, key_sets: Mapping[str, Any] | None = None
+    ) -> None:
         self.registry = registry
         self.keys = keys
+        self.key_sets = dict(key_sets or {})  # key set URL -> the set to check this launch with
 
     def check_iss_has_one_client(self, iss: str) -> bool:
         return False
@@ -164,6 +167,8 @@ class ToolConfig(ToolConfAbstract[LaunchRequest]):
         )
         if record.auth_audience:
             registration.set_auth_audience(record.auth_audience)
+        if record.key_set_url in self.key_sets:
+            registration.set_key_set(self.key_sets[record.key_set_url])
         return registration
 
     def find_registration_by_issuer(self, iss: str, *args: Any, **kwargs: Any) -> Registration:

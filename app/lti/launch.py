@@ -18,10 +18,12 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+import jwt
 from pylti1p3.exception import LtiException, OIDCException
 from starlette.responses import Response
 
 from app.lti.adapters import Launch, LaunchRequest, Login, TimedSession, ToolConfig, services
+from app.lti.key_sets import PlatformKeySets, token_key_id
 from app.lti.keys import ToolKeys
 from app.lti.refusals import REASONS, Refusal, refusal_of
 from app.storage.lti_people import LaunchFacts
@@ -32,7 +34,6 @@ AGS_CLAIM = "https://purl.imsglobal.org/spec/lti-ags/claim/endpoint"
 NRPS_CLAIM = "https://purl.imsglobal.org/spec/lti-nrps/claim/namesroleservice"
 DL_CLAIM = "https://purl.imsglobal.org/spec/lti-dl/claim/deep_linking_settings"
 LAUNCH_DATA_S = 900  # a login's nonce, a launch's state and data: the launch comes within seconds
-KEY_SET_CACHE_S = 600  # a platform's key set, fetched again after this (key rotation)
 
 
 def _name(body: Mapping[str, Any]) -> str | None:
@@ -77,6 +78,7 @@ class LtiTool:
         self.cache = cache
         self.keys = keys
         self.config = ToolConfig(registry, keys)
+        self.key_sets = PlatformKeySets(cache)
 
     def login(self, request: LaunchRequest, launch_url: str) -> Response:
         """The answer to a login initiation: the redirect to the platform, state cookie set."""
@@ -93,8 +95,8 @@ class LtiTool:
     def launch(self, request: LaunchRequest) -> tuple[LaunchFacts, Launch]:
         """The validated launch, or a `Refusal` saying which check failed."""
         session, cookies, storage = services(request, self.cache)
-        launch = Launch(request, self.config, session, cookies, storage, requests_session=TimedSession())
-        launch.set_public_key_caching(storage, cache_lifetime=KEY_SET_CACHE_S)
+        config = ToolConfig(self.registry, self.keys, self._key_set(request.get_param("id_token")))
+        launch = Launch(request, config, session, cookies, storage, requests_session=TimedSession())
         launch.set_launch_data_lifetime(LAUNCH_DATA_S)
         try:
             body = launch.get_launch_data()
@@ -108,6 +110,21 @@ class LtiTool:
         if facts.message_type not in ("LtiResourceLinkRequest", "LtiDeepLinkingRequest"):
             raise REASONS["bad_message"]
         return facts, launch
+
+    def _key_set(self, id_token: str) -> dict[str, dict[str, Any]]:
+        """The key set of the platform the token names, with the key it was signed with
+        if the platform has it (app.lti.key_sets).  The token is not trusted here: only
+        its issuer and audience pick the registration, which pylti1p3 then checks."""
+        try:
+            claims = jwt.decode(id_token, options={"verify_signature": False})
+        except jwt.PyJWTError:
+            return {}  # pylti1p3 says what is wrong with it
+        aud = claims.get("aud")
+        record = self.registry.find(str(claims.get("iss", "")), str(aud[0] if isinstance(aud, list) else aud))
+        if record is None:
+            return {}
+        key_set = self.key_sets.for_token(record.key_set_url, token_key_id(id_token))
+        return {record.key_set_url: key_set} if key_set is not None else {}
 
     @staticmethod
     def _audience(body: Mapping[str, Any]) -> str:

@@ -26,6 +26,7 @@ from tests.utils.lti_platform import (
     Person,
     PlatformState,
     RunningPlatform,
+    key_pair,
     launch_form,
 )
 from tests.utils.waiting import wait_until
@@ -317,6 +318,15 @@ def test_a_login_initiation_posted_as_moodle_does_is_answered_like_a_get(
         action, fields = launch_form(page.text)
         landed = browser.post(action, data=fields)
     assert landed.status_code == 200 and "田中 アリス" in landed.text
+
+
+def test_a_platform_that_rotated_its_key_is_believed_at_once(platform: RunningPlatform) -> None:
+    with _browser() as browser:
+        assert launch(browser, platform, "alice", "activity-page").status_code == 200  # the key set cached
+    platform.state.keys = key_pair()  # a new key, a new kid, the old one gone from its JWKS
+    with _browser() as browser:
+        page = launch(browser, platform, "alice", "activity-page")
+    assert page.status_code == 200 and 'id="lti-student"' in page.text, page.text[:800]
 
 
 # -- refused launches --------------------------------------------------------------------

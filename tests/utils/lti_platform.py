@@ -57,7 +57,7 @@ INSTRUCTOR = "http://purl.imsglobal.org/vocab/lis/v2/membership#Instructor"
 CONTEXT = "course-cg2026"
 
 
-def _key_pair() -> tuple[str, str]:
+def key_pair() -> tuple[str, str]:
     key = rsa.generate_private_key(public_exponent=65537, key_size=2048)
     private = key.private_bytes(
         serialization.Encoding.PEM, serialization.PrivateFormat.PKCS8, serialization.NoEncryption()
@@ -93,7 +93,7 @@ class PlatformState:
     port: int = field(default_factory=free_port)
     client_id: str = "grader-client-1"
     deployment_id: str = "deployment-1"
-    keys: tuple[str, str] = field(default_factory=_key_pair)
+    keys: tuple[str, str] = field(default_factory=key_pair)
     people: dict[str, Person] = field(default_factory=dict)
     line_items: dict[str, dict[str, Any]] = field(default_factory=dict)  # id (URL) -> line item
     scores: dict[str, list[dict[str, Any]]] = field(default_factory=dict)  # line item id -> posted
