@@ -36,7 +36,11 @@ LINE_ITEM_TAG = "shgrader"
 
 def grade_of(row: Submission) -> tuple[float, float, str] | None:
     """What a graded submission sends: its score, the maximum and the gradebook's line."""
-    report = graded_report(row)
+    try:
+        report = graded_report(row)
+    except (ValueError, TypeError, KeyError):  # a stored report that no longer reads: no grade to send
+        log.warning("submission %s: its stored report does not read; no score sent", row.id)
+        return None
     if report is None or report.status == "internal_error":
         return None
     return float(report.score), float(report.max_score), feedback_line(report)[:1000]
