@@ -5,6 +5,7 @@ web process's sender off the same score, and a nonce taken only once."""
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
@@ -12,6 +13,7 @@ from pathlib import Path
 import pytest
 from sqlalchemy import Engine, update
 
+from app.lti.outbox import grade_of
 from app.storage.database import init_database
 from app.storage.lti_people import LaunchFacts, LtiPeople
 from app.storage.lti_registry import LaunchCache, NewPlatform, PlatformRegistry
@@ -52,6 +54,7 @@ def _world(url: str) -> tuple[Repository, LtiPeople, ScoreOutbox, LaunchFacts]:
 
 
 _ENGINES: list[Engine] = []
+REPORT = {"file": "a.vert", "status": "graded", "passed": False, "score": 50.0, "frames": [], "diagnoses": []}
 
 
 @pytest.fixture(autouse=True)
@@ -132,3 +135,21 @@ def test_a_nonce_is_taken_once_and_an_expired_one_not_at_all(url: str) -> None:
     assert cache.take("lti1p3-nonce-abc") is True
     assert cache.take("lti1p3-nonce-abc") is False  # a replay finds nothing
     assert cache.take("lti1p3-nonce-old") is False
+
+
+def test_a_report_that_does_not_read_owes_nothing_and_does_not_stop_the_others(url: str) -> None:
+    repository, people, outbox, facts = _world(url)
+    ticket = people.open_ticket(facts, 3600)
+    broken = _graded(repository, people, ticket, 100.0)
+    with repository.sessions.begin() as session:
+        session.execute(update(Submission).where(Submission.id == broken).values(report="{not json"))
+    outbox.owe_new_grades(grade_of)  # the sender's own grading: no exception, nothing owed
+    assert outbox.due() == []
+    other = replace(facts, sub="s2", name="Student Two")
+    people.remember(other)
+    fine = _graded(repository, people, people.open_ticket(other, 3600), 50.0)
+    with repository.sessions.begin() as session:
+        session.execute(update(Submission).where(Submission.id == fine).values(report=json.dumps(REPORT)))
+    outbox.owe_new_grades(grade_of)
+    (due,) = outbox.due()
+    assert due.sub == "s2" and due.score_given == 50.0
