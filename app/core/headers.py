@@ -48,6 +48,13 @@ def content_security_policy(path: str, nonce: str, docs_paths: Iterable[str] = D
     return _DOCS_POLICY if path in docs_paths else _PAGE_POLICY.format(nonce=nonce)
 
 
+def framed_by(request: Request, origin: str) -> str:
+    """The page's policy with `origin` (one checked "scheme://host[:port]") allowed to
+    frame it: an LTI platform showing a student's page inside the course (docs/lti.md)."""
+    nonce = getattr(request.state, "csp_nonce", "")
+    return _PAGE_POLICY.format(nonce=nonce).replace("frame-ancestors 'none'", f"frame-ancestors {origin}")
+
+
 def _headers(path: str, nonce: str, docs_paths: Iterable[str]) -> list[tuple[bytes, bytes]]:
     policy = content_security_policy(path, nonce, docs_paths)
     return [

@@ -15,13 +15,14 @@ from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
 from typing import Any
 
-from sqlalchemy import delete, update
+from sqlalchemy import delete, select, update
 from sqlalchemy.orm import Session, sessionmaker
 
 from app.storage.lti_registry import aware
 from app.storage.models import (
     LtiContext,
     LtiLaunch,
+    LtiPlatform,
     LtiResourceLink,
     LtiSubmission,
     LtiUser,
@@ -255,3 +256,20 @@ class LtiPeople:
             link = session.get(LtiResourceLink, link_key)
             if link is not None:
                 link.lineitem_url = lineitem_url[:1024]
+
+    def issuer_of(self, submission_id: str) -> str | None:
+        """The issuer of the platform a submission was launched from (None for others)."""
+        with self.sessions() as session:
+            row = session.execute(
+                select(LtiPlatform.issuer)
+                .join(LtiContext, LtiContext.platform_id == LtiPlatform.id)
+                .join(LtiResourceLink, LtiResourceLink.context_key == LtiContext.id)
+                .join(LtiSubmission, LtiSubmission.link_key == LtiResourceLink.id)
+                .where(LtiSubmission.submission_id == submission_id)
+            ).first()
+            return None if row is None else str(row[0])
+
+    def issuer_of_activity(self, activity: Activity) -> str | None:
+        with self.sessions() as session:
+            platform = session.get(LtiPlatform, activity.platform_id)
+            return None if platform is None else platform.issuer

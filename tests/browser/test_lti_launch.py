@@ -113,3 +113,29 @@ def test_the_lti_pages_have_no_axe_violation(
     check(page, "refused")
     context.close()
     assert found == {}
+
+
+def test_a_launch_inside_the_platforms_frame_shows_and_grades_there(
+    chromium: Any, tool: LiveServer, platform: RunningPlatform
+) -> None:
+    """Moodle's "Embed": the course page frames the activity; the registered platform may
+    frame the launched page and the result page, and no other site may."""
+    context = chromium.new_context()
+    page = context.new_page()
+    page.goto(f"{platform.state.url}/course?user=hana&link=activity-embedded")
+    frame = page.frame_locator("#course-frame")
+    frame.locator("#lti-student").wait_for(timeout=60000)
+    assert "佐藤 花子" in frame.locator("#lti-student").inner_text()
+    frame.locator("#file-input").set_input_files(str(EXAMPLES / "ggsample10.vert"))
+    frame.locator("#submit-button").click()
+    frame.locator("[data-verdict='passed']").wait_for(timeout=60000)  # the result page, framed too
+    landed = next(f for f in page.frames if f != page.main_frame).url
+    assert "/s/" in landed
+
+    stranger = context.new_page()  # the same result page framed by a site that is no platform
+    stranger.set_content(f'<iframe id="f" src="{landed}" width="600" height="400"></iframe>')
+    stranger.wait_for_function("() => window.frames.length === 1")
+    child = next(f for f in stranger.frames if f != stranger.main_frame)
+    child.wait_for_load_state()
+    assert child.url.startswith("chrome-error:")  # refused: the browser's own error page
+    context.close()

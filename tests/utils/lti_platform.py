@@ -267,6 +267,15 @@ def platform_app(state: PlatformState) -> FastAPI:
         login.set_lti_message_hint(hint=link)
         return login.initiate_login(user)  # type: ignore[no-any-return]
 
+    @app.get("/course")
+    async def course(user: str, link: str = "activity-1") -> HTMLResponse:
+        """A course page that shows the activity inside itself (Moodle's "Embed")."""
+        return HTMLResponse(
+            f'<!doctype html><title>Course</title><iframe id="course-frame" title="activity" '
+            f'src="/start?user={html.escape(user)}&amp;link={html.escape(link)}" width="1000" height="800">'
+            "</iframe>"
+        )
+
     @app.get("/authorize")
     async def authorize(request: Request) -> Response:
         return _launch(request, config(), state)

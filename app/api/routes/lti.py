@@ -19,6 +19,7 @@ from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Resp
 from pydantic import BaseModel, Field
 
 from app.api.deps import Instructor, LanguageDep, SettingsDep
+from app.core.headers import framed_by
 from app.core.i18n import LANGUAGES, UI, strings
 from app.core.instructor_text import instructor_strings
 from app.core.lti_text import lti_strings
@@ -62,11 +63,18 @@ def page(request: Request, name: str, lang: str, status_code: int = 200, **conte
 
 
 def refused(request: Request, lang: str, refusal: Refusal) -> HTMLResponse:
+    """The refusal's page.  The launch may have come inside a platform's frame, where the
+    browser would show nothing of a page that refuses every frame: the registered
+    platforms may frame this one (it carries nothing of anyone's)."""
     log.info("LTI refused %s %s: %s", request.method, request.url.path, refusal.code)
-    return page(
+    response = page(
         request, "lti/refused.html", lang, refusal.status,
         code=refusal.code, reason=refusal.text.in_language(lang), advice=refusal.advice.in_language(lang),
     )  # fmt: skip
+    origins = sorted({o for r in _tool(request).registry.all() if (o := plain_origin(r.issuer))})
+    if origins:
+        response.headers["Content-Security-Policy"] = framed_by(request, " ".join(origins))
+    return response
 
 
 async def _launch_request(request: Request) -> LaunchRequest:
@@ -158,7 +166,12 @@ async def launched_upload_page(
         "activity": holder.activity.title,
         "text": lti_strings(lang),
     }
-    return page(request, "index.html", lang, max_file_bytes=settings.max_file_bytes, lti=lti)
+    response = page(request, "index.html", lang, max_file_bytes=settings.max_file_bytes, lti=lti)
+    issuer = await anyio.to_thread.run_sync(_people(request).issuer_of_activity, holder.activity)
+    origin = plain_origin(issuer or "")
+    if origin is not None:  # the platform may show it inside the course (Moodle's "Embed")
+        response.headers["Content-Security-Policy"] = framed_by(request, origin)
+    return response
 
 
 @router.get("/lti/jwks", name="lti_jwks")

@@ -25,10 +25,13 @@ from fastapi.responses import HTMLResponse, Response
 from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.bounded_work import off_loop
 from app.core.errors import not_found
+from app.core.headers import framed_by
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
 from app.core.streams import HeldStream, take_stream_slot
 from app.exports.public import graded_report, public_report
+from app.lti.deep_linking import plain_origin
+from app.storage.lti_people import LtiPeople
 from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
@@ -131,7 +134,13 @@ async def result_page(
             **body_context(row, lang),
         )
 
-    return await off_loop(request, draw)
+    response = await off_loop(request, draw)
+    people: LtiPeople = request.app.state.lti_people
+    issuer = await anyio.to_thread.run_sync(people.issuer_of, row.id)
+    origin = plain_origin(issuer or "")
+    if origin is not None:  # launched from a course: its platform may show it in its frame
+        response.headers["Content-Security-Policy"] = framed_by(request, origin)
+    return response
 
 
 def _graded_part(row: Submission, lang: str) -> tuple[dict[str, Any], str]:
