@@ -19,6 +19,11 @@ LTI_UI = Phrasebook(
         ),
         "opening": Text("Opening the activity's workspace…", "活動の作業画面を開いています…"),
         "open": Text("Open the workspace", "作業画面を開く"),
+        "framed_title": Text("The workspace opens in its own window", "作業画面は別のウィンドウで開きます"),
+        "framed_help": Text(
+            "Inside the course page the instructor's login cannot be kept: the button opens a new window.",
+            "コースのページの中では教員のログインを保てないため、ボタンで新しいウィンドウに開きます。",
+        ),
         "workspace": Text("Activity workspace", "活動の作業画面"),
         "course": Text("Course", "コース"),
         "policy": Text("Grade sent to the gradebook", "評定表に送る成績"),

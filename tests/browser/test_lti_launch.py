@@ -139,3 +139,25 @@ def test_a_launch_inside_the_platforms_frame_shows_and_grades_there(
     child.wait_for_load_state()
     assert child.url.startswith("chrome-error:")  # refused: the browser's own error page
     context.close()
+
+
+def test_an_instructor_launched_inside_the_frame_opens_the_workspace_in_a_window(
+    chromium: Any, tool: LiveServer, platform: RunningPlatform
+) -> None:
+    """No session cookie can be kept inside another site's frame: the framed page offers a
+    one-time link that opens the session in a window of its own."""
+    context = chromium.new_context()
+    page = context.new_page()
+    page.goto(f"{platform.state.url}/course?user=ken&link=activity-embedded")
+    link = page.frame_locator("#course-frame").locator("#lti-open")
+    link.wait_for(timeout=60000)
+    assert link.get_attribute("target") == "_blank"
+    with context.expect_page() as opened:
+        link.click()
+    window = opened.value
+    window.wait_for_url("**/instructor/lti/*")
+    assert window.locator("#lti-activity").count() == 1
+    again = context.new_page()  # the link works once
+    again.goto(f"{tool.url}{link.get_attribute('href')}")
+    assert again.locator("#lti-refused").get_attribute("data-code") == "ticket_expired"
+    context.close()

@@ -10,7 +10,9 @@ language, with a 4xx status.
 
 from __future__ import annotations
 
+import hashlib
 import logging
+import secrets
 from typing import Annotated, Any
 
 import anyio.to_thread
@@ -38,6 +40,7 @@ log = logging.getLogger("app.lti")
 router = APIRouter(include_in_schema=False)
 api = APIRouter(prefix="/api/lti", tags=["lti"], dependencies=[Instructor])
 templates = page_templates()
+ENTRY_S = 300.0  # how long a framed instructor's link to a window of their own works
 
 
 def _tool(request: Request) -> LtiTool:
@@ -145,9 +148,41 @@ def _placement_page(request: Request, lang: str, placed: Placement) -> Response:
 async def _instructor_lands(request: Request, lang: str, facts: LaunchFacts) -> Response:
     """An instructor session, then the workspace.  Through a page of this site rather
     than a redirect: the session cookie is SameSite=Strict, and a browser does not send
-    it on a redirect that the platform's cross-site POST started."""
+    it on a redirect that the platform's cross-site POST started.
+
+    Inside the platform's frame (Moodle's "Embed"; the browser says so in
+    Sec-Fetch-Dest) no session cookie can be set or sent, so the page offers the
+    workspace in a window of its own, through a one-time link that opens the session
+    there."""
     target = f"/instructor/lti/{facts.link_key}?lang={lang}"
-    response = page(request, "lti/opening.html", lang, target=target)
+    if request.headers.get("sec-fetch-dest") != "iframe":
+        response = page(request, "lti/opening.html", lang, target=target, framed=False)
+        await anyio.to_thread.run_sync(set_cookie, response, request)
+        return response
+    one_time = secrets.token_urlsafe(32)
+    await anyio.to_thread.run_sync(_tool(request).cache.set, _entry_key(one_time), target, ENTRY_S)
+    response = page(request, "lti/opening.html", lang, target=f"/lti/enter/{one_time}", framed=True)
+    origin = plain_origin(facts.issuer)
+    if origin is not None:
+        response.headers["Content-Security-Policy"] = framed_by(request, origin)
+    return response
+
+
+def _entry_key(one_time: str) -> str:
+    return "lti-enter-" + hashlib.sha256(one_time.encode()).hexdigest()
+
+
+@router.get("/lti/enter/{one_time}")
+async def enter_workspace(request: Request, lang: LanguageDep, one_time: str) -> Response:
+    """The framed instructor's way out to a window of their own: the link works once,
+    within ENTRY_S of the launch, and opens the instructor session there."""
+    cache = _tool(request).cache
+    target = await anyio.to_thread.run_sync(cache.get, _entry_key(one_time[:128]))
+    if not isinstance(target, str) or not await anyio.to_thread.run_sync(
+        cache.take, _entry_key(one_time[:128])
+    ):
+        return refused(request, lang, REASONS["ticket_expired"])
+    response = page(request, "lti/opening.html", lang, target=target, framed=False)
     await anyio.to_thread.run_sync(set_cookie, response, request)
     return response
 
