@@ -74,6 +74,12 @@ REASONS: dict[str, Refusal] = {
             "bad_state",
             Text("The launch does not belong to the login this browser started (state).",
                  "この起動は、このブラウザが始めたログインのものではありません（state）。"),
+            Text("Open the activity again from the course page. If it happens every time inside the "
+                 "course page, this browser blocks the cookie the launch needs there: ask for the "
+                 "activity to open in a new window (Moodle: Default launch container, New window).",
+                 "コースのページから活動をもう一度開いてください。コースのページの中で毎回こうなる場合は、"
+                 "このブラウザが起動に必要な cookie をそこでは拒んでいます。活動を新しいウィンドウで開く"
+                 "設定にするよう頼んでください（Moodle: Default launch container を New window に）。"),
         ),
         Refusal(
             "bad_login",
