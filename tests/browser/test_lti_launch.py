@@ -13,7 +13,7 @@ from typing import Any
 import httpx
 import pytest
 
-from tests.utils.lti_platform import INSTRUCTOR, LEARNER, Person, PlatformState, RunningPlatform
+from tests.utils.lti_platform import INSTRUCTOR, LEARNER, LaunchKnobs, Person, PlatformState, RunningPlatform
 from tests.utils.waiting import wait_until
 from tests.utils.web import AUTH, LiveServer
 
@@ -81,8 +81,9 @@ def test_a_student_launched_in_chromium_uploads_and_the_grade_reaches_the_platfo
 def test_the_lti_pages_have_no_axe_violation(
     chromium: Any, tool: LiveServer, platform: RunningPlatform, width: int, lang: str
 ) -> None:
-    """The launched upload page, the workspace (with its roster) and a refusal, as
-    tests/browser/test_accessibility.py checks every other page."""
+    """The launched upload page, the workspace (with its roster), the list of activities,
+    the deep-linking answer and a refusal, as tests/browser/test_accessibility.py checks
+    every other page."""
     axe = pytest.importorskip("axe_playwright_python.sync_playwright", reason="pip install .[test]").Axe()
     found: dict[str, list[str]] = {}
 
@@ -105,9 +106,16 @@ def test_the_lti_pages_have_no_axe_violation(
         page.wait_for_url(landing)
         assert page.locator("html").get_attribute("lang") == lang
         check(page, name)
+        if name == "workspace":  # the same session: the list of every activity
+            page.goto(f"{tool.url}/instructor/lti")
+            check(page, "activities")
         context.close()
     context = chromium.new_context(viewport={"width": width, "height": 900}, extra_http_headers=headers)
     page = context.new_page()
+    platform.state.knobs = LaunchKnobs(deep_linking=True)
+    page.goto(f"{platform.state.url}/start?user=ken&link=activity-axe")
+    page.wait_for_selector("#lti-place")
+    check(page, "deep linking")
     page.goto(f"{tool.url}/lti/login?iss=https%3A%2F%2Funknown.example&login_hint=1")
     assert page.locator("#lti-refused").get_attribute("data-code") == "unknown_platform"
     check(page, "refused")
