@@ -34,6 +34,11 @@ class Batch(Base):
     archive_name: Mapped[str | None] = mapped_column(String(255), nullable=True)
     total: Mapped[int] = mapped_column(Integer, default=0)
     regrades: Mapped[int] = mapped_column(Integer, default=0)
+    # When students see the hidden sets' results (None: the installation's default).  The
+    # moment in UTC, and the zone the instructor gave it in (an offset such as "+09:00" or
+    # an IANA name), so a page without script still shows it as they meant it.
+    release_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
+    release_zone: Mapped[str | None] = mapped_column(String(64), nullable=True)
 
 
 class Submission(Base):
@@ -121,3 +126,34 @@ class InstructorSession(Base):
     id: Mapped[str] = mapped_column(String(64), primary_key=True)  # sha256 of the cookie's id
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
     expires_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), index=True)
+
+
+class Student(Base):
+    """A student whose attempts are kept, by key (docs/architecture.md, "Student keys"):
+    `name:<the normalised name or number they typed>`, `moodle:<participant id>`, and
+    later `lti:<issuer>|<deployment>|<context>|<sub>`.  The key is opaque text to the
+    storage: a new way of knowing students is a new prefix, not a new table."""
+
+    __tablename__ = "students"
+
+    student_key: Mapped[str] = mapped_column(String(512), primary_key=True)
+    display_name: Mapped[str] = mapped_column(String(255))
+    # sha256 of the claim a browser's cookie carries: the one browser that may read this
+    # student's attempts back (None: no browser yet; a Moodle participant from a batch).
+    claim_hash: Mapped[str | None] = mapped_column(String(64), nullable=True)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    seen_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class Attempt(Base):
+    """One submission of one student.  Its grade is read from the submission, so a
+    regrade or a grade stored after the student left shows without writing here."""
+
+    __tablename__ = "attempts"
+    __table_args__ = (Index("ix_attempts_student_created", "student_key", "created_at"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    student_key: Mapped[str] = mapped_column(ForeignKey("students.student_key", ondelete="CASCADE"))
+    submission_id: Mapped[str] = mapped_column(ForeignKey("submissions.id", ondelete="CASCADE"), unique=True)
+    origin: Mapped[str] = mapped_column(String(16))  # upload (the student's own), batch, lti
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)

@@ -96,7 +96,7 @@ def check_kept(engine: Engine) -> None:
     assert repository.batch_counts("b1").done == 2
 
 
-HEAD = "0005"  # the newest migration: every start upgrades to it
+HEAD = "0006"  # the newest migration: every start upgrades to it
 
 
 def test_the_migrations_build_exactly_the_models_schema(url: str) -> None:
