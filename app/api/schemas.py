@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
+from pydantic import AwareDatetime, BaseModel, ConfigDict, Field, TypeAdapter
 
 from app.exports.public import HiddenFrame
 from app.storage.counts import BatchCounts
@@ -82,6 +82,27 @@ class BatchProgress(BatchCounts):
     @classmethod
     def of(cls, batch: Batch, counts: BatchCounts) -> BatchProgress:
         return cls(id=batch.id, kind=batch.kind, regrades=batch.regrades, **dict(counts))
+
+
+class ReleaseSetting(BaseModel):
+    """`PUT /api/batches/{id}/release`: when students see the hidden sets' results."""
+
+    release_at: AwareDatetime | None = Field(
+        description="ISO 8601 with its zone (2027-01-20T09:00+09:00); a time now or past releases "
+        "at once; null: the installation's default (GRADER_RELEASE_HIDDEN_AT)"
+    )
+    zone: str | None = Field(
+        None, max_length=64, description="the IANA zone it was chosen in (Asia/Tokyo), shown without script"
+    )
+
+
+class BatchRelease(BaseModel):
+    """A batch's release of the hidden sets, as it applies."""
+
+    batch_release_at: str | None = Field(description="the batch's own (ISO 8601 in its zone), or null")
+    installation_release_at: str | None = Field(description="GRADER_RELEASE_HIDDEN_AT, or null")
+    release_at: str | None = Field(description="the one that applies: the batch's, else the installation's")
+    released: bool = Field(description="students see the hidden sets now")
 
 
 class NewBatchLinks(BaseModel):
@@ -174,7 +195,7 @@ class GradescopeResults(BaseModel):
 
     model_config = FINITE
 
-    score: float
+    score: float | None = Field(description="None before the hidden sets' release (students' copy)")
     output: str
     visibility: str
     stdout_visibility: str
@@ -218,6 +239,9 @@ class GradedSubmission(GradeReport):
     passed: bool | None = False  # type: ignore[assignment]  # wider than the engine's: None
     score: float | None = 0.0  # type: ignore[assignment]  # for "not a grade"
     note: Annotated[dict[str, str] | None, Field(exclude_if=_absent)] = None  # only where there is one
+    # Before the hidden sets' release (app.exports.release): {"hidden_sets": "withheld",
+    # "shown_after": ISO 8601 with its zone, "en": ..., "ja": ...}; passed and score are None.
+    release: Annotated[dict[str, str] | None, Field(exclude_if=_absent)] = None
 
 
 class PendingSubmission(BaseModel):

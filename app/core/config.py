@@ -9,6 +9,7 @@ Celery workers (`python -m app.worker`), which read these same settings.
 from __future__ import annotations
 
 from dataclasses import replace
+from datetime import datetime
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
@@ -47,6 +48,11 @@ class Settings(BaseSettings):
     hidden_seed: int | None = Field(
         None,
         description="seed of the hidden sets; generated at first start and kept in the data dir if unset",
+    )
+    release_hidden_at: datetime | None = Field(
+        None,
+        description="students see the hidden sets' results from this moment on (ISO 8601 with its "
+        "zone, e.g. 2027-01-20T09:00+09:00); a batch may set its own; default: at once",
     )
     max_file_bytes: int = Field(64 * 1024, ge=1, description="largest shader file accepted (413 above)")
     max_archive_bytes: int = Field(50 * 1024 * 1024, ge=1, description="largest batch upload (413 above)")
@@ -151,6 +157,16 @@ class Settings(BaseSettings):
         problem = None if value is None else seed_problem(value)
         if problem:
             raise ValueError(problem)
+        return value
+
+    @field_validator("release_hidden_at")
+    @classmethod
+    def _release_has_its_zone(cls, value: datetime | None) -> datetime | None:
+        if value is not None and value.tzinfo is None:
+            raise ValueError(
+                "GRADER_RELEASE_HIDDEN_AT needs its zone, e.g. 2027-01-20T09:00+09:00 (a time "
+                "without one would be read differently by every machine)"
+            )
         return value
 
     @field_validator("instructor_token")

@@ -274,6 +274,17 @@ UI = Phrasebook(
         "history_empty": Text("None yet.", "まだありません。"),
         "history_clear": Text("Forget this list", "この一覧を消す"),
         "verdict_pending": Text("not graded yet", "未採点"),
+        # Before the hidden sets' release (app.exports.release)
+        "withheld_title": Text(
+            "Course sets: {matched} of {total} frames match", "授業のセット: {total} 枚中 {matched} 枚一致"
+        ),
+        "withheld_before": Text("Hidden sets: graded, shown after ", "非公開セット: 採点済み。"),
+        "withheld_after": Text(".", " 以降に表示します。"),
+        "hidden_part": Text("Hidden coefficient sets", "非公開の係数セット"),
+        "verdict_withheld": Text("hidden sets shown after {date}", "非公開セットは {date} 以降に表示"),
+        "history_server": Text(
+            "Your submissions (kept on the server for {name})", "{name} さんの提出（サーバに保存）"
+        ),
         "verdict_error": Text("not graded", "採点できず"),
         "empty_file": Text(
             "The file is empty: choose your ggsample10.vert.",

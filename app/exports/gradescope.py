@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from app.exports.feedback import feedback_line
+from app.exports.release import Hold, withheld_text
 from grader import DEFAULT_POSITION_TOLERANCE, FrameResult, GradeReport, score_parts_of
 
 _PARTS = {
@@ -13,18 +14,22 @@ _PARTS = {
 }
 
 
-def _test(name: str, score: float, max_score: float, passed: bool, output: str) -> dict[str, Any]:
+def _test(
+    name: str, score: float, max_score: float, passed: bool, output: str, visibility: str = "visible"
+) -> dict[str, Any]:
     return {
         "name": name,
         "score": round(score, 4),
         "max_score": round(max_score, 4),
         "status": "passed" if passed else "failed",
         "output": output,
-        "visibility": "visible",
+        "visibility": visibility,
     }
 
 
-def _frame_tests(report: GradeReport, points: dict[str, float]) -> list[dict[str, Any]]:
+def _frame_tests(
+    report: GradeReport, points: dict[str, float], hidden_visibility: str = "visible"
+) -> list[dict[str, Any]]:
     """One test per frame, sharing its rubric part's points equally."""
     tests = []
     for part, title in _PARTS.items():
@@ -36,14 +41,19 @@ def _frame_tests(report: GradeReport, points: dict[str, float]) -> list[dict[str
                 if f.hidden
                 else f"max |error| {f.max_abs_error:.3g}, rms {f.rms_error:.3g}"
             )
-            tests.append(_test(f"{title}: {f.set}", each if f.passed else 0.0, each, f.passed, output))
+            visibility = hidden_visibility if f.hidden else "visible"
+            tests.append(
+                _test(f"{title}: {f.set}", each if f.passed else 0.0, each, f.passed, output, visibility)
+            )
     return tests
 
 
-def gradescope_results(report: GradeReport) -> dict[str, Any]:
+def gradescope_results(report: GradeReport, hidden_after_published: bool = False) -> dict[str, Any]:
     """Gradescope's results.json: the score and one test per rubric part and per frame,
     with the points the engine's rubric gave (`score_parts_of`: a report stored before
-    reports stated their parts gets them from the engine too)."""
+    reports stated their parts gets them from the engine too).  `hidden_after_published`:
+    the hidden sets are not released yet, so their tests are Gradescope's
+    `after_published` (shown when the instructor publishes the grades there)."""
     problems = [d for d in report.diagnoses if d.severity == "error"]
     tests = [
         _test(
@@ -55,7 +65,7 @@ def gradescope_results(report: GradeReport) -> dict[str, Any]:
         )
     ]
     points = {part.key: part.max_points for part in score_parts_of(report)}
-    tests += _frame_tests(report, points)
+    tests += _frame_tests(report, points, "after_published" if hidden_after_published else "visible")
     if report.frames:
         # (reports stored before they stated their tolerance were judged by the default)
         tolerance = report.position_tolerance
@@ -70,3 +80,14 @@ def gradescope_results(report: GradeReport) -> dict[str, Any]:
         "stdout_visibility": "hidden",
         "tests": tests,
     }
+
+
+def gradescope_withheld(report: GradeReport, hold: Hold) -> dict[str, Any]:
+    """A student's results.json before the hidden sets' release: `report` is already
+    `release.withheld` (no hidden frame); no total score, since it would tell how the
+    hidden sets did; the output says when they are shown."""
+    results = gradescope_results(report)
+    said = withheld_text(hold)
+    results["score"] = None
+    results["output"] = f"{said.en}\n{said.ja}"  # never "not passed": no verdict before it
+    return results

@@ -26,17 +26,20 @@
       file: root.dataset.file, time: root.dataset.created, verdict: verdict.dataset.verdict,
       status: verdict.dataset.status,
       score: numbers ? Number(numbers[1]) : null, max_score: numbers ? Number(numbers[2]) : null,
+      release_at: $("release-time") ? $("release-time").dateTime : null,
     });
   }
 
   // -- the submission's time, in the reader's own zone (the server writes UTC) --------
-  document.querySelectorAll(".result-head time[datetime]").forEach((when) => {
+  // (and the hidden sets' release, written in the zone the instructor gave it in)
+  const localTimes = () => document.querySelectorAll(".result-head time[datetime], time[data-local]").forEach((when) => {
     const moment = new Date(when.dateTime);
     if (!isNaN(moment)) {
       when.textContent = moment.toLocaleString(lang === "ja" ? "ja-JP" : "en-GB", {year: "numeric",
         month: "short", day: "numeric", hour: "numeric", minute: "2-digit", timeZoneName: "short"});
     }
   });
+  localTimes();
 
   // -- lines ----------------------------------------------------------------------
   function jumpTo(number) {
@@ -180,6 +183,7 @@
 
   // -- wiring ---------------------------------------------------------------------
   function init() {
+    localTimes();  // the graded part may have come by its event, with the release time in it
     const body = $("result-body");
     if (body.dataset.wired) return;
     body.dataset.wired = "1";

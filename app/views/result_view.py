@@ -18,6 +18,7 @@ from typing import Any
 from markupsafe import Markup
 
 from app.core.i18n import UI
+from app.exports.release import Hold, holding, withheld
 from app.views.source_view import PlainReason, highlighted
 from grader import DEFAULT_TOLERANCE, GradeReport, picture_name, score_parts_of
 
@@ -111,6 +112,10 @@ class ResultView:
     tolerance: float
     preview_missing: str  # why there is no animation ("" when there is one)
     source_plain: PlainReason = ""  # why the source is not highlighted ("" when it is)
+    # Before the hidden sets' release: when they are shown (ISO with its zone, and as a
+    # page without script shows it); "" once released.
+    release_iso: str = ""
+    release_shown: str = ""
 
 
 def verdict_of(report: GradeReport) -> str:
@@ -304,7 +309,22 @@ def tolerance_of(report: GradeReport) -> float:
     return float(stated) if isinstance(stated, int | float) else DEFAULT_TOLERANCE
 
 
-def build_view(report: GradeReport, source: str, lang: str) -> ResultView:
+def _withheld_view(view: ResultView, report: GradeReport, hold: Hold, lang: str) -> ResultView:
+    """The view before the hidden sets' release (`report` is `release.withheld`): the
+    course sets' frames and parts, no verdict and no total."""
+    matched = sum(1 for f in report.frames if f.passed)
+    view.verdict = "withheld"
+    view.headline = text("withheld_title", lang).format(matched=matched, total=len(report.frames))
+    view.explanation = ""
+    view.release_iso, view.release_shown = hold.iso, hold.shown()
+    return view
+
+
+def build_view(report: GradeReport, source: str, lang: str, hold: Hold | None = None) -> ResultView:
+    """The page's content; `hold`: the hidden sets' release still to come for this reader."""
+    held = holding(hold, report)
+    if held is not None:
+        report = withheld(report)
     line_count = len(source.split("\n"))
     items = diagnosis_items(report, lang, line_count)
     cards = frame_cards(report, lang)
@@ -316,7 +336,7 @@ def build_view(report: GradeReport, source: str, lang: str) -> ResultView:
         else text(f"no_preview_{status}" if f"no_preview_{status}" in UI else "no_preview_other", lang)
     )
     lines, plain = source_lines(source, items)
-    return ResultView(
+    view = ResultView(
         verdict=verdict_of(report),
         status=status,
         headline=title,
@@ -331,3 +351,4 @@ def build_view(report: GradeReport, source: str, lang: str) -> ResultView:
         preview_missing=missing,
         source_plain=plain,
     )
+    return view if held is None else _withheld_view(view, report, held, lang)

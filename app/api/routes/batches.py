@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import asyncio
 from collections.abc import AsyncIterator
+from datetime import UTC, datetime
 from typing import Annotated, Any
 from urllib.parse import quote
 
@@ -14,15 +15,24 @@ from fastapi.responses import Response, StreamingResponse
 
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
 from app.api.fieldrules import checked_items
-from app.api.schemas import BatchCreated, BatchProgress, BatchResults, NewBatchLinks
+from app.api.schemas import (
+    BatchCreated,
+    BatchProgress,
+    BatchRelease,
+    BatchResults,
+    NewBatchLinks,
+    ReleaseSetting,
+)
 from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found, too_large
 from app.core.streams import HeldStream, take_stream_slot
 from app.exports import moodle, results
 from app.exports import worksheet as sheets
+from app.exports.release import Hold, batch_hold, installation_hold, zone_name
 from app.storage.counts import BatchCounts
 from app.storage.models import Batch, Submission
+from app.storage.releases import set_release
 from app.storage.repository import NewItem, Repository
 from grader import Text
 
@@ -291,3 +301,39 @@ async def regrade(repository: RepositoryDep, runner: RunnerDep, batch_id: str) -
     counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
     await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch_id}")
     return _progress(batch, counts)
+
+
+def release_of(settings: SettingsDep, batch: Batch) -> BatchRelease:
+    default = installation_hold(settings.release_hidden_at)
+    own = batch_hold(batch, None)
+    applies: Hold | None = batch_hold(batch, default)
+    return BatchRelease(
+        batch_release_at=own.iso if own else None,
+        installation_release_at=default.iso if default else None,
+        release_at=applies.iso if applies else None,
+        released=applies is None or applies.until <= datetime.now(UTC),
+    )
+
+
+@router.get("/{batch_id}/release", response_model=BatchRelease, summary="When students see the hidden sets")
+async def get_release(settings: SettingsDep, repository: RepositoryDep, batch_id: str) -> BatchRelease:
+    """The batch's own release time of the hidden sets' results, the installation's
+    default, the one that applies and whether students see them now."""
+    return release_of(settings, await _batch(repository, batch_id))
+
+
+@router.put(
+    "/{batch_id}/release", response_model=BatchRelease, summary="Set when students see the hidden sets"
+)
+async def put_release(
+    settings: SettingsDep, repository: RepositoryDep, batch_id: str, setting: ReleaseSetting
+) -> BatchRelease:
+    """Before `release_at` a student reading a submission of this batch (its page, JSON,
+    event stream, Gradescope's results.json) sees the course sets' results and when the
+    hidden sets are shown; after it, everything.  A moment now or past releases at once;
+    null goes back to the installation's default.  The instructor always sees everything."""
+    await _batch(repository, batch_id)
+    at = setting.release_at
+    zone = setting.zone or (zone_name(at) if at is not None else None)
+    await anyio.to_thread.run_sync(set_release, repository.sessions, batch_id, at, zone)
+    return release_of(settings, await _batch(repository, batch_id))

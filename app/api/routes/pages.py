@@ -23,12 +23,14 @@ from fastapi import APIRouter, Request
 from fastapi.responses import HTMLResponse, Response
 
 from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
+from app.api.holds import student_hold
 from app.core.bounded_work import off_loop
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
 from app.core.streams import HeldStream, take_stream_slot
 from app.exports.public import graded_report, public_report
+from app.exports.release import Hold
 from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
@@ -62,8 +64,9 @@ def student_source(row: Submission) -> str:
         return row.source.decode("utf-8", errors="replace").replace("\r\n", "\n")
 
 
-def body_context(row: Submission, lang: str) -> dict[str, Any]:
-    """What the graded part of the page needs (empty while the row is not graded).
+def body_context(row: Submission, lang: str, hold: Hold | None = None) -> dict[str, Any]:
+    """What the graded part of the page needs (empty while the row is not graded); `hold`:
+    the hidden sets' release for a student reader (app.exports.release).
 
     Up to seconds of work on a pathological source (the highlighting, bounded in
     app.views.source_view): call it from a thread, never on the event loop."""
@@ -72,7 +75,7 @@ def body_context(row: Submission, lang: str) -> dict[str, Any]:
         return {"view": None, "images_ready": False}
     report = public_report(graded)  # the view shows hidden frames as pass or fail only
     source = "" if report.status == "rejected" and not row.source.strip() else student_source(row)
-    view = build_view(report, source, lang)
+    view = build_view(report, source, lang, hold)
     t = strings(lang)
     return {
         "view": view,
@@ -108,11 +111,12 @@ async def upload_page(request: Request, lang: LanguageDep, settings: SettingsDep
 
 @router.get("/s/{submission_id}", response_class=HTMLResponse)
 async def result_page(
-    request: Request, lang: LanguageDep, repository: RepositoryDep, submission_id: str
+    request: Request, lang: LanguageDep, settings: SettingsDep, repository: RepositoryDep, submission_id: str
 ) -> HTMLResponse:
     row = await _row(repository, submission_id)
     if row is None:
         return _page(request, "not_found.html", lang, status_code=404)
+    hold = await student_hold(request, settings, repository, row)
     created = row.created_at  # SQLite gives it back without its zone, which is UTC
     created = created if created.tzinfo else created.replace(tzinfo=UTC)
 
@@ -128,15 +132,15 @@ async def result_page(
             stage=waiting_stage(row),
             created_at=created.isoformat(),
             created_display=created.strftime("%Y-%m-%d %H:%M UTC"),
-            **body_context(row, lang),
+            **body_context(row, lang, hold),
         )
 
     return await off_loop(request, draw)
 
 
-def _graded_part(row: Submission, lang: str) -> tuple[dict[str, Any], str]:
+def _graded_part(row: Submission, lang: str, hold: Hold | None) -> tuple[dict[str, Any], str]:
     """The graded part of the page as HTML, for the event stream (call it from a thread)."""
-    context = body_context(row, lang)
+    context = body_context(row, lang, hold)
     html = templates.env.get_template("result_body.html").render(
         _context(lang, submission_id=row.id, **context)
     )
@@ -163,6 +167,7 @@ async def result_events(
     if row is None:
         raise not_found()
     t = strings(lang)
+    hold = await student_hold(request, settings, repository, row)  # the page's own reader's
 
     async def stream() -> AsyncIterator[str]:
         current: Submission | None = row
@@ -180,7 +185,7 @@ async def result_events(
             current = await _row(repository, submission_id)
         if current is None:
             return
-        context, html = await off_loop(request, _graded_part, current, lang)
+        context, html = await off_loop(request, _graded_part, current, lang, hold)
         yield _event("done", {"verdict": context["view"].verdict, "html": html,
                               "headline": context["view"].headline,
                               "images_ready": context["images_ready"]})  # fmt: skip

@@ -15,6 +15,7 @@ from fastapi.responses import PlainTextResponse, Response
 
 from app.api.deps import FilesDep, RepositoryDep, RunnerDep, SettingsDep
 from app.api.fieldrules import checked
+from app.api.holds import release_hold, student_hold
 from app.api.openapi import ErrorBody
 from app.api.schemas import (
     AcceptedSubmission,
@@ -25,8 +26,9 @@ from app.api.schemas import (
     SubmissionLinks,
 )
 from app.core.errors import APIError, not_found, storage_unavailable, too_large
-from app.exports.gradescope import gradescope_results
+from app.exports.gradescope import gradescope_results, gradescope_withheld
 from app.exports.public import graded_report, image_names, public_frames, public_report
+from app.exports.release import Hold, holding, withheld, withheld_text
 from app.grading.store import config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.health import storage_fault
@@ -61,11 +63,19 @@ def links(request: Request, row: Submission, report: GradeReport | None) -> Subm
     )
 
 
-def submission_body(request: Request, row: Submission) -> SubmissionBody:
+def release_note(hold: Hold) -> dict[str, str]:
+    return {"hidden_sets": "withheld", "shown_after": hold.iso, **withheld_text(hold).by_language()}
+
+
+def submission_body(request: Request, row: Submission, hold: Hold | None = None) -> SubmissionBody:
     """The one builder of a submission's answer: the engine's report (public part) plus id,
     state and links once graded, else the state.  The routes return it as it is; its model
-    checks and serialises it (`note` only where there is one)."""
+    checks and serialises it (`note` only where there is one).  `hold`: the hidden sets'
+    release for a student reader; before it, they are left out (app.exports.release)."""
     report = graded_report(row)
+    held = holding(hold, report)
+    if report is not None and held is not None:
+        report = withheld(report)
     if report is None:
         return PendingSubmission(
             id=row.id,
@@ -90,6 +100,8 @@ def submission_body(request: Request, row: Submission) -> SubmissionBody:
     )
     if body.status == "internal_error":  # not a grade: neither passed nor failed
         body = replace(body, passed=None, score=None, note=_NOT_GRADED.by_language())
+    if held is not None:  # a verdict or a total would tell how the hidden sets did
+        body = replace(body, passed=None, score=None, release=release_note(held))
     return body
 
 
@@ -176,7 +188,7 @@ async def create_submission(
         )
     graded = await runner.wait(row.id, settings.upload_wait_s)
     row = await _get(repository, row.id)
-    body = submission_body(request, row)
+    body = submission_body(request, row, await student_hold(request, settings, repository, row))
     if not graded or row.state != STATE_DONE:  # past the bound: not a grade, so not a 201 or a 422
         response.status_code = 503 if fail_on_error else 202
         response.headers["Retry-After"] = "5"
@@ -188,11 +200,17 @@ async def create_submission(
 @router.get(
     "/{submission_id}", response_model=SubmissionBody, summary="The report (or the state while grading)"
 )
-async def get_submission(request: Request, repository: RepositoryDep, submission_id: str) -> SubmissionBody:
+async def get_submission(
+    request: Request, settings: SettingsDep, repository: RepositoryDep, submission_id: str
+) -> SubmissionBody:
     """The engine's report: status, passed, score, the diagnoses (each with its line and a
     message in English and Japanese), one row per frame, links to the images; while the
-    submission waits or is graded, only its id, state and links."""
-    return submission_body(request, await _get(repository, submission_id))
+    submission waits or is graded, only its id, state and links.  Before the hidden sets'
+    release (its batch's, else GRADER_RELEASE_HIDDEN_AT), a student's answer leaves them
+    out: `passed` and `score` are null and `release` says when they are shown; the
+    instructor's (bearer token or session) has everything."""
+    row = await _get(repository, submission_id)
+    return submission_body(request, row, await student_hold(request, settings, repository, row))
 
 
 @router.get(
@@ -201,13 +219,25 @@ async def get_submission(request: Request, repository: RepositoryDep, submission
     summary="The result in Gradescope's results.json shape",
     responses={409: {"description": "not graded yet"}},
 )
-async def gradescope(repository: RepositoryDep, submission_id: str) -> GradescopeResults:
+async def gradescope(
+    request: Request, settings: SettingsDep, repository: RepositoryDep, submission_id: str
+) -> GradescopeResults:
     """The grade as Gradescope's autograder `results.json`: the score, one test per
-    coefficient set and the position check.  409 until graded."""
-    report = graded_report(await _get(repository, submission_id))
+    coefficient set and the position check.  409 until graded.  Before the hidden sets'
+    release a student's copy has the course sets' tests only, one test saying when the
+    hidden sets are shown and no score; the instructor's copy (bearer token) has every
+    test, the hidden sets' marked `after_published` for Gradescope to hold."""
+    row = await _get(repository, submission_id)
+    report = graded_report(row)
     if report is None:
         raise APIError(409, "not_graded", Text("Not graded yet.", "まだ採点されていません。"))
-    return GradescopeResults.model_validate(gradescope_results(public_report(report)))
+    hold = await student_hold(request, settings, repository, row)
+    held = holding(hold, report)
+    if held is not None:
+        return GradescopeResults.model_validate(gradescope_withheld(public_report(withheld(report)), held))
+    instructor_view = holding(await anyio.to_thread.run_sync(release_hold, settings, repository, row), report)
+    results = gradescope_results(public_report(report), hidden_after_published=instructor_view is not None)
+    return GradescopeResults.model_validate(results)
 
 
 @router.get(
