@@ -21,7 +21,17 @@ from starlette.middleware.gzip import GZipMiddleware
 
 from app.api.bodyrules import SET_FILE_BYTES, body_rules
 from app.api.openapi import install_docs, install_openapi
-from app.api.routes import batch_insights, batches, health, instructor, metrics, pages, sets, submissions
+from app.api.routes import (
+    batch_insights,
+    batches,
+    health,
+    instructor,
+    metrics,
+    pages,
+    sets,
+    students,
+    submissions,
+)
 from app.core.bodylimit import BodyLimit
 from app.core.bounded_work import heavy_work_limiter
 from app.core.config import Settings, get_settings
@@ -189,6 +199,7 @@ def create_app(
     app.include_router(metrics.router)
     app.include_router(pages.router)
     instructor.install(app)
+    app.include_router(students.router)
     app.mount("/static", VersionedStatic(directory=STATIC), name="static")
     install_error_pages(app)  # last: wraps the JSON error handlers installed above
     return app

@@ -16,6 +16,7 @@ from app.core.security import token_matches
 from app.core.session import from_other_site, has_session
 from app.core.throttle import LoginThrottle
 from app.grading.runner import JobRunner
+from app.storage.attempts import AttemptBook
 from app.storage.files import ImageStore
 from app.storage.repository import Repository
 from grader import Text
@@ -39,6 +40,11 @@ def _runner(request: Request) -> JobRunner:
 def _files(request: Request) -> ImageStore:
     files: ImageStore = request.app.state.files
     return files
+
+
+def _attempts(request: Request) -> AttemptBook:
+    repository: Repository = request.app.state.repository
+    return AttemptBook(repository.sessions)  # no state of its own: the repository's sessions
 
 
 def _limiter(request: Request) -> Limiter:
@@ -155,5 +161,6 @@ RepositoryDep = Annotated[Repository, Depends(_repository)]
 RunnerDep = Annotated[JobRunner, Depends(_runner)]
 FilesDep = Annotated[ImageStore, Depends(_files)]
 LimiterDep = Annotated[Limiter, Depends(_limiter)]
+AttemptsDep = Annotated[AttemptBook, Depends(_attempts)]
 Instructor = Depends(_instructor)
 LanguageDep = Annotated[str, Depends(_language)]

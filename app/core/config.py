@@ -14,6 +14,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 from urllib.parse import urlsplit, urlunsplit
+from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
 
 from pydantic import AliasChoices, Field, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -53,6 +54,10 @@ class Settings(BaseSettings):
         None,
         description="students see the hidden sets' results from this moment on (ISO 8601 with its "
         "zone, e.g. 2027-01-20T09:00+09:00); a batch may set its own; default: at once",
+    )
+    time_zone: str = Field(
+        "Asia/Tokyo",
+        description="the IANA zone of times in CSV exports (pages show the reader's own zone)",
     )
     max_file_bytes: int = Field(64 * 1024, ge=1, description="largest shader file accepted (413 above)")
     max_archive_bytes: int = Field(50 * 1024 * 1024, ge=1, description="largest batch upload (413 above)")
@@ -157,6 +162,15 @@ class Settings(BaseSettings):
         problem = None if value is None else seed_problem(value)
         if problem:
             raise ValueError(problem)
+        return value
+
+    @field_validator("time_zone")
+    @classmethod
+    def _zone_is_known(cls, value: str) -> str:
+        try:
+            ZoneInfo(value)
+        except (ZoneInfoNotFoundError, ValueError) as exc:
+            raise ValueError(f"GRADER_TIME_ZONE must be an IANA zone (Asia/Tokyo), not {value!r}") from exc
         return value
 
     @field_validator("release_hidden_at")

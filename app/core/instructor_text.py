@@ -149,6 +149,45 @@ INSTRUCTOR_UI = Phrasebook(
         ),
         "results_region": Text("Results table", "結果の表"),
         "batches_region": Text("Batches table", "バッチの表"),
+        # The students' attempts (app/api/routes/students.py) and the release (batch page)
+        "students": Text("Students", "学生ごとの提出"),
+        "students_help": Text(
+            "Every student who gave a name (or a Moodle participant id) on the upload page, and every "
+            "participant of a Moodle batch: their attempts, the latest and the best.",
+            "提出ページで名前（または Moodle の参加者 ID）を入力した学生と、Moodle のバッチの参加者全員の"
+            "提出回数、最新の提出、最高点の提出です。",
+        ),
+        "no_students": Text("No student has a kept attempt yet.", "保存された提出のある学生はまだいません。"),
+        "students_region": Text("Students (scrolls sideways)", "学生ごとの提出（横にスクロールできます）"),
+        "attempts": Text("Attempts", "提出回数"),
+        "latest": Text("Latest", "最新"),
+        "best": Text("Best", "最高点"),
+        "students_csv": Text("Students' attempts (CSV)", "学生ごとの提出（CSV）"),
+        "student_key": Text("Key", "キー"),
+        "submitted": Text("Submitted", "提出日時"),
+        "origin": Text("From", "提出元"),
+        "origin_upload": Text("self-check", "自己採点"),
+        "origin_batch": Text("Moodle batch", "Moodle のバッチ"),
+        "origin_lti": Text("LMS (LTI)", "LMS（LTI）"),
+        "not_graded": Text("Not graded", "未採点"),
+        "attempts_of": Text("Attempts of {name}", "{name} さんの提出"),
+        "attempts_region": Text("Attempts (scrolls sideways)", "提出の一覧（横にスクロールできます）"),
+        "release_heading": Text("When students see the hidden sets", "非公開セットの結果を学生に見せる日時"),
+        "release_help": Text(
+            "Before this time a student's result page shows the course sets and when the hidden sets "
+            "are shown; you always see everything. Empty: the installation's default.",
+            "この日時より前は、学生の結果ページには授業のセットの結果と、非公開セットを表示する日時だけが"
+            "出ます。教員にはいつもすべてが見えます。空欄のときはこのサービス全体の既定です。",
+        ),
+        "release_label": Text("Release at (your local time)", "公開日時（お使いの端末の時刻）"),
+        "release_save": Text("Save", "保存"),
+        "release_now": Text("Release now", "今すぐ公開"),
+        "release_default": Text("Use the default", "既定に戻す"),
+        "release_current": Text("Now:", "現在:"),
+        "release_at_once": Text("shown at once", "すぐに表示"),
+        "release_until": Text("held until", "公開日時"),
+        "release_released": Text("released", "公開済み"),
+        "release_saved": Text("Saved.", "保存しました。"),
     }
 )
 

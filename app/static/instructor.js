@@ -7,6 +7,58 @@
     return (lang === "ja" ? err.message_ja : err.message) || ("HTTP " + status);
   }
 
+  // -- times in the reader's own zone (the server writes UTC) ----------------------------
+  const pageLang = document.documentElement.lang === "ja" ? "ja-JP" : "en-GB";
+  function localTime(iso) {
+    const moment = new Date(iso);
+    return isNaN(moment) ? iso : moment.toLocaleString(pageLang, {year: "numeric", month: "short",
+      day: "numeric", hour: "numeric", minute: "2-digit", timeZoneName: "short"});
+  }
+  document.querySelectorAll("time[data-local]").forEach((when) => { when.textContent = localTime(when.dateTime); });
+
+  // -- a batch's release of the hidden sets ---------------------------------------------
+  const release = document.getElementById("release-form");
+  if (release) {
+    const state = document.getElementById("release-state");
+    const message = document.getElementById("release-message");
+    const input = document.getElementById("release-input");
+    const show = (body) => {
+      const at = body.release_at;
+      state.textContent = !at ? release.dataset.atOnce
+        : (body.released ? release.dataset.released : release.dataset.until) + " " + localTime(at);
+      state.dataset.released = String(body.released);
+      if (body.batch_release_at) {  // the input shows the reader's own local time
+        const moment = new Date(body.batch_release_at);
+        const pad = (n) => String(n).padStart(2, "0");
+        input.value = moment.getFullYear() + "-" + pad(moment.getMonth() + 1) + "-" + pad(moment.getDate()) +
+          "T" + pad(moment.getHours()) + ":" + pad(moment.getMinutes());
+      } else input.value = "";
+    };
+    // a local time with this browser's offset and zone name: stored with its zone
+    const withZone = (moment) => {
+      const offset = -moment.getTimezoneOffset();
+      const pad = (n) => String(Math.floor(Math.abs(n))).padStart(2, "0");
+      const local = new Date(moment.getTime() + offset * 60000).toISOString().slice(0, 16);
+      return local + (offset >= 0 ? "+" : "-") + pad(offset / 60) + ":" + pad(offset % 60);
+    };
+    const send = async (at) => {
+      const zone = Intl.DateTimeFormat().resolvedOptions().timeZone || null;
+      const response = await fetch(release.dataset.api, {method: "PUT", credentials: "same-origin",
+        headers: {"Content-Type": "application/json"}, body: JSON.stringify({release_at: at, zone: zone})});
+      const body = await response.json().catch(() => null);
+      if (!response.ok) { message.textContent = errorText(body, response.status, release.dataset.lang); return; }
+      show(body);
+      message.textContent = release.dataset.saved;
+    };
+    release.addEventListener("submit", (e) => {
+      e.preventDefault();
+      send(input.value ? withZone(new Date(input.value)) : null);
+    });
+    document.getElementById("release-now").addEventListener("click", () => send(withZone(new Date())));
+    document.getElementById("release-default").addEventListener("click", () => send(null));
+    fetch(release.dataset.api, {credentials: "same-origin"}).then((r) => r.json()).then(show).catch(() => {});
+  }
+
   // -- the batch list: upload ----------------------------------------------------------
   const form = document.getElementById("batch-form");
   if (form) {

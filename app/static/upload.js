@@ -103,50 +103,97 @@
   });
 
   // -- history ----------------------------------------------------------------------
-  const verdictWords = {passed: t.passed, failed: t.failed, error: t.verdict_error};
+  // A named student's attempts come from the server (this browser named them first); the
+  // browser's own list (localStorage) keeps anonymous uploads and is the fallback.
+  const verdictWords = {passed: t.passed, failed: t.failed, error: t.verdict_error, not_graded: t.verdict_error};
   // a time stored without its zone (older entries, the API on SQLite) is the server's UTC
   const inUtc = (iso) => (/([zZ]|[+-]\d\d:?\d\d)$/.test(iso) ? iso : iso + "Z");
+  const shown = (iso) => new Date(inUtc(iso)).toLocaleString(lang === "ja" ? "ja-JP" : "en-GB",
+    {year: "numeric", month: "short", day: "numeric", hour: "numeric", minute: "2-digit", timeZoneName: "short"});
+  let server = {student: null, attempts: []};
+
+  function verdictText(item) {
+    if (item.verdict === "withheld") return format(t.verdict_withheld, {date: item.release_at ? shown(item.release_at) : ""});
+    // a compile error, a timeout or a rejected file is graded: not passed, 0 points;
+    // only the service's own failure is "not graded"
+    const zero = item.verdict === "error" && item.status && item.status !== "internal_error";
+    if (zero) return t.failed + " 0/" + (item.max_score || 100);
+    const words = verdictWords[item.verdict] || t.verdict_pending;
+    const scored = typeof item.score === "number" && item.verdict !== "error" && item.verdict !== "not_graded";
+    return words + (scored ? " " + item.score + "/" + (item.max_score || 100) : "");
+  }
+
+  function entries() {
+    const fromServer = server.attempts.map((a) => ({id: a.id, file: a.file, time: a.created_at,
+      verdict: a.verdict === "pending" ? "" : a.verdict, status: a.status, score: a.score,
+      max_score: a.max_score, release_at: a.release_at, kept: true}));
+    const known = new Set(fromServer.map((a) => a.id));
+    const local = window.GraderHistory.list().filter((i) => !known.has(i.id));
+    return fromServer.concat(local).sort((a, b) => String(inUtc(b.time || "")).localeCompare(inUtc(a.time || "")));
+  }
+
   function drawHistory() {
-    const items = window.GraderHistory.list();
+    const items = entries();
     const list = $("history-list");
     list.textContent = "";
+    if (server.student) $("history-heading").textContent = format(t.history_server, {name: server.student});
     items.forEach((item) => {
       const li = document.createElement("li");
       li.className = "history-item " + (item.verdict || "pending");
       li.dataset.id = item.id;
+      if (item.kept) li.dataset.kept = "server";
       const link = document.createElement("a");
       link.href = "/s/" + encodeURIComponent(item.id) + "?lang=" + lang;
       link.textContent = item.file || item.id;
       const when = document.createElement("time");
       when.dateTime = item.time || "";
-      when.textContent = item.time ? new Date(inUtc(item.time)).toLocaleString(lang === "ja" ? "ja-JP" : "en-GB") : "";
+      when.textContent = item.time ? shown(item.time) : "";
       const verdict = document.createElement("span");
       verdict.className = "history-verdict";
-      // a compile error, a timeout or a rejected file is graded: not passed, 0 points;
-      // only the service's own failure is "not graded"
-      const zero = item.verdict === "error" && item.status && item.status !== "internal_error";
-      verdict.textContent = zero ? t.failed + " 0/" + (item.max_score || 100)
-        : (verdictWords[item.verdict] || t.verdict_pending) +
-          (typeof item.score === "number" && item.verdict !== "error" ? " " + item.score + "/" + (item.max_score || 100) : "");
+      verdict.textContent = verdictText(item);
       li.append(link, " ", when, " ", verdict);
       list.appendChild(li);
     });
     $("history-empty").hidden = items.length > 0;
-    $("history-clear").hidden = items.length === 0;
+    $("history-clear").hidden = window.GraderHistory.list().length === 0;
   }
   $("history-clear").addEventListener("click", () => { window.GraderHistory.clear(); drawHistory(); });
-  drawHistory();
-  // a submission left while it graded: ask the server once for its grade
-  window.GraderHistory.list().filter((item) => !item.verdict).forEach(async (item) => {
+
+  async function fromServer() {
     try {
-      const response = await fetch("/api/submissions/" + encodeURIComponent(item.id));
-      if (!response.ok) return;
-      const body = await response.json();
-      if (body.state !== "done") return;
-      const verdict = body.status !== "graded" ? "error" : (body.passed ? "passed" : "failed");
-      window.GraderHistory.update(item.id, {verdict: verdict, status: body.status, time: body.created_at,
-        score: typeof body.score === "number" ? body.score : null, max_score: body.max_score || 100});
-      drawHistory();
-    } catch (err) { /* offline: it stays "not graded yet" until the page is reopened */ }
-  });
+      const response = await fetch("/api/students/me/attempts", {credentials: "same-origin"});
+      if (response.ok) server = await response.json();
+    } catch (err) { /* offline: the browser's own list */ }
+  }
+
+  // One look at the server for every entry still grading; true while some still are.
+  async function settle() {
+    await fromServer();
+    const waiting = window.GraderHistory.list().filter((item) => !item.verdict);
+    await Promise.all(waiting.map(async (item) => {
+      try {
+        const response = await fetch("/api/submissions/" + encodeURIComponent(item.id));
+        if (!response.ok) return;
+        const body = await response.json();
+        if (body.state !== "done") return;
+        const verdict = body.release ? "withheld" : body.status !== "graded" ? "error" : (body.passed ? "passed" : "failed");
+        window.GraderHistory.update(item.id, {verdict: verdict, status: body.status, time: body.created_at,
+          score: typeof body.score === "number" ? body.score : null, max_score: body.max_score || 100,
+          release_at: body.release ? body.release.shown_after : null});
+      } catch (err) { /* offline: asked again on the next round */ }
+    }));
+    drawHistory();
+    return entries().some((item) => !item.verdict);
+  }
+
+  // a submission left while it graded is asked after until it is graded, not only once
+  let delay = 2000;
+  async function poll() {
+    if (await settle()) {
+      setTimeout(poll, delay);
+      delay = Math.min(delay * 1.5, 30000);
+    }
+  }
+  drawHistory();
+  poll();
 })();

@@ -2,10 +2,11 @@
 sent, read with the grade its submission has now.
 
 A browser that names a student nobody has claimed gets the claim (a random id, kept in
-a signed cookie by app.core.student_cookie; only its hash is stored): that browser may
-read the student's attempts back.  A browser naming a student another browser claimed
-still has its attempts kept (the instructor sees them) but reads back only what it keeps
-itself, so typing a classmate's name never shows their files.
+a signed cookie by app.core.student_cookie; only its hash is stored): that browser reads
+back the attempts it sent under that claim.  A browser naming a student another browser
+claimed still has its attempts kept (the instructor sees them all) but reads back only
+what it keeps itself, so typing a classmate's name never shows their files, and a
+classmate who typed a name first never sees the real student's.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from dataclasses import dataclass
 from datetime import datetime
 
 from sqlalchemy import select
+from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, defer, sessionmaker
 
 from app.storage.models import Attempt, Batch, Student, Submission, utcnow
@@ -53,43 +55,39 @@ class AttemptBook:
         """Keep one attempt.  `claim`: the claim this browser holds for `key` (from its
         cookie), or None.  Returns the claim the browser should hold now: its own, a new
         one when nobody had claimed the student, else None."""
-        now = utcnow()
-        with self.sessions.begin() as session:
-            student = session.get(Student, key, with_for_update=True)
-            if student is None:
-                student = Student(
-                    student_key=key, display_name=display_name[:255], created_at=now, seen_at=now
-                )
-                session.add(student)
-            student.seen_at = now
-            if origin == ORIGIN_BATCH:  # Moodle's full name is the one to show
-                student.display_name = display_name[:255] or student.display_name
-            held = None
-            if claim is not None and student.claim_hash == claim_hash(claim):
-                held = claim
-            elif origin != ORIGIN_BATCH and student.claim_hash is None:
-                held = secrets.token_urlsafe(24)
-                student.claim_hash = claim_hash(held)
-            session.flush()
-            session.add(Attempt(student_key=key, submission_id=submission_id, origin=origin, created_at=now))
-        return held
+        for tries in (1, 2):
+            try:
+                with self.sessions.begin() as session:
+                    return _record(session, key, display_name, submission_id, origin, claim)
+            except IntegrityError:  # another request made the same new student at once
+                if tries == 2:
+                    raise
+        return None
 
     def record_batch(self, entries: Sequence[tuple[str, str, str]]) -> None:
-        """A batch's participants' submissions: (key, full name, submission id) each."""
-        for key, name, submission_id in entries:
-            self.record(key, name, submission_id, ORIGIN_BATCH)
+        """A batch's participants' submissions, (key, full name, submission id) each, in
+        one transaction."""
+        if not entries:
+            return
+        with self.sessions.begin() as session:
+            for key, name, submission_id in entries:
+                _record(session, key, name, submission_id, ORIGIN_BATCH, None)
 
     def holds(self, key: str, claim: str) -> bool:
         with self.sessions() as session:
             student = session.get(Student, key)
             return student is not None and student.claim_hash == claim_hash(claim)
 
-    def attempts_of(self, key: str) -> StudentAttempts | None:
+    def attempts_of(self, key: str, claim: str | None = None) -> StudentAttempts | None:
+        """A student's attempts; with `claim`, only those sent by the browser holding it."""
         with self.sessions() as session:
             student = session.get(Student, key)
             if student is None:
                 return None
-            return StudentAttempts(student, _kept(session, [key]).get(key, []))
+            kept = _kept(session, [key]).get(key, [])
+        if claim is not None:
+            kept = [k for k in kept if k.attempt.claim_hash == claim_hash(claim)]
+        return StudentAttempts(student, kept)
 
     def every_student(self) -> list[StudentAttempts]:
         """Every student with their attempts, by name."""
@@ -99,6 +97,31 @@ class AttemptBook:
             )
             kept = _kept(session, None)
         return [StudentAttempts(s, kept.get(s.student_key, [])) for s in students]
+
+
+def _record(
+    session: Session, key: str, display_name: str, submission_id: str, origin: str, claim: str | None
+) -> str | None:
+    now = utcnow()
+    student = session.get(Student, key)
+    if student is None:
+        student = Student(student_key=key, display_name=display_name[:255], created_at=now, seen_at=now)
+        session.add(student)
+    student.seen_at = now
+    if origin == ORIGIN_BATCH:  # Moodle's full name is the one to show
+        student.display_name = display_name[:255] or student.display_name
+    held = None
+    if claim is not None and student.claim_hash == claim_hash(claim):
+        held = claim
+    elif origin != ORIGIN_BATCH and student.claim_hash is None:
+        held = secrets.token_urlsafe(24)
+        student.claim_hash = claim_hash(held)
+    session.flush()
+    by = claim_hash(held) if held is not None else None
+    session.add(
+        Attempt(student_key=key, submission_id=submission_id, origin=origin, claim_hash=by, created_at=now)
+    )
+    return held
 
 
 def _kept(session: Session, keys: list[str] | None) -> dict[str, list[Kept]]:

@@ -156,4 +156,8 @@ class Attempt(Base):
     student_key: Mapped[str] = mapped_column(ForeignKey("students.student_key", ondelete="CASCADE"))
     submission_id: Mapped[str] = mapped_column(ForeignKey("submissions.id", ondelete="CASCADE"), unique=True)
     origin: Mapped[str] = mapped_column(String(16))  # upload (the student's own), batch, lti
+    # The claim of the browser that sent it (its hash), when that browser holds the
+    # student's claim: only those attempts are read back, so neither a classmate typing
+    # the name nor one who typed it first sees the other's files.
+    claim_hash: Mapped[str | None] = mapped_column(String(64), nullable=True)
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)

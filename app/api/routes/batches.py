@@ -13,7 +13,7 @@ import anyio.to_thread
 from fastapi import APIRouter, File, Query, Request, UploadFile
 from fastapi.responses import Response, StreamingResponse
 
-from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
+from app.api.deps import AttemptsDep, Instructor, RepositoryDep, RunnerDep, SettingsDep
 from app.api.fieldrules import checked_items
 from app.api.schemas import (
     BatchCreated,
@@ -27,6 +27,7 @@ from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found, too_large
 from app.core.streams import HeldStream, take_stream_slot
+from app.core.student_keys import moodle_key
 from app.exports import moodle, results
 from app.exports import worksheet as sheets
 from app.exports.release import Hold, batch_hold, installation_hold, zone_name
@@ -68,6 +69,7 @@ async def create_batch(
     settings: SettingsDep,
     repository: RepositoryDep,
     runner: RunnerDep,
+    attempts: AttemptsDep,
     archive: Annotated[
         UploadFile | None, File(description="one zip (Moodle's 'Download all submissions')")
     ] = None,
@@ -120,6 +122,13 @@ async def create_batch(
         )
     checked_items(items, name)  # the same on every database
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
+    # Moodle's participants: each file is an attempt of theirs (the instructor's per-student view)
+    participants = [
+        (moodle_key(item.participant_id), item.participant_name or item.participant_id, submission_id)
+        for item, submission_id in zip(items, ids, strict=True)
+        if item.participant_id
+    ]
+    await anyio.to_thread.run_sync(attempts.record_batch, participants)
     await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch.id}")
     api = f"{str(request.base_url).rstrip('/')}/api/batches/{batch.id}"
     return BatchCreated(

@@ -86,6 +86,9 @@ def _page(request: Request, name: str, lang: str, status_code: int = 200, **cont
     return response
 
 
+instructor_page = _page  # the students' pages (app/api/routes/students.py) are drawn the same way
+
+
 @router.get("", response_class=RedirectResponse)
 async def instructor_home() -> RedirectResponse:
     return RedirectResponse(HOME, status_code=303)

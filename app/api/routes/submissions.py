@@ -13,7 +13,7 @@ import anyio.to_thread
 from fastapi import APIRouter, File, Form, Query, Request, UploadFile
 from fastapi.responses import PlainTextResponse, Response
 
-from app.api.deps import FilesDep, RepositoryDep, RunnerDep, SettingsDep
+from app.api.deps import AttemptsDep, FilesDep, RepositoryDep, RunnerDep, SettingsDep
 from app.api.fieldrules import checked
 from app.api.holds import release_hold, student_hold
 from app.api.openapi import ErrorBody
@@ -26,10 +26,13 @@ from app.api.schemas import (
     SubmissionLinks,
 )
 from app.core.errors import APIError, not_found, storage_unavailable, too_large
+from app.core.student_cookie import claimed, hand_out
+from app.core.student_keys import typed_key
 from app.exports.gradescope import gradescope_results, gradescope_withheld
 from app.exports.public import graded_report, image_names, public_frames, public_report
 from app.exports.release import Hold, holding, withheld, withheld_text
 from app.grading.store import config_key, current_config
+from app.storage.attempts import ORIGIN_UPLOAD, AttemptBook
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.health import storage_fault
 from app.storage.models import STATE_DONE, Submission
@@ -117,6 +120,21 @@ _NOT_GRADED = Text(
 )
 
 
+async def _keep_attempt(
+    request: Request, response: Response, attempts: AttemptBook, item: NewItem, row: Submission
+) -> None:
+    """A named upload is one attempt of that student (app.storage.attempts); the first
+    browser to name a student gets the cookie that reads their attempts back."""
+    key = typed_key(item.student)
+    if key is None or item.student is None:
+        return
+    cookie = claimed(request)
+    claim = cookie[1] if cookie is not None and cookie[0] == key else None
+    held = await anyio.to_thread.run_sync(attempts.record, key, item.student, row.id, ORIGIN_UPLOAD, claim)
+    if held is not None and held != claim:
+        hand_out(response, request, key, held)
+
+
 async def _get(repository: Repository, submission_id: str) -> Submission:
     if len(submission_id) > 40:
         raise not_found()
@@ -155,8 +173,16 @@ async def create_submission(
     settings: SettingsDep,
     repository: RepositoryDep,
     runner: RunnerDep,
+    attempts: AttemptsDep,
     file: Annotated[UploadFile, File(description="the vertex shader, e.g. ggsample10.vert")],
-    student: Annotated[str | None, Form(max_length=200, description="name or student number")] = None,
+    student: Annotated[
+        str | None,
+        Form(
+            max_length=200,
+            description="name, student number or Moodle participant id ('参加者1234'): the "
+            "attempt is kept on the server for that student",
+        ),
+    ] = None,
     wait: Annotated[bool, Query(description="answer when graded, with the report")] = False,
     fail_on_error: Annotated[
         bool, Query(description="with wait: 422 unless it passes (for curl -f)")
@@ -181,6 +207,7 @@ async def create_submission(
     checked("file", item.filename)  # the same rules on every database (app.api.fieldrules)
     checked("student", item.student)
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
+    await _keep_attempt(request, response, attempts, item, row)
     await anyio.to_thread.run_sync(runner.submit, row.id, 0, client)
     if not wait:
         return AcceptedSubmission(

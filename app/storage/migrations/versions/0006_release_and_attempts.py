@@ -48,6 +48,7 @@ def upgrade() -> None:
             unique=True,
         ),
         sa.Column("origin", sa.String(16), nullable=False),
+        sa.Column("claim_hash", sa.String(64), nullable=True),
         sa.Column("created_at", sa.DateTime(timezone=True), nullable=False),
     )
     op.create_index("ix_attempts_student_created", "attempts", ["student_key", "created_at"])
