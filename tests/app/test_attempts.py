@@ -17,7 +17,7 @@ from fastapi.testclient import TestClient
 from app.core.student_keys import lti_key, typed_key
 from tests.utils.scaled import MakeClient
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, wait_batch
+from tests.utils.web import AUTH, TOKEN, wait_batch
 
 BROKEN = b"void main() { nonsense }\n"
 
@@ -145,3 +145,22 @@ def test_the_students_csv_reads_in_a_spreadsheet(moodle_class: tuple[TestClient,
     assert by_key["moodle:101"][7] == "100"
     assert by_key["moodle:102"][1] == "'=HYPERLINK(1)"  # never run as a formula
     assert len(by_key["moodle:101"][3]) == len("2027-01-20 09:00:00")
+
+
+def test_the_instructors_pages_list_each_student(moodle_class: tuple[TestClient, dict[str, Any]]) -> None:
+    client, mine = moodle_class
+    assert (
+        client.get(
+            "/instructor/students", headers={"Accept": "text/html"}, follow_redirects=False
+        ).status_code
+        == 303
+    )
+    client.post("/instructor/login", data={"token": TOKEN}, follow_redirects=False)
+    page = client.get("/instructor/students?lang=ja").text
+    row = page.split('data-key="moodle:101"')[1].split("</tr>")[0]
+    assert "山田 花子" in row and '<td class="num attempts-cell">2</td>' in row and mine["id"] in row
+    assert "&#39;=HYPERLINK" not in page and "=HYPERLINK(1)" in page  # escaped text, shown as it is
+    one = client.get("/instructor/students/attempts", params={"key": "moodle:101", "lang": "en"}).text
+    assert "Attempts of 山田 花子" in one and one.count('<tr data-id="') == 2 and "Moodle batch" in one
+    assert client.get("/instructor/students/attempts", params={"key": "name:nobody"}).status_code == 404
+    client.post("/instructor/logout")
