@@ -13,7 +13,7 @@ from typing import Any
 import httpx
 import pytest
 
-from tests.utils.web import AUTH, TOKEN, LiveServer, wait_batch
+from tests.utils.web import AUTH, TOKEN, LiveServer, runaway_source, wait_batch
 
 pytestmark = pytest.mark.browser
 
@@ -163,3 +163,33 @@ def test_a_named_students_history_and_the_instructors_view(
     teacher.close()
     student.close()
     assert report == {}, report
+
+
+def test_an_attempt_left_while_grading_is_graded_in_the_open_history(
+    chromium: Any, site: dict[str, Any], tmp_path: Path
+) -> None:
+    """The student leaves the result page while a slow shader grades: the upload page's
+    history says "未採点" and, without a reload, the grade (a timeout: 0 points)."""
+    url = site["server"].url
+    shader = tmp_path / "ggsample10.vert"
+    shader.write_bytes(runaway_source())
+    context = chromium.new_context(viewport={"width": 390, "height": 844}, timezone_id="Asia/Tokyo")
+    page = context.new_page()
+    page.goto(f"{url}/?lang=ja")
+    page.set_input_files("#file-input", str(shader))
+    page.fill("#student-input", "鈴木 一郎")
+    page.click("#submit-button")
+    page.wait_for_url("**/s/**")
+    sid = page.url.split("/s/")[1].split("?")[0]
+    page.goto(f"{url}/?lang=ja")  # left while it grades
+    item = page.locator(f"#history-list li[data-id='{sid}']")
+    item.wait_for()
+    assert "未採点" in item.inner_text() and item.get_attribute("data-kept") == "server"
+    page.wait_for_function(
+        "(id) => !document.querySelector(`#history-list li[data-id='${id}']`).classList.contains('pending')",
+        arg=sid,
+        timeout=180_000,
+    )
+    verdict = item.locator(".history-verdict").inner_text()
+    assert verdict.startswith("不合格") and "0/100" in verdict and "採点できず" not in verdict
+    context.close()
