@@ -88,12 +88,14 @@ class ReleaseSetting(BaseModel):
     """`PUT /api/batches/{id}/release`: when students see the hidden sets' results."""
 
     release_at: AwareDatetime | None = Field(
+        None,
         description="ISO 8601 with its zone (2027-01-20T09:00+09:00); a time now or past releases "
-        "at once; null: the installation's default (GRADER_RELEASE_HIDDEN_AT)"
+        "at once; null: the installation's default (GRADER_RELEASE_HIDDEN_AT)",
     )
     zone: str | None = Field(
         None, max_length=64, description="the IANA zone it was chosen in (Asia/Tokyo), shown without script"
     )
+    now: bool = Field(False, description="release now, by the server's clock (release_at is then ignored)")
 
 
 class BatchRelease(BaseModel):
@@ -270,3 +272,48 @@ class AcceptedSubmission(BaseModel):
 
 SubmissionBody = GradedSubmission | PendingSubmission
 SUBMISSION_SCHEMA: TypeAdapter[GradedSubmission | PendingSubmission] = TypeAdapter(SubmissionBody)
+
+
+# -- students' attempts (app/api/routes/students.py) ----------------------------------
+
+
+class AttemptInfo(BaseModel):
+    """One attempt, with the grade its submission has now."""
+
+    model_config = FINITE
+
+    id: str = Field(description="the submission")
+    file: str
+    created_at: str = Field(description="ISO 8601 with its zone (UTC)")
+    origin: Literal["upload", "batch", "lti"] | str = Field(description="upload, batch or lti")
+    state: str = Field(description="queued, running or done")
+    status: str = Field(description="the engine's status once done, else the state")
+    verdict: Literal["passed", "failed", "pending", "not_graded", "withheld"] = Field(
+        description="a compile error or a timeout is failed with 0 points; not_graded: the service failed; "
+        "withheld: the hidden sets are not released yet (students' own list only)"
+    )
+    score: float | None
+    max_score: float | None
+    release_at: str | None = Field(description="withheld: when the hidden sets are shown")
+    url: str = Field(description="the result page")
+
+
+class MyAttempts(BaseModel):
+    student: str | None = Field(description="the name this browser gave first, or null without the cookie")
+    attempts: list[AttemptInfo] = Field(description="newest first")
+
+
+class StudentSummaryInfo(BaseModel):
+    key: str = Field(description="the student key (docs/architecture.md, 'Student keys')")
+    name: str
+    attempts: int
+    latest: AttemptInfo | None
+    best: AttemptInfo | None = Field(description="the highest score; the first of equal ones")
+
+
+class StudentList(BaseModel):
+    students: list[StudentSummaryInfo]
+
+
+class OneStudent(StudentSummaryInfo):
+    all: list[AttemptInfo] = Field(description="every attempt, oldest first")

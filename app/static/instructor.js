@@ -41,10 +41,11 @@
       const local = new Date(moment.getTime() + offset * 60000).toISOString().slice(0, 16);
       return local + (offset >= 0 ? "+" : "-") + pad(offset / 60) + ":" + pad(offset % 60);
     };
-    const send = async (at) => {
+    const send = async (at, now) => {
       const zone = Intl.DateTimeFormat().resolvedOptions().timeZone || null;
       const response = await fetch(release.dataset.api, {method: "PUT", credentials: "same-origin",
-        headers: {"Content-Type": "application/json"}, body: JSON.stringify({release_at: at, zone: zone})});
+        headers: {"Content-Type": "application/json"},
+        body: JSON.stringify({release_at: at, zone: zone, now: Boolean(now)})});
       const body = await response.json().catch(() => null);
       if (!response.ok) { message.textContent = errorText(body, response.status, release.dataset.lang); return; }
       show(body);
@@ -54,7 +55,8 @@
       e.preventDefault();
       send(input.value ? withZone(new Date(input.value)) : null);
     });
-    document.getElementById("release-now").addEventListener("click", () => send(withZone(new Date())));
+    // by the server's clock: this computer's may be a little behind it
+    document.getElementById("release-now").addEventListener("click", () => send(null, true));
     document.getElementById("release-default").addEventListener("click", () => send(null));
     fetch(release.dataset.api, {credentials: "same-origin"}).then((r) => r.json()).then(show).catch(() => {});
   }

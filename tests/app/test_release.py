@@ -122,5 +122,7 @@ def test_the_instructor_sets_a_batch_release_over_rest(
     put = client.put(f"/api/batches/{batch}/release", json={"release_at": past}, headers=AUTH).json()
     assert put["released"] is True
     assert client.get(f"/api/submissions/{ids[0]}").json()["passed"] is True
+    now = client.put(f"/api/batches/{batch}/release", json={"now": True, "zone": "Asia/Tokyo"}, headers=AUTH)
+    assert now.json()["released"] is True and now.json()["batch_release_at"].endswith("+09:00")
     cleared = client.put(f"/api/batches/{batch}/release", json={"release_at": None}, headers=AUTH).json()
     assert cleared["batch_release_at"] is None and cleared["released"] is True

@@ -339,10 +339,11 @@ async def put_release(
 ) -> BatchRelease:
     """Before `release_at` a student reading a submission of this batch (its page, JSON,
     event stream, Gradescope's results.json) sees the course sets' results and when the
-    hidden sets are shown; after it, everything.  A moment now or past releases at once;
-    null goes back to the installation's default.  The instructor always sees everything."""
+    hidden sets are shown; after it, everything.  A moment now or past releases at once
+    (`now: true`: by the server's clock); null goes back to the installation's default.
+    The instructor always sees everything."""
     await _batch(repository, batch_id)
-    at = setting.release_at
+    at = datetime.now(UTC) if setting.now else setting.release_at
     zone = setting.zone or (zone_name(at) if at is not None else None)
     await anyio.to_thread.run_sync(set_release, repository.sessions, batch_id, at, zone)
     return release_of(settings, await _batch(repository, batch_id))

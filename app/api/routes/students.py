@@ -15,6 +15,7 @@ from fastapi.responses import HTMLResponse, Response
 
 from app.api.deps import AttemptsDep, Instructor, LanguageDep, SettingsDep
 from app.api.routes.instructor import Session, instructor_page
+from app.api.schemas import OneStudent, StudentList
 from app.core.bounded_work import off_loop
 from app.core.errors import not_found
 from app.core.student_cookie import claimed
@@ -39,6 +40,9 @@ def _summary_json(summary: StudentSummary, base: str) -> dict[str, Any]:
         "latest": latest.as_json(base) if latest else None,
         "best": best.as_json(base) if best else None,
     }
+
+
+_MISSING: dict[int | str, dict[str, Any]] = {404: {"description": "no student with this key"}}
 
 
 @router.get("/api/students/me/attempts", summary="Your own attempts, kept on the server")
@@ -67,7 +71,12 @@ async def _summaries(request: Request, attempts: AttemptsDep) -> list[StudentSum
     return await off_loop(request, summaries, students)  # every report parsed: off the loop
 
 
-@router.get("/api/students", dependencies=[Instructor], summary="Every student: attempts, latest, best")
+@router.get(
+    "/api/students",
+    dependencies=[Instructor],
+    response_model=StudentList,
+    summary="Every student: attempts, latest, best",
+)
 async def every_student(request: Request, attempts: AttemptsDep) -> dict[str, Any]:
     """One object per student with a kept attempt, by name: their key, name, how many
     attempts, the latest and the best (highest score; the first of equal ones), whole:
@@ -76,7 +85,13 @@ async def every_student(request: Request, attempts: AttemptsDep) -> dict[str, An
     return {"students": [_summary_json(s, base) for s in await _summaries(request, attempts)]}
 
 
-@router.get("/api/students/attempts", dependencies=[Instructor], summary="One student's attempts")
+@router.get(
+    "/api/students/attempts",
+    dependencies=[Instructor],
+    response_model=OneStudent,
+    responses=_MISSING,
+    summary="One student's attempts",
+)
 async def one_student(request: Request, attempts: AttemptsDep, key: KeyQuery) -> dict[str, Any]:
     """Every attempt of the student with this key, oldest first."""
     kept = await anyio.to_thread.run_sync(attempts.attempts_of, key)
