@@ -90,10 +90,18 @@ def course_frames_passed(report: GradeReport) -> bool:
 
 def withheld(report: GradeReport) -> GradeReport:
     """What a student may read before the release: the course frames and their score
-    parts.  The diagnoses go too when every course frame passed: then any colour finding
-    came from a hidden set (their evidence reads every frame)."""
+    parts.  The findings go too when every course frame passed (then any colour finding
+    came from a hidden set: their evidence reads every frame), and so does any finding
+    that names a hidden set (the worst frame of a wrong output may be one)."""
     parts = [p for p in score_parts_of(report) if p.key != "hidden_sets"]
-    diagnoses = [] if course_frames_passed(report) else list(report.diagnoses)
+    hidden = {f.set for f in report.frames if f.hidden}
+
+    def names_hidden(text: str, detail: dict[str, object]) -> bool:
+        return detail.get("set") in hidden or any(name in text for name in hidden)
+
+    diagnoses = [] if course_frames_passed(report) else [
+        d for d in report.diagnoses if not names_hidden(d.text.en + d.text.ja, d.detail)
+    ]  # fmt: skip
     return replace(
         report,
         frames=[f for f in report.frames if not f.hidden],
@@ -101,7 +109,6 @@ def withheld(report: GradeReport) -> GradeReport:
         diagnoses=diagnoses,
         passed=False,
         score=round(sum(p.points for p in parts), 2),
-        max_score=round(sum(p.max_points for p in parts), 2),
     )
 
 

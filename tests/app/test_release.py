@@ -126,3 +126,23 @@ def test_the_instructor_sets_a_batch_release_over_rest(
     assert now.json()["released"] is True and now.json()["batch_release_at"].endswith("+09:00")
     cleared = client.put(f"/api/batches/{batch}/release", json={"release_at": None}, headers=AUTH).json()
     assert cleared["batch_release_at"] is None and cleared["released"] is True
+
+
+def test_a_finding_that_names_a_hidden_set_is_held_back() -> None:
+    """A wrong output's finding names its worst frame, which may be a hidden set's."""
+    from app.exports.release import withheld
+    from grader import Diagnosis, FrameResult, GradeReport, Text
+
+    def frame(name: str, hidden: bool, passed: bool) -> FrameResult:
+        error = 0.0 if passed else 0.3
+        return FrameResult(name, 0, hidden, 0.0, error, (0.0, 0.0, 0.0), 0.0, (0.0, 0.0, 0.0), 0, 0.0, passed)
+
+    frames = [frame("grace", False, False), frame("hidden-7-0", True, False)]
+    course = Diagnosis.of("wrong_output", "error", Text("differs (set grace)", "異なります（grace）"),
+                          detail={"set": "grace"})  # fmt: skip
+    secret = Diagnosis.of("wrong_output", "error", Text("differs (set hidden-7-0)", "（hidden-7-0）"),
+                          detail={"set": "hidden-7-0"})  # fmt: skip
+    report = GradeReport(file="a.vert", status="graded", frames=frames, diagnoses=[course, secret])
+    shown = withheld(report)
+    assert [d.detail["set"] for d in shown.diagnoses] == ["grace"]
+    assert [f.set for f in shown.frames] == ["grace"] and shown.max_score == 100.0
