@@ -175,9 +175,13 @@ INSTRUCTOR_UI = Phrasebook(
         "release_heading": Text("When students see the hidden sets", "非公開セットの結果を学生に見せる日時"),
         "release_help": Text(
             "Before this time a student's result page shows the course sets and when the hidden sets "
-            "are shown; you always see everything. Empty: the installation's default.",
+            "are shown; you always see everything. Empty: the installation's default. The filled "
+            "Moodle worksheet carries the whole grade and feedback: upload it after this time (or keep "
+            "the grades hidden in Moodle until then).",
             "この日時より前は、学生の結果ページには授業のセットの結果と、非公開セットを表示する日時だけが"
-            "出ます。教員にはいつもすべてが見えます。空欄のときはこのサービス全体の既定です。",
+            "出ます。教員にはいつもすべてが見えます。空欄のときはこのサービス全体の既定です。記入済みの"
+            "Moodle 評定ワークシートには評点とフィードバックがすべて入っています。この日時より後に"
+            "アップロードしてください（または Moodle 側でそれまで評点を非表示にしてください）。",
         ),
         "release_label": Text("Release at (your local time)", "公開日時（お使いの端末の時刻）"),
         "release_save": Text("Save", "保存"),
