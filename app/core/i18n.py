@@ -281,6 +281,10 @@ UI = Phrasebook(
         "withheld_before": Text("Hidden sets: graded, shown after ", "非公開セット: 採点済み。"),
         "withheld_after": Text(".", " 以降に表示します。"),
         "hidden_part": Text("Hidden coefficient sets", "非公開の係数セット"),
+        "withheld_findings": Text(
+            "The findings are shown with the hidden sets' results.",
+            "指摘は非公開セットの結果と一緒に表示します。",
+        ),
         "verdict_withheld": Text("hidden sets shown after {date}", "非公開セットは {date} 以降に表示"),
         "history_server": Text(
             "Your submissions (kept on the server for {name})", "{name} さんの提出（サーバに保存）"

@@ -59,6 +59,7 @@ def test_before_the_installation_release_a_student_reads_the_course_sets_only(
     assert 'data-verdict="withheld"' in page and "非公開セット: 採点済み。" in page
     assert 'datetime="2099-01-20T09:00+09:00"' in page and 'data-hidden="true"' not in page
     assert 'id="score"' not in page and "合格" not in page.split('id="verdict"')[1].split("</section>")[0]
+    assert "指摘は非公開セットの結果と一緒に表示します。" in page  # not "no finding: it matches"
     english = held_client.get(f"/s/{sid}?lang=en").text
     assert "Hidden sets: graded, shown after " in english
     assert 'data-verdict="passed"' in held_client.get(f"/s/{sid}", headers=AUTH).text

@@ -6,6 +6,7 @@ violations), the time in the reader's zone."""
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -58,6 +59,13 @@ def _no_sideways_scroll(page: Any) -> bool:
     return bool(page.evaluate("() => document.documentElement.scrollWidth <= window.innerWidth + 1"))
 
 
+def _screenshot(page: Any, name: str, fallback: Path) -> None:
+    """Into GRADER_SCREENSHOTS (docs/screenshots to refresh them), else the test's folder."""
+    target = Path(os.environ.get("GRADER_SCREENSHOTS") or fallback)
+    target.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(target / f"{name}.png"), full_page=False)
+
+
 def _login(page: Any, url: str) -> None:
     page.goto(f"{url}/instructor/login")
     page.fill("#token-input", TOKEN)
@@ -67,7 +75,7 @@ def _login(page: Any, url: str) -> None:
 
 @pytest.mark.parametrize("width", WIDTHS)
 def test_the_release_message_before_and_the_verdict_after(
-    chromium: Any, site: dict[str, Any], width: int
+    chromium: Any, site: dict[str, Any], width: int, tmp_path: Path
 ) -> None:
     url, sid = site["server"].url, site["items"][0]
     student = chromium.new_context(viewport={"width": width, "height": 900}, timezone_id="Asia/Tokyo")
@@ -86,6 +94,7 @@ def test_the_release_message_before_and_the_verdict_after(
         assert page.locator("[data-part=hidden_sets].withheld").is_visible()
         assert _no_sideways_scroll(page)
         _note(report, f"withheld {lang}", page)
+        _screenshot(page, f"result-withheld-{lang}-{width}", tmp_path)
     # the instructor releases it now, from the batch page
     teacher = chromium.new_context(viewport={"width": width, "height": 900}, timezone_id="Asia/Tokyo")
     desk = teacher.new_page()
@@ -152,6 +161,7 @@ def test_a_named_students_history_and_the_instructors_view(
         )
         assert _no_sideways_scroll(desk)
         _note(report, f"students {lang}", desk)
+        _screenshot(desk, f"instructor-students-{lang}-{width}", tmp_path)
         row.locator("a.name").click()
         desk.wait_for_selector("#attempts")
         assert (
