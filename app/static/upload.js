@@ -169,7 +169,9 @@
   // One look at the server for every entry still grading; true while some still are.
   async function settle() {
     await fromServer();
-    const waiting = window.GraderHistory.list().filter((item) => !item.verdict);
+    // still grading, or held until a release that has come since
+    const released = (item) => item.verdict === "withheld" && item.release_at && new Date(item.release_at) <= new Date();
+    const waiting = window.GraderHistory.list().filter((item) => !item.verdict || released(item));
     await Promise.all(waiting.map(async (item) => {
       try {
         const response = await fetch("/api/submissions/" + encodeURIComponent(item.id));
