@@ -4,6 +4,7 @@ the filled Moodle worksheet out; regrade without uploading again."""
 from __future__ import annotations
 
 import asyncio
+import logging
 from collections.abc import AsyncIterator
 from datetime import UTC, datetime
 from typing import Annotated, Any
@@ -31,12 +32,15 @@ from app.core.student_keys import moodle_key
 from app.exports import moodle, results
 from app.exports import worksheet as sheets
 from app.exports.release import Hold, batch_hold, installation_hold, zone_name
+from app.storage.attempts import AttemptBook
 from app.storage.counts import BatchCounts
+from app.storage.health import storage_fault
 from app.storage.models import Batch, Submission
 from app.storage.releases import set_release
 from app.storage.repository import NewItem, Repository
 from grader import Text
 
+log = logging.getLogger("app.batches")
 router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instructor])
 
 
@@ -56,6 +60,21 @@ async def _read_limited(upload: UploadFile, limit: int, what: str) -> bytes:
     if len(data) > limit:
         raise too_large(limit, what)
     return data
+
+
+async def _keep_attempts(attempts: AttemptBook, batch_id: str, items: list[NewItem], ids: list[str]) -> None:
+    """Moodle's participants: each file is an attempt of theirs (the per-student view)."""
+    participants = [
+        (moodle_key(item.participant_id), item.participant_name or item.participant_id, submission_id)
+        for item, submission_id in zip(items, ids, strict=True)
+        if item.participant_id
+    ]
+    try:
+        await anyio.to_thread.run_sync(attempts.record_batch, participants)
+    except Exception as error:  # the grades come first: a storage fault loses the per-student view only
+        if storage_fault(error) is None:
+            raise
+        log.warning("attempts of batch %s not kept: %s", batch_id, error)
 
 
 @router.post(
@@ -122,14 +141,8 @@ async def create_batch(
         )
     checked_items(items, name)  # the same on every database
     batch, ids = await anyio.to_thread.run_sync(repository.create_batch, kind, name, items)
-    # Moodle's participants: each file is an attempt of theirs (the instructor's per-student view)
-    participants = [
-        (moodle_key(item.participant_id), item.participant_name or item.participant_id, submission_id)
-        for item, submission_id in zip(items, ids, strict=True)
-        if item.participant_id
-    ]
-    await anyio.to_thread.run_sync(attempts.record_batch, participants)
     await anyio.to_thread.run_sync(runner.submit_many, ids, 1, f"batch:{batch.id}")
+    await _keep_attempts(attempts, batch.id, items, ids)
     api = f"{str(request.base_url).rstrip('/')}/api/batches/{batch.id}"
     return BatchCreated(
         id=batch.id,

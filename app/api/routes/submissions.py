@@ -130,7 +130,14 @@ async def _keep_attempt(
         return
     cookie = claimed(request)
     claim = cookie[1] if cookie is not None and cookie[0] == key else None
-    held = await anyio.to_thread.run_sync(attempts.record, key, item.student, row.id, ORIGIN_UPLOAD, claim)
+    try:
+        name = item.student
+        held = await anyio.to_thread.run_sync(attempts.record, key, name, row.id, ORIGIN_UPLOAD, claim)
+    except Exception as error:  # the grade comes first: a storage fault here loses the history entry only
+        if storage_fault(error) is None:
+            raise
+        log.warning("attempt of %s not kept: %s", row.id, error)
+        return
     if held is not None and held != claim:
         hand_out(response, request, key, held)
 
@@ -207,8 +214,8 @@ async def create_submission(
     checked("file", item.filename)  # the same rules on every database (app.api.fieldrules)
     checked("student", item.student)
     row = await anyio.to_thread.run_sync(repository.create_submission, item)
-    await _keep_attempt(request, response, attempts, item, row)
     await anyio.to_thread.run_sync(runner.submit, row.id, 0, client)
+    await _keep_attempt(request, response, attempts, item, row)
     if not wait:
         return AcceptedSubmission(
             id=row.id, state=row.state, status=row.state, links=links(request, row, None)
