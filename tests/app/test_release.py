@@ -78,6 +78,14 @@ def test_before_the_installation_release_a_student_reads_the_course_sets_only(
     assert instructor["score"] == 100 and hidden and {t["visibility"] for t in hidden} == {"after_published"}
 
 
+def test_fail_on_error_judges_the_course_sets_before_the_release(
+    held_client: TestClient, correct_source: bytes, cosine_source: bytes
+) -> None:
+    """curl -f in a student's CI: a correct shader is no failure while the hidden sets are held."""
+    assert upload(held_client, correct_source, wait=True, fail_on_error=True).status_code == 201
+    assert upload(held_client, cosine_source, wait=True, fail_on_error=True).status_code == 422
+
+
 def test_a_compile_error_holds_nothing(held_client: TestClient) -> None:
     """No hidden set was graded, so there is nothing to hold: graded 0, said at once."""
     body = upload(held_client, b"void main() { nonsense }\n", wait=True).json()

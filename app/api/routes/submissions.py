@@ -120,6 +120,15 @@ _NOT_GRADED = Text(
 )
 
 
+def _passes_so_far(body: SubmissionBody) -> bool:
+    """Passed; before the hidden sets' release, every course frame passed (all it can say)."""
+    if not isinstance(body, GradedSubmission):
+        return False
+    if body.release is not None:
+        return body.status == "graded" and bool(body.frames) and all(f.passed for f in body.frames)
+    return bool(body.passed)
+
+
 async def _keep_attempt(
     request: Request, response: Response, attempts: AttemptBook, item: NewItem, row: Submission
 ) -> None:
@@ -226,7 +235,7 @@ async def create_submission(
     if not graded or row.state != STATE_DONE:  # past the bound: not a grade, so not a 201 or a 422
         response.status_code = 503 if fail_on_error else 202
         response.headers["Retry-After"] = "5"
-    elif fail_on_error and not (isinstance(body, GradedSubmission) and body.passed):
+    elif fail_on_error and not _passes_so_far(body):
         response.status_code = 422
     return body
 
