@@ -76,7 +76,8 @@ def gradescope_results(report: GradeReport, hidden_after_published: bool = False
     return {
         "score": report.score,
         "output": feedback_line(report),
-        "visibility": "visible",
+        # held: the score and the verdict wait for Gradescope's publishing, the course tests not
+        "visibility": "after_published" if hidden_after_published else "visible",
         "stdout_visibility": "hidden",
         "tests": tests,
     }

@@ -76,6 +76,7 @@ def test_before_the_installation_release_a_student_reads_the_course_sets_only(
     instructor = held_client.get(f"/api/submissions/{sid}/gradescope.json", headers=AUTH).json()
     hidden = [t for t in instructor["tests"] if "Hidden" in t["name"]]
     assert instructor["score"] == 100 and hidden and {t["visibility"] for t in hidden} == {"after_published"}
+    assert instructor["visibility"] == "after_published"  # the score and verdict wait for publishing too
 
 
 def test_fail_on_error_judges_the_course_sets_before_the_release(
