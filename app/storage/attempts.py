@@ -15,7 +15,6 @@ import hashlib
 import secrets
 from collections.abc import Sequence
 from dataclasses import dataclass
-from datetime import datetime
 
 from sqlalchemy import select
 from sqlalchemy.exc import IntegrityError
@@ -138,12 +137,3 @@ def _kept(session: Session, keys: list[str] | None) -> dict[str, list[Kept]]:
     for attempt, submission, batch in session.execute(query).all():
         out.setdefault(attempt.student_key, []).append(Kept(attempt, submission, batch))
     return out
-
-
-def latest(attempts: list[Kept]) -> Kept | None:
-    return attempts[-1] if attempts else None
-
-
-def moment(value: datetime) -> datetime:
-    """SQLite hands datetimes back without their zone; they were written in UTC."""
-    return value if value.tzinfo is not None else value.replace(tzinfo=utcnow().tzinfo)
