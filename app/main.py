@@ -31,6 +31,7 @@ from app.api.routes import (
     metrics,
     pages,
     sets,
+    students,
     submissions,
 )
 from app.core.bodylimit import BodyLimit
@@ -227,6 +228,7 @@ def create_app(
     app.include_router(lti.api)
     instructor.install(app)
     app.include_router(lti_instructor.router)
+    app.include_router(students.router)
     app.mount("/static", VersionedStatic(directory=STATIC), name="static")
     install_error_pages(app)  # last: wraps the JSON error handlers installed above
     return app

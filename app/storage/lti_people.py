@@ -18,6 +18,7 @@ from typing import Any
 from sqlalchemy import delete, select, update
 from sqlalchemy.orm import Session, sessionmaker
 
+from app.core.student_keys import lti_key
 from app.storage.lti_registry import aware
 from app.storage.models import (
     LtiContext,
@@ -70,7 +71,7 @@ class LaunchFacts:
 
     @property
     def student_key(self) -> str:
-        return f"lti:{self.issuer}|{self.deployment_id}|{self.context_id}|{self.sub}"
+        return lti_key(self.issuer, self.deployment_id, self.context_id, self.sub)  # one rule for keys
 
     @property
     def is_staff(self) -> bool:

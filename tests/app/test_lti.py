@@ -162,6 +162,12 @@ def test_an_upload_from_the_launched_page_is_graded_and_its_score_reaches_the_li
             "SELECT student_key FROM lti_submissions WHERE submission_id = ?", (body["id"],)
         ).fetchone()
     assert key == (f"lti:{platform.state.issuer}|deployment-1|course-cg2026|alice",)
+    # The same key holds the attempt in the instructor's per-student list, by the
+    # platform's name (not a typed one): a launched student is one student, not "name:...".
+    students = httpx.get(f"{tool.url}/api/students", headers=AUTH, timeout=30.0).json()["students"]
+    mine = [s for s in students if s["key"] == key[0]]
+    assert len(mine) == 1 and mine[0]["name"] == "田中 アリス", students
+    assert not [s for s in students if s["key"].startswith("name:") and "アリス" in s["name"]]
 
 
 def test_an_instructors_launch_opens_the_workspace_with_the_roster(
