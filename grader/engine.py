@@ -268,6 +268,16 @@ class Engine:
                 report.status = "graded"
             if compiled.status == "timeout":  # a loop before the output never ends
                 report.status = "timeout"
+            if compiled.status in (
+                "output_not_written",
+                "timeout",
+            ):  # it runs: the error names its expression
+                from grader.diagnosis.pointers import Pointers
+                from grader.diagnosis.program import name_expressions
+
+                report.diagnoses = name_expressions(
+                    report.diagnoses, Pointers(source.text, output=scene.output)
+                )
             return GradeOutcome(report)
         program = compiled.program
         renderer = self.renderer(scene, config)

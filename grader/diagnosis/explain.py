@@ -52,6 +52,32 @@ def explain(ev: Evidence, failing: list[FrameResult]) -> list[Diagnosis]:
     return [replace(unexplained, line=next(iter(lines), None), lines=tuple(lines))]
 
 
+def output_function_of_nan(ev: Evidence) -> list[Diagnosis]:
+    """The output function (a gamma, a square root) that reproduces the shader wherever
+    it is finite, when every vertex it is not finite on has a negative irradiance there:
+    the NaN is pow or sqrt of that negative value."""
+    finite = np.isfinite(ev.outputs).all(axis=2)
+    if finite.all() or not finite.any():
+        return []
+    sample = ev.probes.vertices if ev.probes is not None else None
+    function = fit_output_function(ev.outputs, ev.reference, ev.kdiff, ev.tolerance, sample)
+    if function is None or function.kind != "gamma":
+        return []
+    values = ev.reference if function.applied_to == "output" else ev.reference / ev.kdiff
+    if not (values[~finite] < 1e-6).any(axis=-1).all():
+        return []  # a NaN where the irradiance is positive: something else
+    found = nonlinear_diagnosis(function, ev.pointers)
+    count = int((~finite).sum())
+    said = Text(
+        f" Where the irradiance is negative ({count} vertex outputs) the power of it is not defined: "
+        "the output is NaN there (black or garbage on a GPU).",
+        f"放射照度が負のところ（{count} 個の頂点出力）ではそのべき乗が定義されず、出力が NaN に"
+        "なっています（GPU では黒や不定の色）。",
+    )
+    detail = {**found.detail, "folded": ["non_finite"], "non_finite": count}
+    return [replace(found.with_text(found.text + said), detail=detail)]
+
+
 def _matched_model(ev: Evidence) -> Diagnosis | None:
     """The first whole-output mistake model (grader.diagnosis.models) that explains the output."""
     for model in MISTAKE_MODELS:

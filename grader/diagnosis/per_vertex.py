@@ -27,12 +27,20 @@ def diagnose(ev: Evidence) -> list[Diagnosis]:
     found += _non_finite(ev)
     found += _position(ev)
     found += _uses_sh9(ev)
-    if not failing or any(d.code == "non_finite" for d in found):
+    if not failing:
         return found
     # The fits and their messages load when a grade first fails: a passing grade (and
     # a new process's first verdict) never pays for them.
-    from grader.diagnosis.explain import explain
+    from grader.diagnosis.explain import explain, output_function_of_nan
     from grader.diagnosis.program import read_into
+
+    if any(d.code == "non_finite" for d in found):
+        # NaN where a function of the irradiance is undefined (pow or sqrt of a negative
+        # value): the function is the cause, and the NaN, which follows from it, is folded in.
+        function = output_function_of_nan(ev)
+        if not function:
+            return found
+        return read_into(function + [d for d in found if d.code != "non_finite"], ev.pointers)
 
     # Measured, then read: the program names the expressions and decides between causes.
     return read_into(found + explain(ev, failing), ev.pointers)

@@ -23,6 +23,7 @@ from typing import Any
 
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_causes import BANDS, missing_in_sum, pasted, precedence, shifted
 from grader.diagnosis.program_constants import off_constant, off_constants, rounded
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
@@ -58,12 +59,25 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     for d in found:
         decided += _decided(d, reading, pointers)
     decided = _fold_not_added(_fold_vector_terms(decided, reading), reading)
+    decided = shifted(precedence(decided, reading), reading)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
         read = rounded(reading) or _normal(reading)
         if read is not None:
             decided = [read]
     return [as_written(_named(d, reading), pointers) for d in decided]
+
+
+def name_expressions(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
+    """Every error on a line with the expression(s) on that line it is about (those the
+    measurement did not reach too: a loop, an unwritten output, gl_Position)."""
+    if all(d.severity != "error" or d.line is None or "expressions" in d.detail for d in found):
+        return found
+    try:
+        reading = read_program(pointers.text, pointers.uniform, pointers.output)
+    except RecursionError:
+        return found
+    return [as_written(_named(d, reading), pointers) for d in found]
 
 
 def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
@@ -139,6 +153,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         if d.line not in picked:  # the components are picked there, not where the output is written
             ordered = list(dict.fromkeys(picked + list(d.lines)))
             return [replace(d, line=ordered[0], lines=tuple(ordered))]
+    if d.code == "ignores_sh":
+        return [pasted(d, reading)]
     if d.code != "term_mismatch":
         return [d]
     kind = d.detail.get("kind")
@@ -158,6 +174,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         divided = divided_terms(d, terms)
         if divided is not None:  # `(z * z - 1 / 3)`: the part lost is an integer division
             return [divided]
+        if not terms:  # never written: the sum it belongs in
+            return [missing_in_sum(d, reading)]
     wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)][:MAX_NAMED]
     if wrong and kind in _TERM_KINDS:
         return [_wrong_terms(d, reading, wrong)]
@@ -437,20 +455,6 @@ def _named(d: Diagnosis, reading: Reading) -> Diagnosis:
     return replace(d, detail={**d.detail, "expressions": expressions})
 
 
-# The terms written together on the slide: a missing one belongs in their sum.
-_BANDS = {
-    0: (0,),
-    1: (1, 2, 3),
-    2: (1, 2, 3),
-    3: (1, 2, 3),
-    4: (4, 5, 7),
-    5: (4, 5, 7),
-    7: (4, 5, 7),
-    6: (6, 8),
-    8: (6, 8),
-}
-
-
 def _about(d: Diagnosis, reading: Reading) -> list[dict[str, Any]]:
     """What on the program a diagnosis of this code is about, wherever it is."""
     coefficients = [int(k) for k in d.detail.get("coefficients", [])]
@@ -464,7 +468,7 @@ def _about(d: Diagnosis, reading: Reading) -> list[dict[str, Any]]:
         if own or d.code != "term_mismatch":
             return own
         # a term the program never writes: the sum it belongs in (its band's other terms), else the output
-        band = {j for k in indices for j in _BANDS.get(k, ())} - set(indices)
+        band = {j for k in indices for j in BANDS.get(k, ())} - set(indices)
         beside = [expression(t.line, t.text) for t in reading.terms if t.index in band and t.summed]
         return beside or [expression(w.line, w.text) for w in reading.outputs]
     if d.code == "channel_mismatch":

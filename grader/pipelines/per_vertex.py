@@ -38,7 +38,7 @@ from grader.pipelines.scoring import score_frames
 from grader.pipelines.sets import grades_sh
 from grader.pipelines.zeros import zero_warnings
 from grader.reference.effects import VertexInputs, reference_colours
-from grader.report import FrameResult, GradeOutcome
+from grader.report import Diagnosis, FrameResult, GradeOutcome
 from grader.scenes.frames import Frame, graded_frames
 
 Array = NDArray[np.float64]
@@ -146,6 +146,8 @@ class VertexPipeline:
             evidence.pointers = Pointers(run.source_text, output=scene.output)
             run.report.diagnoses += diagnose(evidence)
             run.timer("diagnosis")
+        if config.diagnose and not run.report.passed:
+            run.report.diagnoses = _causes_named(run.report.diagnoses, run.source_text, scene.output)
         pictures: dict[str, bytes] = {}
         if config.images and run.defer_pictures:
             # Verdict first: the captured values and the cached reference wait in the
@@ -233,6 +235,16 @@ class VertexPipeline:
             report.frames[k] = replace(report.frames[k], image_max_abs_error=largest)
             images.update(made)
         return images
+
+
+def _causes_named(diagnoses: list[Diagnosis], text: str, output: str) -> list[Diagnosis]:
+    """A failing grade's diagnoses, one root cause first (a sum started from an undefined
+    value explains a whole-output finding), every error naming the expression on its line."""
+    from grader.diagnosis.program import name_expressions
+    from grader.diagnosis.undefined_start import undefined_start
+
+    pointers = Pointers(text, output=output)
+    return name_expressions(undefined_start(diagnoses, text, pointers.uniform, output), pointers)
 
 
 def _score(expected: ExpectedFrames, captured: Captured, config: GradeConfig) -> list[FrameResult]:

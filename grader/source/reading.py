@@ -27,6 +27,7 @@ from functools import lru_cache
 
 from grader.source.constants import Evaluator, literal
 from grader.source.lines import expanded_rows
+from grader.source.summands import carrying, free_summands, indexed_reads, pasted
 from grader.source.swizzles import base_name as _base_name
 from grader.source.swizzles import declared_name as _declared_name
 from grader.source.swizzles import identifiers as _identifiers
@@ -85,6 +86,12 @@ class Reading:
     swizzles: tuple[Write, ...]  # components picked from a coefficient (`sh[3].bgr`, `c.r`); variable:
     # what the statement writes, as written (`g`, `e.g`; "" outside an assignment)
     rows: dict[int, str]  # the student's line -> its expanded code
+    # grader.source.summands: the parts of sums no coefficient drives (variable: what the
+    # statement writes), colours pasted from literals, the uniform read by a computed index
+    free: tuple[Write, ...] = ()
+    pasted: tuple[Write, ...] = ()
+    indexed: tuple[Write, ...] = ()
+    carrying: frozenset[str] = frozenset()
 
     def terms_of(self, index: int) -> list[Term]:
         return [t for t in self.terms if t.index == index]
@@ -418,6 +425,8 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
         summed = term.target == output or (term.target is not None and term.target in reaching)
         terms.append(replace(term, summed=summed))
     normal = _normal(program, reader.vectors)
+    writes = program.writes
+    carried = carrying(writes, uniform)
     rows: dict[int, str] = {}
     for row, number in zip(program.code.split("\n"), program.line_map, strict=False):
         rows[number] = f"{rows[number]} {row}" if number in rows else row
@@ -435,4 +444,18 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
             for variable, node in picked_components(program.root, program.writes, program.uniform)
         ),
         rows=rows,
+        free=tuple(
+            Write(v, program.line(n), text_of(n))
+            for v, n in free_summands(program.writes, uniform, output, carried)
+        ),
+        pasted=tuple(
+            _write(program, v, n) for v, n in pasted(program.writes, reaching, output, _declared_type)
+        ),
+        indexed=tuple(Write("", program.line(n), text_of(n)) for n in indexed_reads(program.root, uniform)),
+        carrying=carried,
     )
+
+
+def _declared_type(declarator: Node) -> str:
+    kind = declarator.parent.child_by_field_name("type") if declarator.parent is not None else None
+    return text_of(kind) if kind is not None else ""

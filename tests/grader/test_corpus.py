@@ -15,7 +15,7 @@ import pytest
 from grader.config import GradeConfig
 from grader.diagnosis.normal_vector import DIRECTION_MATCH
 from grader.diagnosis.transfer import POLYNOMIAL_MATCH
-from tests.grader.test_diagnosis_located import expressions_off_their_lines
+from tests.grader.test_diagnosis_located import errors_off_their_lines
 
 CORPUS = Path(__file__).parent / "corpus"
 CONFIG = GradeConfig(images=False, strict_compiler=False)
@@ -37,9 +37,9 @@ def expect(
     return Expected(status, passed, frozenset(codes), frozenset(absent), phrase, line_has)
 
 
-def mistake(code: str, phrase: str, line_has: str, *more: str) -> Expected:
+def mistake(code: str, phrase: str, line_has: str, *more: str, absent: tuple[str, ...] = ()) -> Expected:
     """A graded, failing shader whose diagnosis `code` says `phrase` on a line with `line_has`."""
-    return Expected("graded", False, frozenset((code, *more)), frozenset(), phrase, line_has)
+    return Expected("graded", False, frozenset((code, *more)), frozenset(absent), phrase, line_has)
 
 
 # Diagnoses that say what is wrong with the colours: never for a shader whose colours are right.
@@ -84,13 +84,14 @@ CASES: dict[str, Expected] = {
     ),
     "template_unchanged.vert": mistake("template_unchanged", "template", "idiff ="),
     "point_light_term.vert": mistake("point_light_term", "cosine", "dot(n, l)"),
-    "pasted_constants.vert": mistake("ignores_sh", "Grace Cathedral", "idiff ="),
+    "pasted_constants.vert": mistake("ignores_sh", "Grace Cathedral", "L0 = vec3("),
     "scale_no_kdiff.vert": mistake("scale", "1/kdiff", "idiff ="),
     "scale_kdiff_twice.vert": mistake("scale", "kdiff is multiplied twice", "kdiff"),
     "normal_space.vert": mistake("normal_space", "model-space normal", "nv"),
     "normal_model_nv.vert": mistake("normal_space", "model-space normal", "nv.xyz"),
     "uses_sh9.vert": mistake("uses_sh9", "sh[9] is not a coefficient", "sh[9]", "term_mismatch"),
-    "term_one_based.vert": mistake("term_mismatch", "one index off", "sh[", "uses_sh9"),
+    # every index one too far: reading sh[9] follows from the shift and is said in its message
+    "term_one_based.vert": mistake("term_mismatch", "one index off", "sh[", absent=("uses_sh9",)),
     "term_swapped_x_y.vert": mistake("term_mismatch", "L1-1 and L11 are swapped", "sh[1] * x"),
     "term_missing_factor2.vert": mistake("term_mismatch", "factor 2", "k2"),
     "term_k5_sign.vert": mistake("term_mismatch", "−k5·L20 has the wrong sign", "k5 * sh[6]"),
@@ -123,7 +124,8 @@ CASES: dict[str, Expected] = {
     "nl_abs.vert": mistake("nonlinear", "absolute value", "abs("),
     "nl_normalize.vert": mistake("nonlinear", "normalized as a vector", "normalize(e)"),
     "nl_reinhard.vert": mistake("nonlinear", "not linear in the coefficients", "idiff ="),
-    "nl_sqrt.vert": mistake("non_finite", "sqrt/pow of a negative", "sqrt("),
+    # sqrt of the irradiance: NaN where it is negative, which follows from the square root
+    "nl_sqrt.vert": mistake("nonlinear", "square root", "sqrt(", absent=("non_finite",)),
     "extra_lambert_added.vert": mistake("extra_term", "Lambert term", "dot(n, l)"),
     "extra_ambient.vert": mistake("extra_term", "adds a constant (0.1, 0.1, 0.1)", "kamb +"),
     # Held out: written before the diagnosis was finished and graded once as it stood
@@ -188,9 +190,9 @@ def test_corpus_verdict(engine, name: str) -> None:  # type: ignore[no-untyped-d
         )
         assert named.lines[0] == named.line
     source = (CORPUS / name).read_text(encoding="utf-8")
+    # every error names the expression it is about, written where it says (issue 19)
+    assert errors_off_their_lines(report, source) == []
     for d in report.diagnoses:
-        if d.severity == "error":  # what an error names is written where it says (issue 19)
-            assert expressions_off_their_lines(d, source) == [], d.message
         if d.code in SEMANTIC_CODES and d.code != "wrong_output":
             assert d.line is not None, f"{d.code} points at no line"
         if d.code in ("nonlinear", "clamped") and "max_error" in d.detail:

@@ -7,9 +7,14 @@ added, a precedence slip, the output assigned before the last terms, a vec4 norm
 normalized with w = 1, the reflection vector or pv as the normal, rounded constants, a
 channel typo inside a loop, a constant off by a factor, a macro naming the wrong
 coefficient, `#line`, a loop that skips sh[0]; `one_of_*`: where the program cannot
-decide, every candidate), and correct shaders written differently (helper functions,
-loops, macros, fractions, three-digit constants, `#line`).  The first line of each
-says what the student must see: `// expect: pass`, or `// expect: CODE @ TEXT`, where
+decide, every candidate; and the classes the held-out shaders missed, several fresh
+cases each: `missing_*` a term never written (the sum it belongs in), `pasted_*` the
+coefficients typed in as colours (the table or constants), `uninit_*` a sum started
+from an undefined value, `gamma_*` a power of the irradiance that is NaN where it is
+negative, `shift_*` every coefficient read one index too far, `precedence_l22_*` and
+`precedence_x2_*` a polynomial left outside the coefficient's product), and correct
+shaders written differently (helper functions, loops, macros, fractions, three-digit
+constants, `#line`).  The first line of each says what the student must see: `// expect: pass`, or `// expect: CODE @ TEXT`, where
 CODE is the first error's code and TEXT is on the line it names (`A || B`: either is
 right, as for two coefficients swapped, each on its own line).
 """
@@ -22,7 +27,7 @@ from pathlib import Path
 import pytest
 
 from grader.config import GradeConfig
-from grader.report import Diagnosis
+from grader.report import Diagnosis, GradeReport
 
 LOCATED = Path(__file__).parent / "located"
 CONFIG = GradeConfig(images=False, strict_compiler=False)
@@ -56,6 +61,25 @@ def expressions_off_their_lines(d: Diagnosis, source: str) -> list[str]:
             wrong.append(f"{e['text']!r} is not written from line {line} on")
     if named and d.line not in {int(e["line"]) for e in named}:
         wrong.append(f"none of {[e['text'] for e in named]} is on the diagnosis's line {d.line}")
+    return wrong
+
+
+# The compiler's own errors point at its line and column (with a caret), not at an expression.
+COMPILER_CODES = frozenset({"compile_error", "link_error"})
+
+
+def errors_off_their_lines(report: GradeReport, source: str) -> list[str]:
+    """Every error of a graded report that names no expression, or names one that is not
+    written where it says (issue 19: each error on the expression that causes it)."""
+    wrong = []
+    for d in report.diagnoses:
+        if d.severity != "error" or d.code in COMPILER_CODES or d.code == "internal_error":
+            continue
+        if not d.detail.get("expressions"):
+            wrong.append(f"{d.code} names no expression: {d.message}")
+        wrong += [f"{d.code}: {w}" for w in expressions_off_their_lines(d, source)]
+        if d.lines and d.lines[0] != d.line:
+            wrong.append(f"{d.code}: lines {d.lines} do not start with its line {d.line}")
     return wrong
 
 
@@ -96,10 +120,22 @@ def test_each_diagnosis_names_the_expression_on_its_line(engine, name: str) -> N
     if name.startswith("one_of_"):  # the program cannot decide: every candidate, with its line
         assert first.detail["kind"] == "one_of" and "one of these" in first.message
         assert len(first.detail["expressions"]) >= 2 and len(set(first.lines)) >= 2
+    assert errors_off_their_lines(report, source) == []
     for d in errors:
-        assert d.detail.get("expressions"), f"{d.code} names no expression: {d.message}"
-        assert expressions_off_their_lines(d, source) == [], d.message
         assert d.lines and d.lines[0] == d.line
+
+
+HELDOUT = Path(__file__).resolve().parents[2] / "benchmarks" / "heldout"
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in HELDOUT.glob("*.vert")))
+def test_every_heldout_error_names_the_expression_on_its_line(engine, name: str) -> None:  # type: ignore[no-untyped-def]
+    """The held-out shaders (benchmarks/heldout, measured by bench_heldout.py): whatever
+    each error is, the expression it names is written on the line it points at."""
+    source = (HELDOUT / name).read_text(encoding="utf-8")
+    report = engine.grade(source.encode("utf-8"), name, CONFIG).report
+    assert report.status != "internal_error", report.diagnoses[-1].message
+    assert errors_off_their_lines(report, source) == []
 
 
 @pytest.mark.parametrize(

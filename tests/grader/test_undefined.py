@@ -81,15 +81,13 @@ WARNED = {
         "uninitialized_read",
         "idiff = kdiff * lit;",
     ),
-    "counted-loop-that-never-runs": (
-        edited(
-            ANCHOR,
-            "  vec3 lit;\n  for (int c = 3; c < 3; ++c)\n    lit[c] = e[c];\n  idiff = kdiff * lit;",
-        ),
-        "uninitialized_read",
-        "idiff = kdiff * lit;",
-    ),
 }
+
+# An uninitialised value the output is made from, where the grade fails because of it:
+# the error, on the declaration's line (grader.diagnosis.undefined_start).
+NEVER_SET = edited(
+    ANCHOR, "  vec3 lit;\n  for (int c = 3; c < 3; ++c)\n    lit[c] = e[c];\n  idiff = kdiff * lit;"
+)
 
 
 @pytest.mark.parametrize("name", sorted(WARNED))
@@ -103,6 +101,19 @@ def test_undefined_behaviour_warns_on_its_line(engine, name: str) -> None:  # ty
     assert not any(
         d.code == code for d in report.diagnoses[1:] if d.line != found[0].line and d is not found[0]
     )
+
+
+def test_an_uninitialised_value_that_fails_the_grade_is_its_error(engine) -> None:  # type: ignore[no-untyped-def]
+    """A counted loop that never runs leaves `lit` undefined; the driver's output then
+    follows no coefficient, and "read them from sh" would send the student after
+    constants the program does not have: the undefined read is the error."""
+    report = engine.grade(NEVER_SET.encode(), "never-set.vert", CONFIG).report
+    errors = [d for d in report.diagnoses if d.severity == "error"]
+    assert not report.passed and [d.code for d in errors] == ["uninitialized_read"], report.codes
+    assert errors[0].line == line_of(NEVER_SET, "vec3 lit;")
+    assert errors[0].lines[1] == line_of(NEVER_SET, "idiff = kdiff * lit;")
+    assert "GPU" in errors[0].message and "GPU" in errors[0].message_ja
+    assert errors[0].detail["folded"], "the whole-output finding it explains is folded in"
 
 
 def test_a_warning_is_not_a_failure(engine) -> None:  # type: ignore[no-untyped-def]

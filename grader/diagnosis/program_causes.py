@@ -1,0 +1,184 @@
+"""Causes the program names where the measurement alone names a consequence.
+
+* A sum with a part no coefficient drives beside a term that lacks that part
+  (`k1 * sh[8] * x * x - y * y`: `*` binds before `-`): one precedence slip, on that
+  line, where the measurement sees an added term and a wrong L22 term.  Another part
+  no coefficient drives is where an added term is written.
+* Coefficients read one index off (`sh[i + 1]`, a loop from 1 to 9): the reads that
+  shift, first; sh[9] being read follows from it.
+* A term the program never writes: the sum it belongs in (its band's other terms'
+  statement, from its first line).
+* The coefficients pasted as colours (`const vec3 L[9] = vec3[](...)`): those
+  declarations, where the output stays the same whatever `sh` holds.
+
+Loaded with `grader.diagnosis.program`, for failing grades only.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+from grader.diagnosis.linear_messages import SLIDE_TERMS as SLIDE_TEXT
+from grader.diagnosis.program_terms import MAX_NAMED, expression, named_lines
+from grader.report import Diagnosis
+from grader.scenes.set_rules import COEFFICIENT_NAMES
+from grader.source.reading import Reading, Term, Write
+from grader.text import Text
+
+# The terms written together on the slide: a missing one belongs in their sum.
+BANDS = {0: (0,), 1: (1, 2, 3), 2: (1, 2, 3), 3: (1, 2, 3), 4: (4, 5, 7), 5: (4, 5, 7), 7: (4, 5, 7),
+         6: (6, 8), 8: (6, 8)}  # fmt: skip
+
+
+def _statement_of(reading: Reading, variable: str | None, line: int) -> Write | None:
+    """The statement writing `variable` that spans the student's line `line`."""
+    spans = [
+        w for w in reading.writes if w.variable == variable and w.line <= line <= max(w.line, w.end_line)
+    ]
+    return spans[-1] if spans else None
+
+
+def _in(term: Term, write: Write) -> bool:
+    return term.target == write.variable and write.line <= term.line <= max(write.line, write.end_line)
+
+
+def _first_row(write: Write) -> str:
+    return write.text.split("\n", 1)[0].strip()
+
+
+def precedence(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """An added part measured (extra_term) that the program writes as a part of a sum
+    no coefficient drives: on its line; beside a term of a coefficient measured wrong
+    in the same statement, a precedence slip, said once for both."""
+    extra = next(
+        (d for d in found if d.code == "extra_term" and d.detail.get("kind") in ("other", "constant")), None
+    )
+    if extra is None or not reading.free:
+        return found
+    wrong = {int(k) for d in found if d.code == "term_mismatch" for k in d.detail.get("coefficients", [])}
+    constant = extra.detail.get("kind") == "constant"
+    parts = [f for f in reading.free if _constant_part(f, reading) == constant]
+    for part in parts:
+        statement = _statement_of(reading, part.variable, part.line)
+        beside = [
+            t for t in reading.terms if statement is not None and _in(t, statement) and t.index in wrong
+        ]
+        if beside:
+            return _slip(found, extra, part, beside, wrong)
+    if not parts or extra.line in {p.line for p in parts}:
+        return found
+    named = [expression(p.line, p.text) for p in parts[:MAX_NAMED]]
+    lines = list(dict.fromkeys([p.line for p in parts] + list(extra.lines)))
+    at, shown = named_lines([p.line for p in parts[:3]]), "; ".join(p.text for p in parts[:3])
+    where = Text(f" It is added on {at.en}: {shown}.", f"{at.ja}で足されています: {shown}。")
+    moved = replace(extra.with_text(extra.text + where), line=lines[0], lines=tuple(lines))
+    moved = replace(moved, detail={**extra.detail, "expressions": named})
+    return [moved if d is extra else d for d in found]
+
+
+def _constant_part(part: Write, reading: Reading) -> bool:
+    """Whether a free part is a constant (literals and constants only): an ambient term."""
+    names = set(re.findall(r"[A-Za-z_]\w*", part.text)) - {"vec3", "vec4", "float"}
+    return all(n in reading.constants or n in {w.variable for w in reading.pasted} for n in names)
+
+
+def _slip(
+    found: list[Diagnosis], extra: Diagnosis, part: Write, beside: list[Term], wrong: set[int]
+) -> list[Diagnosis]:
+    term = beside[0]
+    k = term.index
+    name = COEFFICIENT_NAMES[k]
+    text = Text(
+        f"Line {part.line}: {part.text} is not multiplied by the coefficient {name}: in `a * b - c * d` "
+        f"the * binds before the -, so {part.text} enters the output whatever the coefficients are, and "
+        f"{name} multiplies only {term.text}. Put the polynomial in parentheses, as on the slide: "
+        f"{SLIDE_TEXT[k]}.",
+        f"{part.line} 行目: {part.text} に係数 {name} が掛かっていません。`a * b - c * d` では * が - より"
+        f"先に計算されるため、{part.text} は係数によらず出力に足され、{name} は {term.text} にしか"
+        "掛かりません。"
+        f"スライドの通り多項式を括弧で囲んでください: {SLIDE_TEXT[k]}。",
+    )
+    folded = [d for d in found if d.code == "term_mismatch" and set(d.detail.get("coefficients", [])) <= {k}]
+    detail = {
+        **extra.detail,
+        "kind": "precedence",
+        "coefficients": [k],
+        "folded": [d.code for d in folded],
+        "expressions": [expression(part.line, part.text), expression(term.line, term.text)],
+    }
+    lines = list(dict.fromkeys([part.line, term.line]))
+    slip = replace(extra.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
+    return [slip] + [d for d in found if d is not extra and d not in folded]
+
+
+def shifted(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """Every coefficient read one index too far: the reads first (by a computed index,
+    where the program has them), and sh[9] read is folded into it."""
+    shift = next((d for d in found if d.code == "term_mismatch" and d.detail.get("kind") == "shifted"), None)
+    if shift is None:
+        return found
+    sh9 = [d for d in found if d.code == "uses_sh9"]
+    reads = [w for w in reading.indexed][:MAX_NAMED]
+    if reads:
+        lines = list(dict.fromkeys([w.line for w in reads] + list(shift.lines)))
+        named = [expression(w.line, w.text) for w in reads]
+        shift = replace(
+            shift, line=lines[0], lines=tuple(lines), detail={**shift.detail, "expressions": named}
+        )
+    if sh9 and float(shift.detail.get("factor", 1.0)) > 0:
+        shift = shift.with_text(
+            shift.text
+            + Text(
+                " So the last one reads sh[9], which is not a coefficient.",
+                "そのため最後は係数ではない sh[9] を読んでいます。",
+            )
+        )
+        shift = replace(shift, detail={**shift.detail, "folded": ["uses_sh9"]})
+        return [shift] + [d for d in found if d.code != "uses_sh9" and d.detail.get("kind") != "shifted"]
+    return [shift if d.detail.get("kind") == "shifted" and d.code == "term_mismatch" else d for d in found]
+
+
+def missing_in_sum(d: Diagnosis, reading: Reading) -> Diagnosis:
+    """A term the program never writes, measured as missing: the statement summing its
+    band's other terms (or, with none, the most terms), from its first line."""
+    coefficients = [int(k) for k in d.detail.get("coefficients", [])]
+    if reading.indexed or any(reading.terms_of(k) for k in coefficients):
+        return d  # read by a computed index, or written: not "never written"
+    band = {j for k in coefficients for j in BANDS.get(k, ())} - set(coefficients)
+    summed = [t for t in reading.terms if t.summed]
+    statements = [w for w in reading.writes if any(_in(t, w) for t in summed)]
+    if not statements:
+        return d
+
+    def score(w: Write) -> tuple[int, int]:
+        return (sum(_in(t, w) for t in summed if t.index in band), sum(_in(t, w) for t in summed))
+
+    best = max(statements, key=score)
+    first = _first_row(best)
+    names = ", ".join(COEFFICIENT_NAMES[k] for k in coefficients)
+    text = d.text + Text(
+        f" It belongs in the sum on line {best.line} ({first}): add the term of {names} there.",
+        f"{best.line} 行目の和（{first}）に入るべき項です。そこに {names} の項を足してください。",
+    )
+    lines = list(dict.fromkeys([best.line, *d.lines]))
+    detail = {**d.detail, "expressions": [expression(best.line, first)]}
+    return replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
+
+
+def pasted(d: Diagnosis, reading: Reading) -> Diagnosis:
+    """The output does not follow sh, and the program types the coefficients in as
+    colours: those declarations, first."""
+    if d.code != "ignores_sh" or not reading.pasted:
+        return d
+    shown = list(reading.pasted[:MAX_NAMED])
+    first = shown[0]
+    at, row = named_lines([w.line for w in shown[:3]]), _first_row(first)[:60]
+    text = d.text + Text(
+        f" The coefficients are typed in on {at.en} ({row}...): use sh[0] to sh[8] where those are read.",
+        f"係数が{at.ja}に直接書かれています（{row}...）。"
+        "それを読んでいるところで sh[0]〜sh[8] を使ってください。",
+    )
+    lines = list(dict.fromkeys([w.line for w in shown] + list(d.lines)))
+    detail = {**d.detail, "expressions": [expression(w.line, w.text) for w in shown]}
+    return replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)

@@ -1,0 +1,138 @@
+"""The parts of a sum that the coefficients do not drive, and the coefficients a
+program pastes in place of the uniform: what `grader.source.reading` adds for the
+diagnoses whose cause is not a term of the slide.
+
+* *Carrying* variables: those whose value is made from the uniform (`sh[3]`, a
+  variable or a helper's result made from it, however many steps away).
+* *Free summands*: a part of a sum, written into a carrying variable or the output,
+  that reads nothing carrying (`k1 * sh[8] * x * x - y * y`: the `y * y`, which `*`
+  binding before `-` left outside the coefficient's product; a template's Lambert
+  term; an ambient constant).  A zero (`vec3(0.0)`, the sum's start) is not one.
+* *Pasted* values: declarations of a colour or a table of colours from number literals
+  only (`const vec3 L[9] = vec3[](vec3(0.79, 0.44, 0.54), ...)`), whose value flows into
+  the output: the coefficients typed in instead of read from the uniform.
+* *Indexed* reads: the uniform read by an index that is not a literal (`sh[i + 1]`).
+
+All from the one cached tree the reader walks (no second parse).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+
+from grader.source.swizzles import base_name, identifiers
+from grader.source.syntax import Node, text_of
+
+Writes = list[tuple[str, Node, "Node | None"]]  # (variable or function, statement, value)
+Found = list[tuple[str, Node]]  # (the variable the statement writes, the node)
+
+_LITERALS = re.compile(r"^[\s\d.eE+\-,()\[\]]*$")
+_COLOUR_TYPES = re.compile(r"\b(?:vec3|vec4)\b")
+
+
+def _reads_uniform(node: Node | None, uniform: str) -> bool:
+    stack = [node] if node is not None else []
+    while stack:
+        n = stack.pop()
+        if n.type == "subscript_expression" and base_name(n) == uniform:
+            return True
+        stack.extend(n.named_children)
+    return False
+
+
+def carrying(writes: Writes, uniform: str) -> frozenset[str]:
+    """The variables and functions whose value is made from the uniform."""
+    found: set[str] = set()
+    reads = [(v, value, identifiers(value)) for v, _, value in writes]
+    changed = True
+    while changed:
+        changed = False
+        for variable, value, names in reads:
+            if variable not in found and (names & found or _reads_uniform(value, uniform)):
+                found.add(variable)
+                changed = True
+    return frozenset(found)
+
+
+def _summands(node: Node) -> list[Node]:
+    """The parts of a sum, through `+`, `-`, parentheses and a unary minus."""
+    if node.type == "parenthesized_expression" and node.named_children:
+        return _summands(node.named_children[0])
+    if node.type == "unary_expression" and text_of(node).lstrip().startswith("-") and node.named_children:
+        return _summands(node.named_children[0])
+    op = node.child_by_field_name("operator") if node.type == "binary_expression" else None
+    if op is not None and text_of(op) in ("+", "-"):
+        left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
+        return [*(_summands(left) if left else []), *(_summands(right) if right else [])]
+    return [node]
+
+
+def free_summands(writes: Writes, uniform: str, output: str, carried: frozenset[str]) -> Found:
+    """The summands of what carrying variables and the output are assigned that read
+    nothing carrying and are not zero, each with the variable its statement writes."""
+    found: Found = []
+    for variable, statement, value in writes:
+        if value is None or (variable not in carried and variable != output):
+            continue
+        if statement.type == "assignment_expression":
+            op = statement.child_by_field_name("operator")
+            if op is None or text_of(op) not in ("=", "+=", "-="):
+                continue
+        parts = _summands(value)
+        if len(parts) < 2 and not (statement.type == "assignment_expression" and _compound(statement)):
+            continue  # a product or a call on its own: no sum to be outside of
+        for part in parts:
+            if identifiers(part) & (carried | {output}) or _reads_uniform(part, uniform):
+                continue
+            if not _zero(text_of(part)):
+                found.append((variable, part))
+    return found
+
+
+def _zero(text: str) -> bool:
+    """Whether a part is a zero written as literals (`0.0`, `vec3(0.0, 0.0, 0.0)`)."""
+    numbers = _COLOUR_TYPES.sub("", re.sub(r"\b(?:float|vec2|vec4|int)\b", "", text))
+    if not _LITERALS.match(numbers):
+        return False
+    return all(float(v) == 0.0 for v in re.findall(r"\d*\.?\d+(?:[eE][+-]?\d+)?", numbers))
+
+
+def _compound(statement: Node) -> bool:
+    op = statement.child_by_field_name("operator")
+    return op is not None and text_of(op) in ("+=", "-=")
+
+
+def pasted(writes: Writes, reaching: set[str], output: str, declared: Callable[[Node], str]) -> Found:
+    """Declarations of colours or tables of colours from number literals only whose
+    value flows into the output (`declared` gives a declaration's type as written)."""
+    # What the output's own statements read is the material or the light (kdiff, ldiff).
+    whole = set().union(*(identifiers(value) for v, _, value in writes if v == output))
+    tables: Found = []
+    single: Found = []
+    for variable, statement, value in writes:
+        if statement.type != "init_declarator" or value is None or variable not in reaching - whole:
+            continue
+        text = text_of(value)
+        if not _COLOUR_TYPES.search(declared(statement)) and not _COLOUR_TYPES.search(text):
+            continue
+        numbers = _COLOUR_TYPES.sub("", re.sub(r"\bvec[34]\s*\[\s*\d*\s*\]", "", text))
+        if _LITERALS.match(numbers) and re.search(r"[1-9]", numbers):
+            colours = len(re.findall(r"\bvec[34]\s*\(", text))
+            (tables if colours >= 3 else single).append((variable, statement))
+    # A colour or two alone are a material or a light; pasted coefficients come several.
+    return tables + (single if len(single) >= 4 else [])
+
+
+def indexed_reads(root: Node, uniform: str) -> list[Node]:
+    """The uniform read by an index that is not a number literal (`sh[i + 1]`, `sh[k]`)."""
+    found = []
+    stack = [root]
+    while stack:
+        n = stack.pop()
+        if n.type == "subscript_expression" and base_name(n) == uniform:
+            index = n.child_by_field_name("index")
+            if index is not None and index.type != "number_literal":
+                found.append(n)
+        stack.extend(n.named_children)
+    return sorted(found, key=lambda n: n.start_byte)
