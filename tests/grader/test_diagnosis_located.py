@@ -14,9 +14,10 @@ from an undefined value, `gamma_*` a power of the irradiance that is NaN where i
 negative, `shift_*` every coefficient read one index too far, `precedence_l22_*` and
 `precedence_x2_*` a polynomial left outside the coefficient's product), and correct
 shaders written differently (helper functions, loops, macros, fractions, three-digit
-constants, `#line`).  The first line of each says what the student must see: `// expect: pass`, or `// expect: CODE @ TEXT`, where
-CODE is the first error's code and TEXT is on the line it names (`A || B`: either is
-right, as for two coefficients swapped, each on its own line).
+constants, `#line`).  The first line of each says what the student must see:
+`// expect: pass`, or `// expect: CODE @ TEXT`, where CODE is the first error's code
+and TEXT is on the line it names (`A || B`: either is right, as for two coefficients
+swapped, each on its own line).
 """
 
 from __future__ import annotations
