@@ -23,7 +23,7 @@ from typing import Any
 
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
-from grader.diagnosis.program_causes import BANDS, missing_in_sum, pasted, precedence, shifted
+from grader.diagnosis.program_causes import BANDS, missing_in_sum, pasted, permuted, precedence, shifted
 from grader.diagnosis.program_constants import off_constant, off_constants, rounded
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
@@ -37,12 +37,16 @@ from grader.diagnosis.program_terms import (
     divided_terms,
     expression,
     named_lines,
+    not_added,
+    part_not_added,
     slide_term,
+    unsummed_targets,
     uses_of,
 )
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.reading import Reading, Term, Write, read_program
+from grader.source.swizzles import component_letters
 from grader.text import Text
 
 
@@ -59,7 +63,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     for d in found:
         decided += _decided(d, reading, pointers)
     decided = _fold_not_added(_fold_vector_terms(decided, reading), reading)
-    decided = shifted(precedence(decided, reading), reading)
+    decided = permuted(shifted(precedence(decided, reading), reading))
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
         read = rounded(reading) or _normal(reading)
@@ -77,7 +81,8 @@ def name_expressions(found: list[Diagnosis], pointers: Pointers) -> list[Diagnos
         reading = read_program(pointers.text, pointers.uniform, pointers.output)
     except RecursionError:
         return found
-    return [as_written(_named(d, reading), pointers) for d in found]
+    named = [as_written(_named(d, reading), pointers) for d in found]
+    return [replace(d, lines=(d.line,)) if d.line is not None and not d.lines else d for d in named]
 
 
 def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
@@ -86,7 +91,7 @@ def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]
     for d in found:
         index = next(
             (i for i, k in enumerate(kept) if d.detail.get("kind") == "not_added" == k.detail.get("kind")
-             and k.line == d.line),
+             and (k.line == d.line or unsummed_targets(k, reading) == unsummed_targets(d, reading))),
             None,
         )  # fmt: skip
         if index is None:
@@ -94,7 +99,8 @@ def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]
             continue
         both = sorted({int(k) for x in (kept[index], d) for k in x.detail.get("coefficients", [])})
         merged = replace(kept[index], detail={**kept[index].detail, "coefficients": both})
-        kept[index] = _not_added_diagnosis(merged, [t for k in both for t in reading.terms_of(k)], reading)
+        unsummed = [t for k in both for t in reading.terms_of(k) if not t.summed]
+        kept[index] = _not_added_diagnosis(merged, unsummed, reading)
     return kept
 
 
@@ -120,7 +126,11 @@ def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | Non
     if not reading.late or not reading.outputs or any(d.code in ("nonlinear", "clamped") for d in found):
         return None
     late_terms = [t for t in reading.terms if any(_in(t, w) for w in reading.late)]
-    if not late_terms:
+    # a coefficient read by a loop's index after the output (`idiff = ...; acc += w[i] * sh[i];`)
+    indexed = [
+        r for r in reading.indexed if any(w.line <= r.line <= max(w.line, w.end_line) for w in reading.late)
+    ]
+    if not late_terms and not indexed:
         return None
     output = reading.outputs[-1]
     lines = sorted({w.line for w in reading.late})
@@ -136,7 +146,10 @@ def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | Non
     )
     detail = {
         "kind": "assigned_early",
-        "coefficients": sorted({t.index for t in late_terms}),
+        "coefficients": sorted({t.index for t in late_terms})
+        or sorted(
+            {int(k) for d in found if d.code == "term_mismatch" for k in d.detail.get("coefficients", [])}
+        ),
         "expressions": [expression(output.line, output.text)]
         + [expression(w.line, w.text) for w in reading.late],
     }
@@ -164,7 +177,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if kind == "constant":
         return [off_constant(d, reading, coefficients)]
     if kind in _MISSING:
-        unsummed = _not_added(reading, coefficients)
+        unsummed = not_added(reading, coefficients) or part_not_added(reading, kind, coefficients)
         if unsummed:
             return [_not_added_diagnosis(d, unsummed, reading)]
         terms = [t for k in coefficients for t in reading.terms_of(k)]
@@ -237,6 +250,9 @@ _CHANNELS = {"r": 0, "x": 0, "red": 0, "g": 1, "y": 1, "green": 1, "b": 2, "z": 
 
 def _channel_of(written: str) -> int | None:
     """The colour channel a statement writes, by its target: `e.g`, `g`, `green`, `sum_b`."""
+    indexed = re.search(r"\[\s*([012])\s*\]\s*$", written)
+    if indexed:  # `e[2]`
+        return int(indexed.group(1))
     field = written.rsplit(".", 1)[-1] if "." in written else None
     if field is not None:
         return _CHANNELS.get(field) if len(field) == 1 else None
@@ -253,7 +269,7 @@ def _channel_suspects(d: Diagnosis, swizzles: tuple[Write, ...]) -> list[Write]:
     wrong = {o for o, row in enumerate(matrix) if any(abs(v - (o == i)) > 1e-3 for i, v in enumerate(row))}
     suspects = []
     for w in swizzles:
-        letters = w.text.rsplit(".", 1)[-1]
+        letters = component_letters(w.text)
         target = _channel_of(w.variable)
         stray = len(letters) == 1 and target is not None and target in wrong and _CHANNELS[letters] != target
         if stray or len(letters) > 1:
@@ -264,14 +280,6 @@ def _channel_suspects(d: Diagnosis, swizzles: tuple[Write, ...]) -> list[Write]:
 # The term findings whose terms the program can point at, one by one.
 _MISSING = ("missing", "k3_missing", "k5_missing")  # term findings of a term measured as absent
 _TERM_KINDS = frozenset({"wrong_term", "swapped", "other", "factor", "shifted", "k5_sign", "k3_missing"})
-
-
-def _not_added(reading: Reading, coefficients: list[int]) -> list[Term]:
-    """The terms of `coefficients`, when every one of them is written and none reaches the output."""
-    terms = [t for k in coefficients for t in reading.terms_of(k)]
-    if not terms or any(t.summed for t in terms) or not all(reading.terms_of(k) for k in coefficients):
-        return []
-    return terms
 
 
 def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
@@ -315,7 +323,7 @@ def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> D
 def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Diagnosis:
     """`k is 0` measured: the program says whether k is 0, or its terms are not added."""
     name = str(d.detail.get("constant", "k?"))
-    unsummed = _not_added(reading, coefficients)
+    unsummed = not_added(reading, coefficients)
     if unsummed:
         return _not_added_diagnosis(d, unsummed, reading)
     defined = [(w, reading.constants[w.variable].value) for w in constant_named(reading, name)]

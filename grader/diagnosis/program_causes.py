@@ -182,3 +182,47 @@ def pasted(d: Diagnosis, reading: Reading) -> Diagnosis:
     lines = list(dict.fromkeys([w.line for w in shown] + list(d.lines)))
     detail = {**d.detail, "expressions": [expression(w.line, w.text) for w in shown]}
     return replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
+
+
+_SLIDE_POLYNOMIAL = {1: "y", 2: "z", 3: "x", 4: "xy", 5: "yz", 7: "xz"}
+_PERMUTED = ("wrong_term", "swapped")
+
+
+def permuted(found: list[Diagnosis]) -> list[Diagnosis]:
+    """The coefficients of one band on each other's polynomials (`sh[1] * x + sh[2] * y
+    + sh[3] * z`): one mix-up of that band's indices, said once with every term."""
+    for band, name in (((1, 2, 3), "band-1"), ((4, 5, 7), "cross")):
+        mixed = [
+            d for d in found if d.code == "term_mismatch" and d.detail.get("kind") in _PERMUTED
+            and set(d.detail.get("coefficients", [])) <= set(band)
+        ]  # fmt: skip
+        coefficients = sorted({int(k) for d in mixed for k in d.detail.get("coefficients", [])})
+        if len(mixed) < 2 or len(coefficients) < 2:
+            continue
+        drives = {k: _drives(k, mixed) for k in coefficients}
+        said = ", ".join(f"sh[{k}] ({COEFFICIENT_NAMES[k]}) drives {drives[k]}" for k in coefficients)
+        slide = ", ".join(f"sh[{k}] with {_SLIDE_POLYNOMIAL[k]}" for k in coefficients)
+        text = Text(
+            f"The {name} terms read the coefficients in the wrong order: {said}. On the slide, {slide}.",
+            f"{name} の項で係数の順番が違います: {said}。スライドでは {slide} です。",
+        )
+        lines = list(dict.fromkeys(n for d in mixed for n in d.lines))
+        named = list(
+            {(e["line"], e["text"]): e for d in mixed for e in d.detail.get("expressions", [])}.values()
+        )
+        first = mixed[0]
+        detail = {**first.detail, "kind": "permuted", "coefficients": coefficients, "expressions": named}
+        merged = replace(first.with_text(text), lines=tuple(lines), detail=detail)
+        found = [merged if d is first else d for d in found if d is first or d not in mixed]
+    return found
+
+
+def _drives(k: int, mixed: list[Diagnosis]) -> str:
+    """The polynomial coefficient k drives most, as measured (its main channel's weights)."""
+    from grader.diagnosis.transfer import TERM_NAMES
+
+    for d in mixed:
+        measured = d.detail.get("measured") if int(d.detail.get("coefficient", -1)) == k else None
+        if measured:
+            return TERM_NAMES[max(range(len(measured)), key=lambda i: abs(measured[i]))]
+    return "another term"

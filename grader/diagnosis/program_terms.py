@@ -120,3 +120,28 @@ def divided_terms(d: Diagnosis, terms: list[Term]) -> Diagnosis | None:
     named = [expression(t.line, t.text) for t, _ in found]
     detail = {**d.detail, "kind": "integer_division", "expressions": named}
     return located("term_mismatch", text, list(dict.fromkeys(t.line for t, _ in found)), detail)
+
+
+def not_added(reading: Reading, coefficients: list[int]) -> list[Term]:
+    """The terms of `coefficients`, when every one of them is written and none reaches the output."""
+    terms = [t for k in coefficients for t in reading.terms_of(k)]
+    if not terms or any(t.summed for t in terms) or not all(reading.terms_of(k) for k in coefficients):
+        return []
+    return terms
+
+
+# The part of L20's terms a k3/k5 finding measures as missing, as the reader writes it.
+_L20_PART = {"k3_missing": "zz", "k5_missing": ""}
+
+
+def part_not_added(reading: Reading, kind: object, coefficients: list[int]) -> list[Term]:
+    """L20's z² (or constant) term, written but into what the output never reads."""
+    part = _L20_PART.get(str(kind))
+    if part is None or coefficients != [6]:
+        return []
+    return [t for t in reading.terms_of(6) if not t.summed and t.target and t.axes == part]
+
+
+def unsummed_targets(d: Diagnosis, reading: Reading) -> set[str]:
+    coefficients = [int(k) for k in d.detail.get("coefficients", [])]
+    return {t.target or "" for k in coefficients for t in reading.terms_of(k) if not t.summed}

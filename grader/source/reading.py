@@ -27,7 +27,7 @@ from functools import lru_cache
 
 from grader.source.constants import Evaluator, literal
 from grader.source.lines import expanded_rows
-from grader.source.summands import carrying, free_summands, indexed_reads, pasted
+from grader.source.summands import carrying, free_summands, indexed_reads, passed_for, pasted
 from grader.source.swizzles import base_name as _base_name
 from grader.source.swizzles import declared_name as _declared_name
 from grader.source.swizzles import identifiers as _identifiers
@@ -298,7 +298,35 @@ class _TermReader:
         if node.type == "return_statement":
             return _enclosing_function(node), False
         op = node.child_by_field_name("operator")
-        return _base_name(node.child_by_field_name("left")), op is not None and text_of(op) == "-="
+        return _target(node.child_by_field_name("left")), op is not None and text_of(op) == "-="
+
+
+def _target(left: Node | None) -> str | None:
+    """What an assignment writes: a variable, or a struct's field (`b.two`: the output
+    may read some fields and not others); a vector's components are the vector."""
+    if left is not None and left.type == "field_expression":
+        field, argument = left.child_by_field_name("field"), left.child_by_field_name("argument")
+        name = text_of(field) if field is not None else ""
+        if (
+            argument is not None
+            and argument.type == "identifier"
+            and not re.fullmatch(r"[xyzwrgbastpq]{1,4}", name)
+        ):
+            return f"{text_of(argument)}.{name}"
+    return _base_name(left)
+
+
+def _reaches(target: str | None, output: str, reaching: set[str], values: list[str]) -> bool:
+    """Whether what a term's statement writes flows into the output: a struct's field
+    when the output's sources read that field, or the struct whole."""
+    if target is None:
+        return False
+    if "." not in target:
+        return target == output or target in reaching
+    struct = target.split(".", 1)[0]
+    whole = re.compile(rf"(?<![\w.]){re.escape(struct)}\b(?!\s*\.)")
+    field = re.compile(rf"(?<![\w.]){re.escape(target)}\b")
+    return struct in reaching and any(field.search(v) or whole.search(v) for v in values)
 
 
 def _product(a: str | None, b: str | None) -> str | None:
@@ -363,6 +391,8 @@ def _normal(program: _Program, vectors: dict[str, int]) -> Write | None:
     for variable, statement, _ in program.writes:
         if variable == name:
             return _write(program, name, statement)
+    for _, argument in passed_for(program.root, name):  # a helper's parameter: what it is passed
+        return _write(program, name, argument)
     return None
 
 
@@ -420,10 +450,14 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
     outputs = [w for w in program.writes if w[0] == output]
     reaching = _reaching(program, set().union(*(_identifiers(v) for _, _, v in outputs)))
     terms = []
+    sources = [
+        text_of(value)
+        for v, _, value in program.writes
+        if value is not None and (v == output or v in reaching)
+    ]
     for node, index in _uniform_reads(program.root, uniform):
         term = reader.term(node, index)
-        summed = term.target == output or (term.target is not None and term.target in reaching)
-        terms.append(replace(term, summed=summed))
+        terms.append(replace(term, summed=_reaches(term.target, output, reaching, sources)))
     normal = _normal(program, reader.vectors)
     writes = program.writes
     carried = carrying(writes, uniform)

@@ -136,3 +136,31 @@ def indexed_reads(root: Node, uniform: str) -> list[Node]:
                 found.append(n)
         stack.extend(n.named_children)
     return sorted(found, key=lambda n: n.start_byte)
+
+
+def passed_for(root: Node, name: str) -> list[tuple[str, Node]]:
+    """Where a helper's parameter `name` gets its value: each call's argument in its
+    place, with the function's name (`irradiance(normalize(pv.xyz))` for `vec3 n`)."""
+    functions: dict[str, int] = {}
+    for function in (c for c in root.named_children if c.type == "function_definition"):
+        declarator = function.child_by_field_name("declarator")
+        listing = declarator.child_by_field_name("parameters") if declarator is not None else None
+        called = declarator.child_by_field_name("declarator") if declarator is not None else None
+        parameters = [
+            p for p in (listing.named_children if listing else []) if p.type == "parameter_declaration"
+        ]
+        for place, parameter in enumerate(parameters):
+            named = parameter.child_by_field_name("declarator")
+            if named is not None and called is not None and text_of(named) == name:
+                functions[text_of(called)] = place
+    found: list[tuple[str, Node]] = []
+    stack = [root] if functions else []
+    while stack:
+        n = stack.pop()
+        stack.extend(n.named_children)
+        callee = n.child_by_field_name("function") if n.type == "call_expression" else None
+        at = functions.get(text_of(callee)) if callee is not None else None
+        arguments = n.child_by_field_name("arguments") if at is not None else None
+        if arguments is not None and at is not None and at < len(arguments.named_children):
+            found.append((text_of(callee) if callee is not None else "", arguments.named_children[at]))
+    return sorted(found, key=lambda pair: pair[1].start_byte)

@@ -64,6 +64,15 @@ def picked_components(root: Node, writes: Writes, uniform: str) -> list[tuple[st
     while stack:
         n = stack.pop()
         stack.extend(n.named_children)
+        if n.type == "subscript_expression" and _component_index(n) is not None:
+            argument = n.child_by_field_name("argument")
+            if (
+                argument is not None
+                and argument.type == "subscript_expression"
+                and base_name(argument) in derived
+            ):
+                found.append((_written(n), n))  # `sh[i][1]`: one component by its index
+            continue
         if n.type != "field_expression":
             continue
         field, argument = n.child_by_field_name("field"), n.child_by_field_name("argument")
@@ -75,6 +84,20 @@ def picked_components(root: Node, writes: Writes, uniform: str) -> list[tuple[st
             found.append((_written(n), n))
     found.sort(key=lambda w: w[1].start_byte)
     return found
+
+
+def _component_index(node: Node) -> int | None:
+    """The literal index 0..2 of a subscript (`v[1]`), else None."""
+    index = node.child_by_field_name("index")
+    if index is None or index.type != "number_literal" or text_of(index) not in ("0", "1", "2"):
+        return None
+    return int(text_of(index))
+
+
+def component_letters(picked: str) -> str:
+    """The components a pick reads, as letters: `sh[3].bgr` -> "bgr", `sh[i][1]` -> "g"."""
+    match = re.search(r"\[\s*([012])\s*\]\s*$", picked)
+    return "rgb"[int(match.group(1))] if match else picked.rsplit(".", 1)[-1]
 
 
 def _written(node: Node) -> str:

@@ -1,0 +1,19 @@
+// expect: pass
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+void main()
+{
+  vec3 n = normalize((mg * nv).xyz);
+  mat3 band1 = mat3(sh[3], sh[1], sh[2]);
+  vec3 e = 0.886227 * sh[0] + 0.858086 * (sh[4] * n.x * n.y + sh[5] * n.y * n.z + sh[7] * n.x * n.z)
+         + 0.743125 * sh[6] * n.z * n.z - 0.247708 * sh[6] + 0.429043 * sh[8] * (n.x * n.x - n.y * n.y)
+         + 1.023328 * (band1 * n);
+  idiff = vec3(0.8) * e;
+  gl_Position = mc * pv;
+}
