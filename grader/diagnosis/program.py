@@ -23,7 +23,16 @@ from typing import Any
 
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
-from grader.diagnosis.program_causes import BANDS, missing_in_sum, pasted, permuted, precedence, shifted
+from grader.diagnosis.program_causes import (
+    BANDS,
+    divided_instead,
+    index_typo,
+    missing_in_sum,
+    pasted,
+    permuted,
+    precedence,
+    shifted,
+)
 from grader.diagnosis.program_constants import off_constant, off_constants, rounded
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
@@ -63,7 +72,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     for d in found:
         decided += _decided(d, reading, pointers)
     decided = _fold_not_added(_fold_vector_terms(decided, reading), reading)
-    decided = permuted(shifted(precedence(decided, reading), reading))
+    decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
         read = rounded(reading) or _normal(reading)
@@ -211,7 +220,7 @@ def _wrong_terms(d: Diagnosis, reading: Reading, wrong: list[Term]) -> Diagnosis
             f"この項は {w.variable} = {value:.6g}（{w.line} 行目: {w.text}）で書かれていますが、"
             f"スライドの {k} は {SLIDE_CONSTANTS[k]:.6g} です。",
         )
-    slips = [p for p in (_precedence(t, reading) for t in wrong) if p is not None]
+    slips = [p for p in (_precedence(t, reading) or divided_instead(t) for t in wrong) if p is not None]
     if slips:  # the program says why the weight is off: that, not "check its constant"
         said = slips[0]
         for more in slips[1:]:

@@ -21,6 +21,7 @@ from dataclasses import replace
 
 from grader.diagnosis.linear_messages import SLIDE_TERMS as SLIDE_TEXT
 from grader.diagnosis.program_terms import MAX_NAMED, expression, named_lines
+from grader.diagnosis.program_terms import SLIDE_TERMS as SLIDE_WEIGHTS
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.reading import Reading, Term, Write
@@ -65,7 +66,10 @@ def precedence(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
             t for t in reading.terms if statement is not None and _in(t, statement) and t.index in wrong
         ]
         if beside:
-            return _slip(found, extra, part, beside, wrong)
+            return _slip(found, extra, part, beside, constant)
+    missing = [d for d in found if d.code == "term_mismatch" and d.detail.get("kind") == "missing"]
+    if constant and parts and len(missing) == 1:  # `k4 * L00`, L00 a colour typed in: one term pasted
+        return _pasted_term(found, extra, parts[0], missing[0], reading)
     if not parts or extra.line in {p.line for p in parts}:
         return found
     named = [expression(p.line, p.text) for p in parts[:MAX_NAMED]]
@@ -77,39 +81,87 @@ def precedence(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
     return [moved if d is extra else d for d in found]
 
 
+def _literal(reading: Reading, name: str) -> Write | None:
+    """The definition of a variable made of number literals only (`vec3(0.79, 0.44, 0.54)`)."""
+    w = reading.definitions.get(name)
+    value = w.text.split("=", 1)[-1] if w is not None else ""
+    return (
+        w if w is not None and re.fullmatch(r"[\s\d.eE+\-,()]*", re.sub(r"\bvec[34]\b", "", value)) else None
+    )
+
+
 def _constant_part(part: Write, reading: Reading) -> bool:
     """Whether a free part is a constant (literals and constants only): an ambient term."""
     names = set(re.findall(r"[A-Za-z_]\w*", part.text)) - {"vec3", "vec4", "float"}
-    return all(n in reading.constants or n in {w.variable for w in reading.pasted} for n in names)
+    return all(n in reading.constants or _literal(reading, n) is not None for n in names)
+
+
+def _pasted_term(
+    found: list[Diagnosis], extra: Diagnosis, part: Write, missing: Diagnosis, reading: Reading
+) -> list[Diagnosis]:
+    """A coefficient typed in for one term: the output adds that constant whatever sh
+    holds, and the coefficient is never read; one error, on the term."""
+    k = int(missing.detail.get("coefficient", -1))
+    names = re.findall(r"[A-Za-z_]\w*", part.text)
+    typed = [w for n in names for w in [_literal(reading, n)] if w is not None and "vec" in w.text]
+    made = Text("", "")
+    if typed:
+        value = typed[0].text.split("=", 1)[-1].strip()
+        made = Text(
+            f" ({typed[0].variable} is the constant {value}, line {typed[0].line})",
+            f"（{typed[0].variable} は {typed[0].line} 行目の定数 {value}）",
+        )
+    name = COEFFICIENT_NAMES[k]
+    text = Text(
+        f"Line {part.line}: {part.text} reads no coefficient{made.en}: it adds the same colour whatever sh "
+        f"holds, and sh[{k}] ({name}) is not used. On the slide it is {SLIDE_TEXT[k]}: read sh[{k}] there.",
+        f"{part.line} 行目: {part.text} は係数を読んでいません{made.ja}。sh によらず同じ色を足し、sh[{k}] "
+        f"（{name}）が使われていません。スライドでは {SLIDE_TEXT[k]} です。そこで sh[{k}] を読んでください。",
+    )
+    named = [expression(part.line, part.text)] + [expression(w.line, w.text) for w in typed[:1]]
+    lines = list(dict.fromkeys([part.line] + [w.line for w in typed[:1]]))
+    detail = {**extra.detail, "kind": "pasted", "coefficients": [k], "folded": ["term_mismatch"]}
+    one = replace(
+        extra.with_text(text), line=lines[0], lines=tuple(lines), detail={**detail, "expressions": named}
+    )
+    return [one] + [d for d in found if d is not extra and d is not missing]
 
 
 def _slip(
-    found: list[Diagnosis], extra: Diagnosis, part: Write, beside: list[Term], wrong: set[int]
+    found: list[Diagnosis], extra: Diagnosis, part: Write, beside: list[Term], constant: bool
 ) -> list[Diagnosis]:
     term = beside[0]
     k = term.index
     name = COEFFICIENT_NAMES[k]
-    text = Text(
+    forgot = Text(
+        f"Line {part.line}: {part.text} is added with no coefficient: on the slide it is multiplied by "
+        f"{name} ({SLIDE_TEXT[k]}), so the output gets {part.text} whatever the coefficients are. Write "
+        f"{part.text} * sh[{k}].",
+        f"{part.line} 行目: {part.text} に係数が掛かっていません。スライドでは {name} が掛かります"
+        f"（{SLIDE_TEXT[k]}）。そのため係数によらず {part.text} が出力に入ります。{part.text} * sh[{k}] と"
+        "書いてください。",
+    )
+    slip = Text(
         f"Line {part.line}: {part.text} is not multiplied by the coefficient {name}: in `a * b - c * d` "
         f"the * binds before the -, so {part.text} enters the output whatever the coefficients are, and "
         f"{name} multiplies only {term.text}. Put the polynomial in parentheses, as on the slide: "
         f"{SLIDE_TEXT[k]}.",
-        f"{part.line} 行目: {part.text} に係数 {name} が掛かっていません。`a * b - c * d` では * が - より"
-        f"先に計算されるため、{part.text} は係数によらず出力に足され、{name} は {term.text} にしか"
-        "掛かりません。"
-        f"スライドの通り多項式を括弧で囲んでください: {SLIDE_TEXT[k]}。",
+        f"{part.line} 行目: {part.text} に係数 {name} が掛かっていません。`a * b - c * d` では * が - "
+        f"より先に計算されるため、{part.text} は係数によらず出力に足され、{name} は {term.text} にしか"
+        f"掛かりません。スライドの通り多項式を括弧で囲んでください: {SLIDE_TEXT[k]}。",
     )
+    text = forgot if constant else slip
     folded = [d for d in found if d.code == "term_mismatch" and set(d.detail.get("coefficients", [])) <= {k}]
     detail = {
         **extra.detail,
-        "kind": "precedence",
+        "kind": "no_coefficient" if constant else "precedence",
         "coefficients": [k],
         "folded": [d.code for d in folded],
         "expressions": [expression(part.line, part.text), expression(term.line, term.text)],
     }
     lines = list(dict.fromkeys([part.line, term.line]))
-    slip = replace(extra.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
-    return [slip] + [d for d in found if d is not extra and d not in folded]
+    one = replace(extra.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
+    return [one] + [d for d in found if d is not extra and d not in folded]
 
 
 def shifted(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
@@ -226,3 +278,50 @@ def _drives(k: int, mixed: list[Diagnosis]) -> str:
         if measured:
             return TERM_NAMES[max(range(len(measured)), key=lambda i: abs(measured[i]))]
     return "another term"
+
+
+def divided_instead(term: Term) -> Text | None:
+    """A term divided by the slide's constant where it multiplies (`sh[0] / k4`)."""
+    slide = [w for a, w in SLIDE_WEIGHTS.get(term.index, ()) if a == term.axes]
+    if term.weight is None or not slide or "/" not in term.text or abs(term.weight * slide[0] - 1.0) > 1e-4:
+        return None
+    return Text(
+        f"Line {term.line}: {term.text} divides by the constant where the slide multiplies: its weight is "
+        f"{term.weight:.6g}, the slide's {slide[0]:.6g}. Write * instead of /.",
+        f"{term.line} 行目: {term.text} はスライドで掛ける定数で割っています。重みが {term.weight:.6g} で、"
+        f"スライドは {slide[0]:.6g} です。/ ではなく * と書いてください。",
+    )
+
+
+def index_typo(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """A coefficient never read, and another one read on its polynomial (`sh[7] * y * z`
+    where the slide has sh[5]): one index typo, on that term."""
+    own = {j: {a for a, _ in SLIDE_WEIGHTS.get(j, ())} for j in range(10)}
+    for d in [d for d in found if d.code == "term_mismatch" and d.detail.get("kind") == "missing"]:
+        k = int(d.detail.get("coefficient", -1))
+        polynomials = [a for a, _ in SLIDE_WEIGHTS.get(k, ())]
+        if reading.terms_of(k) or not polynomials:
+            continue
+        typos = [
+            t for t in reading.terms if t.summed and t.axes == polynomials[0] and t.axes not in own[t.index]
+        ]
+        if len(typos) != 1:
+            continue  # none, or several: the measurement's words stand
+        t = typos[0]
+        name = COEFFICIENT_NAMES[k]
+        text = Text(
+            f"Line {t.line}: {t.text} reads sh[{t.index}] where the slide has {name} = sh[{k}] "
+            f"({SLIDE_TEXT[k]}): sh[{k}] ({name}) is not used. Write sh[{k}] there.",
+            f"{t.line} 行目: {t.text} はスライドで {name} = sh[{k}] のところで sh[{t.index}] を読んでいます"
+            f"（{SLIDE_TEXT[k]}）。sh[{k}]（{name}）が使われていません。そこを sh[{k}] にしてください。",
+        )
+        lines = list(dict.fromkeys([t.line, *d.lines]))
+        detail = {**d.detail, "kind": "wrong_index", "coefficients": [k, t.index]}
+        typo = replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
+        typo = replace(typo, detail={**typo.detail, "expressions": [expression(t.line, t.text)]})
+        follows = [
+            e for e in found if e.code == "term_mismatch" and e.detail.get("kind") in ("other", "wrong_term")
+            and [int(c) for c in e.detail.get("coefficients", [])] == [t.index]
+        ]  # fmt: skip
+        return [typo if e is d else e for e in found if e not in follows]
+    return found
