@@ -75,7 +75,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
-        read = rounded(reading) or _normal(reading)
+        read = rounded(reading, pointers.text) or _normal(reading)
         if read is not None:
             decided = [read]
     return [as_written(_named(d, reading), pointers) for d in decided]

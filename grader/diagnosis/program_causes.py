@@ -57,14 +57,19 @@ def precedence(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
     )
     if extra is None or not reading.free:
         return found
-    wrong = {int(k) for d in found if d.code == "term_mismatch" for k in d.detail.get("coefficients", [])}
+    # A part lost from a term: the term measured as lacking something, not a sign or a swap.
+    wrong = {
+        int(k) for d in found if d.code == "term_mismatch" and d.detail.get("kind") in _LACKING
+        for k in d.detail.get("coefficients", [])
+    }  # fmt: skip
     constant = extra.detail.get("kind") == "constant"
     parts = [f for f in reading.free if _constant_part(f, reading) == constant]
     for part in parts:
         statement = _statement_of(reading, part.variable, part.line)
         beside = [
-            t for t in reading.terms if statement is not None and _in(t, statement) and t.index in wrong
-        ]
+            t for t in reading.terms if statement is not None and _in(t, statement)
+            and t.index in wrong and _next_to(t, part, statement)
+        ]  # fmt: skip
         if beside:
             return _slip(found, extra, part, beside, constant)
     missing = [d for d in found if d.code == "term_mismatch" and d.detail.get("kind") == "missing"]
@@ -79,6 +84,16 @@ def precedence(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
     moved = replace(extra.with_text(extra.text + where), line=lines[0], lines=tuple(lines))
     moved = replace(moved, detail={**extra.detail, "expressions": named})
     return [moved if d is extra else d for d in found]
+
+
+_LACKING = frozenset({"other", "wrong_term", "missing", "k3_missing", "k5_missing"})
+
+
+def _next_to(term: Term, part: Write, statement: Write) -> bool:
+    """Whether the free part is written right beside the term's product, joined by + or -
+    (`k1 * sh[8] * x * x - y * y`, `x * x - y * y * k1 * sh[8]`)."""
+    whole, a, b = (re.sub(r"[\s()]+", "", x) for x in (statement.text, term.text, part.text))
+    return any(f"{a}{op}{b}" in whole or f"{b}{op}{a}" in whole for op in "+-")
 
 
 def _literal(reading: Reading, name: str) -> Write | None:

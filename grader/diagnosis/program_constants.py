@@ -153,17 +153,40 @@ def off_constants(reading: Reading, terms: list[Term]) -> list[Write]:
     return list(dict.fromkeys(found))
 
 
-def rounded(reading: Reading) -> Diagnosis | None:
+# `#define K4 0.89`: a constant as an object-like macro (the reader sees only its uses).
+_DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)\s+\(?\s*(\d*\.\d+|\d+\.\d*)\s*\)?\s*$")
+
+
+def _defined(text: str) -> list[tuple[Write, float]]:
+    """The number macros a source defines and uses, with their values."""
+    rows = text.split("\n")
+    found = []
+    for number, row in enumerate(rows, 1):
+        match = _DEFINE.match(row)
+        if match and any(re.search(rf"\b{match.group(1)}\b", r) for r in rows[number:]):
+            found.append((Write(match.group(1), number, row.strip()), float(match.group(2))))
+    return found
+
+
+def _off(item: tuple[Write, str, float], values: list[tuple[Write, float]], text: str) -> float:
+    """How far a rounded constant is from the slide's, relatively."""
+    write, _, slide = item
+    every = values + (_defined(text) if "define" in text else [])
+    value = next((v for w, v in every if w == write), slide)
+    return abs(value - slide) / slide
+
+
+def rounded(reading: Reading, source: str = "") -> Diagnosis | None:
     """Constants within a few percent of the slide's, but not to its six digits."""
     named: list[tuple[Write, str, float]] = []
-    for constant in reading.constants.values():
-        if constant.value is None:
-            continue
-        value = constant.value
+    values = [
+        (Write(c.name, c.line, c.text), c.value) for c in reading.constants.values() if c.value is not None
+    ]
+    for write, value in values + (_defined(source) if "define" in source else []):
         slide, label = min(SLIDE_VALUES, key=lambda pair: abs(value - pair[0]))
-        if DIGITS_MATCH * slide < abs(constant.value - slide) <= ROUNDED_RANGE * slide:
-            named.append((Write(constant.name, constant.line, constant.text), label, slide))
-    named.sort(key=lambda item: -abs((reading.constants[item[0].variable].value or 0.0) - item[2]) / item[2])
+        if DIGITS_MATCH * slide < abs(value - slide) <= ROUNDED_RANGE * slide:
+            named.append((write, label, slide))
+    named.sort(key=lambda item: -_off(item, values, source))
     used = {w.variable for w, _, _ in named}
     inline = [] if named else [
         t for t in reading.terms

@@ -17,7 +17,7 @@ from dataclasses import replace
 
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
-from grader.source.reading import read_program
+from grader.source.reading import Reading, read_program
 from grader.text import Text
 
 # The findings an undefined start value makes of a right formula: the output does not
@@ -32,6 +32,19 @@ def _read(d: Diagnosis) -> tuple[str, int | None] | None:
         return str(d.detail.get("variable", "")), d.detail.get("declared")
     match = _MESA.search(d.message) if d.code == "compiler_warning" else None
     return (match.group(1), None) if match else None
+
+
+def _unexplained(d: Diagnosis, reading: Reading, output: str) -> bool:
+    """Whether the program contradicts a whole-output finding (or has nothing that
+    explains it): the output is made from sh yet ignores it, a constant is measured
+    added where the program adds none, no known mistake, no function of the output."""
+    if d.code == "ignores_sh":
+        return output in reading.carrying
+    if d.code == "extra_term":
+        return not reading.free
+    if d.code == "nonlinear":
+        return d.detail.get("kind") == "not_linear"
+    return d.code == "wrong_output"
 
 
 def _declaration(rows: list[str], name: str, before: int) -> int | None:
@@ -50,9 +63,12 @@ def undefined_start(diagnoses: list[Diagnosis], text: str, uniform: str, output:
     if not reads:
         return diagnoses
     try:
-        carried = read_program(text, uniform, output).carrying
+        reading = read_program(text, uniform, output)
     except RecursionError:
         return diagnoses
+    carried = reading.carrying
+    if not all(_unexplained(d, reading, output) for d in errors):
+        return diagnoses  # the program says why (a constant added, a clamp): that is the error
     rows = text.split("\n")
     for warning, (name, declared) in reads:
         if name not in carried or warning.line is None:

@@ -1,0 +1,20 @@
+// expect: channel_mismatch @ e += w[i] * sh[i].rbg;
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+void main()
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float w[9] = float[](0.886227, 1.023328 * n.y, 1.023328 * n.z, 1.023328 * n.x,
+    0.858086 * n.x * n.y, 0.858086 * n.y * n.z, 0.743125 * n.z * n.z - 0.247708,
+    0.858086 * n.x * n.z, 0.429043 * (n.x * n.x - n.y * n.y));
+  vec3 e = vec3(0.0);
+  for (int i = 0; i < 9; i++)
+    e += w[i] * sh[i].rbg;
+  idiff = vec3(0.8) * e;
+  gl_Position = mc * pv;
+}

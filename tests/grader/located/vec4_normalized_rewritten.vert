@@ -1,0 +1,19 @@
+// expect: normal_vector @ n4 = normalize(n4); || vec4 n4 = mg * nv;
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+void main()
+{
+  vec4 n4 = mg * nv;
+  n4 = normalize(n4);
+  vec3 n = n4.xyz;
+  vec3 e = 0.886227 * sh[0] + 1.023328 * (sh[1] * n.y + sh[2] * n.z + sh[3] * n.x)
+         + 0.858086 * (sh[4] * n.x * n.y + sh[5] * n.y * n.z + sh[7] * n.x * n.z)
+         + 0.743125 * sh[6] * n.z * n.z - 0.247708 * sh[6] + 0.429043 * sh[8] * (n.x * n.x - n.y * n.y);
+  idiff = vec3(0.8) * e;
+  gl_Position = mc * pv;
+}
