@@ -27,6 +27,7 @@ from grader.diagnosis.program_causes import (
     BANDS,
     divided_instead,
     index_typo,
+    kdiff_twice,
     missing_in_sum,
     pasted,
     permuted,
@@ -177,6 +178,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
             return [replace(d, line=ordered[0], lines=tuple(ordered))]
     if d.code == "ignores_sh":
         return [pasted(d, reading)]
+    if d.code == "scale":
+        return [kdiff_twice(d, reading)]
     if d.code != "term_mismatch":
         return [d]
     kind = d.detail.get("kind")

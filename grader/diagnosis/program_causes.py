@@ -48,6 +48,12 @@ def _first_row(write: Write) -> str:
     return write.text.split("\n", 1)[0].strip()
 
 
+def _short(write: Write) -> str:
+    """A statement's first row, cut to what a message can show."""
+    row = _first_row(write)
+    return row if len(row) <= 60 else row[:57].rstrip() + "..."
+
+
 def precedence(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
     """An added part measured (extra_term) that the program writes as a part of a sum
     no coefficient drives: on its line; beside a term of a coefficient measured wrong
@@ -340,3 +346,33 @@ def index_typo(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
         ]  # fmt: skip
         return [typo if e is d else e for e in found if e not in follows]
     return found
+
+
+# kdiff as students write it: the template's name, or its value typed in.
+_KDIFF = re.compile(
+    r"\bkdiff\b|\bvec3\s*\(\s*0\.80*\s*(?:,\s*0\.80*\s*,\s*0\.80*\s*)?\)|(?<![\w.])0\.80*(?![\d.])"
+)
+
+
+def kdiff_twice(d: Diagnosis, reading: Reading, kdiff: float = 0.8) -> Diagnosis:
+    """The output kdiff times too bright (kdiff multiplied twice) where the program
+    multiplies by kdiff in two statements on the output's path: either one is one too
+    many, and the program cannot say which, so both, as one of these."""
+    if d.code != "scale" or abs(float(d.detail.get("factor", 0.0)) - kdiff) > 1e-3:
+        return d
+    path = reading.carrying | {w.variable for w in reading.outputs}
+    places = [w for w in reading.writes if w.variable in path and _KDIFF.search(w.text)]
+    if len(places) < 2:
+        return d
+    shown = places[:MAX_NAMED]
+    where = "; ".join(f"line {w.line}: {_short(w)}" for w in shown)
+    text = d.text + Text(
+        f" kdiff is multiplied in {len(places)} places, so one of these is one too many: {where}. "
+        "Keep one of them.",
+        f"kdiff を {len(places)} か所で掛けているので、次のどれかが余分です: {where}。"
+        "1 か所だけにしてください。",
+    )
+    named = [expression(w.line, _first_row(w)[:60]) for w in shown]  # as written, cut
+    detail = {**d.detail, "kind": "one_of", "expressions": named}
+    lines = list(dict.fromkeys([w.line for w in shown] + list(d.lines)))
+    return replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
