@@ -35,6 +35,7 @@ from grader.diagnosis.program_causes import (
     shifted,
 )
 from grader.diagnosis.program_constants import off_constant, off_constants, rounded
+from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
 from grader.diagnosis.program_terms import (
@@ -66,7 +67,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
         reading = read_program(pointers.text, pointers.uniform, pointers.output)
     except RecursionError:  # a pathologically nested source: the measurement stands alone
         return found
-    early = _assigned_early(found, reading)
+    early = assigned_early(found, reading)
     if early is not None:
         return [early]
     decided: list[Diagnosis] = []
@@ -128,46 +129,6 @@ def _fold_vector_terms(found: list[Diagnosis], reading: Reading) -> list[Diagnos
         return bool(terms) and all(t.vectors and set(t.vectors) <= vectors for t in terms)
 
     return [d for d in found if not follows(d)]
-
-
-def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | None:
-    """The output written before terms are added to what it reads (a fact of the
-    program; the numbers only show what the missing terms cost)."""
-    if not reading.late or not reading.outputs or any(d.code in ("nonlinear", "clamped") for d in found):
-        return None
-    late_terms = [t for t in reading.terms if any(_in(t, w) for w in reading.late)]
-    # a coefficient read by a loop's index after the output (`idiff = ...; acc += w[i] * sh[i];`)
-    indexed = [
-        r for r in reading.indexed if any(w.line <= r.line <= max(w.line, w.end_line) for w in reading.late)
-    ]
-    if not late_terms and not indexed:
-        return None
-    output = reading.outputs[-1]
-    lines = sorted({w.line for w in reading.late})
-    variables = sorted({w.variable for w in reading.late})
-    named = named_lines(lines)
-    text = Text(
-        f"'{output.text}' (line {output.line}) is assigned before the terms on {named.en} are added to "
-        f"{', '.join(variables)}: the output never gets them (GLSL runs the statements in order). "
-        f"Move the assignment to {output.variable} after the last term.",
-        f"'{output.text}'（{output.line} 行目）が、{named.ja}で {', '.join(variables)} に項を足す前に"
-        f"代入されています。出力にはその項が入りません（GLSL は文を順に実行します）。"
-        f"{output.variable} への代入を最後の項の後に移してください。",
-    )
-    detail = {
-        "kind": "assigned_early",
-        "coefficients": sorted({t.index for t in late_terms})
-        or sorted(
-            {int(k) for d in found if d.code == "term_mismatch" for k in d.detail.get("coefficients", [])}
-        ),
-        "expressions": [expression(output.line, output.text)]
-        + [expression(w.line, w.text) for w in reading.late],
-    }
-    return located("term_mismatch", text, [output.line, *lines], detail)
-
-
-def _in(term: Term, write: Write) -> bool:
-    return term.target == write.variable and write.line <= term.line <= max(write.line, write.end_line)
 
 
 def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnosis]:
