@@ -56,16 +56,23 @@ def carrying(writes: Writes, uniform: str) -> frozenset[str]:
 
 
 def _summands(node: Node) -> list[Node]:
-    """The parts of a sum, through `+`, `-`, parentheses and a unary minus."""
-    if node.type == "parenthesized_expression" and node.named_children:
-        return _summands(node.named_children[0])
-    if node.type == "unary_expression" and text_of(node).lstrip().startswith("-") and node.named_children:
-        return _summands(node.named_children[0])
-    op = node.child_by_field_name("operator") if node.type == "binary_expression" else None
-    if op is not None and text_of(op) in ("+", "-"):
-        left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
-        return [*(_summands(left) if left else []), *(_summands(right) if right else [])]
-    return [node]
+    """The parts of a sum, through `+`, `-`, parentheses and a unary minus, in order
+    (iterative: a generated sum of thousands of terms nests that deep)."""
+    found: list[Node] = []
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        inner = n.named_children[0] if n.named_children else None
+        op = n.child_by_field_name("operator") if n.type == "binary_expression" else None
+        negated = n.type == "unary_expression" and text_of(n).lstrip().startswith("-")
+        if inner is not None and (n.type == "parenthesized_expression" or negated):
+            stack.append(inner)
+        elif op is not None and text_of(op) in ("+", "-"):
+            left, right = n.child_by_field_name("left"), n.child_by_field_name("right")
+            stack += [part for part in (right, left) if part is not None]
+        else:
+            found.append(n)
+    return found
 
 
 def free_summands(writes: Writes, uniform: str, output: str, carried: frozenset[str]) -> Found:
