@@ -218,6 +218,8 @@ def missing_in_sum(d: Diagnosis, reading: Reading) -> Diagnosis:
     coefficients = [int(k) for k in d.detail.get("coefficients", [])]
     if reading.indexed or any(reading.terms_of(k) for k in coefficients):
         return d  # read by a computed index, or written: not "never written"
+    if any(_typos(reading, k) for k in coefficients):
+        return d  # its polynomial is written with another index: index_typo says so
     band = {j for k in coefficients for j in BANDS.get(k, ())} - set(coefficients)
     summed = [t for t in reading.terms if t.summed]
     statements = [w for w in reading.writes if any(_in(t, w) for t in summed)]
@@ -314,20 +316,32 @@ def divided_instead(term: Term) -> Text | None:
     )
 
 
-def index_typo(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
-    """A coefficient never read, and another one read on its polynomial (`sh[7] * y * z`
-    where the slide has sh[5]): one index typo, on that term."""
+def _typos(reading: Reading, k: int) -> list[Term]:
+    """The summed terms on coefficient k's polynomial that read another coefficient,
+    one whose own polynomial that is not (`sh[7] * y * z` where the slide has sh[5])."""
+    polynomials = [a for a, _ in SLIDE_WEIGHTS.get(k, ())]
+    if not polynomials:
+        return []
     own = {j: {a for a, _ in SLIDE_WEIGHTS.get(j, ())} for j in range(10)}
+    return [t for t in reading.terms if t.summed and t.axes == polynomials[0] and t.axes not in own[t.index]]
+
+
+def index_typo(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """A coefficient never read, and another one read on its polynomial: one index
+    typo, on that term; with several such terms, one of these, each with its line. The
+    other coefficients' extra terms follow from it and are folded in."""
     for d in [d for d in found if d.code == "term_mismatch" and d.detail.get("kind") == "missing"]:
         k = int(d.detail.get("coefficient", -1))
-        polynomials = [a for a, _ in SLIDE_WEIGHTS.get(k, ())]
-        if reading.terms_of(k) or not polynomials:
+        typos = [] if reading.terms_of(k) else _typos(reading, k)
+        if not typos:
             continue
-        typos = [
-            t for t in reading.terms if t.summed and t.axes == polynomials[0] and t.axes not in own[t.index]
-        ]
-        if len(typos) != 1:
-            continue  # none, or several: the measurement's words stand
+        follows = [
+            e for e in found if e.code == "term_mismatch" and e.detail.get("kind") in ("other", "wrong_term")
+            and [int(c) for c in e.detail.get("coefficients", [])] in [[u.index] for u in typos]
+        ]  # fmt: skip
+        rest = [e for e in found if e is not d and e not in follows]
+        if len(typos) > 1:
+            return [_typo_one_of(d, k, typos), *rest]
         t = typos[0]
         name = COEFFICIENT_NAMES[k]
         text = Text(
@@ -340,10 +354,6 @@ def index_typo(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
         detail = {**d.detail, "kind": "wrong_index", "coefficients": [k, t.index]}
         typo = replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
         typo = replace(typo, detail={**typo.detail, "expressions": [expression(t.line, t.text)]})
-        follows = [
-            e for e in found if e.code == "term_mismatch" and e.detail.get("kind") in ("other", "wrong_term")
-            and [int(c) for c in e.detail.get("coefficients", [])] == [t.index]
-        ]  # fmt: skip
         return [typo if e is d else e for e in found if e not in follows]
     return found
 
@@ -375,4 +385,20 @@ def kdiff_twice(d: Diagnosis, reading: Reading, kdiff: float = 0.8) -> Diagnosis
     named = [expression(w.line, _first_row(w)[:60]) for w in shown]  # as written, cut
     detail = {**d.detail, "kind": "one_of", "expressions": named}
     lines = list(dict.fromkeys([w.line for w in shown] + list(d.lines)))
+    return replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
+
+
+def _typo_one_of(d: Diagnosis, k: int, typos: list[Term]) -> Diagnosis:
+    """A coefficient never read, and several terms on its polynomial reading others:
+    any of them may be the one meant to read it."""
+    shown = typos[:MAX_NAMED]
+    name, where = COEFFICIENT_NAMES[k], "; ".join(f"line {t.line}: {t.text}" for t in shown)
+    text = d.text + Text(
+        f" These terms are on its polynomial but read other coefficients, so one of these should read "
+        f"sh[{k}]: {where}.",
+        f"次の項は {name} の多項式にありますが別の係数を読んでいます。"
+        f"どれかが sh[{k}] を読むはずです: {where}。",
+    )
+    lines = list(dict.fromkeys([t.line for t in shown] + list(d.lines)))
+    detail = {**d.detail, "kind": "one_of", "expressions": [expression(t.line, t.text) for t in shown]}
     return replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
