@@ -42,7 +42,7 @@ from app.storage.database import init_database
 from app.storage.files import ImageStore, make_store
 from app.storage.repository import Repository
 from app.storage.sessions import SessionBook
-from app.views.error_pages import install_error_pages
+from app.views.error_pages import install_error_pages, page_for_browser
 from app.views.templating import VersionedStatic
 from grader import PoolConfig, WorkerPool
 
@@ -173,8 +173,10 @@ def create_app(
     # Inside the body limit, so a map upload's token is checked first (app/core/projection_gate.py).
     gate = ProjectionGate(resolved.map_projections, resolved.map_projections_waiting)
     app.state.projection_gate = gate
-    app.add_middleware(ProjectionAdmission, gate=gate, threshold=SET_FILE_BYTES + 64 * 1024)
-    app.add_middleware(BodyLimit, rules=rules, default=default_rule)
+    app.add_middleware(
+        ProjectionAdmission, gate=gate, threshold=SET_FILE_BYTES + 64 * 1024, page_for=page_for_browser
+    )
+    app.add_middleware(BodyLimit, rules=rules, default=default_rule, page_for=page_for_browser)
     app.add_middleware(MetricsMiddleware, metrics=app_metrics)
     # pages, scripts, styles, SVG charts and JSON go compressed (event streams and images don't)
     app.add_middleware(GZipMiddleware, minimum_size=1000, compresslevel=6)

@@ -26,11 +26,16 @@ from collections.abc import Awaitable, Callable, Sequence
 from dataclasses import dataclass
 
 from starlette.requests import Request
+from starlette.responses import Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from app.core.errors import APIError, too_large
 
 Guard = Callable[[Request], Awaitable[APIError | None]]
+# The refusal as a person's page when the request came from one (app.views.error_pages:
+# a form posted with Accept: text/html); None leaves it JSON.  Passed in, not imported:
+# the middleware knows no templates.
+PageFor = Callable[[Request, Response], Response | None]
 DRAIN_BYTES = 1024 * 1024
 _NO_BODY = frozenset({"GET", "HEAD", "OPTIONS", "TRACE"})
 
@@ -78,12 +83,18 @@ def _has_body(scope: Scope) -> bool:
 
 class BodyLimit:
     def __init__(
-        self, app: ASGIApp, rules: Sequence[BodyRule], default: BodyRule, drain_bytes: int = DRAIN_BYTES
+        self,
+        app: ASGIApp,
+        rules: Sequence[BodyRule],
+        default: BodyRule,
+        drain_bytes: int = DRAIN_BYTES,
+        page_for: PageFor | None = None,
     ) -> None:
         self.app = app
         self.rules = tuple(rules)
         self.default = default
         self.drain_bytes = drain_bytes
+        self.page_for = page_for
 
     def rule_for(self, method: str, path: str) -> BodyRule | None:
         if method in _NO_BODY:
@@ -101,17 +112,21 @@ class BodyLimit:
         if rule.guard is not None:
             refusal = await rule.guard(Request(scope))
             if refusal is not None:
-                await _answer(refusal, scope, receive, send)
+                await _answer(refusal, scope, receive, send, self.page_for)
                 return
         declared = _declared_length(scope)
         if declared is not None and declared > rule.body_limit:
-            await _answer(too_large(rule.limit, rule.what), scope, receive, send)
+            await _answer(too_large(rule.limit, rule.what), scope, receive, send, self.page_for)
             return
-        await _Counted(self.app, scope, receive, send, rule, self.drain_bytes).run()
+        await _Counted(self.app, scope, receive, send, rule, self.drain_bytes, self.page_for).run()
 
 
-async def _answer(error: APIError, scope: Scope, receive: Receive, send: Send) -> None:
-    response = error.response()
+async def _answer(
+    error: APIError, scope: Scope, receive: Receive, send: Send, page_for: PageFor | None
+) -> None:
+    response: Response = error.response()
+    page = page_for(Request(scope), response) if page_for is not None else None
+    response = page if page is not None else response
     response.headers["connection"] = "close"  # and read no more of this request
     await response(scope, receive, send)
 
@@ -141,11 +156,19 @@ class _Unread:
 
 class _Counted(_Unread):
     def __init__(
-        self, app: ASGIApp, scope: Scope, receive: Receive, send: Send, rule: BodyRule, drain_bytes: int
+        self,
+        app: ASGIApp,
+        scope: Scope,
+        receive: Receive,
+        send: Send,
+        rule: BodyRule,
+        drain_bytes: int,
+        page_for: PageFor | None,
     ) -> None:
         super().__init__(app, scope, receive, send)
         self.rule = rule
         self.drain_bytes = drain_bytes
+        self.page_for = page_for
         self.received = 0
         self.exceeded = False
         self.started = False
@@ -184,4 +207,5 @@ class _Counted(_Unread):
             if not self.exceeded:
                 raise
         if self.exceeded and not self.started:
-            await _answer(too_large(self.rule.limit, self.rule.what), self.scope, self.receive, self.send)
+            refusal = too_large(self.rule.limit, self.rule.what)
+            await _answer(refusal, self.scope, self.receive, self.send, self.page_for)

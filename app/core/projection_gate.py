@@ -23,8 +23,11 @@ from collections import deque
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
+from starlette.requests import Request
+from starlette.responses import Response
 from starlette.types import ASGIApp, Receive, Scope, Send
 
+from app.core.bodylimit import PageFor
 from app.core.errors import APIError
 from grader import Text
 
@@ -108,10 +111,13 @@ class ProjectionAdmission:
     is that large) are let in at most as many at once as the gate has places; the others
     get the gate's 429 before their body is read."""
 
-    def __init__(self, app: ASGIApp, gate: ProjectionGate, threshold: int) -> None:
+    def __init__(
+        self, app: ASGIApp, gate: ProjectionGate, threshold: int, page_for: PageFor | None = None
+    ) -> None:
         self.app = app
         self.gate = gate
         self.threshold = threshold
+        self.page_for = page_for  # the 429 as a page for a browser (app.core.bodylimit)
 
     def _is_map_upload(self, scope: Scope) -> bool:
         if scope["type"] != "http" or scope["method"] != "POST" or scope["path"].rstrip("/") != "/api/sets":
@@ -128,7 +134,9 @@ class ProjectionAdmission:
             await self.app(scope, receive, send)
             return
         if self.gate.full:
-            response = self.gate.busy().response()
+            response: Response = self.gate.busy().response()
+            page = self.page_for(Request(scope), response) if self.page_for is not None else None
+            response = page if page is not None else response
             response.headers["connection"] = "close"  # and read none of this body
             await response(scope, receive, send)
             return

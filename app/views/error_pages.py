@@ -109,6 +109,12 @@ def error_page(request: Request, response: Response) -> HTMLResponse:
     return page
 
 
+def page_for_browser(request: Request, response: Response) -> Response | None:
+    """A middleware's refusal (too large, no token, too many uploads) as a page when a
+    browser page sent the request; None keeps the JSON (app.core.bodylimit's PageFor)."""
+    return error_page(request, response) if wants_page(request) else None
+
+
 def _as_page(json_handler: AnyHandler) -> Handler:
     async def handler(request: Request, exc: Any) -> Response:
         answer = json_handler(request, exc)
