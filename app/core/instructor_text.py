@@ -149,8 +149,18 @@ INSTRUCTOR_UI = Phrasebook(
         ),
         "results_region": Text("Results table", "結果の表"),
         "batches_region": Text("Batches table", "バッチの表"),
+        "participant": Text("participant {id}", "参加者 {id}"),  # Moodle's identifier, as it reads there
     }
 )
+
+
+def owner_of(name: str | None, participant_id: str | None, lang: str) -> str:
+    """Who handed a file in, as the instructor knows them: Moodle's full name and
+    participant id ("渡辺 太郎 (参加者 1234)"), either alone, or "" when neither is known."""
+    participant = INSTRUCTOR_UI.text("participant", lang).format(id=participant_id) if participant_id else ""
+    if name and participant:
+        return f"{name} ({participant})"
+    return name or participant
 
 
 def instructor_strings(lang: str) -> dict[str, str]:

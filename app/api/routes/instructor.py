@@ -20,7 +20,7 @@ from app.api.routes.batch_insights import TooLargeToCompare, find_batch, main_di
 from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found
 from app.core.i18n import UI, strings
-from app.core.instructor_text import instructor_strings
+from app.core.instructor_text import instructor_strings, owner_of
 from app.core.security import token_matches
 from app.core.session import clear_cookie, end_session, from_other_site, has_session, set_cookie
 from app.core.throttle import LoginThrottle
@@ -273,8 +273,9 @@ async def pair_diff(
         compared,
         first.source.decode("utf-8", "replace").splitlines(),
         second.source.decode("utf-8", "replace").splitlines(),
-        first.filename,
-        second.filename,
+        # the headers say whose files these are: both are usually ggsample10.vert
+        owner_of(first.participant_name or first.student, first.participant_id, lang) or first.filename,
+        owner_of(second.participant_name or second.student, second.participant_id, lang) or second.filename,
     )
     note = instructor_strings(lang)[f"diff_{fallback}"] if fallback else ""
     note = note.format(bound=f"{DIFF_BOUND_S:g}", lines=MAX_DIFF_LINES)

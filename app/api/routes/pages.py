@@ -26,7 +26,7 @@ from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
 from app.core.bounded_work import off_loop
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
-from app.core.instructor_text import instructor_strings
+from app.core.instructor_text import instructor_strings, owner_of
 from app.core.streams import HeldStream, take_stream_slot
 from app.exports.public import graded_report, public_report
 from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
@@ -123,7 +123,8 @@ async def result_page(
             lang,
             submission_id=row.id,
             filename=row.filename,
-            student=row.student,
+            # a batch's file has its Moodle owner, a student's upload the name typed in
+            student=owner_of(row.participant_name or row.student, row.participant_id, lang),
             state=row.state,
             stage=waiting_stage(row),
             created_at=created.isoformat(),
