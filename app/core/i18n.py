@@ -244,6 +244,15 @@ UI = Phrasebook(
         "preview_yours": Text("Your shader", "あなたのシェーダ"),
         "preview_reference": Text("Reference", "正解"),
         "preview_loading": Text("Loading the animation…", "アニメーションを読み込み中…"),
+        # the set the animation shows now (its poster: the first set), and where it is in the cycle
+        "preview_showing": Text(
+            "Showing set {n} of {total}: {set} (model turned {angle}°)",
+            "表示中のセット {n} / {total}: {set}（モデルの回転 {angle}°）",
+        ),
+        "preview_poster": Text(
+            "Before playing: {set}, yours beside the reference",
+            "再生前の画像: {set}。あなたのシェーダと正解を並べています",
+        ),
         "pictures_pending": Text("Drawing the pictures…", "画像を描いています…"),
         "submitted_by": Text("Submitted by", "提出者"),
         "submitted_at": Text("Submitted", "提出日時"),

@@ -19,7 +19,7 @@ from markupsafe import Markup
 
 from app.core.i18n import UI
 from app.views.source_view import PlainReason, highlighted
-from grader import DEFAULT_TOLERANCE, GradeReport, picture_name, score_parts_of
+from grader import DEFAULT_TOLERANCE, GradeReport, picture_name, preview_frames, score_parts_of
 
 # The slide's nine polynomials, in the order of a term diagnosis's detail.measured and
 # detail.expected (docs/grading.md, "What a diagnosis carries"): L20 is k3·z² − k5·1.
@@ -111,6 +111,8 @@ class ResultView:
     tolerance: float
     preview_missing: str  # why there is no animation ("" when there is one)
     source_plain: PlainReason = ""  # why the source is not highlighted ("" when it is)
+    # The animation's frames, one set a second, in its order (its first is the poster)
+    preview_cards: list[FrameCard] = field(default_factory=list)
 
 
 def verdict_of(report: GradeReport) -> str:
@@ -330,4 +332,7 @@ def build_view(report: GradeReport, source: str, lang: str) -> ResultView:
         tolerance=tolerance_of(report),
         preview_missing=missing,
         source_plain=plain,
+        preview_cards=[cards[k] for k in preview_frames(report.frames) if cards[k].has_images]
+        if status == "graded"
+        else [],
     )

@@ -169,3 +169,42 @@ def test_the_legends_labels_are_about_the_captions_size(chromium: Any, live: Liv
     tick, caption = sizes
     assert tick < 1.6 * caption, sizes  # was about twice
     context.close()
+
+
+@pytest.mark.parametrize(("width", "lang"), [(390, "ja"), (1366, "en")])
+def test_the_animation_has_a_poster_and_names_the_set_it_shows(
+    chromium: Any, live: LiveServer, width: int, lang: str
+) -> None:
+    wrong = _send(live, "wrong-cosine.vert")
+    context = chromium.new_context(viewport={"width": width, "height": 900})
+    page = context.new_page()
+    page.goto(f"{live.url}/s/{wrong['id']}?lang={lang}")
+    sets = [page.locator(".set-button").nth(k).get_attribute("data-label") for k in range(3)]
+    # before playing: the first set's two pictures, side by side, and the caption names it
+    page.wait_for_function(
+        "() => [...document.querySelectorAll('#preview-poster img')]"
+        ".every((i) => i.complete && i.naturalWidth)",
+        timeout=60000,
+    )
+    posters = page.locator("#preview-poster img")
+    assert posters.count() == 2
+    left, right = posters.nth(0).bounding_box(), posters.nth(1).bounding_box()
+    assert left and right and abs(left["y"] - right["y"]) < 1 and left["x"] + left["width"] <= right["x"] + 1
+    assert right["x"] + right["width"] <= width
+    caption = page.locator("#preview-caption")
+    first = caption.inner_text()
+    assert sets[0] in first and ("1 / " in first if lang == "ja" else "set 1 of" in first), first
+    # playing: the poster gives way to the animation and the caption follows the sets
+    page.click("#preview-toggle")
+    page.wait_for_function("() => !document.getElementById('preview-canvas').hidden", timeout=180000)
+    assert page.locator("#preview-poster").is_hidden()
+    page.wait_for_function(
+        "(name) => document.getElementById('preview-caption').textContent.includes(name)",
+        arg=sets[1],
+        timeout=30000,
+    )
+    page.click("#preview-toggle")  # paused: the caption says where it stopped
+    stopped = caption.inner_text()
+    every = page.evaluate("() => [...document.querySelectorAll('.set-button')].map((b) => b.dataset.label)")
+    assert any(name in stopped for name in every) and "{" not in stopped, stopped
+    context.close()
