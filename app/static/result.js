@@ -11,6 +11,8 @@
   const $ = (name) => document.getElementById(name);
   const root = $("result");
   const id = root.dataset.id;
+  const colours = $("highlight-css");  // the source's colours, loaded without blocking the first paint
+  if (colours) colours.media = "all";
 
   function format(template, values) {
     return template.replace(/\{(\w+)\}/g, (m, k) => (k in values ? String(values[k]) : m));
@@ -126,10 +128,21 @@
       toggle.textContent = (playing ? "❚❚ " + t.pause : "▶ " + t.play);
       toggle.setAttribute("aria-pressed", String(playing));
     }
+    // the set each frame shows (one set a second, in the animation's order): the caption
+    // names it while it plays and where it stopped when paused
+    const sets = JSON.parse(holder.dataset.sets || "[]");
+    const angles = JSON.parse(holder.dataset.angles || "[]");
+    const caption = $("preview-caption");
+    function name(k) {
+      if (!caption || !sets.length) return;
+      const n = k % sets.length;
+      caption.textContent = format(t.preview_showing, {n: n + 1, total: sets.length, set: sets[n], angle: angles[n]});
+    }
     function step() {
       if (!playing || !frames) return;
       const frame = frames[k];
       canvas.getContext("2d").drawImage(frame.image, 0, 0);
+      name(k);
       k = (k + 1) % frames.length;
       timer = setTimeout(step, frame.duration);
     }
@@ -144,6 +157,8 @@
         img.src = URL.createObjectURL(new Blob([bytes], {type: type}));
         img.alt = t.preview;
         canvas.replaceWith(img);
+        const poster = $("preview-poster");
+        if (poster) poster.hidden = true;
         toggle.hidden = true;
         return null;
       }
@@ -158,6 +173,8 @@
         result.image.close();
       }
       canvas.hidden = false;
+      const poster = $("preview-poster");
+      if (poster) poster.hidden = true;  // the canvas takes its place, on the same frame
       canvas.width = out[0].image.width;
       canvas.height = out[0].image.height;
       holder.classList.toggle("side-by-side", canvas.width >= 2 * canvas.height);

@@ -39,6 +39,20 @@ def static_url(path: str) -> str:
     return f"/static/{path}?v={_version(path)}"
 
 
+@lru_cache(maxsize=8)
+def inline_css(path: str) -> Markup:
+    """A stylesheet of /static as the text of a page's <style nonce> (read once per process).
+
+    The pages' own style is a few kilobytes (style.css: 3.4 KB gzipped, less than the first
+    round trip carries), so it rides in each page instead of a request the first paint
+    would wait on (Lighthouse's render-blocking CSS); the hashed /static file stays for
+    every other reader of it."""
+    css = (STATIC / path).read_text(encoding="utf-8")
+    if "</" in css:  # it could close the element early: never inline such a file
+        raise ValueError(f"{path} holds '</' and cannot be inlined")
+    return Markup(css)
+
+
 def breakable(text: str) -> Markup:
     """`text` escaped, with a line-break opportunity (<wbr>) after each _ - . only."""
     return Markup("<wbr>").join(escape(part) for part in _WORD_END.split(str(text)))
@@ -48,6 +62,7 @@ def page_templates() -> Jinja2Templates:
     """The pages' templates with these helpers."""
     templates = Jinja2Templates(directory=str(TEMPLATES))
     templates.env.globals["static_url"] = static_url
+    templates.env.globals["inline_css"] = inline_css
     templates.env.filters["breakable"] = breakable
     templates.env.filters["num"] = lambda value: f"{float(value):g}"
     return templates

@@ -43,7 +43,7 @@ def test_an_unknown_address_is_a_page_for_a_browser_and_json_for_a_script(own: T
     assert page.status_code == 404 and page.headers["content-type"].startswith("text/html")
     assert '<html lang="ja">' in page.text and "ページが見つかりません" in page.text
     assert 'href="/?lang=ja"' in page.text  # a way back
-    assert re.search(r'/static/style\.css\?v=[0-9a-f]{12}"', page.text)  # the service's look
+    assert re.search(r'<style nonce="[^"]+">', page.text) and ".skip-link" in page.text  # the service's look
     assert page.headers["cache-control"] == "no-store"
     assert "frame-ancestors 'none'" in page.headers["content-security-policy"]
     english = own.get("/instructor/no-such-page?lang=en", headers=HTML)
@@ -122,10 +122,31 @@ def _nonce(text: str) -> str:
     return found.group(1) if found else "\x00"
 
 
+def _version_of(name: str) -> str:
+    return hashlib.sha256((STATIC / name).read_bytes()).hexdigest()[:12]
+
+
+def test_no_stylesheet_holds_up_the_first_paint(own: TestClient) -> None:
+    """Lighthouse's render-blocking CSS: the pages' style rides inline under the request's
+    CSP nonce, and the source's colours load as media=print until the page's script runs."""
+    source = own.post("/api/submissions?wait=true", files={"file": ("a.vert", b"void main() {}\n")})
+    for path in ("/?lang=ja", f"/s/{source.json()['id']}?lang=en", "/instructor/login", "/no/such/page"):
+        page = own.get(path, headers={"Accept": "text/html"})
+        head = page.text.split("</head>")[0]
+        head_outside_noscript = re.sub(r"<noscript>.*?</noscript>", "", head, flags=re.S)
+        for link in re.findall(r"<link[^>]*rel=\"stylesheet\"[^>]*>", head_outside_noscript):
+            assert 'media="print"' in link, (path, link)
+        policy = page.headers["content-security-policy"]
+        styles = re.findall(r'<style nonce="([^"]+)">', page.text)
+        assert styles and all(f"'nonce-{nonce}'" in policy for nonce in styles), path
+
+
 def test_static_files_are_named_by_content_and_cached_a_year(own: TestClient) -> None:
     page = own.get("/?lang=en").text
     links = re.findall(r'"(/static/([\w.]+)\?v=([0-9a-f]{12}))"', page)
-    assert {name for _url, name, _v in links} >= {"style.css", "upload.js", "history.js", "favicon.svg"}
+    assert {name for _url, name, _v in links} >= {"upload.js", "history.js", "favicon.svg"}
+    assert (STATIC / "style.css").read_text(encoding="utf-8") in page  # inlined: nothing to wait on
+    links.append(("/static/style.css?v=" + _version_of("style.css"), "style.css", _version_of("style.css")))
     for url, name, version in links:
         assert version == hashlib.sha256((STATIC / name).read_bytes()).hexdigest()[:12]
         answer = own.get(url)

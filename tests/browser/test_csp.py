@@ -66,3 +66,37 @@ def test_another_site_cannot_frame_the_pages(chromium: Any, server: Any) -> None
     assert child.url.startswith("chrome-error:")
     assert page.frame_locator("#f").locator("#upload-form").count() == 0
     page.close()
+
+
+@pytest.mark.parametrize("width", [390, 1366])
+def test_no_stylesheet_blocks_the_first_paint_and_the_source_is_coloured(
+    chromium: Any, server: Any, width: int
+) -> None:
+    """Lighthouse's render-blocking resources, as chromium itself reports them
+    (PerformanceResourceTiming.renderBlockingStatus): none on the student's pages, and the
+    source's colours still apply once result.js switches their sheet on."""
+    import httpx
+
+    sent = httpx.post(
+        f"{server.url}/api/submissions?wait=true",
+        files={"file": ("a.vert", (EXAMPLES / "wrong-cosine.vert").read_bytes())},
+        timeout=120.0,
+    ).json()
+    context = chromium.new_context(viewport={"width": width, "height": 900})
+    context.add_init_script(RECORD_VIOLATIONS)
+    page = context.new_page()
+    for path in ("/?lang=ja", f"/s/{sent['id']}?lang=en", "/no/such/page", "/instructor/login"):
+        page.goto(server.url + path)
+        page.wait_for_load_state("load")
+        blocking = page.evaluate(
+            "() => performance.getEntriesByType('resource')"
+            ".filter((e) => e.renderBlockingStatus === 'blocking').map((e) => e.name)"
+        )
+        assert blocking == [], (path, blocking)
+        assert page.evaluate("getComputedStyle(document.querySelector('.skip-link')).position") == "absolute"
+        assert page.evaluate("window.__violations") == [], path
+    page.goto(f"{server.url}/s/{sent['id']}?lang=en")
+    page.wait_for_function("() => document.getElementById('highlight-css').sheet?.media.mediaText === 'all'")
+    keyword = page.locator("#source .code .k").first  # pygments' keyword colour, #007020
+    assert keyword.evaluate("(e) => getComputedStyle(e).color") == "rgb(0, 112, 32)"
+    context.close()

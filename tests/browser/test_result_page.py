@@ -573,8 +573,13 @@ def test_the_japanese_page_has_no_english_fragments(chromium: Any, server: Any, 
 def test_pages_have_no_inline_script_or_style(server: Any) -> None:
     report = upload(server, EXAMPLES / "wrong-cosine.vert")
     for path in ("/", f"/s/{report['id']}", "/s/unknown"):
-        html = httpx.get(f"{server.url}{path}").text
-        assert " style=" not in html and "<style" not in html
+        answer = httpx.get(f"{server.url}{path}")
+        html = answer.text
+        # the inline styles are the pages' own sheets, each under this answer's CSP nonce
+        nonce = re.search(r"'nonce-([^']+)'", answer.headers["content-security-policy"])
+        assert nonce is not None
+        assert html.count("<style") == html.count(f'<style nonce="{nonce.group(1)}">') >= 1
+        assert " style=" not in html
         for tag in re.findall(r"<script[^>]*>", html):
             assert "src=" in tag or 'type="application/json"' in tag, tag
         assert "javascript:" not in html and not re.search(r" on[a-z]+=", html)
@@ -597,7 +602,7 @@ def test_screenshots_phone_and_desktop_in_both_languages(chromium: Any, server: 
 
 
 STRICT_CSP = (
-    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' blob:; "
+    "default-src 'none'; script-src 'self'; style-src 'self' 'nonce-{nonce}'; img-src 'self' blob:; "
     "connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'"
 )
 
@@ -613,7 +618,10 @@ def test_the_pages_work_under_a_strict_content_security_policy(chromium: Any, se
             route.continue_()
             return
         response = route.fetch()
-        headers = {**response.headers, "content-security-policy": STRICT_CSP}
+        # the page's own nonce (its inline stylesheet): nothing else inline passes
+        found = re.search(r"'nonce-([^']+)'", response.headers.get("content-security-policy", ""))
+        strict = STRICT_CSP.format(nonce=found.group(1) if found else "none")
+        headers = {**response.headers, "content-security-policy": strict}
         route.fulfill(response=response, headers=headers)
 
     context.route("**/*", with_csp)
