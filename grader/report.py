@@ -101,6 +101,11 @@ class FrameResult:
     position_error: float
     passed: bool
     image_max_abs_error: float | None = None
+    # Where a failed course frame's largest error lies (grader.pipelines.far_side): whether
+    # its vertex faces the camera at `angle`, and the model's turn (radians, as `angle`)
+    # at which it faces the camera most; None where nothing failed or it is not shown.
+    worst_in_view: bool | None = None
+    worst_turn: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return FRAME_SCHEMA.dump_python(self)

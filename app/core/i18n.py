@@ -244,6 +244,16 @@ UI = Phrasebook(
         "preview_yours": Text("Your shader", "あなたのシェーダ"),
         "preview_reference": Text("Reference", "正解"),
         "preview_loading": Text("Loading the animation…", "アニメーションを読み込み中…"),
+        "far_side": Text(
+            "The largest error ({error}) is on the far side of the model at {angle}°, so these "
+            "pictures do not show it: it faces the camera when the model is turned to about {turn}°.",
+            "最大の誤差 ({error}) は {angle}° ではモデルの裏側にあるため、この画像には写りません。"
+            "モデルを約 {turn}° まで回すとカメラの正面に来ます。",
+        ),
+        "far_side_short": Text(
+            "Largest error on the far side (faces the camera at about {turn}°)",
+            "最大の誤差は裏側（約 {turn}° で正面）",
+        ),
         # the set the animation shows now (its poster: the first set), and where it is in the cycle
         "preview_showing": Text(
             "Showing set {n} of {total}: {set} (model turned {angle}°)",

@@ -68,6 +68,9 @@
     const values = {set: button.dataset.label, angle: button.dataset.angle};
     document.querySelectorAll(".set-button").forEach((b) => b.setAttribute("aria-pressed", String(b === button)));
     $("compare").dataset.frame = k;
+    const far = $("compare-far");  // where the largest error lies, when these pictures miss it
+    far.textContent = button.dataset.far || "";
+    far.hidden = !button.dataset.far;
     ["student", "reference", "difference"].forEach((kind) => {
       const img = $("compare-" + kind);
       const base = "/api/submissions/" + encodeURIComponent(id) + "/images/" + kind + "-" + k;

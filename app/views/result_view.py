@@ -72,6 +72,8 @@ class FrameCard:
     passed: bool
     hidden: bool
     has_images: bool
+    far_side: str = ""  # where the largest error lies when these pictures do not show it
+    far_short: str = ""  # the same on a card, in few words
 
 
 @dataclass
@@ -236,8 +238,22 @@ def frame_cards(report: GradeReport, lang: str) -> list[FrameCard]:
         degrees = round(math.degrees(f.angle)) % 360
         has_images = not f.hidden and graded and (not images or picture_name("student", k) in images)
         error = 0.0 if f.hidden else f.max_abs_error
-        cards.append(FrameCard(k, label, degrees, error, f.passed, f.hidden, has_images))
+        far = _far_side(f.worst_in_view, f.worst_turn, error, degrees, lang) if not f.hidden else ("", "")
+        cards.append(FrameCard(k, label, degrees, error, f.passed, f.hidden, has_images, *far))
     return cards
+
+
+def _far_side(
+    in_view: bool | None, turn: float | None, error: float, degrees: int, lang: str
+) -> tuple[str, str]:
+    """The sentence (and a card's few words) on a failed frame whose largest error faces
+    away from the camera (the pictures show only the side facing it): where it is, and
+    the turn that shows it; ("", "") otherwise."""
+    if in_view is not False or turn is None:
+        return "", ""
+    turned = round(math.degrees(turn)) % 360
+    said = text("far_side", lang).format(error=f"{error:.3g}", angle=degrees, turn=turned)
+    return said, text("far_side_short", lang).format(turn=turned)
 
 
 def score_parts(report: GradeReport, cards: list[FrameCard], lang: str) -> list[ScorePart]:

@@ -32,6 +32,7 @@ from grader.pipelines.base import (
     record_verdict,
     reference_png,
 )
+from grader.pipelines.far_side import with_worst_views
 from grader.pipelines.loop_limit import fail_cut_loops, fail_endless_loops
 from grader.pipelines.output_paths import fail_unwritten
 from grader.pipelines.scoring import score_frames
@@ -122,6 +123,9 @@ class VertexPipeline:
         count("capture:probe_frames", len(probes))
         run.timer("capture")
         results = _score(expected, captured, config)
+        results = with_worst_views(
+            frames, results, run.renderer.mesh, captured.outputs, expected.course.colours, expected.shown
+        )
         record_verdict(run, results, config.tolerance)
         run.timer("scoring")
         # One root cause, one error: a loop the driver cut (or would hang on) explains the

@@ -208,3 +208,37 @@ def test_the_animation_has_a_poster_and_names_the_set_it_shows(
     every = page.evaluate("() => [...document.querySelectorAll('.set-button')].map((b) => b.dataset.label)")
     assert any(name in stopped for name in every) and "{" not in stopped, stopped
     context.close()
+
+
+@pytest.mark.parametrize(("width", "lang"), [(390, "ja"), (1366, "en")])
+def test_an_error_behind_the_model_is_said_with_the_turn_that_shows_it(
+    chromium: Any, live: LiveServer, width: int, lang: str
+) -> None:
+    """The clamped output fails Grace Cathedral on vertices facing away: pictures alike, so
+    the comparison says where the largest error is and at which turn it faces the camera."""
+    axe_module = pytest.importorskip("axe_playwright_python.sync_playwright", reason="pip install .[test]")
+    corpus = Path(__file__).resolve().parents[1] / "grader" / "corpus" / "clamped_output.vert"
+    answer = httpx.post(
+        f"{live.url}/api/submissions?wait=true",
+        files={"file": ("ggsample10.vert", corpus.read_bytes())},
+        timeout=120.0,
+    )
+    clamped = answer.json()
+    context = chromium.new_context(viewport={"width": width, "height": 900}, locale=f"{lang}-JP")
+    page = context.new_page()
+    page.goto(f"{live.url}/s/{clamped['id']}?lang={lang}")
+    chosen = page.locator(".set-button[aria-pressed=true]")
+    assert chosen.get_attribute("data-label") == "Grace Cathedral"  # the failed set comes first
+    note = page.locator("#compare-far")
+    assert note.is_visible()
+    said = note.inner_text()
+    assert ("裏側" in said and "回す" in said) if lang == "ja" else ("far side" in said and "turned" in said)
+    turn = int(said.rsplit("°", 2)[-2].split()[-1].lstrip("約"))
+    assert 0 <= turn < 360 and f"{turn}°" in page.inner_text(".card.fail .card-far")
+    box = note.bounding_box()
+    assert box is not None and box["x"] + box["width"] <= width
+    found = axe_module.Axe().run(page).response["violations"]
+    assert found == [], [(v["id"], [n["target"] for n in v["nodes"][:3]]) for v in found]
+    page.locator(".set-button.pass").first.click()  # a passed set: nothing to say
+    assert note.is_hidden()
+    context.close()
