@@ -250,6 +250,12 @@ UI = Phrasebook(
             "最大の誤差 ({error}) は {angle}° ではモデルの裏側にあるため、この画像には写りません。"
             "モデルを約 {turn}° まで回すとカメラの正面に来ます。",
         ),
+        # on a phone a long formula comparison shows its differing terms first
+        "formula_show_all": Text("Show all {n} terms", "すべての項 ({n} 個) を表示"),
+        "formula_show_differing": Text(
+            "Show only the {n} differing terms", "違う項 ({n} 個) だけを表示"
+        ),
+        "formula_folded": Text("only the differing terms are shown", "違う項だけを表示しています"),
         "far_side_short": Text(
             "Largest error on the far side (faces the camera at about {turn}°)",
             "最大の誤差は裏側（約 {turn}° で正面）",

@@ -198,6 +198,25 @@
     });
   }
 
+  // -- a long formula comparison, folded on a phone to the terms that differ ---------
+  function foldFormulas() {
+    document.querySelectorAll("table.formula-compare[data-fold]").forEach((table) => {
+      if (table.dataset.folding) return;
+      table.dataset.folding = "1";
+      table.classList.add("folded");
+      const note = document.createElement("span");  // said in words, shown while folded on a phone
+      note.className = "fold-note";
+      note.textContent = " (" + t.formula_folded + ")";
+      table.caption.appendChild(note);
+    });
+  }
+  function toggleFormula(button) {
+    const table = button.previousElementSibling;
+    const folded = table.classList.toggle("folded");
+    button.textContent = folded ? button.dataset.all : button.dataset.fold;
+    button.setAttribute("aria-expanded", String(!folded));
+  }
+
   // -- wiring ---------------------------------------------------------------------
   function init() {
     const body = $("result-body");
@@ -209,8 +228,11 @@
       const thumb = e.target.closest("button.thumb");
       if (thumb) { openBox(thumb); return; }
       const set = e.target.closest("button.set-button");
-      if (set) chooseFrame(set);
+      if (set) { chooseFrame(set); return; }
+      const fold = e.target.closest("button.formula-all");
+      if (fold) toggleFormula(fold);
     });
+    foldFormulas();
     player();
     remember();
     const hash = window.location.hash.match(/^#L(\d+)$/);

@@ -242,3 +242,43 @@ def test_an_error_behind_the_model_is_said_with_the_turn_that_shows_it(
     page.locator(".set-button.pass").first.click()  # a passed set: nothing to say
     assert note.is_hidden()
     context.close()
+
+
+@pytest.mark.parametrize(("width", "lang"), [(390, "ja"), (1366, "en")])
+def test_a_long_formula_comparison_folds_to_its_differing_terms_on_a_phone(
+    chromium: Any, live: LiveServer, width: int, lang: str
+) -> None:
+    """60 terms (each channel's own), four of them differ: a phone shows those four and a
+    button for all; a desktop shows the whole comparison."""
+    axe_module = pytest.importorskip("axe_playwright_python.sync_playwright", reason="pip install .[test]")
+    corpus = Path(__file__).resolve().parents[1] / "grader" / "corpus" / "chan_one_term_bgr.vert"
+    sent = httpx.post(
+        f"{live.url}/api/submissions?wait=true",
+        files={"file": ("ggsample10.vert", corpus.read_bytes())},
+        timeout=120.0,
+    ).json()
+    context = chromium.new_context(viewport={"width": width, "height": 900}, locale=f"{lang}-JP")
+    page = context.new_page()
+    page.goto(f"{live.url}/s/{sent['id']}?lang={lang}")
+    table = page.locator("table.formula-compare[data-fold]").first
+    terms, differing = table.locator(".term"), table.locator(".term.differs")
+    total, wrong = terms.count(), differing.count()
+    assert total >= 30 and 0 < wrong < total
+    shown = lambda: sum(1 for k in range(total) if terms.nth(k).is_visible())  # noqa: E731
+    button = page.locator("button.formula-all").first
+    if width > 600:
+        assert shown() == total and button.is_hidden()
+        context.close()
+        return
+    assert shown() == wrong and all(differing.nth(k).is_visible() for k in range(wrong))
+    assert button.is_visible() and button.get_attribute("aria-expanded") == "false"
+    assert f"{total}" in button.inner_text() and "すべて" in button.inner_text()
+    assert "違う項だけ" in table.locator("caption").inner_text()  # the fold is said, not only done
+    found = axe_module.Axe().run(page).response["violations"]
+    assert found == [], [(v["id"], [n["target"] for n in v["nodes"][:3]]) for v in found]
+    button.click()
+    assert shown() == total and button.get_attribute("aria-expanded") == "true"
+    assert page.evaluate("() => document.documentElement.scrollWidth <= window.innerWidth + 1")
+    button.click()
+    assert shown() == wrong
+    context.close()
