@@ -411,11 +411,15 @@ def test_each_state_has_its_own_words(chromium: Any, server: Any) -> None:
     english.context.close()
     assert page.locator("[data-verdict='error']").count() == 1
     assert page.inner_text("#verdict-text") == "3 秒で停止"
+    # no line is marked, so no sentence speaks of marked lines (the page once did)
+    assert page.locator("#source .line.marked").count() == 0
+    assert "印" not in page.inner_text("#result-body")
     assert "コンパイル" not in page.inner_text("#preview-section")
     assert "コンパイルできない" not in page.inner_text("#result-body")
     page.goto(page.url.replace("lang=ja", "lang=en"))
     assert page.inner_text("#verdict-text") == "Stopped after 3 s"
     assert "does not compile" not in page.inner_text("#result-body")
+    assert "marked" not in page.inner_text("#result-body")
     page.context.close()
 
     rejected = upload(server, data=b"\xff\xfe\x00garbage")

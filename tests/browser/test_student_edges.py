@@ -282,3 +282,23 @@ def test_a_long_formula_comparison_folds_to_its_differing_terms_on_a_phone(
     button.click()
     assert shown() == wrong
     context.close()
+
+
+def test_the_phones_formula_box_cues_its_scroll_and_the_page_sends_no_student_to_metrics(
+    chromium: Any, live: LiveServer
+) -> None:
+    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="ja-JP")
+    page = context.new_page()
+    page.goto(f"{live.url}/?lang=ja")
+    box = page.locator("pre.formula")
+    cue = box.evaluate(
+        "(b) => ({over: b.scrollWidth > b.clientWidth + 4, image: getComputedStyle(b).backgroundImage,"
+        " attached: getComputedStyle(b).backgroundAttachment})"
+    )
+    assert cue["over"]  # k4 and k5 lie past the edge...
+    assert cue["image"].count("radial-gradient") == 2 and "local" in cue["attached"]  # a shadow says so
+    assert box.get_attribute("tabindex") == "0" and box.get_attribute("aria-label")  # keyboard too
+    box.evaluate("(b) => { b.scrollLeft = b.scrollWidth; }")
+    assert box.evaluate("(b) => b.scrollLeft > 0")
+    assert page.locator("a[href*='metrics']").count() == 0 and "/metrics" not in page.inner_text("body")
+    context.close()
