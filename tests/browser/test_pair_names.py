@@ -6,6 +6,7 @@ both have, and the result page a pair links to says whose it is; at 390 px (ja) 
 from __future__ import annotations
 
 import io
+import os
 import zipfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -71,8 +72,15 @@ def test_the_diff_and_the_linked_page_name_both_students(
     expected = [f"{name} ({PARTICIPANT[lang].format(number)})" for name, number, _ in OWNERS[:2]]
     assert sorted(headers) == sorted(expected), headers
     assert "ggsample10.vert" not in " ".join(headers)
+    # the long names do not widen the page: the pairs' table scrolls in its own region
+    sizes = page.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
+    assert sizes[0] <= sizes[1] + 1, sizes
     found = axe_module.Axe().run(page).response["violations"]
     assert found == [], [(v["id"], [n["target"] for n in v["nodes"][:3]]) for v in found]
+    if os.environ.get("GRADER_SCREENSHOTS"):  # docs/screenshots/instructor-batch-*.png
+        device = "phone" if width < 600 else "desktop"
+        shot = Path(os.environ["GRADER_SCREENSHOTS"]) / f"instructor-batch-{lang}-{device}.png"
+        page.screenshot(path=str(shot), full_page=True)
     # the pair's link opens the result page, which says whose file it is
     link = pair.locator("td a").first
     owner = link.inner_text()
