@@ -72,6 +72,12 @@ def test_the_diff_and_the_linked_page_name_both_students(
     expected = [f"{name} ({PARTICIPANT[lang].format(number)})" for name, number, _ in OWNERS[:2]]
     assert sorted(headers) == sorted(expected), headers
     assert "ggsample10.vert" not in " ".join(headers)
+    # a long name wraps in its own column, never over its neighbour's
+    spill = page.evaluate(
+        "() => [...document.querySelectorAll('#similar .diff thead th')]"
+        ".map((h) => h.scrollWidth - h.clientWidth)"
+    )
+    assert max(spill) <= 1, spill
     # the long names do not widen the page: the pairs' table scrolls in its own region
     sizes = page.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
     assert sizes[0] <= sizes[1] + 1, sizes
@@ -80,6 +86,7 @@ def test_the_diff_and_the_linked_page_name_both_students(
     if os.environ.get("GRADER_SCREENSHOTS"):  # docs/screenshots/instructor-batch-*.png
         device = "phone" if width < 600 else "desktop"
         shot = Path(os.environ["GRADER_SCREENSHOTS"]) / f"instructor-batch-{lang}-{device}.png"
+        page.evaluate("() => { document.querySelector('#similar-section .table-scroll').scrollLeft = 0; }")
         page.screenshot(path=str(shot), full_page=True)
     # the pair's link opens the result page, which says whose file it is
     link = pair.locator("td a").first

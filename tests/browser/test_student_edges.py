@@ -6,6 +6,7 @@ said by a mark and in words, not by colour alone."""
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Iterator
 from datetime import UTC, datetime, timedelta
 from pathlib import Path
@@ -239,6 +240,12 @@ def test_an_error_behind_the_model_is_said_with_the_turn_that_shows_it(
     assert box is not None and box["x"] + box["width"] <= width
     found = axe_module.Axe().run(page).response["violations"]
     assert found == [], [(v["id"], [n["target"] for n in v["nodes"][:3]]) for v in found]
+    if os.environ.get("GRADER_SCREENSHOTS"):  # docs/screenshots/result-far-side-*.png
+        page.wait_for_function("() => !document.querySelector('img[data-src]')", timeout=60000)
+        device = "phone" if width < 600 else "desktop"
+        shot = Path(os.environ["GRADER_SCREENSHOTS"]) / f"result-far-side-{lang}-{device}.png"
+        page.evaluate("() => document.getElementById('compare-far').scrollIntoView({block: 'end'})")
+        page.screenshot(path=str(shot))  # the pictures alike, and the note under them
     page.locator(".set-button.pass").first.click()  # a passed set: nothing to say
     assert note.is_hidden()
     context.close()
