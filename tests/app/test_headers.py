@@ -130,7 +130,10 @@ def _get_urls(live: LiveServer) -> list[str]:
 def test_head_answers_wherever_get_does(live: LiveServer) -> None:
     urls = _get_urls(live)
     assert len(urls) >= 14
-    with httpx.Client(base_url=live.url, timeout=90, headers={"Authorization": f"Bearer {TOKEN}"}) as http:
+    # Uncompressed: a page carries its request's CSP nonce (its inline style), so two
+    # answers differ in 22 random characters, the same length plain, not gzipped.
+    plain = {"Authorization": f"Bearer {TOKEN}", "Accept-Encoding": "identity"}
+    with httpx.Client(base_url=live.url, timeout=90, headers=plain) as http:
         for url in urls:
             got = http.get(url)
             assert got.status_code == 200, (url, got.text[:200])
