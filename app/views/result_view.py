@@ -20,7 +20,7 @@ from markupsafe import Markup
 from app.core.i18n import UI
 from app.exports.release import Hold, holding, withheld
 from app.views.source_view import PlainReason, highlighted
-from grader import DEFAULT_TOLERANCE, GradeReport, picture_name, score_parts_of
+from grader import DEFAULT_TOLERANCE, GradeReport, picture_name, preview_frames, score_parts_of
 
 # The slide's nine polynomials, in the order of a term diagnosis's detail.measured and
 # detail.expected (docs/grading.md, "What a diagnosis carries"): L20 is k3·z² − k5·1.
@@ -73,6 +73,8 @@ class FrameCard:
     passed: bool
     hidden: bool
     has_images: bool
+    far_side: str = ""  # where the largest error lies when these pictures do not show it
+    far_short: str = ""  # the same on a card, in few words
 
 
 @dataclass
@@ -116,6 +118,8 @@ class ResultView:
     # page without script shows it); "" once released.
     release_iso: str = ""
     release_shown: str = ""
+    # The animation's frames, one set a second, in its order (its first is the poster)
+    preview_cards: list[FrameCard] = field(default_factory=list)
 
 
 def verdict_of(report: GradeReport) -> str:
@@ -239,8 +243,22 @@ def frame_cards(report: GradeReport, lang: str) -> list[FrameCard]:
         degrees = round(math.degrees(f.angle)) % 360
         has_images = not f.hidden and graded and (not images or picture_name("student", k) in images)
         error = 0.0 if f.hidden else f.max_abs_error
-        cards.append(FrameCard(k, label, degrees, error, f.passed, f.hidden, has_images))
+        far = _far_side(f.worst_in_view, f.worst_turn, error, degrees, lang) if not f.hidden else ("", "")
+        cards.append(FrameCard(k, label, degrees, error, f.passed, f.hidden, has_images, *far))
     return cards
+
+
+def _far_side(
+    in_view: bool | None, turn: float | None, error: float, degrees: int, lang: str
+) -> tuple[str, str]:
+    """The sentence (and a card's few words) on a failed frame whose largest error faces
+    away from the camera (the pictures show only the side facing it): where it is, and
+    the turn that shows it; ("", "") otherwise."""
+    if in_view is not False or turn is None:
+        return "", ""
+    turned = round(math.degrees(turn)) % 360
+    said = text("far_side", lang).format(error=f"{error:.3g}", angle=degrees, turn=turned)
+    return said, text("far_side_short", lang).format(turn=turned)
 
 
 def score_parts(report: GradeReport, cards: list[FrameCard], lang: str) -> list[ScorePart]:
@@ -350,5 +368,8 @@ def build_view(report: GradeReport, source: str, lang: str, hold: Hold | None = 
         tolerance=tolerance_of(report),
         preview_missing=missing,
         source_plain=plain,
+        preview_cards=[cards[k] for k in preview_frames(report.frames) if cards[k].has_images]
+        if status == "graded"
+        else [],
     )
     return view if held is None else _withheld_view(view, report, held, lang)
