@@ -7,6 +7,7 @@ a CI log both show something readable; a student's mistake is never a 5xx.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -49,6 +50,7 @@ _THINGS = {
     "image": Text("image", "画像"),
     "preview": Text("preview", "プレビュー"),
     "coefficient set": Text("coefficient set", "係数セット"),
+    "student": Text("student", "学生"),
 }
 
 
@@ -187,6 +189,25 @@ def storage_unavailable(fault: str) -> APIError:
     )  # fmt: skip
 
 
+def _missing_text(errors: Sequence[Any]) -> Text:
+    """What a request lacks, said where it goes: the shader's advice for the upload's
+    `file` only (a missing query parameter was told to send the shader as 'file')."""
+    missing = [e for e in errors if e.get("type") == "missing" and e.get("loc")]
+    names = ", ".join(str(e["loc"][-1]) for e in missing)
+    if any(str(e["loc"][-1]) == "file" for e in missing):
+        return Text(
+            f"Missing field: {names}. Send the shader as multipart field 'file'.",
+            f"項目がありません: {names}。シェーダはマルチパートの 'file' 項目で送ってください。",
+        )
+    where = {"query": ("in the address (?name=...)", "アドレスのパラメータ (?名前=...)")}.get(
+        str(missing[0]["loc"][0]), ("in the request body", "リクエストの本文")
+    )
+    return Text(
+        f"Missing field: {names}. Send it {where[0]}.",
+        f"項目がありません: {names}。{where[1]}で送ってください。",
+    )
+
+
 def install_error_handlers(app: FastAPI) -> None:
     @app.exception_handler(APIError)
     async def _api_error(_request: Request, exc: APIError) -> JSONResponse:
@@ -220,11 +241,7 @@ def install_error_handlers(app: FastAPI) -> None:
                 f"項目 {', '.join(invalid)} が正しくありません ({shown})。直してもう一度送ってください。",
             )
         if missing:
-            fields = ", ".join(missing)
-            said = Text(
-                f"Missing field: {fields}. Send the shader as multipart field 'file'.",
-                f"項目がありません: {fields}。シェーダはマルチパートの 'file' 項目で送ってください。",
-            )
+            said = _missing_text(exc.errors())
         errors = [{"loc": list(e["loc"]), "msg": e["msg"], "type": e["type"]} for e in exc.errors()]
         return APIError(422, "invalid_request", said, detail=errors).response()
 

@@ -164,3 +164,12 @@ def test_the_instructors_pages_list_each_student(moodle_class: tuple[TestClient,
     assert "Attempts of 山田 花子" in one and one.count('<tr data-id="') == 2 and "Moodle batch" in one
     assert client.get("/instructor/students/attempts", params={"key": "name:nobody"}).status_code == 404
     client.post("/instructor/logout")
+
+
+def test_a_missing_key_is_a_422_that_says_where_it_goes(client: TestClient) -> None:
+    """A missing query parameter is said as one: not "send the shader as 'file'"."""
+    answer = client.get("/api/students/attempts", headers=AUTH)
+    assert answer.status_code == 422
+    error = answer.json()["error"]
+    assert "key" in error["message"] and "address" in error["message"] and "'file'" not in error["message"]
+    assert "アドレス" in error["message_ja"]

@@ -121,9 +121,10 @@ def _get_urls(live: LiveServer) -> list[str]:
         "name": next(iter(graded["links"]["images"])),
     }
     urls = ["/", f"/s/{graded['id']}", "/static/style.css", "/docs", "/openapi.json"]
+    required = {"/api/students/attempts": "?key=moodle:101"}  # the batch's participant Aiko
     for path, operations in paths.items():
         if "get" in operations:
-            urls.append(path.format(**values))
+            urls.append(path.format(**values) + required.get(path, ""))
     return urls
 
 
