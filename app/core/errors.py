@@ -199,13 +199,16 @@ def _missing_text(errors: Sequence[Any]) -> Text:
             f"Missing field: {names}. Send the shader as multipart field 'file'.",
             f"項目がありません: {names}。シェーダはマルチパートの 'file' 項目で送ってください。",
         )
-    where = {"query": ("in the address (?name=...)", "アドレスのパラメータ (?名前=...)")}.get(
-        str(missing[0]["loc"][0]), ("in the request body", "リクエストの本文")
-    )
+    in_query = str(missing[0]["loc"][0]) == "query"
+    where = _IN_QUERY if in_query else _IN_BODY
     return Text(
-        f"Missing field: {names}. Send it {where[0]}.",
-        f"項目がありません: {names}。{where[1]}で送ってください。",
+        f"Missing field: {names}. Send it {where.en}.",
+        f"項目がありません: {names}。{where.ja}で送ってください。",
     )
+
+
+_IN_QUERY = Text("in the address (?name=...)", "アドレスのパラメータ (?名前=...)")
+_IN_BODY = Text("in the request body", "リクエストの本文")
 
 
 def install_error_handlers(app: FastAPI) -> None:

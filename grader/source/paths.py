@@ -57,6 +57,9 @@ class _Walk:
     exits: list[_State] = field(default_factory=list)  # at each `return` of the function walked
     breaks: list[list[_State]] = field(default_factory=list)  # per enclosing loop/switch
     calling: set[str] = field(default_factory=set)  # recursion guard (GLSL has none)
+    # A struct's fields are not components: `s.base = ...` sets one field, though "base"
+    # spells swizzle letters (b, a, s) that would count as a vector's components.
+    is_struct: bool = False
 
 
 def output_width(root: Node, name: str) -> int | None:
@@ -106,10 +109,13 @@ def unwritten_path(text: str, output: str) -> Skip | None:
     return None
 
 
-def writes_on_every_path(statement: Node, name: str, functions: dict[str, Node]) -> bool:
+def writes_on_every_path(
+    statement: Node, name: str, functions: dict[str, Node], is_struct: bool = False
+) -> bool:
     """Whether every path through `statement` assigns the variable `name` (a component
-    of it counts) or leaves the function: grader.source.undefined's question."""
-    walk = _Walk(name, frozenset({0}), functions)
+    of it counts, a struct's field does not) or leaves the function:
+    grader.source.undefined's question."""
+    walk = _Walk(name, frozenset({0}), functions, is_struct=is_struct)
     after = _statement(walk, statement, _State(frozenset()))
     return after is None or bool(after.written)
 
@@ -280,6 +286,8 @@ def _components(walk: _Walk, target: Node, name: str) -> frozenset[int]:
     if base is None or base.type != "identifier" or text_of(base) != name:
         return frozenset()
     if target.type == "field_expression":
+        if walk.is_struct:
+            return frozenset()
         field_node = target.child_by_field_name("field")
         letters = text_of(field_node) if field_node is not None else ""
         return frozenset(_SWIZZLE[c] for c in letters if c in _SWIZZLE) & walk.full
@@ -318,7 +326,7 @@ def _call_writes(walk: _Walk, call: Node) -> tuple[frozenset[int], tuple[int, st
                 if into and named is not None:
                     targets.append((text_of(named), into))
         for target, into in targets:
-            inner = _Walk(target, walk.full, walk.functions, calling=walk.calling)
+            inner = _Walk(target, walk.full, walk.functions, calling=walk.calling, is_struct=walk.is_struct)
             end = _statement(inner, body, _State(frozenset()))
             ends = [s for s in [*inner.exits, end] if s is not None]
             skipped_at = skipped_at or next((s.skipped_at for s in ends if s.skipped_at), None)

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from grader.report import Diagnosis
 from grader.source.paths import descendants, functions_of, writes_on_every_path
+from grader.source.structs import field_read, fields_written, struct_fields
 from grader.source.syntax import Node, line_of, parse, text_of
 from grader.text import Text
 
@@ -353,21 +354,30 @@ def _loop_fills(loop: Node, name: str, width: int | None, functions: dict[str, N
     return False
 
 
-def _writes(statement: Node, name: str, width: int | None, functions: dict[str, Node]) -> bool:
+def _writes(
+    statement: Node, name: str, width: int | None, functions: dict[str, Node], is_struct: bool = False
+) -> bool:
     """Whether every path through `statement` assigns `name` (grader.source.paths), or it
     is a counted loop that surely runs and fills it."""
-    return writes_on_every_path(statement, name, functions) or _loop_fills(statement, name, width, functions)
+    whole = writes_on_every_path(statement, name, functions, is_struct)
+    return whole or _loop_fills(statement, name, width, functions)
 
 
-def _first_unset_read(declaration: Node, name: str, functions: dict[str, Node]) -> Node | None:
+def _first_unset_read(
+    declaration: Node, name: str, functions: dict[str, Node], structs: dict[str, frozenset[str]]
+) -> Node | None:
     """The first read of `name` (declared without a value by `declaration`) that some path
-    reaches with no statement having assigned it."""
+    reaches with no statement having assigned it.  A struct counts as assigned once
+    straight-line statements have set each of its fields, and a read of one field once
+    that field is set (a struct filled field by field, then returned, is no warning)."""
     declared = declaration.child_by_field_name("type")
     width = _WIDTHS.get(text_of(declared)) if declared is not None else None
+    fields = structs.get(text_of(declared)) if declared is not None else None
     block = declaration.parent
     if block is None or block.type != "compound_statement":
         return None
     later = [c for c in block.named_children if c.start_byte > declaration.start_byte]
+    set_fields: set[str] = set()
     for statement in later:
         reads = [
             n
@@ -375,14 +385,21 @@ def _first_unset_read(declaration: Node, name: str, functions: dict[str, Node]) 
             if n.type == "identifier" and text_of(n) == name and _is_read(n, functions)
         ]
         for read in reads:
-            if not _assigned_before(read, statement, name, width, functions):
+            if field_read(read) in set_fields:
+                continue
+            if not _assigned_before(read, statement, name, width, functions, fields is not None):
                 return read
-        if _writes(statement, name, width, functions):
+        if _writes(statement, name, width, functions, fields is not None):
+            return None
+        set_fields |= fields_written(statement, name)
+        if fields and fields <= set_fields:
             return None
     return None
 
 
-def _assigned_before(read: Node, top: Node, name: str, width: int | None, functions: dict[str, Node]) -> bool:
+def _assigned_before(
+    read: Node, top: Node, name: str, width: int | None, functions: dict[str, Node], is_struct: bool
+) -> bool:
     """Whether, inside the statement `top`, every path to `read` has assigned `name`: a
     statement before it in one of the blocks that enclose it does, or an assignment of
     the same statement, evaluated before the read (`v = 1.0, v`, a for's initializer)."""
@@ -393,11 +410,11 @@ def _assigned_before(read: Node, top: Node, name: str, width: int | None, functi
             for sibling in parent.named_children:
                 if sibling.start_byte >= current.start_byte:
                     break
-                if _writes(sibling, name, width, functions):
+                if _writes(sibling, name, width, functions, is_struct):
                     return True
         elif parent.type == "for_statement" and parent.child_by_field_name("initializer") != current:
             start = parent.child_by_field_name("initializer")
-            if start is not None and writes_on_every_path(start, name, functions):
+            if start is not None and writes_on_every_path(start, name, functions, is_struct):
                 return True
         current = parent
     return False
@@ -405,6 +422,7 @@ def _assigned_before(read: Node, top: Node, name: str, width: int | None, functi
 
 def _uninitialised_warnings(root: Node) -> list[Diagnosis]:
     functions = functions_of(root)
+    structs = struct_fields(root)
     found = []
     for function in functions.values():
         for node in descendants(function):
@@ -413,7 +431,7 @@ def _uninitialised_warnings(root: Node) -> list[Diagnosis]:
             for named in node.children_by_field_name("declarator"):
                 if named.type != "identifier":
                     continue  # initialised, or an array (left to the compiler)
-                read = _first_unset_read(node, text_of(named), functions)
+                read = _first_unset_read(node, text_of(named), functions, structs)
                 if read is not None:
                     found.append(_uninitialised(text_of(named), line_of(read), line_of(node)))
     return found

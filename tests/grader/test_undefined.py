@@ -81,6 +81,28 @@ WARNED = {
         "uninitialized_read",
         "idiff = kdiff * lit;",
     ),
+    # a struct returned whole with one field never set: that field is undefined
+    "struct-with-a-field-left-unset": (
+        edited(
+            ANCHOR,
+            "  idiff = kdiff * mixed(e).base;",
+            "struct Shade\n{\n  vec3 base;\n  vec3 gain;\n};\n"
+            "Shade mixed(vec3 irr)\n{\n  Shade s;\n  s.base = irr;\n  return s;\n}\n",
+        ),
+        "uninitialized_read",
+        "return s;",
+    ),
+    # a field set only under an if, then read
+    "struct-field-set-only-in-an-if": (
+        edited(
+            ANCHOR,
+            "  Shade s;\n  s.base = kdiff * e;\n  if (z > 5.0) s.gain = vec3(0.0);\n"
+            "  idiff = s.base + 0.0 * s.gain;",
+            "struct Shade\n{\n  vec3 base;\n  vec3 gain;\n};\n",
+        ),
+        "uninitialized_read",
+        "0.0 * s.gain",
+    ),
 }
 
 # An uninitialised value the output is made from, where the grade fails because of it:
@@ -179,6 +201,18 @@ DEFINED = {
         ANCHOR,
         "  vec3 lit;\n  lit.r = kdiff.r * e.r;\n  lit.g = kdiff.g * e.g;\n"
         "  lit[2] = kdiff.b * e.b;\n  idiff = lit;",
+    ),
+    # a struct filled field by field on straight lines, then returned or read whole
+    "struct-filled-field-by-field-then-returned": edited(
+        ANCHOR,
+        "  idiff = mixed(e).base * mixed(e).gain;",
+        "struct Shade\n{\n  vec3 base;\n  vec3 gain;\n};\n"
+        "Shade mixed(vec3 irr)\n{\n  Shade s;\n  s.gain = kdiff;\n  s.base = irr;\n  return s;\n}\n",
+    ),
+    "struct-field-read-after-it-is-set": edited(
+        ANCHOR,
+        "  Shade s;\n  s.base = e;\n  s.gain = kdiff * s.base;\n  idiff = s.gain;",
+        "struct Shade\n{\n  vec3 base;\n  vec3 gain;\n};\n",
     ),
 }
 
