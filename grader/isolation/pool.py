@@ -95,8 +95,15 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig, 
     if pool.memory_limit_mb:
         limit = pool.memory_limit_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    from threadpoolctl import threadpool_limits
+
     from grader.engine import Engine, template_source
 
+    # One BLAS thread: the pool runs a worker per core, and BLAS's own threads on top of
+    # them only contend with the others and with llvmpipe's (the reference's (n, 9) by
+    # (9, 3) product on the bunny took 9.5 ms with OpenBLAS's threads against 0.45 ms
+    # with one, at load 20 on 2 cores; docs/engine-bench.md).
+    threadpool_limits(1)
     try:
         engine = Engine()
         if pool.warm_up is not None:
