@@ -128,6 +128,8 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig, 
                 conn.send(("done", engine.grade(data, filename, config)))
             elif kind == "grade_staged":  # the report first, then its pictures
                 conn.send(("done", engine.grade_staged(data, filename, config)))
+                if conn.recv() is None:  # drawn once the caller has the report: see grade_staged
+                    return
                 conn.send(("images", engine.draw_pending()))
             else:
                 conn.send(("done", engine.preview(data, config)))
@@ -394,7 +396,7 @@ class WorkerPool:
         on_stage: StageListener | None = None,
     ) -> dict[str, bytes] | None:
         """Grade verdict first: `on_report` gets the report as soon as it is known (from
-        this thread), then the same worker draws the frames' pictures from the values its
+        this thread), and once it returned the same worker draws the frames' pictures from the values its
         capture kept, and they are returned: PNGs by name, {} when the grade has none,
         None when drawing failed (the report stands; they can be drawn on request).
         Never raises for anything the shader does; an exception of `on_report` is
@@ -409,6 +411,10 @@ class WorkerPool:
             except Exception as exc:
                 errors.append(exc)
             try:  # a death or overrun while drawing is no grade's: the report stands
+                # The worker draws once `on_report` is done with the report (stored, its
+                # reader woken): drawing (llvmpipe's threads, two PNG threads) takes every
+                # core, which storing the report would otherwise share with it.
+                conn.send("draw")
                 if not conn.poll(limit.timeout_s):
                     return False
                 drawn[0] = conn.recv()[1]
