@@ -1,23 +1,20 @@
 """At most so many open event streams per client address and in all (429 past them).
 
-An event stream holds a connection and polls the database a few times a second for as
-long as it is open: 400 streams from one address made another student's upload 15 times
-slower (issue 24).  The cap counts open streams, which `limits` (the upload limiter's
+An event stream holds a connection (and on the queue backend a place in its database
+poll) for as long as it is open: 400 streams from one address made another student's
+upload 15 times slower (issue 24).  The cap counts open streams, which `limits` (the upload limiter's
 library) cannot: it counts requests in time windows, and a stream is one request that
 lasts.  So the count is kept here, per web process (each process's streams cost that
 process), taken before the stream starts and given back when its response ends,
-however it ends (finished, client gone, server stopping).
+however it ends (finished, client gone, server stopping: app/api/sse.py).
 """
 
 from __future__ import annotations
 
 import threading
-from collections.abc import AsyncIterable, Callable
-from typing import Any
+from collections.abc import Callable
 
 from starlette.requests import Request
-from starlette.responses import StreamingResponse
-from starlette.types import Receive, Scope, Send
 
 from app.core.errors import APIError
 from grader import Text
@@ -80,17 +77,3 @@ def _refusal(per_client: bool) -> APIError:
         )
     )
     return APIError(429, "too_many_streams", text, headers={"Retry-After": str(RETRY_AFTER_S)})
-
-
-class HeldStream(StreamingResponse):
-    """A stream that gives its slot back when the response ends, however it ends."""
-
-    def __init__(self, content: AsyncIterable[str], give_back: Callable[[], None], **kwargs: Any) -> None:
-        super().__init__(content, **kwargs)
-        self.give_back = give_back
-
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        try:
-            await super().__call__(scope, receive, send)
-        finally:
-            self.give_back()

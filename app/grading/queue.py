@@ -26,10 +26,12 @@ from kombu import Exchange, Queue
 
 from app.core.config import Settings
 from app.grading.client_slots import SharedClientSlots
+from app.grading.progress import Progress, has_pictures, is_graded, shown_stage
 from app.grading.publish_gate import SLOT_LEASE_S, PublishGate
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore
 from app.storage.health import watch_for
-from app.storage.repository import Repository
+from app.storage.models import STATE_DONE
+from app.storage.repository import JobProgress, Repository
 
 log = logging.getLogger("app.queue")
 
@@ -118,7 +120,9 @@ class CeleryJobRunner:
         self.celery = make_celery(settings)
         assert settings.broker_url
         self.broker_url = settings.broker_url
-        self._waiters: dict[str, list[asyncio.Future[None]]] = {}
+        # Its workers grade elsewhere: what a request waits on is read from the database,
+        # one query for all of them every `wait_poll_s` while any waits (`_poll`).
+        self.progress = Progress(on_watch=self._start_poll)
         self._poller: asyncio.Task[None] | None = None
         self._stopping = threading.Event()
         self._monitor: threading.Thread | None = None
@@ -208,40 +212,45 @@ class CeleryJobRunner:
 
     # -- waiting ---------------------------------------------------------------------
     async def wait(self, submission_id: str, timeout: float) -> bool:
-        loop = asyncio.get_running_loop()
-        future: asyncio.Future[None] = loop.create_future()
-        self._waiters.setdefault(submission_id, []).append(future)
+        if await self.progress.until(submission_id, is_graded, timeout):
+            return True
+        row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
+        return row is not None and row.state == "done"
+
+    async def wait_pictures(self, submission_id: str, timeout: float) -> bool:
+        return await self.progress.until(submission_id, has_pictures, timeout)
+
+    def _start_poll(self) -> None:
         if self._poller is None or self._poller.done():
-            self._poller = loop.create_task(self._poll())
-        try:
-            with contextlib.suppress(TimeoutError):
-                await asyncio.wait_for(asyncio.shield(future), timeout)
-            if future.done():
-                return True
-            row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
-            return row is not None and row.state == "done"
-        finally:
-            waiting = self._waiters.get(submission_id, [])
-            if future in waiting:
-                waiting.remove(future)
-            if not waiting:
-                self._waiters.pop(submission_id, None)
+            self._poller = asyncio.get_running_loop().create_task(self._poll())
 
     async def _poll(self) -> None:
-        """One query every `wait_poll_s` for all the requests that wait, while any does."""
-        while self._waiters:
-            ids = list(self._waiters)
-            done: set[str] = set()
+        """One query every `wait_poll_s` for all the keys requests wait on, while any
+        does; what it finds is told to `progress`, as the local runner's threads tell it.
+        A batch's counts are counted by its reader: its key is only told to look again."""
+        while keys := self.progress.watched():
+            ids = [key for key in keys if not key.startswith("batch:")]
             try:
                 for k in range(0, len(ids), 500):
-                    done |= await anyio.to_thread.run_sync(self.repository.done_among, ids[k : k + 500])
+                    found = await anyio.to_thread.run_sync(self.repository.progress_among, ids[k : k + 500])
+                    for submission_id, job in found.items():
+                        self._tell(submission_id, job)
             except Exception:
-                log.exception("polling for graded submissions failed")
-            for submission_id in done:
-                for future in self._waiters.pop(submission_id, []):
-                    if not future.done():
-                        future.set_result(None)
+                log.exception("polling for the progress of submissions failed")
+            for key in keys:
+                if key.startswith("batch:"):
+                    self.progress.tick(key)
             await asyncio.sleep(self.settings.wait_poll_s)
+
+    def _tell(self, submission_id: str, job: JobProgress) -> None:
+        now = self.progress.snapshot(submission_id)
+        stage = shown_stage(job.state, job.stage)
+        if stage != now.stage and not now.graded:
+            self.progress.stage(submission_id, stage)
+        if job.state == STATE_DONE and not now.graded:
+            self.progress.graded(submission_id)
+        if job.images_ready and not now.pictures:
+            self.progress.pictures(submission_id)
 
     async def _until(self, check: Any, timeout: float) -> bool:
         deadline = time.monotonic() + timeout
@@ -259,10 +268,14 @@ class CeleryJobRunner:
             row = self.repository.get_submission(submission_id)
             return row is not None and row.images_ready and row.config_key == config_key
 
-        if ready():
-            return True
-        await anyio.to_thread.run_sync(self._send, RENDER_IMAGES, [submission_id, config_key], INTERACTIVE)
-        return await self._until(ready, timeout)
+        async def draw() -> bool:
+            if await anyio.to_thread.run_sync(ready):
+                return True
+            args = [submission_id, config_key]
+            await anyio.to_thread.run_sync(self._send, RENDER_IMAGES, args, INTERACTIVE)
+            return await self._until(ready, timeout)
+
+        return await self.progress.once(f"images:{submission_id}", draw)
 
     async def render_preview(self, submission_id: str, config_key: str, timeout: float) -> bool:
         def ready() -> bool:
@@ -270,8 +283,12 @@ class CeleryJobRunner:
                 self.files.read(submission_id, config_key, n) is not None for n in (PREVIEW, NO_PREVIEW)
             )
 
-        await anyio.to_thread.run_sync(self._send, RENDER_PREVIEW, [submission_id, config_key], INTERACTIVE)
-        return await self._until(ready, timeout)
+        async def draw() -> bool:
+            args = [submission_id, config_key]
+            await anyio.to_thread.run_sync(self._send, RENDER_PREVIEW, args, INTERACTIVE)
+            return await self._until(ready, timeout)
+
+        return await self.progress.once(f"preview:{submission_id}", draw)
 
     # -- health ----------------------------------------------------------------------
     def health(self) -> dict[str, Any]:

@@ -8,8 +8,7 @@ processes or machines (docs/scale-out.md); routes do not know which one runs.
 
 from __future__ import annotations
 
-import asyncio
-import contextlib
+import functools
 import logging
 import threading
 from collections.abc import Callable, Sequence
@@ -18,6 +17,7 @@ from typing import Any, Protocol
 import anyio.to_thread
 
 from app.grading.fair_queue import FairQueue, Job
+from app.grading.progress import Progress, batch_key, has_pictures, is_graded
 from app.grading.store import StoredGrading
 from app.storage.health import StorageWatch, watch_for
 from app.storage.models import STATE_DONE
@@ -45,8 +45,14 @@ class JobRunner(Protocol):
     def submit_many(self, submission_ids: Sequence[str], priority: int, client: str | None = None) -> None:
         """`submit` for each, in order (a batch); may block, so routes call it from a thread."""
 
+    progress: Progress  # what requests wait on: stages, graded, pictures (app.grading.progress)
+
     async def wait(self, submission_id: str, timeout: float) -> bool:
         """True once the submission is graded, False after `timeout` seconds."""
+
+    async def wait_pictures(self, submission_id: str, timeout: float) -> bool:
+        """True once the worker that graded a student's upload is done with its pictures
+        (stored, or left to be drawn on request), False after `timeout` seconds."""
 
     async def render_images(self, submission_id: str, config_key: str, timeout: float) -> bool:
         """Draw and store the images of a grade stored without them; True once they are stored."""
@@ -72,10 +78,10 @@ class LocalJobRunner:
         self._threads: list[threading.Thread] = []
         self._stopping = threading.Event()
         self._lock = threading.Lock()
-        self._waiters: dict[str, list[asyncio.Future[None]]] = {}
+        self.progress = Progress()  # told by the threads the moment they store something
         self._queued: set[str] = set()
         self._running: set[str] = set()
-        self._finished: dict[str, None] = {}  # recently graded ids, oldest first
+        self._batch_of: dict[str, str] = {}  # running batch items: their batch's key
         self._storage_failures: dict[str, int] = {}  # jobs the storage failed under, in a row
         self.storage: StorageWatch = watch_for(grading.settings, grading.repository)
 
@@ -102,10 +108,10 @@ class LocalJobRunner:
     # -- jobs ------------------------------------------------------------------------
     def submit(self, submission_id: str, priority: int, client: str | None = None) -> None:
         with self._lock:
-            self._finished.pop(submission_id, None)
             if submission_id in self._queued:
                 return  # already waiting for a thread; grading it twice gives the same result anyway
             self._queued.add(submission_id)
+            self.progress.restart(submission_id)  # a regrade: its last grade is not this one
         # A job restored at start has no known client: it is its own.
         self._queue.put(Job(submission_id, priority, client or f"job:{submission_id}"))
 
@@ -196,6 +202,13 @@ class LocalJobRunner:
         row = self.repository.claim(submission_id)
         if row is None:
             return True
+        if row.batch_id:
+            batch = batch_key(row.batch_id)
+            with self._lock:
+                self._batch_of[submission_id] = batch  # its counts change again when it ends
+            self.progress.tick(batch)  # one more running
+        else:
+            self.progress.stage(submission_id, "compiling")
 
         def stored() -> None:
             # whoever waits is woken with the report, before the pictures; and the
@@ -203,7 +216,13 @@ class LocalJobRunner:
             self._notify(submission_id)
             verdict_stored()
 
-        return self.grading.grade_stored(row, on_stored=stored)
+        def entered(stage: str) -> None:
+            self.progress.stage(submission_id, stage)
+
+        def pictures() -> None:
+            self.progress.pictures(submission_id)
+
+        return self.grading.grade_stored(row, on_stored=stored, on_stage=entered, on_pictures=pictures)
 
     def _retry(self, job: Job) -> None:
         """An internal error is not a grade: grade the job again after a pause."""
@@ -216,49 +235,44 @@ class LocalJobRunner:
     # -- waiting ---------------------------------------------------------------------
     def _notify(self, submission_id: str) -> None:
         with self._lock:
-            futures = self._waiters.pop(submission_id, [])
             self._running.discard(submission_id)
             self._storage_failures.pop(submission_id, None)
-            self._finished[submission_id] = None
-            if len(self._finished) > 4096:
-                del self._finished[next(iter(self._finished))]
-        for future in futures:
-            future.get_loop().call_soon_threadsafe(_resolve, future)
+            batch = self._batch_of.pop(submission_id, None)
+        self.progress.graded(submission_id)
+        if batch is not None:
+            self.progress.tick(batch)
 
     async def wait(self, submission_id: str, timeout: float) -> bool:
-        future: asyncio.Future[None] = asyncio.get_running_loop().create_future()
         with self._lock:
-            if submission_id in self._finished and submission_id not in self._queued:
-                return True
             ours = submission_id in self._queued or submission_id in self._running
-            self._waiters.setdefault(submission_id, []).append(future)
-        try:
-            if not ours:  # not a job of this process: ask the database first
-                row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
-                if row is None or row.state == STATE_DONE:
-                    return row is not None
-            # Shielded: wait_for cancels what it waits on at the bound, and a cancelled
-            # future is done too, which read as "graded" (a 201 `queued` past the bound).
-            with contextlib.suppress(TimeoutError):
-                await asyncio.wait_for(asyncio.shield(future), timeout)
-            if future.done() and not future.cancelled():
-                return True
-            row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
-            return row is not None and row.state == STATE_DONE
-        finally:
-            with self._lock:
-                waiting = self._waiters.get(submission_id, [])
-                if future in waiting:
-                    waiting.remove(future)
-                if not waiting:
-                    self._waiters.pop(submission_id, None)
+        # Not a job of this process (graded before it started): the database says.
+        stored = None if ours else functools.partial(self._done_in_storage, submission_id)
+        if await self.progress.until(submission_id, is_graded, timeout, stored):
+            return True
+        return await self._done_in_storage(submission_id)
+
+    async def _done_in_storage(self, submission_id: str) -> bool:
+        row = await anyio.to_thread.run_sync(self.repository.get_submission, submission_id)
+        return row is not None and row.state == STATE_DONE
+
+    async def wait_pictures(self, submission_id: str, timeout: float) -> bool:
+        return await self.progress.until(submission_id, has_pictures, timeout)
 
     # -- on demand -------------------------------------------------------------------
     async def render_images(self, submission_id: str, config_key: str, timeout: float) -> bool:
-        return await anyio.to_thread.run_sync(self.grading.draw_images, submission_id, config_key)
+        async def draw() -> bool:
+            drawn = await anyio.to_thread.run_sync(self.grading.draw_images, submission_id, config_key)
+            if drawn:
+                self.progress.pictures(submission_id)
+            return drawn
+
+        return await self.progress.once(f"images:{submission_id}", draw)
 
     async def render_preview(self, submission_id: str, config_key: str, timeout: float) -> bool:
-        return await anyio.to_thread.run_sync(self.grading.draw_preview, submission_id, config_key)
+        return await self.progress.once(
+            f"preview:{submission_id}",
+            functools.partial(anyio.to_thread.run_sync, self.grading.draw_preview, submission_id, config_key),
+        )
 
     def health(self) -> dict[str, Any]:
         info = self.pool.info
@@ -294,8 +308,3 @@ class _ClientSlot:
             held, self._held = self._held, False
         if held:
             self._queue.finish(self._job)
-
-
-def _resolve(future: asyncio.Future[None]) -> None:
-    if not future.done():
-        future.set_result(None)

@@ -94,7 +94,13 @@ class StoredGrading:
         """The key of what is graded now (instructor sets can change it)."""
         return config_key(self.config(images=False))
 
-    def grade_stored(self, row: Submission, on_stored: Callable[[], None] | None = None) -> bool:
+    def grade_stored(
+        self,
+        row: Submission,
+        on_stored: Callable[[], None] | None = None,
+        on_stage: Callable[[str], None] | None = None,
+        on_pictures: Callable[[], None] | None = None,
+    ) -> bool:
         """Grade a claimed row and store the report; with pictures (a student's upload, or
         a batch item when batches draw them) verdict first: the report is stored (and
         `on_stored` called) as soon as it is known, then the same worker draws the frames'
@@ -103,7 +109,9 @@ class StoredGrading:
 
         False when the engine failed on it (an internal error is not a grade): the row
         went back to the queue, not graded, to be retried, unless it has had its
-        `SERVICE_ATTEMPTS`; `on_stored` is not called then."""
+        `SERVICE_ATTEMPTS`; `on_stored` is not called then.  `on_stage` is told each
+        stage a student's job enters, `on_pictures` that its picture step is over (the
+        local runner's events; the queue worker's readers find both in the row)."""
         config = self.row_config(row, images=row.batch_id is None or self.settings.batch_images)
         key = config_key(config)
         retried: list[bool] = []
@@ -132,7 +140,9 @@ class StoredGrading:
                 except Exception:  # counting a grade must never turn it into a failure
                     log.exception("counting the grade of %s failed", row.id)
 
-        def entered(stage: str) -> None:  # shown to whoever waits (the event stream reads it)
+        def entered(stage: str) -> None:  # shown to whoever waits, and to a page drawn meanwhile
+            if on_stage is not None:
+                on_stage(stage)
             if stage != "compiling":  # what a running row shows until told otherwise: no write
                 self.repository.set_stage(row.id, stage)
 
@@ -145,6 +155,8 @@ class StoredGrading:
         if images and not retried and not stale:  # else drawn when someone asks for them
             self._write_images(row.id, key, images)
             self.repository.set_images_ready(row.id, key)
+        if on_pictures is not None:  # stored, or not coming from this worker: drawn on request
+            on_pictures()
         return not retried
 
     def draw_images(self, submission_id: str, key: str) -> bool:

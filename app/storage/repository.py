@@ -59,6 +59,16 @@ class NewItem:
     participant_name: str | None = None
 
 
+@dataclass(frozen=True)
+class JobProgress:
+    """A submission's place in its grading: its state, the stage its worker said, and
+    whether its pictures are stored."""
+
+    state: str
+    stage: str | None
+    images_ready: bool
+
+
 class Repository:
     def __init__(self, sessions: sessionmaker[Session]) -> None:
         self.sessions = sessions
@@ -201,15 +211,18 @@ class Repository:
         lapsed = {r[0] for r in rows if r[1] == STATE_RUNNING and r[2] is not None and _aware(r[2]) < before}
         return {r[0]: LAPSED if r[0] in lapsed else r[1] for r in rows}
 
-    def done_among(self, ids: Sequence[str]) -> set[str]:
-        """Which of these submissions are graded (one query for every request that waits)."""
+    def progress_among(self, ids: Sequence[str]) -> dict[str, JobProgress]:
+        """Where each of these submissions is (one query for every request that waits on
+        the queue backend); ids not stored are absent."""
         if not ids:
-            return set()
+            return {}
         with self.sessions() as session:
-            found = session.scalars(
-                select(Submission.id).where(Submission.id.in_(list(ids)), Submission.state == STATE_DONE)
-            )
-            return set(found)
+            rows = session.execute(
+                select(Submission.id, Submission.state, Submission.stage, Submission.images_ready).where(
+                    Submission.id.in_(list(ids))
+                )
+            ).all()
+        return {r[0]: JobProgress(r[1], r[2], bool(r[3])) for r in rows}
 
     def store_result(
         self,

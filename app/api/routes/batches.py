@@ -10,17 +10,19 @@ from urllib.parse import quote
 
 import anyio.to_thread
 from fastapi import APIRouter, File, Query, Request, UploadFile
-from fastapi.responses import Response, StreamingResponse
+from fastapi.responses import Response
+from sse_starlette import EventSourceResponse, ServerSentEvent
 
 from app.api.deps import Instructor, RepositoryDep, RunnerDep, SettingsDep
 from app.api.fieldrules import checked_items
 from app.api.schemas import BatchCreated, BatchProgress, BatchResults, NewBatchLinks
+from app.api.sse import KEEP_ALIVE_S, event, event_stream
 from app.core.archive import ArchiveError, ArchiveLimits, read_zip
 from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found, too_large
-from app.core.streams import HeldStream, take_stream_slot
 from app.exports import moodle, results
 from app.exports import worksheet as sheets
+from app.grading.progress import batch_key
 from app.storage.counts import BatchCounts
 from app.storage.models import Batch, Submission
 from app.storage.repository import NewItem, Repository
@@ -137,45 +139,42 @@ async def get_batch(repository: RepositoryDep, batch_id: str) -> BatchProgress:
 
 
 @router.get(
-    "/{batch_id}/events", summary="The same progress as server-sent events", response_class=StreamingResponse
+    "/{batch_id}/events",
+    summary="The same progress as server-sent events",
+    response_class=EventSourceResponse,
 )
 async def batch_events(
     request: Request,
     repository: RepositoryDep,
+    runner: RunnerDep,
     batch_id: str,
-    interval: Annotated[float, Query(ge=0.05, le=10.0)] = 0.5,
-) -> StreamingResponse:
+    interval: Annotated[
+        float, Query(ge=0.05, le=10.0, description="at most one progress event in this many seconds")
+    ] = 0.5,
+) -> EventSourceResponse:
     """The progress as server-sent events: a `progress` event whenever the counts change
-    and a final `done` event; comments keep the connection alive while nothing changes."""
+    (at most one per `interval`) and a final `done` event; comments keep the connection
+    alive while nothing changes."""
     batch = await _batch(repository, batch_id)
+    key = batch_key(batch_id)
 
-    async def stream() -> AsyncIterator[str]:
+    async def stream() -> AsyncIterator[ServerSentEvent]:
         last: BatchProgress | None = None
-        idle = 0.0
-        yield "retry: 2000\n\n"
-        while not await request.is_disconnected():
-            counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)
+        seen = runner.progress.snapshot(key).version
+        while True:
+            counts = await anyio.to_thread.run_sync(repository.batch_counts, batch_id)  # after `seen`
             progress = _progress(batch, counts)
             if progress != last:
-                last, idle = progress, 0.0
+                last = progress
                 data = progress.model_dump_json()
-                yield f"event: progress\ndata: {data}\n\n"
+                yield event("progress", data)
                 if counts.status == "done":
-                    yield f"event: done\ndata: {data}\n\n"
+                    yield event("done", data)
                     return
-            elif idle > 15.0:
-                idle = 0.0
-                yield ": keep-alive\n\n"
-            await asyncio.sleep(interval)
-            idle += interval
+                await asyncio.sleep(interval)  # a burst of grades is one event
+            seen = (await runner.progress.next(key, seen, KEEP_ALIVE_S)).version
 
-    give_back = take_stream_slot(request)  # 429 past the caps (app.core.streams)
-    return HeldStream(
-        stream(),
-        give_back,
-        media_type="text/event-stream",
-        headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"},
-    )
+    return event_stream(request, stream(), retry_ms=2000)  # 429 past the caps (app.core.streams)
 
 
 def _rows(request: Request, items: list[Submission], lang: str) -> list[dict[str, Any]]:

@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import asyncio
 import hashlib
-import json
-import time
 from collections.abc import AsyncIterator
 from datetime import UTC
 from functools import lru_cache
@@ -21,15 +19,17 @@ from typing import Any
 import anyio.to_thread
 from fastapi import APIRouter, Request
 from fastapi.responses import HTMLResponse, Response
+from sse_starlette import EventSourceResponse, ServerSentEvent
 
 from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
+from app.api.sse import event, event_stream
 from app.core.bounded_work import off_loop
 from app.core.errors import not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
-from app.core.streams import HeldStream, take_stream_slot
 from app.exports.public import graded_report, public_report
-from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
+from app.grading.progress import shown_stage
+from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
 from app.views.legend import legend_svg
@@ -84,13 +84,8 @@ def body_context(row: Submission, lang: str) -> dict[str, Any]:
 
 
 def waiting_stage(row: Submission) -> str:
-    """What a student waits on: queued, then the worker's stage (compiling, running,
-    scoring; compiling until the worker has said), done once stored."""
-    if row.state == STATE_DONE:
-        return "done"
-    if row.state == STATE_RUNNING:
-        return row.stage if row.stage in ("compiling", "running", "scoring") else "compiling"
-    return "queued"
+    """What a student waits on (app.grading.progress.shown_stage of the row)."""
+    return shown_stage(row.state, row.stage)
 
 
 async def _row(repository: Repository, submission_id: str) -> Submission | None:
@@ -143,10 +138,6 @@ def _graded_part(row: Submission, lang: str) -> tuple[dict[str, Any], str]:
     return context, html
 
 
-def _event(name: str, data: dict[str, Any]) -> str:
-    return f"event: {name}\ndata: {json.dumps(data, ensure_ascii=False)}\n\n"
-
-
 @router.get("/s/{submission_id}/events")
 async def result_events(
     request: Request,
@@ -155,46 +146,45 @@ async def result_events(
     repository: RepositoryDep,
     runner: RunnerDep,
     submission_id: str,
-) -> HeldStream:
+) -> EventSourceResponse:
     """`state` while grading (queued, compiling, running, scoring: each stage once, as it
     begins), `done` with the graded part of the page as HTML, then `images` once the
-    pictures are stored."""
+    pictures are stored (or are left to be drawn when the page asks for them)."""
     row = await _row(repository, submission_id)
     if row is None:
         raise not_found()
     t = strings(lang)
 
-    async def stream() -> AsyncIterator[str]:
-        current: Submission | None = row
+    async def stream() -> AsyncIterator[ServerSentEvent]:
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + settings.timeout_s + 60.0
+        now = runner.progress.snapshot(submission_id)
+        current: Submission | None = await _row(repository, submission_id)  # after the snapshot: none missed
         last = ""
-        deadline = time.monotonic() + settings.timeout_s + 60.0
         while current is not None and current.state != STATE_DONE:
-            stage = waiting_stage(current)
-            if stage != last:
+            stage = now.stage or waiting_stage(current)
+            if stage != last and stage != "done":
                 last = stage
-                yield _event("state", {"state": last, "text": t.get(f"stage_{last}", last)})
-            if time.monotonic() > deadline or await request.is_disconnected():
-                yield _event("lost", {"text": t["stage_lost"]})
+                yield event("state", {"state": last, "text": t.get(f"stage_{last}", last)})
+            if loop.time() > deadline:
+                yield event("lost", {"text": t["stage_lost"]})
                 return
-            await runner.wait(submission_id, 0.25)  # returns at once when the grade is stored
-            current = await _row(repository, submission_id)
+            now = await runner.progress.next(submission_id, now.version, deadline - loop.time())
+            if now.graded or now.stage is None:  # graded, or queued again: the row says
+                current = await _row(repository, submission_id)
         if current is None:
             return
         context, html = await off_loop(request, _graded_part, current, lang)
-        yield _event("done", {"verdict": context["view"].verdict, "html": html,
-                              "headline": context["view"].headline,
-                              "images_ready": context["images_ready"]})  # fmt: skip
-        ready = context["images_ready"]
-        until = time.monotonic() + _IMAGES_WAIT_S
-        while not ready and time.monotonic() < until and not await request.is_disconnected():
-            await asyncio.sleep(0.1)
+        yield event("done", {"verdict": context["view"].verdict, "html": html,
+                             "headline": context["view"].headline,
+                             "images_ready": context["images_ready"]})  # fmt: skip
+        ready = bool(context["images_ready"])
+        if not ready and await runner.wait_pictures(submission_id, _IMAGES_WAIT_S):
             latest = await _row(repository, submission_id)
             ready = latest is not None and bool(latest.images_ready)
-        yield _event("images", {"ready": ready})
+        yield event("images", {"ready": ready})
 
-    headers = {"Cache-Control": "no-store", "X-Accel-Buffering": "no"}
-    give_back = take_stream_slot(request)  # 429 past the caps (app.core.streams)
-    return HeldStream(stream(), give_back, media_type="text/event-stream", headers=headers)
+    return event_stream(request, stream())  # 429 past the caps (app.core.streams)
 
 
 @lru_cache(maxsize=1)

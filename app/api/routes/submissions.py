@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import asyncio
 import logging
-import time
 from dataclasses import fields, replace
 from datetime import UTC, datetime
 from typing import Annotated
@@ -37,14 +35,6 @@ from grader import GradeReport, RejectedSource, Text, decode_shader, preview_fra
 
 log = logging.getLogger("app.submissions")
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
-_locks: dict[str, asyncio.Lock] = {}
-
-
-def _lock(key: str) -> asyncio.Lock:
-    if len(_locks) > 1000:
-        for name in [k for k, v in _locks.items() if not v.locked()]:
-            del _locks[name]
-    return _locks.setdefault(key, asyncio.Lock())
 
 
 def links(request: Request, row: Submission, report: GradeReport | None) -> SubmissionLinks:
@@ -223,41 +213,27 @@ async def source(repository: RepositoryDep, submission_id: str) -> PlainTextResp
     return PlainTextResponse(text, headers={"Cache-Control": "private, max-age=3600"})
 
 
-_PICTURES_POLL_S = 0.05
-
-
 def _pictures_coming(row: Submission) -> bool:
     """A student's graded upload: its worker draws the pictures right after the report."""
     return row.batch_id is None and row.state == STATE_DONE and row.config_key is not None
 
 
-async def _await_pictures(repository: Repository, row: Submission, settings: SettingsDep) -> bool:
-    """Wait for the pictures the grading worker draws right after a student's report, up
-    to the time limit of that step; False when they did not come."""
-    if not _pictures_coming(row):
-        return False
-    stored = row.updated_at if row.updated_at.tzinfo else row.updated_at.replace(tzinfo=UTC)
-    since = (datetime.now(UTC) - stored).total_seconds()  # a grade of long ago drew them all
-    deadline = time.monotonic() + settings.timeout_s + 5.0 - max(since, 0.0)
-    while time.monotonic() < deadline:
-        latest = await anyio.to_thread.run_sync(repository.get_submission, row.id)
-        if latest is not None and latest.images_ready:
-            return True
-        await asyncio.sleep(_PICTURES_POLL_S)
-    return False
-
-
 async def _ensure_images(
     row: Submission, settings: SettingsDep, runner: RunnerDep, repository: Repository
 ) -> None:
-    """A student's images come from the worker that graded it (wait for them); a batch
-    item's are drawn the first time someone looks at them."""
+    """A student's images come from the worker that graded it: wait for its picture
+    step, up to that step's time limit (a grade of long ago has had it); a batch item's,
+    or a student's that did not come, are drawn the first time someone looks at them."""
     if row.images_ready or row.config_key is None:
         return
-    if await _await_pictures(repository, row, settings):
-        return
-    async with _lock(f"images-{row.id}"):
-        await runner.render_images(row.id, row.config_key, settings.timeout_s + 30.0)
+    if _pictures_coming(row):
+        stored = row.updated_at if row.updated_at.tzinfo else row.updated_at.replace(tzinfo=UTC)
+        left = settings.timeout_s + 5.0 - max((datetime.now(UTC) - stored).total_seconds(), 0.0)
+        if left > 0 and await runner.wait_pictures(row.id, left):
+            latest = await anyio.to_thread.run_sync(repository.get_submission, row.id)
+            if latest is not None and latest.images_ready:
+                return
+    await runner.render_images(row.id, row.config_key, settings.timeout_s + 30.0)
 
 
 _CACHED = {"Cache-Control": "private, max-age=86400"}
@@ -361,11 +337,8 @@ async def preview(
         report = graded_report(row)
         if report is not None and preview_frames(report.frames):
             await _ensure_images(row, settings, runner, repository)  # a student's: drawn already
-        async with _lock(f"preview-{row.id}"):
-            data, none = await _read_preview(files, row.id, key)
-            if data is None and not none:
-                await runner.render_preview(row.id, key, settings.timeout_s + 30.0)
-                data, none = await _read_preview(files, row.id, key)
+        await runner.render_preview(row.id, key, settings.timeout_s + 30.0)  # one at a time per id
+        data, none = await _read_preview(files, row.id, key)
     if data is not None:
         return Response(data, media_type="image/webp", headers=_CACHED)
     if not none:
