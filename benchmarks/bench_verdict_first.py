@@ -18,6 +18,10 @@ before the verdict is stored); upload-to-verdict over it is what the service add
 turn, round after round, on the same machine, so load affects them alike.
 
     python benchmarks/bench_verdict_first.py --mesh ../shared/ggsample10/bunny.obj --rounds 15
+
+With `--against CHECKOUT` (another commit's tree) a second service runs from there, and
+each round uploads to it too, the two services in turn (which first alternates round
+by round): an A/B of the service's path in one run, on the same machine's minute.
 """
 
 from __future__ import annotations
@@ -40,7 +44,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks.benchlib import Service, percentile  # noqa: E402
+from benchmarks.benchlib import Service, machine, percentile  # noqa: E402
 from grader import GradeConfig, decode_shader, load_scene  # noqa: E402
 from grader.engine import Engine  # noqa: E402
 from grader.pipelines.sets import coefficient_sets  # noqa: E402
@@ -121,6 +125,58 @@ def summary(values: list[float]) -> dict[str, float]:
     }
 
 
+def measure(services: list[Service], naive: NaiveImageDiff, correct: bytes, args: Any) -> dict[str, Any]:
+    """The rounds: the naive grader, the engine's verdict, then an upload to each service
+    (in turn; with two, which goes first alternates), each round a new source."""
+    for k in range(3):  # warm: both workers' references, the naive grader's context
+        for service in services:
+            upload(service, correct + f"\n// warm {k}\n".encode())
+        naive.grade(correct + f"\n// warm {k}\n".encode())
+    verdict_config = GradeConfig(mesh=args.mesh.resolve(), images=False)
+    naive_ms, engine_ms = [], []
+    verdict_ms: list[list[float]] = [[] for _ in services]
+    pictures_ms: list[list[float]] = [[] for _ in services]
+    comparison_ms: list[list[float]] = [[] for _ in services]
+    for k in range(args.rounds):
+        source = correct + f"\n// round {k}\n".encode()  # a new file each time, as students send
+        started = time.perf_counter()
+        assert naive.grade(source)
+        naive_ms.append((time.perf_counter() - started) * 1000.0)
+        started = time.perf_counter()
+        outcome = naive.engine.grade(source, "ggsample10.vert", verdict_config)
+        engine_ms.append((time.perf_counter() - started) * 1000.0)
+        assert outcome.report.passed
+        order = range(len(services)) if k % 2 == 0 else reversed(range(len(services)))
+        for side in order:
+            verdict, pictures, comparison, report = upload(services[side], source)
+            assert report["passed"] and report["score"] == 100.0
+            verdict_ms[side].append(verdict)
+            pictures_ms[side].append(pictures)
+            comparison_ms[side].append(comparison)
+
+    def served(side: int) -> dict[str, Any]:
+        verdict = statistics.median(verdict_ms[side])
+        return {
+            "upload_wait_true_ms": summary(verdict_ms[side]),
+            "upload_to_pictures_ms": summary(pictures_ms[side]),
+            "upload_to_page_comparison_ms": summary(comparison_ms[side]),
+            "speedup_p50": round(statistics.median(naive_ms) / verdict, 2),
+            "upload_over_engine_p50": round(verdict / statistics.median(engine_ms), 2),
+        }
+
+    figures: dict[str, Any] = {
+        "rounds": args.rounds,
+        "mesh": args.mesh.name,
+        "naive_image_diff_ms": summary(naive_ms),
+        "engine_verdict_ms": summary(engine_ms),
+        **served(0),
+        "load_average_1min": round(os.getloadavg()[0], 2),
+    }
+    if len(services) > 1:
+        figures["against"] = {"checkout": str(args.against), **served(1)}
+    return figures
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -128,47 +184,26 @@ def main() -> int:
     parser.add_argument("--mesh", type=Path, default=ROOT.parent / "shared" / "ggsample10" / "bunny.obj")
     parser.add_argument("--rounds", type=int, default=15)
     parser.add_argument("--json", type=Path, help="write the figures here too")
+    parser.add_argument("--against", type=Path, help="another checkout: its service measured in turn")
     args = parser.parse_args()
     if not args.mesh.exists():
         raise SystemExit(f"no mesh at {args.mesh} (the course's bunny.obj)")
     correct = (ROOT / "examples" / "ggsample10.vert").read_bytes()
+    described = machine()  # the load before the services start
     naive = NaiveImageDiff(args.mesh.resolve(), GradeConfig().tolerance)
+    roots = [ROOT] if args.against is None else [ROOT, args.against.resolve()]
     with tempfile.TemporaryDirectory() as data_dir:
-        service = Service(ROOT, Path(data_dir), GRADER_MESH=str(args.mesh.resolve()), GRADER_WORKERS="2")
+        for k in range(len(roots)):
+            (Path(data_dir) / str(k)).mkdir()
+        services = [
+            Service(root, Path(data_dir) / str(k), GRADER_MESH=str(args.mesh.resolve()), GRADER_WORKERS="2")
+            for k, root in enumerate(roots)
+        ]
         try:
-            for k in range(3):  # warm: both workers' references, the naive grader's context
-                upload(service, correct + f"\n// warm {k}\n".encode())
-                naive.grade(correct + f"\n// warm {k}\n".encode())
-            verdict_config = GradeConfig(mesh=args.mesh.resolve(), images=False)
-            naive_ms, engine_ms, verdict_ms, pictures_ms, comparison_ms = [], [], [], [], []
-            for k in range(args.rounds):
-                source = correct + f"\n// round {k}\n".encode()  # a new file each time, as students send
-                started = time.perf_counter()
-                assert naive.grade(source)
-                naive_ms.append((time.perf_counter() - started) * 1000.0)
-                started = time.perf_counter()
-                outcome = naive.engine.grade(source, "ggsample10.vert", verdict_config)
-                engine_ms.append((time.perf_counter() - started) * 1000.0)
-                assert outcome.report.passed
-                verdict, pictures, comparison, report = upload(service, source)
-                assert report["passed"] and report["score"] == 100.0
-                verdict_ms.append(verdict)
-                pictures_ms.append(pictures)
-                comparison_ms.append(comparison)
+            figures = {"machine": described, **measure(services, naive, correct, args)}
         finally:
-            service.stop()
-    figures = {
-        "rounds": args.rounds,
-        "mesh": args.mesh.name,
-        "naive_image_diff_ms": summary(naive_ms),
-        "engine_verdict_ms": summary(engine_ms),
-        "upload_wait_true_ms": summary(verdict_ms),
-        "upload_to_pictures_ms": summary(pictures_ms),
-        "upload_to_page_comparison_ms": summary(comparison_ms),
-        "load_average_1min": round(os.getloadavg()[0], 2),
-        "speedup_p50": round(statistics.median(naive_ms) / statistics.median(verdict_ms), 2),
-        "upload_over_engine_p50": round(statistics.median(verdict_ms) / statistics.median(engine_ms), 2),
-    }
+            for service in services:
+                service.stop()
     print(json.dumps(figures, indent=2))
     if args.json:
         args.json.write_text(json.dumps(figures, indent=2) + "\n")
