@@ -110,8 +110,9 @@ class StoredGrading:
         False when the engine failed on it (an internal error is not a grade): the row
         went back to the queue, not graded, to be retried, unless it has had its
         `SERVICE_ATTEMPTS`; `on_stored` is not called then.  `on_stage` is told each
-        stage a student's job enters, `on_pictures` that its picture step is over (the
-        local runner's events; the queue worker's readers find both in the row)."""
+        stage a student's job enters instead of the row (the local runner's events; the
+        queue worker's readers find it in the row), `on_pictures` that its picture step
+        is over."""
         config = self.row_config(row, images=row.batch_id is None or self.settings.batch_images)
         key = config_key(config)
         retried: list[bool] = []
@@ -142,8 +143,11 @@ class StoredGrading:
 
         def entered(stage: str) -> None:  # shown to whoever waits, and to a page drawn meanwhile
             if on_stage is not None:
+                # The caller tells its readers (the local runner's events): no database
+                # write on the thread that waits for the report (one took 8 to 28 ms at
+                # load 45, and a report that came meanwhile waited for it).
                 on_stage(stage)
-            if stage != "compiling":  # what a running row shows until told otherwise: no write
+            elif stage != "compiling":  # what a running row shows until told otherwise: no write
                 self.repository.set_stage(row.id, stage)
 
         # A student waits on the page; a batch item's stages are not worth their writes.

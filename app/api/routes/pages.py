@@ -29,7 +29,7 @@ from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
 from app.exports.public import graded_report, public_report
 from app.grading.progress import shown_stage
-from app.storage.models import STATE_DONE, Submission
+from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
 from app.views.legend import legend_svg
@@ -41,6 +41,7 @@ from grader import RejectedSource, decode_shader
 router = APIRouter(include_in_schema=False)
 templates = page_templates()
 _IMAGES_WAIT_S = 15.0  # how long the event stream waits for the pictures after the verdict
+_WORKER_STAGES = ("compiling", "running", "scoring")  # what the runner tells of a running job
 
 
 def _context(lang: str, **context: object) -> dict[str, Any]:
@@ -103,11 +104,13 @@ async def upload_page(request: Request, lang: LanguageDep, settings: SettingsDep
 
 @router.get("/s/{submission_id}", response_class=HTMLResponse)
 async def result_page(
-    request: Request, lang: LanguageDep, repository: RepositoryDep, submission_id: str
+    request: Request, lang: LanguageDep, repository: RepositoryDep, runner: RunnerDep, submission_id: str
 ) -> HTMLResponse:
+    told = runner.progress.snapshot(submission_id).stage  # before the row: the newer word
     row = await _row(repository, submission_id)
     if row is None:
         return _page(request, "not_found.html", lang, status_code=404)
+    stage = told if row.state == STATE_RUNNING and told in _WORKER_STAGES else waiting_stage(row)
     created = row.created_at  # SQLite gives it back without its zone, which is UTC
     created = created if created.tzinfo else created.replace(tzinfo=UTC)
 
@@ -120,7 +123,7 @@ async def result_page(
             filename=row.filename,
             student=row.student,
             state=row.state,
-            stage=waiting_stage(row),
+            stage=stage,
             created_at=created.isoformat(),
             created_display=created.strftime("%Y-%m-%d %H:%M UTC"),
             **body_context(row, lang),
