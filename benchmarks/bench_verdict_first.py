@@ -40,6 +40,7 @@ from typing import Any
 
 import httpx
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -166,6 +167,7 @@ def measure(services: list[Service], naive: NaiveImageDiff, correct: bytes, args
 
     figures: dict[str, Any] = {
         "rounds": args.rounds,
+        "engine_blas_threads": "one" if args.one_blas_thread else "OpenBLAS's default",
         "mesh": args.mesh.name,
         "naive_image_diff_ms": summary(naive_ms),
         "engine_verdict_ms": summary(engine_ms),
@@ -185,7 +187,15 @@ def main() -> int:
     parser.add_argument("--rounds", type=int, default=15)
     parser.add_argument("--json", type=Path, help="write the figures here too")
     parser.add_argument("--against", type=Path, help="another checkout: its service measured in turn")
+    parser.add_argument(
+        "--one-blas-thread",
+        action="store_true",
+        help="hold this process's BLAS to one thread, as the pool's workers are (the engine's "
+        "verdict on the same terms as the service's)",
+    )
     args = parser.parse_args()
+    if args.one_blas_thread:
+        threadpool_limits(1)
     if not args.mesh.exists():
         raise SystemExit(f"no mesh at {args.mesh} (the course's bunny.obj)")
     correct = (ROOT / "examples" / "ggsample10.vert").read_bytes()
