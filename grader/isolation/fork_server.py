@@ -14,7 +14,9 @@ from __future__ import annotations
 import multiprocessing
 from multiprocessing import forkserver
 
-ENGINE_MODULES = ["grader.engine"]  # what every worker needs, imported once in the fork server
+# What every worker needs, imported once in the fork server (threadpoolctl, with which a
+# worker holds BLAS to one thread, took 40 ms to import in each worker at load 10).
+ENGINE_MODULES = ["grader.engine", "threadpoolctl"]
 
 
 def start_fork_server() -> None:
