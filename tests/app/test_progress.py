@@ -6,8 +6,13 @@ from __future__ import annotations
 import asyncio
 import threading
 
+from fastapi.testclient import TestClient
+
 from app.grading.progress import Progress, batch_key, has_pictures, is_graded, shown_stage
 from app.storage.models import STATE_DONE, STATE_QUEUED, STATE_RUNNING
+from tests.utils.web import AUTH, EXAMPLES, wait_batch
+
+CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 
 
 def test_a_waiter_wakes_when_a_grading_thread_says_graded() -> None:
@@ -116,3 +121,23 @@ def test_stages_as_a_student_reads_them_and_batch_keys() -> None:
     assert shown_stage(STATE_RUNNING, "scoring") == "scoring"
     assert shown_stage(STATE_DONE, "scoring") == "done"
     assert batch_key("b1") == "batch:b1" and batch_key("b1") != "b1"
+
+
+# -- the runners tell it: on both backends, through the app's own runner ------------------
+
+
+def test_a_students_pictures_and_a_batchs_items_are_told_to_whoever_waits(client: TestClient) -> None:
+    """The picture route and the batch stream wait on these events, not on a poll of
+    their own: the local runner's threads tell them, the queue runner's poll does."""
+    runner = client.app.state.runner  # type: ignore[attr-defined]
+    portal = client.portal  # the app's own event loop
+    assert portal is not None
+    made = client.post("/api/submissions?wait=true", files={"file": ("a.vert", CORRECT + b"// told\n")})
+    assert made.status_code == 201
+    submission_id = made.json()["id"]
+    assert portal.call(runner.wait_pictures, submission_id, 120.0) is True
+    assert client.get(f"/api/submissions/{submission_id}").json()["images"]
+    batch = client.post("/api/batches", files=[("files", ("b.vert", CORRECT))], headers=AUTH).json()
+    told = portal.call(runner.progress.next, batch_key(batch["id"]), 0, 120.0)
+    assert told.version > 0  # a change of its counts was told (a claim, or the grade)
+    wait_batch(client, batch["id"])
