@@ -23,6 +23,8 @@ from dataclasses import dataclass, field, replace
 from app.storage.models import STATE_DONE, STATE_RUNNING
 
 KEEP = 4096  # keys remembered with no one waiting on them, the latest changed kept
+WORKER_STAGES = ("compiling", "running", "scoring")  # what a worker says of a running job
+_BATCH = "batch:"
 
 
 @dataclass(frozen=True)
@@ -47,13 +49,17 @@ def shown_stage(state: str, stage: str | None) -> str:
     if state == STATE_DONE:
         return "done"
     if state == STATE_RUNNING:
-        return stage if stage in ("compiling", "running", "scoring") else "compiling"
+        return stage if stage in WORKER_STAGES else "compiling"
     return "queued"
 
 
 def batch_key(batch_id: str) -> str:
     """The key whose changes say that a batch's counts may have changed."""
-    return f"batch:{batch_id}"
+    return f"{_BATCH}{batch_id}"
+
+
+def is_batch_key(key: str) -> bool:
+    return key.startswith(_BATCH)
 
 
 class Progress:
@@ -84,7 +90,11 @@ class Progress:
         self._change(key)
 
     def restart(self, key: str) -> None:
-        """Queued to be graded again: what it reached before no longer holds."""
+        """Queued to be graded again: what it reached before no longer holds (a key not
+        known has nothing to forget: a batch of thousands queued makes no entries)."""
+        with self._lock:
+            if key not in self._entries:
+                return
         self._change(key, stage=None, graded=False, pictures=False)
 
     def _change(self, key: str, **what: object) -> None:

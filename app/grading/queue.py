@@ -26,7 +26,7 @@ from kombu import Exchange, Queue
 
 from app.core.config import Settings
 from app.grading.client_slots import SharedClientSlots
-from app.grading.progress import Progress, has_pictures, is_graded, shown_stage
+from app.grading.progress import Progress, has_pictures, is_batch_key, is_graded, shown_stage
 from app.grading.publish_gate import SLOT_LEASE_S, PublishGate
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore
 from app.storage.health import watch_for
@@ -191,6 +191,8 @@ class CeleryJobRunner:
     def submit_many(self, submission_ids: Sequence[str], priority: int, client: str | None = None) -> None:
         """A student's jobs go through the fairness gate (app.grading.publish_gate);
         batches and restored jobs are published at once."""
+        for submission_id in submission_ids:
+            self.progress.restart(submission_id)  # a regrade: its last grade is not this one
         if client is not None and not client.startswith("batch:"):
             self._gate.submit(submission_ids, priority, client)
             return
@@ -229,7 +231,7 @@ class CeleryJobRunner:
         does; what it finds is told to `progress`, as the local runner's threads tell it.
         A batch's counts are counted by its reader: its key is only told to look again."""
         while keys := self.progress.watched():
-            ids = [key for key in keys if not key.startswith("batch:")]
+            ids = [key for key in keys if not is_batch_key(key)]
             try:
                 for k in range(0, len(ids), 500):
                     found = await anyio.to_thread.run_sync(self.repository.progress_among, ids[k : k + 500])
@@ -237,13 +239,15 @@ class CeleryJobRunner:
                         self._tell(submission_id, job)
             except Exception:
                 log.exception("polling for the progress of submissions failed")
-            for key in keys:
-                if key.startswith("batch:"):
-                    self.progress.tick(key)
+            for key in filter(is_batch_key, keys):
+                self.progress.tick(key)
             await asyncio.sleep(self.settings.wait_poll_s)
 
     def _tell(self, submission_id: str, job: JobProgress) -> None:
         now = self.progress.snapshot(submission_id)
+        if job.state != STATE_DONE and now.graded:  # queued again since (a regrade, elsewhere too)
+            self.progress.restart(submission_id)
+            now = self.progress.snapshot(submission_id)
         stage = shown_stage(job.state, job.stage)
         if stage != now.stage and not now.graded:
             self.progress.stage(submission_id, stage)

@@ -141,3 +141,11 @@ def test_a_students_pictures_and_a_batchs_items_are_told_to_whoever_waits(client
     told = portal.call(runner.progress.next, batch_key(batch["id"]), 0, 120.0)
     assert told.version > 0  # a change of its counts was told (a claim, or the grade)
     wait_batch(client, batch["id"])
+
+
+def test_queuing_what_no_one_follows_keeps_no_memory_of_it() -> None:
+    progress = Progress(keep=4)
+    progress.graded("student")
+    for k in range(100):  # a batch queued
+        progress.restart(f"item-{k}")
+    assert progress.snapshot("student").graded is True

@@ -28,7 +28,7 @@ from app.core.errors import not_found
 from app.core.i18n import UI, strings
 from app.core.instructor_text import instructor_strings
 from app.exports.public import graded_report, public_report
-from app.grading.progress import shown_stage
+from app.grading.progress import WORKER_STAGES, shown_stage
 from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
@@ -41,7 +41,6 @@ from grader import RejectedSource, decode_shader
 router = APIRouter(include_in_schema=False)
 templates = page_templates()
 _IMAGES_WAIT_S = 15.0  # how long the event stream waits for the pictures after the verdict
-_WORKER_STAGES = ("compiling", "running", "scoring")  # what the runner tells of a running job
 
 
 def _context(lang: str, **context: object) -> dict[str, Any]:
@@ -110,7 +109,7 @@ async def result_page(
     row = await _row(repository, submission_id)
     if row is None:
         return _page(request, "not_found.html", lang, status_code=404)
-    stage = told if row.state == STATE_RUNNING and told in _WORKER_STAGES else waiting_stage(row)
+    stage = told if row.state == STATE_RUNNING and told in WORKER_STAGES else waiting_stage(row)
     created = row.created_at  # SQLite gives it back without its zone, which is UTC
     created = created if created.tzinfo else created.replace(tzinfo=UTC)
 
