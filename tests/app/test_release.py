@@ -66,7 +66,8 @@ def test_before_the_installation_release_a_student_reads_the_course_sets_only(
     # its event stream sends the same withheld part
     with held_client.stream("GET", f"/s/{sid}/events?lang=en") as stream:
         text = "".join(stream.iter_text())
-    done = json.loads(text.split("event: done\ndata: ")[1].split("\n")[0])
+    lines = text.replace("\r\n", "\n")  # sse-starlette ends its lines with CRLF, as SSE allows
+    done = json.loads(lines.split("event: done\ndata: ")[1].split("\n")[0])
     assert done["verdict"] == "withheld" and 'data-hidden="true"' not in done["html"]
     assert "Hidden sets: graded" in done["html"]
     # Gradescope's results.json: a student's copy has no score and no hidden test
