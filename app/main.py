@@ -144,7 +144,7 @@ def _open_lti(app: FastAPI, settings: Settings, repository: Repository, stack: A
     app.state.lti_outbox = ScoreOutbox(sessions)
     sender = ScoreSender(
         app.state.lti, app.state.lti_people, app.state.lti_outbox,
-        settings.lti_poll_s, settings.lti_retry_first_s, settings.lti_retry_max_s,
+        settings.lti_poll_s, settings.lti_retry_first_s, settings.lti_retry_max_s, settings.release_hidden_at,
     )  # fmt: skip
     sender.start()
     stack.callback(sender.stop)

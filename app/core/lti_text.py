@@ -37,6 +37,9 @@ LTI_UI = Phrasebook(
         "sent": Text("Gradebook", "評定表"),
         "state_sent": Text("sent", "送信済み"),
         "state_pending": Text("pending", "送信待ち"),
+        "state_held": Text(
+            "held until the release (pending posted)", "公開日時まで保留（採点待ちとして送信済み）"
+        ),
         "state_none": Text("—", "—"),
         "result": Text("Result", "結果"),
         "open_result": Text("open", "開く"),

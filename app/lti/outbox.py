@@ -6,13 +6,19 @@ client: a client-credentials token signed with the tool's key, then the score).
 A post that fails (the platform down, a refusal, a timeout) stays pending and is tried
 again after a wait that doubles with every failure, up to `max_wait_s`; a sent score is
 never sent again unless a newer grade changes it.
+
+Hidden-set results follow the release setting (GRADER_RELEASE_HIDDEN_AT): before the
+release, a grade whose report has hidden frames is posted as "Submitted" with grading
+"Pending", no score and a line saying when the grade comes (the score, even the course
+sets' part alone, would tell how the hidden sets did); the row is then held and its whole
+score is posted by this same sender once the release has come.
 """
 
 from __future__ import annotations
 
 import logging
 import threading
-from datetime import UTC
+from datetime import UTC, datetime, timedelta
 from typing import Any, cast
 
 import requests
@@ -24,11 +30,13 @@ from pylti1p3.service_connector import ServiceConnector
 
 from app.exports.feedback import feedback_line
 from app.exports.public import graded_report
+from app.exports.release import Hold, holding, installation_hold
 from app.lti.adapters import TIMEOUT_S, TimedSession
 from app.lti.launch import LtiTool
 from app.storage.lti_people import Activity, LtiPeople
 from app.storage.lti_scores import DueScore, ScoreOutbox
 from app.storage.models import Submission
+from grader import Text
 
 log = logging.getLogger("app.lti.outbox")
 LINE_ITEM_TAG = "shgrader"
@@ -49,9 +57,10 @@ def grade_of(row: Submission) -> tuple[float, float, str] | None:
 class ScoreSender:
     def __init__(
         self, tool: LtiTool, people: LtiPeople, outbox: ScoreOutbox, poll_s: float, first_wait_s: float,
-        max_wait_s: float,
+        max_wait_s: float, release_at: datetime | None = None,
     ) -> None:  # fmt: skip
         self.tool, self.people, self.outbox = tool, people, outbox
+        self.release = installation_hold(release_at)
         self.poll_s, self.first_wait_s, self.max_wait_s = poll_s, first_wait_s, max_wait_s
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -81,8 +90,12 @@ class ScoreSender:
         for due in self.outbox.due():
             if self._stop.is_set():
                 break
+            hold = self._hold_of(due)
+            if hold is not None and due.held:  # "pending" was posted already: nothing new to say
+                self.outbox.held(due, self._look_again_at(hold))
+                continue
             try:
-                self._send(due, connectors)
+                self._send(due, connectors, hold)
             except (
                 LtiException,
                 LtiServiceException,
@@ -93,9 +106,28 @@ class ScoreSender:
                 wait = min(self.max_wait_s, self.first_wait_s * 2**due.tries)
                 self.outbox.failed(due, _said(error), wait)
                 continue
+            if hold is not None:
+                self.outbox.held(due, self._look_again_at(hold))
+                continue
             self.outbox.sent(due)
             sent += 1
         return sent
+
+    def _hold_of(self, due: DueScore) -> Hold | None:
+        """The release still to come for this grade's hidden sets, or None."""
+        if self.release is None:
+            return None
+        row = self.outbox.submission(due.submission_id)
+        try:
+            report = graded_report(row) if row is not None else None
+        except (ValueError, TypeError, KeyError):
+            return None  # no report to read: grade_of owed nothing for it either
+        return holding(self.release, report)
+
+    def _look_again_at(self, hold: Hold) -> datetime:
+        """A held grade is looked at again at the release, or sooner (a restart with
+        another release setting is then seen within `max_wait_s`)."""
+        return min(hold.until, datetime.now(UTC) + timedelta(seconds=self.max_wait_s))
 
     def _connector(self, activity: Activity, connectors: dict[int, ServiceConnector]) -> ServiceConnector:
         if activity.platform_id not in connectors:
@@ -108,7 +140,7 @@ class ScoreSender:
             )
         return connectors[activity.platform_id]
 
-    def _send(self, due: DueScore, connectors: dict[int, ServiceConnector]) -> None:
+    def _send(self, due: DueScore, connectors: dict[int, ServiceConnector], hold: Hold | None) -> None:
         activity = due.activity
         if not activity.lineitem_url and not activity.lineitems_url:
             raise LtiException("the platform gave no line item service for this activity")
@@ -130,17 +162,38 @@ class ScoreSender:
             line_item = ags.find_or_create_lineitem(wanted, find_by="resource_link_id")
             if line_item.get_id():
                 self.people.set_line_item(activity.key, str(line_item.get_id()))
-        grade = (
-            Grade()
-            .set_score_given(due.score_given)
-            .set_score_maximum(due.score_maximum)
-            .set_timestamp(due.owed_at.astimezone(UTC).isoformat())
-            .set_activity_progress("Completed")
-            .set_grading_progress("FullyGraded")
-            .set_user_id(due.sub)
-            .set_comment(due.comment)
+        ags.put_grade(grade_to_post(due, hold), line_item)
+
+
+def grade_to_post(due: DueScore, hold: Hold | None) -> Grade:
+    """The whole grade, or, while the hidden sets are held, "submitted, pending"."""
+    if hold is not None:
+        shown = hold.shown()
+        line = Text(
+            f"Graded. The grade comes with the hidden sets' results after {shown}.",
+            f"採点済み。成績は非公開セットの結果とともに {shown} 以降に届きます。",
         )
-        ags.put_grade(grade, line_item)
+        return (
+            Grade()
+            .set_timestamp(due.owed_at.astimezone(UTC).isoformat())
+            .set_activity_progress("Submitted")
+            .set_grading_progress("Pending")
+            .set_user_id(due.sub)
+            .set_comment(f"{line.ja} / {line.en}")
+        )
+    # A grade released after "pending" was posted is newer than that post: the platform
+    # ignores a score whose timestamp is not after the last one it took.
+    stamp = datetime.now(UTC) if due.held else due.owed_at
+    return (
+        Grade()
+        .set_score_given(due.score_given)
+        .set_score_maximum(due.score_maximum)
+        .set_timestamp(stamp.astimezone(UTC).isoformat())
+        .set_activity_progress("Completed")
+        .set_grading_progress("FullyGraded")
+        .set_user_id(due.sub)
+        .set_comment(due.comment)
+    )
 
 
 def _said(error: Exception) -> str:

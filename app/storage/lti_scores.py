@@ -6,6 +6,12 @@ is written here first, one row per student and activity, and stays `pending` unt
 platform accepts it; a newer grade replaces one not yet sent, and one that was sent is
 owed again when a newer grade changes it.  Nothing is lost when the platform is down:
 the sender (app.lti.outbox) tries again later with a growing wait.
+
+Before the hidden sets' release, the sender posts only "submitted, grading pending" and
+marks the row `held`; a held row is looked at again now and then, and once the release
+has come its whole score is posted.  Every new attempt while held is posted again as
+pending, even one that changes nothing under the policy, so that the gradebook's
+entries do not tell a student whether their new attempt did better on the hidden sets.
 """
 
 from __future__ import annotations
@@ -33,7 +39,7 @@ from app.storage.models import (
 # What a graded submission sends: (score given, maximum, one line of feedback), or None
 # for a result that is no grade (the service's own failure).
 Grading = Callable[[Submission], tuple[float, float, str] | None]
-PENDING, SENT = "pending", "sent"
+PENDING, SENT, HELD = "pending", "sent", "held"
 CLAIM_S = 120.0  # a sender's hold on a score it is posting (the post's own timeouts are far shorter)
 
 
@@ -46,7 +52,7 @@ class StudentRow:
     latest: float | None
     best: float | None
     latest_id: str | None
-    sent: str | None  # None: nothing owed yet; "pending" or "sent"
+    sent: str | None  # None: nothing owed yet; "pending", "held" (until the release) or "sent"
     last_error: str | None
 
 
@@ -62,6 +68,7 @@ class DueScore:
     owed_at: datetime
     tries: int
     activity: Activity
+    held: bool = False  # "pending" was posted; the whole score waits for the release
 
 
 def _due(score: LtiScore, user: LtiUser, activity: Activity) -> DueScore:
@@ -76,6 +83,7 @@ def _due(score: LtiScore, user: LtiUser, activity: Activity) -> DueScore:
         owed_at=aware(score.owed_at),
         tries=score.tries,
         activity=activity,
+        held=score.state == HELD,
     )
 
 
@@ -114,8 +122,9 @@ def _owe(session: Session, link: LtiResourceLink, user_key: str, grading: Gradin
         return
     row, (given, maximum, comment) = chosen
     owed = session.get(LtiScore, (link.id, user_key))
-    if owed is not None and owed.submission_id == row.id and owed.score_given == given:
-        return  # already owed or sent, unchanged
+    unchanged = owed is not None and owed.submission_id == row.id and owed.score_given == given
+    if unchanged and owed is not None and owed.state != HELD:
+        return  # already owed or sent, unchanged (a held one is posted as pending again)
     if owed is None:
         owed = LtiScore(link_key=link.id, user_key=user_key)
         session.add(owed)
@@ -164,7 +173,7 @@ class ScoreOutbox:
                 .join(LtiUser, LtiUser.id == LtiScore.user_key)
                 .join(LtiResourceLink, LtiResourceLink.id == LtiScore.link_key)
                 .join(LtiContext, LtiContext.id == LtiResourceLink.context_key)
-                .where(LtiScore.state == PENDING, LtiScore.next_try_at <= now)
+                .where(LtiScore.state.in_((PENDING, HELD)), LtiScore.next_try_at <= now)
                 .order_by(LtiScore.next_try_at)
                 .limit(limit)
             ).all()
@@ -173,7 +182,7 @@ class ScoreOutbox:
                 taken = session.execute(
                     update(LtiScore)
                     .where(LtiScore.link_key == score.link_key, LtiScore.user_key == score.user_key,
-                           LtiScore.state == PENDING, LtiScore.next_try_at <= now)
+                           LtiScore.state == score.state, LtiScore.next_try_at <= now)
                     .values(next_try_at=now + timedelta(seconds=lease_s))
                     .execution_options(synchronize_session=False)
                 )  # fmt: skip
@@ -193,10 +202,28 @@ class ScoreOutbox:
                 owed.state, owed.sent_at, owed.last_error = SENT, datetime.now(UTC), None
                 owed.tries = due.tries + 1
 
+    def held(self, due: DueScore, look_again_at: datetime) -> None:
+        """The platform took "pending" (or it was taken before): the whole score waits for
+        the release; the row is looked at again at `look_again_at`."""
+        with self.sessions.begin() as session:
+            owed = session.get(LtiScore, (due.link_key, due.user_key))
+            if (
+                owed is not None
+                and owed.state in (PENDING, HELD)
+                and (owed.submission_id, owed.score_given) == (due.submission_id, due.score_given)
+                and aware(owed.owed_at) == due.owed_at  # not a newer attempt, owed since
+            ):
+                owed.state, owed.last_error, owed.tries = HELD, None, 0
+                owed.next_try_at = look_again_at
+
+    def submission(self, submission_id: str) -> Submission | None:
+        with self.sessions() as session:
+            return session.get(Submission, submission_id)
+
     def failed(self, due: DueScore, error: str, wait_s: float) -> None:
         with self.sessions.begin() as session:
             owed = session.get(LtiScore, (due.link_key, due.user_key))
-            if owed is not None and owed.state == PENDING and owed.submission_id == due.submission_id:
+            if owed is not None and owed.state in (PENDING, HELD) and owed.submission_id == due.submission_id:
                 owed.tries = due.tries + 1
                 owed.last_error = error[:1000]
                 owed.next_try_at = datetime.now(UTC) + timedelta(seconds=wait_s)

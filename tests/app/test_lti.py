@@ -14,11 +14,18 @@ import json
 import sqlite3
 import stat
 from collections.abc import Iterator
-from typing import Any
 
 import httpx
 import pytest
 
+from tests.utils.lti_flow import launch
+from tests.utils.lti_flow import line_item_of as _line_item
+from tests.utils.lti_flow import lti_browser as _browser
+from tests.utils.lti_flow import scores_of as _scores_of
+from tests.utils.lti_flow import ticket_of as _ticket
+from tests.utils.lti_flow import to_form as _to_form
+from tests.utils.lti_flow import upload_launched as _upload
+from tests.utils.lti_flow import workspace_of as _workspace
 from tests.utils.lti_platform import (
     INSTRUCTOR,
     LEARNER,
@@ -30,7 +37,7 @@ from tests.utils.lti_platform import (
     launch_form,
 )
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, LiveServer, graded_body
+from tests.utils.web import AUTH, EXAMPLES, LiveServer
 
 CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 WRONG = (EXAMPLES / "wrong-cosine.vert").read_bytes()
@@ -68,49 +75,6 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
     assert registered.status_code == 201, registered.text
     yield running
     running.stop()
-
-
-def _browser(**headers: str) -> httpx.Client:
-    return httpx.Client(follow_redirects=True, timeout=60.0, headers=headers)
-
-
-def _to_form(
-    browser: httpx.Client, platform: RunningPlatform, user: str, link: str
-) -> tuple[str, dict[str, str]]:
-    """The course page's link followed: login initiation, the tool's redirect to the
-    platform's authorization, whose answer is the auto-submitting launch form."""
-    page = browser.get(f"{platform.state.url}/start", params={"user": user, "link": link})
-    assert page.status_code == 200, page.text
-    return launch_form(page.text)
-
-
-def launch(browser: httpx.Client, platform: RunningPlatform, user: str, link: str) -> httpx.Response:
-    action, fields = _to_form(browser, platform, user, link)
-    return browser.post(action, data=fields)
-
-
-def _ticket(page: httpx.Response) -> str:
-    marker = 'id="lti-ticket" type="hidden" name="lti_ticket" value="'
-    assert marker in page.text, page.text[:2000]
-    return page.text.split(marker, 1)[1].split('"', 1)[0]
-
-
-def _upload(tool: LiveServer, ticket: str, source: bytes) -> dict[str, Any]:
-    answer = httpx.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", source)},
-                        data={"lti_ticket": ticket}, timeout=60.0)  # fmt: skip
-    assert answer.status_code == 201, answer.text
-    return wait_until(
-        lambda: graded_body(httpx.Client(base_url=tool.url), answer.json()["id"]), what="graded"
-    )
-
-
-def _line_item(state: PlatformState, link: str) -> dict[str, Any] | None:
-    return next((i for i in state.line_items.values() if i.get("resourceLinkId") == link), None)
-
-
-def _scores_of(state: PlatformState, link: str, user: str) -> list[dict[str, Any]]:
-    item = _line_item(state, link)
-    return [s for s in state.scores.get(item["id"], []) if s.get("userId") == user] if item else []
 
 
 def test_the_tool_publishes_its_public_key_and_keeps_the_private_one_private(tool: LiveServer) -> None:
@@ -217,14 +181,6 @@ def test_a_score_waits_while_the_platform_is_away_and_arrives_when_it_is_back(
         assert score["scoreGiven"] == pytest.approx(body["score"])
         page = browser.get(f"{tool.url}{target.replace('&amp;', '&')}").text
         assert 'data-sub="erin" data-sent="sent"' in page
-
-
-def _workspace(browser: httpx.Client, platform: RunningPlatform, link: str) -> str:
-    """An instructor's launch of `link` followed to the workspace: its path."""
-    opening = launch(browser, platform, "carol", link)
-    return (
-        opening.text.split('id="lti-open" class="button primary" href="', 1)[1].split('"', 1)[0].split("?")[0]
-    )
 
 
 def test_the_grade_sent_follows_the_instructors_policy(tool: LiveServer, platform: RunningPlatform) -> None:
