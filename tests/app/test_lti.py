@@ -13,6 +13,7 @@ import base64
 import json
 import sqlite3
 import stat
+import threading
 from collections.abc import Iterator
 
 import httpx
@@ -67,6 +68,7 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
         Person("dan", "Dan Ito", [LEARNER]),
         Person("erin", "Erin Mori", [LEARNER]),
         Person("fay", "Fay Abe", [LEARNER]),
+        Person("gus", "Gus Endo", [LEARNER]),
         Person("carol", "Carol Suzuki", [INSTRUCTOR]),
     ):
         state.people[person.sub] = person
@@ -181,6 +183,61 @@ def test_a_score_waits_while_the_platform_is_away_and_arrives_when_it_is_back(
         assert score["scoreGiven"] == pytest.approx(body["score"])
         page = browser.get(f"{tool.url}{target.replace('&amp;', '&')}").text
         assert 'data-sub="erin" data-sent="sent"' in page
+
+
+def _outbox_row(tool: LiveServer, sub: str, link: str) -> tuple[str, int, str | None] | None:
+    """The outbox's state, tries and last error for `sub` at `link`."""
+    with sqlite3.connect(tool.data_dir / "grader.db") as db:
+        row = db.execute(
+            "SELECT s.state, s.tries, s.last_error FROM lti_scores s JOIN lti_users u ON u.id = s.user_key "
+            "JOIN lti_resource_links r ON r.id = s.link_key WHERE u.sub = ? AND r.resource_link_id = ?",
+            (sub, link),
+        ).fetchone()
+    return None if row is None else (str(row[0]), int(row[1]), row[2])
+
+
+def test_a_platform_that_never_answers_leaves_the_score_pending_and_the_service_free(
+    tool: LiveServer, platform: RunningPlatform
+) -> None:
+    """The platform takes the connection to its token endpoint and never answers: the
+    tool's 10 s timeout ends the call, the score stays pending with the error, and the web
+    process answers meanwhile (every call to a platform runs outside the event loop)."""
+    link = "activity-hang"
+    with _browser() as browser:
+        ticket = _ticket(launch(browser, platform, "gus", link))
+        workspace = _workspace(browser, platform, link)
+        platform.state.hang_token = True
+        try:
+            body = _upload(tool, ticket, CORRECT)
+            wait_until(lambda: platform.state.hung_calls >= 1, what="the sender inside its call")
+            pages: list[httpx.Response] = []  # the workspace asks the roster: its call hangs too
+            asking = threading.Thread(target=lambda: pages.append(browser.get(f"{tool.url}{workspace}")))
+            asking.start()
+            wait_until(lambda: platform.state.hung_calls >= 2, what="the roster's call hanging as well")
+            assert httpx.get(f"{tool.url}/healthz", timeout=5.0).status_code == 200
+            assert httpx.get(f"{tool.url}/api/submissions/{body['id']}", timeout=5.0).status_code == 200
+            # Answered while the sender still waited on its first call (no failure counted yet).
+            assert _outbox_row(tool, "gus", link) == ("pending", 0, None)
+
+            def timed_out() -> tuple[str, int, str | None] | None:
+                row = _outbox_row(tool, "gus", link)
+                return row if row is not None and row[1] >= 1 else None
+
+            state, _tries, error = wait_until(timed_out, what="the timeout recorded")
+            assert state == "pending" and error is not None and "read timeout=10" in error, error
+            asking.join(timeout=120)
+            assert pages and pages[0].status_code == 200 and 'id="lti-roster-failed"' in pages[0].text
+            assert 'data-sub="gus" data-sent="pending"' in pages[0].text
+        finally:
+            platform.state.hang_token = False
+        score = wait_until(lambda: _scores_of(platform.state, link, "gus"), what="sent once it answers")[-1]
+    assert score["scoreGiven"] == pytest.approx(body["score"])
+
+    def sent_and_cleared() -> bool:
+        row = _outbox_row(tool, "gus", link)
+        return row is not None and row[0] == "sent" and row[2] is None
+
+    wait_until(sent_and_cleared, what="sent, the error cleared")
 
 
 def test_the_grade_sent_follows_the_instructors_policy(tool: LiveServer, platform: RunningPlatform) -> None:

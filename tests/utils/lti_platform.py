@@ -19,6 +19,7 @@ with a token, replaying it, another state) is the tests' own.
 
 from __future__ import annotations
 
+import asyncio
 import html
 import itertools
 import re
@@ -99,6 +100,8 @@ class PlatformState:
     scores: dict[str, list[dict[str, Any]]] = field(default_factory=dict)  # line item id -> posted
     knobs: LaunchKnobs = field(default_factory=LaunchKnobs)
     tokens_issued: int = 0
+    hang_token: bool = False  # the token endpoint takes calls and answers none while set
+    hung_calls: int = 0  # calls the token endpoint took while hanging
     placed: list[dict[str, Any]] = field(default_factory=list)  # content items deep linking returned
     registration_token: str = "registration-token-1"  # Dynamic Registration's one-time bearer
     registrations: list[dict[str, Any]] = field(default_factory=list)  # what tools asked to register
@@ -286,6 +289,10 @@ def platform_app(state: PlatformState) -> FastAPI:
 
     @app.post("/token")
     async def token(request: Request) -> JSONResponse:
+        if state.hang_token:  # a platform that accepts the connection and never answers
+            state.hung_calls += 1
+            while state.hang_token:
+                await asyncio.sleep(0.05)
         form = {k: v for k, v in (await request.form()).items() if isinstance(v, str)}
         try:
             answer = config().get_access_token(form)
