@@ -29,6 +29,7 @@ class Refusal(Exception):
     text: Text
     advice: Text = _ASK
     status: int = 400
+    retry_after_s: int | None = None  # a refusal that goes away by itself: when to try again
 
 
 REASONS: dict[str, Refusal] = {
@@ -96,11 +97,23 @@ REASONS: dict[str, Refusal] = {
             Text("The launch is not one the grader takes (a resource link or deep linking request).",
                  "採点サービスが受け付ける起動（リソースリンクかディープリンク）ではありません。"),
         ),
+        # Neither the student's fault nor the grader's: the platform (or the way to it) is
+        # away, or its key set URL is wrong.  503 with Retry-After says "not you, later";
+        # a 4xx would tell the student that their request was wrong.
         Refusal(
             "platform_unreachable",
-            Text("The platform's public keys could not be fetched.",
-                 "プラットフォームの公開鍵を取得できませんでした。"),
-            status=502,
+            Text("The grader could not fetch the platform's public keys to check this launch "
+                 "(the platform did not answer); this is not your mistake.",
+                 "採点サービスが、この起動を確かめるためのプラットフォームの公開鍵を取得できませんでした"
+                 "（プラットフォームが応答しませんでした）。あなたの操作の誤りではありません。"),
+            Text("Wait a minute, then open the activity again from the course page. If it keeps "
+                 "happening, tell your instructor: the site administrator checks the platform's "
+                 "Public keyset URL registered with the grader (docs/lti.md).",
+                 "1 分ほど待ってから、コースのページから活動をもう一度開いてください。繰り返す場合は教員に"
+                 "知らせてください。サイト管理者が採点サービスに登録したプラットフォームの公開鍵の URL"
+                 "（Public keyset URL）を確認します（docs/lti.md）。"),
+            status=503,
+            retry_after_s=60,
         ),
         Refusal(
             "not_staff",

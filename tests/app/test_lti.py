@@ -38,7 +38,7 @@ from tests.utils.lti_platform import (
     launch_form,
 )
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, LiveServer
+from tests.utils.web import AUTH, EXAMPLES, LiveServer, free_port
 
 CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 WRONG = (EXAMPLES / "wrong-cosine.vert").read_bytes()
@@ -427,3 +427,30 @@ def test_an_expired_ticket_is_refused_on_upload(tool: LiveServer) -> None:
     answer = httpx.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", CORRECT)},
                         data={"lti_ticket": "not-a-ticket"})  # fmt: skip
     assert answer.status_code == 403 and answer.json()["error"]["code"] == "lti_ticket_expired"
+
+
+def test_a_platform_whose_key_set_cannot_be_fetched_gets_a_503_page_saying_to_try_later(
+    tool: LiveServer,
+) -> None:
+    """Not the student's fault (no 4xx), not the grader's (no 502 of a broken proxy): the
+    platform's key set URL does not answer; 503 with Retry-After, in the reader's words."""
+    state = PlatformState(tool_url=tool.url)
+    state.people["alice"] = Person("alice", "田中 アリス", [LEARNER])
+    body = {
+        **state.registration_body(),
+        "key_set_url": f"http://127.0.0.1:{free_port()}/jwks",
+    }  # nobody there
+    assert httpx.post(f"{tool.url}/api/lti/platforms", json=body, headers=AUTH).status_code == 201
+    elsewhere = RunningPlatform(state).start()
+    try:
+        for headers, words in (
+            (JA, "あなたの操作の誤りではありません"),
+            ({"Accept-Language": "en"}, "not your mistake"),
+        ):
+            with _browser(**headers) as browser:
+                page = launch(browser, elsewhere, "alice", "activity-keyless")
+            assert page.status_code == 503 and page.headers["retry-after"] == "60", page.status_code
+            assert 'data-code="platform_unreachable"' in page.text and words in page.text
+            assert "Public keyset" in page.text
+    finally:
+        elsewhere.stop()

@@ -74,6 +74,8 @@ def refused(request: Request, lang: str, refusal: Refusal) -> HTMLResponse:
         request, "lti/refused.html", lang, refusal.status,
         code=refusal.code, reason=refusal.text.in_language(lang), advice=refusal.advice.in_language(lang),
     )  # fmt: skip
+    if refusal.retry_after_s is not None:
+        response.headers["Retry-After"] = str(refusal.retry_after_s)
     origins = sorted({o for r in _tool(request).registry.all() if (o := plain_origin(r.issuer))})
     if origins:
         response.headers["Content-Security-Policy"] = framed_by(request, " ".join(origins))
