@@ -58,6 +58,16 @@ LTI_UI = Phrasebook(
         ),
         "place": Text("Add this activity", "この活動を追加"),
         "registered_title": Text("The grader is registered", "採点サービスを登録しました"),
+        "storage_title": Text("Opening the activity", "活動を開いています"),
+        "storage_wait": Text(
+            "Checking this launch with the course page (a moment).",
+            "コースのページとこの起動を確かめています（少しお待ちください）。",
+        ),
+        "storage_continue": Text("Continue", "続ける"),
+        "storage_noscript": Text(
+            "This step needs JavaScript. Turn it on, or open the activity in a new window.",
+            "この手順には JavaScript が必要です。有効にするか、活動を新しいウィンドウで開いてください。",
+        ),
         "registered_help": Text(
             "The platform can now launch the grader; close this window if it stays open.",
             "プラットフォームから採点サービスを起動できるようになりました。この画面が閉じない場合は閉じてください。",

@@ -28,6 +28,7 @@ import time
 from dataclasses import dataclass, field
 from datetime import datetime
 from typing import Any
+from urllib.parse import urlencode
 
 import httpx
 import uvicorn
@@ -264,19 +265,31 @@ def platform_app(state: PlatformState) -> FastAPI:
         return made
 
     @app.get("/start")
-    async def start(user: str, link: str = "activity-1") -> Response:
-        """What the course page's link does: the login initiation to the tool."""
+    async def start(user: str, link: str = "activity-1", storage: str = "") -> Response:
+        """What the course page's link does: the login initiation to the tool; with
+        `storage`, naming the frame that keeps the platform storage (this file's own
+        addition: lti1p3platform's login has no lti_storage_target)."""
         login = Login(None, config())
         login.set_lti_message_hint(hint=link)
-        return login.initiate_login(user)  # type: ignore[no-any-return]
+        answer: Response = login.initiate_login(user)
+        if storage:
+            answer.headers["location"] += "&" + urlencode({"lti_storage_target": storage})
+        return answer
 
     @app.get("/course")
-    async def course(user: str, link: str = "activity-1") -> HTMLResponse:
-        """A course page that shows the activity inside itself (Moodle's "Embed")."""
+    async def course(user: str, link: str = "activity-1", storage: bool = False) -> HTMLResponse:
+        """A course page that shows the activity inside itself (Moodle's "Embed").  With
+        `storage`, it is also the platform storage of LTI's client-side postMessages (this
+        file's own: lti1p3platform is server-side only): `lti.put_data` and `lti.get_data`
+        answered to the frame, kept per origin, and shown in `window.platformStorage`."""
+        frame_src = f"/start?user={html.escape(user)}&amp;link={html.escape(link)}"
+        script = ""
+        if storage:
+            frame_src += "&amp;storage=_parent"
+            script = f"<script>{STORAGE_SCRIPT}</script>"
         return HTMLResponse(
             f'<!doctype html><title>Course</title><iframe id="course-frame" title="activity" '
-            f'src="/start?user={html.escape(user)}&amp;link={html.escape(link)}" width="1000" height="800">'
-            "</iframe>"
+            f'src="{frame_src}" width="1000" height="800"></iframe>{script}'
         )
 
     @app.get("/authorize")
@@ -422,6 +435,23 @@ class RunningPlatform:
             self.server.should_exit = True
             self.thread.join(timeout=30)
 
+
+# The platform storage of a course page (LTI Client Side postMessages): what the frame
+# puts is kept under its origin and given back only to that origin.
+STORAGE_SCRIPT = """
+window.platformStorage = {};
+window.addEventListener("message", function (event) {
+  var m = event.data || {};
+  var kept = window.platformStorage[event.origin] = window.platformStorage[event.origin] || {};
+  var answer = {subject: m.subject + ".response", message_id: m.message_id, key: m.key};
+  if (m.subject === "lti.put_data") { kept[m.key] = m.value; answer.value = m.value; }
+  else if (m.subject === "lti.get_data") {
+    if (m.key in kept) answer.value = kept[m.key];
+    else answer.error = {code: "bad_request", message: "no such key"};
+  } else return;
+  event.source.postMessage(answer, event.origin);
+});
+"""
 
 FORM_INPUT = re.compile(r'<input type="hidden" name="(\w+)" value="([^"]*)">')
 FORM_ACTION = re.compile(r'<form method="post" id="launch" action="([^"]+)">')

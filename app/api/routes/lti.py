@@ -26,9 +26,10 @@ from app.core.i18n import LANGUAGES, UI, strings
 from app.core.instructor_text import instructor_strings
 from app.core.lti_text import lti_strings
 from app.core.session import set_cookie
+from app.lti import platform_storage
 from app.lti.adapters import LaunchRequest
 from app.lti.deep_linking import Placement, placement, plain_origin
-from app.lti.launch import LtiTool
+from app.lti.launch import LAUNCH_DATA_S, LtiTool
 from app.lti.refusals import REASONS, Refusal
 from app.lti.registration import register as register_dynamically
 from app.lti.registration import registration_secret, secret_matches
@@ -100,7 +101,65 @@ async def lti_login(request: Request, lang: LanguageDep) -> Response:
         answer: Response = await anyio.to_thread.run_sync(_tool(request).login, launch_request, launch_url)
     except Refusal as refusal:
         return refused(request, lang, refusal)
-    return answer
+    target = platform_storage.storage_target(launch_request.params)
+    if target is None or "location" not in answer.headers:
+        return answer
+    return await anyio.to_thread.run_sync(_storage_login, request, lang, launch_request, answer, target)
+
+
+def _platform_origins(issuer: str, auth_login_url: str) -> tuple[str | None, str]:
+    """The platform's OIDC authorization origin (where its storage answers), and the
+    origins that may frame the tool's page (its issuer's and that one)."""
+    auth = plain_origin(auth_login_url)
+    framing = " ".join(sorted({o for o in (auth, plain_origin(issuer)) if o}))
+    return auth, framing
+
+
+def _storage_login(
+    request: Request, lang: str, launch_request: LaunchRequest, answer: Response, target: str
+) -> Response:
+    """A login that names the platform's storage: the page that puts the state's secret
+    there, then goes on to the platform (the state cookie set as well, for a browser
+    that keeps it)."""
+    location = answer.headers["location"]
+    state = platform_storage.state_in(location)
+    params = launch_request.params
+    record = _tool(request).registry.find(params.get("iss", ""), params.get("client_id") or None)
+    if state is None or record is None:
+        return answer
+    origin, framing = _platform_origins(record.issuer, record.auth_login_url)
+    if origin is None:
+        return answer
+    stored = platform_storage.remember(_tool(request).cache, state, target, origin, LAUNCH_DATA_S)
+    response = page(request, "lti/storage.html", lang, step="put", stored=stored, next=location)
+    response.raw_headers.extend((k, v) for k, v in answer.raw_headers if k == b"set-cookie")
+    response.headers["Content-Security-Policy"] = framed_by(request, framing)
+    return response
+
+
+def _through_storage(request: Request, lang: str, launch_request: LaunchRequest) -> LaunchRequest | Response:
+    """The launch as pylti1p3 is to check it, or the platform storage's page first: a
+    framed launch whose state cookie the browser blocked (app.lti.platform_storage)."""
+    params, state = launch_request.params, launch_request.get_param("state")
+    cookie = f"lti1p3-{state}"
+    if not state or launch_request.cookies.get(cookie) == state or platform_storage.FAILED in params:
+        return launch_request
+    cache = _tool(request).cache
+    if platform_storage.VALUE in params:
+        own = f"{request.url.scheme}://{request.url.netloc}"
+        if not platform_storage.from_own_page(dict(request.headers), own) or not platform_storage.take(
+            cache, state, params[platform_storage.VALUE]
+        ):
+            raise REASONS["bad_state"]
+        return LaunchRequest(params, {**launch_request.cookies, cookie: state}, launch_request.secure)
+    stored = platform_storage.waiting(cache, state)
+    if stored is None:
+        return launch_request
+    response = page(request, "lti/storage.html", lang, step="get", stored=stored,
+                    id_token=params.get("id_token", ""), state=state)  # fmt: skip
+    framing = " ".join(sorted({o for r in _tool(request).registry.all() if (o := plain_origin(r.issuer))}))
+    response.headers["Content-Security-Policy"] = framed_by(request, f"{framing} {stored.origin}".strip())
+    return response
 
 
 @router.post("/lti/launch", name="lti_launch")
@@ -109,7 +168,10 @@ async def lti_launch(request: Request, lang: LanguageDep, settings: SettingsDep)
     the instructor's workspace."""
     launch_request = await _launch_request(request)
     try:
-        facts, checked = await anyio.to_thread.run_sync(_tool(request).launch, launch_request)
+        checking = await anyio.to_thread.run_sync(_through_storage, request, lang, launch_request)
+        if isinstance(checking, Response):
+            return checking
+        facts, checked = await anyio.to_thread.run_sync(_tool(request).launch, checking)
     except Refusal as refusal:
         return refused(request, lang, refusal)
     people = _people(request)
