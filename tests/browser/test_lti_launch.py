@@ -169,3 +169,53 @@ def test_an_instructor_launched_inside_the_frame_opens_the_workspace_in_a_window
     again.goto(f"{tool.url}{link.get_attribute('href')}")
     assert again.locator("#lti-refused").get_attribute("data-code") == "ticket_expired"
     context.close()
+
+
+@pytest.fixture(scope="module")
+def cross_site(tool: LiveServer) -> Iterator[RunningPlatform]:
+    """A platform at 127.0.0.1 whose tool is at localhost: another site, so chromium keeps
+    no cookie of the tool set inside the course page's frame (its SameSite=Lax state
+    cookie, over plain http, is a third-party cookie there, as any cookie is in Safari)."""
+    state = PlatformState(tool_url=f"http://localhost:{tool.port}")
+    state.people["hana"] = Person("hana", "佐藤 花子", [LEARNER])
+    running = RunningPlatform(state).start()
+    assert (
+        httpx.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH).status_code
+        == 201
+    )
+    yield running
+    running.stop()
+
+
+def test_a_framed_launch_whose_cookie_is_blocked_goes_through_the_platform_storage(
+    chromium: Any, cross_site: RunningPlatform
+) -> None:
+    """LTI platform storage: the course page (tests/utils/lti_platform.py's own script,
+    playing the platform's frame; lti1p3platform has no client side) answers the tool's
+    lti.put_data and lti.get_data, and the launch lands with no cookie of the tool."""
+    context = chromium.new_context()
+    page = context.new_page()
+    page.goto(f"{cross_site.state.url}/course?user=hana&link=activity-stored&storage=true")
+    frame = page.frame_locator("#course-frame")
+    frame.locator("#lti-student").wait_for(timeout=60000)
+    assert "佐藤 花子" in frame.locator("#lti-student").inner_text()
+    kept = page.evaluate("() => window.platformStorage")
+    assert list(kept) == [cross_site.state.tool_url] and kept[cross_site.state.tool_url]
+    assert all(key.startswith("shgrader-state-") for key in kept[cross_site.state.tool_url])
+    assert context.cookies(f"{cross_site.state.tool_url}/lti/launch") == []  # no state cookie was kept
+    context.close()
+
+
+def test_a_framed_launch_whose_cookie_is_blocked_and_no_storage_answers_is_refused(
+    chromium: Any, cross_site: RunningPlatform
+) -> None:
+    """The same launch with the storage named but nobody answering: refused as before
+    (which also shows that chromium does block the cookie here)."""
+    context = chromium.new_context(locale="ja-JP", extra_http_headers={"Accept-Language": "ja"})
+    page = context.new_page()
+    page.goto(f"{cross_site.state.url}/course?user=hana&link=activity-stored&storage=true&answers=false")
+    refusal = page.frame_locator("#course-frame").locator("#lti-refused")
+    refusal.wait_for(timeout=60000)  # after the page's own waits for an answer
+    assert refusal.get_attribute("data-code") == "bad_state"
+    assert "新しいウィンドウ" in refusal.inner_text()
+    context.close()

@@ -277,16 +277,19 @@ def platform_app(state: PlatformState) -> FastAPI:
         return answer
 
     @app.get("/course")
-    async def course(user: str, link: str = "activity-1", storage: bool = False) -> HTMLResponse:
+    async def course(
+        user: str, link: str = "activity-1", storage: bool = False, answers: bool = True
+    ) -> HTMLResponse:
         """A course page that shows the activity inside itself (Moodle's "Embed").  With
         `storage`, it is also the platform storage of LTI's client-side postMessages (this
         file's own: lti1p3platform is server-side only): `lti.put_data` and `lti.get_data`
-        answered to the frame, kept per origin, and shown in `window.platformStorage`."""
+        answered to the frame, kept per origin, and shown in `window.platformStorage`
+        (with `answers` false: the storage named, nobody answering)."""
         frame_src = f"/start?user={html.escape(user)}&amp;link={html.escape(link)}"
         script = ""
         if storage:
             frame_src += "&amp;storage=_parent"
-            script = f"<script>{STORAGE_SCRIPT}</script>"
+            script = f"<script>{STORAGE_SCRIPT}</script>" if answers else ""
         return HTMLResponse(
             f'<!doctype html><title>Course</title><iframe id="course-frame" title="activity" '
             f'src="{frame_src}" width="1000" height="800"></iframe>{script}'
