@@ -37,6 +37,9 @@ LTI_UI = Phrasebook(
         "sent": Text("Gradebook", "評定表"),
         "state_sent": Text("sent", "送信済み"),
         "state_pending": Text("pending", "送信待ち"),
+        "state_held": Text(
+            "held until the release (pending posted)", "公開日時まで保留（採点待ちとして送信済み）"
+        ),
         "state_none": Text("—", "—"),
         "result": Text("Result", "結果"),
         "open_result": Text("open", "開く"),
@@ -55,6 +58,16 @@ LTI_UI = Phrasebook(
         ),
         "place": Text("Add this activity", "この活動を追加"),
         "registered_title": Text("The grader is registered", "採点サービスを登録しました"),
+        "storage_title": Text("Opening the activity", "活動を開いています"),
+        "storage_wait": Text(
+            "Checking this launch with the course page (a moment).",
+            "コースのページとこの起動を確かめています（少しお待ちください）。",
+        ),
+        "storage_continue": Text("Continue", "続ける"),
+        "storage_noscript": Text(
+            "This step needs JavaScript. Turn it on, or open the activity in a new window.",
+            "この手順には JavaScript が必要です。有効にするか、活動を新しいウィンドウで開いてください。",
+        ),
         "registered_help": Text(
             "The platform can now launch the grader; close this window if it stays open.",
             "プラットフォームから採点サービスを起動できるようになりました。この画面が閉じない場合は閉じてください。",

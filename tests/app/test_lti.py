@@ -13,12 +13,20 @@ import base64
 import json
 import sqlite3
 import stat
+import threading
 from collections.abc import Iterator
-from typing import Any
 
 import httpx
 import pytest
 
+from tests.utils.lti_flow import launch
+from tests.utils.lti_flow import line_item_of as _line_item
+from tests.utils.lti_flow import lti_browser as _browser
+from tests.utils.lti_flow import scores_of as _scores_of
+from tests.utils.lti_flow import ticket_of as _ticket
+from tests.utils.lti_flow import to_form as _to_form
+from tests.utils.lti_flow import upload_launched as _upload
+from tests.utils.lti_flow import workspace_of as _workspace
 from tests.utils.lti_platform import (
     INSTRUCTOR,
     LEARNER,
@@ -30,7 +38,7 @@ from tests.utils.lti_platform import (
     launch_form,
 )
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, LiveServer, graded_body
+from tests.utils.web import AUTH, EXAMPLES, LiveServer, free_port
 
 CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 WRONG = (EXAMPLES / "wrong-cosine.vert").read_bytes()
@@ -60,6 +68,7 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
         Person("dan", "Dan Ito", [LEARNER]),
         Person("erin", "Erin Mori", [LEARNER]),
         Person("fay", "Fay Abe", [LEARNER]),
+        Person("gus", "Gus Endo", [LEARNER]),
         Person("carol", "Carol Suzuki", [INSTRUCTOR]),
     ):
         state.people[person.sub] = person
@@ -68,49 +77,6 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
     assert registered.status_code == 201, registered.text
     yield running
     running.stop()
-
-
-def _browser(**headers: str) -> httpx.Client:
-    return httpx.Client(follow_redirects=True, timeout=60.0, headers=headers)
-
-
-def _to_form(
-    browser: httpx.Client, platform: RunningPlatform, user: str, link: str
-) -> tuple[str, dict[str, str]]:
-    """The course page's link followed: login initiation, the tool's redirect to the
-    platform's authorization, whose answer is the auto-submitting launch form."""
-    page = browser.get(f"{platform.state.url}/start", params={"user": user, "link": link})
-    assert page.status_code == 200, page.text
-    return launch_form(page.text)
-
-
-def launch(browser: httpx.Client, platform: RunningPlatform, user: str, link: str) -> httpx.Response:
-    action, fields = _to_form(browser, platform, user, link)
-    return browser.post(action, data=fields)
-
-
-def _ticket(page: httpx.Response) -> str:
-    marker = 'id="lti-ticket" type="hidden" name="lti_ticket" value="'
-    assert marker in page.text, page.text[:2000]
-    return page.text.split(marker, 1)[1].split('"', 1)[0]
-
-
-def _upload(tool: LiveServer, ticket: str, source: bytes) -> dict[str, Any]:
-    answer = httpx.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", source)},
-                        data={"lti_ticket": ticket}, timeout=60.0)  # fmt: skip
-    assert answer.status_code == 201, answer.text
-    return wait_until(
-        lambda: graded_body(httpx.Client(base_url=tool.url), answer.json()["id"]), what="graded"
-    )
-
-
-def _line_item(state: PlatformState, link: str) -> dict[str, Any] | None:
-    return next((i for i in state.line_items.values() if i.get("resourceLinkId") == link), None)
-
-
-def _scores_of(state: PlatformState, link: str, user: str) -> list[dict[str, Any]]:
-    item = _line_item(state, link)
-    return [s for s in state.scores.get(item["id"], []) if s.get("userId") == user] if item else []
 
 
 def test_the_tool_publishes_its_public_key_and_keeps_the_private_one_private(tool: LiveServer) -> None:
@@ -219,12 +185,59 @@ def test_a_score_waits_while_the_platform_is_away_and_arrives_when_it_is_back(
         assert 'data-sub="erin" data-sent="sent"' in page
 
 
-def _workspace(browser: httpx.Client, platform: RunningPlatform, link: str) -> str:
-    """An instructor's launch of `link` followed to the workspace: its path."""
-    opening = launch(browser, platform, "carol", link)
-    return (
-        opening.text.split('id="lti-open" class="button primary" href="', 1)[1].split('"', 1)[0].split("?")[0]
-    )
+def _outbox_row(tool: LiveServer, sub: str, link: str) -> tuple[str, int, str | None] | None:
+    """The outbox's state, tries and last error for `sub` at `link`."""
+    with sqlite3.connect(tool.data_dir / "grader.db") as db:
+        row = db.execute(
+            "SELECT s.state, s.tries, s.last_error FROM lti_scores s JOIN lti_users u ON u.id = s.user_key "
+            "JOIN lti_resource_links r ON r.id = s.link_key WHERE u.sub = ? AND r.resource_link_id = ?",
+            (sub, link),
+        ).fetchone()
+    return None if row is None else (str(row[0]), int(row[1]), row[2])
+
+
+def test_a_platform_that_never_answers_leaves_the_score_pending_and_the_service_free(
+    tool: LiveServer, platform: RunningPlatform
+) -> None:
+    """The platform takes the connection to its token endpoint and never answers: the
+    tool's 10 s timeout ends the call, the score stays pending with the error, and the web
+    process answers meanwhile (every call to a platform runs outside the event loop)."""
+    link = "activity-hang"
+    with _browser() as browser:
+        ticket = _ticket(launch(browser, platform, "gus", link))
+        workspace = _workspace(browser, platform, link)
+        platform.state.hang_token = True
+        try:
+            body = _upload(tool, ticket, CORRECT)
+            wait_until(lambda: platform.state.hung_calls >= 1, what="the sender inside its call")
+            pages: list[httpx.Response] = []  # the workspace asks the roster: its call hangs too
+            asking = threading.Thread(target=lambda: pages.append(browser.get(f"{tool.url}{workspace}")))
+            asking.start()
+            wait_until(lambda: platform.state.hung_calls >= 2, what="the roster's call hanging as well")
+            assert httpx.get(f"{tool.url}/healthz", timeout=5.0).status_code == 200
+            assert httpx.get(f"{tool.url}/api/submissions/{body['id']}", timeout=5.0).status_code == 200
+            # Answered while the sender still waited on its first call (no failure counted yet).
+            assert _outbox_row(tool, "gus", link) == ("pending", 0, None)
+
+            def timed_out() -> tuple[str, int, str | None] | None:
+                row = _outbox_row(tool, "gus", link)
+                return row if row is not None and row[1] >= 1 else None
+
+            state, _tries, error = wait_until(timed_out, what="the timeout recorded")
+            assert state == "pending" and error is not None and "read timeout=10" in error, error
+            asking.join(timeout=120)
+            assert pages and pages[0].status_code == 200 and 'id="lti-roster-failed"' in pages[0].text
+            assert 'data-sub="gus" data-sent="pending"' in pages[0].text
+        finally:
+            platform.state.hang_token = False
+        score = wait_until(lambda: _scores_of(platform.state, link, "gus"), what="sent once it answers")[-1]
+    assert score["scoreGiven"] == pytest.approx(body["score"])
+
+    def sent_and_cleared() -> bool:
+        row = _outbox_row(tool, "gus", link)
+        return row is not None and row[0] == "sent" and row[2] is None
+
+    wait_until(sent_and_cleared, what="sent, the error cleared")
 
 
 def test_the_grade_sent_follows_the_instructors_policy(tool: LiveServer, platform: RunningPlatform) -> None:
@@ -414,3 +427,30 @@ def test_an_expired_ticket_is_refused_on_upload(tool: LiveServer) -> None:
     answer = httpx.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", CORRECT)},
                         data={"lti_ticket": "not-a-ticket"})  # fmt: skip
     assert answer.status_code == 403 and answer.json()["error"]["code"] == "lti_ticket_expired"
+
+
+def test_a_platform_whose_key_set_cannot_be_fetched_gets_a_503_page_saying_to_try_later(
+    tool: LiveServer,
+) -> None:
+    """Not the student's fault (no 4xx), not the grader's (no 502 of a broken proxy): the
+    platform's key set URL does not answer; 503 with Retry-After, in the reader's words."""
+    state = PlatformState(tool_url=tool.url)
+    state.people["alice"] = Person("alice", "田中 アリス", [LEARNER])
+    body = {
+        **state.registration_body(),
+        "key_set_url": f"http://127.0.0.1:{free_port()}/jwks",
+    }  # nobody there
+    assert httpx.post(f"{tool.url}/api/lti/platforms", json=body, headers=AUTH).status_code == 201
+    elsewhere = RunningPlatform(state).start()
+    try:
+        for headers, words in (
+            (JA, "あなたの操作の誤りではありません"),
+            ({"Accept-Language": "en"}, "not your mistake"),
+        ):
+            with _browser(**headers) as browser:
+                page = launch(browser, elsewhere, "alice", "activity-keyless")
+            assert page.status_code == 503 and page.headers["retry-after"] == "60", page.status_code
+            assert 'data-code="platform_unreachable"' in page.text and words in page.text
+            assert "Public keyset" in page.text
+    finally:
+        elsewhere.stop()
