@@ -3,7 +3,7 @@ repeated source, interleaved, on one warm engine.
 
     python benchmarks/bench_hidden_sets.py [--rounds 8] [--no-images]
 
-A new source draws its own hidden sets (grader.pipelines.sets.submission_seed): the
+A new source draws its own hidden sets (grader.pipelines.hidden_sets.submission_seed): the
 course frames' reference, images and PNGs come from the cache either way, and only the
 hidden frames' reference (their nine coefficients over the mesh) is computed and drawn
 for it, besides drawing the sets themselves.  Run it in two checkouts, one after the

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from grader import GradeConfig
 from grader.engine import Engine
-from grader.scenes.coefficients import hidden_sets
+from grader.pipelines.hidden_sets import hidden_sets
 
 ROOT = Path(__file__).resolve().parents[1]
 

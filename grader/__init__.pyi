@@ -21,6 +21,9 @@ from .output.images import HEAT_RANGE as HEAT_RANGE
 from .output.images import heat_colours as heat_colours
 from .output.preview import preview_frames as preview_frames
 from .output.preview import preview_from_pictures as preview_from_pictures
+from .pipelines.hidden_sets import HiddenFrame as HiddenFrame
+from .pipelines.hidden_sets import public_config as public_config
+from .pipelines.hidden_sets import public_frames as public_frames
 from .pipelines.scoring import score_parts_of as score_parts_of
 from .reference.catalog import load_scene as load_scene
 from .report import Diagnosis as Diagnosis

@@ -24,9 +24,10 @@ from grader.gpu.renderer import ProgramArrays, SceneRenderer
 from grader.meter import metering
 from grader.output.images import encode_animation, to_display
 from grader.pipelines.base import GradeRun, Pipeline, Timer
+from grader.pipelines.hidden_sets import grades_sh
 from grader.pipelines.loop_limit import LoopCheck
 from grader.pipelines.per_vertex import VertexPipeline
-from grader.pipelines.sets import coefficient_sets, grades_sh
+from grader.pipelines.sets import coefficient_sets
 from grader.reference.catalog import load_scene
 from grader.report import Diagnosis, GradeOutcome, GradeReport
 from grader.scenes.coefficients import load_coefficient_sets

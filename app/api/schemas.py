@@ -19,10 +19,9 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
 
-from app.exports.public import HiddenFrame
 from app.storage.counts import BatchCounts
 from app.storage.models import Batch
-from grader import FrameResult, GradeReport
+from grader import FrameResult, GradeReport, HiddenFrame
 
 FINITE = ConfigDict(ser_json_inf_nan="null")
 """A non-finite float is `null` in JSON (pydantic's default since 2.5, said here)."""

@@ -1,22 +1,22 @@
-"""What a report looks like outside: hidden sets' secrets removed, the names of its pictures."""
+"""What a report looks like outside: hidden sets' secrets removed (the engine's rule,
+grader.public_config and grader.public_frames), no server paths or tracebacks, the
+names of its pictures."""
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Any
 
 from app.storage.models import STATE_DONE, Submission
-from grader import FrameResult, GradeReport, course_pictures
-
-_SECRET_CONFIG_KEYS = ("hidden_seed", "extra_sets")
+from grader import GradeReport, course_pictures, public_config
 
 
 def _public_engine(engine: dict[str, Any]) -> dict[str, Any]:
     out = dict(engine)
     config = out.get("config")
     if isinstance(config, dict):
-        config = {k: v for k, v in config.items() if k not in _SECRET_CONFIG_KEYS}
+        config = public_config(config)
         if config.get("mesh"):
             config["mesh"] = str(config["mesh"]).replace("\\", "/").rsplit("/", 1)[-1]
         out["config"] = config
@@ -30,26 +30,6 @@ def public_report(report: GradeReport) -> GradeReport:
         replace(d, detail={k: v for k, v in d.detail.items() if k != "traceback"}) for d in report.diagnoses
     ]
     return replace(report, engine=_public_engine(report.engine), diagnoses=diagnoses)
-
-
-@dataclass(frozen=True)
-class HiddenFrame:
-    """A hidden set's frame as students see it: pass or fail only.  Its errors, over
-    repeated uploads, would let a student estimate the hidden coefficients; instructors
-    see them in batch results."""
-
-    set: str
-    set_index: int
-    hidden: bool
-    angle: float
-    passed: bool
-
-
-def public_frames(report: GradeReport) -> list[FrameResult | HiddenFrame]:
-    """The report's frames, the hidden sets' ones cut to pass or fail."""
-    return [
-        HiddenFrame(f.set, f.set_index, f.hidden, f.angle, f.passed) if f.hidden else f for f in report.frames
-    ]
 
 
 def image_names(report: GradeReport) -> list[str]:

@@ -32,10 +32,10 @@ from grader.pipelines.base import (
     record_verdict,
     reference_png,
 )
+from grader.pipelines.hidden_sets import grades_sh
 from grader.pipelines.loop_limit import fail_cut_loops, fail_endless_loops
 from grader.pipelines.output_paths import fail_unwritten
 from grader.pipelines.scoring import score_frames
-from grader.pipelines.sets import grades_sh
 from grader.pipelines.zeros import zero_warnings
 from grader.reference.effects import VertexInputs, reference_colours
 from grader.report import FrameResult, GradeOutcome

@@ -3,9 +3,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from grader.pipelines.hidden_sets import CHECK_NORMALS, hidden_sets, min_irradiance
 from grader.reference.catalog import load_scene
 from grader.scenes.catalog import scene_files
-from grader.scenes.coefficients import CHECK_NORMALS, hidden_sets, load_coefficient_sets, min_irradiance
+from grader.scenes.coefficients import load_coefficient_sets
 from grader.scenes.frames import angle_at, frame_at, graded_frames, set_shown_at
 from grader.scenes.transforms import cofactor_normal_matrix, look_at, perspective, rotate_y
 from grader.sh.slide import K4, sh_basis_order2, slide_irradiance, unit_normals

@@ -9,9 +9,11 @@ from pathlib import Path
 import numpy as np
 
 from grader.config import GradeConfig
+from grader.pipelines.hidden_sets import HiddenFrame, public_config, public_frames
 from grader.pipelines.sets import coefficient_sets
 from grader.reference.catalog import load_scene
 from grader.reference.effects import VertexInputs, reference_colours
+from grader.report import FrameResult
 from grader.scenes.frames import graded_frames
 from grader.scenes.mesh import scene_mesh
 
@@ -83,3 +85,21 @@ def test_a_hidden_frame_shares_the_course_geometry_and_its_reference_is_the_same
         assert "eye_normals" in twin.__dict__  # shared, not computed again
         assert np.array_equal(reference_colours(SCENE, twin), reference_colours(SCENE, alone))
         assert np.array_equal(twin.clip_positions, alone.clip_positions)
+
+
+def test_what_a_student_sees_of_a_grade_gives_no_hidden_set_away(engine) -> None:  # type: ignore[no-untyped-def]
+    """The seed, the draw and the instructor's sets leave the recorded configuration,
+    also of a report stored with them (its config written whole, as asdict writes it),
+    and a hidden frame is its pass or fail only."""
+    extra = (("mine", tuple((0.1, 0.2, 0.3) for _ in range(9))),)
+    config = replace(CONFIG, hidden_draw="participant 7", extra_sets=extra)
+    report = engine.grade((CORPUS / "term_swapped_x_y.vert").read_bytes(), "w.vert", config).report
+    recorded = {**report.engine["config"], "hidden_seed": config.hidden_seed, "hidden_draw": "participant 7"}
+    shown = public_config(recorded)
+    assert not {"hidden_seed", "hidden_draw", "extra_sets"} & set(shown)
+    assert shown["scene"] == "ggsample10" and shown["hidden_sets"] == 4
+    frames = public_frames(report)
+    assert [f.set for f in frames] == [f.set for f in report.frames]
+    cut = [f for f in frames if f.hidden]
+    assert len(cut) == 4 and all(isinstance(f, HiddenFrame) and not hasattr(f, "max_abs_error") for f in cut)
+    assert all(isinstance(f, FrameResult) for f in frames if not f.hidden)

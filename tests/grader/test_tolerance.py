@@ -15,7 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from grader.config import GradeConfig
-from grader.scenes.coefficients import hidden_sets
+from grader.pipelines.hidden_sets import hidden_sets
 
 CORPUS = Path(__file__).parent / "corpus"
 CORRECT = sorted(CORPUS.glob("correct_*.vert"))

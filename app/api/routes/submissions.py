@@ -26,14 +26,14 @@ from app.api.schemas import (
 )
 from app.core.errors import APIError, not_found, storage_unavailable, too_large
 from app.exports.gradescope import gradescope_results
-from app.exports.public import graded_report, image_names, public_frames, public_report
+from app.exports.public import graded_report, image_names, public_report
 from app.grading.store import config_key, current_config
 from app.storage.files import NO_PREVIEW, PREVIEW, ImageStore, image_item
 from app.storage.health import storage_fault
 from app.storage.models import STATE_DONE, Submission
 from app.storage.repository import NewItem, Repository
 from app.views.thumbnails import resized_webp, snap_size
-from grader import GradeReport, RejectedSource, Text, decode_shader, preview_frames
+from grader import GradeReport, RejectedSource, Text, decode_shader, preview_frames, public_frames
 
 log = logging.getLogger("app.submissions")
 router = APIRouter(prefix="/api/submissions", tags=["submissions"])
