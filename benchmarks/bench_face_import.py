@@ -1,9 +1,9 @@
-"""What importing the engine's faces costs a new interpreter, A/B across checkouts.
+"""What importing the engine's face costs a new interpreter, A/B across checkouts.
 
     python benchmarks/bench_face_import.py [--rounds 30] [--json OUT] [CHECKOUT ...]
 
 Each round runs, in every checkout given (default: this one) and in turn, a new
-`python -X importtime -c "import grader"`, `... "import grader.sh"` and `... "import
+`python -X importtime -c "import grader"` and `... "import
 typing, dataclasses; import grader"` (as in any process that grades or serves: the
 engine's rooms and pydantic import both, and `ast` with dataclasses) with that checkout
 first on the path, and reads the face's cumulative import time (what the face and
@@ -26,7 +26,6 @@ HERE = Path(__file__).resolve().parents[1]
 # name shown -> (the program, the module whose cumulative time is read)
 CASES = {
     "grader": ("import grader", "grader"),
-    "grader.sh": ("import grader.sh", "grader.sh"),
     "grader after typing, dataclasses": ("import typing, dataclasses; import grader", "grader"),
 }
 

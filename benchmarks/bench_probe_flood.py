@@ -27,7 +27,8 @@ import httpx
 import numpy as np
 from benchlib import Service
 
-from grader.sh import EnvMap, write_envmap
+from grader.probes.mapfiles import write_envmap
+from grader.sh.envmap import EnvMap
 
 ROOT = Path(__file__).resolve().parents[1]
 TOKEN = "bench-token"

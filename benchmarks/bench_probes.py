@@ -26,7 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
-from grader.sh import EnvMap, real_sh, write_envmap, write_rgbe
+from grader.probes.mapfiles import write_envmap
+from grader.probes.rgbe import write_rgbe
+from grader.sh.basis import real_sh
+from grader.sh.envmap import EnvMap
 
 ROOT = Path(__file__).resolve().parents[1]
 _COURSE = json.loads((ROOT / "shaders" / "ggsample10" / "shcoeff.json").read_text())
@@ -46,7 +49,8 @@ CHILD = (
     + """
 import sys, time, json
 t0 = time.perf_counter()
-from grader.sh import project, read_envmap
+from grader.probes.mapfiles import read_envmap
+from grader.sh.project import project
 t1 = time.perf_counter()
 env = read_envmap(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None)
 t2 = time.perf_counter()

@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from grader.sh import layout_pixels
+from grader.sh.layouts import layout_pixels
 
 OUT = Path(__file__).resolve().parent / "probe-layouts.png"
 FACES = {

@@ -7,9 +7,10 @@ environment variables: configuration arrives as frozen dataclasses.
 
 This module is the service's contract with the engine: `__all__` is what `app/` uses
 (tests/grader/test_exported_members.py reads app/'s imports and holds the two equal)
-and the error tree of grader/errors.py, which a caller catches.  The light-probe
-toolkit has its own face, `grader.sh`.  Benchmarks, tests and the engine's own commands
-import the rooms they measure or drive (`grader.engine`, `grader.gpu.context`, ...).
+and the error tree of grader/errors.py, which a caller catches; the service's probe
+uploads included, it is the engine's one face.  Benchmarks, tests and the engine's own
+commands import the rooms they measure or drive (`grader.engine`, `grader.sh.project`,
+`grader.probes.mapfiles`, ...).
 
 The names are listed once, in `__init__.pyi` (mypy reads it); `lazy_loader` reads the
 same file and loads each name on first use (PEP 562): `python -m grader grade` and the

@@ -10,6 +10,7 @@ from .errors import GLUnavailable as GLUnavailable
 from .errors import GraderError as GraderError
 from .errors import InvalidSets as InvalidSets
 from .errors import LinkFailed as LinkFailed
+from .errors import ProjectionError as ProjectionError
 from .errors import RejectedSource as RejectedSource
 from .errors import SceneError as SceneError
 from .errors import SubmissionError as SubmissionError
@@ -25,6 +26,16 @@ from .pipelines.hidden_sets import HiddenFrame as HiddenFrame
 from .pipelines.hidden_sets import public_config as public_config
 from .pipelines.hidden_sets import public_frames as public_frames
 from .pipelines.scoring import score_parts_of as score_parts_of
+from .probes.cubefaces import extract_faces as extract_faces
+from .probes.cubefaces import face_of as face_of
+from .probes.exposure import EXPOSURE_HELP as EXPOSURE_HELP
+from .probes.exposure import parse_exposure as parse_exposure
+from .probes.mapfiles import MAP_SUFFIXES as MAP_SUFFIXES
+from .probes.mapfiles import map_suffix as map_suffix
+from .probes.orientation import parse_axes as parse_axes
+from .probes.probe_reading import ProbeOptions as ProbeOptions
+from .probes.projection import ProjectedProbe as ProjectedProbe
+from .probes.projection import project_probe_file as project_probe_file
 from .reference.catalog import load_scene as load_scene
 from .report import Diagnosis as Diagnosis
 from .report import FrameResult as FrameResult
@@ -39,5 +50,8 @@ from .scenes.set_rules import check_instructor_sets as check_instructor_sets
 from .scenes.set_rules import parse_instructor_sets as parse_instructor_sets
 from .scenes.set_rules import set_problem as set_problem
 from .sh.envmap import NonFiniteMapError as NonFiniteMapError
+from .sh.layouts import LAYOUT_CHOICES as LAYOUT_CHOICES
+from .sh.layouts import LAYOUT_HELP as LAYOUT_HELP
+from .sh.layouts import LAYOUT_NAMES as LAYOUT_NAMES
 from .source.decode import decode_shader as decode_shader
 from .text import Text as Text

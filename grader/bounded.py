@@ -6,7 +6,9 @@ stopped at a bound (and pure Python in a thread still holds the GIL the web proc
 event loop needs); a child process can be killed.  So the function runs in a child that
 first limits its own address space (RLIMIT_AS), the caller waits at most `timeout_s`
 and kills it after that.  The grading pool (grader.isolation.pool) keeps warm engines
-for many jobs; this is its one-shot sibling, for jobs that need no GL context.
+for many jobs; this is its one-shot sibling, for jobs that need no GL context (a light
+probe's projection, grader.probes.projection; the app's lexer, diffs and similarity),
+and both limit a child's memory the same way (`limit_own_memory`).
 
 What comes back is the function's result, the exception it raised (raised again here),
 or a `BoundExceeded` whose `kind` says which bound was hit: "timeout", "too_large" (the
@@ -35,15 +37,23 @@ class ChildLimits:
     start_method: str = "forkserver"  # never plain fork: the caller has threads
 
 
+def limit_own_memory(memory_limit_mb: int | None) -> None:
+    """Limit this process's address space (RLIMIT_AS) to `memory_limit_mb` MiB (None: no
+    limit): the first thing every limited child does, a bounded job's here and a grading
+    worker's (grader.isolation.pool), so that an allocation past it raises MemoryError
+    or ends the child, never the machine's memory."""
+    if memory_limit_mb:
+        limit = memory_limit_mb * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
 def _child_main(
     conn: multiprocessing.connection.Connection,
     target: Callable[..., Any],
     args: tuple[Any, ...],
     memory_limit_mb: int | None,
 ) -> None:
-    if memory_limit_mb:
-        limit = memory_limit_mb * 1024 * 1024
-        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    limit_own_memory(memory_limit_mb)
     try:
         conn.send(("ok", target(*args)))
     except MemoryError:

@@ -9,7 +9,9 @@
     │                             (grader.gpu.renderer)
     ├── SceneError                a scene, coefficient file or mesh that cannot be loaded
     ├── EnvMapError               an environment map file or spec that cannot be used
-    │   └── NonFiniteMapError     a map with NaN or infinite pixels (grader.sh.envmap)
+    │   ├── NonFiniteMapError     a map with NaN or infinite pixels (grader.sh.envmap)
+    │   └── ProjectionError       a probe file its bounded child could not project; `kind`
+    │                             says why (grader.probes.projection)
     ├── GLUnavailable             no headless OpenGL context could be created
     ├── WorkerError               the worker pool failed, not the shader
     ├── InvalidSets               an instructor's coefficient file or set the rules refuse;
@@ -99,3 +101,18 @@ class BoundExceeded(GraderError):
     def __init__(self, kind: BoundKind, message: str) -> None:
         super().__init__(message)
         self.kind: BoundKind = kind
+
+
+ProjectionFailure = Literal["bad_map", "bad_layout", "too_large", "timeout", "crashed"]
+
+
+class ProjectionError(EnvMapError):
+    """A light-probe file that could not be projected in its bounded child process:
+    "bad_map" (unreadable, unknown layout, NaN/inf), "bad_layout" (the layout cannot be
+    decided: `text` says why in both languages and names the layouts), or a bound of
+    the child's (BoundKind: "too_large", "timeout", "crashed")."""
+
+    def __init__(self, kind: ProjectionFailure, message: str, text: Text | None = None) -> None:
+        super().__init__(message)
+        self.kind: ProjectionFailure = kind
+        self.text = text  # both languages, where the engine wrote them (bad_layout)

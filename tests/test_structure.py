@@ -1,5 +1,5 @@
-"""The layout holds: imports flow one way, the app uses the engine's public faces only
-(`grader`, and the SH toolkit's `grader.sh`), benchmarks import the rooms they measure
+"""The layout holds: imports flow one way, the app uses the engine's public face only
+(`grader`), benchmarks import the rooms they measure
 by names that exist, and no function or module grows past what a reader takes in at once.
 
 Imports are read with `ast`, lazy ones (inside functions) included: a circle broken only
@@ -18,7 +18,6 @@ from typing import TypeGuard
 import pytest
 
 import grader
-import grader.sh
 
 ROOT = Path(__file__).resolve().parent.parent
 MAX_FUNCTION_LINES = 80
@@ -131,7 +130,7 @@ def test_no_import_circle_in_the_app() -> None:
 
 def _engine_imports(package: str) -> list[str]:
     """`module:line name` for every engine name the package takes from beyond the face."""
-    public = {"grader": set(grader.__all__), "grader.sh": set(grader.sh.__all__)}
+    public = {"grader": set(grader.__all__)}
     found = []
     for path in sorted((ROOT / package).rglob("*.py")):
         for target, names, line in _imports(path, package):

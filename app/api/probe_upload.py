@@ -4,7 +4,7 @@ the projection gate (app/core/projection_gate.py), and described as it was read.
 A probe is one map file (.hdr/.exr/.pfm), six cube-face files (px nx py ny pz nz, the
 `file` field given six times) or a zip of them.  The form's `layout`, `yaw`, `axes` and
 `exposure` are the command line's --layout, --yaw, --axes and --exposure
-(grader/sh/probe_reading.py); the answer says the layout used, the exposure factor and
+(grader/probes/probe_reading.py); the answer says the layout used, the exposure factor and
 the notes (mirror-ball hint, caption ignored, frame turned, exposure, clipped or
 negative pixels), and a map whose layout cannot be told is a 400 `bad_layout` in both
 languages naming the layouts.
@@ -25,16 +25,16 @@ from fastapi import UploadFile
 from app.core.config import Settings
 from app.core.errors import APIError, too_large
 from app.core.projection_gate import ProjectionGate
-from grader import Text
-from grader.sh import (
+from grader import (
     LAYOUT_CHOICES,
     LAYOUT_NAMES,
     MAP_SUFFIXES,
+    ChildLimits,
     EnvMapError,
     ProbeOptions,
     ProjectedProbe,
     ProjectionError,
-    ProjectionLimits,
+    Text,
     extract_faces,
     face_of,
     map_suffix,
@@ -227,7 +227,7 @@ async def project_upload(
 ) -> ProjectedProbe:
     """The uploaded probe's coefficients, projected when the gate gives a slot."""
     options = probe_options(form)
-    limits = ProjectionLimits(timeout_s=settings.map_timeout_s, memory_limit_mb=settings.memory_limit_mb)
+    limits = ChildLimits(timeout_s=settings.map_timeout_s, memory_limit_mb=settings.memory_limit_mb)
     shown = base_name(files[0].filename).stem or "probe"
     async with gate.slot():
         with tempfile.TemporaryDirectory() as name:

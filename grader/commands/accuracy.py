@@ -38,6 +38,8 @@ from grader.commands.accuracy_study import (
     sun_radius_study,
     sun_share_study,
 )
+from grader.probes.mapfiles import read_probe
+from grader.probes.spec import load_environment
 from grader.sh.envmap import (
     EnvMap,
     EnvMapError,
@@ -45,8 +47,6 @@ from grader.sh.envmap import (
 from grader.sh.irradiance import (
     fibonacci_directions,
 )
-from grader.sh.mapfiles import read_probe
-from grader.sh.spec import load_environment
 
 # --- command line ----------------------------------------------------------------------
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from grader.probes.spec import load_environment
 from grader.sh.basis import FloatArray
 from grader.sh.envmap import (
     EnvMap,
@@ -28,7 +29,6 @@ from grader.sh.irradiance import (
     sh_irradiance,
 )
 from grader.sh.project import project
-from grader.sh.spec import load_environment
 
 ORDERS = tuple(range(9))
 RELATIVE_FLOOR = 0.01  # relative errors only where E >= 1% of max E
@@ -131,8 +131,8 @@ REAL = " (real)"  # the label's mark of a real light probe
 def real_probes(folder: Path) -> list[tuple[str, str]]:
     """(label, path) of every light probe in `folder`, as an instructor would bring it: map
     files (.hdr/.exr/.pfm) and folders of six face files, each read by itself later."""
-    from grader.sh.cubefaces import face_of
-    from grader.sh.mapfiles import MAP_SUFFIXES
+    from grader.probes.cubefaces import face_of
+    from grader.probes.mapfiles import MAP_SUFFIXES
 
     found = []
     for path in sorted(folder.iterdir()):
@@ -143,7 +143,7 @@ def real_probes(folder: Path) -> list[tuple[str, str]]:
 
 
 def course_environments() -> list[tuple[str, str]]:
-    from grader.sh.coefficient_files import environment_sets
+    from grader.scenes.coefficient_files import environment_sets
 
     return [(name, f"course:set={i}") for i, (name, _) in enumerate(environment_sets())]
 

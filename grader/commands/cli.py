@@ -20,7 +20,7 @@ from grader.errors import GraderError, SceneError
 from grader.output.text import format_report
 from grader.reference.catalog import load_scene
 from grader.scenes.catalog import scene_files
-from grader.sh.coefficient_files import read_coefficient_file
+from grader.scenes.coefficient_files import read_coefficient_file
 
 EXIT_PASSED, EXIT_FAILED, EXIT_ERROR = 0, 1, 2
 
@@ -204,7 +204,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench.set_defaults(handler=_bench)
 
     from grader.commands.accuracy import add_accuracy_parser
-    from grader.sh.project_env import add_project_env_parser
+    from grader.commands.project_env import add_project_env_parser
 
     add_accuracy_parser(commands)
     add_project_env_parser(commands)

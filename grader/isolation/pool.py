@@ -28,7 +28,6 @@ import multiprocessing
 import multiprocessing.connection
 import os
 import queue
-import resource
 import signal
 import threading
 import time
@@ -36,6 +35,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from grader.bounded import limit_own_memory
 from grader.config import GradeConfig
 from grader.errors import WorkerError
 from grader.isolation.faults import STAGE_NAMES, STARTED, crash_diagnosis, stage_code, timeout_diagnosis
@@ -92,9 +92,7 @@ def _worker_main(conn: multiprocessing.connection.Connection, pool: PoolConfig, 
     _die_with_parent()
     if pool.start_method == "forkserver":
         _let_the_fork_server_go()
-    if pool.memory_limit_mb:
-        limit = pool.memory_limit_mb * 1024 * 1024
-        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    limit_own_memory(pool.memory_limit_mb)
     from grader.engine import Engine, template_source
 
     try:

@@ -12,8 +12,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.errors import SceneError
+from grader.scenes.coefficient_files import read_coefficient_file
 from grader.scenes.set_rules import order_problem
-from grader.sh.coefficient_files import read_coefficient_file
 
 
 @dataclass(frozen=True, eq=False)

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from grader.errors import InvalidSets, SceneError
-from grader.sh.coefficient_files import parse_coefficient_json
+from grader.scenes.coefficient_files import parse_coefficient_json
 from grader.text import Text
 
 MAX_NAME_CHARS = 80

@@ -1,6 +1,6 @@
 """Environment maps: the lat-long frame, procedural maps, bad-pixel checks.
 
-Files are read and written by mapfiles.py; other layouts (angular, crosses, strips)
+Files are read and written by grader/probes/mapfiles.py; other layouts (angular, crosses, strips)
 are described in layouts.py, in this same frame.
 
 Orientation, in the frame of the course's coefficients (the frame of the eye-space
@@ -82,7 +82,7 @@ class NonFiniteMapError(EnvMapError):
 class EnvMap:
     """A map: `pixels` is (H, W, 3) linear radiance, row 0 at the top, in `layout`
     (equirectangular unless a reader says otherwise; grader/sh/layouts.py).  `orientation`
-    (orientation.py) turns the layout's directions into the course's frame, when the map
+    (grader/probes/orientation.py) turns the layout's directions into the course's frame, when the map
     was made in another; `notes` are what a reader said about the file (layout hints...)."""
 
     pixels: NDArray[np.floating]

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from grader.sh import write_rgbe
+from grader.probes.rgbe import write_rgbe
 from tests.conftest import PROBE_DATA
 from tests.utils.probes import face_image, grace_cathedral, with_offset
 from tests.utils.waiting import wait_until

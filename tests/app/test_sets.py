@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 from fastapi.testclient import TestClient
 
-from grader.sh import write_rgbe
+from grader.probes.rgbe import write_rgbe
 from tests.utils.probes import angular_probe, grace_cathedral, with_offset
 from tests.utils.web import AUTH
 

@@ -1,7 +1,8 @@
 """`grader.__all__` is the service's contract with the engine: exactly the names the app
-imports, and the error tree.  Each face (`grader`, `grader.sh`) lists its names once, in
-its `__init__.pyi`, which mypy reads and lazy_loader loads the names from; each name is
-the engine's own object, importable by that name."""
+imports, and the error tree.  The face lists its names once, in `__init__.pyi`, which
+mypy reads and lazy_loader loads the names from; each name is the engine's own object,
+importable by that name.  It is the engine's one face: the SH mathematics (grader.sh)
+and the probe readers (grader.probes) are rooms, imported as such."""
 
 from __future__ import annotations
 
@@ -15,10 +16,9 @@ from types import ModuleType
 import pytest
 
 import grader
-import grader.sh
 
 ROOT = Path(__file__).resolve().parents[2]
-FACES = [grader, grader.sh]
+FACES = [grader]
 
 
 def _stub_names(face: ModuleType) -> dict[str, str]:
@@ -70,22 +70,10 @@ def test_importing_the_face_loads_no_room() -> None:
     assert done.stdout.strip() == "[]"
 
 
-def test_a_submodule_named_like_an_export_does_not_hide_it() -> None:
-    """Importing grader.sh.project binds the module to grader.sh's attribute `project`,
-    the function's name, the first time it is imported (in a fresh interpreter here)."""
-    probe = (
-        "import grader.sh, grader.sh.project as m, importlib; "
-        "print(grader.sh.project is importlib.import_module('grader.sh.project').project)"
-    )
-    done = subprocess.run(
-        [sys.executable, "-c", probe], capture_output=True, text=True, timeout=120, check=True
-    )
-    assert done.stdout.strip() == "True"
-
-
 def test_the_slide_formula_loads_none_of_the_rest_of_the_toolkit() -> None:
-    """Every grade imports grader.sh.slide; the map readers and the projection's child
-    process are for project-env and the tests, not for a grade's start."""
+    """Every grade imports grader.sh.slide; the rest of the mathematics, the map readers
+    and the projection's child process are for project-env and the service's probe
+    uploads, not for a grade's start."""
     probe = "import sys, grader.sh.slide; print(sorted(m for m in sys.modules if m.startswith('grader.')))"
     done = subprocess.run(
         [sys.executable, "-c", probe],
@@ -111,9 +99,3 @@ def test_the_face_is_what_the_app_uses_and_the_error_tree() -> None:
     values = {n: getattr(grader, n) for n in grader.__all__}
     errors = {n for n, v in values.items() if isinstance(v, type) and issubclass(v, Exception)}
     assert set(grader.__all__) == needed | errors
-
-
-def test_the_toolkit_face_holds_what_the_app_takes_from_it() -> None:
-    needed = _names_the_app_imports("grader.sh")
-    assert "project_probe_file" in needed
-    assert needed <= set(grader.sh.__all__)

@@ -41,7 +41,7 @@ import sys
 from grader import GradeConfig, template_source
 from grader.engine import Engine
 FITS = ('grader.diagnosis.explain', 'grader.diagnosis.linear_messages', 'grader.diagnosis.normal_vector',
-        'grader.diagnosis.models', 'grader.sh.projection_job', 'grader.sh.mapfiles', 'multiprocessing',
+        'grader.diagnosis.models', 'grader.probes.projection', 'grader.probes.mapfiles', 'multiprocessing',
         'grader.diagnosis.program', 'grader.source.reading')
 config = GradeConfig(images=False, strict_compiler=False)
 engine = Engine()

@@ -12,8 +12,8 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
+from grader.scenes.coefficient_files import environment_sets
 from grader.sh.basis import real_sh
-from grader.sh.coefficient_files import environment_sets
 
 Array = NDArray[np.float64]
 

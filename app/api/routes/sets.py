@@ -1,9 +1,9 @@
 """`/api/sets`: the instructor's own coefficient sets, graded beside the course's ten.
 
-An instructor uploads a light probe (.hdr/.exr/.pfm in any layout grader.sh reads) or
+An instructor uploads a light probe (.hdr/.exr/.pfm in any layout grader.probes reads) or
 the JSON of `python -m grader project-env probe.hdr --json`; every grade from then on
 includes the set, by name.  A probe is projected in a child process under a time and a
-memory limit (grader.sh.project_probe_file), never in the web process.
+memory limit (grader.project_probe_file), never in the web process.
 """
 
 from __future__ import annotations
@@ -24,6 +24,8 @@ from app.core.errors import APIError, not_found, too_large
 from app.core.projection_gate import ProjectionGate
 from grader import (
     COEFFICIENT_NAMES,
+    EXPOSURE_HELP,
+    LAYOUT_HELP,
     InvalidSets,
     Text,
     check_instructor_sets,
@@ -32,7 +34,6 @@ from grader import (
     parse_instructor_sets,
     set_problem,
 )
-from grader.sh import EXPOSURE_HELP, LAYOUT_HELP
 
 router = APIRouter(prefix="/api/sets", tags=["coefficient sets"], dependencies=[Instructor])
 

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 from grader.commands.accuracy import add_accuracy_parser, run_accuracy
+from grader.commands.project_env import add_project_env_parser, main, run_project_env
+from grader.probes.mapfiles import write_envmap
 from grader.sh.envmap import EnvMap
-from grader.sh.mapfiles import write_envmap
-from grader.sh.project_env import add_project_env_parser, main, run_project_env
 
 
 def parse(argv: list[str]) -> argparse.Namespace:

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from grader.probes.mapfiles import read_envmap, write_envmap
 from grader.sh.basis import sh_index
 from grader.sh.envmap import (
     EnvMap,
@@ -24,7 +25,6 @@ from grader.sh.envmap import (
     sun_map,
 )
 from grader.sh.irradiance import direct_irradiance
-from grader.sh.mapfiles import read_envmap, write_envmap
 from grader.sh.project import project
 
 

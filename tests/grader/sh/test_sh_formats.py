@@ -9,11 +9,11 @@ import cv2
 import numpy as np
 import pytest
 
+from grader.commands.project_env import main
+from grader.probes.mapfiles import read_envmap, write_envmap
+from grader.probes.rgbe import XYZ_TO_RGB, encode_rgbe, read_rgbe, write_rgbe
 from grader.sh.envmap import EnvMap, EnvMapError, sh_map
-from grader.sh.mapfiles import read_envmap, write_envmap
 from grader.sh.project import project
-from grader.sh.project_env import main
-from grader.sh.rgbe import XYZ_TO_RGB, encode_rgbe, read_rgbe, write_rgbe
 from tests.utils.probes import (
     angular_probe,
     cross_probe,

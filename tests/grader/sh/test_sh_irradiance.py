@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from numpy.typing import NDArray
 
+from grader.scenes.coefficient_files import environment_sets
 from grader.sh.basis import Y00, real_sh, sh_count, slide_constants
-from grader.sh.coefficient_files import environment_sets
 from grader.sh.envmap import EnvMap, NonFiniteMapError, constant_map, sun_direction, sun_map
 from grader.sh.irradiance import (
     direct_irradiance,

@@ -10,10 +10,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader.sh import EnvMap, Exposure, ProbeOptions, read_and_project, write_envmap
-from grader.sh.envmap import EnvMapError
+from grader.commands.project_env import main
+from grader.probes.exposure import Exposure
+from grader.probes.mapfiles import write_envmap
+from grader.probes.probe_reading import ProbeOptions, read_and_project
+from grader.sh.envmap import EnvMap, EnvMapError
 from grader.sh.layouts import LayoutUndecided, choose_layout, layout_pixels
-from grader.sh.project_env import main
 from tests.utils.probes import (
     angular_probe,
     cross_probe,

@@ -7,12 +7,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader.sh import ProjectionError, ProjectionLimits, project_probe_file
+from grader.bounded import ChildLimits
+from grader.errors import ProjectionError
+from grader.probes.mapfiles import write_envmap
+from grader.probes.projection import project_probe_file
 from grader.sh.envmap import EnvMap
-from grader.sh.mapfiles import write_envmap
 from tests.utils.probes import angular_probe, grace_cathedral, with_offset
 
-LIMITS = ProjectionLimits(timeout_s=120, memory_limit_mb=2048)
+LIMITS = ChildLimits(timeout_s=120, memory_limit_mb=2048)
 
 
 def test_a_probe_is_projected_in_a_child(tmp_path: Path) -> None:
@@ -32,7 +34,7 @@ def test_bad_maps_memory_and_time_are_reported_by_kind(tmp_path: Path) -> None:
     # A run-length header for 16000 × 16000 pixels in a file just long enough to hold them
     # (2 bytes per run of 127): 1 GB to decode from 16 MB, over a 768 MiB limit that a
     # small probe fits.
-    tight = ProjectionLimits(timeout_s=120, memory_limit_mb=768)
+    tight = ChildLimits(timeout_s=120, memory_limit_mb=768)
     small = tmp_path / "small_probe.hdr"
     write_envmap(small, EnvMap(angular_probe(grace_cathedral(), 32, 0.2)))
     assert project_probe_file(small, limits=tight).layout == "angular"
@@ -48,5 +50,5 @@ def test_bad_maps_memory_and_time_are_reported_by_kind(tmp_path: Path) -> None:
     assert unknown.value.kind == "bad_layout" and unknown.value.text is not None
     assert "mirrorball" in unknown.value.text.en and "レイアウト" in unknown.value.text.ja
     with pytest.raises(ProjectionError) as slow:
-        project_probe_file(junk, limits=ProjectionLimits(timeout_s=0.001))
+        project_probe_file(junk, limits=ChildLimits(timeout_s=0.001))
     assert slow.value.kind == "timeout"

@@ -9,8 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader.sh import EnvMap, Exposure, ProbeOptions, read_and_project, read_envmap, write_envmap
-from grader.sh.coefficient_files import environment_sets
+from grader.probes.exposure import Exposure
+from grader.probes.mapfiles import read_envmap, write_envmap
+from grader.probes.probe_reading import ProbeOptions, read_and_project
+from grader.scenes.coefficient_files import environment_sets
+from grader.sh.envmap import EnvMap
 from tests.conftest import PROBE_DATA
 
 LAYOUTS = {

@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader.sh.coefficient_files import COURSE_COEFFICIENTS, environment_sets
+from grader.probes.spec import environment_from_spec, is_spec, load_environment, parse_spec
+from grader.scenes.coefficient_files import COURSE_COEFFICIENTS, environment_sets
 from grader.sh.envmap import EnvMapError, row_solid_angles, sun_direction
-from grader.sh.spec import environment_from_spec, is_spec, load_environment, parse_spec
 
 
 def test_parse_spec() -> None:

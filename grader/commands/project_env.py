@@ -3,15 +3,15 @@
 FILE is a .hdr/.exr/.pfm light probe (lat-long, angular, mirrorball, cross or strip; the
 layout is read from an EXR's envmap tag, or from the map's aspect and content, or named
 with --layout), a cube map as six face files (px nx py ny pz nz, or their folder), or a
-procedural spec (see grader/sh/spec.py), e.g. ``sun:theta=0.3,phi=1.0,radius=0.05,power=10``.
+procedural spec (see grader/probes/spec.py), e.g. ``sun:theta=0.3,phi=1.0,radius=0.05,power=10``.
 --yaw and --axes turn a map made in another frame into the course's, --exposure scales
-it (grader/sh/orientation.py, exposure.py).  The text output is a C table in the style
+it (grader/probes/orientation.py, exposure.py).  The text output is a C table in the style
 of the course program's coefficient table; --json prints
 ``{"order": L, "coefficients": [[r, g, b], ...]}`` in index order l(l+1)+m (and, for a
 file, how it was read: layout, exposure, notes), which ``sh:file=...`` reads back.
 What was decided about a file (its layout, a hint, the exposure) goes to stderr as notes.
 grader/commands/cli.py adds it to `python -m grader`; the module also runs on its own:
-``python -m grader.sh.project_env FILE``.
+``python -m grader.commands.project_env FILE``.
 """
 
 from __future__ import annotations
@@ -23,14 +23,14 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from grader.probes.exposure import EXPOSURE_HELP, parse_exposure
+from grader.probes.orientation import AXES_HELP
+from grader.probes.probe_reading import ProbeOptions, read_and_project
+from grader.probes.spec import is_spec, load_environment
 from grader.sh.basis import FloatArray, coefficient_name, sh_count
 from grader.sh.envmap import EnvMapError, NonFiniteMapError, replace_posinf, require_finite
-from grader.sh.exposure import EXPOSURE_HELP, parse_exposure
 from grader.sh.layouts import LAYOUT_CHOICES, LAYOUT_HELP
-from grader.sh.orientation import AXES_HELP
-from grader.sh.probe_reading import ProbeOptions, read_and_project
 from grader.sh.project import project
-from grader.sh.spec import is_spec, load_environment
 
 EXIT_OK, EXIT_BAD_INPUT, EXIT_USAGE = 0, 1, 2
 
@@ -201,7 +201,7 @@ def run_project_env(args: argparse.Namespace) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        prog="python -m grader.sh.project_env",
+        prog="python -m grader.commands.project_env",
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

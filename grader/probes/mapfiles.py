@@ -25,7 +25,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from grader.errors import EnvMapError
-from grader.sh.cubefaces import assemble_faces, face_paths
+from grader.probes.cubefaces import assemble_faces, face_paths
+from grader.probes.rgbe import read_rgbe
 from grader.sh.cubemaps import STRIP_6X1
 from grader.sh.envmap import EnvMap
 from grader.sh.layouts import (
@@ -37,7 +38,6 @@ from grader.sh.layouts import (
     layout_geometry,
     require_light,
 )
-from grader.sh.rgbe import read_rgbe
 from grader.text import Text
 
 MAP_SUFFIXES = (".hdr", ".pic", ".rgbe", ".exr", ".pfm")

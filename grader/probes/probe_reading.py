@@ -1,6 +1,6 @@
 """A light probe as an instructor brings it: read, turned into the course's frame,
 projected, exposed, with every note a reader should see.  The one path of both the
-command line (project_env.py) and the service's child process (projection_job.py).
+command line (grader/commands/project_env.py) and the service's child process (projection.py).
 
 Notes (bilingual `Text`s) say what was decided or found that changes the answer or
 could: the layout hint (a disc on black is read as angular; `--layout mirrorball` for a
@@ -18,11 +18,11 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from grader.probes.exposure import Exposure, apply_exposure
+from grader.probes.mapfiles import read_probe
+from grader.probes.orientation import orientation
 from grader.sh.basis import FloatArray
 from grader.sh.envmap import EnvMap, PixelReport, replace_posinf, require_finite
-from grader.sh.exposure import Exposure, apply_exposure
-from grader.sh.mapfiles import read_probe
-from grader.sh.orientation import orientation
 from grader.sh.project import project
 from grader.text import Text
 

@@ -17,21 +17,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
 
 from grader.bounded import ChildLimits, run_bounded
-from grader.errors import BoundExceeded, BoundKind, EnvMapError
-from grader.sh.probe_reading import ProbeOptions
+from grader.errors import BoundExceeded, BoundKind, EnvMapError, ProjectionError
+from grader.probes.probe_reading import ProbeOptions
 from grader.text import Text
-
-ProjectionFailure = Literal["bad_map", "bad_layout", "too_large", "timeout", "crashed"]
-
-
-@dataclass(frozen=True)
-class ProjectionLimits:
-    timeout_s: float = 120.0
-    memory_limit_mb: int | None = 4096  # address space of the child; None: no limit
-    start_method: str = "forkserver"
 
 
 @dataclass(frozen=True)
@@ -47,18 +37,11 @@ class ProjectedProbe:
     notes: tuple[Text, ...] = ()
 
 
-class ProjectionError(EnvMapError):
-    def __init__(self, kind: ProjectionFailure, message: str, text: Text | None = None) -> None:
-        super().__init__(message)
-        self.kind: ProjectionFailure = kind
-        self.text = text  # both languages, where the engine wrote them (bad_layout)
-
-
 def _project(paths: list[str], options: ProbeOptions) -> ProjectedProbe | Text:
     """In the child: the projected probe, or why its layout cannot be decided (a Text
     crosses the pipe where LayoutUndecided, built from one, would not unpickle)."""
+    from grader.probes.probe_reading import read_and_project
     from grader.sh.layouts import LayoutUndecided
-    from grader.sh.probe_reading import read_and_project
 
     try:
         reading = read_and_project(paths, options)
@@ -84,18 +67,18 @@ def project_probe_file(
     *,
     layout: str | None = None,
     order: int = 2,
-    limits: ProjectionLimits | None = None,
+    limits: ChildLimits | None = None,
     options: ProbeOptions | None = None,
 ) -> ProjectedProbe:
     """The SH coefficients of a probe file (or six face files), computed in a child
-    process; blocking.  `options` (layout, order, frame, exposure) win over `layout` and
-    `order`, which stay for callers of one file."""
-    limits = limits or ProjectionLimits()
+    process under `limits` (grader.bounded's, the one runner of bounded work); blocking.
+    `options` (layout, order, frame, exposure) win over `layout` and `order`, which stay
+    for callers of one file."""
+    limits = limits or ChildLimits()
     options = options or ProbeOptions(layout=layout, order=order)
     paths = [str(p) for p in path] if isinstance(path, list) else [str(path)]
-    bounds = ChildLimits(limits.timeout_s, limits.memory_limit_mb, limits.start_method)
     try:
-        projected = run_bounded(_project, paths, options, limits=bounds)
+        projected = run_bounded(_project, paths, options, limits=limits)
     except EnvMapError as exc:
         raise ProjectionError("bad_map", str(exc)) from None
     except BoundExceeded as exc:

@@ -24,8 +24,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from grader.errors import EnvMapError
+from grader.scenes.coefficient_files import environment_sets
 from grader.sh.basis import FloatArray
-from grader.sh.coefficient_files import environment_sets
 from grader.text import Text
 
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])

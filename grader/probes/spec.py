@@ -24,8 +24,9 @@ from pathlib import Path
 
 import numpy as np
 
+from grader.probes.mapfiles import read_envmap
+from grader.scenes.coefficient_files import COURSE_COEFFICIENTS, environment_sets
 from grader.sh.basis import FloatArray
-from grader.sh.coefficient_files import COURSE_COEFFICIENTS, environment_sets
 from grader.sh.envmap import (
     EnvMap,
     EnvMapError,
@@ -35,7 +36,6 @@ from grader.sh.envmap import (
     sun_direction,
     sun_map,
 )
-from grader.sh.mapfiles import read_envmap
 
 KINDS = ("constant", "sun", "sky", "course", "sh")
 _ALLOWED: dict[str, set[str]] = {
