@@ -25,6 +25,7 @@ from grader.config import GradeConfig
 from grader.reference.effects import scene_needs
 from grader.report import FrameResult, GradeReport
 from grader.scenes.coefficients import CoefficientSet
+from grader.scenes.mesh import fibonacci_directions
 from grader.scenes.model import Scene
 from grader.sh.slide import K4, sh_basis_order2, slide_polynomials, slide_weights
 
@@ -59,15 +60,7 @@ def submission_hidden_sets(
     return hidden_sets(config.hidden_sets, seed)
 
 
-def _fibonacci_sphere(count: int) -> NDArray[np.float64]:
-    i = np.arange(count) + 0.5
-    z = 1.0 - 2.0 * i / count
-    r = np.sqrt(1.0 - z * z)
-    phi = np.pi * (1.0 + 5.0**0.5) * i
-    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
-
-
-CHECK_NORMALS = _fibonacci_sphere(4096)
+CHECK_NORMALS = fibonacci_directions(4096)  # where a drawn set's irradiance is checked
 _CHECK_POLYNOMIALS = slide_polynomials(CHECK_NORMALS)  # one product per set checks it
 _L00_IRRADIANCE = K4  # the irradiance of L00 = 1, the same in every direction
 
