@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from app.exports.feedback import feedback_line
-from grader import DEFAULT_POSITION_TOLERANCE, FrameResult, GradeReport, score_parts_of
+from grader import DEFAULT_POSITION_TOLERANCE, FrameResult, GradeReport, public_frames, score_parts_of
 
 _PARTS = {
     "course_sets": "Course coefficient sets / 授業の係数セット",
@@ -28,13 +28,14 @@ def _frame_tests(report: GradeReport, points: dict[str, float]) -> list[dict[str
     """One test per frame, sharing its rubric part's points equally."""
     tests = []
     for part, title in _PARTS.items():
-        frames: list[FrameResult] = [f for f in report.frames if f.hidden == (part == "hidden_sets")]
+        # The frames as a student sees them (grader.public_frames): a hidden one has no errors to print.
+        frames = [f for f in public_frames(report) if f.hidden == (part == "hidden_sets")]
         each = points.get(part, 0.0) / len(frames) if frames else 0.0
         for f in frames:
             output = (
-                "a hidden set: pass or fail only"
-                if f.hidden
-                else f"max |error| {f.max_abs_error:.3g}, rms {f.rms_error:.3g}"
+                f"max |error| {f.max_abs_error:.3g}, rms {f.rms_error:.3g}"
+                if isinstance(f, FrameResult)
+                else "a hidden set: pass or fail only"
             )
             tests.append(_test(f"{title}: {f.set}", each if f.passed else 0.0, each, f.passed, output))
     return tests

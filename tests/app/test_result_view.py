@@ -1,6 +1,6 @@
 """The result page's view and the Gradescope export read the engine's typed report: a
 report stored before it stated its score parts or tolerance reads as the engine says,
-and a hidden set's errors never reach the page."""
+and a hidden set's errors never reach the page or Gradescope."""
 
 from __future__ import annotations
 
@@ -74,6 +74,14 @@ def test_a_hidden_sets_error_never_reaches_the_page() -> None:
     hidden = [card for part in view.parts for card in part.frames if card.hidden]
     assert len(hidden) == 1 and hidden[0].max_error == 0.0 and not hidden[0].has_images
     assert "0.37" not in repr(view)
+
+
+def test_a_hidden_sets_error_never_reaches_gradescope() -> None:
+    tests = gradescope_results(GradeReport.from_dict(_first_stored()))["tests"]
+    hidden = [t for t in tests if t["name"].startswith("Hidden")]
+    assert len(hidden) == 1 and hidden[0]["output"] == "a hidden set: pass or fail only"
+    assert hidden[0]["score"] == 0.0 and hidden[0]["status"] == "failed"
+    assert "0.37" not in repr(tests)
 
 
 def test_a_polynomial_of_several_terms_is_bracketed_in_the_formula() -> None:
