@@ -19,7 +19,7 @@ from markupsafe import Markup
 
 from app.core.i18n import UI
 from app.views.source_view import PlainReason, highlighted
-from grader import DEFAULT_TOLERANCE, GradeReport, picture_name, score_parts_of
+from grader import DEFAULT_TOLERANCE, FrameResult, GradeReport, picture_name, public_frames, score_parts_of
 
 # The slide's nine polynomials, in the order of a term diagnosis's detail.measured and
 # detail.expected (docs/grading.md, "What a diagnosis carries"): L20 is k3·z² − k5·1.
@@ -225,15 +225,15 @@ def frame_cards(report: GradeReport, lang: str) -> list[FrameCard]:
     cards, hidden_count = [], 0
     images = set(report.images)
     graded = report.status == "graded"
-    for k, f in enumerate(report.frames):
-        if f.hidden:  # pass or fail only
+    for k, f in enumerate(public_frames(report)):  # a hidden frame: pass or fail only
+        if f.hidden:
             hidden_count += 1
             label = text("hidden_set", lang).format(n=hidden_count)
         else:
             label = f.set
         degrees = round(math.degrees(f.angle)) % 360
         has_images = not f.hidden and graded and (not images or picture_name("student", k) in images)
-        error = 0.0 if f.hidden else f.max_abs_error
+        error = f.max_abs_error if isinstance(f, FrameResult) else 0.0
         cards.append(FrameCard(k, label, degrees, error, f.passed, f.hidden, has_images))
     return cards
 
