@@ -8,7 +8,7 @@ of the step, so every value is low by half a step: 0.2–0.4 % for the brightest
 of each pixel and up to 100 % for dim channels next to a bright one (measured: Grace
 Cathedral as an OpenCV-written .hdr, 64 × 128, + 0.2, projects to an L00 0.31–0.42 %
 below the float map's with OpenCV's decoder and within 0.005 % with this one;
-tests/grader/sh/test_sh_formats.py).  OpenCV 5.1 also refuses +Y (bottom-up) and
+tests/grader/probes/test_probe_formats.py).  OpenCV 5.1 also refuses +Y (bottom-up) and
 column-major headers and XYZE files, and ignores EXPOSURE (checked by hand).
 
 What is read: the "#?" header (FORMAT, EXPOSURE and COLORCORR, each cumulative, the
