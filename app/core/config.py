@@ -9,10 +9,12 @@ Celery workers (`python -m app.worker`), which read these same settings.
 from __future__ import annotations
 
 from dataclasses import replace
+from datetime import datetime
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 from urllib.parse import urlsplit, urlunsplit
+from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
 
 from pydantic import AliasChoices, Field, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -47,6 +49,15 @@ class Settings(BaseSettings):
     hidden_seed: int | None = Field(
         None,
         description="seed of the hidden sets; generated at first start and kept in the data dir if unset",
+    )
+    release_hidden_at: datetime | None = Field(
+        None,
+        description="students see the hidden sets' results from this moment on (ISO 8601 with its "
+        "zone, e.g. 2027-01-20T09:00+09:00); a batch may set its own; default: at once",
+    )
+    time_zone: str = Field(
+        "Asia/Tokyo",
+        description="the IANA zone of times in CSV exports (pages show the reader's own zone)",
     )
     max_file_bytes: int = Field(64 * 1024, ge=1, description="largest shader file accepted (413 above)")
     max_archive_bytes: int = Field(50 * 1024 * 1024, ge=1, description="largest batch upload (413 above)")
@@ -137,6 +148,18 @@ class Settings(BaseSettings):
         "except for addresses that have proved the token)",
     )
 
+    # LTI 1.3 (docs/lti.md): the scores outbox's sender, and how long a launch's page works.
+    lti_poll_s: float = Field(
+        1.0, gt=0, le=60, description="LTI: how often newly graded launch submissions are looked for"
+    )
+    lti_retry_first_s: float = Field(
+        5.0, gt=0, description="LTI: wait after a score the platform did not take (doubles each time)"
+    )
+    lti_retry_max_s: float = Field(600.0, gt=0, description="LTI: the longest wait between two tries")
+    lti_ticket_hours: float = Field(
+        8.0, gt=0, le=72, description="LTI: how long a student's launched upload page keeps working"
+    )
+
     @field_validator("hidden_seed", mode="before")
     @classmethod
     def _seed_is_a_number(cls, value: object) -> object:
@@ -151,6 +174,25 @@ class Settings(BaseSettings):
         problem = None if value is None else seed_problem(value)
         if problem:
             raise ValueError(problem)
+        return value
+
+    @field_validator("time_zone")
+    @classmethod
+    def _zone_is_known(cls, value: str) -> str:
+        try:
+            ZoneInfo(value)
+        except (ZoneInfoNotFoundError, ValueError) as exc:
+            raise ValueError(f"GRADER_TIME_ZONE must be an IANA zone (Asia/Tokyo), not {value!r}") from exc
+        return value
+
+    @field_validator("release_hidden_at")
+    @classmethod
+    def _release_has_its_zone(cls, value: datetime | None) -> datetime | None:
+        if value is not None and value.tzinfo is None:
+            raise ValueError(
+                "GRADER_RELEASE_HIDDEN_AT needs its zone, e.g. 2027-01-20T09:00+09:00 (a time "
+                "without one would be read differently by every machine)"
+            )
         return value
 
     @field_validator("instructor_token")
