@@ -244,6 +244,31 @@ UI = Phrasebook(
         "preview_yours": Text("Your shader", "あなたのシェーダ"),
         "preview_reference": Text("Reference", "正解"),
         "preview_loading": Text("Loading the animation…", "アニメーションを読み込み中…"),
+        "far_side": Text(
+            "The largest error ({error}) is on the far side of the model at {angle}°, so these "
+            "pictures do not show it: it faces the camera when the model is turned to about {turn}°.",
+            "最大の誤差 ({error}) は {angle}° ではモデルの裏側にあるため、この画像には写りません。"
+            "モデルを約 {turn}° まで回すとカメラの正面に来ます。",
+        ),
+        # on a phone a long formula comparison shows its differing terms first
+        "formula_show_all": Text("Show all {n} terms", "すべての項 ({n} 個) を表示"),
+        "formula_show_differing": Text(
+            "Show only the {n} differing terms", "違う項 ({n} 個) だけを表示"
+        ),
+        "formula_folded": Text("only the differing terms are shown", "違う項だけを表示しています"),
+        "far_side_short": Text(
+            "Largest error on the far side (faces the camera at about {turn}°)",
+            "最大の誤差は裏側（約 {turn}° で正面）",
+        ),
+        # the set the animation shows now (its poster: the first set), and where it is in the cycle
+        "preview_showing": Text(
+            "Showing set {n} of {total}: {set} (model turned {angle}°)",
+            "表示中のセット {n} / {total}: {set}（モデルの回転 {angle}°）",
+        ),
+        "preview_poster": Text(
+            "Before playing: {set}, yours beside the reference",
+            "再生前の画像: {set}。あなたのシェーダと正解を並べています",
+        ),
         "pictures_pending": Text("Drawing the pictures…", "画像を描いています…"),
         "submitted_by": Text("Submitted by", "提出者"),
         "submitted_at": Text("Submitted", "提出日時"),

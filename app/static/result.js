@@ -11,6 +11,8 @@
   const $ = (name) => document.getElementById(name);
   const root = $("result");
   const id = root.dataset.id;
+  const colours = $("highlight-css");  // the source's colours, loaded without blocking the first paint
+  if (colours) colours.media = "all";
 
   function format(template, values) {
     return template.replace(/\{(\w+)\}/g, (m, k) => (k in values ? String(values[k]) : m));
@@ -69,6 +71,9 @@
     const values = {set: button.dataset.label, angle: button.dataset.angle};
     document.querySelectorAll(".set-button").forEach((b) => b.setAttribute("aria-pressed", String(b === button)));
     $("compare").dataset.frame = k;
+    const far = $("compare-far");  // where the largest error lies, when these pictures miss it
+    far.textContent = button.dataset.far || "";
+    far.hidden = !button.dataset.far;
     ["student", "reference", "difference"].forEach((kind) => {
       const img = $("compare-" + kind);
       const base = "/api/submissions/" + encodeURIComponent(id) + "/images/" + kind + "-" + k;
@@ -129,10 +134,21 @@
       toggle.textContent = (playing ? "❚❚ " + t.pause : "▶ " + t.play);
       toggle.setAttribute("aria-pressed", String(playing));
     }
+    // the set each frame shows (one set a second, in the animation's order): the caption
+    // names it while it plays and where it stopped when paused
+    const sets = JSON.parse(holder.dataset.sets || "[]");
+    const angles = JSON.parse(holder.dataset.angles || "[]");
+    const caption = $("preview-caption");
+    function name(k) {
+      if (!caption || !sets.length) return;
+      const n = k % sets.length;
+      caption.textContent = format(t.preview_showing, {n: n + 1, total: sets.length, set: sets[n], angle: angles[n]});
+    }
     function step() {
       if (!playing || !frames) return;
       const frame = frames[k];
       canvas.getContext("2d").drawImage(frame.image, 0, 0);
+      name(k);
       k = (k + 1) % frames.length;
       timer = setTimeout(step, frame.duration);
     }
@@ -147,6 +163,8 @@
         img.src = URL.createObjectURL(new Blob([bytes], {type: type}));
         img.alt = t.preview;
         canvas.replaceWith(img);
+        const poster = $("preview-poster");
+        if (poster) poster.hidden = true;
         toggle.hidden = true;
         return null;
       }
@@ -161,6 +179,8 @@
         result.image.close();
       }
       canvas.hidden = false;
+      const poster = $("preview-poster");
+      if (poster) poster.hidden = true;  // the canvas takes its place, on the same frame
       canvas.width = out[0].image.width;
       canvas.height = out[0].image.height;
       holder.classList.toggle("side-by-side", canvas.width >= 2 * canvas.height);
@@ -181,6 +201,25 @@
     });
   }
 
+  // -- a long formula comparison, folded on a phone to the terms that differ ---------
+  function foldFormulas() {
+    document.querySelectorAll("table.formula-compare[data-fold]").forEach((table) => {
+      if (table.dataset.folding) return;
+      table.dataset.folding = "1";
+      table.classList.add("folded");
+      const note = document.createElement("span");  // said in words, shown while folded on a phone
+      note.className = "fold-note";
+      note.textContent = " (" + t.formula_folded + ")";
+      table.caption.appendChild(note);
+    });
+  }
+  function toggleFormula(button) {
+    const table = button.previousElementSibling;
+    const folded = table.classList.toggle("folded");
+    button.textContent = folded ? button.dataset.all : button.dataset.fold;
+    button.setAttribute("aria-expanded", String(!folded));
+  }
+
   // -- wiring ---------------------------------------------------------------------
   function init() {
     localTimes();  // the graded part may have come by its event, with the release time in it
@@ -193,8 +232,11 @@
       const thumb = e.target.closest("button.thumb");
       if (thumb) { openBox(thumb); return; }
       const set = e.target.closest("button.set-button");
-      if (set) chooseFrame(set);
+      if (set) { chooseFrame(set); return; }
+      const fold = e.target.closest("button.formula-all");
+      if (fold) toggleFormula(fold);
     });
+    foldFormulas();
     player();
     remember();
     const hash = window.location.hash.match(/^#L(\d+)$/);

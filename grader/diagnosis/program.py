@@ -23,7 +23,19 @@ from typing import Any
 
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_causes import (
+    BANDS,
+    divided_instead,
+    index_typo,
+    kdiff_twice,
+    missing_in_sum,
+    pasted,
+    permuted,
+    precedence,
+    shifted,
+)
 from grader.diagnosis.program_constants import off_constant, off_constants, rounded
+from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
 from grader.diagnosis.program_terms import (
@@ -36,12 +48,16 @@ from grader.diagnosis.program_terms import (
     divided_terms,
     expression,
     named_lines,
+    not_added,
+    part_not_added,
     slide_term,
+    unsummed_targets,
     uses_of,
 )
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.reading import Reading, Term, Write, read_program
+from grader.source.swizzles import component_letters
 from grader.text import Text
 
 
@@ -51,19 +67,33 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
         reading = read_program(pointers.text, pointers.uniform, pointers.output)
     except RecursionError:  # a pathologically nested source: the measurement stands alone
         return found
-    early = _assigned_early(found, reading)
+    early = assigned_early(found, reading)
     if early is not None:
         return [early]
     decided: list[Diagnosis] = []
     for d in found:
         decided += _decided(d, reading, pointers)
     decided = _fold_not_added(_fold_vector_terms(decided, reading), reading)
+    decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
-        read = rounded(reading) or _normal(reading)
+        read = rounded(reading, pointers.text) or _normal(reading)
         if read is not None:
             decided = [read]
     return [as_written(_named(d, reading), pointers) for d in decided]
+
+
+def name_expressions(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
+    """Every error on a line with the expression(s) on that line it is about (those the
+    measurement did not reach too: a loop, an unwritten output, gl_Position)."""
+    if all(d.severity != "error" or d.line is None or "expressions" in d.detail for d in found):
+        return found
+    try:
+        reading = read_program(pointers.text, pointers.uniform, pointers.output)
+    except RecursionError:
+        return found
+    named = [as_written(_named(d, reading), pointers) for d in found]
+    return [replace(d, lines=(d.line,)) if d.line is not None and not d.lines else d for d in named]
 
 
 def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
@@ -72,7 +102,7 @@ def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]
     for d in found:
         index = next(
             (i for i, k in enumerate(kept) if d.detail.get("kind") == "not_added" == k.detail.get("kind")
-             and k.line == d.line),
+             and (k.line == d.line or unsummed_targets(k, reading) == unsummed_targets(d, reading))),
             None,
         )  # fmt: skip
         if index is None:
@@ -80,7 +110,8 @@ def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]
             continue
         both = sorted({int(k) for x in (kept[index], d) for k in x.detail.get("coefficients", [])})
         merged = replace(kept[index], detail={**kept[index].detail, "coefficients": both})
-        kept[index] = _not_added_diagnosis(merged, [t for k in both for t in reading.terms_of(k)], reading)
+        unsummed = [t for k in both for t in reading.terms_of(k) if not t.summed]
+        kept[index] = _not_added_diagnosis(merged, unsummed, reading)
     return kept
 
 
@@ -100,45 +131,16 @@ def _fold_vector_terms(found: list[Diagnosis], reading: Reading) -> list[Diagnos
     return [d for d in found if not follows(d)]
 
 
-def _assigned_early(found: list[Diagnosis], reading: Reading) -> Diagnosis | None:
-    """The output written before terms are added to what it reads (a fact of the
-    program; the numbers only show what the missing terms cost)."""
-    if not reading.late or not reading.outputs or any(d.code in ("nonlinear", "clamped") for d in found):
-        return None
-    late_terms = [t for t in reading.terms if any(_in(t, w) for w in reading.late)]
-    if not late_terms:
-        return None
-    output = reading.outputs[-1]
-    lines = sorted({w.line for w in reading.late})
-    variables = sorted({w.variable for w in reading.late})
-    named = named_lines(lines)
-    text = Text(
-        f"'{output.text}' (line {output.line}) is assigned before the terms on {named.en} are added to "
-        f"{', '.join(variables)}: the output never gets them (GLSL runs the statements in order). "
-        f"Move the assignment to {output.variable} after the last term.",
-        f"'{output.text}'（{output.line} 行目）が、{named.ja}で {', '.join(variables)} に項を足す前に"
-        f"代入されています。出力にはその項が入りません（GLSL は文を順に実行します）。"
-        f"{output.variable} への代入を最後の項の後に移してください。",
-    )
-    detail = {
-        "kind": "assigned_early",
-        "coefficients": sorted({t.index for t in late_terms}),
-        "expressions": [expression(output.line, output.text)]
-        + [expression(w.line, w.text) for w in reading.late],
-    }
-    return located("term_mismatch", text, [output.line, *lines], detail)
-
-
-def _in(term: Term, write: Write) -> bool:
-    return term.target == write.variable and write.line <= term.line <= max(write.line, write.end_line)
-
-
 def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnosis]:
     if d.code == "channel_mismatch" and reading.swizzles:
         picked = [w.line for w in _channel_suspects(d, reading.swizzles)]
         if d.line not in picked:  # the components are picked there, not where the output is written
             ordered = list(dict.fromkeys(picked + list(d.lines)))
             return [replace(d, line=ordered[0], lines=tuple(ordered))]
+    if d.code == "ignores_sh":
+        return [pasted(d, reading)]
+    if d.code == "scale":
+        return [kdiff_twice(d, reading)]
     if d.code != "term_mismatch":
         return [d]
     kind = d.detail.get("kind")
@@ -148,7 +150,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if kind == "constant":
         return [off_constant(d, reading, coefficients)]
     if kind in _MISSING:
-        unsummed = _not_added(reading, coefficients)
+        unsummed = not_added(reading, coefficients) or part_not_added(reading, kind, coefficients)
         if unsummed:
             return [_not_added_diagnosis(d, unsummed, reading)]
         terms = [t for k in coefficients for t in reading.terms_of(k)]
@@ -158,6 +160,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         divided = divided_terms(d, terms)
         if divided is not None:  # `(z * z - 1 / 3)`: the part lost is an integer division
             return [divided]
+        if not terms:  # never written: the sum it belongs in
+            return [missing_in_sum(d, reading)]
     wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)][:MAX_NAMED]
     if wrong and kind in _TERM_KINDS:
         return [_wrong_terms(d, reading, wrong)]
@@ -180,7 +184,7 @@ def _wrong_terms(d: Diagnosis, reading: Reading, wrong: list[Term]) -> Diagnosis
             f"この項は {w.variable} = {value:.6g}（{w.line} 行目: {w.text}）で書かれていますが、"
             f"スライドの {k} は {SLIDE_CONSTANTS[k]:.6g} です。",
         )
-    slips = [p for p in (_precedence(t, reading) for t in wrong) if p is not None]
+    slips = [p for p in (_precedence(t, reading) or divided_instead(t) for t in wrong) if p is not None]
     if slips:  # the program says why the weight is off: that, not "check its constant"
         said = slips[0]
         for more in slips[1:]:
@@ -219,6 +223,9 @@ _CHANNELS = {"r": 0, "x": 0, "red": 0, "g": 1, "y": 1, "green": 1, "b": 2, "z": 
 
 def _channel_of(written: str) -> int | None:
     """The colour channel a statement writes, by its target: `e.g`, `g`, `green`, `sum_b`."""
+    indexed = re.search(r"\[\s*([012])\s*\]\s*$", written)
+    if indexed:  # `e[2]`
+        return int(indexed.group(1))
     field = written.rsplit(".", 1)[-1] if "." in written else None
     if field is not None:
         return _CHANNELS.get(field) if len(field) == 1 else None
@@ -235,7 +242,7 @@ def _channel_suspects(d: Diagnosis, swizzles: tuple[Write, ...]) -> list[Write]:
     wrong = {o for o, row in enumerate(matrix) if any(abs(v - (o == i)) > 1e-3 for i, v in enumerate(row))}
     suspects = []
     for w in swizzles:
-        letters = w.text.rsplit(".", 1)[-1]
+        letters = component_letters(w.text)
         target = _channel_of(w.variable)
         stray = len(letters) == 1 and target is not None and target in wrong and _CHANNELS[letters] != target
         if stray or len(letters) > 1:
@@ -246,14 +253,6 @@ def _channel_suspects(d: Diagnosis, swizzles: tuple[Write, ...]) -> list[Write]:
 # The term findings whose terms the program can point at, one by one.
 _MISSING = ("missing", "k3_missing", "k5_missing")  # term findings of a term measured as absent
 _TERM_KINDS = frozenset({"wrong_term", "swapped", "other", "factor", "shifted", "k5_sign", "k3_missing"})
-
-
-def _not_added(reading: Reading, coefficients: list[int]) -> list[Term]:
-    """The terms of `coefficients`, when every one of them is written and none reaches the output."""
-    terms = [t for k in coefficients for t in reading.terms_of(k)]
-    if not terms or any(t.summed for t in terms) or not all(reading.terms_of(k) for k in coefficients):
-        return []
-    return terms
 
 
 def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
@@ -297,7 +296,7 @@ def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> D
 def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Diagnosis:
     """`k is 0` measured: the program says whether k is 0, or its terms are not added."""
     name = str(d.detail.get("constant", "k?"))
-    unsummed = _not_added(reading, coefficients)
+    unsummed = not_added(reading, coefficients)
     if unsummed:
         return _not_added_diagnosis(d, unsummed, reading)
     defined = [(w, reading.constants[w.variable].value) for w in constant_named(reading, name)]
@@ -437,20 +436,6 @@ def _named(d: Diagnosis, reading: Reading) -> Diagnosis:
     return replace(d, detail={**d.detail, "expressions": expressions})
 
 
-# The terms written together on the slide: a missing one belongs in their sum.
-_BANDS = {
-    0: (0,),
-    1: (1, 2, 3),
-    2: (1, 2, 3),
-    3: (1, 2, 3),
-    4: (4, 5, 7),
-    5: (4, 5, 7),
-    7: (4, 5, 7),
-    6: (6, 8),
-    8: (6, 8),
-}
-
-
 def _about(d: Diagnosis, reading: Reading) -> list[dict[str, Any]]:
     """What on the program a diagnosis of this code is about, wherever it is."""
     coefficients = [int(k) for k in d.detail.get("coefficients", [])]
@@ -464,7 +449,7 @@ def _about(d: Diagnosis, reading: Reading) -> list[dict[str, Any]]:
         if own or d.code != "term_mismatch":
             return own
         # a term the program never writes: the sum it belongs in (its band's other terms), else the output
-        band = {j for k in indices for j in _BANDS.get(k, ())} - set(indices)
+        band = {j for k in indices for j in BANDS.get(k, ())} - set(indices)
         beside = [expression(t.line, t.text) for t in reading.terms if t.index in band and t.summed]
         return beside or [expression(w.line, w.text) for w in reading.outputs]
     if d.code == "channel_mismatch":

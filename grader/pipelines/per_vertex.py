@@ -32,13 +32,14 @@ from grader.pipelines.base import (
     record_verdict,
     reference_png,
 )
+from grader.pipelines.far_side import with_worst_views
 from grader.pipelines.hidden_sets import grades_sh
 from grader.pipelines.loop_limit import fail_cut_loops, fail_endless_loops
 from grader.pipelines.output_paths import fail_unwritten
 from grader.pipelines.scoring import score_frames
 from grader.pipelines.zeros import zero_warnings
 from grader.reference.effects import VertexInputs, reference_colours
-from grader.report import FrameResult, GradeOutcome
+from grader.report import Diagnosis, FrameResult, GradeOutcome
 from grader.scenes.frames import Frame, graded_frames
 
 Array = NDArray[np.float64]
@@ -122,6 +123,9 @@ class VertexPipeline:
         count("capture:probe_frames", len(probes))
         run.timer("capture")
         results = _score(expected, captured, config)
+        results = with_worst_views(
+            frames, results, run.renderer.mesh, captured.outputs, expected.course.colours, expected.shown
+        )
         record_verdict(run, results, config.tolerance)
         run.timer("scoring")
         # One root cause, one error: a loop the driver cut (or would hang on) explains the
@@ -146,6 +150,8 @@ class VertexPipeline:
             evidence.pointers = Pointers(run.source_text, output=scene.output)
             run.report.diagnoses += diagnose(evidence)
             run.timer("diagnosis")
+        if config.diagnose and not run.report.passed:
+            run.report.diagnoses = _causes_named(run.report.diagnoses, run.source_text, scene.output)
         pictures: dict[str, bytes] = {}
         if config.images and run.defer_pictures:
             # Verdict first: the captured values and the cached reference wait in the
@@ -233,6 +239,16 @@ class VertexPipeline:
             report.frames[k] = replace(report.frames[k], image_max_abs_error=largest)
             images.update(made)
         return images
+
+
+def _causes_named(diagnoses: list[Diagnosis], text: str, output: str) -> list[Diagnosis]:
+    """A failing grade's diagnoses, one root cause first (a sum started from an undefined
+    value explains a whole-output finding), every error naming the expression on its line."""
+    from grader.diagnosis.program import name_expressions
+    from grader.diagnosis.undefined_start import undefined_start
+
+    pointers = Pointers(text, output=output)
+    return name_expressions(undefined_start(diagnoses, text, pointers.uniform, output), pointers)
 
 
 def _score(expected: ExpectedFrames, captured: Captured, config: GradeConfig) -> list[FrameResult]:

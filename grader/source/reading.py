@@ -27,6 +27,7 @@ from functools import lru_cache
 
 from grader.source.constants import Evaluator, literal
 from grader.source.lines import expanded_rows
+from grader.source.summands import carrying, free_summands, indexed_reads, passed_for, pasted
 from grader.source.swizzles import base_name as _base_name
 from grader.source.swizzles import declared_name as _declared_name
 from grader.source.swizzles import identifiers as _identifiers
@@ -85,6 +86,12 @@ class Reading:
     swizzles: tuple[Write, ...]  # components picked from a coefficient (`sh[3].bgr`, `c.r`); variable:
     # what the statement writes, as written (`g`, `e.g`; "" outside an assignment)
     rows: dict[int, str]  # the student's line -> its expanded code
+    # grader.source.summands: the parts of sums no coefficient drives (variable: what the
+    # statement writes), colours pasted from literals, the uniform read by a computed index
+    free: tuple[Write, ...] = ()
+    pasted: tuple[Write, ...] = ()
+    indexed: tuple[Write, ...] = ()
+    carrying: frozenset[str] = frozenset()
 
     def terms_of(self, index: int) -> list[Term]:
         return [t for t in self.terms if t.index == index]
@@ -291,7 +298,35 @@ class _TermReader:
         if node.type == "return_statement":
             return _enclosing_function(node), False
         op = node.child_by_field_name("operator")
-        return _base_name(node.child_by_field_name("left")), op is not None and text_of(op) == "-="
+        return _target(node.child_by_field_name("left")), op is not None and text_of(op) == "-="
+
+
+def _target(left: Node | None) -> str | None:
+    """What an assignment writes: a variable, or a struct's field (`b.two`: the output
+    may read some fields and not others); a vector's components are the vector."""
+    if left is not None and left.type == "field_expression":
+        field, argument = left.child_by_field_name("field"), left.child_by_field_name("argument")
+        name = text_of(field) if field is not None else ""
+        if (
+            argument is not None
+            and argument.type == "identifier"
+            and not re.fullmatch(r"[xyzwrgbastpq]{1,4}", name)
+        ):
+            return f"{text_of(argument)}.{name}"
+    return _base_name(left)
+
+
+def _reaches(target: str | None, output: str, reaching: set[str], values: list[str]) -> bool:
+    """Whether what a term's statement writes flows into the output: a struct's field
+    when the output's sources read that field, or the struct whole."""
+    if target is None:
+        return False
+    if "." not in target:
+        return target == output or target in reaching
+    struct = target.split(".", 1)[0]
+    whole = re.compile(rf"(?<![\w.]){re.escape(struct)}\b(?!\s*\.)")
+    field = re.compile(rf"(?<![\w.]){re.escape(target)}\b")
+    return struct in reaching and any(field.search(v) or whole.search(v) for v in values)
 
 
 def _product(a: str | None, b: str | None) -> str | None:
@@ -356,6 +391,8 @@ def _normal(program: _Program, vectors: dict[str, int]) -> Write | None:
     for variable, statement, _ in program.writes:
         if variable == name:
             return _write(program, name, statement)
+    for _, argument in passed_for(program.root, name):  # a helper's parameter: what it is passed
+        return _write(program, name, argument)
     return None
 
 
@@ -413,11 +450,17 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
     outputs = [w for w in program.writes if w[0] == output]
     reaching = _reaching(program, set().union(*(_identifiers(v) for _, _, v in outputs)))
     terms = []
+    sources = [
+        text_of(value)
+        for v, _, value in program.writes
+        if value is not None and (v == output or v in reaching)
+    ]
     for node, index in _uniform_reads(program.root, uniform):
         term = reader.term(node, index)
-        summed = term.target == output or (term.target is not None and term.target in reaching)
-        terms.append(replace(term, summed=summed))
+        terms.append(replace(term, summed=_reaches(term.target, output, reaching, sources)))
     normal = _normal(program, reader.vectors)
+    writes = program.writes
+    carried = carrying(writes, uniform)
     rows: dict[int, str] = {}
     for row, number in zip(program.code.split("\n"), program.line_map, strict=False):
         rows[number] = f"{rows[number]} {row}" if number in rows else row
@@ -435,4 +478,18 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
             for variable, node in picked_components(program.root, program.writes, program.uniform)
         ),
         rows=rows,
+        free=tuple(
+            Write(v, program.line(n), text_of(n))
+            for v, n in free_summands(program.writes, uniform, output, carried)
+        ),
+        pasted=tuple(
+            _write(program, v, n) for v, n in pasted(program.writes, reaching, output, _declared_type)
+        ),
+        indexed=tuple(Write("", program.line(n), text_of(n)) for n in indexed_reads(program.root, uniform)),
+        carrying=carried,
     )
+
+
+def _declared_type(declarator: Node) -> str:
+    kind = declarator.parent.child_by_field_name("type") if declarator.parent is not None else None
+    return text_of(kind) if kind is not None else ""

@@ -411,11 +411,15 @@ def test_each_state_has_its_own_words(chromium: Any, server: Any) -> None:
     english.context.close()
     assert page.locator("[data-verdict='error']").count() == 1
     assert page.inner_text("#verdict-text") == "3 秒で停止"
+    # no line is marked, so no sentence speaks of marked lines (the page once did)
+    assert page.locator("#source .line.marked").count() == 0
+    assert "印" not in page.inner_text("#result-body")
     assert "コンパイル" not in page.inner_text("#preview-section")
     assert "コンパイルできない" not in page.inner_text("#result-body")
     page.goto(page.url.replace("lang=ja", "lang=en"))
     assert page.inner_text("#verdict-text") == "Stopped after 3 s"
     assert "does not compile" not in page.inner_text("#result-body")
+    assert "marked" not in page.inner_text("#result-body")
     page.context.close()
 
     rejected = upload(server, data=b"\xff\xfe\x00garbage")
@@ -573,8 +577,13 @@ def test_the_japanese_page_has_no_english_fragments(chromium: Any, server: Any, 
 def test_pages_have_no_inline_script_or_style(server: Any) -> None:
     report = upload(server, EXAMPLES / "wrong-cosine.vert")
     for path in ("/", f"/s/{report['id']}", "/s/unknown"):
-        html = httpx.get(f"{server.url}{path}").text
-        assert " style=" not in html and "<style" not in html
+        answer = httpx.get(f"{server.url}{path}")
+        html = answer.text
+        # the inline styles are the pages' own sheets, each under this answer's CSP nonce
+        nonce = re.search(r"'nonce-([^']+)'", answer.headers["content-security-policy"])
+        assert nonce is not None
+        assert html.count("<style") == html.count(f'<style nonce="{nonce.group(1)}">') >= 1
+        assert " style=" not in html
         for tag in re.findall(r"<script[^>]*>", html):
             assert "src=" in tag or 'type="application/json"' in tag, tag
         assert "javascript:" not in html and not re.search(r" on[a-z]+=", html)
@@ -597,7 +606,7 @@ def test_screenshots_phone_and_desktop_in_both_languages(chromium: Any, server: 
 
 
 STRICT_CSP = (
-    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' blob:; "
+    "default-src 'none'; script-src 'self'; style-src 'self' 'nonce-{nonce}'; img-src 'self' blob:; "
     "connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'"
 )
 
@@ -613,7 +622,10 @@ def test_the_pages_work_under_a_strict_content_security_policy(chromium: Any, se
             route.continue_()
             return
         response = route.fetch()
-        headers = {**response.headers, "content-security-policy": STRICT_CSP}
+        # the page's own nonce (its inline stylesheet): nothing else inline passes
+        found = re.search(r"'nonce-([^']+)'", response.headers.get("content-security-policy", ""))
+        strict = STRICT_CSP.format(nonce=found.group(1) if found else "none")
+        headers = {**response.headers, "content-security-policy": strict}
         route.fulfill(response=response, headers=headers)
 
     context.route("**/*", with_csp)

@@ -6,6 +6,7 @@ said by a mark and in words, not by colour alone."""
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Iterator
 from datetime import UTC, datetime, timedelta
 from pathlib import Path
@@ -168,4 +169,143 @@ def test_the_legends_labels_are_about_the_captions_size(chromium: Any, live: Liv
     )
     tick, caption = sizes
     assert tick < 1.6 * caption, sizes  # was about twice
+    context.close()
+
+
+@pytest.mark.parametrize(("width", "lang"), [(390, "ja"), (1366, "en")])
+def test_the_animation_has_a_poster_and_names_the_set_it_shows(
+    chromium: Any, live: LiveServer, width: int, lang: str
+) -> None:
+    wrong = _send(live, "wrong-cosine.vert")
+    context = chromium.new_context(viewport={"width": width, "height": 900})
+    page = context.new_page()
+    page.goto(f"{live.url}/s/{wrong['id']}?lang={lang}")
+    sets = [page.locator(".set-button").nth(k).get_attribute("data-label") for k in range(3)]
+    # before playing: the first set's two pictures, side by side, and the caption names it
+    page.wait_for_function(
+        "() => [...document.querySelectorAll('#preview-poster img')]"
+        ".every((i) => i.complete && i.naturalWidth)",
+        timeout=60000,
+    )
+    posters = page.locator("#preview-poster img")
+    assert posters.count() == 2
+    left, right = posters.nth(0).bounding_box(), posters.nth(1).bounding_box()
+    assert left and right and abs(left["y"] - right["y"]) < 1 and left["x"] + left["width"] <= right["x"] + 1
+    assert right["x"] + right["width"] <= width
+    caption = page.locator("#preview-caption")
+    first = caption.inner_text()
+    assert sets[0] in first and ("1 / " in first if lang == "ja" else "set 1 of" in first), first
+    # playing: the poster gives way to the animation and the caption follows the sets
+    page.click("#preview-toggle")
+    page.wait_for_function("() => !document.getElementById('preview-canvas').hidden", timeout=180000)
+    assert page.locator("#preview-poster").is_hidden()
+    page.wait_for_function(
+        "(name) => document.getElementById('preview-caption').textContent.includes(name)",
+        arg=sets[1],
+        timeout=30000,
+    )
+    page.click("#preview-toggle")  # paused: the caption says where it stopped
+    stopped = caption.inner_text()
+    every = page.evaluate("() => [...document.querySelectorAll('.set-button')].map((b) => b.dataset.label)")
+    assert any(name in stopped for name in every) and "{" not in stopped, stopped
+    context.close()
+
+
+@pytest.mark.parametrize(("width", "lang"), [(390, "ja"), (1366, "en")])
+def test_an_error_behind_the_model_is_said_with_the_turn_that_shows_it(
+    chromium: Any, live: LiveServer, width: int, lang: str
+) -> None:
+    """The clamped output fails Grace Cathedral on vertices facing away: pictures alike, so
+    the comparison says where the largest error is and at which turn it faces the camera."""
+    axe_module = pytest.importorskip("axe_playwright_python.sync_playwright", reason="pip install .[test]")
+    corpus = Path(__file__).resolve().parents[1] / "grader" / "corpus" / "clamped_output.vert"
+    answer = httpx.post(
+        f"{live.url}/api/submissions?wait=true",
+        files={"file": ("ggsample10.vert", corpus.read_bytes())},
+        timeout=120.0,
+    )
+    clamped = answer.json()
+    context = chromium.new_context(viewport={"width": width, "height": 900}, locale=f"{lang}-JP")
+    page = context.new_page()
+    page.goto(f"{live.url}/s/{clamped['id']}?lang={lang}")
+    chosen = page.locator(".set-button[aria-pressed=true]")
+    assert chosen.get_attribute("data-label") == "Grace Cathedral"  # the failed set comes first
+    note = page.locator("#compare-far")
+    assert note.is_visible()
+    said = note.inner_text()
+    assert ("裏側" in said and "回す" in said) if lang == "ja" else ("far side" in said and "turned" in said)
+    turn = int(said.rsplit("°", 2)[-2].split()[-1].lstrip("約"))
+    assert 0 <= turn < 360 and f"{turn}°" in page.inner_text(".card.fail .card-far")
+    box = note.bounding_box()
+    assert box is not None and box["x"] + box["width"] <= width
+    found = axe_module.Axe().run(page).response["violations"]
+    assert found == [], [(v["id"], [n["target"] for n in v["nodes"][:3]]) for v in found]
+    if os.environ.get("GRADER_SCREENSHOTS"):  # docs/screenshots/result-far-side-*.png
+        page.wait_for_function("() => !document.querySelector('img[data-src]')", timeout=60000)
+        device = "phone" if width < 600 else "desktop"
+        shot = Path(os.environ["GRADER_SCREENSHOTS"]) / f"result-far-side-{lang}-{device}.png"
+        page.evaluate("() => document.getElementById('compare-far').scrollIntoView({block: 'end'})")
+        page.screenshot(path=str(shot))  # the pictures alike, and the note under them
+    page.locator(".set-button.pass").first.click()  # a passed set: nothing to say
+    assert note.is_hidden()
+    context.close()
+
+
+@pytest.mark.parametrize(("width", "lang"), [(390, "ja"), (1366, "en")])
+def test_a_long_formula_comparison_folds_to_its_differing_terms_on_a_phone(
+    chromium: Any, live: LiveServer, width: int, lang: str
+) -> None:
+    """60 terms (each channel's own), four of them differ: a phone shows those four and a
+    button for all; a desktop shows the whole comparison."""
+    axe_module = pytest.importorskip("axe_playwright_python.sync_playwright", reason="pip install .[test]")
+    corpus = Path(__file__).resolve().parents[1] / "grader" / "corpus" / "chan_one_term_bgr.vert"
+    sent = httpx.post(
+        f"{live.url}/api/submissions?wait=true",
+        files={"file": ("ggsample10.vert", corpus.read_bytes())},
+        timeout=120.0,
+    ).json()
+    context = chromium.new_context(viewport={"width": width, "height": 900}, locale=f"{lang}-JP")
+    page = context.new_page()
+    page.goto(f"{live.url}/s/{sent['id']}?lang={lang}")
+    table = page.locator("table.formula-compare[data-fold]").first
+    terms, differing = table.locator(".term"), table.locator(".term.differs")
+    total, wrong = terms.count(), differing.count()
+    assert total >= 30 and 0 < wrong < total
+    shown = lambda: sum(1 for k in range(total) if terms.nth(k).is_visible())  # noqa: E731
+    button = page.locator("button.formula-all").first
+    if width > 600:
+        assert shown() == total and button.is_hidden()
+        context.close()
+        return
+    assert shown() == wrong and all(differing.nth(k).is_visible() for k in range(wrong))
+    assert button.is_visible() and button.get_attribute("aria-expanded") == "false"
+    assert f"{total}" in button.inner_text() and "すべて" in button.inner_text()
+    assert "違う項だけ" in table.locator("caption").inner_text()  # the fold is said, not only done
+    found = axe_module.Axe().run(page).response["violations"]
+    assert found == [], [(v["id"], [n["target"] for n in v["nodes"][:3]]) for v in found]
+    button.click()
+    assert shown() == total and button.get_attribute("aria-expanded") == "true"
+    assert page.evaluate("() => document.documentElement.scrollWidth <= window.innerWidth + 1")
+    button.click()
+    assert shown() == wrong
+    context.close()
+
+
+def test_the_phones_formula_box_cues_its_scroll_and_the_page_sends_no_student_to_metrics(
+    chromium: Any, live: LiveServer
+) -> None:
+    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="ja-JP")
+    page = context.new_page()
+    page.goto(f"{live.url}/?lang=ja")
+    box = page.locator("pre.formula")
+    cue = box.evaluate(
+        "(b) => ({over: b.scrollWidth > b.clientWidth + 4, image: getComputedStyle(b).backgroundImage,"
+        " attached: getComputedStyle(b).backgroundAttachment})"
+    )
+    assert cue["over"]  # k4 and k5 lie past the edge...
+    assert cue["image"].count("radial-gradient") == 2 and "local" in cue["attached"]  # a shadow says so
+    assert box.get_attribute("tabindex") == "0" and box.get_attribute("aria-label")  # keyboard too
+    box.evaluate("(b) => { b.scrollLeft = b.scrollWidth; }")
+    assert box.evaluate("(b) => b.scrollLeft > 0")
+    assert page.locator("a[href*='metrics']").count() == 0 and "/metrics" not in page.inner_text("body")
     context.close()
