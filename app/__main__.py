@@ -9,7 +9,7 @@ import uvicorn
 from pydantic import ValidationError
 
 from app.core.config import Settings, get_settings
-from app.core.server import uvicorn_options
+from app.http.server import uvicorn_options
 
 
 def main() -> None:

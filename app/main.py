@@ -34,20 +34,20 @@ from app.api.routes import (
     students,
     submissions,
 )
-from app.core.bodylimit import BodyLimit
-from app.core.bounded_work import heavy_work_limiter
+from app.auth.session import MAX_AGE_S
+from app.auth.throttle import LoginThrottle
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
-from app.core.headers import install_response_layers
-from app.core.projection_gate import ProjectionAdmission, ProjectionGate
-from app.core.ratelimit import Limiter, RateLimiter
 from app.core.security import ensure_hidden_seed, ensure_instructor_token, keep_private
-from app.core.server import TrustedProxies, trusted_proxies
-from app.core.session import MAX_AGE_S
-from app.core.streams import StreamSlots
-from app.core.throttle import LoginThrottle
 from app.grading.runner import JobRunner, LocalJobRunner
 from app.grading.store import StoredGrading
+from app.http.bodylimit import BodyLimit
+from app.http.bounded_work import heavy_work_limiter
+from app.http.headers import install_response_layers
+from app.http.projection_gate import ProjectionAdmission, ProjectionGate
+from app.http.ratelimit import Limiter, RateLimiter
+from app.http.server import TrustedProxies, trusted_proxies
+from app.http.streams import StreamSlots
 from app.loop_watch import watching_the_loop
 from app.lti.keys import ensure_tool_keys
 from app.lti.launch import LtiTool
@@ -206,7 +206,7 @@ def create_app(
     install_docs(app)
 
     rules, default_rule = body_rules(resolved)
-    # Inside the body limit, so a map upload's token is checked first (app/core/projection_gate.py).
+    # Inside the body limit, so a map upload's token is checked first (app/http/projection_gate.py).
     gate = ProjectionGate(resolved.map_projections, resolved.map_projections_waiting)
     app.state.projection_gate = gate
     app.add_middleware(

@@ -3,7 +3,7 @@
     python benchmarks/bench_slow_clients.py [--trickle 2000] [--idle 1000] [--json out.json]
 
 Starts `python -m app` (uvicorn with the header and keep-alive timeouts of
-app/core/server.py, the defaults: 10 s and 5 s), then measures `/healthz` as a normal
+app/http/server.py, the defaults: 10 s and 5 s), then measures `/healthz` as a normal
 client sees it (a fresh connection per request, every 0.1 s) for 10 s alone, and again
 while it opens `--trickle` connections that send a request line and then one header
 byte a second, never finishing the headers, and `--idle` connections that make one

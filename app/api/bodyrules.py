@@ -1,5 +1,5 @@
 """Which body each route may receive, what its limit applies to, and who may send it at
-all: the rules of app.core.bodylimit for this service's routes.
+all: the rules of app.http.bodylimit for this service's routes.
 
 The envelope over a file's own limit is for the multipart framing and the small fields
 beside the file (a student's name); everything a route accepts is read within it.
@@ -8,8 +8,8 @@ beside the file (a student's name); everything a route accepts is read within it
 from __future__ import annotations
 
 from app.api.deps import instructor_guard, upload_rate_guard
-from app.core.bodylimit import BodyRule
 from app.core.config import Settings
+from app.http.bodylimit import BodyRule
 
 SET_FILE_BYTES = 1024 * 1024
 _SMALL = 64 * 1024  # a body that carries no file: a form, a JSON object

@@ -8,17 +8,17 @@ import anyio.to_thread
 from fastapi import Depends, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
+from app.auth.session import from_other_site, has_session
+from app.auth.throttle import LoginThrottle
 from app.core.config import Settings
 from app.core.errors import APIError
-from app.core.i18n import choose_language
-from app.core.ratelimit import Limiter
 from app.core.security import token_matches
-from app.core.session import from_other_site, has_session
-from app.core.throttle import LoginThrottle
 from app.grading.runner import JobRunner
+from app.http.ratelimit import Limiter
 from app.storage.attempts import AttemptBook
 from app.storage.files import ImageStore
 from app.storage.repository import Repository
+from app.views.i18n import choose_language
 from grader import Text
 
 
@@ -77,7 +77,7 @@ def instructor_refusal(request: Request) -> APIError | None:
     """Why this request may not use an instructor endpoint, or None.  Reads the headers
     only, so the body limit's guard runs it before any of an upload is read: the bearer
     token of scripts, or the session cookie of the browser's instructor pages.  A session
-    is looked up in the database, and wrong tokens are throttled (app.core.throttle):
+    is looked up in the database, and wrong tokens are throttled (app.auth.throttle):
     call it from a thread."""
     scheme, _, given = request.headers.get("authorization", "").partition(" ")
     bearer = given.strip() if scheme.lower() == "bearer" else ""

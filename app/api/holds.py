@@ -8,8 +8,8 @@ import anyio.to_thread
 from starlette.requests import Request
 
 from app.api.deps import instructor_refusal
+from app.auth.session import COOKIE
 from app.core.config import Settings
-from app.core.session import COOKIE
 from app.exports.release import Hold, batch_hold, installation_hold
 from app.storage.models import Submission
 from app.storage.repository import Repository

@@ -1,5 +1,5 @@
 """A light probe uploaded to POST /api/sets: saved, projected in a child process behind
-the projection gate (app/core/projection_gate.py), and described as it was read.
+the projection gate (app/http/projection_gate.py), and described as it was read.
 
 A probe is one map file (.hdr/.exr/.pfm), six cube-face files (px nx py ny pz nz, the
 `file` field given six times) or a zip of them.  The form's `layout`, `yaw`, `axes` and
@@ -24,7 +24,7 @@ from fastapi import UploadFile
 
 from app.core.config import Settings
 from app.core.errors import APIError, too_large
-from app.core.projection_gate import ProjectionGate
+from app.http.projection_gate import ProjectionGate
 from grader import (
     LAYOUT_CHOICES,
     LAYOUT_NAMES,

@@ -16,14 +16,14 @@ import anyio.to_thread
 from fastapi import Request, Response
 
 from app.api.schemas import GradedSubmission, SubmissionBody
+from app.auth.student_cookie import claimed, hand_out
 from app.core.errors import APIError
-from app.core.student_cookie import claimed, hand_out
-from app.core.student_keys import typed_key
 from app.storage.attempts import ORIGIN_LTI, ORIGIN_UPLOAD, AttemptBook
 from app.storage.health import storage_fault
 from app.storage.lti_people import Holder, LtiPeople
 from app.storage.models import Submission
 from app.storage.repository import NewItem
+from app.storage.student_keys import typed_key
 from grader import Text
 
 log = logging.getLogger("app.submissions")

@@ -71,7 +71,7 @@ class Settings(BaseSettings):
     map_timeout_s: float = Field(
         120.0, gt=0, description="wall-clock limit of projecting one uploaded light probe"
     )
-    # The projection gate (app/core/projection_gate.py): instructors cannot starve students.
+    # The projection gate (app/http/projection_gate.py): instructors cannot starve students.
     map_projections: int = Field(
         1, ge=1, le=8, description="light-probe projections run at once (POST /api/sets with a map)"
     )
@@ -137,7 +137,7 @@ class Settings(BaseSettings):
         0.05, gt=0, le=5.0, description="queue backend: how often a waiting request looks at the database"
     )
 
-    # Failed instructor logins (form and bearer token): app.core.throttle.
+    # Failed instructor logins (form and bearer token): app.auth.throttle.
     login_failures_per_address: int = Field(
         10, ge=1, description="wrong instructor tokens an address may send a minute (429 above)"
     )

@@ -13,7 +13,7 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from app.core.archive import ArchiveFile
+from app.exports.archive import ArchiveFile
 from app.exports.feedback import feedback_line
 from app.exports.public import graded_report
 from app.storage.models import Submission

@@ -2,7 +2,7 @@
 sent, read with the grade its submission has now.
 
 A browser that names a student nobody has claimed gets the claim (a random id, kept in
-a signed cookie by app.core.student_cookie; only its hash is stored): that browser reads
+a signed cookie by app.auth.student_cookie; only its hash is stored): that browser reads
 back the attempts it sent under that claim.  A browser naming a student another browser
 claimed still has its attempts kept (the instructor sees them all) but reads back only
 what it keeps itself, so typing a classmate's name never shows their files, and a

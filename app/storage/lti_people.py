@@ -18,7 +18,6 @@ from typing import Any
 from sqlalchemy import delete, select, update
 from sqlalchemy.orm import Session, sessionmaker
 
-from app.core.student_keys import lti_key
 from app.storage.lti_registry import aware
 from app.storage.models import (
     LtiContext,
@@ -28,6 +27,7 @@ from app.storage.models import (
     LtiSubmission,
     LtiUser,
 )
+from app.storage.student_keys import lti_key
 
 STAFF_ROLES = ("Instructor", "ContentDeveloper", "Administrator")
 POLICIES = ("latest", "best")

@@ -14,7 +14,7 @@ an instructor to open.  Here:
   `_INTRALINE` characters long, else the whole line is marked.
 
 So the work is bounded by construction once the input is capped (`MAX_DIFF_LINES`:
-past it, "too large to compare").  The rows are drawn in a thread (app.core.bounded_work
+past it, "too large to compare").  The rows are drawn in a thread (app.http.bounded_work
 .off_loop) that checks a deadline (`DIFF_BOUND_S`) between blocks and changed lines; past it, `line_by_line`
 (line k beside line k, linear) is shown with the reason.
 """

@@ -21,7 +21,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.responses import HTMLResponse, Response
 
 from app.core.errors import APIError
-from app.core.i18n import UI, Phrasebook, choose_language
+from app.views.i18n import UI, Phrasebook, choose_language
 from app.views.templating import page_templates
 from grader import Text
 
@@ -111,7 +111,7 @@ def error_page(request: Request, response: Response) -> HTMLResponse:
 
 def page_for_browser(request: Request, response: Response) -> Response | None:
     """A middleware's refusal (too large, no token, too many uploads) as a page when a
-    browser page sent the request; None keeps the JSON (app.core.bodylimit's PageFor)."""
+    browser page sent the request; None keeps the JSON (app.http.bodylimit's PageFor)."""
     return error_page(request, response) if wants_page(request) else None
 
 

@@ -17,8 +17,8 @@ from typing import Any
 
 from markupsafe import Markup
 
-from app.core.i18n import UI
 from app.exports.release import Hold, holding, withheld
+from app.views.i18n import UI
 from app.views.source_view import PlainReason, highlighted
 from grader import (
     DEFAULT_TOLERANCE,

@@ -33,7 +33,7 @@ from pygments.formatters import HtmlFormatter
 from pygments.lexers.graphics import GLShaderLexer
 from pygments.token import STANDARD_TYPES, Comment, _TokenType
 
-from app.core.bounded_work import in_child
+from app.http.bounded_work import in_child
 from app.views.contrast import readable_css
 from grader import BoundExceeded
 
@@ -107,7 +107,7 @@ def highlighted(text: str, bound_s: float = HIGHLIGHT_BOUND_S) -> Highlighted:
 
 def _drawn(text: str, bound_s: float) -> Highlighted:
     """A course-sized file highlighted in this thread (tens of milliseconds), a larger one
-    in a child process (app.core.bounded_work.in_child): its Python would otherwise hold
+    in a child process (app.http.bounded_work.in_child): its Python would otherwise hold
     the interpreter lock the event loop needs for up to the whole bound."""
     if len(text) <= IN_PROCESS_CHARACTERS or text.count("\n") > MAX_LINES:
         return _highlight(text, bound_s)

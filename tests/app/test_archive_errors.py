@@ -18,7 +18,7 @@ from collections.abc import Callable
 import pytest
 from fastapi.testclient import TestClient
 
-from app.core.archive import ArchiveError, ArchiveLimits, read_zip
+from app.exports.archive import ArchiveError, ArchiveLimits, read_zip
 from tests.utils.web import AUTH, EXAMPLES
 
 SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()

@@ -14,7 +14,7 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-from app.core.student_keys import lti_key, typed_key
+from app.storage.student_keys import lti_key, typed_key
 from tests.utils.scaled import MakeClient
 from tests.utils.waiting import wait_until
 from tests.utils.web import AUTH, TOKEN, wait_batch

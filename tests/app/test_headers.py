@@ -12,7 +12,7 @@ import httpx
 import pytest
 from fastapi.testclient import TestClient
 
-from app.core.headers import DOCS_PATHS
+from app.http.headers import DOCS_PATHS
 from tests.utils.web import AUTH, EXAMPLES, TOKEN, LiveServer, wait_batch
 
 SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()

@@ -9,7 +9,7 @@ import zipfile
 import pytest
 from fastapi.testclient import TestClient
 
-from app.core.archive import ArchiveError, ArchiveLimits, read_zip
+from app.exports.archive import ArchiveError, ArchiveLimits, read_zip
 from tests.utils.web import AUTH
 
 

@@ -14,7 +14,7 @@ import pytest
 from fastapi.testclient import TestClient
 from itsdangerous import TimestampSigner
 
-from app.core import session
+from app.auth import session
 from tests.utils.web import AUTH, EXAMPLES, TOKEN, wait_batch
 
 SIMILAR = Path(__file__).resolve().parent / "similar"

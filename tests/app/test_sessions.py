@@ -10,7 +10,7 @@ from pathlib import Path
 
 import httpx
 
-from app.core.session import COOKIE
+from app.auth.session import COOKIE
 from tests.utils.web import AUTH, TOKEN, LiveServer
 
 HTML = {"Accept": "text/html"}

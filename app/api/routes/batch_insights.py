@@ -19,14 +19,14 @@ from fastapi.responses import Response
 from pydantic import BaseModel, Field
 
 from app.api.deps import Instructor, LanguageDep, RepositoryDep, SettingsDep
-from app.core.bounded_work import in_child
 from app.core.errors import APIError, not_found
-from app.core.instructor_text import instructor_strings
 from app.exports.public import graded_report
+from app.http.bounded_work import in_child
 from app.storage.counts import BatchCounts
 from app.storage.models import Batch, Submission
 from app.storage.repository import Repository
 from app.views.diagnosis_names import diagnosis_name
+from app.views.instructor_text import instructor_strings
 from grader import BoundExceeded, Diagnosis, GradeReport, Text, template_source
 
 router = APIRouter(prefix="/api/batches", tags=["batches"], dependencies=[Instructor])

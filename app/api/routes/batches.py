@@ -24,20 +24,20 @@ from app.api.schemas import (
     NewBatchLinks,
     ReleaseSetting,
 )
-from app.core.archive import ArchiveError, ArchiveLimits, read_zip
-from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found, too_large
-from app.core.streams import HeldStream, take_stream_slot
-from app.core.student_keys import moodle_key
 from app.exports import moodle, results
 from app.exports import worksheet as sheets
+from app.exports.archive import ArchiveError, ArchiveLimits, read_zip
 from app.exports.release import Hold, batch_hold, installation_hold, zone_name
+from app.http.bounded_work import off_loop
+from app.http.streams import HeldStream, take_stream_slot
 from app.storage.attempts import AttemptBook
 from app.storage.counts import BatchCounts
 from app.storage.health import storage_fault
 from app.storage.models import Batch, Submission
 from app.storage.releases import set_release
 from app.storage.repository import NewItem, Repository
+from app.storage.student_keys import moodle_key
 from grader import Text
 
 log = logging.getLogger("app.batches")
@@ -201,7 +201,7 @@ async def batch_events(
             await asyncio.sleep(interval)
             idle += interval
 
-    give_back = take_stream_slot(request)  # 429 past the caps (app.core.streams)
+    give_back = take_stream_slot(request)  # 429 past the caps (app.http.streams)
     return HeldStream(
         stream(),
         give_back,

@@ -3,7 +3,7 @@ similar pairs with their diff).  Thin: the data comes from the batch API, which 
 pages' script calls with the session cookie.
 
 Every page needs the session (a browser is sent to the login form; anything else gets
-401).  State changes are POSTs only; the cookie is SameSite=Strict (app.core.session).
+401).  State changes are POSTs only; the cookie is SameSite=Strict (app.auth.session).
 """
 
 from __future__ import annotations
@@ -17,17 +17,17 @@ from fastapi.responses import HTMLResponse, RedirectResponse, Response
 
 from app.api.deps import LanguageDep, RepositoryDep, SettingsDep, client_address
 from app.api.routes.batch_insights import TooLargeToCompare, find_batch, main_diagnosis, similar_in, summary
-from app.core.bounded_work import off_loop
+from app.auth.session import clear_cookie, end_session, from_other_site, has_session, set_cookie
+from app.auth.throttle import LoginThrottle
 from app.core.errors import APIError, not_found
-from app.core.i18n import UI, strings
-from app.core.instructor_text import instructor_strings, owner_of
 from app.core.security import token_matches
-from app.core.session import clear_cookie, end_session, from_other_site, has_session, set_cookie
-from app.core.throttle import LoginThrottle
 from app.exports.public import graded_report
+from app.http.bounded_work import off_loop
 from app.storage.models import Submission
 from app.views.diagnosis_names import diagnosis_name, status_name
 from app.views.diff_view import DIFF_BOUND_S, MAX_DIFF_LINES, compared
+from app.views.i18n import UI, strings
+from app.views.instructor_text import instructor_strings, owner_of
 from app.views.templating import page_templates
 from grader import GradeReport, Text
 
@@ -117,7 +117,7 @@ async def login(
     next: Annotated[str | None, Form(max_length=2048)] = None,
 ) -> Response:
     """The form's login: wrong tokens are throttled per address and in all (429 with
-    Retry-After, app.core.throttle), a right one opens a session kept in the database."""
+    Retry-After, app.auth.throttle), a right one opens a session kept in the database."""
     if from_other_site(request):  # not counted: another site must not throttle the instructor
         return _page(request, "instructor/login.html", lang, 403, next=_safe_next(next), wrong=True)
     throttle: LoginThrottle = request.app.state.login_throttle

@@ -21,11 +21,8 @@ from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Resp
 from pydantic import BaseModel, Field
 
 from app.api.deps import Instructor, LanguageDep, SettingsDep
-from app.core.headers import framed_by
-from app.core.i18n import LANGUAGES, UI, strings
-from app.core.instructor_text import instructor_strings
-from app.core.lti_text import lti_strings
-from app.core.session import set_cookie
+from app.auth.session import set_cookie
+from app.http.headers import framed_by
 from app.lti.adapters import LaunchRequest
 from app.lti.deep_linking import Placement, placement, plain_origin
 from app.lti.launch import LtiTool
@@ -34,6 +31,9 @@ from app.lti.registration import register as register_dynamically
 from app.lti.registration import registration_secret, secret_matches
 from app.storage.lti_people import LaunchFacts, LtiPeople
 from app.storage.lti_registry import NewPlatform
+from app.views.i18n import LANGUAGES, UI, strings
+from app.views.instructor_text import instructor_strings
+from app.views.lti_text import lti_strings
 from app.views.templating import page_templates
 
 log = logging.getLogger("app.lti")

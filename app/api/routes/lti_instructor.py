@@ -16,8 +16,8 @@ from fastapi.responses import HTMLResponse, RedirectResponse
 from app.api.deps import LanguageDep
 from app.api.routes.instructor import Session
 from app.api.routes.lti import page
+from app.auth.session import from_other_site
 from app.core.errors import APIError, not_found
-from app.core.session import from_other_site
 from app.lti.launch import LtiTool
 from app.lti.roster import RosterUnavailable, not_submitted
 from app.storage.lti_people import LtiPeople

@@ -24,19 +24,19 @@ from fastapi.responses import HTMLResponse, Response
 
 from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
 from app.api.holds import student_hold
-from app.core.bounded_work import off_loop
 from app.core.errors import not_found
-from app.core.headers import framed_by
-from app.core.i18n import UI, strings
-from app.core.instructor_text import instructor_strings, owner_of
-from app.core.streams import HeldStream, take_stream_slot
 from app.exports.public import graded_report, public_report
 from app.exports.release import Hold
+from app.http.bounded_work import off_loop
+from app.http.headers import framed_by
+from app.http.streams import HeldStream, take_stream_slot
 from app.lti.deep_linking import plain_origin
 from app.storage.lti_people import LtiPeople
 from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
+from app.views.i18n import UI, strings
+from app.views.instructor_text import instructor_strings, owner_of
 from app.views.legend import legend_svg
 from app.views.result_view import build_view
 from app.views.source_view import HIGHLIGHT_BOUND_S, MAX_LINES, highlight_css
@@ -208,7 +208,7 @@ async def result_events(
         yield _event("images", {"ready": ready})
 
     headers = {"Cache-Control": "no-store", "X-Accel-Buffering": "no"}
-    give_back = take_stream_slot(request)  # 429 past the caps (app.core.streams)
+    give_back = take_stream_slot(request)  # 429 past the caps (app.http.streams)
     return HeldStream(stream(), give_back, media_type="text/event-stream", headers=headers)
 
 

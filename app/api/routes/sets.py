@@ -21,7 +21,7 @@ from app.api.probe_upload import ProbeForm, base_name, probe_info, probe_suffix,
 from app.api.schemas import CoefficientSets, SetsAdded
 from app.core.config import Settings
 from app.core.errors import APIError, not_found, too_large
-from app.core.projection_gate import ProjectionGate
+from app.http.projection_gate import ProjectionGate
 from grader import (
     COEFFICIENT_NAMES,
     EXPOSURE_HELP,

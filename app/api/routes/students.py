@@ -1,7 +1,7 @@
 """Students' attempts kept on the server: the student's own history (their browser's
 cookie names them), the instructor's per-student view and its CSV.
 
-A student is named by a key (app.core.student_keys); their attempts are the uploads
+A student is named by a key (app.storage.student_keys); their attempts are the uploads
 that named them and, for a Moodle participant, the batch files that were theirs.
 """
 
@@ -16,11 +16,11 @@ from fastapi.responses import HTMLResponse, Response
 from app.api.deps import AttemptsDep, Instructor, LanguageDep, SettingsDep
 from app.api.routes.instructor import Session, instructor_page
 from app.api.schemas import OneStudent, StudentList
-from app.core.bounded_work import off_loop
+from app.auth.student_cookie import claimed
 from app.core.errors import not_found
-from app.core.student_cookie import claimed
 from app.exports.attempts import StudentSummary, attempt_row, students_csv, summaries
 from app.exports.release import installation_hold
+from app.http.bounded_work import off_loop
 from app.storage.attempts import ORIGIN_BATCH
 
 router = APIRouter(tags=["students"])

@@ -9,7 +9,7 @@ connection's opening or of the previous response, else the connection is closed.
 `X-Forwarded-For` is believed only from the addresses in GRADER_TRUSTED_PROXIES, by
 `TrustedProxies` inside the app (uvicorn's own proxy handling stays off), which also
 marks the requests that came through such a proxy: only theirs say truly what
-`X-Forwarded-Host` the client asked for (app.core.session).
+`X-Forwarded-Host` the client asked for (app.auth.session).
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ import h11
 from uvicorn.middleware.proxy_headers import ProxyHeadersMiddleware
 from uvicorn.protocols.http.h11_impl import H11Protocol
 
+from app.auth.session import PROXIED
 from app.core.config import Settings
-from app.core.session import PROXIED
 
 MAX_HEADER_BYTES = 32 * 1024  # request line and headers together (h11's default is 16 KiB)
 

@@ -11,7 +11,7 @@ from another site, and every state change is a POST.  As a second fence a reques
 comes with the cookie but says it was sent from another site (Sec-Fetch-Site, Origin) is
 refused before it does anything.  The Origin is compared with the Host, and with
 X-Forwarded-Host only when the request came through a proxy of GRADER_TRUSTED_PROXIES
-(`PROXIED`, set by app.core.server.TrustedProxies): from anyone else that header is
+(`PROXIED`, set by app.http.server.TrustedProxies): from anyone else that header is
 the sender's choice.
 """
 

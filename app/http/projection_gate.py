@@ -27,8 +27,8 @@ from starlette.requests import Request
 from starlette.responses import Response
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from app.core.bodylimit import PageFor
 from app.core.errors import APIError
+from app.http.bodylimit import PageFor
 from grader import Text
 
 RETRY_AFTER_S = 30  # about one projection of a large map
@@ -117,7 +117,7 @@ class ProjectionAdmission:
         self.app = app
         self.gate = gate
         self.threshold = threshold
-        self.page_for = page_for  # the 429 as a page for a browser (app.core.bodylimit)
+        self.page_for = page_for  # the 429 as a page for a browser (app.http.bodylimit)
 
     def _is_map_upload(self, scope: Scope) -> bool:
         if scope["type"] != "http" or scope["method"] != "POST" or scope["path"].rstrip("/") != "/api/sets":

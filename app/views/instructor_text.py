@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from app.core.i18n import Phrasebook
+from app.views.i18n import Phrasebook
 from grader import Text
 
 INSTRUCTOR_UI = Phrasebook(
