@@ -1,6 +1,6 @@
 """The one way a route answers with server-sent events (sse-starlette's response).
 
-Every stream takes its place under the caps of app/core/streams.py before it starts
+Every stream takes its place under the caps of app/http/streams.py before it starts
 (429 past them) and gives it back when the response ends, however it ends: finished,
 the client gone (sse-starlette notices a disconnect even on an idle stream and cancels
 the generator), or the server stopping.  A comment goes out every `KEEP_ALIVE_S` while
@@ -18,7 +18,7 @@ from sse_starlette import EventSourceResponse, ServerSentEvent
 from starlette.requests import Request
 from starlette.types import Receive, Scope, Send
 
-from app.core.streams import take_stream_slot
+from app.http.streams import take_stream_slot
 
 KEEP_ALIVE_S = 15.0
 

@@ -6,7 +6,7 @@ from typing import Any
 
 from app.exports.feedback import feedback_line
 from app.exports.release import Hold, withheld_text
-from grader import DEFAULT_POSITION_TOLERANCE, FrameResult, GradeReport, score_parts_of
+from grader import DEFAULT_POSITION_TOLERANCE, FrameResult, GradeReport, public_frames, score_parts_of
 
 _PARTS = {
     "course_sets": "Course coefficient sets / 授業の係数セット",
@@ -33,13 +33,14 @@ def _frame_tests(
     """One test per frame, sharing its rubric part's points equally."""
     tests = []
     for part, title in _PARTS.items():
-        frames: list[FrameResult] = [f for f in report.frames if f.hidden == (part == "hidden_sets")]
+        # The frames as a student sees them (grader.public_frames): a hidden one has no errors to print.
+        frames = [f for f in public_frames(report) if f.hidden == (part == "hidden_sets")]
         each = points.get(part, 0.0) / len(frames) if frames else 0.0
         for f in frames:
             output = (
-                "a hidden set: pass or fail only"
-                if f.hidden
-                else f"max |error| {f.max_abs_error:.3g}, rms {f.rms_error:.3g}"
+                f"max |error| {f.max_abs_error:.3g}, rms {f.rms_error:.3g}"
+                if isinstance(f, FrameResult)
+                else "a hidden set: pass or fail only"
             )
             visibility = hidden_visibility if f.hidden else "visible"
             tests.append(

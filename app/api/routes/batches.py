@@ -26,20 +26,20 @@ from app.api.schemas import (
     ReleaseSetting,
 )
 from app.api.sse import KEEP_ALIVE_S, event, event_stream
-from app.core.archive import ArchiveError, ArchiveLimits, read_zip
-from app.core.bounded_work import off_loop
 from app.core.errors import APIError, not_found, too_large
-from app.core.student_keys import moodle_key
 from app.exports import moodle, results
 from app.exports import worksheet as sheets
+from app.exports.archive import ArchiveError, ArchiveLimits, read_zip
 from app.exports.release import Hold, batch_hold, installation_hold, zone_name
 from app.grading.progress import batch_key
+from app.http.bounded_work import off_loop
 from app.storage.attempts import AttemptBook
 from app.storage.counts import BatchCounts
 from app.storage.health import storage_fault
 from app.storage.models import Batch, Submission
 from app.storage.releases import set_release
 from app.storage.repository import NewItem, Repository
+from app.storage.student_keys import moodle_key
 from grader import Text
 
 log = logging.getLogger("app.batches")
@@ -206,7 +206,7 @@ async def batch_events(
                 await asyncio.sleep(interval)  # a burst of grades is one event
             seen = (await runner.progress.next(key, seen, KEEP_ALIVE_S)).version
 
-    return event_stream(request, stream(), retry_ms=2000)  # 429 past the caps (app.core.streams)
+    return event_stream(request, stream(), retry_ms=2000)  # 429 past the caps (app.http.streams)
 
 
 def _rows(request: Request, items: list[Submission], lang: str) -> list[dict[str, Any]]:

@@ -24,19 +24,19 @@ from sse_starlette import EventSourceResponse, ServerSentEvent
 from app.api.deps import LanguageDep, RepositoryDep, RunnerDep, SettingsDep
 from app.api.holds import student_hold
 from app.api.sse import event, event_stream
-from app.core.bounded_work import off_loop
 from app.core.errors import not_found
-from app.core.headers import framed_by
-from app.core.i18n import UI, strings
-from app.core.instructor_text import instructor_strings, owner_of
 from app.exports.public import graded_report, public_report
 from app.exports.release import Hold
 from app.grading.progress import WORKER_STAGES, shown_stage
+from app.http.bounded_work import off_loop
+from app.http.headers import framed_by
 from app.lti.deep_linking import plain_origin
 from app.storage.lti_people import LtiPeople
 from app.storage.models import STATE_DONE, STATE_RUNNING, Submission
 from app.storage.repository import Repository
 from app.views.favicon import favicon_ico
+from app.views.i18n import UI, strings
+from app.views.instructor_text import instructor_strings, owner_of
 from app.views.legend import legend_svg
 from app.views.result_view import build_view
 from app.views.source_view import HIGHLIGHT_BOUND_S, MAX_LINES, highlight_css
@@ -206,7 +206,7 @@ async def result_events(
             ready = latest is not None and bool(latest.images_ready)
         yield event("images", {"ready": ready})
 
-    return event_stream(request, stream())  # 429 past the caps (app.core.streams)
+    return event_stream(request, stream())  # 429 past the caps (app.http.streams)
 
 
 @lru_cache(maxsize=1)
