@@ -38,6 +38,7 @@ from grader.diagnosis.program_constants import off_constant, off_constants, roun
 from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
+from grader.diagnosis.program_normals import normal_finding_moved, normal_made
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
     MAX_NAMED,
@@ -141,6 +142,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         return [pasted(d, reading)]
     if d.code == "scale":
         return [kdiff_twice(d, reading)]
+    if d.code == "normal_vector":
+        return [normal_finding_moved(d, reading)]
     if d.code != "term_mismatch":
         return [d]
     kind = d.detail.get("kind")
@@ -390,6 +393,10 @@ def _normal(reading: Reading) -> Diagnosis | None:
     if normal is None:
         return None
     chain = list(reading.normal_chain) or [normal]
+    made_at = normal_made(reading) or normal  # where it becomes the normal: the main line
+    if made_at not in chain:  # a helper's argument: the name passed and what it is made from
+        names = dict.fromkeys(re.findall(r"[A-Za-z_]\w*", made_at.text))
+        chain += [made_at] + [reading.definitions[n] for n in names if n in reading.definitions]
     made = next(
         ((w, t) for w in chain for pattern, t in _NOT_NORMALS if pattern.search(w.text)), None
     )  # the first step of the chain that is not the normal
@@ -413,13 +420,13 @@ def _normal(reading: Reading) -> Diagnosis | None:
         f"{via.ja}。これは{what.ja}で、面の法線ではありません。視点座標系の単位法線 "
         "n = normalize((mg * nv).xyz) を使ってください。",
     )
+    steps = list(dict.fromkeys([made_at, source, normal]))
     detail = {
         "kind": "program_normal",
         "vector": normal.text,
-        "expressions": [expression(source.line, source.text)]
-        + ([expression(normal.line, normal.text)] if source != normal else []),
+        "expressions": [expression(w.line, w.text) for w in steps],
     }
-    return located("normal_vector", text, list(dict.fromkeys([source.line, normal.line])), detail)
+    return located("normal_vector", text, list(dict.fromkeys(w.line for w in steps)), detail)
 
 
 def _named(d: Diagnosis, reading: Reading) -> Diagnosis:

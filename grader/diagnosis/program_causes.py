@@ -374,8 +374,12 @@ def kdiff_twice(d: Diagnosis, reading: Reading, kdiff: float = 0.8) -> Diagnosis
     places = [w for w in reading.writes if w.variable in path and _KDIFF.search(w.text)]
     if len(places) < 2:
         return d
-    shown = places[:MAX_NAMED]
-    where = "; ".join(f"line {w.line}: {_short(w)}" for w in shown)
+    # the bench counts one main line: the later statement on the output's path, the one that
+    # multiplies it again (the template's `idiff = ... kdiff ...` kept after a helper's)
+    outputs = {w.variable for w in reading.outputs}
+    last = next((w for w in reversed(places) if w.variable in outputs), places[-1])
+    shown = [last, *[w for w in places if w is not last][: MAX_NAMED - 1]]
+    where = "; ".join(f"line {w.line}: {_short(w)}" for w in sorted(shown, key=lambda w: w.line))
     text = d.text + Text(
         f" kdiff is multiplied in {len(places)} places, so one of these is one too many: {where}. "
         "Keep one of them.",

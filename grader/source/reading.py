@@ -27,7 +27,7 @@ from functools import lru_cache
 
 from grader.source.constants import Evaluator, literal
 from grader.source.lines import expanded_rows
-from grader.source.summands import carrying, free_summands, indexed_reads, passed_for, pasted
+from grader.source.summands import carrying, free_summands, indexed_reads, parameter_at, passed_for, pasted
 from grader.source.swizzles import base_name as _base_name
 from grader.source.swizzles import declared_name as _declared_name
 from grader.source.swizzles import identifiers as _identifiers
@@ -384,11 +384,12 @@ def _late_writes(program: _Program, outputs: list[tuple[str, Node, Node | None]]
     return late
 
 
-def _normal(program: _Program, vectors: dict[str, int]) -> Write | None:
+def _normal(program: _Program, vectors: dict[str, int], reads: list[Node]) -> Write | None:
     if not vectors:
         return None
     name = max(vectors, key=lambda v: vectors[v])
-    for variable, statement, _ in program.writes:
+    own = [] if parameter_at(program.root, reads, name) else program.writes  # else: its calls
+    for variable, statement, _ in own:
         if variable == name:
             return _write(program, name, statement)
     for _, argument in passed_for(program.root, name):  # a helper's parameter: what it is passed
@@ -455,10 +456,11 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
         for v, _, value in program.writes
         if value is not None and (v == output or v in reaching)
     ]
-    for node, index in _uniform_reads(program.root, uniform):
+    reads = _uniform_reads(program.root, uniform)
+    for node, index in reads:
         term = reader.term(node, index)
         terms.append(replace(term, summed=_reaches(term.target, output, reaching, sources)))
-    normal = _normal(program, reader.vectors)
+    normal = _normal(program, reader.vectors, [node for node, _ in reads])
     writes = program.writes
     carried = carrying(writes, uniform)
     rows: dict[int, str] = {}

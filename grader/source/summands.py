@@ -171,3 +171,20 @@ def passed_for(root: Node, name: str) -> list[tuple[str, Node]]:
         if arguments is not None and at is not None and at < len(arguments.named_children):
             found.append((text_of(callee) if callee is not None else "", arguments.named_children[at]))
     return sorted(found, key=lambda pair: pair[1].start_byte)
+
+
+def parameter_at(root: Node, reads: list[Node], name: str) -> bool:
+    """Whether `name` is a parameter of the function the reads are in: there the formula's
+    vector is what each call passes, not a variable of the same name elsewhere (main's
+    own `n`, unused, beside a helper `irradiance(vec3 n)` called with another vector)."""
+    for read in reads:
+        function = read.parent
+        while function is not None and function.type != "function_definition":
+            function = function.parent
+        declarator = function.child_by_field_name("declarator") if function is not None else None
+        listing = declarator.child_by_field_name("parameters") if declarator is not None else None
+        for parameter in listing.named_children if listing is not None else []:
+            named = parameter.child_by_field_name("declarator")
+            if parameter.type == "parameter_declaration" and named is not None and text_of(named) == name:
+                return True
+    return False

@@ -1,4 +1,4 @@
-// expect: normal_vector @ vec4 q = mw * pv;
+// expect: normal_vector @ vec3 n = normalize(q.xyz);
 #version 410 core
 const vec3 kdiff = vec3(0.8, 0.8, 0.8);
 layout (location = 0) in vec4 pv;
