@@ -34,7 +34,7 @@ from grader.diagnosis.program_causes import (
     precedence,
     shifted,
 )
-from grader.diagnosis.program_constants import off_constant, off_constants, rounded
+from grader.diagnosis.program_constants import divided_to_zero, off_constant, off_constants, rounded
 from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
@@ -167,20 +167,20 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
             return [missing_in_sum(d, reading)]
     wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)][:MAX_NAMED]
     if wrong and kind in _TERM_KINDS:
-        return [_wrong_terms(d, reading, wrong)]
+        return [_wrong_terms(d, reading, wrong, pointers.text)]
     return [d]
 
 
-def _wrong_terms(d: Diagnosis, reading: Reading, wrong: list[Term]) -> Diagnosis:
+def _wrong_terms(d: Diagnosis, reading: Reading, wrong: list[Term], source: str) -> Diagnosis:
     """A term finding on the terms the program writes unlike the slide: those terms (and
     the constant they are written with, where its value is what is off)."""
-    constants = off_constants(reading, wrong)
-    lines = [w.line for w in constants] + [t.line for t in wrong]
+    constants = off_constants(reading, wrong, source)
+    lines = [w.line for w, _, _ in constants] + [t.line for t in wrong]
     ordered = lines + [n for n in d.lines if n not in lines]
-    named = [expression(w.line, w.text) for w in constants] + [expression(t.line, t.text) for t in wrong]
+    named = [expression(w.line, w.text) for w, _, _ in constants]
+    named += [expression(t.line, t.text) for t in wrong]
     said = d.text
-    for w in constants:
-        value, k = reading.constants[w.variable].value or 0.0, f"k{w.variable[1]}"
+    for w, value, k in constants:  # the program's own name, where its value is written
         said += Text(
             f" The term is written with {w.variable} = {value:.6g} (line {w.line}: {w.text}); "
             f"the slide's {k} is {SLIDE_CONSTANTS[k]:.6g}.",
@@ -306,6 +306,9 @@ def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> D
     zero = [w for w, value in defined if value is not None and abs(value) <= 1e-6]
     if zero:  # the program agrees: the constant is 0 where it is defined
         return replace(d, detail={**d.detail, "expressions": [expression(w.line, w.text) for w in zero]})
+    divided = None if defined else divided_to_zero(d, reading, coefficients)
+    if divided is not None:  # no constant of that name: the program's own, made 0 by a division
+        return divided
     terms = [t for k in coefficients for t in reading.terms_of(k)]
     zero_terms = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
     if zero_terms:
@@ -344,19 +347,23 @@ def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> D
 def _zero_terms(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
     """Terms whose factors make 0: the constants among them that are 0 (an integer
     division where they are defined) first."""
-    names = {n for t in terms for n in re.findall(r"[A-Za-z_]\w*", t.text)}
+    # the factors written beside the terms too: `A1 * 0.488603 * (sh[1] * y + ...)`
+    statements = [t.text for t in terms] + [w.text for t in terms for w in reading.writes_on(t.line)]
+    names = {n for text in statements for n in re.findall(r"[A-Za-z_]\w*", text)}
     zeros = [c for c in reading.constants.values() if c.name in names and c.value is not None]
     zeros = [c for c in zeros if abs(c.value or 0.0) <= 1e-9]
     parts = [(c.line, c.text) for c in zeros] + [(t.line, t.text) for t in terms]
     where = "; ".join(f"line {n}: {text}" for n, text in parts)
     divided = [c for c in zeros if c.integer_division]
     inline = [(t.line, m.group(0)) for t in terms for m in [INT_DIVISION.search(t.text)] if m]
+    found = INT_DIVISION.search(divided[0].text) if divided else None
+    division = found.group(0) if found else "1/2"
     why = (
         Text(
-            f" {divided[0].name} is 0 because of an integer division: in GLSL 1/2 and 2/3 are 0; "
-            "write 1.0/2.0.",
-            f"{divided[0].name} は整数の割り算のため 0 です。GLSL では 1/2 も 2/3 も 0 です。"
-            "1.0/2.0 と書いてください。",
+            f" {divided[0].name} is 0 because {division} is an integer division: in GLSL 1/2 and 2/3 "
+            f"are 0; write {as_floats(division)}.",
+            f"{divided[0].name} は {division} が整数の割り算のため 0 です。GLSL では 1/2 も 2/3 も 0 です。"
+            f"{as_floats(division)} と書いてください。",
         )
         if divided
         else Text(

@@ -316,23 +316,35 @@ def divided_instead(term: Term) -> Text | None:
     )
 
 
-def _typos(reading: Reading, k: int) -> list[Term]:
+def _typos(reading: Reading, k: int, polynomial: str | None = None) -> list[Term]:
     """The summed terms on coefficient k's polynomial that read another coefficient,
     one whose own polynomial that is not (`sh[7] * y * z` where the slide has sh[5])."""
-    polynomials = [a for a, _ in SLIDE_WEIGHTS.get(k, ())]
+    polynomials = [polynomial] if polynomial is not None else [a for a, _ in SLIDE_WEIGHTS.get(k, ())]
     if not polynomials:
         return []
     own = {j: {a for a, _ in SLIDE_WEIGHTS.get(j, ())} for j in range(10)}
     return [t for t in reading.terms if t.summed and t.axes == polynomials[0] and t.axes not in own[t.index]]
 
 
+def _lacking(d: Diagnosis, reading: Reading) -> tuple[int, list[Term], bool]:
+    """The coefficient a finding measures as missing, the terms that read another index
+    on its polynomial, and whether the coefficient is read nowhere (else only its
+    z² term is missing: `k3 * sh[7] * z * z` beside `- k5 * sh[6]`)."""
+    if d.detail.get("kind") == "k3_missing":
+        written = any(t.index == 6 and t.axes == "zz" and t.summed for t in reading.terms)
+        return 6, [] if written else _typos(reading, 6, "zz"), not reading.terms_of(6)
+    k = int(d.detail.get("coefficient", -1))
+    return k, [] if reading.terms_of(k) else _typos(reading, k), True
+
+
 def index_typo(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
     """A coefficient never read, and another one read on its polynomial: one index
     typo, on that term; with several such terms, one of these, each with its line. The
     other coefficients' extra terms follow from it and are folded in."""
-    for d in [d for d in found if d.code == "term_mismatch" and d.detail.get("kind") == "missing"]:
-        k = int(d.detail.get("coefficient", -1))
-        typos = [] if reading.terms_of(k) else _typos(reading, k)
+    for d in [
+        d for d in found if d.code == "term_mismatch" and d.detail.get("kind") in ("missing", "k3_missing")
+    ]:
+        k, typos, unread = _lacking(d, reading)
         if not typos:
             continue
         follows = [
@@ -344,11 +356,19 @@ def index_typo(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
             return [_typo_one_of(d, k, typos), *rest]
         t = typos[0]
         name = COEFFICIENT_NAMES[k]
+        unused = (
+            Text(f"sh[{k}] ({name}) is not used", f"sh[{k}]（{name}）が使われていません")
+            if unread
+            else Text(
+                f"sh[{k}] ({name}) is read only in −k5·{name}, not in its z² term",
+                f"sh[{k}]（{name}）は −k5·{name} でしか読まれず、z² の項で読まれていません",
+            )
+        )
         text = Text(
             f"Line {t.line}: {t.text} reads sh[{t.index}] where the slide has {name} = sh[{k}] "
-            f"({SLIDE_TEXT[k]}): sh[{k}] ({name}) is not used. Write sh[{k}] there.",
+            f"({SLIDE_TEXT[k]}): {unused.en}. Write sh[{k}] there.",
             f"{t.line} 行目: {t.text} はスライドで {name} = sh[{k}] のところで sh[{t.index}] を読んでいます"
-            f"（{SLIDE_TEXT[k]}）。sh[{k}]（{name}）が使われていません。そこを sh[{k}] にしてください。",
+            f"（{SLIDE_TEXT[k]}）。{unused.ja}。そこを sh[{k}] にしてください。",
         )
         lines = list(dict.fromkeys([t.line, *d.lines]))
         detail = {**d.detail, "kind": "wrong_index", "coefficients": [k, t.index]}

@@ -10,11 +10,13 @@ from dataclasses import replace
 from grader.diagnosis.observed import located
 from grader.diagnosis.program_terms import (
     DIGITS_MATCH,
+    INT_DIVISION,
     MAX_NAMED,
     ROUNDED_RANGE,
     SLIDE_CONSTANTS,
     SLIDE_TERMS,
     SLIDE_VALUES,
+    as_floats,
     constant_named,
     expression,
     is_slide,
@@ -133,23 +135,29 @@ def _vector_terms(
     return located("normal_vector", text, lines, detail)
 
 
-def off_constants(reading: Reading, terms: list[Term]) -> list[Write]:
-    """The named constants (k1..k5) a wrong term is written with whose value is not the
-    slide's, and whose ratio to it is the term's: the term is right, the constant is not."""
-    found: list[Write] = []
+def off_constants(reading: Reading, terms: list[Term], source: str = "") -> list[tuple[Write, float, str]]:
+    """The constants a wrong term is written with (named k1..k5 or not, `const`, a local
+    `float` or a `#define`) whose value is not the slide's, and whose ratio to a slide
+    constant is the term's: the term is right, the constant's value is not (a transposed
+    `#define K3 0.473125`); each with its value and the slide constant it stands for."""
+    written = [
+        (Write(c.name, c.line, c.text), c.value) for c in reading.constants.values() if c.value is not None
+    ] + (_defined(source) if "define" in source else [])
+    found: list[tuple[Write, float, str]] = []
     for term in terms:
         slide = [w for a, w in SLIDE_TERMS.get(term.index, ()) if a == term.axes]
-        if term.weight is None or not slide:
+        if term.weight is None or not slide or term.weight == 0:
             continue
-        ratio = term.weight / slide[0]
-        for name in dict.fromkeys(re.findall(r"\b[kKcC][1-5]\b", term.text)):
-            constant = reading.constants.get(name)
-            value = constant.value if constant is not None else None
-            expected = SLIDE_CONSTANTS[f"k{name[1]}"]
-            if constant is None or value is None or abs(value - expected) <= DIGITS_MATCH * expected:
+        ratio, names = term.weight / slide[0], set(re.findall(r"[A-Za-z_]\w*", term.text))
+        for write, value in written:
+            literal = re.search(rf"(?<![\w.]){re.escape(f'{value:g}')}", term.text)
+            if (write.variable not in names and not literal) or any(
+                abs(value - v) <= DIGITS_MATCH * v for v, _ in SLIDE_VALUES
+            ):  # not in the term, or a slide constant itself (then its name is what is wrong)
                 continue
-            if abs(value / expected - ratio) <= 1e-3 * abs(ratio):
-                found.append(Write(constant.name, constant.line, constant.text))
+            meant = [k for k, v in SLIDE_CONSTANTS.items() if abs(value / v - ratio) <= 1e-3 * abs(ratio)]
+            if meant:
+                found.append((write, value, meant[0]))
     return list(dict.fromkeys(found))
 
 
@@ -208,3 +216,33 @@ def rounded(reading: Reading, source: str = "") -> Diagnosis | None:
     )
     detail = {"kind": "rounded", "expressions": [expression(n, t) for n, t, _ in parts]}
     return located("term_mismatch", text, list(dict.fromkeys(n for n, _, _ in parts)), detail)
+
+
+def divided_to_zero(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Diagnosis | None:
+    """`k1 is 0` measured where the program has no k1 (`float a2 = 1 / 4 * pi;` in the
+    Y_lm form): its own constants that an integer division makes 0 and that it uses, by
+    their names, on the line where each is defined, never a name it does not have."""
+    zeros = [
+        c for c in reading.constants.values()
+        if c.integer_division and c.value is not None and abs(c.value) <= 1e-9
+        and uses_of(reading, c.name, {c.line})
+    ]  # fmt: skip
+    if not zeros:
+        return None
+    first = zeros[0]
+    found = INT_DIVISION.search(first.text)
+    division = found.group(0) if found else "1/2"
+    used = uses_of(reading, first.name, {c.line for c in zeros})[: MAX_NAMED - len(zeros)]
+    parts = [(c.line, c.text) for c in zeros] + [(w.line, w.text) for w in used]
+    which = ", ".join(COEFFICIENT_NAMES[k] for k in coefficients)
+    where = "; ".join(f"line {n}: {text}" for n, text in parts)
+    text = Text(
+        f"{first.name} is 0 (line {first.line}: {first.text}): {division} is an integer division, 0 in GLSL "
+        f"(1/2 and 2/3 are 0 too), so the terms of {which} have no effect on the output ({where}). "
+        f"Write {as_floats(division)}.",
+        f"{first.name} が 0 です（{first.line} 行目: {first.text}）。{division} は整数の割り算で、GLSL では "
+        f"0 です（1/2 も 2/3 も 0）。そのため {which} の項が出力に効いていません（{where}）。"
+        f"{as_floats(division)} と書いてください。",
+    )
+    detail = {**d.detail, "kind": "zero_factor", "expressions": [expression(n, t) for n, t in parts]}
+    return located("term_mismatch", text, list(dict.fromkeys(n for n, _ in parts)), detail)

@@ -46,24 +46,39 @@ def as_written(d: Diagnosis, pointers: Pointers) -> Diagnosis:
     student's line uses it (`sh[1] * z` on a line that says `L1m1 * z`)."""
     expressions = d.detail.get("expressions")
     macros = coefficient_macros(pointers.text, pointers.uniform)
-    if not expressions or not macros:
-        return d
     rows = pointers.text.split("\n")
+    numbers = [m.groups() for m in map(_NUMBER_DEFINE.match, rows) if m] if "define" in pointers.text else []
+    if not expressions or not (macros or numbers):
+        return d
     written = []
     for e in expressions:
         row = rows[e["line"] - 1] if 0 < e["line"] <= len(rows) else ""
         on_row = [m for m in macros if re.search(rf"\b{re.escape(m.name)}\b", row)]
-        written.append({**e, "text": _in_names(e["text"], row, on_row, pointers.uniform)})
+        named = [(n, v) for n, v in numbers if re.search(rf"\b{re.escape(n)}\b", row)]
+        written.append({**e, "text": _in_names(e["text"], row, on_row, pointers.uniform, named)})
     return replace(d, detail={**d.detail, "expressions": written})
+
+
+# `#define K3 0.743125`: a number macro, whose value the expanded code shows in its place.
+_NUMBER_DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)\s+(\d*\.?\d+(?:[eE][-+]?\d+)?)\s*$")
+
+
+def _numbers_named(text: str, numbers: list[tuple[str, str]]) -> str:
+    for name, literal in numbers:
+        text = re.sub(rf"(?<![\w.]){re.escape(literal)}(?![\w.])", name, text)
+    return text
 
 
 def _squeezed(text: str) -> str:
     return re.sub(r"\s+", "", text)
 
 
-def _in_names(text: str, row: str, macros: list[CoefficientMacro], uniform: str) -> str:
+def _in_names(
+    text: str, row: str, macros: list[CoefficientMacro], uniform: str, numbers: list[tuple[str, str]]
+) -> str:
     """`text` with `uniform[k]` put back as the macro the row uses for it: one macro,
-    or one per index, whichever gives text that is on the row; else `text` as it is."""
+    or one per index, whichever gives text that is on the row (the row's number macros
+    put back too: `K3 * sh[6]` for `0.743125 * sh[6]`); else `text` as it is."""
     if _squeezed(text) in _squeezed(row) or text.lstrip().startswith("#"):
         return text
 
@@ -74,8 +89,8 @@ def _in_names(text: str, row: str, macros: list[CoefficientMacro], uniform: str)
         return out
 
     first_per_index = list({m.index: m for m in reversed(macros)}.values())
-    for chosen in [[m] for m in macros] + [first_per_index]:
-        candidate = named(chosen)
-        if _squeezed(candidate) in _squeezed(row):
-            return candidate
+    for chosen in [[], *([m] for m in macros), first_per_index]:
+        for candidate in (named(chosen), _numbers_named(named(chosen), numbers)):
+            if _squeezed(candidate) in _squeezed(row):
+                return candidate
     return text
