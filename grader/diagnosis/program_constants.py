@@ -41,7 +41,9 @@ def off_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Dia
         if named:  # the program's own value is off: the measured statement stands, on its line
             lines = [w.line for w in named] + [n for n in d.lines if n not in {w.line for w in named}]
             detail = {**d.detail, "expressions": [expression(w.line, w.text) for w in named]}
-            return replace(d, line=lines[0], lines=tuple(lines), detail=detail)
+            return replace(
+                _in_own_name(d, name, named[0].variable), line=lines[0], lines=tuple(lines), detail=detail
+            )
         return d
     terms = [t for k in coefficients for t in reading.terms_of(k)]
     constant = defined[0]
@@ -66,6 +68,19 @@ def off_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Dia
     )
     detail = {**d.detail, "kind": "one_of", "expressions": [expression(n, t) for n, t in candidates]}
     return located("term_mismatch", text, list(dict.fromkeys(n for n, _ in candidates)), detail)
+
+
+def _in_own_name(d: Diagnosis, name: str, own: str) -> Diagnosis:
+    """`k1 is 0.492043 ...` said of the program's own constant by its name (`kB (the
+    slide's k1) is ...`): never a name the program does not have."""
+    if own.lower() == name:
+        return d
+    start = re.compile(rf"^{re.escape(name)}\b")
+    return replace(
+        d,
+        message=start.sub(f"{own} (the slide's {name})", d.message, count=1),
+        message_ja=start.sub(f"{own}（スライドの {name}）", d.message_ja, count=1),
+    )
 
 
 def _valued(reading: Reading, name: str, factor: float) -> list[Write]:

@@ -153,3 +153,32 @@ def test_a_constant_added_beside_a_scale_is_the_main_error(engine, name: str, ad
     assert errors[1].message.startswith("Apart from the constant added") and "times the expected" not in (
         errors[1].message
     )
+
+
+@pytest.mark.parametrize(
+    ("name", "own"),
+    [
+        ("value_define_transposed.vert", "K3"),
+        ("value_define_k5_typo_helper.vert", "C5"),
+        ("value_const_band_int_division.vert", "A1"),
+        ("value_const_k2_int_division_fraction.vert", "B1"),
+        ("value_local_band2_zero_loop.vert", "a2"),
+        ("value_local_float_typo.vert", "c2"),
+        ("value_const_helper_transposed.vert", "kB"),
+    ],
+)
+def test_a_wrong_value_is_named_by_the_programs_own_name(engine, name: str, own: str) -> None:  # type: ignore[no-untyped-def]
+    """A constant whose value is wrong where it is defined: the main error is on that
+    line and says the program's name for it (in both languages), never a slide name
+    (`k2 is 0`) the program does not define."""
+    source = (LOCATED / name).read_text(encoding="utf-8")
+    report = engine.grade(source.encode("utf-8"), name, CONFIG).report
+    first = next(d for d in report.diagnoses if d.severity == "error")
+    assert first.line is not None and re.search(
+        rf"\b{own}\s*=|#define\s+{own}\b", source.split("\n")[first.line - 1]
+    )
+    assert re.search(rf"\b{own}\b", first.message) and re.search(rf"\b{own}\b", first.message_ja), (
+        first.message
+    )
+    said = re.match(r"(k[1-5]) (is|has)\b", first.message)
+    assert said is None or re.search(rf"\b{said.group(1)}\b", source, re.IGNORECASE), first.message
