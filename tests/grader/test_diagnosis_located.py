@@ -182,3 +182,14 @@ def test_a_wrong_value_is_named_by_the_programs_own_name(engine, name: str, own:
     )
     said = re.match(r"(k[1-5]) (is|has)\b", first.message)
     assert said is None or re.search(rf"\b{said.group(1)}\b", source, re.IGNORECASE), first.message
+
+
+def test_a_term_read_through_number_macros_is_quoted_as_written(engine) -> None:  # type: ignore[no-untyped-def]
+    """`#define K3 0.743125`: the message and the expression quote `K3 * sh[5] * z * z`,
+    what the student's line says, not the expanded `0.743125 * sh[5] * z * z`."""
+    name = "index_l20_z2_define_helper.vert"
+    report = engine.grade((LOCATED / name).read_bytes(), name, CONFIG).report
+    first = next(d for d in report.diagnoses if d.severity == "error")
+    assert "K3 * sh[5] * z * z" in first.message and "0.743125 * sh[5]" not in first.message, first.message
+    assert "K3 * sh[5] * z * z" in first.message_ja
+    assert [e["text"] for e in first.detail["expressions"]] == ["K3 * sh[5] * z * z"]
