@@ -34,7 +34,13 @@ from grader.diagnosis.program_causes import (
     precedence,
     shifted,
 )
-from grader.diagnosis.program_constants import divided_to_zero, off_constant, off_constants, rounded
+from grader.diagnosis.program_constants import (
+    divided_to_zero,
+    fold_zero_band,
+    off_constant,
+    off_constants,
+    rounded,
+)
 from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
@@ -74,7 +80,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided: list[Diagnosis] = []
     for d in found:
         decided += _decided(d, reading, pointers)
-    decided = _fold_not_added(_fold_vector_terms(decided, reading), reading)
+    decided = fold_zero_band(_fold_not_added(_fold_vector_terms(decided, reading), reading), reading)
     decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):

@@ -76,10 +76,12 @@ def _in_own_name(d: Diagnosis, name: str, own: str) -> Diagnosis:
     if own.lower() == name:
         return d
     start = re.compile(rf"^{re.escape(name)}\b")
-    return replace(
-        d,
-        message=start.sub(f"{own} (the slide's {name})", d.message, count=1),
-        message_ja=start.sub(f"{own}（スライドの {name}）", d.message_ja, count=1),
+    said = d.text
+    return d.with_text(
+        Text(
+            start.sub(f"{own} (the slide's {name})", said.en, count=1),
+            start.sub(f"{own}（スライドの {name}）", said.ja, count=1),
+        )
     )
 
 
@@ -259,5 +261,33 @@ def divided_to_zero(d: Diagnosis, reading: Reading, coefficients: list[int]) -> 
         f"0 です（1/2 も 2/3 も 0）。そのため {which} の項が出力に効いていません（{where}）。"
         f"{as_floats(division)} と書いてください。",
     )
-    detail = {**d.detail, "kind": "zero_factor", "expressions": [expression(n, t) for n, t in parts]}
+    detail = {
+        **d.detail, "kind": "zero_factor", "coefficients": coefficients, "zero_constant": first.name,
+        "expressions": [expression(n, t) for n, t in parts],
+    }  # fmt: skip
     return located("term_mismatch", text, list(dict.fromkeys(n for n, _ in parts)), detail)
+
+
+_DEGREE = {0: 0, 1: 1, 2: 1, 3: 1, 4: 2, 5: 2, 6: 2, 7: 2, 8: 2}  # each coefficient's band l
+
+
+def fold_zero_band(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """Terms of the same band measured missing beside the program's constant made 0 by a
+    division follow from it (`a2 = 1 / 4 * pi` is L20's factor too): one cause, one error."""
+    zero = next((d for d in found if "zero_constant" in d.detail), None)
+    if zero is None:
+        return found
+    degrees = {_DEGREE.get(int(k)) for k in zero.detail.get("coefficients", [])}
+    follows = [
+        d for d in found
+        if d is not zero and d.code == "term_mismatch" and d.detail.get("kind") in _MISSING_KINDS
+        and {_DEGREE.get(int(k)) for k in d.detail.get("coefficients", [])} <= degrees
+    ]  # fmt: skip
+    if not follows:
+        return found
+    merged = sorted({int(k) for d in [zero, *follows] for k in d.detail.get("coefficients", [])})
+    again = divided_to_zero(zero, reading, merged) or zero
+    return [again if d is zero else d for d in found if d not in follows]
+
+
+_MISSING_KINDS = frozenset({"missing", "k3_missing", "k5_missing"})

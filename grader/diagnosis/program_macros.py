@@ -56,14 +56,15 @@ def as_written(d: Diagnosis, pointers: Pointers) -> Diagnosis:
         on_row = [m for m in macros if re.search(rf"\b{re.escape(m.name)}\b", row)]
         named = [(n, v) for n, v in numbers if re.search(rf"\b{re.escape(n)}\b", row)]
         written.append({**e, "text": _in_names(e["text"], row, on_row, pointers.uniform, named)})
-    message, message_ja = d.message, d.message_ja
+    said = d.text
     for before, after in zip(expressions, written, strict=True):  # the message quotes them as written too
         if (
             before["text"] != after["text"] and f"{pointers.uniform}[" in before["text"]
         ):  # a term, not a number
-            message = message.replace(before["text"], after["text"])
-            message_ja = message_ja.replace(before["text"], after["text"])
-    return replace(d, message=message, message_ja=message_ja, detail={**d.detail, "expressions": written})
+            said = Text(
+                said.en.replace(before["text"], after["text"]), said.ja.replace(before["text"], after["text"])
+            )
+    return replace(d.with_text(said), detail={**d.detail, "expressions": written})
 
 
 # `#define K3 0.743125`: a number macro, whose value the expanded code shows in its place.

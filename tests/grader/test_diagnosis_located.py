@@ -193,3 +193,13 @@ def test_a_term_read_through_number_macros_is_quoted_as_written(engine) -> None:
     assert "K3 * sh[5] * z * z" in first.message and "0.743125 * sh[5]" not in first.message, first.message
     assert "K3 * sh[5] * z * z" in first.message_ja
     assert [e["text"] for e in first.detail["expressions"]] == ["K3 * sh[5] * z * z"]
+
+
+def test_a_band_made_zero_by_a_division_is_one_error(engine) -> None:  # type: ignore[no-untyped-def]
+    """`float a2 = 1 / 4 * pi;` is the factor of every band-2 term: L20 measured missing
+    beside it follows from it, folded into the one error on a2's line."""
+    name = "value_local_band2_zero_loop.vert"
+    report = engine.grade((LOCATED / name).read_bytes(), name, CONFIG).report
+    errors = [d for d in report.diagnoses if d.severity == "error"]
+    assert len(errors) == 1, [d.message for d in errors]
+    assert "L20" in errors[0].message and errors[0].message.startswith("a2 is 0")
