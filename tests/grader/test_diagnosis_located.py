@@ -165,6 +165,7 @@ def test_a_constant_added_beside_a_scale_is_the_main_error(engine, name: str, ad
         ("value_local_band2_zero_loop.vert", "a2"),
         ("value_local_float_typo.vert", "c2"),
         ("value_const_helper_transposed.vert", "kB"),
+        ("value_const_a1_basis_ternary.vert", "A1"),
     ],
 )
 def test_a_wrong_value_is_named_by_the_programs_own_name(engine, name: str, own: str) -> None:  # type: ignore[no-untyped-def]
