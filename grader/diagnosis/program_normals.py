@@ -39,7 +39,9 @@ def normal_finding_moved(d: Diagnosis, reading: Reading) -> Diagnosis:
         return d
     kind = d.detail.get("kind")
     if kind == "light_vector":  # where it is passed on as the normal, unless already among its lines
-        at: Write | None = reading.normal if reading.normal.line not in d.lines else None
+        made = normal_made(reading)
+        from_normal = made is not None and re.search(r"\bnv\b", made.text)  # then the reading is not it
+        at: Write | None = reading.normal if reading.normal.line not in d.lines and not from_normal else None
     elif kind == "not_unit":
         at = next((w for w in reading.normal_chain if _NORMALIZING.search(w.text)), None)
     else:
