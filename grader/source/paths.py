@@ -259,20 +259,27 @@ def _expression(walk: _Walk, node: Node, state: _State) -> _State:
 
 def _evaluated(node: Node) -> Iterator[Node]:
     """The nodes of an expression that are evaluated on every path through it, inner
-    ones first (the right side of `a = b` is done before `a` is written)."""
-    if node.type == "conditional_expression":
-        condition = node.child_by_field_name("condition")
-        if condition is not None:
-            yield from _evaluated(condition)
-        return
-    children = node.named_children
-    if node.type == "binary_expression":
-        operator = node.child_by_field_name("operator")
-        if operator is not None and text_of(operator) in ("&&", "||", "^^"):
-            children = children[:1]
-    for child in children:
-        yield from _evaluated(child)
-    yield node
+    ones first (the right side of `a = b` is done before `a` is written).  A stack, not
+    recursion: a sum of 1,500 terms is a tree 1,500 deep, past Python's recursion limit,
+    and a long but valid shader was an internal error."""
+    stack: list[tuple[Node, bool]] = [(node, False)]
+    while stack:
+        current, children_done = stack.pop()
+        if children_done:
+            yield current
+            continue
+        if current.type == "conditional_expression":  # only its condition surely runs
+            condition = current.child_by_field_name("condition")
+            if condition is not None:
+                stack.append((condition, False))
+            continue
+        children = current.named_children
+        if current.type == "binary_expression":
+            operator = current.child_by_field_name("operator")
+            if operator is not None and text_of(operator) in ("&&", "||", "^^"):
+                children = children[:1]
+        stack.append((current, True))
+        stack.extend((child, False) for child in reversed(children))
 
 
 def _components(walk: _Walk, target: Node, name: str) -> frozenset[int]:

@@ -25,9 +25,19 @@ import re
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
-from grader.source.constants import Evaluator, literal
+from grader.source.constants import Evaluator
 from grader.source.lines import expanded_rows
-from grader.source.summands import carrying, free_summands, indexed_reads, parameter_at, passed_for, pasted
+from grader.source.summands import (
+    MAX_READS,
+    TooLargeToRead,
+    carrying,
+    free_summands,
+    indexed_reads,
+    parameter_at,
+    passed_for,
+    pasted,
+    uniform_reads,
+)
 from grader.source.swizzles import base_name as _base_name
 from grader.source.swizzles import declared_name as _declared_name
 from grader.source.swizzles import identifiers as _identifiers
@@ -352,22 +362,6 @@ def _reaching(program: _Program, starts: set[str]) -> set[str]:
     return found
 
 
-def _uniform_reads(root: Node, uniform: str) -> list[tuple[Node, int]]:
-    found: list[tuple[Node, int]] = []
-    stack = [root]
-    while stack:
-        n = stack.pop()
-        if n.type == "subscript_expression" and _base_name(n) == uniform:
-            index = n.child_by_field_name("index")
-            if index is not None and index.type == "number_literal":
-                value = literal(index)
-                if value is not None and value[1]:
-                    found.append((n, int(value[0])))
-        stack.extend(n.named_children)
-    found.sort(key=lambda pair: pair[0].start_byte)
-    return found
-
-
 def _late_writes(program: _Program, outputs: list[tuple[str, Node, Node | None]]) -> list[Write]:
     if not outputs:
         return []
@@ -447,6 +441,9 @@ def _constants(program: _Program) -> dict[str, Constant]:
 def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Reading:
     """What the program computes, as far as its text says (cached per source)."""
     program = _Program(text, uniform, output)
+    reads = uniform_reads(program.root, uniform)
+    if len(reads) > MAX_READS:
+        raise TooLargeToRead(f"more than {MAX_READS} reads of {uniform}")
     reader = _TermReader(program)
     outputs = [w for w in program.writes if w[0] == output]
     reaching = _reaching(program, set().union(*(_identifiers(v) for _, _, v in outputs)))
@@ -456,7 +453,6 @@ def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Readi
         for v, _, value in program.writes
         if value is not None and (v == output or v in reaching)
     ]
-    reads = _uniform_reads(program.root, uniform)
     for node, index in reads:
         term = reader.term(node, index)
         terms.append(replace(term, summed=_reaches(term.target, output, reaching, sources)))

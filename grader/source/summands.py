@@ -21,6 +21,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
+from grader.source.constants import literal
 from grader.source.swizzles import base_name, identifiers
 from grader.source.syntax import Node, text_of
 
@@ -188,3 +189,34 @@ def parameter_at(root: Node, reads: list[Node], name: str) -> bool:
             if parameter.type == "parameter_declaration" and named is not None and text_of(named) == name:
                 return True
     return False
+
+
+# The most coefficient reads a program is read for.  The lecture's formula reads 9, one
+# written out per channel 27, the longest correct form in the tests 60.  Each read's term
+# is found by walking up its expression, so a sum of N reads costs N² steps: 400 took
+# 2.3 s of a grade, 600 took 24 s and 1,500 took 293 s (cProfile, 2 cores, llvmpipe),
+# far past the grading limit, for a shader whose verdict took under a second.
+MAX_READS = 200
+
+
+class TooLargeToRead(RecursionError):
+    """A program with more coefficient reads than MAX_READS.  A RecursionError, as a
+    source nested past Python's stack is: every caller then lets the measurement stand
+    alone, which is what both need."""
+
+
+def uniform_reads(root: Node, uniform: str) -> list[tuple[Node, int]]:
+    """Every read of the uniform by a literal index (`sh[3]`) and that index, in order."""
+    found: list[tuple[Node, int]] = []
+    stack = [root]
+    while stack:
+        n = stack.pop()
+        if n.type == "subscript_expression" and base_name(n) == uniform:
+            index = n.child_by_field_name("index")
+            if index is not None and index.type == "number_literal":
+                value = literal(index)
+                if value is not None and value[1]:
+                    found.append((n, int(value[0])))
+        stack.extend(n.named_children)
+    found.sort(key=lambda pair: pair[0].start_byte)
+    return found

@@ -113,3 +113,22 @@ def test_version_above_macos_limit_is_a_portability_warning(engine) -> None:  # 
     assert report.passed
     (warning,) = [d for d in report.diagnoses if d.code == "portability"]
     assert warning.line == 1 and "410" in warning.message and "macOS" in warning.message_ja
+
+
+def _long_sum(weight: str, terms: int) -> bytes:
+    """A sum of `terms` coefficient reads: a parse tree `terms` deep, past Python's
+    recursion limit (1,000), and N² steps for a reader that walks up from each read."""
+    junk = " + ".join(f"{weight} * sh[{k % 9}] * x" for k in range(terms))
+    summed = f"  vec3 junk = {junk};\n  idiff = kdiff * (e + junk);"
+    return CORRECT.replace("  idiff = kdiff * e;", summed).encode()
+
+
+def test_a_sum_of_1200_terms_is_graded_by_its_values(engine) -> None:  # type: ignore[no-untyped-def]
+    """A long but valid shader: its verdict by the numbers, its diagnosis the measurement
+    alone (the program is too large to read), never an internal error."""
+    assert "  idiff = kdiff * e;" in CORRECT
+    zero = engine.grade(_long_sum("0.0", 1200), "long.vert", CONFIG).report
+    assert zero.status == "graded" and zero.passed, zero.codes
+    wrong = engine.grade(_long_sum("0.001", 1200), "long.vert", CONFIG).report
+    assert wrong.status == "graded" and not wrong.passed
+    assert "internal_error" not in wrong.codes and wrong.codes, wrong.codes
