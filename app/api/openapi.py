@@ -22,6 +22,7 @@ from fastapi.responses import HTMLResponse
 from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, Field
 
+from app.views.templating import static_url
 from grader import Text
 
 DESCRIPTION = """\
@@ -198,6 +199,24 @@ DOCS_ASSETS = "/static-offline-docs"
 _ASSETS_DIR = Path(fastapi_offline.__file__).resolve().parent / "static"
 
 
+DOCS_DESCRIPTION = "The grading service's HTTP API: every endpoint, its parameters, answers and errors."
+
+
+def _described(page: HTMLResponse) -> HTMLResponse:
+    """FastAPI's docs page with the language and a description it lacks (the docs are in
+    English; Lighthouse and screen readers read both)."""
+    html = bytes(page.body).decode("utf-8")
+    html = html.replace("<html>", '<html lang="en">', 1).replace(
+        "<head>", f'<head>\n<meta name="description" content="{DOCS_DESCRIPTION}">', 1
+    )
+    # after Swagger's own stylesheet and scripts, so its rules and headings are there to amend
+    extra = (
+        f'<link rel="stylesheet" href="{static_url("docs.css")}">\n'
+        f'<script src="{static_url("docs.js")}"></script>'
+    )
+    return HTMLResponse(html.replace("</body>", f"{extra}\n</body>", 1))
+
+
 def install_docs(app: FastAPI) -> None:
     """`/docs` (Swagger UI) and `/redoc` with their scripts and styles from this service: a
     lab without internet sees them too.  Swagger's validator badge, which would ask
@@ -206,21 +225,25 @@ def install_docs(app: FastAPI) -> None:
 
     @app.get("/docs", include_in_schema=False)
     async def swagger_ui() -> HTMLResponse:
-        return get_swagger_ui_html(
-            openapi_url=app.openapi_url or "/openapi.json",
-            title=f"{app.title} - Swagger UI",
-            swagger_js_url=f"{DOCS_ASSETS}/swagger-ui-bundle.js",
-            swagger_css_url=f"{DOCS_ASSETS}/swagger-ui.css",
-            swagger_favicon_url="/static/favicon.svg",
-            swagger_ui_parameters={"validatorUrl": None},
+        return _described(
+            get_swagger_ui_html(
+                openapi_url=app.openapi_url or "/openapi.json",
+                title=f"{app.title} - Swagger UI",
+                swagger_js_url=f"{DOCS_ASSETS}/swagger-ui-bundle.js",
+                swagger_css_url=f"{DOCS_ASSETS}/swagger-ui.css",
+                swagger_favicon_url="/static/favicon.svg",
+                swagger_ui_parameters={"validatorUrl": None},
+            )
         )
 
     @app.get("/redoc", include_in_schema=False)
     async def redoc() -> HTMLResponse:
-        return get_redoc_html(
-            openapi_url=app.openapi_url or "/openapi.json",
-            title=f"{app.title} - ReDoc",
-            redoc_js_url=f"{DOCS_ASSETS}/redoc.standalone.js",
-            redoc_favicon_url="/static/favicon.svg",
-            with_google_fonts=False,
+        return _described(
+            get_redoc_html(
+                openapi_url=app.openapi_url or "/openapi.json",
+                title=f"{app.title} - ReDoc",
+                redoc_js_url=f"{DOCS_ASSETS}/redoc.standalone.js",
+                redoc_favicon_url="/static/favicon.svg",
+                with_google_fonts=False,
+            )
         )
