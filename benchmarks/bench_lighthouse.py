@@ -185,7 +185,7 @@ def lighthouse(binary: str, url: str, preset: str, port: int, lang: str) -> dict
     )
     return {
         **scores,
-        **{k: round(v, 3 if k == "cls" else 0) for k, v in metrics.items() if v is not None},
+        **{k: round(v, 3) if k == "cls" else round(v) for k, v in metrics.items() if v is not None},
         "failed": failed,
         "console": _console(found),
         "final_path": urlsplit(found.get("finalDisplayedUrl", url)).path,  # a redirect (no session) shows
@@ -280,7 +280,7 @@ def main() -> None:
     result = {
         "machine": about,
         "lighthouse": ran.stdout.strip(),
-        "command": " ".join(sys.argv[1:]),
+        "command": " ".join(sys.argv[1:]).replace(args.lighthouse, "lighthouse"),
         "results": rows,
     }
     args.out.write_text(json.dumps(result, ensure_ascii=False, indent=1) + "\n")
