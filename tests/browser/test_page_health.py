@@ -9,10 +9,11 @@ from __future__ import annotations
 
 from typing import Any
 
+import httpx
 import pytest
 
 from tests.browser.test_accessibility import site
-from tests.utils.web import TOKEN
+from tests.utils.web import AUTH, TOKEN
 
 pytestmark = pytest.mark.browser
 
@@ -35,6 +36,8 @@ def _login(page: Any, url: str) -> None:
 def _pages(site: dict[str, Any]) -> list[tuple[str, str]]:
     """(path, selector the page is ready at) for every page kind in the site."""
     batch = site["batch"]
+    students = httpx.get(f"{site['server'].url}/api/students", headers=AUTH, timeout=30).json()["students"]
+    key = httpx.QueryParams({"key": students[0]["key"]})  # the named student of the site's uploads
     return [
         ("/", "#upload-form"),
         *[(f"/s/{sid}", "#verdict") for sid in site["submissions"]],
@@ -44,6 +47,7 @@ def _pages(site: dict[str, Any]) -> list[tuple[str, str]]:
         ("/instructor/batches", "#batch-list"),
         (f"/instructor/batches/{batch}?min=0", "#similar tr.pair"),
         ("/instructor/students", "main"),
+        (f"/instructor/students/attempts?{key}", "main"),
         ("/docs", ".swagger-ui"),
     ]
 
