@@ -98,6 +98,13 @@ def test_instructor_logs_in_uploads_follows_and_reads_a_batch(
                            timeout=60000)  # fmt: skip
     page.wait_for_function("() => document.getElementById('progress-status').textContent === 'Done'")
     assert page.evaluate("window.notReloaded") is True
+    # "Done" comes with the last count; the table's last refresh may still be on its way
+    # (rows of the regrade still pending sort before a score of 0)
+    page.wait_for_function(
+        "() => document.querySelectorAll('#results-body tr').length === 4 &&"
+        " document.querySelectorAll('#results-body tr[data-verdict=pending]').length === 0",
+        timeout=30000,
+    )
 
     # the table: sort by score, filter by text and by verdict
     page.click("#results th[data-key='2']")
