@@ -189,8 +189,12 @@ def test_the_animation_has_a_poster_and_names_the_set_it_shows(
     )
     posters = page.locator("#preview-poster img")
     assert posters.count() == 2
-    left, right = posters.nth(0).bounding_box(), posters.nth(1).bounding_box()
-    assert left and right and abs(left["y"] - right["y"]) < 1 and left["x"] + left["width"] <= right["x"] + 1
+    # both boxes in one script: a late part of the page may move everything between two reads
+    left, right = page.evaluate(
+        "() => [...document.querySelectorAll('#preview-poster img')].map((i) => {"
+        " const r = i.getBoundingClientRect(); return {x: r.x, y: r.y, width: r.width}; })"
+    )
+    assert abs(left["y"] - right["y"]) < 1 and left["x"] + left["width"] <= right["x"] + 1
     assert right["x"] + right["width"] <= width
     caption = page.locator("#preview-caption")
     first = caption.inner_text()
