@@ -437,9 +437,27 @@ def _constants(program: _Program) -> dict[str, Constant]:
     return found
 
 
-@lru_cache(maxsize=32)
 def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Reading:
-    """What the program computes, as far as its text says (cached per source)."""
+    """What the program computes, as far as its text says (cached per source).
+
+    Raises RecursionError (TooLargeToRead among them) for a source too nested or too
+    long to read; that refusal is cached too, since three steps of a failing grade ask
+    and a refused source would otherwise be parsed three times."""
+    outcome = _read_or_refusal(text, uniform, output)
+    if isinstance(outcome, RecursionError):
+        raise type(outcome)(*outcome.args)  # a new one: re-raising the cached one grows its traceback
+    return outcome
+
+
+@lru_cache(maxsize=32)
+def _read_or_refusal(text: str, uniform: str, output: str) -> Reading | RecursionError:
+    try:
+        return _read(text, uniform, output)
+    except RecursionError as refused:
+        return refused
+
+
+def _read(text: str, uniform: str, output: str) -> Reading:
     program = _Program(text, uniform, output)
     reads = uniform_reads(program.root, uniform)
     if len(reads) > MAX_READS:

@@ -9,6 +9,8 @@ import pytest
 from grader.config import GradeConfig
 from grader.errors import RejectedSource
 from grader.source.decode import decode_shader
+from grader.source.reading import _read_or_refusal, read_program
+from grader.source.summands import MAX_READS, TooLargeToRead
 
 CORPUS = Path(__file__).parent / "corpus"
 CONFIG = GradeConfig(images=False, strict_compiler=False)
@@ -132,3 +134,16 @@ def test_a_sum_of_1200_terms_is_graded_by_its_values(engine) -> None:  # type: i
     wrong = engine.grade(_long_sum("0.001", 1200), "long.vert", CONFIG).report
     assert wrong.status == "graded" and not wrong.passed
     assert "internal_error" not in wrong.codes and wrong.codes, wrong.codes
+
+
+def test_a_program_too_long_to_read_is_read_once_and_refused_from_the_cache() -> None:
+    """Three steps of a failing grade ask for the reading; a refused source is parsed
+    once, not three times (the refusal is cached as the reading is), and each asker
+    still gets the refusal."""
+    text = _long_sum("0.001", MAX_READS + 50).decode()
+    before = _read_or_refusal.cache_info()
+    for _ in range(3):
+        with pytest.raises(TooLargeToRead, match=f"more than {MAX_READS}"):
+            read_program(text)
+    after = _read_or_refusal.cache_info()
+    assert (after.misses - before.misses, after.hits - before.hits) == (1, 2)
