@@ -79,10 +79,11 @@ class Runner:
         program = self.ctx.program(
             vertex_shader=source, fragment_shader=self.fragment, varyings=["idiff", "gl_Position"]
         )
-        layout = (
-            [(self.vertices, "4f 4f", "pv", "nv")] if "nv" in program else [(self.vertices, "4f 16x", "pv")]
-        )
-        array = self.ctx.vertex_array(program, layout)
+        # the driver may drop either attribute (nv once the normal is unused, both when a
+        # loop it proved endless takes everything after it), so bind only those still active
+        present = [name for name in ("pv", "nv") if name in program]
+        layout = " ".join("4f" if name in present else "16x" for name in ("pv", "nv"))
+        array = self.ctx.vertex_array(program, [(self.vertices, layout, *present)] if present else [])
         captured = []
         for run in self.runs:
             for name in ("mw", "mc", "mg"):
