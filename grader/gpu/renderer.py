@@ -137,9 +137,13 @@ class SceneRenderer:
         self.textures.release()
 
     def vertex_arrays(self, program: moderngl.Program, probes: bool = False) -> ProgramArrays:
-        content = [(self.positions, "3f", "pv")]
-        if "nv" in program:  # a shader that ignores normals has no such attribute
-            content.append((self.normals, "3f", "nv"))
+        # A shader that ignores normals has no `nv`; one whose loop Mesa proved endless
+        # has neither, everything after the loop dropped as unreachable.
+        content = [
+            (buffer, "3f", name)
+            for buffer, name in ((self.positions, "pv"), (self.normals, "nv"))
+            if name in program
+        ]
         return ProgramArrays(
             points=self.ctx.vertex_array(program, content),
             triangles=self.ctx.vertex_array(program, content, index_buffer=self.indices),

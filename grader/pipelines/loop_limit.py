@@ -75,11 +75,13 @@ def busiest_loop_line(
     finally:
         arrays.release()
         program.release()
-    indices = np.rint(values[values > 0.5]).astype(int)
+    # Only counts that name a loop (1..n): where Mesa proved a loop endless it drops the
+    # code behind it, and the counter output then holds whatever it holds (NaN, < 0).
+    named = values[np.isfinite(values) & (values > 0.5) & (values < len(loops) + 0.5)]
+    indices = np.rint(named).astype(np.int64)
     if not len(indices):
         return None
-    busiest = int(np.bincount(indices).argmax()) - 1
-    return loops[busiest].line if 0 <= busiest < len(loops) else None
+    return loops[int(np.bincount(indices).argmax()) - 1].line
 
 
 def fail_cut_loops(

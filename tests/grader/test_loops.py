@@ -88,6 +88,26 @@ def test_a_loop_cut_by_the_driver_does_not_pass(engine, code: str, needle: str) 
     assert cut.detail["vertices_cut"] > 0
 
 
+@pytest.mark.parametrize(
+    ("code", "needle"),
+    [
+        ("  float w = 0.0;\n  for (uint k = 4u; k >= 0u; k--) { w += 1.0; }", "k >= 0u"),
+        ("  float w = 0.0;\n  while (true) { w += 1.0; }", "while (true)"),
+        ("  float w = 0.0;\n  do { w += 0.5; } while (true);", "do {"),
+        ("  float w = 0.0;\n  for (uint b = 0u; b < 9u; b += 0u) { w += 1.0; }", "b += 0u"),
+    ],
+    ids=["unsigned-count-down", "while-true-no-break", "do-while-true", "step-zero"],
+)
+def test_a_loop_the_driver_proved_endless_is_the_error(engine, code: str, needle: str) -> None:  # type: ignore[no-untyped-def]
+    """Mesa drops what follows a loop it proved endless, the attributes `pv` and `nv`
+    among it: the grade is `loop_limit` on that loop, never an internal error."""
+    text = with_code(code)
+    report = engine.grade(text.encode(), "endless.vert", CONFIG).report
+    assert report.status == "timeout" and not report.passed and report.score == 0, report.codes
+    assert report.codes[0] == "loop_limit" and "internal_error" not in report.codes
+    assert report.diagnoses[0].line == line_of(text, needle)
+
+
 def test_the_busiest_of_several_loops_is_named(engine) -> None:  # type: ignore[no-untyped-def]
     helper = (
         "float settle(float v)\n{\n  float w = v;\n"
