@@ -27,6 +27,7 @@ from functools import lru_cache
 
 from grader.source.constants import Evaluator
 from grader.source.lines import expanded_rows
+from grader.source.structs import assigned_target, reaches_output
 from grader.source.summands import (
     MAX_READS,
     TooLargeToRead,
@@ -308,35 +309,7 @@ class _TermReader:
         if node.type == "return_statement":
             return _enclosing_function(node), False
         op = node.child_by_field_name("operator")
-        return _target(node.child_by_field_name("left")), op is not None and text_of(op) == "-="
-
-
-def _target(left: Node | None) -> str | None:
-    """What an assignment writes: a variable, or a struct's field (`b.two`: the output
-    may read some fields and not others); a vector's components are the vector."""
-    if left is not None and left.type == "field_expression":
-        field, argument = left.child_by_field_name("field"), left.child_by_field_name("argument")
-        name = text_of(field) if field is not None else ""
-        if (
-            argument is not None
-            and argument.type == "identifier"
-            and not re.fullmatch(r"[xyzwrgbastpq]{1,4}", name)
-        ):
-            return f"{text_of(argument)}.{name}"
-    return _base_name(left)
-
-
-def _reaches(target: str | None, output: str, reaching: set[str], values: list[str]) -> bool:
-    """Whether what a term's statement writes flows into the output: a struct's field
-    when the output's sources read that field, or the struct whole."""
-    if target is None:
-        return False
-    if "." not in target:
-        return target == output or target in reaching
-    struct = target.split(".", 1)[0]
-    whole = re.compile(rf"(?<![\w.]){re.escape(struct)}\b(?!\s*\.)")
-    field = re.compile(rf"(?<![\w.]){re.escape(target)}\b")
-    return struct in reaching and any(field.search(v) or whole.search(v) for v in values)
+        return assigned_target(node.child_by_field_name("left")), op is not None and text_of(op) == "-="
 
 
 def _product(a: str | None, b: str | None) -> str | None:
@@ -438,14 +411,11 @@ def _constants(program: _Program) -> dict[str, Constant]:
 
 
 def read_program(text: str, uniform: str = "sh", output: str = "idiff") -> Reading:
-    """What the program computes, as far as its text says (cached per source).
-
-    Raises RecursionError (TooLargeToRead among them) for a source too nested or too
-    long to read; that refusal is cached too, since three steps of a failing grade ask
-    and a refused source would otherwise be parsed three times."""
+    """What the program computes, as far as its text says (cached per source; so is the
+    RecursionError of a source too nested or too long, as three steps of a grade ask)."""
     outcome = _read_or_refusal(text, uniform, output)
     if isinstance(outcome, RecursionError):
-        raise type(outcome)(*outcome.args)  # a new one: re-raising the cached one grows its traceback
+        raise type(outcome)(*outcome.args)  # a new one: a cached one's traceback would grow
     return outcome
 
 
@@ -473,7 +443,7 @@ def _read(text: str, uniform: str, output: str) -> Reading:
     ]
     for node, index in reads:
         term = reader.term(node, index)
-        terms.append(replace(term, summed=_reaches(term.target, output, reaching, sources)))
+        terms.append(replace(term, summed=reaches_output(term.target, output, reaching, sources)))
     normal = _normal(program, reader.vectors, [node for node, _ in reads])
     writes = program.writes
     carried = carrying(writes, uniform)

@@ -1,10 +1,14 @@
 """A program's struct types and the statements that set their fields, for the
 undefined-read warning (grader.source.undefined): a struct filled field by field is
-assigned once every field is, and reading one field needs only that field set."""
+assigned once every field is, and reading one field needs only that field set; and
+what an assignment writes, a struct's field apart (grader.source.reading)."""
 
 from __future__ import annotations
 
+import re
+
 from grader.source.paths import descendants
+from grader.source.swizzles import base_name
 from grader.source.syntax import Node, text_of
 
 
@@ -41,3 +45,31 @@ def field_read(read: Node) -> str | None:
         return None
     field = parent.child_by_field_name("field")
     return text_of(field) if field is not None else None
+
+
+def assigned_target(left: Node | None) -> str | None:
+    """What an assignment writes: a variable, or a struct's field (`b.two`: the output
+    may read some fields and not others); a vector's components are the vector."""
+    if left is not None and left.type == "field_expression":
+        field, argument = left.child_by_field_name("field"), left.child_by_field_name("argument")
+        name = text_of(field) if field is not None else ""
+        if (
+            argument is not None
+            and argument.type == "identifier"
+            and not re.fullmatch(r"[xyzwrgbastpq]{1,4}", name)
+        ):
+            return f"{text_of(argument)}.{name}"
+    return base_name(left)
+
+
+def reaches_output(target: str | None, output: str, reaching: set[str], values: list[str]) -> bool:
+    """Whether what a term's statement writes flows into the output: a struct's field
+    when the output's sources read that field, or the struct whole."""
+    if target is None:
+        return False
+    if "." not in target:
+        return target == output or target in reaching
+    struct = target.split(".", 1)[0]
+    whole = re.compile(rf"(?<![\w.]){re.escape(struct)}\b(?!\s*\.)")
+    field = re.compile(rf"(?<![\w.]){re.escape(target)}\b")
+    return struct in reaching and any(field.search(v) or whole.search(v) for v in values)
