@@ -45,6 +45,7 @@ from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
 from grader.diagnosis.program_normals import normal_finding_moved, normal_made
+from grader.diagnosis.program_not_added import not_added_diagnosis
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
     MAX_NAMED,
@@ -54,7 +55,6 @@ from grader.diagnosis.program_terms import (
     constant_named,
     divided_terms,
     expression,
-    named_lines,
     not_added,
     part_not_added,
     slide_term,
@@ -118,7 +118,7 @@ def _fold_not_added(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]
         both = sorted({int(k) for x in (kept[index], d) for k in x.detail.get("coefficients", [])})
         merged = replace(kept[index], detail={**kept[index].detail, "coefficients": both})
         unsummed = [t for k in both for t in reading.terms_of(k) if not t.summed]
-        kept[index] = _not_added_diagnosis(merged, unsummed, reading)
+        kept[index] = not_added_diagnosis(merged, unsummed, reading)
     return kept
 
 
@@ -161,7 +161,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if kind in _MISSING:
         unsummed = not_added(reading, coefficients) or part_not_added(reading, kind, coefficients)
         if unsummed:
-            return [_not_added_diagnosis(d, unsummed, reading)]
+            return [not_added_diagnosis(d, unsummed, reading)]
         terms = [t for k in coefficients for t in reading.terms_of(k)]
         zero = [t for t in terms if t.weight is not None and abs(t.weight) <= 1e-6]
         if zero:  # written, but multiplied by 0
@@ -264,50 +264,12 @@ _MISSING = ("missing", "k3_missing", "k5_missing")  # term findings of a term me
 _TERM_KINDS = frozenset({"wrong_term", "swapped", "other", "factor", "shifted", "k5_sign", "k3_missing"})
 
 
-def _not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> Diagnosis:
-    targets = sorted({t.target for t in terms if t.target})
-    terms = terms[:MAX_NAMED]
-    lines = list(dict.fromkeys(t.line for t in terms))
-    outputs = {o.variable for o in reading.outputs}
-    calls = [
-        w for w in reading.writes
-        if w.variable not in targets and w.variable not in outputs
-        and any(re.search(rf"\b{re.escape(f)}\s*\(", w.text) for f in targets)
-    ]  # fmt: skip
-    names = ", ".join(COEFFICIENT_NAMES[k] for k in sorted({t.index for t in terms}))
-    output = reading.outputs[-1].variable if reading.outputs else "idiff"
-    where = named_lines(lines)
-    into = "', '".join(targets) or "?"
-    if calls:  # a helper's result, kept in a variable the output does not read
-        kept = "', '".join(sorted({w.variable for w in calls}))
-        at = named_lines(list(dict.fromkeys(w.line for w in calls)))
-        text = Text(
-            f"The terms of {names} are computed in {into}() ({where.en}), but its result '{kept}' ({at.en}) "
-            f"is never added to the output: '{kept}' is not used in what {output} is computed from. "
-            "Add it to the sum.",
-            f"{names} の項を {into}() で計算していますが（{where.ja}）、その結果 '{kept}'（{at.ja}）が出力に"
-            f"足されていません。'{kept}' が {output} の計算に使われていません。和に加えてください。",
-        )
-    else:
-        text = Text(
-            f"The terms of {names} are computed ({where.en}, into '{into}') but never added to the output: "
-            f"'{into}' is not used in what {output} is computed from. Add it to the sum.",
-            f"{names} の項を計算していますが（{where.ja}、'{into}'）、出力に足されていません。"
-            f"'{into}' が出力の計算に使われていません。和に加えてください。",
-        )
-    named = [expression(w.line, w.text) for w in calls] + [expression(t.line, t.text) for t in terms]
-    detail = {**d.detail, "kind": "not_added", "expressions": named}
-    first = list(dict.fromkeys([w.line for w in calls] + lines))
-    output_lines = [w.line for w in reading.outputs]
-    return located("term_mismatch", text, first + [n for n in output_lines if n not in first], detail)
-
-
 def _zero_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Diagnosis:
     """`k is 0` measured: the program says whether k is 0, or its terms are not added."""
     name = str(d.detail.get("constant", "k?"))
     unsummed = not_added(reading, coefficients)
     if unsummed:
-        return _not_added_diagnosis(d, unsummed, reading)
+        return not_added_diagnosis(d, unsummed, reading)
     defined = [(w, reading.constants[w.variable].value) for w in constant_named(reading, name)]
     zero = [w for w, value in defined if value is not None and abs(value) <= 1e-6]
     if zero:  # the program agrees: the constant is 0 where it is defined

@@ -1,4 +1,4 @@
-// expect: term_mismatch @ vec3 band1 =
+// expect: term_mismatch @ idiff = kdiff * (band0 + band2);
 #version 410 core
 const vec3 kdiff = vec3(0.8, 0.8, 0.8);
 layout (location = 0) in vec4 pv;

@@ -1,4 +1,4 @@
-// expect: term_mismatch @ b.two =
+// expect: term_mismatch @ idiff = vec3(0.8) * (b.zero + b.one);
 #version 410 core
 layout (location = 0) in vec4 pv;
 layout (location = 1) in vec4 nv;

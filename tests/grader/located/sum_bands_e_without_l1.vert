@@ -1,0 +1,21 @@
+// expect: term_mismatch @ vec3 E = l0 + l2;
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  vec3 l0 = 0.886227 * sh[0];
+  vec3 l1 = 1.023328 * (sh[1] * n.y + sh[2] * n.z + sh[3] * n.x);
+  vec3 l2 = 0.429043 * sh[8] * (n.x * n.x - n.y * n.y) + 0.743125 * sh[6] * n.z * n.z - 0.247708 * sh[6]
+          + 0.858086 * (sh[4] * n.x * n.y + sh[5] * n.y * n.z + sh[7] * n.x * n.z);
+  vec3 E = l0 + l2;
+  idiff = vec3(0.8) * E;
+  gl_Position = mc * pv;
+}
