@@ -44,7 +44,13 @@ from grader.diagnosis.program_constants import (
 from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
-from grader.diagnosis.program_normals import normal_finding_moved, normal_made
+from grader.diagnosis.program_normals import (
+    made_from,
+    normal_finding_moved,
+    normal_made,
+    passed_normal,
+    passing_call,
+)
 from grader.diagnosis.program_not_added import not_added_diagnosis
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
@@ -370,8 +376,7 @@ def _normal(reading: Reading) -> Diagnosis | None:
     chain = list(reading.normal_chain) or [normal]
     made_at = normal_made(reading) or normal  # where it becomes the normal: the main line
     if made_at not in chain:  # a helper's argument: the name passed and what it is made from
-        names = dict.fromkeys(re.findall(r"[A-Za-z_]\w*", made_at.text))
-        chain += [made_at] + [reading.definitions[n] for n in names if n in reading.definitions]
+        chain += [made_at, *made_from(reading, made_at)]
     made = next(
         ((w, t) for w in chain for pattern, t in _NOT_NORMALS if pattern.search(w.text)), None
     )  # the first step of the chain that is not the normal
@@ -387,6 +392,9 @@ def _normal(reading: Reading) -> Diagnosis | None:
             f", from '{source.text}' (line {source.line})", f"（{source.line} 行目の '{source.text}' から）"
         )
     )
+    call = passing_call(reading, normal, made_at)
+    if call is not None:  # a helper's parameter passed a name: the call makes it the normal
+        return passed_normal(call, normal, [made_at, source], what)
     text = Text(
         f"Your formula's x, y, z are the components of {normal.variable}, made on line {normal.line} as "
         f"'{normal.text}'{via.en}: that is {what.en}, not the surface normal. Use the unit eye-space normal "
