@@ -104,6 +104,7 @@ class Candidate:
     kind: str  # the detail.kind it means: model_space, light_vector, wrong_transform
     name: str  # how the shader would write it, for the message
     vectors: Array  # (m, 3)
+    detail: dict[str, object] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -177,6 +178,10 @@ def _vector_of(found: VectorFinding, normals: Array, candidates: list[Candidate]
     for p, name in _PERMUTATIONS:
         if name == found.name:
             return normals @ p.T
+    axes = found.detail.get("axes")
+    if isinstance(axes, list) and all(str(a).lstrip("-") in AXES for a in axes):  # a component copied
+        columns = [AXES.index(str(a).lstrip("-")) for a in axes]
+        return normals[:, columns] * np.array([-1.0 if str(a).startswith("-") else 1.0 for a in axes])
     return normals
 
 
@@ -189,7 +194,7 @@ def _classify(u: Array, normals: Array, candidates: list[Candidate]) -> VectorFi
         return VectorFinding("not_unit", "n", low, high)
     for candidate in candidates:
         if _same_direction(u, candidate.vectors):
-            return VectorFinding(candidate.kind, candidate.name, low, high)
+            return VectorFinding(candidate.kind, candidate.name, low, high, dict(candidate.detail))
     for p, name in _PERMUTATIONS:
         if _same_direction(u, normals @ p.T):
             axes = [("-" if p[r].sum() < 0 else "") + AXES[int(np.argmax(np.abs(p[r])))] for r in range(3)]
@@ -208,10 +213,34 @@ def _linear_map(u: Array, normals: Array, low: float, high: float) -> VectorFind
     if residual > DIRECTION_MATCH * max(float(np.sqrt(np.mean(u**2))), 1e-12):
         return None
     matrix = solution[:3].T
+    axes = _component_axes(matrix, solution[3])
+    if axes is not None:  # each component one of n's, one copied or negated: `float z = n.x`
+        name = "vec3(" + ", ".join(f"{a[:-1]}n.{a[-1]}" for a in axes) + ")"
+        return VectorFinding("axes_permuted", name, low, high, {"axes": axes})
     return VectorFinding(
         "wrong_transform", "M·n", low, high,
         {"matrix": matrix.round(4).tolist(), "offset": solution[3].round(4).tolist()},
     )  # fmt: skip
+
+
+# A fitted row is "one of n's components" when it is within this of a signed unit row.
+COMPONENT_MATCH = 1e-3
+
+
+def _component_axes(matrix: Array, offset: Array) -> list[str] | None:
+    """["x", "y", "x"] where each row of A is one of n's components (signed) and b is 0:
+    a component copied from the wrong axis, which no permutation matches."""
+    if np.abs(offset).max() > COMPONENT_MATCH:
+        return None
+    axes = []
+    for row in matrix:
+        column = int(np.argmax(np.abs(row)))
+        unit = np.zeros(3)
+        unit[column] = np.sign(row[column])
+        if np.abs(row - unit).max() > COMPONENT_MATCH:
+            return None
+        axes.append(("-" if unit[column] < 0 else "") + AXES[column])
+    return axes
 
 
 def known_vectors(
@@ -243,4 +272,17 @@ def known_vectors(
             "(mc * vec4(nv.xyz, 0)).xyz (through the projection)",
             (nv[:, :3] @ mvp[:3, :3].T),
         ),
+        *_with_w(nv @ normal_matrix.T),
     ]
+
+
+def _with_w(eye: Array) -> list[Candidate]:
+    """(mg * nv).xyw and every other pick of three of its components that takes w (1 with
+    nv.w = 1): a swizzle typo, not a polynomial of n."""
+    found = []
+    for letters in itertools.product("xyzw", repeat=3):
+        if "w" in letters:
+            columns = ["xyzw".index(c) for c in letters]
+            name = "(mg * nv)." + "".join(letters)
+            found.append(Candidate("axes_permuted", name, eye[:, columns], {"axes": list(letters)}))
+    return found

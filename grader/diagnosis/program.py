@@ -23,6 +23,7 @@ from typing import Any
 
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_axes import axes_located
 from grader.diagnosis.program_causes import (
     BANDS,
     divided_instead,
@@ -155,7 +156,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if d.code == "scale":
         return [kdiff_twice(d, reading)]
     if d.code == "normal_vector":
-        return [normal_finding_moved(d, reading)]
+        return [axes_located(normal_finding_moved(d, reading), reading)]
     if d.code != "term_mismatch":
         return [d]
     kind = d.detail.get("kind")

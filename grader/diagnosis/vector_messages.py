@@ -65,12 +65,7 @@ def _normal_words(finding: VectorFinding) -> Text:
             return Text(
                 f"Your shader uses the normal negated, −n. {_USE.en}", f"法線の向きが逆 (−n) です。{_USE.ja}"
             )
-        return Text(
-            f"The normal's axes are permuted: your shader's (x, y, z) is {finding.name}. Take x = n.x, "
-            "y = n.y, z = n.z.",
-            f"法線の軸が入れ替わっています。あなたのシェーダの (x, y, z) は {finding.name} です。"
-            "x = n.x, y = n.y, z = n.z としてください。",
-        )
+        return _axes_words(finding)
     if finding.kind == "light_vector":
         return Text(
             "Your shader uses the light vector l (towards the point light) as the normal. The irradiance "
@@ -87,6 +82,42 @@ def _normal_words(finding: VectorFinding) -> Text:
     return Text(
         f"Your shader uses {finding.name} as the normal, not the eye-space normal. {_USE.en}",
         f"法線として {finding.name} を使っています（視点座標系の法線ではありません）。{_USE.ja}",
+    )
+
+
+def _axes_words(finding: VectorFinding) -> Text:
+    """n's components in another order, copied from another axis, negated, or w taken."""
+    raw = finding.detail.get("axes")
+    axes = [str(a) for a in raw] if isinstance(raw, list) else []
+    letters = [a.lstrip("-") for a in axes]
+    take = Text("Take x = n.x, y = n.y, z = n.z.", "x = n.x, y = n.y, z = n.z としてください。")
+    if "w" in letters:
+        what = Text(
+            f"one of its components is the w component (1 for nv), not the normal's: your shader's "
+            f"(x, y, z) is {finding.name}.",
+            f"成分の一つが法線ではなく w 成分（nv では 1）です。あなたのシェーダの (x, y, z) は "
+            f"{finding.name} です。",
+        )
+        return Text(
+            f"The normal is picked wrongly: {what.en} Use (mg * nv).xyz.",
+            f"法線の成分の選び方が誤っています。{what.ja}(mg * nv).xyz を使ってください。",
+        )
+    if letters and sorted(letters) != ["x", "y", "z"]:
+        return Text(
+            f"One of the normal's components is copied from another axis: your shader's (x, y, z) is "
+            f"{finding.name}. {take.en}",
+            f"法線の成分の一つが別の軸からコピーされています。あなたのシェーダの (x, y, z) は "
+            f"{finding.name} です。{take.ja}",
+        )
+    if letters == ["x", "y", "z"]:
+        return Text(
+            f"A component of the normal has the wrong sign: your shader's (x, y, z) is {finding.name}. "
+            + take.en,
+            f"法線の成分の符号が逆です。あなたのシェーダの (x, y, z) は {finding.name} です。{take.ja}",
+        )
+    return Text(
+        f"The normal's axes are permuted: your shader's (x, y, z) is {finding.name}. {take.en}",
+        f"法線の軸が入れ替わっています。あなたのシェーダの (x, y, z) は {finding.name} です。{take.ja}",
     )
 
 
