@@ -47,9 +47,24 @@ def explain(ev: Evidence, failing: list[FrameResult]) -> list[Diagnosis]:
     measured = _measured(ev) if ev.probes is not None else []
     if measured:
         return measured
+    clipped = _beyond_the_probes(ev)
+    if clipped:
+        return clipped
     unexplained = wrong_output(failing, irradiance=ev.probes is not None)
+    right = np.abs(ev.outputs - ev.reference).max(axis=-1) <= ev.tolerance  # per graded vertex
+    unexplained = replace(unexplained, detail={**unexplained.detail, "right_share": float(right.mean())})
     lines = ev.pointers.output_lines()
     return [replace(unexplained, line=next(iter(lines), None), lines=tuple(lines))]
+
+
+def _beyond_the_probes(ev: Evidence) -> list[Diagnosis]:
+    """A function of the right output that the probes do not reach: a clamp at 1 bites only
+    where a bright set exceeds 1, on part of the model, while the unit probes stay under
+    it and measure the slide's formula.  Kept only where it reproduces every vertex of
+    every graded frame (`fit_output_function`), so the clipped values are a clip at 1."""
+    sample = ev.probes.vertices if ev.probes is not None else None
+    function = fit_output_function(ev.outputs, ev.reference, ev.kdiff, ev.tolerance, sample)
+    return [] if function is None else [nonlinear_diagnosis(function, ev.pointers)]
 
 
 def output_function_of_nan(ev: Evidence) -> list[Diagnosis]:

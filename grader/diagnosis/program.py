@@ -53,6 +53,7 @@ from grader.diagnosis.program_normals import (
     passing_call,
 )
 from grader.diagnosis.program_not_added import not_added_diagnosis
+from grader.diagnosis.program_output import clamp_located, condition_on_normal
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
     MAX_NAMED,
@@ -91,7 +92,8 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
-        read = rounded(reading, pointers.text) or _normal(reading)
+        tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
+        read = rounded(reading, pointers.text) or _normal(reading) or tested
         if read is not None:
             decided = [read]
     return [as_written(_named(d, reading), pointers) for d in decided]
@@ -155,6 +157,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         return [pasted(d, reading)]
     if d.code == "scale":
         return [kdiff_twice(d, reading)]
+    if d.code == "nonlinear":
+        return [clamp_located(d, reading, pointers.text)]
     if d.code == "normal_vector":
         return [axes_located(normal_finding_moved(d, reading), reading)]
     if d.code != "term_mismatch":

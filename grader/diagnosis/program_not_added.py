@@ -88,8 +88,7 @@ def not_added_diagnosis(d: Diagnosis, terms: list[Term], reading: Reading) -> Di
         said = re.sub(r"\s+", " ", total.text).strip()
         text = text + Text(
             f" Line {total.line}: {said} adds up the other parts: add '{into}' there.",
-            f" {total.line} 行目の {said} がほかの部分を足しています。"
-            f"そこに '{into}' を加えてください。",
+            f" {total.line} 行目の {said} がほかの部分を足しています。そこに '{into}' を加えてください。",
         )
         named = [expression(total.line, total.text), *named]
         first = [total.line, *(n for n in first if n != total.line)]

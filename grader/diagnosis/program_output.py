@@ -1,0 +1,181 @@
+"""What the program does to the output on its way out (issue 19): a clamp at 1 written on
+the output's path, and a test of the normal that changes the output on part of the
+vertices (`if (n.z < 0.0) return vec3(0.0);`, a ternary, `step`, `max(dot(...), 0.0)`).
+
+The measurement decides whether such a thing is the cause (the output is the right one
+clipped at 1 everywhere it is graded; or it is right on part of the vertices and no single
+model explains the rest); the parse tree says which statement does it."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+from functools import lru_cache
+
+from grader.diagnosis.observed import located
+from grader.diagnosis.program_terms import expression
+from grader.report import Diagnosis
+from grader.source.lines import expanded_rows
+from grader.source.reading import Reading
+from grader.source.swizzles import identifiers
+from grader.source.syntax import Node, parse, text_of
+from grader.text import Text
+
+_NAME = re.compile(r"[A-Za-z_]\w*")
+_ONE = re.compile(r"^\s*(?:vec[34]\s*\(\s*)?1(?:\.0*)?f?\s*\)?\s*$")
+_ZERO = re.compile(r"^\s*(?:vec[34]\s*\(\s*)?0?\.?0*f?\s*\)?\s*$")
+_GATES = frozenset({"step", "smoothstep", "sign"})
+# A share of the graded vertices right beside a share wrong: a test that changes part of them.
+RIGHT_SHARE = (0.02, 0.98)
+
+
+def output_path(reading: Reading) -> set[str]:
+    """The variables and helpers whose values flow into the output."""
+    found = {w.variable for w in reading.outputs}
+    todo = [w.text for w in reading.outputs]
+    while todo:
+        for name in set(_NAME.findall(todo.pop())) - found:
+            writes = [w for w in reading.writes if w.variable == name]
+            if writes:
+                found.add(name)
+                todo += [w.text for w in writes]
+    return found | {"main"}
+
+
+@lru_cache(maxsize=16)
+def _tree(text: str) -> tuple[Node, tuple[int, ...]]:
+    code, line_map = expanded_rows(text)
+    return parse(code).root_node, line_map
+
+
+def _line(node: Node, line_map: tuple[int, ...]) -> int:
+    row = int(node.start_point[0])
+    return line_map[row] if row < len(line_map) else row + 1
+
+
+def _nodes(root: Node, types: frozenset[str]) -> list[Node]:
+    found, stack = [], [root]
+    while stack:
+        node = stack.pop()
+        if node.type in types:
+            found.append(node)
+        stack.extend(reversed(node.named_children))
+    return found
+
+
+def _function(node: Node) -> str | None:
+    parent = node.parent
+    while parent is not None and parent.type != "function_definition":
+        parent = parent.parent
+    declarator = parent.child_by_field_name("declarator") if parent is not None else None
+    name = declarator.child_by_field_name("declarator") if declarator is not None else None
+    return text_of(name) if name is not None else None
+
+
+def _arguments(call: Node) -> list[Node]:
+    arguments = call.child_by_field_name("arguments")
+    return list(arguments.named_children) if arguments is not None else []
+
+
+def _callee(call: Node) -> str:
+    function = call.child_by_field_name("function")
+    return text_of(function) if function is not None else ""
+
+
+def _first_row(node: Node) -> str:
+    return text_of(node).split("\n", 1)[0].strip()
+
+
+def clamp_located(d: Diagnosis, reading: Reading, text: str) -> Diagnosis:
+    """A measured clamp at 1 on the min/clamp with a constant 1 on the output's path."""
+    if d.code != "nonlinear" or d.detail.get("kind") not in ("clamp_one", "clamp_both"):
+        return d
+    root, line_map = _tree(text)
+    path = output_path(reading)
+    found = []
+    for call in _nodes(root, frozenset({"call_expression"})):
+        arguments = _arguments(call)
+        if _callee(call) not in ("min", "clamp") or _function(call) not in path or len(arguments) < 2:
+            continue
+        if _ONE.match(text_of(arguments[-1])):
+            found.append((_line(call, line_map), _first_row(call)))
+    if not found or found[0][0] == d.line:
+        return d
+    lines = list(dict.fromkeys([n for n, _ in found] + list(d.lines)))
+    detail = {**d.detail, "expressions": [expression(n, t) for n, t in found]}
+    return replace(d, line=lines[0], lines=tuple(lines), detail=detail)
+
+
+def _normal_names(reading: Reading) -> set[str]:
+    """The normal, the vectors it is made from, its components' variables, and pv's."""
+    names = {w.variable for w in reading.normal_chain} | {v for t in reading.terms for v in t.vectors}
+    if reading.normal is not None:
+        names.add(reading.normal.variable)
+    names.add("pv")
+    for _ in range(2):
+        for w in reading.writes:
+            value = w.text.split("=", 1)[-1]
+            component = re.fullmatch(r"\s*-?\s*(\w+)\s*\.\s*[xyzw]\s*;?\s*", value)
+            if (component and set(_NAME.findall(value)) & names) or re.search(r"\bpv\b", value):
+                names.add(w.variable)
+    return names
+
+
+def _what(node: Node, names: set[str]) -> Text | None:
+    """What a test of the normal does to the value it is in; None where it tests no normal."""
+    if node.type != "call_expression":
+        condition = node.child_by_field_name("condition")
+        if condition is None or not identifiers(condition) & names:
+            return None
+        test = text_of(condition).strip("() ")
+        taken = node.child_by_field_name("consequence")
+        if taken is not None and taken.type == "compound_statement" and taken.named_children:
+            taken = taken.named_children[0]  # `{ E = vec3(0.0); }`: what it runs
+        then = _first_row(taken) if taken is not None else ""
+        return Text(f"where {test}, {then}", f"{test} のとき {then}")
+    callee, arguments = _callee(node), _arguments(node)
+    read = [a for a in arguments if identifiers(a) & names]
+    if callee in _GATES and read:
+        return Text(f"{callee}() is 0 or 1 by the normal", f"{callee}() は法線によって 0 か 1")
+    if callee == "max" and read and any(_ZERO.match(text_of(a)) for a in arguments if a not in read):
+        return Text("0 where what it reads of the normal is negative", "法線から読んだ値が負のところで 0")
+    return None
+
+
+def _tests(root: Node, names: set[str], path: set[str]) -> list[tuple[Node, Text]]:
+    """The tests of the normal on the output's path, each with what it does."""
+    kinds = frozenset({"if_statement", "conditional_expression", "call_expression"})
+    found = [(node, _what(node, names)) for node in _nodes(root, kinds) if _function(node) in path]
+    return [(node, what) for node, what in found if what is not None]
+
+
+def condition_on_normal(d: Diagnosis, reading: Reading, text: str) -> Diagnosis | None:
+    """No single model, the output right on part of the vertices only, and the program
+    testing the normal on the output's path: that test, said with what it does."""
+    share = d.detail.get("right_share")
+    if (
+        d.code != "wrong_output"
+        or not isinstance(share, float)
+        or not RIGHT_SHARE[0] <= share <= RIGHT_SHARE[1]
+    ):
+        return None
+    root, line_map = _tree(text)
+    tests = _tests(root, _normal_names(reading), output_path(reading))
+    if not tests:
+        return None
+    named = [(_line(node, line_map), _first_row(node), what) for node, what in tests][:4]
+    where = "; ".join(f"line {n}: {t} ({w.en})" for n, t, w in named)
+    where_ja = "; ".join(f"{n} 行目: {t}（{w.ja}）" for n, t, w in named)
+    several = len(named) > 1
+    said = Text(
+        f"The output is right on {share:.0%} of the graded vertices and wrong on the rest, and no single "
+        "mistake explains it. The program tests the normal (or the position) on the output's path, which "
+        f"changes the output on part of the vertices{': one of these is it' if several else ''}: {where}. "
+        "The irradiance formula holds for every normal: compute it the same way everywhere, with no test.",
+        f"出力は採点した頂点の {share:.0%} で正しく、残りで誤っています。単一の誤りでは説明できません。"
+        "出力までの計算で法線（または位置）を判定していて、一部の頂点で出力が変わります"
+        f"{'（次のどれか）' if several else ''}: "
+        f"{where_ja}。放射照度の式はどの法線でも同じです。判定をせずに、どこでも同じ式で計算してください。",
+    )
+    detail = {**d.detail, "kind": "condition", "expressions": [expression(n, t) for n, t, _ in named]}
+    return located("wrong_output", said, list(dict.fromkeys(n for n, _, _ in named)), detail)
