@@ -15,7 +15,13 @@ from grader.diagnosis.linear_messages import channel_diagnosis, scale_diagnosis,
 from grader.diagnosis.linear_mistakes import analyze_transfer
 from grader.diagnosis.models import MISTAKE_MODELS
 from grader.diagnosis.nonlinear import fit_output_function
-from grader.diagnosis.normal_vector import classify_vector, explains, vector_per_vertex
+from grader.diagnosis.normal_vector import (
+    DIRECTION_MATCH,
+    classify_vector,
+    direction_error,
+    explains,
+    vector_per_vertex,
+)
 from grader.diagnosis.observed import (
     MODEL_MATCH,
     ZERO_TOLERANCE,
@@ -51,10 +57,51 @@ def explain(ev: Evidence, failing: list[FrameResult]) -> list[Diagnosis]:
     if clipped:
         return clipped
     unexplained = wrong_output(failing, irradiance=ev.probes is not None)
-    right = np.abs(ev.outputs - ev.reference).max(axis=-1) <= ev.tolerance  # per graded vertex
-    unexplained = replace(unexplained, detail={**unexplained.detail, "right_share": float(right.mean())})
+    unexplained = replace(unexplained, detail={**unexplained.detail, **_partly_right(ev)})
     lines = ev.pointers.output_lines()
     return [replace(unexplained, line=next(iter(lines), None), lines=tuple(lines))]
+
+
+# The probes read the slide's formula at n times a factor per vertex that spreads by more
+# than this (a constant factor is a scale).
+VERTEX_FACTOR_SPREAD = 0.05
+
+
+def _partly_right(ev: Evidence) -> dict[str, object]:
+    """What an unexplained output still says: the share of graded vertices it gets right,
+    and whether the probes read the slide's formula at n times a factor of the vertex
+    (`* max(n.z, 0.0)`, `* step(0.0, n.y)`: 0 on part of them)."""
+    with np.errstate(invalid="ignore"):
+        right = np.abs(ev.outputs - ev.reference).max(axis=-1) <= ev.tolerance
+    found: dict[str, object] = {"right_share": float(right.mean())}
+    mean = _mean_responses(ev) if ev.probes is not None else None
+    if mean is None or ev.probes is None:
+        return found
+    u, g = vector_per_vertex(mean)
+    scale = float(np.abs(mean).max())
+    lit = np.abs(g) > 1e-6
+    dark = np.abs(mean[:, ~lit]).max(initial=0.0) <= 1e-6 * max(scale, 1e-12)
+    if lit.sum() < 3 or not dark or not explains(mean[:, lit], u[lit], g[lit]):
+        return found
+    spread = float(g.max() - g.min())
+    if direction_error(u[lit], ev.probes.normals[lit]) <= DIRECTION_MATCH and spread > VERTEX_FACTOR_SPREAD:
+        found["vertex_factor"] = [round(float(g.min()), 4), round(float(g.max()), 4)]
+    return found
+
+
+def _mean_responses(ev: Evidence) -> np.ndarray | None:
+    """The (9, m) responses to each coefficient divided by kdiff, the same in every
+    channel; None where the channels differ."""
+    probes = ev.probes
+    assert probes is not None
+    responses = np.stack(
+        [(probes.units[3 * k + c] - probes.zero)[:, c] / ev.kdiff[c] for k in range(9) for c in range(3)]
+    )
+    per_channel = responses.reshape(9, 3, -1)
+    if np.abs(per_channel - per_channel[:, :1]).max() > 1e-3 * max(np.abs(per_channel).max(), 1e-12):
+        return None
+    mean: np.ndarray = per_channel.mean(axis=1)
+    return mean
 
 
 def _beyond_the_probes(ev: Evidence) -> list[Diagnosis]:
@@ -202,13 +249,9 @@ def _vector(ev: Evidence, fit: TransferFit) -> list[Diagnosis]:
     """Responses that are not polynomials of n: the vector used, read per vertex."""
     probes = ev.probes
     assert probes is not None
-    responses = np.stack(
-        [(probes.units[3 * k + c] - probes.zero)[:, c] / ev.kdiff[c] for k in range(9) for c in range(3)]
-    )
-    per_channel = responses.reshape(9, 3, -1)
-    if np.abs(per_channel - per_channel[:, :1]).max() > 1e-3 * max(np.abs(per_channel).max(), 1e-12):
+    mean = _mean_responses(ev)
+    if mean is None:
         return []
-    mean = per_channel.mean(axis=1)
     u, g = vector_per_vertex(mean)
     if not explains(mean, u, g):
         return []

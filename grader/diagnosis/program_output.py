@@ -24,6 +24,7 @@ from grader.text import Text
 _NAME = re.compile(r"[A-Za-z_]\w*")
 _ONE = re.compile(r"^\s*(?:vec[34]\s*\(\s*)?1(?:\.0*)?f?\s*\)?\s*$")
 _ZERO = re.compile(r"^\s*(?:vec[34]\s*\(\s*)?0?\.?0*f?\s*\)?\s*$")
+_AGAINST_ONE = re.compile(r"[<>]=?\s*1(?:\.0*)?f?(?![\w.])|(?<![\w.])1(?:\.0*)?f?\s*[<>]")
 _GATES = frozenset({"step", "smoothstep", "sign"})
 # A share of the graded vertices right beside a share wrong: a test that changes part of them.
 RIGHT_SHARE = (0.02, 0.98)
@@ -86,19 +87,32 @@ def _first_row(node: Node) -> str:
     return text_of(node).split("\n", 1)[0].strip()
 
 
+def _clips_at_one(node: Node) -> bool:
+    """`min(c, vec3(1.0))`, `clamp(c, 0.0, 1.0)`, or a test against 1 (`if (c.r > 1.0) c.r = 1.0;`)."""
+    if node.type == "call_expression":
+        arguments = _arguments(node)
+        return (
+            _callee(node) in ("min", "clamp")
+            and len(arguments) >= 2
+            and bool(_ONE.match(text_of(arguments[-1])))
+        )
+    condition = node.child_by_field_name("condition")
+    return condition is not None and _AGAINST_ONE.search(text_of(condition)) is not None
+
+
 def clamp_located(d: Diagnosis, reading: Reading, text: str) -> Diagnosis:
-    """A measured clamp at 1 on the min/clamp with a constant 1 on the output's path."""
+    """A measured clamp at 1 on what clips at 1 on the output's path."""
     if d.code != "nonlinear" or d.detail.get("kind") not in ("clamp_one", "clamp_both"):
         return d
     root, line_map = _tree(text)
     path = output_path(reading)
-    found = []
-    for call in _nodes(root, frozenset({"call_expression"})):
-        arguments = _arguments(call)
-        if _callee(call) not in ("min", "clamp") or _function(call) not in path or len(arguments) < 2:
-            continue
-        if _ONE.match(text_of(arguments[-1])):
-            found.append((_line(call, line_map), _first_row(call)))
+    kinds = frozenset({"call_expression", "if_statement", "conditional_expression"})
+    found = [
+        (_line(node, line_map), _first_row(node))
+        for node in _nodes(root, kinds)
+        if _function(node) in path and _clips_at_one(node)
+    ]
+    found = list(dict.fromkeys(found))
     if not found or found[0][0] == d.line:
         return d
     lines = list(dict.fromkeys([n for n, _ in found] + list(d.lines)))
@@ -149,15 +163,28 @@ def _tests(root: Node, names: set[str], path: set[str]) -> list[tuple[Node, Text
     return [(node, what) for node, what in found if what is not None]
 
 
+def _measured_part(share: object, factor: object) -> Text:
+    if isinstance(factor, list):
+        low, high = float(factor[0]), float(factor[1])
+        return Text(
+            f"The output is the expected one times a factor that changes from vertex to vertex (from "
+            f"{low:.2f} to {high:.2f}).",
+            f"出力は期待される値に頂点ごとに変わる係数（{low:.2f}〜{high:.2f}）を掛けたものです。",
+        )
+    part = float(share) if isinstance(share, float) else 0.0
+    return Text(
+        f"The output is right on {part:.0%} of the graded vertices and wrong on the rest, and no single "
+        "mistake explains it.",
+        f"出力は採点した頂点の {part:.0%} で正しく、残りで誤っています。単一の誤りでは説明できません。",
+    )
+
+
 def condition_on_normal(d: Diagnosis, reading: Reading, text: str) -> Diagnosis | None:
     """No single model, the output right on part of the vertices only, and the program
     testing the normal on the output's path: that test, said with what it does."""
-    share = d.detail.get("right_share")
-    if (
-        d.code != "wrong_output"
-        or not isinstance(share, float)
-        or not RIGHT_SHARE[0] <= share <= RIGHT_SHARE[1]
-    ):
+    share, factor = d.detail.get("right_share"), d.detail.get("vertex_factor")
+    partly = isinstance(share, float) and RIGHT_SHARE[0] <= share <= RIGHT_SHARE[1]
+    if d.code != "wrong_output" or not (partly or isinstance(factor, list)):
         return None
     root, line_map = _tree(text)
     tests = _tests(root, _normal_names(reading), output_path(reading))
@@ -167,13 +194,12 @@ def condition_on_normal(d: Diagnosis, reading: Reading, text: str) -> Diagnosis 
     where = "; ".join(f"line {n}: {t} ({w.en})" for n, t, w in named)
     where_ja = "; ".join(f"{n} 行目: {t}（{w.ja}）" for n, t, w in named)
     several = len(named) > 1
+    measured = _measured_part(share, factor)
     said = Text(
-        f"The output is right on {share:.0%} of the graded vertices and wrong on the rest, and no single "
-        "mistake explains it. The program tests the normal (or the position) on the output's path, which "
+        f"{measured.en} The program tests the normal (or the position) on the output's path, which "
         f"changes the output on part of the vertices{': one of these is it' if several else ''}: {where}. "
         "The irradiance formula holds for every normal: compute it the same way everywhere, with no test.",
-        f"出力は採点した頂点の {share:.0%} で正しく、残りで誤っています。単一の誤りでは説明できません。"
-        "出力までの計算で法線（または位置）を判定していて、一部の頂点で出力が変わります"
+        f"{measured.ja}出力までの計算で法線（または位置）を判定していて、一部の頂点で出力が変わります"
         f"{'（次のどれか）' if several else ''}: "
         f"{where_ja}。放射照度の式はどの法線でも同じです。判定をせずに、どこでも同じ式で計算してください。",
     )
