@@ -12,7 +12,11 @@ cases each: `missing_*` a term never written (the sum it belongs in), `pasted_*`
 coefficients typed in as colours (the table or constants), `uninit_*` a sum started
 from an undefined value, `gamma_*` a power of the irradiance that is NaN where it is
 negative, `shift_*` every coefficient read one index too far, `precedence_l22_*` and
-`precedence_x2_*` a polynomial left outside the coefficient's product), and correct
+`precedence_x2_*` a polynomial left outside the coefficient's product; `sum_*` a term
+not added, on the sum of the other parts, `passed_*` a vector passed to the helper as
+the normal, on the call, `axes_*` one component or the swizzle of the normal wrong, on
+the statement that picks it, `clip_*` a clamp at 1 only bright sets reach, `cond_*` a
+test of the normal that changes the output on part of the vertices), and correct
 shaders written differently (helper functions, loops, macros, fractions, three-digit
 constants, `#line`).  The first line of each says what the student must see:
 `// expect: pass`, or `// expect: CODE @ TEXT`, where CODE is the first error's code
