@@ -14,9 +14,9 @@ import re
 from dataclasses import replace
 
 from grader.diagnosis.program_normals import made_from, normal_made
-from grader.diagnosis.program_terms import expression
+from grader.diagnosis.program_terms import MAX_NAMED, SLIDE_TERMS, expression
 from grader.report import Diagnosis
-from grader.source.reading import Reading, Write
+from grader.source.reading import Reading, Term, Write
 from grader.text import Text
 
 _AXES = "xyz"
@@ -72,6 +72,37 @@ def _chain_picks(chain: list[Write], wrong: dict[int, str]) -> list[Write]:
     return []
 
 
+def _mapped(axes: str, wrong: dict[int, str]) -> str:
+    """The polynomial `axes` of the slide with each wrong axis replaced by what is read."""
+    return "-".join("".join(sorted(wrong.get(_AXES.index(c), c) for c in part)) for part in axes.split("-"))
+
+
+def _terms_reading(reading: Reading, wrong: dict[int, str]) -> list[Term]:
+    """The terms that read the measured component in place of the slide's (`sh[2] * n.x`
+    with n right): the terms are wrong, not the normal."""
+    if any(not a.isalpha() or a == "w" for a in wrong.values()):
+        return []
+    found = []
+    for term in reading.terms:
+        slide = [axes for axes, _ in SLIDE_TERMS.get(term.index, ()) if axes]
+        if term.axes and term.axes not in slide and any(_mapped(a, wrong) == term.axes for a in slide):
+            found.append(term)
+    return found[:MAX_NAMED]
+
+
+def _in_terms(d: Diagnosis, terms: list[Term], wrong: dict[int, str]) -> Diagnosis:
+    reads = ", ".join(f"n.{a} where the slide has {_AXES[i]}" for i, a in wrong.items())
+    where = "; ".join(f"line {t.line}: {t.text}" for t in terms)
+    reads_ja = "、".join(f"スライドの {_AXES[i]} の代わりに n.{a}" for i, a in wrong.items())
+    said = Text(
+        f"Your formula reads {reads}, in these terms: {where}. Write the slide's component there.",
+        f"式が {reads_ja} を読んでいます。次の項です: {where}。そこにスライドの成分を書いてください。",
+    )
+    lines = list(dict.fromkeys(t.line for t in terms))
+    detail = {**d.detail, "in_terms": True, "expressions": [expression(t.line, t.text) for t in terms]}
+    return replace(d.with_text(said), line=lines[0], lines=tuple(lines), detail=detail)
+
+
 def axes_located(d: Diagnosis, reading: Reading) -> Diagnosis:
     """A measured pick of n's components on the statement that picks them."""
     axes = d.detail.get("axes")
@@ -84,7 +115,8 @@ def axes_located(d: Diagnosis, reading: Reading) -> Diagnosis:
     vectors = {w.variable for w in chain}
     found = _component_writes(reading, vectors, wrong) or _chain_picks(chain, wrong)
     if not found:
-        return d
+        terms = _terms_reading(reading, wrong)
+        return _in_terms(d, terms, wrong) if terms else d
     lines = list(dict.fromkeys([w.line for w in found] + list(d.lines)))
     where = "; ".join(f"line {w.line}: {w.text}" for w in found)
     wrong_said = ", ".join(

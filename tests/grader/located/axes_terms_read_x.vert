@@ -1,0 +1,20 @@
+// expect: normal_vector @ + 1.023328 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.x)
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+
+void main()
+{
+  vec3 n = normalize((mg * nv).xyz);
+  vec3 irr = 0.886227 * sh[0] - 0.247708 * sh[6]
+    + 1.023328 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.x)
+    + 0.858086 * (sh[4] * n.x * n.y + sh[5] * n.y * n.x + sh[7] * n.x * n.x)
+    + 0.743125 * sh[6] * n.x * n.x + 0.429043 * sh[8] * (n.x * n.x - n.y * n.y);
+  idiff = vec3(0.8) * irr;
+  gl_Position = mc * pv;
+}
