@@ -91,12 +91,14 @@ def _terms_reading(reading: Reading, wrong: dict[int, str]) -> list[Term]:
 
 
 def _in_terms(d: Diagnosis, terms: list[Term], wrong: dict[int, str]) -> Diagnosis:
-    reads = ", ".join(f"n.{a} where the slide has {_AXES[i]}" for i, a in wrong.items())
+    reads = Text(
+        ", ".join(f"n.{a} where the slide has {_AXES[i]}" for i, a in wrong.items()),
+        "、".join(f"スライドの {_AXES[i]} の代わりに n.{a}" for i, a in wrong.items()),
+    )
     where = "; ".join(f"line {t.line}: {t.text}" for t in terms)
-    reads_ja = "、".join(f"スライドの {_AXES[i]} の代わりに n.{a}" for i, a in wrong.items())
     said = Text(
-        f"Your formula reads {reads}, in these terms: {where}. Write the slide's component there.",
-        f"式が {reads_ja} を読んでいます。次の項です: {where}。そこにスライドの成分を書いてください。",
+        f"Your formula reads {reads.en}, in these terms: {where}. Write the slide's component there.",
+        f"式が {reads.ja} を読んでいます。次の項です: {where}。そこにスライドの成分を書いてください。",
     )
     lines = list(dict.fromkeys(t.line for t in terms))
     detail = {**d.detail, "in_terms": True, "expressions": [expression(t.line, t.text) for t in terms]}

@@ -191,17 +191,19 @@ def condition_on_normal(d: Diagnosis, reading: Reading, text: str) -> Diagnosis 
     if not tests:
         return None
     named = [(_line(node, line_map), _first_row(node), what) for node, what in tests][:4]
-    where = "; ".join(f"line {n}: {t} ({w.en})" for n, t, w in named)
-    where_ja = "; ".join(f"{n} 行目: {t}（{w.ja}）" for n, t, w in named)
+    where = Text(
+        "; ".join(f"line {n}: {t} ({w.en})" for n, t, w in named),
+        "; ".join(f"{n} 行目: {t}（{w.ja}）" for n, t, w in named),
+    )
     several = len(named) > 1
     measured = _measured_part(share, factor)
     said = Text(
         f"{measured.en} The program tests the normal (or the position) on the output's path, which "
-        f"changes the output on part of the vertices{': one of these is it' if several else ''}: {where}. "
+        f"changes the output on part of the vertices{': one of these is it' if several else ''}: {where.en}. "
         "The irradiance formula holds for every normal: compute it the same way everywhere, with no test.",
         f"{measured.ja}出力までの計算で法線（または位置）を判定していて、一部の頂点で出力が変わります"
         f"{'（次のどれか）' if several else ''}: "
-        f"{where_ja}。放射照度の式はどの法線でも同じです。判定をせずに、どこでも同じ式で計算してください。",
+        f"{where.ja}。放射照度の式はどの法線でも同じです。判定をせずに、どこでも同じ式で計算してください。",
     )
     detail = {**d.detail, "kind": "condition", "expressions": [expression(n, t) for n, t, _ in named]}
     return located("wrong_output", said, list(dict.fromkeys(n for n, _, _ in named)), detail)
