@@ -61,6 +61,7 @@ from grader.diagnosis.program_terms import (
     unsummed_targets,
     uses_of,
 )
+from grader.diagnosis.program_values import kdiff_defined
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.reading import Reading, Term, Write, read_program
@@ -147,7 +148,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if d.code == "ignores_sh":
         return [pasted(d, reading)]
     if d.code == "scale":
-        return [kdiff_twice(d, reading)]
+        return [kdiff_defined(kdiff_twice(d, reading), reading)]
     if d.code == "normal_vector":
         return [normal_finding_moved(d, reading)]
     if d.code != "term_mismatch":
@@ -157,7 +158,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if kind == "constant" and abs(float(d.detail.get("factor", 1.0))) <= 0.02:
         return [_zero_constant(d, reading, coefficients)]
     if kind == "constant":
-        return [off_constant(d, reading, coefficients)]
+        return [off_constant(d, reading, coefficients, pointers.text)]
     if kind in _MISSING:
         unsummed = not_added(reading, coefficients) or part_not_added(reading, kind, coefficients)
         if unsummed:

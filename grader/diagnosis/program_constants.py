@@ -26,17 +26,22 @@ from grader.diagnosis.program_terms import (
 )
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
+from grader.source.number_macros import number_macros
 from grader.source.reading import Reading, Term, Write
 from grader.text import Text
 
 
-def off_constant(d: Diagnosis, reading: Reading, coefficients: list[int]) -> Diagnosis:
+def off_constant(d: Diagnosis, reading: Reading, coefficients: list[int], source: str = "") -> Diagnosis:
     """`k is f times` measured: the program says whether k is off where it is defined,
     or the terms carry the factor, or (the terms being the slide's) the vector they read."""
     name = str(d.detail.get("constant", "k?"))
     factor = float(d.detail.get("factor", 1.0))
     named = constant_named(reading, name) or _valued(reading, name, factor)
-    defined = [w for w in named if w.variable[-1:] == name[-1] and is_slide(reading, w, name)]
+    named = named or _macro_valued(source, name, factor)
+    defined = [
+        w for w in named
+        if w.variable[-1:] == name[-1] and w.variable in reading.constants and is_slide(reading, w, name)
+    ]  # fmt: skip
     if not defined:
         if named:  # the program's own value is off: the measured statement stands, on its line
             lines = [w.line for w in named] + [n for n in d.lines if n not in {w.line for w in named}]
@@ -100,6 +105,21 @@ def _valued(reading: Reading, name: str, factor: float) -> list[Write]:
     return found
 
 
+def _macro_valued(source: str, name: str, factor: float) -> list[Write]:
+    """The number macros whose value is the slide's `name` (or twice it) times the
+    measured factor (`#define K1 0.492043` for k1 measured 1.147 times): the #define is
+    where the program's k is off; a macro that is the slide's value is never named."""
+    if "define" not in source or factor == 0:
+        return []
+    found = []
+    for write, value in _defined(source):
+        for slide, label in SLIDE_VALUES:
+            if label in (name, f"2·{name}") and abs(value / slide - factor) <= 1e-3 * abs(factor):
+                found.append(write)
+                break
+    return found
+
+
 def _factor_in_terms(d: Diagnosis, off: list[Term], constant: Write, which: str) -> Diagnosis:
     """k is right, and the terms written with it have the measured factor: those terms."""
     name, factor = str(d.detail.get("constant", "k?")), float(d.detail.get("factor", 1.0))
@@ -157,40 +177,45 @@ def off_constants(reading: Reading, terms: list[Term], source: str = "") -> list
     `float` or a `#define`) whose value is not the slide's, and whose ratio to a slide
     constant is the term's: the term is right, the constant's value is not (a transposed
     `#define K3 0.473125`); each with its value and the slide constant it stands for."""
+    macros = _defined(source) if "define" in source else []
     written = [
         (Write(c.name, c.line, c.text), c.value) for c in reading.constants.values() if c.value is not None
-    ] + (_defined(source) if "define" in source else [])
+    ] + macros
+    rows = source.split("\n")
     found: list[tuple[Write, float, str]] = []
     for term in terms:
         slide = [w for a, w in SLIDE_TERMS.get(term.index, ()) if a == term.axes]
         if term.weight is None or not slide or term.weight == 0:
             continue
         ratio, names = term.weight / slide[0], set(re.findall(r"[A-Za-z_]\w*", term.text))
+        if macros:  # a macro's name is on the student's line, its expansion in the term's text
+            names |= set(re.findall(r"[A-Za-z_]\w*", rows[term.line - 1] if term.line <= len(rows) else ""))
         for write, value in written:
             literal = re.search(rf"(?<![\w.]){re.escape(f'{value:g}')}", term.text)
-            if (write.variable not in names and not literal) or any(
-                abs(value - v) <= DIGITS_MATCH * v for v, _ in SLIDE_VALUES
-            ):  # not in the term, or a slide constant itself (then its name is what is wrong)
-                continue
+            if write.variable not in names and not literal:
+                continue  # not in the term
             meant = [k for k, v in SLIDE_CONSTANTS.items() if abs(value / v - ratio) <= 1e-3 * abs(ratio)]
+            if any(abs(value - v) <= DIGITS_MATCH * v for v, _ in SLIDE_VALUES):
+                # a slide value itself: its name is what is wrong (`2.0 * k1` for k2), unless the
+                # name says the constant it is off from (`k4 = sqrt(PI)` is 2·k4, not k4)
+                own = _slide_name(write.variable)
+                off = own in meant and abs(value - SLIDE_CONSTANTS[own]) > DIGITS_MATCH * value
+                meant = [own] if off else []
             if meant:
                 found.append((write, value, meant[0]))
     return list(dict.fromkeys(found))
 
 
-# `#define K4 0.89`: a constant as an object-like macro (the reader sees only its uses).
-_DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)\s+\(?\s*(\d*\.\d+|\d+\.\d*)\s*\)?\s*$")
+def _slide_name(name: str) -> str:
+    """The slide constant a program's name says (`k4`, `K4`, `c4`), else ""."""
+    match = re.fullmatch(r"[kKcC]_?([1-5])", name)
+    return f"k{match.group(1)}" if match else ""
 
 
 def _defined(text: str) -> list[tuple[Write, float]]:
-    """The number macros a source defines and uses, with their values."""
-    rows = text.split("\n")
-    found = []
-    for number, row in enumerate(rows, 1):
-        match = _DEFINE.match(row)
-        if match and any(re.search(rf"\b{match.group(1)}\b", r) for r in rows[number:]):
-            found.append((Write(match.group(1), number, row.strip()), float(match.group(2))))
-    return found
+    """The float macros a source defines and uses (`#define K4 0.89`, `#define K4
+    (sqrt(PI) / 2.0)`), with their values: the reader sees only their uses' values."""
+    return [(Write(m.name, m.line, m.text), m.value) for m in number_macros(text) if not m.integer]
 
 
 def _off(item: tuple[Write, str, float], values: list[tuple[Write, float]], text: str) -> float:

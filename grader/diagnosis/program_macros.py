@@ -11,6 +11,7 @@ from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
 from grader.source.coefficient_macros import CoefficientMacro, coefficient_macros
+from grader.source.number_macros import number_macros
 from grader.text import Text
 
 
@@ -47,7 +48,9 @@ def as_written(d: Diagnosis, pointers: Pointers) -> Diagnosis:
     expressions = d.detail.get("expressions")
     macros = coefficient_macros(pointers.text, pointers.uniform)
     rows = pointers.text.split("\n")
-    numbers = [m.groups() for m in map(_NUMBER_DEFINE.match, rows) if m] if "define" in pointers.text else []
+    numbers = sorted(
+        ((m.name, m.expansion) for m in number_macros(pointers.text)), key=lambda pair: -len(pair[1])
+    )  # the longest first: `sqrt(3.14159)` is K4 before 3.14159 is PI
     if not expressions or not (macros or numbers):
         return d
     written = []
@@ -67,13 +70,12 @@ def as_written(d: Diagnosis, pointers: Pointers) -> Diagnosis:
     return replace(d.with_text(said), detail={**d.detail, "expressions": written})
 
 
-# `#define K3 0.743125`: a number macro, whose value the expanded code shows in its place.
-_NUMBER_DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)\s+(\d*\.?\d+(?:[eE][-+]?\d+)?)\s*$")
-
-
 def _numbers_named(text: str, numbers: list[tuple[str, str]]) -> str:
-    for name, literal in numbers:
-        text = re.sub(rf"(?<![\w.]){re.escape(literal)}(?![\w.])", name, text)
+    """`text` with each number macro's expansion (`0.743125`, `(0.743125 / 2.0)`) put
+    back as the macro's name, spaces inside it as they come."""
+    for name, expansion in numbers:
+        spaced = r"\s*".join(re.escape(token) for token in re.findall(r"\w+(?:\.\w*)?|\.\w+|\S", expansion))
+        text = re.sub(rf"(?<![\w.]){spaced}(?![\w.])", name, text)
     return text
 
 

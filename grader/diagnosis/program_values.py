@@ -1,0 +1,85 @@
+"""Values the program defines wrong, found where the measurement names only their effect.
+
+* The material: the output measured a constant factor off while the program multiplies
+  by kdiff once, and kdiff's own definition is that factor times the assignment's
+  (`const vec3 kdiff = vec3(1.0);`: 1.25 times): that definition, not the output's line,
+  and never "multiply the irradiance by kdiff" where the program does.
+
+Loaded with `grader.diagnosis.program`, for failing grades only.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+from grader.diagnosis.program_terms import expression
+from grader.report import Diagnosis
+from grader.source.number_macros import fold
+from grader.source.reading import Reading, Write
+from grader.text import Text
+
+_VECTOR = re.compile(r"=\s*(?:vec3\s*\((?P<args>.*)\)|(?P<one>[^;]*?))\s*;?\s*$", re.DOTALL)
+
+
+def _components(write: Write, reading: Reading) -> list[float] | None:
+    """The three values a `vec3` (or a scalar) definition gives, constants resolved."""
+    match = _VECTOR.search(write.text)
+    if match is None:
+        return None
+    body = match.group("args") if match.group("args") is not None else match.group("one")
+    parts = _top_level(body)
+    values = []
+    for part in parts:
+        for name, constant in reading.constants.items():
+            if constant.value is not None:
+                part = re.sub(rf"(?<![\w.]){re.escape(name)}\b", f"({constant.value!r})", part)
+        value = fold(part)
+        if value is None:
+            return None
+        values.append(value[0])
+    if len(values) == 1:
+        return values * 3
+    return values if len(values) == 3 else None
+
+
+def _top_level(body: str) -> list[str]:
+    """`body` split at its commas outside parentheses."""
+    parts, depth, start = [], 0, 0
+    for i, ch in enumerate(body):
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        if ch == "," and depth == 0:
+            parts.append(body[start:i])
+            start = i + 1
+    return [*parts, body[start:]]
+
+
+def kdiff_defined(d: Diagnosis, reading: Reading, kdiff: float = 0.8) -> Diagnosis:
+    """A scale measured where kdiff is multiplied once on the output's path and its
+    definition's value is the assignment's times the measured factors: the definition."""
+    factors = [float(f) for f in d.detail.get("factors", [d.detail.get("factor", 1.0)] * 3)]
+    if d.code != "scale" or d.detail.get("kind") == "one_of" or len(factors) != 3:
+        return d
+    defined = reading.definitions.get("kdiff")
+    path = reading.carrying | {w.variable for w in reading.outputs}
+    uses = [w for w in reading.writes if w.variable in path and re.search(r"\bkdiff\b", w.text)]
+    if defined is None or len(uses) != 1 or defined in uses:
+        return d
+    values = _components(defined, reading)
+    if values is None or all(abs(v - kdiff) <= 1e-6 for v in values):
+        return d  # the template's kdiff: not what is off
+    if any(abs(v / kdiff - f) > 1e-3 * max(abs(f), 1e-3) for v, f in zip(values, factors, strict=True)):
+        return d
+    shown = ", ".join(f"{v:g}" for v in values)
+    text = Text(
+        f"The output is {factors[0]:.4g} times the expected value: kdiff is ({shown}) where it is defined "
+        f"(line {defined.line}: {defined.text}), but the material is kdiff = vec3({kdiff:g}, {kdiff:g}, "
+        f"{kdiff:g}). Keep the assignment's kdiff.",
+        f"出力が期待値の {factors[0]:.4g} 倍です。kdiff の定義（{defined.line} 行目: {defined.text}）が "
+        f"({shown}) ですが、材質は kdiff = vec3({kdiff:g}, {kdiff:g}, {kdiff:g}) です。課題の kdiff の"
+        "ままにしてください。",
+    )
+    lines = list(dict.fromkeys([defined.line, *(w.line for w in uses), *d.lines]))
+    named = [expression(defined.line, defined.text), expression(uses[0].line, uses[0].text)]
+    detail = {**d.detail, "kind": "kdiff_defined", "expressions": named}
+    return replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)

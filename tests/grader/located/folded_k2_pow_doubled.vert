@@ -1,0 +1,23 @@
+// expect: term_mismatch @ float b1 = 2.0 * pow(3.0 / (4.0 * pi), 0.5) * pi / 3.0;
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+void main(void)
+{
+  const float pi = 3.14159265;
+  float b1 = 2.0 * pow(3.0 / (4.0 * pi), 0.5) * pi / 3.0;
+  vec3 n = normalize((mg * nv).xyz);
+  vec3 e = 0.886227 * sh[0]
+         + 2.0 * b1 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z)
+         + 0.858086 * (sh[4] * n.x * n.y + sh[7] * n.x * n.z + sh[5] * n.y * n.z)
+         + 0.743125 * sh[6] * n.z * n.z - 0.247708 * sh[6]
+         + 0.429043 * sh[8] * (n.x * n.x - n.y * n.y);
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}

@@ -1,0 +1,27 @@
+// expect: scale @ const vec3 kdiff = vec3(albedo, albedo, albedo);
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+const float albedo = 0.6;
+const vec3 kdiff = vec3(albedo, albedo, albedo);
+
+vec3 irradiance(vec3 n)
+{
+  vec3 e = 0.886227 * sh[0];
+  e += 1.023328 * (sh[1] * n.y + sh[2] * n.z + sh[3] * n.x);
+  e += 0.858086 * (sh[4] * n.x * n.y + sh[5] * n.y * n.z + sh[7] * n.x * n.z);
+  e += 0.743125 * sh[6] * n.z * n.z - 0.247708 * sh[6];
+  e += 0.429043 * sh[8] * (n.x * n.x - n.y * n.y);
+  return e;
+}
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  idiff = kdiff * irradiance(n);
+  gl_Position = mc * pv;
+}
