@@ -45,6 +45,7 @@ from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_loop_reads import loop_decided
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
+from grader.diagnosis.program_matrix import matrix_entry
 from grader.diagnosis.program_normals import normal_finding_moved, normal_made
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
@@ -84,7 +85,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
         decided += _decided(d, reading, pointers)
     decided = fold_zero_band(_fold_not_added(_fold_vector_terms(decided, reading), reading), reading)
     decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
-    decided = loop_decided(decided, reading, pointers)
+    decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
         read = rounded(reading, pointers.text) or _normal(reading)

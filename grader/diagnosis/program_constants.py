@@ -78,10 +78,12 @@ def off_constant(d: Diagnosis, reading: Reading, coefficients: list[int], source
 def _in_own_name(d: Diagnosis, name: str, own: str) -> Diagnosis:
     """`k1 is 0.492043 ...` said of the program's own constant by its name (`kB (the
     slide's k1) is ...`): never a name the program does not have."""
-    if own.lower() == name:
+    if own == name:
         return d
     start = re.compile(rf"^{re.escape(name)}\b")
     said = d.text
+    if own.lower() == name:  # `K1 is 0.492043 ...`: the same name, as the program spells it
+        return d.with_text(Text(start.sub(own, said.en, count=1), start.sub(own, said.ja, count=1)))
     return d.with_text(
         Text(
             start.sub(f"{own} (the slide's {name})", said.en, count=1),

@@ -198,10 +198,7 @@ class _Runner:
 
     def _record(self, node: Node, env: dict[str, int], counters: set[str]) -> None:
         index = self.value(node.child_by_field_name("index"), env)
-        statement = node
-        while statement.parent is not None and statement.type not in ("expression_statement", "declaration"):
-            statement = statement.parent
-        entry = self.reads.setdefault(int(node.start_byte), (node, statement, [], set()))
+        entry = self.reads.setdefault(int(node.start_byte), (node, node, [], set()))
         entry[2].append(index)
         entry[3].update(counters | set(env))
 
@@ -249,6 +246,30 @@ def _raise() -> int:
     raise _Unknown
 
 
+def _other_factors(read: Node) -> str:
+    """The text of the product a read is a factor of, the read itself (with its own
+    channel or swizzle: `sh[1][i]`, `sh[0].r`) left out: `A[i] * Y[i] * #`."""
+    own = read
+    while own.parent is not None and (
+        (own.parent.type == "subscript_expression" and own.parent.child_by_field_name("argument") == own)
+        or own.parent.type == "field_expression"
+    ):
+        own = own.parent
+    product = own
+    while product.parent is not None and (
+        product.parent.type in ("parenthesized_expression", "unary_expression")
+        or (
+            product.parent.type == "binary_expression"
+            and text_of(product.parent.child_by_field_name("operator") or product.parent) in ("*", "/")
+        )
+    ):
+        product = product.parent
+    whole = text_of(product)
+    start = int(own.start_byte) - int(product.start_byte)
+    end = int(own.end_byte) - int(product.start_byte)
+    return whole[:start] + "#" + whole[end:]
+
+
 def _outermost(node: Node) -> Node:
     found = node
     parent = node.parent
@@ -269,14 +290,14 @@ def loop_reads(text: str, uniform: str = "sh") -> LoopReads:
     except (_Unknown, RecursionError, KeyError):
         return LoopReads((), False)
     found = []
-    for node, statement, indices, counters in runner.reads.values():
+    for node, _, indices, counters in runner.reads.values():
         index = node.child_by_field_name("index")
         loop = _outermost(node)
         body = loop.child_by_field_name("body")
         header = (
             text_of(loop)[: max(0, int(body.start_byte) - int(loop.start_byte))] if body else text_of(loop)
         )
-        said = text_of(statement)
+        said = _other_factors(node)
         varying = any(re.search(rf"\[[^\]]*\b{re.escape(c)}\b[^\]]*\]", said) for c in counters)
         tables = [
             t
