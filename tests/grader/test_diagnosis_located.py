@@ -12,7 +12,10 @@ cases each: `missing_*` a term never written (the sum it belongs in), `pasted_*`
 coefficients typed in as colours (the table or constants), `uninit_*` a sum started
 from an undefined value, `gamma_*` a power of the irradiance that is NaN where it is
 negative, `shift_*` every coefficient read one index too far, `precedence_l22_*` and
-`precedence_x2_*` a polynomial left outside the coefficient's product), and correct
+`precedence_x2_*` a polynomial left outside the coefficient's product; `define_*` and
+`folded_*` a constant wrong where a macro or a folded expression defines it,
+`material_*` kdiff changed where it is defined, `loop_*`, `table_*` and `matrix_*`
+coefficients paired with the wrong term by a loop, an index table or a matrix entry), and correct
 shaders written differently (helper functions, loops, macros, fractions, three-digit
 constants, `#line`).  The first line of each says what the student must see:
 `// expect: pass`, or `// expect: CODE @ TEXT`, where CODE is the first error's code
@@ -166,6 +169,12 @@ def test_a_constant_added_beside_a_scale_is_the_main_error(engine, name: str, ad
         ("value_local_float_typo.vert", "c2"),
         ("value_const_helper_transposed.vert", "kB"),
         ("value_const_a1_basis_ternary.vert", "A1"),
+        ("define_k2_digit_dropped_helper.vert", "C2"),
+        ("define_k3_halved_expression.vert", "W_L20"),
+        ("define_k4_sqrt_pi_macro.vert", "K4"),
+        ("folded_k3_sqrt_times_pi.vert", "K3"),
+        ("folded_k2_pow_doubled.vert", "b1"),
+        ("folded_k1_quarter_dropped_local.vert", "c1"),
     ],
 )
 def test_a_wrong_value_is_named_by_the_programs_own_name(engine, name: str, own: str) -> None:  # type: ignore[no-untyped-def]
@@ -204,3 +213,45 @@ def test_a_band_made_zero_by_a_division_is_one_error(engine) -> None:  # type: i
     errors = [d for d in report.diagnoses if d.severity == "error"]
     assert len(errors) == 1, [d.message for d in errors]
     assert "L20" in errors[0].message and errors[0].message.startswith("a2 is 0")
+
+
+@pytest.mark.parametrize(
+    ("name", "kind"),
+    [
+        ("loop_literal_index_while_weights.vert", "loop_literal_index"),
+        ("loop_literal_index_helper_band2.vert", "loop_literal_index"),
+        ("table_order_missing_l10.vert", "index_table"),
+        ("table_slide_order_l22_twice.vert", "index_table"),
+        ("loop_bands_bound_one.vert", "loop_range"),
+        ("loop_bound_constant_n.vert", "loop_range"),
+        ("matrix_mat4_yz_reads_l21.vert", "matrix_entry"),
+        ("matrix_columns_x_reads_l1m1.vert", "matrix_entry"),
+        ("matrix_locals_xz_reads_l2m2.vert", "matrix_entry"),
+    ],
+)
+def test_coefficients_through_a_table_loop_or_matrix_are_one_error(engine, name: str, kind: str) -> None:  # type: ignore[no-untyped-def]
+    """Where a loop's run or the matrix decides which coefficient meets which term, the
+    deciding expression is the one error (the findings that follow folded in), and no
+    cause the program contradicts is stated: no integer division (there is none), no
+    "one of these" over the weights."""
+    report = engine.grade((LOCATED / name).read_bytes(), name, CONFIG).report
+    errors = [d for d in report.diagnoses if d.severity == "error"]
+    assert errors[0].detail["kind"] == kind, [(d.code, d.message) for d in errors]
+    assert errors[0].detail.get("folded"), errors[0].detail
+    for d in errors:
+        assert "integer division" not in d.message and "one of these" not in d.message, d.message
+
+
+@pytest.mark.parametrize("name", ["material_white_local.vert", "material_grey_from_constant.vert"])
+def test_a_material_changed_where_it_is_defined_is_named_there(engine, name: str) -> None:  # type: ignore[no-untyped-def]
+    """kdiff defined as the measured scale times the assignment's: its definition, and
+    never "multiply the irradiance by kdiff" where the program does; where the program
+    does not multiply by kdiff, that stays the advice (material_unused_white)."""
+    source = (LOCATED / name).read_text(encoding="utf-8")
+    report = engine.grade(source.encode("utf-8"), name, CONFIG).report
+    first = next(d for d in report.diagnoses if d.severity == "error")
+    assert first.line is not None and re.search(r"\bkdiff\s*=", source.split("\n")[first.line - 1])
+    assert "multiply the irradiance by kdiff" not in first.message, first.message
+    unused = engine.grade((LOCATED / "material_unused_white.vert").read_bytes(), "u.vert", CONFIG).report
+    said = next(d for d in unused.diagnoses if d.severity == "error").message
+    assert "multiply the irradiance by kdiff" in said, said
