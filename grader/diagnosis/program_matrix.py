@@ -30,6 +30,20 @@ def _said(e: Entry) -> str:
     return _POLYNOMIAL.get(e.polynomial, e.polynomial)
 
 
+def _entry_said(e: Entry, first: bool) -> Text:
+    meant = sorted(_SLIDE[e.polynomial])
+    name = COEFFICIENT_NAMES[e.coefficient]
+    return Text(
+        f"{'' if first else '; '}line {e.line}: {e.text} (column {e.column}, row {e.row}: the {_said(e)} "
+        f"entry) reads {name} (sh[{e.coefficient}]) where the slide's matrix has "
+        + " or ".join(f"{COEFFICIENT_NAMES[k]} (sh[{k}])" for k in meant),
+        f"{'' if first else '。'}{e.line} 行目: {e.text}（{e.column} 列 {e.row} 行: {_said(e)} の要素）が "
+        f"{name}（sh[{e.coefficient}]）を読んでいますが、スライドの行列では "
+        + "・".join(f"{COEFFICIENT_NAMES[k]}（sh[{k}]）" for k in meant)
+        + " です",
+    )
+
+
 def matrix_entry(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     """The term findings a wrong entry of the program's matrix explains, as one error."""
     if "mat" not in pointers.text or not any(d.code == "term_mismatch" for d in found):
@@ -47,26 +61,15 @@ def matrix_entry(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     if not follows:
         return found
     shown = wrong[:MAX_NAMED]
-    parts = []
-    for e in shown:
-        meant = " or ".join(f"{COEFFICIENT_NAMES[k]} (sh[{k}])" for k in sorted(_SLIDE[e.polynomial]))
-        parts.append(
-            f"line {e.line}: {e.text} (column {e.column}, row {e.row}: the {_said(e)} entry) reads "
-            f"{COEFFICIENT_NAMES[e.coefficient]} (sh[{e.coefficient}]) where the slide's matrix has {meant}"
-        )
-    ja = [
-        f"{e.line} 行目: {e.text}（{e.column} 列 {e.row} 行: {_said(e)} の要素）が "
-        f"{COEFFICIENT_NAMES[e.coefficient]}（sh[{e.coefficient}]）を読んでいますが、スライドの行列では "
-        + "・".join(f"{COEFFICIENT_NAMES[k]}（sh[{k}]）" for k in sorted(_SLIDE[e.polynomial]))
-        for e in shown
-    ]
     text = Text(
-        "The matrix M of your nᵀ M n pairs a coefficient with the wrong polynomial: "
-        + "; ".join(parts)
-        + ". Each entry (column c, row r) multiplies n_r·n_c: put the slide's coefficient there.",
-        "nᵀ M n の行列 M で係数と多項式の対応が違います: "
-        + "。".join(ja)
-        + "。要素（c 列 r 行）は n_r·n_c に掛かります。そこにスライドの係数を置いてください。",
+        "The matrix M of your nᵀ M n pairs a coefficient with the wrong polynomial: ",
+        "nᵀ M n の行列 M で係数と多項式の対応が違います: ",
+    )
+    for place, e in enumerate(shown):
+        text += _entry_said(e, first=place == 0)
+    text += Text(
+        ". Each entry (column c, row r) multiplies n_r·n_c: put the slide's coefficient there.",
+        "。要素（c 列 r 行）は n_r·n_c に掛かります。そこにスライドの係数を置いてください。",
     )
     detail = {
         "kind": "matrix_entry", "coefficients": sorted(involved),
