@@ -63,7 +63,7 @@ from grader.diagnosis.program_terms import (
     unsummed_targets,
     uses_of,
 )
-from grader.diagnosis.program_values import kdiff_defined
+from grader.diagnosis.program_values import kdiff_defined, zero_macros
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.reading import Reading, Term, Write, read_program
@@ -86,7 +86,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = fold_zero_band(_fold_not_added(_fold_vector_terms(decided, reading), reading), reading)
     decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
-    decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
+    decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     if all(d.code == "wrong_output" for d in decided):
         read = rounded(reading, pointers.text) or _normal(reading)
         if read is not None:

@@ -4,6 +4,8 @@
   by kdiff once, and kdiff's own definition is that factor times the assignment's
   (`const vec3 kdiff = vec3(1.0);`: 1.25 times): that definition, not the output's line,
   and never "multiply the irradiance by kdiff" where the program does.
+* A number macro made 0 by an integer division (`#define K2 (1 / 2 * 1.023328)`), the
+  terms on its lines measured multiplied by 0: the #define, not the terms' line.
 
 Loaded with `grader.diagnosis.program`, for failing grades only.
 """
@@ -13,9 +15,10 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
-from grader.diagnosis.program_terms import expression
+from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_terms import INT_DIVISION, as_floats, expression
 from grader.report import Diagnosis
-from grader.source.number_macros import fold
+from grader.source.number_macros import NumberMacro, fold, number_macros
 from grader.source.reading import Reading, Write
 from grader.text import Text
 
@@ -83,3 +86,70 @@ def kdiff_defined(d: Diagnosis, reading: Reading, kdiff: float = 0.8) -> Diagnos
     named = [expression(defined.line, defined.text), expression(uses[0].line, uses[0].text)]
     detail = {**d.detail, "kind": "kdiff_defined", "expressions": named}
     return replace(d.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
+
+
+def zero_macros(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
+    """Terms measured multiplied by 0 (or a part of them lost to an integer division)
+    where a number macro on their lines is 0 by an integer division (`#define K2 (1 / 2
+    * 1.023328)`): that #define, by its name, once for every finding it explains."""
+    if "define" not in pointers.text:
+        return found
+    kept: list[Diagnosis] = []
+    made: dict[str, int] = {}  # a macro's name -> its error's place in `kept`
+    for d in found:
+        m = _zero_macro(d, pointers)
+        if m is None:
+            kept.append(d)
+        elif m.name not in made:
+            made[m.name] = len(kept)
+            kept.append(_on_macro(d, m))
+        else:
+            kept[made[m.name]] = _merged(kept[made[m.name]], d)
+    return kept
+
+
+def _zero_macro(d: Diagnosis, pointers: Pointers) -> NumberMacro | None:
+    kind = d.detail.get("kind")
+    if (
+        d.code != "term_mismatch"
+        or kind not in ("zero_factor", "integer_division")
+        or "zero_constant" in d.detail
+    ):
+        return None
+    rows = pointers.text.split("\n")
+    lines = {int(e["line"]) for e in d.detail.get("expressions", [])}
+    used = " ".join(rows[n - 1] for n in sorted(lines) if 0 < n <= len(rows))
+    zeros = [
+        m for m in number_macros(pointers.text)
+        if m.integer_division and abs(m.value) <= 1e-12 and re.search(rf"\b{re.escape(m.name)}\b", used)
+    ]  # fmt: skip
+    return zeros[0] if zeros else None
+
+
+def _on_macro(d: Diagnosis, m: NumberMacro) -> Diagnosis:
+    found = INT_DIVISION.search(m.expansion) or INT_DIVISION.search(m.text)
+    division = found.group(0) if found else "1/2"
+    text = Text(
+        f"{m.name} is 0 (line {m.line}: {m.text}): {division} is an integer division, 0 in GLSL (1/2 and "
+        f"2/3 are 0 too), so the terms written with it have no effect. Write {as_floats(division)}.",
+        f"{m.name} が 0 です（{m.line} 行目: {m.text}）。{division} は整数の割り算で、GLSL では 0 です"
+        f"（1/2 も 2/3 も 0）。そのためこれを使った項が効いていません。"
+        f"{as_floats(division)} と書いてください。",
+    )
+    named = [expression(m.line, m.text), *d.detail.get("expressions", [])]
+    detail = {**d.detail, "kind": "zero_factor", "zero_constant": m.name, "expressions": named}
+    ordered = list(dict.fromkeys([m.line, *d.lines]))
+    return replace(d.with_text(text), line=m.line, lines=tuple(ordered), detail=detail)
+
+
+def _merged(one: Diagnosis, d: Diagnosis) -> Diagnosis:
+    """A finding the same zero macro explains, folded into its error."""
+    expressions = list(
+        {
+            (e["line"], e["text"]): e for e in [*one.detail["expressions"], *d.detail.get("expressions", [])]
+        }.values()
+    )
+    coefficients = sorted({int(k) for x in (one, d) for k in x.detail.get("coefficients", [])})
+    folded = [*one.detail.get("folded", []), f"{d.code}:{d.detail.get('kind')}"]
+    detail = {**one.detail, "expressions": expressions, "coefficients": coefficients, "folded": folded}
+    return replace(one, lines=tuple(dict.fromkeys([*one.lines, *d.lines])), detail=detail)

@@ -175,6 +175,8 @@ def test_a_constant_added_beside_a_scale_is_the_main_error(engine, name: str, ad
         ("folded_k3_sqrt_times_pi.vert", "K3"),
         ("folded_k2_pow_doubled.vert", "b1"),
         ("folded_k1_quarter_dropped_local.vert", "c1"),
+        ("define_k2_int_division.vert", "HALF_B1"),
+        ("define_a2_int_fraction_band2.vert", "A2"),
     ],
 )
 def test_a_wrong_value_is_named_by_the_programs_own_name(engine, name: str, own: str) -> None:  # type: ignore[no-untyped-def]
