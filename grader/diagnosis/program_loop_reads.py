@@ -22,6 +22,7 @@ from dataclasses import replace
 
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_causes import missing_in_sum
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
@@ -60,6 +61,25 @@ def _unreached(d: Diagnosis, reading: Reading, looped: set[int]) -> bool:
         if terms:
             return False
     return bool(_coefficients(d))
+
+
+_BAND = {0: 0, 1: 1, 2: 1, 3: 1, 4: 2, 5: 2, 6: 2, 7: 2, 8: 2}
+
+
+def written_beside(d: Diagnosis, reading: Reading) -> bool:
+    """Whether the band of a coefficient measured unused has terms written out by
+    literal reads (`sh[4] * x * y` beside a loop over bands 0 and 1): a term left out
+    there belongs in that sum, not in the loop."""
+    bands = {_BAND.get(k) for k in _coefficients(d)}
+    return any(t.summed and t.axes and _BAND.get(t.index) in bands for t in reading.terms)
+
+
+def _span(indices: set[int]) -> str:
+    """`sh[1] to sh[8]` for a run of indices, else each of them."""
+    ordered = sorted(indices)
+    if len(ordered) > 2 and ordered == list(range(ordered[0], ordered[-1] + 1)):
+        return f"sh[{ordered[0]}] to sh[{ordered[-1]}]"
+    return ", ".join(f"sh[{k}]" for k in ordered)
 
 
 def _names(coefficients: set[int]) -> str:
@@ -177,12 +197,16 @@ def _bound(found: list[Diagnosis], reading: Reading, runs: LoopReads) -> list[Di
     looped = {k for r in computed for k in r.indices}
     if not computed or looped >= set(range(9)):
         return found
-    unread = [d for d in found if _unread_finding(d) and _unreached(d, reading, looped)]
+    never = [d for d in found if _unread_finding(d) and _unreached(d, reading, looped)]
+    unread = [d for d in never if not written_beside(d, reading)]
+    if len(unread) < len(never):  # its band written out beside the loops: the sum it belongs in
+        plain = replace(reading, indexed=())  # the loops' reads are known: none of them is it
+        found = [missing_in_sum(d, plain) if d in never and d not in unread else d for d in found]
     if not unread:
         return found
     left = set().union(*(_coefficients(d) for d in unread))
     loops = list({(r.loop_line, r.header): r for r in computed}.values())
-    reached = ", ".join(f"sh[{k}]" for k in sorted(looped))
+    reached = _span(looped)
     loop = loops[0]
     text = Text(
         f"The loop on line {loop.loop_line} ({loop.header}) reads {reached} only (line {loop.line}: "

@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_loop_reads import written_beside
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
 from grader.source.loop_reads import coefficient_loops
@@ -23,6 +24,8 @@ def loop_range(d: Diagnosis, reading: Reading, pointers: Pointers) -> Diagnosis:
         return d
     if any(k in loop.reads for loop in loops for k in coefficients):
         return d  # read by a loop: the range is not what is wrong
+    if written_beside(d, reading):
+        return d  # its band is written out beside the loop: the term belongs in that sum
     u = pointers.uniform
     said = Text("", "")
     unread = ", ".join(f"{u}[{k}]" for k in coefficients)
