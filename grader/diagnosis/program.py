@@ -43,8 +43,10 @@ from grader.diagnosis.program_constants import (
     rounded,
 )
 from grader.diagnosis.program_early import assigned_early
+from grader.diagnosis.program_loop_reads import loop_decided
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
+from grader.diagnosis.program_matrix import matrix_entry
 from grader.diagnosis.program_normals import (
     made_from,
     normal_finding_moved,
@@ -69,6 +71,7 @@ from grader.diagnosis.program_terms import (
     unsummed_targets,
     uses_of,
 )
+from grader.diagnosis.program_values import kdiff_defined, zero_macros
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.reading import Reading, Term, Write, read_program
@@ -90,7 +93,8 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
         decided += _decided(d, reading, pointers)
     decided = fold_zero_band(_fold_not_added(_fold_vector_terms(decided, reading), reading), reading)
     decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
-    decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in decided]
+    decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
+    decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested
@@ -156,7 +160,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if d.code == "ignores_sh":
         return [pasted(d, reading)]
     if d.code == "scale":
-        return [kdiff_twice(d, reading)]
+        return [kdiff_defined(kdiff_twice(d, reading), reading)]
     if d.code == "nonlinear":
         return [clamp_located(d, reading, pointers.text)]
     if d.code == "normal_vector":
@@ -168,7 +172,7 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if kind == "constant" and abs(float(d.detail.get("factor", 1.0))) <= 0.02:
         return [_zero_constant(d, reading, coefficients)]
     if kind == "constant":
-        return [off_constant(d, reading, coefficients)]
+        return [off_constant(d, reading, coefficients, pointers.text)]
     if kind in _MISSING:
         unsummed = not_added(reading, coefficients) or part_not_added(reading, kind, coefficients)
         if unsummed:
