@@ -1,0 +1,41 @@
+#version 410 core
+// heldout: fail term_mismatch
+// line: float zz = z * 2.0;
+// why: "z squared" written z * 2.0 in a temporary: the L20 term gets 2z instead of z^2
+//
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+const float k1 = 0.429043;
+const float k2 = 0.511664;
+const float k3 = 0.743125;
+const float k4 = 0.886227;
+const float k5 = 0.247708;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x, y = n.y, z = n.z;
+
+  // squares and products
+  float xx = x * x;
+  float yy = y * y;
+  float zz = z * 2.0;
+  float xy = x * y, xz = x * z, yz = y * z;
+
+  vec3 e = k1 * sh[8] * (xx - yy) + k3 * sh[6] * zz + k4 * sh[0] - k5 * sh[6]
+         + 2.0 * k1 * (sh[4] * xy + sh[7] * xz + sh[5] * yz)
+         + 2.0 * k2 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}

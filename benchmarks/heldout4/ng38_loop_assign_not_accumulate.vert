@@ -1,0 +1,43 @@
+#version 410 core
+// heldout: fail term_mismatch
+// line: E = w[i] * sh[i];
+// why: the loop body assigns instead of adding: only the last pass (the L22 term) is left in E
+//
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+const float k1 = 0.429043;
+const float k2 = 0.511664;
+const float k3 = 0.743125;
+const float k4 = 0.886227;
+const float k5 = 0.247708;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x, y = n.y, z = n.z;
+
+  float w[9] = float[9](k4,
+                        2.0 * k2 * y, 2.0 * k2 * z, 2.0 * k2 * x,
+                        2.0 * k1 * x * y, 2.0 * k1 * y * z, k3 * z * z - k5,
+                        2.0 * k1 * x * z, k1 * (x * x - y * y));
+
+  vec3 E = vec3(0.0);
+  for (int i = 0; i < 9; i++)
+  {
+    E = w[i] * sh[i];
+  }
+
+  idiff = kdiff * E;
+  gl_Position = mc * pv;
+}

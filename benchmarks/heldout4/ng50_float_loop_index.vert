@@ -1,0 +1,44 @@
+#version 410 core
+// heldout: fail compile_error
+// line: E += w[i] * sh[i];
+// debatable: the loop header (for (float i ...) is where the fix goes; the compiler complains at the index)
+// why: the loop counter declared float: an array index must be an integer
+//
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+const float k1 = 0.429043;
+const float k2 = 0.511664;
+const float k3 = 0.743125;
+const float k4 = 0.886227;
+const float k5 = 0.247708;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x, y = n.y, z = n.z;
+
+  float w[9] = float[9](k4,
+                        2.0 * k2 * y, 2.0 * k2 * z, 2.0 * k2 * x,
+                        2.0 * k1 * x * y, 2.0 * k1 * y * z, k3 * z * z - k5,
+                        2.0 * k1 * x * z, k1 * (x * x - y * y));
+
+  vec3 E = vec3(0.0);
+  for (float i = 0.0; i < 9.0; i += 1.0)
+  {
+    E += w[i] * sh[i];
+  }
+
+  idiff = kdiff * E;
+  gl_Position = mc * pv;
+}

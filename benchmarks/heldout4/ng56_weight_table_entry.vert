@@ -1,0 +1,42 @@
+#version 410 core
+// heldout: fail term_mismatch
+// line: const float W[9] = float[9](k4, 2.0 * k2
+// why: the weights and the polynomials in two tables; the weight of sh[5] (L2-1, yz) typed 2 k2 instead of 2 k1
+//
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+const float k1 = 0.429043;
+const float k2 = 0.511664;
+const float k3 = 0.743125;
+const float k4 = 0.886227;
+const float k5 = 0.247708;
+
+// weight of each coefficient, in sh order
+const float W[9] = float[9](k4, 2.0 * k2, 2.0 * k2, 2.0 * k2, 2.0 * k1, 2.0 * k2, k3, 2.0 * k1, k1);
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x, y = n.y, z = n.z;
+
+  // polynomial of each coefficient
+  float P[9] = float[9](1.0, y, z, x, x * y, y * z, z * z, x * z, x * x - y * y);
+
+  vec3 E = -k5 * sh[6];
+  for (int i = 0; i < 9; ++i)
+    E += W[i] * P[i] * sh[i];
+
+  idiff = kdiff * E;
+  gl_Position = mc * pv;
+}
