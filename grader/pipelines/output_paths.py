@@ -5,16 +5,24 @@ program first writes a sentinel into it; a captured value still equal to the sen
 was written by no statement of the student's on that vertex's path.  GLSL leaves such an
 output undefined (llvmpipe's optimizer often writes it anyway, a GPU may not), so the
 grade fails with `output_not_written` on the line that lets the path skip the write,
-however the driver compiled it.  Where the sentinel never survives, the student's values
-are graded as they are: the write happened on every vertex of every graded frame.
+however the driver compiled it.  Where no graded vertex took the skipping path, the
+program runs once more on a frame of other inputs it must handle too (`elsewhere`: every
+coefficient 0, the camera turned round): an `if (length(e) > 0.0)` or `if (gl_Position.w
+> 0.0)` that the course's frames always pass fails there, while a test no input can fail
+(`if (n.z > -2.0)` on a unit normal) passes, its values graded as they are.
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+import moderngl
 import numpy as np
 from numpy.typing import NDArray
 
+from grader.gpu.renderer import ProgramArrays, SceneRenderer
 from grader.report import Diagnosis, GradeReport
+from grader.scenes.frames import Frame
 from grader.source.paths import SENTINEL, Skip
 from grader.text import Text
 
@@ -65,22 +73,37 @@ def unwritten(outputs: NDArray[np.float32], graded: int) -> NDArray[np.bool_]:
 
 
 def unwritten_diagnosis(skip: Skip, vertices: int, frames: int, total_frames: int) -> Diagnosis:
+    """`vertices` = 0: no graded vertex took the path, the frame of `elsewhere` did."""
     how, fix = _HOW.get(skip.kind, _HOW["branch"])
     when = Text(how.en.format(line=skip.line), how.ja.format(line=skip.line))
     name = skip.output
+    if vertices:
+        seen = Text(
+            f"At {vertices} vertices (summed over {frames} of {total_frames} frames) nothing "
+            f"writes the output '{name}': when {when.en}, main ends without assigning it. "
+            "GLSL leaves the output undefined there: the grader's driver happened to write a "
+            "value, but a GPU may show ",
+            f"{vertices} 個の頂点（{total_frames} 枚中 {frames} 枚の合計）で出力 '{name}' に何も書かれて"
+            f"いません。{when.ja}、代入しないまま main が終わります。GLSL ではそのときの出力は不定"
+            "です。採点のドライバはたまたま値を書きましたが、GPU では",
+        )
+    else:
+        seen = Text(
+            f"When {when.en}, main ends without assigning the output '{name}'. No vertex of "
+            "the graded frames took that path, but the same model under a black environment "
+            "(every coefficient 0) seen from a camera turned round did: another scene takes it, "
+            "and GLSL leaves the output undefined there: a GPU may show ",
+            f"{when.ja}、出力 '{name}' に代入しないまま main が終わります。採点のフレームではその経路を"
+            "通る頂点はありませんでしたが、同じモデルを真っ暗な環境（係数がすべて 0）で、逆向きのカメラ"
+            "から見ると通りました。別の場面ではその経路を通り、GLSL ではそのときの出力は不定です。GPU では",
+        )
     return Diagnosis.of(
         "output_not_written",
         "error",
         Text(
-            f"At {vertices} vertices (summed over {frames} of {total_frames} frames) nothing "
-            f"writes the output '{name}': when {when.en}, main ends without assigning it. "
-            "GLSL leaves the output undefined there: the grader's driver happened to write a "
-            "value, but a GPU may show "
-            f"black, garbage or another vertex's colour. Assign '{name}' on every path: {fix.en}.",
-            f"{vertices} 個の頂点（{total_frames} 枚中 {frames} 枚の合計）で出力 '{name}' に何も書かれて"
-            f"いません。{when.ja}、代入しないまま main が終わります。GLSL ではそのときの出力は不定"
-            "です。採点のドライバはたまたま値を書きましたが、GPU では黒や無意味な色、別の頂点の色に"
-            f"なることがあります。どの経路でも '{name}' に代入してください: {fix.ja}。",
+            f"{seen.en}black, garbage or another vertex's colour. Assign '{name}' on every path: {fix.en}.",
+            f"{seen.ja}黒や無意味な色、別の頂点の色になることがあります。"
+            f"どの経路でも '{name}' に代入してください: {fix.ja}。",
             skip.line,
         ),
         detail={
@@ -103,4 +126,36 @@ def fail_unwritten(skip: Skip, outputs: NDArray[np.float32], graded: int, report
     frames = int(found.any(axis=1).sum())
     report.passed = False
     report.diagnoses.insert(0, unwritten_diagnosis(skip, int(found.sum()), frames, graded))
+    return True
+
+
+def elsewhere(frame: Frame) -> Frame:
+    """A frame of other inputs the program must handle too: a black environment (every
+    coefficient 0) seen by a camera turned round (clip w < 0 on every vertex).  A path
+    skipped only there is skipped for a real scene: a dark probe, a vertex behind the
+    camera.  Normals need no such frame: the mesh's point every way."""
+    return replace(frame, sh=np.zeros_like(frame.sh), projection=-frame.projection)
+
+
+def fail_unwritten_elsewhere(
+    skip: Skip,
+    renderer: SceneRenderer,
+    program: moderngl.Program,
+    arrays: ProgramArrays,
+    frame: Frame,
+    report: GradeReport,
+    width: int,
+) -> bool:
+    """Where no graded vertex took the skipping path: the program once more on
+    `elsewhere(frame)`; a sentinel left there fails the grade as on a graded frame (an
+    `if (length(e) > 0.0)` or `if (gl_Position.w > 0.0)` the course's frames always
+    pass), while a test no input can fail (`n.z > -2.0`) still passes.  `width`: the
+    floats the program captures a vertex (the output's three first)."""
+    values = renderer.capture_values(program, elsewhere(frame), arrays, width)
+    left = int((values[:, :3] == np.float32(SENTINEL)).any(axis=1).sum())
+    if not left:
+        return False
+    report.passed = False
+    diagnosis = unwritten_diagnosis(skip, 0, 0, 0)
+    report.diagnoses.insert(0, replace(diagnosis, detail={**diagnosis.detail, "elsewhere_vertices": left}))
     return True

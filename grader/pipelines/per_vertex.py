@@ -35,7 +35,7 @@ from grader.pipelines.base import (
 from grader.pipelines.far_side import with_worst_views
 from grader.pipelines.hidden_sets import grades_sh
 from grader.pipelines.loop_limit import fail_cut_loops, fail_endless_loops
-from grader.pipelines.output_paths import fail_unwritten
+from grader.pipelines.output_paths import fail_unwritten, fail_unwritten_elsewhere
 from grader.pipelines.scoring import score_frames
 from grader.pipelines.zeros import zero_warnings
 from grader.reference.effects import VertexInputs, reference_colours
@@ -136,9 +136,15 @@ class VertexPipeline:
             fail_endless_loops(run.renderer, scene, run.loop_check, frames, run.report)
             run.timer("loop_check")
         looped = "loop_limit" in run.report.codes
+        skip = run.output_skip
         skipped = looped or (
-            run.output_skip is not None
-            and fail_unwritten(run.output_skip, captured.outputs, len(frames), run.report)
+            skip is not None
+            and (
+                fail_unwritten(skip, captured.outputs, len(frames), run.report)
+                or fail_unwritten_elsewhere(
+                    skip, run.renderer, run.program, run.arrays, frames[0], run.report, 7 + extra
+                )
+            )
         )
         if not looped:  # what GLSL leaves undefined on some vertices: warnings
             run.report.diagnoses += zero_warnings(run.renderer, scene, run.compiler_text, frames)

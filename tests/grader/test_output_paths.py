@@ -152,6 +152,55 @@ def test_a_skip_the_numbers_never_take_passes(engine) -> None:  # type: ignore[n
     assert report.passed is True and "output_not_written" not in report.codes
 
 
+# A skip no graded vertex takes but other inputs do: a dark environment, a vertex behind
+# the camera.  (code in main, helper above main, the text on the line the error must name)
+SKIPPED_ELSEWHERE = {
+    "irradiance-not-black": ("  if (dot(e, e) > 1e-12) idiff = kdiff * e;", "", "if (dot(e, e)"),
+    "ambient-coefficient-set": (
+        "  if (sh[0].r + sh[0].g + sh[0].b != 0.0) {\n    idiff = kdiff * e;\n  }",
+        "",
+        "if (sh[0].r",
+    ),
+    "in-front-of-the-camera": (
+        "  vec4 clip = mc * pv;\n  if (clip.w >= 0.0) idiff = kdiff * e;",
+        "",
+        "if (clip.w",
+    ),
+    "helper-returns-on-dark": (
+        "  paint(e);",
+        "void paint(vec3 irr) {\n  if (max(irr.r, max(irr.g, irr.b)) <= 0.0) return;\n"
+        "  idiff = kdiff * irr;\n}\n",
+        "<= 0.0) return;",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(SKIPPED_ELSEWHERE))
+def test_a_skip_only_other_inputs_take_fails(engine, name: str) -> None:  # type: ignore[no-untyped-def]
+    """Every graded vertex writes the output, yet a black environment or a camera turned
+    round takes the path that does not: undefined in GLSL, so the grade fails there."""
+    code, helper, needle = SKIPPED_ELSEWHERE[name]
+    text = shader(code, helper)
+    report = engine.grade(text.encode(), f"{name}.vert", CONFIG).report
+    assert report.status == "graded" and report.passed is False, report.codes
+    first = report.diagnoses[0]
+    assert first.code == "output_not_written" and first.line == line_of(text, needle), first.message
+    assert first.detail["vertices"] == 0 and first.detail["elsewhere_vertices"] > 0
+    assert "black environment" in first.message and "真っ暗" in first.message_ja
+    assert [d.code for d in report.diagnoses if d.severity == "error"] == ["output_not_written"]
+
+
+@pytest.mark.parametrize(
+    "code", ["  if (dot(n, n) > 0.25) idiff = kdiff * e;", "  if (abs(n.x) <= 1.5) { idiff = kdiff * e; }"]
+)
+def test_a_test_no_input_can_fail_still_passes(engine, code: str) -> None:  # type: ignore[no-untyped-def]
+    """A unit normal's tests hold for every input: no frame takes the skipping path."""
+    text = shader(code)
+    assert unwritten_path(text, "idiff") is not None
+    report = engine.grade(text.encode(), "unit.vert", CONFIG).report
+    assert report.passed is True and "output_not_written" not in report.codes, report.codes
+
+
 def test_the_sentinel_goes_on_mains_line_and_moves_nothing() -> None:
     text = shader("  if (n.z > 0.0) idiff = kdiff * e;")
     variant = with_output_sentinel(text, "idiff")
