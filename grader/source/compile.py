@@ -240,7 +240,7 @@ def compile_shader(ctx: moderngl.Context, source: ShaderSource, scene: Scene) ->
             if endless is not None:  # the cause: nothing after that loop runs
                 return CompileResult("timeout", None, exc.log, messages, [endless, *warnings])
             return CompileResult("output_not_written", None, exc.log, messages, [*failure, *warnings])
-        linked = _with_advice(_link_diagnosis(failure.log, scene), source)
+        linked = _with_advice(_link_diagnosis(failure.log, scene, source.text), source)
         return CompileResult("link_error", None, failure.log, messages, [linked, *warnings])
     return CompileResult("ok", program, stage.log, messages, _ok_warnings(warnings, source))
 
@@ -358,9 +358,14 @@ def _with_advice(diagnosis: Diagnosis, source: ShaderSource) -> Diagnosis:
     return replace(advised, detail={**diagnosis.detail, "advice": kind, "version_line": advice.line})
 
 
-def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:
+def _link_diagnosis(log: str, scene: Scene, text: str) -> Diagnosis:
     body = " ".join(m.text for m in parse_log(log)) or log.strip()
     if f"varying {scene.output} undeclared" in log:
+        from grader.source.misnamed_output import misnamed_output  # a failed link only
+
+        renamed = misnamed_output(text, scene.output)
+        if renamed is not None:
+            return _renamed_output(renamed, scene.output, log)
         return Diagnosis.of(
             "link_error",
             "error",
@@ -384,6 +389,21 @@ def _link_diagnosis(log: str, scene: Scene) -> Diagnosis:
         ),
         detail={"log": log},
     )
+
+
+def _renamed_output(renamed: tuple[int, str], output: str, log: str) -> Diagnosis:
+    """The link error on the declaration of the output named like the expected one."""
+    line, name = renamed
+    said = Text(
+        f"The output is declared as '{name}', but the fixed fragment shader reads "
+        f"'{output}' (names are case-sensitive): declare it as 'out vec3 {output};' "
+        "and write that name.",
+        f"出力が '{name}' と宣言されていますが、固定のフラグメントシェーダは "
+        f"'{output}' を読みます（名前は大文字・小文字を区別します）。'out vec3 {output};' "
+        "と宣言し、その名前に書き込んでください。",
+        line,
+    )
+    return replace(Diagnosis.of("link_error", "error", said, detail={"log": log}), lines=(line,))
 
 
 class StrictCheck:

@@ -109,7 +109,10 @@ def test_each_diagnosis_names_the_expression_on_its_line(engine, name: str) -> N
     match = _EXPECT.match(source.split("\n")[0])
     assert match is not None
     report = engine.grade(source.encode("utf-8"), name, CONFIG).report
-    assert report.status == ("timeout" if "loop_limit" in source.split("\n")[0] else "graded")
+    first_line = source.split("\n")[0]
+    status = "link_error" if "link_error" in first_line else "graded"
+    status = "timeout" if "loop_limit" in first_line else status
+    assert report.status == status
     errors = [d for d in report.diagnoses if d.severity == "error"]
     if match.group(1):  # a correct shader written differently: no error of any kind
         assert report.passed, [d.message for d in errors]
