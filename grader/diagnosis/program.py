@@ -72,6 +72,7 @@ from grader.diagnosis.program_terms import (
     unsummed_targets,
     uses_of,
 )
+from grader.diagnosis.program_twice import added_twice
 from grader.diagnosis.program_values import kdiff_defined, zero_macros
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
@@ -96,7 +97,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
-    decided = overwritten(decided, reading, pointers)
+    decided = added_twice(overwritten(decided, reading, pointers), reading, pointers)
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested
