@@ -35,6 +35,7 @@ from grader.diagnosis.program_causes import (
     precedence,
     shifted,
 )
+from grader.diagnosis.program_channels import channel_loop_short, channels_folded
 from grader.diagnosis.program_constants import (
     divided_to_zero,
     fold_zero_band,
@@ -98,6 +99,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = added_twice(overwritten(decided, reading, pointers), reading, pointers)
+    decided = channel_loop_short(channels_folded(decided, reading, pointers), pointers)
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested
