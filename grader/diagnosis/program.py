@@ -24,6 +24,7 @@ from typing import Any
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_axes import axes_located
+from grader.diagnosis.program_calls import called_early, normal_at_call
 from grader.diagnosis.program_causes import (
     BANDS,
     divided_instead,
@@ -100,6 +101,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = added_twice(overwritten(decided, reading, pointers), reading, pointers)
     decided = channel_loop_short(channels_folded(decided, reading, pointers), pointers)
+    decided = [normal_at_call(d, reading, pointers) for d in called_early(decided, reading, pointers)]
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested

@@ -18,7 +18,7 @@ from grader.text import Text
 _MISSING = frozenset({"missing", "k5_missing", "k3_missing", "one_of"})
 
 
-def _missing(found: list[Diagnosis]) -> set[int]:
+def missing_coefficients(found: list[Diagnosis]) -> set[int]:
     """The coefficients the measurement finds with no effect on the output."""
     missing: set[int] = set()
     for d in found:
@@ -73,7 +73,7 @@ def _read_after(s: Statement, program: tuple[Statement, ...], output: str) -> bo
 def overwritten(found: list[Diagnosis], reading: Reading, pointers: Pointers) -> list[Diagnosis]:
     """The diagnoses with the assignment that drops the missing terms first, where there
     is exactly one such assignment."""
-    missing = _missing(found)
+    missing = missing_coefficients(found)
     if not missing:
         return found
     program = statements(pointers.text)
@@ -90,11 +90,11 @@ def overwritten(found: list[Diagnosis], reading: Reading, pointers: Pointers) ->
     if len(hits) != 1:
         return found
     s, lost = hits[0]
-    rest = [d for d in found if not (d.code == "term_mismatch" and _explained(d, missing))]
+    rest = [d for d in found if not (d.code == "term_mismatch" and explained(d, missing))]
     return [_said(s, lost, found, missing), *rest]
 
 
-def _explained(d: Diagnosis, missing: set[int]) -> bool:
+def explained(d: Diagnosis, missing: set[int]) -> bool:
     """A finding about coefficients that are all among the missing ones (the same mistake)."""
     coefficients = {int(k) for k in d.detail.get("coefficients", [])}
     return d.detail.get("kind") in _MISSING or (bool(coefficients) and coefficients <= missing)
