@@ -96,7 +96,11 @@ def fail_cut_loops(
     vertices, cut_frames, first = cut_vertices(extra, len(frames))
     if first is None:
         return
-    line = busiest_loop_line(renderer, scene, check.compiler_text, check.loops, frames[first])
+    from grader.source.unstepped import never_stepped  # a failing grade only
+
+    line = never_stepped(check.compiler_text) or busiest_loop_line(
+        renderer, scene, check.compiler_text, check.loops, frames[first]
+    )
     report.status, report.passed, report.score = "timeout", False, 0.0
     report.diagnoses.insert(0, loop_limit_diagnosis(check.loops, line, vertices, cut_frames))
 
@@ -155,7 +159,10 @@ def fail_endless_loops(
     if not vertices:
         return
     report.status, report.passed, report.score = "timeout", False, 0.0
-    diagnosis = loop_limit_diagnosis(check.loops, line or check.endless[0], vertices, 1)
+    from grader.source.unstepped import never_stepped
+
+    line = never_stepped(check.compiler_text) or line or check.endless[0]
+    diagnosis = loop_limit_diagnosis(check.loops, line, vertices, 1)
     report.diagnoses.insert(0, replace(diagnosis, detail={**diagnosis.detail, "removed_by_driver": True}))
 
 

@@ -8,6 +8,7 @@ literal `sh[k]` reads: a loop that never reaches it is the line to point at.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -70,6 +71,25 @@ def _reads(body: Node, uniform: str, variable: str) -> bool:
     return False
 
 
+def _do_loop(n: Node, code: str, line_map: tuple[int, ...], uniform: str) -> list[CoefficientLoop]:
+    """`int i = A; do { ... sh[i] ... } while (++i < B);` (or `i++ < B`, `<=`): the
+    loop, on the line of its condition (where its range is written)."""
+    body, condition = n.child_by_field_name("body"), n.child_by_field_name("condition")
+    said = re.sub(r"\s+", "", text_of(condition)) if condition is not None else ""
+    match = re.fullmatch(r"\((\+\+)?([A-Za-z_]\w*)(\+\+)?(<=?)(\d+)\)", said)
+    if body is None or condition is None or match is None or bool(match.group(1)) == bool(match.group(3)):
+        return []
+    variable, end = match.group(2), int(match.group(5)) + (match.group(4) == "<=")
+    starts = re.findall(rf"\bint\s+{variable}\s*=\s*(\d+)\s*;", code[: n.start_byte])
+    if not starts or not _reads(body, uniform, variable):
+        return []
+    first = int(starts[-1])
+    last = end - 1 if match.group(1) else end  # `i++ < B`: the body sees i + 1 up to B
+    row = int(condition.start_point[0])
+    line = line_map[row] if row < len(line_map) else row + 1
+    return [CoefficientLoop(line, f"while {text_of(condition)}", variable, first, last)]
+
+
 @lru_cache(maxsize=32)
 def coefficient_loops(text: str, uniform: str = "sh") -> tuple[CoefficientLoop, ...]:
     code, line_map = expanded_rows(text)
@@ -78,6 +98,8 @@ def coefficient_loops(text: str, uniform: str = "sh") -> tuple[CoefficientLoop, 
     while stack:
         n = stack.pop()
         stack.extend(n.named_children)
+        if n.type == "do_statement":
+            found += _do_loop(n, code, line_map, uniform)
         if n.type != "for_statement":
             continue
         bounds, body = _bounds(n), n.child_by_field_name("body")

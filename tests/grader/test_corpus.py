@@ -109,7 +109,7 @@ CASES: dict[str, Expected] = {
     "chan_bgr_swizzle.vert": mistake("channel_mismatch", "red and blue channels are swapped", ".bgr"),
     "chan_red_only.vert": mistake("channel_mismatch", "from the red components", "sh[8].r"),
     "chan_one_term_bgr.vert": mistake("channel_mismatch", "for sh[3] (L11)", "sh[3].bgr"),
-    "chan_grey.vert": mistake("channel_mismatch", "grey value 0.299·red", "idiff ="),
+    "chan_grey.vert": mistake("channel_mismatch", "grey value 0.299·red", "float lum = dot("),
     "chan_green_lost.vert": mistake("channel_mismatch", "green channel is computed from the red", "e.r, e.r"),
     "normal_vec4_normalize.vert": mistake("normal_vector", "length 0.71", "normalize(mg * nv)"),
     "normal_light_vector.vert": mistake("normal_vector", "light vector", "l.x"),

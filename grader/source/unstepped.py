@@ -1,0 +1,47 @@
+"""A `for` loop whose own counter is never stepped (`for (int j = 0; j < 3; ++i)`, the
+inner loop stepping the outer one's counter): it never ends, whichever loop the
+driver's counters saw run most (the outer one's counter runs away with it).  Read
+only when a grade fails with `loop_limit`."""
+
+from __future__ import annotations
+
+import re
+
+from grader.source.lines import expanded_rows
+from grader.source.syntax import Node, parse, text_of
+
+
+def _steps(name: str, text: str) -> bool:
+    n = re.escape(name)
+    return re.search(rf"\b{n}\s*(?:\+\+|--|[-+*/]?=(?!=))|(?:\+\+|--)\s*{n}\b", text) is not None
+
+
+def _unstepped(loop: Node) -> bool:
+    condition, update, body = (loop.child_by_field_name(f) for f in ("condition", "update", "body"))
+    if condition is None or update is None or body is None or condition.type != "binary_expression":
+        return False
+    left = condition.child_by_field_name("left")
+    if left is None or left.type != "identifier":
+        return False
+    counter = text_of(left)
+    stepped = text_of(update)
+    return (
+        bool(re.search(r"\w", stepped))
+        and not _steps(counter, stepped)
+        and not _steps(counter, text_of(body))
+    )
+
+
+def never_stepped(text: str) -> int | None:
+    """The student's line of the one `for` loop whose condition's counter is stepped
+    neither by its update nor in its body (None where there is not exactly one)."""
+    code, numbers = expanded_rows(text)
+    found: list[int] = []
+    stack = [parse(code).root_node]
+    while stack:
+        node = stack.pop()
+        stack.extend(node.named_children)
+        if node.type == "for_statement" and _unstepped(node):
+            row = node.start_point[0]
+            found.append(numbers[row] if row < len(numbers) else row + 1)
+    return found[0] if len(found) == 1 else None

@@ -1,0 +1,27 @@
+// expect: loop_limit @ for (int k = 0; k < 9; ++steps)
+#version 410 core
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float b[9] = float[9](0.886227, 1.023328 * n.y, 1.023328 * n.z, 1.023328 * n.x,
+                        0.858086 * n.x * n.y, 0.858086 * n.y * n.z, 0.743125 * n.z * n.z - 0.247708,
+                        0.858086 * n.x * n.z, 0.429043 * (n.x * n.x - n.y * n.y));
+  vec3 e = vec3(0.0);
+  int steps = 0;
+  for (int k = 0; k < 9; ++steps)
+  {
+    e += b[k] * sh[k];
+    for (int t = 0; t < 2; ++t)
+      e *= 1.0;
+  }
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}
