@@ -59,6 +59,7 @@ from grader.diagnosis.program_normals import (
 from grader.diagnosis.program_not_added import not_added_diagnosis
 from grader.diagnosis.program_output import clamp_located, condition_on_normal
 from grader.diagnosis.program_overwrite import overwritten
+from grader.diagnosis.program_repeated import condition_repeated
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
     MAX_NAMED,
@@ -102,6 +103,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = added_twice(overwritten(decided, reading, pointers), reading, pointers)
     decided = channel_loop_short(channels_folded(decided, reading, pointers), pointers)
     decided = [normal_at_call(d, reading, pointers) for d in called_early(decided, reading, pointers)]
+    decided = condition_repeated(decided, pointers)
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested

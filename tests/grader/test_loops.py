@@ -230,3 +230,19 @@ def test_a_fragment_output_without_a_location_keeps_its_own_beside_the_sentinel(
     assert outcome.images and all(png.startswith(b"\x89PNG") for png in outcome.images.values())
     cut = with_pixel_code("  float w = 0.0;\n  while (true) { w += 1.0; if (w < -1.0) break; }", plain)
     assert engine.grade(cut.encode(), "plain-cut.frag", PIXEL_CONFIG).report.codes[0] == "loop_limit"
+
+
+def test_the_loop_whose_own_counter_is_never_stepped_is_named() -> None:
+    """An inner loop stepping the outer counter never ends: it is the loop loop_limit
+    names, whatever the driver's counters saw (grader.source.unstepped)."""
+    from grader.source.unstepped import never_stepped
+
+    inner = (
+        "void main() {\n  float e = 0.0;\n  for (int row = 0; row < 3; row++)\n"
+        "    for (int col = 0; col < 3; row++)\n      e += 1.0;\n}\n"
+    )
+    assert never_stepped(inner) == 4
+    stepped_in_body = "void main() {\n  for (int k = 0; k < 9;) {\n    k += 2;\n  }\n}\n"
+    assert never_stepped(stepped_in_body) is None
+    counted = "void main() {\n  for (int k = 0; k < 9; ++k) {}\n}\n"
+    assert never_stepped(counted) is None
