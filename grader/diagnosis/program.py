@@ -24,7 +24,6 @@ from typing import Any
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_axes import axes_located
-from grader.diagnosis.program_calls import called_early, normal_at_call
 from grader.diagnosis.program_causes import (
     BANDS,
     divided_instead,
@@ -36,7 +35,6 @@ from grader.diagnosis.program_causes import (
     precedence,
     shifted,
 )
-from grader.diagnosis.program_channels import channel_loop_short, channels_folded
 from grader.diagnosis.program_constants import (
     divided_to_zero,
     fold_zero_band,
@@ -58,8 +56,6 @@ from grader.diagnosis.program_normals import (
 )
 from grader.diagnosis.program_not_added import not_added_diagnosis
 from grader.diagnosis.program_output import clamp_located, condition_on_normal
-from grader.diagnosis.program_overwrite import overwritten
-from grader.diagnosis.program_repeated import condition_repeated
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
     MAX_NAMED,
@@ -75,8 +71,8 @@ from grader.diagnosis.program_terms import (
     unsummed_targets,
     uses_of,
 )
-from grader.diagnosis.program_twice import added_twice
 from grader.diagnosis.program_values import kdiff_defined, zero_macros
+from grader.diagnosis.program_written import where_written
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.reading import Reading, Term, Write, read_program
@@ -100,10 +96,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
-    decided = added_twice(overwritten(decided, reading, pointers), reading, pointers)
-    decided = channel_loop_short(channels_folded(decided, reading, pointers), pointers)
-    decided = [normal_at_call(d, reading, pointers) for d in called_early(decided, reading, pointers)]
-    decided = condition_repeated(decided, pointers)
+    decided = where_written(decided, reading, pointers)
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested
