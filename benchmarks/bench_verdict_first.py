@@ -11,6 +11,10 @@ over HTTP on a live service grading on the bunny (`GRADER_MESH`), until the answ
 with the verdict and diagnoses; then until the pictures are there (the first
 difference image, whose route waits for the worker's picture step); then until the
 result page's large comparison is served (three WebPs made from those PNGs on request).
+The requests go through one `httpx.Client`, as a browser's go through one browser: each
+still opens a connection of its own (no keep-alive), but none pays for a client made
+anew, which `httpx.post` does, loading the CA bundle into an SSL context for a plain
+http:// request (20 to 40 ms here, measured before the service had the request).
 The engine's own verdict is the third: `Engine.grade` in this process, on the same
 source and mesh, with the service's settings less the pictures (what a worker computes
 before the verdict is stored); upload-to-verdict over it is what the service adds
@@ -93,24 +97,24 @@ class NaiveImageDiff:
             program.release()
 
 
-def upload(service: Service, data: bytes) -> tuple[float, float, float, dict[str, Any]]:
+def upload(client: httpx.Client, service: Service, data: bytes) -> tuple[float, float, float, dict[str, Any]]:
     """(ms to the verdict, ms to the first difference picture, ms to the result page's
     large comparison of the first set (yours, the reference, the difference: the WebPs
     the page shows first, asked for together as a browser does), the report)."""
     started = time.perf_counter()
-    response = httpx.post(
+    response = client.post(
         f"{service.url}/api/submissions?wait=true", files={"file": ("ggsample10.vert", data)}, timeout=120
     )
     verdict = (time.perf_counter() - started) * 1000.0
     report: dict[str, Any] = response.json()
     api = f"{service.url}/api/submissions/{report['id']}/images"
-    picture = httpx.get(f"{api}/difference-0.png", timeout=120)
+    picture = client.get(f"{api}/difference-0.png", timeout=120)
     assert picture.status_code == 200, picture.text
     pictures = (time.perf_counter() - started) * 1000.0
     with ThreadPoolExecutor(3) as browser:
         shown = list(
             browser.map(
-                lambda kind: httpx.get(f"{api}/{kind}-0.webp?size=320", timeout=120),
+                lambda kind: client.get(f"{api}/{kind}-0.webp?size=320", timeout=120),
                 ("student", "reference", "difference"),
             )
         )
@@ -126,12 +130,14 @@ def summary(values: list[float]) -> dict[str, float]:
     }
 
 
-def measure(services: list[Service], naive: NaiveImageDiff, correct: bytes, args: Any) -> dict[str, Any]:
+def measure(
+    client: httpx.Client, services: list[Service], naive: NaiveImageDiff, correct: bytes, args: Any
+) -> dict[str, Any]:
     """The rounds: the naive grader, the engine's verdict, then an upload to each service
     (in turn; with two, which goes first alternates), each round a new source."""
     for k in range(3):  # warm: both workers' references, the naive grader's context
         for service in services:
-            upload(service, correct + f"\n// warm {k}\n".encode())
+            upload(client, service, correct + f"\n// warm {k}\n".encode())
         naive.grade(correct + f"\n// warm {k}\n".encode())
     verdict_config = GradeConfig(mesh=args.mesh.resolve(), images=False)
     naive_ms, engine_ms = [], []
@@ -149,7 +155,7 @@ def measure(services: list[Service], naive: NaiveImageDiff, correct: bytes, args
         assert outcome.report.passed
         order = range(len(services)) if k % 2 == 0 else reversed(range(len(services)))
         for side in order:
-            verdict, pictures, comparison, report = upload(services[side], source)
+            verdict, pictures, comparison, report = upload(client, services[side], source)
             assert report["passed"] and report["score"] == 100.0
             verdict_ms[side].append(verdict)
             pictures_ms[side].append(pictures)
@@ -210,7 +216,9 @@ def main() -> int:
             for k, root in enumerate(roots)
         ]
         try:
-            figures = {"machine": described, **measure(services, naive, correct, args)}
+            # one client for every request, as a browser; a new connection for each
+            with httpx.Client(limits=httpx.Limits(max_keepalive_connections=0)) as client:
+                figures = {"machine": described, **measure(client, services, naive, correct, args)}
         finally:
             for service in services:
                 service.stop()
