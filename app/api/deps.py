@@ -22,32 +22,36 @@ from app.views.i18n import choose_language
 from grader import Text
 
 
-def _settings(request: Request) -> Settings:
+# Dependencies that only read the app's state or the request's headers are `async`:
+# FastAPI runs a plain `def` dependency in its thread pool, a hop there and back for
+# each (an upload took four before its route began; docs/engine-bench.md, "Upload to
+# verdict: where the service's part goes").  Those that read the database stay plain.
+async def _settings(request: Request) -> Settings:
     settings: Settings = request.app.state.settings
     return settings
 
 
-def _repository(request: Request) -> Repository:
+async def _repository(request: Request) -> Repository:
     repository: Repository = request.app.state.repository
     return repository
 
 
-def _runner(request: Request) -> JobRunner:
+async def _runner(request: Request) -> JobRunner:
     runner: JobRunner = request.app.state.runner
     return runner
 
 
-def _files(request: Request) -> ImageStore:
+async def _files(request: Request) -> ImageStore:
     files: ImageStore = request.app.state.files
     return files
 
 
-def _attempts(request: Request) -> AttemptBook:
+async def _attempts(request: Request) -> AttemptBook:
     repository: Repository = request.app.state.repository
     return AttemptBook(repository.sessions)  # no state of its own: the repository's sessions
 
 
-def _limiter(request: Request) -> Limiter:
+async def _limiter(request: Request) -> Limiter:
     limiter: Limiter = request.app.state.limiter
     return limiter
 
@@ -150,7 +154,7 @@ def _instructor(
         raise refusal
 
 
-def _language(request: Request) -> str:
+async def _language(request: Request) -> str:
     return choose_language(
         request.query_params.get("lang"), request.cookies.get("lang"), request.headers.get("accept-language")
     )
