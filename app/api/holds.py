@@ -15,8 +15,12 @@ from app.storage.models import Submission
 from app.storage.repository import Repository
 
 
+def _sends_credentials(request: Request) -> bool:
+    return bool(request.headers.get("authorization") or request.cookies.get(COOKIE))
+
+
 def _is_instructor(request: Request) -> bool:
-    if not request.headers.get("authorization") and not request.cookies.get(COOKIE):
+    if not _sends_credentials(request):
         return False  # a student's request: no database read, no throttle counted
     return instructor_refusal(request) is None
 
@@ -32,9 +36,13 @@ def release_hold(settings: Settings, repository: Repository, row: Submission) ->
 async def student_hold(
     request: Request, settings: Settings, repository: Repository, row: Submission
 ) -> Hold | None:
-    """The hold for this request's reader: None for the instructor."""
+    """The hold for this request's reader: None for the instructor.  A student's request
+    (no credential sent) for a row of no batch reads nothing from the database, so it
+    takes no thread (an upload's answer waits for this)."""
 
     def look() -> Hold | None:
         return None if _is_instructor(request) else release_hold(settings, repository, row)
 
+    if row.batch_id is None and not _sends_credentials(request):
+        return look()
     return await anyio.to_thread.run_sync(look)
