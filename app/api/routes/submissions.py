@@ -185,10 +185,15 @@ async def create_submission(
         item = replace(item, student=(holder.name or holder.student_key)[:200])
     checked("file", item.filename)  # the same rules on every database (app.api.fieldrules)
     checked("student", item.student)
-    row = await anyio.to_thread.run_sync(repository.create_submission, item)
-    if holder is not None:  # before it is graded, so its grade is owed to the platform
-        await anyio.to_thread.run_sync(request.app.state.lti_people.attach, row.id, holder)
-    await anyio.to_thread.run_sync(runner.submit, row.id, 0, client)
+
+    def store_and_submit() -> Submission:  # one thread for the three: each hop is a wait
+        row = repository.create_submission(item)
+        if holder is not None:  # before it is graded, so its grade is owed to the platform
+            request.app.state.lti_people.attach(row.id, holder)
+        runner.submit(row.id, 0, client)
+        return row
+
+    row = await anyio.to_thread.run_sync(store_and_submit)
     await keep_attempt(request, response, attempts, item, row, holder)
     if not wait:
         return AcceptedSubmission(
