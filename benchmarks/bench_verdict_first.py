@@ -19,7 +19,10 @@ The engine's own verdict is the third: `Engine.grade` in this process, on the sa
 source and mesh, with the service's settings less the pictures (what a worker computes
 before the verdict is stored); upload-to-verdict over it is what the service adds
 (the HTTP request, storage, the hand-over to a worker and back).  The three run in
-turn, round after round, on the same machine, so load affects them alike.
+turn, round after round, on the same machine, so load affects them alike.  The
+service's part is also read off each upload alone: its time to the answer less the
+worker's own `timings_ms.total` in the report it answered (`service_part_ms`), which
+no difference between this process's engine and the worker's moves.
 
     python benchmarks/bench_verdict_first.py --mesh ../shared/ggsample10/bunny.obj --rounds 15
 
@@ -144,6 +147,7 @@ def measure(
     verdict_ms: list[list[float]] = [[] for _ in services]
     pictures_ms: list[list[float]] = [[] for _ in services]
     comparison_ms: list[list[float]] = [[] for _ in services]
+    part_ms: list[list[float]] = [[] for _ in services]  # the upload less the worker's own grade
     for k in range(args.rounds):
         source = correct + f"\n// round {k}\n".encode()  # a new file each time, as students send
         started = time.perf_counter()
@@ -158,6 +162,7 @@ def measure(
             verdict, pictures, comparison, report = upload(client, services[side], source)
             assert report["passed"] and report["score"] == 100.0
             verdict_ms[side].append(verdict)
+            part_ms[side].append(verdict - float(report["timings_ms"]["total"]))
             pictures_ms[side].append(pictures)
             comparison_ms[side].append(comparison)
 
@@ -165,6 +170,7 @@ def measure(
         verdict = statistics.median(verdict_ms[side])
         return {
             "upload_wait_true_ms": summary(verdict_ms[side]),
+            "service_part_ms": summary(part_ms[side]),
             "upload_to_pictures_ms": summary(pictures_ms[side]),
             "upload_to_page_comparison_ms": summary(comparison_ms[side]),
             "speedup_p50": round(statistics.median(naive_ms) / verdict, 2),
