@@ -136,10 +136,11 @@ class Repository:
                 .values(
                     state=STATE_RUNNING, attempts=Submission.attempts + 1, stage=None, updated_at=utcnow()
                 )
+                .execution_options(synchronize_session=False)  # a fresh session: nothing to update
             )
             if result.rowcount != 1:  # type: ignore[attr-defined]
                 return None
-            return session.get(Submission, submission_id)
+            return session.get(Submission, submission_id)  # read from the database, not the session
 
     def claim_leased(
         self, submission_id: str, worker: str, lease_s: float, own: bool = False
@@ -251,6 +252,7 @@ class Repository:
                     images_ready=images_ready,
                     updated_at=utcnow(),
                 )
+                .execution_options(synchronize_session=False)  # a fresh session: nothing to update
             )
             return result.rowcount == 1  # type: ignore[attr-defined]
 
