@@ -27,14 +27,32 @@ COURSE_DATA = ROOT.parent / "shared" / "ggsample10"  # the course's files, never
 PROBE_DATA = Path(os.environ.get("GRADER_TEST_SHARED") or ROOT.parent / "shared") / "probes"
 
 
+# The services tests that mostly wait (outages, leases, killed workers, per-client caps:
+# about 600 of the 706 s the 136 services tests took one after another), in two lanes
+# of their own beside a third that holds the rest, balanced by `--durations`: 463 s
+# for the three lanes at once (`-m services -n 3`, load 6 to 18).  Three, not four: each
+# lane's apps and workers hold PostgreSQL connections, and a stock server allows 100;
+# three lanes peaked at 81 (`pg_stat_activity`, every 0.5 s), as two did.
+_SERVICE_LANES = {
+    "tests/app/scale/test_queue_fairness.py": "services-waits-a",
+    "tests/app/test_storage_faults.py": "services-waits-a",
+    "tests/app/scale/test_queue_lti.py": "services-waits-a",
+    "tests/app/scale/test_queue_delivery.py": "services-waits-b",
+    "tests/app/scale/test_queue_backend.py": "services-waits-b",
+    "tests/app/scale/test_queue_storage_faults.py": "services-waits-b",
+    "tests/app/scale/test_publish_gate.py": "services-waits-b",
+}
+
+
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     """Which tests pytest-xdist keeps in one process (`--dist loadgroup`): a test file's
-    tests stay together, so a module's live server or browser is started once; every
-    test on PostgreSQL, Redis or RabbitMQ (marked `services`) runs in one process, one
-    after another, since four processes' web apps and queue workers at once held more
-    connections than a stock PostgreSQL allows (100)."""
+    tests stay together, so a module's live server or browser is started once; the
+    tests on PostgreSQL, Redis or RabbitMQ (marked `services`) run in three lanes
+    (`_SERVICE_LANES`), each one test after another, since four processes' web apps and
+    queue workers at once held more connections than a stock PostgreSQL allows."""
     for item in items:
-        group = "services" if item.get_closest_marker("services") else item.nodeid.split("::")[0]
+        path = item.nodeid.split("::")[0]
+        group = _SERVICE_LANES.get(path, "services") if item.get_closest_marker("services") else path
         item.add_marker(pytest.mark.xdist_group(group))
 
 
