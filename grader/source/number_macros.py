@@ -11,12 +11,12 @@ source uses after their definition are listed.  Read for failing grades only.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 
 from grader.source.constants import Evaluator
-from grader.source.syntax import Node, parse
+from grader.source.paths import descendants
+from grader.source.syntax import parse
 
 _DEFINE = re.compile(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_]\w*)[ \t]+(.+?)[ \t]*(?://.*)?$")
 _SAFE = re.compile(r"[\w\s.+\-*/(),]*")  # a body the evaluator may read: no subscript, no `;`
@@ -39,21 +39,13 @@ def fold(body: str) -> tuple[float, bool, bool] | None:
     if not _SAFE.fullmatch(body) or len(body) > 200:
         return None
     tree = parse(f"const float macro_value = ({body});\n")
-    declarator = next((n for n in _walk(tree.root_node) if n.type == "init_declarator"), None)
+    declarator = next((n for n in descendants(tree.root_node) if n.type == "init_declarator"), None)
     value = declarator.child_by_field_name("value") if declarator is not None else None
     if value is None or tree.root_node.has_error:
         return None
     evaluator = Evaluator({}, frozenset())
     result = evaluator.value(value)
     return None if result is None else (result[0], result[1], evaluator.divided)
-
-
-def _walk(node: Node) -> Iterator[Node]:
-    stack = [node]
-    while stack:
-        n = stack.pop()
-        yield n
-        stack.extend(reversed(n.named_children))
 
 
 @lru_cache(maxsize=32)
