@@ -17,10 +17,9 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import httpx
 import pytest
 
-from tests.utils.web import EXAMPLES, TOKEN, LiveServer
+from tests.utils.web import EXAMPLES, HTTP, TOKEN, LiveServer
 
 MB = 1000 * 1000
 BLOCK = b"a" * (64 * 1024)
@@ -225,7 +224,7 @@ def test_a_declared_huge_length_is_answered_without_sending_the_body(server: Liv
 def test_a_body_slightly_over_the_limit_still_gets_a_readable_413(server: LiveServer) -> None:
     """Read on past the limit (up to 1 MiB) so a client that sends it all reads the answer."""
     body = _part_head("file", "a.vert") + b"x" * (64 * 1024 + 200 * 1024) + f"\r\n--{BOUNDARY}--\r\n".encode()
-    answer = httpx.post(
+    answer = HTTP.post(
         f"{server.url}/api/submissions",
         content=iter([body[k : k + 10000] for k in range(0, len(body), 10000)]),  # chunked
         headers={"Content-Type": f"multipart/form-data; boundary={BOUNDARY}"},
@@ -238,7 +237,7 @@ def test_a_body_slightly_over_the_limit_still_gets_a_readable_413(server: LiveSe
 def test_a_chunked_upload_within_the_limit_is_graded(server: LiveServer) -> None:
     source = (EXAMPLES / "ggsample10.vert").read_bytes()
     body = _part_head("file", "ggsample10.vert") + source + f"\r\n--{BOUNDARY}--\r\n".encode()
-    answer = httpx.post(
+    answer = HTTP.post(
         f"{server.url}/api/submissions?wait=true",
         content=iter([body[k : k + 500] for k in range(0, len(body), 500)]),
         headers={"Content-Type": f"multipart/form-data; boundary={BOUNDARY}"},
@@ -266,7 +265,7 @@ def test_the_rate_limit_is_taken_before_the_body(tmp_path: Path) -> None:
         tmp_path / "rate", GRADER_WORKERS="1", GRADER_RATE_LIMIT_BURST="1", GRADER_RATE_LIMIT_PER_MINUTE="1"
     ).start()
     try:
-        first = httpx.post(f"{live.url}/api/submissions", files={"file": ("a.vert", b"void main(){}")})
+        first = HTTP.post(f"{live.url}/api/submissions", files={"file": ("a.vert", b"void main(){}")})
         assert first.status_code == 201
         answer = stream_upload(live, "/api/submissions", {}, _part_head("file", "b.vert"), 10 * MB)
         assert answer.status == 429 and answer.sent < 8 * MB

@@ -7,7 +7,6 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import httpx
 import pytest
 from fastapi.testclient import TestClient
 from prometheus_client.parser import text_string_to_metric_families
@@ -26,7 +25,7 @@ from tests.utils.scaled import (
     service_env,
 )
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, free_port, settings_for
+from tests.utils.web import AUTH, HTTP, free_port, settings_for
 
 METHODS = ("get", "post", "put", "patch", "delete")
 
@@ -193,7 +192,7 @@ def test_a_queue_worker_serves_its_own_grade_durations(tmp_path: Path, correct_s
                 assert response.status_code == 201 and response.json()["passed"]
             text = wait_until(
                 lambda: counted(
-                    httpx.get(f"http://127.0.0.1:{port}/metrics", timeout=10).text, "celery", "graded"
+                    HTTP.get(f"http://127.0.0.1:{port}/metrics", timeout=10).text, "celery", "graded"
                 ),
                 timeout=60,
                 what="the grade on the worker's /metrics",

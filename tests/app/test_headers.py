@@ -13,7 +13,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from app.http.headers import DOCS_PATHS
-from tests.utils.web import AUTH, EXAMPLES, TOKEN, LiveServer, wait_batch
+from tests.utils.web import AUTH, EXAMPLES, HTTP, TOKEN, LiveServer, wait_batch
 
 SOURCE = (EXAMPLES / "ggsample10.vert").read_bytes()
 
@@ -105,7 +105,7 @@ def live(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
 def _get_urls(live: LiveServer) -> list[str]:
     """Every GET route of the service (from its OpenAPI document, plus the pages and
     static files it leaves out), with real ids filled in."""
-    graded = httpx.post(
+    graded = HTTP.post(
         f"{live.url}/api/submissions?wait=true", files={"file": ("a.vert", SOURCE)}, timeout=90
     ).json()
     archive = io.BytesIO()
@@ -147,4 +147,4 @@ def test_head_answers_wherever_get_does(live: LiveServer) -> None:
                 assert head.headers["content-length"] == got.headers["content-length"], url
             _assert_secured(head)
     # a method no route has is still a 405
-    assert httpx.request("PATCH", f"{live.url}/healthz").status_code == 405
+    assert HTTP.request("PATCH", f"{live.url}/healthz").status_code == 405

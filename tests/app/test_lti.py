@@ -38,7 +38,7 @@ from tests.utils.lti_platform import (
     launch_form,
 )
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, LiveServer, free_port
+from tests.utils.web import AUTH, EXAMPLES, HTTP, LiveServer, free_port
 
 CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 WRONG = (EXAMPLES / "wrong-cosine.vert").read_bytes()
@@ -73,19 +73,19 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
     ):
         state.people[person.sub] = person
     running = RunningPlatform(state).start()
-    registered = httpx.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH)
+    registered = HTTP.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH)
     assert registered.status_code == 201, registered.text
     yield running
     running.stop()
 
 
 def test_the_tool_publishes_its_public_key_and_keeps_the_private_one_private(tool: LiveServer) -> None:
-    keys = httpx.get(f"{tool.url}/lti/jwks").json()["keys"]
+    keys = HTTP.get(f"{tool.url}/lti/jwks").json()["keys"]
     assert len(keys) == 1 and keys[0]["kty"] == "RSA" and keys[0]["alg"] == "RS256" and keys[0]["kid"]
     assert "d" not in keys[0] and "p" not in keys[0]  # no private part
     pem = tool.data_dir / "lti-private-key.pem"
     assert stat.S_IMODE(pem.stat().st_mode) == 0o600
-    assert httpx.get(f"{tool.url}/lti/jwks").json()["keys"] == keys  # the same key on every call
+    assert HTTP.get(f"{tool.url}/lti/jwks").json()["keys"] == keys  # the same key on every call
 
 
 def test_a_students_launch_lands_on_the_upload_page_with_their_name(platform: RunningPlatform) -> None:
@@ -130,7 +130,7 @@ def test_an_upload_from_the_launched_page_is_graded_and_its_score_reaches_the_li
     assert key == (f"lti:{platform.state.issuer}|deployment-1|course-cg2026|alice",)
     # The same key holds the attempt in the instructor's per-student list, by the
     # platform's name (not a typed one): a launched student is one student, not "name:...".
-    students = httpx.get(f"{tool.url}/api/students", headers=AUTH, timeout=30.0).json()["students"]
+    students = HTTP.get(f"{tool.url}/api/students", headers=AUTH, timeout=30.0).json()["students"]
     mine = [s for s in students if s["key"] == key[0]]
     assert len(mine) == 1 and mine[0]["name"] == "田中 アリス", students
     assert not [s for s in students if s["key"].startswith("name:") and "アリス" in s["name"]]
@@ -214,8 +214,8 @@ def test_a_platform_that_never_answers_leaves_the_score_pending_and_the_service_
             asking = threading.Thread(target=lambda: pages.append(browser.get(f"{tool.url}{workspace}")))
             asking.start()
             wait_until(lambda: platform.state.hung_calls >= 2, what="the roster's call hanging as well")
-            assert httpx.get(f"{tool.url}/healthz", timeout=5.0).status_code == 200
-            assert httpx.get(f"{tool.url}/api/submissions/{body['id']}", timeout=5.0).status_code == 200
+            assert HTTP.get(f"{tool.url}/healthz", timeout=5.0).status_code == 200
+            assert HTTP.get(f"{tool.url}/api/submissions/{body['id']}", timeout=5.0).status_code == 200
             # Answered while the sender still waited on its first call (no failure counted yet).
             assert _outbox_row(tool, "gus", link) == ("pending", 0, None)
 
@@ -292,7 +292,7 @@ def test_a_student_cannot_place_the_activity(platform: RunningPlatform) -> None:
 def test_dynamic_registration_registers_the_platform_and_its_launches_work(tool: LiveServer) -> None:
     """The platform side of Dynamic Registration is tests/utils/lti_platform.py's own (two
     endpoints: lti1p3platform has none); the launch after it is lti1p3platform's."""
-    url = httpx.get(f"{tool.url}/api/lti/registration-url", headers=AUTH).json()["url"]
+    url = HTTP.get(f"{tool.url}/api/lti/registration-url", headers=AUTH).json()["url"]
     state = PlatformState(tool_url=tool.url, client_id="not-yet-registered")
     state.people["gina"] = Person("gina", "Gina Kato", [LEARNER])
     newcomer = RunningPlatform(state).start()
@@ -314,7 +314,7 @@ def test_dynamic_registration_registers_the_platform_and_its_launches_work(tool:
             assert "https://purl.imsglobal.org/spec/lti-ags/scope/score" in asked["scope"].split()
             page = launch(browser, newcomer, "gina", "activity-dynamic")
         assert page.status_code == 200 and "Gina Kato" in page.text
-        denied = httpx.get(url.rsplit("/", 1)[0] + "/0123456789abcdef0123456789abcdef", params=params)
+        denied = HTTP.get(url.rsplit("/", 1)[0] + "/0123456789abcdef0123456789abcdef", params=params)
         _refused(denied, "registration_denied")
     finally:
         newcomer.stop()
@@ -424,7 +424,7 @@ def test_a_login_from_an_unregistered_platform_is_refused(tool: LiveServer) -> N
 
 
 def test_an_expired_ticket_is_refused_on_upload(tool: LiveServer) -> None:
-    answer = httpx.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", CORRECT)},
+    answer = HTTP.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", CORRECT)},
                         data={"lti_ticket": "not-a-ticket"})  # fmt: skip
     assert answer.status_code == 403 and answer.json()["error"]["code"] == "lti_ticket_expired"
 
@@ -440,7 +440,7 @@ def test_a_platform_whose_key_set_cannot_be_fetched_gets_a_503_page_saying_to_tr
         **state.registration_body(),
         "key_set_url": f"http://127.0.0.1:{free_port()}/jwks",
     }  # nobody there
-    assert httpx.post(f"{tool.url}/api/lti/platforms", json=body, headers=AUTH).status_code == 201
+    assert HTTP.post(f"{tool.url}/api/lti/platforms", json=body, headers=AUTH).status_code == 201
     elsewhere = RunningPlatform(state).start()
     try:
         for headers, words in (

@@ -25,7 +25,7 @@ import pytest
 
 from tests.utils.lti_flow import lti_browser
 from tests.utils.lti_platform import LEARNER, Person, PlatformState, RunningPlatform, launch_form
-from tests.utils.web import AUTH, LiveServer
+from tests.utils.web import AUTH, HTTP, LiveServer
 
 LINK = "activity-storage"
 HIDDEN = re.compile(r'<input type="hidden" name="(\w+)" value="([^"]*)">')
@@ -44,7 +44,7 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
     state = PlatformState(tool_url=tool.url)
     state.people["alice"] = Person("alice", "田中 アリス", [LEARNER])
     running = RunningPlatform(state).start()
-    registered = httpx.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH)
+    registered = HTTP.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH)
     assert registered.status_code == 201, registered.text
     yield running
     running.stop()

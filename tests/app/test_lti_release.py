@@ -11,13 +11,12 @@ import sqlite3
 from collections.abc import Iterator
 from pathlib import Path
 
-import httpx
 import pytest
 
 from tests.utils.lti_flow import launch, lti_browser, scores_of, ticket_of, upload_launched, workspace_of
 from tests.utils.lti_platform import INSTRUCTOR, LEARNER, Person, PlatformState, RunningPlatform
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, LiveServer
+from tests.utils.web import AUTH, EXAMPLES, HTTP, LiveServer
 
 CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 WRONG = (EXAMPLES / "wrong-cosine.vert").read_bytes()
@@ -47,7 +46,7 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
     state.people["hana"] = Person("hana", "Hana Ueda", [LEARNER])
     state.people["carol"] = Person("carol", "Carol Suzuki", [INSTRUCTOR])
     running = RunningPlatform(state).start()
-    registered = httpx.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH)
+    registered = HTTP.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH)
     assert registered.status_code == 201, registered.text
     yield running
     running.stop()
@@ -88,7 +87,7 @@ def test_before_the_release_the_gradebook_gets_pending_and_after_it_the_whole_sc
 
     # The release comes (here: the installation restarted with a release in the past):
     # the outbox sends the whole grade by the policy, the best attempt's, by itself.
-    whole = httpx.get(f"{tool.url}/api/submissions/{best['id']}", headers=AUTH).json()
+    whole = HTTP.get(f"{tool.url}/api/submissions/{best['id']}", headers=AUTH).json()
     tool.stop()
     tool.env["GRADER_RELEASE_HIDDEN_AT"] = PAST
     tool.start()

@@ -19,7 +19,7 @@ import pytest
 
 from app.core.security import MIN_SECRET_BITS, SEED_FILE, TOKEN_FILE, token_problem
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, ROOT, LiveServer, graded_body, wait_batch
+from tests.utils.web import AUTH, EXAMPLES, HTTP, ROOT, LiveServer, graded_body, wait_batch
 
 EXAMPLE_ENV = ROOT / "deploy" / "grader.env.example"
 CLAMPED = "  idiff = kdiff * min(e, vec3(1.6));"  # wrong only where a set is bright: set-dependent
@@ -81,7 +81,7 @@ def test_generated_secrets_have_128_bits_and_nothing_derived_from_the_seed_is_pu
         seed = int((data / SEED_FILE).read_text())
         token = (data / TOKEN_FILE).read_text().strip()
         assert seed.bit_length() >= MIN_SECRET_BITS and token_problem(token) is None
-        answer = httpx.post(
+        answer = HTTP.post(
             f"{server.url}/api/submissions?wait=true",
             files={"file": ("a.vert", (EXAMPLES / "ggsample10.vert").read_bytes())},
             timeout=120,
@@ -90,11 +90,11 @@ def test_generated_secrets_have_128_bits_and_nothing_derived_from_the_seed_is_pu
         with sqlite3.connect(data / "grader.db") as db:
             (key,) = db.execute("SELECT config_key FROM submissions").fetchone()
         published = "".join(
-            httpx.get(f"{server.url}{path}", timeout=30).text
+            HTTP.get(f"{server.url}{path}", timeout=30).text
             for path in ("/healthz", f"/api/submissions/{answer.json()['id']}", f"/s/{answer.json()['id']}")
         )
         assert key and key[:16] not in published and str(seed) not in published
-        assert "config_key" not in httpx.get(f"{server.url}/healthz", timeout=30).text
+        assert "config_key" not in HTTP.get(f"{server.url}/healthz", timeout=30).text
     finally:
         server.stop()
 

@@ -17,7 +17,7 @@ import httpx
 import pytest
 
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, ROOT, LiveServer, wait_batch
+from tests.utils.web import AUTH, EXAMPLES, HTTP, ROOT, LiveServer, wait_batch
 
 CURL = "curl -fsS -F file=@{file} '{url}/api/submissions?wait=true&fail_on_error=true'"
 
@@ -49,7 +49,7 @@ def test_readme_curl_line_passes_and_fails(live_server_factory: Callable[..., Li
     sources = [(EXAMPLES / "ggsample10.vert").read_bytes() + f"\n// {k}\n".encode() for k in range(50)]
 
     def send(source: bytes) -> tuple[int, str]:
-        response = httpx.post(f"{server.url}/api/submissions", files={"file": ("s.vert", source)}, timeout=60)
+        response = HTTP.post(f"{server.url}/api/submissions", files={"file": ("s.vert", source)}, timeout=60)
         return response.status_code, response.json()["id"]
 
     with ThreadPoolExecutor(max_workers=50) as threads:
@@ -63,7 +63,7 @@ def test_readme_curl_line_passes_and_fails(live_server_factory: Callable[..., Li
     pending = set(ids)
     while pending and time.monotonic() < deadline:
         for submission_id in list(pending):
-            body = httpx.get(f"{server.url}/api/submissions/{submission_id}", timeout=10).json()
+            body = HTTP.get(f"{server.url}/api/submissions/{submission_id}", timeout=10).json()
             if body["state"] == "done":
                 assert body["passed"] is True
                 pending.discard(submission_id)
@@ -84,14 +84,14 @@ def test_restart_in_the_middle_of_a_batch(
         for k in range(40):
             z.writestr(f"s{k:02d}.vert", correct if k % 2 == 0 else wrong)
     first = live_server_factory(data_dir, GRADER_BATCH_IMAGES="true")
-    response = httpx.post(
+    response = HTTP.post(
         f"{first.url}/api/batches", files={"archive": ("b.zip", out.getvalue())}, headers=AUTH, timeout=30
     )
     assert response.status_code == 202
     batch_id = response.json()["id"]
 
     def three_done() -> dict[str, Any] | None:
-        progress: dict[str, Any] = httpx.get(f"{first.url}/api/batches/{batch_id}", headers=AUTH).json()
+        progress: dict[str, Any] = HTTP.get(f"{first.url}/api/batches/{batch_id}", headers=AUTH).json()
         return progress if progress["done"] >= 3 else None
 
     progress = wait_until(three_done, 180, what="three of the batch to be graded")

@@ -8,9 +8,7 @@ import socket
 import time
 from pathlib import Path
 
-import httpx
-
-from tests.utils.web import LiveServer
+from tests.utils.web import HTTP, LiveServer
 
 
 def _closed_by_server(sock: socket.socket, within_s: float = 60.0) -> bool:
@@ -34,7 +32,7 @@ def test_a_client_that_never_finishes_its_headers_is_cut_off(tmp_path: Path) -> 
         dribbling = socket.create_connection(("127.0.0.1", server.port))
         dribbling.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n")  # and never the empty line
         # meanwhile the service answers others
-        assert httpx.get(f"{server.url}/healthz", timeout=10).status_code == 200
+        assert HTTP.get(f"{server.url}/healthz", timeout=10).status_code == 200
         assert _closed_by_server(dribbling)
         assert _closed_by_server(idle)  # a connection that sends nothing at all
         idle.close()
@@ -65,7 +63,7 @@ def test_a_client_whose_headers_arrive_in_pieces_in_time_is_served(tmp_path: Pat
 def _burst_of_two(server: LiveServer, forwarded: tuple[str, str]) -> list[int]:
     codes = []
     for address in forwarded:
-        answer = httpx.post(
+        answer = HTTP.post(
             f"{server.url}/api/submissions",
             files={"file": ("a.vert", b"void main() {}")},
             headers={"X-Forwarded-For": address},

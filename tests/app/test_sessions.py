@@ -11,7 +11,7 @@ from pathlib import Path
 import httpx
 
 from app.auth.session import COOKIE
-from tests.utils.web import AUTH, TOKEN, LiveServer
+from tests.utils.web import AUTH, HTTP, TOKEN, LiveServer
 
 HTML = {"Accept": "text/html"}
 
@@ -25,7 +25,7 @@ def _logged_in(server: LiveServer, headers: dict[str, str] | None = None) -> htt
 
 
 def _replayed(server: LiveServer, cookie: str) -> int:
-    return httpx.get(f"{server.url}/api/batches", cookies={COOKIE: cookie}, timeout=30).status_code
+    return HTTP.get(f"{server.url}/api/batches", cookies={COOKIE: cookie}, timeout=30).status_code
 
 
 def test_logout_revokes_the_session_and_a_new_token_ends_them_all(tmp_path: Path) -> None:
@@ -37,7 +37,7 @@ def test_logout_revokes_the_session_and_a_new_token_ends_them_all(tmp_path: Path
         out = leaving.post("/instructor/logout", follow_redirects=False)
         assert out.status_code == 303
         assert _replayed(server, copied) == 401  # the stolen copy is dead too
-        page = httpx.get(f"{server.url}/instructor/batches", cookies={COOKIE: copied}, headers=HTML,
+        page = HTTP.get(f"{server.url}/instructor/batches", cookies={COOKIE: copied}, headers=HTML,
                          follow_redirects=False, timeout=30)  # fmt: skip
         assert page.status_code == 303 and page.headers["location"].startswith("/instructor/login")
         assert staying.get("/api/batches").status_code == 200  # another session is its own

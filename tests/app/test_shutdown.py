@@ -7,12 +7,11 @@ import os
 import signal
 from collections.abc import Callable
 
-import httpx
 import pytest
 
 from tests.utils.processes import descendants, group_members, running
 from tests.utils.waiting import wait_until
-from tests.utils.web import LiveServer, runaway_source
+from tests.utils.web import HTTP, LiveServer, runaway_source
 
 runaway = runaway_source
 
@@ -25,12 +24,12 @@ def test_stopping_the_web_process_mid_grade_ends_every_child(
 ) -> None:
     server = live_server_factory(GRADER_TIMEOUT_S="600")
     assert server.process is not None
-    created = httpx.post(
+    created = HTTP.post(
         f"{server.url}/api/submissions", files={"file": ("spin.vert", runaway())}, timeout=30
     )
     assert created.status_code == 201
     state = f"{server.url}/api/submissions/{created.json()['id']}"
-    wait_until(lambda: httpx.get(state, timeout=10).json()["state"] == "running", what="grading to start")
+    wait_until(lambda: HTTP.get(state, timeout=10).json()["state"] == "running", what="grading to start")
     children = descendants(server.process.pid)
     workers = [pid for pid in children if os.getpgid(pid) == pid]  # each worker leads a group
     assert len(workers) >= 2, children  # the pool's workers (and the fork server above them)

@@ -14,7 +14,7 @@ from typing import Any
 import httpx
 import pytest
 
-from tests.utils.web import AUTH, TOKEN, LiveServer, wait_batch
+from tests.utils.web import AUTH, HTTP, TOKEN, LiveServer, wait_batch
 
 pytestmark = pytest.mark.browser
 
@@ -32,7 +32,7 @@ def site(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
     try:
         ids = []
         for name in SHADERS:
-            sent = httpx.post(
+            sent = HTTP.post(
                 f"{live.url}/api/submissions?wait=true",
                 files={"file": (name, (EXAMPLES / name).read_bytes())},
                 data={"student": "渡辺 太郎"},

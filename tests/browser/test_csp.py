@@ -75,9 +75,9 @@ def test_no_stylesheet_blocks_the_first_paint_and_the_source_is_coloured(
     """Lighthouse's render-blocking resources, as chromium itself reports them
     (PerformanceResourceTiming.renderBlockingStatus): none on the student's pages, and the
     source's colours still apply once result.js switches their sheet on."""
-    import httpx
+    from tests.utils.web import HTTP
 
-    sent = httpx.post(
+    sent = HTTP.post(
         f"{server.url}/api/submissions?wait=true",
         files={"file": ("a.vert", (EXAMPLES / "wrong-cosine.vert").read_bytes())},
         timeout=120.0,

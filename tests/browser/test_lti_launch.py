@@ -10,12 +10,11 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-import httpx
 import pytest
 
 from tests.utils.lti_platform import INSTRUCTOR, LEARNER, LaunchKnobs, Person, PlatformState, RunningPlatform
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, LiveServer
+from tests.utils.web import AUTH, HTTP, LiveServer
 
 pytestmark = pytest.mark.browser
 
@@ -38,7 +37,7 @@ def platform(tool: LiveServer) -> Iterator[RunningPlatform]:
     state.people["ken"] = Person("ken", "Ken Ogawa", [INSTRUCTOR])
     running = RunningPlatform(state).start()
     assert (
-        httpx.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH).status_code
+        HTTP.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH).status_code
         == 201
     )
     yield running
@@ -180,7 +179,7 @@ def cross_site(tool: LiveServer) -> Iterator[RunningPlatform]:
     state.people["hana"] = Person("hana", "佐藤 花子", [LEARNER])
     running = RunningPlatform(state).start()
     assert (
-        httpx.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH).status_code
+        HTTP.post(f"{tool.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH).status_code
         == 201
     )
     yield running

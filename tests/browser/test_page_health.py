@@ -13,7 +13,7 @@ import httpx
 import pytest
 
 from tests.browser.test_accessibility import site
-from tests.utils.web import AUTH, TOKEN
+from tests.utils.web import AUTH, HTTP, TOKEN
 
 pytestmark = pytest.mark.browser
 
@@ -36,7 +36,7 @@ def _login(page: Any, url: str) -> None:
 def _pages(site: dict[str, Any]) -> list[tuple[str, str]]:
     """(path, selector the page is ready at) for every page kind in the site."""
     batch = site["batch"]
-    students = httpx.get(f"{site['server'].url}/api/students", headers=AUTH, timeout=30).json()["students"]
+    students = HTTP.get(f"{site['server'].url}/api/students", headers=AUTH, timeout=30).json()["students"]
     key = httpx.QueryParams({"key": students[0]["key"]})  # the named student of the site's uploads
     return [
         ("/", "#upload-form"),

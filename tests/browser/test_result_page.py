@@ -11,10 +11,9 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-import httpx
 import pytest
 
-from tests.utils.web import runaway_source
+from tests.utils.web import HTTP, runaway_source
 
 pytestmark = pytest.mark.browser
 
@@ -45,7 +44,7 @@ def upload(server: Any, path: Path | None = None, data: bytes | None = None, **f
     """An upload over the API, graded (wait=true): the id of a result page to look at."""
     content = data if data is not None else path.read_bytes()  # type: ignore[union-attr]
     name = path.name if path is not None else "ggsample10.vert"
-    response = httpx.post(
+    response = HTTP.post(
         f"{server.url}/api/submissions?wait=true",
         files={"file": (name, content)},
         data=form,
@@ -108,7 +107,7 @@ def stages_seen(page: Any) -> list[tuple[str, str]]:
 
 def post_shader(server: Any, name: str, source: bytes) -> str:
     """An upload over the API that does not wait for its grade: the submission's id."""
-    made = httpx.post(f"{server.url}/api/submissions", files={"file": (name, source)}, timeout=60.0)
+    made = HTTP.post(f"{server.url}/api/submissions", files={"file": (name, source)}, timeout=60.0)
     assert made.status_code == 201, made.text
     return str(made.json()["id"])
 
@@ -132,7 +131,7 @@ def watched_while_queued(
         pages = [open_page(chromium, server, f"/s/{submission}", lang, watch_stages=True) for lang in langs]
         for page in pages:
             page.wait_for_function("() => window.__streamed.length > 0", timeout=120000)
-        state = httpx.get(f"{server.url}/api/submissions/{submission}", timeout=60.0).json()["state"]
+        state = HTTP.get(f"{server.url}/api/submissions/{submission}", timeout=60.0).json()["state"]
         if state == "queued":
             return pages
         for page in pages:
@@ -336,10 +335,10 @@ def test_thumbnails_are_small_lazy_focusable_and_described(chromium: Any, server
         "() => { const i = document.querySelector('li.card img'); return i.complete && i.naturalWidth > 0; }"
     )
     assert thumbs.first.evaluate("i => i.naturalWidth") <= 240
-    response = httpx.get(f"{server.url}/api/submissions/{report['id']}/images/difference-0.webp?size=120")
+    response = HTTP.get(f"{server.url}/api/submissions/{report['id']}/images/difference-0.webp?size=120")
     assert response.status_code == 200 and response.headers["content-type"] == "image/webp"
     assert len(response.content) < 8000
-    full = httpx.get(f"{server.url}/api/submissions/{report['id']}/images/difference-0.png")
+    full = HTTP.get(f"{server.url}/api/submissions/{report['id']}/images/difference-0.png")
     assert len(response.content) * 4 < len(full.content)
     # Tab reaches the thumbnails (buttons), Enter opens them
     page.locator("li.test[data-part='course_sets'] summary").focus()
@@ -529,7 +528,7 @@ def test_the_upload_page_lists_this_browsers_submissions(chromium: Any, server: 
 def test_an_unknown_id_gets_a_page_in_the_chosen_language(
     chromium: Any, server: Any, lang: str, title: str
 ) -> None:
-    response = httpx.get(f"{server.url}/s/0000000000000000000000?lang={lang}")
+    response = HTTP.get(f"{server.url}/s/0000000000000000000000?lang={lang}")
     assert response.status_code == 404 and response.headers["content-type"].startswith("text/html")
     page = open_page(chromium, server, "/s/0000000000000000000000", lang=lang)
     assert page.inner_text("h1") == title
@@ -538,7 +537,7 @@ def test_an_unknown_id_gets_a_page_in_the_chosen_language(
 
 
 def test_favicon_and_a_styled_submit_button(chromium: Any, server: Any) -> None:
-    icon = httpx.get(f"{server.url}/favicon.ico")
+    icon = HTTP.get(f"{server.url}/favicon.ico")
     assert icon.status_code == 200 and icon.content[:4] == b"\x00\x00\x01\x00"  # an ICO file
     page = open_page(chromium, server, "/", lang="ja")
     assert page.locator("link[rel='icon']").count() == 1
@@ -577,7 +576,7 @@ def test_the_japanese_page_has_no_english_fragments(chromium: Any, server: Any, 
 def test_pages_have_no_inline_script_or_style(server: Any) -> None:
     report = upload(server, EXAMPLES / "wrong-cosine.vert")
     for path in ("/", f"/s/{report['id']}", "/s/unknown"):
-        answer = httpx.get(f"{server.url}{path}")
+        answer = HTTP.get(f"{server.url}{path}")
         html = answer.text
         # the inline styles are the pages' own sheets, each under this answer's CSP nonce
         nonce = re.search(r"'nonce-([^']+)'", answer.headers["content-security-policy"])

@@ -16,7 +16,7 @@ import httpx
 import pytest
 
 from tests.utils.waiting import wait_until
-from tests.utils.web import LiveServer
+from tests.utils.web import HTTP, LiveServer
 
 pytestmark = pytest.mark.browser
 
@@ -32,7 +32,7 @@ def live(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
 
 
 def _send(live: LiveServer, name: str, wait: bool = True) -> dict[str, Any]:
-    answer = httpx.post(
+    answer = HTTP.post(
         f"{live.url}/api/submissions?wait={'true' if wait else 'false'}",
         files={"file": (name, (EXAMPLES / name).read_bytes())},
         timeout=120.0,
@@ -223,7 +223,7 @@ def test_an_error_behind_the_model_is_said_with_the_turn_that_shows_it(
     the comparison says where the largest error is and at which turn it faces the camera."""
     axe_module = pytest.importorskip("axe_playwright_python.sync_playwright", reason="pip install .[test]")
     corpus = Path(__file__).resolve().parents[1] / "grader" / "corpus" / "clamped_output.vert"
-    answer = httpx.post(
+    answer = HTTP.post(
         f"{live.url}/api/submissions?wait=true",
         files={"file": ("ggsample10.vert", corpus.read_bytes())},
         timeout=120.0,
@@ -263,7 +263,7 @@ def test_a_long_formula_comparison_folds_to_its_differing_terms_on_a_phone(
     button for all; a desktop shows the whole comparison."""
     axe_module = pytest.importorskip("axe_playwright_python.sync_playwright", reason="pip install .[test]")
     corpus = Path(__file__).resolve().parents[1] / "grader" / "corpus" / "chan_one_term_bgr.vert"
-    sent = httpx.post(
+    sent = HTTP.post(
         f"{live.url}/api/submissions?wait=true",
         files={"file": ("ggsample10.vert", corpus.read_bytes())},
         timeout=120.0,

@@ -15,7 +15,7 @@ import httpx
 from tests.utils.outage import OutageProxy
 from tests.utils.scaled import slow_correct
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES
+from tests.utils.web import AUTH, EXAMPLES, HTTP
 
 CORRECT = (EXAMPLES / "ggsample10.vert").read_bytes()
 WRONG = (EXAMPLES / "wrong-cosine.vert").read_bytes()
@@ -72,7 +72,7 @@ def check_batch_graded(http: httpx.Client, batch_id: str, count: int) -> None:
 
 def health(base_url: str) -> httpx.Response | None:
     try:
-        return httpx.get(f"{base_url}/healthz", timeout=5)
+        return HTTP.get(f"{base_url}/healthz", timeout=5)
     except httpx.HTTPError:
         return None
 
@@ -130,7 +130,7 @@ def hold_outage(proxy: OutageProxy, base_url: str, seconds: float) -> None:
     assert body["status"] == "degraded" and body["storage"] == "storage_unreachable"
     answer = upload_on_kept_connection(base_url, CORRECT)
     assert answer.status == 503 and answer.getheader("Retry-After"), answer.status
-    batch = httpx.get(f"{base_url}/api/batches", headers=AUTH, timeout=30)
+    batch = HTTP.get(f"{base_url}/api/batches", headers=AUTH, timeout=30)
     assert batch.status_code == 503 and batch.headers["Retry-After"], batch.text
     left = seconds - (time.monotonic() - went_down)
     if left > 0:

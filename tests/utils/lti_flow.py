@@ -9,7 +9,7 @@ import httpx
 
 from tests.utils.lti_platform import PlatformState, RunningPlatform, launch_form
 from tests.utils.waiting import wait_until
-from tests.utils.web import LiveServer, graded_body
+from tests.utils.web import HTTP, LiveServer, graded_body
 
 
 def lti_browser(**headers: str) -> httpx.Client:
@@ -38,12 +38,11 @@ def ticket_of(page: httpx.Response) -> str:
 
 
 def upload_launched(tool: LiveServer, ticket: str, source: bytes) -> dict[str, Any]:
-    answer = httpx.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", source)},
-                        data={"lti_ticket": ticket}, timeout=60.0)  # fmt: skip
+    answer = HTTP.post(f"{tool.url}/api/submissions", files={"file": ("ggsample10.vert", source)},
+                       data={"lti_ticket": ticket}, timeout=60.0)  # fmt: skip
     assert answer.status_code == 201, answer.text
-    return wait_until(
-        lambda: graded_body(httpx.Client(base_url=tool.url), answer.json()["id"]), what="graded"
-    )
+    with httpx.Client(base_url=tool.url) as http:  # one client for the polls, not one each
+        return wait_until(lambda: graded_body(http, answer.json()["id"]), what="graded")
 
 
 def line_item_of(state: PlatformState, link: str) -> dict[str, Any] | None:

@@ -85,6 +85,14 @@ def wait_batch(client: TestClient | httpx.Client, batch_id: str, timeout: float 
 # -- a real server --------------------------------------------------------------------
 
 
+# One client for the tests' own requests to local servers. httpx.get() makes a client
+# per call, and each loads the CA bundle into an SSL context even for http:// (42 ms of
+# CPU here against 0.2 ms for a request through a kept client): a server start polled
+# every 0.1 s, or a wait_until every 0.05 s, kept a core busy. No keep-alive, so every
+# request still opens a connection of its own, as httpx.get() did.
+HTTP = httpx.Client(timeout=5.0, limits=httpx.Limits(max_keepalive_connections=0))
+
+
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -147,7 +155,7 @@ class LiveServer(ChildProcess):
                 raise AssertionError(f"the server exited: {self.log.read_text(errors='replace')}")
             try:
                 # Up: it answers, ok (200) or degraded (503: a queue backend with no worker yet).
-                if httpx.get(f"{self.url}/healthz", timeout=1.0).status_code in (200, 503):
+                if HTTP.get(f"{self.url}/healthz", timeout=1.0).status_code in (200, 503):
                     return self
             except httpx.HTTPError:
                 pass

@@ -34,7 +34,7 @@ from tests.utils.scaled import (
     stop_all,
 )
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, LiveServer, settings_for, wait_batch
+from tests.utils.web import AUTH, EXAMPLES, HTTP, LiveServer, settings_for, wait_batch
 
 pytestmark = pytest.mark.services
 
@@ -181,7 +181,7 @@ def test_the_web_process_restarted_mid_batch(database: str, tmp_path: Path) -> N
     first = LiveServer(tmp_path / "web", **web_env).start()
     second: LiveServer | None = None
     try:
-        response = httpx.post(
+        response = HTTP.post(
             f"{first.url}/api/batches",
             files={"archive": ("b.zip", batch_zip(30, 2000))},
             headers=AUTH,
@@ -191,7 +191,7 @@ def test_the_web_process_restarted_mid_batch(database: str, tmp_path: Path) -> N
         batch_id = response.json()["id"]
 
         def three_done() -> dict[str, Any] | None:
-            progress: dict[str, Any] = httpx.get(f"{first.url}/api/batches/{batch_id}", headers=AUTH).json()
+            progress: dict[str, Any] = HTTP.get(f"{first.url}/api/batches/{batch_id}", headers=AUTH).json()
             return progress if progress["done"] >= 3 else None
 
         progress = wait_until(three_done, 180, what="three of the batch to be graded")

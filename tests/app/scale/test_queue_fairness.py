@@ -30,7 +30,7 @@ from tests.utils.scaled import (
 )
 from tests.utils.stored import one_grading, others_when_started
 from tests.utils.waiting import wait_until
-from tests.utils.web import LiveServer, graded_body
+from tests.utils.web import HTTP, LiveServer, graded_body
 
 pytestmark = pytest.mark.services
 
@@ -163,9 +163,9 @@ def test_stopping_a_queue_worker_mid_grade_ends_every_child(
     service = queue_service("stop", 2, GRADER_TIMEOUT_S="600", GRADER_VISIBILITY_TIMEOUT_S="1300")
     worker, server = service.worker.process, service.server
     assert worker is not None
-    made = httpx.post(f"{server.url}/api/submissions", files={"file": ("spin.vert", runaway())}, timeout=30)
+    made = HTTP.post(f"{server.url}/api/submissions", files={"file": ("spin.vert", runaway())}, timeout=30)
     state = f"{server.url}/api/submissions/{made.json()['id']}"
-    wait_until(lambda: httpx.get(state, timeout=10).json()["state"] == "running", what="grading to start")
+    wait_until(lambda: HTTP.get(state, timeout=10).json()["state"] == "running", what="grading to start")
     children = descendants(worker.pid)
     groups = [pid for pid in children if os.getpgid(pid) == pid]  # each grading process leads one
     assert len(groups) >= 2, children

@@ -8,7 +8,6 @@ from __future__ import annotations
 from collections.abc import Iterator
 from pathlib import Path
 
-import httpx
 import pytest
 from sqlalchemy import create_engine, text
 
@@ -27,7 +26,7 @@ from tests.utils.scaled import (
     stop_all,
 )
 from tests.utils.waiting import wait_until
-from tests.utils.web import AUTH, EXAMPLES, LiveServer
+from tests.utils.web import AUTH, EXAMPLES, HTTP, LiveServer
 
 pytestmark = pytest.mark.services
 
@@ -83,7 +82,7 @@ def test_a_launched_upload_graded_by_a_queue_worker_reaches_the_platform(
         state = PlatformState(tool_url=web.url)
         state.people["ken"] = Person("ken", "Ken Ono", [LEARNER])
         platform = RunningPlatform(state).start()
-        registered = httpx.post(f"{web.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH)
+        registered = HTTP.post(f"{web.url}/api/lti/platforms", json=state.registration_body(), headers=AUTH)
         assert registered.status_code == 201, registered.text
 
         with lti_browser() as browser:
