@@ -42,6 +42,7 @@ from grader.diagnosis.program_constants import (
     off_constants,
     rounded,
 )
+from grader.diagnosis.program_definitions import defined_wrong
 from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_loop_reads import loop_decided
 from grader.diagnosis.program_loops import loop_range
@@ -95,6 +96,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
+    decided = [defined_wrong(d, reading, pointers) for d in decided]
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested

@@ -1,6 +1,7 @@
-"""Coefficients read through macros (`#define L21 sh[7]`): a macro whose name says
-another coefficient than its value is named as the mistake, and expressions read in
-the expanded code are given back in the macro's name where the student's line uses it."""
+"""Coefficients read through macros (`#define L21 sh[7]`) or locals (`float L20 =
+sh[7][c];`): one whose name says another coefficient than its value is named as the
+mistake, and expressions read in the expanded code are given back in the macro's name
+where the student's line uses it."""
 
 from __future__ import annotations
 
@@ -10,19 +11,25 @@ from dataclasses import replace
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
+from grader.source.coefficient_aliases import coefficient_aliases
 from grader.source.coefficient_macros import CoefficientMacro, coefficient_macros
 from grader.source.number_macros import number_macros
 from grader.text import Text
 
+_SUM = re.compile(r" It belongs in the sum on line \d+ .*$", re.DOTALL)
+_SUM_JA = re.compile(r"\d+ 行目の和（.*$", re.DOTALL)
+
 
 def misnamed(d: Diagnosis, pointers: Pointers) -> Diagnosis:
     """A term finding on a coefficient read through a macro whose name says another
-    one (`#define L21 sh[5]`): the #define is what is wrong, named first."""
+    one (`#define L21 sh[5]`, `float L20 = sh[7][c];`): that definition is what is
+    wrong, named first."""
     if d.code != "term_mismatch":
         return d
     coefficients = {int(k) for k in d.detail.get("coefficients", [])}
     wrong = [
-        m for m in coefficient_macros(pointers.text, pointers.uniform)
+        m for m in (*coefficient_macros(pointers.text, pointers.uniform),
+                    *coefficient_aliases(pointers.text, pointers.uniform))
         if m.meant is not None and m.meant != m.index and {m.meant, m.index} & coefficients
     ]  # fmt: skip
     if not wrong:
@@ -37,9 +44,12 @@ def misnamed(d: Diagnosis, pointers: Pointers) -> Diagnosis:
             f"（{m.text}）。",
         )
     lines = list(dict.fromkeys([m.line for m in wrong] + list(d.lines)))
-    expressions = [expression(m.line, m.text) for m in wrong] + list(d.detail.get("expressions", []))
+    before, measured = list(d.detail.get("expressions", [])), d.text
+    if d.detail.get("kind") == "missing":  # read under the wrong name, not left out of a sum
+        before, measured = [], Text(_SUM.sub("", measured.en), _SUM_JA.sub("", measured.ja))
+    expressions = [expression(m.line, m.text) for m in wrong] + before
     detail = {**d.detail, "expressions": expressions}
-    return replace(d.with_text(d.text + said), line=lines[0], lines=tuple(lines), detail=detail)
+    return replace(d.with_text(measured + said), line=lines[0], lines=tuple(lines), detail=detail)
 
 
 def as_written(d: Diagnosis, pointers: Pointers) -> Diagnosis:

@@ -25,7 +25,7 @@ from grader.text import Text
 _VECTOR = re.compile(r"=\s*(?:vec3\s*\((?P<args>.*)\)|(?P<one>[^;]*?))\s*;?\s*$", re.DOTALL)
 
 
-def _components(write: Write, reading: Reading) -> list[float] | None:
+def components(write: Write, reading: Reading) -> list[float] | None:
     """The three values a `vec3` (or a scalar) definition gives, constants resolved."""
     match = _VECTOR.search(write.text)
     if match is None:
@@ -68,7 +68,7 @@ def kdiff_defined(d: Diagnosis, reading: Reading, kdiff: float = 0.8) -> Diagnos
     uses = [w for w in reading.writes if w.variable in path and re.search(r"\bkdiff\b", w.text)]
     if defined is None or len(uses) != 1 or defined in uses:
         return d
-    values = _components(defined, reading)
+    values = components(defined, reading)
     if values is None or all(abs(v - kdiff) <= 1e-6 for v in values):
         return d  # the template's kdiff: not what is off
     if any(abs(v / kdiff - f) > 1e-3 * max(abs(f), 1e-3) for v, f in zip(values, factors, strict=True)):

@@ -1,0 +1,23 @@
+// expect: scale @ const vec3 diffuseColour = 0.5 * kdiff;
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+const vec3 diffuseColour = 0.5 * kdiff;
+
+vec3 sh_irradiance(vec3 v)
+{
+  return 0.429043 * sh[8] * (v.x * v.x - v.y * v.y) + 0.743125 * sh[6] * v.z * v.z + 0.886227 * sh[0]
+       - 0.247708 * sh[6] + 0.858086 * (sh[4] * v.x * v.y + sh[7] * v.x * v.z + sh[5] * v.y * v.z)
+       + 1.023328 * (sh[3] * v.x + sh[1] * v.y + sh[2] * v.z);
+}
+
+void main(void)
+{
+  idiff = diffuseColour * sh_irradiance(normalize((mg * nv).xyz));
+  gl_Position = mc * pv;
+}
