@@ -19,6 +19,7 @@ import re
 from dataclasses import replace
 
 from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_tables import table_entry
 from grader.diagnosis.program_terms import expression
 from grader.diagnosis.program_values import components
 from grader.report import Diagnosis
@@ -39,7 +40,7 @@ def defined_wrong(d: Diagnosis, reading: Reading, pointers: Pointers) -> Diagnos
         return _sh9_defined(d, pointers)
     if d.code == "scale" and d.detail.get("kind") not in ("one_of", "kdiff_defined"):
         return _pi_defined(d, reading, pointers) or _material_named(d, reading) or d
-    return d
+    return table_entry(d, reading, pointers.text)
 
 
 def _sh9_defined(d: Diagnosis, pointers: Pointers) -> Diagnosis:

@@ -16,8 +16,7 @@ from grader.source.coefficient_macros import CoefficientMacro, coefficient_macro
 from grader.source.number_macros import number_macros
 from grader.text import Text
 
-_SUM = re.compile(r" It belongs in the sum on line \d+ .*$", re.DOTALL)
-_SUM_JA = re.compile(r"\d+ 行目の和（.*$", re.DOTALL)
+_SUM = re.compile(r"(?: It belongs in the sum on line \d+ |\d+ 行目の和（).*$", re.DOTALL)  # missing_in_sum's
 
 
 def misnamed(d: Diagnosis, pointers: Pointers) -> Diagnosis:
@@ -46,7 +45,7 @@ def misnamed(d: Diagnosis, pointers: Pointers) -> Diagnosis:
     lines = list(dict.fromkeys([m.line for m in wrong] + list(d.lines)))
     before, measured = list(d.detail.get("expressions", [])), d.text
     if d.detail.get("kind") == "missing":  # read under the wrong name, not left out of a sum
-        before, measured = [], Text(_SUM.sub("", measured.en), _SUM_JA.sub("", measured.ja))
+        before, measured = [], Text(_SUM.sub("", measured.en), _SUM.sub("", measured.ja))
     expressions = [expression(m.line, m.text) for m in wrong] + before
     detail = {**d.detail, "expressions": expressions}
     return replace(d.with_text(measured + said), line=lines[0], lines=tuple(lines), detail=detail)

@@ -1,0 +1,129 @@
+"""A weight measured wrong that an entry of a constant table gives: the table's definition.
+
+`const float k[5] = float[5](0.429043, 0.743125, 0.511664, ...)` (k2 and k3 in each
+other's place) or `const float W[9] = float[9](k4, 2.0 * k2, ...)` (one weight typed
+wrong): the measurement finds a term whose weight is an entry of a table the term's line
+indexes (the entry itself, or twice it where the slide writes 2·k); the table's
+definition is the main line, the term's line after it.  An entry that is the slide's
+weight of the term is never blamed: the measured weight must differ from the slide's.
+
+Loaded with `grader.diagnosis.program`, for failing grades only.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+
+from grader.diagnosis.program_terms import expression
+from grader.report import Diagnosis
+from grader.source.number_macros import fold
+from grader.source.reading import Reading
+from grader.text import Text
+
+_TABLE = re.compile(r"(?:const\s+)?float\s+([A-Za-z_]\w*)\s*\[\s*\d*\s*\]\s*=\s*float\s*\[\s*\d*\s*\]\s*\(")
+_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
+_KINDS = ("constant", "factor", "other")
+_MATCH = 1e-4
+
+
+@dataclass(frozen=True)
+class Table:
+    name: str
+    line: int
+    text: str  # the declaration as written, on its first line
+    values: tuple[float | None, ...]
+
+
+def tables(source: str, reading: Reading) -> list[Table]:
+    """The float tables a source defines with a constructor, each entry folded (the
+    program's constants put in), None where it does not fold."""
+    found = []
+    source = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), source)
+    for match in _TABLE.finditer(source):
+        body, depth, end = match.end(), 1, match.end()
+        while end < len(source) and depth:
+            depth += {"(": 1, ")": -1}.get(source[end], 0)
+            end += 1
+        values = tuple(_folded(part, reading) for part in _split(source[body : end - 1]))
+        line = source.count("\n", 0, match.start()) + 1
+        row = source.split("\n")[line - 1].strip()
+        found.append(Table(match.group(1), line, row, values))
+    return found
+
+
+def _split(body: str) -> list[str]:
+    parts, depth, start = [], 0, 0
+    for i, ch in enumerate(body):
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        if ch == "," and depth == 0:
+            parts.append(body[start:i])
+            start = i + 1
+    return [*parts, body[start:]]
+
+
+def _folded(part: str, reading: Reading) -> float | None:
+    for name, constant in reading.constants.items():
+        if constant.value is not None:
+            part = re.sub(rf"(?<![\w.]){re.escape(name)}\b", f"({constant.value!r})", part)
+    value = fold(part)
+    return None if value is None else value[0]
+
+
+def table_entry(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
+    """A term finding whose wrong weight is an entry of a table its lines index."""
+    if d.code != "term_mismatch" or d.detail.get("kind") not in _KINDS or "[" not in source:
+        return d
+    rows = source.split("\n")
+    coefficients = {int(k) for k in d.detail.get("coefficients", [])}
+    lines = [int(e["line"]) for e in d.detail.get("expressions", [])] + list(d.lines)
+    lines += [t.line for k in sorted(coefficients) for t in reading.terms_of(k)]
+    used = " ".join(rows[n - 1] for n in dict.fromkeys(lines) if 0 < n <= len(rows))
+    wrong = [
+        t for t in d.detail.get("formula", {}).get("terms", [])
+        if t.get("status") == "wrong" and int(t.get("coefficient", -1)) in coefficients
+    ]  # fmt: skip
+    found = []
+    for table in tables(source, reading):
+        if table.line in lines or not re.search(rf"\b{re.escape(table.name)}\s*\[", used):
+            continue
+        for t in wrong:
+            student, slide = float(t["student"]), float(t["slide"])
+            at = [i for i, v in enumerate(table.values) if v is not None and _gives(v, student, slide)]
+            if at:
+                found.append((table, t, at))
+    if len({f[0].name for f in found}) != 1:
+        return d
+    return _on_table(d, found[0], reading)
+
+
+def _gives(value: float, student: float, slide: float) -> bool:
+    """`value` is the measured weight, or half it (the slide's 2·k), and not the slide's."""
+    if abs(abs(student) - abs(slide)) <= _MATCH * abs(slide):
+        return False
+    return any(abs(m * abs(value) - abs(student)) <= _MATCH * abs(student) for m in (1.0, 2.0))
+
+
+def _on_table(d: Diagnosis, found: tuple[Table, dict[str, object], list[int]], reading: Reading) -> Diagnosis:
+    table, term, at = found
+    k = int(str(term.get("coefficient", -1)))
+    at = [k] if k in at and len(table.values) == 9 else at  # a table in sh's order: the coefficient's entry
+    entries = ", ".join(f"{table.name}[{i}]" for i in at[:4])
+    value = next(v for i, v in enumerate(table.values) if i == at[0])
+    student, slide = float(str(term["student"])), float(str(term["slide"]))
+    which = f"{term['name']}" if term["term"] == "1" else f"{term['name']}·{term['term']}"
+    verb = Text("are each", "がどれも") if len(at) > 1 else Text("is", "が")
+    text = d.text + Text(
+        f" That weight comes from the table {table.name} (line {table.line}: {table.text}): {entries} "
+        f"{verb.en} {value:g}, which gives {which} {student:.4g} where the slide has {slide:.4g}. "
+        "Check that entry.",
+        f"この重みは表 {table.name}（{table.line} 行目: {table.text}）の値です。{entries} {verb.ja} "
+        f"{value:g} で、{which} が {student:.4g} になりますが、スライドでは {slide:.4g} です。"
+        "その要素を確かめてください。",
+    )
+    lines = list(dict.fromkeys([table.line, *d.lines]))
+    coefficients = [int(c) for c in d.detail.get("coefficients", [])]
+    uses = [t for c in coefficients for t in reading.terms_of(c) if t.line in d.lines]
+    named = [expression(table.line, table.text), *(expression(t.line, t.text) for t in uses[:4])]
+    detail = {**d.detail, "table": table.name, "expressions": named}
+    return replace(d.with_text(text), line=table.line, lines=tuple(lines), detail=detail)
