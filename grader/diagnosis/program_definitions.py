@@ -19,6 +19,7 @@ import re
 from dataclasses import replace
 
 from grader.diagnosis.pointers import Pointers
+from grader.diagnosis.program_locals import macro_body, polynomial_local
 from grader.diagnosis.program_tables import table_entry
 from grader.diagnosis.program_terms import expression
 from grader.diagnosis.program_values import components
@@ -40,7 +41,12 @@ def defined_wrong(d: Diagnosis, reading: Reading, pointers: Pointers) -> Diagnos
         return _sh9_defined(d, pointers)
     if d.code == "scale" and d.detail.get("kind") not in ("one_of", "kdiff_defined"):
         return _pi_defined(d, reading, pointers) or _material_named(d, reading) or d
-    return table_entry(d, reading, pointers.text)
+    if d.code == "extra_term":
+        return macro_body(d, reading, pointers.text)
+    located = table_entry(d, reading, pointers.text)
+    if located is d:
+        located = polynomial_local(d, reading, pointers.text)
+    return macro_body(located, reading, pointers.text) if located is d else located
 
 
 def _sh9_defined(d: Diagnosis, pointers: Pointers) -> Diagnosis:
