@@ -20,7 +20,7 @@ from dataclasses import replace
 
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_locals import macro_body, polynomial_local
-from grader.diagnosis.program_tables import table_entry
+from grader.diagnosis.program_tables import index_table_shifted, table_entry
 from grader.diagnosis.program_terms import expression
 from grader.diagnosis.program_values import components
 from grader.report import Diagnosis
@@ -43,7 +43,7 @@ def defined_wrong(d: Diagnosis, reading: Reading, pointers: Pointers) -> Diagnos
         return _pi_defined(d, reading, pointers) or _material_named(d, reading) or d
     if d.code == "extra_term":
         return macro_body(d, reading, pointers.text)
-    located = table_entry(d, reading, pointers.text)
+    located = table_entry(index_table_shifted(d, pointers.text), reading, pointers.text)
     if located is d:
         located = polynomial_local(d, reading, pointers.text)
     return macro_body(located, reading, pointers.text) if located is d else located

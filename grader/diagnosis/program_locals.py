@@ -96,7 +96,9 @@ def macro_body(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
             if re.sub(r"\s+", "", t.text) in re.sub(r"\s+", "", row):
                 continue  # written on its line: not a macro's
             for n, m in defines:  # the macro on its line whose body reads L20
-                if re.search(rf"\b{m.group(1)}\b", row) and re.search(r"\[\s*6\s*\]", m.group(3)):
+                # `+ k5 * sh[6]` in its body: the wrong sign is written there (not `sh[6]` alone)
+                holds = re.search(r"\+[^+-]*\[\s*6\s*\]", m.group(3))
+                if re.search(rf"\b{m.group(1)}\b", row) and holds:
                     return _on_define(d, n, rows[n - 1].strip(), Text("", ""), rows)
     if d.code == "extra_term" and d.detail.get("kind") == "precedence":
         used = " ".join(rows[x - 1] for x in d.lines if 0 < x <= len(rows))

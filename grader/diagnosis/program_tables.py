@@ -127,3 +127,38 @@ def _on_table(d: Diagnosis, found: tuple[Table, dict[str, object], list[int]], r
     named = [expression(table.line, table.text), *(expression(t.line, t.text) for t in uses[:4])]
     detail = {**d.detail, "table": table.name, "expressions": named}
     return replace(d.with_text(text), line=table.line, lines=tuple(lines), detail=detail)
+
+
+_INT_TABLE = re.compile(
+    r"^\s*(?:const\s+)?int\s+([A-Za-z_]\w*)\s*\[\s*\d*\s*\]\s*=\s*int\s*\[\s*\d*\s*\]\s*\(([\d\s,]*)\)\s*;"
+)
+
+
+def index_table_shifted(d: Diagnosis, source: str) -> Diagnosis:
+    """Every coefficient read one index too far through an int table of literals every
+    read indexes (`sh[idx[k]]`, `idx = int[9](1, 2, ..., 9)`): the table's line first."""
+    if d.code != "term_mismatch" or d.detail.get("kind") != "shifted":
+        return d
+    reads = {
+        m for e in d.detail.get("expressions", []) for m in re.findall(r"\[\s*(\w+)\s*\[", str(e["text"]))
+    }
+    rows = source.split("\n")
+    for number, row in enumerate(rows, start=1):
+        match = _INT_TABLE.match(row)
+        if match is None or reads != {match.group(1)} or number == d.line:
+            continue
+        entries = [int(x) for x in match.group(2).split(",") if x.strip()]
+        if entries != list(range(1, len(entries) + 1)):
+            continue  # not the one-too-far table: say nothing of it
+        said = d.text + Text(
+            f" The indices come from the table {match.group(1)} (line {number}: {row.strip()}), which lists "
+            f"1 to {len(entries)}: write 0 to {len(entries) - 1}.",
+            f"添字は表 {match.group(1)}（{number} 行目: {row.strip()}）から来ていて、1 から {len(entries)} に"
+            f"なっています。0 から {len(entries) - 1} と書いてください。",
+        )
+        lines = list(dict.fromkeys([number, *d.lines]))
+        named = [expression(number, row.strip()), *d.detail.get("expressions", [])]
+        return replace(
+            d.with_text(said), line=number, lines=tuple(lines), detail={**d.detail, "expressions": named}
+        )
+    return d
