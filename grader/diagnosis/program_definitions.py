@@ -2,8 +2,8 @@
 
 * sh[9] read through a name (`#define L22 sh[9]`, `vec3 L22 = sh[9];`): that definition,
   the line using the name after it.
-* A scale measured where the output is multiplied by a constant of the program other
-  than kdiff (`const vec3 albedo = kdiff / PI;`) whose value is the assignment's kdiff
+* A scale measured where the output is multiplied by a constant made from kdiff
+  (`const vec3 albedo = kdiff / PI;`) whose value is the assignment's kdiff
   times that scale: its definition (kdiff itself is `kdiff_defined`'s).
 * A scale that a wrong π explains (`const float PI = 3;` with every k made from it: k ∝
   √π, so the output is √(3/π) times the expected): PI's definition, said as the
@@ -86,8 +86,8 @@ def _factor(d: Diagnosis) -> float | None:
 
 
 def _material_named(d: Diagnosis, reading: Reading, kdiff: float = 0.8) -> Diagnosis | None:
-    """The output multiplied by a constant of the program, not kdiff, whose value is
-    the material times the measured factor (`albedo = kdiff / PI`): that definition."""
+    """The output multiplied by a constant of the program made from kdiff, whose value
+    is the material times the measured factor (`albedo = kdiff / PI`): that definition."""
     factor = _factor(d)
     if factor is None:
         return None
@@ -100,6 +100,8 @@ def _material_named(d: Diagnosis, reading: Reading, kdiff: float = 0.8) -> Diagn
             uses = [w for w in on_path if re.search(rf"\b{re.escape(name)}\b", w.text)]
             if name == "kdiff" or defined is None or defined.line == out.line or uses != [out]:
                 continue
+            if not re.search(r"\bkdiff\b", defined.text.split("=", 1)[-1]):
+                continue  # not made from the material (the template's ldiff is right as it is)
             values = _valued(defined, reading)
             off = [abs(v / kdiff - factor) for v in values] if values is not None else [1.0]
             if values is not None and max(off) <= _TOLERANCE * abs(factor):

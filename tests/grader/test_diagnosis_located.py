@@ -19,7 +19,9 @@ the statement that picks it, `clip_*` a clamp at 1 only bright sets reach, `cond
 test of the normal that changes the output on part of the vertices; `define_*` and
 `folded_*` a constant wrong where a macro or a folded expression defines it,
 `material_*` kdiff changed where it is defined, `loop_*`, `table_*` and `matrix_*`
-coefficients paired with the wrong term by a loop, an index table or a matrix entry), and correct
+coefficients paired with the wrong term by a loop, an index table or a matrix entry, `defined_*` a
+value defined wrong (a macro, a constant, a table entry, a local alias or product), on its
+definition), and correct
 shaders written differently (helper functions, loops, macros, fractions, three-digit
 constants, `#line`).  The first line of each says what the student must see:
 `// expect: pass`, or `// expect: CODE @ TEXT`, where CODE is the first error's code
