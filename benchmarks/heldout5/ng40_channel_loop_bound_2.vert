@@ -1,0 +1,36 @@
+#version 410 core
+// heldout: fail channel_mismatch
+// line: for (int c = 0; c < 2; ++c)
+// why: channel loop stops before blue
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+const float k1 = 0.429043;
+const float k2 = 0.511664;
+const float k3 = 0.743125;
+const float k4 = 0.886227;
+const float k5 = 0.247708;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x, y = n.y, z = n.z;
+  vec3 e = vec3(0.0);
+  for (int c = 0; c < 2; ++c)
+  {
+    e[c] = k1 * sh[8][c] * (x * x - y * y) + k3 * sh[6][c] * z * z + k4 * sh[0][c] - k5 * sh[6][c]
+         + 2.0 * k1 * (sh[4][c] * x * y + sh[7][c] * x * z + sh[5][c] * y * z)
+         + 2.0 * k2 * (sh[3][c] * x + sh[1][c] * y + sh[2][c] * z);
+  }
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}

@@ -1,0 +1,33 @@
+#version 410 core
+// heldout: fail link_error
+// line: uniform vec4 sh[10];
+// debatable: a wrong uniform type is a link_error per the code table
+// why: sh declared vec4[10]; the program uploads vec3
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec4 sh[10];
+
+out vec3 idiff;
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+const float k1 = 0.429043;
+const float k2 = 0.511664;
+const float k3 = 0.743125;
+const float k4 = 0.886227;
+const float k5 = 0.247708;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x, y = n.y, z = n.z;
+  vec3 e = k1 * sh[8].rgb * (x * x - y * y) + k3 * sh[6].rgb * z * z + k4 * sh[0].rgb - k5 * sh[6].rgb
+         + 2.0 * k1 * (sh[4].rgb * x * y + sh[7].rgb * x * z + sh[5].rgb * y * z)
+         + 2.0 * k2 * (sh[3].rgb * x + sh[1].rgb * y + sh[2].rgb * z);
+  idiff = kdiff * e.rgb;
+  gl_Position = mc * pv;
+}
