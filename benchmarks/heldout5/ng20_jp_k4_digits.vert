@@ -1,7 +1,7 @@
 #version 410 core
 // heldout: fail term_mismatch
-// line: const float k4 = 0.886277;
-// why: k4 digits mistyped 0.886277
+// line: const float k4 = 0.868227;
+// why: k4 digits mistyped 0.868227 (8 and 6 transposed)
 // 球面調和関数による環境光の放射照度 (Ramamoorthi & Hanrahan 2001)
 // 係数: sh[0] = L00, sh[1] = L1-1, sh[2] = L10, sh[3] = L11, sh[4] = L2-2,
 //       sh[5] = L2-1, sh[6] = L20, sh[7] = L21, sh[8] = L22
@@ -21,7 +21,7 @@ const vec3 kdiff = vec3(0.8, 0.8, 0.8);
 const float k1 = 0.429043;
 const float k2 = 0.511664;
 const float k3 = 0.743125;
-const float k4 = 0.886277;
+const float k4 = 0.868227;
 const float k5 = 0.247708;
 
 void main(void)

@@ -1,6 +1,7 @@
 #version 410 core
 // heldout: fail nonlinear
 // line: idiff = pow(kdiff * e, vec3(1.0 / 2.2));
+// debatable: pow of a negative irradiance gives NaN on some vertices, so non_finite is defensible too
 // why: gamma-corrected output
 layout (location = 0) in vec4 pv;
 layout (location = 1) in vec4 nv;
