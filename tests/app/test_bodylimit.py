@@ -71,6 +71,19 @@ def _connect(server: LiveServer) -> socket.socket:
     return sock
 
 
+def _left_to_read(sock: socket.socket) -> bytes:
+    """What arrived before a connection was reset, read until the reset or its end."""
+    taken = b""
+    while True:
+        try:
+            data = sock.recv(65536)
+        except (BlockingIOError, ConnectionResetError, OSError):
+            return taken
+        if not data:
+            return taken
+        taken += data
+
+
 def stream_upload(
     server: LiveServer, path: str, headers: dict[str, str], first: bytes, give_up_after: int
 ) -> Answer:
@@ -106,7 +119,10 @@ def stream_upload(
                 try:
                     n = sock.send(pending)
                 except (BrokenPipeError, ConnectionResetError):
+                    # The server answered and closed while this was still sending: its
+                    # answer may be waiting unread before the reset (Linux keeps it).
                     reset = True
+                    raw += _left_to_read(sock)
                     break
                 sent += n
                 pending = pending[n:]
