@@ -17,7 +17,7 @@ from dataclasses import dataclass, replace
 
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
-from grader.source.number_macros import fold
+from grader.source.number_macros import fold, top_level_parts
 from grader.source.reading import Reading
 from grader.text import Text
 
@@ -45,21 +45,11 @@ def tables(source: str, reading: Reading) -> list[Table]:
         while end < len(source) and depth:
             depth += {"(": 1, ")": -1}.get(source[end], 0)
             end += 1
-        values = tuple(_folded(part, reading) for part in _split(source[body : end - 1]))
+        values = tuple(_folded(part, reading) for part in top_level_parts(source[body : end - 1]))
         line = source.count("\n", 0, match.start()) + 1
         row = source.split("\n")[line - 1].strip()
         found.append(Table(match.group(1), line, row, values))
     return found
-
-
-def _split(body: str) -> list[str]:
-    parts, depth, start = [], 0, 0
-    for i, ch in enumerate(body):
-        depth += {"(": 1, ")": -1}.get(ch, 0)
-        if ch == "," and depth == 0:
-            parts.append(body[start:i])
-            start = i + 1
-    return [*parts, body[start:]]
 
 
 def _folded(part: str, reading: Reading) -> float | None:

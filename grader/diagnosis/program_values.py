@@ -18,7 +18,7 @@ from dataclasses import replace
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_terms import INT_DIVISION, as_floats, expression
 from grader.report import Diagnosis
-from grader.source.number_macros import NumberMacro, fold, number_macros
+from grader.source.number_macros import NumberMacro, fold, number_macros, top_level_parts
 from grader.source.reading import Reading, Write
 from grader.text import Text
 
@@ -31,7 +31,7 @@ def components(write: Write, reading: Reading) -> list[float] | None:
     if match is None:
         return None
     body = match.group("args") if match.group("args") is not None else match.group("one")
-    parts = _top_level(body)
+    parts = top_level_parts(body)
     values = []
     for part in parts:
         for name, constant in reading.constants.items():
@@ -44,17 +44,6 @@ def components(write: Write, reading: Reading) -> list[float] | None:
     if len(values) == 1:
         return values * 3
     return values if len(values) == 3 else None
-
-
-def _top_level(body: str) -> list[str]:
-    """`body` split at its commas outside parentheses."""
-    parts, depth, start = [], 0, 0
-    for i, ch in enumerate(body):
-        depth += {"(": 1, ")": -1}.get(ch, 0)
-        if ch == "," and depth == 0:
-            parts.append(body[start:i])
-            start = i + 1
-    return [*parts, body[start:]]
 
 
 def kdiff_defined(d: Diagnosis, reading: Reading, kdiff: float = 0.8) -> Diagnosis:

@@ -74,3 +74,14 @@ def number_macros(text: str) -> tuple[NumberMacro, ...]:
             written = row.split("//", 1)[0].strip()
             found.append(NumberMacro(name, result[0], number, written, result[1], result[2], expansion))
     return tuple(found)
+
+
+def top_level_parts(body: str) -> list[str]:
+    """`body` split at its commas outside parentheses."""
+    parts, depth, start = [], 0, 0
+    for i, ch in enumerate(body):
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        if ch == "," and depth == 0:
+            parts.append(body[start:i])
+            start = i + 1
+    return [*parts, body[start:]]
