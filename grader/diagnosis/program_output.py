@@ -16,6 +16,7 @@ from grader.diagnosis.observed import located
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
 from grader.source.lines import expanded_rows
+from grader.source.paths import descendants
 from grader.source.reading import Reading
 from grader.source.swizzles import identifiers
 from grader.source.syntax import Node, parse, text_of
@@ -54,14 +55,8 @@ def _line(node: Node, line_map: tuple[int, ...]) -> int:
     return line_map[row] if row < len(line_map) else row + 1
 
 
-def _nodes(root: Node, types: frozenset[str]) -> list[Node]:
-    found, stack = [], [root]
-    while stack:
-        node = stack.pop()
-        if node.type in types:
-            found.append(node)
-        stack.extend(reversed(node.named_children))
-    return found
+def _of_types(root: Node, types: frozenset[str]) -> list[Node]:
+    return [node for node in descendants(root) if node.type in types]
 
 
 def _function(node: Node) -> str | None:
@@ -109,7 +104,7 @@ def clamp_located(d: Diagnosis, reading: Reading, text: str) -> Diagnosis:
     kinds = frozenset({"call_expression", "if_statement", "conditional_expression"})
     found = [
         (_line(node, line_map), _first_row(node))
-        for node in _nodes(root, kinds)
+        for node in _of_types(root, kinds)
         if _function(node) in path and _clips_at_one(node)
     ]
     found = list(dict.fromkeys(found))
@@ -159,7 +154,7 @@ def _what(node: Node, names: set[str]) -> Text | None:
 def _tests(root: Node, names: set[str], path: set[str]) -> list[tuple[Node, Text]]:
     """The tests of the normal on the output's path, each with what it does."""
     kinds = frozenset({"if_statement", "conditional_expression", "call_expression"})
-    found = [(node, _what(node, names)) for node in _nodes(root, kinds) if _function(node) in path]
+    found = [(node, _what(node, names)) for node in _of_types(root, kinds) if _function(node) in path]
     return [(node, what) for node, what in found if what is not None]
 
 

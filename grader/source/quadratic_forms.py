@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from grader.source.lines import expanded_rows
+from grader.source.paths import descendants
 from grader.source.syntax import Node, parse, text_of
 
 _AXES = "xyz"
@@ -37,20 +38,11 @@ class Entry:
         return "".join(sorted(_AXES[i] for i in (self.row, self.column) if i < len(_AXES)))
 
 
-def _walk(node: Node) -> list[Node]:
-    found, stack = [], [node]
-    while stack:
-        n = stack.pop()
-        found.append(n)
-        stack.extend(reversed(n.named_children))
-    return found
-
-
 class _Forms:
     def __init__(self, text: str, uniform: str) -> None:
         code, self.line_map = expanded_rows(text)
         self.root = parse(code).root_node
-        self.nodes = _walk(self.root)
+        self.nodes = [n for n in descendants(self.root) if n.is_named]
         self.uniform = re.compile(rf"\b{re.escape(uniform)}\s*\[\s*(\d+)\s*\]")
         self.values: dict[str, list[str]] = {}  # a name -> the texts it is given (definitions, arguments)
         for n in self.nodes:

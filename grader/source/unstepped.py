@@ -8,6 +8,7 @@ from __future__ import annotations
 import re
 
 from grader.source.lines import expanded_rows
+from grader.source.paths import descendants
 from grader.source.syntax import Node, parse, text_of
 
 
@@ -36,12 +37,10 @@ def never_stepped(text: str) -> int | None:
     """The student's line of the one `for` loop whose condition's counter is stepped
     neither by its update nor in its body (None where there is not exactly one)."""
     code, numbers = expanded_rows(text)
-    found: list[int] = []
-    stack = [parse(code).root_node]
-    while stack:
-        node = stack.pop()
-        stack.extend(node.named_children)
-        if node.type == "for_statement" and _unstepped(node):
-            row = node.start_point[0]
-            found.append(numbers[row] if row < len(numbers) else row + 1)
+    found = [
+        numbers[row] if row < len(numbers) else row + 1
+        for node in descendants(parse(code).root_node)
+        if node.type == "for_statement" and _unstepped(node)
+        for row in [node.start_point[0]]
+    ]
     return found[0] if len(found) == 1 else None
