@@ -57,6 +57,7 @@ from grader.diagnosis.program_normals import (
 )
 from grader.diagnosis.program_not_added import not_added_diagnosis
 from grader.diagnosis.program_output import clamp_located, condition_on_normal
+from grader.diagnosis.program_placed import placed
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
     MAX_NAMED,
@@ -98,6 +99,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
+    decided = placed(decided, reading, pointers)
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested
