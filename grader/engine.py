@@ -301,7 +301,7 @@ class Engine:
             return outcome
         except UniformError as exc:
             report.status = "link_error"
-            report.diagnoses.append(_uniform_mismatch(exc))
+            report.diagnoses.append(_uniform_mismatch(exc, source.text))
             return GradeOutcome(report)
         finally:
             if strict:
@@ -325,7 +325,12 @@ def _internal_error(exc: Exception) -> Diagnosis:
     return Diagnosis.of("internal_error", "error", said, detail={"traceback": traceback.format_exc(limit=8)})
 
 
-def _uniform_mismatch(exc: UniformError) -> Diagnosis:
+def _uniform_mismatch(exc: UniformError, text: str) -> Diagnosis:
+    from grader.source.declarations import uniform_error_at  # an upload that failed only
+
+    placed = uniform_error_at(str(exc), text)
+    if placed is not None:
+        return placed
     said = Text(
         f"A uniform does not have the type the program feeds ({exc}). Keep the "
         "template's declarations: mat4 mw, mc, mg and vec3 sh[10].",

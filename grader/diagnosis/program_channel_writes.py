@@ -126,18 +126,20 @@ def channel_fixed_write(found: list[Diagnosis], reading: Reading, pointers: Poin
         zero = sorted(_zero_channels(d) or ())
         kept = next(c for c in range(3) if c not in zero)
         left = s.text.split(s.operator, 1)[0].strip()
-        zeros = " and ".join(CHANNELS[i].en for i in zero)
-        zeros_ja = "と".join(CHANNELS[i].ja for i in zero)
-        ends = "the sum of all three" if s.operator == "+=" else "the last pass's value"
-        ends_ja = "3 回分の和" if s.operator == "+=" else "最後の回の値"
+        zeros = Text(" and ".join(CHANNELS[i].en for i in zero), "と".join(CHANNELS[i].ja for i in zero))
+        ends = (
+            Text("the sum of all three", "3 回分の和")
+            if s.operator == "+="
+            else Text("the last pass's value", "最後の回の値")
+        )
         said = Text(
-            f"The {zeros} channel{'s are' if len(zero) > 1 else ' is'} always 0: line {s.line} writes "
+            f"The {zeros.en} channel{'s are' if len(zero) > 1 else ' is'} always 0: line {s.line} writes "
             f"{left} on every pass of the loop over the channels on line {loop.line} ({loop.header}), so "
-            f"each channel's value goes into {CHANNELS[kept].en}, which keeps {ends}. Write "
+            f"each channel's value goes into {CHANNELS[kept].en}, which keeps {ends.en}. Write "
             f"{s.variable}[{loop.counter}] there.",
-            f"{zeros_ja}のチャンネルが常に 0 です。{s.line} 行目は {loop.line} 行目のチャンネルのループ"
+            f"{zeros.ja}のチャンネルが常に 0 です。{s.line} 行目は {loop.line} 行目のチャンネルのループ"
             f"（{loop.header}）の毎回 {left} に書いているので、"
-            f"どのチャンネルの値も{CHANNELS[kept].ja}に入り、{CHANNELS[kept].ja}には{ends_ja}が残ります。"
+            f"どのチャンネルの値も{CHANNELS[kept].ja}に入り、{CHANNELS[kept].ja}には{ends.ja}が残ります。"
             f"そこは {s.variable}[{loop.counter}] と書いてください。",
         )
         detail = {

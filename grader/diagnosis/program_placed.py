@@ -7,11 +7,12 @@ from __future__ import annotations
 
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_channel_writes import channel_fixed_write
+from grader.diagnosis.program_shift import shifted_loop_read
 from grader.diagnosis.program_uncalled import uncalled_helper
 from grader.report import Diagnosis
 from grader.source.reading import Reading
 
 
 def placed(decided: list[Diagnosis], reading: Reading, pointers: Pointers) -> list[Diagnosis]:
-    decided = channel_fixed_write(decided, reading, pointers)
+    decided = channel_fixed_write(shifted_loop_read(decided, pointers), reading, pointers)
     return [uncalled_helper(d, reading, pointers.text) for d in decided]

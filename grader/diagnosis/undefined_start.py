@@ -16,6 +16,7 @@ import re
 from dataclasses import replace
 
 from grader.diagnosis.program_terms import expression
+from grader.diagnosis.unset_start import feeds_terms, unset_component
 from grader.report import Diagnosis
 from grader.source.reading import Reading, read_program
 from grader.text import Text
@@ -48,7 +49,7 @@ def _unexplained(d: Diagnosis, reading: Reading, output: str) -> bool:
 
 
 def _declaration(rows: list[str], name: str, before: int) -> int | None:
-    pattern = re.compile(rf"\b(?:float|vec[234]|int)\s+(?:\w+\s*,\s*)*{re.escape(name)}\b[^=;]*;")
+    pattern = re.compile(rf"\b(?:float|vec[234]|int)\s+(?:\w+\s*(?:=[^,;]*)?,\s*)*{re.escape(name)}\s*[,;]")
     found = [n for n, row in enumerate(rows[:before], 1) if pattern.search(row)]
     return found[-1] if found else None
 
@@ -60,8 +61,6 @@ def undefined_start(diagnoses: list[Diagnosis], text: str, uniform: str, output:
     if not errors or any(d.code not in _CONSEQUENCES for d in errors):
         return diagnoses
     reads = [(d, r) for d in diagnoses if d.severity == "warning" for r in [_read(d)] if r and r[0]]
-    if not reads:
-        return diagnoses
     try:
         reading = read_program(text, uniform, output)
     except RecursionError:
@@ -69,30 +68,42 @@ def undefined_start(diagnoses: list[Diagnosis], text: str, uniform: str, output:
     carried = reading.carrying
     if not all(_unexplained(d, reading, output) for d in errors):
         return diagnoses  # the program says why (a constant added, a clamp): that is the error
+    if not reads:  # a vector's component never set: Mesa does not warn
+        unset = unset_component(errors, reading, text)
+        return diagnoses if unset is None else [unset] + [d for d in diagnoses if d not in errors]
     rows = text.split("\n")
     for warning, (name, declared) in reads:
-        if name not in carried or warning.line is None:
+        if not (name in carried or feeds_terms(reading, name)) or warning.line is None:
             continue
         declared = declared or _declaration(rows, name, warning.line) or warning.line
         same = [d for d, (n, at) in reads if (at or declared) == declared]
-        main = _main(name, int(declared), warning.line, rows, [d.code for d in errors])
+        main = _main(name, int(declared), warning.line, rows, [d.code for d in errors], name in carried)
         return [main] + [d for d in diagnoses if d not in errors and d not in same]
     return diagnoses
 
 
-def _main(name: str, declared: int, line: int, rows: list[str], folded: list[str]) -> Diagnosis:
+def _main(name: str, declared: int, line: int, rows: list[str], folded: list[str], summed: bool) -> Diagnosis:
     declaration = rows[declared - 1].strip()
     read = rows[line - 1].strip()
     text = Text(
         f"'{name}' is declared without a value (line {declared}: {declaration}) and read before every path "
         f"gives it one (line {line}: {read}): its value is undefined there. The grader's driver made of it "
         "something that does not follow the coefficients, so the output is wrong here, and a GPU may use "
-        f"any other value. Give '{name}' its start value where it is declared ({name} = 0.0 for a sum, or "
-        "vec3(0.0) for a vec3).",
+        f"any other value. "
+        + (
+            f"Give '{name}' its start value where it is declared ({name} = 0.0 for a sum, or vec3(0.0) "
+            "for a vec3)."
+            if summed
+            else f"Give '{name}' its value before the terms read it."
+        ),
         f"'{name}' を値なしで宣言し（{declared} 行目: {declaration}）、どの経路でも値が入る前に読んでいます"
         f"（{line} 行目: {read}）。そこでの値は未定義です。採点のドライバでは係数に従わない値になり、出力が"
-        "誤っています。GPU では別の値になることもあります。宣言するところで初期値を入れてください"
-        f"（和なら {name} = 0.0、vec3 なら vec3(0.0)）。",
+        "誤っています。GPU では別の値になることもあります。"
+        + (
+            f"宣言するところで初期値を入れてください（和なら {name} = 0.0、vec3 なら vec3(0.0)）。"
+            if summed
+            else f"項が読む前に '{name}' に値を入れてください。"
+        ),
         declared,
     )
     detail = {

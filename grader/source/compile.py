@@ -377,6 +377,11 @@ def _link_diagnosis(log: str, scene: Scene, text: str) -> Diagnosis:
             ),
             detail={"log": log},
         )
+    from grader.source.declarations import link_error_at  # a failed link only
+
+    placed = link_error_at(log, text, scene.student_stage)
+    if placed is not None:
+        return placed
     fixed = Text("vertex", "頂点") if scene.student_stage == "fragment" else Text("fragment", "フラグメント")
     return Diagnosis.of(
         "link_error",
