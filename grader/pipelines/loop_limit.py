@@ -22,7 +22,7 @@ from grader.gpu.renderer import SceneRenderer
 from grader.report import GradeReport
 from grader.scenes.frames import Frame
 from grader.scenes.model import Scene
-from grader.source.endless import with_loops_kept
+from grader.source.endless import WRITTEN, with_loops_kept
 from grader.source.loops import (
     BUSIEST_OUTPUT,
     CUT_OUTPUT,
@@ -140,11 +140,25 @@ def kept_loops_cut(
     finally:
         arrays.release()
         program.release()
-    cut = values[:, 0] > 0.5
-    indices = np.rint(values[cut, 1]).astype(int) - 1
+    cut, busy = never_finished(values, len(lines))
+    indices = busy[cut]
     indices = indices[(indices >= 0) & (indices < len(lines))]
     busiest = lines[int(np.bincount(indices).argmax())] if len(indices) else None
     return int(cut.sum()), busiest
+
+
+def never_finished(values: NDArray[np.float32], loops: int) -> tuple[NDArray[np.bool_], NDArray[np.int64]]:
+    """Per vertex of the kept variant's capture: whether its loops ran past the budget,
+    and the index of its busiest loop (-1: unknown).  Outputs without the `WRITTEN` mark
+    were never written (the code after the student's main never ran), which is a cut."""
+    with np.errstate(invalid="ignore", over="ignore"):  # the unwritten ones hold anything
+        cut, busiest = values[:, 0].astype(np.float64) - WRITTEN, values[:, 1].astype(np.float64) - WRITTEN
+        marked = np.isfinite(cut) & np.isfinite(busiest)
+        cut, busiest = np.where(marked, cut, -1.0), np.where(marked, busiest, -1.0)
+        marked &= (np.abs(cut - np.rint(cut)) < 1e-3) & (cut > -0.5) & (cut < 6.5)
+        marked &= (np.abs(busiest - np.rint(busiest)) < 1e-3) & (busiest > -0.5) & (busiest < loops + 0.5)
+    indices = np.where(marked, np.rint(busiest), 0.0).astype(np.int64) - 1
+    return ~marked | (marked & (cut > 0.5)), indices
 
 
 def fail_endless_loops(

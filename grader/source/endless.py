@@ -181,6 +181,9 @@ def unproven_loops(text: str) -> list[int]:
     return sorted({line_of(loop) for loop in loops if not _ends(loop, functions)})
 
 
+WRITTEN = 1000.0  # added to the kept variant's vertex outputs: they were written
+
+
 def with_loops_kept(text: str, stage: str = "vertex") -> tuple[str, list[int]] | None:
     """A variant whose loops the driver cannot remove, with the loop sentinel after
     them, and the line of each loop it counts (None: no loop, or no main).
@@ -193,6 +196,11 @@ def with_loops_kept(text: str, stage: str = "vertex") -> tuple[str, list[int]] |
     compiler cannot rule out), so each loop runs as written: `_grader_loop_cut` says
     whether the budget ran out, `_grader_busiest_loop` which loop ran most (index + 1;
     vertex stage only: a fragment shader's flag is its second colour output, location 1).
+    In the vertex stage both carry `WRITTEN` added: where a loop has no exit the compiler
+    may drop what follows it as unreachable, and an output never written is captured as
+    whatever the memory held (random floats and NaN: heldout4's ng36 was graded
+    `ignores_sh`, not `loop_limit`, in runs where none of that happened to exceed 0.5), so
+    a value without the mark means the code after the student's main never ran.
     Nothing moves to another line."""
     root = parse(text).root_node
     loops = [node for node in descendants(root) if node.type in _LOOPS]
@@ -211,6 +219,7 @@ def with_loops_kept(text: str, stage: str = "vertex") -> tuple[str, list[int]] |
     if renamed is None:
         return None
     size, fragment = len(loops), stage == "fragment"
+    mark = "" if fragment else f" + {WRITTEN}"
     return (
         f"{renamed}\n"
         "uniform int _grader_zero;\n"
@@ -225,8 +234,8 @@ def with_loops_kept(text: str, stage: str = "vertex") -> tuple[str, list[int]] |
         f"    total += {_KEPT}[k];\n"
         f"    if ({_KEPT}[k] > most) {{ most = {_KEPT}[k]; busiest = k; }}\n"
         "  }\n"
-        f"  {CUT_OUTPUT} = float(2 - passes) + (total == -1 ? 4.0 : 0.0);\n"
-        f"  {'' if fragment else f'{BUSIEST_OUTPUT} = float(busiest + 1);'}\n"
+        f"  {CUT_OUTPUT} = float(2 - passes) + (total == -1 ? 4.0 : 0.0){mark};\n"
+        f"  {'' if fragment else f'{BUSIEST_OUTPUT} = float(busiest + 1) + {WRITTEN};'}\n"
         "}\n"
     ), [line_of(loop) for loop in loops]
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from grader.config import SHADERS_DIR, GradeConfig
@@ -130,3 +131,24 @@ def test_a_fragment_loop_that_ends_passes(engine) -> None:  # type: ignore[no-un
     )
     report = engine.grade(text.encode(), "halve.frag", PIXEL_CONFIG).report
     assert report.passed is True and "loop_limit" not in report.codes, report.codes
+
+
+def test_a_kept_variant_output_never_written_counts_as_cut() -> None:
+    """Where a loop has no exit, the compiler may drop the code after it: the capture then
+    holds whatever the memory held (heldout4 ng36: huge negative floats, NaN), which must
+    read as a cut, not as 'ended' (it did, by chance of the memory, under load)."""
+    from grader.pipelines.loop_limit import never_finished
+    from grader.source.endless import WRITTEN
+
+    rows = [
+        (WRITTEN + 0.0, WRITTEN + 2.0),  # ended, loop 2 ran most
+        (WRITTEN + 1.0, WRITTEN + 1.0),  # cut, loop 1
+        (-2.4e38, -2.4e38),  # never written: memory
+        (float("nan"), float("nan")),
+        (0.0, 0.0),  # zero-filled memory is not the mark either
+        (WRITTEN + 0.0, 7.5),
+    ]
+    values = np.array(rows, dtype=np.float32)
+    cut, busiest = never_finished(values, 2)
+    assert cut.tolist() == [False, True, True, True, True, True]
+    assert busiest.tolist()[:2] == [1, 0] and set(busiest.tolist()[2:]) == {-1}
