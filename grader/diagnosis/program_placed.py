@@ -14,5 +14,5 @@ from grader.source.reading import Reading
 
 
 def placed(decided: list[Diagnosis], reading: Reading, pointers: Pointers) -> list[Diagnosis]:
-    decided = channel_fixed_write(shifted_loop_read(decided, pointers), reading, pointers)
+    decided = channel_fixed_write(shifted_loop_read(decided, reading, pointers), reading, pointers)
     return [uncalled_helper(d, reading, pointers.text) for d in decided]

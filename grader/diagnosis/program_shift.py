@@ -11,6 +11,7 @@ on its passes, that read is the error, those findings and sh[9] folded in."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 from typing import Any
 
@@ -21,6 +22,7 @@ from grader.diagnosis.transfer import TERM_NAMES
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.loop_runs import LoopRead, loop_reads
+from grader.source.reading import Reading
 from grader.text import Text
 
 MIN_MOVED = 4  # coefficients seen on their neighbour's polynomial (the clean shift needs 4 too)
@@ -38,13 +40,28 @@ def _moved(found: list[Diagnosis], step: int) -> set[int]:
     return moved
 
 
-def _read(moved: set[int], pointers: Pointers) -> LoopRead | None:
+def _read(moved: set[int], step: int, reading: Reading, pointers: Pointers) -> LoopRead | None:
+    """The loop's read whose passes read every moved coefficient; else (a read in a helper
+    the loop calls, which the loop reader does not follow) the program's one read by a
+    computed index that adds `step` (`sh[i + 1]`), its passes unknown (loop_line 0)."""
     reads = [r for r in loop_reads(pointers.text, pointers.uniform).reads if not r.literal]
     covering = [r for r in reads if moved <= set(r.indices)]
-    return covering[0] if len({(r.line, r.text) for r in covering}) == 1 else None
+    if covering:
+        return covering[0] if len({(r.line, r.text) for r in covering}) == 1 else None
+    offset = r"\+\s*1\s*\]$" if step > 0 else r"-\s*1\s*\]$"
+    indexed = {(w.line, w.text) for w in reading.indexed}
+    if len(indexed) != 1:
+        return None
+    line, text = indexed.pop()
+    if not re.search(offset, text):
+        return None
+    passes = tuple(sorted(moved | ({9} if step > 0 else set())))
+    return LoopRead(line, text, 0, "", passes, False, True, None)
 
 
 def _said(read: LoopRead, step: int, sh9: bool) -> Text:
+    if not read.loop_line:
+        return _said_in_helper(read, step, sh9)
     first, last = min(read.indices), max(read.indices)
     paired = ", ".join(
         f"sh[{k}] with {COEFFICIENT_NAMES[k - step]}'s"
@@ -71,29 +88,54 @@ def _said(read: LoopRead, step: int, sh9: bool) -> Text:
     )
 
 
-def shifted_loop_read(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
+def _said_in_helper(read: LoopRead, step: int, sh9: bool) -> Text:
+    off = "sh[k+1]" if step > 0 else "sh[k-1]"
+    side = Text("next", "1 つ後") if step > 0 else Text("previous", "1 つ前")
+    end = Text(
+        " (so it also reads sh[9], which is not a coefficient)",
+        "（そのため係数ではない sh[9] も読んでいます）",
+    )
+    end = end if sh9 else Text("", "")
+    return Text(
+        f"The coefficients are read one index off: line {read.line}: {read.text} reads {off} (the {side.en} "
+        "one) where its "
+        f"other factors are the slide's term of L_k{end.en}, so each coefficient is paired with another "
+        "one's term. Index the coefficient like its weights (the coefficients are sh[0] = L00 to "
+        "sh[8] = L22).",
+        f"係数の添字が 1 つずれています。{read.line} 行目の {read.text} は、ほかの因子が L_k の項なのに"
+        f"{side.ja}の係数 {off} を読んでいます{end.ja}。係数も重みと同じ添字にしてください"
+        "（係数は sh[0] = L00 から sh[8] = L22）。",
+    )
+
+
+def shifted_loop_read(found: list[Diagnosis], reading: Reading, pointers: Pointers) -> list[Diagnosis]:
     """One error on the loop's read that is one index off, the findings it explains folded in."""
     if any(d.detail.get("kind") == "shifted" for d in found):
         return found
     for step in (1, -1):
         moved = _moved(found, step)
-        read = _read(moved, pointers) if len(moved) >= MIN_MOVED else None
+        read = _read(moved, step, reading, pointers) if len(moved) >= MIN_MOVED else None
         if read is None:
             continue
-        sh9 = step > 0 and 9 in read.indices
+        sh9 = (
+            step > 0
+            and 9 in read.indices
+            and (bool(read.loop_line) or any(d.code == "uses_sh9" for d in found))
+        )
         explained = set(read.indices) | moved | {k - step for k in moved}
         folded = [
             d for d in found
             if (d.code == "uses_sh9" and sh9)
             or (d.code == "term_mismatch" and {int(k) for k in d.detail.get("coefficients", [])} <= explained)
         ]  # fmt: skip
-        lines = list(dict.fromkeys([read.line, read.loop_line]))
+        lines = [n for n in dict.fromkeys([read.line, read.loop_line]) if n]
         detail = {
             "kind": "shifted",
             "coefficients": sorted(moved),
             "factor": float(step),
             "folded": [d.code for d in folded],
-            "expressions": [expression(read.line, read.text), expression(read.loop_line, read.header)],
+            "expressions": [expression(read.line, read.text)]
+            + ([expression(read.loop_line, read.header)] if read.loop_line else []),
         }
         main = located("term_mismatch", _said(read, step, sh9), lines, detail)
         formula = next((d.detail["formula"] for d in found if "formula" in d.detail), None)

@@ -123,6 +123,9 @@ def uncalled_helper(d: Diagnosis, reading: Reading, text: str) -> Diagnosis:
     home = homes.pop()
     if home is None or home.called:
         return d
+    inside = {t.index for t in reading.terms if home.first <= t.line <= home.last}
+    if not inside <= set(coefficients):
+        return d  # it also holds terms the output has (an old copy of a helper): not where they go
     parts = {
         h.name
         for h in found
