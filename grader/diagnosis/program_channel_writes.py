@@ -23,7 +23,7 @@ from grader.source.lines import expanded_rows
 from grader.source.paths import descendants
 from grader.source.reading import Reading
 from grader.source.statements import Statement, statements
-from grader.source.syntax import parse, text_of
+from grader.source.syntax import Node, parse, text_of
 from grader.text import Text
 
 _COMPONENT = {"r": 0, "x": 0, "s": 0, "g": 1, "y": 1, "t": 1, "b": 2, "z": 2, "p": 2}
@@ -38,11 +38,46 @@ class _Loop:
     counter: str
 
 
+def _over_three(condition: str) -> str | None:
+    """The counter of a condition `c < 3` or `c <= 2` (parentheses allowed)."""
+    bound = re.fullmatch(r"\s*\(?\s*(\w+)\s*(<=?)\s*(\d+)\s*\)?\s*", condition)
+    if bound is None or int(bound.group(3)) + (bound.group(2) == "<=") != 3:
+        return None
+    return bound.group(1)
+
+
+def _while_over_three(node: Node) -> str | None:
+    """`int c = 0; while (c < 3) { ...; c++; }`: its counter, stepped once in the body."""
+    body, condition, before = (
+        node.child_by_field_name("body"),
+        node.child_by_field_name("condition"),
+        node.prev_named_sibling,
+    )
+    c = _over_three(text_of(condition)) if condition is not None else None
+    if c is None or body is None or before is None:
+        return None
+    if not re.fullmatch(rf"\s*(?:int\s+)?{c}\s*=\s*0\s*;\s*", text_of(before)):
+        return None
+    steps = re.findall(
+        rf"(?<![\w.]){c}\s*(?:\+\+|\+=\s*1\b|=)|\+\+\s*{c}\b|--\s*{c}\b|\b{c}\s*--", text_of(body)
+    )
+    return c if len(steps) == 1 and "=" not in steps[0].replace("+=", "") else None
+
+
 def _channel_loops(text: str) -> list[_Loop]:
-    """The `for` loops over 0, 1, 2 (`c < 3` or `c <= 2`, from 0, by one)."""
+    """The loops over 0, 1, 2 (`c < 3` or `c <= 2`, from 0, by one): `for`, or a `while`
+    after `int c = 0;` that steps c once."""
     code, numbers = expanded_rows(text)
     found = []
     for node in descendants(parse(code).root_node):
+        if node.type == "while_statement":
+            c = _while_over_three(node)
+            body = node.child_by_field_name("body")
+            if c is not None and body is not None:
+                row = node.start_point[0]
+                head = text_of(node)[: body.start_byte - node.start_byte].strip()
+                found.append(_Loop(node.start_byte, numbers[row] if row < len(numbers) else row + 1, head, c))
+            continue
         if node.type != "for_statement":
             continue
         body, condition = node.child_by_field_name("body"), node.child_by_field_name("condition")
