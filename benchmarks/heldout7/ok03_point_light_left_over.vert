@@ -1,0 +1,46 @@
+#version 410 core
+// heldout: pass
+// why: the template's point light is still computed but no longer used; ldiff (1,1,1) kept as a factor
+//
+// ggsample10.vert
+//
+
+// light
+const vec4 pl = vec4(3.0, 4.0, 5.0, 1.0);
+const vec3 ldiff = vec3(1.0, 1.0, 1.0);
+
+// material
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+// vertex attributes
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+// transforms
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+
+// spherical-harmonic coefficients
+uniform vec3 sh[10];
+
+// to the fragment shader
+out vec3 idiff;
+
+void main(void)
+{
+  vec4 p = mw * pv;
+  vec3 n = normalize((mg * nv).xyz);
+  vec3 l = normalize((pl * p.w - p * pl.w).xyz);
+  //idiff = max(dot(n, l), 0.0) * kdiff * ldiff;
+
+  const float c1 = 0.429043, c2 = 0.511664, c3 = 0.743125, c4 = 0.886227, c5 = 0.247708;
+  vec3 irr = c1 * sh[8] * (n.x * n.x - n.y * n.y)
+           + c3 * sh[6] * n.z * n.z
+           + c4 * sh[0]
+           - c5 * sh[6]
+           + 2.0 * c1 * (sh[4] * n.x * n.y + sh[7] * n.x * n.z + sh[5] * n.y * n.z)
+           + 2.0 * c2 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z);
+  idiff = irr * kdiff * ldiff;
+  gl_Position = mc * pv;
+}
