@@ -1,0 +1,45 @@
+#version 410 core
+// heldout: fail term_mismatch
+// line: return k2 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z);
+// why: band 1's helper returns k2 (...) without the factor 2
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+const float k1 = 0.429043;
+const float k2 = 0.511664;
+const float k3 = 0.743125;
+const float k4 = 0.886227;
+const float k5 = 0.247708;
+
+vec3 shBand0()
+{
+	return k4 * sh[0];
+}
+
+vec3 shBand1(vec3 n)
+{
+	return k2 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z);
+}
+
+vec3 shBand2(vec3 n)
+{
+	return k1 * sh[8] * (n.x * n.x - n.y * n.y)
+		+ k3 * sh[6] * n.z * n.z - k5 * sh[6]
+		+ 2.0 * k1 * (sh[4] * n.x * n.y + sh[7] * n.x * n.z + sh[5] * n.y * n.z);
+}
+
+void main(void)
+{
+	vec3 n = normalize((mg * nv).xyz);
+	idiff = kdiff * (shBand0() + shBand1(n) + shBand2(n));
+	gl_Position = mc * pv;
+}
