@@ -1,6 +1,6 @@
 #version 410 core
 // heldout: fail term_mismatch
-// line: vec3 L22 = sh[4]; | vec3 L2_2 = sh[8];
+// line: vec3 L22 = sh[4]; | vec3 L2_2 = sh[8]; | vec3 L21 = sh[5]; | vec3 L2_1 = sh[7];
 // debatable: the student assumed band 2 runs from m = 2 down to m = -2; sh[6] (L20) is right by luck, so four lines change
 // why: band 2 read in reverse order: L22 from sh[4], L21 from sh[5], L2-1 from sh[7], L2-2 from sh[8]
 //

@@ -1,0 +1,38 @@
+#version 410 core
+// heldout: fail uninitialized_read
+// line: vec3 E;
+// why: the sum starts from an undefined E (no `= vec3(0.0)`)
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+void main(void)
+{
+  const float c1 = 0.429043;
+  const float c2 = 0.511664;
+  const float c3 = 0.743125;
+  const float c4 = 0.886227;
+  const float c5 = 0.247708;
+
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x, y = n.y, z = n.z;
+
+  vec3 E;
+  E += c4 * sh[0];
+  E += 2.0 * c2 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  E += 2.0 * c1 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z);
+  E += c1 * sh[8] * (x * x - y * y);
+  E += c3 * sh[6] * z * z;
+  E -= c5 * sh[6];
+
+  idiff = kdiff * E;
+  gl_Position = mc * pv;
+}

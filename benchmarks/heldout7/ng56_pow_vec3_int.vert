@@ -1,0 +1,27 @@
+#version 410 core
+// heldout: fail compile_error
+// line: vec3 sq = pow(n, 2);
+// why: pow of a vec3 with an int exponent: no pow(vec3, int) overload (an int converts to float, not to vec3)
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  vec3 sq = pow(n, 2);
+  vec3 E = 0.429043 * sh[8] * (sq.x - sq.y) + 0.743125 * sh[6] * sq.z
+         + 0.886227 * sh[0] - 0.247708 * sh[6]
+         + 0.858086 * (sh[4] * n.x * n.y + sh[7] * n.x * n.z + sh[5] * n.y * n.z)
+         + 1.023328 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z);
+  idiff = kdiff * E;
+  gl_Position = mc * pv;
+}
