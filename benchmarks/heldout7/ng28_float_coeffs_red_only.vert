@@ -1,7 +1,7 @@
 #version 410 core
 // heldout: fail channel_mismatch
-// line: float L00 = sh[0].r;
-// debatable: every coefficient is read through .r; the student must change the nine lines (and the float type)
+// line: ].r;
+// debatable: every coefficient is read through .r; any of the nine lines is accepted (the fix also turns the floats into vec3)
 // why: the coefficients taken as floats from the red channel only; green and blue copy red
 const vec3 kdiff = vec3(0.8, 0.8, 0.8);
 

@@ -1,7 +1,7 @@
 #version 410 core
 // heldout: fail ignores_sh
-// line: const vec3 L[9] = vec3[9](
-// debatable: the edit is to read sh[] instead of the pasted table; the lines of the table go too
+// line: const vec3 L[9] = vec3[9]( | vec3 E = 0.429043 * L[8]
+// debatable: the fix reads sh[] instead of the pasted table: the table's declaration and the formula's first line are both accepted
 // why: the coefficients of one environment (Eucalyptus Grove) typed in from the paper's table; the uniform sh is never read
 const vec3 kdiff = vec3(0.8, 0.8, 0.8);
 
