@@ -17,7 +17,7 @@ from dataclasses import dataclass, replace
 
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
-from grader.source.number_macros import fold, top_level_parts
+from grader.source.number_macros import fold, number_macros, top_level_parts
 from grader.source.reading import Reading
 from grader.text import Text
 
@@ -39,23 +39,24 @@ def tables(source: str, reading: Reading) -> list[Table]:
     """The float tables a source defines with a constructor, each entry folded (the
     program's constants put in), None where it does not fold."""
     found = []
+    macros = {m.name: m.value for m in number_macros(source)}  # `float[9](C1, B, ...)` with #defines
     source = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), source)
     for match in _TABLE.finditer(source):
         body, depth, end = match.end(), 1, match.end()
         while end < len(source) and depth:
             depth += {"(": 1, ")": -1}.get(source[end], 0)
             end += 1
-        values = tuple(_folded(part, reading) for part in top_level_parts(source[body : end - 1]))
+        values = tuple(_folded(part, reading, macros) for part in top_level_parts(source[body : end - 1]))
         line = source.count("\n", 0, match.start()) + 1
         row = source.split("\n")[line - 1].strip()
         found.append(Table(match.group(1), line, row, values))
     return found
 
 
-def _folded(part: str, reading: Reading) -> float | None:
-    for name, constant in reading.constants.items():
-        if constant.value is not None:
-            part = re.sub(rf"(?<![\w.]){re.escape(name)}\b", f"({constant.value!r})", part)
+def _folded(part: str, reading: Reading, macros: dict[str, float] | None = None) -> float | None:
+    values = {**(macros or {}), **{n: c.value for n, c in reading.constants.items() if c.value is not None}}
+    for name, known in values.items():
+        part = re.sub(rf"(?<![\w.]){re.escape(name)}\b", f"({known!r})", part)
     value = fold(part)
     return None if value is None else value[0]
 
@@ -68,6 +69,7 @@ def table_entry(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
     coefficients = {int(k) for k in d.detail.get("coefficients", [])}
     lines = [int(e["line"]) for e in d.detail.get("expressions", [])] + list(d.lines)
     lines += [t.line for k in sorted(coefficients) for t in reading.terms_of(k)]
+    lines += [w.line for w in reading.indexed]  # read by a loop's index: the table may be the loop's
     used = " ".join(rows[n - 1] for n in dict.fromkeys(lines) if 0 < n <= len(rows))
     wrong = [
         t for t in d.detail.get("formula", {}).get("terms", [])
@@ -80,17 +82,27 @@ def table_entry(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
         for t in wrong:
             student, slide = float(t["student"]), float(t["slide"])
             at = [i for i, v in enumerate(table.values) if v is not None and _gives(v, student, slide)]
-            if at:
+            if at and not _slide_entry(table, int(t.get("coefficient", -1)), slide):
                 found.append((table, t, at))
     if len({f[0].name for f in found}) != 1:
         return d
     return _on_table(d, found[0], reading)
 
 
+def _slide_entry(table: Table, k: int, slide: float) -> bool:
+    """A table in sh's order whose entry for the coefficient is the slide's weight (or
+    half it): that entry is right, whatever else adds to the term (L00 added twice)."""
+    value = table.values[k] if len(table.values) == 9 and 0 <= k < 9 else None
+    return value is not None and any(abs(m * value - slide) <= _MATCH * abs(slide) for m in (1.0, 2.0))
+
+
 def _gives(value: float, student: float, slide: float) -> bool:
-    """`value` is the measured weight, or half it (the slide's 2·k), and not the slide's."""
-    if abs(abs(student) - abs(slide)) <= _MATCH * abs(slide):
+    """`value` is the measured weight, or half it (the slide's 2·k), and not the slide's
+    (a weight off by its sign alone: the entry with that sign, `-1.023328`)."""
+    if abs(student - slide) <= _MATCH * abs(slide):
         return False
+    if abs(abs(student) - abs(slide)) <= _MATCH * abs(slide):
+        return any(abs(m * value - student) <= _MATCH * abs(student) for m in (1.0, 2.0))
     return any(abs(m * abs(value) - abs(student)) <= _MATCH * abs(student) for m in (1.0, 2.0))
 
 
