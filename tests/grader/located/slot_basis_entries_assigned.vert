@@ -1,0 +1,30 @@
+// expect: term_mismatch @ Y[5] = n.x * n.y;
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+const float W[9] = float[9](0.886227, 1.023328, 1.023328, 1.023328, 0.858086, 0.858086, 0.743125, 0.858086, 0.429043);
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float Y[9];
+  Y[0] = 1.0;
+  Y[1] = n.y;
+  Y[2] = n.z;
+  Y[3] = n.x;
+  Y[4] = n.x * n.y;
+  Y[5] = n.x * n.y;
+  Y[6] = n.z * n.z;
+  Y[7] = n.x * n.z;
+  Y[8] = n.x * n.x - n.y * n.y;
+  vec3 e = -0.247708 * sh[6];
+  for (int i = 0; i < 9; ++i)
+    e += W[i] * Y[i] * sh[i];
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}
