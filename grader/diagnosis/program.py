@@ -58,6 +58,7 @@ from grader.diagnosis.program_normals import (
 )
 from grader.diagnosis.program_not_added import not_added_diagnosis
 from grader.diagnosis.program_output import clamp_located, condition_on_normal
+from grader.diagnosis.program_signs import band1_sign
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
     MAX_NAMED,
@@ -169,7 +170,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if d.code == "nonlinear":
         return [clamp_located(d, reading, pointers.text)]
     if d.code == "normal_vector":
-        return [axes_located(normal_finding_moved(d, reading), reading)]
+        signed = band1_sign(d, reading, pointers.text)  # the minus on band 1, not on the normal
+        return [signed if signed is not d else axes_located(normal_finding_moved(d, reading), reading)]
     if d.code != "term_mismatch":
         return [d]
     kind = d.detail.get("kind")
