@@ -45,6 +45,7 @@ from grader.diagnosis.program_constants import (
 )
 from grader.diagnosis.program_definitions import defined_wrong
 from grader.diagnosis.program_early import assigned_early
+from grader.diagnosis.program_holders import holder_typo
 from grader.diagnosis.program_loop_reads import loop_decided
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
@@ -96,7 +97,8 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     for d in found:
         decided += _decided(d, reading, pointers)
     decided = fold_zero_band(_fold_not_added(_fold_vector_terms(decided, reading), reading), reading)
-    decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
+    decided = holder_typo(index_typo(decided, reading), reading, pointers.text, pointers.uniform)
+    decided = permuted(shifted(precedence(decided, reading), reading))
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
