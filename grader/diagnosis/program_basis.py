@@ -136,7 +136,10 @@ def _wrong_slot(slot: Slot, k: int, curve: list[float], reading: Reading) -> boo
 
 def _slots(k: int, d: Diagnosis, reading: Reading, source: str) -> list[Slot]:
     rows = source.split("\n")
-    return [*_table_slots(k, reading, source), *_branch_slots(k, rows), *_macro_slots(d, reading, rows)]
+    return [
+        *_table_slots(k, reading, source), *_branch_slots(k, rows), *_macro_slots(d, reading, rows),
+        *_local_slots(k, reading, source),
+    ]  # fmt: skip
 
 
 def _table_slots(k: int, reading: Reading, source: str) -> list[Slot]:
@@ -196,6 +199,22 @@ def _macro_slots(d: Diagnosis, reading: Reading, rows: list[str]) -> list[Slot]:
         got = values(match.group(2), reading)
         if got is not None and not _proportional(got, meant):  # not the product its name says
             found.append(Slot(number, row.split("//", 1)[0].strip(), match.group(2)))
+    return found
+
+
+def _local_slots(k: int, reading: Reading, source: str) -> list[Slot]:
+    """A local the coefficient's term uses (`sh[4] * y4`) that holds a polynomial, numbered
+    as the coefficient (`y4`, `b_4`) or used by that term alone."""
+    found = []
+    for term in reading.terms_of(k):
+        for name in dict.fromkeys(re.findall(r"\b[A-Za-z_]\w*\b", term.text)):
+            defined = reading.definitions.get(name)
+            if defined is None or name in _components(reading) or "=" not in defined.text:
+                continue
+            numbered = re.fullmatch(r"[A-Za-z]+_?(\d)", name)
+            alone = len(re.findall(rf"\b{re.escape(name)}\b", _COMMENT.sub("", source))) == 2
+            if (numbered and int(numbered.group(1)) == k) or (alone and not numbered):
+                found.append(Slot(defined.line, defined.text, defined.text.split("=", 1)[1].strip()))
     return found
 
 

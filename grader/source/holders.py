@@ -81,6 +81,8 @@ def _holder(program: _Program, read: Node, index: int, fields: dict[str, list[st
         names = fields.get(text_of(called)) if called is not None else None
         arguments = [c for c in parent.named_children if c.type != "comment"]
         place = arguments.index(whole)
+        if called is not None and called.type == "subscript_expression":  # `vec3[9](sh[0], ...)`
+            return _element(parent.parent, place, index, line, text_of(read))
         if names and len(names) == len(arguments):
             made = parent.parent.parent
             variable = (
@@ -89,6 +91,19 @@ def _holder(program: _Program, read: Node, index: int, fields: dict[str, list[st
             shown = f"{text_of(variable)}.{names[place]}" if variable is not None else names[place]
             return Holder(names[place], True, index, line, text_of(read), shown)
     return None
+
+
+def _element(call: Node, place: int, index: int, line: int, text: str) -> Holder | None:
+    """Element `place` of an array made by the constructor `call` (`vec3 L[9] = vec3[9](...)`)."""
+    made = call.parent
+    declarator = made.child_by_field_name("declarator") if made and made.type == "init_declarator" else None
+    if declarator is None or declarator.type != "array_declarator":
+        return None
+    name = declarator.child_by_field_name("declarator")
+    if name is None or name.type != "identifier":
+        return None
+    element = f"{text_of(name)}[{place}]"
+    return Holder(element, False, index, line, text, element)
 
 
 def _uses(program: _Program, holder: Holder, fill: Node) -> list[Node]:

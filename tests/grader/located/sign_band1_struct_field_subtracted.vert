@@ -1,0 +1,22 @@
+// expect: term_mismatch @ idiff = kdiff * (b.zero - b.one + b.two);
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+struct Bands { vec3 zero; vec3 one; vec3 two; };
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  Bands b;
+  b.zero = 0.886227 * sh[0] - 0.247708 * sh[6];
+  b.one = 1.023328 * (sh[1] * n.y + sh[2] * n.z + sh[3] * n.x);
+  b.two = 0.858086 * (sh[4] * n.x * n.y + sh[5] * n.y * n.z + sh[7] * n.x * n.z)
+        + 0.743125 * sh[6] * n.z * n.z + 0.429043 * sh[8] * (n.x * n.x - n.y * n.y);
+  idiff = kdiff * (b.zero - b.one + b.two);
+  gl_Position = mc * pv;
+}
