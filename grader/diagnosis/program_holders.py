@@ -28,6 +28,7 @@ from grader.source.reading import Reading
 from grader.text import Text
 
 _UNREAD = ("missing", "k3_missing")
+_READ = range(9)  # sh[9] is no coefficient: a holder of it is the uses_sh9 step's
 
 
 def _polynomials(k: int) -> set[str]:
@@ -46,7 +47,8 @@ def holder_typo(found: list[Diagnosis], reading: Reading, text: str, uniform: st
         if j not in SLIDE_TERMS or len(reading.terms_of(j)) > len(unused):
             continue  # read somewhere else than into a holder nothing uses
         first = SLIDE_TERMS[j][0][0]
-        on_j = [h for h in held if h.term is not None and h.term.axes == first and h.holder.index != j
+        on_j = [h for h in held if h.term is not None and h.term.axes == first and h.holder.index in _READ
+                and h.holder.index != j
                 and first not in _polynomials(h.holder.index)]  # fmt: skip
         if len({h.holder for h in on_j}) != 1:
             continue
