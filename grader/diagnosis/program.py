@@ -45,6 +45,7 @@ from grader.diagnosis.program_constants import (
 )
 from grader.diagnosis.program_definitions import defined_wrong
 from grader.diagnosis.program_early import assigned_early
+from grader.diagnosis.program_exchanged import exchanged_entries
 from grader.diagnosis.program_holders import holder_typo
 from grader.diagnosis.program_loop_reads import loop_decided
 from grader.diagnosis.program_loops import loop_range
@@ -102,7 +103,9 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
-    decided = [basis_slot(d, reading, pointers.text) for d in decided]
+    decided = exchanged_entries(
+        [basis_slot(d, reading, pointers.text) for d in decided], reading, pointers.text
+    )
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested
