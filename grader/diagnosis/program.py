@@ -24,7 +24,7 @@ from typing import Any
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_axes import axes_located
-from grader.diagnosis.program_basis import basis_slot
+from grader.diagnosis.program_basis import basis_slot, exchanged_slots
 from grader.diagnosis.program_causes import (
     BANDS,
     divided_instead,
@@ -103,9 +103,8 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
-    decided = exchanged_entries(
-        [basis_slot(d, reading, pointers.text) for d in decided], reading, pointers.text
-    )
+    decided = exchanged_slots([basis_slot(d, reading, pointers.text) for d in decided], reading)
+    decided = exchanged_entries(decided, reading, pointers.text)
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested

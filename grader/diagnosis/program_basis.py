@@ -26,6 +26,7 @@ from dataclasses import dataclass, replace
 from grader.diagnosis.program_terms import expression
 from grader.diagnosis.transfer import TERM_NAMES
 from grader.report import Diagnosis
+from grader.scenes.set_rules import COEFFICIENT_NAMES
 from grader.source.number_macros import fold, top_level_parts
 from grader.source.reading import Reading
 from grader.text import Text
@@ -239,5 +240,35 @@ def _on_slot(d: Diagnosis, slot: Slot, k: int, said: str, rows: list[str]) -> Di
     lines = list(dict.fromkeys([slot.line, *d.lines]))
     before = [e for e in d.detail.get("expressions", []) if e["line"] != slot.line and _written(e, rows)]
     named = [expression(slot.line, slot.text), *before]
-    detail = {**d.detail, "slot": slot.polynomial, "expressions": named}
+    detail = {**d.detail, "slot": slot.polynomial, "slot_text": slot.text, "expressions": named}
     return replace(d.with_text(text), line=slot.line, lines=tuple(lines), detail=detail)
+
+
+def exchanged_slots(found: list[Diagnosis], reading: Reading) -> list[Diagnosis]:
+    """Two slots on one line holding each other's polynomial (`..., x * z, z * z, ...` for
+    L20 and L21): one error naming both, the second finding folded in."""
+    slotted = [d for d in found if d.code == "term_mismatch" and "slot" in d.detail]
+    for i, a in enumerate(slotted):
+        for b in slotted[i + 1 :]:
+            ka, kb = int(a.detail.get("coefficient", -1)), int(b.detail.get("coefficient", -1))
+            va, vb = values(str(a.detail["slot"]), reading), values(str(b.detail["slot"]), reading)
+            if a.line != b.line or va is None or vb is None or not (1 <= ka <= 8 and 1 <= kb <= 8):
+                continue
+            if _proportional(va, _slide(kb)) and _proportional(vb, _slide(ka)):
+                return [_both(a, b, ka, kb) if d is a else d for d in found if d is not b]
+    return found
+
+
+def _both(a: Diagnosis, b: Diagnosis, ka: int, kb: int) -> Diagnosis:
+    pa, pb = a.detail["slot"], b.detail["slot"]
+    na, nb = COEFFICIENT_NAMES[ka], COEFFICIENT_NAMES[kb]
+    row = a.detail.get("slot_text", "")
+    text = Text(
+        f"The polynomials of {na} and {nb} are exchanged on line {a.line} ({row}): {na} gets {pa}, which is "
+        f"{TERM_NAMES[kb]} ({nb}'s), and {nb} gets {pb}, which is {TERM_NAMES[ka]} ({na}'s). Exchange them.",
+        f"{a.line} 行目（{row}）で {na} と {nb} の多項式が入れ替わっています。{na} には {pa}（{nb} の "
+        f"{TERM_NAMES[kb]}）、{nb} には {pb}（{na} の {TERM_NAMES[ka]}）が入っています。入れ替えてください。",
+    )
+    lines = list(dict.fromkeys([*a.lines, *b.lines]))
+    detail = {**a.detail, "kind": "exchanged", "coefficients": sorted((ka, kb)), "folded": [b.code]}
+    return replace(a.with_text(text), lines=tuple(lines), detail=detail)

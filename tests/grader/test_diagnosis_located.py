@@ -266,3 +266,24 @@ def test_a_material_changed_where_it_is_defined_is_named_there(engine, name: str
     unused = engine.grade((LOCATED / "material_unused_white.vert").read_bytes(), "u.vert", CONFIG).report
     said = next(d for d in unused.diagnoses if d.severity == "error").message
     assert "multiply the irradiance by kdiff" in said, said
+
+
+_WRITTEN_WHERE_FILLED = sorted(
+    (p.name, kind)
+    for prefix, kind in (("holder_", "wrong_index"), ("sign_band1_", "band1_sign"), ("weights_", "exchanged"))
+    for p in LOCATED.glob(f"{prefix}*.vert")
+    if p.name != "weights_right_table_l00_added.vert"
+)
+
+
+@pytest.mark.parametrize(
+    ("name", "kind"), [*_WRITTEN_WHERE_FILLED, ("slot_basis_table_rows_exchanged.vert", "exchanged")]
+)
+def test_a_slot_filled_wrong_is_one_error_of_its_kind(engine, name: str, kind: str) -> None:  # type: ignore[no-untyped-def]
+    """A holder filled from the wrong sh[k], band 1 negated, two table entries or basis
+    slots exchanged: one error of that kind, the consequences folded in; band 1 negated
+    is never said as "the normal negated" when the program makes the normal right."""
+    report = engine.grade((LOCATED / name).read_bytes(), name, CONFIG).report
+    errors = [d for d in report.diagnoses if d.severity == "error"]
+    assert [d.detail.get("kind") for d in errors] == [kind], [(d.code, d.message) for d in errors]
+    assert "normal_vector" not in report.codes or kind != "band1_sign"
