@@ -23,6 +23,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
+from grader.diagnosis.basis_places import component_places, field_places, function_macro_places
 from grader.diagnosis.program_terms import expression
 from grader.diagnosis.transfer import TERM_NAMES
 from grader.report import Diagnosis
@@ -137,10 +138,25 @@ def _wrong_slot(slot: Slot, k: int, curve: list[float], reading: Reading) -> boo
 
 def _slots(k: int, d: Diagnosis, reading: Reading, source: str) -> list[Slot]:
     rows = source.split("\n")
+    places = [
+        *component_places(k, reading), *field_places(k, reading, source),
+        *function_macro_places(k, reading, source),
+    ]  # fmt: skip
+    named = [
+        Slot(n, text, p.strip())
+        for n, text, p, meant in places
+        if meant in (None, k) or _not_named(p, meant, reading)
+    ]
     return [
         *_table_slots(k, reading, source), *_branch_slots(k, rows), *_macro_slots(d, reading, rows),
-        *_local_slots(k, reading, source),
+        *_local_slots(k, reading, source), *named,
     ]  # fmt: skip
+
+
+def _not_named(polynomial: str, meant: int | None, reading: Reading) -> bool:
+    """A place named for another product that does not hold it (`#define XZ(v) v.x * v.y`)."""
+    got = values(polynomial, reading)
+    return meant is not None and got is not None and not _proportional(got, _slide(meant))
 
 
 def _table_slots(k: int, reading: Reading, source: str) -> list[Slot]:

@@ -1,0 +1,23 @@
+// expect: term_mismatch @ #define P5(v) ((v).x * (v).y)
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+#define P4(v) ((v).x * (v).y)
+#define P5(v) ((v).x * (v).y)
+#define P7(v) ((v).x * (v).z)
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  vec3 e = 0.886227 * sh[0] - 0.247708 * sh[6] + 0.743125 * sh[6] * n.z * n.z;
+  e += 1.023328 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z);
+  e += 0.858086 * (sh[4] * P4(n) + sh[5] * P5(n) + sh[7] * P7(n));
+  e += 0.429043 * sh[8] * (n.x * n.x - n.y * n.y);
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}
