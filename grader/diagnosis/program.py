@@ -77,6 +77,7 @@ from grader.diagnosis.program_terms import (
     uses_of,
 )
 from grader.diagnosis.program_values import kdiff_defined, zero_macros
+from grader.diagnosis.program_weight_slots import weight_slot
 from grader.diagnosis.program_written import where_written
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
@@ -104,7 +105,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
     decided = exchanged_slots([basis_slot(d, reading, pointers.text) for d in decided], reading)
-    decided = exchanged_entries(decided, reading, pointers.text)
+    decided = weight_slot(exchanged_entries(decided, reading, pointers.text), reading, pointers.text)
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
         read = rounded(reading, pointers.text) or _normal(reading) or tested

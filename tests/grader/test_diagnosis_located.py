@@ -272,7 +272,7 @@ _WRITTEN_WHERE_FILLED = sorted(
     (p.name, kind)
     for prefix, kind in (("holder_", "wrong_index"), ("sign_band1_", "band1_sign"), ("weights_", "exchanged"))
     for p in LOCATED.glob(f"{prefix}*.vert")
-    if p.name != "weights_right_table_l00_added.vert"
+    if p.name not in ("weights_right_table_l00_added.vert", "weights_switch_one_case.vert")
 )
 
 

@@ -1,0 +1,31 @@
+// expect: term_mismatch @ case 4: return 0.429043;
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+float weight(int i)
+{
+  switch (i)
+  {
+    case 0: return 0.886227;
+    case 1: case 2: case 3: return 1.023328;
+    case 4: return 0.429043;
+    case 6: return 0.743125;
+    case 8: return 0.429043;
+    default: return 0.858086;
+  }
+}
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float Y[9] = float[9](1.0, n.y, n.z, n.x, n.x * n.y, n.y * n.z, n.z * n.z, n.x * n.z, n.x * n.x - n.y * n.y);
+  vec3 e = -0.247708 * sh[6];
+  for (int i = 0; i < 9; i++) e += weight(i) * Y[i] * sh[i];
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}
