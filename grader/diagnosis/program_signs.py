@@ -37,27 +37,47 @@ _MATCH = 1e-4
 
 def band1_sign(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
     """The normal measured as −n where the program's minus is on the band-1 terms."""
-    if d.code != "normal_vector" or d.detail.get("axes") != _NEGATED or _normal_negated(reading):
+    if d.code != "normal_vector" or d.detail.get("axes") != _NEGATED:
         return d
+    negating = _normal_negated(reading)
+    if negating is not None:  # the normal is negated where it is made: that line
+        return _on_normal(d, negating)
     terms = [t for k in _BAND1 for t in reading.terms_of(k) if t.summed]
     slide = {k: SLIDE_TERMS[k][0] for k in _BAND1}
-    if {t.index for t in terms} != set(_BAND1) or any(t.axes != slide[t.index][0] for t in terms):
-        return _from_table(d, reading, source) if not terms else d
+    if not terms:  # read in a loop: a table's band-1 entries, else one of the loop's places
+        tabled = _from_table(d, reading, source)
+        return _one_of(d, reading, []) if tabled is d and reading.indexed else tabled
+    if {t.index for t in terms} != set(_BAND1) or any(t.axes not in (slide[t.index][0], None) for t in terms):
+        return d
     if all(t.weight is not None and _near(t.weight, -slide[t.index][1]) for t in terms):
         return _on_terms(d, terms, reading, source)
     if all(t.weight is not None and _near(t.weight, slide[t.index][1]) for t in terms):
         return _subtracted(d, terms, reading)
-    return d
+    return _one_of(d, reading, terms) if any(t.weight is None for t in terms) else d
 
 
 def _near(a: float, b: float) -> bool:
     return abs(a - b) <= _MATCH * abs(b)
 
 
-def _normal_negated(reading: Reading) -> bool:
-    """A minus on the normal's chain: `-normalize(...)`, `= -n`, `(mg * -nv)`."""
+def _normal_negated(reading: Reading) -> Write | None:
+    """The write on the normal's chain with a minus: `-normalize(...)`, `= -n`, `(mg * -nv)`."""
     chain = [*reading.normal_chain, *([reading.normal] if reading.normal else [])]
-    return any(re.search(r"(?:^|[=(*,])\s*-\s*[A-Za-z_(]", w.text.split("=", 1)[-1]) for w in chain)
+    return next(
+        (w for w in chain if re.search(r"(?:^|[=(*,/])\s*-\s*[\w(.]", w.text.split("=", 1)[-1])), None
+    )
+
+
+def _on_normal(d: Diagnosis, write: Write) -> Diagnosis:
+    if d.line == write.line:
+        return d
+    said = d.text + Text(
+        f" The minus is on line {write.line}: {write.text}.",
+        f"マイナスは {write.line} 行目にあります: {write.text}。",
+    )
+    lines = list(dict.fromkeys([write.line, *d.lines]))
+    detail = {**d.detail, "expressions": [expression(write.line, write.text)]}
+    return replace(d.with_text(said), line=write.line, lines=tuple(lines), detail=detail)
 
 
 def _said(d: Diagnosis, where: Text) -> Diagnosis:
@@ -156,3 +176,35 @@ def _from_table(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
         f"{table.name}[2], {table.name}[3] が負になっています。+2·k2 にしてください。",
     )
     return _located(d, where, [(table.line, table.text)])
+
+
+_NEGATIVE = re.compile(r"-\s*\d|-\s*\.\d")  # a negative number written (`-1.0`, `- 1.023328`)
+
+
+def _one_of(d: Diagnosis, reading: Reading, terms: list[Term]) -> Diagnosis:
+    """Band 1 negated where the reader cannot follow the weights (a helper's parameter, a
+    loop's factors): the places one of which holds the minus, the normal being right."""
+    looped = [
+        (w.line, w.text.split("\n", 1)[0].strip()) for r in reading.indexed for w in reading.writes_on(r.line)
+    ]
+    places = [_statement(t, reading) for t in terms] or looped
+    helpers = {t.target for t in terms if t.target and t.target not in reading.definitions}
+    calls = [
+        (w.line, w.text.split("\n", 1)[0].strip()) for w in reading.writes
+        if any(re.search(rf"\b{re.escape(h)}\s*\([^;]*{_NEGATIVE.pattern}", w.text) for h in helpers)
+    ]  # fmt: skip
+    names = {n for _, text in places for n in re.findall(r"\b[A-Za-z_]\w*\b", text)}
+    signs = [
+        (w.line, w.text.split("\n", 1)[0].strip()) for n in sorted(names)
+        if (w := reading.definitions.get(n)) is not None and _NEGATIVE.search(w.text.split("=", 1)[-1])
+    ]  # fmt: skip
+    named = [(n, t.rstrip(";").strip()) for n, t in dict.fromkeys([*calls, *sorted(signs), *places])][:6]
+    if not named:
+        return d
+    where = "; ".join(f"line {n}: {text}" for n, text in named)
+    said = Text(
+        f"Where is not clear from the program: the minus is in one of these: {where}.",
+        f"どこかはプログラムから決まりません。マイナスは次のどれかにあります: {where}。",
+    )
+    located = _located(d, said, named)
+    return replace(located, detail={**located.detail, "kind": "one_of"})
