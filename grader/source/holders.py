@@ -1,6 +1,7 @@
 """Coefficients kept in a holder before the terms use them: a struct's field (`c.L21 =
-sh[5];`, or the 8th argument of `SH9(sh[0], ...)`), a local (`vec3 a = sh[5];`) or an
-array element (`L[7] = sh[5];`), and each use of that holder read as a term.
+sh[5];`, or the 8th argument of `SH9(sh[0], ...)`), a local (`vec3 a = sh[5];`), an
+array element (`L[7] = sh[5];`, `vec3[9](...)`) or a helper's parameter (the argument
+passed in its place), and each use of that holder read as a term.
 
 The reader (`grader.source.reading`) reads a term from a literal `sh[k]`; a holder's
 term (`c.L21 * n.x * n.z`) reads no coefficient, so the polynomial the coefficient is
@@ -83,6 +84,9 @@ def _holder(program: _Program, read: Node, index: int, fields: dict[str, list[st
         place = arguments.index(whole)
         if called is not None and called.type == "subscript_expression":  # `vec3[9](sh[0], ...)`
             return _element(parent.parent, place, index, line, text_of(read))
+        taken = _parameters(program.root).get(text_of(called)) if called is not None else None
+        if taken and len(taken) == len(arguments) and taken[place]:  # a helper's parameter
+            return Holder(taken[place], False, index, line, text_of(read), taken[place])
         if names and len(names) == len(arguments):
             made = parent.parent.parent
             variable = (
@@ -91,6 +95,23 @@ def _holder(program: _Program, read: Node, index: int, fields: dict[str, list[st
             shown = f"{text_of(variable)}.{names[place]}" if variable is not None else names[place]
             return Holder(names[place], True, index, line, text_of(read), shown)
     return None
+
+
+def _parameters(root: Node) -> dict[str, list[str]]:
+    """Each function the program defines, with its parameters' names in order."""
+    found: dict[str, list[str]] = {}
+    for function in (c for c in root.named_children if c.type == "function_definition"):
+        declarator = function.child_by_field_name("declarator")
+        listing = declarator.child_by_field_name("parameters") if declarator is not None else None
+        called = declarator.child_by_field_name("declarator") if declarator is not None else None
+        if listing is None or called is None:
+            continue
+        names = []
+        for parameter in (p for p in listing.named_children if p.type == "parameter_declaration"):
+            named = parameter.child_by_field_name("declarator")
+            names.append(text_of(named) if named is not None and named.type == "identifier" else "")
+        found[text_of(called)] = names
+    return found
 
 
 def _element(call: Node, place: int, index: int, line: int, text: str) -> Holder | None:
