@@ -22,6 +22,8 @@ from grader.source.reading import Term, _Program, _TermReader
 from grader.source.summands import uniform_reads
 from grader.source.syntax import Node, text_of
 
+MAX_HOLDERS = 100  # more reads of the coefficients than a hand-written shader has: not read here
+
 
 @dataclass(frozen=True)
 class Holder:
@@ -168,10 +170,12 @@ def held_terms(text: str, uniform: str = "sh", output: str = "idiff") -> tuple[H
     if f"{uniform}[" not in text.replace(" ", ""):
         return ()
     program = _Program(text, uniform, output)
+    reads = uniform_reads(program.root, uniform)
+    if len(reads) > MAX_HOLDERS:  # a generated source: each holder's uses are a walk of the tree
+        return ()
     reader = _TermReader(program)
     fields = _ordered_fields(program.root)
-    holders = [(h, read) for read, k in uniform_reads(program.root, uniform)
-               if (h := _holder(program, read, k, fields)) is not None]  # fmt: skip
+    holders = [(h, read) for read, k in reads if (h := _holder(program, read, k, fields)) is not None]
     names = [h.name for h, _ in holders]
     found = []
     for holder, read in holders:
