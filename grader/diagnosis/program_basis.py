@@ -32,7 +32,15 @@ from grader.source.number_macros import fold, top_level_parts
 from grader.source.reading import Reading
 from grader.text import Text
 
-_POINTS = ((0.3, -0.5, 0.7), (0.6, 0.2, -0.4), (-0.45, 0.75, 0.3), (0.2, 0.9, -0.35))
+# Unit normals: the measurement sees the polynomials on the sphere (x² + y² is 1 − z² there).
+_POINTS = tuple(
+    (
+        x / (x * x + y * y + z * z) ** 0.5,
+        y / (x * x + y * y + z * z) ** 0.5,
+        z / (x * x + y * y + z * z) ** 0.5,
+    )
+    for x, y, z in ((0.3, -0.5, 0.7), (0.6, 0.2, -0.4), (-0.45, 0.75, 0.3), (0.2, 0.9, -0.35))
+)
 _TABLE = re.compile(r"\bfloat\s+([A-Za-z_]\w*)\s*\[\s*9?\s*\]\s*=\s*float\s*\[\s*9?\s*\]\s*\(")
 _BRANCH = re.compile(r"\bif\s*\(\s*\w+\s*==\s*(\d)\s*\)\s*return\s+([^;]+);")
 _CASE = re.compile(r"\bcase\s+(\d)\s*:\s*return\s+([^;]+);")
@@ -105,11 +113,17 @@ def _measured(d: Diagnosis, k: int) -> tuple[list[float], str] | None:
     measured, expected = d.detail.get("measured"), d.detail.get("expected")
     if not isinstance(measured, list) or not isinstance(expected, list) or len(measured) != 9:
         return None
-    extra = [j for j in range(1, 9) if abs(float(expected[j])) <= 1e-9 and abs(float(measured[j])) > 0.02]
+    extra = [j for j in range(9) if abs(float(expected[j])) <= 1e-9 and abs(float(measured[j])) > 0.02]
+    if extra == [0]:
+        return None  # a constant alone: no polynomial put in a slot
     if not extra:
         return None
     curve = [sum(float(measured[j]) * _basis(p)[j] for j in extra) for p in _POINTS]
-    return curve, " + ".join(TERM_NAMES[j] for j in extra)
+    first = 1.0 if float(measured[extra[0]]) > 0 else -1.0
+    said = TERM_NAMES[extra[0]] + "".join(
+        f" {'+' if first * float(measured[j]) > 0 else '−'} {TERM_NAMES[j]}" for j in extra[1:]
+    )
+    return curve, said
 
 
 def _slide(k: int) -> list[float]:
