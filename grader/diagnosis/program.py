@@ -104,7 +104,9 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
-    decided = exchanged_slots([basis_slot(d, reading, pointers.text) for d in decided], reading)
+    decided = exchanged_slots(
+        [basis_slot(d, reading, pointers.text, pointers.uniform) for d in decided], reading
+    )
     decided = weight_slot(exchanged_entries(decided, reading, pointers.text), reading, pointers.text)
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None

@@ -130,7 +130,7 @@ def _slide(k: int) -> list[float]:
     return [_basis(p)[k] for p in _POINTS]
 
 
-def basis_slot(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
+def basis_slot(d: Diagnosis, reading: Reading, source: str, uniform: str = "sh") -> Diagnosis:
     """A term finding whose coefficient's polynomial comes from a slot written wrong."""
     if d.code != "term_mismatch" or d.detail.get("kind") not in _KINDS:
         return d
@@ -139,7 +139,7 @@ def basis_slot(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
     if got is None:
         return d
     curve, said = got
-    slots = [s for s in _slots(k, d, reading, source) if _wrong_slot(s, k, curve, reading)]
+    slots = [s for s in _slots(k, d, reading, source, uniform) if _wrong_slot(s, k, curve, reading)]
     if len(slots) != 1:
         return d
     return _on_slot(d, slots[0], k, said, source.split("\n"))
@@ -150,7 +150,7 @@ def _wrong_slot(slot: Slot, k: int, curve: list[float], reading: Reading) -> boo
     return got is not None and _proportional(got, curve) and not _proportional(got, _slide(k))
 
 
-def _slots(k: int, d: Diagnosis, reading: Reading, source: str) -> list[Slot]:
+def _slots(k: int, d: Diagnosis, reading: Reading, source: str, uniform: str) -> list[Slot]:
     rows = source.split("\n")
     places = [
         *component_places(k, reading), *field_places(k, reading, source),
@@ -162,7 +162,7 @@ def _slots(k: int, d: Diagnosis, reading: Reading, source: str) -> list[Slot]:
         if meant in (None, k) or _not_named(p, meant, reading)
     ]
     return [
-        *_table_slots(k, reading, source), *_branch_slots(k, rows), *_macro_slots(d, reading, rows),
+        *_table_slots(k, reading, source, uniform), *_branch_slots(k, rows), *_macro_slots(d, reading, rows),
         *_local_slots(k, reading, source), *named,
     ]  # fmt: skip
 
@@ -173,7 +173,7 @@ def _not_named(polynomial: str, meant: int | None, reading: Reading) -> bool:
     return meant is not None and got is not None and not _proportional(got, _slide(meant))
 
 
-def _table_slots(k: int, reading: Reading, source: str) -> list[Slot]:
+def _table_slots(k: int, reading: Reading, source: str, uniform: str) -> list[Slot]:
     """Entry k of a 9-entry float table indexed beside the coefficient in a loop."""
     blank = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), source)
     rows = source.split("\n")
@@ -181,7 +181,9 @@ def _table_slots(k: int, reading: Reading, source: str) -> list[Slot]:
     found = []
     for match in _TABLE.finditer(blank):
         name = match.group(1)
-        if not re.search(rf"\b{re.escape(name)}\s*\[", loops):
+        # indexed by the same name as the coefficient (`b[i] * sh[i]`): entry k is sh[k]'s
+        by = set(re.findall(rf"\b{re.escape(name)}\s*\[\s*(\w+)\s*\]", loops))
+        if not any(re.search(rf"\b{re.escape(uniform)}\s*\[\s*{v}\s*\]", loops) for v in by):
             continue
         body, depth, end = match.end(), 1, match.end()
         while end < len(blank) and depth:
