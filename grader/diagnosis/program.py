@@ -24,6 +24,7 @@ from typing import Any
 from grader.diagnosis.observed import located
 from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_axes import axes_located
+from grader.diagnosis.program_basis import basis_slot, exchanged_slots
 from grader.diagnosis.program_causes import (
     BANDS,
     divided_instead,
@@ -44,6 +45,8 @@ from grader.diagnosis.program_constants import (
 )
 from grader.diagnosis.program_definitions import defined_wrong
 from grader.diagnosis.program_early import assigned_early
+from grader.diagnosis.program_exchanged import exchanged_entries
+from grader.diagnosis.program_holders import holder_typo
 from grader.diagnosis.program_loop_reads import loop_decided
 from grader.diagnosis.program_loops import loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
@@ -58,6 +61,7 @@ from grader.diagnosis.program_normals import (
 from grader.diagnosis.program_not_added import not_added_diagnosis
 from grader.diagnosis.program_output import clamp_located, condition_on_normal
 from grader.diagnosis.program_placed import placed
+from grader.diagnosis.program_signs import band1_sign
 from grader.diagnosis.program_terms import (
     INT_DIVISION,
     MAX_NAMED,
@@ -74,6 +78,7 @@ from grader.diagnosis.program_terms import (
     uses_of,
 )
 from grader.diagnosis.program_values import kdiff_defined, zero_macros
+from grader.diagnosis.program_weight_slots import weight_slot
 from grader.diagnosis.program_written import where_written
 from grader.report import Diagnosis
 from grader.scenes.set_rules import COEFFICIENT_NAMES
@@ -95,10 +100,15 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     for d in found:
         decided += _decided(d, reading, pointers)
     decided = fold_zero_band(_fold_not_added(_fold_vector_terms(decided, reading), reading), reading)
-    decided = permuted(shifted(precedence(index_typo(decided, reading), reading), reading))
+    decided = holder_typo(index_typo(decided, reading), reading, pointers.text, pointers.uniform)
+    decided = permuted(shifted(precedence(decided, reading), reading))
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
+    decided = exchanged_slots(
+        [basis_slot(d, reading, pointers.text, pointers.uniform) for d in decided], reading
+    )
+    decided = weight_slot(exchanged_entries(decided, reading, pointers.text), reading, pointers.text)
     decided = placed(decided, reading, pointers)
     if all(d.code == "wrong_output" for d in decided):
         tested = condition_on_normal(decided[0], reading, pointers.text) if decided else None
@@ -169,7 +179,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
     if d.code == "nonlinear":
         return [clamp_located(d, reading, pointers.text)]
     if d.code == "normal_vector":
-        return [axes_located(normal_finding_moved(d, reading), reading)]
+        signed = band1_sign(d, reading, pointers.text)  # the minus on band 1, not on the normal
+        return [signed if signed is not d else axes_located(normal_finding_moved(d, reading), reading)]
     if d.code != "term_mismatch":
         return [d]
     kind = d.detail.get("kind")
