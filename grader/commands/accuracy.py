@@ -105,6 +105,9 @@ def run_accuracy(args: argparse.Namespace) -> int:
     plots_dir.mkdir(parents=True, exist_ok=True)
     height = 16 if args.quick else args.height
     normals = fibonacci_directions(64 if args.quick else args.normals)
+    # The per-order evaluation timing runs over 2^17 normals (the figure docs/accuracy.md
+    # reports); a quick run reports no figure, and those evaluations were 2/3 of its time.
+    timing_normals = 1 << 12 if args.quick else 1 << 17
     sources = default_environments(height) + course_environments()
     if args.quick:
         sources = sources[:4] + sources[5:6]
@@ -115,7 +118,7 @@ def run_accuracy(args: argparse.Namespace) -> int:
     for label, source in sources:
         try:
             env = _load(source, height)
-            results.append(evaluate_environment(label, source, env, normals))
+            results.append(evaluate_environment(label, source, env, normals, timing_normals=timing_normals))
         except EnvMapError as exc:
             print(f"accuracy: {exc}", file=sys.stderr)
             return 1
