@@ -57,6 +57,7 @@ class GradeConfig:
     images: bool = True
     image_size: tuple[int, int] = (320, 240)
     diagnose: bool = True
+    repair: bool = True  # a failing grade's main line checked by repair (grader.repair)
     strict_compiler: bool = True  # also run glslangValidator where installed
     extra_sets: tuple[tuple[str, tuple[tuple[float, float, float], ...]], ...] = field(
         default=()

@@ -158,6 +158,9 @@ class VertexPipeline:
             run.timer("diagnosis")
         if config.diagnose and not run.report.passed:
             run.report.diagnoses = _causes_named(run.report.diagnoses, run.source_text, scene.output)
+            if config.repair and probes and not skipped:
+                run.report.diagnoses = _repaired(run, expected, captured)
+                run.timer("repair")
         pictures: dict[str, bytes] = {}
         if config.images and run.defer_pictures:
             # Verdict first: the captured values and the cached reference wait in the
@@ -255,6 +258,15 @@ def _causes_named(diagnoses: list[Diagnosis], text: str, output: str) -> list[Di
 
     pointers = Pointers(text, output=output)
     return name_expressions(undefined_start(diagnoses, text, pointers.uniform, output), pointers)
+
+
+def _repaired(run: GradeRun, expected: ExpectedFrames, captured: Captured) -> list[Diagnosis]:
+    """The main line where a small edit repairs the program (`grader.repair`)."""
+    from grader.repair.locate import choose_sample, located_by_repair
+
+    renderer = run.renderer
+    sample = choose_sample(expected.frames, renderer.probe_indices, expected.colours, captured.outputs)
+    return located_by_repair(run.report.diagnoses, renderer, run.compiler_text, sample, run.config.tolerance)
 
 
 def _score(expected: ExpectedFrames, captured: Captured, config: GradeConfig) -> list[FrameResult]:

@@ -1,0 +1,177 @@
+"""Run the mutant schema and move a failing grade's main line to where an edit repairs it.
+
+One compile and link of the schema (`grader.repair.schema`), then, for each of a few
+graded frames (distinct coefficient sets), one instanced transform-feedback draw over a
+subset of the probe vertices: instance 0 is the student's program, instance K mutant K.
+Each mutant's output is compared with the float64 reference the grade already holds.  A
+mutant repairs when it passes the grading tolerance on the sample, or leaves at most
+`REPAIRED` of the original's RMS error.  The main diagnosis's line moves only when no
+repairing mutant is on it; its code and message, and the verdict, never change."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Any
+
+import moderngl
+import numpy as np
+from numpy.typing import NDArray
+
+from grader.errors import LinkFailed
+from grader.gpu.context import link_program
+from grader.gpu.renderer import SceneRenderer
+from grader.meter import count
+from grader.repair.schema import Mutant, Schema, build_schema
+from grader.repair.sites import mutation_sites
+from grader.report import Diagnosis
+from grader.scenes.frames import Frame
+
+Array = NDArray[np.float64]
+REPAIRED = 0.1  # a mutant leaving at most this share of the RMS error repairs
+MAX_MUTANTS = 1500  # a program with more edits than this is not tried
+SAMPLE_EVERY = 4  # every 4th probe vertex (64 of the default mesh's 256)
+SAMPLE_SETS = 3  # at most this many coefficient sets
+FAITHFUL = 1e-5  # instance 0 must give the graded values within this (absolute, plus relative)
+
+
+@dataclass(frozen=True)
+class Tried:
+    mutant: Mutant
+    residual: float  # RMS error left, as a share of the original's
+    passes: bool  # within the grading tolerance on every sampled value
+    written: str  # the expression the edit is in
+
+
+@dataclass(frozen=True)
+class Sample:
+    """What the schema's outputs are compared with: graded frames and vertices."""
+
+    frames: list[Frame]
+    vertices: NDArray[np.int64]  # mesh indices
+    reference: Array  # (frames, vertices, 3)
+    graded: NDArray[np.floating]  # (frames, vertices, 3): the student's captured output
+
+
+def choose_sample(
+    frames: list[Frame], probe_indices: NDArray[np.int64], reference: Array, graded: NDArray[np.floating]
+) -> Sample:
+    """Up to `SAMPLE_SETS` frames of distinct coefficient sets, on every
+    `SAMPLE_EVERY`-th probe vertex."""
+    picked: list[int] = []
+    for k, frame in enumerate(frames):
+        if frame.set_index not in {frames[j].set_index for j in picked}:
+            picked.append(k)
+    picked = picked[:SAMPLE_SETS]
+    vertices = np.asarray(probe_indices[::SAMPLE_EVERY], dtype=np.int64)
+    return Sample(
+        [frames[k] for k in picked],
+        vertices,
+        np.stack([reference[k][vertices] for k in picked]),
+        np.stack([graded[k][vertices] for k in picked]),
+    )
+
+
+def run_schema(renderer: SceneRenderer, schema: Schema, sample: Sample) -> NDArray[np.float32] | None:
+    """(1 + mutants, frames, vertices, 3): every instance's output; None when the schema
+    does not link (an edit the sites could not type)."""
+    scene = renderer.scene
+    shaders = {name: scene.read_shader(path) for name, path in scene.fixed_shaders.items()}
+    shaders[scene.student_stage] = schema.text
+    try:
+        program = link_program(renderer.ctx, shaders, (scene.output, "gl_Position"))
+    except LinkFailed:
+        return None
+    ctx = renderer.ctx
+    instances, m = len(schema.mutants) + 1, len(sample.vertices)
+    index = ctx.buffer(sample.vertices.astype("u4").tobytes())
+    content = [
+        (b, "3f", n) for b, n in ((renderer.positions, "pv"), (renderer.normals, "nv")) if n in program
+    ]
+    array = ctx.vertex_array(program, content, index_buffer=index)
+    out = ctx.buffer(reserve=instances * m * 7 * 4)
+    try:
+        made = []
+        for frame in sample.frames:
+            renderer.set_uniforms(program, frame)
+            array.transform(out, mode=moderngl.POINTS, vertices=m, instances=instances)
+            data = np.frombuffer(out.read(), dtype=np.float32).reshape(instances, m, 7)
+            made.append(data[:, :, :3].copy())
+        return np.stack(made, axis=1)
+    finally:
+        for resource in (array, out, index, program):
+            resource.release()
+
+
+def judge(
+    outputs: NDArray[np.float32], sample: Sample, schema: Schema, tolerance: float
+) -> list[Tried] | None:
+    """The mutants that repair, best first; None when instance 0 is not the graded program."""
+    values = outputs.astype(np.float64)
+    graded = sample.graded.astype(np.float64)
+    if not np.allclose(values[0], graded, atol=FAITHFUL, rtol=FAITHFUL, equal_nan=True):
+        return None
+    error = values - sample.reference[None]
+    finite: NDArray[np.bool_] = np.asarray(np.isfinite(error).all(axis=(1, 2, 3)))
+    rms = np.sqrt(np.mean(np.where(np.isfinite(error), error, 0.0) ** 2, axis=(1, 2, 3)))
+    worst = np.max(np.abs(np.where(np.isfinite(error), error, np.inf)), axis=(1, 2, 3))
+    if not finite[0] or rms[0] <= 0.0:
+        return None
+    sites = {m.number: m for m in schema.mutants}
+    tried = [
+        Tried(sites[k], float(rms[k] / rms[0]), bool(worst[k] <= tolerance), sites[k].written)
+        for k in range(1, len(rms))
+        if finite[k] and (worst[k] <= tolerance or rms[k] <= REPAIRED * rms[0])
+    ]
+    return sorted(tried, key=lambda t: (not t.passes, t.residual, t.mutant.line))
+
+
+def relocate(main: Diagnosis, repairs: list[Tried]) -> Diagnosis | None:
+    """The main diagnosis on the line a repair proves, or None where it stays: no
+    mutant repairs, or one repairs on its own line."""
+    if not repairs or any(t.mutant.line == main.line for t in repairs):
+        return None
+    best = [t for t in repairs if t.passes] or repairs
+    named = [t for t in best if t.mutant.line in main.lines]
+    chosen = (named or best)[0]
+    line = chosen.mutant.line
+    expressions: list[dict[str, Any]] = [{"line": line, "text": " ".join(chosen.written.split())}]
+    expressions += [e for e in main.detail.get("expressions", []) if int(e["line"]) != line]
+    repair = {
+        "line": line,
+        "edit": chosen.mutant.edit.said,
+        "residual": round(chosen.residual, 6),
+        "passes": chosen.passes,
+        "moved_from": main.line,
+    }
+    lines = (line, *(n for n in main.lines if n != line))
+    return replace(
+        main, line=line, lines=lines, detail={**main.detail, "expressions": expressions, "repair": repair}
+    )
+
+
+# The codes whose line is about the colour the program computes (the ones a repair can prove).
+REPAIRED_CODES = frozenset({
+    "scale", "term_mismatch", "normal_space", "clamped", "channel_mismatch", "normal_vector",
+    "nonlinear", "extra_term", "wrong_output",
+})  # fmt: skip
+
+
+def located_by_repair(
+    diagnoses: list[Diagnosis], renderer: SceneRenderer, text: str, sample: Sample, tolerance: float
+) -> list[Diagnosis]:
+    """A failing grade's diagnoses, the main one on the line a repair proves where the
+    reader's line holds none (see the module)."""
+    main_at = next((i for i, d in enumerate(diagnoses) if d.severity == "error"), None)
+    if main_at is None or diagnoses[main_at].code not in REPAIRED_CODES:
+        return diagnoses
+    schema = build_schema(text, mutation_sites(text), MAX_MUTANTS)
+    if schema is None:
+        return diagnoses
+    count("repair:mutants", len(schema.mutants))
+    outputs = run_schema(renderer, schema, sample)
+    repairs = judge(outputs, sample, schema, tolerance) if outputs is not None else None
+    moved = relocate(diagnoses[main_at], repairs) if repairs else None
+    if moved is None:
+        return diagnoses
+    count("repair:moved")
+    return [moved if i == main_at else d for i, d in enumerate(diagnoses)]

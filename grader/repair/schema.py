@@ -1,0 +1,77 @@
+"""Every mutant in one program (a mutant schema): each edited node's text becomes
+
+    (gl_InstanceID == K ? edited : ... original)
+
+so instance 0 runs the student's program unchanged and instance K runs mutant K alone.
+An edit's own text is the node's original text changed once (only one mutant is live in
+an instance), so the program grows with the number of edits, not with their nesting."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from grader.repair.sites import Edit, Site, mutation_sites
+
+SELECTOR = "gl_InstanceID"
+
+
+@dataclass(frozen=True)
+class Mutant:
+    number: int  # its instance: 1, 2, ...
+    line: int
+    edit: Edit
+    written: str = ""  # the expression the edit is in (`Site.written`)
+
+
+@dataclass(frozen=True)
+class Schema:
+    text: str
+    mutants: tuple[Mutant, ...]
+
+
+def build_schema(text: str, sites: list[Site] | None = None, limit: int | None = None) -> Schema | None:
+    """The program with every site's edits behind the instance number; None when it holds
+    no site or more than `limit` mutants."""
+    sites = mutation_sites(text) if sites is None else sites
+    total = sum(len(s.edits) for s in sites)
+    if not sites or (limit is not None and total > limit):
+        return None
+    data = text.encode("utf-8")
+    numbered: list[tuple[Site, list[Mutant]]] = []
+    count = 0
+    for site in sites:
+        made = []
+        for edit in site.edits:
+            count += 1
+            made.append(Mutant(count, site.line, edit, site.written))
+        numbered.append((site, made))
+    ordered = sorted(numbered, key=lambda pair: (pair[0].start, -pair[0].end))
+    rendered, _ = _render(data, ordered, 0, len(data), 0)
+    return Schema(rendered, tuple(m for _, made in numbered for m in made))
+
+
+def _render(
+    data: bytes, sites: list[tuple[Site, list[Mutant]]], start: int, end: int, at: int
+) -> tuple[str, int]:
+    """The text of data[start:end] with the sites from `at` on that lie inside it
+    rendered; returns it and the first site not inside."""
+    out: list[str] = []
+    cursor = start
+    while at < len(sites) and sites[at][0].start < end:
+        site, made = sites[at]
+        if site.start < cursor or site.end > end:  # overlapping without nesting: left as is
+            at += 1
+            continue
+        out.append(data[cursor : site.start].decode("utf-8", errors="replace"))
+        inner, at = _render(data, sites, site.start, site.end, at + 1)
+        out.append(_choice(made, inner))
+        cursor = site.end
+    out.append(data[cursor:end].decode("utf-8", errors="replace"))
+    return "".join(out), at
+
+
+def _choice(made: list[Mutant], original: str) -> str:
+    text = f"({original})"
+    for mutant in reversed(made):
+        text = f"({SELECTOR} == {mutant.number} ? {mutant.edit.text} : {text})"
+    return text

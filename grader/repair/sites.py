@@ -1,0 +1,278 @@
+"""The small edits a repair tries, on the student's parse tree (tree-sitter's GLSL).
+
+Only code inside function bodies is edited: never a global or `const` declaration (its
+initializer must stay constant), a macro or other preprocessor line, an array size, a
+`case` label, a loop's update or an int counter's step (an edit there could make a loop
+endless), nor the left side of an assignment (a choice between two names is no lvalue).
+Each edit keeps the type of what it replaces, so one program can hold them all."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from itertools import permutations
+
+from grader.source.syntax import Node, line_of, parse, text_of
+
+# The lecture's constants (k1..k5) and their doubles, the values a float literal is tried at.
+LECTURE = (0.429043, 0.511664, 0.743125, 0.886227, 0.247708)
+SWAPPED_TYPES = {"float", "vec2", "vec3", "vec4"}
+_SKIPPED = {"preproc_def", "preproc_function_def", "preproc_call", "preproc_if", "preproc_ifdef",
+            "case_statement", "array_declarator", "update_expression", "comment"}  # fmt: skip
+_VECTOR_SIZE = {"vec2": 2, "vec3": 3, "vec4": 4}
+_LETTERS = ("xyzw", "rgba", "stpq")
+
+
+@dataclass(frozen=True)
+class Edit:
+    """One mutant: `text` in place of the node's text."""
+
+    text: str
+    said: str  # what was changed, e.g. "x -> y"
+
+
+@dataclass(frozen=True)
+class Site:
+    start: int  # byte range of the node edited
+    end: int
+    line: int  # 1-based
+    edits: tuple[Edit, ...]
+    written: str = ""  # the expression it is part of, as written from its line on
+
+
+@dataclass(frozen=True)
+class _Declared:
+    name: str
+    type: str
+    start: int  # byte where the name is declared
+    scope: tuple[int, int]  # byte range where it is visible
+
+
+def _float_text(value: float) -> str:
+    text = repr(round(value, 6))
+    return text if any(c in text for c in ".e") else text + ".0"
+
+
+def _float_edits(node: Node) -> list[Edit]:
+    written = text_of(node)
+    try:
+        value = float(written.rstrip("fF"))
+    except ValueError:
+        return []
+    values = [*LECTURE, *(2 * k for k in LECTURE), 2 * value, value / 2, 0.0, 1.0, -value]
+    out: list[Edit] = []
+    for v in values:
+        text = _float_text(v)
+        if abs(v - value) > 1e-9 and text not in [e.text for e in out]:
+            out.append(Edit(text if v >= 0 else f"({text})", f"{written} -> {text}"))
+    return out
+
+
+def _int_edits(node: Node) -> list[Edit]:
+    written = text_of(node)
+    if not written.isdigit():
+        return []
+    k = int(written)
+    values = [v for v in range(10) if v != k] if k <= 9 else [k - 1, k + 1]
+    return [Edit(str(v), f"{k} -> {v}") for v in values]
+
+
+def _literal_edits(node: Node) -> list[Edit]:
+    written = text_of(node)
+    if any(c in written.lower() for c in ".e") and not written.lower().startswith("0x"):
+        return _float_edits(node)
+    return _int_edits(node)
+
+
+def _binary_edits(node: Node) -> list[Edit]:
+    operator = node.child_by_field_name("operator")
+    left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
+    if operator is None or left is None or right is None:
+        return []
+    op = text_of(operator)
+    edits: list[Edit] = []
+    if op in "+-":
+        other = "-" if op == "+" else "+"
+        edits.append(Edit(f"({text_of(left)} {other} {text_of(right)})", f"{op} -> {other}"))
+    parent = node.parent
+    inside_product = (
+        parent is not None
+        and parent.type == "binary_expression"
+        and any(text_of(c) in "*/" for c in parent.children if c.type in ("*", "/"))
+    )
+    if op in ("*", "/") and not inside_product:
+        edits.append(Edit(f"(-({text_of(node)}))", f"{text_of(node)} negated"))
+    return edits
+
+
+def _unary_edits(node: Node) -> list[Edit]:
+    operator = node.child_by_field_name("operator")
+    argument = node.child_by_field_name("argument")
+    if operator is None or argument is None or text_of(operator) != "-":
+        return []
+    return [Edit(f"({text_of(argument)})", f"-{text_of(argument)} -> {text_of(argument)}")]
+
+
+def _swizzle_edits(node: Node, declarations: list[_Declared]) -> list[Edit]:
+    target, field = node.child_by_field_name("argument"), node.child_by_field_name("field")
+    if target is None or field is None:
+        return []
+    letters = text_of(field)
+    alphabet = next((a for a in _LETTERS if letters and all(c in a for c in letters)), None)
+    if alphabet is None or len(letters) > 3:
+        return []
+    size = 3
+    if target.type == "identifier":
+        known = _type_of(target, declarations)
+        if known not in _VECTOR_SIZE:
+            return []
+        size = min(_VECTOR_SIZE[known], 3)
+    elif alphabet[3] in letters:
+        return []
+    if any(alphabet.index(c) >= size for c in letters):
+        return []
+    choices: list[str] = []
+    if len(letters) == 1:
+        choices = [c for c in alphabet[:size] if c != letters]
+    else:
+        choices = ["".join(p) for p in permutations(letters) if "".join(p) != letters]
+    return [Edit(f"{text_of(target)}.{c}", f".{letters} -> .{c}") for c in choices]
+
+
+def _declarations(root: Node) -> list[_Declared]:
+    """Every float/vector name declared in the program, with where it is visible."""
+    found: list[_Declared] = []
+
+    def visit(node: Node, scope: tuple[int, int]) -> None:
+        if node.type in ("compound_statement", "for_statement"):
+            scope = (node.start_byte, node.end_byte)
+        if node.type in ("declaration", "parameter_declaration"):
+            kind = node.child_by_field_name("type")
+            for declarator in node.children_by_field_name("declarator"):
+                name = (
+                    declarator.child_by_field_name("declarator")
+                    if declarator.type == "init_declarator"
+                    else declarator
+                )
+                if kind is not None and name is not None and name.type == "identifier":
+                    where = scope
+                    if node.type == "parameter_declaration":
+                        body = _function_body(node)
+                        where = (body.start_byte, body.end_byte) if body is not None else scope
+                    found.append(_Declared(text_of(name), text_of(kind), name.end_byte, where))
+        for child in node.children:
+            visit(child, scope)
+
+    visit(root, (root.start_byte, root.end_byte))
+    return found
+
+
+def _function_body(node: Node) -> Node | None:
+    while node.parent is not None and node.type != "function_definition":
+        node = node.parent
+    return node.child_by_field_name("body") if node.type == "function_definition" else None
+
+
+def _visible(node: Node, declarations: list[_Declared]) -> list[_Declared]:
+    return [
+        d for d in declarations
+        if d.start < node.start_byte and d.scope[0] <= node.start_byte < d.scope[1]
+    ]  # fmt: skip
+
+
+def _type_of(node: Node, declarations: list[_Declared]) -> str | None:
+    """The declared type of the name `node` reads (the innermost, latest declaration)."""
+    mine = [d for d in _visible(node, declarations) if d.name == text_of(node)]
+    return mine[-1].type if mine else None
+
+
+def _name_edits(node: Node, declarations: list[_Declared]) -> list[Edit]:
+    name = text_of(node)
+    visible = _visible(node, declarations)
+    kind = _type_of(node, declarations)
+    if kind not in SWAPPED_TYPES:
+        return []
+    others: list[str] = []
+    for d in visible:
+        if d.type == kind and d.name != name and d.name not in others:
+            others.append(d.name)
+    return [Edit(other, f"{name} -> {other}") for other in others]
+
+
+def _edits(node: Node, declarations: list[_Declared]) -> list[Edit]:
+    if node.type == "number_literal":
+        return _literal_edits(node)
+    if node.type == "binary_expression":
+        return _binary_edits(node)
+    if node.type == "unary_expression":
+        return _unary_edits(node)
+    if node.type == "field_expression":
+        return _swizzle_edits(node, declarations)
+    if node.type == "identifier":
+        return _name_edits(node, declarations)
+    return []
+
+
+_EXPRESSIONS = {"binary_expression", "unary_expression", "call_expression", "field_expression",
+                "subscript_expression", "parenthesized_expression", "conditional_expression",
+                "argument_list"}  # fmt: skip
+
+
+def _written(node: Node) -> str:
+    """The widest expression around `node` that starts on its line (what a student reads)."""
+    while (
+        node.parent is not None and node.parent.type in _EXPRESSIONS and line_of(node.parent) == line_of(node)
+    ):
+        node = node.parent
+    return text_of(node) if node.type != "argument_list" else text_of(node)[1:-1]
+
+
+def _is_const(node: Node) -> bool:
+    return any(c.type == "type_qualifier" and "const" in text_of(c) for c in node.children)
+
+
+def _editable_children(node: Node, declarations: list[_Declared]) -> list[Node]:
+    """The children of `node` whose text may be edited (see the module's list)."""
+    if node.type == "declaration":
+        if _is_const(node):
+            return []
+        return [
+            value for d in node.children_by_field_name("declarator") if d.type == "init_declarator"
+            for value in [d.child_by_field_name("value")] if value is not None
+        ]  # fmt: skip
+    if node.type == "assignment_expression":
+        left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
+        if left is None or right is None:
+            return []
+        if left.type == "identifier" and _type_of(left, declarations) not in SWAPPED_TYPES:
+            return []  # an int counter's step, or a name of unknown type
+        return [right]
+    if node.type == "for_statement":
+        update = node.child_by_field_name("update")
+        return [c for c in node.children if update is None or c.start_byte != update.start_byte]
+    if node.type == "call_expression":
+        arguments = node.child_by_field_name("arguments")
+        return [arguments] if arguments is not None else []
+    if node.type == "field_expression":
+        target = node.child_by_field_name("argument")
+        return [target] if target is not None else []
+    return [c for c in node.children if c.type not in _SKIPPED]
+
+
+def mutation_sites(text: str) -> list[Site]:
+    """Every edit site inside the program's function bodies, in source order."""
+    root = parse(text).root_node
+    declarations = _declarations(root)
+    found: list[Site] = []
+
+    def visit(node: Node) -> None:
+        edits = _edits(node, declarations)
+        if edits:
+            found.append(Site(node.start_byte, node.end_byte, line_of(node), tuple(edits), _written(node)))
+        for child in _editable_children(node, declarations):
+            visit(child)
+
+    for function in root.children:
+        body = function.child_by_field_name("body") if function.type == "function_definition" else None
+        if body is not None and not body.has_error:
+            visit(body)
+    return found
