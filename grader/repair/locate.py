@@ -125,10 +125,11 @@ def judge(
     return sorted(tried, key=lambda t: (not t.passes, t.residual, t.mutant.line))
 
 
-def relocate(main: Diagnosis, repairs: list[Tried]) -> Diagnosis | None:
+def relocate(main: Diagnosis, repairs: list[Tried], tried_lines: set[int]) -> Diagnosis | None:
     """The main diagnosis on the line a repair proves, or None where it stays: no
-    mutant repairs, or one repairs on its own line."""
-    if not repairs or any(t.mutant.line == main.line for t in repairs):
+    mutant repairs, one repairs on its own line, or its line holds no edit that was tried
+    (a definition the schema cannot edit: the repair has not tested it)."""
+    if not repairs or main.line not in tried_lines or any(t.mutant.line == main.line for t in repairs):
         return None
     best = [t for t in repairs if t.passes] or repairs
     named = [t for t in best if t.mutant.line in main.lines]
@@ -164,13 +165,18 @@ def located_by_repair(
     main_at = next((i for i, d in enumerate(diagnoses) if d.severity == "error"), None)
     if main_at is None or diagnoses[main_at].code not in REPAIRED_CODES:
         return diagnoses
-    schema = build_schema(text, mutation_sites(text), MAX_MUTANTS)
-    if schema is None:
+    outputs, schema = None, None
+    for names in (True, False):  # a schema that does not link is tried once without names
+        schema = build_schema(text, mutation_sites(text, names), MAX_MUTANTS)
+        outputs = run_schema(renderer, schema, sample) if schema is not None else None
+        if outputs is not None:
+            break
+    if outputs is None or schema is None:
         return diagnoses
     count("repair:mutants", len(schema.mutants))
-    outputs = run_schema(renderer, schema, sample)
     repairs = judge(outputs, sample, schema, tolerance) if outputs is not None else None
-    moved = relocate(diagnoses[main_at], repairs) if repairs else None
+    tried_lines = {m.line for m in schema.mutants}
+    moved = relocate(diagnoses[main_at], repairs, tried_lines) if repairs else None
     if moved is None:
         return diagnoses
     count("repair:moved")

@@ -8,6 +8,7 @@ Each edit keeps the type of what it replaces, so one program can hold them all."
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from itertools import permutations
 
@@ -20,6 +21,7 @@ _SKIPPED = {"preproc_def", "preproc_function_def", "preproc_call", "preproc_if",
             "case_statement", "array_declarator", "update_expression", "comment"}  # fmt: skip
 _VECTOR_SIZE = {"vec2": 2, "vec3": 3, "vec4": 4}
 _LETTERS = ("xyzw", "rgba", "stpq")
+_OUTPUT = re.compile(r"\b(out|inout)\b")  # an output is never read in place of a value
 
 
 @dataclass(frozen=True)
@@ -43,7 +45,7 @@ class Site:
 class _Declared:
     name: str
     type: str
-    start: int  # byte where the name is declared
+    start: int  # byte where its declarator ends (a name is not visible in its own initializer)
     scope: tuple[int, int]  # byte range where it is visible
 
 
@@ -145,8 +147,9 @@ def _declarations(root: Node) -> list[_Declared]:
     def visit(node: Node, scope: tuple[int, int]) -> None:
         if node.type in ("compound_statement", "for_statement"):
             scope = (node.start_byte, node.end_byte)
-        if node.type in ("declaration", "parameter_declaration"):
-            kind = node.child_by_field_name("type")
+        kind = node.child_by_field_name("type")
+        written_before = text_of(node)[: kind.start_byte - node.start_byte] if kind is not None else ""
+        if node.type in ("declaration", "parameter_declaration") and not _OUTPUT.search(written_before):
             for declarator in node.children_by_field_name("declarator"):
                 name = (
                     declarator.child_by_field_name("declarator")
@@ -158,7 +161,7 @@ def _declarations(root: Node) -> list[_Declared]:
                     if node.type == "parameter_declaration":
                         body = _function_body(node)
                         where = (body.start_byte, body.end_byte) if body is not None else scope
-                    found.append(_Declared(text_of(name), text_of(kind), name.end_byte, where))
+                    found.append(_Declared(text_of(name), text_of(kind), declarator.end_byte, where))
         for child in node.children:
             visit(child, scope)
 
@@ -198,7 +201,44 @@ def _name_edits(node: Node, declarations: list[_Declared]) -> list[Edit]:
     return [Edit(other, f"{name} -> {other}") for other in others]
 
 
-def _edits(node: Node, declarations: list[_Declared]) -> list[Edit]:
+def _parameter_types(root: Node) -> dict[str, list[str]]:
+    """Each function the program defines: its parameters' types, in order."""
+    found: dict[str, list[str]] = {}
+    for function in root.children:
+        declarator = (
+            function.child_by_field_name("declarator") if function.type == "function_definition" else None
+        )
+        name = declarator.child_by_field_name("declarator") if declarator is not None else None
+        listed = declarator.child_by_field_name("parameters") if declarator is not None else None
+        if name is None or listed is None:
+            continue
+        kinds = [p.child_by_field_name("type") for p in listed.children if p.type == "parameter_declaration"]
+        found[text_of(name)] = [text_of(k) if k is not None else "" for k in kinds]
+    return found
+
+
+def _argument_edits(node: Node, declarations: list[_Declared], functions: dict[str, list[str]]) -> list[Edit]:
+    """An argument of the program's own function replaced by a name of its parameter's type."""
+    listed = node.parent
+    call = listed.parent if listed is not None else None
+    if listed is None or call is None or listed.type != "argument_list" or call.type != "call_expression":
+        return []
+    function = call.child_by_field_name("function")
+    kinds = functions.get(text_of(function), []) if function is not None else []
+    arguments = [c for c in listed.children if c.is_named and c.type != "comment"]
+    place = next((i for i, c in enumerate(arguments) if c.start_byte == node.start_byte), None)
+    if place is None or place >= len(kinds) or kinds[place] not in SWAPPED_TYPES:
+        return []
+    visible = [d.name for d in _visible(node, declarations) if d.type == kinds[place]]
+    names = [n for i, n in enumerate(visible) if n not in visible[:i] and n != text_of(node)]
+    return [Edit(n, f"{text_of(node)} -> {n}") for n in names]
+
+
+def _edits(node: Node, declarations: list[_Declared], functions: dict[str, list[str]]) -> list[Edit]:
+    if node.type != "identifier" and node.parent is not None and node.parent.type == "argument_list":
+        passed = _argument_edits(node, declarations, functions)
+        if passed:
+            return passed + _edits(node, declarations, {})
     if node.type == "number_literal":
         return _literal_edits(node)
     if node.type == "binary_expression":
@@ -243,8 +283,8 @@ def _editable_children(node: Node, declarations: list[_Declared]) -> list[Node]:
         left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
         if left is None or right is None:
             return []
-        if left.type == "identifier" and _type_of(left, declarations) not in SWAPPED_TYPES:
-            return []  # an int counter's step, or a name of unknown type
+        if left.type == "identifier" and _type_of(left, declarations) in ("int", "uint"):
+            return []  # an int counter's step
         return [right]
     if node.type == "for_statement":
         update = node.child_by_field_name("update")
@@ -258,14 +298,16 @@ def _editable_children(node: Node, declarations: list[_Declared]) -> list[Node]:
     return [c for c in node.children if c.type not in _SKIPPED]
 
 
-def mutation_sites(text: str) -> list[Site]:
-    """Every edit site inside the program's function bodies, in source order."""
+def mutation_sites(text: str, names: bool = True) -> list[Site]:
+    """Every edit site inside the program's function bodies, in source order (without
+    `names`, no name is replaced by another)."""
     root = parse(text).root_node
     declarations = _declarations(root)
+    functions = _parameter_types(root)
     found: list[Site] = []
 
     def visit(node: Node) -> None:
-        edits = _edits(node, declarations)
+        edits = _edits(node, declarations, functions) if names or node.type != "identifier" else []
         if edits:
             found.append(Site(node.start_byte, node.end_byte, line_of(node), tuple(edits), _written(node)))
         for child in _editable_children(node, declarations):

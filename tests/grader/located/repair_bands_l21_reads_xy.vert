@@ -1,0 +1,30 @@
+// expect: term_mismatch @ sh[7] * x * y
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+const vec3 kdiff = vec3(0.8);
+const float c1 = 0.429043;
+const float c2 = 0.511664;
+const float c3 = 0.743125;
+const float c4 = 0.886227;
+const float c5 = 0.247708;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x;
+  float y = n.y;
+  float z = n.z;
+  vec3 band0 = c4 * sh[0] - c5 * sh[6];
+  vec3 band1 = 2.0 * c2 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  vec3 band2 = c3 * sh[6] * z * z
+             + c1 * sh[8] * (x * x - y * y)
+             + 2.0 * c1 * (sh[4] * x * y + sh[7] * x * y + sh[5] * y * z);
+  idiff = kdiff * (band0 + band1 + band2);
+  gl_Position = mc * pv;
+}
