@@ -31,6 +31,7 @@ REPAIRED = 0.1  # a mutant leaving at most this share of the RMS error repairs
 MAX_MUTANTS = 1500  # a program with more edits than this is not tried
 SAMPLE_EVERY = 4  # every 4th probe vertex (64 of the default mesh's 256)
 SAMPLE_SETS = 3  # at most this many coefficient sets
+WORST = 32  # and the vertices where the student's output is furthest from the reference
 FAITHFUL = 1e-5  # instance 0 must give the graded values within this (absolute, plus relative)
 
 
@@ -55,14 +56,18 @@ class Sample:
 def choose_sample(
     frames: list[Frame], probe_indices: NDArray[np.int64], reference: Array, graded: NDArray[np.floating]
 ) -> Sample:
-    """Up to `SAMPLE_SETS` frames of distinct coefficient sets, on every
-    `SAMPLE_EVERY`-th probe vertex."""
+    """Up to `SAMPLE_SETS` frames of distinct coefficient sets, those that fail most
+    first, on every `SAMPLE_EVERY`-th probe vertex and the `WORST` vertices that fail
+    most there (a mistake seen on part of the sphere only is in the sample)."""
+    error = np.abs(graded.astype(np.float64) - reference)
+    error = np.where(np.isfinite(error), error, np.inf).max(axis=2)  # (frames, vertices)
     picked: list[int] = []
-    for k, frame in enumerate(frames):
-        if frame.set_index not in {frames[j].set_index for j in picked}:
-            picked.append(k)
+    for k in np.argsort(-error.max(axis=1), kind="stable"):
+        if frames[int(k)].set_index not in {frames[j].set_index for j in picked}:
+            picked.append(int(k))
     picked = picked[:SAMPLE_SETS]
-    vertices = np.asarray(probe_indices[::SAMPLE_EVERY], dtype=np.int64)
+    worst = np.argsort(-error[picked].max(axis=0), kind="stable")[:WORST]
+    vertices = np.unique(np.concatenate([np.asarray(probe_indices[::SAMPLE_EVERY]), worst])).astype(np.int64)
     return Sample(
         [frames[k] for k in picked],
         vertices,
@@ -114,8 +119,8 @@ def judge(
     finite: NDArray[np.bool_] = np.asarray(np.isfinite(error).all(axis=(1, 2, 3)))
     rms = np.sqrt(np.mean(np.where(np.isfinite(error), error, 0.0) ** 2, axis=(1, 2, 3)))
     worst = np.max(np.abs(np.where(np.isfinite(error), error, np.inf)), axis=(1, 2, 3))
-    if not finite[0] or rms[0] <= 0.0:
-        return None
+    if not finite[0] or worst[0] <= tolerance:
+        return None  # the sample does not show the failure: nothing to repair on it
     sites = {m.number: m for m in schema.mutants}
     tried = [
         Tried(sites[k], float(rms[k] / rms[0]), bool(worst[k] <= tolerance), sites[k].written)
@@ -133,7 +138,9 @@ def relocate(main: Diagnosis, repairs: list[Tried], tried_lines: set[int]) -> Di
         return None
     best = [t for t in repairs if t.passes] or repairs
     named = [t for t in best if t.mutant.line in main.lines]
-    chosen = (named or best)[0]
+    # Several lines proven: the one nearest the line the measurement pointed at.
+    near = sorted(best, key=lambda t: (abs(t.mutant.line - (main.line or 0)), t.residual, t.mutant.line))
+    chosen = (named or near)[0]
     line = chosen.mutant.line
     expressions: list[dict[str, Any]] = [{"line": line, "text": " ".join(chosen.written.split())}]
     expressions += [e for e in main.detail.get("expressions", []) if int(e["line"]) != line]
@@ -151,9 +158,11 @@ def relocate(main: Diagnosis, repairs: list[Tried], tried_lines: set[int]) -> Di
 
 
 # The codes whose line is about the colour the program computes (the ones a repair can prove).
+# An output function (`clamped`, `nonlinear`) or an added term (`extra_term`) is repaired
+# by deleting it, which no edit here does: an edit that "repairs" one (a light vector made
+# zero) is degenerate, so those codes keep the reader's line.
 REPAIRED_CODES = frozenset({
-    "scale", "term_mismatch", "normal_space", "clamped", "channel_mismatch", "normal_vector",
-    "nonlinear", "extra_term", "wrong_output",
+    "scale", "term_mismatch", "normal_space", "channel_mismatch", "normal_vector", "wrong_output",
 })  # fmt: skip
 
 

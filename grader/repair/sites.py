@@ -141,7 +141,8 @@ def _swizzle_edits(node: Node, declarations: list[_Declared]) -> list[Edit]:
 
 
 def _declarations(root: Node) -> list[_Declared]:
-    """Every float/vector name declared in the program, with where it is visible."""
+    """Every name declared in the program, with where it is visible (an output is left
+    out: it is never read in place of a value)."""
     found: list[_Declared] = []
 
     def visit(node: Node, scope: tuple[int, int]) -> None:
@@ -149,19 +150,20 @@ def _declarations(root: Node) -> list[_Declared]:
             scope = (node.start_byte, node.end_byte)
         kind = node.child_by_field_name("type")
         written_before = text_of(node)[: kind.start_byte - node.start_byte] if kind is not None else ""
-        if node.type in ("declaration", "parameter_declaration") and not _OUTPUT.search(written_before):
+        if node.type == "declaration" and kind is not None and not _OUTPUT.search(written_before):
             for declarator in node.children_by_field_name("declarator"):
                 name = (
                     declarator.child_by_field_name("declarator")
                     if declarator.type == "init_declarator"
                     else declarator
                 )
-                if kind is not None and name is not None and name.type == "identifier":
-                    where = scope
-                    if node.type == "parameter_declaration":
-                        body = _function_body(node)
-                        where = (body.start_byte, body.end_byte) if body is not None else scope
-                    found.append(_Declared(text_of(name), text_of(kind), declarator.end_byte, where))
+                if name is not None and name.type == "identifier":
+                    found.append(_Declared(text_of(name), text_of(kind), declarator.end_byte, scope))
+        if node.type == "function_definition":
+            body = node.child_by_field_name("body")
+            if body is not None:
+                where = (body.start_byte, body.end_byte)
+                found.extend(_Declared(n, t, body.start_byte, where) for t, n in _parameters(node) if n)
         for child in node.children:
             visit(child, scope)
 
@@ -169,10 +171,25 @@ def _declarations(root: Node) -> list[_Declared]:
     return found
 
 
-def _function_body(node: Node) -> Node | None:
-    while node.parent is not None and node.type != "function_definition":
-        node = node.parent
-    return node.child_by_field_name("body") if node.type == "function_definition" else None
+_QUALIFIERS = {"const", "in", "out", "inout", "highp", "mediump", "lowp", "precise"}
+
+
+def _parameters(function: Node) -> list[tuple[str, str]]:
+    """A function's parameters as (type, name), read from their text (the grammar takes
+    `in` for a type); an `out` or `inout` one, or an array, as ("", name): never edited."""
+    declarator = function.child_by_field_name("declarator")
+    listed = declarator.child_by_field_name("parameters") if declarator is not None else None
+    if listed is None:
+        return []
+    made: list[tuple[str, str]] = []
+    for part in text_of(listed).strip()[1:-1].split(","):
+        words = re.findall(r"\w+", part)
+        plain = [w for w in words if w not in _QUALIFIERS]
+        if len(plain) < 2 or plain == ["void"]:
+            continue
+        writable = bool({"out", "inout"} & set(words)) or "[" in part
+        made.append(("" if writable else plain[0], plain[1]))
+    return made
 
 
 def _visible(node: Node, declarations: list[_Declared]) -> list[_Declared]:
@@ -202,18 +219,21 @@ def _name_edits(node: Node, declarations: list[_Declared]) -> list[Edit]:
 
 
 def _parameter_types(root: Node) -> dict[str, list[str]]:
-    """Each function the program defines: its parameters' types, in order."""
+    """Each function the program defines: its parameters' types, in order (under
+    `name()` too where it returns a value)."""
     found: dict[str, list[str]] = {}
     for function in root.children:
         declarator = (
             function.child_by_field_name("declarator") if function.type == "function_definition" else None
         )
         name = declarator.child_by_field_name("declarator") if declarator is not None else None
-        listed = declarator.child_by_field_name("parameters") if declarator is not None else None
-        if name is None or listed is None:
-            continue
-        kinds = [p.child_by_field_name("type") for p in listed.children if p.type == "parameter_declaration"]
-        found[text_of(name)] = [text_of(k) if k is not None else "" for k in kinds]
+        if name is not None:
+            returned = function.child_by_field_name("type")
+            # A void function's call is no value: its arguments are never exchanged as one.
+            kinds = [t for t, _ in _parameters(function)]
+            found[text_of(name)] = kinds
+            if returned is not None and text_of(returned) != "void":
+                found[f"{text_of(name)}()"] = kinds
     return found
 
 
@@ -234,6 +254,38 @@ def _argument_edits(node: Node, declarations: list[_Declared], functions: dict[s
     return [Edit(n, f"{text_of(node)} -> {n}") for n in names]
 
 
+def _exchanged_arguments(call: Node, functions: dict[str, list[str]]) -> list[Edit]:
+    """Two arguments of the program's own function, of one type, passed the other way round."""
+    function, listed = call.child_by_field_name("function"), call.child_by_field_name("arguments")
+    if function is None or listed is None or f"{text_of(function)}()" not in functions:
+        return []
+    kinds = functions[f"{text_of(function)}()"]
+    arguments = [text_of(c) for c in listed.children if c.is_named and c.type != "comment"]
+    if len(arguments) != len(kinds):
+        return []
+    edits: list[Edit] = []
+    for i in range(len(arguments)):
+        for j in range(i + 1, len(arguments)):
+            if kinds[i] in SWAPPED_TYPES and kinds[i] == kinds[j] and arguments[i] != arguments[j]:
+                exchanged = list(arguments)
+                exchanged[i], exchanged[j] = arguments[j], arguments[i]
+                said = f"{arguments[i]} and {arguments[j]} exchanged"
+                edits.append(Edit(f"{text_of(function)}({', '.join(exchanged)})", said))
+    return edits
+
+
+def _dropped_step(node: Node, declarations: list[_Declared]) -> list[Edit]:
+    """`v += t` (or `-=`) of a float or vector without its term: a step written once too often."""
+    left, operator = node.child_by_field_name("left"), node.child_by_field_name("operator")
+    right = node.child_by_field_name("right")
+    if left is None or operator is None or right is None or text_of(operator) not in ("+=", "-="):
+        return []
+    if left.type != "identifier" or _type_of(left, declarations) not in SWAPPED_TYPES:
+        return []
+    written = f"{text_of(left)} {text_of(operator)} {text_of(right)}"
+    return [Edit(f"{text_of(left)} {text_of(operator)} 0.0 * ({text_of(right)})", f"{written} left out")]
+
+
 def _edits(node: Node, declarations: list[_Declared], functions: dict[str, list[str]]) -> list[Edit]:
     if node.type != "identifier" and node.parent is not None and node.parent.type == "argument_list":
         passed = _argument_edits(node, declarations, functions)
@@ -241,6 +293,10 @@ def _edits(node: Node, declarations: list[_Declared], functions: dict[str, list[
             return passed + _edits(node, declarations, {})
     if node.type == "number_literal":
         return _literal_edits(node)
+    if node.type == "call_expression":
+        return _exchanged_arguments(node, functions)
+    if node.type == "assignment_expression":
+        return _dropped_step(node, declarations)
     if node.type == "binary_expression":
         return _binary_edits(node)
     if node.type == "unary_expression":
