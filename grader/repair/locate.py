@@ -22,7 +22,7 @@ from grader.gpu.context import link_program
 from grader.gpu.renderer import SceneRenderer
 from grader.meter import count
 from grader.repair.schema import Mutant, Schema, build_schema
-from grader.repair.sites import mutation_sites
+from grader.repair.sites import mutation_sites, testable_lines
 from grader.report import Diagnosis
 from grader.scenes.frames import Frame
 
@@ -132,8 +132,9 @@ def judge(
 
 def relocate(main: Diagnosis, repairs: list[Tried], tried_lines: set[int]) -> Diagnosis | None:
     """The main diagnosis on the line a repair proves, or None where it stays: no
-    mutant repairs, one repairs on its own line, or its line holds no edit that was tried
-    (a definition the schema cannot edit: the repair has not tested it)."""
+    mutant repairs, one repairs on its own line, or its line is not among `tried_lines`
+    (a definition the schema never edits, a global or `const` one, a macro: the repair
+    has not tested it)."""
     if not repairs or main.line not in tried_lines or any(t.mutant.line == main.line for t in repairs):
         return None
     best = [t for t in repairs if t.passes] or repairs
@@ -184,7 +185,7 @@ def located_by_repair(
         return diagnoses
     count("repair:mutants", len(schema.mutants))
     repairs = judge(outputs, sample, schema, tolerance) if outputs is not None else None
-    tried_lines = {m.line for m in schema.mutants}
+    tried_lines = testable_lines(text)
     moved = relocate(diagnoses[main_at], repairs, tried_lines) if repairs else None
     if moved is None:
         return diagnoses

@@ -374,3 +374,25 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
         if body is not None and not body.has_error:
             visit(body)
     return found
+
+
+def testable_lines(text: str) -> set[int]:
+    """The lines a repair can test: inside a function body, outside `const` declarations
+    and preprocessor lines (a definition there is never edited, so never disproved)."""
+    root = parse(text).root_node
+    lines: set[int] = set()
+
+    def lines_of(node: Node) -> set[int]:
+        return set(range(line_of(node), int(node.end_point[0]) + 2))
+
+    def untested(node: Node) -> set[int]:
+        definition = node.type == "declaration" and _is_const(node)
+        if definition or (node.type in _SKIPPED and node.type != "comment"):
+            return lines_of(node)
+        return set().union(*(untested(c) for c in node.children)) if node.children else set()
+
+    for function in root.children:
+        body = function.child_by_field_name("body") if function.type == "function_definition" else None
+        if body is not None:
+            lines |= lines_of(body) - untested(body)
+    return lines

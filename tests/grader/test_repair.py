@@ -7,6 +7,7 @@ import re
 from pathlib import Path
 
 from grader.config import GradeConfig
+from grader.repair import sites as repair_sites
 from grader.repair.locate import relocate
 from grader.repair.schema import SELECTOR, build_schema
 from grader.repair.sites import LECTURE, Site, mutation_sites
@@ -98,3 +99,8 @@ def test_repair_changes_no_verdict_no_code_and_no_graded_value(engine) -> None: 
             assert first.line == 19 and first.detail["repair"]["moved_from"] == 34
             before = next(d for d in without.diagnoses if d.severity == "error")
             assert before.line == 34 and before.message == first.message
+
+
+def test_only_lines_inside_function_bodies_and_not_const_are_testable() -> None:
+    text = "const float k = 1.0;\nvoid main(void)\n{\n  const float c = 2.0;\n  float a = c; // note\n}\n"
+    assert repair_sites.testable_lines(text) == {3, 5, 6}
