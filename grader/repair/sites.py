@@ -282,6 +282,8 @@ def _dropped_step(node: Node, declarations: list[_Declared]) -> list[Edit]:
         return []
     if left.type != "identifier" or _type_of(left, declarations) not in SWAPPED_TYPES:
         return []
+    if _steps_a_loop(node, text_of(left)):
+        return []
     written = f"{text_of(left)} {text_of(operator)} {text_of(right)}"
     return [Edit(f"{text_of(left)} {text_of(operator)} 0.0 * ({text_of(right)})", f"{written} left out")]
 
@@ -326,6 +328,20 @@ def _is_const(node: Node) -> bool:
     return any(c.type == "type_qualifier" and "const" in text_of(c) for c in node.children)
 
 
+_LOOPS = ("for_statement", "while_statement", "do_statement")
+
+
+def _steps_a_loop(node: Node, name: str) -> bool:
+    """Whether `node` lies in a loop whose condition reads `name`."""
+    outer = node.parent
+    while outer is not None:
+        condition = outer.child_by_field_name("condition") if outer.type in _LOOPS else None
+        if condition is not None and re.search(rf"\b{re.escape(name)}\b", text_of(condition)):
+            return True
+        outer = outer.parent
+    return False
+
+
 def _editable_children(node: Node, declarations: list[_Declared]) -> list[Node]:
     """The children of `node` whose text may be edited (see the module's list)."""
     if node.type == "declaration":
@@ -341,6 +357,8 @@ def _editable_children(node: Node, declarations: list[_Declared]) -> list[Node]:
             return []
         if left.type == "identifier" and _type_of(left, declarations) in ("int", "uint"):
             return []  # an int counter's step
+        if _steps_a_loop(node, text_of(left)):
+            return []  # a float counter's step: an edit could make its loop endless
         return [right]
     if node.type == "for_statement":
         update = node.child_by_field_name("update")

@@ -104,3 +104,9 @@ def test_repair_changes_no_verdict_no_code_and_no_graded_value(engine) -> None: 
 def test_only_lines_inside_function_bodies_and_not_const_are_testable() -> None:
     text = "const float k = 1.0;\nvoid main(void)\n{\n  const float c = 2.0;\n  float a = c; // note\n}\n"
     assert repair_sites.testable_lines(text) == {3, 5, 6}
+
+
+def test_a_float_loop_counters_step_is_never_edited() -> None:
+    text = "void main(void)\n{\n  float x = 1.0;\n  while (x > 0.0)\n    x -= 0.25;\n}\n"
+    sites = mutation_sites(text)
+    assert not _edits_on(sites, 5) and _edits_on(sites, 4)
