@@ -137,7 +137,12 @@ def relocate(main: Diagnosis, repairs: list[Tried], tried_lines: set[int]) -> Di
     has not tested it)."""
     if not repairs or main.line not in tried_lines or any(t.mutant.line == main.line for t in repairs):
         return None
-    best = [t for t in repairs if t.passes] or repairs
+    # Only an edit that passes moves the line: one that leaves 10 % of the error proves
+    # little where the error is dominated by a few vertices (kdiff made 0 "repairs" a
+    # normal infinite along z), but it still confirms the reader's line above.
+    best = [t for t in repairs if t.passes]
+    if not best:
+        return None
     named = [t for t in best if t.mutant.line in main.lines]
     # Several lines proven: the one nearest the line the measurement pointed at.
     near = sorted(best, key=lambda t: (abs(t.mutant.line - (main.line or 0)), t.residual, t.mutant.line))
