@@ -33,21 +33,30 @@ def build_schema(text: str, sites: list[Site] | None = None, limit: int | None =
     """The program with every site's edits behind the instance number; None when it holds
     no site or more than `limit` mutants."""
     sites = mutation_sites(text) if sites is None else sites
-    total = sum(len(s.edits) for s in sites)
+    total = (
+        sum(1 for s in sites for e in s.edits if not e.pair)
+        + sum(1 for s in sites for e in s.edits if e.pair) // 2
+    )
     if not sites or (limit is not None and total > limit):
         return None
     data = text.encode("utf-8")
     numbered: list[tuple[Site, list[Mutant]]] = []
-    count = 0
+    listed: list[Mutant] = []
+    halves: dict[str, Mutant] = {}  # an exchange's first half, by its pair
     for site in sites:
         made = []
         for edit in site.edits:
-            count += 1
-            made.append(Mutant(count, site.line, edit, site.written))
+            first = halves.get(edit.pair) if edit.pair else None
+            mutant = Mutant(first.number if first else len(listed) + 1, site.line, edit, site.written)
+            if first is None:
+                listed.append(mutant)
+                if edit.pair:
+                    halves[edit.pair] = mutant
+            made.append(mutant)
         numbered.append((site, made))
     ordered = sorted(numbered, key=lambda pair: (pair[0].start, -pair[0].end))
     rendered, _ = _render(data, ordered, 0, len(data), 0)
-    return Schema(rendered, tuple(m for _, made in numbered for m in made))
+    return Schema(rendered, tuple(listed))
 
 
 def _render(

@@ -30,6 +30,7 @@ class Edit:
 
     text: str
     said: str  # what was changed, e.g. "x -> y"
+    pair: str = ""  # an exchange's two halves share it (`grader.repair.pairs`)
 
 
 @dataclass(frozen=True)
@@ -375,15 +376,24 @@ def _editable_children(node: Node, declarations: list[_Declared]) -> list[Node]:
 def mutation_sites(text: str, names: bool = True) -> list[Site]:
     """Every edit site inside the program's function bodies, in source order (without
     `names`, no name is replaced by another)."""
+    from grader.repair.pairs import Use, exchanges, merged  # it builds on this module's types
+
     root = parse(text).root_node
     declarations = _declarations(root)
     functions = _parameter_types(root)
     found: list[Site] = []
+    uses: list[Use] = []
+    declared: list[Node] = []
 
     def visit(node: Node) -> None:
         edits = _edits(node, declarations, functions) if names or node.type != "identifier" else []
         if edits:
             found.append(Site(node.start_byte, node.end_byte, line_of(node), tuple(edits), _written(node)))
+        kind = _type_of(node, declarations) if node.type == "identifier" else None
+        if names and kind in SWAPPED_TYPES:
+            uses.append(Use(node, str(kind)))
+        if node.type == "declaration" and not _is_const(node):
+            declared.append(node)
         for child in _editable_children(node, declarations):
             visit(child)
 
@@ -391,7 +401,7 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
         body = function.child_by_field_name("body") if function.type == "function_definition" else None
         if body is not None and not body.has_error:
             visit(body)
-    return found
+    return merged(found, exchanges(uses, declared))
 
 
 def testable_lines(text: str) -> set[int]:

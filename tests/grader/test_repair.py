@@ -110,3 +110,12 @@ def test_a_float_loop_counters_step_is_never_edited() -> None:
     text = "void main(void)\n{\n  float x = 1.0;\n  while (x > 0.0)\n    x -= 0.25;\n}\n"
     sites = mutation_sites(text)
     assert not _edits_on(sites, 5) and _edits_on(sites, 4)
+
+
+def test_an_exchange_is_one_mutant_in_two_places() -> None:
+    text = "void main(void)\n{\n  vec3 n = vec3(1.0);\n  float x = n.x, y = n.z, z = n.y;\n}\n"
+    schema = build_schema(text)
+    assert schema is not None
+    exchanged = [m for m in schema.mutants if m.edit.said == "n.z and n.y exchanged"]
+    assert len(exchanged) == 1 and exchanged[0].line == 4
+    assert schema.text.count(f"{SELECTOR} == {exchanged[0].number} ?") == 2
