@@ -21,6 +21,7 @@ from grader.errors import LinkFailed
 from grader.gpu.context import link_program
 from grader.gpu.renderer import SceneRenderer
 from grader.meter import count
+from grader.repair.flow import Flow, flow_of, same_chain
 from grader.repair.schema import Mutant, Schema, build_schema
 from grader.repair.sites import mutation_sites, testable_lines
 from grader.report import Diagnosis
@@ -130,17 +131,28 @@ def judge(
     return sorted(tried, key=lambda t: (not t.passes, t.residual, t.mutant.line))
 
 
-def relocate(main: Diagnosis, repairs: list[Tried], tried_lines: set[int]) -> Diagnosis | None:
+def _along(flow: Flow, reader: int, tried: Tried) -> bool:
+    edit = tried.mutant.edit
+    return same_chain(flow, reader, tried.mutant.line, edit.replaced, edit.text if edit.replaced else "")
+
+
+def relocate(
+    main: Diagnosis, repairs: list[Tried], tried_lines: set[int], flow: Flow | None = None
+) -> Diagnosis | None:
     """The main diagnosis on the line a repair proves, or None where it stays: no
     mutant repairs, one repairs on its own line, or its line is not among `tried_lines`
     (a definition the schema never edits, a global or `const` one, a macro: the repair
-    has not tested it)."""
+    has not tested it), or every passing edit only moves along the reader's own
+    definition-use chain (`grader.repair.flow`)."""
     if not repairs or main.line not in tried_lines or any(t.mutant.line == main.line for t in repairs):
         return None
     # Only an edit that passes moves the line: one that leaves 10 % of the error proves
     # little where the error is dominated by a few vertices (kdiff made 0 "repairs" a
     # normal infinite along z), but it still confirms the reader's line above.
     best = [t for t in repairs if t.passes]
+    if flow is not None:
+        reader = main.line or 0
+        best = [t for t in best if not _along(flow, reader, t)]
     if not best:
         return None
     named = [t for t in best if t.mutant.line in main.lines]
@@ -191,7 +203,7 @@ def located_by_repair(
     count("repair:mutants", len(schema.mutants))
     repairs = judge(outputs, sample, schema, tolerance) if outputs is not None else None
     tried_lines = testable_lines(text)
-    moved = relocate(diagnoses[main_at], repairs, tried_lines) if repairs else None
+    moved = relocate(diagnoses[main_at], repairs, tried_lines, flow_of(text)) if repairs else None
     if moved is None:
         return diagnoses
     count("repair:moved")

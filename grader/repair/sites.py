@@ -31,6 +31,7 @@ class Edit:
     text: str
     said: str  # what was changed, e.g. "x -> y"
     pair: str = ""  # an exchange's two halves share it (`grader.repair.pairs`)
+    replaced: str = ""  # the name a name edit replaces
 
 
 @dataclass(frozen=True)
@@ -216,7 +217,7 @@ def _name_edits(node: Node, declarations: list[_Declared]) -> list[Edit]:
     for d in visible:
         if d.type == kind and d.name != name and d.name not in others:
             others.append(d.name)
-    return [Edit(other, f"{name} -> {other}") for other in others]
+    return [Edit(other, f"{name} -> {other}", replaced=name) for other in others]
 
 
 def _parameter_types(root: Node) -> dict[str, list[str]]:

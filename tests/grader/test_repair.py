@@ -119,3 +119,14 @@ def test_an_exchange_is_one_mutant_in_two_places() -> None:
     exchanged = [m for m in schema.mutants if m.edit.said == "n.z and n.y exchanged"]
     assert len(exchanged) == 1 and exchanged[0].line == 4
     assert schema.text.count(f"{SELECTOR} == {exchanged[0].number} ?") == 2
+
+
+def test_a_bypass_of_the_readers_local_is_its_own_chain() -> None:
+    from grader.repair.flow import flow_of, same_chain
+
+    text = "void main(void)\n{\n  vec3 grey = vec3(E.r);\n  idiff = grey;\n  int k = 1;\n"
+    text += "  idiff = sh[k];\n}\n"
+    flow = flow_of(text)
+    assert same_chain(flow, 3, 4, "grey", "E")  # grey -> E on the use: the definition is wrong
+    assert same_chain(flow, 6, 5, "")  # the index the reader's line reads, re-defined
+    assert not same_chain(flow, 5, 4, "grey", "E")
