@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from itertools import combinations
 
-from grader.repair.sites import Edit, Site
+from grader.repair.edits import Edit, Site
 from grader.source.syntax import Node, line_of, text_of
 
 MAX_PAIRS = 45  # exchanges tried in one statement

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from grader.repair.sites import Edit, Site, mutation_sites
+from grader.repair.edits import Edit, Site
+from grader.repair.sites import mutation_sites
 
 SELECTOR = "gl_InstanceID"
 

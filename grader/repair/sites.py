@@ -12,6 +12,8 @@ import re
 from dataclasses import dataclass
 from itertools import permutations
 
+from grader.repair.edits import Edit, Site
+from grader.repair.pairs import Use, exchanges, merged
 from grader.source.syntax import Node, line_of, parse, text_of
 
 # The lecture's constants (k1..k5) and their doubles, the values a float literal is tried at.
@@ -22,25 +24,6 @@ _SKIPPED = {"preproc_def", "preproc_function_def", "preproc_call", "preproc_if",
 _VECTOR_SIZE = {"vec2": 2, "vec3": 3, "vec4": 4}
 _LETTERS = ("xyzw", "rgba", "stpq")
 _OUTPUT = re.compile(r"\b(out|inout)\b")  # an output is never read in place of a value
-
-
-@dataclass(frozen=True)
-class Edit:
-    """One mutant: `text` in place of the node's text."""
-
-    text: str
-    said: str  # what was changed, e.g. "x -> y"
-    pair: str = ""  # an exchange's two halves share it (`grader.repair.pairs`)
-    replaced: str = ""  # the name a name edit replaces
-
-
-@dataclass(frozen=True)
-class Site:
-    start: int  # byte range of the node edited
-    end: int
-    line: int  # 1-based
-    edits: tuple[Edit, ...]
-    written: str = ""  # the expression it is part of, as written from its line on
 
 
 @dataclass(frozen=True)
@@ -377,8 +360,6 @@ def _editable_children(node: Node, declarations: list[_Declared]) -> list[Node]:
 def mutation_sites(text: str, names: bool = True) -> list[Site]:
     """Every edit site inside the program's function bodies, in source order (without
     `names`, no name is replaced by another)."""
-    from grader.repair.pairs import Use, exchanges, merged  # it builds on this module's types
-
     root = parse(text).root_node
     declarations = _declarations(root)
     functions = _parameter_types(root)

@@ -8,9 +8,10 @@ from pathlib import Path
 
 from grader.config import GradeConfig
 from grader.repair import sites as repair_sites
+from grader.repair.edits import Site
 from grader.repair.locate import relocate
 from grader.repair.schema import SELECTOR, build_schema
-from grader.repair.sites import LECTURE, Site, mutation_sites
+from grader.repair.sites import LECTURE, mutation_sites
 from grader.report import Diagnosis
 from grader.text import Text
 
