@@ -266,7 +266,11 @@ def _repaired(run: GradeRun, expected: ExpectedFrames, captured: Captured) -> li
 
     renderer = run.renderer
     sample = choose_sample(expected.frames, renderer.probe_indices, expected.colours, captured.outputs)
-    return located_by_repair(run.report.diagnoses, renderer, run.compiler_text, sample, run.config.tolerance)
+    diagnoses, tolerance = run.report.diagnoses, run.config.tolerance
+    try:
+        return located_by_repair(diagnoses, renderer, run.compiler_text, sample, tolerance)
+    except RecursionError:  # a pathologically nested source: the reader's lines stand
+        return diagnoses
 
 
 def _score(expected: ExpectedFrames, captured: Captured, config: GradeConfig) -> list[FrameResult]:
