@@ -184,6 +184,11 @@ REPAIRED_CODES = frozenset({
 })  # fmt: skip
 
 
+def _sign_of_band1(main: Diagnosis) -> bool:
+    """True for a finding the numbers cannot tell from the normal negated (band 1's sign)."""
+    return main.detail.get("kind") == "band1_sign" or main.detail.get("axes") == ["-x", "-y", "-z"]
+
+
 def located_by_repair(
     diagnoses: list[Diagnosis], renderer: SceneRenderer, text: str, sample: Sample, tolerance: float
 ) -> list[Diagnosis]:
@@ -202,6 +207,10 @@ def located_by_repair(
         return diagnoses
     count("repair:mutants", len(schema.mutants))
     repairs = judge(outputs, sample, schema, tolerance) if outputs is not None else None
+    if repairs and _sign_of_band1(diagnoses[main_at]):
+        # Band 1 negated is the formula at -n: negating the normal "repairs" it as well as
+        # the minus the reader found, so a negation proves nothing the reader did not decide.
+        repairs = [t for t in repairs if not t.mutant.edit.said.endswith(" negated")]
     tried_lines = testable_lines(text)
     moved = relocate(diagnoses[main_at], repairs, tried_lines, flow_of(text)) if repairs else None
     if moved is None:
