@@ -30,12 +30,12 @@ PROBE_DATA = Path(os.environ.get("GRADER_TEST_SHARED") or ROOT.parent / "shared"
 # The services tests that mostly wait (outages, leases, killed workers, per-client caps:
 # about 600 of the 706 s the 136 services tests took one after another), in two lanes
 # of their own beside a third that holds the rest, balanced by `--durations`: 463 s
-# for the three lanes at once (`-m services -n 3`, load 6 to 18).  Three, not four: each
+# for the three lanes at once (`-m services -n 3`, load 6 to 18); test_storage_faults
+# moved to the third lane when a full run gave lane a 734 s, b 629 s, the rest 255 s.  Three, not four: each
 # lane's apps and workers hold PostgreSQL connections, and a stock server allows 100;
 # three lanes peaked at 81 (`pg_stat_activity`, every 0.5 s), as two did.
 _SERVICE_LANES = {
     "tests/app/scale/test_queue_fairness.py": "services-waits-a",
-    "tests/app/test_storage_faults.py": "services-waits-a",
     "tests/app/scale/test_queue_lti.py": "services-waits-a",
     "tests/app/scale/test_queue_delivery.py": "services-waits-b",
     "tests/app/scale/test_queue_backend.py": "services-waits-b",
