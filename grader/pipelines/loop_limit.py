@@ -22,10 +22,11 @@ from grader.gpu.renderer import SceneRenderer
 from grader.report import GradeReport
 from grader.scenes.frames import Frame
 from grader.scenes.model import Scene
-from grader.source.endless import WRITTEN, with_loops_kept
+from grader.source.endless import with_loops_kept
 from grader.source.loops import (
     BUSIEST_OUTPUT,
     CUT_OUTPUT,
+    WRITTEN,
     Loop,
     loop_limit_diagnosis,
     with_loop_counters,
@@ -47,7 +48,10 @@ def cut_vertices(extra: NDArray[np.float32] | None, graded: int) -> tuple[int, i
     """(vertices cut, frames with a cut, first such frame) among the graded frames."""
     if extra is None:
         return 0, 0, None
-    cut = extra[:graded, :, 0] > 0.5
+    with np.errstate(invalid="ignore"):  # an output never written holds anything, NaN too
+        flag = extra[:graded, :, 0].astype(np.float64) - WRITTEN
+        written = np.isfinite(flag) & (np.abs(flag - np.rint(flag)) < 1e-3) & (flag > -0.5) & (flag < 2.5)
+    cut = ~written | (flag > 0.5)
     frames = np.flatnonzero(cut.any(axis=1))
     return int(cut.sum()), len(frames), (int(frames[0]) if len(frames) else None)
 

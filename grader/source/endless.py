@@ -13,7 +13,14 @@ the budget is measured by grader.pipelines.loop_limit with every loop kept.
 from __future__ import annotations
 
 from grader.report import Diagnosis
-from grader.source.loops import BUSIEST_OUTPUT, CUT_OUTPUT, DRIVER_LOOP_LIMIT, STUDENT_MAIN, rename_main
+from grader.source.loops import (
+    BUSIEST_OUTPUT,
+    CUT_OUTPUT,
+    DRIVER_LOOP_LIMIT,
+    STUDENT_MAIN,
+    WRITTEN,
+    rename_main,
+)
 from grader.source.paths import always_true, descendants, functions_of
 from grader.source.syntax import Node, line_of, parse, text_of
 from grader.text import Text
@@ -181,7 +188,6 @@ def unproven_loops(text: str) -> list[int]:
     return sorted({line_of(loop) for loop in loops if not _ends(loop, functions)})
 
 
-WRITTEN = 1000.0  # added to the kept variant's vertex outputs: they were written
 
 
 def with_loops_kept(text: str, stage: str = "vertex") -> tuple[str, list[int]] | None:

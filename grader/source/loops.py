@@ -32,6 +32,10 @@ from grader.text import Text
 
 DRIVER_LOOP_LIMIT = 65536  # what the messages say; llvmpipe cuts at 65535 or 65536 passes
 CUT_OUTPUT = "_grader_loop_cut"
+# Added to the sentinel's vertex output, and to the kept variant's (grader.source.endless):
+# where a loop has no exit the compiler drops the code after it, and the capture then
+# holds whatever the buffer held, so a value without the mark was never written (a cut).
+WRITTEN = 1000.0
 BUSIEST_OUTPUT = "_grader_busiest_loop"
 STUDENT_MAIN = "_grader_student_main"
 _COUNTS = "_grader_loop_passes"
@@ -148,7 +152,8 @@ def with_loop_sentinel(text: str, stage: str = "vertex") -> str | None:
     """The student's shader with the sentinel after its `main` (None: no main found).
 
     The extra output `_grader_loop_cut` is 0 where the sentinel ran both iterations and
-    1 or 2 where the loops before it had used up the driver's iteration budget: one
+    1 or 2 where the loops before it had used up the driver's iteration budget (plus
+    `WRITTEN` in the vertex stage, so an output never written shows as a cut): one
     more transform-feedback float per vertex, or for a fragment shader a second colour
     output (location 1: the student's own output keeps location 0), one per pixel.
     """
@@ -156,6 +161,7 @@ def with_loop_sentinel(text: str, stage: str = "vertex") -> str | None:
     if renamed is None:
         return None
     where = "layout (location = 1) " if stage == "fragment" else ""
+    mark = "" if stage == "fragment" else f" + {WRITTEN}"
     return (
         f"{renamed}\n"
         "uniform int _grader_zero;\n"
@@ -164,7 +170,7 @@ def with_loop_sentinel(text: str, stage: str = "vertex") -> str | None:
         f"  {STUDENT_MAIN}();\n"
         "  int passes = 0;\n"
         "  for (int i = 0; i < _grader_zero + 2; ++i) ++passes;\n"
-        f"  {CUT_OUTPUT} = float(2 - passes);\n"
+        f"  {CUT_OUTPUT} = float(2 - passes){mark};\n"
         "}\n"
     )
 

@@ -7,6 +7,7 @@ import re
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from grader.config import SHADERS_DIR, GradeConfig
@@ -246,3 +247,17 @@ def test_the_loop_whose_own_counter_is_never_stepped_is_named() -> None:
     assert never_stepped(stepped_in_body) is None
     counted = "void main() {\n  for (int k = 0; k < 9; ++k) {}\n}\n"
     assert never_stepped(counted) is None
+
+
+def test_a_sentinel_value_without_its_written_mark_is_a_cut() -> None:
+    """Where a loop has no exit, the code after the student's main never runs and the
+    sentinel's capture holds whatever the buffer held (heldout3's ng35 read as `non_finite`
+    once, after other grades): only a value carrying the mark counts as not cut."""
+    from grader.pipelines.loop_limit import cut_vertices
+    from grader.source.loops import WRITTEN
+
+    flags = np.array([WRITTEN, WRITTEN + 1.0, WRITTEN + 2.0, 0.0, 3.7e12, np.nan, -WRITTEN], np.float32)
+    extra = flags.reshape(1, -1, 1)
+    cut, frames, first = cut_vertices(extra, graded=1)
+    assert (cut, frames, first) == (6, 1, 0)
+    assert cut_vertices(np.full((2, 3, 1), WRITTEN, np.float32), graded=2) == (0, 0, None)
