@@ -18,7 +18,13 @@ from grader.errors import LinkFailed
 from grader.gpu.context import compile_stage, link_program, uncached
 from grader.report import Diagnosis
 from grader.scenes.model import Scene
-from grader.source.compile_hints import explain, header_advice, portability_warnings, version_line
+from grader.source.compile_hints import (
+    explain,
+    header_advice,
+    portability_warnings,
+    unfinished_above,
+    version_line,
+)
 from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
 from grader.source.loops import CUT_OUTPUT, mentions_loops, with_loop_sentinel
@@ -86,13 +92,23 @@ def _compile_diagnosis(
     )
     if message.column:
         where += Text(f", column {message.column}", f" {message.column} 文字目")
-    return Diagnosis.of(
+    open_above = unfinished_above(message.text, message.line, source.lines)
+    if open_above is not None:
+        hint = Text(
+            f" Line {open_above}, before it, does not end its statement: add the ';' (or the ')') "
+            "it lacks at its end.",
+            f" その前の {open_above} 行目で文が終わっていません。行末に足りない ';'（または ')'）を"
+            "書いてください。",
+        )
+    line = open_above or message.line
+    made = Diagnosis.of(
         "compile_error" if message.severity == "error" else "compiler_warning",
         "error" if message.severity == "error" else "warning",
-        Text(f"{where.en}: {said.en}.{hint.en}", f"{where.ja}: {said.ja}。{hint.ja}", message.line),
-        column=message.column,
+        Text(f"{where.en}: {said.en}.{hint.en}", f"{where.ja}: {said.ja}。{hint.ja}", line),
+        column=None if open_above else message.column,
         detail={"excerpt": message.with_source(source.lines)},
     )
+    return replace(made, lines=(open_above, message.line)) if open_above and message.line else made
 
 
 def _non_ascii_diagnoses(source: ShaderSource) -> list[Diagnosis]:

@@ -414,3 +414,42 @@ def _removed_word(word: str, line: int) -> Text:
         f"コアプロファイルでは拒否されます。代わりに {instead.ja} を使ってください。",
         line=line,
     )
+
+
+# Mesa's words where a statement was left open: the token after it is unexpected.
+_EXPECTING_END = re.compile(r"syntax error, unexpected (\S+?),? expecting .*';'")
+# What the unexpected token is, by the start of the line it must begin (Mesa's columns are
+# not the token's: "line 29, column 8" for a `k2` at column 15, so the text decides).
+_LINE_STARTS = {
+    "CONST_TOK": r"const\b",
+    "BASIC_TYPE_TOK": r"(?:float|int|uint|bool|double|[ibud]?vec[234]|d?mat[234](?:x[234])?)\b",
+    "IDENTIFIER": r"[A-Za-z_]\w*",
+    "NEW_IDENTIFIER": r"[A-Za-z_]\w*",
+    "UNIFORM": r"uniform\b",
+    "OUT": r"out\b",
+    "IN": r"in\b",
+    "LAYOUT_TOK": r"layout\b",
+    "RETURN": r"return\b",
+    "FOR": r"for\b",
+    "IF": r"if\b",
+}
+
+
+def unfinished_above(text: str, line: int | None, lines: list[str]) -> int | None:
+    """The line a missing ';' belongs to, where Mesa reports the next line's first token
+    (`const float c3 = 0.743125` then `const float c4`: "line 20, unexpected CONST_TOK,
+    expecting ',' or ';'"); None where that token does not begin its line, or the code
+    line above ends a statement, opens or closes a block, or is a directive."""
+    found = _EXPECTING_END.search(text)
+    if line is None or found is None or found.group(1) not in _LINE_STARTS:
+        return None
+    if not re.match(_LINE_STARTS[found.group(1)], lines[line - 1].lstrip()):
+        return None
+    for number in range(line - 1, 0, -1):
+        code = lines[number - 1].split("//")[0].strip()
+        if not code:
+            continue
+        if code.endswith((";", "{", "}", ",")) or code.startswith("#") or code.endswith("*/"):
+            return None
+        return number
+    return None

@@ -103,3 +103,49 @@ def test_template_header_has_no_advice_and_no_warning() -> None:
     assert header_advice(REFERENCE) is None
     assert portability_warnings(REFERENCE) == []
     assert portability_warnings(REFERENCE.replace("410 core", "150 core")) == []
+
+
+# A statement left open: Mesa reports the next line's first token; the ';' goes above.
+UNFINISHED = {
+    "const": ("const vec3 kdiff", "const float q = 1.0\nconst vec3 kdiff", "const float q = 1.0"),
+    "comment between": (
+        "vec3 n = normalize((mg * nv).xyz);",
+        "vec3 n = normalize((mg * nv).xyz)\n  // 法線 (the normal)\n",
+        "  vec3 n = normalize((mg * nv).xyz)",
+    ),
+    "local": ("z = n.z;", "z = n.z", "  float x = n.x, y = n.y, z = n.z"),
+    "sum": ("sh[2] * z);", "sh[2] * z)", "         + 2.0 * k2 * (sh[3] * x + sh[1] * y + sh[2] * z)"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(UNFINISHED))
+def test_a_missing_semicolon_is_pointed_at_the_line_it_belongs_to(engine, name: str) -> None:  # type: ignore[no-untyped-def]
+    old, new, open_line = UNFINISHED[name]
+    text = REFERENCE.replace(old, new, 1)
+    assert text != REFERENCE
+    report = engine.grade(text.encode(), "a.vert", CONFIG).report
+    first = report.diagnoses[0]
+    rows = text.split("\n")
+    assert report.status == "compile_error" and first.code == "compile_error"
+    assert first.line is not None and rows[first.line - 1] == open_line, (first.line, first.message)
+    assert first.lines[1] > first.line  # Mesa's own line stays listed second
+    assert f"Line {first.line}, before it" in first.message and f"{first.line} 行目で文が" in first.message_ja
+
+
+def test_an_error_whose_line_above_is_finished_stays_on_mesas_line(engine) -> None:  # type: ignore[no-untyped-def]
+    text = _before_last("  vec3 q = vec3(1.0) vec3(2.0);")  # the line above ends with ';'
+    report = engine.grade(text.encode(), "a.vert", CONFIG).report
+    first = report.diagnoses[0]
+    assert first.code == "compile_error" and first.line is not None
+    assert "vec3(1.0) vec3(2.0)" in text.split("\n")[first.line - 1]
+    assert "before it, does not end" not in first.message
+
+
+def test_a_missing_operator_on_a_continued_line_stays_on_that_line(engine) -> None:  # type: ignore[no-untyped-def]
+    """`+ 2.0 k2 * (...)` under an unfinished line above: Mesa's "unexpected IDENTIFIER,
+    expecting ',' or ';'" (column 8 for the `k2` at 17), but the line does not begin with it."""
+    text = REFERENCE.replace("+ 2.0 * k2 *", "+ 2.0 k2 *", 1)
+    assert text != REFERENCE
+    first = engine.grade(text.encode(), "a.vert", CONFIG).report.diagnoses[0]
+    assert first.code == "compile_error" and first.line is not None
+    assert "2.0 k2" in text.split("\n")[first.line - 1]
