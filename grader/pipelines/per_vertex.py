@@ -254,10 +254,12 @@ def _causes_named(diagnoses: list[Diagnosis], text: str, output: str) -> list[Di
     """A failing grade's diagnoses, one root cause first (a sum started from an undefined
     value explains a whole-output finding), every error naming the expression on its line."""
     from grader.diagnosis.program import name_expressions
+    from grader.diagnosis.proven_right import off_proven_lines
     from grader.diagnosis.undefined_start import undefined_start
 
     pointers = Pointers(text, output=output)
-    return name_expressions(undefined_start(diagnoses, text, pointers.uniform, output), pointers)
+    named = name_expressions(undefined_start(diagnoses, text, pointers.uniform, output), pointers)
+    return off_proven_lines(named, text)
 
 
 def _repaired(run: GradeRun, expected: ExpectedFrames, captured: Captured) -> list[Diagnosis]:
