@@ -48,9 +48,7 @@ def cut_vertices(extra: NDArray[np.float32] | None, graded: int) -> tuple[int, i
     """(vertices cut, frames with a cut, first such frame) among the graded frames."""
     if extra is None:
         return 0, 0, None
-    with np.errstate(invalid="ignore"):  # an output never written holds anything, NaN too
-        flag = extra[:graded, :, 0].astype(np.float64) - WRITTEN
-        written = np.isfinite(flag) & (np.abs(flag - np.rint(flag)) < 1e-3) & (flag > -0.5) & (flag < 2.5)
+    flag, written = marked(extra[:graded, :, 0], 2)
     cut = ~written | (flag > 0.5)
     frames = np.flatnonzero(cut.any(axis=1))
     return int(cut.sum()), len(frames), (int(frames[0]) if len(frames) else None)
@@ -155,14 +153,20 @@ def never_finished(values: NDArray[np.float32], loops: int) -> tuple[NDArray[np.
     """Per vertex of the kept variant's capture: whether its loops ran past the budget,
     and the index of its busiest loop (-1: unknown).  Outputs without the `WRITTEN` mark
     were never written (the code after the student's main never ran), which is a cut."""
-    with np.errstate(invalid="ignore", over="ignore"):  # the unwritten ones hold anything
-        cut, busiest = values[:, 0].astype(np.float64) - WRITTEN, values[:, 1].astype(np.float64) - WRITTEN
-        marked = np.isfinite(cut) & np.isfinite(busiest)
-        cut, busiest = np.where(marked, cut, -1.0), np.where(marked, busiest, -1.0)
-        marked &= (np.abs(cut - np.rint(cut)) < 1e-3) & (cut > -0.5) & (cut < 6.5)
-        marked &= (np.abs(busiest - np.rint(busiest)) < 1e-3) & (busiest > -0.5) & (busiest < loops + 0.5)
-    indices = np.where(marked, np.rint(busiest), 0.0).astype(np.int64) - 1
-    return ~marked | (marked & (cut > 0.5)), indices
+    cut, cut_written = marked(values[:, 0], 6)
+    busiest, busiest_written = marked(values[:, 1], loops)
+    written = cut_written & busiest_written
+    indices = np.where(written, np.rint(busiest), 0.0).astype(np.int64) - 1
+    return ~written | (written & (cut > 0.5)), indices
+
+
+def marked(values: NDArray[np.float32], most: int) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """A variant's captured values less `WRITTEN` (-1 where unmarked), and where they carry
+    the mark: a whole number 0..`most` after it.  An output never written holds anything."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        off = values.astype(np.float64) - WRITTEN
+        whole = np.isfinite(off) & (np.abs(off - np.rint(off)) < 1e-3) & (off > -0.5) & (off < most + 0.5)
+    return np.where(whole, off, -1.0), whole
 
 
 def fail_endless_loops(
