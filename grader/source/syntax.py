@@ -48,3 +48,21 @@ def line_of(node: Node) -> int:
 
 def text_of(node: Node) -> str:
     return (node.text or b"").decode("utf-8", errors="replace")
+
+
+def assignment_to(node: Node) -> tuple[Node, str] | None:
+    """The assignment `node` is the left side of, whole or through the component it picks
+    (`e = ...`, `e.x += ...`, `e[1] = ...`): the target and the operator's text."""
+    target, parent = node, node.parent
+    if (
+        parent is not None
+        and parent.type in ("field_expression", "subscript_expression")
+        and parent.child_by_field_name("argument") == node
+    ):
+        target, parent = parent, parent.parent
+    if parent is None or parent.type != "assignment_expression":
+        return None
+    if parent.child_by_field_name("left") != target:
+        return None
+    operator = parent.child_by_field_name("operator")
+    return target, text_of(operator) if operator is not None else ""

@@ -23,7 +23,7 @@ from __future__ import annotations
 from grader.report import Diagnosis
 from grader.source.paths import descendants, functions_of, writes_on_every_path
 from grader.source.structs import field_read, fields_written, struct_fields
-from grader.source.syntax import Node, line_of, parse, text_of
+from grader.source.syntax import Node, assignment_to, line_of, parse, text_of
 from grader.text import Text
 
 _NONNEGATIVE_CALLS = ("abs", "length", "exp", "exp2", "sqrt", "inversesqrt", "distance")
@@ -272,18 +272,11 @@ def _is_read(node: Node, functions: dict[str, Node]) -> bool:
     parent = node.parent
     if parent is None:
         return False
-    component = parent.type in ("subscript_expression", "field_expression")
-    if component and parent.child_by_field_name("argument") == node:
-        above = parent.parent  # `e[i] = ...`, `e.x = ...`: a component written, not read
-        target = above.child_by_field_name("left") if above is not None else None
-        if above is not None and above.type == "assignment_expression" and target == parent:
-            operator = above.child_by_field_name("operator")
-            return operator is not None and text_of(operator) != "="
+    assigned = assignment_to(node)  # `e = ...`, `e.x = ...`: written, not read; `e += ...` reads
+    if assigned is not None:
+        return assigned[1] not in ("", "=")
     if parent.type == "argument_list":
         return not _out_argument(node, functions)
-    if parent.type == "assignment_expression" and parent.child_by_field_name("left") == node:
-        operator = parent.child_by_field_name("operator")
-        return operator is not None and text_of(operator) != "="
     if (
         parent.type in ("init_declarator", "declaration", "field_expression")
         and parent.child_by_field_name("declarator") == node

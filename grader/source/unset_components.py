@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from grader.source.lines import expanded_rows
 from grader.source.paths import descendants
-from grader.source.syntax import Node, parse, text_of
+from grader.source.syntax import Node, assignment_to, parse, text_of
 
 _WIDTHS = {"vec2": 2, "vec3": 3, "vec4": 4}
 _LETTERS = {"x": 0, "y": 1, "z": 2, "w": 3, "r": 0, "g": 1, "b": 2, "a": 3, "s": 0, "t": 1, "p": 2, "q": 3}
@@ -50,30 +50,13 @@ def _picked(use: Node) -> set[int] | None:
     return None
 
 
-def _target(use: Node) -> tuple[Node, str] | None:
-    """The assignment a use is the left side of (itself or the component it picks), and
-    its operator."""
-    node = use
-    if node.parent is not None and node.parent.type in ("field_expression", "subscript_expression"):
-        node = node.parent
-    above = node.parent
-    if (
-        above is not None
-        and above.type == "assignment_expression"
-        and above.child_by_field_name("left") == node
-    ):
-        operator = above.child_by_field_name("operator")
-        return node, text_of(operator) if operator is not None else ""
-    return None
-
-
 def _first_unset(declaration: Node, name: str, width: int, function: Node) -> tuple[str, Node] | None:
     written: set[int] = set()
     for use in descendants(function):
         if use.start_byte <= declaration.end_byte or use.type != "identifier" or text_of(use) != name:
             continue
         picked = _picked(use)
-        target = _target(use)
+        target = assignment_to(use)
         if target is not None:
             if target[1] != "=" or picked is None or not picked:
                 return None  # the whole vector, `+=`, or a computed index: not followed
