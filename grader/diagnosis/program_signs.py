@@ -31,13 +31,13 @@ from grader.source.reading import Reading, Term, Write
 from grader.text import Text
 
 _BAND1 = (1, 2, 3)
-_NEGATED = ["-x", "-y", "-z"]
+NEGATED_AXES = ["-x", "-y", "-z"]  # the normal_vector finding of the formula at -n
 _MATCH = 1e-4
 
 
 def band1_sign(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
     """The normal measured as −n where the program's minus is on the band-1 terms."""
-    if d.code != "normal_vector" or d.detail.get("axes") != _NEGATED:
+    if d.code != "normal_vector" or d.detail.get("axes") != NEGATED_AXES:
         return d
     negating = _normal_negated(reading)
     if negating is not None:  # the normal is negated where it is made: that line

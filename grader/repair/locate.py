@@ -17,6 +17,7 @@ import moderngl
 import numpy as np
 from numpy.typing import NDArray
 
+from grader.diagnosis.program_signs import NEGATED_AXES
 from grader.errors import LinkFailed
 from grader.gpu.context import link_program
 from grader.gpu.renderer import SceneRenderer
@@ -186,7 +187,7 @@ REPAIRED_CODES = frozenset({
 
 def _sign_of_band1(main: Diagnosis) -> bool:
     """True for a finding the numbers cannot tell from the normal negated (band 1's sign)."""
-    return main.detail.get("kind") == "band1_sign" or main.detail.get("axes") == ["-x", "-y", "-z"]
+    return main.detail.get("kind") == "band1_sign" or main.detail.get("axes") == NEGATED_AXES
 
 
 def located_by_repair(
