@@ -1,7 +1,8 @@
 """Click to verdict in a real browser (Debian's chromium) against the API's own wait=true.
 
 Each round, in turn on one live service:
-- the API: `POST /api/submissions?wait=true` with httpx, until the report is in;
+- the API: `POST /api/submissions?wait=true` with one httpx client (a new connection
+  each time), until the report is in;
 - the page: on the upload page, the time from the click on the submit button to the
   moment an element with `data-verdict` is in the result page's document (the page
   posts, goes to the result page, and receives the graded part by server-sent events).
@@ -24,12 +25,10 @@ import time
 from pathlib import Path
 from typing import Any
 
-import httpx
-
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks.benchlib import Service, percentile  # noqa: E402
+from benchmarks.benchlib import Service, client, percentile  # noqa: E402
 
 # Runs at the start of every document: the click time on the upload page, the time the
 # verdict appears on the result page.
@@ -64,7 +63,7 @@ def main() -> int:
     source = args.shader.read_bytes()
     api_ms: list[float] = []
     page_ms: list[float] = []
-    with tempfile.TemporaryDirectory() as tmp, sync_playwright() as p:
+    with tempfile.TemporaryDirectory() as tmp, sync_playwright() as p, client(timeout=120) as http:
         service = Service(ROOT, Path(tmp) / "data")
         browser = p.chromium.launch(executable_path=args.chromium, headless=True, args=["--no-sandbox"])
         try:
@@ -74,8 +73,8 @@ def main() -> int:
             for k in range(args.rounds + 2):  # two warm rounds
                 data = source + f"\n// round {k}\n".encode()
                 started = time.perf_counter()
-                response = httpx.post(
-                    f"{service.url}/api/submissions?wait=true", files={"file": ("w.vert", data)}, timeout=120
+                response = http.post(
+                    f"{service.url}/api/submissions?wait=true", files={"file": ("w.vert", data)}
                 )
                 api = (time.perf_counter() - started) * 1000.0
                 assert response.status_code == 201, response.text

@@ -39,6 +39,7 @@ import httpx
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from benchmarks.benchlib import client  # noqa: E402
 from tests.utils.faults import batch_zip, multipart  # noqa: E402
 from tests.utils.outage import fill, proxied_database, small_disk  # noqa: E402
 from tests.utils.scaled import (  # noqa: E402
@@ -71,9 +72,9 @@ def until(check: Callable[[], Any], timeout: float, every: float = 0.05) -> tupl
     raise SystemExit(f"bench_faults: nothing after {timeout:.0f} s ({check})")
 
 
-def health_is(url: str, status: int) -> Callable[[], dict[str, Any] | None]:
+def health_is(http: httpx.Client, status: int) -> Callable[[], dict[str, Any] | None]:
     def check() -> dict[str, Any] | None:
-        answer = httpx.get(f"{url}/healthz", timeout=5)
+        answer = http.get("/healthz", timeout=5)
         return answer.json() if answer.status_code == status else None
 
     return check
@@ -83,9 +84,9 @@ def done_count(http: httpx.Client, batch_id: str) -> int:
     return int(http.get(f"/api/batches/{batch_id}", headers=AUTH).json()["done"])
 
 
-def upload_status(url: str) -> dict[str, Any]:
+def upload_status(http: httpx.Client) -> dict[str, Any]:
     body, kind = multipart(CORRECT)
-    answer = httpx.post(f"{url}/api/submissions", content=body, headers={"Content-Type": kind}, timeout=60)
+    answer = http.post("/api/submissions", content=body, headers={"Content-Type": kind})
     return {"status": answer.status_code, "retry_after": answer.headers.get("Retry-After")}
 
 
@@ -94,7 +95,7 @@ def through_fault(
 ) -> dict[str, Any]:
     """A batch of `count`; once 2 are graded, `begin` the fault, hold it, `end` it."""
     figures: dict[str, Any] = {"files": count, "fault_s": hold_s}
-    with httpx.Client(base_url=url, timeout=60) as http:
+    with client(base_url=url, timeout=60) as http:
         answer = http.post("/api/batches", files={"archive": ("b.zip", batch_zip(count))}, headers=AUTH)
         answer.raise_for_status()
         batch_id = answer.json()["id"]
@@ -102,13 +103,13 @@ def through_fault(
         figures["done_before"] = done_count(http, batch_id)
         begin()
         began = time.monotonic()
-        health, figures["healthz_degraded_after_s"] = until(health_is(url, 503), 120)
+        health, figures["healthz_degraded_after_s"] = until(health_is(http, 503), 120)
         figures["reasons"] = health["reasons"]
-        figures["upload_during"] = upload_status(url)
+        figures["upload_during"] = upload_status(http)
         time.sleep(max(0.0, hold_s - (time.monotonic() - began)))
         end()
         ended = time.monotonic()
-        _, figures["healthz_ok_after_s"] = until(health_is(url, 200), 300)
+        _, figures["healthz_ok_after_s"] = until(health_is(http, 200), 300)
         stuck = done_count(http, batch_id)
         until(lambda: done_count(http, batch_id) > stuck or stuck == count, 300)
         figures["next_grade_after_s"] = round(time.monotonic() - ended, 2)
@@ -116,7 +117,7 @@ def through_fault(
         figures["all_graded_after_s"] = round(time.monotonic() - ended, 2)
         progress = http.get(f"/api/batches/{batch_id}", headers=AUTH).json()
         figures["passed"], figures["not_graded"] = progress["passed"], progress["not_graded"]
-        figures["upload_after"] = upload_status(url)
+        figures["upload_after"] = upload_status(http)
         figures["batch_id"] = batch_id
     return {k: round(v, 2) if isinstance(v, float) else v for k, v in figures.items()}
 
@@ -168,7 +169,8 @@ def queue_service(
         for worker in started:
             worker.wait_ready()
         server.start()
-        until(health_is(server.url, 200), 120)
+        with client(base_url=server.url) as http:
+            until(health_is(http, 200), 120)
         yield server, started
     finally:
         server.stop()
@@ -192,7 +194,7 @@ def worker_kill(folder: Path, args: argparse.Namespace) -> dict[str, Any]:
     with (
         postgres_database("bkill") as database_url,
         queue_service(folder, database_url, 2, 1, **chosen) as (server, workers),
-        httpx.Client(base_url=server.url, timeout=60) as http,
+        client(base_url=server.url, timeout=60) as http,
     ):
         answer = http.post("/api/batches", files={"archive": ("b.zip", batch_zip(8, 6000))}, headers=AUTH)
         batch_id = answer.json()["id"]

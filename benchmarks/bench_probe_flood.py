@@ -25,13 +25,13 @@ from typing import Any
 
 import httpx
 import numpy as np
-from benchlib import Service
+from benchlib import Service, client
 
 from grader.probes.mapfiles import write_envmap
 from grader.sh.envmap import EnvMap
 
 ROOT = Path(__file__).resolve().parents[1]
-TOKEN = "bench-token"
+TOKEN = "bench-token-Yt6pW3nQ8zLr2Kx5"  # 128 bits at least, or the service refuses to start
 AUTH = {"Authorization": f"Bearer {TOKEN}"}
 
 
@@ -44,12 +44,10 @@ def probe_bytes(height: int) -> bytes:
         return path.read_bytes()
 
 
-def student_upload(url: str, k: int) -> float:
+def student_upload(http: httpx.Client, k: int) -> float:
     source = (ROOT / "examples" / "ggsample10.vert").read_text() + f"\n// round {k}\n"
     start = time.perf_counter()
-    answer = httpx.post(
-        f"{url}/api/submissions?wait=true", files={"file": ("s.vert", source.encode())}, timeout=600
-    )
+    answer = http.post("/api/submissions?wait=true", files={"file": ("s.vert", source.encode())}, timeout=600)
     answer.raise_for_status()
     return time.perf_counter() - start
 
@@ -63,15 +61,16 @@ def run_cap(cap: int, probe: bytes, probes: int, rounds: int) -> dict[str, Any]:
             GRADER_MAP_PROJECTIONS=str(min(cap, 8)),
             GRADER_MAP_PROJECTIONS_WAITING=str(64 if cap > 8 else 4),
         )
+        http = client(base_url=service.url)  # one for the student and the instructors (thread-safe)
         try:
-            student_upload(service.url, -1)  # warm
-            alone = [student_upload(service.url, k) for k in range(rounds)]
+            student_upload(http, -1)  # warm
+            alone = [student_upload(http, k) for k in range(rounds)]
             statuses: list[int] = []
 
             def instructor(i: int) -> None:
                 try:
-                    answer = httpx.post(
-                        f"{service.url}/api/sets",
+                    answer = http.post(
+                        "/api/sets",
                         files={"file": (f"p{i}.hdr", probe)},
                         headers=AUTH,
                         timeout=900,
@@ -85,10 +84,11 @@ def run_cap(cap: int, probe: bytes, probes: int, rounds: int) -> dict[str, Any]:
             for thread in threads:
                 thread.start()
             time.sleep(1.0)  # let the flood arrive before the student uploads
-            flooded = [student_upload(service.url, 100 + k) for k in range(rounds)]
+            flooded = [student_upload(http, 100 + k) for k in range(rounds)]
             for thread in threads:
                 thread.join()
         finally:
+            http.close()
             service.stop()
     return {
         "cap": cap if cap <= 8 else "uncapped (8 at once, 64 waiting)",

@@ -33,7 +33,7 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-from benchlib import free_port, machine, percentile
+from benchlib import client, free_port, machine, percentile
 from sqlalchemy import create_engine, select, text
 from sqlalchemy.engine import make_url
 
@@ -82,18 +82,14 @@ def stop(process: subprocess.Popen[bytes]) -> None:
 
 def run_batch(url: str, archive: bytes, database_url: str) -> dict[str, Any]:
     started_wall = datetime.now(UTC)
-    started = time.monotonic()
-    response = httpx.post(
-        f"{url}/api/batches", files={"archive": ("b.zip", archive)}, headers=AUTH, timeout=120
-    )
-    response.raise_for_status()
-    batch_id = response.json()["id"]
-    accepted = time.monotonic() - started
-    while True:
-        progress = httpx.get(f"{url}/api/batches/{batch_id}", headers=AUTH, timeout=30).json()
-        if progress["status"] == "done":
-            break
-        time.sleep(0.1)
+    with client(base_url=url, headers=AUTH, timeout=120) as http:
+        started = time.monotonic()
+        response = http.post("/api/batches", files={"archive": ("b.zip", archive)})
+        response.raise_for_status()
+        batch_id = response.json()["id"]
+        accepted = time.monotonic() - started
+        while (progress := http.get(f"/api/batches/{batch_id}").json())["status"] != "done":
+            time.sleep(0.1)
     from app.storage.models import Submission
 
     engine = create_engine(database_url)

@@ -31,7 +31,7 @@ from typing import Any
 
 import httpx
 from bench_queue import machine
-from benchlib import Service, percentile
+from benchlib import Service, client, percentile
 
 ROOT = Path(__file__).resolve().parent.parent
 REQUEST = b"GET /healthz HTTP/1.1\r\nHost: bench\r\n\r\n"
@@ -52,16 +52,18 @@ def probe(url: str, stopping: Any, results: Any) -> None:
     (its own process, so the slow clients' event loop does not delay its timings)."""
     seconds: list[float] = []
     failures = 0
+    http = client(timeout=30)  # a fresh connection each time, without a new client's 42 ms
     while not stopping.wait(0.1):
         began = time.perf_counter()
         try:
-            ok = httpx.get(f"{url}/healthz", timeout=30).status_code == 200
+            ok = http.get(f"{url}/healthz").status_code == 200
         except httpx.HTTPError:
             ok = False
         if ok:
             seconds.append(time.perf_counter() - began)
         else:
             failures += 1
+    http.close()
     results.put((seconds, failures))
 
 

@@ -7,6 +7,7 @@ import platform
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -25,6 +26,17 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
+
+
+def client(**options: Any) -> httpx.Client:
+    """One client for every request of a benchmark, a new connection for each.
+
+    `httpx.get`/`httpx.post` build a client, and an SSL context loading the CA bundle, for
+    every call: about 42 ms of CPU here, which a latency measured around them would count
+    as the service's (docs/engine-bench.md, "Where the 38 ms went").  Keep-alive is off so
+    each request still pays its own connection, as a fresh browser tab or `curl` does.
+    """
+    return httpx.Client(limits=httpx.Limits(max_keepalive_connections=0), **options)
 
 
 def machine() -> dict[str, Any]:
@@ -58,23 +70,28 @@ class Service:
             **settings,
         }
         env.pop("DATABASE_URL", None)
+        # stderr kept in a file, so a refusal to start is said, not just "did not start"
+        self._log = tempfile.TemporaryFile()  # noqa: SIM115 (closed in stop(), with the process)
         self.process = subprocess.Popen(
             [sys.executable, "-m", "app", "--port", str(self.port), "--log-level", "warning"],
             cwd=root,
             env=env,
             stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
+            stderr=self._log,
         )
         deadline = time.monotonic() + 120
-        while time.monotonic() < deadline:
+        while time.monotonic() < deadline and self.process.poll() is None:
             try:
                 if httpx.get(f"{self.url}/healthz", timeout=1).status_code == 200:
                     return
             except httpx.HTTPError:
                 time.sleep(0.1)
         self.stop()
-        raise SystemExit("the service did not start")
+        self._log.seek(0)
+        said = self._log.read().decode(errors="replace").strip()
+        raise SystemExit(f"the service did not start: {said[-2000:] or 'nothing on stderr'}")
 
     def stop(self) -> None:
         self.process.terminate()
         self.process.wait(timeout=20)
+        self._log.close()
