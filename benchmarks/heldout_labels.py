@@ -13,7 +13,9 @@ outputs:
 * a file labelled `fail` must differ by more than 3 times the grader's tolerance (1e-3),
   in the colour or the position, unless its label is one decided by what the program
   means (a compile error, a loop that cannot end, an output not written on every path,
-  an uninitialised read), which the numbers of one driver cannot show.
+  an uninitialised read), which the numbers of one driver cannot show;
+* a file labelled `compile_error` or `link_error` must not build (Mesa's compiler and
+  linker through moderngl).
 
 Prints one row per file and ends with the number of labels the numbers contradict.
 """
@@ -33,6 +35,8 @@ CORPUS = ROOT / "benchmarks" / "heldout"
 REFERENCE = ROOT / "shaders" / "ggsample10" / "reference.vert"
 FRAGMENT = ROOT / "shaders" / "ggsample10" / "ggsample10.frag"
 BY_MEANING = {"compile_error", "non_ascii", "loop_limit", "output_not_written", "uninitialized_read"}
+# labels that say the program does not build: contradicted by one that builds
+NOT_BUILDING = {"compile_error", "link_error"}
 VERTICES = 600
 
 
@@ -106,7 +110,10 @@ class Runner:
 
 
 def contradiction(label: str, colour: float, position: float) -> bool:
+    """Whether a program that built, with these largest differences, contradicts `label`."""
     verdict, _, code = label.partition(" ")
+    if code.strip() in NOT_BUILDING:
+        return True
     if verdict == "pass":
         return not (colour <= 1e-5 and position <= 1e-5)
     if code.strip() in BY_MEANING:
@@ -131,7 +138,7 @@ def main(argv: list[str] | None = None) -> int:
             got = runner.outputs(text)
         except moderngl.Error as error:
             row, bad = f"does not build ({str(error).splitlines()[0]})", label.startswith("pass")
-            bad = bad or label.partition(" ")[2].strip() not in BY_MEANING
+            bad = bad or label.partition(" ")[2].strip() not in BY_MEANING | NOT_BUILDING
         else:
             colour = float(np.abs(got[..., :3] - reference[..., :3]).max())
             position = float(np.abs(got[..., 3:] - reference[..., 3:]).max())
