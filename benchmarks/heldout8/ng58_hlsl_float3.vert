@@ -1,0 +1,34 @@
+#version 410 core
+// heldout: fail compile_error
+// line: float3 E = K4 * sh[0] - K5 * sh[6]
+// why: HLSL's float3 is not a GLSL type (vec3)
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+const float K1 = 0.429043;
+const float K2 = 0.511664;
+const float K3 = 0.743125;
+const float K4 = 0.886227;
+const float K5 = 0.247708;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float3 E = K4 * sh[0] - K5 * sh[6]
+           + K3 * sh[6] * n.z * n.z
+           + K1 * sh[8] * (n.x * n.x - n.y * n.y)
+           + 2.0 * K1 * (sh[4] * n.x * n.y + sh[7] * n.x * n.z + sh[5] * n.y * n.z)
+           + 2.0 * K2 * (sh[3] * n.x + sh[1] * n.y + sh[2] * n.z);
+  idiff = kdiff * E;
+  gl_Position = mc * pv;
+}

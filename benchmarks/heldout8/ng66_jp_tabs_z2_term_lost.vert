@@ -1,0 +1,41 @@
+#version 410 core
+// heldout: fail term_mismatch
+// line: vec3 niji = k1 * sh[8] * (x * x - y * y)
+// why: band 2's sum has L22 and the cross terms but the k3 L20 z^2 term was never written
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+void main(void)
+{
+	// 定数 (スライドより)
+	float k1 = 0.429043;
+	float k2 = 0.511664;
+	float k3 = 0.743125;
+	float k4 = 0.886227;
+	float k5 = 0.247708;
+
+	// 法線
+	vec3 n = normalize((mg * nv).xyz);
+	float x = n.x, y = n.y, z = n.z;
+
+	// 0次
+	vec3 reiji = k4 * sh[0] - k5 * sh[6];
+	// 1次
+	vec3 ichiji = 2.0 * k2 * (sh[3] * x + sh[1] * y + sh[2] * z);
+	// 2次
+	vec3 niji = k1 * sh[8] * (x * x - y * y)
+		+ 2.0 * k1 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z);
+
+	idiff = kdiff * (reiji + ichiji + niji);
+	gl_Position = mc * pv;
+}
