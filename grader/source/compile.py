@@ -22,9 +22,9 @@ from grader.source.compile_hints import (
     explain,
     header_advice,
     portability_warnings,
-    unfinished_above,
     version_line,
 )
+from grader.source.compile_places import same_statement, written_above
 from grader.source.decode import ShaderSource, non_ascii_outside_comments
 from grader.source.glsl_log import CompilerMessage, parse_log
 from grader.source.loops import CUT_OUTPUT, mentions_loops, with_loop_sentinel
@@ -92,14 +92,10 @@ def _compile_diagnosis(
     )
     if message.column:
         where += Text(f", column {message.column}", f" {message.column} 文字目")
-    open_above = unfinished_above(message.text, message.line, source.lines)
-    if open_above is not None:
-        hint = Text(
-            f" Line {open_above}, before it, does not end its statement: add the ';' (or the ')') "
-            "it lacks at its end.",
-            f" その前の {open_above} 行目で文が終わっていません。行末に足りない ';'（または ')'）を"
-            "書いてください。",
-        )
+    above = written_above(message.text, message.line, source.lines)
+    open_above = above[0] if above else None
+    if above is not None:
+        hint = above[1]
     line = open_above or message.line
     made = Diagnosis.of(
         "compile_error" if message.severity == "error" else "compiler_warning",
@@ -135,9 +131,12 @@ _CASCADE = ("operands to arithmetic operators must be numeric", "type mismatch")
 _MAX_ERRORS = 8
 
 
-def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage, list[int]]]:
+def _root_errors(
+    messages: list[CompilerMessage], lines: list[str]
+) -> list[tuple[CompilerMessage, list[int]]]:
     """Each distinct error once, with the other lines it recurs on, without the
-    follow-on errors Mesa adds for every expression enclosing the first."""
+    follow-on errors Mesa adds for every expression enclosing the first (on the first
+    line of a statement whose root error is lines below, `L1m1' undeclared)."""
     errors = [m for m in messages if m.severity == "error"]
     roots: dict[str, tuple[CompilerMessage, list[int]]] = {}
     for message in errors:
@@ -153,7 +152,8 @@ def _root_errors(messages: list[CompilerMessage]) -> list[tuple[CompilerMessage,
         line for _, others in roots.values() for line in others
     }
     for message in errors:  # a follow-on error alone on its line is the only clue there
-        if message.line not in covered:
+        of_root = any(n and message.line and same_statement(lines, message.line, n) for n in covered)
+        if message.line not in covered and not of_root:
             covered.add(message.line)
             roots[f"{message.line}:{message.text}"] = (message, [])
     ordered = sorted(roots.values(), key=lambda item: (item[0].line or 0, item[0].column or 0))
@@ -170,7 +170,7 @@ def _compile_failure(
     compiler's errors from that line on are folded into it (kept in its detail).  A
     variable whose initializer failed to compile is then "used uninitialized": that
     warning is folded into the error on the initializer's line."""
-    errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages)]
+    errors = [_compile_diagnosis(m, source, others) for m, others in _root_errors(messages, source.lines)]
     if not errors:
         errors = [_compile_diagnosis(CompilerMessage("error", log.strip()), source)]
     strange = _non_ascii_diagnoses(source)

@@ -149,3 +149,44 @@ def test_a_missing_operator_on_a_continued_line_stays_on_that_line(engine) -> No
     first = engine.grade(text.encode(), "a.vert", CONFIG).report.diagnoses[0]
     assert first.code == "compile_error" and first.line is not None
     assert "2.0 k2" in text.split("\n")[first.line - 1]
+
+
+# A bracket left open lines above the `;` Mesa reports ("unexpected ';', expecting ')'"):
+# the line the bracket opens on, Mesa's line listed second.
+UNCLOSED = {
+    "band 2 cross terms": ("x * y + sh[7]", "x * y + (sh[7]", "         + 2.0 * k1 * (sh[4]"),
+    "first product": ("k4 * sh[0] - k5", "k4 * (sh[0] - k5", "  vec3 e = k1 * sh[8]"),
+    "closing dropped": ("sh[5] * y * z)\n", "sh[5] * y * z\n", "         + 2.0 * k1 * (sh[4]"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(UNCLOSED))
+def test_a_bracket_left_open_is_pointed_at_the_line_it_opens_on(engine, name: str) -> None:  # type: ignore[no-untyped-def]
+    old, new, opened = UNCLOSED[name]
+    text = REFERENCE.replace(old, new, 1)
+    assert text != REFERENCE
+    report = engine.grade(text.encode(), "a.vert", CONFIG).report
+    first = report.diagnoses[0]
+    rows = text.split("\n")
+    assert report.status == "compile_error" and first.code == "compile_error", first.message
+    assert first.line is not None and rows[first.line - 1].startswith(opened), (first.line, first.message)
+    assert first.lines[1] > first.line and "is never closed" in first.message
+    assert "閉じられていません" in first.message_ja
+
+
+def test_a_bracket_left_open_on_mesas_own_line_stays_there(engine) -> None:  # type: ignore[no-untyped-def]
+    text = REFERENCE.replace("vec3 n = normalize((mg * nv).xyz);", "vec3 n = normalize((mg * nv).xyz;")
+    first = engine.grade(text.encode(), "a.vert", CONFIG).report.diagnoses[0]
+    assert first.code == "compile_error" and first.line is not None
+    assert "normalize((mg * nv).xyz;" in text.split("\n")[first.line - 1]
+    assert "is never closed" not in first.message
+
+
+def test_an_undeclared_name_on_a_continued_line_is_the_main_error(engine) -> None:  # type: ignore[no-untyped-def]
+    """Mesa reports the enclosing sums on the statement's first line too ("operands to
+    arithmetic operators must be numeric"): the name's own line is the error."""
+    text = REFERENCE.replace("sh[1] * y + sh[2] * z", "sh[1] * y + L10 * z", 1)
+    report = engine.grade(text.encode(), "a.vert", CONFIG).report
+    errors = [d for d in report.diagnoses if d.severity == "error"]
+    assert errors[0].line is not None and "L10 * z" in text.split("\n")[errors[0].line - 1]
+    assert "L10" in errors[0].message and len(errors) == 1, [d.message for d in errors]
