@@ -46,6 +46,7 @@ from grader.diagnosis.program_constants import (
 from grader.diagnosis.program_definitions import defined_wrong
 from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_exchanged import exchanged_entries
+from grader.diagnosis.program_forms import polynomial_form
 from grader.diagnosis.program_holders import holder_typo
 from grader.diagnosis.program_loop_reads import loop_decided
 from grader.diagnosis.program_loops import loop_range
@@ -202,6 +203,9 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
             return [divided]
         if not terms:  # never written: the sum it belongs in
             return [missing_in_sum(d, reading)]
+    formed = polynomial_form(d, reading, [t for k in coefficients for t in reading.terms_of(k)])
+    if formed is not None:  # the constant is right, the polynomial is another form's
+        return [formed]
     wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)][:MAX_NAMED]
     if wrong and kind in _TERM_KINDS:
         return [_wrong_terms(d, reading, wrong, pointers.text)]

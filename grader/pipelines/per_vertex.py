@@ -263,16 +263,21 @@ def _causes_named(diagnoses: list[Diagnosis], text: str, output: str) -> list[Di
 
 
 def _repaired(run: GradeRun, expected: ExpectedFrames, captured: Captured) -> list[Diagnosis]:
-    """The main line where a small edit repairs the program (`grader.repair`)."""
+    """The main line where a small edit repairs the program (`grader.repair`), never one
+    the program proves right: a repair can also change a slide constant defined under its
+    own name (`c3 = 0.743125` made k5 repairs `c3 * sh[6] * (3.0 * z * z - 1.0)`), which
+    the student must not edit (`grader.diagnosis.proven_right`)."""
+    from grader.diagnosis.proven_right import off_proven_lines
     from grader.repair.locate import choose_sample, located_by_repair
 
     renderer = run.renderer
     sample = choose_sample(expected.frames, renderer.probe_indices, expected.colours, captured.outputs)
     diagnoses, tolerance = run.report.diagnoses, run.config.tolerance
     try:
-        return located_by_repair(diagnoses, renderer, run.compiler_text, sample, tolerance)
+        repaired = located_by_repair(diagnoses, renderer, run.compiler_text, sample, tolerance)
     except RecursionError:  # a pathologically nested source: the reader's lines stand
         return diagnoses
+    return off_proven_lines(repaired, run.source_text)
 
 
 def _score(expected: ExpectedFrames, captured: Captured, config: GradeConfig) -> list[FrameResult]:

@@ -179,6 +179,17 @@ def _enclosing_function(node: Node) -> str | None:
     return text_of(name) if name is not None else None
 
 
+_MATERIAL = re.compile(r"vec3\((?:0?\.80*)(?:,0?\.80*){0,2}\)")
+
+
+def _material(node: Node, values: dict[str, Node], depth: int = 0) -> bool:
+    """The assignment's material kdiff = vec3(0.8, 0.8, 0.8) (written out, or a name for it)."""
+    if _MATERIAL.fullmatch(re.sub(r"\s+", "", text_of(node))):
+        return True
+    source = values.get(text_of(node)) if node.type == "identifier" and depth < 2 else None
+    return source is not None and _material(source, values, depth + 1)
+
+
 class _TermReader:
     """Each literal coefficient read's weight, polynomial and statement."""
 
@@ -265,6 +276,8 @@ class _TermReader:
                 other = parent.child_by_field_name(side)
                 if symbol == "/" and other == parent.child_by_field_name("left"):
                     weight, axes = None, None
+                elif other is not None and symbol == "*" and _material(other, self.program.values):
+                    pass  # `idiff = kdiff * (...)` in one statement: the material, no term's weight
                 elif other is not None:
                     w, a = self.factor(other) if symbol == "*" else self._divisor(other)
                     weight = None if weight is None or w is None else weight * w
