@@ -1,7 +1,8 @@
 """Steps of `grader.diagnosis.program.read_into` that put a finding on the statement
 where the fix goes (issue 19, "Where the wrong thing is written", read20b's classes):
 a helper never called (the sum where its call belongs), a per-channel loop that writes
-one fixed component, every coefficient of a loop read one index off."""
+one fixed component, every coefficient of a loop read one index off, a light term
+added where the output is written."""
 
 from __future__ import annotations
 
@@ -9,10 +10,13 @@ from grader.diagnosis.pointers import Pointers
 from grader.diagnosis.program_channel_writes import channel_fixed_write
 from grader.diagnosis.program_shift import shifted_loop_read
 from grader.diagnosis.program_uncalled import uncalled_helper
+from grader.diagnosis.program_used import light_term_used
 from grader.report import Diagnosis
 from grader.source.reading import Reading
 
 
 def placed(decided: list[Diagnosis], reading: Reading, pointers: Pointers) -> list[Diagnosis]:
     decided = channel_fixed_write(shifted_loop_read(decided, reading, pointers), reading, pointers)
-    return [uncalled_helper(d, reading, pointers.text) for d in decided]
+    return [
+        light_term_used(uncalled_helper(d, reading, pointers.text), reading, pointers.output) for d in decided
+    ]
