@@ -5,9 +5,9 @@ output is written: the combining statement is where the fix goes.
 term; the mistake is `idiff = lambert + kdiff * E;` (or `mix(lambert, kdiff * e, 0.5)`),
 which puts it in the output; so for the point light's cosine multiplied in (`float c =
 max(dot(n, l), 0.0);` then `idiff = c * kdiff * e;`).  The measurement points at the
-`dot` call first; where that call's statement only makes a variable other than the output, and a later listed line
-writes the output from that variable, that line goes first (heldout7's ng46, heldout4's
-ng44)."""
+`dot` call first; where that call's statement only makes a variable other than the
+output, and a later listed line writes the output from that variable, that line goes
+first (heldout7's ng46, heldout4's ng44)."""
 
 from __future__ import annotations
 
