@@ -21,9 +21,10 @@ from grader.diagnosis.program_overwrite import explained, missing_coefficients
 from grader.diagnosis.program_terms import expression, named_lines
 from grader.report import Diagnosis
 from grader.source.lines import expanded_rows
+from grader.source.paths import functions_of
 from grader.source.reading import Reading, Write
 from grader.source.statements import Statement, statements
-from grader.source.syntax import parse, text_of
+from grader.source.syntax import line_of, parse, text_of
 from grader.text import Text
 
 _NAME = re.compile(r"[A-Za-z_]\w*")
@@ -59,6 +60,15 @@ def normal_at_call(d: Diagnosis, reading: Reading, pointers: Pointers) -> Diagno
     if normal is None:
         return d
     passed = normal.text.strip()
+    inside = _made_in_helper(re.sub(r"^[A-Za-z_]\w*\s*=(?!=)\s*", "", passed), pointers.text)
+    if inside is not None and inside.line != d.line:  # `eyeNormal(nv)`: the helper makes it wrong
+        said = Text(
+            f" The helper makes it on line {inside.line} ({inside.text}); the call on line {normal.line} "
+            f"({normal.text.strip()}) passes the normal's attribute as it should.",
+            f" ヘルパーが {inside.line} 行目（{inside.text}）でそれを作っています。{normal.line} 行目の"
+            f"呼び出し（{normal.text.strip()}）は法線の属性を正しく渡しています。",
+        )
+        return _moved(d, inside.line, inside.text).with_text(d.text + said)
     if "=" not in passed and not _NAME.fullmatch(passed) and normal.line != d.line:
         at = _statement_on(reading, normal.line)
         return _moved(d, normal.line, at.text if at is not None else passed) if at or passed else d
@@ -71,6 +81,30 @@ def normal_at_call(d: Diagnosis, reading: Reading, pointers: Pointers) -> Diagno
         if len(matrices) == 1 and matrices[0].line != d.line:
             return _moved(d, matrices[0].line, matrices[0].text)
     return d
+
+
+def _made_in_helper(passed: str, text: str) -> Write | None:
+    """The one return statement of a helper of the program that the normal is the call
+    of, passing the attribute nv (`eyeNormal(nv)`, `toEye(nv.xyz)`): the helper's body
+    makes the normal, not the call; None where something else is passed (then the call
+    is what is wrong) or the helper's body is more than that return."""
+    call = re.fullmatch(r"([A-Za-z_]\w*)\s*\((.*)\)", passed, re.S)
+    if call is None or call.group(1) in _CONSTRUCTORS or not re.search(r"\bnv\b", call.group(2)):
+        return None
+    helper = functions_of(parse(text).root_node).get(call.group(1))
+    body = helper.child_by_field_name("body") if helper is not None else None
+    if body is None or len(body.named_children) != 1:  # one statement: the return makes it
+        return None
+    returns, pending = [], [body]
+    while pending:
+        node = pending.pop()
+        if node.type == "return_statement":
+            returns.append(node)
+        pending.extend(node.named_children)
+    if len(returns) != 1:
+        return None
+    written = text_of(returns[0]).rstrip(";").strip()
+    return Write("", line_of(returns[0]), written)
 
 
 def _output_writers(text: str, output: str) -> set[str]:
