@@ -31,6 +31,8 @@ def light_term_used(d: Diagnosis, reading: Reading, output: str) -> Diagnosis:
     if len(made) != 1 or any(w.variable == output for w in reading.writes_on(d.line)):
         return d
     name = made[0].variable
+    if sum(1 for w in reading.writes if w.variable == name) != 1:
+        return d  # `e *= max(dot(n, l), 0.0)`: the irradiance itself changed there, not a term made apart
     using = [
         w for n in d.lines if n != d.line for w in reading.writes_on(n)
         if w.variable == output and re.search(rf"(?<![\w.]){re.escape(name)}\b", w.text)
