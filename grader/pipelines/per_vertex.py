@@ -41,6 +41,7 @@ from grader.pipelines.zeros import zero_warnings
 from grader.reference.effects import VertexInputs, reference_colours
 from grader.report import Diagnosis, FrameResult, GradeOutcome
 from grader.scenes.frames import Frame, graded_frames
+from grader.source.uniform_alias import passed_uniform
 
 Array = NDArray[np.float64]
 EXPECTED_CACHE = 8  # reference entries kept per engine (about 15 MB each with images)
@@ -153,7 +154,9 @@ class VertexPipeline:
                 scene, run.sets, run.renderer.probe_indices if probes else None, probes, captured,
                 lambda: expected.colours, expected.inputs, results, config,
             )  # fmt: skip
-            evidence.pointers = Pointers(run.source_text, output=scene.output)
+            evidence.pointers = Pointers(
+                run.source_text, uniform=passed_uniform(run.source_text, "sh"), output=scene.output
+            )
             run.report.diagnoses += diagnose(evidence)
             run.timer("diagnosis")
         if config.diagnose and not run.report.passed:
@@ -257,7 +260,7 @@ def _causes_named(diagnoses: list[Diagnosis], text: str, output: str) -> list[Di
     from grader.diagnosis.proven_right import off_proven_lines
     from grader.diagnosis.undefined_start import undefined_start
 
-    pointers = Pointers(text, output=output)
+    pointers = Pointers(text, uniform=passed_uniform(text, "sh"), output=output)
     named = name_expressions(undefined_start(diagnoses, text, pointers.uniform, output), pointers)
     return off_proven_lines(named, text)
 
