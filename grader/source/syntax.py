@@ -13,6 +13,7 @@ macro hides are found through `grader.source.lines`, which expands them.
 
 from __future__ import annotations
 
+import re
 import warnings
 from functools import lru_cache
 from typing import Any
@@ -35,9 +36,17 @@ def _parser() -> tree_sitter.Parser:
         return tree_sitter.Parser(tree_sitter.Language(language))
 
 
+# The grammar reads `const in vec3 n` as a parameter named `vec3` of type `in` (and `n`
+# an error); `in` alone, or `const` alone, it reads right.  The `in` after `const` is
+# blanked with as many spaces, so every byte, column and line stays where it was.
+_CONST_IN = re.compile(r"\bconst(\s+)in(?=\s)")
+
+
 @lru_cache(maxsize=64)
 def parse(text: str) -> Tree:
     """The parse tree of a source's text (cached: a grade and its diagnosis share it)."""
+    if "const" in text:
+        text = _CONST_IN.sub(lambda m: f"const{m.group(1)}  ", text)
     return _parser().parse(text.encode("utf-8"))
 
 
