@@ -60,7 +60,7 @@ from grader.diagnosis.program_normals import (
     passing_call,
 )
 from grader.diagnosis.program_not_added import not_added_diagnosis
-from grader.diagnosis.program_output import clamp_located, condition_on_normal
+from grader.diagnosis.program_output import clamp_located, condition_on_normal, zero_clamp_located
 from grader.diagnosis.program_placed import placed
 from grader.diagnosis.program_signs import band1_sign
 from grader.diagnosis.program_terms import (
@@ -179,6 +179,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         return [kdiff_defined(kdiff_twice(d, reading), reading)]
     if d.code == "nonlinear":
         return [clamp_located(d, reading, pointers.text)]
+    if d.code == "clamped":
+        return [zero_clamp_located(d, reading, pointers.text)]
     if d.code == "normal_vector":
         signed = band1_sign(d, reading, pointers.text)  # the minus on band 1, not on the normal
         return [signed if signed is not d else axes_located(normal_finding_moved(d, reading), reading)]

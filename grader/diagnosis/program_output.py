@@ -115,6 +115,49 @@ def clamp_located(d: Diagnosis, reading: Reading, text: str) -> Diagnosis:
     return replace(d, line=lines[0], lines=tuple(lines), detail=detail)
 
 
+_AGAINST_ZERO = re.compile(r"[<>]=?\s*0?\.?0*f?\s*$|^\s*0?\.?0*f?\s*[<>]")
+
+
+def _clips_at_zero(node: Node) -> bool:
+    """`e.r > 0.0 ? e.r : 0.0`, `if (e.g < 0.0) e.g = 0.0;`: a test against 0 that gives 0."""
+    condition = node.child_by_field_name("condition")
+    test = text_of(condition).strip("() ") if condition is not None else ""
+    if not re.search(r"\d", test) or _AGAINST_ZERO.search(test) is None:
+        return False
+    sides = [node.child_by_field_name(f) for f in ("consequence", "alternative")]
+    given = [re.sub(r"^.*=(?!=)|;$", "", text_of(n)).strip() if n is not None else "" for n in sides]
+    return any(_ZERO.match(g) for g in given if g)
+
+
+def zero_clamp_located(d: Diagnosis, reading: Reading, text: str) -> Diagnosis:
+    """A measured clamp at zero written as a test (a ternary, an `if`), not `max`: there."""
+    if d.code != "clamped" or "max(" in reading.rows.get(d.line or 0, ""):
+        return d
+    root, line_map = _tree(text)
+    path = output_path(reading)
+    kinds = frozenset({"if_statement", "conditional_expression"})
+    found = [
+        (_line(node, line_map), _first_row(node))
+        for node in _of_types(root, kinds)
+        if _function(node) in path | {"main"} and _clips_at_zero(node)
+    ]
+    found = list(dict.fromkeys(found))
+    if not found or found[0][0] == d.line:
+        return d
+    lines = list(dict.fromkeys([n for n, _ in found] + list(d.lines)))
+    detail = {**d.detail, "expressions": [expression(n, t) for n, t in found]}
+    where = "; ".join(f"line {n}: {t}" for n, t in found)
+    said = Text(
+        "The output is the expected irradiance clamped at zero. The assignment grades the formula itself, "
+        "which is slightly negative for some environments and normals (the order-2 approximation rings): "
+        f"remove the test that makes negative values 0 ({where}).",
+        "出力が期待される放射照度を 0 で打ち切ったものになっています。課題は式そのものを採点します。"
+        "2 次までの近似は環境と法線によってはわずかに負になります。負の値を 0 にしている判定を"
+        f"取り除いてください（{where}）。",
+    )
+    return replace(d, line=lines[0], lines=tuple(lines), detail=detail).with_text(said)
+
+
 def _normal_names(reading: Reading) -> set[str]:
     """The normal, the vectors it is made from, its components' variables, and pv's."""
     names = {w.variable for w in reading.normal_chain} | {v for t in reading.terms for v in t.vectors}
