@@ -41,3 +41,24 @@ def loop_range(d: Diagnosis, reading: Reading, pointers: Pointers) -> Diagnosis:
     lines = list(dict.fromkeys([loop.line for loop in loops] + list(d.lines)))
     detail = {**d.detail, "expressions": [expression(loop.line, loop.header) for loop in loops]}
     return replace(d.with_text(d.text + said), line=lines[0], lines=tuple(lines), detail=detail)
+
+
+def loop_past_l22(d: Diagnosis, pointers: Pointers) -> Diagnosis:
+    """sh[9] measured: the loop that runs its index to 9 (`i < sh.length()`, `i < 10`),
+    on its header (the uniform holds ten vec3; sh[9] is no coefficient)."""
+    if d.code != "uses_sh9":
+        return d
+    u = pointers.uniform
+    loops = [loop for loop in coefficient_loops(pointers.text, u) if loop.last >= 9]
+    if len(loops) != 1 or loops[0].line == d.line:
+        return d
+    loop, i = loops[0], loops[0].variable
+    said = Text(
+        f" The loop on line {loop.line} ({loop.header}) runs {i} up to {loop.last}: {u}[9] is read with "
+        f"the terms. Stop it at {u}[8] ({i} < 9): the uniform has ten vec3, only nine are coefficients.",
+        f" {loop.line} 行目のループ（{loop.header}）は {i} を {loop.last} まで回すので、{u}[9] も項として"
+        f"読まれます。{u}[8] で止めてください（{i} < 9）。uniform は vec3 が 10 個ですが、係数は 9 個です。",
+    )
+    lines = list(dict.fromkeys([loop.line, *d.lines]))
+    detail = {**d.detail, "expressions": [expression(loop.line, loop.header)]}
+    return replace(d.with_text(d.text + said), line=loop.line, lines=tuple(lines), detail=detail)

@@ -37,8 +37,9 @@ def _int(node: Node | None) -> int | None:
     return int(value[0]) if value is not None and value[1] else None
 
 
-def _bounds(loop: Node) -> tuple[str, int, int] | None:
-    """(variable, first, last) of `for (int i = A; i < B; ++i)` (or `i <= B`, `i++`, `i += 1`)."""
+def _bounds(loop: Node, lengths: dict[str, int] | None = None) -> tuple[str, int, int] | None:
+    """(variable, first, last) of `for (int i = A; i < B; ++i)` (or `i <= B`, `i++`, `i += 1`);
+    B may be an array's `.length()` (`sh.length()` is the declared 10)."""
     init, condition, update = (loop.child_by_field_name(f) for f in ("initializer", "condition", "update"))
     declarator = next((c for c in init.named_children if c.type == "init_declarator"), None) if init else None
     if declarator is None or condition is None or update is None or condition.type != "binary_expression":
@@ -50,6 +51,9 @@ def _bounds(loop: Node) -> tuple[str, int, int] | None:
     if name is None or first is None or left is None or op is None or text_of(left) != text_of(name):
         return None
     end = _int(right)
+    length = re.fullmatch(r"(\w+)\s*\.\s*length\s*\(\s*\)", text_of(right).strip() if right else "")
+    if end is None and length is not None:
+        end = (lengths or {}).get(length.group(1))
     step = text_of(update).replace(" ", "")
     variable = text_of(name)
     if end is None or step not in (f"++{variable}", f"{variable}++", f"{variable}+=1"):
@@ -93,6 +97,8 @@ def _do_loop(n: Node, code: str, line_map: tuple[int, ...], uniform: str) -> lis
 @lru_cache(maxsize=32)
 def coefficient_loops(text: str, uniform: str = "sh") -> tuple[CoefficientLoop, ...]:
     code, line_map = expanded_rows(text)
+    declared = re.search(rf"\buniform\s+vec3\s+{re.escape(uniform)}\s*\[\s*(\d+)\s*\]", code)
+    lengths = {uniform: int(declared.group(1))} if declared is not None else {}
     found: list[CoefficientLoop] = []
     stack = [parse(code).root_node]
     while stack:
@@ -102,7 +108,7 @@ def coefficient_loops(text: str, uniform: str = "sh") -> tuple[CoefficientLoop, 
             found += _do_loop(n, code, line_map, uniform)
         if n.type != "for_statement":
             continue
-        bounds, body = _bounds(n), n.child_by_field_name("body")
+        bounds, body = _bounds(n, lengths), n.child_by_field_name("body")
         if bounds is None or body is None or not _reads(body, uniform, bounds[0]):
             continue
         row = int(n.start_point[0])
