@@ -15,6 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
+from grader.diagnosis.program_index_tables import index_entry
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
 from grader.source.number_macros import fold, number_macros, top_level_parts
@@ -86,7 +87,9 @@ def table_entry(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
                 found.append((table, t, at))
     if len({f[0].name for f in found}) != 1:
         return d
-    return _on_table(d, found[0], reading)
+    table, term = found[0][0], found[0][1]
+    through = index_entry(d, table.name, table.values, int(str(term.get("coefficient", -1))), used, source)
+    return through or _on_table(d, found[0], reading)
 
 
 def _slide_entry(table: Table, k: int, slide: float) -> bool:
