@@ -39,7 +39,7 @@ class Table:
 def tables(source: str, reading: Reading) -> list[Table]:
     """The float tables a source defines with a constructor, each entry folded (the
     program's constants put in), None where it does not fold."""
-    found = []
+    found: list[Table] = []
     macros = {m.name: m.value for m in number_macros(source)}  # `float[9](C1, B, ...)` with #defines
     source = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), source)
     for match in _TABLE.finditer(source):
@@ -47,11 +47,27 @@ def tables(source: str, reading: Reading) -> list[Table]:
         while end < len(source) and depth:
             depth += {"(": 1, ")": -1}.get(source[end], 0)
             end += 1
-        values = tuple(_folded(part, reading, macros) for part in top_level_parts(source[body : end - 1]))
+        parts = [_elements(part, found) for part in top_level_parts(source[body : end - 1])]
+        values = tuple(_folded(part, reading, macros) for part in parts)
         line = source.count("\n", 0, match.start()) + 1
         row = source.split("\n")[line - 1].strip()
         found.append(Table(match.group(1), line, row, values))
     return found
+
+
+def _elements(part: str, earlier: list[Table]) -> str:
+    """An entry with the elements of tables defined above it put in (`2.0 * k[1]` with
+    `k[5] = float[5](...)`): a weights table made from a constants table."""
+    if "[" not in part:
+        return part
+    known = {t.name: t.values for t in earlier}
+
+    def value(m: re.Match[str]) -> str:
+        values, i = known.get(m.group(1)), int(m.group(2))
+        entry = values[i] if values is not None and i < len(values) else None
+        return m.group(0) if entry is None else f"({entry!r})"
+
+    return re.sub(r"\b([A-Za-z_]\w*)\s*\[\s*(\d+)\s*\]", value, part)
 
 
 def _folded(part: str, reading: Reading, macros: dict[str, float] | None = None) -> float | None:
