@@ -91,7 +91,7 @@ def zero_macros(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
             kept.append(d)
         elif m.name not in made:
             made[m.name] = len(kept)
-            kept.append(_on_macro(d, m))
+            kept.append(_on_macro(d, m, pointers.text.split("\n")))
         else:
             kept[made[m.name]] = _merged(kept[made[m.name]], d)
     return kept
@@ -107,7 +107,7 @@ def _zero_macro(d: Diagnosis, pointers: Pointers) -> NumberMacro | None:
         return None
     rows = pointers.text.split("\n")
     lines = {int(e["line"]) for e in d.detail.get("expressions", [])}
-    used = " ".join(rows[n - 1] for n in sorted(lines) if 0 < n <= len(rows))
+    used = _through_macros(" ".join(rows[n - 1] for n in sorted(lines) if 0 < n <= len(rows)), rows)
     zeros = [
         m for m in number_macros(pointers.text)
         if m.integer_division and abs(m.value) <= 1e-12 and re.search(rf"\b{re.escape(m.name)}\b", used)
@@ -115,7 +115,31 @@ def _zero_macro(d: Diagnosis, pointers: Pointers) -> NumberMacro | None:
     return zeros[0] if zeros else None
 
 
-def _on_macro(d: Diagnosis, m: NumberMacro) -> Diagnosis:
+def _through_macros(used: str, rows: list[str]) -> str:
+    """`used` with the bodies of the macros it names put beside it, those they name in
+    turn (`idiff = kdiff * IRRADIANCE;` uses BAND2, which uses K3; `SQUARES(n)` uses C1)."""
+    define = re.compile(r"\s*#\s*define\s+(\w+)(?:\([^)]*\))?\s+(.*)")
+    bodies = {m.group(1): m.group(2) for r in rows if (m := define.match(r))}
+    seen: set[str] = set()
+    todo = [used]
+    while todo:
+        for name in set(re.findall(r"[A-Za-z_]\w*", todo.pop())) & set(bodies) - seen:
+            seen.add(name)
+            todo.append(bodies[name])
+    return " ".join([used, *(bodies[n] for n in sorted(seen))])
+
+
+def _as_written(e: dict[str, object], rows: list[str]) -> dict[str, object]:
+    """An expression on its line as the student wrote it: a macro's expansion (the terms
+    of `SQUARES(n)`) is named by the line's code instead."""
+    line, text = int(str(e["line"])), re.sub(r"\s+", "", str(e["text"]))
+    row = rows[line - 1].split("//")[0] if 0 < line <= len(rows) else ""
+    if text[:12] in re.sub(r"\s+", "", row):
+        return e
+    return expression(line, " ".join(row.split()).rstrip(";"))
+
+
+def _on_macro(d: Diagnosis, m: NumberMacro, rows: list[str]) -> Diagnosis:
     found = INT_DIVISION.search(m.expansion) or INT_DIVISION.search(m.text)
     division = found.group(0) if found else "1/2"
     text = Text(
@@ -125,7 +149,8 @@ def _on_macro(d: Diagnosis, m: NumberMacro) -> Diagnosis:
         f"（1/2 も 2/3 も 0）。そのためこれを使った項が効いていません。"
         f"{as_floats(division)} と書いてください。",
     )
-    named = [expression(m.line, m.text), *d.detail.get("expressions", [])]
+    named = [expression(m.line, m.text), *(_as_written(e, rows) for e in d.detail.get("expressions", []))]
+    named = list({(e["line"], e["text"]): e for e in named}.values())
     detail = {**d.detail, "kind": "zero_factor", "zero_constant": m.name, "expressions": named}
     ordered = list(dict.fromkeys([m.line, *d.lines]))
     return replace(d.with_text(text), line=m.line, lines=tuple(ordered), detail=detail)
