@@ -43,7 +43,7 @@ def exchanged_entries(found: list[Diagnosis], reading: Reading, source: str) -> 
         for b in on_table[i + 1 :]:
             pair = _pair(a, b, reading, source)
             if pair is not None:
-                merged = _merged(a, b, *pair)
+                merged = _merged(a, b, *pair, source)
                 return [merged if d is a else d for d in found if d is not b]
     return found
 
@@ -62,7 +62,7 @@ def _pair(a: Diagnosis, b: Diagnosis, reading: Reading, source: str) -> tuple[Ta
     return None
 
 
-def _merged(a: Diagnosis, b: Diagnosis, table: Table, ka: int, kb: int) -> Diagnosis:
+def _merged(a: Diagnosis, b: Diagnosis, table: Table, ka: int, kb: int, source: str = "") -> Diagnosis:
     first, second = sorted((ka, kb))
     name = table.name
     va, vb = table.values[first], table.values[second]
@@ -80,11 +80,17 @@ def _merged(a: Diagnosis, b: Diagnosis, table: Table, ka: int, kb: int) -> Diagn
     expressions = list(
         {(e["line"], e["text"]): e for d in (a, b) for e in d.detail.get("expressions", [])}.values()
     )
+    at = {table.row_of(first), table.row_of(second)}
+    if len(at) == 1 and table.line not in at and source:  # both entries on a later line of the table
+        entry = at.pop()
+        lines = list(dict.fromkeys([entry, *lines]))
+        code = " ".join(source.split("\n")[entry - 1].split("//")[0].split())
+        expressions = [{"line": entry, "text": code}, *expressions]
     detail = {
         **a.detail, "kind": "exchanged", "coefficients": [first, second], "folded": [b.code],
         "expressions": expressions,
     }  # fmt: skip
-    return replace(a.with_text(text), lines=tuple(lines), detail=detail)
+    return replace(a.with_text(text), line=lines[0], lines=tuple(lines), detail=detail)
 
 
 def _constant_pair(table: Table) -> tuple[int, int] | None:

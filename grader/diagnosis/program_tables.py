@@ -22,7 +22,10 @@ from grader.source.number_macros import fold, number_macros, top_level_parts
 from grader.source.reading import Reading
 from grader.text import Text
 
-_TABLE = re.compile(r"(?:const\s+)?float\s+([A-Za-z_]\w*)\s*\[\s*\d*\s*\]\s*=\s*float\s*\[\s*\d*\s*\]\s*\(")
+_TABLE = re.compile(
+    r"(?:const\s+)?(?:float\s+([A-Za-z_]\w*)\s*\[\s*\d*\s*\]\s*=\s*float\s*\[\s*\d*\s*\]"
+    r"|mat3\s+([A-Za-z_]\w*)\s*=\s*mat3)\s*\("
+)  # a float array, or a mat3 of nine weights read as W[i / 3][i % 3] (its entries column by column)
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
 _KINDS = ("constant", "factor", "other")
 _MATCH = 1e-4
@@ -34,6 +37,10 @@ class Table:
     line: int
     text: str  # the declaration as written, on its first line
     values: tuple[float | None, ...]
+    rows: tuple[int, ...] = ()  # the line each entry is written on
+
+    def row_of(self, i: int) -> int:
+        return self.rows[i] if 0 <= i < len(self.rows) else self.line
 
 
 def tables(source: str, reading: Reading) -> list[Table]:
@@ -47,11 +54,19 @@ def tables(source: str, reading: Reading) -> list[Table]:
         while end < len(source) and depth:
             depth += {"(": 1, ")": -1}.get(source[end], 0)
             end += 1
-        parts = [_elements(part, found) for part in top_level_parts(source[body : end - 1])]
+        written = top_level_parts(source[body : end - 1])
+        starts = [body + sum(len(p) + 1 for p in written[:i]) for i in range(len(written))]
+        rows = tuple(
+            source.count("\n", 0, at + len(p) - len(p.lstrip())) + 1
+            for at, p in zip(starts, written, strict=True)
+        )
+        parts = [_elements(part, found) for part in written]
         values = tuple(_folded(part, reading, macros) for part in parts)
         line = source.count("\n", 0, match.start()) + 1
         row = source.split("\n")[line - 1].strip()
-        found.append(Table(match.group(1), line, row, values))
+        if match.group(2) is not None and len(values) != 9:
+            continue  # mat3(d) or mat3(m4): not nine entries
+        found.append(Table(match.group(1) or match.group(2), line, row, values, rows))
     return found
 
 
