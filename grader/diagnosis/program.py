@@ -49,7 +49,7 @@ from grader.diagnosis.program_exchanged import exchanged_entries
 from grader.diagnosis.program_forms import polynomial_form
 from grader.diagnosis.program_holders import holder_typo
 from grader.diagnosis.program_loop_reads import loop_decided
-from grader.diagnosis.program_loops import loop_past_l22, loop_range
+from grader.diagnosis.program_loops import k5_beside_loop, loop_past_l22, loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
 from grader.diagnosis.program_matrix import matrix_entry
 from grader.diagnosis.program_normals import (
@@ -105,7 +105,7 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = permuted(shifted(precedence(decided, reading), reading))
     decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
-    decided = [loop_past_l22(d, pointers) for d in decided]
+    decided = [k5_beside_loop(loop_past_l22(d, pointers), reading, pointers) for d in decided]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
     decided = exchanged_slots(
         [basis_slot(d, reading, pointers.text, pointers.uniform) for d in decided], reading

@@ -4,6 +4,7 @@ the mistake (`for (int i = 1; i < 9; ++i)` never reads sh[0])."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 from grader.diagnosis.pointers import Pointers
@@ -62,3 +63,31 @@ def loop_past_l22(d: Diagnosis, pointers: Pointers) -> Diagnosis:
     lines = list(dict.fromkeys([loop.line, *d.lines]))
     detail = {**d.detail, "expressions": [expression(loop.line, loop.header)]}
     return replace(d.with_text(d.text + said), line=loop.line, lines=tuple(lines), detail=detail)
+
+
+def k5_beside_loop(d: Diagnosis, reading: Reading, pointers: Pointers) -> Diagnosis:
+    """−k5·L20 missing where one loop adds all nine coefficients' terms into a sum: the
+    constant part belongs beside the loop, where that sum starts (`vec3 e = vec3(0.0);`
+    before `for (...) e += W[i] * B[i] * sh[i];`)."""
+    if d.code != "term_mismatch" or d.detail.get("kind") != "k5_missing" or not reading.indexed:
+        return d
+    loops = [loop for loop in coefficient_loops(pointers.text, pointers.uniform) if loop.reads == range(9)]
+    if len(loops) != 1 or any(t.index == 6 and t.axes == "" for t in reading.terms):
+        return d
+    rows = pointers.text.split("\n")
+    sums = {
+        m.group(1) for w in reading.indexed if 0 < w.line <= len(rows)
+        for m in [re.search(r"([A-Za-z_]\w*)\s*\+=", rows[w.line - 1])] if m is not None
+    }  # fmt: skip
+    start = reading.definitions.get(next(iter(sums))) if len(sums) == 1 else None
+    if start is None or start.line >= loops[0].line or start.line == d.line:
+        return d
+    said = Text(
+        f" The loop on line {loops[0].line} adds the nine terms into {start.variable}, which starts on line "
+        f"{start.line} ({start.text}): the constant part −k5·L20 goes there, outside the loop.",
+        f" {loops[0].line} 行目のループは 9 つの項を {start.variable} に足します。{start.variable} は "
+        f"{start.line} 行目（{start.text}）で始まります。定数の部分 −k5·L20 はループの外のそこに書きます。",
+    )
+    lines = list(dict.fromkeys([start.line, *d.lines]))
+    detail = {**d.detail, "expressions": [expression(start.line, start.text)]}
+    return replace(d.with_text(d.text + said), line=start.line, lines=tuple(lines), detail=detail)
