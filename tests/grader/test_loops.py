@@ -249,6 +249,24 @@ def test_the_loop_whose_own_counter_is_never_stepped_is_named() -> None:
     assert never_stepped(counted) is None
 
 
+@pytest.mark.parametrize(
+    ("loops", "line"),
+    [
+        ("  for (int l = 2; l >= 0; l++)\n    for (int m = -l; m <= l; m++)\n      e += 1.0;\n", 3),
+        ("  for (int i = 0; i < 3; i++)\n    for (int j = 8; j < 9; j--)\n      e += 1.0;\n", 4),
+        ("  for (float t = 0.0; t <= 1.0; t -= 0.25)\n    e += t;\n", 3),
+    ],
+)
+def test_a_loop_stepped_away_from_its_bound_is_named(loops: str, line: int) -> None:
+    """Counting up while testing `>=` (or down while testing `<`) never ends: that loop,
+    not the inner one the driver's counters saw run most (heldout6's ng31 as a class)."""
+    from grader.source.unstepped import never_stepped
+
+    assert never_stepped("void main() {\n  float e = 0.0;\n" + loops + "}\n") == line
+    down = "void main() {\n  float e = 0.0;\n  for (int l = 2; l >= 0; l--)\n    e += 1.0;\n}\n"
+    assert never_stepped(down) is None
+
+
 def test_a_sentinel_value_without_its_written_mark_is_a_cut() -> None:
     """Where a loop has no exit, the code after the student's main never runs and the
     sentinel's capture holds whatever the buffer held (heldout3's ng35 read as `non_finite`
