@@ -52,6 +52,7 @@ from grader.diagnosis.program_loop_reads import loop_decided
 from grader.diagnosis.program_loops import k5_beside_loop, loop_past_l22, loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
 from grader.diagnosis.program_matrix import matrix_entry
+from grader.diagnosis.program_matrix_weights import matrix_doubled
 from grader.diagnosis.program_normals import (
     made_from,
     normal_finding_moved,
@@ -103,7 +104,9 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = fold_zero_band(_fold_not_added(_fold_vector_terms(decided, reading), reading), reading)
     decided = holder_typo(index_typo(decided, reading), reading, pointers.text, pointers.uniform)
     decided = permuted(shifted(precedence(decided, reading), reading))
-    decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
+    decided = matrix_doubled(
+        matrix_entry(loop_decided(decided, reading, pointers), pointers), reading, pointers
+    )
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
     decided = [k5_beside_loop(loop_past_l22(d, pointers), reading, pointers) for d in decided]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
