@@ -46,11 +46,13 @@ from grader.diagnosis.program_constants import (
 from grader.diagnosis.program_definitions import defined_wrong
 from grader.diagnosis.program_early import assigned_early
 from grader.diagnosis.program_exchanged import exchanged_entries
+from grader.diagnosis.program_forms import polynomial_form
 from grader.diagnosis.program_holders import holder_typo
 from grader.diagnosis.program_loop_reads import loop_decided
-from grader.diagnosis.program_loops import loop_range
+from grader.diagnosis.program_loops import k5_beside_loop, loop_past_l22, loop_range
 from grader.diagnosis.program_macros import as_written, misnamed
 from grader.diagnosis.program_matrix import matrix_entry
+from grader.diagnosis.program_matrix_weights import matrix_doubled
 from grader.diagnosis.program_normals import (
     made_from,
     normal_finding_moved,
@@ -59,7 +61,7 @@ from grader.diagnosis.program_normals import (
     passing_call,
 )
 from grader.diagnosis.program_not_added import not_added_diagnosis
-from grader.diagnosis.program_output import clamp_located, condition_on_normal
+from grader.diagnosis.program_output import clamp_located, condition_on_normal, zero_clamp_located
 from grader.diagnosis.program_placed import placed
 from grader.diagnosis.program_signs import band1_sign
 from grader.diagnosis.program_terms import (
@@ -102,8 +104,11 @@ def read_into(found: list[Diagnosis], pointers: Pointers) -> list[Diagnosis]:
     decided = fold_zero_band(_fold_not_added(_fold_vector_terms(decided, reading), reading), reading)
     decided = holder_typo(index_typo(decided, reading), reading, pointers.text, pointers.uniform)
     decided = permuted(shifted(precedence(decided, reading), reading))
-    decided = matrix_entry(loop_decided(decided, reading, pointers), pointers)
+    decided = matrix_doubled(
+        matrix_entry(loop_decided(decided, reading, pointers), pointers), reading, pointers
+    )
     decided = [loop_range(misnamed(d, pointers), reading, pointers) for d in zero_macros(decided, pointers)]
+    decided = [k5_beside_loop(loop_past_l22(d, pointers), reading, pointers) for d in decided]
     decided = [defined_wrong(d, reading, pointers) for d in where_written(decided, reading, pointers)]
     decided = exchanged_slots(
         [basis_slot(d, reading, pointers.text, pointers.uniform) for d in decided], reading
@@ -178,6 +183,8 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
         return [kdiff_defined(kdiff_twice(d, reading), reading)]
     if d.code == "nonlinear":
         return [clamp_located(d, reading, pointers.text)]
+    if d.code == "clamped":
+        return [zero_clamp_located(d, reading, pointers.text)]
     if d.code == "normal_vector":
         signed = band1_sign(d, reading, pointers.text)  # the minus on band 1, not on the normal
         return [signed if signed is not d else axes_located(normal_finding_moved(d, reading), reading)]
@@ -202,6 +209,9 @@ def _decided(d: Diagnosis, reading: Reading, pointers: Pointers) -> list[Diagnos
             return [divided]
         if not terms:  # never written: the sum it belongs in
             return [missing_in_sum(d, reading)]
+    formed = polynomial_form(d, reading, [t for k in coefficients for t in reading.terms_of(k)])
+    if formed is not None:  # the constant is right, the polynomial is another form's
+        return [formed]
     wrong = [t for k in coefficients for t in reading.terms_of(k) if not slide_term(t)][:MAX_NAMED]
     if wrong and kind in _TERM_KINDS:
         return [_wrong_terms(d, reading, wrong, pointers.text)]

@@ -15,13 +15,17 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
+from grader.diagnosis.program_index_tables import index_entry
 from grader.diagnosis.program_terms import expression
 from grader.report import Diagnosis
 from grader.source.number_macros import fold, number_macros, top_level_parts
 from grader.source.reading import Reading
 from grader.text import Text
 
-_TABLE = re.compile(r"(?:const\s+)?float\s+([A-Za-z_]\w*)\s*\[\s*\d*\s*\]\s*=\s*float\s*\[\s*\d*\s*\]\s*\(")
+_TABLE = re.compile(
+    r"(?:const\s+)?(?:float\s+([A-Za-z_]\w*)\s*\[\s*\d*\s*\]\s*=\s*float\s*\[\s*\d*\s*\]"
+    r"|mat3\s+([A-Za-z_]\w*)\s*=\s*mat3)\s*\("
+)  # a float array, or a mat3 of nine weights read as W[i / 3][i % 3] (its entries column by column)
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
 _KINDS = ("constant", "factor", "other")
 _MATCH = 1e-4
@@ -33,12 +37,16 @@ class Table:
     line: int
     text: str  # the declaration as written, on its first line
     values: tuple[float | None, ...]
+    rows: tuple[int, ...] = ()  # the line each entry is written on
+
+    def row_of(self, i: int) -> int:
+        return self.rows[i] if 0 <= i < len(self.rows) else self.line
 
 
 def tables(source: str, reading: Reading) -> list[Table]:
     """The float tables a source defines with a constructor, each entry folded (the
     program's constants put in), None where it does not fold."""
-    found = []
+    found: list[Table] = []
     macros = {m.name: m.value for m in number_macros(source)}  # `float[9](C1, B, ...)` with #defines
     source = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), source)
     for match in _TABLE.finditer(source):
@@ -46,11 +54,35 @@ def tables(source: str, reading: Reading) -> list[Table]:
         while end < len(source) and depth:
             depth += {"(": 1, ")": -1}.get(source[end], 0)
             end += 1
-        values = tuple(_folded(part, reading, macros) for part in top_level_parts(source[body : end - 1]))
+        written = top_level_parts(source[body : end - 1])
+        starts = [body + sum(len(p) + 1 for p in written[:i]) for i in range(len(written))]
+        rows = tuple(
+            source.count("\n", 0, at + len(p) - len(p.lstrip())) + 1
+            for at, p in zip(starts, written, strict=True)
+        )
+        parts = [_elements(part, found) for part in written]
+        values = tuple(_folded(part, reading, macros) for part in parts)
         line = source.count("\n", 0, match.start()) + 1
         row = source.split("\n")[line - 1].strip()
-        found.append(Table(match.group(1), line, row, values))
+        if match.group(2) is not None and len(values) != 9:
+            continue  # mat3(d) or mat3(m4): not nine entries
+        found.append(Table(match.group(1) or match.group(2), line, row, values, rows))
     return found
+
+
+def _elements(part: str, earlier: list[Table]) -> str:
+    """An entry with the elements of tables defined above it put in (`2.0 * k[1]` with
+    `k[5] = float[5](...)`): a weights table made from a constants table."""
+    if "[" not in part:
+        return part
+    known = {t.name: t.values for t in earlier}
+
+    def value(m: re.Match[str]) -> str:
+        values, i = known.get(m.group(1)), int(m.group(2))
+        entry = values[i] if values is not None and i < len(values) else None
+        return m.group(0) if entry is None else f"({entry!r})"
+
+    return re.sub(r"\b([A-Za-z_]\w*)\s*\[\s*(\d+)\s*\]", value, part)
 
 
 def _folded(part: str, reading: Reading, macros: dict[str, float] | None = None) -> float | None:
@@ -86,7 +118,9 @@ def table_entry(d: Diagnosis, reading: Reading, source: str) -> Diagnosis:
                 found.append((table, t, at))
     if len({f[0].name for f in found}) != 1:
         return d
-    return _on_table(d, found[0], reading)
+    table, term = found[0][0], found[0][1]
+    through = index_entry(d, table.name, table.values, int(str(term.get("coefficient", -1))), used, source)
+    return through or _on_table(d, found[0], reading)
 
 
 def _slide_entry(table: Table, k: int, slide: float) -> bool:
