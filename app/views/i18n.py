@@ -252,9 +252,7 @@ UI = Phrasebook(
         ),
         # on a phone a long formula comparison shows its differing terms first
         "formula_show_all": Text("Show all {n} terms", "すべての項 ({n} 個) を表示"),
-        "formula_show_differing": Text(
-            "Show only the {n} differing terms", "違う項 ({n} 個) だけを表示"
-        ),
+        "formula_show_differing": Text("Show only the {n} differing terms", "違う項 ({n} 個) だけを表示"),
         "formula_folded": Text("only the differing terms are shown", "違う項だけを表示しています"),
         "far_side_short": Text(
             "Largest error on the far side (faces the camera at about {turn}°)",

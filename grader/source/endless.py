@@ -188,8 +188,6 @@ def unproven_loops(text: str) -> list[int]:
     return sorted({line_of(loop) for loop in loops if not _ends(loop, functions)})
 
 
-
-
 def with_loops_kept(text: str, stage: str = "vertex") -> tuple[str, list[int]] | None:
     """A variant whose loops the driver cannot remove, with the loop sentinel after
     them, and the line of each loop it counts (None: no loop, or no main).

@@ -24,9 +24,7 @@ def test_stopping_the_web_process_mid_grade_ends_every_child(
 ) -> None:
     server = live_server_factory(GRADER_TIMEOUT_S="600")
     assert server.process is not None
-    created = HTTP.post(
-        f"{server.url}/api/submissions", files={"file": ("spin.vert", runaway())}, timeout=30
-    )
+    created = HTTP.post(f"{server.url}/api/submissions", files={"file": ("spin.vert", runaway())}, timeout=30)
     assert created.status_code == 201
     state = f"{server.url}/api/submissions/{created.json()['id']}"
     wait_until(lambda: HTTP.get(state, timeout=10).json()["state"] == "running", what="grading to start")
