@@ -34,6 +34,7 @@ MAX_MUTANTS = 1500  # a program with more edits than this is not tried
 SAMPLE_EVERY = 4  # every 4th probe vertex (64 of the default mesh's 256)
 SAMPLE_SETS = 3  # at most this many coefficient sets
 WORST = 32  # and the vertices where the student's output is furthest from the reference
+RESCALED = 1e-4  # an output within this (relative) of the student's times a constant is rescaled
 FAITHFUL = 1e-5  # instance 0 must give the graded values within this (absolute, plus relative)
 
 
@@ -43,6 +44,7 @@ class Tried:
     residual: float  # RMS error left, as a share of the original's
     passes: bool  # within the grading tolerance on every sampled value
     written: str  # the expression the edit is in
+    rescales: bool = False  # its output is the student's times a constant: proves no line
 
 
 @dataclass(frozen=True)
@@ -124,12 +126,27 @@ def judge(
     if not finite[0] or worst[0] <= tolerance:
         return None  # the sample does not show the failure: nothing to repair on it
     sites = {m.number: m for m in schema.mutants}
+    scaled = _rescaled(values)
     tried = [
-        Tried(sites[k], float(rms[k] / rms[0]), bool(worst[k] <= tolerance), sites[k].written)
+        Tried(sites[k], float(rms[k] / rms[0]), bool(worst[k] <= tolerance), sites[k].written, bool(scaled[k]))
         for k in range(1, len(rms))
         if finite[k] and (worst[k] <= tolerance or rms[k] <= REPAIRED * rms[0])
     ]
     return sorted(tried, key=lambda t: (not t.passes, t.residual, t.mutant.line))
+
+
+def _rescaled(values: Array) -> NDArray[np.bool_]:
+    """Per instance: whether its output is instance 0's times one constant other than 1
+    (kdiff doubled where the sum lacks a 2: any factor of the product could be edited so,
+    and the reader's code already says the scale is wrong)."""
+    flat = np.where(np.isfinite(values), values, 0.0).reshape(len(values), -1)
+    base = flat[0]
+    norm = float(base @ base)
+    if norm <= 0.0:
+        return np.zeros(len(values), dtype=bool)
+    factor = flat @ base / norm
+    left = np.sqrt(np.sum((flat - factor[:, None] * base[None]) ** 2, axis=1) / norm)
+    return np.asarray((left <= RESCALED) & (np.abs(factor - 1.0) > RESCALED))
 
 
 def _along(flow: Flow, reader: int, tried: Tried) -> bool:
@@ -145,18 +162,21 @@ def relocate(
     (a definition the schema never edits, a global or `const` one, a macro: the repair
     has not tested it), or every passing edit only moves along the reader's own
     definition-use chain (`grader.repair.flow`)."""
-    if not repairs or main.line not in tried_lines or any(t.mutant.line == main.line for t in repairs):
+    unread = main.line is None  # the reader found no line: one proven line is said
+    if not repairs or (main.line not in tried_lines and not unread):
+        return None
+    if any(t.mutant.line == main.line for t in repairs):
         return None
     # Only an edit that passes moves the line: one that leaves 10 % of the error proves
     # little where the error is dominated by a few vertices (kdiff made 0 "repairs" a
     # normal infinite along z), but it still confirms the reader's line above.
-    best = [t for t in repairs if t.passes]
-    if flow is not None:
+    best = [t for t in repairs if t.passes and not t.rescales]
+    if flow is not None and not unread:
         reader = main.line or 0
         best = [t for t in best if not _along(flow, reader, t)]
-    if not best:
-        return None
     named = [t for t in best if t.mutant.line in main.lines]
+    if not best or (unread and not named and len({t.mutant.line for t in best}) > 1):
+        return None
     # Several lines proven: the one nearest the line the measurement pointed at.
     near = sorted(best, key=lambda t: (abs(t.mutant.line - (main.line or 0)), t.residual, t.mutant.line))
     chosen = (named or near)[0]

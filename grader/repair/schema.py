@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from grader.repair.definitions import definitions, global_rewrite, without_const
 from grader.repair.edits import Edit, Site
 from grader.repair.sites import mutation_sites
 
@@ -56,8 +57,31 @@ def build_schema(text: str, sites: list[Site] | None = None, limit: int | None =
             made.append(mutant)
         numbered.append((site, made))
     ordered = sorted(numbered, key=lambda pair: (pair[0].start, -pair[0].end))
-    rendered, _ = _render(data, ordered, 0, len(data), 0)
-    return Schema(rendered, tuple(listed))
+    return Schema(_rewritten(text, data, ordered), tuple(listed))
+
+
+def _rewritten(text: str, data: bytes, ordered: list[tuple[Site, list[Mutant]]]) -> str:
+    """The schema's text: the sites rendered, each hoisted global declared without its
+    initializer and assigned at the start of `main`, each edited `const` local without
+    `const` (`grader.repair.definitions`)."""
+    plan = definitions(text)
+    cuts: list[tuple[int, int, str]] = []
+    assignments: list[str] = []
+    for declaration in plan.unconst:
+        cuts += without_const(declaration)
+    for declaration in plan.hoisted:
+        ranges, values = global_rewrite(declaration)
+        cuts += ranges
+        assignments += [f" {name} = {_render(data, ordered, v.start_byte, v.end_byte, 0)[0]};" for name, v in values]
+    if assignments and plan.main is not None:
+        cuts.append((plan.main.start_byte + 1, plan.main.start_byte + 1, "".join(assignments)))
+    out: list[str] = []
+    cursor = 0
+    for start, end, replacement in sorted(cuts):
+        out += [_render(data, ordered, cursor, start, 0)[0], replacement]
+        cursor = end
+    out.append(_render(data, ordered, cursor, len(data), 0)[0])
+    return "".join(out)
 
 
 def _render(

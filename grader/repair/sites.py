@@ -9,16 +9,20 @@ Each edit keeps the type of what it replaces, so one program can hold them all."
 from __future__ import annotations
 
 import re
+from bisect import bisect_left
 from dataclasses import dataclass
 from itertools import permutations
 
+from grader.repair.definitions import definition_lines, definitions, macro_body
 from grader.repair.edits import Edit, Site
+from grader.repair.operands import comparison, constructor_orders, deletions, int_division, zero_start
 from grader.repair.pairs import Use, exchanges, merged
 from grader.source.syntax import Node, line_of, parse, text_of
 
 # The lecture's constants (k1..k5) and their doubles, the values a float literal is tried at.
 LECTURE = (0.429043, 0.511664, 0.743125, 0.886227, 0.247708)
 SWAPPED_TYPES = {"float", "vec2", "vec3", "vec4"}
+MATRICES = {"mat2", "mat3", "mat4"}  # a matrix is replaced by another where it is read, never exchanged
 _SKIPPED = {"preproc_def", "preproc_function_def", "preproc_call", "preproc_if", "preproc_ifdef",
             "case_statement", "array_declarator", "update_expression", "comment"}  # fmt: skip
 _VECTOR_SIZE = {"vec2": 2, "vec3": 3, "vec4": 4}
@@ -194,7 +198,7 @@ def _name_edits(node: Node, declarations: list[_Declared]) -> list[Edit]:
     name = text_of(node)
     visible = _visible(node, declarations)
     kind = _type_of(node, declarations)
-    if kind not in SWAPPED_TYPES:
+    if kind not in SWAPPED_TYPES | MATRICES:
         return []
     others: list[str] = []
     for d in visible:
@@ -281,11 +285,12 @@ def _edits(node: Node, declarations: list[_Declared], functions: dict[str, list[
     if node.type == "number_literal":
         return _literal_edits(node)
     if node.type == "call_expression":
-        return _exchanged_arguments(node, functions)
+        return _exchanged_arguments(node, functions) + constructor_orders(node) + zero_start(node)
     if node.type == "assignment_expression":
         return _dropped_step(node, declarations)
     if node.type == "binary_expression":
-        return _binary_edits(node)
+        kinds = {c.start_byte: k for c in node.children for k in [_kind(c, declarations)] if k}
+        return _binary_edits(node) + int_division(node) + comparison(node) + deletions(node, kinds)
     if node.type == "unary_expression":
         return _unary_edits(node)
     if node.type == "field_expression":
@@ -298,6 +303,33 @@ def _edits(node: Node, declarations: list[_Declared], functions: dict[str, list[
 _EXPRESSIONS = {"binary_expression", "unary_expression", "call_expression", "field_expression",
                 "subscript_expression", "parenthesized_expression", "conditional_expression",
                 "argument_list"}  # fmt: skip
+
+
+_KINDS = {"int", "uint", "float", "vec2", "vec3", "vec4"}
+
+
+def _kind(node: Node, declarations: list[_Declared]) -> str | None:
+    """The type of an expression, where its literals and declared names say it."""
+    if node.type == "number_literal":
+        written = text_of(node).lower()
+        return "float" if any(c in written for c in ".e") and not written.startswith("0x") else "int"
+    if node.type == "identifier":
+        known = _type_of(node, declarations)
+        return known if known in _KINDS else None
+    if node.type in ("parenthesized_expression", "unary_expression"):
+        inner = [c for c in node.children if c.is_named]
+        return _kind(inner[-1], declarations) if len(inner) == 1 or node.type == "unary_expression" else None
+    if node.type == "binary_expression":
+        operator = node.child_by_field_name("operator")
+        left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
+        if operator is None or left is None or right is None or text_of(operator) not in "+-*/":
+            return None
+        kinds = {_kind(left, declarations), _kind(right, declarations)}
+        if len(kinds) == 1:
+            return kinds.pop()
+        vectors = kinds & {"vec2", "vec3", "vec4"}
+        return vectors.pop() if "float" in kinds and len(vectors) == 1 else None
+    return None
 
 
 def _written(node: Node) -> str:
@@ -327,10 +359,11 @@ def _steps_a_loop(node: Node, name: str) -> bool:
     return False
 
 
-def _editable_children(node: Node, declarations: list[_Declared]) -> list[Node]:
-    """The children of `node` whose text may be edited (see the module's list)."""
+def _editable_children(node: Node, declarations: list[_Declared], consts: set[int]) -> list[Node]:
+    """The children of `node` whose text may be edited (see the module's list; `consts`:
+    the start bytes of the `const` declarations `grader.repair.definitions` lets be edited)."""
     if node.type == "declaration":
-        if _is_const(node):
+        if _is_const(node) and node.start_byte not in consts:
             return []
         return [
             value for d in node.children_by_field_name("declarator") if d.type == "init_declarator"
@@ -358,46 +391,69 @@ def _editable_children(node: Node, declarations: list[_Declared]) -> list[Node]:
 
 
 def mutation_sites(text: str, names: bool = True) -> list[Site]:
-    """Every edit site inside the program's function bodies, in source order (without
-    `names`, no name is replaced by another)."""
+    """Every edit site of the program, in source order: inside its function bodies, and
+    the definitions `grader.repair.definitions` lets be edited (without `names`, no name
+    is replaced by another, and no integer division made a float one)."""
     root = parse(text).root_node
     declarations = _declarations(root)
     functions = _parameter_types(root)
+    plan = definitions(text)
+    consts = plan.editable
+    rows = [i for i, b in enumerate(text.encode("utf-8")) if b == 10]
     found: list[Site] = []
     uses: list[Use] = []
     declared: list[Node] = []
 
-    def visit(node: Node) -> None:
-        edits = _edits(node, declarations, functions) if names or node.type != "identifier" else []
+    def visit(node: Node, shift: int = 0) -> None:
+        known = declarations if not shift else []  # a macro's names have no type where it is written
+        edits = _edits(node, known, functions if not shift else {}) if names or node.type != "identifier" else []
+        if not names:
+            edits = [e for e in edits if not e.retyped]
         if edits:
-            found.append(Site(node.start_byte, node.end_byte, line_of(node), tuple(edits), _written(node)))
-        kind = _type_of(node, declarations) if node.type == "identifier" else None
+            start = node.start_byte + shift
+            line = bisect_left(rows, start) + 1
+            found.append(Site(start, node.end_byte + shift, line, tuple(edits), _written(node)))
+        kind = _type_of(node, declarations) if node.type == "identifier" and not shift else None
         if names and kind in SWAPPED_TYPES:
             uses.append(Use(node, str(kind)))
-        if node.type == "declaration" and not _is_const(node):
+        if node.type == "declaration" and (not _is_const(node) or node.start_byte in consts):
             declared.append(node)
-        for child in _editable_children(node, declarations):
-            visit(child)
+        for child in _editable_children(node, known, consts):
+            visit(child, shift)
 
     for function in root.children:
         body = function.child_by_field_name("body") if function.type == "function_definition" else None
         if body is not None and not body.has_error:
             visit(body)
+    for declaration in plan.hoisted:
+        visit(declaration)
+    for macro in plan.macros:
+        parsed = macro_body(macro)
+        if parsed is not None:
+            visit(*parsed)
     return merged(found, exchanges(uses, declared))
+
+
+def _counted(node: Node) -> bool:
+    """`i++` or `--i`: a step of one, which no edit could make right in another way than
+    by a loop endless or never run (so the line it is on is tested by its other edits)."""
+    return node.type == "update_expression" and re.fullmatch(r"\s*(\+\+|--)?\s*\w+\s*(\+\+|--)?\s*", text_of(node)) is not None
 
 
 def testable_lines(text: str) -> set[int]:
     """The lines a repair can test: inside a function body, outside `const` declarations
-    and preprocessor lines (a definition there is never edited, so never disproved)."""
+    and preprocessor lines it does not edit, and the definitions it edits
+    (`grader.repair.definitions`): a definition never edited is never disproved."""
     root = parse(text).root_node
+    consts = definitions(text).editable
     lines: set[int] = set()
 
     def lines_of(node: Node) -> set[int]:
         return set(range(line_of(node), int(node.end_point[0]) + 2))
 
     def untested(node: Node) -> set[int]:
-        definition = node.type == "declaration" and _is_const(node)
-        if definition or (node.type in _SKIPPED and node.type != "comment"):
+        definition = node.type == "declaration" and _is_const(node) and node.start_byte not in consts
+        if definition or (node.type in _SKIPPED and node.type != "comment" and not _counted(node)):
             return lines_of(node)
         return set().union(*(untested(c) for c in node.children)) if node.children else set()
 
@@ -405,4 +461,4 @@ def testable_lines(text: str) -> set[int]:
         body = function.child_by_field_name("body") if function.type == "function_definition" else None
         if body is not None:
             lines |= lines_of(body) - untested(body)
-    return lines
+    return lines | definition_lines(text)
