@@ -97,9 +97,9 @@ def _constant_names(root: Node, declarations: list[Node], macros: list[Node]) ->
         for name in declared_names(declaration):
             made.setdefault(name, set()).update(words)
     for macro in macros:
-        name, body = macro.child_by_field_name("name"), macro.child_by_field_name("value")
-        if name is not None and body is not None:
-            made.setdefault(text_of(name), set()).update(_WORD.findall(text_of(body)))
+        called, body = macro.child_by_field_name("name"), macro.child_by_field_name("value")
+        if called is not None and body is not None:
+            made.setdefault(text_of(called), set()).update(_WORD.findall(text_of(body)))
     grown = True
     while grown:
         more = set().union(*(made.get(n, set()) for n in names)) - names

@@ -128,10 +128,11 @@ def judge(
     sites = {m.number: m for m in schema.mutants}
     scaled = _rescaled(values)
     tried = [
-        Tried(sites[k], float(rms[k] / rms[0]), bool(worst[k] <= tolerance), sites[k].written, bool(scaled[k]))
+        Tried(sites[k], float(rms[k] / rms[0]), bool(worst[k] <= tolerance), sites[k].written)
         for k in range(1, len(rms))
         if finite[k] and (worst[k] <= tolerance or rms[k] <= REPAIRED * rms[0])
     ]
+    tried = [replace(t, rescales=bool(scaled[t.mutant.number])) for t in tried]
     return sorted(tried, key=lambda t: (not t.passes, t.residual, t.mutant.line))
 
 

@@ -94,8 +94,8 @@ def deletions(node: Node, kind_of: dict[int, str]) -> list[Edit]:
     kinds = {kind_of.get(left.start_byte), kind_of.get(right.start_byte)}
     if len(kinds) != 1 or None in kinds:
         return []
-    written = text_of(node)
-    return [Edit(f"({text_of(part)})", f"{' '.join(written.split())} -> {text_of(part)}") for part in (left, right)]
+    written = " ".join(text_of(node).split())
+    return [Edit(f"({text_of(part)})", f"{written} -> {text_of(part)}") for part in (left, right)]
 
 
 def _declares_sh(node: Node) -> bool:

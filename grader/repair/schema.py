@@ -72,7 +72,8 @@ def _rewritten(text: str, data: bytes, ordered: list[tuple[Site, list[Mutant]]])
     for declaration in plan.hoisted:
         ranges, values = global_rewrite(declaration)
         cuts += ranges
-        assignments += [f" {name} = {_render(data, ordered, v.start_byte, v.end_byte, 0)[0]};" for name, v in values]
+        for name, value in values:
+            assignments.append(f" {name} = {_render(data, ordered, value.start_byte, value.end_byte, 0)[0]};")
     if assignments and plan.main is not None:
         cuts.append((plan.main.start_byte + 1, plan.main.start_byte + 1, "".join(assignments)))
     out: list[str] = []

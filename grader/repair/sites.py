@@ -319,6 +319,12 @@ def _kind(node: Node, declarations: list[_Declared]) -> str | None:
     if node.type in ("parenthesized_expression", "unary_expression"):
         inner = [c for c in node.children if c.is_named]
         return _kind(inner[-1], declarations) if len(inner) == 1 or node.type == "unary_expression" else None
+    if node.type == "field_expression":
+        target, field = node.child_by_field_name("argument"), node.child_by_field_name("field")
+        if target is None or field is None or _kind(target, declarations) not in _VECTOR_SIZE:
+            return None
+        size = len(text_of(field))
+        return "float" if size == 1 else f"vec{size}" if size <= 4 else None
     if node.type == "binary_expression":
         operator = node.child_by_field_name("operator")
         left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
@@ -406,7 +412,8 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
 
     def visit(node: Node, shift: int = 0) -> None:
         known = declarations if not shift else []  # a macro's names have no type where it is written
-        edits = _edits(node, known, functions if not shift else {}) if names or node.type != "identifier" else []
+        own = functions if not shift else {}
+        edits = _edits(node, known, own) if names or node.type != "identifier" else []
         if not names:
             edits = [e for e in edits if not e.retyped]
         if edits:
@@ -434,10 +441,12 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
     return merged(found, exchanges(uses, declared))
 
 
+_STEP = re.compile(r"\s*(\+\+|--)?\s*\w+\s*(\+\+|--)?\s*")
+
+
 def _counted(node: Node) -> bool:
-    """`i++` or `--i`: a step of one, which no edit could make right in another way than
-    by a loop endless or never run (so the line it is on is tested by its other edits)."""
-    return node.type == "update_expression" and re.fullmatch(r"\s*(\+\+|--)?\s*\w+\s*(\+\+|--)?\s*", text_of(node)) is not None
+    """`i++` or `--i`: a step of one."""
+    return node.type == "update_expression" and _STEP.fullmatch(text_of(node)) is not None
 
 
 def testable_lines(text: str) -> set[int]:
@@ -453,7 +462,10 @@ def testable_lines(text: str) -> set[int]:
 
     def untested(node: Node) -> set[int]:
         definition = node.type == "declaration" and _is_const(node) and node.start_byte not in consts
-        if definition or (node.type in _SKIPPED and node.type != "comment" and not _counted(node)):
+        # An array's size is never the silent mistake (the compiler matches it with its
+        # initializer), and `i++` has no edit that keeps its loop finite and running.
+        sized = node.type in ("comment", "array_declarator") or _counted(node)
+        if definition or (node.type in _SKIPPED and not sized):
             return lines_of(node)
         return set().union(*(untested(c) for c in node.children)) if node.children else set()
 

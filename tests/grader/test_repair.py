@@ -37,9 +37,9 @@ def _edits_on(sites: list[Site], line: int) -> list[str]:
     return [e.said for s in sites if s.line == line for e in s.edits]
 
 
-def test_sites_leave_constants_loop_steps_and_outputs_alone() -> None:
+def test_sites_leave_loop_steps_and_outputs_alone() -> None:
     sites = mutation_sites(PROGRAM)
-    assert not _edits_on(sites, 3)  # a const global's initializer must stay constant
+    assert f"0.429043 -> {LECTURE[1]}" in _edits_on(sites, 3)  # a const global, hoisted into main
     assert "4 -> 3" in _edits_on(sites, 5) and "4 -> 5" in _edits_on(sites, 5)
     assert f"2.0 -> {LECTURE[1]}" in _edits_on(sites, 5)
     loop = _edits_on(sites, 9)
@@ -49,16 +49,17 @@ def test_sites_leave_constants_loop_steps_and_outputs_alone() -> None:
 
 
 def test_the_schema_with_no_mutant_live_is_the_program() -> None:
-    sites = mutation_sites(PROGRAM)
+    program = PROGRAM.replace("const float k1 = 0.429043;", "uniform float k1;")  # nothing hoisted
+    sites = mutation_sites(program)
     literals = [s for s in sites if all(re.fullmatch(r"\d+ -> \d+", e.said) for e in s.edits)]
-    schema = build_schema(PROGRAM, literals)
+    schema = build_schema(program, literals)
     assert schema is not None and len(schema.mutants) == sum(len(s.edits) for s in literals)
     assert sorted(m.number for m in schema.mutants) == list(range(1, len(schema.mutants) + 1))
     text, last = schema.text, ""
     while text != last:  # instance 0: every choice takes its last branch, the original
         last = text
         text = re.sub(rf"\({SELECTOR} == \d+ \? \d+ : (\(\d+\))\)", r"\1", text)
-    assert re.sub(r"\((\d+)\)", r"\1", text) == re.sub(r"\((\d+)\)", r"\1", PROGRAM)
+    assert re.sub(r"\((\d+)\)", r"\1", text) == re.sub(r"\((\d+)\)", r"\1", program)
 
 
 def test_a_program_with_too_many_edits_is_not_tried() -> None:
@@ -102,9 +103,13 @@ def test_repair_changes_no_verdict_no_code_and_no_graded_value(engine) -> None: 
             assert before.line == 34 and before.message == first.message
 
 
-def test_only_lines_inside_function_bodies_and_not_const_are_testable() -> None:
+def test_lines_the_repair_edits_are_testable_and_constants_an_array_size_needs_are_not() -> None:
     text = "const float k = 1.0;\nvoid main(void)\n{\n  const float c = 2.0;\n  float a = c; // note\n}\n"
-    assert repair_sites.testable_lines(text) == {3, 5, 6}
+    assert repair_sites.testable_lines(text) == {1, 3, 4, 5, 6}
+    sized = "const int n = 2;\n#define M 3\nfloat a[n];\nvoid main(void)\n{\n  float b[M];\n"
+    sized += "  for (int i = 0; i < n; i++)\n    b[i] = a[i];\n}\n"
+    assert repair_sites.testable_lines(sized) == {5, 6, 7, 8, 9}  # i++ and b[M] are tested
+    assert not _edits_on(mutation_sites(sized), 1) and not _edits_on(mutation_sites(sized), 2)
 
 
 def test_a_float_loop_counters_step_is_never_edited() -> None:

@@ -1,0 +1,29 @@
+// expect: normal_vector @ return normalize(mat3(mc) * v);
+#version 410 core
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+const vec3 kdiff = vec3(0.8);
+
+vec3 toEye(vec3 v)
+{
+  return normalize(mat3(mc) * v);
+}
+
+vec3 irradiance(vec3 n)
+{
+  return 0.886227 * sh[0] - 0.247708 * sh[6]
+       + 1.023328 * (sh[1] * n.y + sh[2] * n.z + sh[3] * n.x)
+       + 0.858086 * (sh[4] * n.x * n.y + sh[5] * n.y * n.z + sh[7] * n.x * n.z)
+       + 0.743125 * sh[6] * n.z * n.z + 0.429043 * sh[8] * (n.x * n.x - n.y * n.y);
+}
+
+void main(void)
+{
+  idiff = kdiff * irradiance(toEye(nv.xyz));
+  gl_Position = mc * pv;
+}
