@@ -155,6 +155,14 @@ def _along(flow: Flow, reader: int, tried: Tried) -> bool:
     return same_chain(flow, reader, tried.mutant.line, edit.replaced, edit.text if edit.replaced else "")
 
 
+def _read_once(flow: Flow, tried: Tried) -> bool:
+    """Whether the edit gives a new value to a definition that is one literal (`k2 =
+    0.511664` made 1.023328) whose name is read on one line only: an edit there is the
+    same as one where it is read (`band1(n, k2)` lacking `2.0 *`), and says no more."""
+    name = tried.mutant.edit.defines
+    return bool(name) and sum(1 for names in flow.read.values() if name in names) <= 2
+
+
 def relocate(
     main: Diagnosis, repairs: list[Tried], tried_lines: set[int], flow: Flow | None = None
 ) -> Diagnosis | None:
@@ -174,7 +182,7 @@ def relocate(
     best = [t for t in repairs if t.passes and not t.rescales]
     if flow is not None and not unread:
         reader = main.line or 0
-        best = [t for t in best if not _along(flow, reader, t)]
+        best = [t for t in best if not _along(flow, reader, t) and not _read_once(flow, t)]
     named = [t for t in best if t.mutant.line in main.lines]
     if not best or (unread and not named and len({t.mutant.line for t in best}) > 1):
         return None

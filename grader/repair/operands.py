@@ -3,7 +3,7 @@
 float one (`3 / 4` -> `3.0 / 4.0`), a comparison made inclusive or strict (`m < l` ->
 `m <= l`), a vector constructor's arguments in another order (`vec4(1.0, n)` ->
 `vec4(n, 1.0)`), a term of a sum or difference deleted (`2 - c` -> `c`), and a sum that
-starts from zero started from the formula's normal-free terms (`k4 L00`, `-k5 L20`)."""
+starts from zero started from the formula's `-k5 L20`."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from itertools import permutations
 from grader.repair.edits import Edit
 from grader.source.syntax import Node, text_of
 
-K4, K5 = 0.886227, 0.247708
+K5 = 0.247708
 _VECTORS = {"vec2", "vec3", "vec4"}
 _COMPARED = {"<": "<=", "<=": "<", ">": ">=", ">=": ">"}
 _SH = re.compile(r"\buniform\s+vec3\s+sh\s*\[")
@@ -105,7 +105,7 @@ def _declares_sh(node: Node) -> bool:
 
 
 def zero_start(node: Node) -> list[Edit]:
-    """`vec3(0.0)` where a vec3 sum starts: started from the normal-free terms instead."""
+    """`vec3(0.0)` where a vec3 sum starts: started from `-k5 L20` instead."""
     function, listed = node.child_by_field_name("function"), node.child_by_field_name("arguments")
     if function is None or listed is None or text_of(function) != "vec3":
         return []
@@ -118,5 +118,6 @@ def zero_start(node: Node) -> list[Edit]:
     if not _declares_sh(node):
         return []
     written = text_of(node)
-    terms = (f"{K4} * sh[0]", f"(-{K5}) * sh[6]", f"{K4} * sh[0] - {K5} * sh[6]")
-    return [Edit(f"({t})", f"{written} -> {t}") for t in terms]
+    # Only -k5 L20: the one term no loop over the nine basis functions makes (a sum
+    # lacking k4 L00 is a loop started at 1, which the loop's own line repairs).
+    return [Edit(f"((-{K5}) * sh[6])", f"{written} -> (-{K5}) * sh[6]")]

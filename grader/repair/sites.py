@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from bisect import bisect_left
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import permutations
 
 from grader.repair.definitions import definition_lines, definitions, macro_body
@@ -338,11 +338,14 @@ def _kind(node: Node, declarations: list[_Declared]) -> str | None:
     return None
 
 
-def _written(node: Node) -> str:
-    """The widest expression around `node` that starts on its line (what a student reads)."""
+def _written(node: Node, top: Node | None = None) -> str:
+    """The widest expression around `node` that starts on its line (what a student reads),
+    inside `top` where given (a macro's body)."""
     while (
         node.parent is not None and node.parent.type in _EXPRESSIONS and line_of(node.parent) == line_of(node)
     ):
+        if top is not None and node.start_byte == top.start_byte and node.end_byte == top.end_byte:
+            break
         node = node.parent
     return text_of(node) if node.type != "argument_list" else text_of(node)[1:-1]
 
@@ -410,23 +413,27 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
     uses: list[Use] = []
     declared: list[Node] = []
 
-    def visit(node: Node, shift: int = 0) -> None:
+    def visit(node: Node, shift: int = 0, macro: str = "", top: Node | None = None) -> None:
         known = declarations if not shift else []  # a macro's names have no type where it is written
         own = functions if not shift else {}
         edits = _edits(node, known, own) if names or node.type != "identifier" else []
         if not names:
             edits = [e for e in edits if not e.retyped]
+        whole = top is not None and node.start_byte == top.start_byte and node.type == "number_literal"
+        alias = (macro if whole else "") if shift else _literal_definition(node, consts)
+        if alias:
+            edits = [replace(e, defines=alias) for e in edits]
         if edits:
             start = node.start_byte + shift
             line = bisect_left(rows, start) + 1
-            found.append(Site(start, node.end_byte + shift, line, tuple(edits), _written(node)))
+            found.append(Site(start, node.end_byte + shift, line, tuple(edits), _written(node, top)))
         kind = _type_of(node, declarations) if node.type == "identifier" and not shift else None
         if names and kind in SWAPPED_TYPES:
             uses.append(Use(node, str(kind)))
         if node.type == "declaration" and (not _is_const(node) or node.start_byte in consts):
             declared.append(node)
         for child in _editable_children(node, known, consts):
-            visit(child, shift)
+            visit(child, shift, "", top)
 
     for function in root.children:
         body = function.child_by_field_name("body") if function.type == "function_definition" else None
@@ -436,12 +443,25 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
         visit(declaration)
     for macro in plan.macros:
         parsed = macro_body(macro)
+        called = macro.child_by_field_name("name")
         if parsed is not None:
-            visit(*parsed)
+            visit(*parsed, macro=text_of(called) if called is not None else "", top=parsed[0])
     return merged(found, exchanges(uses, declared))
 
 
 _STEP = re.compile(r"\s*(\+\+|--)?\s*\w+\s*(\+\+|--)?\s*")
+
+
+def _literal_definition(node: Node, consts: set[int]) -> str:
+    """The name a definition outside statements gives `node`, a literal, as its whole value."""
+    declarator = node.parent
+    declaration = declarator.parent if declarator is not None else None
+    if node.type != "number_literal" or declarator is None or declaration is None:
+        return ""
+    if declarator.type != "init_declarator" or declaration.start_byte not in consts:
+        return ""
+    target = declarator.child_by_field_name("declarator")
+    return text_of(target) if target is not None and target.type == "identifier" else ""
 
 
 def _counted(node: Node) -> bool:
