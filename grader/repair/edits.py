@@ -13,7 +13,7 @@ class Edit:
     said: str  # what was changed, e.g. "x -> y"
     pair: str = ""  # an exchange's two halves share it (`grader.repair.pairs`)
     replaced: str = ""  # the name a name edit replaces
-    defines: str = ""  # the name whose whole value (one literal) the edit replaces, in its definition
+    defines: str = ""  # the names (a,b) whose whole values (literals) the edit replaces where defined
     retyped: bool = False  # of another type than the node (an int division made float): may not link
 
 

@@ -157,10 +157,11 @@ def _along(flow: Flow, reader: int, tried: Tried) -> bool:
 
 def _read_once(flow: Flow, tried: Tried) -> bool:
     """Whether the edit gives a new value to a definition that is one literal (`k2 =
-    0.511664` made 1.023328) whose name is read on one line only: an edit there is the
-    same as one where it is read (`band1(n, k2)` lacking `2.0 *`), and says no more."""
-    name = tried.mutant.edit.defines
-    return bool(name) and sum(1 for names in flow.read.values() if name in names) <= 2
+    0.511664` made 1.023328), or exchanges two such values, whose names are each read
+    on one line only: an edit there is the same as one where they are read
+    (`band1(n, k2)` lacking `2.0 *`, `k5 * sh[0] - k4 * sh[6]`), and says no more."""
+    defined = [n for n in tried.mutant.edit.defines.split(",") if n]
+    return bool(defined) and all(sum(1 for names in flow.read.values() if n in names) <= 2 for n in defined)
 
 
 def relocate(

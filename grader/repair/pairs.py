@@ -31,8 +31,9 @@ def _statement(node: Node) -> Node | None:
     return outer
 
 
-def _half(node: Node, text: str, said: str, pair: str) -> tuple[tuple[int, int], Site]:
-    site = Site(node.start_byte, node.end_byte, line_of(node), (Edit(text, said, pair),), text_of(node))
+def _half(node: Node, text: str, said: str, pair: str, defines: str = "") -> tuple[tuple[int, int], Site]:
+    edit = Edit(text, said, pair, defines=defines)
+    site = Site(node.start_byte, node.end_byte, line_of(node), (edit,), text_of(node))
     return (node.start_byte, node.end_byte), site
 
 
@@ -56,9 +57,24 @@ def exchanges(uses: list[Use], declarations: list[Node]) -> list[tuple[tuple[int
         for a, b in pairs:
             key = f"{a.start_byte}:{b.start_byte}"
             said = f"{text_of(a)} and {text_of(b)} exchanged"
-            made.append(_half(a, text_of(b), said, key))
-            made.append(_half(b, text_of(a), said, key))
+            defines = _literal_names(a, b)
+            made.append(_half(a, text_of(b), said, key, defines))
+            made.append(_half(b, text_of(a), said, key, defines))
     return made
+
+
+def _literal_names(a: Node, b: Node) -> str:
+    """`k4,k5` where two declarators' whole values, both literals, are exchanged."""
+    names = []
+    for value in (a, b):
+        declarator = value.parent
+        target = declarator.child_by_field_name("declarator") if declarator is not None else None
+        if value.type != "number_literal" or declarator is None or declarator.type != "init_declarator":
+            return ""
+        if target is None or target.type != "identifier":
+            return ""
+        names.append(text_of(target))
+    return ",".join(names)
 
 
 def merged(sites: list[Site], halves: list[tuple[tuple[int, int], Site]]) -> list[Site]:

@@ -117,3 +117,23 @@ def test_definitions_repaired_in_a_grade(engine) -> None:  # type: ignore[no-unt
         first = next(d for d in with_repair.diagnoses if d.severity == "error")
         before = next(d for d in without.diagnoses if d.severity == "error")
         assert first.line == line and before.line != line and first.detail["repair"]["passes"]
+
+
+def test_a_literal_definition_read_on_one_line_is_the_reads_edit() -> None:
+    from grader.repair.flow import flow_of
+
+    text = (
+        "const float k4 = 0.886227, k5 = 0.247708;\nvoid main(void)\n{\n  vec3 e = k5 * sh[0] - k4 * sh[6];\n"
+    )
+    text += "  idiff = e;\n}\n"
+    exchanged = [
+        e for s in mutation_sites(text) for e in s.edits if e.said == "0.886227 and 0.247708 exchanged"
+    ]
+    assert exchanged and exchanged[0].defines == "k4,k5"
+    tried = Tried(Mutant(1, 1, exchanged[0]), 0.0, True, "k4")
+    assert relocate(_main(4), [tried], {1, 4, 5}, flow_of(text)) is None
+    twice = text.replace(
+        "  idiff = e;", "  idiff = e * k4;"
+    )  # k4 read on two lines: the definition is common
+    moved = relocate(_main(4), [tried], {1, 4, 5}, flow_of(twice))
+    assert moved is not None and moved.line == 1
