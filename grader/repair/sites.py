@@ -25,6 +25,7 @@ SWAPPED_TYPES = {"float", "vec2", "vec3", "vec4"}
 MATRICES = {"mat2", "mat3", "mat4"}  # a matrix is replaced by another where it is read, never exchanged
 _SKIPPED = {"preproc_def", "preproc_function_def", "preproc_call", "preproc_if", "preproc_ifdef",
             "case_statement", "array_declarator", "update_expression", "comment"}  # fmt: skip
+_VECTOR_TYPE = re.compile(r"vec[234]\b")
 _VECTOR_SIZE = {"vec2": 2, "vec3": 3, "vec4": 4}
 _LETTERS = ("xyzw", "rgba", "stpq")
 _OUTPUT = re.compile(r"\b(out|inout)\b")  # an output is never read in place of a value
@@ -408,6 +409,13 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
     functions = _parameter_types(root)
     plan = definitions(text)
     consts = plan.editable
+    # A global vector's literals are a colour or pasted coefficients, not the lecture's
+    # constants: its other edits are tried, its literals not (a table of 27 would be 405).
+    tables = [
+        (d.start_byte, d.end_byte)
+        for d in plan.hoisted
+        if _VECTOR_TYPE.match(text_of(d.child_by_field_name("type") or d))
+    ]
     rows = [i for i, b in enumerate(text.encode("utf-8")) if b == 10]
     found: list[Site] = []
     uses: list[Use] = []
@@ -417,6 +425,8 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
         known = declarations if not shift else []  # a macro's names have no type where it is written
         own = functions if not shift else {}
         edits = _edits(node, known, own) if names or node.type != "identifier" else []
+        if node.type == "number_literal" and not shift and any(a <= node.start_byte < b for a, b in tables):
+            edits = []
         if not names:
             edits = [e for e in edits if not e.retyped]
         whole = top is not None and node.start_byte == top.start_byte and node.type == "number_literal"
