@@ -20,6 +20,7 @@ from grader.source.syntax import Node, line_of, parse, text_of
 _STORAGE = {"uniform", "in", "out", "inout", "attribute", "varying", "buffer", "shared", "layout"}
 _MACROS = ("preproc_def", "preproc_function_def")
 _WORD = re.compile(r"[A-Za-z_]\w*")
+_STEP = re.compile(r"\s*(\+\+|--)?\s*\w+\s*(\+\+|--)?\s*")
 
 
 @dataclass(frozen=True)
@@ -213,3 +214,20 @@ def macro_body(macro: Node) -> tuple[Node, int] | None:
     if bracketed.type != "parenthesized_expression" or not bracketed.named_children:
         return None
     return bracketed.named_children[0], body.start_byte - len(prefix)
+
+
+def literal_definition(node: Node, consts: set[int]) -> str:
+    """The name a definition outside statements gives `node`, a literal, as its whole value."""
+    declarator = node.parent
+    declaration = declarator.parent if declarator is not None else None
+    if node.type != "number_literal" or declarator is None or declaration is None:
+        return ""
+    if declarator.type != "init_declarator" or declaration.start_byte not in consts:
+        return ""
+    target = declarator.child_by_field_name("declarator")
+    return text_of(target) if target is not None and target.type == "identifier" else ""
+
+
+def counted(node: Node) -> bool:
+    """`i++` or `--i`: a step of one."""
+    return node.type == "update_expression" and _STEP.fullmatch(text_of(node)) is not None

@@ -13,7 +13,7 @@ from bisect import bisect_left
 from dataclasses import dataclass, replace
 from itertools import permutations
 
-from grader.repair.definitions import definition_lines, definitions, macro_body
+from grader.repair.definitions import counted, definition_lines, definitions, literal_definition, macro_body
 from grader.repair.edits import Edit, Site
 from grader.repair.operands import comparison, constructor_orders, deletions, int_division, zero_start
 from grader.repair.pairs import Use, exchanges, merged
@@ -430,7 +430,7 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
         if not names:
             edits = [e for e in edits if not e.retyped]
         whole = top is not None and node.start_byte == top.start_byte and node.type == "number_literal"
-        alias = (macro if whole else "") if shift else _literal_definition(node, consts)
+        alias = (macro if whole else "") if shift else literal_definition(node, consts)
         if alias:
             edits = [replace(e, defines=alias) for e in edits]
         if edits:
@@ -459,26 +459,6 @@ def mutation_sites(text: str, names: bool = True) -> list[Site]:
     return merged(found, exchanges(uses, declared))
 
 
-_STEP = re.compile(r"\s*(\+\+|--)?\s*\w+\s*(\+\+|--)?\s*")
-
-
-def _literal_definition(node: Node, consts: set[int]) -> str:
-    """The name a definition outside statements gives `node`, a literal, as its whole value."""
-    declarator = node.parent
-    declaration = declarator.parent if declarator is not None else None
-    if node.type != "number_literal" or declarator is None or declaration is None:
-        return ""
-    if declarator.type != "init_declarator" or declaration.start_byte not in consts:
-        return ""
-    target = declarator.child_by_field_name("declarator")
-    return text_of(target) if target is not None and target.type == "identifier" else ""
-
-
-def _counted(node: Node) -> bool:
-    """`i++` or `--i`: a step of one."""
-    return node.type == "update_expression" and _STEP.fullmatch(text_of(node)) is not None
-
-
 def testable_lines(text: str) -> set[int]:
     """The lines a repair can test: inside a function body, outside `const` declarations
     and preprocessor lines it does not edit, and the definitions it edits
@@ -494,7 +474,7 @@ def testable_lines(text: str) -> set[int]:
         definition = node.type == "declaration" and _is_const(node) and node.start_byte not in consts
         # An array's size is never the silent mistake (the compiler matches it with its
         # initializer), and `i++` has no edit that keeps its loop finite and running.
-        sized = node.type in ("comment", "array_declarator") or _counted(node)
+        sized = node.type in ("comment", "array_declarator") or counted(node)
         if definition or (node.type in _SKIPPED and not sized):
             return lines_of(node)
         return set().union(*(untested(c) for c in node.children)) if node.children else set()
