@@ -59,6 +59,8 @@ def comparison(node: Node) -> list[Edit]:
     left, right = node.child_by_field_name("left"), node.child_by_field_name("right")
     if operator is None or left is None or right is None or text_of(operator) not in _COMPARED:
         return []
+    if "number_literal" in (left.type, right.type):
+        return []  # `i < 9`: its literal's edits say it (and `i <= 9` reads a 9-array past its end)
     other = _COMPARED[text_of(operator)]
     return [Edit(f"({text_of(left)} {other} {text_of(right)})", f"{text_of(operator)} -> {other}")]
 

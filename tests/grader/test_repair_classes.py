@@ -65,6 +65,7 @@ def test_operand_classes_keep_the_type_or_say_they_do_not() -> None:
     assert {"2 - c -> 2", "2 - c -> c"} <= set(_edits_on(sites, 6))  # both terms int
     assert not any(e.startswith("3 / 4 ->") for e in _edits_on(sites, 7))  # an index stays an integer
     assert "< -> <=" in _edits_on(sites, 8)
+    assert "< -> <=" not in _edits_on(mutation_sites(text.replace("i < k", "i < 9")), 8)
     on_nine = _edits_on(sites, 9)
     assert "vec3(a, 1.0, a * 2.0) -> vec3(1.0, a, a * 2.0)" in on_nine
     assert not any(e.startswith("vec3(sh[1].x") for e in on_nine)  # coefficients keep their order
