@@ -58,6 +58,7 @@ class GradeConfig:
     image_size: tuple[int, int] = (320, 240)
     diagnose: bool = True
     repair: bool = True  # a failing grade's main line checked by repair (grader.repair)
+    values: bool = True  # then by the statements' values (grader.values)
     strict_compiler: bool = True  # also run glslangValidator where installed
     extra_sets: tuple[tuple[str, tuple[tuple[float, float, float], ...]], ...] = field(
         default=()

@@ -161,6 +161,9 @@ class VertexPipeline:
             if config.repair and probes and not skipped:
                 run.report.diagnoses = _repaired(run, expected, captured)
                 run.timer("repair")
+            if config.values and probes and not skipped:
+                run.report.diagnoses = _traced(run, expected, captured)
+                run.timer("values")
         pictures: dict[str, bytes] = {}
         if config.images and run.defer_pictures:
             # Verdict first: the captured values and the cached reference wait in the
@@ -271,6 +274,21 @@ def _repaired(run: GradeRun, expected: ExpectedFrames, captured: Captured) -> li
     diagnoses, tolerance = run.report.diagnoses, run.config.tolerance
     try:
         return located_by_repair(diagnoses, renderer, run.compiler_text, sample, tolerance)
+    except RecursionError:  # a pathologically nested source: the reader's lines stand
+        return diagnoses
+
+
+def _traced(run: GradeRun, expected: ExpectedFrames, captured: Captured) -> list[Diagnosis]:
+    """The main line where the statements' values go wrong (`grader.values`), on the
+    graded frame that fails most."""
+    from grader.values.locate import located_by_values
+
+    error = np.abs(captured.outputs.astype(np.float64) - expected.colours)
+    worst = int(np.argmax(np.where(np.isfinite(error), error, np.inf).max(axis=(1, 2))))
+    diagnoses = run.report.diagnoses
+    try:
+        frame, reference = expected.frames[worst], expected.colours[worst]
+        return located_by_values(diagnoses, run.renderer, run.compiler_text, frame, reference)
     except RecursionError:  # a pathologically nested source: the reader's lines stand
         return diagnoses
 
