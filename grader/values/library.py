@@ -106,6 +106,7 @@ class Verdict:
     # unexplained: "unfit", "constant", "scale" (the formula's shape, a wrong factor),
     # "placed" (a coefficient on another polynomial), "shape" (anything else)
     kind: str = ""
+    whole: bool = False  # explained as all nine terms, each whole (the output's form)
 
 
 def _near(value: float, choices: tuple[float, ...] | list[float]) -> float | None:
@@ -122,7 +123,7 @@ class Basis:
 
     def rows(self, channels: tuple[int, ...]) -> Array:
         """(F * len(channels), 10): [1, sh[0..8][c]] per set and channel."""
-        blocks = [np.concatenate([np.ones((len(self.sh), 1)), self.sh[:, :, c]], axis=1) for c in channels]
+        blocks = [np.concatenate([np.ones((len(self.sh), 1)), self.sh[:, :9, c]], axis=1) for c in channels]
         return np.stack(blocks, axis=1).reshape(-1, 10)
 
 
@@ -167,21 +168,24 @@ def explain_sum(a: Array, kdiff: float) -> Verdict:
     terms = [i for i in range(9) if np.max(np.abs(a[1 + i])) > MATCH * scale]
     ratios: list[float] = []
     shared: set[float] | None = None
+    names: list[str] = []
     for i in terms:
         found = _term_ratio(a[1 + i], i)
         if found is None:  # no constant puts a coefficient on another polynomial, except L20's two
             return Verdict(False, f"sh[{i}] with another polynomial", "shape" if i == 6 else "placed")
         ratios.append(found[0])
+        names.append(f"L{i}" if found[1] == FACTORS[i] else f"L{i}-part")
         mine = {round(f, 4) for f in found[1]}
         shared = mine if shared is None else shared & mine
     ratio = ratios[0]
     if any(abs(r - ratio) > MATCH * abs(ratio) for r in ratios):
         return Verdict(False, "terms with different factors", "scale")
     allowed = [s * g for s in (1.0, kdiff) for g in [1.0, *(1 / f for f in shared or set())]]
-    named = " + ".join(f"L{i}" for i in terms)
+    named = " + ".join(names)
+    whole = len(terms) == 9 and "part" not in named
     if _near(ratio, allowed) is None:
-        return Verdict(False, f"{named} times {ratio:.6g} of the formula's", "scale")
-    return Verdict(True, f"{named} ({ratio:.6g} of the formula's)")
+        return Verdict(False, f"{named} times {ratio:.6g} of the formula's", "scale", whole)
+    return Verdict(True, f"{named} ({ratio:.6g} of the formula's)", whole=whole)
 
 
 def explain_geometric(row: Array, kdiff: float) -> Verdict:

@@ -104,35 +104,38 @@ def _value(outputs: Array, s: Statement, column: int) -> Array:
 
 
 _BASIS = {"00": "", "1m1": "y", "10": "z", "11": "x", "2m2": "xy", "2m1": "yz", "20": "3z²-1", "21": "xz", "22": "x²-y²"}
-_BASIS_NAME = re.compile(r"^y_?(\d)_?(m|n|_)?(\d)$")
+_BASIS_NAME = re.compile(r"^[yl]_?(\d)(_?m|_?n|_)?(\d)$")
 
 
 def named_as(key: str) -> str | None:
-    """What a name says its value is: `nxy` the normal's xy (exactly), `Y21` L21's
-    polynomial (times a factor: ` xz`), `n` the normal; None for any other name."""
-    name = key.lower().replace("_", "") if not key.lower().startswith("y") else key.lower()
+    """What a name says its value is, as a pattern of its verdict's label: `nxy` the
+    normal's xy (exactly), `Y21` L21's polynomial (times a factor), `L21` the coefficient
+    sh[7] (times a factor), `n` the normal; None for any other name."""
+    name = key.lower().replace("_", "") if not key.lower().startswith(("y", "l")) else key.lower()
     if name in _NORMALS:
-        return "(1 x, 1 y, 1 z)"
+        return re.escape("(1 x, 1 y, 1 z)")
     if name.startswith("n") and name[1:] in _MONOMIALS:
         name = name[1:]
     if name in _MONOMIALS:
-        return f"1 {_MONOMIALS[name]}"
+        return re.escape(f"1 {_MONOMIALS[name]}")
     basis = _BASIS_NAME.match(name)
-    if basis is not None and basis.group(2) != "_":  # `Y1_1`: m = 1 or m = -1
-        minus = "m" if basis.group(2) in ("m", "n") else ""
-        poly = _BASIS.get(f"{basis.group(1)}{minus}{basis.group(3)}")
-        return f" {poly}" if poly else None
-    return None
+    if basis is None or basis.group(2) == "_":  # `Y1_1`: m = 1 or m = -1
+        return None
+    slot = f"{basis.group(1)}{'m' if basis.group(2) else ''}{basis.group(3)}"
+    if slot not in _BASIS:
+        return None
+    if name.startswith("l"):
+        return rf"L{list(_BASIS).index(slot)} \(.*"
+    return rf".* {re.escape(_BASIS[slot])}" if _BASIS[slot] else None
 
 
 def _named_right(s: Statement, verdict: Verdict) -> Verdict:
-    """A value named after the normal, a monomial of it or a basis function must be that."""
+    """A value named after the normal, a monomial of it, a basis function or a
+    coefficient must be that."""
     wanted = named_as(s.key)
-    if not verdict.explained or wanted is None:
+    if not verdict.explained or wanted is None or re.fullmatch(wanted, verdict.label):
         return verdict
-    if verdict.label == wanted or (wanted.startswith(" ") and verdict.label.endswith(wanted)):
-        return verdict
-    return Verdict(False, f"{s.key} is {verdict.label}", "shape")
+    return Verdict(False, f"{s.key} is {verdict.label}", "placed" if s.key.lower().startswith("l") else "shape")
 
 
 def _output_verdict(value: Array, basis: Basis, expected: Array) -> Verdict:
@@ -145,8 +148,7 @@ def _output_verdict(value: Array, basis: Basis, expected: Array) -> Verdict:
     found = explain(basis, value)
     if not found.explained:
         return found
-    whole = found.label.count("L") == 9
-    return Verdict(False, f"the output is {found.label}", "scale" if whole else "missing")
+    return Verdict(False, f"the output is {found.label}", "scale" if found.whole else "missing")
 
 
 def verdicts(probed: Probed, outputs: Array, basis: Basis, expected: Array) -> dict[int, Verdict]:

@@ -341,8 +341,11 @@ class _Walker:
         saved, types = dict(self.state.latest), dict(self.types)
         local = {name for _, name in called.parameters}
         for (kind, name), argument in zip(called.parameters, arguments, strict=False):
+            # A parameter is a statement of its own, on the call's line: what is passed.
             self.types[name] = kind
-            self.state.latest[name] = self.reads(argument)
+            last = int(argument.end_point[0]) + 1
+            reads, opening = self.reads(argument), body.start_byte + 1
+            self._capture(name, kind, name, line_of(argument), reads, text_of(argument), opening, last)
         self.counts[called.name] = 0  # a recursive call is not walked again
         self.statement(body, called)
         local |= _declared_in(body)
