@@ -38,7 +38,7 @@ off, 0.248 for 0.247708 1.2e-3), so a factor matches within 3e-3; a digit droppe
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -107,6 +107,7 @@ class Verdict:
     # "placed" (a coefficient on another polynomial), "shape" (anything else)
     kind: str = ""
     whole: bool = False  # explained as all nine terms, each whole (the output's form)
+    deferred: bool = False  # a part of the formula with a factor left for later (`k2 * (...)`)
 
 
 def _near(value: float, choices: tuple[float, ...] | list[float]) -> float | None:
@@ -185,7 +186,8 @@ def explain_sum(a: Array, kdiff: float) -> Verdict:
     whole = len(terms) == 9 and "part" not in named
     if _near(ratio, allowed) is None:
         return Verdict(False, f"{named} times {ratio:.6g} of the formula's", "scale", whole)
-    return Verdict(True, f"{named} ({ratio:.6g} of the formula's)", whole=whole)
+    deferred = _near(ratio, (1.0, kdiff)) is None
+    return Verdict(True, f"{named} ({ratio:.6g} of the formula's)", whole=whole, deferred=deferred)
 
 
 def explain_geometric(row: Array, kdiff: float) -> Verdict:
@@ -226,7 +228,7 @@ def explain(basis: Basis, value: Array) -> Verdict:
         colour = _part(basis, value[:, :, :3], (0, 1, 2))
         rest = [_scalar(basis, value[:, :, j : j + 1]) for j in range(3, size)]
         if colour.explained and all(r.explained for r in rest):
-            return Verdict(True, "; ".join([colour.label, *(r.label for r in rest)]))
+            return replace(colour, label="; ".join([colour.label, *(r.label for r in rest)]))
     if size == 1:
         return _scalar(basis, value)
     parts = [_part(basis, value[:, :, j : j + 1], (min(j, 2),)) for j in range(size)]

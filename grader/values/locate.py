@@ -47,7 +47,7 @@ _NORMALS = {"n", "nn", "normal", "nrm", "norm"}
 def formula(sh: Array, polys: Array) -> Array:
     """(F, V, 3): E(n) of the lecture for each set (F, 9, 3) at each vertex's polynomials."""
     weighted = polys * np.asarray(WEIGHTS)[None, :]  # (V, 9)
-    return np.einsum("vi,fic->fvc", weighted, sh[:, :9])
+    return np.asarray(np.einsum("vi,fic->fvc", weighted, sh[:, :9]), dtype=np.float64)
 
 
 def _kdiff(frame: Frame, polys: Array, reference: Array) -> float | None:
@@ -103,7 +103,17 @@ def _value(outputs: Array, s: Statement, column: int) -> Array:
     return np.concatenate([captured[:, :, :3], captured[:, :, 3:4]], axis=2)[:, :, : s.size]
 
 
-_BASIS = {"00": "", "1m1": "y", "10": "z", "11": "x", "2m2": "xy", "2m1": "yz", "20": "3z²-1", "21": "xz", "22": "x²-y²"}
+_BASIS = {
+    "00": "",
+    "1m1": "y",
+    "10": "z",
+    "11": "x",
+    "2m2": "xy",
+    "2m1": "yz",
+    "20": "3z²-1",
+    "21": "xz",
+    "22": "x²-y²",
+}
 _BASIS_NAME = re.compile(r"^[yl]_?(\d)(_?m|_?n|_)?(\d)$")
 
 
@@ -113,7 +123,7 @@ def named_as(key: str) -> str | None:
     sh[7] (times a factor), `n` the normal; None for any other name."""
     name = key.lower().replace("_", "") if not key.lower().startswith(("y", "l")) else key.lower()
     if name in _NORMALS:
-        return re.escape("(1 x, 1 y, 1 z)")
+        return r"\(1 x, 1 y, 1 z(, [^,]*)?\)"  # a vec4's w may be anything
     if name.startswith("n") and name[1:] in _MONOMIALS:
         name = name[1:]
     if name in _MONOMIALS:
@@ -135,7 +145,9 @@ def _named_right(s: Statement, verdict: Verdict) -> Verdict:
     wanted = named_as(s.key)
     if not verdict.explained or wanted is None or re.fullmatch(wanted, verdict.label):
         return verdict
-    return Verdict(False, f"{s.key} is {verdict.label}", "placed" if s.key.lower().startswith("l") else "shape")
+    return Verdict(
+        False, f"{s.key} is {verdict.label}", "placed" if s.key.lower().startswith("l") else "shape"
+    )
 
 
 def _output_verdict(value: Array, basis: Basis, expected: Array) -> Verdict:
@@ -249,7 +261,9 @@ def located_by_values(
     if traced is None:
         return diagnoses
     probed, found, finding = traced
-    spans = {n for k in finding.statements for n in range(probed.statements[k].line, probed.statements[k].last + 1)}
+    spans = {
+        n for k in finding.statements for n in range(probed.statements[k].line, probed.statements[k].last + 1)
+    }
     if not finding.lines or main.line in spans:
         return diagnoses  # the reader's line is (in) a statement found: it agrees
     if not finding.decisive:

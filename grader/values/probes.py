@@ -64,7 +64,9 @@ class _Function:
 
 
 def _declared_name(declarator: Node) -> Node | None:
-    name = declarator.child_by_field_name("declarator") if declarator.type == "init_declarator" else declarator
+    name = (
+        declarator.child_by_field_name("declarator") if declarator.type == "init_declarator" else declarator
+    )
     return name if name is not None and name.type == "identifier" else None
 
 
@@ -86,7 +88,9 @@ def _functions(root: Node) -> dict[str, _Function]:
         parameters: list[tuple[str, str]] = []
         writable = False
         for part in text_of(listed).strip()[1:-1].split(","):
-            words = [w for w in part.replace("[", " [ ").split() if w not in ("const", "in", "highp", "mediump")]
+            words = [
+                w for w in part.replace("[", " [ ").split() if w not in ("const", "in", "highp", "mediump")
+            ]
             writable = writable or "out" in words or "inout" in words or "[" in words
             if len(words) >= 2:
                 parameters.append((words[0], words[1]))
@@ -126,6 +130,7 @@ class _Walker:
             self.counts[name] = self.counts.get(name, 0) + 1
         self.macros = _macros(self.root)
         self.arrays: set[str] = set()
+        self.cut = False  # a `return` under a condition was passed: nothing after it is traced
         self.types: dict[str, str] = {}
         self.given: set[str] = set()
         self.state = _State()
@@ -200,7 +205,9 @@ class _Walker:
             parts.append(f" if ({SELECTOR} == {state.instances + column}) {HOLDER} = {padded};")
         number = len(state.statements)
         state.statements.append(
-            Statement(number, state.instances, columns, size, line, key, reads, written, key == self.output, last)
+            Statement(
+                number, state.instances, columns, size, line, key, reads, written, key == self.output, last
+            )
         )
         state.edits.append((after, after, "".join(parts)))
         state.instances += columns
@@ -233,9 +240,9 @@ class _Walker:
         operator = node.child_by_field_name("operator")
         key = self._key(left) if left is not None else None
         base = left.child_by_field_name("argument") if left is not None else None
-        if left is not None and left.type == "subscript_expression" and base is not None:
-            if base.type == "identifier" and text_of(base) not in self.arrays:
-                key = text_of(base)  # a vector's component, by index: the vector written
+        indexed = left is not None and left.type == "subscript_expression"
+        if indexed and base is not None and base.type == "identifier" and text_of(base) not in self.arrays:
+            key = text_of(base)  # a vector's component, by index: the vector written
         if left is None or right is None or key is None:
             self.unknown_writes(node)
             return
@@ -245,7 +252,7 @@ class _Walker:
         if left.type == "subscript_expression":
             reads |= self.reads(left.child_by_field_name("argument") or left) - {UNKNOWN}
         kind = self._type_of_key(key)
-        if not traced or kind.startswith("mat") and left.type == "subscript_expression":
+        if not traced or (kind.startswith("mat") and left.type == "subscript_expression"):
             self.state.latest[key] = frozenset({UNKNOWN})
             return
         target = key
@@ -309,8 +316,10 @@ class _Walker:
                 if child.is_named and child.type != "comment":
                     self.statement(child, helper)
             return
-        if node.type not in ("declaration", "expression_statement", "return_statement"):
+        if self.cut or node.type not in ("declaration", "expression_statement", "return_statement"):
             self.unknown_writes(node)  # a loop, a condition, a switch: nothing in it traced
+            # After a `return` under a condition, the rest runs on some vertices only.
+            self.cut = self.cut or _returns(node)
             return
         for call in _calls(node, self.functions):
             self.call(call)
@@ -347,7 +356,9 @@ class _Walker:
             reads, opening = self.reads(argument), body.start_byte + 1
             self._capture(name, kind, name, line_of(argument), reads, text_of(argument), opening, last)
         self.counts[called.name] = 0  # a recursive call is not walked again
+        cut, self.cut = self.cut, False
         self.statement(body, called)
+        self.cut = cut
         local |= _declared_in(body)
         after = self.state.latest
         self.state.latest = saved
@@ -382,7 +393,9 @@ class _Walker:
         for node in self.root.children:
             if node.type != "declaration":
                 continue
-            qualifiers = text_of(node)[: max(0, (node.child_by_field_name("type") or node).start_byte - node.start_byte)]
+            qualifiers = text_of(node)[
+                : max(0, (node.child_by_field_name("type") or node).start_byte - node.start_byte)
+            ]
             names = [_declared_name(d) or _array_name(d) for d in node.children_by_field_name("declarator")]
             if any(q in qualifiers.split() for q in _GIVEN_QUALIFIERS) or "in " in qualifiers:
                 self.given |= {text_of(n) for n in names if n is not None}
@@ -395,10 +408,16 @@ class _Walker:
 
 
 def _array_name(declarator: Node) -> Node | None:
-    inner = declarator.child_by_field_name("declarator") if declarator.type == "init_declarator" else declarator
+    inner = (
+        declarator.child_by_field_name("declarator") if declarator.type == "init_declarator" else declarator
+    )
     while inner is not None and inner.type == "array_declarator":
         inner = inner.child_by_field_name("declarator")
     return inner if inner is not None and inner.type == "identifier" else None
+
+
+def _returns(node: Node) -> bool:
+    return node.type == "return_statement" or any(_returns(c) for c in node.children)
 
 
 def _macros(node: Node) -> set[str]:
@@ -456,4 +475,6 @@ def probe(text: str, output: str) -> Probed | None:
     )
     latest = state.latest.get(output, frozenset({UNKNOWN}))
     only = next(iter(latest)) if len(latest) == 1 else UNKNOWN
-    return Probed(data.decode("utf-8") + ending, tuple(state.statements), state.instances, only if only >= 0 else None)
+    return Probed(
+        data.decode("utf-8") + ending, tuple(state.statements), state.instances, only if only >= 0 else None
+    )

@@ -72,23 +72,28 @@ def error_start(
     readers = _readers(statements)
     named = named or set()
 
+    def step(number: int) -> bool:
+        """An unexplained derivation step: read by an explained statement, and not under a
+        name that says what it holds (`n` that is not the normal is wrong, not a step)."""
+        return number not in named and any(verdicts[r].explained for r in readers[number])
+
     def accounted(number: int) -> bool:
         if number == GIVEN:
             return True
         if number == UNKNOWN:
             return False
-        return verdicts[number].explained or any(verdicts[r].explained for r in readers[number])
+        return verdicts[number].explained or step(number)
 
     reaching = _reaching(output, verdicts, statements)
     chosen: list[Statement] = []
     for s in statements:
         if verdicts[s.number].explained or s.number not in reaching:
             continue
-        if any(verdicts[r].explained for r in readers[s.number]):
+        if step(s.number):
             continue
-        if all(accounted(r) for r in s.reads):
-            chosen.append(s)
-        elif s.number in (steps or set()) and all(accounted(r) for r in s.reads - {s.previous}):
+        # A step of its own is judged without the wrong value it adds to.
+        own = s.reads - {s.previous} if s.number in (steps or set()) else s.reads
+        if all(accounted(r) for r in own):
             chosen.append(s)
     found = list(chosen)
     if len(chosen) == 1:
@@ -110,8 +115,9 @@ def _tied(
     a constant no other explained statement reads (proven by none), unless the mistake is
     a coefficient on another polynomial ("placed", which no constant makes); a
     polynomial of the normal read under a name that does not say which one, unless the
-    mistake is a wrong factor; for a value of another kind (a position, a square root
-    of the normal), its readers."""
+    mistake is a wrong factor; for a wrong factor, a part of the formula whose own
+    factor was left for later (`E1 = k2 * (...)`, doubled where it is summed); for a
+    value of another kind (a position, a square root of the normal), its readers."""
     kind = verdicts[chosen.number].kind
     if kind == "unfit":  # not the formula's kind of value (a position): its use may be the mistake
         return [s for s in statements if chosen.number in s.reads]
@@ -123,6 +129,8 @@ def _tied(
         constant = label.startswith("constant")
         proven = any(verdicts[o].explained for o in readers[r] if o != chosen.number)
         geometric = not constant and "L" not in label and r not in named
-        if (constant and not proven and kind != "placed") or (geometric and kind != "scale"):
+        # A part with a factor left for later (`E1 = k2 * (...)`): the factor may be missing there.
+        deferred = verdicts[r].deferred and kind == "scale"
+        if (constant and not proven and kind != "placed") or (geometric and kind != "scale") or deferred:
             tied.append(statements[r])
     return tied

@@ -82,13 +82,14 @@ def test_polynomials_constants_and_other_values(basis: Basis) -> None:
     assert explain(basis, np.sqrt(np.abs(normal) + 1.0)).kind == "unfit"
 
 
-def test_the_formula_times_kdiff_is_the_reference_form(basis: Basis) -> None:
+def test_the_formula_in_the_terms_polynomials_is_the_slides(basis: Basis) -> None:
     e = formula(basis.sh, basis.polys)
     x, y, z = _normal(basis)
-    c = basis.sh
-    slide = (K1 * c[:, 8][:, None] * (x * x - y * y)[None, :, None] + 0.743125 * c[:, 6][:, None] * (z * z)[None, :, None]
-             + 0.886227 * c[:, 0][:, None] - K5 * c[:, 6][:, None] + 2 * K2 * c[:, 1][:, None] * y[None, :, None])  # fmt: skip
-    rest = sum(WEIGHTS[i] * c[:, i][:, None] * basis.polys[None, :, i, None] for i in (2, 3, 4, 5, 7))
+    c = basis.sh[:, :, None, :]  # (F, 9, 1, 3)
+    poly = {"x2-y2": (x * x - y * y)[None, :, None], "z2": (z * z)[None, :, None], "y": y[None, :, None]}
+    slide = K1 * c[:, 8] * poly["x2-y2"] + 0.743125 * c[:, 6] * poly["z2"] + 0.886227 * c[:, 0]
+    slide = slide - K5 * c[:, 6] + 2 * K2 * c[:, 1] * poly["y"]
+    rest = sum(WEIGHTS[i] * c[:, i] * basis.polys[None, :, i, None] for i in (2, 3, 4, 5, 7))
     assert np.allclose(e, slide + rest, atol=1e-5)
 
 
@@ -105,7 +106,9 @@ def test_names_say_what_they_hold() -> None:
 
 
 def _s(number: int, line: int, reads: set[int], output: bool = False) -> Statement:
-    return Statement(number, number + 1, 1, 3, line, f"v{number}", frozenset(reads), f"v{number}", output, line)
+    return Statement(
+        number, number + 1, 1, 3, line, f"v{number}", frozenset(reads), f"v{number}", output, line
+    )
 
 
 _YES, _CONSTANT = Verdict(True, "L0 (1 of the formula's)"), Verdict(True, "constant 0.5")
@@ -172,7 +175,16 @@ def test_the_probes_trace_straight_line_statements_and_a_helper_called_once() ->
     probed = probe(PROGRAM, "idiff")
     assert probed is not None
     keys = [(s.key, s.line) for s in probed.statements]
-    assert keys == [("k4", 5), ("n", 13), ("e", 14), ("n", 17), ("y", 8), ("band()", 9), ("b", 17), ("idiff", 18)]
+    assert keys == [
+        ("k4", 5),
+        ("n", 13),
+        ("e", 14),
+        ("n", 17),
+        ("y", 8),
+        ("band()", 9),
+        ("b", 17),
+        ("idiff", 18),
+    ]
     by_key = {s.key: s for s in probed.statements}
     assert by_key["idiff"].reads == {UNKNOWN, by_key["b"].number}  # e was written in the loop
     assert by_key["b"].reads == {by_key["band()"].number, 1}  # the call and its argument, main's n
