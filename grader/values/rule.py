@@ -117,10 +117,13 @@ def _tied(
     polynomial of the normal read under a name that does not say which one, unless the
     mistake is a wrong factor; for a wrong factor, a part of the formula whose own
     factor was left for later (`E1 = k2 * (...)`, doubled where it is summed); for a
-    value of another kind (a position, a square root of the normal), its readers."""
+    value of another kind (a position, a square root of the normal), its readers; for a
+    constant, the unexplained constants made from it."""
     kind = verdicts[chosen.number].kind
     if kind == "unfit":  # not the formula's kind of value (a position): its use may be the mistake
         return [s for s in statements if chosen.number in s.reads]
+    if kind == "constant":  # a constant made from it (`kdiff = vec3(albedo)`) may hold the mistake
+        return [s for s in statements if chosen.number in s.reads and verdicts[s.number].kind == "constant"]
     tied = []
     for r in sorted(n for n in chosen.reads if n >= 0):
         label = verdicts[r].label
