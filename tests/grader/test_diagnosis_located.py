@@ -21,7 +21,10 @@ test of the normal that changes the output on part of the vertices; `define_*` a
 `material_*` kdiff changed where it is defined, `loop_*`, `table_*` and `matrix_*`
 coefficients paired with the wrong term by a loop, an index table or a matrix entry, `defined_*` a
 value defined wrong (a macro, a constant, a table entry, a local alias or product), on its
-definition), and correct
+definition), `values_*` where the statements' values decide (a wrong constant in a
+derivation chain, a basis function or product named for another, a term summed twice in a
+step; and two where the reader's line must stay: a constant used once with another's
+value, two wrong terms), and correct
 shaders written differently (helper functions, loops, macros, fractions, three-digit
 constants, `#line`).  The first line of each says what the student must see:
 `// expect: pass`, or `// expect: CODE @ TEXT`, where CODE is the first error's code

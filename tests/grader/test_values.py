@@ -197,6 +197,16 @@ def test_the_probes_trace_straight_line_statements_and_a_helper_called_once() ->
     assert text.split("\nvoid main(void) { main();")[0] == PROGRAM.rstrip("\n") + "\n"
 
 
+def test_nothing_after_a_conditional_return_or_in_a_loop_is_traced() -> None:
+    text = PROGRAM.replace("  float y = n.y;\n", "  if (n.z < 0.0) return vec3(0.0);\n  float y = n.y;\n")
+    probed = probe(text, "idiff")
+    assert probed is not None
+    keys = [s.key for s in probed.statements]
+    assert "y" not in keys and "band()" not in keys  # on some vertices only
+    by_key = {s.key: s for s in probed.statements}
+    assert UNKNOWN in by_key["b"].reads
+
+
 def test_values_change_no_verdict_code_or_message_and_move_a_wrong_line(engine) -> None:  # type: ignore[no-untyped-def]
     off = GradeConfig(images=False, strict_compiler=False, values=False)
     name = "values_chain_sqrt_typo_l20.vert"
