@@ -186,7 +186,10 @@ def own_steps(probed: Probed, outputs: Array, basis: Basis, found: dict[int, Ver
         if s.previous < 0 or s.columns != 1 or found[s.number].explained or found[s.previous].explained:
             continue
         step = s.sign * (_value(outputs, s, 0) - _value(outputs, probed.statements[s.previous], 0))
-        if np.isfinite(step).all() and not explain(basis, step).explained:
+        judged = explain(basis, step) if np.isfinite(step).all() else None
+        # A term whose factor is left for later (`k1 * sh[5] * y * z` for 2 k1's) added
+        # to a sum that is wrong already is as wrong as the step before it.
+        if judged is not None and (not judged.explained or judged.deferred):
             wrong.add(s.number)
     return wrong
 
