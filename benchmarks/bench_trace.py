@@ -2,12 +2,15 @@
 
     MESA_SHADER_CACHE_DISABLE=true python benchmarks/bench_trace.py [--dir benchmarks/heldout6] [--rounds 3]
 
-Grades every failing shader of the set twice a round on one warm engine, with
-`GradeConfig.values` off and on in alternating order, and prints the medians of the
-process CPU time (every thread of the process: llvmpipe's compile and draw threads too)
-and of the wall time, per shader and over all, and the statements each program had traced.  With
-Mesa's shader cache on, an instrumented program compiled before comes from the disk cache: disable it
-to measure the compile a new submission pays.
+Grades every shader of the set on one warm engine (`GradeConfig.values` on) `rounds`
+times and measures the values step itself: the process CPU time (every thread of the
+process: llvmpipe's compile and draw threads too) and the wall time spent inside
+`grader.values.locate.located_by_values`, which the grade calls on failing grades only.
+Prints the medians per failing shader and over all, and the statements each program had
+traced.  A difference of whole grades with the step on and off (as bench_repair.py does)
+drowns this step's tens of milliseconds in the noise of a shared machine, so the step
+is timed where it runs.  With Mesa's shader cache on, an instrumented program compiled
+before comes from the disk cache: disable it to measure the compile a new submission pays.
 """
 
 from __future__ import annotations
@@ -17,20 +20,26 @@ import statistics
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+import grader.values.locate as values_locate  # noqa: E402
 from grader import GradeConfig  # noqa: E402
 from grader.engine import Engine  # noqa: E402
 from grader.values.probes import probe  # noqa: E402
 
+SPENT: list[tuple[float, float]] = []  # (cpu, wall) of each call of the step
+_STEP = values_locate.located_by_values
 
-def _timed(engine: Engine, data: bytes, name: str, values: bool) -> tuple[float, float, bool]:
-    config = GradeConfig(images=False, strict_compiler=False, values=values)
+
+def _timed_step(*args: Any, **kwargs: Any) -> Any:
     cpu, wall = time.process_time(), time.perf_counter()
-    report = engine.grade(data, name, config).report
-    return time.process_time() - cpu, time.perf_counter() - wall, report.passed
+    try:
+        return _STEP(*args, **kwargs)
+    finally:
+        SPENT.append((time.process_time() - cpu, time.perf_counter() - wall))
 
 
 def main() -> None:
@@ -38,32 +47,32 @@ def main() -> None:
     parser.add_argument("--dir", type=Path, default=ROOT / "benchmarks" / "heldout6")
     parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
+    values_locate.located_by_values = _timed_step  # type: ignore[assignment]
     engine = Engine()
-    added_cpu: list[float] = []
-    added_wall: list[float] = []
+    config = GradeConfig(images=False, strict_compiler=False)
+    cpus: list[float] = []
+    walls: list[float] = []
     for path in sorted(args.dir.glob("*.vert")):
         data = path.read_bytes()
-        if _timed(engine, data, path.name, False)[2]:
-            continue  # passing grades never trace values
-        on: list[tuple[float, float]] = []
-        off: list[tuple[float, float]] = []
-        for turn in range(args.rounds):
-            for values in (turn % 2 == 0, turn % 2 == 1):
-                cpu, wall, _ = _timed(engine, data, path.name, values)
-                (on if values else off).append((cpu, wall))
-        cpu = statistics.median(c for c, _ in on) - statistics.median(c for c, _ in off)
-        wall = statistics.median(w for _, w in on) - statistics.median(w for _, w in off)
-        added_cpu.append(cpu)
-        added_wall.append(wall)
+        spent: list[tuple[float, float]] = []
+        for _ in range(args.rounds):
+            SPENT.clear()
+            if engine.grade(data, path.name, config).report.passed:
+                break  # a passing grade never runs the step
+            spent += SPENT or [(0.0, 0.0)]  # a grade that stopped before it (a compile error)
+        if not spent:
+            continue
+        cpu, wall = statistics.median(c for c, _ in spent), statistics.median(w for _, w in spent)
+        cpus.append(cpu)
+        walls.append(wall)
         probed = probe(data.decode("utf-8", errors="replace"), "idiff")
         traced = len(probed.statements) if probed is not None else 0
-        print(f"{path.name:45s} traced {traced:4d}  +cpu {1000 * cpu:7.1f} ms  +wall {1000 * wall:7.1f} ms")
-    if added_cpu:
-        middle = statistics.median(added_cpu)
+        print(f"{path.name:45s} traced {traced:4d}  cpu {1000 * cpu:7.1f} ms  wall {1000 * wall:7.1f} ms")
+    if cpus:
         print(
-            f"\n{len(added_cpu)} failing shaders: added CPU median {1000 * middle:.1f} ms "
-            f"(max {1000 * max(added_cpu):.1f}), wall median {1000 * statistics.median(added_wall):.1f} ms "
-            f"(max {1000 * max(added_wall):.1f})"
+            f"\n{len(cpus)} failing shaders: values step CPU median {1000 * statistics.median(cpus):.1f} ms "
+            f"(max {1000 * max(cpus):.1f}, mean {1000 * statistics.mean(cpus):.1f}), wall median "
+            f"{1000 * statistics.median(walls):.1f} ms (max {1000 * max(walls):.1f})"
         )
 
 
