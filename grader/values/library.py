@@ -12,10 +12,11 @@ every polynomial of degree 2 is one combination of them).  A value the fit leave
 residual on (a square root of the normal, a position, a clamp) is unexplained.  The
 fitted A is explained when it is
 
-* a part of the formula, whole terms and partial sums, times one factor λ common to
-  every term in it: 1 or kdiff, times 1/f for f a factor all its terms share (a term's
-  weight, its band weight π, 2π/3, π/4, its normalisation 0.282095, 0.488603,
-  1.092548, 0.315392, 0.546274, the 2 of 2k1 and 2k2): `k1 * sh[8] * (x*x - y*y)`,
+* a part of the formula, whole terms and partial sums, a coefficient without its
+  polynomial (`k1 * sh[8]`, `sh[3]`), times one factor λ common to every term in it:
+  1 or kdiff, times 1/f for f a factor all its terms share (a term's weight, its band
+  weight π, 2π/3, π/4, its normalisation 0.282095, 0.488603, 1.092548, 0.315392,
+  0.546274, the 2 of 2k1 and 2k2): `k1 * sh[8] * (x*x - y*y)`,
   `sh[4] * x * y` (the inside of `2.0 * k1 * (...)`), `L00 * Y00` (the band weight
   left out); L20's term may be split as the slide writes it, `k3 L20 z²` and `- k5 L20`;
 * or, with no coefficient in it, a polynomial of the normal (x, y, z, a term's
@@ -148,6 +149,8 @@ def _term_ratio(row: Array, i: int) -> tuple[float, tuple[float, ...]] | None:
     if np.max(np.abs(row[others])) > MATCH * scale:
         return None
     own, constant = float(row[i]), float(row[0])
+    if i not in (0, 6) and abs(own) <= MATCH * scale:
+        return constant / WEIGHTS[i], FACTORS[i]  # the coefficient without its polynomial: `k1 * sh[8]`
     if i == 0:
         return own / WEIGHTS[0], FACTORS[0]
     if i != 6:
@@ -175,7 +178,8 @@ def explain_sum(a: Array, kdiff: float) -> Verdict:
         if found is None:  # no constant puts a coefficient on another polynomial, except L20's two
             return Verdict(False, f"sh[{i}] with another polynomial", "shape" if i == 6 else "placed")
         ratios.append(found[0])
-        names.append(f"L{i}" if found[1] == FACTORS[i] else f"L{i}-part")
+        bare = i not in (0, 6) and abs(float(a[1 + i, i])) <= MATCH * scale
+        names.append(f"L{i}-coefficient" if bare else f"L{i}" if found[1] == FACTORS[i] else f"L{i}-part")
         mine = {round(f, 4) for f in found[1]}
         shared = mine if shared is None else shared & mine
     ratio = ratios[0]

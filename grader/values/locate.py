@@ -135,7 +135,7 @@ def named_as(key: str) -> str | None:
     if slot not in _BASIS:
         return None
     if name.startswith("l"):
-        return rf"L{list(_BASIS).index(slot)} \(.*"
+        return rf"L{list(_BASIS).index(slot)}(-coefficient)? \(.*"
     return rf".* {re.escape(_BASIS[slot])}" if _BASIS[slot] else None
 
 

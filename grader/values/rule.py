@@ -16,7 +16,9 @@ A step `v += t` after a wrong `v` whose own `t` is wrong too is a mistake of its
 (it reads the wrong `v`, but its term is judged apart).  Exactly one such statement, on
 one line, is decisive, unless something it reads may hold its mistake as well
 (`_tied`: a constant read there only, a polynomial under a neutral name), or it is the
-output and its value a part of the formula (a term missing: that term may be anywhere).
+output and its value a part of the formula (a term missing: that term may be anywhere),
+or its value is not of the formula's kind at all ("unfit": a position, one channel
+copied into three, a clamp).
 Several statements (two mistakes, or a tie) are "one of these": nothing is decided."""
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ class Finding:
     lines: tuple[int, ...]  # the candidate lines, first in data-flow order
     statements: tuple[int, ...]  # their statement numbers
     decisive: bool  # one statement on one line
-    why: str = ""  # not decisive: "tie" (several lines), "missing" (a term never reached the output)
+    why: str = ""  # not decisive: "tie" (several lines), "missing" (a term never reached the output), "unfit"
 
 
 def _readers(statements: tuple[Statement, ...]) -> dict[int, set[int]]:
@@ -99,8 +101,12 @@ def error_start(
     if len(chosen) == 1:
         found = _tied(chosen[0], statements, verdicts, named, readers) + found
     lines = tuple(dict.fromkeys(s.line for s in found))
-    missing = any(verdicts[s.number].kind == "missing" for s in found)  # a term that never arrived
-    why = "missing" if missing else "tie" if len(lines) > 1 else ""
+    kinds = {verdicts[s.number].kind for s in found}
+    # A term that never arrived, or a value not of the formula's kind (a channel copied
+    # into all three, a clamp): where the mistake is, values cannot say.
+    why = (
+        "missing" if "missing" in kinds else "unfit" if "unfit" in kinds else "tie" if len(lines) > 1 else ""
+    )
     return Finding(lines, tuple(s.number for s in found), not why and len(lines) == 1, why)
 
 

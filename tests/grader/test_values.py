@@ -64,6 +64,10 @@ def test_parts_partial_sums_and_the_basis_form_are_explained(basis: Basis) -> No
     assert explain(basis, band2).explained  # L Y without the band weight π/4
     assert explain(basis, _colour(basis, K3 * z * z, 6)).explained  # `k3 L20 z²`
     assert explain(basis, _colour(basis, np.full_like(x, K5), 6)).explained  # `k5 L20`, subtracted
+    ones = np.ones_like(x)
+    assert explain(basis, _colour(basis, ones, 3)).explained  # `vec3 L11 = sh[3];`
+    assert explain(basis, _colour(basis, K1 * ones, 8)).explained  # `k1 * sh[8]`
+    assert not explain(basis, _colour(basis, K2 * ones, 8)).explained
     whole = 0.8 * sum(_colour(basis, WEIGHTS[i] * basis.polys[:, i], i) for i in range(9))
     assert explain(basis, whole).explained
     flipped = whole - 2 * 0.8 * _colour(basis, WEIGHTS[3] * x, 3)
@@ -147,6 +151,8 @@ def test_two_mistakes_an_unknown_read_and_a_missing_term_decide_nothing() -> Non
     statements = (_s(0, 5, {GIVEN}), _s(1, 6, {0}, True))
     missing = error_start(statements, {0: _YES, 1: Verdict(False, "L0", "missing")}, 1)
     assert not missing.decisive and missing.why == "missing"
+    unfit = error_start(statements, {0: _YES, 1: Verdict(False, "red only", "unfit")}, 1)
+    assert not unfit.decisive and unfit.why == "unfit" and unfit.lines == (6,)
 
 
 PROGRAM = """#version 410 core
