@@ -120,8 +120,8 @@ def _tied(
     """The explained statements the chosen one reads that could hold its mistake as well:
     a constant no other explained statement reads (proven by none), unless the mistake is
     a coefficient on another polynomial ("placed", which no constant makes); a
-    polynomial of the normal read under a name that does not say which one, unless the
-    mistake is a wrong factor; for a wrong factor, a part of the formula whose own
+    polynomial of the normal or a coefficient alone read under a name that does not say
+    which one, unless the mistake is a wrong factor; for a wrong factor, a part of the formula whose own
     factor was left for later (`E1 = k2 * (...)`, doubled where it is summed); for a
     value of another kind (a position, a square root of the normal), its readers; for a
     constant, the unexplained constants made from it."""
@@ -137,7 +137,9 @@ def _tied(
             continue
         constant = label.startswith("constant")
         proven = any(verdicts[o].explained for o in readers[r] if o != chosen.number)
-        geometric = not constant and "L" not in label and r not in named
+        # A polynomial of the normal, or a coefficient alone, under a name that says nothing
+        # (`vec3 c = sh[3];`): the wrong one may have been put there or taken from there.
+        geometric = not constant and ("L" not in label or "-coefficient" in label) and r not in named
         # A part with a factor left for later (`E1 = k2 * (...)`): the factor may be missing there.
         deferred = verdicts[r].deferred and kind == "scale"
         if (constant and not proven and kind != "placed") or (geometric and kind != "scale") or deferred:
