@@ -178,7 +178,7 @@ def explain_sum(a: Array, kdiff: float) -> Verdict:
         if found is None:  # no constant puts a coefficient on another polynomial, except L20's two
             return Verdict(False, f"sh[{i}] with another polynomial", "shape" if i == 6 else "placed")
         ratios.append(found[0])
-        bare = i not in (0, 6) and abs(float(a[1 + i, i])) <= MATCH * scale
+        bare = i != 0 and abs(float(a[1 + i, i])) <= MATCH * scale  # L20's `k5 L20` part is one too
         names.append(f"L{i}-coefficient" if bare else f"L{i}" if found[1] == FACTORS[i] else f"L{i}-part")
         mine = {round(f, 4) for f in found[1]}
         shared = mine if shared is None else shared & mine
