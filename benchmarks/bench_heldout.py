@@ -1,6 +1,7 @@
 """How the engine does on shaders written apart from it: verdict, main code, main line.
 
     python benchmarks/bench_heldout.py [--dir benchmarks/heldout2] [--only w0 c0] [--json out.json]
+        [--without repair values]   (what the set gives without those locators)
 
 Grades every shader of benchmarks/heldout/ (or of the set `--dir` names, in the same
 format) through the engine's public face.  Each file
@@ -121,9 +122,9 @@ def missed(case: dict[str, Any]) -> bool:
     return not (case["verdict_ok"] and case["code_ok"] and case["line_ok"] is not False)
 
 
-def grade_all(corpus: Path, only: tuple[str, ...]) -> list[dict[str, Any]]:
+def grade_all(corpus: Path, only: tuple[str, ...], without: tuple[str, ...] = ()) -> list[dict[str, Any]]:
     engine = Engine()
-    config = GradeConfig(images=False, strict_compiler=False)
+    config = GradeConfig(images=False, strict_compiler=False, **dict.fromkeys(without, False))
     cases = []
     for path in sorted(corpus.glob("*.vert")):
         if only and not path.name.startswith(only):
@@ -145,10 +146,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--dir", type=Path, default=CORPUS, help="the held-out set to grade")
     parser.add_argument("--only", nargs="*", default=(), help="file name prefixes to grade")
     parser.add_argument("--json", type=Path, help="write the figures and every case here")
+    parser.add_argument(
+        "--without", nargs="*", default=(), choices=("repair", "values"), help="line locators to turn off"
+    )
     args = parser.parse_args(argv)
     about = machine()
     started = time.perf_counter()
-    cases = grade_all(args.dir, tuple(args.only))
+    cases = grade_all(args.dir, tuple(args.only), tuple(args.without))
     figures = {key: rate(cases, f"{key}_ok") for key in ("verdict", "code", "line")}
     print()
     for key, figure in figures.items():
@@ -162,6 +166,7 @@ def main(argv: list[str] | None = None) -> int:
         result = {
             "machine": about,
             "corpus": args.dir.name,
+            "without": list(args.without),
             "seconds": seconds,
             "figures": figures,
             "cases": cases,
