@@ -1,14 +1,21 @@
-"""`python -m grader`, run as the tools that depend on it run it: a real subprocess."""
+"""`python -m grader`: its first tests run it as the tools that depend on it run it, a
+real subprocess; the others call the same entry point (`grader.commands.cli.main`, what
+`python -m grader` exits with) in this process, its output captured, since a new Python
+process per call cost the file most of its CPU time (imports and a fork server each)."""
 
 from __future__ import annotations
 
+import contextlib
 import io
 import json
 import subprocess
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 from PIL import Image
+
+from grader.commands.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
 CORPUS = Path(__file__).parent / "corpus"
@@ -16,14 +23,30 @@ GOOD = CORPUS / "correct_helper_function.vert"
 BAD = CORPUS / "scale_no_kdiff.vert"
 
 
-def run(*args: str) -> subprocess.CompletedProcess[str]:
+def process(*args: str) -> subprocess.CompletedProcess[str]:
+    """`python -m grader ARGS` in a process of its own."""
     return subprocess.run(
         [sys.executable, "-m", "grader", *args], cwd=ROOT, capture_output=True, text=True, timeout=120
     )
 
 
+@dataclass(frozen=True)
+class Done:
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def run(*args: str) -> Done:
+    """`python -m grader ARGS` in this process: its exit status and what it printed."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(list(args))
+    return Done(code, out.getvalue(), err.getvalue())
+
+
 def test_grade_json_one_file_is_an_object_with_the_contract_fields() -> None:
-    done = run("grade", str(GOOD), "--json")
+    done = process("grade", str(GOOD), "--json")
     assert done.returncode == 0, done.stderr
     report = json.loads(done.stdout)
     assert isinstance(report, dict)
@@ -37,7 +60,7 @@ def test_grade_json_one_file_is_an_object_with_the_contract_fields() -> None:
 
 
 def test_grade_json_several_files_is_an_array_in_input_order_and_exit_1() -> None:
-    done = run("grade", str(BAD), str(GOOD), "--json")
+    done = process("grade", str(BAD), str(GOOD), "--json")
     assert done.returncode == 1
     reports = json.loads(done.stdout)
     assert [Path(r["file"]).name for r in reports] == [BAD.name, GOOD.name]
@@ -54,7 +77,7 @@ def test_readable_report_by_default() -> None:
 
 
 def test_usage_and_missing_file_exit_2() -> None:
-    assert run("grade").returncode == 2
+    assert process("grade").returncode == 2
     assert run("nonsense").returncode == 2
     missing = run("grade", "does-not-exist.vert")
     assert missing.returncode == 2 and "cannot read" in missing.stderr
@@ -76,7 +99,7 @@ def test_mesh_option_grades_on_the_course_bunny(bunny_path: Path) -> None:
 
 
 def test_render_writes_pngs_and_an_animated_preview(tmp_path: Path) -> None:
-    done = run("render", str(GOOD), "--out", str(tmp_path), "--size", "160", "120")
+    done = process("render", str(GOOD), "--out", str(tmp_path), "--size", "160", "120")
     assert done.returncode == 0, done.stderr
     names = {p.name for p in tmp_path.iterdir()}
     assert {"student-0.png", "reference-0.png", "difference-0.png", "preview.webp"} <= names
