@@ -9,7 +9,6 @@ context state behind fails (or is cleaned up) where it happened, not three tests
 from __future__ import annotations
 
 import gc
-import multiprocessing
 import os
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -126,25 +125,3 @@ def gpu_available() -> bool:
 def gl_dropped() -> Callable[[moderngl.Context], list[str]]:
     """`collect_dropped`, for tests that run a context of their own in "context_gc" mode."""
     return collect_dropped
-
-
-def _spin() -> None:
-    while True:
-        pass
-
-
-@pytest.fixture()
-def cpu_hogs() -> Iterator[int]:
-    """One busy process per core for the test's duration: crash and fairness tests must
-    hold with every core taken.  Yields how many run."""
-    count = os.cpu_count() or 1
-    hogs = [multiprocessing.get_context("fork").Process(target=_spin, daemon=True) for _ in range(count)]
-    for hog in hogs:
-        hog.start()
-    try:
-        yield count
-    finally:
-        for hog in hogs:
-            hog.kill()
-        for hog in hogs:
-            hog.join(timeout=5)

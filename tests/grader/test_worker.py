@@ -17,7 +17,7 @@ import pytest
 from grader.config import GradeConfig
 from grader.errors import WorkerError
 from grader.isolation.pool import PoolConfig, WorkerPool
-from tests.utils.processes import group_members
+from tests.utils.processes import busy_cores, group_members
 from tests.utils.waiting import wait_until
 
 CORPUS = Path(__file__).parent / "corpus"
@@ -124,10 +124,10 @@ def test_a_shader_that_crashes_the_driver_twice_is_a_graded_driver_crash() -> No
         assert small.grade(CORRECT, "after.vert", FAST).report.passed  # the pool goes on
 
 
-def test_killed_worker_mid_batch_every_correct_shader_passes(cpu_hogs: int) -> None:
+def test_killed_worker_mid_batch_every_correct_shader_passes() -> None:
     """Issue 11, item 3 as found: a batch graded on two workers, one SIGKILLed mid-job,
     with a busy process on every core."""
-    with WorkerPool(PoolConfig(workers=2, warm_up=None)) as two:
+    with WorkerPool(PoolConfig(workers=2, warm_up=None)) as two, busy_cores():
         stop = threading.Event()
         killer = concurrent.futures.ThreadPoolExecutor(1).submit(_kill_busy_workers, two, 1, stop)
         with concurrent.futures.ThreadPoolExecutor(2) as batch:

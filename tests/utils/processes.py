@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import multiprocessing
+import os
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 
@@ -41,3 +45,26 @@ def group_members(group: int) -> list[int]:
     """Live processes of a process group (what `killpg` would reach), zombies aside."""
     pids = [int(e.name) for e in Path("/proc").iterdir() if e.name.isdigit()]
     return [pid for pid in pids if (f := _stat(pid)) is not None and f[0] != "Z" and int(f[3]) == group]
+
+
+def _spin() -> None:
+    while True:
+        pass
+
+
+@contextmanager
+def busy_cores() -> Iterator[int]:
+    """One busy process per core while the block runs: crash and fairness tests must hold
+    with every core taken.  Entered once the test's servers and workers are up, so the
+    cores are taken for what the test checks, not for starting them.  Yields how many run."""
+    count = os.cpu_count() or 1
+    hogs = [multiprocessing.get_context("fork").Process(target=_spin, daemon=True) for _ in range(count)]
+    for hog in hogs:
+        hog.start()
+    try:
+        yield count
+    finally:
+        for hog in hogs:
+            hog.kill()
+        for hog in hogs:
+            hog.join(timeout=5)

@@ -17,7 +17,7 @@ import pytest
 from tests.app.test_engine_faults import write_sphere_obj
 from tests.app.test_shutdown import runaway
 from tests.utils.fairness import CORRECT, SLOW, client_from, newcomer_served_beside_runaways, states
-from tests.utils.processes import descendants, group_members, running
+from tests.utils.processes import busy_cores, descendants, group_members, running
 from tests.utils.scaled import (
     REDIS,
     QueueWorker,
@@ -86,12 +86,14 @@ def queue_service(database: str, tmp_path: Path) -> Iterator[StartService]:
         forget_queue(broker, f"{queue}-ratelimit")
 
 
-def test_a_newcomer_is_served_while_another_clients_runaways_grade(
-    queue_service: StartService, cpu_hogs: int
-) -> None:
+def test_a_newcomer_is_served_while_another_clients_runaways_grade(queue_service: StartService) -> None:
     service = queue_service("fair", 2, GRADER_TIMEOUT_S="3", GRADER_VISIBILITY_TIMEOUT_S="25")
     server = service.server
-    with client_from("127.0.0.2", server, 30) as hog, client_from("127.0.0.3", server, 30) as newcomer:
+    with (
+        busy_cores(),
+        client_from("127.0.0.2", server, 30) as hog,
+        client_from("127.0.0.3", server, 30) as newcomer,
+    ):
         newcomer_served_beside_runaways(hog, newcomer, service.database_url)
 
 
