@@ -30,17 +30,29 @@ PROBE_DATA = Path(os.environ.get("GRADER_TEST_SHARED") or ROOT.parent / "shared"
 # about 600 of the 706 s the 136 services tests took one after another), in two lanes
 # of their own beside a third that holds the rest, balanced by `--durations`: 463 s
 # for the three lanes at once (`-m services -n 3`, load 6 to 18); test_storage_faults
-# moved to the third lane when a full run gave lane a 734 s, b 629 s, the rest 255 s.  Three, not four: each
+# moved to the third lane when a full run gave lane a 734 s, b 629 s, the rest 255 s,
+# and test_queue_backend too, since its tests grade on that lane's session worker
+# (`scaled`), which a lane of their own started a second time.  Three, not four: each
 # lane's apps and workers hold PostgreSQL connections, and a stock server allows 100;
 # three lanes peaked at 81 (`pg_stat_activity`, every 0.5 s), as two did.
 _SERVICE_LANES = {
     "tests/app/scale/test_queue_fairness.py": "services-waits-a",
     "tests/app/scale/test_queue_lti.py": "services-waits-a",
     "tests/app/scale/test_queue_delivery.py": "services-waits-b",
-    "tests/app/scale/test_queue_backend.py": "services-waits-b",
     "tests/app/scale/test_queue_storage_faults.py": "services-waits-b",
     "tests/app/scale/test_publish_gate.py": "services-waits-b",
 }
+# The groups a process is given first.  pytest-xdist hands groups out by their number of
+# tests, most first, which put the waiting lanes (a few tests, several minutes each)
+# last: in a full run lane a began at 1,002 s of 1,600 and its waits were the run's tail.
+# Begun first, they wait while the other processes keep both cores busy (pyproject
+# turns xdist's own ordering off: `--no-loadscope-reorder`; this one replaces it).
+_FIRST = ("services-waits-b", "services-waits-a", "services")
+
+
+def _group(item: pytest.Item) -> str:
+    path = item.nodeid.split("::")[0]
+    return _SERVICE_LANES.get(path, "services") if item.get_closest_marker("services") else path
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
@@ -48,11 +60,21 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     tests stay together, so a module's live server or browser is started once; the
     tests on PostgreSQL, Redis or RabbitMQ (marked `services`) run in three lanes
     (`_SERVICE_LANES`), each one test after another, since four processes' web apps and
-    queue workers at once held more connections than a stock PostgreSQL allows."""
+    queue workers at once held more connections than a stock PostgreSQL allows.
+
+    In an xdist worker the groups are put in the order they are handed out: `_FIRST`,
+    then the others by their number of tests, most first (every worker sorts the same
+    collection the same way, as xdist requires)."""
+    groups = {id(item): _group(item) for item in items}
     for item in items:
-        path = item.nodeid.split("::")[0]
-        group = _SERVICE_LANES.get(path, "services") if item.get_closest_marker("services") else path
-        item.add_marker(pytest.mark.xdist_group(group))
+        item.add_marker(pytest.mark.xdist_group(groups[id(item)]))
+    if not os.environ.get("PYTEST_XDIST_WORKER"):
+        return  # one process: the files' own order (a package's browser is started once)
+    sizes: dict[str, int] = {}
+    for group in groups.values():
+        sizes[group] = sizes.get(group, 0) + 1
+    rank = {group: k for k, group in enumerate(_FIRST)}
+    items.sort(key=lambda item: (rank.get(groups[id(item)], len(_FIRST)), -sizes[groups[id(item)]]))
 
 
 @pytest.fixture(scope="session")
