@@ -1,0 +1,39 @@
+#version 410 core
+// heldout: fail term_mismatch
+// line: + 2.0 * k1 * sh[5] * x * z
+// why: one term per line; the L2-1 line copied from the L21 line above keeps x * z (should be y * z)
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+
+void main(void)
+{
+  float k1 = 0.429043;
+  float k2 = 0.511664;
+  float k3 = 0.743125;
+  float k4 = 0.886227;
+  float k5 = 0.247708;
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x;
+  float y = n.y;
+  float z = n.z;
+  vec3 E = k1 * sh[8] * (x * x - y * y)
+         + k3 * sh[6] * z * z
+         + k4 * sh[0]
+         - k5 * sh[6]
+         + 2.0 * k1 * sh[4] * x * y
+         + 2.0 * k1 * sh[7] * x * z
+         + 2.0 * k1 * sh[5] * x * z
+         + 2.0 * k2 * sh[3] * x
+         + 2.0 * k2 * sh[1] * y
+         + 2.0 * k2 * sh[2] * z;
+  idiff = kdiff * E;
+  gl_Position = mc * pv;
+}

@@ -1,0 +1,29 @@
+#version 410 core
+// heldout: fail term_mismatch
+// line: vec3 ambient = k4 * sh[6] - k5 * sh[6];
+// why: the constant part reads sh[6] for L00 (the eye slid to the k5 term's index)
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+
+void main(void)
+{
+  const float k1 = 0.429043, k2 = 0.511664, k3 = 0.743125, k4 = 0.886227, k5 = 0.247708;
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x, y = n.y, z = n.z;
+
+  vec3 ambient = k4 * sh[6] - k5 * sh[6];
+  vec3 linear = 2.0 * k2 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  vec3 quad = k1 * sh[8] * (x * x - y * y) + k3 * sh[6] * z * z
+            + 2.0 * k1 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z);
+
+  idiff = kdiff * (ambient + linear + quad);
+  gl_Position = mc * pv;
+}

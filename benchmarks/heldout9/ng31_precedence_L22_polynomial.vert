@@ -1,0 +1,27 @@
+#version 410 core
+// heldout: fail extra_term
+// line: vec3 e = k1 * sh[8] * x * x - y * y
+// why: brackets of (x^2 - y^2) dropped: - y * y stands alone without its coefficient
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+const float k1 = 0.429043, k2 = 0.511664, k3 = 0.743125, k4 = 0.886227, k5 = 0.247708;
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x, y = n.y, z = n.z;
+  vec3 e = k1 * sh[8] * x * x - y * y
+         + k3 * sh[6] * z * z + k4 * sh[0] - k5 * sh[6]
+         + 2.0 * k1 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z)
+         + 2.0 * k2 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}

@@ -1,0 +1,28 @@
+#version 410 core
+// heldout: fail normal_vector
+// line: float z = -n.z;
+// debatable: a mirrored z flips the L10, L2-1 and L21 terms: term_mismatch (three signs) is defensible; labelled normal_vector (the normal through another matrix)
+// why: "the camera looks down -z" so z was negated: the normal is mirrored in z
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+
+void main(void)
+{
+  vec3 n = normalize((mg * nv).xyz);
+  float x = n.x;
+  float y = n.y;
+  float z = -n.z;   // camera looks down -z
+  vec3 e = 0.429043 * sh[8] * (x * x - y * y) + 0.743125 * sh[6] * z * z + 0.886227 * sh[0] - 0.247708 * sh[6]
+         + 2.0 * 0.429043 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z)
+         + 2.0 * 0.511664 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  idiff = kdiff * e;
+  gl_Position = mc * pv;
+}

@@ -1,0 +1,27 @@
+#version 150 core
+// heldout: fail normal_space
+// line: vec3 n = normalize(vec3(nv));
+// why: old 150 header; the normal taken straight from the attribute (model space), mg never applied
+#extension GL_ARB_explicit_attrib_location : enable
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[9];
+out vec3 idiff;
+
+void main(void)
+{
+  vec3 n = normalize(vec3(nv));
+  float x = n.x, y = n.y, z = n.z;
+  vec3 E = 0.886227 * sh[0] - 0.247708 * sh[6] + 0.743125 * sh[6] * z * z
+         + 0.429043 * sh[8] * (x * x - y * y)
+         + 0.858086 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z)
+         + 1.023328 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  idiff = kdiff * E;
+  gl_Position = mc * pv;
+}

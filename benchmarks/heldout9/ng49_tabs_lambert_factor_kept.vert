@@ -1,0 +1,36 @@
+#version 410 core
+// heldout: fail point_light_term
+// line: vec3 d = max(dot(nn, ll), 0.0) * kdiff;
+// why: tabs; the Lambert factor of the template kept, only ldiff replaced by the irradiance
+
+const vec4 pl = vec4(3.0, 4.0, 5.0, 1.0);
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+vec3 shIrr(vec3 n)
+{
+	float x = n.x, y = n.y, z = n.z;
+	return 0.429043 * sh[8] * (x * x - y * y) + 0.743125 * sh[6] * z * z
+		+ 0.886227 * sh[0] - 0.247708 * sh[6]
+		+ 0.858086 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z)
+		+ 1.023328 * (sh[3] * x + sh[1] * y + sh[2] * z);
+}
+
+void main(void)
+{
+	vec4 p = mw * pv;
+	vec3 nn = normalize((mg * nv).xyz);
+	vec3 ll = normalize((pl * p.w - p * pl.w).xyz);
+	vec3 d = max(dot(nn, ll), 0.0) * kdiff;
+	idiff = d * shIrr(nn);
+	gl_Position = mc * pv;
+}

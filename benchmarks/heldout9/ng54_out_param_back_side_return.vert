@@ -1,0 +1,30 @@
+#version 410 core
+// heldout: fail output_not_written
+// line: if (n.z < 0.0) return;
+// why: a helper with an out parameter returns early for normals facing away, leaving idiff unwritten there
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+out vec3 idiff;
+
+void shade(in vec3 n, out vec3 color)
+{
+  if (n.z < 0.0) return;   // the back is not visible anyway
+  float x = n.x, y = n.y, z = n.z;
+  vec3 e = 0.429043 * sh[8] * (x * x - y * y) + 0.743125 * sh[6] * z * z + 0.886227 * sh[0] - 0.247708 * sh[6]
+         + 0.858086 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z)
+         + 1.023328 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  color = kdiff * e;
+}
+
+void main(void)
+{
+  shade(normalize((mg * nv).xyz), idiff);
+  gl_Position = mc * pv;
+}

@@ -1,0 +1,38 @@
+#version 410 core
+// heldout: fail template_unchanged
+// line: idiff = max(dot(n, l), 0.0) * kdiff * ldiff;
+// why: the SH irradiance written as a helper, but main still shades with the template's point light
+
+// light
+const vec4 pl = vec4(3.0, 4.0, 5.0, 1.0);
+const vec3 ldiff = vec3(1.0, 1.0, 1.0);
+
+// material
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[10];
+
+out vec3 idiff;
+
+vec3 shIrradiance(vec3 n)
+{
+  float x = n.x, y = n.y, z = n.z;
+  return 0.429043 * sh[8] * (x * x - y * y) + 0.743125 * sh[6] * z * z + 0.886227 * sh[0] - 0.247708 * sh[6]
+       + 0.858086 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z)
+       + 1.023328 * (sh[3] * x + sh[1] * y + sh[2] * z);
+}
+
+void main(void)
+{
+  vec4 p = mw * pv;
+  vec3 n = normalize((mg * nv).xyz);
+  vec3 l = normalize((pl * p.w - p * pl.w).xyz);
+  idiff = max(dot(n, l), 0.0) * kdiff * ldiff;
+  gl_Position = mc * pv;
+}

@@ -1,0 +1,30 @@
+#version 150 core
+// heldout: pass
+// why: the older template's header (150 core, explicit attrib location, sh[9]), normal through mat3(mg)
+#extension GL_ARB_explicit_attrib_location : enable
+
+const vec3 kdiff = vec3(0.8, 0.8, 0.8);
+
+layout (location = 0) in vec4 pv;
+layout (location = 1) in vec4 nv;
+
+uniform mat4 mw;
+uniform mat4 mc;
+uniform mat4 mg;
+uniform vec3 sh[9];
+
+out vec3 idiff;
+
+void main(void)
+{
+  vec3 n = normalize(mat3(mg) * nv.xyz);
+  float x = n.x, y = n.y, z = n.z;
+
+  vec3 band0 = 0.886227 * sh[0];
+  vec3 band1 = 1.023328 * (sh[3] * x + sh[1] * y + sh[2] * z);
+  vec3 band2 = 0.429043 * sh[8] * (x * x - y * y) + 0.743125 * sh[6] * z * z - 0.247708 * sh[6]
+             + 0.858086 * (sh[4] * x * y + sh[7] * x * z + sh[5] * y * z);
+
+  idiff = kdiff * (band0 + band1 + band2);
+  gl_Position = mc * pv;
+}
