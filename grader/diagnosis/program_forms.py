@@ -21,6 +21,21 @@ from grader.text import Text
 _NUMBER = re.compile(r"(?<![\w.])(\d*\.\d+|\d+\.)(?![\w.])")
 _L20 = 6
 
+# The slide constants that go in front of each coefficient's term in one of its forms
+# (L20's k3·z² − k5 is also k5·(3z² − 1)).  A constant of another term in front is the
+# constant's mistake, not the polynomial's (`c1 = 0.511664`, k2's value, on L22).
+_GOES_WITH = {
+    0: {"k4"},
+    1: {"k2"},
+    2: {"k2"},
+    3: {"k2"},
+    4: {"k1"},
+    5: {"k1"},
+    6: {"k3", "k5"},
+    7: {"k1"},
+    8: {"k1"},
+}
+
 
 def _slide_name(value: float) -> str | None:
     return next((k for k, v in SLIDE_CONSTANTS.items() if abs(value - v) <= DIGITS_MATCH * v), None)
@@ -52,6 +67,8 @@ def polynomial_form(d: Diagnosis, reading: Reading, terms: list[Term]) -> Diagno
     if front is None:
         return None
     written, value, k = front
+    if k not in _GOES_WITH.get(term.index, set()):
+        return None
     shown = written if written[:1].isdigit() or written[:1] == "." else f"{written} (= {value:.6g})"
     need = value / factor
     meant = _slide_name(need)
