@@ -16,6 +16,7 @@ program's lines are the student's."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field, replace
 
 from grader.source.syntax import Node, line_of, parse, text_of
@@ -27,6 +28,8 @@ HOLDER = "_values_v"
 _SIZES = {"float": (1, 1), "vec2": (2, 1), "vec3": (3, 1), "vec4": (4, 1),
           "mat2": (2, 2), "mat3": (3, 3), "mat4": (4, 4)}  # fmt: skip
 _GIVEN_QUALIFIERS = ("uniform", "in", "attribute")
+# an argument that is a name or a swizzle of one, with nothing computed
+_AS_IS = re.compile(r"\s*[A-Za-z_]\w*(\s*\.\s*[xyzwrgba]{1,4})?\s*")
 MAX_INSTANCES = 400
 
 
@@ -354,6 +357,12 @@ class _Walker:
             self.types[name] = kind
             last = int(argument.end_point[0]) + 1
             reads, opening = self.reads(argument), body.start_byte + 1
+            if reads == {GIVEN} and _AS_IS.fullmatch(text_of(argument)):
+                # an input passed as it is (`toEye(nv)`, `nrm(nv.xyz)`) is given in the
+                # helper too: the normal's attribute is no polynomial of the formula, and
+                # the call is not where a mistake in the helper's body starts
+                self.state.latest[name] = frozenset({GIVEN})
+                continue
             self._capture(name, kind, name, line_of(argument), reads, text_of(argument), opening, last)
         self.counts[called.name] = 0  # a recursive call is not walked again
         cut, self.cut = self.cut, False
