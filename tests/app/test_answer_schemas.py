@@ -58,8 +58,10 @@ class Document:
 
 @pytest.fixture(scope="module")
 def graded(make_local_client: MakeClient) -> TestClient:
-    """An app whose time limit makes the runaway shader a `timeout` quickly."""
-    return make_local_client(timeout_s=3.0)
+    """An app whose time limit makes the runaway shader a `timeout` soon, and that a
+    correct grade still keeps with every core busy (3 s did not, once, in a full run on
+    2 cores: the correct shader came back `timeout`)."""
+    return make_local_client(timeout_s=8.0)
 
 
 def test_a_bogus_body_is_never_answered(make_local_client: MakeClient) -> None:
